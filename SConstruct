@@ -1,0 +1,80 @@
+# Builds the Dragimation GDExtension, its core tests and its fuzz targets.
+#   scons                       the library for target=template_debug
+#   scons target=template_release
+#   scons tests                 the GoogleTest binary for the core (ASan/UBSan)
+#   scons fuzz                  libFuzzer targets (clang)
+# GODOT (environment) names the Godot whose gdextension_interface.h is dumped.
+import os
+
+vars = Variables()
+vars.Add(EnumVariable("target", "build target", "template_debug", ("template_debug", "template_release")))
+vars.Add(EnumVariable("platform", "target platform", "linux", ("linux",)))
+vars.Add(BoolVariable("werror", "treat warnings as errors", os.environ.get("CI", "") == "true"))
+env = Environment(variables=vars, ENV=os.environ)
+Help(vars.GenerateHelpText(env))
+
+gen_dir = "build/gen"
+godot = os.environ.get("GODOT", "godot")
+header = env.Command(
+    gen_dir + "/gdextension_interface.h",
+    [],
+    "cd %s && %s --headless --dump-gdextension-interface >/dev/null 2>&1" % (gen_dir, godot),
+)
+env.Precious(header)
+env.NoClean(header)
+
+warnings = ["-Wall", "-Wextra", "-Wpedantic", "-Wshadow", "-Wconversion", "-Wno-sign-conversion"]
+if env["werror"]:
+    warnings.append("-Werror")
+env.Append(CXXFLAGS=["-std=c++17"] + warnings)
+
+core_sources = Glob("gdextension/src/core/*.cpp", strings=True)
+
+# The extension: no exceptions and no RTTI across the C boundary.
+lib_env = env.Clone()
+lib_env.Append(CPPPATH=[gen_dir])
+lib_env.Append(CXXFLAGS=["-fPIC", "-fno-exceptions", "-fno-rtti", "-fvisibility=hidden"])
+if env["target"] == "template_release":
+    lib_env.Append(CXXFLAGS=["-O2"], CPPDEFINES=["NDEBUG"])
+else:
+    lib_env.Append(CXXFLAGS=["-O2", "-g"])
+lib_env.Append(LINKFLAGS=["-static-libstdc++", "-static-libgcc", "-Wl,--no-undefined"])
+lib_build = "build/obj/%s/" % env["target"]
+lib_objs = []
+for src in core_sources + Glob("gdextension/src/binding/*.cpp", strings=True) + Glob("gdextension/src/classes/*.cpp", strings=True):
+    obj = lib_env.SharedObject(lib_build + src.replace("/", "_").replace(".cpp", ""), src)
+    lib_env.Depends(obj, header)
+    lib_objs.append(obj)
+library = lib_env.SharedLibrary(
+    "addons/dragimation/bin/libdragimation.%s.%s.x86_64.so" % (env["platform"], env["target"]),
+    lib_objs,
+    SHLIBPREFIX="",
+    SHLIBSUFFIX=".so",
+)
+Default(library)
+Alias("library", library)
+
+# Core tests: the core alone, with sanitizers, against Debian's GoogleTest.
+test_env = env.Clone()
+test_env.Append(CPPPATH=["gdextension/src"])
+san = ["-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-fno-sanitize-recover=undefined"]
+test_env.Append(CXXFLAGS=["-O1", "-g"] + san, LINKFLAGS=san, LIBS=["gtest", "gtest_main", "pthread"])
+test_objs = [
+    test_env.Object("build/obj/tests/" + src.replace("/", "_").replace(".cpp", ""), src)
+    for src in core_sources + Glob("gdextension/tests/*_test.cpp", strings=True)
+]
+tests = test_env.Program("build/tests/core_tests", test_objs)
+Alias("tests", tests)
+
+# Fuzz targets: clang's libFuzzer with the same sanitizers.
+fuzz_env = env.Clone(CXX="clang++")
+fuzz_env.Append(CPPPATH=["gdextension/src"])
+fsan = ["-fsanitize=fuzzer,address,undefined", "-fno-omit-frame-pointer"]
+fuzz_env.Append(CXXFLAGS=["-O1", "-g"] + fsan, LINKFLAGS=fsan)
+fuzzers = []
+for src in Glob("gdextension/tests/fuzz_*.cpp", strings=True):
+    name = os.path.splitext(os.path.basename(src))[0]
+    objs = [fuzz_env.Object("build/obj/fuzz/%s_%s" % (name, c.replace("/", "_").replace(".cpp", "")), c) for c in core_sources]
+    objs.append(fuzz_env.Object("build/obj/fuzz/" + name, src))
+    fuzzers.append(fuzz_env.Program("build/fuzz/" + name, objs))
+Alias("fuzz", fuzzers)

@@ -1,0 +1,89 @@
+#include "drag_projector_class.h"
+
+#include "motion_path_class.h"
+#include "status_code.h"
+
+namespace dragimation {
+
+namespace {
+
+gdx::Dictionary describe(const Projection &p) {
+	gdx::Dictionary d;
+	d.set("moved", gdx::to_variant(p.moved));
+	d.set("arc", gdx::to_variant(p.arc));
+	d.set("time", gdx::to_variant(p.time));
+	d.set("point", gdx::to_variant(to_godot2(p.point)));
+	return d;
+}
+
+} // namespace
+
+std::int64_t DragProjectorClass::set_path_2d(
+        const std::vector<double> &times, const std::vector<gdx::Vector2> &points, double spacing, double sigma) {
+	projector.end();
+	const Status s = path.build(times, from_godot(points), spacing, sigma);
+	error = s.message;
+	return error_code(s);
+}
+
+bool DragProjectorClass::begin(gdx::Vector2 press, double radius, double start_time) {
+	if (path.size() < 2) {
+		error = "no motion path to drag along";
+		return false;
+	}
+	const bool started = projector.begin({press.x, press.y, 0.0}, radius, path.arc_at_time(start_time));
+	error = started ? std::string() : std::string("the press was not near the feature");
+	return started;
+}
+
+gdx::Dictionary DragProjectorClass::move(gdx::Vector2 cursor) {
+	return describe(projector.move({cursor.x, cursor.y, 0.0}));
+}
+
+gdx::Dictionary DragProjectorClass::move_bruteforce(gdx::Vector2 cursor) {
+	return describe(projector.move_bruteforce({cursor.x, cursor.y, 0.0}));
+}
+
+std::vector<double> DragProjectorClass::move_many(const std::vector<gdx::Vector2> &cursors, bool bruteforce) {
+	std::vector<double> times;
+	times.reserve(cursors.size());
+	for (const auto &c : cursors) {
+		const Vec3 p{c.x, c.y, 0.0};
+		times.push_back(bruteforce ? projector.move_bruteforce(p).time : projector.move(p).time);
+	}
+	return times;
+}
+
+gdx::Vector2 DragProjectorClass::get_active_point() const {
+	return to_godot2(path.point_at(projector.active_arc()));
+}
+
+std::vector<gdx::Vector2> DragProjectorClass::get_points_2d() const {
+	std::vector<gdx::Vector2> out;
+	out.reserve(path.size());
+	for (const Vec3 &p : path.points()) {
+		out.push_back(to_godot2(p));
+	}
+	return out;
+}
+
+void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
+	b.method<&DragProjectorClass::set_path_2d>("set_path_2d", {"times", "points", "spacing", "sigma"});
+	b.method<&DragProjectorClass::get_error>("get_error");
+	b.method<&DragProjectorClass::set_k>("set_k", {"k"});
+	b.method<&DragProjectorClass::get_k>("get_k");
+	b.method<&DragProjectorClass::begin>("begin", {"press", "radius", "start_time"});
+	b.method<&DragProjectorClass::is_active>("is_active");
+	b.method<&DragProjectorClass::end>("end");
+	b.method<&DragProjectorClass::move>("move", {"cursor"});
+	b.method<&DragProjectorClass::move_bruteforce>("move_bruteforce", {"cursor"});
+	b.method<&DragProjectorClass::move_many>("move_many", {"cursors", "bruteforce"});
+	b.method<&DragProjectorClass::get_active_arc>("get_active_arc");
+	b.method<&DragProjectorClass::get_active_time>("get_active_time");
+	b.method<&DragProjectorClass::get_active_point>("get_active_point");
+	b.method<&DragProjectorClass::get_path_length>("get_path_length");
+	b.method<&DragProjectorClass::get_sample_count>("get_sample_count");
+	b.method<&DragProjectorClass::get_points_2d>("get_points_2d");
+}
+
+} // namespace dragimation

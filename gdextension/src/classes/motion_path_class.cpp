@@ -1,0 +1,91 @@
+#include "motion_path_class.h"
+
+#include "status_code.h"
+
+namespace dragimation {
+
+std::vector<Vec3> from_godot(const std::vector<gdx::Vector3> &points) {
+	std::vector<Vec3> out;
+	out.reserve(points.size());
+	for (const auto &p : points) {
+		out.push_back({p.x, p.y, p.z});
+	}
+	return out;
+}
+
+std::vector<Vec3> from_godot(const std::vector<gdx::Vector2> &points) {
+	std::vector<Vec3> out;
+	out.reserve(points.size());
+	for (const auto &p : points) {
+		out.push_back({p.x, p.y, 0.0});
+	}
+	return out;
+}
+
+gdx::Vector3 to_godot3(Vec3 v) {
+	return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+}
+gdx::Vector2 to_godot2(Vec3 v) {
+	return {static_cast<float>(v.x), static_cast<float>(v.y)};
+}
+
+std::int64_t MotionPathClass::build(
+        const std::vector<double> &times, const std::vector<gdx::Vector3> &points, double spacing, double sigma) {
+	const Status s = path.build(times, from_godot(points), spacing, sigma);
+	error = s.message;
+	return error_code(s);
+}
+
+std::int64_t MotionPathClass::build_2d(
+        const std::vector<double> &times, const std::vector<gdx::Vector2> &points, double spacing, double sigma) {
+	const Status s = path.build(times, from_godot(points), spacing, sigma);
+	error = s.message;
+	return error_code(s);
+}
+
+std::vector<gdx::Vector3> MotionPathClass::get_points() const {
+	std::vector<gdx::Vector3> out;
+	out.reserve(path.size());
+	for (const Vec3 &p : path.points()) {
+		out.push_back(to_godot3(p));
+	}
+	return out;
+}
+
+std::vector<gdx::Vector2> MotionPathClass::get_points_2d() const {
+	std::vector<gdx::Vector2> out;
+	out.reserve(path.size());
+	for (const Vec3 &p : path.points()) {
+		out.push_back(to_godot2(p));
+	}
+	return out;
+}
+
+std::vector<gdx::Vector3> MotionPathClass::get_projection_points() const {
+	std::vector<gdx::Vector3> out;
+	out.reserve(path.size());
+	for (const Vec3 &p : path.projection_points()) {
+		out.push_back(to_godot3(p));
+	}
+	return out;
+}
+
+void MotionPathClass::bind(gdx::ClassBinder<MotionPathClass> &b) {
+	b.method<&MotionPathClass::build>("build", {"times", "points", "spacing", "sigma"});
+	b.method<&MotionPathClass::build_2d>("build_2d", {"times", "points", "spacing", "sigma"});
+	b.method<&MotionPathClass::get_error>("get_error");
+	b.method<&MotionPathClass::get_length>("get_length");
+	b.method<&MotionPathClass::get_sample_count>("get_sample_count");
+	b.method<&MotionPathClass::get_start_time>("get_start_time");
+	b.method<&MotionPathClass::get_end_time>("get_end_time");
+	b.method<&MotionPathClass::get_times>("get_times");
+	b.method<&MotionPathClass::get_arcs>("get_arcs");
+	b.method<&MotionPathClass::get_points>("get_points");
+	b.method<&MotionPathClass::get_points_2d>("get_points_2d");
+	b.method<&MotionPathClass::get_projection_points>("get_projection_points");
+	b.method<&MotionPathClass::point_at>("point_at", {"arc"});
+	b.method<&MotionPathClass::time_at>("time_at", {"arc"});
+	b.method<&MotionPathClass::arc_at_time>("arc_at_time", {"time"});
+}
+
+} // namespace dragimation

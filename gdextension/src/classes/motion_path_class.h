@@ -1,0 +1,41 @@
+// DragimationMotionPath: a feature's motion path at regular arc-length spacing.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "../binding/classdb.h"
+#include "../core/motion_path.h"
+
+namespace dragimation {
+
+std::vector<Vec3> from_godot(const std::vector<gdx::Vector3> &points);
+std::vector<Vec3> from_godot(const std::vector<gdx::Vector2> &points);
+gdx::Vector3 to_godot3(Vec3 v);
+gdx::Vector2 to_godot2(Vec3 v);
+
+struct MotionPathClass : gdx::Instance {
+	MotionPath path;
+	std::string error;
+
+	std::int64_t build(const std::vector<double> &times, const std::vector<gdx::Vector3> &points, double spacing, double sigma);
+	std::int64_t build_2d(const std::vector<double> &times, const std::vector<gdx::Vector2> &points, double spacing, double sigma);
+	std::string get_error() const { return error; }
+	double get_length() const { return path.length(); }
+	std::int64_t get_sample_count() const { return static_cast<std::int64_t>(path.size()); }
+	double get_start_time() const { return path.start_time(); }
+	double get_end_time() const { return path.end_time(); }
+	std::vector<double> get_times() const { return path.times(); }
+	std::vector<double> get_arcs() const { return path.arcs(); }
+	std::vector<gdx::Vector3> get_points() const;
+	std::vector<gdx::Vector2> get_points_2d() const;
+	std::vector<gdx::Vector3> get_projection_points() const;
+	gdx::Vector3 point_at(double s) const { return to_godot3(path.point_at(s)); }
+	double time_at(double s) const { return path.time_at(s); }
+	double arc_at_time(double t) const { return path.arc_at_time(t); }
+
+	static void bind(gdx::ClassBinder<MotionPathClass> &b);
+};
+
+} // namespace dragimation

@@ -1,0 +1,174 @@
+#include "drag_projector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dragimation {
+
+namespace {
+
+// The u in [lo, 1] minimising |p - (a + u d)|^2 + w (c + u L)^2, a quadratic.
+double minimise_on_segment(Vec3 p, Vec3 a, Vec3 d, double lo, double w, double c, double len) {
+	const double dd = dot(d, d);
+	const double denom = dd + w * len * len;
+	if (!(denom > 0.0)) {
+		return lo;
+	}
+	const double u = (dot(d, p - a) - w * len * c) / denom;
+	return std::clamp(u, lo, 1.0);
+}
+
+} // namespace
+
+bool DragProjector::begin(Vec3 press, double radius, double start_arc) {
+	active_ = false;
+	if (path_ == nullptr || path_->size() < 2 || !is_finite(press) || !std::isfinite(start_arc)) {
+		return false;
+	}
+	const double s = std::clamp(start_arc, 0.0, path_->length());
+	const std::size_t seg = path_->segment_at(s);
+	const auto &arcs = path_->arcs();
+	const double span = arcs[seg + 1] - arcs[seg];
+	const double u = span > 0.0 ? std::clamp((s - arcs[seg]) / span, 0.0, 1.0) : 0.0;
+	segment_ = seg;
+	u_ = u;
+	arc_ = s;
+	if (length(press - seg_point(seg, u)) > radius) {
+		return false;
+	}
+	active_ = true;
+	return true;
+}
+
+Vec3 DragProjector::seg_point(std::size_t seg, double u) const {
+	const auto &pts = path_->projection_points();
+	return lerp(pts[seg], pts[seg + 1], u);
+}
+
+double DragProjector::seg_arc(std::size_t seg, double u) const {
+	const auto &arcs = path_->arcs();
+	return arcs[seg] + (arcs[seg + 1] - arcs[seg]) * u;
+}
+
+double DragProjector::u_floor(std::size_t seg) const {
+	return seg == segment_ ? u_ : 0.0;
+}
+
+Projection DragProjector::move(Vec3 p) {
+	Projection out;
+	if (!active_ || path_ == nullptr || !is_finite(p)) {
+		out.arc = arc_;
+		out.segment = segment_;
+		if (path_ != nullptr && path_->size() >= 2) {
+			out.time = path_->time_at(arc_);
+			out.point = seg_point(segment_, u_);
+		}
+		return out;
+	}
+	const auto &pts = path_->projection_points();
+	const auto &arcs = path_->arcs();
+	const std::size_t last = path_->size() - 1;
+	const double w = k_ * k_;
+
+	// Choose the branch: minimise eq. 1 over the path ahead. D >= k * arc
+	// distance, so once a segment starts further than best_d / k ahead no
+	// later one can win; the scan's length depends on the cursor, not the path.
+	std::size_t best_seg = segment_;
+	double best_d2 = std::numeric_limits<double>::infinity();
+	std::size_t scanned = 0;
+	for (std::size_t i = segment_; i < last; ++i) {
+		const double c = arcs[i] - arc_; // arc distance at u = 0 (negative on the active segment)
+		if (k_ > 0.0 && c > 0.0 && w * c * c > best_d2) {
+			break;
+		}
+		++scanned;
+		const Vec3 a = pts[i];
+		const Vec3 d = pts[i + 1] - a;
+		const double len = arcs[i + 1] - arcs[i];
+		const double u = minimise_on_segment(p, a, d, u_floor(i), w, c, len);
+		const Vec3 q = lerp(a, pts[i + 1], u);
+		const double ds = c + len * u;
+		const double d2 = dot(p - q, p - q) + w * ds * ds;
+		if (d2 < best_d2) {
+			best_d2 = d2;
+			best_seg = i;
+		}
+	}
+
+	// Slide to the Euclidean closest point on that branch: a descent from the
+	// chosen point that stops at the first local minimum and never goes back
+	// behind the active point.
+	std::size_t seg = best_seg;
+	double u = minimise_on_segment(p, pts[seg], pts[seg + 1] - pts[seg], u_floor(seg), 0.0, 0.0, 0.0);
+	double dist2 = dot(p - seg_point(seg, u), p - seg_point(seg, u));
+	int direction = 0;
+	for (;;) {
+		std::size_t next;
+		if (u >= 1.0 && seg + 1 < last && direction >= 0) {
+			next = seg + 1;
+		} else if (u <= u_floor(seg) && seg > segment_ && direction <= 0) {
+			next = seg - 1;
+		} else {
+			break;
+		}
+		const double nu = minimise_on_segment(p, pts[next], pts[next + 1] - pts[next], u_floor(next), 0.0, 0.0, 0.0);
+		const Vec3 q = seg_point(next, nu);
+		const double nd2 = dot(p - q, p - q);
+		if (!(nd2 < dist2)) {
+			break;
+		}
+		direction = next > seg ? 1 : -1;
+		seg = next;
+		u = nu;
+		dist2 = nd2;
+		++scanned;
+	}
+	return finish(seg, u, scanned);
+}
+
+Projection DragProjector::move_bruteforce(Vec3 p) {
+	if (!active_ || path_ == nullptr || !is_finite(p)) {
+		return move(p);
+	}
+	const auto &pts = path_->projection_points();
+	const auto &arcs = path_->arcs();
+	const std::size_t last = path_->size() - 1;
+	const double w = k_ * k_;
+	std::size_t best_seg = segment_;
+	double best_u = u_;
+	double best_d2 = std::numeric_limits<double>::infinity();
+	for (std::size_t i = segment_; i < last; ++i) {
+		const double c = arcs[i] - arc_;
+		const Vec3 a = pts[i];
+		const Vec3 d = pts[i + 1] - a;
+		const double len = arcs[i + 1] - arcs[i];
+		const double u = minimise_on_segment(p, a, d, u_floor(i), w, c, len);
+		const Vec3 q = lerp(a, pts[i + 1], u);
+		const double ds = c + len * u;
+		const double d2 = dot(p - q, p - q) + w * ds * ds;
+		if (d2 < best_d2) {
+			best_d2 = d2;
+			best_seg = i;
+			best_u = u;
+		}
+	}
+	return finish(best_seg, best_u, last - segment_);
+}
+
+Projection DragProjector::finish(std::size_t seg, double u, std::size_t scanned) {
+	Projection out;
+	const double s = std::max(seg_arc(seg, u), arc_);
+	out.moved = s > arc_;
+	segment_ = seg;
+	u_ = u;
+	arc_ = s;
+	out.arc = s;
+	out.segment = seg;
+	out.time = path_->time_at(s);
+	out.point = seg_point(seg, u);
+	out.segments_scanned = scanned;
+	return out;
+}
+
+} // namespace dragimation

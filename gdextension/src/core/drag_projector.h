@@ -1,0 +1,63 @@
+// Projects a dragged cursor onto a motion path (paper 4.3, eq. 1).
+//
+// Eq. 1 adds k times the arc distance from the active point to the Euclidean
+// distance, which keeps the drag on its branch where the path crosses or
+// folds. Minimising D itself also pulls the answer behind the cursor by
+// k^2/(1+k^2) of each event's advance, so a perfect performer would lag.
+// We therefore use D only to choose the branch, then slide to the Euclidean
+// closest point on that branch, never behind the active point.
+#pragma once
+
+#include <cstddef>
+
+#include "motion_path.h"
+#include "vec.h"
+
+namespace dragimation {
+
+struct Projection {
+	bool moved = false; // the active point advanced
+	double arc = 0.0;
+	double time = 0.0;
+	Vec3 point;
+	std::size_t segment = 0;
+	std::size_t segments_scanned = 0; // the work this event cost
+};
+
+class DragProjector {
+public:
+	// The path is borrowed: it must outlive the projector's use of it.
+	void set_path(const MotionPath *path) { path_ = path; }
+	void set_k(double k) { k_ = (k >= 0.0 && k == k) ? k : 0.0; }
+	double k() const { return k_; }
+
+	// Starts a drag at the active arc length start_arc when the press lies
+	// within radius of the path's point there; otherwise no drag starts.
+	bool begin(Vec3 press, double radius, double start_arc);
+	bool active() const { return active_; }
+	void end() { active_ = false; }
+
+	// Moves the active point forward for a cursor at p.
+	Projection move(Vec3 p);
+	// The same query by a full forward scan of eq. 1 without the early stop
+	// or the Euclidean slide: the reference the benchmark compares against.
+	Projection move_bruteforce(Vec3 p);
+
+	double active_arc() const { return arc_; }
+	std::size_t active_segment() const { return segment_; }
+
+private:
+	Projection finish(std::size_t seg, double u, std::size_t scanned);
+	Vec3 seg_point(std::size_t seg, double u) const;
+	double seg_arc(std::size_t seg, double u) const;
+	double u_floor(std::size_t seg) const;
+
+	const MotionPath *path_ = nullptr;
+	double k_ = 0.5;
+	bool active_ = false;
+	double arc_ = 0.0;
+	std::size_t segment_ = 0;
+	double u_ = 0.0;
+};
+
+} // namespace dragimation

@@ -1,0 +1,78 @@
+#include "key_retimer.h"
+
+#include <cmath>
+#include <string>
+
+namespace dragimation {
+
+Status retime_keys(const TimeMap &map, const std::vector<double> &times, const RetimeOptions &options, std::vector<double> *out) {
+	if (!map.finalized()) {
+		return Status::fail(Code::not_finalized, "the time map must be finalized before retiming");
+	}
+	if (!(options.min_separation > 0.0) || !std::isfinite(options.min_separation)) {
+		return Status::fail(Code::invalid_argument, "minimum key separation must be positive");
+	}
+	if (!(options.snap_step >= 0.0) || !std::isfinite(options.snap_step)) {
+		return Status::fail(Code::invalid_argument, "snap step must be zero or positive");
+	}
+	for (std::size_t i = 0; i < times.size(); ++i) {
+		if (!std::isfinite(times[i])) {
+			return Status::fail(Code::not_finite, "key " + std::to_string(i) + " has a time that is not a finite number");
+		}
+		if (i > 0 && !(times[i] > times[i - 1])) {
+			return Status::fail(Code::unsorted, "key times are not strictly increasing at key " + std::to_string(i));
+		}
+	}
+	std::vector<double> result(times.size());
+	const double step = options.snap_step;
+	const double gap = step > 0.0 ? step : options.min_separation;
+	for (std::size_t i = 0; i < times.size(); ++i) {
+		double t = map.playback_at(times[i]);
+		if (step > 0.0) {
+			t = std::round(t / step) * step;
+		}
+		if (i > 0 && t < result[i - 1] + gap) {
+			t = step > 0.0 ? std::round((result[i - 1] + step) / step) * step : result[i - 1] + gap;
+		}
+		result[i] = t;
+	}
+	*out = std::move(result);
+	return Status::success();
+}
+
+namespace {
+
+double local_rate(const TimeMap &map, double s) {
+	const double h = 1e-3;
+	const double rate = (map.playback_at(s + h) - map.playback_at(s - h)) / (2.0 * h);
+	return (rate > 0.0 && std::isfinite(rate)) ? rate : 1.0;
+}
+
+} // namespace
+
+void scale_handles(const TimeMap &map, const std::vector<double> &old_times, const std::vector<double> &new_times,
+        std::vector<double> *in_offsets, std::vector<double> *out_offsets) {
+	const std::size_t n = old_times.size();
+	for (std::size_t i = 0; i < n; ++i) {
+		double in_ratio;
+		double out_ratio;
+		if (i > 0) {
+			in_ratio = (new_times[i] - new_times[i - 1]) / (old_times[i] - old_times[i - 1]);
+		} else {
+			in_ratio = local_rate(map, old_times[i]);
+		}
+		if (i + 1 < n) {
+			out_ratio = (new_times[i + 1] - new_times[i]) / (old_times[i + 1] - old_times[i]);
+		} else {
+			out_ratio = local_rate(map, old_times[i]);
+		}
+		if (in_offsets != nullptr && i < in_offsets->size()) {
+			(*in_offsets)[i] *= in_ratio;
+		}
+		if (out_offsets != nullptr && i < out_offsets->size()) {
+			(*out_offsets)[i] *= out_ratio;
+		}
+	}
+}
+
+} // namespace dragimation

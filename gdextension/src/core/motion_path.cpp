@@ -1,0 +1,158 @@
+#include "motion_path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace dragimation {
+
+Status MotionPath::build(const std::vector<double> &times, const std::vector<Vec3> &points, double spacing, double sigma) {
+	if (times.size() != points.size()) {
+		return Status::fail(Code::invalid_argument, "times and positions differ in count");
+	}
+	if (times.size() < 2) {
+		return Status::fail(Code::too_few, "a motion path needs at least two samples");
+	}
+	if (!(spacing > 0.0) || !std::isfinite(spacing)) {
+		return Status::fail(Code::invalid_argument, "path spacing must be a positive number");
+	}
+	if (!(sigma >= 0.0) || !std::isfinite(sigma)) {
+		return Status::fail(Code::invalid_argument, "smoothing sigma must be zero or positive");
+	}
+	std::vector<double> cumulative(times.size(), 0.0);
+	for (std::size_t i = 0; i < times.size(); ++i) {
+		if (!std::isfinite(times[i]) || !is_finite(points[i])) {
+			return Status::fail(Code::not_finite, "sample " + std::to_string(i) + " is not a finite number");
+		}
+		if (i > 0) {
+			if (times[i] < times[i - 1]) {
+				return Status::fail(Code::unsorted, "sample times go backwards at sample " + std::to_string(i));
+			}
+			cumulative[i] = cumulative[i - 1] + dragimation::length(points[i] - points[i - 1]);
+		}
+	}
+	const double total = cumulative.back();
+	if (!(total > 0.0) || !std::isfinite(total)) {
+		return Status::fail(Code::zero_length, "the feature does not move in this animation (its motion path has zero length)");
+	}
+
+	const double count_d = std::ceil(total / spacing - 1e-9);
+	const std::size_t intervals = std::max<std::size_t>(1, static_cast<std::size_t>(count_d));
+	const double step = total / static_cast<double>(intervals);
+	arcs_.assign(intervals + 1, 0.0);
+	times_.assign(intervals + 1, 0.0);
+	points_.assign(intervals + 1, Vec3{});
+	smoothed_.clear();
+
+	std::size_t seg = 0;
+	for (std::size_t j = 0; j <= intervals; ++j) {
+		const double s = (j == intervals) ? total : step * static_cast<double>(j);
+		// The first input segment that reaches s, so a standing pose (a run of
+		// zero-length segments) takes the time the feature arrived there.
+		while (seg + 2 < cumulative.size() && cumulative[seg + 1] < s) {
+			++seg;
+		}
+		const double a = cumulative[seg];
+		const double b = cumulative[seg + 1];
+		const double u = (b > a) ? std::clamp((s - a) / (b - a), 0.0, 1.0) : 0.0;
+		arcs_[j] = s;
+		times_[j] = times[seg] + (times[seg + 1] - times[seg]) * u;
+		points_[j] = lerp(points[seg], points[seg + 1], u);
+	}
+	// Interpolation rounding must not break the non-decreasing time order.
+	for (std::size_t j = 1; j < times_.size(); ++j) {
+		times_[j] = std::max(times_[j], times_[j - 1]);
+	}
+	if (sigma > 0.0) {
+		smooth(sigma);
+	}
+	return Status::success();
+}
+
+void MotionPath::smooth(double sigma) {
+	const double step = length() / static_cast<double>(size() - 1);
+	const double sigma_samples = sigma / step;
+	const long radius = static_cast<long>(std::ceil(3.0 * sigma_samples));
+	if (radius < 1) {
+		return;
+	}
+	std::vector<double> weights(static_cast<std::size_t>(radius) + 1);
+	for (long r = 0; r <= radius; ++r) {
+		const double x = static_cast<double>(r) / sigma_samples;
+		weights[static_cast<std::size_t>(r)] = std::exp(-0.5 * x * x);
+	}
+	const long n = static_cast<long>(size());
+	smoothed_.assign(points_.size(), Vec3{});
+	for (long i = 0; i < n; ++i) {
+		// Ends keep their place so the drag still starts and stops on the feature.
+		if (i == 0 || i == n - 1) {
+			smoothed_[static_cast<std::size_t>(i)] = points_[static_cast<std::size_t>(i)];
+			continue;
+		}
+		const long reach = std::min({radius, i, n - 1 - i});
+		Vec3 sum{};
+		double wsum = 0.0;
+		for (long r = -reach; r <= reach; ++r) {
+			const double w = weights[static_cast<std::size_t>(r < 0 ? -r : r)];
+			sum = sum + points_[static_cast<std::size_t>(i + r)] * w;
+			wsum += w;
+		}
+		smoothed_[static_cast<std::size_t>(i)] = sum * (1.0 / wsum);
+	}
+}
+
+std::size_t MotionPath::segment_at(double s) const {
+	if (arcs_.size() < 2) {
+		return 0;
+	}
+	auto it = std::upper_bound(arcs_.begin(), arcs_.end(), s);
+	std::size_t i = (it == arcs_.begin()) ? 0 : static_cast<std::size_t>(it - arcs_.begin()) - 1;
+	return std::min(i, arcs_.size() - 2);
+}
+
+Vec3 MotionPath::point_at(double s) const {
+	if (arcs_.empty()) {
+		return {};
+	}
+	const std::size_t i = segment_at(s);
+	const double a = arcs_[i];
+	const double b = arcs_[i + 1];
+	const double u = (b > a) ? std::clamp((s - a) / (b - a), 0.0, 1.0) : 0.0;
+	return lerp(points_[i], points_[i + 1], u);
+}
+
+double MotionPath::time_at(double s) const {
+	if (arcs_.empty()) {
+		return 0.0;
+	}
+	const std::size_t i = segment_at(s);
+	const double a = arcs_[i];
+	const double b = arcs_[i + 1];
+	const double u = (b > a) ? std::clamp((s - a) / (b - a), 0.0, 1.0) : 0.0;
+	return times_[i] + (times_[i + 1] - times_[i]) * u;
+}
+
+double MotionPath::arc_at_time(double t) const {
+	if (arcs_.empty()) {
+		return 0.0;
+	}
+	if (t <= times_.front()) {
+		return 0.0;
+	}
+	if (t >= times_.back()) {
+		// The first arc at which the end time is reached (a final hold has no length).
+		auto first = std::lower_bound(times_.begin(), times_.end(), times_.back());
+		return arcs_[static_cast<std::size_t>(first - times_.begin())];
+	}
+	auto it = std::lower_bound(times_.begin(), times_.end(), t);
+	const std::size_t j = static_cast<std::size_t>(it - times_.begin());
+	if (times_[j] == t) {
+		return arcs_[j];
+	}
+	const double ta = times_[j - 1];
+	const double tb = times_[j];
+	const double u = (tb > ta) ? (t - ta) / (tb - ta) : 0.0;
+	return arcs_[j - 1] + (arcs_[j] - arcs_[j - 1]) * u;
+}
+
+} // namespace dragimation

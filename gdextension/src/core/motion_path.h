@@ -1,0 +1,49 @@
+// A feature's motion path resampled at regular arc-length spacing (paper 4.3):
+// the smallest unit of the path is spatial, not a frame.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "status.h"
+#include "vec.h"
+
+namespace dragimation {
+
+class MotionPath {
+public:
+	// Builds from dense (source time, position) samples. Times must be finite
+	// and non-decreasing; the path must have non-zero length. spacing > 0 is the
+	// arc length between resampled points (the last interval absorbs rounding);
+	// sigma >= 0 smooths the positions used for projection (0: no smoothing).
+	Status build(const std::vector<double> &times, const std::vector<Vec3> &points, double spacing, double sigma);
+
+	bool empty() const { return arcs_.empty(); }
+	std::size_t size() const { return arcs_.size(); }
+	double length() const { return arcs_.empty() ? 0.0 : arcs_.back(); }
+	double start_time() const { return times_.empty() ? 0.0 : times_.front(); }
+	double end_time() const { return times_.empty() ? 0.0 : times_.back(); }
+
+	const std::vector<double> &arcs() const { return arcs_; }
+	const std::vector<double> &times() const { return times_; }
+	const std::vector<Vec3> &points() const { return points_; }
+	// The positions the projector searches: smoothed when sigma > 0.
+	const std::vector<Vec3> &projection_points() const { return smoothed_.empty() ? points_ : smoothed_; }
+
+	// Index i of the interval [arcs[i], arcs[i+1]] holding arc length s (clamped).
+	std::size_t segment_at(double s) const;
+	Vec3 point_at(double s) const;
+	double time_at(double s) const;
+	// The first arc length at which the path reaches source time t (clamped).
+	double arc_at_time(double t) const;
+
+private:
+	void smooth(double sigma);
+
+	std::vector<double> arcs_;
+	std::vector<double> times_;
+	std::vector<Vec3> points_;
+	std::vector<Vec3> smoothed_;
+};
+
+} // namespace dragimation

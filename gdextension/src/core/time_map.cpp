@@ -1,0 +1,143 @@
+#include "time_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace dragimation {
+
+Status TimeMap::add(double source, double playback) {
+	if (finalized_) {
+		return Status::fail(Code::invalid_argument, "the time map is already finalized");
+	}
+	if (!std::isfinite(source) || !std::isfinite(playback)) {
+		return Status::fail(Code::not_finite, "time map tuples must be finite numbers");
+	}
+	if (!source_.empty()) {
+		if (source < source_.back()) {
+			return Status::fail(Code::not_monotonic, "source time went backwards; a performance only moves forward");
+		}
+		if (!(playback > playback_.back())) {
+			return Status::fail(Code::not_monotonic, "playback time must increase with every tuple");
+		}
+	}
+	source_.push_back(source);
+	playback_.push_back(playback);
+	return Status::success();
+}
+
+Status TimeMap::finalize(double t0, double t1, double acting_speed) {
+	if (finalized_) {
+		return Status::fail(Code::invalid_argument, "the time map is already finalized");
+	}
+	if (source_.empty()) {
+		return Status::fail(Code::too_few, "nothing was performed: the time map is empty");
+	}
+	if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 >= t0)) {
+		return Status::fail(Code::invalid_argument, "the animation range is not valid");
+	}
+	if (!(acting_speed > 0.0) || !std::isfinite(acting_speed)) {
+		return Status::fail(Code::invalid_argument, "acting speed must be a positive number");
+	}
+	const double first_source = source_.front();
+	const double first_playback = playback_.front();
+	if (first_source < t0 || source_.back() > t1) {
+		return Status::fail(Code::invalid_argument, "the performance left the animation's time range");
+	}
+	std::vector<double> src;
+	std::vector<double> pb;
+	src.reserve(source_.size() + 2);
+	pb.reserve(source_.size() + 2);
+	if (first_source > t0) {
+		src.push_back(t0);
+		pb.push_back(t0);
+	}
+	for (std::size_t i = 0; i < source_.size(); ++i) {
+		src.push_back(source_[i]);
+		pb.push_back(first_source + (playback_[i] - first_playback) * acting_speed);
+	}
+	const double dilation = pb.back() - src.back();
+	if (src.back() < t1) {
+		src.push_back(t1);
+		pb.push_back(t1 + dilation);
+	}
+	// Scaling can round two close playback times together; keep them ordered.
+	for (std::size_t i = 1; i < pb.size(); ++i) {
+		if (!(pb[i] > pb[i - 1])) {
+			return Status::fail(Code::not_monotonic, "playback times too close to tell apart after scaling");
+		}
+	}
+	source_ = std::move(src);
+	playback_ = std::move(pb);
+	finalized_ = true;
+	return Status::success();
+}
+
+Status TimeMap::assign_finalized(const std::vector<double> &source, const std::vector<double> &playback) {
+	if (source.size() != playback.size()) {
+		return Status::fail(Code::invalid_argument, "source and playback differ in length");
+	}
+	if (source.empty()) {
+		return Status::fail(Code::too_few, "a time map needs at least one tuple");
+	}
+	for (std::size_t i = 0; i < source.size(); ++i) {
+		if (!std::isfinite(source[i]) || !std::isfinite(playback[i])) {
+			return Status::fail(Code::not_finite, "tuple " + std::to_string(i) + " is not a finite number");
+		}
+		if (i > 0 && source[i] < source[i - 1]) {
+			return Status::fail(Code::not_monotonic, "source times decrease at tuple " + std::to_string(i));
+		}
+		if (i > 0 && !(playback[i] > playback[i - 1])) {
+			return Status::fail(Code::not_monotonic, "playback times do not strictly increase at tuple " + std::to_string(i));
+		}
+	}
+	source_ = source;
+	playback_ = playback;
+	finalized_ = true;
+	return Status::success();
+}
+
+void TimeMap::clear() {
+	source_.clear();
+	playback_.clear();
+	finalized_ = false;
+}
+
+double TimeMap::source_at(double p) const {
+	if (source_.empty()) {
+		return p;
+	}
+	if (p <= playback_.front()) {
+		return source_.front() + (p - playback_.front());
+	}
+	if (p >= playback_.back()) {
+		return source_.back() + (p - playback_.back());
+	}
+	auto it = std::upper_bound(playback_.begin(), playback_.end(), p);
+	const std::size_t j = static_cast<std::size_t>(it - playback_.begin());
+	const double u = (p - playback_[j - 1]) / (playback_[j] - playback_[j - 1]);
+	return source_[j - 1] + (source_[j] - source_[j - 1]) * u;
+}
+
+double TimeMap::playback_at(double s) const {
+	if (source_.empty()) {
+		return s;
+	}
+	if (s < source_.front()) {
+		return playback_.front() + (s - source_.front());
+	}
+	if (s > source_.back()) {
+		return playback_.back() + (s - source_.back());
+	}
+	// First tuple whose source reaches s: during a hold the key plays when the
+	// performance arrived, not when it left.
+	auto it = std::lower_bound(source_.begin(), source_.end(), s);
+	const std::size_t j = static_cast<std::size_t>(it - source_.begin());
+	if (source_[j] == s || j == 0) {
+		return playback_[j];
+	}
+	const double u = (s - source_[j - 1]) / (source_[j] - source_[j - 1]);
+	return playback_[j - 1] + (playback_[j] - playback_[j - 1]) * u;
+}
+
+} // namespace dragimation

@@ -1,0 +1,45 @@
+// The time map of a performance (paper 4.4): monotonic (source, playback)
+// tuples, post-processed so every source time of the animation has a
+// playback time.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "status.h"
+
+namespace dragimation {
+
+class TimeMap {
+public:
+	// Records one tuple while acting. Rejects a source time that goes back
+	// and a playback time that does not move forward: the forward-only rule.
+	Status add(double source, double playback);
+
+	// Aligns playback to the first tuple's source time (scaled by the acting
+	// speed: acted at 0.5x, the result plays twice as fast), then covers the
+	// animation's range [t0, t1]: (t0, t0) before, (t1, t1 + dilation) after.
+	Status finalize(double t0, double t1, double acting_speed);
+
+	// Replaces the map with an already finalized one (from a saved file).
+	Status assign_finalized(const std::vector<double> &source, const std::vector<double> &playback);
+
+	void clear();
+	bool finalized() const { return finalized_; }
+	std::size_t size() const { return source_.size(); }
+	const std::vector<double> &source() const { return source_; }
+	const std::vector<double> &playback() const { return playback_; }
+
+	// Source time shown at playback time p (the performance's forward map).
+	double source_at(double playback) const;
+	// The first playback time at which the performance reached source time s:
+	// the inverse that retiming uses. Outside the map both extend with slope 1.
+	double playback_at(double source) const;
+
+private:
+	std::vector<double> source_;
+	std::vector<double> playback_;
+	bool finalized_ = false;
+};
+
+} // namespace dragimation

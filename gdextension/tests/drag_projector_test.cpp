@@ -1,0 +1,160 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/drag_projector.h"
+#include "test_paths.h"
+
+namespace dragimation {
+namespace {
+
+MotionPath build(const testing::Samples &s, double spacing = 1.0, double sigma = 0.0) {
+	MotionPath path;
+	EXPECT_TRUE(path.build(s.times, s.points, spacing, sigma).ok());
+	return path;
+}
+
+TEST(DragProjector, StartsOnlyNearTheFeature) {
+	const MotionPath path = build(testing::line(100.0, 1.0, 2));
+	DragProjector p;
+	p.set_path(&path);
+	EXPECT_FALSE(p.begin({50.0, 30.0, 0.0}, 24.0, 0.0));
+	EXPECT_FALSE(p.active());
+	EXPECT_TRUE(p.begin({3.0, 4.0, 0.0}, 24.0, 0.0));
+	EXPECT_TRUE(p.active());
+	// Starting mid-path: the feature is at arc 50.
+	EXPECT_FALSE(p.begin({0.0, 0.0, 0.0}, 24.0, 50.0));
+	EXPECT_TRUE(p.begin({45.0, 0.0, 0.0}, 24.0, 50.0));
+}
+
+TEST(DragProjector, ProjectsOntoSegmentsNotSamples) {
+	const MotionPath path = build(testing::line(100.0, 1.0, 2), 10.0);
+	DragProjector p;
+	p.set_path(&path);
+	ASSERT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0));
+	const Projection r = p.move({12.5, 3.0, 0.0});
+	EXPECT_TRUE(r.moved);
+	EXPECT_NEAR(r.arc, 12.5, 1e-9);
+	EXPECT_NEAR(r.time, 0.125, 1e-9);
+}
+
+TEST(DragProjector, ForwardOnly) {
+	const MotionPath path = build(testing::line(100.0, 1.0, 2));
+	DragProjector p;
+	p.set_path(&path);
+	ASSERT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0));
+	EXPECT_NEAR(p.move({40.0, 0, 0}).arc, 40.0, 1e-9);
+	const Projection back = p.move({10.0, 0, 0});
+	EXPECT_FALSE(back.moved);
+	EXPECT_NEAR(back.arc, 40.0, 1e-9);
+	EXPECT_NEAR(p.move({60.0, 0, 0}).arc, 60.0, 1e-9);
+}
+
+// A performer whose cursor is exactly on the path at the target's pace is
+// reproduced exactly, for any k (no lag behind the cursor).
+class PerfectPerformer : public ::testing::TestWithParam<double> {};
+
+TEST_P(PerfectPerformer, ReachesEveryPointWithoutLag) {
+	const MotionPath path = build(testing::bounces(4, 4.0, 80));
+	DragProjector p;
+	p.set_path(&path);
+	p.set_k(GetParam());
+	ASSERT_TRUE(p.begin(path.point_at(0.0), 24.0, 0.0));
+	double worst = 0.0;
+	const int events = 400;
+	for (int e = 1; e <= events; ++e) {
+		const double s = path.length() * e / events;
+		const Projection r = p.move(path.point_at(s));
+		worst = std::max(worst, std::abs(r.arc - s));
+	}
+	EXPECT_LT(worst, 1e-6);
+	EXPECT_NEAR(p.active_arc(), path.length(), 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(K, PerfectPerformer, ::testing::Values(0.0, 0.25, 0.5, 1.0, 2.0));
+
+TEST(DragProjector, StaysOnItsBranchAtACrossing) {
+	// At the figure eight's centre two branches meet; a cursor just past the
+	// crossing on the other branch must not jump there.
+	const MotionPath path = build(testing::figure_eight(100.0, 2.0, 2000));
+	DragProjector p;
+	p.set_path(&path);
+	ASSERT_TRUE(p.begin(path.point_at(0.0), 24.0, 0.0));
+	const double half = path.length() / 2.0;
+	for (int e = 1; e <= 100; ++e) {
+		p.move(path.point_at(half * e / 100.0 - 1.0));
+	}
+	const double before = p.active_arc();
+	// A point slightly off the centre towards where the path returns at 3/4.
+	const Projection r = p.move(path.point_at(half + 2.0));
+	EXPECT_NEAR(r.arc, half + 2.0, 1.0);
+	EXPECT_GE(r.arc, before);
+}
+
+TEST(DragProjector, JitterDoesNotJumpAheadAtCusps) {
+	const MotionPath path = build(testing::bounces(5, 5.0, 60));
+	DragProjector p;
+	p.set_path(&path);
+	ASSERT_TRUE(p.begin(path.point_at(0.0), 24.0, 0.0));
+	std::mt19937 rng(7);
+	std::normal_distribution<double> jitter(0.0, 2.0);
+	double previous = 0.0;
+	for (int e = 1; e <= 500; ++e) {
+		const double s = path.length() * e / 500.0;
+		Vec3 c = path.point_at(s);
+		c.x += jitter(rng);
+		c.y += jitter(rng);
+		const Projection r = p.move(c);
+		EXPECT_GE(r.arc, previous);
+		EXPECT_LT(std::abs(r.arc - s), 30.0) << "event " << e;
+		previous = r.arc;
+	}
+}
+
+TEST(DragProjector, EventCostDoesNotGrowWithPathLength) {
+	std::size_t scanned_short = 0;
+	std::size_t scanned_long = 0;
+	for (int which = 0; which < 2; ++which) {
+		const int bounces = which == 0 ? 2 : 200;
+		const MotionPath path = build(testing::bounces(bounces, bounces * 1.0, 60));
+		DragProjector p;
+		p.set_path(&path);
+		ASSERT_TRUE(p.begin(path.point_at(0.0), 24.0, 0.0));
+		std::size_t total = 0;
+		for (int e = 1; e <= 200; ++e) {
+			total += p.move(path.point_at(3.0 * e)).segments_scanned;
+		}
+		(which == 0 ? scanned_short : scanned_long) = total;
+	}
+	EXPECT_LE(scanned_long, scanned_short * 2);
+}
+
+TEST(DragProjector, BruteForceAgreesOnASimplePath) {
+	const MotionPath path = build(testing::line(100.0, 1.0, 2));
+	DragProjector fast;
+	DragProjector brute;
+	fast.set_path(&path);
+	brute.set_path(&path);
+	ASSERT_TRUE(fast.begin({0, 0, 0}, 24, 0));
+	ASSERT_TRUE(brute.begin({0, 0, 0}, 24, 0));
+	fast.set_k(0.0);
+	brute.set_k(0.0);
+	for (double x = 5; x <= 100; x += 5) {
+		EXPECT_NEAR(fast.move({x, 2, 0}).arc, brute.move_bruteforce({x, 2, 0}).arc, 1e-9);
+	}
+}
+
+TEST(DragProjector, IgnoresNonFiniteCursor) {
+	const MotionPath path = build(testing::line(100.0, 1.0, 2));
+	DragProjector p;
+	p.set_path(&path);
+	ASSERT_TRUE(p.begin({0, 0, 0}, 24, 0));
+	p.move({30, 0, 0});
+	const Projection r = p.move({std::nan(""), 0, 0});
+	EXPECT_FALSE(r.moved);
+	EXPECT_NEAR(r.arc, 30.0, 1e-9);
+}
+
+} // namespace
+} // namespace dragimation

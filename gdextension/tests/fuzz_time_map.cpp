@@ -1,0 +1,97 @@
+// libFuzzer target: random tuples, maps and cursors through the time map,
+// the retimer and the projector. Any crash or sanitizer report is a bug; the
+// invariants below are checked on every input.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "core/drag_projector.h"
+#include "core/key_retimer.h"
+#include "core/motion_path.h"
+#include "core/time_map.h"
+
+namespace {
+
+struct Reader {
+	const uint8_t *data;
+	size_t size;
+	double next() {
+		double v = 0.0;
+		if (size >= sizeof(double)) {
+			std::memcpy(&v, data, sizeof(double));
+			data += sizeof(double);
+			size -= sizeof(double);
+		} else if (size > 0) {
+			v = static_cast<double>(*data) / 16.0;
+			++data;
+			--size;
+		}
+		return v;
+	}
+};
+
+void check(bool ok) {
+	if (!ok) {
+		std::abort();
+	}
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+	using namespace dragimation;
+	Reader r{data, size};
+	TimeMap map;
+	const int tuples = static_cast<int>(std::fmod(std::fabs(r.next()), 32.0));
+	for (int i = 0; i < tuples; ++i) {
+		(void)map.add(r.next(), r.next());
+	}
+	for (std::size_t i = 1; i < map.size(); ++i) {
+		check(map.source()[i] >= map.source()[i - 1]);
+		check(map.playback()[i] > map.playback()[i - 1]);
+	}
+	if (map.finalize(r.next(), r.next(), r.next()).ok()) {
+		std::vector<double> keys;
+		double t = r.next();
+		for (int i = 0; i < 8 && std::isfinite(t); ++i) {
+			keys.push_back(t);
+			t += std::fabs(r.next()) + 1e-3;
+		}
+		std::vector<double> out;
+		if (retime_keys(map, keys, {}, &out).ok()) {
+			check(out.size() == keys.size());
+			for (std::size_t i = 1; i < out.size(); ++i) {
+				check(!(out[i] < out[i - 1]));
+			}
+		}
+	}
+
+	std::vector<double> times;
+	std::vector<Vec3> points;
+	const int n = static_cast<int>(std::fmod(std::fabs(r.next()), 64.0));
+	for (int i = 0; i < n; ++i) {
+		times.push_back(r.next());
+		points.push_back({r.next(), r.next(), 0.0});
+	}
+	MotionPath path;
+	const double spacing = std::fabs(r.next());
+	if (spacing > 1e-3 && path.build(times, points, spacing, std::fmod(std::fabs(r.next()), 10.0)).ok() && path.size() < 200000) {
+		DragProjector projector;
+		projector.set_path(&path);
+		projector.set_k(std::fmod(std::fabs(r.next()), 4.0));
+		const Vec3 start = path.point_at(0.0);
+		if (projector.begin(start, 1.0, 0.0)) {
+			double previous = 0.0;
+			for (int i = 0; i < 16; ++i) {
+				const Projection p = projector.move({r.next(), r.next(), 0.0});
+				check(p.arc >= previous);
+				check(p.arc <= path.length() + 1e-9);
+				previous = p.arc;
+			}
+		}
+	}
+	return 0;
+}

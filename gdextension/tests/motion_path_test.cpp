@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/motion_path.h"
+#include "test_paths.h"
+
+namespace dragimation {
+namespace {
+
+TEST(MotionPath, ResamplesAtRegularArcLength) {
+	const auto s = testing::line(100.0, 2.0, 7);
+	MotionPath path;
+	ASSERT_TRUE(path.build(s.times, s.points, 1.0, 0.0).ok());
+	EXPECT_EQ(path.size(), 101u);
+	EXPECT_DOUBLE_EQ(path.length(), 100.0);
+	for (std::size_t i = 1; i < path.size(); ++i) {
+		EXPECT_NEAR(path.arcs()[i] - path.arcs()[i - 1], 1.0, 1e-9);
+	}
+	EXPECT_NEAR(path.time_at(50.0), 1.0, 1e-12);
+	EXPECT_NEAR(path.point_at(25.0).x, 25.0, 1e-12);
+}
+
+TEST(MotionPath, SpacingIsSpatialNotTemporal) {
+	// The feature moves 90 px in the first second and 10 px in the next.
+	MotionPath path;
+	ASSERT_TRUE(path.build({0.0, 1.0, 2.0}, {{0, 0, 0}, {90, 0, 0}, {100, 0, 0}}, 10.0, 0.0).ok());
+	ASSERT_EQ(path.size(), 11u);
+	EXPECT_NEAR(path.times()[1], 1.0 / 9.0, 1e-12);
+	EXPECT_NEAR(path.times()[9], 1.0, 1e-12);
+	EXPECT_NEAR(path.times()[10], 2.0, 1e-12);
+}
+
+TEST(MotionPath, TimesNonDecreasingAndArcAtTimeInverts) {
+	const auto s = testing::bounces(4, 3.0, 60);
+	MotionPath path;
+	ASSERT_TRUE(path.build(s.times, s.points, 2.0, 0.0).ok());
+	for (std::size_t i = 1; i < path.size(); ++i) {
+		EXPECT_LE(path.times()[i - 1], path.times()[i]);
+	}
+	for (double t = 0.0; t <= 3.0; t += 0.07) {
+		EXPECT_NEAR(path.time_at(path.arc_at_time(t)), t, 1e-9);
+	}
+}
+
+TEST(MotionPath, HoldFitsInsideOneSpacing) {
+	// Still from t=1 to t=2, then moves again: the hold has no length, so the
+	// resampled path passes its whole duration within one spacing, starting at
+	// the arrival time.
+	MotionPath path;
+	ASSERT_TRUE(path.build({0, 1, 2, 3}, {{0, 0, 0}, {10, 0, 0}, {10, 0, 0}, {20, 0, 0}}, 1.0, 0.0).ok());
+	EXPECT_NEAR(path.time_at(10.0), 1.0, 1e-12);
+	EXPECT_NEAR(path.arc_at_time(1.5), 10.0, 1.0);
+	EXPECT_GE(path.time_at(11.0), 2.0);
+	EXPECT_NEAR(path.time_at(15.0), 2.5, 1e-12);
+}
+
+TEST(MotionPath, SmoothingMovesOnlyProjectionPoints) {
+	const auto s = testing::bounces(3, 3.0, 40);
+	MotionPath plain;
+	MotionPath smooth;
+	ASSERT_TRUE(plain.build(s.times, s.points, 1.0, 0.0).ok());
+	ASSERT_TRUE(smooth.build(s.times, s.points, 1.0, 8.0).ok());
+	ASSERT_EQ(plain.size(), smooth.size());
+	EXPECT_EQ(plain.times(), smooth.times());
+	// At a cusp (the floor between bounces) smoothing lifts the point.
+	const double cusp = plain.arc_at_time(1.0);
+	const std::size_t i = plain.segment_at(cusp);
+	EXPECT_LT(smooth.projection_points()[i].y, plain.points()[i].y - 1.0);
+	// Ends stay on the feature.
+	EXPECT_DOUBLE_EQ(smooth.projection_points().front().x, plain.points().front().x);
+	EXPECT_DOUBLE_EQ(smooth.projection_points().back().y, plain.points().back().y);
+}
+
+TEST(MotionPath, RejectsBadInput) {
+	MotionPath path;
+	EXPECT_EQ(path.build({}, {}, 1.0, 0.0).code, Code::too_few);
+	EXPECT_EQ(path.build({0.0}, {{0, 0, 0}}, 1.0, 0.0).code, Code::too_few);
+	EXPECT_EQ(path.build({0.0, 1.0}, {{0, 0, 0}}, 1.0, 0.0).code, Code::invalid_argument);
+	EXPECT_EQ(path.build({0.0, 1.0}, {{0, 0, 0}, {0, 0, 0}}, 1.0, 0.0).code, Code::zero_length);
+	EXPECT_EQ(path.build({1.0, 0.0}, {{0, 0, 0}, {1, 0, 0}}, 1.0, 0.0).code, Code::unsorted);
+	const double nan = std::numeric_limits<double>::quiet_NaN();
+	const double inf = std::numeric_limits<double>::infinity();
+	EXPECT_EQ(path.build({0.0, nan}, {{0, 0, 0}, {1, 0, 0}}, 1.0, 0.0).code, Code::not_finite);
+	EXPECT_EQ(path.build({0.0, 1.0}, {{0, 0, 0}, {inf, 0, 0}}, 1.0, 0.0).code, Code::not_finite);
+	EXPECT_EQ(path.build({0.0, 1.0}, {{0, 0, 0}, {1, 0, 0}}, 0.0, 0.0).code, Code::invalid_argument);
+	EXPECT_EQ(path.build({0.0, 1.0}, {{0, 0, 0}, {1, 0, 0}}, 1.0, -1.0).code, Code::invalid_argument);
+	EXPECT_FALSE(path.build({1.0, 0.0}, {{0, 0, 0}, {1, 0, 0}}, 1.0, 0.0).message.empty());
+}
+
+} // namespace
+} // namespace dragimation

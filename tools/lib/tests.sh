@@ -1,0 +1,107 @@
+# shellcheck shell=bash
+# Runs the suites of `tools/dev test` and adds their counts into one closing
+# line. Sourced by tools/dev.
+
+TESTS_PASSED=0
+TESTS_FAILED=0
+TESTS_LOG_DIR="build/test-logs"
+
+tests_begin() {
+	TESTS_PASSED=0
+	TESTS_FAILED=0
+	mkdir -p "$TESTS_LOG_DIR"
+}
+
+tests_count() {
+	TESTS_PASSED=$((TESTS_PASSED + $1))
+	TESTS_FAILED=$((TESTS_FAILED + $2))
+}
+
+# A step that must succeed for the rest to mean anything: counted as one test.
+tests_step() {
+	local label="$1"
+	shift
+	local log
+	log="$TESTS_LOG_DIR/$(echo "$label" | tr ' ' '_').log"
+	if "$@" >"$log" 2>&1; then
+		echo "PASS $label"
+		tests_count 1 0
+	else
+		echo "FAIL $label (log: $log)"
+		sed 's/^/    /' "$log" | tail -n 40
+		tests_count 0 1
+	fi
+}
+
+tests_gtest() {
+	local bin="$1" log="$TESTS_LOG_DIR/core_tests.log" passed failed
+	if [ ! -x "$bin" ]; then
+		echo "FAIL core tests: $bin was not built"
+		tests_count 0 1
+		return
+	fi
+	"$bin" --gtest_brief=0 >"$log" 2>&1 || true
+	grep -E '^\[ +(OK|FAILED) +\] [A-Za-z]' "$log" | sed -E 's/^\[ +OK +\] /PASS core::/; s/^\[ +FAILED +\] /FAIL core::/; s/ \([0-9]+ ms\)$//' || true
+	passed=$(grep -cE '^\[ +OK +\] ' "$log" || true)
+	failed=$(grep -cE '^\[ +FAILED +\] [A-Za-z]+\.' "$log" || true)
+	if ! grep -qE '^\[ +PASSED +\] ' "$log" && [ "$failed" -eq 0 ]; then
+		echo "FAIL core tests did not finish (log: $log)"
+		tail -n 30 "$log" | sed 's/^/    /'
+		failed=1
+	fi
+	grep -B2 -A12 -E 'Failure$|ERROR: AddressSanitizer|runtime error:' "$log" | head -n 60 | sed 's/^/    /' || true
+	tests_count "$passed" "$failed"
+}
+
+tests_fuzz() {
+	local seconds="$1" f name log
+	for f in build/fuzz/*; do
+		[ -x "$f" ] || continue
+		name=$(basename "$f")
+		log="$TESTS_LOG_DIR/$name.log"
+		mkdir -p "build/fuzz-corpus/$name"
+		if "$f" -max_total_time="$seconds" "build/fuzz-corpus/$name" >"$log" 2>&1; then
+			echo "PASS fuzz::$name (${seconds}s, $(grep -oE 'Done [0-9]+ runs' "$log" | tail -n 1))"
+			tests_count 1 0
+		else
+			echo "FAIL fuzz::$name (log: $log)"
+			grep -A20 -E 'ERROR|runtime error' "$log" | head -n 30 | sed 's/^/    /'
+			tests_count 0 1
+		fi
+	done
+}
+
+tests_gdscript() {
+	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/gdscript.log" line passed failed
+	"$godot" --headless --path "$repo" -s res://tests/runner/run_tests.gd >"$log" 2>&1 || true
+	grep -E '^(PASS|FAIL|    )' "$log" | sed -E 's/^PASS /PASS gd::/; s/^FAIL /FAIL gd::/' || true
+	line=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$log" | tail -n 1 || true)
+	if [ -z "$line" ]; then
+		echo "FAIL gdscript tests did not finish (log: $log)"
+		tail -n 30 "$log" | sed 's/^/    /'
+		tests_count 0 1
+		return
+	fi
+	passed=${line%% passed*}
+	failed=${line#*, }
+	failed=${failed%% failed}
+	tests_count "$passed" "$failed"
+}
+
+# Windowed editor checks under Xvfb: only where Xvfb is installed.
+tests_windowed() {
+	if ! command -v Xvfb >/dev/null 2>&1; then
+		echo "note: Xvfb is not installed; windowed checks not run"
+		return
+	fi
+	local f
+	for f in tests/windowed/*.sh; do
+		[ -f "$f" ] || continue
+		tests_step "windowed::$(basename "$f" .sh)" bash "$f"
+	done
+}
+
+tests_end() {
+	echo "${TESTS_PASSED} passed, ${TESTS_FAILED} failed"
+	[ "$TESTS_FAILED" -eq 0 ]
+}
