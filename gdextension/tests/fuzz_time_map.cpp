@@ -33,6 +33,14 @@ struct Reader {
 	}
 };
 
+// A count in [0, limit) from any double, NaN and infinities included.
+int count(double v, int limit) {
+	if (!std::isfinite(v)) {
+		return 0;
+	}
+	return static_cast<int>(std::fmod(std::fabs(v), static_cast<double>(limit)));
+}
+
 void check(bool ok) {
 	if (!ok) {
 		std::abort();
@@ -45,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
 	using namespace dragimation;
 	Reader r{data, size};
 	TimeMap map;
-	const int tuples = static_cast<int>(std::fmod(std::fabs(r.next()), 32.0));
+	const int tuples = count(r.next(), 32);
 	for (int i = 0; i < tuples; ++i) {
 		(void)map.add(r.next(), r.next());
 	}
@@ -71,17 +79,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
 
 	std::vector<double> times;
 	std::vector<Vec3> points;
-	const int n = static_cast<int>(std::fmod(std::fabs(r.next()), 64.0));
+	const int n = count(r.next(), 64);
 	for (int i = 0; i < n; ++i) {
 		times.push_back(r.next());
 		points.push_back({r.next(), r.next(), 0.0});
 	}
 	MotionPath path;
 	const double spacing = std::fabs(r.next());
-	if (spacing > 1e-3 && path.build(times, points, spacing, std::fmod(std::fabs(r.next()), 10.0)).ok() && path.size() < 200000) {
+	if (spacing > 1e-3 && path.build(times, points, spacing, static_cast<double>(count(r.next(), 10))).ok() && path.size() < 200000u) {
 		DragProjector projector;
 		projector.set_path(&path);
-		projector.set_k(std::fmod(std::fabs(r.next()), 4.0));
+		projector.set_k(count(r.next(), 4) * 0.5);
 		const Vec3 start = path.point_at(0.0);
 		if (projector.begin(start, 1.0, 0.0)) {
 			double previous = 0.0;

@@ -33,6 +33,9 @@ func _run() -> void:
 		await _run_file(file, only)
 	print("%d passed, %d failed" % [_passed, _failed])
 	OS.remove_logger(_logger)
+	# Engine outlives the script language: a script object left in its
+	# metadata would be freed after GDScript is gone.
+	Engine.remove_meta(&"dragimation_test_logger")
 	quit(1 if _failed > 0 else 0)
 
 

@@ -72,8 +72,8 @@ tests_fuzz() {
 }
 
 tests_gdscript() {
-	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/gdscript.log" line passed failed
-	"$godot" --headless --path "$repo" -s res://tests/runner/run_tests.gd >"$log" 2>&1 || true
+	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/gdscript.log" line passed failed rc=0
+	"$godot" --headless --path "$repo" -s res://tests/runner/run_tests.gd >"$log" 2>&1 || rc=$?
 	grep -E '^(PASS|FAIL|    )' "$log" | sed -E 's/^PASS /PASS gd::/; s/^FAIL /FAIL gd::/' || true
 	line=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$log" | tail -n 1 || true)
 	if [ -z "$line" ]; then
@@ -86,6 +86,10 @@ tests_gdscript() {
 	failed=${line#*, }
 	failed=${failed%% failed}
 	tests_count "$passed" "$failed"
+	if [ "$rc" -ne 0 ] && [ "$failed" -eq 0 ]; then
+		echo "FAIL gdscript runner exited with code $rc (log: $log)"
+		tests_count 0 1
+	fi
 }
 
 # Windowed editor checks under Xvfb: only where Xvfb is installed.

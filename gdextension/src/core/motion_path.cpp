@@ -37,6 +37,10 @@ Status MotionPath::build(const std::vector<double> &times, const std::vector<Vec
 	}
 
 	const double count_d = std::ceil(total / spacing - 1e-9);
+	if (!(count_d <= static_cast<double>(kMaxSamples))) {
+		return Status::fail(Code::invalid_argument,
+		        "the path spacing is too fine for a path this long (over " + std::to_string(kMaxSamples) + " samples)");
+	}
 	const std::size_t intervals = std::max<std::size_t>(1, static_cast<std::size_t>(count_d));
 	const double step = total / static_cast<double>(intervals);
 	arcs_.assign(intervals + 1, 0.0);

@@ -12,6 +12,9 @@ namespace dragimation {
 
 class MotionPath {
 public:
+	// More samples than this is a mistake in the spacing, not a path.
+	static constexpr std::size_t kMaxSamples = 20000000;
+
 	// Builds from dense (source time, position) samples. Times must be finite
 	// and non-decreasing; the path must have non-zero length. spacing > 0 is the
 	// arc length between resampled points (the last interval absorbs rounding);
