@@ -117,29 +117,26 @@ template <class T> bool from_variant(const Variant &v, T *out) {
 	using A = Arg<T>;
 	const GDExtensionVariantType have = v.type();
 	const Variant *source = &v;
-	Variant converted{Uninitialized{}};
-	bool made = false;
+	Variant converted;
 	if (have != A::type) {
 		if (!api.variant_can_convert_strict(have, A::type)) {
 			return false;
 		}
 		GDExtensionCallError error{};
 		const GDExtensionConstVariantPtr args[1] = {v.ptr()};
+		// variant_construct writes into uninitialised storage (and always
+		// leaves a valid Variant there, Nil on failure).
+		api.variant_destroy(converted.ptr());
 		api.variant_construct(A::type, converted.ptr(), args, 1, &error);
 		if (error.error != GDEXTENSION_CALL_OK) {
 			return false;
 		}
-		made = true;
 		source = &converted;
 	}
 	static GDExtensionTypeFromVariantConstructorFunc to_type = api.get_variant_to_type_constructor(A::type);
 	Slot<typename A::Native> slot;
 	to_type(slot.ptr(), const_cast<void *>(source->ptr()));
 	*out = A::from_native(slot.value);
-	if (!made) {
-		// `converted` was never constructed; give it a value so its destructor is safe.
-		api.variant_new_nil(converted.ptr());
-	}
 	return true;
 }
 

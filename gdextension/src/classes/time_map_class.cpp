@@ -72,9 +72,11 @@ std::int64_t TimeMapClass::from_dictionary(const gdx::Dictionary &d) {
 	return error_code(s);
 }
 
-std::vector<double> TimeMapClass::retime_keys(const std::vector<double> &times, double min_separation, double snap_step) {
+std::vector<double> TimeMapClass::retime_keys(
+        const std::vector<double> &times, double min_separation, double relative_separation, double snap_step) {
 	RetimeOptions options;
 	options.min_separation = min_separation;
+	options.relative_separation = relative_separation;
 	options.snap_step = snap_step;
 	std::vector<double> out;
 	const Status s = dragimation::retime_keys(map, times, options, &out);
@@ -113,7 +115,7 @@ void TimeMapClass::bind(gdx::ClassBinder<TimeMapClass> &b) {
 	b.method<&TimeMapClass::playback_at>("playback_at", {"source"});
 	b.method<&TimeMapClass::to_dictionary>("to_dictionary");
 	b.method<&TimeMapClass::from_dictionary>("from_dictionary", {"data"});
-	b.method<&TimeMapClass::retime_keys>("retime_keys", {"times", "min_separation", "snap_step"});
+	b.method<&TimeMapClass::retime_keys>("retime_keys", {"times", "min_separation", "relative_separation", "snap_step"});
 	b.method<&TimeMapClass::scale_in_handles>("scale_in_handles", {"old_times", "new_times", "offsets"});
 	b.method<&TimeMapClass::scale_out_handles>("scale_out_handles", {"old_times", "new_times", "offsets"});
 }

@@ -1,5 +1,6 @@
 #include "key_retimer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -11,6 +12,9 @@ Status retime_keys(const TimeMap &map, const std::vector<double> &times, const R
 	}
 	if (!(options.min_separation > 0.0) || !std::isfinite(options.min_separation)) {
 		return Status::fail(Code::invalid_argument, "minimum key separation must be positive");
+	}
+	if (!(options.relative_separation >= 0.0) || !std::isfinite(options.relative_separation)) {
+		return Status::fail(Code::invalid_argument, "relative key separation must be zero or positive");
 	}
 	if (!(options.snap_step >= 0.0) || !std::isfinite(options.snap_step)) {
 		return Status::fail(Code::invalid_argument, "snap step must be zero or positive");
@@ -25,12 +29,13 @@ Status retime_keys(const TimeMap &map, const std::vector<double> &times, const R
 	}
 	std::vector<double> result(times.size());
 	const double step = options.snap_step;
-	const double gap = step > 0.0 ? step : options.min_separation;
 	for (std::size_t i = 0; i < times.size(); ++i) {
 		double t = map.playback_at(times[i]);
 		if (step > 0.0) {
 			t = std::round(t / step) * step;
 		}
+		const double gap =
+		        step > 0.0 ? step : (i > 0 ? std::max(options.min_separation, options.relative_separation * std::abs(result[i - 1])) : 0.0);
 		if (i > 0 && t < result[i - 1] + gap) {
 			t = step > 0.0 ? std::round((result[i - 1] + step) / step) * step : result[i - 1] + gap;
 		}
@@ -43,8 +48,7 @@ Status retime_keys(const TimeMap &map, const std::vector<double> &times, const R
 namespace {
 
 double local_rate(const TimeMap &map, double s) {
-	const double h = 1e-3;
-	const double rate = (map.playback_at(s + h) - map.playback_at(s - h)) / (2.0 * h);
+	const double rate = map.rate_at(s);
 	return (rate > 0.0 && std::isfinite(rate)) ? rate : 1.0;
 }
 

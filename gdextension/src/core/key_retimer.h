@@ -13,6 +13,10 @@ struct RetimeOptions {
 	// No two keys of a track may end closer than this (seconds): a fast
 	// performance must never merge keys.
 	double min_separation = 1e-4;
+	// The gap also grows with the time itself by this factor, for hosts that
+	// treat keys within a relative epsilon as one (Godot merges keys closer
+	// than 1e-5 * t when inserting).
+	double relative_separation = 0.0;
 	// > 0: snap each new time to a multiple of this step. Two keys that would
 	// share a frame are never merged: the later one moves to the next free
 	// frame after the earlier (and the keys after it follow if they must).

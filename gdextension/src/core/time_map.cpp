@@ -136,8 +136,36 @@ double TimeMap::playback_at(double s) const {
 	if (source_[j] == s || j == 0) {
 		return playback_[j];
 	}
-	const double u = (s - source_[j - 1]) / (source_[j] - source_[j - 1]);
-	return playback_[j - 1] + (playback_[j] - playback_[j - 1]) * u;
+	const double s0 = source_[j - 1];
+	const double p0 = playback_[j - 1];
+	const double rate = (playback_[j] - p0) / (source_[j] - s0);
+	if (rate == 1.0 && p0 == s0) {
+		return s; // an untouched stretch keeps its keys bit for bit
+	}
+	return p0 + (s - s0) * rate;
+}
+
+} // namespace dragimation
+
+namespace dragimation {
+
+double TimeMap::rate_at(double s) const {
+	if (source_.size() < 2 || s < source_.front() || s > source_.back()) {
+		return 1.0;
+	}
+	// The stretch that holds s and has source length: a hold has none.
+	auto it = std::upper_bound(source_.begin(), source_.end(), s);
+	std::size_t j = static_cast<std::size_t>(it - source_.begin());
+	if (j >= source_.size()) {
+		j = source_.size() - 1;
+	}
+	while (j > 0 && !(source_[j] > source_[j - 1])) {
+		--j;
+	}
+	if (j == 0) {
+		return 1.0;
+	}
+	return (playback_[j] - playback_[j - 1]) / (source_[j] - source_[j - 1]);
 }
 
 } // namespace dragimation

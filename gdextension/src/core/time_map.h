@@ -35,6 +35,9 @@ public:
 	// The first playback time at which the performance reached source time s:
 	// the inverse that retiming uses. Outside the map both extend with slope 1.
 	double playback_at(double source) const;
+	// How many playback seconds one source second takes around source time
+	// s: the slope of the map's stretch there (1 outside the map).
+	double rate_at(double source) const;
 
 private:
 	std::vector<double> source_;
