@@ -34,6 +34,16 @@ static func plan(
 		old_times.resize(count)
 		for key: int in count:
 			old_times[key] = animation.track_get_key_time(track, key)
+			# Godot treats keys this close as one when inserting: moving them
+			# could merge them, so refuse rather than lose a key.
+			if key > 0 and is_equal_approx(old_times[key - 1], old_times[key]):
+				return _refuse(
+					(
+						"Track %d (%s) has two keys too close together to move safely (at %.6f s); "
+						+ "move them apart first."
+					)
+					% [track, animation.track_get_path(track), old_times[key]]
+				)
 		var new_times: PackedFloat64Array = time_map.retime_keys(
 			old_times, MIN_SEPARATION, RELATIVE_SEPARATION, snap_step
 		)
@@ -150,30 +160,34 @@ static func _plan_handles(
 	entry["new_bezier"] = new_keys
 
 
-# Keys that move earlier go first, lowest index first; then keys that move
-# later, highest index first. Each key then lands between its neighbours'
-# current times, so no key passes another and indices never change.
-static func _set_times(
-	animation: Animation, retime_plan: Dictionary, from: String, to: String
-) -> void:
+# Each track is rebuilt: its keys are read whole (value and transition; a
+# bezier key's value carries its handles and handle mode), removed from the
+# last, and inserted again in order at their new times. Every insertion is an
+# append, so the cost is linear in the keys, and since new times keep the
+# order and stay apart (see MIN_SEPARATION) no key can merge with another.
+static func _set_times(animation: Animation, retime_plan: Dictionary, from: String, to: String) -> void:
 	for entry: Dictionary in retime_plan.tracks:
 		var track: int = entry.track
 		var src: PackedFloat64Array = entry[from]
 		var dst: PackedFloat64Array = entry[to]
+		if src == dst and not entry.has("new_bezier"):
+			continue
 		var count: int = dst.size()
-		for key: int in count:
-			if dst[key] < src[key]:
-				animation.track_set_key_time(track, key, dst[key])
-		for i: int in count:
-			var key: int = count - 1 - i
-			if dst[key] > src[key]:
-				animation.track_set_key_time(track, key, dst[key])
+		var values: Array = []
+		var transitions: PackedFloat32Array = PackedFloat32Array()
+		values.resize(count)
+		transitions.resize(count)
 		if entry.has("new_bezier"):
-			var keys: Array = entry[to + "_bezier"]
-			var other: Array = entry[from + "_bezier"]
+			values = entry[to + "_bezier"]
+		else:
 			for key: int in count:
-				if keys[key] != other[key]:
-					animation.track_set_key_value(track, key, keys[key])
+				values[key] = animation.track_get_key_value(track, key)
+		for key: int in count:
+			transitions[key] = animation.track_get_key_transition(track, key)
+		for i: int in count:
+			animation.track_remove_key(track, count - 1 - i)
+		for key: int in count:
+			animation.track_insert_key(track, dst[key], values[key], transitions[key])
 
 
 static func _key_count(animation: Animation) -> int:
