@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -41,11 +42,14 @@ int count(double v, int limit) {
 	return static_cast<int>(std::fmod(std::fabs(v), static_cast<double>(limit)));
 }
 
-void check(bool ok) {
+void check_at(bool ok, const char *what, int line) {
 	if (!ok) {
+		std::fprintf(stderr, "invariant failed at line %d: %s\n", line, what);
 		std::abort();
 	}
 }
+
+#define check(cond) check_at((cond), #cond, __LINE__)
 
 } // namespace
 

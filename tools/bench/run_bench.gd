@@ -13,7 +13,9 @@ const GdBruteForce := preload("res://tools/bench/gd_bruteforce.gd")
 
 func _initialize() -> void:
 	var results: Dictionary = {"projection": [], "retime": []}
-	print("projection: ns per drag event (%d events, %.0f px apart)" % [DRAG_EVENTS, EVENT_ADVANCE_PX])
+	print(
+		"projection: ns per drag event (%d events, %.0f px apart)" % [DRAG_EVENTS, EVENT_ADVANCE_PX]
+	)
 	print("%10s %14s %14s %14s" % ["samples", "cpp", "cpp brute", "gdscript"])
 	for n: int in SIZES:
 		var row: Dictionary = _projection(n)
@@ -21,7 +23,12 @@ func _initialize() -> void:
 		print(
 			(
 				"%10d %14.0f %14.0f %14.0f"
-				% [n, row.cpp_ns_per_event, row.cpp_bruteforce_ns_per_event, row.gdscript_ns_per_event]
+				% [
+					n,
+					row.cpp_ns_per_event,
+					row.cpp_bruteforce_ns_per_event,
+					row.gdscript_ns_per_event
+				]
 			)
 		)
 	print("retime: ms per retime of an Animation (100 tracks)")

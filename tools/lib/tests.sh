@@ -23,7 +23,8 @@ tests_step() {
 	shift
 	local log
 	log="$TESTS_LOG_DIR/$(echo "$label" | tr ' ' '_').log"
-	if "$@" >"$log" 2>&1; then
+	# A subshell, so a step that exits ends only itself.
+	if ("$@") >"$log" 2>&1; then
 		echo "PASS $label"
 		tests_count 1 0
 	else
@@ -53,15 +54,17 @@ tests_gtest() {
 	tests_count "$passed" "$failed"
 }
 
+# A fixed seed and run count keep the test run repeatable; `tools/dev fuzz`
+# explores for longer.
 tests_fuzz() {
-	local seconds="$1" f name log
+	local runs="$1" f name log
 	for f in build/fuzz/*; do
 		[ -x "$f" ] || continue
 		name=$(basename "$f")
 		log="$TESTS_LOG_DIR/$name.log"
 		mkdir -p "build/fuzz-corpus/$name"
-		if "$f" -max_total_time="$seconds" "build/fuzz-corpus/$name" >"$log" 2>&1; then
-			echo "PASS fuzz::$name (${seconds}s, $(grep -oE 'Done [0-9]+ runs' "$log" | tail -n 1))"
+		if "$f" -seed=1 -runs="$runs" "build/fuzz-corpus/$name" >"$log" 2>&1; then
+			echo "PASS fuzz::$name ($(grep -oE 'Done [0-9]+ runs in [0-9]+ second' "$log" | tail -n 1))"
 			tests_count 1 0
 		else
 			echo "FAIL fuzz::$name (log: $log)"

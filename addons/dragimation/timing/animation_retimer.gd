@@ -39,10 +39,12 @@ static func plan(
 			if key > 0 and is_equal_approx(old_times[key - 1], old_times[key]):
 				return _refuse(
 					(
-						"Track %d (%s) has two keys too close together to move safely (at %.6f s); "
-						+ "move them apart first."
+						(
+							"Track %d (%s) has two keys too close together to move safely (at %.6f s); "
+							+ "move them apart first."
+						)
+						% [track, animation.track_get_path(track), old_times[key]]
 					)
-					% [track, animation.track_get_path(track), old_times[key]]
 				)
 		var new_times: PackedFloat64Array = time_map.retime_keys(
 			old_times, MIN_SEPARATION, RELATIVE_SEPARATION, snap_step
@@ -165,7 +167,9 @@ static func _plan_handles(
 # last, and inserted again in order at their new times. Every insertion is an
 # append, so the cost is linear in the keys, and since new times keep the
 # order and stay apart (see MIN_SEPARATION) no key can merge with another.
-static func _set_times(animation: Animation, retime_plan: Dictionary, from: String, to: String) -> void:
+static func _set_times(
+	animation: Animation, retime_plan: Dictionary, from: String, to: String
+) -> void:
 	for entry: Dictionary in retime_plan.tracks:
 		var track: int = entry.track
 		var src: PackedFloat64Array = entry[from]

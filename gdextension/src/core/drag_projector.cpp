@@ -16,7 +16,8 @@ double minimise_on_segment(Vec3 p, Vec3 a, Vec3 d, double lo, double w, double c
 		return lo;
 	}
 	const double u = (dot(d, p - a) - w * len * c) / denom;
-	return std::clamp(u, lo, 1.0);
+	// Coordinates near the limits of double overflow to inf or NaN here.
+	return std::isfinite(u) ? std::clamp(u, lo, 1.0) : lo;
 }
 
 } // namespace
@@ -158,7 +159,12 @@ Projection DragProjector::move_bruteforce(Vec3 p) {
 
 Projection DragProjector::finish(std::size_t seg, double u, std::size_t scanned) {
 	Projection out;
-	const double s = std::max(seg_arc(seg, u), arc_);
+	double s = seg_arc(seg, u);
+	if (!std::isfinite(s) || s < arc_) {
+		s = arc_;
+		seg = segment_;
+		u = u_;
+	}
 	out.moved = s > arc_;
 	segment_ = seg;
 	u_ = u;

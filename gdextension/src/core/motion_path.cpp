@@ -76,7 +76,9 @@ Status MotionPath::build(const std::vector<double> &times, const std::vector<Vec
 void MotionPath::smooth(double sigma) {
 	const double step = length() / static_cast<double>(size() - 1);
 	const double sigma_samples = sigma / step;
-	const long radius = static_cast<long>(std::ceil(3.0 * sigma_samples));
+	// Past the path's own sample count a wider kernel changes nothing.
+	const double reach_d = std::min(std::ceil(3.0 * sigma_samples), static_cast<double>(size()));
+	const long radius = static_cast<long>(reach_d);
 	if (radius < 1) {
 		return;
 	}
@@ -102,6 +104,11 @@ void MotionPath::smooth(double sigma) {
 			wsum += w;
 		}
 		smoothed_[static_cast<std::size_t>(i)] = sum * (1.0 / wsum);
+		if (!is_finite(smoothed_[static_cast<std::size_t>(i)])) {
+			// Coordinates this large overflow when summed: project unsmoothed.
+			smoothed_.clear();
+			return;
+		}
 	}
 }
 
