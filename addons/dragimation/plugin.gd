@@ -1,13 +1,161 @@
 @tool
 extends EditorPlugin
-## Wires the Dragimation tools into the editor. Holds no logic of its own:
-## the timing lives in timing/ and the native core.
+## Wires the Dragimation tool into the editor: toolbar toggles in the 3D and
+## 2D editors, the dock, the viewport overlay and input. Holds no logic of its
+## own; everything it adds in _enter_tree it removes in _exit_tree.
+
+const DragimationTool := preload("res://addons/dragimation/editor/dragimation_tool.gd")
+const Dock := preload("res://addons/dragimation/editor/dock.gd")
+const Settings := preload("res://addons/dragimation/editor/settings.gd")
+const ICON: Texture2D = preload("res://addons/dragimation/icons/dragimation.svg")
+
+## The tool the toolbar toggles drive (tests reach it through the plugin).
+var tool: DragimationTool
+var _dock: Dock
+var _button_3d: Button
+var _button_2d: Button
+var _camera: Camera3D
+var _test_runner: Object
 
 
 func _enter_tree() -> void:
 	if not ClassDB.class_exists(&"DragimationTimeMap"):
-		push_warning("Dragimation: the native library is not built; run tools/dev build")
+		push_error("Dragimation: the native library is not built; run tools/dev build")
+		return
+	Settings.register(EditorInterface.get_editor_settings())
+	tool = DragimationTool.new()
+	tool.undo_redo = get_undo_redo()
+	tool.target_changed.connect(update_overlays)
+	tool.retimed.connect(_on_retimed)
+	_dock = Dock.new(tool)
+	add_dock(_dock)
+	_button_3d = _make_toggle()
+	_button_2d = _make_toggle()
+	add_control_to_container(CONTAINER_SPATIAL_EDITOR_MENU, _button_3d)
+	add_control_to_container(CONTAINER_CANVAS_EDITOR_MENU, _button_2d)
+	EditorInterface.get_selection().selection_changed.connect(_on_selection_changed)
+	_run_editor_tests_if_asked()
 
 
 func _exit_tree() -> void:
-	pass
+	if tool == null:
+		return
+	tool.cancel()
+	var selection: EditorSelection = EditorInterface.get_selection()
+	if selection.selection_changed.is_connected(_on_selection_changed):
+		selection.selection_changed.disconnect(_on_selection_changed)
+	remove_control_from_container(CONTAINER_SPATIAL_EDITOR_MENU, _button_3d)
+	remove_control_from_container(CONTAINER_CANVAS_EDITOR_MENU, _button_2d)
+	_button_3d.queue_free()
+	_button_2d.queue_free()
+	remove_dock(_dock)
+	_dock.queue_free()
+	tool = null
+	_camera = null
+
+
+func _get_plugin_name() -> String:
+	return "Dragimation"
+
+
+func _get_plugin_icon() -> Texture2D:
+	return ICON
+
+
+# Always true for spatial nodes, so input reaches the tool the moment the
+# toggle goes on; while it is off the tool passes every event through.
+func _handles(object: Object) -> bool:
+	return tool != null and (object is Node3D or object is Node2D)
+
+
+func _forward_3d_gui_input(viewport_camera: Camera3D, event: InputEvent) -> int:
+	_camera = viewport_camera
+	var used: bool = tool.gui_input(event, _to_screen_3d)
+	if used or tool.is_dragging():
+		update_overlays()
+	if event is InputEventMouseMotion and tool.enabled:
+		update_overlays()
+	return AFTER_GUI_INPUT_STOP if used else AFTER_GUI_INPUT_PASS
+
+
+func _forward_3d_draw_over_viewport(overlay: Control) -> void:
+	if tool != null and _camera != null:
+		tool.draw(overlay, _to_screen_3d)
+
+
+func _forward_canvas_gui_input(event: InputEvent) -> bool:
+	var used: bool = tool.gui_input(event, _to_screen_2d)
+	if used or tool.is_dragging():
+		update_overlays()
+	return used
+
+
+func _forward_canvas_draw_over_viewport(overlay: Control) -> void:
+	if tool != null:
+		tool.draw(overlay, _to_screen_2d)
+
+
+## Maps a global 3D position to the 3D viewport's screen.
+func _to_screen_3d(p: Vector3) -> Vector2:
+	return _camera.unproject_position(p)
+
+
+## Maps a global 2D position (z = 0) to the 2D editor's screen (pan and zoom).
+func _to_screen_2d(p: Vector3) -> Vector2:
+	var viewport: SubViewport = EditorInterface.get_editor_viewport_2d()
+	return viewport.global_canvas_transform * Vector2(p.x, p.y)
+
+
+func _make_toggle() -> Button:
+	var button: Button = Button.new()
+	button.text = "Dragimation"
+	button.icon = ICON
+	button.flat = true
+	button.toggle_mode = true
+	button.tooltip_text = "Time the selected node's animation by dragging it along its motion path."
+	var shortcut: Shortcut = Shortcut.new()
+	var key: InputEventKey = InputEventKey.new()
+	key.keycode = KEY_D
+	key.shift_pressed = true
+	key.alt_pressed = true
+	shortcut.events = [key]
+	button.shortcut = shortcut
+	button.toggled.connect(_on_toggled)
+	return button
+
+
+func _on_toggled(on: bool) -> void:
+	if tool == null:
+		return
+	tool.enabled = on
+	for button: Button in [_button_3d, _button_2d]:
+		button.set_pressed_no_signal(on)
+	if not on:
+		tool.cancel()
+	_on_selection_changed()
+
+
+func _on_selection_changed() -> void:
+	if tool == null:
+		return
+	var nodes: Array[Node] = EditorInterface.get_selection().get_selected_nodes()
+	tool.select(EditorInterface.get_edited_scene_root(), nodes[0] if nodes.size() == 1 else null)
+	update_overlays()
+
+
+func _on_retimed(_animation: Animation) -> void:
+	update_overlays()
+
+
+# Headless editor tests: DRAGIMATION_EDITOR_TESTS names a runner script that
+# drives this plugin once the editor is up, then quits with its result.
+func _run_editor_tests_if_asked() -> void:
+	var runner_path: String = OS.get_environment("DRAGIMATION_EDITOR_TESTS")
+	if runner_path.is_empty():
+		return
+	var runner: Script = load(runner_path)
+	if runner == null:
+		push_error("Dragimation: cannot load editor test runner %s" % runner_path)
+		return
+	_test_runner = runner.new()
+	_test_runner.call_deferred(&"run", self)

@@ -1,3 +1,4 @@
+@tool
 extends Node
 ## Base class of every headless GDScript test.
 ##

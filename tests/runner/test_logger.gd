@@ -1,3 +1,4 @@
+@tool
 extends Logger
 ## Counts engine and script errors so the runner can fail the test during
 ## which they happened. Tests that provoke an error on purpose call

@@ -1,3 +1,4 @@
+@tool
 extends RefCounted
 ## Builds the animated scenes the timing tests share.
 

@@ -74,13 +74,13 @@ tests_fuzz() {
 	done
 }
 
-tests_gdscript() {
-	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/gdscript.log" line passed failed rc=0
-	"$godot" --headless --path "$repo" -s res://tests/runner/run_tests.gd >"$log" 2>&1 || rc=$?
-	grep -E '^(PASS|FAIL|    )' "$log" | sed -E 's/^PASS /PASS gd::/; s/^FAIL /FAIL gd::/' || true
+# Adds the counts of a runner's closing line "N passed, N failed" in log; a
+# missing line or a non-zero exit with no failure counted is one failure.
+tests_closing_line() {
+	local label="$1" log="$2" rc="$3" line passed failed
 	line=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$log" | tail -n 1 || true)
 	if [ -z "$line" ]; then
-		echo "FAIL gdscript tests did not finish (log: $log)"
+		echo "FAIL $label tests did not finish (exit $rc; log: $log)"
 		tail -n 30 "$log" | sed 's/^/    /'
 		tests_count 0 1
 		return
@@ -90,9 +90,25 @@ tests_gdscript() {
 	failed=${failed%% failed}
 	tests_count "$passed" "$failed"
 	if [ "$rc" -ne 0 ] && [ "$failed" -eq 0 ]; then
-		echo "FAIL gdscript runner exited with code $rc (log: $log)"
+		echo "FAIL $label runner exited with code $rc (log: $log)"
 		tests_count 0 1
 	fi
+}
+
+tests_gdscript() {
+	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/gdscript.log" rc=0
+	"$godot" --headless --path "$repo" -s res://tests/runner/run_tests.gd >"$log" 2>&1 || rc=$?
+	grep -E '^(PASS|FAIL|    )' "$log" | sed -E 's/^PASS /PASS gd::/; s/^FAIL /FAIL gd::/' || true
+	tests_closing_line gdscript "$log" "$rc"
+}
+
+# Editor tests (tests/editor) inside a headless editor, driven by the plugin.
+tests_editor() {
+	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/editor.log" rc=0
+	DRAGIMATION_EDITOR_TESTS=res://tests/runner/editor_entry.gd timeout 600 \
+		"$godot" --headless --editor --path "$repo" >"$log" 2>&1 || rc=$?
+	grep -E '^(PASS|FAIL|    )' "$log" | sed -E 's/^PASS /PASS editor::/; s/^FAIL /FAIL editor::/' || true
+	tests_closing_line editor "$log" "$rc"
 }
 
 # Windowed editor checks under Xvfb: only where Xvfb is installed.

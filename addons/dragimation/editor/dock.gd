@@ -1,0 +1,115 @@
+@tool
+extends EditorDock
+## The Dragimation dock: which player, animation and feature (or bone) the
+## tool times, and what it has to say.
+
+const HELP: String = (
+	"Turn on Dragimation in the 3D or 2D toolbar, press on the highlighted point "
+	+ "and drag it along the orange path at the pace you want. Release to retime; "
+	+ "Escape cancels; Ctrl+Z undoes."
+)
+
+var _tool: RefCounted
+var _players: OptionButton
+var _animations: OptionButton
+var _feature: Label
+var _bones: OptionButton
+var _message: Label
+var _updating: bool = false
+
+
+func _init(tool: RefCounted) -> void:
+	_tool = tool
+	name = "Dragimation"
+	set_title("Dragimation")
+	set_default_slot(EditorDock.DOCK_SLOT_RIGHT_UL)
+	var box: VBoxContainer = VBoxContainer.new()
+	add_child(box)
+	_feature = Label.new()
+	box.add_child(_feature)
+	box.add_child(_labelled("Player", _make_option("_on_player_selected")))
+	_players = box.get_child(box.get_child_count() - 1).get_child(1)
+	box.add_child(_labelled("Animation", _make_option("_on_animation_selected")))
+	_animations = box.get_child(box.get_child_count() - 1).get_child(1)
+	box.add_child(_labelled("Bone", _make_option("_on_bone_selected")))
+	_bones = box.get_child(box.get_child_count() - 1).get_child(1)
+	_message = Label.new()
+	_message.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
+	_message.custom_minimum_size = Vector2(160, 0)
+	box.add_child(_message)
+	var help: Label = Label.new()
+	help.text = HELP
+	help.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
+	help.modulate = Color(1, 1, 1, 0.6)
+	box.add_child(help)
+	_tool.target_changed.connect(refresh)
+	_tool.message_changed.connect(_on_message)
+	refresh()
+
+
+## Shows the tool's current target.
+func refresh() -> void:
+	_updating = true
+	var feature: Node = _tool.feature
+	_feature.text = "Feature: %s" % (feature.name if feature != null else "(select a node)")
+	_players.clear()
+	for p: AnimationPlayer in _tool.players:
+		_players.add_item(str(p.name))
+		if p == _tool.player:
+			_players.select(_players.item_count - 1)
+	_players.disabled = _tool.players.size() < 2
+	_animations.clear()
+	for n: String in _tool.available_animations():
+		_animations.add_item(n)
+		if StringName(n) == _tool.animation_name:
+			_animations.select(_animations.item_count - 1)
+	_bones.clear()
+	var bones: PackedStringArray = _tool.animated_bones()
+	_bones.get_parent().visible = not bones.is_empty()
+	for b: String in bones:
+		_bones.add_item(b)
+		if feature is Skeleton3D and (feature as Skeleton3D).find_bone(b) == _tool.bone:
+			_bones.select(_bones.item_count - 1)
+	_updating = false
+	_on_message(_tool.message, false)
+
+
+func _labelled(text: String, control: Control) -> HBoxContainer:
+	var row: HBoxContainer = HBoxContainer.new()
+	var label: Label = Label.new()
+	label.text = text
+	label.custom_minimum_size = Vector2(72, 0)
+	row.add_child(label)
+	control.size_flags_horizontal = Control.SIZE_EXPAND_FILL
+	row.add_child(control)
+	return row
+
+
+func _make_option(handler: String) -> OptionButton:
+	var option: OptionButton = OptionButton.new()
+	option.item_selected.connect(Callable(self, handler))
+	return option
+
+
+func _on_player_selected(index: int) -> void:
+	if not _updating:
+		_tool.set_player(_tool.players[index])
+		refresh()
+
+
+func _on_animation_selected(index: int) -> void:
+	if not _updating:
+		_tool.set_animation(StringName(_animations.get_item_text(index)))
+		refresh()
+		_tool.target_changed.emit()
+
+
+func _on_bone_selected(index: int) -> void:
+	if not _updating and _tool.feature is Skeleton3D:
+		_tool.set_bone((_tool.feature as Skeleton3D).find_bone(_bones.get_item_text(index)))
+		_tool.target_changed.emit()
+
+
+func _on_message(text: String, is_error: bool) -> void:
+	_message.text = text
+	_message.modulate = Color(1.0, 0.55, 0.5) if is_error else Color.WHITE

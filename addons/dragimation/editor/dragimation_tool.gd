@@ -1,0 +1,361 @@
+@tool
+extends RefCounted
+## The Dragimation tool in the editor: what is being timed, its motion path,
+## and the drag (a small state machine: _begin, _move, _commit, _cancel).
+##
+## The plugin forwards viewport input and drawing here with a function that
+## maps a global position to the viewport's screen, so the same code serves
+## the 3D and the 2D editor.
+
+signal message_changed(text: String, is_error: bool)
+signal target_changed
+signal retimed(animation: Animation)
+
+const Settings := preload("res://addons/dragimation/editor/settings.gd")
+const TargetFinder := preload("res://addons/dragimation/editor/target_finder.gd")
+const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
+const RetimeAction := preload("res://addons/dragimation/editor/retime_action.gd")
+
+## True while the toolbar toggle is on.
+var enabled: bool = false
+## The node whose motion is timed (Node2D, Node3D or the Skeleton3D of a bone).
+var feature: Node
+## The bone of a Skeleton3D feature, or -1.
+var bone: int = -1
+## The player that animates the feature, and the candidates.
+var player: AnimationPlayer
+var players: Array[AnimationPlayer] = []
+## The animation being timed.
+var animation_name: StringName = &""
+## The undo manager the commit goes through (null in tests that do not need it).
+var undo_redo: EditorUndoRedoManager
+## Seconds on a monotonic clock; tests replace it.
+var clock: Callable = func() -> float: return Time.get_ticks_usec() / 1e6
+## The last message shown to the user.
+var message: String = ""
+
+var _times: PackedFloat64Array = PackedFloat64Array()
+var _points: PackedVector3Array = PackedVector3Array()
+var _key_times: PackedFloat64Array = PackedFloat64Array()
+var _path_dirty: bool = true
+var _watched: Animation
+var _drag: DragimationDragPerformance
+var _drag_start_time: float = 0.0
+var _reviewing: bool = false
+
+
+## Chooses what to time from the edited scene and the selected node.
+func select(scene_root: Node, node: Node) -> void:
+	cancel()
+	_stop_review()
+	feature = null
+	bone = -1
+	player = null
+	players = []
+	animation_name = &""
+	if node is Node2D or node is Node3D:
+		feature = node
+		players = TargetFinder.players_for(scene_root, node)
+		if not players.is_empty():
+			set_player(players[0])
+	_update_message()
+	target_changed.emit()
+
+
+## Picks one of the candidate players and its default animation.
+func set_player(p: AnimationPlayer) -> void:
+	player = p
+	var names: PackedStringArray = available_animations()
+	var assigned: String = player.assigned_animation if player != null else ""
+	if not assigned.is_empty() and assigned in names:
+		set_animation(StringName(assigned))
+	elif not names.is_empty():
+		set_animation(StringName(names[0]))
+	else:
+		set_animation(&"")
+	if feature is Skeleton3D and bone < 0:
+		var bones: PackedStringArray = animated_bones()
+		if not bones.is_empty():
+			bone = (feature as Skeleton3D).find_bone(bones[0])
+
+
+## Animations of the player that move the feature.
+func available_animations() -> PackedStringArray:
+	if player == null or feature == null:
+		return PackedStringArray()
+	return TargetFinder.animations_for(player, feature)
+
+
+## Bones of a Skeleton3D feature that the animation animates.
+func animated_bones() -> PackedStringArray:
+	if not feature is Skeleton3D or player == null:
+		return PackedStringArray()
+	return TargetFinder.animated_bones(player, get_animation(), feature)
+
+
+## Chooses the animation to time.
+func set_animation(name: StringName) -> void:
+	animation_name = name
+	var animation: Animation = get_animation()
+	if _watched != null and _watched.changed.is_connected(_on_animation_changed):
+		_watched.changed.disconnect(_on_animation_changed)
+	_watched = animation
+	if animation != null:
+		animation.changed.connect(_on_animation_changed)
+	_path_dirty = true
+	_update_message()
+
+
+## Chooses the bone of a Skeleton3D feature.
+func set_bone(index: int) -> void:
+	bone = index
+	_path_dirty = true
+	_update_message()
+
+
+## The animation being timed, or null.
+func get_animation() -> Animation:
+	if player == null or animation_name.is_empty() or not player.has_animation(animation_name):
+		return null
+	return player.get_animation(animation_name)
+
+
+## True when a drag is in progress.
+func is_dragging() -> bool:
+	return _drag != null and _drag.is_active()
+
+
+## The sampled path (global positions) and its source times; resampled only
+## after the animation or the target changed.
+func path() -> Dictionary:
+	if _path_dirty:
+		_resample()
+	return {"times": _times, "points": _points}
+
+
+## Handles a viewport event. to_screen maps a global position (Vector3; 2D
+## has z = 0) to the viewport. Returns true when the tool used the event.
+func gui_input(event: InputEvent, to_screen: Callable) -> bool:
+	if not enabled:
+		return false
+	var used: bool = false
+	if event is InputEventKey:
+		used = event.pressed and event.keycode == KEY_ESCAPE and is_dragging()
+		if used:
+			_cancel()
+	elif event is InputEventMouseButton and event.button_index == MOUSE_BUTTON_LEFT:
+		if event.pressed:
+			_stop_review()
+			used = _begin(event.position, to_screen)
+		elif is_dragging():
+			_commit()
+			used = true
+	elif event is InputEventMouseMotion and is_dragging():
+		_move(event.position)
+		used = true
+	return used
+
+
+## Draws the path overlay.
+func draw(overlay: Control, to_screen: Callable) -> void:
+	if not enabled or feature == null or get_animation() == null:
+		return
+	var data: Dictionary = path()
+	if _points.size() < 2:
+		return
+	var screen: PackedVector2Array = project(to_screen)
+	var animation: Animation = get_animation()
+	var step: float = animation.step if animation.step > 0.0 else 1.0 / 30.0
+	var color: Color = Settings.value("path_color")
+	PathOverlay.draw(overlay, screen, data.times, step, _key_times, current_time(), color)
+
+
+## The path's samples on screen.
+func project(to_screen: Callable) -> PackedVector2Array:
+	var screen: PackedVector2Array = PackedVector2Array()
+	screen.resize(_points.size())
+	for i: int in _points.size():
+		screen[i] = to_screen.call(_points[i])
+	return screen
+
+
+## The source time the scene shows.
+func current_time() -> float:
+	if is_dragging():
+		return _drag.get_source_time()
+	if player != null and StringName(player.assigned_animation) == animation_name:
+		return player.current_animation_position
+	return 0.0
+
+
+## Drops a drag in progress and puts the scene back where it was.
+func cancel() -> void:
+	if is_dragging():
+		_cancel()
+
+
+func _begin(press: Vector2, to_screen: Callable) -> bool:
+	var animation: Animation = get_animation()
+	if feature == null or animation == null:
+		return false
+	var problem: String = DragimationRetimer.check_editable(animation)
+	if not problem.is_empty():
+		_say(problem, true)
+		return false
+	path()
+	var blocking: String = _blocking_problem()
+	if _points.size() < 2 or not blocking.is_empty():
+		_say(
+			blocking if not blocking.is_empty() else "There is no motion path to drag along.", true
+		)
+		return false
+	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+	drag.k = Settings.value("k")
+	drag.smoothing_sigma = Settings.value("smoothing_sigma_px")
+	drag.proximity_radius = Settings.value("proximity_radius_px")
+	drag.acting_speed = Settings.value("acting_speed")
+	if not drag.setup(_times, project(to_screen)):
+		_say("Cannot drag this path: %s." % drag.error, true)
+		return false
+	var start: float = current_time()
+	if not drag.begin(press, start, clock.call()):
+		# Not near the feature: the press belongs to the editor.
+		_say("Press on the highlighted point (the feature) to start a drag.", false)
+		return false
+	_drag = drag
+	_drag_start_time = start
+	player.assigned_animation = animation_name
+	_say("", false)
+	return true
+
+
+func _move(cursor: Vector2) -> void:
+	var source: float = _drag.motion(cursor, clock.call())
+	player.seek(source, true)
+
+
+func _commit() -> void:
+	var animation: Animation = get_animation()
+	var map: DragimationTimeMap = _drag.finish(0.0, animation.length)
+	if map == null:
+		_say("Nothing was retimed: %s" % _drag.error, false)
+		player.seek(_drag_start_time, true)
+		return
+	var snap: float = animation.step if bool(Settings.value("snap_to_frames")) else 0.0
+	var result: Dictionary = DragimationRetimer.plan(animation, map, snap)
+	if not result.ok:
+		_say(result.error, true)
+		player.seek(_drag_start_time, true)
+		return
+	var action: RefCounted = RetimeAction.new(animation, result.plan)
+	if undo_redo != null:
+		undo_redo.create_action(
+			"Dragimation: retime '%s'" % animation_name, UndoRedo.MERGE_DISABLE, player
+		)
+		undo_redo.add_do_method(action, &"apply")
+		undo_redo.add_undo_method(action, &"revert")
+		undo_redo.commit_action(true)
+	else:
+		action.apply()
+	_path_dirty = true
+	retimed.emit(animation)
+	_start_review()
+
+
+func _cancel() -> void:
+	_drag.cancel()
+	player.seek(_drag_start_time, true)
+	_say("Drag cancelled; nothing changed.", false)
+
+
+# The paper's review step: the result plays in a loop until the next click.
+func _start_review() -> void:
+	if player == null:
+		return
+	_reviewing = true
+	if not player.animation_finished.is_connected(_on_review_finished):
+		player.animation_finished.connect(_on_review_finished)
+	player.play(animation_name)
+
+
+func _stop_review() -> void:
+	if not _reviewing:
+		return
+	_reviewing = false
+	if is_instance_valid(player):
+		if player.animation_finished.is_connected(_on_review_finished):
+			player.animation_finished.disconnect(_on_review_finished)
+		player.pause()
+
+
+func _on_review_finished(_name: StringName) -> void:
+	if _reviewing and is_instance_valid(player):
+		player.play(animation_name)
+
+
+func _on_animation_changed() -> void:
+	_path_dirty = true
+
+
+func _resample() -> void:
+	_path_dirty = false
+	_times = PackedFloat64Array()
+	_points = PackedVector3Array()
+	_key_times = PackedFloat64Array()
+	var animation: Animation = get_animation()
+	if feature == null or animation == null:
+		return
+	var sampled: Dictionary = DragimationPathSampler.sample(player, animation_name, feature, bone)
+	if not sampled.ok:
+		_say(sampled.error, true)
+		return
+	_times = sampled.times
+	_points = sampled.points
+	_key_times = _collect_key_times(animation)
+	_update_message()
+
+
+func _collect_key_times(animation: Animation) -> PackedFloat64Array:
+	var seen: Dictionary = {}
+	for track: int in animation.get_track_count():
+		for key: int in animation.track_get_key_count(track):
+			seen[snappedf(animation.track_get_key_time(track, key), 1e-6)] = true
+	var out: PackedFloat64Array = PackedFloat64Array(seen.keys())
+	out.sort()
+	return out
+
+
+func _path_length() -> float:
+	var total: float = 0.0
+	for i: int in range(1, _points.size()):
+		total += _points[i].distance_to(_points[i - 1])
+	return total
+
+
+func _blocking_problem() -> String:
+	if feature == null:
+		return "Select a Node2D or Node3D to time its motion."
+	if player == null:
+		return "No AnimationPlayer in this scene animates %s." % feature.name
+	var animation: Animation = get_animation()
+	if animation == null:
+		return "Pick an animation to time."
+	var problem: String = DragimationRetimer.check_editable(animation)
+	if not problem.is_empty():
+		return problem
+	if not _path_dirty and _points.size() >= 2 and _path_length() <= 1e-6:
+		return (
+			"%s does not move in '%s': there is no path to drag along."
+			% [feature.name, animation_name]
+		)
+	return ""
+
+
+func _update_message() -> void:
+	var problem: String = _blocking_problem()
+	_say(problem, not problem.is_empty() and feature != null)
+
+
+func _say(text: String, is_error: bool) -> void:
+	message = text
+	message_changed.emit(text, is_error)

@@ -1,0 +1,90 @@
+@tool
+extends RefCounted
+## Finds the AnimationPlayers that animate a feature: a player animates a
+## node when one of its tracks' paths, taken from the player's root node,
+## reaches that node or one of its ancestors (moving a parent moves it too).
+
+
+## Players under scene_root that animate feature, those animating it directly first.
+static func players_for(scene_root: Node, feature: Node) -> Array[AnimationPlayer]:
+	var direct: Array[AnimationPlayer] = []
+	var through_parent: Array[AnimationPlayer] = []
+	if scene_root == null or feature == null:
+		return direct
+	for node: Node in _all_players(scene_root):
+		var player: AnimationPlayer = node
+		var reach: int = _reach(player, feature)
+		if reach == 2:
+			direct.append(player)
+		elif reach == 1:
+			through_parent.append(player)
+	direct.append_array(through_parent)
+	return direct
+
+
+## Animation names of player that animate feature (RESET last).
+static func animations_for(player: AnimationPlayer, feature: Node) -> PackedStringArray:
+	var names: PackedStringArray = PackedStringArray()
+	var reset: PackedStringArray = PackedStringArray()
+	for name: StringName in player.get_animation_list():
+		if _animation_reach(player, player.get_animation(name), feature) > 0:
+			if name == &"RESET":
+				reset.append(name)
+			else:
+				names.append(name)
+	names.append_array(reset)
+	return names
+
+
+## Bones of skeleton that the player's animation animates, by name.
+static func animated_bones(
+	player: AnimationPlayer, animation: Animation, skeleton: Skeleton3D
+) -> PackedStringArray:
+	var bones: PackedStringArray = PackedStringArray()
+	var root: Node = player.get_node_or_null(player.root_node)
+	if root == null or animation == null:
+		return bones
+	for track: int in animation.get_track_count():
+		var path: NodePath = animation.track_get_path(track)
+		if root.get_node_or_null(NodePath(path.get_concatenated_names())) != skeleton:
+			continue
+		var bone: String = str(path.get_concatenated_subnames())
+		if not bone.is_empty() and skeleton.find_bone(bone) >= 0 and not bone in bones:
+			bones.append(bone)
+	return bones
+
+
+static func _all_players(root: Node) -> Array[Node]:
+	var out: Array[Node] = []
+	if root is AnimationPlayer:
+		out.append(root)
+	for child: Node in root.get_children():
+		out.append_array(_all_players(child))
+	return out
+
+
+# 2: a track targets the feature itself; 1: an ancestor; 0: neither.
+static func _reach(player: AnimationPlayer, feature: Node) -> int:
+	var best: int = 0
+	for name: StringName in player.get_animation_list():
+		best = maxi(best, _animation_reach(player, player.get_animation(name), feature))
+		if best == 2:
+			break
+	return best
+
+
+static func _animation_reach(player: AnimationPlayer, animation: Animation, feature: Node) -> int:
+	var root: Node = player.get_node_or_null(player.root_node)
+	if root == null or animation == null:
+		return 0
+	var best: int = 0
+	for track: int in animation.get_track_count():
+		var path: NodePath = animation.track_get_path(track)
+		var node: Node = root.get_node_or_null(NodePath(path.get_concatenated_names()))
+		if node == null:
+			continue
+		if node == feature:
+			return 2
+		if node.is_ancestor_of(feature):
+			best = 1
+	return best

@@ -1,0 +1,114 @@
+@tool
+extends RefCounted
+## Runs test files: every test_* method of every test_*.gd under a folder (or
+## one file, or one test), printing a line per test. Used by the headless
+## runner and by the editor runner.
+
+const TestLogger := preload("res://tests/runner/test_logger.gd")
+
+## Tests that passed and failed so far.
+var passed: int = 0
+var failed: int = 0
+## Folders (by name) not to enter.
+var skip_dirs: PackedStringArray = PackedStringArray(["runner"])
+
+var _logger: TestLogger = TestLogger.new()
+
+
+## Starts catching engine errors; call before running.
+func open() -> void:
+	OS.add_logger(_logger)
+	Engine.set_meta(&"dragimation_test_logger", _logger)
+
+
+## Stops catching errors and prints the closing line.
+func close() -> void:
+	OS.remove_logger(_logger)
+	# Engine outlives the script language: a script object left in its
+	# metadata would be freed after GDScript is gone.
+	Engine.remove_meta(&"dragimation_test_logger")
+	print("%d passed, %d failed" % [passed, failed])
+
+
+## Runs target (a folder or a .gd file under res://), or only the test named.
+func run(root: Node, target: String, only: String = "") -> void:
+	if not target.begins_with("res://"):
+		target = "res://" + target
+	var files: PackedStringArray = collect(target)
+	if files.is_empty():
+		print("no test files found under %s" % target)
+		failed += 1
+	for file: String in files:
+		await _run_file(root, file, only)
+
+
+## The test files under target.
+func collect(target: String) -> PackedStringArray:
+	var out: PackedStringArray = PackedStringArray()
+	if target.ends_with(".gd"):
+		out.append(target)
+		return out
+	var dir: DirAccess = DirAccess.open(target)
+	if dir == null:
+		return out
+	for name: String in dir.get_files():
+		if name.begins_with("test_") and name.ends_with(".gd"):
+			out.append(target.path_join(name))
+	for sub: String in dir.get_directories():
+		if not sub in skip_dirs:
+			out.append_array(collect(target.path_join(sub)))
+	out.sort()
+	return out
+
+
+func _run_file(root: Node, file: String, only: String) -> void:
+	var errors_before: int = _logger.error_count
+	var script: GDScript = load(file) as GDScript
+	if script == null or not script.can_instantiate() or _logger.error_count > errors_before:
+		_fail(file, "<load>", PackedStringArray(["the test script does not load (script error)"]))
+		return
+	var suite: Node = script.new() as Node
+	if suite == null or not suite.has_method("reset_test_state"):
+		_fail(file, "<load>", PackedStringArray(["the test script does not extend test_case.gd"]))
+		return
+	root.add_child(suite)
+	var ran: int = 0
+	for method: Dictionary in script.get_script_method_list():
+		var name: String = method.name
+		if not name.begins_with("test_") or (not only.is_empty() and name != only):
+			continue
+		ran += 1
+		await _run_test(suite, file, name)
+	if ran == 0 and not only.is_empty():
+		_fail(file, only, PackedStringArray(["no such test"]))
+	root.remove_child(suite)
+	suite.free()
+
+
+func _run_test(suite: Node, file: String, name: String) -> void:
+	suite.reset_test_state()
+	var errors_before: int = _logger.error_count
+	_logger.start_capture()
+	await suite.before_each()
+	await suite.call(name)
+	await suite.after_each()
+	suite.free_autofree()
+	var problems: PackedStringArray = suite.failures.duplicate()
+	var errors: PackedStringArray = _logger.stop_capture()
+	if _logger.error_count > errors_before:
+		for line: String in errors:
+			problems.append("engine or script error: " + line)
+	if suite.assertion_count == 0 and problems.is_empty():
+		problems.append("the test made no assertion")
+	if problems.is_empty():
+		passed += 1
+		print("PASS %s::%s (%d assertions)" % [file.get_file(), name, suite.assertion_count])
+	else:
+		_fail(file, name, problems)
+
+
+func _fail(file: String, name: String, problems: PackedStringArray) -> void:
+	failed += 1
+	print("FAIL %s::%s" % [file.get_file(), name])
+	for problem: String in problems:
+		print("    " + problem)
