@@ -54,6 +54,13 @@ func _exit_tree() -> void:
 	_camera = null
 
 
+# The current point follows the review playback.
+func _process(delta: float) -> void:
+	if tool != null and tool.is_reviewing():
+		tool.advance_review(delta)
+		update_overlays()
+
+
 func _get_plugin_name() -> String:
 	return "Dragimation"
 
@@ -79,8 +86,11 @@ func _forward_3d_gui_input(viewport_camera: Camera3D, event: InputEvent) -> int:
 
 
 func _forward_3d_draw_over_viewport(overlay: Control) -> void:
-	if tool != null and _camera != null:
-		tool.draw(overlay, _to_screen_3d)
+	if tool == null:
+		return
+	if _camera == null:
+		_camera = EditorInterface.get_editor_viewport_3d(0).get_camera_3d()
+	tool.draw(overlay, _to_screen_3d)
 
 
 func _forward_canvas_gui_input(event: InputEvent) -> bool:

@@ -23,8 +23,14 @@ func _init(tool: RefCounted) -> void:
 	name = "Dragimation"
 	set_title("Dragimation")
 	set_default_slot(EditorDock.DOCK_SLOT_RIGHT_UL)
+	# A scroll container, so the dock's text never sets a minimum size on the
+	# editor window (a wrapped label's minimum height is tall when narrow).
+	var scroll: ScrollContainer = ScrollContainer.new()
+	scroll.horizontal_scroll_mode = ScrollContainer.SCROLL_MODE_DISABLED
+	add_child(scroll)
 	var box: VBoxContainer = VBoxContainer.new()
-	add_child(box)
+	box.size_flags_horizontal = Control.SIZE_EXPAND_FILL
+	scroll.add_child(box)
 	_feature = Label.new()
 	box.add_child(_feature)
 	box.add_child(_labelled("Player", _make_option("_on_player_selected")))
@@ -41,6 +47,7 @@ func _init(tool: RefCounted) -> void:
 	help.text = HELP
 	help.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
 	help.modulate = Color(1, 1, 1, 0.6)
+	help.custom_minimum_size = Vector2(160, 0)
 	box.add_child(help)
 	_tool.target_changed.connect(refresh)
 	_tool.message_changed.connect(_on_message)

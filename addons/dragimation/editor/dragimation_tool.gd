@@ -42,6 +42,7 @@ var _watched: Animation
 var _drag: DragimationDragPerformance
 var _drag_start_time: float = 0.0
 var _reviewing: bool = false
+var _review_time: float = 0.0
 
 
 ## Chooses what to time from the edited scene and the selected node.
@@ -125,6 +126,11 @@ func is_dragging() -> bool:
 	return _drag != null and _drag.is_active()
 
 
+## True while the retimed animation plays for review.
+func is_reviewing() -> bool:
+	return _reviewing
+
+
 ## The sampled path (global positions) and its source times; resampled only
 ## after the animation or the target changed.
 func path() -> Dictionary:
@@ -183,6 +189,8 @@ func project(to_screen: Callable) -> PackedVector2Array:
 func current_time() -> float:
 	if is_dragging():
 		return _drag.get_source_time()
+	if _reviewing:
+		return _review_time
 	if player != null and StringName(player.assigned_animation) == animation_name:
 		return player.current_animation_position
 	return 0.0
@@ -269,28 +277,27 @@ func _cancel() -> void:
 
 
 # The paper's review step: the result plays in a loop until the next click.
+# The editor does not advance a player on its own, so the tool does, from
+# advance_review() each frame.
 func _start_review() -> void:
 	if player == null:
 		return
 	_reviewing = true
-	if not player.animation_finished.is_connected(_on_review_finished):
-		player.animation_finished.connect(_on_review_finished)
-	player.play(animation_name)
+	_review_time = 0.0
+	player.seek(0.0, true)
+
+
+## Moves the review playback on by delta seconds, looping.
+func advance_review(delta: float) -> void:
+	var animation: Animation = get_animation()
+	if not _reviewing or animation == null or not is_instance_valid(player):
+		return
+	_review_time = fmod(_review_time + delta, maxf(animation.length, 1e-3))
+	player.seek(_review_time, true)
 
 
 func _stop_review() -> void:
-	if not _reviewing:
-		return
 	_reviewing = false
-	if is_instance_valid(player):
-		if player.animation_finished.is_connected(_on_review_finished):
-			player.animation_finished.disconnect(_on_review_finished)
-		player.pause()
-
-
-func _on_review_finished(_name: StringName) -> void:
-	if _reviewing and is_instance_valid(player):
-		player.play(animation_name)
 
 
 func _on_animation_changed() -> void:

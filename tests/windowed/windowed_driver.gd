@@ -1,0 +1,135 @@
+@tool
+extends RefCounted
+## Sets up the real, windowed editor for an xdotool drag (tests/windowed/*.sh):
+## opens the test scene, selects the feature, turns the tool on, and writes
+## where on screen the path lies. Then waits for the drag to retime the
+## animation and writes the outcome. Files go to DRAGIMATION_WINDOWED_DIR.
+
+const SCENE_3D: String = "res://tests/editor/scenes/ball_3d.tscn"
+const SCENE_2D: String = "res://tests/editor/scenes/ball_2d.tscn"
+## Source time the performer should show at each tenth of a second of a 2.2 s drag.
+const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
+const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
+
+
+## Drives the editor; quits it when the shell script says it is done.
+func run(plugin: EditorPlugin) -> void:
+	var tree: SceneTree = plugin.get_tree()
+	var out_dir: String = OS.get_environment("DRAGIMATION_WINDOWED_DIR")
+	var mode: String = OS.get_environment("DRAGIMATION_WINDOWED_MODE")
+	var is_2d: bool = mode == "2d"
+	# The editor keeps its own window size; fit it to the screen.
+	var window: Window = EditorInterface.get_base_control().get_window()
+	window.mode = Window.MODE_MAXIMIZED
+	for i: int in 30:
+		await tree.process_frame
+	EditorInterface.open_scene_from_path(SCENE_2D if is_2d else SCENE_3D)
+	EditorInterface.set_main_screen_editor("2D" if is_2d else "3D")
+	for i: int in 30:
+		await tree.process_frame
+	var scene: Node = EditorInterface.get_edited_scene_root()
+	var feature: Node = scene.get_node("Coin" if is_2d else "Ball")
+	var selection: EditorSelection = EditorInterface.get_selection()
+	selection.clear()
+	selection.add_node(feature)
+	await tree.process_frame
+	plugin._button_2d.button_pressed = true
+	for i: int in 30:
+		await tree.process_frame
+	var tool: RefCounted = plugin.tool
+	var animation: Animation = tool.get_animation()
+	var before: PackedFloat64Array = _times(animation)
+	# The shell script sets the view (front view, framing) with keys first.
+	var origin: Vector2 = _viewport_origin(is_2d)
+	var rect: Rect2 = Rect2(origin, _viewport_size(is_2d))
+	_write(
+		out_dir.path_join("ready.json"),
+		{"x": rect.position.x, "y": rect.position.y, "w": rect.size.x, "h": rect.size.y}
+	)
+	var waited: float = 0.0
+	while not FileAccess.file_exists(out_dir.path_join("view_set")) and waited < 120.0:
+		await tree.create_timer(0.2).timeout
+		waited += 0.2
+	for i: int in 10:
+		await tree.process_frame
+	var to_screen: Callable = plugin._to_screen_2d if is_2d else plugin._to_screen_3d
+	if not is_2d:
+		plugin._camera = EditorInterface.get_editor_viewport_3d(0).get_camera_3d()
+	var plan: Array = []
+	for i: int in 221:
+		var p: float = i / 100.0
+		var world: Vector3 = _world_at(tool.path(), _source_at(p))
+		var s: Vector2 = origin + to_screen.call(world)
+		plan.append([roundi(s.x), roundi(s.y)])
+	var camera: Camera3D = EditorInterface.get_editor_viewport_3d(0).get_camera_3d()
+	var debug: Dictionary = {
+		"origin": [origin.x, origin.y],
+		"camera": str(camera.global_transform) if camera != null else "",
+		"projection": camera.projection if camera != null else -1,
+		"size": camera.size if camera != null else 0.0,
+		"viewport": str(EditorInterface.get_editor_viewport_3d(0).size),
+		"feature": str(feature.get("global_position")),
+	}
+	_write(out_dir.path_join("plan.json"), {"points": plan, "keys_before": before, "debug": debug})
+	plugin.update_overlays()
+	while _times(animation) == before and waited < 120.0:
+		await tree.create_timer(0.2).timeout
+		waited += 0.2
+	var after: PackedFloat64Array = _times(animation)
+	_write(
+		out_dir.path_join("result.json"),
+		{"keys_before": before, "keys_after": after, "message": tool.message}
+	)
+	while not FileAccess.file_exists(out_dir.path_join("done")) and waited < 240.0:
+		await tree.create_timer(0.2).timeout
+		waited += 0.2
+	tree.quit(0)
+
+
+func _viewport_origin(is_2d: bool) -> Vector2:
+	var viewport: SubViewport = (
+		EditorInterface.get_editor_viewport_2d()
+		if is_2d
+		else EditorInterface.get_editor_viewport_3d(0)
+	)
+	var container: Control = viewport.get_parent() as Control
+	var window: Vector2 = Vector2(DisplayServer.window_get_position())
+	return window + container.get_global_rect().position
+
+
+func _viewport_size(is_2d: bool) -> Vector2:
+	var viewport: SubViewport = (
+		EditorInterface.get_editor_viewport_2d()
+		if is_2d
+		else EditorInterface.get_editor_viewport_3d(0)
+	)
+	return (viewport.get_parent() as Control).get_global_rect().size
+
+
+func _times(animation: Animation) -> PackedFloat64Array:
+	var out: PackedFloat64Array = PackedFloat64Array()
+	for k: int in animation.track_get_key_count(0):
+		out.append(animation.track_get_key_time(0, k))
+	return out
+
+
+func _world_at(data: Dictionary, t: float) -> Vector3:
+	var times: PackedFloat64Array = data.times
+	var points: PackedVector3Array = data.points
+	var i: int = clampi(times.bsearch(t), 1, times.size() - 1)
+	var u: float = clampf((t - times[i - 1]) / (times[i] - times[i - 1]), 0.0, 1.0)
+	return points[i - 1].lerp(points[i], u)
+
+
+func _source_at(p: float) -> float:
+	for i: int in range(1, TARGET_KEYS.size()):
+		if p <= TARGET_KEYS[i]:
+			var u: float = (p - TARGET_KEYS[i - 1]) / (TARGET_KEYS[i] - TARGET_KEYS[i - 1])
+			return lerpf(SOURCE_KEYS[i - 1], SOURCE_KEYS[i], u)
+	return SOURCE_KEYS[-1]
+
+
+func _write(path: String, data: Dictionary) -> void:
+	var file: FileAccess = FileAccess.open(path, FileAccess.WRITE)
+	file.store_string(JSON.stringify(data))
+	file.close()

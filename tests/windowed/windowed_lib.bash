@@ -1,0 +1,108 @@
+# shellcheck shell=bash
+# Runs the real editor under Xvfb with a window manager, drags with xdotool
+# along the path the driver reports, and saves screenshots. Sourced by the
+# windowed checks; needs GODOT and REPO.
+
+# Frames the path as an animator would: in 3D the front view (the path lies in
+# the XY plane, so it is parallel to the view), zoomed out from the selection.
+set_view() {
+	local display="$1" mode="$2" ready="$3" cx cy
+	read -r cx cy < <(python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print(int(r['x']+r['w']/2), int(r['y']+r['h']/2))" "$ready")
+	DISPLAY="$display" xdotool mousemove "$cx" "$cy"
+	sleep 0.5
+	if [ "$mode" = "3d" ]; then
+		DISPLAY="$display" xdotool key KP_1
+		sleep 0.5
+		# Zoom out until the 6 m wide path spans most of the viewport.
+		DISPLAY="$display" xdotool click --repeat 3 --delay 100 5
+	fi
+	sleep 1
+}
+
+windowed_drag() {
+	local mode="$1" out="$REPO/build/screenshots"
+	local display=":$((90 + RANDOM % 9))" work
+	work=$(mktemp -d)
+	mkdir -p "$out"
+	Xvfb "$display" -screen 0 1600x900x24 >"$work/xvfb.log" 2>&1 &
+	local xvfb=$!
+	# shellcheck disable=SC2064
+	# Each step may find its process gone already; none of that is a failure.
+	trap "kill $xvfb 2>/dev/null || true; pkill -P $$ 2>/dev/null || true; rm -rf '$work' || true" RETURN
+	sleep 1
+	# Start from the editor's default view of the test scenes, not one left
+	# by an earlier (headless) session.
+	rm -f "$REPO"/.godot/editor/ball_*-editstate-*.cfg
+	DISPLAY="$display" openbox >"$work/openbox.log" 2>&1 &
+	sleep 1
+	R="${XDG_CACHE_HOME:-$HOME/.cache}/dragimation/sid-root"
+	DISPLAY="$display" DRAGIMATION_EDITOR_TESTS=res://tests/windowed/windowed_driver.gd \
+		DRAGIMATION_WINDOWED_DIR="$work" DRAGIMATION_WINDOWED_MODE="$mode" \
+		"$GODOT" --editor --path "$REPO" --rendering-driver opengl3 --position 0,0 \
+		--resolution 1600x900 >"$work/editor.log" 2>&1 &
+	local editor=$!
+	local waited=0
+	while [ ! -f "$work/ready.json" ] && [ $waited -lt 180 ]; do
+		sleep 1
+		waited=$((waited + 1))
+		kill -0 $editor 2>/dev/null || break
+	done
+	if [ -f "$work/ready.json" ]; then
+		set_view "$display" "$mode" "$work/ready.json"
+		touch "$work/view_set"
+	fi
+	waited=0
+	while [ ! -f "$work/plan.json" ] && [ $waited -lt 60 ]; do
+		sleep 1
+		waited=$((waited + 1))
+		kill -0 $editor 2>/dev/null || break
+	done
+	[ -f "$work/plan.json" ] && cp "$work/plan.json" "$out/${mode}_plan.json"
+	if [ ! -f "$work/plan.json" ]; then
+		echo "the editor did not get ready; its log:"
+		tail -n 40 "$work/editor.log"
+		return 1
+	fi
+	sleep 2
+	DISPLAY="$display" import -window root "$out/${mode}_before.png"
+	local points
+	points=$(python3 -c "import json,sys; print(' '.join('%d,%d' % tuple(p) for p in json.load(open(sys.argv[1]))['points']))" "$work/plan.json")
+	local first=${points%% *} i=0
+	DISPLAY="$display" xdotool mousemove "${first%,*}" "${first#*,}"
+	sleep 0.3
+	DISPLAY="$display" xdotool mousedown 1
+	for p in $points; do
+		DISPLAY="$display" xdotool mousemove "${p%,*}" "${p#*,}"
+		sleep 0.01
+		i=$((i + 1))
+		if [ $i -eq 110 ]; then
+			DISPLAY="$display" import -window root "$out/${mode}_during.png"
+		fi
+	done
+	DISPLAY="$display" xdotool mouseup 1
+	waited=0
+	while [ ! -f "$work/result.json" ] && [ $waited -lt 60 ]; do
+		sleep 1
+		waited=$((waited + 1))
+	done
+	sleep 1
+	DISPLAY="$display" import -window root "$out/${mode}_after.png"
+	touch "$work/done"
+	wait $editor 2>/dev/null || true
+	if [ ! -f "$work/result.json" ]; then
+		echo "no result from the editor; its log:"
+		tail -n 40 "$work/editor.log"
+		return 1
+	fi
+	cp "$work/result.json" "$out/${mode}_result.json"
+	cp "$work/plan.json" "$out/${mode}_plan.json"
+	python3 - "$work/result.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+before, after = r["keys_before"], r["keys_after"]
+assert len(after) == len(before), "key count changed: %r -> %r" % (before, after)
+assert all(b > a for a, b in zip(after, after[1:])), "keys out of order: %r" % after
+assert after != before, "the drag did not retime the animation (%s)" % r["message"]
+print("retimed by the drag: %r -> %r" % (before, [round(t, 3) for t in after]))
+PY
+}
