@@ -26,6 +26,7 @@ func _enter_tree() -> void:
 	tool = DragimationTool.new()
 	tool.undo_redo = get_undo_redo()
 	tool.target_changed.connect(update_overlays)
+	tool.action_refused.connect(_on_action_refused)
 	tool.retimed.connect(_on_retimed)
 	_dock = Dock.new(tool)
 	add_dock(_dock)
@@ -77,7 +78,7 @@ func _handles(object: Object) -> bool:
 
 func _forward_3d_gui_input(viewport_camera: Camera3D, event: InputEvent) -> int:
 	_camera = viewport_camera
-	var used: bool = tool.gui_input(event, _to_screen_3d)
+	var used: bool = tool.gui_input(event, _to_screen_3d, _view_key_3d())
 	if used or tool.is_dragging():
 		update_overlays()
 	if event is InputEventMouseMotion and tool.enabled:
@@ -90,11 +91,11 @@ func _forward_3d_draw_over_viewport(overlay: Control) -> void:
 		return
 	if _camera == null:
 		_camera = EditorInterface.get_editor_viewport_3d(0).get_camera_3d()
-	tool.draw(overlay, _to_screen_3d)
+	tool.draw(overlay, _to_screen_3d, _view_key_3d())
 
 
 func _forward_canvas_gui_input(event: InputEvent) -> bool:
-	var used: bool = tool.gui_input(event, _to_screen_2d)
+	var used: bool = tool.gui_input(event, _to_screen_2d, _view_key_2d())
 	if used or tool.is_dragging():
 		update_overlays()
 	return used
@@ -102,7 +103,7 @@ func _forward_canvas_gui_input(event: InputEvent) -> bool:
 
 func _forward_canvas_draw_over_viewport(overlay: Control) -> void:
 	if tool != null:
-		tool.draw(overlay, _to_screen_2d)
+		tool.draw(overlay, _to_screen_2d, _view_key_2d())
 
 
 ## Maps a global 3D position to the 3D viewport's screen.
@@ -114,6 +115,25 @@ func _to_screen_3d(p: Vector3) -> Vector2:
 func _to_screen_2d(p: Vector3) -> Vector2:
 	var viewport: SubViewport = EditorInterface.get_editor_viewport_2d()
 	return viewport.global_canvas_transform * Vector2(p.x, p.y)
+
+
+# What the 3D projection depends on: while it is unchanged the projected
+# path is reused.
+func _view_key_3d() -> Array:
+	if _camera == null:
+		return []
+	return [
+		_camera.get_camera_transform(),
+		_camera.projection,
+		_camera.fov,
+		_camera.size,
+		_camera.get_viewport().get_visible_rect().size,
+	]
+
+
+func _view_key_2d() -> Array:
+	var viewport: SubViewport = EditorInterface.get_editor_viewport_2d()
+	return [viewport.global_canvas_transform, viewport.size]
 
 
 func _make_toggle() -> Button:
@@ -153,6 +173,11 @@ func _on_selection_changed() -> void:
 	update_overlays()
 
 
+func _on_action_refused(text: String) -> void:
+	var toaster: EditorToaster = EditorInterface.get_editor_toaster()
+	toaster.push_toast("Dragimation: " + text, EditorToaster.SEVERITY_WARNING)
+
+
 func _on_retimed(_animation: Animation) -> void:
 	update_overlays()
 
@@ -161,8 +186,9 @@ func _on_retimed(_animation: Animation) -> void:
 # drives this plugin once the editor is up, then quits with its result.
 func _run_editor_tests_if_asked() -> void:
 	var runner_path: String = OS.get_environment("DRAGIMATION_EDITOR_TESTS")
-	if runner_path.is_empty():
+	if runner_path.is_empty() or Engine.has_meta(&"dragimation_editor_tests_started"):
 		return
+	Engine.set_meta(&"dragimation_editor_tests_started", true)
 	var runner: Script = load(runner_path)
 	if runner == null:
 		push_error("Dragimation: cannot load editor test runner %s" % runner_path)

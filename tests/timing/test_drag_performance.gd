@@ -27,10 +27,13 @@ func _fresh_scene() -> void:
 
 
 func test_sampler_follows_the_animation_and_restores() -> void:
-	var before: Vector2 = _ball.position
+	_ball.position = Vector2(7, 7)
 	var sampled: Dictionary = DragimationPathSampler.sample(_player, &"bounce", _ball)
 	assert_true(sampled.ok, sampled.get("error", ""))
-	assert_eq(_ball.position, before, "sampling restores the scene exactly")
+	assert_eq(_ball.position, Vector2(7, 7), "sampling restores the scene exactly")
+	assert_eq(str(_player.assigned_animation), "", "the player is left as it was")
+	assert_eq(_player.get_child_count(true), 0)
+	assert_eq(_player.get_parent().get_child_count(true), 2, "the temporary player is gone")
 	var times: PackedFloat64Array = sampled.times
 	var points: PackedVector3Array = sampled.points
 	assert_eq(times.size(), 481, "240 samples a second over 2 s, both ends")

@@ -43,6 +43,26 @@ func _initialize() -> void:
 	print("cpp per-event cost, 1e6 samples / 1e3 samples: %.2fx (target <= 3x)" % growth)
 	print("gdscript brute force / cpp at 1e5 samples: %.0fx (target >= 100x)" % speedup)
 	print("1e5 keys retimed in %.2f ms (target <= 50 ms)" % results.retime[2].ms)
+	var editor_file: String = "res://build/bench/editor_results.json"
+	if FileAccess.file_exists(editor_file):
+		var editor: Dictionary = JSON.parse_string(FileAccess.get_file_as_string(editor_file))
+		results.merge(editor)
+		var e: Dictionary = editor.editor_drag_event
+		print(
+			(
+				(
+					"editor drag event on %d samples: %.3f ms input + %.3f ms draw = %.3f ms"
+					+ " (worst %.3f; target <= 4 ms)"
+				)
+				% [
+					e.samples,
+					e.input_ms_per_event,
+					e.draw_ms_per_event,
+					e.total_ms_per_event,
+					e.worst_total_ms
+				]
+			)
+		)
 	DirAccess.make_dir_recursive_absolute(ProjectSettings.globalize_path("res://build/bench"))
 	var file: FileAccess = FileAccess.open("res://build/bench/results.json", FileAccess.WRITE)
 	file.store_string(JSON.stringify(results, "  ", true))

@@ -105,7 +105,7 @@ tests_gdscript() {
 # Editor tests (tests/editor) inside a headless editor, driven by the plugin.
 tests_editor() {
 	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/editor.log" rc=0
-	DRAGIMATION_EDITOR_TESTS=res://tests/runner/editor_entry.gd timeout 600 \
+	DRAGIMATION_EDITOR_TESTS=res://tests/runner/editor_entry.gd timeout 300 \
 		"$godot" --headless --editor --path "$repo" >"$log" 2>&1 || rc=$?
 	grep -E '^(PASS|FAIL|    )' "$log" | sed -E 's/^PASS /PASS editor::/; s/^FAIL /FAIL editor::/' || true
 	tests_closing_line editor "$log" "$rc"

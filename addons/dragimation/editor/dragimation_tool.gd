@@ -8,6 +8,8 @@ extends RefCounted
 ## the 3D and the 2D editor.
 
 signal message_changed(text: String, is_error: bool)
+## A problem with something the user just did (a press, a release).
+signal action_refused(text: String)
 signal target_changed
 signal retimed(animation: Animation)
 
@@ -42,6 +44,9 @@ var _watched: Animation
 var _drag: DragimationDragPerformance
 var _drag_start_time: float = 0.0
 var _reviewing: bool = false
+var _view_key: Variant = null
+var _screen_cache: PackedVector2Array = PackedVector2Array()
+var _drawables: Dictionary = {}
 var _review_time: float = 0.0
 
 
@@ -141,7 +146,7 @@ func path() -> Dictionary:
 
 ## Handles a viewport event. to_screen maps a global position (Vector3; 2D
 ## has z = 0) to the viewport. Returns true when the tool used the event.
-func gui_input(event: InputEvent, to_screen: Callable) -> bool:
+func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null) -> bool:
 	if not enabled:
 		return false
 	var used: bool = false
@@ -152,7 +157,7 @@ func gui_input(event: InputEvent, to_screen: Callable) -> bool:
 	elif event is InputEventMouseButton and event.button_index == MOUSE_BUTTON_LEFT:
 		if event.pressed:
 			_stop_review()
-			used = _begin(event.position, to_screen)
+			used = _begin(event.position, to_screen, view_key)
 		elif is_dragging():
 			_commit()
 			used = true
@@ -162,26 +167,38 @@ func gui_input(event: InputEvent, to_screen: Callable) -> bool:
 	return used
 
 
-## Draws the path overlay.
-func draw(overlay: Control, to_screen: Callable) -> void:
+## Draws the path overlay. view_key identifies the view (camera or canvas
+## transform and viewport size): while it stays the same, the projected path,
+## its ticks and key markers are reused, so a drag event only redraws.
+func draw(overlay: Control, to_screen: Callable, view_key: Variant = null) -> void:
 	if not enabled or feature == null or get_animation() == null:
 		return
 	var data: Dictionary = path()
 	if _points.size() < 2:
 		return
-	var screen: PackedVector2Array = project(to_screen)
-	var animation: Animation = get_animation()
-	var step: float = animation.step if animation.step > 0.0 else 1.0 / 30.0
+	var screen: PackedVector2Array = project(to_screen, view_key)
+	if _drawables.is_empty():
+		var animation: Animation = get_animation()
+		var step: float = animation.step if animation.step > 0.0 else 1.0 / 30.0
+		_drawables = PathOverlay.build(screen, data.times, step, _key_times)
 	var color: Color = Settings.value("path_color")
-	PathOverlay.draw(overlay, screen, data.times, step, _key_times, current_time(), color)
+	PathOverlay.draw(
+		overlay, _drawables, PathOverlay.point_at(screen, data.times, current_time()), color
+	)
 
 
-## The path's samples on screen.
-func project(to_screen: Callable) -> PackedVector2Array:
+## The path's samples on screen, reused while view_key is unchanged (null:
+## always projected anew).
+func project(to_screen: Callable, view_key: Variant = null) -> PackedVector2Array:
+	if view_key != null and view_key == _view_key and _screen_cache.size() == _points.size():
+		return _screen_cache
 	var screen: PackedVector2Array = PackedVector2Array()
 	screen.resize(_points.size())
 	for i: int in _points.size():
 		screen[i] = to_screen.call(_points[i])
+	_screen_cache = screen
+	_view_key = view_key
+	_drawables = {}
 	return screen
 
 
@@ -202,13 +219,13 @@ func cancel() -> void:
 		_cancel()
 
 
-func _begin(press: Vector2, to_screen: Callable) -> bool:
+func _begin(press: Vector2, to_screen: Callable, view_key: Variant) -> bool:
 	var animation: Animation = get_animation()
 	if feature == null or animation == null:
 		return false
 	var problem: String = DragimationRetimer.check_editable(animation)
 	if not problem.is_empty():
-		_say(problem, true)
+		_refuse_action(problem)
 		return false
 	path()
 	var blocking: String = _blocking_problem()
@@ -222,8 +239,8 @@ func _begin(press: Vector2, to_screen: Callable) -> bool:
 	drag.smoothing_sigma = Settings.value("smoothing_sigma_px")
 	drag.proximity_radius = Settings.value("proximity_radius_px")
 	drag.acting_speed = Settings.value("acting_speed")
-	if not drag.setup(_times, project(to_screen)):
-		_say("Cannot drag this path: %s." % drag.error, true)
+	if not drag.setup(_times, project(to_screen, view_key)):
+		_refuse_action("Cannot drag this path: %s." % drag.error)
 		return false
 	var start: float = current_time()
 	if not drag.begin(press, start, clock.call()):
@@ -252,7 +269,7 @@ func _commit() -> void:
 	var snap: float = animation.step if bool(Settings.value("snap_to_frames")) else 0.0
 	var result: Dictionary = DragimationRetimer.plan(animation, map, snap)
 	if not result.ok:
-		_say(result.error, true)
+		_refuse_action(result.error)
 		player.seek(_drag_start_time, true)
 		return
 	var action: RefCounted = RetimeAction.new(animation, result.plan)
@@ -306,6 +323,8 @@ func _on_animation_changed() -> void:
 
 func _resample() -> void:
 	_path_dirty = false
+	_view_key = null
+	_drawables = {}
 	_times = PackedFloat64Array()
 	_points = PackedVector3Array()
 	_key_times = PackedFloat64Array()
@@ -361,6 +380,11 @@ func _blocking_problem() -> String:
 func _update_message() -> void:
 	var problem: String = _blocking_problem()
 	_say(problem, not problem.is_empty() and feature != null)
+
+
+func _refuse_action(text: String) -> void:
+	_say(text, true)
+	action_refused.emit(text)
 
 
 func _say(text: String, is_error: bool) -> void:

@@ -9,34 +9,42 @@ const KEY_RADIUS: float = 4.5
 const CURRENT_RADIUS: float = 7.0
 
 
-## Draws on overlay. screen: the path's samples on screen; times: their source
-## times; frame_step: seconds per frame; key_times: source times of keys;
-## current_time: the time the scene shows.
-static func draw(
-	overlay: Control,
+## Precomputes what draw() needs for a path on screen: screen: the path's
+## samples; times: their source times; frame_step: seconds per frame;
+## key_times: source times of keys. Returns {"path", "ticks", "keys"}.
+static func build(
 	screen: PackedVector2Array,
 	times: PackedFloat64Array,
 	frame_step: float,
-	key_times: PackedFloat64Array,
-	current_time: float,
-	color: Color
-) -> void:
-	if screen.size() < 2:
-		return
-	var shadow: Color = Color(0, 0, 0, 0.45)
-	overlay.draw_polyline(screen, shadow, 4.0, true)
-	overlay.draw_polyline(screen, color, 2.0, true)
-	var length: float = times[times.size() - 1]
-	if frame_step > 0.0:
+	key_times: PackedFloat64Array
+) -> Dictionary:
+	var ticks: PackedVector2Array = PackedVector2Array()
+	var keys: PackedVector2Array = PackedVector2Array()
+	if screen.size() >= 2 and frame_step > 0.0:
+		var length: float = times[times.size() - 1]
 		var frames: int = floori(length / frame_step + 1e-6)
 		for f: int in frames + 1:
-			_tick(overlay, screen, times, f * frame_step, color)
+			_tick(ticks, screen, times, f * frame_step)
 	for t: float in key_times:
-		var p: Vector2 = point_at(screen, times, t)
+		keys.append(point_at(screen, times, t))
+	return {"path": screen, "ticks": ticks, "keys": keys}
+
+
+## Draws what build() made, with the current point at current.
+static func draw(overlay: Control, drawables: Dictionary, current: Vector2, color: Color) -> void:
+	var path: PackedVector2Array = drawables.get("path", PackedVector2Array())
+	if path.size() < 2:
+		return
+	var shadow: Color = Color(0, 0, 0, 0.45)
+	overlay.draw_polyline(path, shadow, 4.0, true)
+	overlay.draw_polyline(path, color, 2.0, true)
+	var ticks: PackedVector2Array = drawables.ticks
+	if not ticks.is_empty():
+		overlay.draw_multiline(ticks, color, 1.5, true)
+	for p: Vector2 in drawables.keys:
 		overlay.draw_circle(p, KEY_RADIUS + 1.5, shadow)
 		overlay.draw_circle(p, KEY_RADIUS, Color.WHITE)
 		overlay.draw_circle(p, KEY_RADIUS - 1.5, color)
-	var current: Vector2 = point_at(screen, times, current_time)
 	overlay.draw_circle(current, CURRENT_RADIUS + 1.5, shadow)
 	overlay.draw_circle(current, CURRENT_RADIUS, Color(1.0, 0.95, 0.4))
 	overlay.draw_arc(current, CURRENT_RADIUS, 0.0, TAU, 24, color, 2.0, true)
@@ -56,13 +64,12 @@ static func point_at(screen: PackedVector2Array, times: PackedFloat64Array, t: f
 
 
 static func _tick(
-	overlay: Control, screen: PackedVector2Array, times: PackedFloat64Array, t: float, color: Color
+	ticks: PackedVector2Array, screen: PackedVector2Array, times: PackedFloat64Array, t: float
 ) -> void:
 	var p: Vector2 = point_at(screen, times, t)
-	var ahead: Vector2 = point_at(screen, times, t + 1e-3)
-	var behind: Vector2 = point_at(screen, times, t - 1e-3)
-	var direction: Vector2 = ahead - behind
+	var direction: Vector2 = point_at(screen, times, t + 1e-3) - point_at(screen, times, t - 1e-3)
 	if direction.length_squared() < 1e-12:
 		return
 	var normal: Vector2 = direction.normalized().orthogonal() * TICK_HALF_LENGTH
-	overlay.draw_line(p - normal, p + normal, color, 1.5, true)
+	ticks.append(p - normal)
+	ticks.append(p + normal)

@@ -5,7 +5,8 @@ extends RefCounted
 ##
 ## The feature is a Node2D, a Node3D, or a bone of a Skeleton3D. Sampling
 ## restores the scene exactly: every property the animation animates gets the
-## value it had before, and the player its animation and position.
+## value it had before, and the player itself is never touched (a temporary
+## player beside it, sharing its root node and the animation, is seeked).
 
 ## Samples per second of animation when none is given.
 const DEFAULT_RATE: float = 240.0
@@ -27,19 +28,19 @@ static func sample(
 		return {"ok": false, "error": problem}
 	var animation: Animation = player.get_animation(animation_name)
 	var saved: Array = snapshot(player, animation)
-	var state: Dictionary = _player_state(player)
+	var seeker: AnimationPlayer = _make_seeker(player, animation)
 	var count: int = maxi(2, ceili(animation.length * rate) + 1)
 	var times: PackedFloat64Array = PackedFloat64Array()
 	var points: PackedVector3Array = PackedVector3Array()
 	times.resize(count)
 	points.resize(count)
-	player.assigned_animation = animation_name
 	for i: int in count:
 		var t: float = animation.length * float(i) / float(count - 1)
-		player.seek(t, true)
+		seeker.seek(t, true)
 		times[i] = t
 		points[i] = feature_position(feature, bone)
-	_restore_player(player, state)
+	seeker.get_parent().remove_child(seeker)
+	seeker.free()
 	restore(saved)
 	return {"ok": true, "error": "", "times": times, "points": points, "is_2d": feature is Node2D}
 
@@ -113,8 +114,10 @@ static func restore(saved: Array) -> void:
 static func _check(
 	player: AnimationPlayer, animation_name: StringName, feature: Node, bone: int, rate: float
 ) -> String:
-	if player == null or not player.is_inside_tree():
+	if player == null or not player.is_inside_tree() or player.get_parent() == null:
 		return "No AnimationPlayer in the scene to sample with."
+	if player.get_node_or_null(player.root_node) == null:
+		return "The AnimationPlayer's root node is missing."
 	if not player.has_animation(animation_name):
 		return "The player has no animation named '%s'." % animation_name
 	if feature == null or not (feature is Node2D or feature is Node3D):
@@ -132,17 +135,16 @@ static func _check(
 	return ""
 
 
-static func _player_state(player: AnimationPlayer) -> Dictionary:
-	var assigned: StringName = StringName(player.assigned_animation)
-	var position: float = 0.0
-	if not assigned.is_empty():
-		position = player.current_animation_position
-	return {"assigned": assigned, "position": position, "playing": player.is_playing()}
-
-
-static func _restore_player(player: AnimationPlayer, state: Dictionary) -> void:
-	var assigned: StringName = state.assigned
-	if assigned.is_empty():
-		return
-	player.assigned_animation = assigned
-	player.seek(state.position, false)
+# A player of our own, beside the user's, that plays the same animation on the
+# same nodes: the user's player keeps its animation, position and state.
+static func _make_seeker(player: AnimationPlayer, animation: Animation) -> AnimationPlayer:
+	var seeker: AnimationPlayer = AnimationPlayer.new()
+	seeker.name = "DragimationPathSampler"
+	var library: AnimationLibrary = AnimationLibrary.new()
+	library.add_animation(&"sampled", animation)
+	seeker.add_animation_library(&"", library)
+	seeker.callback_mode_method = AnimationMixer.ANIMATION_CALLBACK_MODE_METHOD_DEFERRED
+	player.get_parent().add_child(seeker, false, Node.INTERNAL_MODE_BACK)
+	seeker.root_node = seeker.get_path_to(player.get_node(player.root_node))
+	seeker.assigned_animation = &"sampled"
+	return seeker
