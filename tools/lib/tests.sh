@@ -111,6 +111,14 @@ tests_editor() {
 	tests_closing_line editor "$log" "$rc"
 }
 
+# The command line from outside, on a throwaway project with the shared data.
+tests_cli() {
+	local log="$TESTS_LOG_DIR/cli.log" rc=0
+	GODOT="$1" python3 tests/cli/test_cli.py >"$log" 2>&1 || rc=$?
+	grep -E '^(PASS|FAIL|    )' "$log" || true
+	tests_closing_line cli "$log" "$rc"
+}
+
 # Windowed editor checks under Xvfb: only where Xvfb is installed.
 tests_windowed() {
 	if ! command -v Xvfb >/dev/null 2>&1; then

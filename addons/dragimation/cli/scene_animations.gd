@@ -1,0 +1,127 @@
+extends RefCounted
+## Opens a scene (.tscn, .scn, or an imported .glb/.gltf/...) or a resource
+## (.tres/.res Animation or AnimationLibrary) and lists its animations.
+
+const EDITABLE: PackedStringArray = ["tscn", "scn", "tres", "res"]
+
+
+## Returns {"root", "resource", "imported", "animations": [{"player",
+## "player_path", "library", "name", "qualified", "animation"}]} or {"error"}.
+## in_tree: add the scene to the running tree (sampling needs it).
+static func open(file: String, player_path: String = "", in_tree: bool = false) -> Dictionary:
+	var path: String = localize(file)
+	if not ResourceLoader.exists(path):
+		return {"error": "no such file %s" % file}
+	var resource: Resource = ResourceLoader.load(path, "", ResourceLoader.CACHE_MODE_IGNORE)
+	if resource == null:
+		return {"error": "%s could not be loaded" % file}
+	var out: Dictionary = {
+		"root": null,
+		"resource": resource,
+		"imported": not path.get_extension().to_lower() in EDITABLE,
+		"animations": [],
+		"path": path,
+	}
+	if resource is PackedScene:
+		var root: Node = (resource as PackedScene).instantiate()
+		if root == null:
+			return {"error": "%s could not be instantiated" % file}
+		out.root = root
+		if in_tree:
+			(Engine.get_main_loop() as SceneTree).root.add_child(root)
+		var players: Array[Node] = []
+		if player_path.is_empty():
+			players = _mixers(root)
+		else:
+			var player: Node = root.get_node_or_null(NodePath(player_path))
+			if not player is AnimationMixer:
+				close(out)
+				return {"error": "no AnimationPlayer '%s' in %s" % [player_path, file]}
+			players = [player]
+		for mixer: Node in players:
+			_add_mixer(out, root, mixer)
+	elif resource is Animation:
+		out.animations.append(_entry(null, "", "", resource.resource_name, resource))
+	elif resource is AnimationLibrary:
+		var library: AnimationLibrary = resource
+		for name: StringName in library.get_animation_list():
+			out.animations.append(_entry(null, "", "", name, library.get_animation(name)))
+	else:
+		return {"error": "%s is neither a scene nor an animation resource" % file}
+	return out
+
+
+## The entry named qualified ("name" or "library/name"), or {}.
+static func find(source: Dictionary, qualified: String) -> Dictionary:
+	for entry: Dictionary in source.animations:
+		if entry.qualified == qualified:
+			return entry
+	return {}
+
+
+## What to write back after a change: the scene packed again, or the resource.
+static func resource_to_save(source: Dictionary) -> Resource:
+	if source.root == null:
+		return source.resource
+	var scene: PackedScene = PackedScene.new()
+	scene.pack(source.root)
+	return scene
+
+
+## Frees what open() instantiated.
+static func close(source: Dictionary) -> void:
+	var root: Node = source.get("root")
+	if root != null and is_instance_valid(root):
+		if root.is_inside_tree():
+			root.get_parent().remove_child(root)
+		root.free()
+
+
+## A res:// path for a path inside the project (absolute or relative).
+static func localize(file: String) -> String:
+	if file.begins_with("res://"):
+		return file
+	if file.is_absolute_path():
+		return ProjectSettings.localize_path(file)
+	return "res://" + file
+
+
+static func _mixers(node: Node) -> Array[Node]:
+	var out: Array[Node] = []
+	if node is AnimationMixer:
+		out.append(node)
+	for child: Node in node.get_children():
+		out.append_array(_mixers(child))
+	return out
+
+
+static func _add_mixer(out: Dictionary, root: Node, mixer: Node) -> void:
+	var m: AnimationMixer = mixer
+	var player_path: String = str(root.get_path_to(m))
+	for library_name: StringName in m.get_animation_library_list():
+		var library: AnimationLibrary = m.get_animation_library(library_name)
+		for name: StringName in library.get_animation_list():
+			var qualified: String = (
+				name if library_name.is_empty() else "%s/%s" % [library_name, name]
+			)
+			var entry: Dictionary = _entry(
+				m, player_path, library_name, qualified, library.get_animation(name)
+			)
+			out.animations.append(entry)
+
+
+static func _entry(
+	player: AnimationMixer,
+	player_path: String,
+	library: String,
+	qualified: String,
+	animation: Animation
+) -> Dictionary:
+	return {
+		"player": player,
+		"player_path": player_path,
+		"library": library,
+		"name": StringName(qualified),
+		"qualified": qualified,
+		"animation": animation,
+	}

@@ -1,0 +1,274 @@
+#!/usr/bin/env python3
+"""Tests of the command line (tools/dev inspect|retime|path) from outside.
+
+Builds a throwaway Godot project with the addon and copies of the test
+scenes and of every asset in ../shared/data, then runs the real commands.
+Prints a line per test and closes with "N passed, N failed".
+"""
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import traceback
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DEV = os.path.join(REPO, "tools", "dev")
+SHARED = os.path.join(os.path.dirname(REPO), "shared", "data")
+GODOT = os.environ["GODOT"]
+
+
+def run(*args):
+    """Runs tools/dev with args; returns (exit code, stdout, stderr lines)."""
+    p = subprocess.run([DEV, *args], capture_output=True, text=True, timeout=300)
+    return p.returncode, p.stdout, [line for line in p.stderr.splitlines() if line.strip()]
+
+
+def tree_hashes(root):
+    out = {}
+    for folder, dirs, files in os.walk(root):
+        dirs[:] = [d for d in dirs if d != ".godot"]
+        for name in files:
+            path = os.path.join(folder, name)
+            with open(path, "rb") as f:
+                out[os.path.relpath(path, root)] = hashlib.sha256(f.read()).hexdigest()
+    return out
+
+
+def make_project():
+    root = tempfile.mkdtemp(prefix="dragimation-cli-")
+    with open(os.path.join(root, "project.godot"), "w") as f:
+        f.write('config_version=5\n\n[application]\n\nconfig/name="CLI test"\n')
+    shutil.copytree(os.path.join(REPO, "addons", "dragimation"), os.path.join(root, "addons", "dragimation"),
+                    ignore=shutil.ignore_patterns("*.import", "*.uid"))
+    shutil.copytree(os.path.join(REPO, "tests", "editor", "scenes"), os.path.join(root, "scenes"))
+    if os.path.isdir(SHARED):
+        shutil.copytree(SHARED, os.path.join(root, "data"), ignore=shutil.ignore_patterns("*.md", "*.txt"))
+        for folder, _, files in os.walk(os.path.join(root, "data")):
+            for name in files:
+                os.chmod(os.path.join(folder, name), 0o644)
+            os.chmod(folder, 0o755)
+    os.makedirs(os.path.join(root, ".godot"), exist_ok=True)
+    with open(os.path.join(root, ".godot", "extension_list.cfg"), "w") as f:
+        f.write("res://addons/dragimation/dragimation.gdextension\n")
+    subprocess.run([GODOT, "--headless", "--path", root, "--import"], capture_output=True, timeout=300)
+    return root
+
+
+def write_map(root, name, source, playback, **extra):
+    data = {"format": "dragimation-time-map", "version": 1, "source": source, "playback": playback}
+    data.update(extra)
+    path = os.path.join(root, name)
+    with open(path, "w") as f:
+        json.dump(data, f)
+    return path
+
+
+class Checks:
+    def __init__(self, project):
+        self.project = project
+        self.passed = 0
+        self.failed = 0
+
+    def case(self, name, fn):
+        try:
+            fn()
+            self.passed += 1
+            print("PASS cli::%s" % name)
+        except Exception as e:  # a failing check is reported, the rest still run
+            self.failed += 1
+            print("FAIL cli::%s" % name)
+            for line in (str(e) or traceback.format_exc()).splitlines()[:12]:
+                print("    " + line)
+
+    def cli(self, *args):
+        return run(*args, "--project", self.project)
+
+
+def assets(project):
+    """Every scene or imported file under data/ that holds animations."""
+    found = []
+    for folder, _, files in os.walk(os.path.join(project, "data")):
+        for name in sorted(files):
+            if name.endswith((".glb", ".gltf", ".tscn")):
+                found.append(os.path.relpath(os.path.join(folder, name), project))
+    return sorted(found)
+
+
+def main():
+    project = make_project()
+    c = Checks(project)
+    ball = os.path.join(project, "scenes", "ball_2d.tscn")
+
+    def identity_round_trip():
+        code, first, err = c.cli("inspect", ball)
+        assert code == 0, err
+        identity = write_map(project, "identity.json", [0.0, 2.0], [0.0, 2.0])
+        code, out, err = c.cli("retime", ball, "--animation", "hop", "--timemap", identity)
+        assert code == 0, err
+        assert os.path.exists(ball + ".bak"), "in place writes FILE.bak first"
+        code, second, err = c.cli("inspect", ball)
+        assert code == 0, err
+        assert first == second, "inspect after an identity retime differs:\n%s\n%s" % (first, second)
+        os.remove(ball + ".bak")
+
+    def known_map():
+        target = os.path.join(project, "scenes", "known.tscn")
+        m = write_map(project, "known.json", [0.0, 1.0, 2.0], [0.0, 2.0, 2.5])
+        code, out, err = c.cli("retime", ball, "--animation", "hop", "--timemap", m, "--out", target)
+        assert code == 0, err
+        code, out, err = c.cli("inspect", target, "--animation", "hop")
+        assert code == 0, err
+        anim = json.loads(out)["animations"][0]
+        assert anim["tracks"][0]["times"] == [0.0, 1.0, 2.0, 2.25, 2.5], anim["tracks"][0]["times"]
+        assert anim["length"] == 2.5, anim["length"]
+
+    def stable_json():
+        code, out, err = c.cli("inspect", ball)
+        assert code == 0, err
+        data = json.loads(out)
+        assert json.dumps(data, sort_keys=True, separators=(",", ":")) == out.strip(), "keys sorted, compact"
+        track = data["animations"][0]["tracks"][0]
+        assert set(track) == {"path", "type", "interpolation", "times", "transitions"}, track.keys()
+
+    def bad_inputs():
+        good = write_map(project, "good.json", [0.0, 2.0], [0.0, 3.0])
+        broken = os.path.join(project, "broken.json")
+        with open(broken, "w") as f:
+            f.write("{not json")
+        backwards = write_map(project, "backwards.json", [0.0, 2.0, 1.0], [0.0, 1.0, 2.0])
+        flat = write_map(project, "flat.json", [0.0, 2.0], [1.0, 1.0])
+        wrong = write_map(project, "wrong.json", [0.0, 2.0], [0.0, 2.0], format="other")
+        cases = [
+            ("missing file", ["inspect", os.path.join(project, "nope.tscn")], "no such file"),
+            ("no such player", ["inspect", ball, "--player", "Nobody"], "no AnimationPlayer"),
+            ("no such animation", ["retime", ball, "--animation", "fly", "--timemap", good], "no animation"),
+            ("no such node", ["path", ball, "--animation", "hop", "--feature", "Ghost"], "no node"),
+            ("no such bone", ["path", ball, "--animation", "hop", "--feature", "Coin:arm"], "no bone"),
+            ("malformed map", ["retime", ball, "--animation", "hop", "--timemap", broken], "not valid JSON"),
+            ("decreasing map", ["retime", ball, "--animation", "hop", "--timemap", backwards], "decrease"),
+            ("flat map", ["retime", ball, "--animation", "hop", "--timemap", flat], "strictly increase"),
+            ("foreign map", ["retime", ball, "--animation", "hop", "--timemap", wrong], "format"),
+            ("missing map", ["retime", ball, "--animation", "hop", "--timemap", broken + "x"], "does not exist"),
+            ("no command", ["inspect"], "needs a FILE"),
+        ]
+        before = tree_hashes(project)
+        problems = []
+        for label, args, expected in cases:
+            code, out, err = c.cli(*args)
+            if code == 0:
+                problems.append("%s: exit 0" % label)
+            if len(err) != 1 or expected not in err[0]:
+                problems.append("%s: stderr %r (wanted one line with %r)" % (label, err, expected))
+        after = tree_hashes(project)
+        if before != after:
+            changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+            problems.append("files changed: %s" % changed)
+        assert not problems, "\n".join(problems)
+
+    def every_asset_inspects():
+        files = assets(project)
+        assert files, "no assets found under %s" % SHARED
+        problems = []
+        counts = {}
+        for rel in files:
+            code, out, err = c.cli("inspect", "res://" + rel)
+            if code != 0:
+                problems.append("%s: %s" % (rel, err))
+                continue
+            animations = json.loads(out)["animations"]
+            counts[os.path.basename(rel)] = len(animations)
+            if not animations:
+                problems.append("%s: no animations listed" % rel)
+        assert not problems, "\n".join(problems)
+        print("    inspected %s" % counts)
+
+    def every_asset_retimes():
+        problems = []
+        for rel in assets(project):
+            code, out, err = c.cli("inspect", "res://" + rel)
+            if code != 0:
+                problems.append("%s: %s" % (rel, err))
+                continue
+            for anim in json.loads(out)["animations"]:
+                if anim["name"].endswith("RESET"):
+                    continue
+                length = anim["length"]
+                m = write_map(project, "half.json", [0.0, length], [0.0, length * 0.5])
+                imported = not rel.endswith(".tscn")
+                safe = anim["name"].replace("/", "_")
+                out_file = os.path.join(project, "out_%s_%s.tres" % (os.path.basename(rel), safe))
+                before = tree_hashes(os.path.join(project, "data"))
+                args = ["retime", "res://" + rel, "--animation", anim["name"], "--timemap", m]
+                if imported:
+                    code, _, err = c.cli(*args)
+                    if code == 0 or not any("read-only" in line for line in err):
+                        problems.append("%s %s: an import must be refused without --out" % (rel, anim["name"]))
+                    args += ["--out", out_file]
+                else:
+                    args += ["--out", os.path.join(project, "out_%s_%s.tscn" % (os.path.basename(rel), safe))]
+                code, _, err = c.cli(*args)
+                if code != 0:
+                    problems.append("%s %s: %s" % (rel, anim["name"], err))
+                    continue
+                if imported and tree_hashes(os.path.join(project, "data")) != before:
+                    problems.append("%s: the import changed" % rel)
+                if imported:
+                    code, out2, err = c.cli("inspect", out_file)
+                    got = json.loads(out2)["animations"][0] if code == 0 else None
+                    if got is None or abs(got["length"] - length * 0.5) > 1e-5:
+                        problems.append("%s %s: retimed copy wrong: %s" % (rel, anim["name"], err or got["length"]))
+                    else:
+                        for old, new in zip(anim["tracks"], got["tracks"]):
+                            if len(old["times"]) != len(new["times"]):
+                                problems.append("%s %s: key count changed" % (rel, anim["name"]))
+                            for a, b in zip(old["times"], new["times"]):
+                                if abs(a * 0.5 - b) > 1e-5:
+                                    problems.append("%s %s: %s -> %s" % (rel, anim["name"], a, b))
+                                    break
+        assert not problems, "\n".join(problems[:20])
+
+    def path_with_png():
+        png = os.path.join(project, "chart.png")
+        code, out, err = c.cli("path", ball, "--animation", "hop", "--feature", "Coin", "--png", png)
+        assert code == 0, err
+        data = json.loads(out)
+        assert len(data["times"]) == len(data["points"]) == 481, len(data["times"])
+        assert data["points"][0] == [100.0, 400.0, 0.0], data["points"][0]
+        with open(png, "rb") as f:
+            assert f.read(8) == b"\x89PNG\r\n\x1a\n", "a PNG was written"
+
+    def bone_path():
+        fox = "res://data/gltf/Fox/Fox.glb"
+        if not os.path.exists(os.path.join(project, "data", "gltf", "Fox", "Fox.glb")):
+            raise AssertionError("Fox.glb is missing from the shared data")
+        code, out, err = c.cli("inspect", fox)
+        assert code == 0, err
+        names = [a["name"] for a in json.loads(out)["animations"]]
+        bone_tracks = [t["path"] for t in json.loads(out)["animations"][0]["tracks"]]
+        skeleton, bone = bone_tracks[0].split(":")
+        code, out, err = c.cli("path", fox, "--animation", names[0], "--feature", skeleton + ":" + bone)
+        assert code == 0, err
+        pts = json.loads(out)["points"]
+        assert len(pts) > 10 and len({tuple(p) for p in pts}) > 1, "the bone moves"
+
+    for name, fn in [
+        ("identity_round_trip", identity_round_trip),
+        ("known_map", known_map),
+        ("stable_json", stable_json),
+        ("bad_inputs_change_nothing", bad_inputs),
+        ("every_asset_inspects", every_asset_inspects),
+        ("every_asset_retimes", every_asset_retimes),
+        ("path_with_png", path_with_png),
+        ("bone_path", bone_path),
+    ]:
+        c.case(name, fn)
+    shutil.rmtree(project, ignore_errors=True)
+    print("%d passed, %d failed" % (c.passed, c.failed))
+    return 1 if c.failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
