@@ -18,6 +18,8 @@ REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 DEV = os.path.join(REPO, "tools", "dev")
 SHARED = os.path.join(os.path.dirname(REPO), "shared", "data")
 GODOT = os.environ["GODOT"]
+sys.path.insert(0, os.path.join(REPO, "tools"))
+import asset_project  # noqa: E402  (a sibling tool, found through the path above)
 
 
 def run(*args):
@@ -39,21 +41,8 @@ def tree_hashes(root):
 
 def make_project():
     root = tempfile.mkdtemp(prefix="dragimation-cli-")
-    with open(os.path.join(root, "project.godot"), "w") as f:
-        f.write('config_version=5\n\n[application]\n\nconfig/name="CLI test"\n')
-    shutil.copytree(os.path.join(REPO, "addons", "dragimation"), os.path.join(root, "addons", "dragimation"),
-                    ignore=shutil.ignore_patterns("*.import", "*.uid"))
-    shutil.copytree(os.path.join(REPO, "tests", "editor", "scenes"), os.path.join(root, "scenes"))
-    if os.path.isdir(SHARED):
-        shutil.copytree(SHARED, os.path.join(root, "data"), ignore=shutil.ignore_patterns("*.md", "*.txt"))
-        for folder, _, files in os.walk(os.path.join(root, "data")):
-            for name in files:
-                os.chmod(os.path.join(folder, name), 0o644)
-            os.chmod(folder, 0o755)
-    os.makedirs(os.path.join(root, ".godot"), exist_ok=True)
-    with open(os.path.join(root, ".godot", "extension_list.cfg"), "w") as f:
-        f.write("res://addons/dragimation/dragimation.gdextension\n")
-    subprocess.run([GODOT, "--headless", "--path", root, "--import"], capture_output=True, timeout=300)
+    asset_project.make(root, ["tests/editor/scenes"])
+    shutil.copytree(os.path.join(root, "tests", "editor", "scenes"), os.path.join(root, "scenes"))
     return root
 
 
@@ -235,7 +224,8 @@ def main():
         code, out, err = c.cli("path", ball, "--animation", "hop", "--feature", "Coin", "--png", png)
         assert code == 0, err
         data = json.loads(out)
-        assert len(data["times"]) == len(data["points"]) == 481, len(data["times"])
+        expected = int(2.0 * data["samples_per_second"]) + 1
+        assert len(data["times"]) == len(data["points"]) == expected, len(data["times"])
         assert data["points"][0] == [100.0, 400.0, 0.0], data["points"][0]
         with open(png, "rb") as f:
             assert f.read(8) == b"\x89PNG\r\n\x1a\n", "a PNG was written"

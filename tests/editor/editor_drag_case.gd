@@ -57,7 +57,8 @@ func check_selecting_finds_player_and_animation() -> void:
 	assert_eq(_tool.player, _scene.get_node("Player"))
 	assert_eq(_tool.animation_name, StringName(_tool.get_animation().resource_name))
 	assert_eq(_tool.message, "")
-	assert_eq(_tool.path().points.size(), 481, "sampled at 240 per second")
+	var expected: int = int(2.0 * DragimationPathSampler.DEFAULT_RATE) + 1
+	assert_eq(_tool.path().points.size(), expected, "sampled at the default rate")
 
 
 func check_drag_retimes_as_performed_and_undo_redo() -> void:

@@ -52,6 +52,14 @@ func expect_engine_errors(count: int) -> void:
 		logger.call(&"expect_errors", count)
 
 
+## Stops (on) or restarts (off) counting engine errors against the test:
+## for loading files that are known to log errors of their own.
+func ignore_engine_errors(on: bool) -> void:
+	var logger: Object = Engine.get_meta(&"dragimation_test_logger", null)
+	if logger != null:
+		logger.call(&"ignore_errors", on)
+
+
 ## Passes when got == expected.
 func assert_eq(got: Variant, expected: Variant, text: String = "") -> void:
 	_record(_same(got, expected), "expected %s, got %s" % [_show(expected), _show(got)], text)

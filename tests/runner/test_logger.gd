@@ -9,6 +9,7 @@ var error_count: int = 0
 var _capturing: bool = false
 var _captured: PackedStringArray = PackedStringArray()
 var _expected: int = 0
+var _ignoring: bool = false
 var _mutex: Mutex = Mutex.new()
 
 
@@ -28,6 +29,13 @@ func stop_capture() -> PackedStringArray:
 	var out: PackedStringArray = _captured
 	_mutex.unlock()
 	return out
+
+
+## While on, errors are not counted (loading files known to log some).
+func ignore_errors(on: bool) -> void:
+	_mutex.lock()
+	_ignoring = on
+	_mutex.unlock()
 
 
 ## Lets the next count errors pass without failing the test.
@@ -50,7 +58,9 @@ func _log_error(
 	if error_type == ERROR_TYPE_WARNING:
 		return
 	_mutex.lock()
-	if _expected > 0:
+	if _ignoring:
+		pass
+	elif _expected > 0:
 		_expected -= 1
 	else:
 		error_count += 1

@@ -36,10 +36,11 @@ func test_sampler_follows_the_animation_and_restores() -> void:
 	assert_eq(_player.get_parent().get_child_count(true), 2, "the temporary player is gone")
 	var times: PackedFloat64Array = sampled.times
 	var points: PackedVector3Array = sampled.points
-	assert_eq(times.size(), 481, "240 samples a second over 2 s, both ends")
+	var rate: float = DragimationPathSampler.DEFAULT_RATE
+	assert_eq(times.size(), int(2.0 * rate) + 1, "the default rate over 2 s, both ends")
 	assert_almost_eq(points[0], Vector3(100, 400, 0), 1e-3)
-	assert_almost_eq(points[120], Vector3(250, 150, 0), 1e-3, "at 0.5 s the first apex")
-	assert_almost_eq(points[480], Vector3(600, 400, 0), 1e-3)
+	assert_almost_eq(points[int(0.5 * rate)], Vector3(250, 150, 0), 1e-3, "at 0.5 s the first apex")
+	assert_almost_eq(points[times.size() - 1], Vector3(600, 400, 0), 1e-3)
 
 
 func test_perfect_performer_reaches_the_target_timing() -> void:

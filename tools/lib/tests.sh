@@ -119,6 +119,23 @@ tests_cli() {
 	tests_closing_line cli "$log" "$rc"
 }
 
+# The real assets of ../shared/data, imported in a throwaway project.
+tests_assets() {
+	local godot="$1" log="$TESTS_LOG_DIR/assets.log" project rc=0
+	project=$(mktemp -d)
+	if ! GODOT="$godot" python3 tools/asset_project.py "$project" --with tests/runner \
+		--with tests/timing/fixtures.gd --with tests/assets >"$log" 2>&1; then
+		echo "FAIL assets: the asset project could not be made (log: $log)"
+		tests_count 0 1
+		rm -rf "$project"
+		return
+	fi
+	"$godot" --headless --path "$project" -s res://tests/runner/run_tests.gd -- res://tests/assets >>"$log" 2>&1 || rc=$?
+	grep -E '^(PASS|FAIL|    [^ \[])' "$log" | sed -E 's/^PASS /PASS assets::/; s/^FAIL /FAIL assets::/' || true
+	tests_closing_line assets "$log" "$rc"
+	rm -rf "$project"
+}
+
 # Windowed editor checks under Xvfb: only where Xvfb is installed.
 tests_windowed() {
 	if ! command -v Xvfb >/dev/null 2>&1; then

@@ -156,6 +156,7 @@ func _path_entry(args: Dictionary, source: Dictionary, entry: Dictionary) -> Str
 		"times": Array(sampled.times),
 		"points": points,
 		"frame_step": step,
+		"samples_per_second": DragimationPathSampler.DEFAULT_RATE,
 	}
 	if args.has("--png"):
 		var chart: String = PathChart.write(args["--png"], sampled.times, sampled.points, step)

@@ -9,7 +9,7 @@ extends RefCounted
 ## player beside it, sharing its root node and the animation, is seeked).
 
 ## Samples per second of animation when none is given.
-const DEFAULT_RATE: float = 240.0
+const DEFAULT_RATE: float = 480.0
 
 
 ## Samples feature (bone >= 0: that bone of the Skeleton3D feature) over the

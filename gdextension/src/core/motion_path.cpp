@@ -43,14 +43,35 @@ Status MotionPath::build(const std::vector<double> &times, const std::vector<Vec
 	}
 	const std::size_t intervals = std::max<std::size_t>(1, static_cast<std::size_t>(count_d));
 	const double step = total / static_cast<double>(intervals);
-	arcs_.assign(intervals + 1, 0.0);
-	times_.assign(intervals + 1, 0.0);
-	points_.assign(intervals + 1, Vec3{});
+	arcs_.clear();
+	times_.clear();
+	points_.clear();
 	smoothed_.clear();
+	arcs_.reserve(intervals + 1);
+	times_.reserve(intervals + 1);
+	points_.reserve(intervals + 1);
 
 	std::size_t seg = 0;
+	std::size_t next_input = 1;
+	double previous_s = 0.0;
 	for (std::size_t j = 0; j <= intervals; ++j) {
 		const double s = (j == intervals) ? total : step * static_cast<double>(j);
+		// Where the feature moves slowly, several input samples fall inside one
+		// spacing; keep them, or the timing inside that spacing (a slow-down, a
+		// near stop) would be flattened to a straight line.
+		std::size_t first = next_input;
+		while (next_input + 1 < cumulative.size() && cumulative[next_input] < s) {
+			++next_input;
+		}
+		if (j > 0 && next_input - first >= 2) {
+			for (std::size_t k = first; k < next_input; ++k) {
+				if (cumulative[k] > previous_s) {
+					arcs_.push_back(cumulative[k]);
+					times_.push_back(times[k]);
+					points_.push_back(points[k]);
+				}
+			}
+		}
 		// The first input segment that reaches s, so a standing pose (a run of
 		// zero-length segments) takes the time the feature arrived there.
 		while (seg + 2 < cumulative.size() && cumulative[seg + 1] < s) {
@@ -59,9 +80,10 @@ Status MotionPath::build(const std::vector<double> &times, const std::vector<Vec
 		const double a = cumulative[seg];
 		const double b = cumulative[seg + 1];
 		const double u = (b > a) ? std::clamp((s - a) / (b - a), 0.0, 1.0) : 0.0;
-		arcs_[j] = s;
-		times_[j] = times[seg] + (times[seg + 1] - times[seg]) * u;
-		points_[j] = lerp(points[seg], points[seg + 1], u);
+		arcs_.push_back(s);
+		times_.push_back(times[seg] + (times[seg + 1] - times[seg]) * u);
+		points_.push_back(lerp(points[seg], points[seg + 1], u));
+		previous_s = s;
 	}
 	// Interpolation rounding must not break the non-decreasing time order.
 	for (std::size_t j = 1; j < times_.size(); ++j) {
@@ -74,37 +96,44 @@ Status MotionPath::build(const std::vector<double> &times, const std::vector<Vec
 }
 
 void MotionPath::smooth(double sigma) {
-	const double step = length() / static_cast<double>(size() - 1);
-	const double sigma_samples = sigma / step;
-	// Past the path's own sample count a wider kernel changes nothing.
-	const double reach_d = std::min(std::ceil(3.0 * sigma_samples), static_cast<double>(size()));
-	const long radius = static_cast<long>(reach_d);
-	if (radius < 1) {
-		return;
-	}
-	std::vector<double> weights(static_cast<std::size_t>(radius) + 1);
-	for (long r = 0; r <= radius; ++r) {
-		const double x = static_cast<double>(r) / sigma_samples;
-		weights[static_cast<std::size_t>(r)] = std::exp(-0.5 * x * x);
-	}
-	const long n = static_cast<long>(size());
+	// Weights by arc distance, not by index: samples are regular in arc length
+	// except where slow stretches keep extra ones.
+	const std::size_t n = size();
+	const double reach = 3.0 * sigma;
 	smoothed_.assign(points_.size(), Vec3{});
-	for (long i = 0; i < n; ++i) {
+	std::size_t lo = 0;
+	std::size_t hi = 0;
+	for (std::size_t i = 0; i < n; ++i) {
 		// Ends keep their place so the drag still starts and stops on the feature.
-		if (i == 0 || i == n - 1) {
-			smoothed_[static_cast<std::size_t>(i)] = points_[static_cast<std::size_t>(i)];
+		if (i == 0 || i + 1 == n) {
+			smoothed_[i] = points_[i];
 			continue;
 		}
-		const long reach = std::min({radius, i, n - 1 - i});
+		// A symmetric window, shrunk near the ends so they do not pull the
+		// path inward.
+		const double room = std::min({reach, arcs_[i] - arcs_.front(), arcs_.back() - arcs_[i]});
+		while (arcs_[i] - arcs_[lo] > room) {
+			++lo;
+		}
+		if (hi < i) {
+			hi = i;
+		}
+		while (hi + 1 < n && arcs_[hi + 1] - arcs_[i] <= room) {
+			++hi;
+		}
+		while (hi > i && arcs_[hi] - arcs_[i] > room) {
+			--hi;
+		}
 		Vec3 sum{};
 		double wsum = 0.0;
-		for (long r = -reach; r <= reach; ++r) {
-			const double w = weights[static_cast<std::size_t>(r < 0 ? -r : r)];
-			sum = sum + points_[static_cast<std::size_t>(i + r)] * w;
+		for (std::size_t k = lo; k <= hi; ++k) {
+			const double x = (arcs_[k] - arcs_[i]) / sigma;
+			const double w = std::exp(-0.5 * x * x);
+			sum = sum + points_[k] * w;
 			wsum += w;
 		}
-		smoothed_[static_cast<std::size_t>(i)] = sum * (1.0 / wsum);
-		if (!is_finite(smoothed_[static_cast<std::size_t>(i)])) {
+		smoothed_[i] = sum * (1.0 / wsum);
+		if (!is_finite(smoothed_[i])) {
 			// Coordinates this large overflow when summed: project unsmoothed.
 			smoothed_.clear();
 			return;
