@@ -50,6 +50,7 @@ func before_each() -> void:
 
 func after_each() -> void:
 	_plugin._on_toggled(false)
+	_tool.use_wall_clock()
 
 
 func check_selecting_finds_player_and_animation() -> void:

@@ -54,6 +54,23 @@ func test_read_only_animation_is_explained_and_untouched() -> void:
 	var to_screen: Callable = func(p: Vector3) -> Vector2: return camera.unproject_position(p)
 	assert_false(tool.gui_input(press, to_screen), "no drag starts on a read-only animation")
 	assert_eq(Fixtures.dump(imported), before)
+	# The way out: save it to its own file, then it can be timed; one undo step.
+	assert_true(tool.needs_own_resource())
+	var folder: String = "res://build/test-own-resource"
+	DirAccess.make_dir_recursive_absolute(ProjectSettings.globalize_path(folder))
+	var saved: String = tool.make_own_resource(folder)
+	assert_true(saved.begins_with(folder), "saved to %s" % saved)
+	assert_true(FileAccess.file_exists(saved))
+	assert_false(tool.needs_own_resource(), "the player now uses the saved copy")
+	assert_eq(tool.get_animation().resource_path, saved)
+	assert_eq(Fixtures.dump(tool.get_animation()), before, "the copy has the same keys")
+	assert_eq(Fixtures.dump(imported), before, "the import is untouched")
+	assert_true(tool.gui_input(press, to_screen), "now a drag starts")
+	tool.cancel()
+	var manager: EditorUndoRedoManager = plugin.get_undo_redo()
+	manager.get_history_undo_redo(manager.get_object_history_id(player)).undo()
+	assert_eq(player.get_animation(&"hero/run"), imported, "undo puts the import back")
+	DirAccess.remove_absolute(ProjectSettings.globalize_path(saved))
 	player.remove_animation_library(&"hero")
 	tool.enabled = false
 

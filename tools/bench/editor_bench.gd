@@ -5,8 +5,7 @@ extends RefCounted
 ## overlay redraw) on a path of about 10k samples. Writes
 ## build/bench/editor_results.json and quits the editor.
 
-const SAMPLES_PER_SECOND: float = 240.0
-const DURATION: float = 10000.0 / SAMPLES_PER_SECOND
+const DURATION: float = 10000.0 / DragimationPathSampler.DEFAULT_RATE
 const EVENTS: int = 300
 
 

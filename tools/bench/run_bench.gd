@@ -63,6 +63,17 @@ func _initialize() -> void:
 				]
 			)
 		)
+	var asset_file: String = "res://build/bench/asset_results.json"
+	if FileAccess.file_exists(asset_file):
+		var assets: Dictionary = JSON.parse_string(FileAccess.get_file_as_string(asset_file))
+		results.merge(assets)
+		for row: Dictionary in assets.real_assets:
+			print(
+				(
+					"Fox %s: %d path samples in %.2f ms (240/s), %d keys retimed in %.2f ms"
+					% [row.clip, row.path_samples, row.path_sampling_ms, row["keys"], row.retime_ms]
+				)
+			)
 	DirAccess.make_dir_recursive_absolute(ProjectSettings.globalize_path("res://build/bench"))
 	var file: FileAccess = FileAccess.open("res://build/bench/results.json", FileAccess.WRITE)
 	file.store_string(JSON.stringify(results, "  ", true))

@@ -106,7 +106,17 @@ tests_gdscript() {
 tests_editor() {
 	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/editor.log" rc=0
 	DRAGIMATION_EDITOR_TESTS=res://tests/runner/editor_entry.gd timeout 300 \
-		"$godot" --headless --editor --path "$repo" >"$log" 2>&1 || rc=$?
+		"$godot" --headless --editor --path "$repo" >"$log" 2>&1 &
+	local editor=$!
+	# A plugin that does not load never starts the tests: stop waiting then.
+	while kill -0 "$editor" 2>/dev/null; do
+		if grep -q 'Failed to load script "res://addons/dragimation' "$log" 2>/dev/null; then
+			kill "$editor" 2>/dev/null || true
+			break
+		fi
+		sleep 1
+	done
+	wait "$editor" || rc=$?
 	grep -E '^(PASS|FAIL|    )' "$log" | sed -E 's/^PASS /PASS editor::/; s/^FAIL /FAIL editor::/' || true
 	tests_closing_line editor "$log" "$rc"
 }

@@ -15,6 +15,7 @@ var _animations: OptionButton
 var _feature: Label
 var _bones: OptionButton
 var _message: Label
+var _make_own: Button
 var _updating: bool = false
 
 
@@ -43,6 +44,14 @@ func _init(tool: RefCounted) -> void:
 	_message.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
 	_message.custom_minimum_size = Vector2(160, 0)
 	box.add_child(_message)
+	_make_own = Button.new()
+	_make_own.text = "Save to its own file and time that"
+	_make_own.tooltip_text = (
+		"Saves a copy of this imported animation as a .tres beside the scene and "
+		+ "uses it in the player's library in place of the import (undoable)."
+	)
+	_make_own.pressed.connect(_on_make_own_pressed)
+	box.add_child(_make_own)
 	var help: Label = Label.new()
 	help.text = HELP
 	help.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
@@ -77,6 +86,7 @@ func refresh() -> void:
 		_bones.add_item(b)
 		if feature is Skeleton3D and (feature as Skeleton3D).find_bone(b) == _tool.bone:
 			_bones.select(_bones.item_count - 1)
+	_make_own.visible = _tool.needs_own_resource()
 	_updating = false
 	_on_message(_tool.message, false)
 
@@ -115,6 +125,12 @@ func _on_bone_selected(index: int) -> void:
 	if not _updating and _tool.feature is Skeleton3D:
 		_tool.set_bone((_tool.feature as Skeleton3D).find_bone(_bones.get_item_text(index)))
 		_tool.target_changed.emit()
+
+
+func _on_make_own_pressed() -> void:
+	_tool.make_own_resource()
+	refresh()
+	_tool.target_changed.emit()
 
 
 func _on_message(text: String, is_error: bool) -> void:

@@ -50,6 +50,11 @@ var _drawables: Dictionary = {}
 var _review_time: float = 0.0
 
 
+## Goes back to the real clock (after a test replaced it).
+func use_wall_clock() -> void:
+	clock = func() -> float: return Time.get_ticks_usec() / 1e6
+
+
 ## Chooses what to time from the edited scene and the selected node.
 func select(scene_root: Node, node: Node) -> void:
 	cancel()
@@ -124,6 +129,60 @@ func get_animation() -> Animation:
 	if player == null or animation_name.is_empty() or not player.has_animation(animation_name):
 		return null
 	return player.get_animation(animation_name)
+
+
+## True when the animation lives in an imported file and must be saved to a
+## resource of its own before it can be timed.
+func needs_own_resource() -> bool:
+	var animation: Animation = get_animation()
+	return animation != null and not DragimationRetimer.imported_source(animation).is_empty()
+
+
+## The Godot way out of a read-only imported animation: save a copy to its own
+## .tres beside the edited scene and put it in place of the original in the
+## player's library (one undo step). folder: where to save (default: the
+## edited scene's folder). Returns the saved path, or "" with the message set.
+func make_own_resource(folder: String = "") -> String:
+	var animation: Animation = get_animation()
+	if animation == null or not needs_own_resource():
+		return ""
+	var parts: PackedStringArray = String(animation_name).split("/")
+	var library_name: StringName = StringName(parts[0]) if parts.size() > 1 else &""
+	var clip: StringName = StringName(parts[parts.size() - 1])
+	var old_library: AnimationLibrary = player.get_animation_library(library_name)
+	if folder.is_empty():
+		var scene: Node = EditorInterface.get_edited_scene_root()
+		folder = (
+			scene.scene_file_path.get_base_dir()
+			if scene != null and not scene.scene_file_path.is_empty()
+			else "res://"
+		)
+	var path: String = _free_path(folder, "%s.tres" % String(clip).validate_filename())
+	var copy: Animation = animation.duplicate(true)
+	copy.resource_name = clip
+	var err: Error = ResourceSaver.save(copy, path)
+	if err != OK:
+		_refuse_action("Could not save %s (%s)." % [path, error_string(err)])
+		return ""
+	copy.take_over_path(path)
+	var new_library: AnimationLibrary = AnimationLibrary.new()
+	for name: StringName in old_library.get_animation_list():
+		new_library.add_animation(name, copy if name == clip else old_library.get_animation(name))
+	if undo_redo != null:
+		undo_redo.create_action(
+			"Dragimation: save '%s' to %s" % [animation_name, path], UndoRedo.MERGE_DISABLE, player
+		)
+		undo_redo.add_do_method(player, &"remove_animation_library", library_name)
+		undo_redo.add_do_method(player, &"add_animation_library", library_name, new_library)
+		undo_redo.add_undo_method(player, &"remove_animation_library", library_name)
+		undo_redo.add_undo_method(player, &"add_animation_library", library_name, old_library)
+		undo_redo.commit_action(true)
+	else:
+		player.remove_animation_library(library_name)
+		player.add_animation_library(library_name, new_library)
+	set_animation(animation_name)
+	_say("Saved the animation to %s; it is yours to time now." % path, false)
+	return path
 
 
 ## True when a drag is in progress.
@@ -339,6 +398,15 @@ func _resample() -> void:
 	_points = sampled.points
 	_key_times = _collect_key_times(animation)
 	_update_message()
+
+
+func _free_path(folder: String, file: String) -> String:
+	var path: String = folder.path_join(file)
+	var n: int = 2
+	while FileAccess.file_exists(path):
+		path = folder.path_join("%s_%d.%s" % [file.get_basename(), n, file.get_extension()])
+		n += 1
+	return path
 
 
 func _collect_key_times(animation: Animation) -> PackedFloat64Array:

@@ -27,7 +27,21 @@ static func build(
 			_tick(ticks, screen, times, f * frame_step)
 	for t: float in key_times:
 		keys.append(point_at(screen, times, t))
-	return {"path": screen, "ticks": ticks, "keys": keys}
+	return {"path": _decimate(screen), "ticks": ticks, "keys": keys}
+
+
+# Samples closer than a pixel to the last one kept add nothing to the drawn
+# line but cost as much to draw.
+static func _decimate(screen: PackedVector2Array) -> PackedVector2Array:
+	var out: PackedVector2Array = PackedVector2Array()
+	if screen.is_empty():
+		return out
+	out.append(screen[0])
+	for i: int in range(1, screen.size() - 1):
+		if screen[i].distance_squared_to(out[out.size() - 1]) >= 1.0:
+			out.append(screen[i])
+	out.append(screen[screen.size() - 1])
+	return out
 
 
 ## Draws what build() made, with the current point at current.

@@ -104,8 +104,9 @@ static func check_editable(animation: Animation) -> String:
 		return (
 			(
 				"This animation belongs to the imported file %s and is read-only. "
-				+ "Save it to its own resource (AnimationPlayer > Animation > Manage Animations, "
-				+ "then Make Unique and Save, or the Import dock's 'Save to File'), then time that copy."
+				+ "Save it to its own resource (the Dragimation dock's 'Save to its own file', "
+				+ "AnimationPlayer > Animation > Manage Animations > Make Unique and Save, "
+				+ "or the Import dock's 'Save to File'), then time that copy."
 			)
 			% source
 		)
