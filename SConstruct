@@ -8,7 +8,7 @@ import os
 
 vars = Variables()
 vars.Add(EnumVariable("target", "build target", "template_debug", ("template_debug", "template_release")))
-vars.Add(EnumVariable("platform", "target platform", "linux", ("linux",)))
+vars.Add(EnumVariable("platform", "target platform", "linux", ("linux", "windows")))
 vars.Add(BoolVariable("werror", "treat warnings as errors", os.environ.get("CI", "") == "true"))
 env = Environment(variables=vars, ENV=os.environ)
 Help(vars.GenerateHelpText(env))
@@ -30,26 +30,55 @@ env.Append(CXXFLAGS=["-std=c++17"] + warnings)
 
 core_sources = Glob("gdextension/src/core/*.cpp", strings=True)
 
+
+# The class reference XML, embedded so the editor's help can show it.
+def embed_docs(target, source, env):
+    with open(str(target[0]), "w") as out:
+        out.write("// Generated from addons/dragimation/doc_classes by SConstruct.\n")
+        out.write("#pragma once\n#include <cstddef>\nnamespace dragimation {\n")
+        out.write("struct DocClass { const char *xml; std::size_t size; };\n")
+        out.write("inline constexpr DocClass kDocClasses[] = {\n")
+        for src in source:
+            data = open(str(src), "rb").read()
+            out.write('    {"%s", %d},\n' % ("".join("\\x%02x" % b for b in data), len(data)))
+        out.write("};\n}  // namespace dragimation\n")
+
+
+doc_header = env.Command(
+    gen_dir + "/doc_classes.gen.h", sorted(Glob("addons/dragimation/doc_classes/*.xml", strings=True)), embed_docs
+)
+
 # The extension: no exceptions and no RTTI across the C boundary.
 lib_env = env.Clone()
+if env["platform"] == "windows":
+    # Cross-compiled with Debian's MinGW-w64; the C++ runtime is linked in so
+    # the DLL needs nothing a Windows machine lacks.
+    lib_env.Replace(CXX="x86_64-w64-mingw32-g++", CC="x86_64-w64-mingw32-gcc", SHLINK="x86_64-w64-mingw32-g++")
+    lib_env.Replace(SHLIBSUFFIX=".dll")
 lib_env.Append(CPPPATH=[gen_dir])
-lib_env.Append(CXXFLAGS=["-fPIC", "-fno-exceptions", "-fno-rtti", "-fvisibility=hidden"])
+lib_env.Append(CXXFLAGS=["-fno-exceptions", "-fno-rtti", "-fvisibility=hidden"])
+if env["platform"] == "linux":
+    lib_env.Append(CXXFLAGS=["-fPIC"])
 if env["target"] == "template_release":
     lib_env.Append(CXXFLAGS=["-O2"], CPPDEFINES=["NDEBUG"])
 else:
     lib_env.Append(CXXFLAGS=["-O2", "-g"])
-lib_env.Append(LINKFLAGS=["-static-libstdc++", "-static-libgcc", "-Wl,--no-undefined"])
-lib_build = "build/obj/%s/" % env["target"]
+if env["platform"] == "windows":
+    lib_env.Append(LINKFLAGS=["-static", "-static-libstdc++", "-static-libgcc", "-Wl,--no-undefined"])
+else:
+    lib_env.Append(LINKFLAGS=["-static-libstdc++", "-static-libgcc", "-Wl,--no-undefined"])
+lib_build = "build/obj/%s.%s/" % (env["platform"], env["target"])
 lib_objs = []
 for src in core_sources + Glob("gdextension/src/binding/*.cpp", strings=True) + Glob("gdextension/src/classes/*.cpp", strings=True):
     obj = lib_env.SharedObject(lib_build + src.replace("/", "_").replace(".cpp", ""), src)
-    lib_env.Depends(obj, header)
+    lib_env.Depends(obj, [header, doc_header])
     lib_objs.append(obj)
 library = lib_env.SharedLibrary(
-    "addons/dragimation/bin/libdragimation.%s.%s.x86_64.so" % (env["platform"], env["target"]),
+    "addons/dragimation/bin/libdragimation.%s.%s.x86_64%s"
+    % (env["platform"], env["target"], ".dll" if env["platform"] == "windows" else ".so"),
     lib_objs,
     SHLIBPREFIX="",
-    SHLIBSUFFIX=".so",
+    SHLIBSUFFIX=".dll" if env["platform"] == "windows" else ".so",
 )
 Default(library)
 Alias("library", library)

@@ -129,6 +129,14 @@ tests_cli() {
 	tests_closing_line cli "$log" "$rc"
 }
 
+# The addon zip installed into a fresh project, and the Windows DLL.
+tests_package() {
+	local log="$TESTS_LOG_DIR/package.log" rc=0
+	GODOT="$1" python3 tests/package/test_package.py >"$log" 2>&1 || rc=$?
+	grep -E '^(PASS|FAIL|    )' "$log" || true
+	tests_closing_line package "$log" "$rc"
+}
+
 # The real assets of ../shared/data, imported in a throwaway project.
 tests_assets() {
 	local godot="$1" log="$TESTS_LOG_DIR/assets.log" project rc=0

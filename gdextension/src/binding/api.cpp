@@ -18,6 +18,8 @@ bool load_api(GDExtensionInterfaceGetProcAddress get_proc_address, GDExtensionCl
 	}
 	GDX_API_FUNCTIONS(GDX_LOAD)
 #undef GDX_LOAD
+	api.editor_help_load_xml = reinterpret_cast<void (*)(const char *, GDExtensionInt)>(
+	        reinterpret_cast<void *>(get_proc_address("editor_help_load_xml_from_utf8_chars_and_len")));
 	return ok;
 }
 

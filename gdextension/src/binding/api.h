@@ -49,6 +49,10 @@ struct Api {
 	GDX_API_FUNCTIONS(GDX_DECLARE)
 #undef GDX_DECLARE
 	GDExtensionClassLibraryPtr library = nullptr;
+	// Only in editor builds: looked up on its own, and may stay null.
+	// (Our own type: the header names this one GDExtensionsInterface..., a typo
+	// that may be fixed.)
+	void (*editor_help_load_xml)(const char *data, GDExtensionInt size) = nullptr;
 };
 
 extern Api api;

@@ -6,12 +6,22 @@
 #include "names.h"
 
 #include "../classes/register_classes.h"
+#include "doc_classes.gen.h"
 
 namespace {
 
 bool g_registered = false;
 
 void initialize(void *, GDExtensionInitializationLevel level) {
+	if (level == GDEXTENSION_INITIALIZATION_EDITOR) {
+		// The class reference, so F1 in the editor explains each class.
+		if (gdx::api.editor_help_load_xml != nullptr) {
+			for (const auto &doc : dragimation::kDocClasses) {
+				gdx::api.editor_help_load_xml(doc.xml, static_cast<GDExtensionInt>(doc.size));
+			}
+		}
+		return;
+	}
 	if (level != GDEXTENSION_INITIALIZATION_SCENE) {
 		return;
 	}

@@ -1,0 +1,121 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<class name="DragimationDragProjector" inherits="RefCounted" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="https://raw.githubusercontent.com/godotengine/godot/master/doc/class.xsd">
+	<brief_description>
+		Projects a dragged cursor onto a motion path (Dragimation, paper eq. 1).
+	</brief_description>
+	<description>
+		Holds a screen-space motion path and the active point of a drag. Each cursor position is projected forward only along the path with Dragicevic's arc-length continuity metric D = sqrt(dx^2 + dy^2 + (k * arc distance)^2), which keeps the drag on its branch where the path crosses or folds; the projector then slides to the Euclidean closest point on that branch, so a cursor exactly on the path is followed without lag for any k. The cost of an event does not grow with the path's length.
+	</description>
+	<tutorials>
+	</tutorials>
+	<methods>
+		<method name="begin">
+			<return type="bool" />
+			<param index="0" name="press" type="Vector2" />
+			<param index="1" name="radius" type="float" />
+			<param index="2" name="start_time" type="float" />
+			<description>
+				Starts a drag at source time [param start_time] when [param press] is within [param radius] pixels of the feature there. Returns false when no drag started.
+			</description>
+		</method>
+		<method name="end">
+			<return type="void" />
+			<description>
+				Ends the drag.
+			</description>
+		</method>
+		<method name="get_active_arc" qualifiers="const">
+			<return type="float" />
+			<description>
+				The arc length the drag has reached.
+			</description>
+		</method>
+		<method name="get_active_point" qualifiers="const">
+			<return type="Vector2" />
+			<description>
+				The point on the path the drag has reached.
+			</description>
+		</method>
+		<method name="get_active_time" qualifiers="const">
+			<return type="float" />
+			<description>
+				The source time the drag has reached.
+			</description>
+		</method>
+		<method name="get_error" qualifiers="const">
+			<return type="String" />
+			<description>
+				Why the last call failed, or an empty string.
+			</description>
+		</method>
+		<method name="get_k" qualifiers="const">
+			<return type="float" />
+			<description>
+				The weight of the arc-length term.
+			</description>
+		</method>
+		<method name="get_path_length" qualifiers="const">
+			<return type="float" />
+			<description>
+				The screen path's length in pixels.
+			</description>
+		</method>
+		<method name="get_points_2d" qualifiers="const">
+			<return type="PackedVector2Array" />
+			<description>
+				The screen path's points.
+			</description>
+		</method>
+		<method name="get_sample_count" qualifiers="const">
+			<return type="int" />
+			<description>
+				How many points the screen path has.
+			</description>
+		</method>
+		<method name="is_active" qualifiers="const">
+			<return type="bool" />
+			<description>
+				True while a drag is in progress.
+			</description>
+		</method>
+		<method name="move">
+			<return type="Dictionary" />
+			<param index="0" name="cursor" type="Vector2" />
+			<description>
+				Projects a cursor motion. Returns [code]moved[/code], [code]arc[/code], [code]time[/code] (source time) and [code]point[/code].
+			</description>
+		</method>
+		<method name="move_bruteforce">
+			<return type="Dictionary" />
+			<param index="0" name="cursor" type="Vector2" />
+			<description>
+				The same by a full forward scan of eq. 1 alone: the reference the benchmark compares against.
+			</description>
+		</method>
+		<method name="move_many">
+			<return type="PackedFloat64Array" />
+			<param index="0" name="cursors" type="PackedVector2Array" />
+			<param index="1" name="bruteforce" type="bool" />
+			<description>
+				Projects a whole drag and returns the source time after each event.
+			</description>
+		</method>
+		<method name="set_k">
+			<return type="void" />
+			<param index="0" name="k" type="float" />
+			<description>
+				Sets the weight of the arc-length term (the paper's k, 0.5 by default).
+			</description>
+		</method>
+		<method name="set_path_2d">
+			<return type="int" />
+			<param index="0" name="times" type="PackedFloat64Array" />
+			<param index="1" name="points" type="PackedVector2Array" />
+			<param index="2" name="spacing" type="float" />
+			<param index="3" name="sigma" type="float" />
+			<description>
+				Sets the path from the feature's screen positions and their source times. Returns [constant OK] or an error code with [method get_error] saying why.
+			</description>
+		</method>
+	</methods>
+</class>
