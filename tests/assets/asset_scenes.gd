@@ -37,8 +37,6 @@ static func instantiate(file: String) -> Node:
 ## Every AnimationPlayer under root.
 static func players(root: Node) -> Array[AnimationPlayer]:
 	var out: Array[AnimationPlayer] = []
-	if root is AnimationPlayer:
-		out.append(root)
-	for child: Node in root.get_children():
-		out.append_array(players(child))
+	for node: Node in root.find_children("*", "AnimationPlayer", true, false):
+		out.append(node)
 	return out

@@ -12,7 +12,6 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import traceback
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DEV = os.path.join(REPO, "tools", "dev")
@@ -20,6 +19,7 @@ SHARED = os.path.join(os.path.dirname(REPO), "shared", "data")
 GODOT = os.environ["GODOT"]
 sys.path.insert(0, os.path.join(REPO, "tools"))
 import asset_project  # noqa: E402  (a sibling tool, found through the path above)
+import test_checks  # noqa: E402
 
 
 def run(*args):
@@ -55,22 +55,12 @@ def write_map(root, name, source, playback, **extra):
     return path
 
 
-class Checks:
-    def __init__(self, project):
-        self.project = project
-        self.passed = 0
-        self.failed = 0
+class Checks(test_checks.Checks):
+    """Cases that run the command line in one throwaway project."""
 
-    def case(self, name, fn):
-        try:
-            fn()
-            self.passed += 1
-            print("PASS cli::%s" % name)
-        except Exception as e:  # a failing check is reported, the rest still run
-            self.failed += 1
-            print("FAIL cli::%s" % name)
-            for line in (str(e) or traceback.format_exc()).splitlines()[:12]:
-                print("    " + line)
+    def __init__(self, project):
+        super().__init__("cli")
+        self.project = project
 
     def cli(self, *args):
         return run(*args, "--project", self.project)
@@ -256,8 +246,7 @@ def main():
     ]:
         c.case(name, fn)
     shutil.rmtree(project, ignore_errors=True)
-    print("%d passed, %d failed" % (c.passed, c.failed))
-    return 1 if c.failed else 0
+    return c.close()
 
 
 if __name__ == "__main__":

@@ -2,9 +2,11 @@
 extends "res://tests/runner/test_case.gd"
 ## Shared cases for the Dragimation tool in the real (headless) editor:
 ## synthesized mouse events through the plugin's input hook on a test scene.
-## Subclasses say which scene, feature and hook (3D or 2D).
+## Subclasses say which scene, feature and hook (3D or 2D); the runner runs
+## these test_ methods once for each subclass.
 
 const Fixtures := preload("res://tests/timing/fixtures.gd")
+const TargetTiming := preload("res://tests/timing/target_timing.gd")
 const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const EVENT_RATE: float = 1000.0
@@ -53,7 +55,7 @@ func after_each() -> void:
 	_tool.use_wall_clock()
 
 
-func check_selecting_finds_player_and_animation() -> void:
+func test_selecting_finds_player_and_animation() -> void:
 	assert_eq(_tool.feature, _scene.get_node(_feature_name()))
 	assert_eq(_tool.player, _scene.get_node("Player"))
 	assert_eq(_tool.animation_name, StringName(_tool.get_animation().resource_name))
@@ -62,7 +64,7 @@ func check_selecting_finds_player_and_animation() -> void:
 	assert_eq(_tool.path().points.size(), expected, "sampled at the default rate")
 
 
-func check_drag_retimes_as_performed_and_undo_redo() -> void:
+func test_drag_retimes_as_performed_and_undo_redo() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
 	_perform_target()
@@ -86,13 +88,13 @@ func check_drag_retimes_as_performed_and_undo_redo() -> void:
 	history.undo()
 
 
-func check_escape_cancels_and_restores() -> void:
+func test_escape_cancels_and_restores() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
 	var ball: Node = _scene.get_node(_feature_name())
 	var start: Variant = ball.position
 	assert_true(_press(_screen(DragimationPathSampler.feature_position(ball))))
-	_motion(_screen(_world_at(0.7)))
+	_motion(_screen(TargetTiming.world_at(_tool.path(), 0.7)))
 	assert_ne(ball.position, start, "the scene follows the drag live")
 	var escape: InputEventKey = InputEventKey.new()
 	escape.keycode = KEY_ESCAPE
@@ -100,11 +102,11 @@ func check_escape_cancels_and_restores() -> void:
 	assert_true(_send(escape))
 	assert_false(_tool.is_dragging())
 	assert_almost_eq(ball.position, start, 1e-4, "back where it was")
-	_release(_screen(_world_at(0.7)))
+	_release(_screen(TargetTiming.world_at(_tool.path(), 0.7)))
 	assert_eq(Fixtures.dump(animation), before, "nothing retimed")
 
 
-func check_press_away_from_feature_goes_to_editor() -> void:
+func test_press_away_from_feature_goes_to_editor() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
 	var far: Vector2 = (
@@ -117,7 +119,7 @@ func check_press_away_from_feature_goes_to_editor() -> void:
 	assert_eq(Fixtures.dump(animation), before)
 
 
-func check_disabled_tool_passes_everything() -> void:
+func test_disabled_tool_passes_everything() -> void:
 	_plugin._on_toggled(false)
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
@@ -138,8 +140,14 @@ func _perform_target() -> void:
 	for e: int in range(1, events + 1):
 		var p: float = e / EVENT_RATE
 		_now = 100.0 + p
-		_motion(_screen(_world_at(_source_at(p))))
-	_release(_screen(_world_at(2.0)))
+		_motion(
+			_screen(
+				TargetTiming.world_at(
+					_tool.path(), TargetTiming.source_at(p, TARGET_KEYS, SOURCE_KEYS)
+				)
+			)
+		)
+	_release(_screen(TargetTiming.world_at(_tool.path(), 2.0)))
 
 
 func _select(node_name: String) -> void:
@@ -153,24 +161,6 @@ func _select(node_name: String) -> void:
 func _history() -> UndoRedo:
 	var manager: EditorUndoRedoManager = _plugin.get_undo_redo()
 	return manager.get_history_undo_redo(manager.get_object_history_id(_tool.player))
-
-
-# Where the ball is at source time t (the sampled path, linear between samples).
-func _world_at(t: float) -> Vector3:
-	var data: Dictionary = _tool.path()
-	var times: PackedFloat64Array = data.times
-	var points: PackedVector3Array = data.points
-	var i: int = clampi(times.bsearch(t), 1, times.size() - 1)
-	var u: float = clampf((t - times[i - 1]) / (times[i] - times[i - 1]), 0.0, 1.0)
-	return points[i - 1].lerp(points[i], u)
-
-
-func _source_at(p: float) -> float:
-	for i: int in range(1, TARGET_KEYS.size()):
-		if p <= TARGET_KEYS[i]:
-			var u: float = (p - TARGET_KEYS[i - 1]) / (TARGET_KEYS[i] - TARGET_KEYS[i - 1])
-			return lerpf(SOURCE_KEYS[i - 1], SOURCE_KEYS[i], u)
-	return SOURCE_KEYS[-1]
 
 
 func _press(at: Vector2) -> bool:

@@ -10,26 +10,6 @@ func before_each() -> void:
 	await super()
 
 
-func test_selecting_finds_player_and_animation() -> void:
-	check_selecting_finds_player_and_animation()
-
-
-func test_drag_retimes_as_performed_and_undo_redo() -> void:
-	await check_drag_retimes_as_performed_and_undo_redo()
-
-
-func test_escape_cancels_and_restores() -> void:
-	check_escape_cancels_and_restores()
-
-
-func test_press_away_from_feature_goes_to_editor() -> void:
-	check_press_away_from_feature_goes_to_editor()
-
-
-func test_disabled_tool_passes_everything() -> void:
-	check_disabled_tool_passes_everything()
-
-
 func test_static_feature_and_unanimated_node_explain() -> void:
 	await _select("Post")
 	assert_eq(_tool.player, _scene.get_node("Player"))

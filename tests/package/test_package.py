@@ -13,6 +13,8 @@ import zipfile
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 GODOT = os.environ["GODOT"]
+sys.path.insert(0, os.path.join(REPO, "tools"))
+import test_checks  # noqa: E402  (a sibling tool, found through the path above)
 ERROR_LINE = re.compile(r"^(ERROR|SCRIPT ERROR|USER ERROR|WARNING: .*GDExtension)|handle_crash|Program crashed", re.M)
 
 RETIME_SCRIPT = """extends SceneTree
@@ -38,23 +40,6 @@ func _initialize() -> void:
 """
 
 
-class Checks:
-    def __init__(self):
-        self.passed = 0
-        self.failed = 0
-
-    def case(self, name, fn):
-        try:
-            fn()
-            self.passed += 1
-            print("PASS package::%s" % name)
-        except AssertionError as e:
-            self.failed += 1
-            print("FAIL package::%s" % name)
-            for line in str(e).splitlines()[:15]:
-                print("    " + line)
-
-
 def godot(project, *args):
     p = subprocess.run([GODOT, "--headless", "--path", project, *args], capture_output=True, text=True,
                        timeout=300)
@@ -62,7 +47,7 @@ def godot(project, *args):
 
 
 def main():
-    c = Checks()
+    c = test_checks.Checks("package")
     built = subprocess.run([os.path.join(REPO, "tools", "dev"), "package"], capture_output=True, text=True)
     zip_path = os.path.join(REPO, built.stdout.strip().splitlines()[-1]) if built.returncode == 0 else ""
     project = tempfile.mkdtemp(prefix="dragimation-install-")
@@ -123,13 +108,11 @@ def main():
         ("retimes_through_the_installed_copy", retimes_through_the_installed_copy),
     ]:
         if name != "builds" and not zip_path:
-            c.failed += 1
-            print("FAIL package::%s (no package was built)" % name)
+            c.skip_as_failed(name, "no package was built")
             continue
         c.case(name, fn)
     shutil.rmtree(project, ignore_errors=True)
-    print("%d passed, %d failed" % (c.passed, c.failed))
-    return 1 if c.failed else 0
+    return c.close()
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@ extends "res://tests/runner/test_case.gd"
 ## the performance records a time map, and the retime reaches the target.
 
 const Fixtures := preload("res://tests/timing/fixtures.gd")
+const TargetTiming := preload("res://tests/timing/target_timing.gd")
 ## Source key times of the fixture, and the timing the performer acts.
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
@@ -150,7 +151,7 @@ func _perform(speed: float, hold: float, k: float) -> Array[float]:
 	for e: int in range(1, events + 1):
 		var p: float = minf(total, e / EVENT_RATE)
 		var acted: float = p if p < hold_at else maxf(hold_at, p - hold)
-		_player.seek(_source_at(acted), true)
+		_player.seek(TargetTiming.source_at(acted, TARGET_KEYS, SOURCE_KEYS), true)
 		drag.motion(_ball.position, start + p / speed)
 	var map: DragimationTimeMap = drag.finish(0.0, animation.length)
 	assert_not_null(map, drag.error)
@@ -162,12 +163,3 @@ func _perform(speed: float, hold: float, k: float) -> Array[float]:
 		var expected: float = TARGET_KEYS[i] + (hold if i >= 2 else 0.0)
 		out.append(animation.track_get_key_time(track, i) - expected)
 	return out
-
-
-# The source time the target timing shows at playback time p.
-func _source_at(p: float) -> float:
-	for i: int in range(1, TARGET_KEYS.size()):
-		if p <= TARGET_KEYS[i]:
-			var u: float = (p - TARGET_KEYS[i - 1]) / (TARGET_KEYS[i] - TARGET_KEYS[i - 1])
-			return lerpf(SOURCE_KEYS[i - 1], SOURCE_KEYS[i], u)
-	return SOURCE_KEYS[-1]

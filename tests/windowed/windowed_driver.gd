@@ -5,6 +5,7 @@ extends RefCounted
 ## where on screen the path lies. Then waits for the drag to retime the
 ## animation and writes the outcome. Files go to DRAGIMATION_WINDOWED_DIR.
 
+const TargetTiming := preload("res://tests/timing/target_timing.gd")
 const SCENE_3D: String = "res://tests/editor/scenes/ball_3d.tscn"
 const SCENE_2D: String = "res://tests/editor/scenes/ball_2d.tscn"
 ## Source time the performer should show at each tenth of a second of a 2.2 s drag.
@@ -58,7 +59,9 @@ func run(plugin: EditorPlugin) -> void:
 	var plan: Array = []
 	for i: int in 221:
 		var p: float = i / 100.0
-		var world: Vector3 = _world_at(tool.path(), _source_at(p))
+		var world: Vector3 = TargetTiming.world_at(
+			tool.path(), TargetTiming.source_at(p, TARGET_KEYS, SOURCE_KEYS)
+		)
 		var s: Vector2 = origin + to_screen.call(world)
 		plan.append([roundi(s.x), roundi(s.y)])
 	var camera: Camera3D = EditorInterface.get_editor_viewport_3d(0).get_camera_3d()
@@ -111,22 +114,6 @@ func _times(animation: Animation) -> PackedFloat64Array:
 	for k: int in animation.track_get_key_count(0):
 		out.append(animation.track_get_key_time(0, k))
 	return out
-
-
-func _world_at(data: Dictionary, t: float) -> Vector3:
-	var times: PackedFloat64Array = data.times
-	var points: PackedVector3Array = data.points
-	var i: int = clampi(times.bsearch(t), 1, times.size() - 1)
-	var u: float = clampf((t - times[i - 1]) / (times[i] - times[i - 1]), 0.0, 1.0)
-	return points[i - 1].lerp(points[i], u)
-
-
-func _source_at(p: float) -> float:
-	for i: int in range(1, TARGET_KEYS.size()):
-		if p <= TARGET_KEYS[i]:
-			var u: float = (p - TARGET_KEYS[i - 1]) / (TARGET_KEYS[i] - TARGET_KEYS[i - 1])
-			return lerpf(SOURCE_KEYS[i - 1], SOURCE_KEYS[i], u)
-	return SOURCE_KEYS[-1]
 
 
 func _write(path: String, data: Dictionary) -> void:

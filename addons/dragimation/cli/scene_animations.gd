@@ -31,7 +31,9 @@ static func open(file: String, player_path: String = "", in_tree: bool = false) 
 			(Engine.get_main_loop() as SceneTree).root.add_child(root)
 		var players: Array[Node] = []
 		if player_path.is_empty():
-			players = _mixers(root)
+			players = root.find_children("*", "AnimationMixer", true, false)
+			if root is AnimationMixer:
+				players.push_front(root)
 		else:
 			var player: Node = root.get_node_or_null(NodePath(player_path))
 			if not player is AnimationMixer:
@@ -84,15 +86,6 @@ static func localize(file: String) -> String:
 	if file.is_absolute_path():
 		return ProjectSettings.localize_path(file)
 	return "res://" + file
-
-
-static func _mixers(node: Node) -> Array[Node]:
-	var out: Array[Node] = []
-	if node is AnimationMixer:
-		out.append(node)
-	for child: Node in node.get_children():
-		out.append_array(_mixers(child))
-	return out
 
 
 static func _add_mixer(out: Dictionary, root: Node, mixer: Node) -> void:

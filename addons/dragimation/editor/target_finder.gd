@@ -11,7 +11,10 @@ static func players_for(scene_root: Node, feature: Node) -> Array[AnimationPlaye
 	var through_parent: Array[AnimationPlayer] = []
 	if scene_root == null or feature == null:
 		return direct
-	for node: Node in _all_players(scene_root):
+	var candidates: Array[Node] = scene_root.find_children("*", "AnimationPlayer", true, false)
+	if scene_root is AnimationPlayer:
+		candidates.push_front(scene_root)
+	for node: Node in candidates:
 		var player: AnimationPlayer = node
 		var reach: int = _reach(player, feature)
 		if reach == 2:
@@ -52,15 +55,6 @@ static func animated_bones(
 		if not bone.is_empty() and skeleton.find_bone(bone) >= 0 and not bone in bones:
 			bones.append(bone)
 	return bones
-
-
-static func _all_players(root: Node) -> Array[Node]:
-	var out: Array[Node] = []
-	if root is AnimationPlayer:
-		out.append(root)
-	for child: Node in root.get_children():
-		out.append_array(_all_players(child))
-	return out
 
 
 # 2: a track targets the feature itself; 1: an ancestor; 0: neither.

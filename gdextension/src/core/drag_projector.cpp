@@ -68,39 +68,16 @@ Projection DragProjector::move(Vec3 p) {
 		return out;
 	}
 	const auto &pts = path_->projection_points();
-	const auto &arcs = path_->arcs();
 	const std::size_t last = path_->size() - 1;
-	const double w = k_ * k_;
 
-	// Choose the branch: minimise eq. 1 over the path ahead. D >= k * arc
-	// distance, so once a segment starts further than best_d / k ahead no
-	// later one can win; the scan's length depends on the cursor, not the path.
-	std::size_t best_seg = segment_;
-	double best_d2 = std::numeric_limits<double>::infinity();
-	std::size_t scanned = 0;
-	for (std::size_t i = segment_; i < last; ++i) {
-		const double c = arcs[i] - arc_; // arc distance at u = 0 (negative on the active segment)
-		if (k_ > 0.0 && c > 0.0 && w * c * c > best_d2) {
-			break;
-		}
-		++scanned;
-		const Vec3 a = pts[i];
-		const Vec3 d = pts[i + 1] - a;
-		const double len = arcs[i + 1] - arcs[i];
-		const double u = minimise_on_segment(p, a, d, u_floor(i), w, c, len);
-		const Vec3 q = lerp(a, pts[i + 1], u);
-		const double ds = c + len * u;
-		const double d2 = dot(p - q, p - q) + w * ds * ds;
-		if (d2 < best_d2) {
-			best_d2 = d2;
-			best_seg = i;
-		}
-	}
+	// Choose the branch: minimise eq. 1 over the path ahead.
+	const Scan best = scan(p, true);
+	std::size_t scanned = best.scanned;
 
 	// Slide to the Euclidean closest point on that branch: a descent from the
 	// chosen point that stops at the first local minimum and never goes back
 	// behind the active point.
-	std::size_t seg = best_seg;
+	std::size_t seg = best.segment;
 	double u = minimise_on_segment(p, pts[seg], pts[seg + 1] - pts[seg], u_floor(seg), 0.0, 0.0, 0.0);
 	double dist2 = dot(p - seg_point(seg, u), p - seg_point(seg, u));
 	int direction = 0;
@@ -132,29 +109,36 @@ Projection DragProjector::move_bruteforce(Vec3 p) {
 	if (!active_ || path_ == nullptr || !is_finite(p)) {
 		return move(p);
 	}
+	const Scan best = scan(p, false);
+	return finish(best.segment, best.u, best.scanned);
+}
+
+// D >= k * arc distance, so with early_stop the scan ends once a segment
+// starts further than best_d / k ahead: no later one can win, and the scan's
+// length depends on the cursor, not on the path.
+DragProjector::Scan DragProjector::scan(Vec3 p, bool early_stop) const {
 	const auto &pts = path_->projection_points();
 	const auto &arcs = path_->arcs();
 	const std::size_t last = path_->size() - 1;
 	const double w = k_ * k_;
-	std::size_t best_seg = segment_;
-	double best_u = u_;
-	double best_d2 = std::numeric_limits<double>::infinity();
+	Scan best{segment_, u_, std::numeric_limits<double>::infinity(), 0};
 	for (std::size_t i = segment_; i < last; ++i) {
-		const double c = arcs[i] - arc_;
+		const double c = arcs[i] - arc_; // arc distance at u = 0 (negative on the active segment)
+		if (early_stop && k_ > 0.0 && c > 0.0 && w * c * c > best.d2) {
+			break;
+		}
+		++best.scanned;
 		const Vec3 a = pts[i];
-		const Vec3 d = pts[i + 1] - a;
 		const double len = arcs[i + 1] - arcs[i];
-		const double u = minimise_on_segment(p, a, d, u_floor(i), w, c, len);
+		const double u = minimise_on_segment(p, a, pts[i + 1] - a, u_floor(i), w, c, len);
 		const Vec3 q = lerp(a, pts[i + 1], u);
 		const double ds = c + len * u;
 		const double d2 = dot(p - q, p - q) + w * ds * ds;
-		if (d2 < best_d2) {
-			best_d2 = d2;
-			best_seg = i;
-			best_u = u;
+		if (d2 < best.d2) {
+			best = {i, u, d2, best.scanned};
 		}
 	}
-	return finish(best_seg, best_u, last - segment_);
+	return best;
 }
 
 Projection DragProjector::finish(std::size_t seg, double u, std::size_t scanned) {

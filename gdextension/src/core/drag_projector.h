@@ -47,6 +47,13 @@ public:
 	std::size_t active_segment() const { return segment_; }
 
 private:
+	struct Scan {
+		std::size_t segment;
+		double u;
+		double d2;
+		std::size_t scanned;
+	};
+	Scan scan(Vec3 p, bool early_stop) const;
 	Projection finish(std::size_t seg, double u, std::size_t scanned);
 	Vec3 seg_point(std::size_t seg, double u) const;
 	double seg_arc(std::size_t seg, double u) const;
