@@ -15,7 +15,9 @@ import subprocess
 import sys
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SHARED = os.path.join(os.path.dirname(REPO), "shared", "data")
+# The shared data sits beside the repository (../shared/data), as on the
+# developers' machines and in CI; DRAGIMATION_SHARED_DATA may point elsewhere.
+SHARED = os.environ.get("DRAGIMATION_SHARED_DATA", os.path.join(os.path.dirname(REPO), "shared", "data"))
 
 
 def make(root, extra=(), godot=None):
@@ -34,7 +36,7 @@ def make(root, extra=(), godot=None):
             os.makedirs(os.path.dirname(dst), exist_ok=True)
             shutil.copy(src, dst)
     if not os.path.isdir(SHARED):
-        raise SystemExit("no shared data at %s" % SHARED)
+        raise SystemExit("no shared data at %s (set DRAGIMATION_SHARED_DATA to its folder)" % SHARED)
     shutil.copytree(SHARED, os.path.join(root, "data"), ignore=shutil.ignore_patterns("*.md", "*.txt"),
                     dirs_exist_ok=True)
     # The shared copy is read-only; the project's copy must be writable for import.

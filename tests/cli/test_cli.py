@@ -15,7 +15,9 @@ import tempfile
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DEV = os.path.join(REPO, "tools", "dev")
-SHARED = os.path.join(os.path.dirname(REPO), "shared", "data")
+# The shared data sits beside the repository (../shared/data), as on the
+# developers' machines and in CI; DRAGIMATION_SHARED_DATA may point elsewhere.
+SHARED = os.environ.get("DRAGIMATION_SHARED_DATA", os.path.join(os.path.dirname(REPO), "shared", "data"))
 GODOT = os.environ["GODOT"]
 sys.path.insert(0, os.path.join(REPO, "tools"))
 import asset_project  # noqa: E402  (a sibling tool, found through the path above)
