@@ -45,6 +45,8 @@ func before_each() -> void:
 	for i: int in 3:
 		await get_tree().process_frame
 	_scene = EditorInterface.get_edited_scene_root()
+	# The suite object lives through all its tests: start each one's clock anew.
+	_now = 100.0
 	_tool.clock = func() -> float: return _now
 	_plugin._on_toggled(true)
 	await _select(_feature_name())
@@ -148,6 +150,38 @@ func _perform_target() -> void:
 			)
 		)
 	_release(_screen(TargetTiming.world_at(_tool.path(), 2.0)))
+
+
+func test_scrub_timeline_retimes_and_undoes() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var timeline: Control = _plugin._dock.timeline
+	timeline.size = Vector2(420, 44)
+	var ends: Vector2 = timeline.bar_ends()
+	var press: InputEventMouseButton = InputEventMouseButton.new()
+	press.button_index = MOUSE_BUTTON_LEFT
+	press.pressed = true
+	press.position = Vector2(ends.x, 20)
+	timeline._gui_input(press)
+	assert_true(timeline.scrub.is_scrubbing(), "a press on the bar starts scrubbing")
+	var events: int = ceili(TARGET_KEYS[-1] * EVENT_RATE)
+	for e: int in range(1, events + 1):
+		var p: float = e / EVENT_RATE
+		_now = 100.0 + p
+		var source: float = TargetTiming.source_at(p, TARGET_KEYS, SOURCE_KEYS)
+		var motion: InputEventMouseMotion = InputEventMouseMotion.new()
+		motion.position = Vector2(lerpf(ends.x, ends.y, source / animation.length), 20)
+		timeline._gui_input(motion)
+	var release: InputEventMouseButton = InputEventMouseButton.new()
+	release.button_index = MOUSE_BUTTON_LEFT
+	release.position = Vector2(ends.y, 20)
+	timeline._gui_input(release)
+	assert_false(timeline.scrub.is_scrubbing(), _tool.message)
+	assert_eq(_tool.message, "", "no complaint")
+	for i: int in SOURCE_KEYS.size():
+		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
+	assert_true(_history().undo(), "one undo step")
+	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
 
 
 func _select(node_name: String) -> void:

@@ -19,8 +19,10 @@ func run(plugin: EditorPlugin) -> void:
 	var target: String = "res://tests/editor"
 	var test_name: String = ""
 	if not only.is_empty():
-		target = only.get_slice(":", 0)
-		test_name = only.get_slice(":", 1) if only.contains(":") else ""
+		# FILE[:TEST]; FILE may itself start with res://.
+		var cut: int = only.rfind(".gd:")
+		target = only if cut < 0 else only.substr(0, cut + 3)
+		test_name = "" if cut < 0 else only.substr(cut + 4)
 	var runner: SuiteRunner = SuiteRunner.new()
 	runner.open()
 	await runner.run(EditorInterface.get_base_control(), target, test_name)

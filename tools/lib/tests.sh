@@ -119,6 +119,14 @@ tests_editor() {
 	wait "$editor" || rc=$?
 	grep -E '^(PASS|FAIL|    )' "$log" | sed -E 's/^PASS /PASS editor::/; s/^FAIL /FAIL editor::/' || true
 	tests_closing_line editor "$log" "$rc"
+	# What the plugin creates must be freed with it (a reference cycle leaks).
+	if grep -q 'still in use at exit' "$log"; then
+		echo "FAIL editor::no_leak_at_exit ($(grep -m1 'still in use at exit' "$log"))"
+		tests_count 0 1
+	else
+		echo "PASS editor::no_leak_at_exit"
+		tests_count 1 0
+	fi
 }
 
 # The command line from outside, on a throwaway project with the shared data.

@@ -3,11 +3,15 @@ extends EditorDock
 ## The Dragimation dock: which player, animation and feature (or bone) the
 ## tool times, and what it has to say.
 
+const ScrubTimeline := preload("res://addons/dragimation/editor/scrub_timeline.gd")
 const HELP: String = (
 	"Turn on Dragimation in the 3D or 2D toolbar, press on the highlighted point "
 	+ "and drag it along the orange path at the pace you want. Release to retime; "
-	+ "Escape cancels; Ctrl+Z undoes."
+	+ "Escape cancels; Ctrl+Z undoes. Or scrub: drag along the bar above, left to right."
 )
+
+## The Scrubbing timeline.
+var timeline: ScrubTimeline
 
 var _tool: RefCounted
 var _players: OptionButton
@@ -40,6 +44,11 @@ func _init(tool: RefCounted) -> void:
 	_animations = box.get_child(box.get_child_count() - 1).get_child(1)
 	box.add_child(_labelled("Bone", _make_option("_on_bone_selected")))
 	_bones = box.get_child(box.get_child_count() - 1).get_child(1)
+	var scrub_label: Label = Label.new()
+	scrub_label.text = "Scrub"
+	box.add_child(scrub_label)
+	timeline = ScrubTimeline.new(tool)
+	box.add_child(timeline)
 	_message = Label.new()
 	_message.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
 	_message.custom_minimum_size = Vector2(160, 0)
@@ -87,6 +96,7 @@ func refresh() -> void:
 		if feature is Skeleton3D and (feature as Skeleton3D).find_bone(b) == _tool.bone:
 			_bones.select(_bones.item_count - 1)
 	_make_own.visible = _tool.needs_own_resource()
+	timeline.queue_redraw()
 	_updating = false
 	_on_message(_tool.message, false)
 

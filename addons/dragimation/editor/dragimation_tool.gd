@@ -35,6 +35,11 @@ var undo_redo: EditorUndoRedoManager
 var clock: Callable = func() -> float: return Time.get_ticks_usec() / 1e6
 ## The last message shown to the user.
 var message: String = ""
+## The Scrubbing controller (scrub_controller.gd), whose playhead time the
+## scene shows while it scrubs; held weakly, since it holds this tool. It also
+## calls _say, _refuse_action and _stop_review: those are internal to the
+## editor tool, not to this file.
+var scrubber: WeakRef
 
 var _times: PackedFloat64Array = PackedFloat64Array()
 var _points: PackedVector3Array = PackedVector3Array()
@@ -235,7 +240,7 @@ func draw(overlay: Control, to_screen: Callable, view_key: Variant = null) -> vo
 	var data: Dictionary = path()
 	if _points.size() < 2:
 		return
-	var screen: PackedVector2Array = project(to_screen, view_key)
+	var screen: PackedVector2Array = _project(to_screen, view_key)
 	if _drawables.is_empty():
 		var animation: Animation = get_animation()
 		var step: float = animation.step if animation.step > 0.0 else 1.0 / 30.0
@@ -246,9 +251,9 @@ func draw(overlay: Control, to_screen: Callable, view_key: Variant = null) -> vo
 	)
 
 
-## The path's samples on screen, reused while view_key is unchanged (null:
-## always projected anew).
-func project(to_screen: Callable, view_key: Variant = null) -> PackedVector2Array:
+# The path's samples on screen, reused while view_key is unchanged (null:
+# always projected anew).
+func _project(to_screen: Callable, view_key: Variant = null) -> PackedVector2Array:
 	if view_key != null and view_key == _view_key and _screen_cache.size() == _points.size():
 		return _screen_cache
 	var screen: PackedVector2Array = PackedVector2Array()
@@ -265,6 +270,9 @@ func project(to_screen: Callable, view_key: Variant = null) -> PackedVector2Arra
 func current_time() -> float:
 	if is_dragging():
 		return _drag.get_source_time()
+	var scrub: RefCounted = scrubber.get_ref() if scrubber != null else null
+	if scrub != null and scrub.is_scrubbing():
+		return scrub.get_source_time()
 	if _reviewing:
 		return _review_time
 	if player != null and StringName(player.assigned_animation) == animation_name:
@@ -276,6 +284,9 @@ func current_time() -> float:
 func cancel() -> void:
 	if is_dragging():
 		_cancel()
+	var scrub: RefCounted = scrubber.get_ref() if scrubber != null else null
+	if scrub != null:
+		scrub.cancel()
 
 
 func _begin(press: Vector2, to_screen: Callable, view_key: Variant) -> bool:
@@ -298,7 +309,7 @@ func _begin(press: Vector2, to_screen: Callable, view_key: Variant) -> bool:
 	drag.smoothing_sigma = Settings.value("smoothing_sigma_px")
 	drag.proximity_radius = Settings.value("proximity_radius_px")
 	drag.acting_speed = Settings.value("acting_speed")
-	if not drag.setup(_times, project(to_screen, view_key)):
+	if not drag.setup(_times, _project(to_screen, view_key)):
 		_refuse_action("Cannot drag this path: %s." % drag.error)
 		return false
 	var start: float = current_time()
@@ -325,6 +336,18 @@ func _commit() -> void:
 		_say("Nothing was retimed: %s" % _drag.error, false)
 		player.seek(_drag_start_time, true)
 		return
+	_apply_map(map)
+
+
+## Where every technique ends: one time map, one retime, one undo step, then
+## the review loop. restore_time: where the scene goes back to on refusal.
+func apply_map(map: DragimationTimeMap, restore_time: float) -> void:
+	_drag_start_time = restore_time
+	_apply_map(map)
+
+
+func _apply_map(map: DragimationTimeMap) -> void:
+	var animation: Animation = get_animation()
 	var snap: float = animation.step if bool(Settings.value("snap_to_frames")) else 0.0
 	var result: Dictionary = DragimationRetimer.plan(animation, map, snap)
 	if not result.ok:
@@ -396,7 +419,7 @@ func _resample() -> void:
 		return
 	_times = sampled.times
 	_points = sampled.points
-	_key_times = _collect_key_times(animation)
+	_key_times = PathOverlay.key_times(animation)
 	_update_message()
 
 
@@ -407,16 +430,6 @@ func _free_path(folder: String, file: String) -> String:
 		path = folder.path_join("%s_%d.%s" % [file.get_basename(), n, file.get_extension()])
 		n += 1
 	return path
-
-
-func _collect_key_times(animation: Animation) -> PackedFloat64Array:
-	var seen: Dictionary = {}
-	for track: int in animation.get_track_count():
-		for key: int in animation.track_get_key_count(track):
-			seen[snappedf(animation.track_get_key_time(track, key), 1e-6)] = true
-	var out: PackedFloat64Array = PackedFloat64Array(seen.keys())
-	out.sort()
-	return out
 
 
 func _path_length() -> float:

@@ -64,6 +64,17 @@ static func draw(overlay: Control, drawables: Dictionary, current: Vector2, colo
 	overlay.draw_arc(current, CURRENT_RADIUS, 0.0, TAU, 24, color, 2.0, true)
 
 
+## The distinct source times of every key of animation, sorted.
+static func key_times(animation: Animation) -> PackedFloat64Array:
+	var seen: Dictionary = {}
+	for track: int in animation.get_track_count():
+		for key: int in animation.track_get_key_count(track):
+			seen[snappedf(animation.track_get_key_time(track, key), 1e-6)] = true
+	var out: PackedFloat64Array = PackedFloat64Array(seen.keys())
+	out.sort()
+	return out
+
+
 ## The point of a sampled screen path at source time t (linear between samples).
 static func point_at(screen: PackedVector2Array, times: PackedFloat64Array, t: float) -> Vector2:
 	var i: int = times.bsearch(t)
