@@ -172,6 +172,14 @@ func test_scrub_timeline_retimes_and_undoes() -> void:
 		var motion: InputEventMouseMotion = InputEventMouseMotion.new()
 		motion.position = Vector2(lerpf(ends.x, ends.y, source / animation.length), 20)
 		timeline._gui_input(motion)
+		if e == events / 2:
+			assert_almost_eq(
+				_tool.current_time(),
+				timeline.scrub.get_source_time(),
+				1e-9,
+				"the playhead shows it"
+			)
+			assert_gt(_tool.current_time(), 0.5)
 	var release: InputEventMouseButton = InputEventMouseButton.new()
 	release.button_index = MOUSE_BUTTON_LEFT
 	release.position = Vector2(ends.y, 20)

@@ -19,6 +19,7 @@ func run(plugin: EditorPlugin) -> void:
 	var out_dir: String = OS.get_environment("DRAGIMATION_WINDOWED_DIR")
 	var mode: String = OS.get_environment("DRAGIMATION_WINDOWED_MODE")
 	var is_2d: bool = mode == "2d"
+	var is_scrub: bool = mode == "scrub"
 	# The editor keeps its own window size; fit it to the screen.
 	var window: Window = EditorInterface.get_base_control().get_window()
 	window.mode = Window.MODE_MAXIMIZED
@@ -43,6 +44,10 @@ func run(plugin: EditorPlugin) -> void:
 	# The shell script sets the view (front view, framing) with keys first.
 	var origin: Vector2 = _viewport_origin(is_2d)
 	var rect: Rect2 = Rect2(origin, _viewport_size(is_2d))
+	if is_scrub:
+		plugin._dock.make_visible()
+		for i: int in 10:
+			await tree.process_frame
 	_write(
 		out_dir.path_join("ready.json"),
 		{"x": rect.position.x, "y": rect.position.y, "w": rect.size.x, "h": rect.size.y}

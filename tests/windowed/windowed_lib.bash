@@ -10,7 +10,7 @@ set_view() {
 	read -r cx cy < <(python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print(int(r['x']+r['w']/2), int(r['y']+r['h']/2))" "$ready")
 	DISPLAY="$display" xdotool mousemove "$cx" "$cy"
 	sleep 0.5
-	if [ "$mode" = "3d" ]; then
+	if [ "$mode" = "3d" ] || [ "$mode" = "scrub" ]; then
 		DISPLAY="$display" xdotool key KP_1
 		sleep 0.5
 		# Zoom out until the 6 m wide path spans most of the viewport.
