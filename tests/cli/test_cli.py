@@ -41,10 +41,31 @@ def tree_hashes(root):
     return out
 
 
+COMPRESSED_SCRIPT = """extends SceneTree
+
+func _initialize() -> void:
+	var a := Animation.new()
+	a.resource_name = "packed"
+	a.length = 1.0
+	var t := a.add_track(Animation.TYPE_POSITION_3D)
+	a.track_set_path(t, "Node")
+	a.position_track_insert_key(t, 0.0, Vector3.ZERO)
+	a.position_track_insert_key(t, 1.0, Vector3.ONE)
+	a.compress()
+	ResourceSaver.save(a, "res://scenes/compressed.tres")
+	quit()
+"""
+
+
 def make_project():
     root = tempfile.mkdtemp(prefix="dragimation-cli-")
     asset_project.make(root, ["tests/editor/scenes"])
     shutil.copytree(os.path.join(root, "tests", "editor", "scenes"), os.path.join(root, "scenes"))
+    # An animation with a compressed track, as an import with compression makes.
+    with open(os.path.join(root, "make_compressed.gd"), "w") as f:
+        f.write(COMPRESSED_SCRIPT)
+    subprocess.run([GODOT, "--headless", "--path", root, "-s", "res://make_compressed.gd"], capture_output=True,
+                   timeout=120)
     return root
 
 
@@ -134,7 +155,10 @@ def main():
             ("foreign map", ["retime", ball, "--animation", "hop", "--timemap", wrong], "format"),
             ("missing map", ["retime", ball, "--animation", "hop", "--timemap", broken + "x"], "does not exist"),
             ("no command", ["inspect"], "needs a FILE"),
+            ("compressed track", ["retime", os.path.join(project, "scenes", "compressed.tres"), "--animation",
+                                  "packed", "--timemap", good], "is compressed"),
         ]
+        assert os.path.exists(os.path.join(project, "scenes", "compressed.tres")), "the compressed clip was made"
         before = tree_hashes(project)
         problems = []
         for label, args, expected in cases:

@@ -83,7 +83,8 @@ func set_player(p: AnimationPlayer) -> void:
 	player = p
 	var names: PackedStringArray = available_animations()
 	var assigned: String = player.assigned_animation if player != null else ""
-	if not assigned.is_empty() and assigned in names:
+	# RESET is only ever timed when the user picks it.
+	if not assigned.is_empty() and assigned in names and assigned != "RESET":
 		set_animation(StringName(assigned))
 	elif not names.is_empty():
 		set_animation(StringName(names[0]))

@@ -78,7 +78,8 @@ func _draw() -> void:
 	for t: float in PathOverlay.key_times(animation):
 		var x: float = lerpf(ends.x, ends.y, t / length)
 		draw_rect(Rect2(x - 2.0, top + 2.0, 4.0, 8.0), Color(1.0, 0.55, 0.1))
-	var head: float = lerpf(ends.x, ends.y, clampf(_tool.current_time() / length, 0.0, 1.0))
+	var shown: float = scrub.get_source_time() if scrub.is_scrubbing() else _tool.current_time()
+	var head: float = lerpf(ends.x, ends.y, clampf(shown / length, 0.0, 1.0))
 	draw_line(
 		Vector2(head, top - 4.0), Vector2(head, top + BAR_HEIGHT + 4.0), Color(1.0, 0.95, 0.4), 2.0
 	)
