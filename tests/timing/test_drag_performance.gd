@@ -163,3 +163,17 @@ func _perform(speed: float, hold: float, k: float) -> Array[float]:
 		var expected: float = TARGET_KEYS[i] + (hold if i >= 2 else 0.0)
 		out.append(animation.track_get_key_time(track, i) - expected)
 	return out
+
+
+func test_looping_clip_path_closes() -> void:
+	var animation: Animation = _player.get_animation(&"bounce")
+	animation.loop_mode = Animation.LOOP_LINEAR
+	animation.length = 2.5
+	var sampled: Dictionary = DragimationPathSampler.sample(_player, &"bounce", _ball)
+	assert_true(sampled.ok, sampled.get("error", ""))
+	var points: PackedVector3Array = sampled.points
+	assert_almost_eq(points[points.size() - 1], points[0], 1e-3, "the path returns to its start")
+	var half: Vector3 = points[int(2.25 * DragimationPathSampler.DEFAULT_RATE)]
+	assert_almost_eq(
+		half, (Vector3(600, 400, 0) + Vector3(100, 400, 0)) / 2.0, 1e-2, "wrapping back"
+	)
