@@ -102,6 +102,21 @@ tests_gdscript() {
 	tests_closing_line gdscript "$log" "$rc"
 }
 
+# The demo's main scene, headless, as `tools/dev demo` runs it: exit 0 and
+# not one engine error line (a library loaded twice shows up here first).
+tests_demo() {
+	local log="$TESTS_LOG_DIR/demo.log" rc=0
+	"$1" --headless --path "$2" >"$log" 2>&1 || rc=$?
+	if [ "$rc" -eq 0 ] && ! grep -qE '^(ERROR|SCRIPT ERROR)' "$log"; then
+		echo "PASS demo::runs_clean"
+		tests_count 1 0
+	else
+		echo "FAIL demo::runs_clean (exit $rc; log: $log)"
+		grep -E '^(ERROR|SCRIPT ERROR)' "$log" | head -n 5 | sed 's/^/    /'
+		tests_count 0 1
+	fi
+}
+
 # Editor tests (tests/editor) inside a headless editor, driven by the plugin.
 tests_editor() {
 	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/editor.log" rc=0
