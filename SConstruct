@@ -11,6 +11,8 @@ vars.Add(EnumVariable("target", "build target", "template_debug", ("template_deb
 vars.Add(EnumVariable("platform", "target platform", "linux", ("linux", "windows")))
 vars.Add(BoolVariable("werror", "treat warnings as errors", os.environ.get("CI", "") == "true"))
 env = Environment(variables=vars, ENV=os.environ)
+# Build state lives with the build, not in the source tree.
+SConsignFile("build/sconsign")
 Help(vars.GenerateHelpText(env))
 
 gen_dir = "build/gen"
