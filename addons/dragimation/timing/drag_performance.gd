@@ -1,5 +1,5 @@
 class_name DragimationDragPerformance
-extends RefCounted
+extends "res://addons/dragimation/timing/performance.gd"
 ## One Dragimation performance: the press, the drag along the feature's
 ## screen-space motion path, and the time map it records (paper 4.3).
 ##
@@ -18,17 +18,10 @@ var k: float = 0.5
 var smoothing_sigma: float = 0.0
 ## How close to the feature a press must be to start a drag, in pixels.
 var proximity_radius: float = 24.0
-## Playback speed while acting: 0.5 acts in slow motion, giving a timing twice as fast.
-var acting_speed: float = 1.0
 ## Screen-space spacing of the resampled path, in pixels.
 var spacing: float = 1.0
-## Why the last call failed ("" when it did not).
-var error: String = ""
 
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
-var _time_map: DragimationTimeMap = DragimationTimeMap.new()
-var _source_time: float = 0.0
-var _active: bool = false
 
 
 ## Sets the path: source times and where the feature is on screen at each.
@@ -71,19 +64,8 @@ func motion(cursor: Vector2, playback_time: float) -> float:
 ## Ends the drag and returns the finalized time map over [t0, t1], or null
 ## (with error) when nothing usable was performed.
 func finish(t0: float, t1: float) -> DragimationTimeMap:
-	var was_active: bool = _active
-	_active = false
 	_projector.end()
-	if not was_active:
-		error = "No drag was in progress."
-		return null
-	if _time_map.size() < 2:
-		error = "The drag did not move along the path."
-		return null
-	if _time_map.finalize(t0, t1, acting_speed) != OK:
-		error = _time_map.get_error()
-		return null
-	return _time_map
+	return _finish_map(t0, t1, "No drag was in progress.", "The drag did not move along the path.")
 
 
 ## Drops the drag; nothing is recorded.
@@ -91,16 +73,6 @@ func cancel() -> void:
 	_active = false
 	_projector.end()
 	_time_map.clear()
-
-
-## True between begin() and finish() or cancel().
-func is_active() -> bool:
-	return _active
-
-
-## The source time the drag has reached.
-func get_source_time() -> float:
-	return _source_time
 
 
 ## The point on the screen path the drag has reached.

@@ -1,22 +1,14 @@
 class_name DragimationScrubPerformance
-extends RefCounted
+extends "res://addons/dragimation/timing/performance.gd"
 ## One Scrubbing performance (paper 4.2): the playhead is dragged along a
 ## timeline whose x maps linearly to source time. The playhead only moves
 ## forward (left to right), at sub-frame resolution, and each motion records
 ## (source time, playback time) for the same time map as Dragimation.
 
-## Playback speed while acting: 0.5 acts in slow motion, giving a timing twice as fast.
-var acting_speed: float = 1.0
-## Why the last call failed ("" when it did not).
-var error: String = ""
-
-var _time_map: DragimationTimeMap = DragimationTimeMap.new()
 var _x0: float = 0.0
 var _x1: float = 1.0
 var _t0: float = 0.0
 var _t1: float = 1.0
-var _source_time: float = 0.0
-var _active: bool = false
 
 
 ## Sets the timeline: x0..x1 on screen show source times t0..t1.
@@ -69,31 +61,10 @@ func motion(x: float, playback_time: float) -> float:
 ## Ends scrubbing and returns the finalized time map over the timeline's
 ## range, or null (with error) when nothing usable was performed.
 func finish() -> DragimationTimeMap:
-	var was_active: bool = _active
-	_active = false
-	if not was_active:
-		error = "No scrub was in progress."
-		return null
-	if _time_map.size() < 2:
-		error = "The playhead did not move."
-		return null
-	if _time_map.finalize(_t0, _t1, acting_speed) != OK:
-		error = _time_map.get_error()
-		return null
-	return _time_map
+	return _finish_map(_t0, _t1, "No scrub was in progress.", "The playhead did not move.")
 
 
 ## Drops the scrub; nothing is recorded.
 func cancel() -> void:
 	_active = false
 	_time_map.clear()
-
-
-## True between begin() and finish() or cancel().
-func is_active() -> bool:
-	return _active
-
-
-## The source time the playhead shows.
-func get_source_time() -> float:
-	return _source_time
