@@ -3,6 +3,7 @@
 #include "../binding/classdb.h"
 #include "drag_projector_class.h"
 #include "motion_path_class.h"
+#include "sketch_matcher_class.h"
 #include "smoke_class.h"
 #include "time_map_class.h"
 
@@ -13,6 +14,7 @@ void register_classes() {
 	gdx::register_class<MotionPathClass>("DragimationMotionPath");
 	gdx::register_class<DragProjectorClass>("DragimationDragProjector");
 	gdx::register_class<TimeMapClass>("DragimationTimeMap");
+	gdx::register_class<SketchMatcherClass>("DragimationSketchMatcher");
 }
 
 } // namespace dragimation

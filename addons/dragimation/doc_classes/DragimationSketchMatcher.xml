@@ -1,0 +1,39 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<class name="DragimationSketchMatcher" inherits="RefCounted" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="https://raw.githubusercontent.com/godotengine/godot/master/doc/class.xsd">
+	<brief_description>
+		Salient points and the Sketching match of a stroke to a motion path (Terra &amp; Metoyer, paper 4.1).
+	</brief_description>
+	<description>
+		Finds the salient points of a screen-space curve (local minima and maxima in x and in y that are at least a threshold in pixels away from the curve on both sides before it turns again; an x and a y extremum closer than the threshold are one point) and matches a sketched stroke to a motion path: the salient points cut both curves into segments matched in order, and every point of the path takes the pen time of the stroke at the same normalized arc length inside the matching segment. [DragimationSketchPerformance] uses it; most users never call it directly.
+	</description>
+	<tutorials>
+	</tutorials>
+	<methods>
+		<method name="find_salient_points" qualifiers="const">
+			<return type="PackedInt32Array" />
+			<param index="0" name="points" type="PackedVector2Array" />
+			<param index="1" name="threshold" type="float" />
+			<description>
+				Indices into [param points], in order, of the curve's salient points for a prominence [param threshold] in pixels. The first and last points are never salient: they are the curve's ends.
+			</description>
+		</method>
+		<method name="get_error" qualifiers="const">
+			<return type="String" />
+			<description>
+				Why the last [method match] failed, or an empty string.
+			</description>
+		</method>
+		<method name="match">
+			<return type="PackedFloat64Array" />
+			<param index="0" name="path_times" type="PackedFloat64Array" />
+			<param index="1" name="path_points" type="PackedVector2Array" />
+			<param index="2" name="path_salient" type="PackedInt32Array" />
+			<param index="3" name="stroke_times" type="PackedFloat64Array" />
+			<param index="4" name="stroke_points" type="PackedVector2Array" />
+			<param index="5" name="stroke_salient" type="PackedInt32Array" />
+			<description>
+				For every point of the motion path ([param path_times] are source times), the pen time of the matching point of the stroke. Returns an empty array and sets [method get_error] when the curves are not usable or the salient point counts differ; the error then names both counts.
+			</description>
+		</method>
+	</methods>
+</class>

@@ -1,0 +1,250 @@
+class_name DragimationSketchPerformance
+extends "res://addons/dragimation/timing/performance.gd"
+## One Sketching performance (Terra & Metoyer, paper 4.1): a stroke drawn at
+## the pace the animator wants, matched to the feature's screen-space motion
+## path by salient points (local minima and maxima in x and y). The match can
+## be fixed by hand (add, remove, move salient points on either curve) before
+## [method finish] turns it into the same time map as Dragimation.
+## [codeblock]
+## var sketch := DragimationSketchPerformance.new()
+## sketch.setup(times, screen_points)   # the path as the camera sees it
+## sketch.begin(pen, now)               # anywhere on screen
+## sketch.motion(pen, now)              # (x, y, t) recorded
+## sketch.end_stroke()                  # salient points found on both curves
+## if sketch.is_matched():              # same count: the path shows green
+##     var time_map := sketch.finish(0.0, animation.length)
+## [/codeblock]
+
+## Which curve a salient point belongs to.
+enum Which { PATH, STROKE }
+
+## Prominence in pixels an extremum needs to be salient: the curve must come
+## back at least this far along x (or y) on both sides before it turns again.
+## Larger ignores more pen jitter; smaller finds gentler bends.
+var threshold: float = 10.0
+
+var _matcher: DragimationSketchMatcher = DragimationSketchMatcher.new()
+var _path_times: PackedFloat64Array = PackedFloat64Array()
+var _path_points: PackedVector2Array = PackedVector2Array()
+var _stroke_times: PackedFloat64Array = PackedFloat64Array()
+var _stroke_points: PackedVector2Array = PackedVector2Array()
+var _salient: Array[PackedInt32Array] = [PackedInt32Array(), PackedInt32Array()]
+var _drawing: bool = false
+
+
+## Sets the motion path (source times and where the feature is on screen at
+## each) and finds its salient points. Drops any stroke.
+func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool:
+	cancel()
+	if times.size() != screen_points.size() or times.size() < 2:
+		error = "The motion path needs at least two points, each with a time."
+		return false
+	_path_times = times
+	_path_points = screen_points
+	_salient[Which.PATH] = _matcher.find_salient_points(screen_points, threshold)
+	error = ""
+	return true
+
+
+## Starts a stroke at pen position (anywhere); pen_time is the wall clock in seconds.
+func begin(pen: Vector2, pen_time: float) -> bool:
+	if _path_points.size() < 2:
+		error = "There is no motion path to sketch."
+		return false
+	_stroke_points = PackedVector2Array([pen])
+	_stroke_times = PackedFloat64Array([pen_time])
+	_salient[Which.STROKE] = PackedInt32Array()
+	_drawing = true
+	_active = true
+	error = ""
+	return true
+
+
+## Records one pen sample (x, y, t) of the stroke.
+func motion(pen: Vector2, pen_time: float) -> void:
+	if not _drawing or not (is_finite(pen.x) and is_finite(pen.y) and is_finite(pen_time)):
+		return
+	var last: int = _stroke_points.size() - 1
+	# A repeated position or a clock going back carries no pace.
+	if pen_time < _stroke_times[last] or pen == _stroke_points[last]:
+		return
+	_stroke_points.append(pen)
+	_stroke_times.append(pen_time)
+
+
+## Lifts the pen: finds the stroke's salient points. False (with error) when
+## the stroke is too short to time anything; the stroke is then dropped.
+func end_stroke() -> bool:
+	if not _drawing:
+		error = "No stroke was being drawn."
+		return false
+	_drawing = false
+	if _stroke_points.size() < 2 or _stroke_times[-1] <= _stroke_times[0]:
+		cancel()
+		error = "The stroke was too short to time anything."
+		return false
+	_salient[Which.STROKE] = _matcher.find_salient_points(_stroke_points, threshold)
+	error = ""
+	return true
+
+
+## Finds the salient points of both curves again with the current
+## threshold, dropping manual edits.
+func detect() -> void:
+	_salient[Which.PATH] = _matcher.find_salient_points(_path_points, threshold)
+	if has_stroke():
+		_salient[Which.STROKE] = _matcher.find_salient_points(_stroke_points, threshold)
+
+
+## True while the pen is down.
+func is_drawing() -> bool:
+	return _drawing
+
+
+## True when a finished stroke waits to be applied or edited.
+func has_stroke() -> bool:
+	return _active and not _drawing
+
+
+## True when the stroke is finished and both curves have as many salient
+## points: the match is usable and the path shows green.
+func is_matched() -> bool:
+	return has_stroke() and mismatch() == 0
+
+
+## Stroke's salient points minus the path's (0 when they match).
+func mismatch() -> int:
+	return _salient[Which.STROKE].size() - _salient[Which.PATH].size()
+
+
+## The salient points of curve, as indices into its points.
+func get_salient(curve: Which) -> PackedInt32Array:
+	return _salient[curve]
+
+
+## The points of curve on screen.
+func get_points(curve: Which) -> PackedVector2Array:
+	return _path_points if curve == Which.PATH else _stroke_points
+
+
+## The stroke's pen times.
+func get_stroke_times() -> PackedFloat64Array:
+	return _stroke_times
+
+
+## The salient point of curve within radius of position: its number in
+## get_salient(curve), or -1.
+func salient_near(curve: Which, position: Vector2, radius: float) -> int:
+	var points: PackedVector2Array = get_points(curve)
+	var best: int = -1
+	var best_distance: float = radius
+	for n: int in _salient[curve].size():
+		var d: float = points[_salient[curve][n]].distance_to(position)
+		if d <= best_distance:
+			best = n
+			best_distance = d
+	return best
+
+
+## Adds a salient point on curve at its point nearest to position (within
+## radius). Returns its number, or -1 when the curve is not that near, the
+## point is an end of the curve, or it is already salient.
+func add_salient(curve: Which, position: Vector2, radius: float) -> int:
+	var index: int = _nearest(get_points(curve), position, 0, get_points(curve).size() - 1)
+	if index < 0 or get_points(curve)[index].distance_to(position) > radius:
+		return -1
+	var list: PackedInt32Array = _salient[curve]
+	if index == 0 or index == get_points(curve).size() - 1 or list.has(index):
+		return -1
+	var at: int = list.bsearch(index)
+	list.insert(at, index)
+	_salient[curve] = list
+	return at
+
+
+## Removes salient point number n of curve. False when there is none.
+func remove_salient(curve: Which, n: int) -> bool:
+	if n < 0 or n >= _salient[curve].size():
+		return false
+	_salient[curve].remove_at(n)
+	return true
+
+
+## Moves salient point number n of curve to the curve's point nearest to
+## position, kept between its neighbours so the order along the curve holds.
+func move_salient(curve: Which, n: int, position: Vector2) -> bool:
+	var list: PackedInt32Array = _salient[curve]
+	if n < 0 or n >= list.size():
+		return false
+	var lo: int = (list[n - 1] + 1) if n > 0 else 1
+	var hi: int = (list[n + 1] - 1) if n + 1 < list.size() else get_points(curve).size() - 2
+	var index: int = _nearest(get_points(curve), position, lo, hi)
+	if index < 0:
+		return false
+	list[n] = index
+	_salient[curve] = list
+	return true
+
+
+## Matches the stroke to the path and returns the finalized time map over
+## [t0, t1], or null (with error) when there is no stroke or the salient
+## points do not match. The stroke is kept on failure, so it can be fixed.
+func finish(t0: float, t1: float) -> DragimationTimeMap:
+	if not has_stroke():
+		error = "Draw a stroke first."
+		return null
+	var playback: PackedFloat64Array = _matcher.match(
+		_path_times,
+		_path_points,
+		_salient[Which.PATH],
+		_stroke_times,
+		_stroke_points,
+		_salient[Which.STROKE]
+	)
+	if playback.is_empty():
+		error = _matcher.get_error()
+		if mismatch() != 0:
+			error = (
+				"The path has %d salient points and the stroke %d: add or remove points until the path turns green."
+				% [_salient[Which.PATH].size(), _salient[Which.STROKE].size()]
+			)
+		return null
+	_time_map.clear()
+	for i: int in playback.size():
+		# A stretch the feature stands still in takes no pen time; the map
+		# keeps the first point of it.
+		_time_map.add(_path_times[i], playback[i])
+	var map: DragimationTimeMap = _finish_map(
+		t0, t1, "Draw a stroke first.", "The stroke gave no timing."
+	)
+	# The stroke is spent once it gave a map; on failure it stays to be fixed.
+	if map != null:
+		_drop_stroke()
+	else:
+		_active = true
+	return map
+
+
+## Drops the stroke; nothing is recorded.
+func cancel() -> void:
+	_drop_stroke()
+	_time_map.clear()
+
+
+func _drop_stroke() -> void:
+	_active = false
+	_drawing = false
+	_stroke_points = PackedVector2Array()
+	_stroke_times = PackedFloat64Array()
+	_salient[Which.STROKE] = PackedInt32Array()
+
+
+func _nearest(points: PackedVector2Array, position: Vector2, lo: int, hi: int) -> int:
+	var best: int = -1
+	var best_distance: float = INF
+	for i: int in range(maxi(lo, 0), mini(hi, points.size() - 1) + 1):
+		var d: float = points[i].distance_squared_to(position)
+		if d < best_distance:
+			best = i
+			best_distance = d
+	return best
