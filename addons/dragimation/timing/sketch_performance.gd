@@ -205,7 +205,10 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 		error = _matcher.get_error()
 		if mismatch() != 0:
 			error = (
-				"The path has %d salient points and the stroke %d: add or remove points until the path turns green."
+				(
+					"The path has %d salient points and the stroke %d: add or remove "
+					+ "points until the path turns green."
+				)
 				% [_salient[Which.PATH].size(), _salient[Which.STROKE].size()]
 			)
 		return null
