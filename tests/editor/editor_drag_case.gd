@@ -53,6 +53,7 @@ func before_each() -> void:
 
 
 func after_each() -> void:
+	_plugin._dock._on_technique_selected(0)
 	_plugin._on_toggled(false)
 	_tool.use_wall_clock()
 
@@ -190,6 +191,109 @@ func test_scrub_timeline_retimes_and_undoes() -> void:
 		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
 	assert_true(_history().undo(), "one undo step")
 	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
+
+
+func test_sketch_applies_when_green_and_undoes() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var sketch: RefCounted = _plugin._dock.sketch
+	_plugin._dock._on_technique_selected(1)
+	assert_eq(_tool.technique, _tool.Technique.SKETCH)
+	_sketch_stroke(0.0)
+	assert_true(sketch.has_stroke(), _tool.message)
+	assert_has(_tool.message, "Matched")
+	assert_eq(sketch.path_color(Color.BLACK), sketch.MATCHED, "the path shows green")
+	assert_eq(Fixtures.dump(animation), before, "nothing changes before Apply")
+	assert_true(_key(KEY_ENTER), "Enter applies")
+	for i: int in SOURCE_KEYS.size():
+		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
+	assert_false(sketch.has_stroke(), "the stroke is spent")
+	assert_true(_history().undo(), "one undo step")
+	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
+
+
+func test_sketch_wiggle_is_red_then_fixed_by_hand() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var sketch: RefCounted = _plugin._dock.sketch
+	_plugin._dock._on_technique_selected(1)
+	var wiggle: Vector2 = _sketch_stroke(40.0)
+	assert_eq(sketch.path_color(Color.BLACK), sketch.UNMATCHED, "an extra wiggle shows red")
+	assert_has(_tool.message, "remove 2 from the stroke")
+	_key(KEY_ENTER)
+	assert_true(sketch.has_stroke(), "Enter is refused; the stroke stays to be fixed")
+	assert_has(_tool.message, "salient points")
+	assert_eq(Fixtures.dump(animation), before, "refused: untouched")
+	for n: int in 2:
+		var nearest: Vector2 = _nearest_salient(sketch.get_sketch(), wiggle)
+		assert_true(_click(nearest, MOUSE_BUTTON_RIGHT), "right-click removes a point")
+	assert_eq(sketch.path_color(Color.BLACK), sketch.MATCHED, "green after the fix")
+	_plugin._dock._on_apply_pressed()
+	for i: int in SOURCE_KEYS.size():
+		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
+	_history().undo()
+	assert_eq(Fixtures.dump(animation), before)
+
+
+func test_sketch_escape_drops_the_stroke() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var sketch: RefCounted = _plugin._dock.sketch
+	_plugin._dock._on_technique_selected(1)
+	_sketch_stroke(0.0)
+	assert_true(_key(KEY_ESCAPE))
+	assert_false(sketch.has_stroke())
+	assert_false(_key(KEY_ENTER), "nothing left to apply")
+	assert_eq(Fixtures.dump(animation), before)
+
+
+# Draws a copy of the path as the viewport shows it, shrunk to 70 % beside
+# itself, at the target pace; wiggle > 0 adds a quick bump on the first
+# rise. Returns where the bump is.
+func _sketch_stroke(wiggle: float) -> Vector2:
+	var path: Dictionary = _tool.path()
+	var start: Vector2 = _screen(path.points[0])
+	var bump: Vector2 = Vector2.ZERO
+	var events: int = ceili(TARGET_KEYS[-1] * EVENT_RATE)
+	for e: int in events + 1:
+		var p: float = e / EVENT_RATE
+		_now = 200.0 + p
+		var source: float = TargetTiming.source_at(p, TARGET_KEYS, SOURCE_KEYS)
+		var on_screen: Vector2 = _screen(TargetTiming.world_at(path, source))
+		var pen: Vector2 = start + (on_screen - start) * 0.7 + Vector2(30, 40)
+		if wiggle > 0.0 and e >= 100 and e < 120:
+			pen.y -= wiggle * sin((e - 100) * PI / 20.0)
+			bump = pen
+		if e == 0:
+			assert_true(_press(pen), "a press anywhere starts a stroke")
+		else:
+			_motion(pen)
+	_release(start)
+	return bump
+
+
+func _nearest_salient(sketch: DragimationSketchPerformance, near: Vector2) -> Vector2:
+	var stroke: PackedVector2Array = sketch.get_points(sketch.Which.STROKE)
+	var best: Vector2 = Vector2.INF
+	for i: int in sketch.get_salient(sketch.Which.STROKE):
+		if stroke[i].distance_to(near) < best.distance_to(near):
+			best = stroke[i]
+	return best
+
+
+func _key(keycode: Key) -> bool:
+	var event: InputEventKey = InputEventKey.new()
+	event.keycode = keycode
+	event.pressed = true
+	return _send(event)
+
+
+func _click(at: Vector2, button: MouseButton) -> bool:
+	var event: InputEventMouseButton = InputEventMouseButton.new()
+	event.button_index = button
+	event.pressed = true
+	event.position = at
+	return _send(event)
 
 
 func _select(node_name: String) -> void:

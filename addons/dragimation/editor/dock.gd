@@ -4,14 +4,20 @@ extends EditorDock
 ## tool times, and what it has to say.
 
 const ScrubTimeline := preload("res://addons/dragimation/editor/scrub_timeline.gd")
+const SketchController := preload("res://addons/dragimation/editor/sketch_controller.gd")
 const HELP: String = (
 	"Turn on Dragimation in the 3D or 2D toolbar, press on the highlighted point "
 	+ "and drag it along the orange path at the pace you want. Release to retime; "
-	+ "Escape cancels; Ctrl+Z undoes. Or scrub: drag along the bar above, left to right."
+	+ "Escape cancels; Ctrl+Z undoes. Or scrub: drag along the bar above, left to right. "
+	+ "Or pick Sketch and draw the path's shape anywhere at the pace you want; fix "
+	+ "the numbered points until the path is green (drag moves, Ctrl+click adds, "
+	+ "right-click removes), then Apply or Enter."
 )
 
 ## The Scrubbing timeline.
 var timeline: ScrubTimeline
+## The Sketching controller the viewport's presses go to in Sketch mode.
+var sketch: SketchController
 
 var _tool: RefCounted
 var _players: OptionButton
@@ -20,6 +26,8 @@ var _feature: Label
 var _bones: OptionButton
 var _message: Label
 var _make_own: Button
+var _technique: OptionButton
+var _apply: Button
 var _updating: bool = false
 
 
@@ -44,6 +52,24 @@ func _init(tool: RefCounted) -> void:
 	_animations = box.get_child(box.get_child_count() - 1).get_child(1)
 	box.add_child(_labelled("Bone", _make_option("_on_bone_selected")))
 	_bones = box.get_child(box.get_child_count() - 1).get_child(1)
+	box.add_child(_labelled("Technique", _make_option("_on_technique_selected")))
+	_technique = box.get_child(box.get_child_count() - 1).get_child(1)
+	_technique.add_item("Drag the feature (Dragimation)")
+	_technique.add_item("Sketch the path (Sketching)")
+	_technique.tooltip_text = "What a press in the viewport does."
+	sketch = SketchController.new(tool)
+	var sketch_row: HBoxContainer = HBoxContainer.new()
+	_apply = Button.new()
+	_apply.text = "Apply sketch"
+	_apply.tooltip_text = "Retime by the stroke (Enter in the viewport)."
+	_apply.pressed.connect(_on_apply_pressed)
+	sketch_row.add_child(_apply)
+	var clear: Button = Button.new()
+	clear.text = "Clear"
+	clear.tooltip_text = "Drop the stroke (Escape in the viewport)."
+	clear.pressed.connect(sketch.cancel)
+	sketch_row.add_child(clear)
+	box.add_child(sketch_row)
 	var scrub_label: Label = Label.new()
 	scrub_label.text = "Scrub"
 	box.add_child(scrub_label)
@@ -96,6 +122,8 @@ func refresh() -> void:
 		if feature is Skeleton3D and (feature as Skeleton3D).find_bone(b) == _tool.bone:
 			_bones.select(_bones.item_count - 1)
 	_make_own.visible = _tool.needs_own_resource()
+	_technique.select(_tool.technique)
+	_apply.get_parent().visible = _tool.technique == _tool.Technique.SKETCH
 	timeline.queue_redraw()
 	_updating = false
 	_on_message(_tool.message, false)
@@ -135,6 +163,19 @@ func _on_bone_selected(index: int) -> void:
 	if not _updating and _tool.feature is Skeleton3D:
 		_tool.set_bone((_tool.feature as Skeleton3D).find_bone(_bones.get_item_text(index)))
 		_tool.target_changed.emit()
+
+
+func _on_technique_selected(index: int) -> void:
+	if not _updating:
+		_tool.cancel()
+		_tool.technique = index
+		refresh()
+		_tool.target_changed.emit()
+
+
+func _on_apply_pressed() -> void:
+	sketch.apply()
+	_tool.target_changed.emit()
 
 
 func _on_make_own_pressed() -> void:

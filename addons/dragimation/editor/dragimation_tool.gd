@@ -13,6 +13,10 @@ signal action_refused(text: String)
 signal target_changed
 signal retimed(animation: Animation)
 
+## How a viewport press times the animation: drag the feature along its
+## path (Dragimation), or draw a stroke anywhere and match it (Sketching).
+enum Technique { DRAG, SKETCH }
+
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TargetFinder := preload("res://addons/dragimation/editor/target_finder.gd")
 const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
@@ -40,6 +44,11 @@ var message: String = ""
 ## calls _say, _refuse_action and _stop_review: those are internal to the
 ## editor tool, not to this file.
 var scrubber: WeakRef
+## The Sketching controller (sketch_controller.gd), held weakly like the
+## scrubber; viewport input goes to it while technique is SKETCH.
+var sketcher: WeakRef
+## The technique viewport presses use.
+var technique: Technique = Technique.DRAG
 
 var _times: PackedFloat64Array = PackedFloat64Array()
 var _points: PackedVector3Array = PackedVector3Array()
@@ -214,6 +223,9 @@ func path() -> Dictionary:
 func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null) -> bool:
 	if not enabled:
 		return false
+	var sketch: RefCounted = _sketch_controller()
+	if technique == Technique.SKETCH and sketch != null:
+		return sketch.gui_input(event, to_screen, view_key)
 	var used: bool = false
 	if event is InputEventKey:
 		used = event.pressed and event.keycode == KEY_ESCAPE and is_dragging()
@@ -247,9 +259,18 @@ func draw(overlay: Control, to_screen: Callable, view_key: Variant = null) -> vo
 		var step: float = animation.step if animation.step > 0.0 else 1.0 / 30.0
 		_drawables = PathOverlay.build(screen, data.times, step, _key_times)
 	var color: Color = Settings.value("path_color")
+	var sketch: RefCounted = _sketch_controller()
+	if sketch != null:
+		color = sketch.path_color(color)
 	PathOverlay.draw(
 		overlay, _drawables, PathOverlay.point_at(screen, data.times, current_time()), color
 	)
+	if sketch != null:
+		sketch.draw(overlay, to_screen, view_key)
+
+
+func _sketch_controller() -> RefCounted:
+	return sketcher.get_ref() if sketcher != null else null
 
 
 # The path's samples on screen, reused while view_key is unchanged (null:
@@ -288,6 +309,9 @@ func cancel() -> void:
 	var scrub: RefCounted = scrubber.get_ref() if scrubber != null else null
 	if scrub != null:
 		scrub.cancel()
+	var sketch: RefCounted = _sketch_controller()
+	if sketch != null:
+		sketch.cancel()
 
 
 func _begin(press: Vector2, to_screen: Callable, view_key: Variant) -> bool:

@@ -10,6 +10,9 @@ const DEFINITIONS: Dictionary = {
 	"smoothing_sigma_px": [0.0, TYPE_FLOAT, PROPERTY_HINT_RANGE, "0,64,0.5,suffix:px"],
 	"proximity_radius_px": [24.0, TYPE_FLOAT, PROPERTY_HINT_RANGE, "4,128,1,suffix:px"],
 	"acting_speed": [1.0, TYPE_FLOAT, PROPERTY_HINT_RANGE, "0.1,2,0.05"],
+	# Sketching: how far (px) the curve must come back along x or y around an
+	# extremum for it to be a salient point.
+	"sketch_threshold_px": [10.0, TYPE_FLOAT, PROPERTY_HINT_RANGE, "1,100,0.5,suffix:px"],
 	"snap_to_frames": [false, TYPE_BOOL, PROPERTY_HINT_NONE, ""],
 	"path_color": [Color(1.0, 0.55, 0.1), TYPE_COLOR, PROPERTY_HINT_NONE, ""],
 }

@@ -46,6 +46,16 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 	return true
 
 
+## Moves the path on screen (the view changed) keeping its salient points
+## and the stroke: the samples are the same, only where they show moved.
+func reproject(screen_points: PackedVector2Array) -> bool:
+	if screen_points.size() != _path_points.size():
+		error = "The motion path changed; draw the stroke again."
+		return false
+	_path_points = screen_points
+	return true
+
+
 ## Starts a stroke at pen position (anywhere); pen_time is the wall clock in seconds.
 func begin(pen: Vector2, pen_time: float) -> bool:
 	if _path_points.size() < 2:

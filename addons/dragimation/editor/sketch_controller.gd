@@ -1,0 +1,233 @@
+@tool
+extends RefCounted
+## Sketching in the editor (Terra & Metoyer, paper 4.1): the stroke is drawn
+## anywhere in the viewport, then matched to the motion path by salient
+## points that can be fixed by hand before Apply. Drag a numbered point to
+## move it, Ctrl+click a curve to add one, right-click a point to remove it;
+## Enter applies, Escape drops the stroke. Apply hands the time map to the
+## tool, so it retimes, undoes and reviews like Dragimation.
+
+## How close a click must be to a salient point or a curve, in pixels.
+const PICK_RADIUS: float = 12.0
+const PATH := DragimationSketchPerformance.Which.PATH
+const STROKE := DragimationSketchPerformance.Which.STROKE
+const MATCHED := Color(0.3, 0.9, 0.35)
+const UNMATCHED := Color(0.95, 0.25, 0.2)
+const STROKE_COLOR := Color(0.55, 0.8, 1.0)
+
+var _tool: RefCounted
+var _sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
+var _moving: int = -1
+var _moving_curve: int = PATH
+var _view_key: Variant = null
+
+
+func _init(tool: RefCounted) -> void:
+	_tool = tool
+	_tool.sketcher = weakref(self)
+
+
+## Handles a viewport event while the tool is in Sketching mode. Returns
+## true when it used the event.
+func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant) -> bool:
+	if event is InputEventKey:
+		return _key(event)
+	if event is InputEventMouseButton:
+		return _release() if not event.pressed else _press(event, to_screen, view_key)
+	if event is InputEventMouseMotion:
+		if _sketch.is_drawing():
+			_sketch.motion(event.position, _tool.clock.call())
+			return true
+		if _moving >= 0:
+			_sketch.move_salient(_moving_curve, _moving, event.position)
+			_report()
+			return true
+	return false
+
+
+## True when a finished stroke waits for Apply.
+func has_stroke() -> bool:
+	return _sketch.has_stroke()
+
+
+## True while the pen is down.
+func is_drawing() -> bool:
+	return _sketch.is_drawing()
+
+
+## The performance (for tests and the dock's status).
+func get_sketch() -> DragimationSketchPerformance:
+	return _sketch
+
+
+## Retimes by the stroke. False (with the tool's message set) when the
+## salient points do not match or there is nothing to apply.
+func apply() -> bool:
+	var animation: Animation = _tool.get_animation()
+	if animation == null or not has_stroke():
+		_tool._refuse_action("Draw a stroke in the viewport first, then apply.")
+		return false
+	_sketch.acting_speed = _tool.Settings.value("acting_speed")
+	var map: DragimationTimeMap = _sketch.finish(0.0, animation.length)
+	if map == null:
+		_tool._refuse_action("Nothing was retimed: %s" % _sketch.error)
+		return false
+	_tool.apply_map(map, _tool.current_time())
+	return true
+
+
+## Drops the stroke; the animation is not touched.
+func cancel() -> void:
+	if has_stroke() or _sketch.is_drawing():
+		_sketch.cancel()
+		_moving = -1
+		_tool._say("Sketch cleared; nothing changed.", false)
+
+
+## The path colour while a stroke waits: green when the salient points
+## match, red when not; fallback otherwise.
+func path_color(fallback: Color) -> Color:
+	if not has_stroke():
+		return fallback
+	return MATCHED if _sketch.is_matched() else UNMATCHED
+
+
+## Draws the stroke and the numbered salient points of both curves.
+func draw(overlay: Control, to_screen: Callable, view_key: Variant) -> void:
+	var stroke: PackedVector2Array = _sketch.get_points(STROKE)
+	if stroke.size() >= 2:
+		overlay.draw_polyline(stroke, Color(0, 0, 0, 0.45), 4.0, true)
+		overlay.draw_polyline(stroke, STROKE_COLOR, 2.0, true)
+	if not has_stroke():
+		return
+	if view_key != _view_key:
+		_sketch.reproject(_tool._project(to_screen, view_key))
+		_view_key = view_key
+	var color: Color = path_color(STROKE_COLOR)
+	_draw_salient(overlay, _sketch.get_points(PATH), _sketch.get_salient(PATH), color)
+	_draw_salient(overlay, stroke, _sketch.get_salient(STROKE), STROKE_COLOR)
+
+
+func _key(event: InputEventKey) -> bool:
+	if not event.pressed or event.echo:
+		return false
+	if event.keycode == KEY_ESCAPE and (has_stroke() or _sketch.is_drawing()):
+		cancel()
+		return true
+	if event.keycode in [KEY_ENTER, KEY_KP_ENTER] and has_stroke():
+		apply()
+		return true
+	return false
+
+
+func _release() -> bool:
+	if _sketch.is_drawing():
+		if _sketch.end_stroke():
+			_report()
+		else:
+			_tool._say("Nothing to match: %s" % _sketch.error, false)
+		return true
+	var was_moving: bool = _moving >= 0
+	_moving = -1
+	return was_moving
+
+
+func _press(event: InputEventMouseButton, to_screen: Callable, view_key: Variant) -> bool:
+	if has_stroke() and event.button_index == MOUSE_BUTTON_RIGHT:
+		return _remove_at(event.position)
+	if event.button_index != MOUSE_BUTTON_LEFT:
+		return false
+	if has_stroke():
+		if event.ctrl_pressed or event.meta_pressed:
+			return _add_at(event.position)
+		for curve: int in [STROKE, PATH]:
+			var n: int = _sketch.salient_near(curve, event.position, PICK_RADIUS)
+			if n >= 0:
+				_moving = n
+				_moving_curve = curve
+				return true
+	return _begin_stroke(event.position, to_screen, view_key)
+
+
+func _begin_stroke(pen: Vector2, to_screen: Callable, view_key: Variant) -> bool:
+	_tool._stop_review()
+	var animation: Animation = _tool.get_animation()
+	if _tool.feature == null or animation == null:
+		return false
+	var problem: String = DragimationRetimer.check_editable(animation)
+	if not problem.is_empty():
+		_tool._refuse_action(problem)
+		return false
+	var data: Dictionary = _tool.path()
+	var blocking: String = _tool._blocking_problem()
+	if not blocking.is_empty() or data.times.size() < 2:
+		_tool._say(blocking if not blocking.is_empty() else "There is no motion path.", true)
+		return false
+	_sketch.threshold = _tool.Settings.value("sketch_threshold_px")
+	if not _sketch.setup(data.times, _tool._project(to_screen, view_key)):
+		_tool._refuse_action("Cannot sketch this path: %s" % _sketch.error)
+		return false
+	_view_key = view_key
+	_sketch.begin(pen, _tool.clock.call())
+	_tool._say("Drawing: release to match the stroke to the path.", false)
+	return true
+
+
+func _add_at(position: Vector2) -> bool:
+	for curve: int in [STROKE, PATH]:
+		if _sketch.add_salient(curve, position, PICK_RADIUS) >= 0:
+			_report()
+			return true
+	return false
+
+
+func _remove_at(position: Vector2) -> bool:
+	for curve: int in [STROKE, PATH]:
+		var n: int = _sketch.salient_near(curve, position, PICK_RADIUS)
+		if n >= 0:
+			_sketch.remove_salient(curve, n)
+			_report()
+			return true
+	return false
+
+
+# The dock says how far the match is from green and what to do about it.
+func _report() -> void:
+	var on_path: int = _sketch.get_salient(PATH).size()
+	var on_stroke: int = _sketch.get_salient(STROKE).size()
+	if _sketch.is_matched():
+		_tool._say(
+			"Matched: %d salient points on each curve. Enter (or Apply) retimes." % on_path, false
+		)
+		return
+	var fix: String = (
+		"remove %d from the stroke" % (on_stroke - on_path)
+		if on_stroke > on_path
+		else "add %d to the stroke" % (on_path - on_stroke)
+	)
+	_tool._say(
+		(
+			(
+				"Path %d, stroke %d salient points: %s or change the path's "
+				+ "(drag moves, Ctrl+click adds, right-click removes)."
+			)
+			% [on_path, on_stroke, fix]
+		),
+		true
+	)
+
+
+func _draw_salient(
+	overlay: Control, points: PackedVector2Array, salient: PackedInt32Array, color: Color
+) -> void:
+	var font: Font = ThemeDB.fallback_font
+	for n: int in salient.size():
+		var p: Vector2 = points[salient[n]]
+		overlay.draw_circle(p, 7.0, Color(0, 0, 0, 0.6))
+		overlay.draw_circle(p, 5.5, color)
+		overlay.draw_string_outline(
+			font, p + Vector2(8, -8), str(n + 1), HORIZONTAL_ALIGNMENT_LEFT, -1, 15, 4, Color.BLACK
+		)
+		overlay.draw_string(
+			font, p + Vector2(8, -8), str(n + 1), HORIZONTAL_ALIGNMENT_LEFT, -1, 15, Color.WHITE
+		)
