@@ -2,8 +2,10 @@
 extends RefCounted
 ## Sets up the real, windowed editor for an xdotool drag (tests/windowed/*.sh):
 ## opens the test scene, selects the feature, turns the tool on, and writes
-## where on screen the path lies. Then waits for the drag to retime the
-## animation and writes the outcome. Files go to DRAGIMATION_WINDOWED_DIR.
+## the screen points of the performance: along the path (modes 3d, 2d), along
+## the dock's timeline (scrub), or a stroke beside the path (sketch). Then
+## waits for the animation to be retimed and writes the outcome. Files go to
+## DRAGIMATION_WINDOWED_DIR.
 
 const TargetTiming := preload("res://tests/timing/target_timing.gd")
 const SCENE_3D: String = "res://tests/editor/scenes/ball_3d.tscn"
@@ -20,6 +22,7 @@ func run(plugin: EditorPlugin) -> void:
 	var mode: String = OS.get_environment("DRAGIMATION_WINDOWED_MODE")
 	var is_2d: bool = mode == "2d"
 	var is_scrub: bool = mode == "scrub"
+	var is_sketch: bool = mode == "sketch"
 	# The editor keeps its own window size; fit it to the screen.
 	var window: Window = EditorInterface.get_base_control().get_window()
 	window.mode = Window.MODE_MAXIMIZED
@@ -44,10 +47,12 @@ func run(plugin: EditorPlugin) -> void:
 	# The shell script sets the view (front view, framing) with keys first.
 	var origin: Vector2 = _viewport_origin(is_2d)
 	var rect: Rect2 = Rect2(origin, _viewport_size(is_2d))
-	if is_scrub:
+	if is_scrub or is_sketch:
 		plugin._dock.make_visible()
 		for i: int in 10:
 			await tree.process_frame
+	if is_sketch:
+		plugin._dock._on_technique_selected(1)
 	_write(
 		out_dir.path_join("ready.json"),
 		{"x": rect.position.x, "y": rect.position.y, "w": rect.size.x, "h": rect.size.y}
@@ -62,12 +67,23 @@ func run(plugin: EditorPlugin) -> void:
 	if not is_2d:
 		plugin._camera = EditorInterface.get_editor_viewport_3d(0).get_camera_3d()
 	var plan: Array = []
+	var start: Vector2 = to_screen.call(tool.path().points[0])
+	var timeline: Control = plugin._dock.timeline
+	var bar: Vector2 = timeline.bar_ends()
+	var bar_origin: Vector2 = (
+		Vector2(DisplayServer.window_get_position()) + timeline.get_global_rect().position
+	)
 	for i: int in 221:
 		var p: float = i / 100.0
-		var world: Vector3 = TargetTiming.world_at(
-			tool.path(), TargetTiming.source_at(p, TARGET_KEYS, SOURCE_KEYS)
-		)
-		var s: Vector2 = origin + to_screen.call(world)
+		var source: float = TargetTiming.source_at(p, TARGET_KEYS, SOURCE_KEYS)
+		var s: Vector2 = to_screen.call(TargetTiming.world_at(tool.path(), source))
+		if is_scrub:
+			var u: float = source / animation.length
+			s = bar_origin + Vector2(lerpf(bar.x, bar.y, u), timeline.size.y / 2.0) - origin
+		elif is_sketch:
+			# Drawn beside the path, 70 % of its size, as animators often do.
+			s = start + (s - start) * 0.7 + Vector2(60, 120)
+		s += origin
 		plan.append([roundi(s.x), roundi(s.y)])
 	var camera: Camera3D = EditorInterface.get_editor_viewport_3d(0).get_camera_3d()
 	var debug: Dictionary = {
@@ -80,13 +96,21 @@ func run(plugin: EditorPlugin) -> void:
 	}
 	_write(out_dir.path_join("plan.json"), {"points": plan, "keys_before": before, "debug": debug})
 	plugin.update_overlays()
+	var matched_message: String = ""
 	while _times(animation) == before and waited < 120.0:
 		await tree.create_timer(0.2).timeout
 		waited += 0.2
+		if is_sketch and plugin._dock.sketch.has_stroke():
+			matched_message = tool.message
 	var after: PackedFloat64Array = _times(animation)
 	_write(
 		out_dir.path_join("result.json"),
-		{"keys_before": before, "keys_after": after, "message": tool.message}
+		{
+			"keys_before": before,
+			"keys_after": after,
+			"message": tool.message,
+			"matched_message": matched_message,
+		}
 	)
 	while not FileAccess.file_exists(out_dir.path_join("done")) and waited < 240.0:
 		await tree.create_timer(0.2).timeout

@@ -10,7 +10,7 @@ set_view() {
 	read -r cx cy < <(python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print(int(r['x']+r['w']/2), int(r['y']+r['h']/2))" "$ready")
 	DISPLAY="$display" xdotool mousemove "$cx" "$cy"
 	sleep 0.5
-	if [ "$mode" = "3d" ] || [ "$mode" = "scrub" ]; then
+	if [ "$mode" != "2d" ]; then
 		DISPLAY="$display" xdotool key KP_1
 		sleep 0.5
 		# Zoom out until the 6 m wide path spans most of the viewport.
@@ -80,6 +80,12 @@ windowed_drag() {
 		fi
 	done
 	DISPLAY="$display" xdotool mouseup 1
+	if [ "$mode" = "sketch" ]; then
+		# The matched stroke waits for Apply: look at it, then press Enter.
+		sleep 1.5
+		DISPLAY="$display" import -window root "$out/${mode}_matched.png"
+		DISPLAY="$display" xdotool key Return
+	fi
 	waited=0
 	while [ ! -f "$work/result.json" ] && [ $waited -lt 60 ]; do
 		sleep 1
@@ -102,7 +108,9 @@ r = json.load(open(sys.argv[1]))
 before, after = r["keys_before"], r["keys_after"]
 assert len(after) == len(before), "key count changed: %r -> %r" % (before, after)
 assert all(b > a for a, b in zip(after, after[1:])), "keys out of order: %r" % after
-assert after != before, "the drag did not retime the animation (%s)" % r["message"]
-print("retimed by the drag: %r -> %r" % (before, [round(t, 3) for t in after]))
+assert after != before, "the performance did not retime the animation (%s)" % r["message"]
+if "matched_message" in r and r["matched_message"]:
+    print("before Apply the dock said: %s" % r["matched_message"])
+print("retimed: %r -> %r" % (before, [round(t, 3) for t in after]))
 PY
 }
