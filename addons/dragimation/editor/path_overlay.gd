@@ -64,6 +64,23 @@ static func draw(overlay: Control, drawables: Dictionary, current: Vector2, colo
 	overlay.draw_arc(current, CURRENT_RADIUS, 0.0, TAU, 24, color, 2.0, true)
 
 
+## Draws a Sketching curve's salient points (indices into points), numbered
+## from 1 along the curve, so both curves' points can be told apart.
+static func draw_salient(
+	overlay: Control, points: PackedVector2Array, salient: PackedInt32Array, color: Color
+) -> void:
+	var font: Font = ThemeDB.fallback_font
+	for n: int in salient.size():
+		var p: Vector2 = points[salient[n]]
+		var label: Vector2 = p + Vector2(8, -8)
+		overlay.draw_circle(p, 7.0, Color(0, 0, 0, 0.6))
+		overlay.draw_circle(p, 5.5, color)
+		overlay.draw_string_outline(
+			font, label, str(n + 1), HORIZONTAL_ALIGNMENT_LEFT, -1, 15, 4, Color.BLACK
+		)
+		overlay.draw_string(font, label, str(n + 1), HORIZONTAL_ALIGNMENT_LEFT, -1, 15, Color.WHITE)
+
+
 ## The distinct source times of every key of animation, sorted.
 static func key_times(animation: Animation) -> PackedFloat64Array:
 	var seen: Dictionary = {}

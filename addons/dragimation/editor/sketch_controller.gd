@@ -7,6 +7,7 @@ extends RefCounted
 ## Enter applies, Escape drops the stroke. Apply hands the time map to the
 ## tool, so it retimes, undoes and reviews like Dragimation.
 
+const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
 ## How close a click must be to a salient point or a curve, in pixels.
 const PICK_RADIUS: float = 12.0
 const PATH := DragimationSketchPerformance.Which.PATH
@@ -104,8 +105,8 @@ func draw(overlay: Control, to_screen: Callable, view_key: Variant) -> void:
 		_sketch.reproject(_tool._project(to_screen, view_key))
 		_view_key = view_key
 	var color: Color = path_color(STROKE_COLOR)
-	_draw_salient(overlay, _sketch.get_points(PATH), _sketch.get_salient(PATH), color)
-	_draw_salient(overlay, stroke, _sketch.get_salient(STROKE), STROKE_COLOR)
+	PathOverlay.draw_salient(overlay, _sketch.get_points(PATH), _sketch.get_salient(PATH), color)
+	PathOverlay.draw_salient(overlay, stroke, _sketch.get_salient(STROKE), STROKE_COLOR)
 
 
 func _key(event: InputEventKey) -> bool:
@@ -215,19 +216,3 @@ func _report() -> void:
 		),
 		true
 	)
-
-
-func _draw_salient(
-	overlay: Control, points: PackedVector2Array, salient: PackedInt32Array, color: Color
-) -> void:
-	var font: Font = ThemeDB.fallback_font
-	for n: int in salient.size():
-		var p: Vector2 = points[salient[n]]
-		overlay.draw_circle(p, 7.0, Color(0, 0, 0, 0.6))
-		overlay.draw_circle(p, 5.5, color)
-		overlay.draw_string_outline(
-			font, p + Vector2(8, -8), str(n + 1), HORIZONTAL_ALIGNMENT_LEFT, -1, 15, 4, Color.BLACK
-		)
-		overlay.draw_string(
-			font, p + Vector2(8, -8), str(n + 1), HORIZONTAL_ALIGNMENT_LEFT, -1, 15, Color.WHITE
-		)

@@ -1,0 +1,112 @@
+extends RefCounted
+## One timing trial on a demo scene with one of the paper's techniques, coded
+## as in its study: A Sketching, B Scrubbing, C Dragimation. Events from a
+## player or a scripted performer go through the same performance classes
+## the editor uses; the resulting time map retimes the scene's animation.
+
+## Technique codes and names, as the study coded them.
+const TECHNIQUES: Dictionary = {"A": "Sketching", "B": "Scrubbing", "C": "Dragimation"}
+## The virtual timeline scripted scrubs use, in pixels.
+const TIMELINE: Vector2 = Vector2(100.0, 900.0)
+## Where a scripted sketch is drawn: 70 % of the path's size, beside it.
+const SKETCH_SCALE: float = 0.7
+const SKETCH_OFFSET: Vector2 = Vector2(40.0, 60.0)
+
+
+## Performs events ([{"t", "source", "at"}]) with technique on scene and
+## retimes its animation. options: "sigma" (Dragimation's smoothing, px),
+## "threshold" (Sketching's salient threshold, px; raised step by step up to
+## 60 px when the curves do not match, as a player would fix a match).
+## Returns {"ok", "error", "plan" (to revert), "achieved", "error_frames"}.
+static func run(
+	scene: RefCounted, technique: String, events: Array[Dictionary], options: Dictionary = {}
+) -> Dictionary:
+	var screen: PackedVector2Array = scene.screen_path()
+	var map: DragimationTimeMap = null
+	var why: String = ""
+	match technique:
+		"C":
+			var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+			drag.smoothing_sigma = options.get("sigma", 0.0)
+			drag.proximity_radius = 48.0
+			if drag.setup(scene.times, screen) and drag.begin(events[0].at, 0.0, events[0].t):
+				for e: Dictionary in events.slice(1):
+					drag.motion(e.at, e.t)
+				map = drag.finish(0.0, scene.animation.length)
+			why = drag.error
+		"B":
+			var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
+			var ok: bool = scrub.setup(TIMELINE.x, TIMELINE.y, 0.0, scene.animation.length)
+			if ok and scrub.begin(_scrub_x(scrub, events[0]), events[0].t):
+				for e: Dictionary in events.slice(1):
+					scrub.motion(_scrub_x(scrub, e), e.t)
+				map = scrub.finish()
+			why = scrub.error
+		"A":
+			var sketch: DragimationSketchPerformance = _sketch(scene, screen, events, options)
+			if sketch.is_matched():
+				map = sketch.finish(0.0, scene.animation.length)
+			why = sketch.error
+		_:
+			why = "unknown technique %s" % technique
+	if map == null:
+		return {"ok": false, "error": why, "error_frames": NAN}
+	return apply(scene, map)
+
+
+## Retimes scene's animation by map and scores it against the target.
+static func apply(scene: RefCounted, map: DragimationTimeMap) -> Dictionary:
+	var result: Dictionary = DragimationRetimer.plan(scene.animation, map, 0.0)
+	if not result.ok:
+		return {"ok": false, "error": result.error, "error_frames": NAN}
+	DragimationRetimer.apply(scene.animation, result.plan)
+	var achieved: PackedFloat64Array = scene.key_times()
+	return {
+		"ok": true,
+		"error": "",
+		"plan": result.plan,
+		"achieved": achieved,
+		"error_frames":
+		preload("res://demo/game/timing_score.gd").frame_error(
+			achieved, scene.target_keys, scene.fps
+		),
+	}
+
+
+## Puts the scene back to its equally spaced keys after apply().
+static func revert(scene: RefCounted, result: Dictionary) -> void:
+	if result.get("ok", false):
+		DragimationRetimer.revert(scene.animation, result.plan)
+
+
+# A scrubbing hand shows the same source time and carries the same jitter
+# (along the bar); a straight bar has no corners to cut.
+static func _scrub_x(scrub: DragimationScrubPerformance, e: Dictionary) -> float:
+	return scrub.x_at(e.source) + e.jitter.x
+
+
+static func _sketch(
+	scene: RefCounted, screen: PackedVector2Array, events: Array[Dictionary], options: Dictionary
+) -> DragimationSketchPerformance:
+	var sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
+	sketch.threshold = options.get("threshold", 10.0)
+	if not sketch.setup(scene.times, screen):
+		return sketch
+	var origin: Vector2 = screen[0]
+	for i: int in events.size():
+		var pen: Vector2 = origin + (events[i].at - origin) * SKETCH_SCALE + SKETCH_OFFSET
+		if i == 0:
+			sketch.begin(pen, events[i].t)
+		else:
+			sketch.motion(pen, events[i].t)
+	if not sketch.end_stroke():
+		return sketch
+	while not sketch.is_matched() and sketch.threshold < 60.0:
+		sketch.threshold += 5.0
+		sketch.detect()
+	if not sketch.is_matched():
+		sketch.error = (
+			"the sketch did not match (path %d, stroke %d salient points)"
+			% [sketch.get_salient(0).size(), sketch.get_salient(1).size()]
+		)
+	return sketch
