@@ -10,9 +10,10 @@ const Trial := preload("res://demo/game/trial.gd")
 const Score := preload("res://demo/game/timing_score.gd")
 const StageView := preload("res://demo/game/stage_view.gd")
 const TRIALS: int = 10
+const CODES: Array[String] = ["A", "B", "C"]
+
 ## Where trial rows are appended (tests point it elsewhere).
 var csv_path: String = "user://dragimation_trials.csv"
-const CODES: Array[String] = ["A", "B", "C"]
 
 var _scenes: OptionButton
 var _techniques: OptionButton
