@@ -1,4 +1,4 @@
-extends Node
+extends Control
 ## The demo's entry scene. With a display it opens the timing game; headless
 ## it runs the scripted demo (a perfect Dragimation trial on every scene) and
 ## quits with its result.

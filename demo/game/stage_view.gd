@@ -38,14 +38,14 @@ func _init(interactive: bool) -> void:
 	clip_contents = true
 	var container: SubViewportContainer = SubViewportContainer.new()
 	container.stretch = true
-	container.set_anchors_preset(Control.PRESET_FULL_RECT)
+	container.set_anchors_and_offsets_preset(Control.PRESET_FULL_RECT)
 	container.mouse_filter = Control.MOUSE_FILTER_IGNORE
 	add_child(container)
 	_viewport = SubViewport.new()
 	_viewport.own_world_3d = true
 	container.add_child(_viewport)
 	_overlay = Control.new()
-	_overlay.set_anchors_preset(Control.PRESET_FULL_RECT)
+	_overlay.set_anchors_and_offsets_preset(Control.PRESET_FULL_RECT)
 	_overlay.mouse_filter = Control.MOUSE_FILTER_IGNORE
 	_overlay.draw.connect(_draw_overlay)
 	add_child(_overlay)
@@ -97,6 +97,13 @@ func apply_sketch() -> void:
 		said.emit(_sketch.error)
 		return
 	_finish(map)
+
+
+## Where the feature is on screen (window coordinates) at source time t.
+func feature_on_screen(t: float) -> Vector2:
+	if _scene == null or _screen.is_empty():
+		return Vector2.ZERO
+	return get_global_rect().position + PathOverlay.point_at(_screen, _scene.times, t)
 
 
 func _process(delta: float) -> void:

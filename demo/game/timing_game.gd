@@ -9,6 +9,7 @@ const DemoScene := preload("res://demo/game/demo_scene.gd")
 const Trial := preload("res://demo/game/trial.gd")
 const Score := preload("res://demo/game/timing_score.gd")
 const StageView := preload("res://demo/game/stage_view.gd")
+const Performer := preload("res://demo/game/scripted_performer.gd")
 const TRIALS: int = 10
 const CODES: Array[String] = ["A", "B", "C"]
 
@@ -26,9 +27,9 @@ var _errors: Dictionary = {}
 
 
 func _ready() -> void:
-	set_anchors_preset(Control.PRESET_FULL_RECT)
+	set_anchors_and_offsets_preset(Control.PRESET_FULL_RECT)
 	var column: VBoxContainer = VBoxContainer.new()
-	column.set_anchors_preset(Control.PRESET_FULL_RECT)
+	column.set_anchors_and_offsets_preset(Control.PRESET_FULL_RECT)
 	add_child(column)
 	var bar: HBoxContainer = HBoxContainer.new()
 	column.add_child(bar)
@@ -48,9 +49,8 @@ func _ready() -> void:
 	_apply.pressed.connect(_on_apply)
 	bar.add_child(_apply)
 	_status = Label.new()
-	_status.size_flags_horizontal = Control.SIZE_EXPAND_FILL
 	_status.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
-	bar.add_child(_status)
+	column.add_child(_status)
 	var body: HBoxContainer = HBoxContainer.new()
 	body.size_flags_vertical = Control.SIZE_EXPAND_FILL
 	column.add_child(body)
@@ -73,12 +73,35 @@ func _ready() -> void:
 	_results.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
 	_results.custom_minimum_size = Vector2(340, 0)
 	side.add_child(_results)
+	var checks: String = OS.get_environment("DRAGIMATION_DEMO_CHECK_DIR")
+	if not checks.is_empty():
+		csv_path = checks.path_join("trials.csv")
+		_write_check_plan.call_deferred(checks)
 	_on_scene_selected(0)
 
 
 func _unhandled_key_input(event: InputEvent) -> void:
 	if event is InputEventKey and event.pressed and event.keycode in [KEY_ENTER, KEY_KP_ENTER]:
 		_on_apply()
+
+
+# For the windowed check (tests/windowed/game_drag.sh): where a perfect
+# performer's cursor goes, 100 points a second, in screen coordinates.
+func _write_check_plan(dir: String) -> void:
+	for i: int in 30:
+		await get_tree().process_frame
+	var scene: RefCounted = DemoScene.open(DemoScene.NAMES[_scenes.selected])
+	var points: Array = []
+	var end: float = scene.target_keys[scene.target_keys.size() - 1]
+	var window: Vector2 = Vector2(DisplayServer.window_get_position())
+	for i: int in ceili(end * 100.0) + 1:
+		var s: float = Performer.source_at(i / 100.0, scene.target_keys, scene.source_keys)
+		var at: Vector2 = window + _main.feature_on_screen(s)
+		points.append([roundi(at.x), roundi(at.y)])
+	scene.root.free()
+	var file: FileAccess = FileAccess.open(dir.path_join("plan.json"), FileAccess.WRITE)
+	file.store_string(JSON.stringify({"points": points}))
+	file.close()
 
 
 func _on_scene_selected(index: int) -> void:
