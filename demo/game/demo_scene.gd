@@ -22,6 +22,7 @@ var target_keys: PackedFloat64Array = PackedFloat64Array()
 var times: PackedFloat64Array = PackedFloat64Array()
 var points: PackedVector3Array = PackedVector3Array()
 var error: String = ""
+var _viewport: SubViewport
 
 
 ## Instantiates scene name (not yet in a tree). Null with a printed error
@@ -33,6 +34,26 @@ static func open(scene_name: String) -> RefCounted:
 		push_error("demo scene %s: %s" % [scene_name, scene.error])
 		return null
 	return scene
+
+
+## Puts the scene under parent in a viewport of view_size of its own, so its
+## camera projects at that size whatever the window is (headless: 64 px).
+func mount(parent: Node, view_size: Vector2i = Vector2i(1280, 720)) -> void:
+	_viewport = SubViewport.new()
+	_viewport.size = view_size
+	_viewport.own_world_3d = true
+	parent.add_child(_viewport)
+	_viewport.add_child(root)
+	camera.make_current()
+
+
+## Frees the scene and the viewport mount() made.
+func unmount() -> void:
+	if _viewport != null:
+		_viewport.get_parent().remove_child(_viewport)
+		_viewport.free()
+	elif is_instance_valid(root):
+		root.free()
 
 
 ## Samples the feature's path; call once the root is in a tree.

@@ -22,13 +22,12 @@ static func run(parent: Node, out_dir: String) -> int:
 		if scene == null:
 			failures += 1
 			continue
-		parent.add_child(scene.root)
+		scene.mount(parent)
 		var line: String = _one(scene, out_dir)
 		print(line)
 		if not line.begins_with("PASS"):
 			failures += 1
-		parent.remove_child(scene.root)
-		scene.root.free()
+		scene.unmount()
 	print(
 		(
 			"Dragimation demo: %d of %d scenes timed within %.2f frames"

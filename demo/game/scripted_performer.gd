@@ -5,7 +5,9 @@ extends RefCounted
 ## cursor (or pen) where the feature is then on screen. The noise models:
 ##
 ## - rate: input events per second (a mouse ~1000 Hz here, a pen 120 Hz).
-## - jitter_px: Gaussian noise on each event's position, sigma in pixels.
+## - jitter_px: Gaussian noise on each event's position, sigma in pixels
+##   (independent per event, so it is modelled at a pen's 120 Hz: a hand's
+##   tremor is not new at every event of a 1000 Hz mouse).
 ## - lag_s: reaction lag: the performer shows what the target timing showed
 ##   lag_s seconds earlier (and goes on that long after its end).
 ## - corner_px: corner cutting: the hand follows the path lazily, on a copy
@@ -15,7 +17,7 @@ extends RefCounted
 ## The documented models, by name.
 const MODELS: Dictionary = {
 	"perfect": {"rate": 1000.0, "jitter_px": 0.0, "lag_s": 0.0, "corner_px": 0.0},
-	"jitter_2px": {"rate": 1000.0, "jitter_px": 2.0, "lag_s": 0.0, "corner_px": 0.0},
+	"jitter_2px": {"rate": 120.0, "jitter_px": 2.0, "lag_s": 0.0, "corner_px": 0.0},
 	"lag_80ms": {"rate": 1000.0, "jitter_px": 0.0, "lag_s": 0.08, "corner_px": 0.0},
 	"corner_cutting": {"rate": 1000.0, "jitter_px": 0.0, "lag_s": 0.0, "corner_px": 24.0},
 	"pen_120hz": {"rate": 120.0, "jitter_px": 0.0, "lag_s": 0.0, "corner_px": 0.0},

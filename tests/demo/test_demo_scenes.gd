@@ -92,7 +92,8 @@ func test_csv_round_trips() -> void:
 
 func _scene_in_tree(name: String) -> RefCounted:
 	var scene: RefCounted = DemoScene.open(name)
-	add_child_autofree(scene.root)
+	var holder: Node = add_child_autofree(Node.new())
+	scene.mount(holder)
 	assert_true(scene.sample(), scene.error)
 	return scene
 

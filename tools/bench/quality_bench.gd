@@ -1,0 +1,190 @@
+extends SceneTree
+## Timing quality (`tools/dev bench`, section "quality"): synthetic performers
+## (demo/game/scripted_performer.gd, models documented there) time every demo
+## scene with every technique; each cell is the mean frame error over seeded
+## runs. Writes build/bench/quality.json and quality.png (mean error per
+## performer and technique over the scenes, as the paper's Fig. 7), and
+## checks the targets: a perfect performer within 0.05 frames everywhere, and
+## cusp smoothing lowering Dragimation's error on the bouncing ball under
+## corner cutting.
+
+const DemoScene := preload("res://demo/game/demo_scene.gd")
+const Performer := preload("res://demo/game/scripted_performer.gd")
+const Trial := preload("res://demo/game/trial.gd")
+const PixelText := preload("res://tools/bench/pixel_text.gd")
+const SEEDS: int = 5
+const TECHNIQUES: Array[String] = ["A", "B", "C"]
+const COLORS: Array[Color] = [
+	Color(0.35, 0.65, 0.95), Color(0.95, 0.6, 0.25), Color(0.4, 0.85, 0.45)
+]
+const SMOOTHING_PX: Array[float] = [0.0, 4.0, 8.0, 16.0]
+const PERFECT_LIMIT: float = 0.05
+
+
+func _initialize() -> void:
+	_run.call_deferred()
+
+
+func _run() -> void:
+	var out_dir: String = ProjectSettings.globalize_path("res://build/bench")
+	DirAccess.make_dir_recursive_absolute(out_dir)
+	var results: Dictionary = {}
+	var worst_perfect: float = 0.0
+	for name: String in DemoScene.NAMES:
+		var scene: RefCounted = DemoScene.open(name)
+		scene.mount(root)
+		scene.sample()
+		results[name] = {}
+		for technique: String in TECHNIQUES:
+			results[name][technique] = {}
+			for model: String in Performer.MODELS:
+				var cell: Dictionary = _cell(scene, technique, Performer.MODELS[model], {})
+				results[name][technique][model] = cell
+				if model == "perfect":
+					worst_perfect = maxf(
+						worst_perfect, cell.mean_frames if cell.failed == 0 else INF
+					)
+		scene.unmount()
+	var smoothing: Dictionary = _smoothing()
+	var helps: bool = smoothing.error_frames.min() < smoothing.error_frames[0]
+	var report: Dictionary = {
+		"seeds": SEEDS,
+		"models": Performer.MODELS,
+		"techniques": Trial.TECHNIQUES,
+		"results": results,
+		"smoothing_on_bouncing_ball_corner_cutting": smoothing,
+		"targets":
+		{
+			"perfect_worst_frames": worst_perfect,
+			"perfect_within_0.05_frames": worst_perfect <= PERFECT_LIMIT,
+			"smoothing_lowers_corner_cutting_error": helps,
+		},
+	}
+	var file: FileAccess = FileAccess.open(out_dir.path_join("quality.json"), FileAccess.WRITE)
+	file.store_string(JSON.stringify(report, "\t", true) + "\n")
+	file.close()
+	_print_table(results)
+	print(
+		(
+			"smoothing sigma px %s -> Dragimation error %s frames (ball, corner cutting)"
+			% [str(smoothing.sigma_px), _list(smoothing.error_frames)]
+		)
+	)
+	print(
+		(
+			"perfect performer worst error %.4f frames (target <= %.2f): %s"
+			% [worst_perfect, PERFECT_LIMIT, "met" if worst_perfect <= PERFECT_LIMIT else "MISSED"]
+		)
+	)
+	print("cusp smoothing helps under corner cutting: %s" % ("yes" if helps else "NO"))
+	_chart(results, out_dir.path_join("quality.png"))
+	print("wrote %s and quality.png" % out_dir.path_join("quality.json"))
+	quit(0 if worst_perfect <= PERFECT_LIMIT and helps else 1)
+
+
+# Mean frame error of one technique and performer on scene over the seeds
+# (one run when the model has no noise).
+func _cell(
+	scene: RefCounted, technique: String, model: Dictionary, options: Dictionary
+) -> Dictionary:
+	var runs: int = SEEDS if model.jitter_px > 0.0 else 1
+	var total: float = 0.0
+	var failed: int = 0
+	var screen: PackedVector2Array = scene.screen_path()
+	for s: int in runs:
+		var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+		rng.seed = 1000 + s
+		var events: Array[Dictionary] = Performer.perform(scene, screen, model, rng)
+		var result: Dictionary = Trial.run(scene, technique, events, options)
+		if result.ok:
+			total += result.error_frames
+			Trial.revert(scene, result)
+		else:
+			failed += 1
+	var ok: int = runs - failed
+	return {"mean_frames": total / ok if ok > 0 else NAN, "runs": runs, "failed": failed}
+
+
+func _smoothing() -> Dictionary:
+	var scene: RefCounted = DemoScene.open("bouncing_ball")
+	scene.mount(root)
+	scene.sample()
+	var errors: Array[float] = []
+	for sigma: float in SMOOTHING_PX:
+		var cell: Dictionary = _cell(scene, "C", Performer.MODELS.corner_cutting, {"sigma": sigma})
+		errors.append(cell.mean_frames)
+	scene.unmount()
+	return {"sigma_px": SMOOTHING_PX, "error_frames": errors}
+
+
+func _print_table(results: Dictionary) -> void:
+	var models: Array = Performer.MODELS.keys()
+	var header: String = "%-14s %-3s" % ["scene", "t"]
+	for m: String in models:
+		header += " %14s" % m
+	print("quality: mean frame error (lower is better)")
+	print(header)
+	for name: String in results:
+		for technique: String in TECHNIQUES:
+			var line: String = "%-14s %-3s" % [name, technique]
+			for m: String in models:
+				var cell: Dictionary = results[name][technique][m]
+				var shown: String = (
+					"%.3f" % cell.mean_frames if cell.failed == 0 else "%d failed" % cell.failed
+				)
+				line += " %14s" % shown
+			print(line)
+
+
+# Grouped bars: per performer, the mean error over scenes of A, B and C.
+func _chart(results: Dictionary, path: String) -> void:
+	var models: Array = Performer.MODELS.keys()
+	var size: Vector2i = Vector2i(1000, 520)
+	var image: Image = Image.create(size.x, size.y, false, Image.FORMAT_RGBA8)
+	image.fill(Color(0.13, 0.14, 0.17))
+	var means: Array = []
+	var top: float = 0.0
+	for m: String in models:
+		var row: Array[float] = []
+		for technique: String in TECHNIQUES:
+			var total: float = 0.0
+			for name: String in results:
+				total += results[name][technique][m].mean_frames
+			row.append(total / results.size())
+			top = maxf(top, row[-1])
+		means.append(row)
+	top = maxf(top, 0.1)
+	var plot: Rect2i = Rect2i(70, 60, size.x - 100, size.y - 140)
+	image.fill_rect(Rect2i(plot.position.x, plot.end.y, plot.size.x, 2), Color(0.7, 0.7, 0.7))
+	image.fill_rect(Rect2i(plot.position.x, plot.position.y, 2, plot.size.y), Color(0.7, 0.7, 0.7))
+	PixelText.draw(
+		image, Vector2i(70, 16), "MEAN FRAME ERROR BY PERFORMER (LOWER IS BETTER)", 3, Color.WHITE
+	)
+	PixelText.draw(image, Vector2i(6, plot.position.y - 4), "%.2f" % top, 2, Color.WHITE)
+	PixelText.draw(image, Vector2i(6, plot.end.y - 10), "0", 2, Color.WHITE)
+	var group: int = plot.size.x / models.size()
+	for g: int in models.size():
+		var x0: int = plot.position.x + g * group + 14
+		for b: int in TECHNIQUES.size():
+			var value: float = means[g][b]
+			var h: int = (
+				roundi(plot.size.y * clampf(value / top, 0.0, 1.0)) if not is_nan(value) else 0
+			)
+			var bar: Rect2i = Rect2i(x0 + b * 44, plot.end.y - h, 38, h)
+			image.fill_rect(bar, COLORS[b])
+			PixelText.draw(
+				image, Vector2i(bar.position.x + 12, plot.end.y + 8), TECHNIQUES[b], 3, COLORS[b]
+			)
+		PixelText.draw(
+			image, Vector2i(x0, plot.end.y + 34), str(models[g]).replace("_", " "), 2, Color.WHITE
+		)
+	var legend: String = "A SKETCHING   B SCRUBBING   C DRAGIMATION"
+	PixelText.draw(image, Vector2i(70, size.y - 30), legend, 3, Color(0.8, 0.8, 0.8))
+	image.save_png(path)
+
+
+func _list(values: Array) -> String:
+	var parts: PackedStringArray = []
+	for v: float in values:
+		parts.append("%.3f" % v)
+	return "[%s]" % ", ".join(parts)
