@@ -32,6 +32,32 @@ func test_every_scene_loads_with_equal_spacing_and_a_target() -> void:
 		scene.root.free()
 
 
+func test_committed_scenes_are_what_their_builders_make() -> void:
+	for name: String in DemoScene.NAMES:
+		var builder: GDScript = load("res://demo/scenes/build/%s.gd" % name)
+		var made: Dictionary = builder.build()
+		var scene: RefCounted = DemoScene.open(name)
+		var fresh: Animation = (made.root.get_node("Player") as AnimationPlayer).get_animation(
+			&"act"
+		)
+		assert_eq(fresh.get_track_count(), scene.animation.get_track_count(), name)
+		for track: int in fresh.get_track_count():
+			for k: int in fresh.track_get_key_count(track):
+				assert_almost_eq(
+					scene.animation.track_get_key_value(track, k),
+					fresh.track_get_key_value(track, k),
+					1e-4,
+					(
+						"%s track %d key %d (run tools/dev demo-scenes after a change)"
+						% [name, track, k]
+					)
+				)
+		_assert_same_keys(scene.target_keys, PackedFloat64Array(made.target_keys), name + " target")
+		assert_eq(str(made.feature), str(scene.root.get_path_to(scene.feature)), name)
+		made.root.free()
+		scene.root.free()
+
+
 func test_perfect_performers_reach_every_target() -> void:
 	for name: String in DemoScene.NAMES:
 		var scene: RefCounted = _scene_in_tree(name)

@@ -79,6 +79,10 @@ func assert_almost_eq(
 		ok = absf(float(got) - float(expected)) <= float(tolerance)
 	elif typeof(got) == typeof(expected) and typeof(got) in [TYPE_VECTOR2, TYPE_VECTOR3]:
 		ok = _vector_within(got - expected, float(tolerance))
+	elif got is Quaternion and expected is Quaternion:
+		var d: Quaternion = got - expected
+		ok = _vector_within(Vector3(d.x, d.y, d.z), float(tolerance))
+		ok = ok and absf(d.w) <= float(tolerance)
 	_record(
 		ok, "expected %s +/- %s, got %s" % [_show(expected), _show(tolerance), _show(got)], text
 	)
