@@ -50,7 +50,8 @@ func _init(interactive: bool) -> void:
 	_overlay.draw.connect(_draw_overlay)
 	add_child(_overlay)
 	_drag.proximity_radius = 32.0
-	resized.connect(_refresh_path)
+	# The stretched viewport has its new size once the container has.
+	container.resized.connect(_refresh_path, CONNECT_DEFERRED)
 
 
 ## Shows scene (a demo_scene.gd, or null) in this view.
@@ -239,7 +240,6 @@ func _refresh_path() -> void:
 	_drawables = {}
 	if _scene == null or not _scene.root.is_inside_tree():
 		return
-	_viewport.size = Vector2i(size)
 	_scene.sample()
 	_screen = _scene.screen_path()
 	_drawables = PathOverlay.build(
