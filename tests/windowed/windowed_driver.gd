@@ -20,20 +20,24 @@ func run(plugin: EditorPlugin) -> void:
 	var tree: SceneTree = plugin.get_tree()
 	var out_dir: String = OS.get_environment("DRAGIMATION_WINDOWED_DIR")
 	var mode: String = OS.get_environment("DRAGIMATION_WINDOWED_MODE")
-	var is_2d: bool = mode == "2d"
+	var is_2d: bool = mode in ["2d", "coin"]
 	var is_scrub: bool = mode == "scrub"
 	var is_sketch: bool = mode == "sketch"
+	var is_asset: bool = mode in ["coin", "fox"]
+	var scene_path: String = {"coin": "res://level/coin.tscn", "fox": "res://fox_stage.tscn"}.get(
+		mode, SCENE_2D if is_2d else SCENE_3D
+	)
 	# The editor keeps its own window size; fit it to the screen.
 	var window: Window = EditorInterface.get_base_control().get_window()
 	window.mode = Window.MODE_MAXIMIZED
 	for i: int in 30:
 		await tree.process_frame
-	EditorInterface.open_scene_from_path(SCENE_2D if is_2d else SCENE_3D)
+	EditorInterface.open_scene_from_path(scene_path)
 	EditorInterface.set_main_screen_editor("2D" if is_2d else "3D")
 	for i: int in 30:
 		await tree.process_frame
 	var scene: Node = EditorInterface.get_edited_scene_root()
-	var feature: Node = scene.get_node("Coin" if is_2d else "Ball")
+	var feature: Node = _feature(scene, mode)
 	var selection: EditorSelection = EditorInterface.get_selection()
 	selection.clear()
 	selection.add_node(feature)
@@ -42,8 +46,17 @@ func run(plugin: EditorPlugin) -> void:
 	for i: int in 30:
 		await tree.process_frame
 	var tool: RefCounted = plugin.tool
-	var animation: Animation = tool.get_animation()
-	var before: PackedFloat64Array = _times(animation)
+	var framing: Node3D = null
+	if mode == "fox":
+		# The editor frames a selection with F: a box around the head bone's
+		# path (not saved, freed once the view is set) gives F what to frame.
+		plugin._on_selection_changed()
+		await _pick(plugin, mode)
+		framing = _framing_box(tool.path().points)
+		scene.add_child(framing)
+		selection.clear()
+		selection.add_node(framing)
+		await tree.process_frame
 	# The shell script sets the view (front view, framing) with keys first.
 	var origin: Vector2 = _viewport_origin(is_2d)
 	var rect: Rect2 = Rect2(origin, _viewport_size(is_2d))
@@ -63,6 +76,23 @@ func run(plugin: EditorPlugin) -> void:
 		waited += 0.2
 	for i: int in 10:
 		await tree.process_frame
+	var imported_message: String = ""
+	if framing != null:
+		framing.free()
+	if is_asset:
+		selection.clear()
+		selection.add_node(feature)
+		await tree.process_frame
+		plugin._on_selection_changed()
+		await _pick(plugin, mode)
+		imported_message = tool.message
+		if tool.needs_own_resource():
+			# The dock's button: save the imported clip to its own file.
+			plugin._dock._on_make_own_pressed()
+		for i: int in 10:
+			await tree.process_frame
+	var animation: Animation = tool.get_animation()
+	var before: PackedFloat64Array = _times(animation)
 	var to_screen: Callable = plugin._to_screen_2d if is_2d else plugin._to_screen_3d
 	if not is_2d:
 		plugin._camera = EditorInterface.get_editor_viewport_3d(0).get_camera_3d()
@@ -110,12 +140,56 @@ func run(plugin: EditorPlugin) -> void:
 			"keys_after": after,
 			"message": tool.message,
 			"matched_message": matched_message,
+			"imported_message": imported_message,
+			"animation": str(tool.animation_name),
+			"bone": tool.bone,
 		}
 	)
 	while not FileAccess.file_exists(out_dir.path_join("done")) and waited < 240.0:
 		await tree.create_timer(0.2).timeout
 		waited += 0.2
 	tree.quit(0)
+
+
+func _feature(scene: Node, mode: String) -> Node:
+	match mode:
+		"coin":
+			return scene.get_node("Sprite2D")
+		"fox":
+			return scene.find_children("*", "Skeleton3D", true, false)[0]
+		"2d":
+			return scene.get_node("Coin")
+	return scene.get_node("Ball")
+
+
+func _framing_box(points: PackedVector3Array) -> Node3D:
+	var box: AABB = AABB(points[0], Vector3.ZERO)
+	for p: Vector3 in points:
+		box = box.expand(p)
+	var shape: BoxMesh = BoxMesh.new()
+	shape.size = box.size.max(Vector3.ONE * 0.05) * 1.3
+	var node: MeshInstance3D = MeshInstance3D.new()
+	node.name = "FramingBox"
+	node.mesh = shape
+	node.position = box.get_center()
+	return node
+
+
+# Picks the clip, and for the Fox the head bone, through the dock as a user
+# would: the options the dock lists.
+func _pick(plugin: EditorPlugin, mode: String) -> void:
+	var dock: Node = plugin._dock
+	var wanted: String = "picked" if mode == "coin" else "Survey"
+	for i: int in dock._animations.item_count:
+		if dock._animations.get_item_text(i) == wanted:
+			dock._animations.select(i)
+			dock._on_animation_selected(i)
+	if mode == "fox":
+		for i: int in dock._bones.item_count:
+			if dock._bones.get_item_text(i) == "b_Head_05":
+				dock._bones.select(i)
+				dock._on_bone_selected(i)
+	await plugin.get_tree().process_frame
 
 
 func _viewport_origin(is_2d: bool) -> Vector2:

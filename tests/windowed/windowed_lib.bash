@@ -10,7 +10,18 @@ set_view() {
 	read -r cx cy < <(python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print(int(r['x']+r['w']/2), int(r['y']+r['h']/2))" "$ready")
 	DISPLAY="$display" xdotool mousemove "$cx" "$cy"
 	sleep 0.5
-	if [ "$mode" != "2d" ]; then
+	if [ "$mode" = "fox" ]; then
+		# Side view (the fox faces +Z), then F frames the selection: a box
+		# around the head bone's path.
+		DISPLAY="$display" xdotool key KP_3
+		sleep 0.5
+		DISPLAY="$display" xdotool key f
+	elif [ "$mode" = "coin" ]; then
+		# The coin's path is 42 px: zoom in on it.
+		DISPLAY="$display" xdotool key f
+		sleep 0.5
+		DISPLAY="$display" xdotool click --repeat 14 --delay 60 4
+	elif [ "$mode" != "2d" ]; then
 		DISPLAY="$display" xdotool key KP_1
 		sleep 0.5
 		# Zoom out until the 6 m wide path spans most of the viewport.
@@ -20,7 +31,7 @@ set_view() {
 }
 
 windowed_drag() {
-	local mode="$1" out="$REPO/build/screenshots"
+	local mode="$1" out="$REPO/build/screenshots" project="${WINDOWED_PROJECT:-$REPO}"
 	local display=":$((90 + RANDOM % 9))" work
 	work=$(mktemp -d)
 	mkdir -p "$out"
@@ -32,13 +43,13 @@ windowed_drag() {
 	sleep 1
 	# Start from the editor's default view of the test scenes, not one left
 	# by an earlier (headless) session.
-	rm -f "$REPO"/.godot/editor/ball_*-editstate-*.cfg
+	rm -f "$project"/.godot/editor/ball_*-editstate-*.cfg
 	DISPLAY="$display" openbox >"$work/openbox.log" 2>&1 &
 	sleep 1
 	R="${XDG_CACHE_HOME:-$HOME/.cache}/dragimation/sid-root"
 	DISPLAY="$display" DRAGIMATION_EDITOR_TESTS=res://tests/windowed/windowed_driver.gd \
 		DRAGIMATION_WINDOWED_DIR="$work" DRAGIMATION_WINDOWED_MODE="$mode" \
-		"$GODOT" --editor --path "$REPO" --rendering-driver opengl3 --position 0,0 \
+		"$GODOT" --editor --path "$project" --rendering-driver opengl3 --position 0,0 \
 		--resolution 1600x900 >"$work/editor.log" 2>&1 &
 	local editor=$!
 	local waited=0
@@ -109,6 +120,10 @@ before, after = r["keys_before"], r["keys_after"]
 assert len(after) == len(before), "key count changed: %r -> %r" % (before, after)
 assert all(b > a for a, b in zip(after, after[1:])), "keys out of order: %r" % after
 assert after != before, "the performance did not retime the animation (%s)" % r["message"]
+if r.get("imported_message"):
+    print("the dock said of the imported clip: %s" % r["imported_message"])
+if r.get("bone", -1) >= 0:
+    print("timed bone %d of clip %s" % (r["bone"], r["animation"]))
 if "matched_message" in r and r["matched_message"]:
     print("before Apply the dock said: %s" % r["matched_message"])
 print("retimed: %r -> %r" % (before, [round(t, 3) for t in after]))

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Windowed check on real content: the skinned Fox (shared data): the head bone's path in the 3D editor, picked in the dock; the imported clip saved to its own file, then dragged.
+set -euo pipefail
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+# shellcheck source=tests/windowed/windowed_lib.bash
+source "$REPO/tests/windowed/windowed_lib.bash"
+# shellcheck source=tests/windowed/windowed_assets.bash
+source "$REPO/tests/windowed/windowed_assets.bash"
+windowed_asset_project
+trap 'rm -rf "$WINDOWED_PROJECT"' EXIT
+windowed_drag fox
