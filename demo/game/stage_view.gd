@@ -107,6 +107,15 @@ func feature_on_screen(t: float) -> Vector2:
 	return get_global_rect().position + PathOverlay.point_at(_screen, _scene.times, t)
 
 
+## The point of the scrub bar at fraction u of its length (window coordinates).
+func bar_point(u: float) -> Vector2:
+	var bar: Rect2 = _bar()
+	return (
+		get_global_rect().position
+		+ Vector2(lerpf(bar.position.x, bar.end.x, u), bar.get_center().y)
+	)
+
+
 func _process(delta: float) -> void:
 	if _scene != null and _result.get("ok", false):
 		_loop_time = fmod(_loop_time + delta, maxf(_scene.animation.length, 1e-3))

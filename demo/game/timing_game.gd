@@ -76,6 +76,8 @@ func _ready() -> void:
 	var checks: String = OS.get_environment("DRAGIMATION_DEMO_CHECK_DIR")
 	if not checks.is_empty():
 		csv_path = checks.path_join("trials.csv")
+		var code: int = CODES.find(OS.get_environment("DRAGIMATION_DEMO_CHECK_TECHNIQUE"))
+		_techniques.select(code if code >= 0 else 2)
 		_write_check_plan.call_deferred(checks)
 	_on_scene_selected(0)
 
@@ -85,8 +87,9 @@ func _unhandled_key_input(event: InputEvent) -> void:
 		_on_apply()
 
 
-# For the windowed check (tests/windowed/game_drag.sh): where a perfect
-# performer's cursor goes, 100 points a second, in screen coordinates.
+# For the windowed checks (tests/windowed/game_*.sh): where a perfect
+# performer's cursor goes with the current technique (on the feature, along
+# the bar, or a stroke beside the path), 100 points a second, on screen.
 func _write_check_plan(dir: String) -> void:
 	for i: int in 30:
 		await get_tree().process_frame
@@ -96,7 +99,13 @@ func _write_check_plan(dir: String) -> void:
 	var window: Vector2 = Vector2(DisplayServer.window_get_position())
 	for i: int in ceili(end * 100.0) + 1:
 		var s: float = Performer.source_at(i / 100.0, scene.target_keys, scene.source_keys)
-		var at: Vector2 = window + _main.feature_on_screen(s)
+		var at: Vector2 = _main.feature_on_screen(s)
+		if _main.technique == "B":
+			at = _main.bar_point(s / scene.animation.length)
+		elif _main.technique == "A":
+			var start: Vector2 = _main.feature_on_screen(0.0)
+			at = start + (at - start) * Trial.SKETCH_SCALE + Trial.SKETCH_OFFSET
+		at += window
 		points.append([roundi(at.x), roundi(at.y)])
 	scene.root.free()
 	var file: FileAccess = FileAccess.open(dir.path_join("plan.json"), FileAccess.WRITE)

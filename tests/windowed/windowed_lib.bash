@@ -2,6 +2,8 @@
 # Runs the real editor under Xvfb with a window manager, drags with xdotool
 # along the path the driver reports, and saves screenshots. Sourced by the
 # windowed checks; needs GODOT and REPO.
+# shellcheck source=tests/windowed/windowed_moves.bash
+source "$REPO/tests/windowed/windowed_moves.bash"
 
 # Frames the path as an animator would: in 3D the front view (the path lies in
 # the XY plane, so it is parallel to the view), zoomed out from the selection.
@@ -78,18 +80,11 @@ windowed_drag() {
 	DISPLAY="$display" import -window root "$out/${mode}_before.png"
 	local points
 	points=$(python3 -c "import json,sys; print(' '.join('%d,%d' % tuple(p) for p in json.load(open(sys.argv[1]))['points']))" "$work/plan.json")
-	local first=${points%% *} i=0
+	local first=${points%% *}
 	DISPLAY="$display" xdotool mousemove "${first%,*}" "${first#*,}"
 	sleep 0.3
 	DISPLAY="$display" xdotool mousedown 1
-	for p in $points; do
-		DISPLAY="$display" xdotool mousemove "${p%,*}" "${p#*,}"
-		sleep 0.01
-		i=$((i + 1))
-		if [ $i -eq 110 ]; then
-			DISPLAY="$display" import -window root "$out/${mode}_during.png"
-		fi
-	done
+	move_along "$display" "$points" "$out/${mode}_during.png"
 	DISPLAY="$display" xdotool mouseup 1
 	if [ "$mode" = "sketch" ]; then
 		# The matched stroke waits for Apply: look at it, then press Enter.

@@ -1,0 +1,78 @@
+# shellcheck shell=bash
+# Windowed check of the demo game: one trial on the tutorial scene with
+# technique $1 (A sketch and Enter, B scrub the bar, C drag the feature),
+# performed with xdotool; the trial must be scored and written to the CSV.
+# Screenshots go to build/screenshots/game_<technique>_*.png. Sourced by the
+# game_*.sh checks, which set REPO.
+set -euo pipefail
+technique="$1"
+out="$REPO/build/screenshots"
+# shellcheck source=tests/windowed/windowed_moves.bash
+source "$REPO/tests/windowed/windowed_moves.bash"
+display=":$((80 + RANDOM % 9))"
+work=$(mktemp -d)
+mkdir -p "$out"
+Xvfb "$display" -screen 0 1600x900x24 >"$work/xvfb.log" 2>&1 &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null || true; pkill -P $$ 2>/dev/null || true; rm -rf "$work"' EXIT
+sleep 1
+DISPLAY="$display" openbox >"$work/openbox.log" 2>&1 &
+sleep 1
+DISPLAY="$display" DRAGIMATION_DEMO_CHECK_DIR="$work" DRAGIMATION_DEMO_CHECK_TECHNIQUE="$technique" \
+	"$GODOT" --path "$REPO" --rendering-driver opengl3 --audio-driver Dummy \
+	--position 0,0 --resolution 1400x800 >"$work/game.log" 2>&1 &
+game=$!
+waited=0
+while [ ! -f "$work/plan.json" ] && [ $waited -lt 90 ]; do
+	sleep 1
+	waited=$((waited + 1))
+	kill -0 $game 2>/dev/null || break
+done
+if [ ! -f "$work/plan.json" ]; then
+	echo "the game did not start; its log:"
+	tail -n 30 "$work/game.log"
+	exit 1
+fi
+sleep 1
+DISPLAY="$display" import -window root "$out/game_${technique}_before.png"
+points=$(python3 -c "import json,sys; print(' '.join('%d,%d' % tuple(p) for p in json.load(open(sys.argv[1]))['points']))" "$work/plan.json")
+first=${points%% *}
+DISPLAY="$display" xdotool mousemove "${first%,*}" "${first#*,}"
+sleep 0.3
+DISPLAY="$display" xdotool mousedown 1
+started=$(date +%s.%N)
+move_along "$display" "$points" "$out/game_${technique}_during.png"
+echo "performed in $(python3 -c "import time; print('%.2f' % (time.time() - $started))") s (the target lasts 2.3 s)"
+DISPLAY="$display" xdotool mouseup 1
+if [ "$technique" = "A" ]; then
+	sleep 1
+	DISPLAY="$display" import -window root "$out/game_${technique}_matched.png"
+	DISPLAY="$display" xdotool key Return
+fi
+waited=0
+while [ ! -f "$work/trials.csv" ] && [ $waited -lt 20 ]; do
+	sleep 1
+	waited=$((waited + 1))
+done
+sleep 1
+DISPLAY="$display" import -window root "$out/game_${technique}_after.png"
+kill $game 2>/dev/null || true
+if [ ! -f "$work/trials.csv" ]; then
+	echo "no trial was recorded; the game's log:"
+	tail -n 30 "$work/game.log"
+	exit 1
+fi
+cp "$work/trials.csv" "$out/game_${technique}_trials.csv"
+python3 - "$work/trials.csv" "$technique" <<'PY'
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) == 1, "one trial expected, got %d" % len(rows)
+r = rows[0]
+err = float(r["error_frames"])
+assert r["technique"] == sys.argv[2] and r["scene"] == "tutorial_jump", r
+assert math.isfinite(err), r
+# The pointer follows the target's pace 10 ms a step (a little slower, the
+# moves themselves take time): the game must time it close to the target.
+assert err < 12.0, "%.2f frames off the target: the performed pace was not recorded" % err
+print("game trial scored: %s %s trial %s, %.2f frames off the target" % (r["scene"], r["technique"], r["trial"], err))
+PY
