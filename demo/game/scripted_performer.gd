@@ -14,6 +14,8 @@ extends RefCounted
 ##   of it smoothed by a Gaussian of this many pixels of arc length, so cusps
 ##   are rounded off (the timing along it stays right).
 
+const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
+
 ## The documented models, by name.
 const MODELS: Dictionary = {
 	"perfect": {"rate": 1000.0, "jitter_px": 0.0, "lag_s": 0.0, "corner_px": 0.0},
@@ -60,13 +62,6 @@ static func perform(
 		var jitter: Vector2 = Vector2.ZERO
 		if model.jitter_px > 0.0:
 			jitter = Vector2(rng.randfn(0.0, model.jitter_px), rng.randfn(0.0, model.jitter_px))
-		var at: Vector2 = _point_at(guide, guide_times, s) + jitter
+		var at: Vector2 = PathOverlay.point_at(guide, guide_times, s) + jitter
 		events.append({"t": t, "source": s, "at": at, "jitter": jitter})
 	return events
-
-
-static func _point_at(points: PackedVector2Array, times: PackedFloat64Array, t: float) -> Vector2:
-	var i: int = clampi(times.bsearch(t), 1, times.size() - 1)
-	var span: float = times[i] - times[i - 1]
-	var u: float = 0.0 if span <= 0.0 else clampf((t - times[i - 1]) / span, 0.0, 1.0)
-	return points[i - 1].lerp(points[i], u)

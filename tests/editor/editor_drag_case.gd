@@ -310,11 +310,7 @@ func _history() -> UndoRedo:
 
 
 func _press(at: Vector2) -> bool:
-	var event: InputEventMouseButton = InputEventMouseButton.new()
-	event.button_index = MOUSE_BUTTON_LEFT
-	event.pressed = true
-	event.position = at
-	return _send(event)
+	return _click(at, MOUSE_BUTTON_LEFT)
 
 
 func _motion(at: Vector2) -> void:

@@ -35,25 +35,9 @@ if [ ! -f "$work/plan.json" ]; then
 fi
 sleep 1
 DISPLAY="$display" import -window root "$out/game_${technique}_before.png"
-points=$(python3 -c "import json,sys; print(' '.join('%d,%d' % tuple(p) for p in json.load(open(sys.argv[1]))['points']))" "$work/plan.json")
-first=${points%% *}
-DISPLAY="$display" xdotool mousemove "${first%,*}" "${first#*,}"
-sleep 0.3
-DISPLAY="$display" xdotool mousedown 1
-started=$(date +%s.%N)
-move_along "$display" "$points" "$out/game_${technique}_during.png"
-echo "performed in $(python3 -c "import time; print('%.2f' % (time.time() - $started))") s (the target lasts 2.3 s)"
-DISPLAY="$display" xdotool mouseup 1
-if [ "$technique" = "A" ]; then
-	sleep 1
-	DISPLAY="$display" import -window root "$out/game_${technique}_matched.png"
-	DISPLAY="$display" xdotool key Return
-fi
-waited=0
-while [ ! -f "$work/trials.csv" ] && [ $waited -lt 20 ]; do
-	sleep 1
-	waited=$((waited + 1))
-done
+perform_plan "$display" "$work/plan.json" "$out/game_${technique}" "$([ "$technique" = A ] && echo sketch)"
+echo "(the target lasts 2.3 s)"
+wait_for_file "$work/trials.csv" 20 || true
 sleep 1
 DISPLAY="$display" import -window root "$out/game_${technique}_after.png"
 kill $game 2>/dev/null || true

@@ -78,25 +78,8 @@ windowed_drag() {
 	fi
 	sleep 2
 	DISPLAY="$display" import -window root "$out/${mode}_before.png"
-	local points
-	points=$(python3 -c "import json,sys; print(' '.join('%d,%d' % tuple(p) for p in json.load(open(sys.argv[1]))['points']))" "$work/plan.json")
-	local first=${points%% *}
-	DISPLAY="$display" xdotool mousemove "${first%,*}" "${first#*,}"
-	sleep 0.3
-	DISPLAY="$display" xdotool mousedown 1
-	move_along "$display" "$points" "$out/${mode}_during.png"
-	DISPLAY="$display" xdotool mouseup 1
-	if [ "$mode" = "sketch" ]; then
-		# The matched stroke waits for Apply: look at it, then press Enter.
-		sleep 1.5
-		DISPLAY="$display" import -window root "$out/${mode}_matched.png"
-		DISPLAY="$display" xdotool key Return
-	fi
-	waited=0
-	while [ ! -f "$work/result.json" ] && [ $waited -lt 60 ]; do
-		sleep 1
-		waited=$((waited + 1))
-	done
+	perform_plan "$display" "$work/plan.json" "$out/${mode}" "$([ "$mode" = sketch ] && echo sketch)"
+	wait_for_file "$work/result.json" 60 || true
 	sleep 1
 	DISPLAY="$display" import -window root "$out/${mode}_after.png"
 	touch "$work/done"

@@ -1,4 +1,6 @@
 # shellcheck shell=bash
+# What the windowed checks do with the pointer and files, shared.
+
 # Moves the pointer through "x,y" points 10 ms apart in one xdotool process
 # (one process per point is several times slower than the pace asked for),
 # taking a screenshot to $3 a third of the way in without pausing the moves.
@@ -12,4 +14,35 @@ move_along() {
 	local shooter=$!
 	DISPLAY="$display" xdotool "${args[@]}"
 	wait "$shooter" || true
+}
+
+# Performs the plan ($2: JSON with "points") as one press-drag-release,
+# screenshots $3_during.png; a sketch ($4 = sketch) then waits for Apply:
+# screenshot $3_matched.png, then Enter.
+perform_plan() {
+	local display="$1" plan="$2" shots="$3" kind="${4:-drag}" points first started
+	points=$(python3 -c "import json,sys; print(' '.join('%d,%d' % tuple(p) for p in json.load(open(sys.argv[1]))['points']))" "$plan")
+	first=${points%% *}
+	DISPLAY="$display" xdotool mousemove "${first%,*}" "${first#*,}"
+	sleep 0.3
+	DISPLAY="$display" xdotool mousedown 1
+	started=$(date +%s.%N)
+	move_along "$display" "$points" "${shots}_during.png"
+	echo "performed in $(python3 -c "import time; print('%.2f' % (time.time() - $started))") s"
+	DISPLAY="$display" xdotool mouseup 1
+	if [ "$kind" = "sketch" ]; then
+		sleep 1.5
+		DISPLAY="$display" import -window root "${shots}_matched.png"
+		DISPLAY="$display" xdotool key Return
+	fi
+}
+
+# Waits up to $2 seconds for file $1; false when it never came.
+wait_for_file() {
+	local waited=0
+	while [ ! -f "$1" ] && [ $waited -lt "$2" ]; do
+		sleep 1
+		waited=$((waited + 1))
+	done
+	[ -f "$1" ]
 }
