@@ -152,13 +152,23 @@ func _on_trial_finished(result: Dictionary) -> void:
 		result.achieved.size()
 	]
 	var written: Error = Score.append_csv(csv_path, [row])
+	var done: String = "Click to reset and try again."
+	if errors.size() == TRIALS:
+		done = (
+			(
+				"That was the last of %d: your best is %.2f frames. Pick another technique or "
+				+ "scene, or click to start a new set."
+			)
+			% [TRIALS, Score.best(errors)]
+		)
 	_say(
 		(
-			"Trial %d of %d: %.2f frames off the target. Click to reset and try again.%s"
+			"Trial %d of %d: %.2f frames off the target. %s%s"
 			% [
 				errors.size(),
 				TRIALS,
 				result.error_frames,
+				done,
 				"" if written == OK else " (could not write %s)" % csv_path
 			]
 		)

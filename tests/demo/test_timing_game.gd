@@ -66,3 +66,22 @@ func _mouse(view: Control, at: Vector2, pressed: bool) -> void:
 	event.pressed = pressed
 	event.position = at
 	view._gui_input(event)
+
+
+func test_ten_trials_make_a_set_whose_best_counts() -> void:
+	DirAccess.remove_absolute(ProjectSettings.globalize_path(CSV))
+	var frame: Control = add_child_autofree(Control.new())
+	frame.size = Vector2(1280, 720)
+	var game: Control = TimingGame.new()
+	game.csv_path = CSV
+	frame.add_child(game)
+	await get_tree().process_frame
+	var scores: Array[float] = [5.0, 4.0, 2.5, 3.0, 6.0, 1.25, 2.0, 4.5, 3.5, 7.0]
+	for e: float in scores:
+		game._on_trial_finished({"error_frames": e, "achieved": PackedFloat64Array([0.0, 1.0])})
+	assert_has(game._status.text, "last of 10: your best is 1.25 frames")
+	assert_has(game._results.text, "10/10    1.25", "the table shows the set's best")
+	assert_eq(Score.read_csv(CSV).size(), 10, "every trial is a CSV row")
+	game._on_trial_finished({"error_frames": 9.0, "achieved": PackedFloat64Array([0.0, 1.0])})
+	assert_has(game._results.text, " 1/10    9.00", "an 11th trial starts a new set")
+	DirAccess.remove_absolute(ProjectSettings.globalize_path(CSV))
