@@ -47,6 +47,7 @@ static func mesh(name: String, shape: Mesh, colour: Color) -> MeshInstance3D:
 	return instance
 
 
+## A sphere mesh of radius.
 static func sphere(radius: float) -> SphereMesh:
 	var s: SphereMesh = SphereMesh.new()
 	s.radius = radius
@@ -54,6 +55,7 @@ static func sphere(radius: float) -> SphereMesh:
 	return s
 
 
+## A capsule mesh of radius and total height.
 static func capsule(radius: float, height: float) -> CapsuleMesh:
 	var c: CapsuleMesh = CapsuleMesh.new()
 	c.radius = radius
@@ -61,6 +63,7 @@ static func capsule(radius: float, height: float) -> CapsuleMesh:
 	return c
 
 
+## A box mesh of size.
 static func box(size: Vector3) -> BoxMesh:
 	var b: BoxMesh = BoxMesh.new()
 	b.size = size
