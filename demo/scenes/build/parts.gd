@@ -63,13 +63,6 @@ static func capsule(radius: float, height: float) -> CapsuleMesh:
 	return c
 
 
-## A box mesh of size.
-static func box(size: Vector3) -> BoxMesh:
-	var b: BoxMesh = BoxMesh.new()
-	b.size = size
-	return b
-
-
 ## Adds child under parent and makes root its owner, so it is saved.
 static func add(parent: Node, child: Node, root: Node) -> Node:
 	parent.add_child(child)
