@@ -104,6 +104,9 @@ if r.get("bone", -1) >= 0:
     print("timed bone %d of clip %s" % (r["bone"], r["animation"]))
 if "matched_message" in r and r["matched_message"]:
     print("before Apply the dock said: %s" % r["matched_message"])
-print("retimed: %r -> %r" % (before, [round(t, 3) for t in after]))
+def show(keys):
+    keys = [round(t, 3) for t in keys]
+    return repr(keys) if len(keys) <= 12 else "%d keys %r ... %r" % (len(keys), keys[:4], keys[-2:])
+print("retimed: %s -> %s" % (show(before), show(after)))
 PY
 }
