@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Windowed check on real content: the skinned Fox (shared data): the head bone's path in the 3D editor, picked in the dock; the imported clip saved to its own file, then dragged.
+# Windowed check on real content: the skinned Fox (shared data): a front paw's path in the 3D editor (Walk clip), the bone picked in the dock; the imported clip saved to its own file, then dragged.
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 # shellcheck source=tests/windowed/windowed_lib.bash

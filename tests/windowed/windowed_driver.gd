@@ -48,8 +48,8 @@ func run(plugin: EditorPlugin) -> void:
 	var tool: RefCounted = plugin.tool
 	var framing: Node3D = null
 	if mode == "fox":
-		# The editor frames a selection with F: a box around the head bone's
-		# path (not saved, freed once the view is set) gives F what to frame.
+		# The editor centres the view on a selection with F: a box around the
+		# paw's path (not saved, freed once the view is set).
 		plugin._on_selection_changed()
 		await _pick(plugin, mode)
 		framing = _framing_box(tool.path().points)
@@ -105,7 +105,10 @@ func run(plugin: EditorPlugin) -> void:
 	)
 	for i: int in 221:
 		var p: float = i / 100.0
-		var source: float = TargetTiming.source_at(p, TARGET_KEYS, SOURCE_KEYS)
+		# The ball's target timing, stretched over whatever clip is timed.
+		var source: float = (
+			TargetTiming.source_at(p, TARGET_KEYS, SOURCE_KEYS) * animation.length / SOURCE_KEYS[-1]
+		)
 		var s: Vector2 = to_screen.call(TargetTiming.world_at(tool.path(), source))
 		if is_scrub:
 			var u: float = source / animation.length
@@ -175,18 +178,18 @@ func _framing_box(points: PackedVector3Array) -> Node3D:
 	return node
 
 
-# Picks the clip, and for the Fox the head bone, through the dock as a user
+# Picks the clip, and for the Fox a front paw, through the dock as a user
 # would: the options the dock lists.
 func _pick(plugin: EditorPlugin, mode: String) -> void:
 	var dock: Node = plugin._dock
-	var wanted: String = "picked" if mode == "coin" else "Survey"
+	var wanted: String = "picked" if mode == "coin" else "Walk"
 	for i: int in dock._animations.item_count:
 		if dock._animations.get_item_text(i) == wanted:
 			dock._animations.select(i)
 			dock._on_animation_selected(i)
 	if mode == "fox":
 		for i: int in dock._bones.item_count:
-			if dock._bones.get_item_text(i) == "b_Head_05":
+			if dock._bones.get_item_text(i) == "b_RightHand_08":
 				dock._bones.select(i)
 				dock._on_bone_selected(i)
 	await plugin.get_tree().process_frame

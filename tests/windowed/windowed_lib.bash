@@ -13,11 +13,14 @@ set_view() {
 	DISPLAY="$display" xdotool mousemove "$cx" "$cy"
 	sleep 0.5
 	if [ "$mode" = "fox" ]; then
-		# Side view (the fox faces +Z), then F frames the selection: a box
-		# around the head bone's path.
+		# Side view (the fox faces +Z); F centres the view on the selection,
+		# a box around the paw's path; an orthographic view keeps its
+		# zoom, so zoom out until the fox shows around it.
 		DISPLAY="$display" xdotool key KP_3
 		sleep 0.5
 		DISPLAY="$display" xdotool key f
+		sleep 0.5
+		DISPLAY="$display" xdotool click --repeat 15 --delay 50 5
 	elif [ "$mode" = "coin" ]; then
 		# The coin's path is 42 px: zoom in on it.
 		DISPLAY="$display" xdotool key f
