@@ -10,14 +10,7 @@ const CSV: String = "user://test_timing_game.csv"
 
 
 func test_a_dragged_trial_is_scored_and_recorded() -> void:
-	DirAccess.remove_absolute(ProjectSettings.globalize_path(CSV))
-	var frame: Control = add_child_autofree(Control.new())
-	frame.size = Vector2(1280, 720)
-	var game: Control = TimingGame.new()
-	game.csv_path = CSV
-	frame.add_child(game)
-	for i: int in 5:
-		await get_tree().process_frame
+	var game: Control = await _game()
 	var view: Control = game._main
 	var scene: RefCounted = view._scene
 	assert_not_null(scene, "the first scene is shown")
@@ -60,6 +53,19 @@ func test_a_dragged_trial_is_scored_and_recorded() -> void:
 	DirAccess.remove_absolute(ProjectSettings.globalize_path(CSV))
 
 
+# The game in a 1280x720 frame, writing to a fresh test CSV.
+func _game() -> Control:
+	DirAccess.remove_absolute(ProjectSettings.globalize_path(CSV))
+	var frame: Control = add_child_autofree(Control.new())
+	frame.size = Vector2(1280, 720)
+	var game: Control = TimingGame.new()
+	game.csv_path = CSV
+	frame.add_child(game)
+	for i: int in 5:
+		await get_tree().process_frame
+	return game
+
+
 func _mouse(view: Control, at: Vector2, pressed: bool) -> void:
 	var event: InputEventMouseButton = InputEventMouseButton.new()
 	event.button_index = MOUSE_BUTTON_LEFT
@@ -69,13 +75,7 @@ func _mouse(view: Control, at: Vector2, pressed: bool) -> void:
 
 
 func test_ten_trials_make_a_set_whose_best_counts() -> void:
-	DirAccess.remove_absolute(ProjectSettings.globalize_path(CSV))
-	var frame: Control = add_child_autofree(Control.new())
-	frame.size = Vector2(1280, 720)
-	var game: Control = TimingGame.new()
-	game.csv_path = CSV
-	frame.add_child(game)
-	await get_tree().process_frame
+	var game: Control = await _game()
 	var scores: Array[float] = [5.0, 4.0, 2.5, 3.0, 6.0, 1.25, 2.0, 4.5, 3.5, 7.0]
 	for e: float in scores:
 		game._on_trial_finished({"error_frames": e, "achieved": PackedFloat64Array([0.0, 1.0])})

@@ -12,23 +12,13 @@ source "$REPO/tests/windowed/windowed_moves.bash"
 display=":$((80 + RANDOM % 9))"
 work=$(mktemp -d)
 mkdir -p "$out"
-Xvfb "$display" -screen 0 1600x900x24 >"$work/xvfb.log" 2>&1 &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null || true; pkill -P $$ 2>/dev/null || true; rm -rf "$work"' EXIT
-sleep 1
-DISPLAY="$display" openbox >"$work/openbox.log" 2>&1 &
-sleep 1
+start_display "$display" "$work"
+trap 'kill $XVFB_PID 2>/dev/null || true; pkill -P $$ 2>/dev/null || true; rm -rf "$work"' EXIT
 DISPLAY="$display" DRAGIMATION_DEMO_CHECK_DIR="$work" DRAGIMATION_DEMO_CHECK_TECHNIQUE="$technique" \
 	"$GODOT" --path "$REPO" --rendering-driver opengl3 --audio-driver Dummy \
 	--position 0,0 --resolution 1400x800 >"$work/game.log" 2>&1 &
 game=$!
-waited=0
-while [ ! -f "$work/plan.json" ] && [ $waited -lt 90 ]; do
-	sleep 1
-	waited=$((waited + 1))
-	kill -0 $game 2>/dev/null || break
-done
-if [ ! -f "$work/plan.json" ]; then
+if ! wait_for_file "$work/plan.json" 90 "$game"; then
 	echo "the game did not start; its log:"
 	tail -n 30 "$work/game.log"
 	exit 1

@@ -40,39 +40,23 @@ windowed_drag() {
 	local display=":$((90 + RANDOM % 9))" work
 	work=$(mktemp -d)
 	mkdir -p "$out"
-	Xvfb "$display" -screen 0 1600x900x24 >"$work/xvfb.log" 2>&1 &
-	local xvfb=$!
+	start_display "$display" "$work"
 	# shellcheck disable=SC2064
 	# Each step may find its process gone already; none of that is a failure.
-	trap "kill $xvfb 2>/dev/null || true; pkill -P $$ 2>/dev/null || true; rm -rf '$work' || true" RETURN
-	sleep 1
+	trap "kill $XVFB_PID 2>/dev/null || true; pkill -P $$ 2>/dev/null || true; rm -rf '$work' || true" RETURN
 	# Start from the editor's default view of the test scenes, not one left
 	# by an earlier (headless) session.
 	rm -f "$project"/.godot/editor/ball_*-editstate-*.cfg
-	DISPLAY="$display" openbox >"$work/openbox.log" 2>&1 &
-	sleep 1
-	R="${XDG_CACHE_HOME:-$HOME/.cache}/dragimation/sid-root"
 	DISPLAY="$display" DRAGIMATION_EDITOR_TESTS=res://tests/windowed/windowed_driver.gd \
 		DRAGIMATION_WINDOWED_DIR="$work" DRAGIMATION_WINDOWED_MODE="$mode" \
 		"$GODOT" --editor --path "$project" --rendering-driver opengl3 --position 0,0 \
 		--resolution 1600x900 >"$work/editor.log" 2>&1 &
 	local editor=$!
-	local waited=0
-	while [ ! -f "$work/ready.json" ] && [ $waited -lt 180 ]; do
-		sleep 1
-		waited=$((waited + 1))
-		kill -0 $editor 2>/dev/null || break
-	done
-	if [ -f "$work/ready.json" ]; then
+	if wait_for_file "$work/ready.json" 180 "$editor"; then
 		set_view "$display" "$mode" "$work/ready.json"
 		touch "$work/view_set"
 	fi
-	waited=0
-	while [ ! -f "$work/plan.json" ] && [ $waited -lt 60 ]; do
-		sleep 1
-		waited=$((waited + 1))
-		kill -0 $editor 2>/dev/null || break
-	done
+	wait_for_file "$work/plan.json" 60 "$editor" || true
 	[ -f "$work/plan.json" ] && cp "$work/plan.json" "$out/${mode}_plan.json"
 	if [ ! -f "$work/plan.json" ]; then
 		echo "the editor did not get ready; its log:"

@@ -37,12 +37,26 @@ perform_plan() {
 	fi
 }
 
-# Waits up to $2 seconds for file $1; false when it never came.
+# Waits up to $2 seconds for file $1, and no longer than process $3 (when
+# given) lives; false when it never came.
 wait_for_file() {
 	local waited=0
 	while [ ! -f "$1" ] && [ $waited -lt "$2" ]; do
 		sleep 1
 		waited=$((waited + 1))
+		if [ -n "${3:-}" ] && ! kill -0 "$3" 2>/dev/null; then
+			break
+		fi
 	done
 	[ -f "$1" ]
+}
+
+# Starts Xvfb on display $1 (1600x900) with a window manager (without one
+# the editor never gets a drag's release), logs in folder $2; sets XVFB_PID.
+start_display() {
+	Xvfb "$1" -screen 0 1600x900x24 >"$2/xvfb.log" 2>&1 &
+	XVFB_PID=$!
+	sleep 1
+	DISPLAY="$1" openbox >"$2/openbox.log" 2>&1 &
+	sleep 1
 }
