@@ -140,6 +140,7 @@ func run(plugin: EditorPlugin) -> void:
 		out_dir.path_join("result.json"),
 		{
 			"keys_before": before,
+			"target_keys": TARGET_KEYS if not is_asset else [],
 			"keys_after": after,
 			"message": tool.message,
 			"matched_message": matched_message,

@@ -85,6 +85,12 @@ before, after = r["keys_before"], r["keys_after"]
 assert len(after) == len(before), "key count changed: %r -> %r" % (before, after)
 assert all(b > a for a, b in zip(after, after[1:])), "keys out of order: %r" % after
 assert after != before, "the performance did not retime the animation (%s)" % r["message"]
+if r.get("target_keys"):
+    # The pointer followed the target's pace 10 ms a step (a little slower:
+    # the moves take time); the retime must come out near that timing.
+    error = sum(abs(a - t) for a, t in zip(after, r["target_keys"])) / len(after) * 30.0
+    print("%.2f frames off the target timing (30 fps)" % error)
+    assert error < 12.0, "the performed pace was not what the retime recorded"
 if r.get("imported_message"):
     print("the dock said of the imported clip: %s" % r["imported_message"])
 if r.get("bone", -1) >= 0:
