@@ -24,9 +24,14 @@ func run(plugin: EditorPlugin) -> void:
 	var is_scrub: bool = mode == "scrub"
 	var is_sketch: bool = mode == "sketch"
 	var is_asset: bool = mode in ["coin", "fox"]
-	var scene_path: String = {"coin": "res://level/coin.tscn", "fox": "res://fox_stage.tscn"}.get(
-		mode, SCENE_2D if is_2d else SCENE_3D
-	)
+	# The test ball's target only fits the test ball scenes.
+	var ball_target: bool = mode in ["3d", "2d", "scrub", "sketch"]
+	var scenes: Dictionary = {
+		"coin": "res://level/coin.tscn",
+		"fox": "res://fox_stage.tscn",
+		"demo": "res://demo/scenes/bouncing_ball.tscn",
+	}
+	var scene_path: String = scenes.get(mode, SCENE_2D if is_2d else SCENE_3D)
 	# The editor keeps its own window size; fit it to the screen.
 	var window: Window = EditorInterface.get_base_control().get_window()
 	window.mode = Window.MODE_MAXIMIZED
@@ -140,7 +145,7 @@ func run(plugin: EditorPlugin) -> void:
 		out_dir.path_join("result.json"),
 		{
 			"keys_before": before,
-			"target_keys": TARGET_KEYS if not is_asset else [],
+			"target_keys": TARGET_KEYS if ball_target else [],
 			"keys_after": after,
 			"message": tool.message,
 			"matched_message": matched_message,
