@@ -175,3 +175,21 @@ func _key_times(animation: Animation) -> PackedFloat64Array:
 	for i: int in animation.track_get_key_count(0):
 		out.append(animation.track_get_key_time(0, i))
 	return out
+
+
+func test_a_moved_view_keeps_the_stroke_and_the_points() -> void:
+	var sketch: DragimationSketchPerformance = _setup()
+	_draw(sketch, 0.6, Vector2(300, -80), 1000.0, 0.0)
+	assert_true(sketch.end_stroke())
+	var edited: int = sketch.add_salient(PATH, sketch.get_points(PATH)[100], 1.0)
+	assert_true(edited >= 0, "a hand-added point")
+	var salient: PackedInt32Array = sketch.get_salient(PATH)
+	var moved: PackedVector2Array = PackedVector2Array()
+	for p: Vector2 in sketch.get_points(PATH):
+		moved.append(p * 0.5 + Vector2(40, 10))
+	assert_true(sketch.reproject(moved), sketch.error)
+	assert_eq(sketch.get_salient(PATH), salient, "the points stay on the same samples")
+	assert_true(sketch.has_stroke(), "the stroke waits still")
+	assert_eq(sketch.get_points(PATH)[0], moved[0])
+	assert_false(sketch.reproject(PackedVector2Array([Vector2.ZERO])), "another path is refused")
+	assert_has(sketch.error, "draw the stroke again")
