@@ -90,6 +90,8 @@ func run(plugin: EditorPlugin) -> void:
 		await tree.process_frame
 		plugin._on_selection_changed()
 		await _pick(plugin, mode)
+		if mode == "fox":
+			await _pick_bone_by_hand(plugin, out_dir)
 		imported_message = tool.message
 		if tool.needs_own_resource():
 			# The dock's button: save the imported clip to its own file.
@@ -152,6 +154,12 @@ func run(plugin: EditorPlugin) -> void:
 			"imported_message": imported_message,
 			"animation": str(tool.animation_name),
 			"bone": tool.bone,
+			"bone_name":
+			(
+				(feature as Skeleton3D).get_bone_name(tool.bone)
+				if feature is Skeleton3D and tool.bone >= 0
+				else ""
+			),
 		}
 	)
 	while not FileAccess.file_exists(out_dir.path_join("done")) and waited < 240.0:
@@ -199,6 +207,31 @@ func _pick(plugin: EditorPlugin, mode: String) -> void:
 				dock._bones.select(i)
 				dock._on_bone_selected(i)
 	await plugin.get_tree().process_frame
+
+
+# The shell script picks the paw in the dock's Bone list with the pointer
+# and keys: this puts the list at its first bone and says where it is.
+func _pick_bone_by_hand(plugin: EditorPlugin, out_dir: String) -> void:
+	var dock: Node = plugin._dock
+	dock.make_visible()
+	dock._bones.select(0)
+	dock._on_bone_selected(0)
+	for i: int in 10:
+		await plugin.get_tree().process_frame
+	var wanted: int = -1
+	for i: int in dock._bones.item_count:
+		if dock._bones.get_item_text(i) == "b_RightHand_08":
+			wanted = i
+	var at: Vector2 = (
+		Vector2(DisplayServer.window_get_position()) + dock._bones.get_global_rect().get_center()
+	)
+	_write(out_dir.path_join("bone_picker.json"), {"x": at.x, "y": at.y, "down": wanted})
+	var waited: float = 0.0
+	while not FileAccess.file_exists(out_dir.path_join("bone_picked")) and waited < 60.0:
+		await plugin.get_tree().create_timer(0.2).timeout
+		waited += 0.2
+	for i: int in 10:
+		await plugin.get_tree().process_frame
 
 
 func _viewport_origin(is_2d: bool) -> Vector2:

@@ -56,6 +56,18 @@ windowed_drag() {
 		set_view "$display" "$mode" "$work/ready.json"
 		touch "$work/view_set"
 	fi
+	if [ "$mode" = "fox" ] && wait_for_file "$work/bone_picker.json" 60 "$editor"; then
+		# The Bone list by hand: open it, walk down to the paw, choose it.
+		local bx by down
+		read -r bx by down < <(python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print(int(r['x']), int(r['y']), r['down'])" "$work/bone_picker.json")
+		DISPLAY="$display" xdotool mousemove "$bx" "$by" click 1
+		sleep 0.8
+		DISPLAY="$display" import -window root "$out/${mode}_bone_list.png"
+		# The list opens with no item focused: the first Down reaches item 0.
+		DISPLAY="$display" xdotool key --repeat "$((down + 1))" --delay 80 Down
+		DISPLAY="$display" xdotool key Return
+		touch "$work/bone_picked"
+	fi
 	wait_for_file "$work/plan.json" 60 "$editor" || true
 	[ -f "$work/plan.json" ] && cp "$work/plan.json" "$out/${mode}_plan.json"
 	if [ ! -f "$work/plan.json" ]; then
@@ -94,7 +106,9 @@ if r.get("target_keys"):
 if r.get("imported_message"):
     print("the dock said of the imported clip: %s" % r["imported_message"])
 if r.get("bone", -1) >= 0:
-    print("timed bone %d of clip %s" % (r["bone"], r["animation"]))
+    print("timed bone %s of clip %s" % (r["bone_name"], r["animation"]))
+if r.get("animation") == "Walk":
+    assert r["bone_name"] == "b_RightHand_08", "the paw was not picked in the Bone list: %r" % r["bone_name"]
 if "matched_message" in r and r["matched_message"]:
     print("before Apply the dock said: %s" % r["matched_message"])
 def show(keys):
