@@ -129,7 +129,7 @@ func _gui_input(event: InputEvent) -> void:
 	if event is InputEventMouseButton:
 		if event.pressed:
 			_press(event)
-		else:
+		elif event.button_index == MOUSE_BUTTON_LEFT:
 			_release()
 	elif event is InputEventMouseMotion:
 		_motion(event.position)

@@ -247,6 +247,24 @@ func test_sketch_escape_drops_the_stroke() -> void:
 	assert_eq(Fixtures.dump(animation), before)
 
 
+func test_sketch_other_buttons_do_not_end_a_stroke() -> void:
+	var sketch: RefCounted = _plugin._dock.sketch
+	_plugin._dock._on_technique_selected(1)
+	var at: Vector2 = _screen(_tool.path().points[0]) + Vector2(0, 80)
+	assert_true(_press(at))
+	_motion(at + Vector2(40, -30))
+	var wheel: InputEventMouseButton = InputEventMouseButton.new()
+	wheel.button_index = MOUSE_BUTTON_WHEEL_UP
+	wheel.position = at
+	assert_false(_send(wheel), "the wheel stays the editor's (zoom)")
+	wheel.pressed = false
+	assert_false(_send(wheel))
+	assert_true(sketch.is_drawing(), "a wheel release does not lift the pen")
+	_motion(at + Vector2(80, 0))
+	_release(at + Vector2(80, 0))
+	assert_false(sketch.is_drawing(), "the left release does")
+
+
 # Draws a copy of the path as the viewport shows it, shrunk to 70 % beside
 # itself, at the target pace; wiggle > 0 adds a quick bump on the first
 # rise. Returns where the bump is.

@@ -34,7 +34,10 @@ func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant) -> boo
 	if event is InputEventKey:
 		return _key(event)
 	if event is InputEventMouseButton:
-		return _release() if not event.pressed else _press(event, to_screen, view_key)
+		if event.pressed:
+			return _press(event, to_screen, view_key)
+		# Only the left button draws and moves points; the others stay the editor's.
+		return _release() if event.button_index == MOUSE_BUTTON_LEFT else false
 	if event is InputEventMouseMotion:
 		if _sketch.is_drawing():
 			_sketch.motion(event.position, _tool.clock.call())
