@@ -10,9 +10,6 @@ signal said(text: String)
 const Trial := preload("res://demo/game/trial.gd")
 const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
 const PATH_COLOR := Color(1.0, 0.55, 0.1)
-const MATCHED := Color(0.3, 0.9, 0.35)
-const UNMATCHED := Color(0.95, 0.25, 0.2)
-const STROKE_COLOR := Color(0.55, 0.8, 1.0)
 const BAR_MARGIN: float = 40.0
 const PICK: float = 12.0
 
@@ -81,9 +78,10 @@ func reset() -> void:
 	_sketch.cancel()
 	if _scene != null and not _result.is_empty():
 		Trial.revert(_scene, _result)
-	_result = {}
+		_result = {}
+		# The keys are back, so the path's timing is the one sampled before.
+		_refresh_path()
 	_seek(0.0)
-	_refresh_path()
 
 
 ## Applies the waiting sketch (technique A).
@@ -98,6 +96,11 @@ func apply_sketch() -> void:
 		said.emit(_sketch.error)
 		return
 	_finish(map)
+
+
+## The demo scene shown (demo_scene.gd), or null.
+func get_scene() -> RefCounted:
+	return _scene
 
 
 ## Where the feature is on screen (window coordinates) at source time t.
@@ -208,20 +211,18 @@ func _finish(map: DragimationTimeMap) -> void:
 # Ctrl+click adds a salient point, right-click removes one, a press on one
 # moves it. True when the press edited the match.
 func _edit_sketch(event: InputEventMouseButton) -> bool:
-	for curve: int in [1, 0]:
-		var n: int = _sketch.salient_near(curve, event.position, PICK)
-		if event.button_index == MOUSE_BUTTON_RIGHT and n >= 0:
-			_sketch.remove_salient(curve, n)
-		elif event.button_index == MOUSE_BUTTON_LEFT and event.ctrl_pressed:
-			if _sketch.add_salient(curve, event.position, PICK) < 0:
-				continue
-		elif event.button_index == MOUSE_BUTTON_LEFT and n >= 0:
-			_moving = Vector2i(curve, n)
-		else:
-			continue
+	var hit: Vector2i = _sketch.salient_under(event.position, PICK)
+	var edited: bool = false
+	if event.button_index == MOUSE_BUTTON_RIGHT:
+		edited = hit.x >= 0 and _sketch.remove_salient(hit.x, hit.y)
+	elif event.button_index == MOUSE_BUTTON_LEFT and event.ctrl_pressed:
+		edited = _sketch.add_salient_at(event.position, PICK)
+	elif event.button_index == MOUSE_BUTTON_LEFT and hit.x >= 0:
+		_moving = hit
+		edited = true
+	if edited:
 		said.emit(_sketch_state())
-		return true
-	return false
+	return edited
 
 
 func _sketch_state() -> String:
@@ -265,18 +266,11 @@ func _bar() -> Rect2:
 func _draw_overlay() -> void:
 	if _scene == null or _drawables.is_empty() or not _interactive:
 		return
-	var color: Color = PATH_COLOR
-	if technique == "A" and _sketch.has_stroke():
-		color = MATCHED if _sketch.is_matched() else UNMATCHED
+	var color: Color = PathOverlay.sketch_color(_sketch, PATH_COLOR)
 	var current: Vector2 = PathOverlay.point_at(_screen, _scene.times, _current_time())
 	PathOverlay.draw(_overlay, _drawables, current, color)
 	if technique == "A":
-		var stroke: PackedVector2Array = _sketch.get_points(1)
-		if stroke.size() >= 2:
-			_overlay.draw_polyline(stroke, STROKE_COLOR, 2.0, true)
-		if _sketch.has_stroke():
-			PathOverlay.draw_salient(_overlay, _screen, _sketch.get_salient(0), color)
-			PathOverlay.draw_salient(_overlay, stroke, _sketch.get_salient(1), STROKE_COLOR)
+		PathOverlay.draw_sketch(_overlay, _sketch)
 	if technique == "B":
 		var bar: Rect2 = _bar()
 		_overlay.draw_rect(bar, Color(0.1, 0.1, 0.12, 0.85))

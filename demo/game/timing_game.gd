@@ -93,7 +93,7 @@ func _unhandled_key_input(event: InputEvent) -> void:
 func _write_check_plan(dir: String) -> void:
 	for i: int in 30:
 		await get_tree().process_frame
-	var scene: RefCounted = DemoScene.open(DemoScene.NAMES[_scenes.selected])
+	var scene: RefCounted = _main.get_scene()
 	var points: Array = []
 	var end: float = scene.target_keys[scene.target_keys.size() - 1]
 	var window: Vector2 = Vector2(DisplayServer.window_get_position())
@@ -107,7 +107,6 @@ func _write_check_plan(dir: String) -> void:
 			at = start + (at - start) * Trial.SKETCH_SCALE + Trial.SKETCH_OFFSET
 		at += window
 		points.append([roundi(at.x), roundi(at.y)])
-	scene.root.free()
 	var file: FileAccess = FileAccess.open(dir.path_join("plan.json"), FileAccess.WRITE)
 	file.store_string(JSON.stringify({"points": points}))
 	file.close()

@@ -4,6 +4,8 @@ extends RefCounted
 ## player or a scripted performer go through the same performance classes
 ## the editor uses; the resulting time map retimes the scene's animation.
 
+const Score := preload("res://demo/game/timing_score.gd")
+
 ## Technique codes and names, as the study coded them.
 const TECHNIQUES: Dictionary = {"A": "Sketching", "B": "Scrubbing", "C": "Dragimation"}
 ## The virtual timeline scripted scrubs use, in pixels.
@@ -66,10 +68,7 @@ static func apply(scene: RefCounted, map: DragimationTimeMap) -> Dictionary:
 		"error": "",
 		"plan": result.plan,
 		"achieved": achieved,
-		"error_frames":
-		preload("res://demo/game/timing_score.gd").frame_error(
-			achieved, scene.target_keys, scene.fps
-		),
+		"error_frames": Score.frame_error(achieved, scene.target_keys, scene.fps),
 	}
 
 

@@ -7,6 +7,7 @@ extends "res://tests/runner/test_case.gd"
 
 const Fixtures := preload("res://tests/timing/fixtures.gd")
 const TargetTiming := preload("res://tests/timing/target_timing.gd")
+const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
 const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const EVENT_RATE: float = 1000.0
@@ -196,13 +197,12 @@ func test_scrub_timeline_retimes_and_undoes() -> void:
 func test_sketch_applies_when_green_and_undoes() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
-	var sketch: RefCounted = _plugin._dock.sketch
-	_plugin._dock._on_technique_selected(1)
+	var sketch: RefCounted = _sketch_mode()
 	assert_eq(_tool.technique, _tool.Technique.SKETCH)
 	_sketch_stroke(0.0)
 	assert_true(sketch.has_stroke(), _tool.message)
 	assert_has(_tool.message, "Matched")
-	assert_eq(sketch.path_color(Color.BLACK), sketch.MATCHED, "the path shows green")
+	assert_eq(sketch.path_color(Color.BLACK), PathOverlay.MATCHED, "the path shows green")
 	assert_eq(Fixtures.dump(animation), before, "nothing changes before Apply")
 	assert_true(_key(KEY_ENTER), "Enter applies")
 	for i: int in SOURCE_KEYS.size():
@@ -215,10 +215,9 @@ func test_sketch_applies_when_green_and_undoes() -> void:
 func test_sketch_wiggle_is_red_then_fixed_by_hand() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
-	var sketch: RefCounted = _plugin._dock.sketch
-	_plugin._dock._on_technique_selected(1)
+	var sketch: RefCounted = _sketch_mode()
 	var wiggle: Vector2 = _sketch_stroke(40.0)
-	assert_eq(sketch.path_color(Color.BLACK), sketch.UNMATCHED, "an extra wiggle shows red")
+	assert_eq(sketch.path_color(Color.BLACK), PathOverlay.UNMATCHED, "an extra wiggle shows red")
 	assert_has(_tool.message, "remove 2 from the stroke")
 	_key(KEY_ENTER)
 	assert_true(sketch.has_stroke(), "Enter is refused; the stroke stays to be fixed")
@@ -227,7 +226,7 @@ func test_sketch_wiggle_is_red_then_fixed_by_hand() -> void:
 	for n: int in 2:
 		var nearest: Vector2 = _nearest_salient(sketch.get_sketch(), wiggle)
 		assert_true(_click(nearest, MOUSE_BUTTON_RIGHT), "right-click removes a point")
-	assert_eq(sketch.path_color(Color.BLACK), sketch.MATCHED, "green after the fix")
+	assert_eq(sketch.path_color(Color.BLACK), PathOverlay.MATCHED, "green after the fix")
 	_plugin._dock._on_apply_pressed()
 	for i: int in SOURCE_KEYS.size():
 		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
@@ -238,8 +237,7 @@ func test_sketch_wiggle_is_red_then_fixed_by_hand() -> void:
 func test_sketch_escape_drops_the_stroke() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
-	var sketch: RefCounted = _plugin._dock.sketch
-	_plugin._dock._on_technique_selected(1)
+	var sketch: RefCounted = _sketch_mode()
 	_sketch_stroke(0.0)
 	assert_true(_key(KEY_ESCAPE))
 	assert_false(sketch.has_stroke())
@@ -248,8 +246,7 @@ func test_sketch_escape_drops_the_stroke() -> void:
 
 
 func test_sketch_other_buttons_do_not_end_a_stroke() -> void:
-	var sketch: RefCounted = _plugin._dock.sketch
-	_plugin._dock._on_technique_selected(1)
+	var sketch: RefCounted = _sketch_mode()
 	var at: Vector2 = _screen(_tool.path().points[0]) + Vector2(0, 80)
 	assert_true(_press(at))
 	_motion(at + Vector2(40, -30))
@@ -263,6 +260,12 @@ func test_sketch_other_buttons_do_not_end_a_stroke() -> void:
 	_motion(at + Vector2(80, 0))
 	_release(at + Vector2(80, 0))
 	assert_false(sketch.is_drawing(), "the left release does")
+
+
+# Picks Sketching in the dock; returns its controller.
+func _sketch_mode() -> RefCounted:
+	_plugin._dock._on_technique_selected(1)
+	return _plugin._dock.sketch
 
 
 # Draws a copy of the path as the viewport shows it, shrunk to 70 % beside

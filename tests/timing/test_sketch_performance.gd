@@ -73,6 +73,10 @@ func test_manual_add_and_move_keep_order() -> void:
 	assert_eq(sketch.add_salient(STROKE, on_path + Vector2(0, 300), 10.0), 0)
 	assert_true(sketch.is_matched())
 	assert_eq(sketch.add_salient(PATH, Vector2(-500, -500), 10.0), -1, "far from the curve")
+	assert_eq(sketch.salient_under(on_path, 10.0), Vector2i(PATH, 0), "the path's point there")
+	assert_eq(sketch.salient_under(on_path + Vector2(0, 300), 10.0), Vector2i(STROKE, 0))
+	assert_eq(sketch.salient_under(Vector2(-500, -500), 10.0), Vector2i(-1, -1))
+	assert_false(sketch.add_salient_at(Vector2(-500, -500), 10.0), "no curve near")
 	var first: Vector2 = path_points[sketch.get_salient(PATH)[0]]
 	assert_eq(sketch.add_salient(PATH, first, 10.0), -1, "already salient")
 	# Moving point 0 onto point 1 stops just before it.

@@ -45,7 +45,8 @@ var message: String = ""
 ## editor tool, not to this file.
 var scrubber: WeakRef
 ## The Sketching controller (sketch_controller.gd), held weakly like the
-## scrubber; viewport input goes to it while technique is SKETCH.
+## scrubber; viewport input goes to it while technique is SKETCH. It also
+## calls _can_perform and _project, internal to the editor tool.
 var sketcher: WeakRef
 ## The technique viewport presses use.
 var technique: Technique = Technique.DRAG
@@ -223,7 +224,7 @@ func path() -> Dictionary:
 func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null) -> bool:
 	if not enabled:
 		return false
-	var sketch: RefCounted = _sketch_controller()
+	var sketch: RefCounted = _held(sketcher)
 	if technique == Technique.SKETCH and sketch != null:
 		return sketch.gui_input(event, to_screen, view_key)
 	var used: bool = false
@@ -259,7 +260,7 @@ func draw(overlay: Control, to_screen: Callable, view_key: Variant = null) -> vo
 		var step: float = animation.step if animation.step > 0.0 else 1.0 / 30.0
 		_drawables = PathOverlay.build(screen, data.times, step, _key_times)
 	var color: Color = Settings.value("path_color")
-	var sketch: RefCounted = _sketch_controller()
+	var sketch: RefCounted = _held(sketcher)
 	if sketch != null:
 		color = sketch.path_color(color)
 	PathOverlay.draw(
@@ -269,8 +270,9 @@ func draw(overlay: Control, to_screen: Callable, view_key: Variant = null) -> vo
 		sketch.draw(overlay, to_screen, view_key)
 
 
-func _sketch_controller() -> RefCounted:
-	return sketcher.get_ref() if sketcher != null else null
+# The controller a weak reference holds, or null.
+func _held(controller: WeakRef) -> RefCounted:
+	return controller.get_ref() if controller != null else null
 
 
 # The path's samples on screen, reused while view_key is unchanged (null:
@@ -292,7 +294,7 @@ func _project(to_screen: Callable, view_key: Variant = null) -> PackedVector2Arr
 func current_time() -> float:
 	if is_dragging():
 		return _drag.get_source_time()
-	var scrub: RefCounted = scrubber.get_ref() if scrubber != null else null
+	var scrub: RefCounted = _held(scrubber)
 	if scrub != null and scrub.is_scrubbing():
 		return scrub.get_source_time()
 	if _reviewing:
@@ -306,15 +308,18 @@ func current_time() -> float:
 func cancel() -> void:
 	if is_dragging():
 		_cancel()
-	var scrub: RefCounted = scrubber.get_ref() if scrubber != null else null
+	var scrub: RefCounted = _held(scrubber)
 	if scrub != null:
 		scrub.cancel()
-	var sketch: RefCounted = _sketch_controller()
+	var sketch: RefCounted = _held(sketcher)
 	if sketch != null:
 		sketch.cancel()
 
 
-func _begin(press: Vector2, to_screen: Callable, view_key: Variant) -> bool:
+# Whether a performance may start on the target now; says why not (a
+# refusal for an animation that cannot be edited, a message otherwise).
+# no_path: what to say when there is no path. Samples the path if needed.
+func _can_perform(no_path: String) -> bool:
 	var animation: Animation = get_animation()
 	if feature == null or animation == null:
 		return false
@@ -325,9 +330,13 @@ func _begin(press: Vector2, to_screen: Callable, view_key: Variant) -> bool:
 	path()
 	var blocking: String = _blocking_problem()
 	if _points.size() < 2 or not blocking.is_empty():
-		_say(
-			blocking if not blocking.is_empty() else "There is no motion path to drag along.", true
-		)
+		_say(blocking if not blocking.is_empty() else no_path, true)
+		return false
+	return true
+
+
+func _begin(press: Vector2, to_screen: Callable, view_key: Variant) -> bool:
+	if not _can_perform("There is no motion path to drag along."):
 		return false
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 	drag.k = Settings.value("k")

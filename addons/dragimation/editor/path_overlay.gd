@@ -7,6 +7,11 @@ extends RefCounted
 const TICK_HALF_LENGTH: float = 5.0
 const KEY_RADIUS: float = 4.5
 const CURRENT_RADIUS: float = 7.0
+## Sketching: the path when the salient points match, when they do not,
+## and the stroke.
+const MATCHED := Color(0.3, 0.9, 0.35)
+const UNMATCHED := Color(0.95, 0.25, 0.2)
+const STROKE_COLOR := Color(0.55, 0.8, 1.0)
 
 
 ## Precomputes what draw() needs for a path on screen: screen: the path's
@@ -62,6 +67,35 @@ static func draw(overlay: Control, drawables: Dictionary, current: Vector2, colo
 	overlay.draw_circle(current, CURRENT_RADIUS + 1.5, shadow)
 	overlay.draw_circle(current, CURRENT_RADIUS, Color(1.0, 0.95, 0.4))
 	overlay.draw_arc(current, CURRENT_RADIUS, 0.0, TAU, 24, color, 2.0, true)
+
+
+## The path's colour beside sketch: green when its finished stroke
+## matches, red when not; fallback while there is no finished stroke.
+static func sketch_color(sketch: DragimationSketchPerformance, fallback: Color) -> Color:
+	if not sketch.has_stroke():
+		return fallback
+	return MATCHED if sketch.is_matched() else UNMATCHED
+
+
+## Draws sketch's stroke and, once the pen is up, the numbered salient
+## points of the path (in the path's colour) and of the stroke.
+static func draw_sketch(overlay: Control, sketch: DragimationSketchPerformance) -> void:
+	var stroke: PackedVector2Array = sketch.get_points(DragimationSketchPerformance.Which.STROKE)
+	if stroke.size() >= 2:
+		overlay.draw_polyline(stroke, Color(0, 0, 0, 0.45), 4.0, true)
+		overlay.draw_polyline(stroke, STROKE_COLOR, 2.0, true)
+	if not sketch.has_stroke():
+		return
+	var path: DragimationSketchPerformance.Which = DragimationSketchPerformance.Which.PATH
+	draw_salient(
+		overlay,
+		sketch.get_points(path),
+		sketch.get_salient(path),
+		sketch_color(sketch, STROKE_COLOR)
+	)
+	draw_salient(
+		overlay, stroke, sketch.get_salient(DragimationSketchPerformance.Which.STROKE), STROKE_COLOR
+	)
 
 
 ## Draws a Sketching curve's salient points (indices into points), numbered

@@ -12,14 +12,11 @@ const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
 const PICK_RADIUS: float = 12.0
 const PATH := DragimationSketchPerformance.Which.PATH
 const STROKE := DragimationSketchPerformance.Which.STROKE
-const MATCHED := Color(0.3, 0.9, 0.35)
-const UNMATCHED := Color(0.95, 0.25, 0.2)
-const STROKE_COLOR := Color(0.55, 0.8, 1.0)
 
 var _tool: RefCounted
 var _sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
-var _moving: int = -1
-var _moving_curve: int = PATH
+## The salient point being moved: Vector2i(curve, number), x < 0 when none.
+var _moving: Vector2i = Vector2i(-1, -1)
 var _view_key: Variant = null
 
 
@@ -42,8 +39,8 @@ func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant) -> boo
 		if _sketch.is_drawing():
 			_sketch.motion(event.position, _tool.clock.call())
 			return true
-		if _moving >= 0:
-			_sketch.move_salient(_moving_curve, _moving, event.position)
+		if _moving.x >= 0:
+			_sketch.move_salient(_moving.x, _moving.y, event.position)
 			_report()
 			return true
 	return false
@@ -84,32 +81,22 @@ func apply() -> bool:
 func cancel() -> void:
 	if has_stroke() or _sketch.is_drawing():
 		_sketch.cancel()
-		_moving = -1
+		_moving = Vector2i(-1, -1)
 		_tool._say("Sketch cleared; nothing changed.", false)
 
 
 ## The path colour while a stroke waits: green when the salient points
 ## match, red when not; fallback otherwise.
 func path_color(fallback: Color) -> Color:
-	if not has_stroke():
-		return fallback
-	return MATCHED if _sketch.is_matched() else UNMATCHED
+	return PathOverlay.sketch_color(_sketch, fallback)
 
 
 ## Draws the stroke and the numbered salient points of both curves.
 func draw(overlay: Control, to_screen: Callable, view_key: Variant) -> void:
-	var stroke: PackedVector2Array = _sketch.get_points(STROKE)
-	if stroke.size() >= 2:
-		overlay.draw_polyline(stroke, Color(0, 0, 0, 0.45), 4.0, true)
-		overlay.draw_polyline(stroke, STROKE_COLOR, 2.0, true)
-	if not has_stroke():
-		return
-	if view_key != _view_key:
+	if has_stroke() and view_key != _view_key:
 		_sketch.reproject(_tool._project(to_screen, view_key))
 		_view_key = view_key
-	var color: Color = path_color(STROKE_COLOR)
-	PathOverlay.draw_salient(overlay, _sketch.get_points(PATH), _sketch.get_salient(PATH), color)
-	PathOverlay.draw_salient(overlay, stroke, _sketch.get_salient(STROKE), STROKE_COLOR)
+	PathOverlay.draw_sketch(overlay, _sketch)
 
 
 func _key(event: InputEventKey) -> bool:
@@ -131,42 +118,39 @@ func _release() -> bool:
 		else:
 			_tool._say("Nothing to match: %s" % _sketch.error, false)
 		return true
-	var was_moving: bool = _moving >= 0
-	_moving = -1
+	var was_moving: bool = _moving.x >= 0
+	_moving = Vector2i(-1, -1)
 	return was_moving
 
 
 func _press(event: InputEventMouseButton, to_screen: Callable, view_key: Variant) -> bool:
+	var hit: Vector2i = (
+		_sketch.salient_under(event.position, PICK_RADIUS) if has_stroke() else Vector2i(-1, -1)
+	)
 	if has_stroke() and event.button_index == MOUSE_BUTTON_RIGHT:
-		return _remove_at(event.position)
+		if hit.x >= 0:
+			_sketch.remove_salient(hit.x, hit.y)
+			_report()
+		return hit.x >= 0
 	if event.button_index != MOUSE_BUTTON_LEFT:
 		return false
 	if has_stroke():
 		if event.ctrl_pressed or event.meta_pressed:
-			return _add_at(event.position)
-		for curve: int in [STROKE, PATH]:
-			var n: int = _sketch.salient_near(curve, event.position, PICK_RADIUS)
-			if n >= 0:
-				_moving = n
-				_moving_curve = curve
-				return true
+			var added: bool = _sketch.add_salient_at(event.position, PICK_RADIUS)
+			if added:
+				_report()
+			return added
+		if hit.x >= 0:
+			_moving = hit
+			return true
 	return _begin_stroke(event.position, to_screen, view_key)
 
 
 func _begin_stroke(pen: Vector2, to_screen: Callable, view_key: Variant) -> bool:
 	_tool._stop_review()
-	var animation: Animation = _tool.get_animation()
-	if _tool.feature == null or animation == null:
-		return false
-	var problem: String = DragimationRetimer.check_editable(animation)
-	if not problem.is_empty():
-		_tool._refuse_action(problem)
+	if not _tool._can_perform("There is no motion path."):
 		return false
 	var data: Dictionary = _tool.path()
-	var blocking: String = _tool._blocking_problem()
-	if not blocking.is_empty() or data.times.size() < 2:
-		_tool._say(blocking if not blocking.is_empty() else "There is no motion path.", true)
-		return false
 	_sketch.threshold = _tool.Settings.value("sketch_threshold_px")
 	if not _sketch.setup(data.times, _tool._project(to_screen, view_key)):
 		_tool._refuse_action("Cannot sketch this path: %s" % _sketch.error)
@@ -175,24 +159,6 @@ func _begin_stroke(pen: Vector2, to_screen: Callable, view_key: Variant) -> bool
 	_sketch.begin(pen, _tool.clock.call())
 	_tool._say("Drawing: release to match the stroke to the path.", false)
 	return true
-
-
-func _add_at(position: Vector2) -> bool:
-	for curve: int in [STROKE, PATH]:
-		if _sketch.add_salient(curve, position, PICK_RADIUS) >= 0:
-			_report()
-			return true
-	return false
-
-
-func _remove_at(position: Vector2) -> bool:
-	for curve: int in [STROKE, PATH]:
-		var n: int = _sketch.salient_near(curve, position, PICK_RADIUS)
-		if n >= 0:
-			_sketch.remove_salient(curve, n)
-			_report()
-			return true
-	return false
 
 
 # The dock says how far the match is from green and what to do about it.

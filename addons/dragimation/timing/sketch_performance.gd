@@ -137,11 +137,6 @@ func get_points(curve: Which) -> PackedVector2Array:
 	return _path_points if curve == Which.PATH else _stroke_points
 
 
-## The stroke's pen times.
-func get_stroke_times() -> PackedFloat64Array:
-	return _stroke_times
-
-
 ## The salient point of curve within radius of position: its number in
 ## get_salient(curve), or -1.
 func salient_near(curve: Which, position: Vector2, radius: float) -> int:
@@ -154,6 +149,25 @@ func salient_near(curve: Which, position: Vector2, radius: float) -> int:
 			best = n
 			best_distance = d
 	return best
+
+
+## The salient point within radius of position on either curve, the
+## stroke's first: Vector2i(curve, its number), or Vector2i(-1, -1).
+func salient_under(position: Vector2, radius: float) -> Vector2i:
+	for curve: Which in [Which.STROKE, Which.PATH]:
+		var n: int = salient_near(curve, position, radius)
+		if n >= 0:
+			return Vector2i(curve, n)
+	return Vector2i(-1, -1)
+
+
+## Adds a salient point at position on whichever curve passes within
+## radius of it, the stroke first. True when one was added.
+func add_salient_at(position: Vector2, radius: float) -> bool:
+	for curve: Which in [Which.STROKE, Which.PATH]:
+		if add_salient(curve, position, radius) >= 0:
+			return true
+	return false
 
 
 ## Adds a salient point on curve at its point nearest to position (within
@@ -203,6 +217,15 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 	if not has_stroke():
 		error = "Draw a stroke first."
 		return null
+	if mismatch() != 0:
+		error = (
+			(
+				"The path has %d salient points and the stroke %d: add or remove "
+				+ "points until the path turns green."
+			)
+			% [_salient[Which.PATH].size(), _salient[Which.STROKE].size()]
+		)
+		return null
 	var playback: PackedFloat64Array = _matcher.match(
 		_path_times,
 		_path_points,
@@ -213,14 +236,6 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 	)
 	if playback.is_empty():
 		error = _matcher.get_error()
-		if mismatch() != 0:
-			error = (
-				(
-					"The path has %d salient points and the stroke %d: add or remove "
-					+ "points until the path turns green."
-				)
-				% [_salient[Which.PATH].size(), _salient[Which.STROKE].size()]
-			)
 		return null
 	_time_map.clear()
 	for i: int in playback.size():
