@@ -2,7 +2,9 @@
 extends RefCounted
 ## Runs test files: every test_* method of every test_*.gd under a folder (or
 ## one file, or one test), printing a line per test. Used by the headless
-## runner and by the editor runner.
+## runner and by the editor runner. When DRAGIMATION_TEST_REPORT names a file,
+## close() writes the machine-readable report there (JSON: every test with its
+## status and details, "finished": true), which is what tools/dev test counts.
 
 const TestLogger := preload("res://tests/runner/test_logger.gd")
 
@@ -13,6 +15,7 @@ var failed: int = 0
 var skip_dirs: PackedStringArray = PackedStringArray(["runner"])
 
 var _logger: TestLogger = TestLogger.new()
+var _results: Array[Dictionary] = []
 
 
 ## Starts catching engine errors; call before running.
@@ -27,6 +30,7 @@ func close() -> void:
 	# Engine outlives the script language: a script object left in its
 	# metadata would be freed after GDScript is gone.
 	Engine.remove_meta(&"dragimation_test_logger")
+	_write_report(OS.get_environment("DRAGIMATION_TEST_REPORT"))
 	print("%d passed, %d failed" % [passed, failed])
 
 
@@ -36,8 +40,7 @@ func run(root: Node, target: String, only: String = "") -> void:
 		target = "res://" + target
 	var files: PackedStringArray = collect(target)
 	if files.is_empty():
-		print("no test files found under %s" % target)
-		failed += 1
+		_fail(target, "<collect>", PackedStringArray(["no test files found"]))
 	for file: String in files:
 		await _run_file(root, file, only)
 
@@ -102,6 +105,7 @@ func _run_test(suite: Node, file: String, name: String) -> void:
 		problems.append("the test made no assertion")
 	if problems.is_empty():
 		passed += 1
+		_results.append({"name": _test_id(file, name), "status": "passed", "details": []})
 		print("PASS %s::%s (%d assertions)" % [file.get_file(), name, suite.assertion_count])
 	else:
 		_fail(file, name, problems)
@@ -109,6 +113,29 @@ func _run_test(suite: Node, file: String, name: String) -> void:
 
 func _fail(file: String, name: String, problems: PackedStringArray) -> void:
 	failed += 1
+	_results.append({"name": _test_id(file, name), "status": "failed", "details": Array(problems)})
 	print("FAIL %s::%s" % [file.get_file(), name])
 	for problem: String in problems:
 		print("    " + problem)
+
+
+func _test_id(file: String, name: String) -> String:
+	return "%s::%s" % [file.get_file(), name]
+
+
+# Written whole to a temporary name and renamed, so a reader never sees half
+# a report; a run that dies before close() leaves none, which counts as a
+# failure.
+func _write_report(path: String) -> void:
+	if path.is_empty():
+		return
+	var data: Dictionary = {"finished": true, "passed": passed, "failed": failed, "tests": _results}
+	var temp: String = path + ".partial"
+	var f: FileAccess = FileAccess.open(temp, FileAccess.WRITE)
+	if f == null:
+		push_error("could not write the test report %s" % temp)
+		return
+	f.store_string(JSON.stringify(data, "  "))
+	f.close()
+	if DirAccess.rename_absolute(temp, path) != OK:
+		push_error("could not write the test report %s" % path)

@@ -1,6 +1,8 @@
 # shellcheck shell=bash
 # Runs the suites of `tools/dev test` and adds their counts into one closing
-# line. Sourced by tools/dev.
+# line. Every verdict comes from a runner's exit status and its
+# machine-readable report (GoogleTest XML, our runners' JSON), read by
+# tools/lib/test_report.py, never from its log. Sourced by tools/dev.
 
 TESTS_PASSED=0
 TESTS_FAILED=0
@@ -17,89 +19,88 @@ tests_count() {
 	TESTS_FAILED=$((TESTS_FAILED + $2))
 }
 
-# A step that must succeed for the rest to mean anything: counted as one test.
+# One test whose verdict is a command's exit status.
 tests_step() {
 	local label="$1"
 	shift
 	local log
-	log="$TESTS_LOG_DIR/$(echo "$label" | tr ' ' '_').log"
+	log="$TESTS_LOG_DIR/$(echo "$label" | tr ' :/' '___').log"
 	# A subshell, so a step that exits ends only itself.
 	if ("$@") >"$log" 2>&1; then
 		echo "PASS $label"
 		tests_count 1 0
 	else
-		echo "FAIL $label (log: $log)"
+		echo "FAIL $label (exit status $?; log: $log)"
 		sed 's/^/    /' "$log" | tail -n 40
 		tests_count 0 1
 	fi
 }
 
+# Counts a report: prefix, report file, exit status, log (shown only when the
+# runner itself went wrong).
+tests_report() {
+	local prefix="$1" report="$2" rc="$3" log="$4" out counts passed failed
+	out=$(python3 "$REPO/tools/lib/test_report.py" "$prefix" "$report" "$rc" --log "$log") || {
+		echo "FAIL $prefix::<report reader failed>"
+		tests_count 0 1
+		return
+	}
+	counts=$(printf '%s\n' "$out" | tail -n 1)
+	printf '%s\n' "$out" | sed '$d'
+	read -r _ passed failed <<<"$counts"
+	tests_count "$passed" "$failed"
+}
+
+# A fresh report path for a suite (an old report must never be counted).
+tests_report_path() {
+	local path="$TESTS_LOG_DIR/$1.report.${2:-json}"
+	rm -f "$path" "$path.partial"
+	echo "$path"
+}
+
 tests_gtest() {
-	local bin="$1" log="$TESTS_LOG_DIR/core_tests.log" passed failed
+	local bin="$1" log="$TESTS_LOG_DIR/core_tests.log" report rc=0
+	report=$(tests_report_path core_tests xml)
 	if [ ! -x "$bin" ]; then
-		echo "FAIL core tests: $bin was not built"
+		echo "FAIL core::<not built> ($bin)"
 		tests_count 0 1
 		return
 	fi
-	"$bin" --gtest_brief=0 >"$log" 2>&1 || true
-	grep -E '^\[ +(OK|FAILED) +\] [A-Za-z]' "$log" | sed -E 's/^\[ +OK +\] /PASS core::/; s/^\[ +FAILED +\] /FAIL core::/; s/ \([0-9]+ ms\)$//' || true
-	passed=$(grep -cE '^\[ +OK +\] ' "$log" || true)
-	failed=$(grep -cE '^\[ +FAILED +\] [A-Za-z]+\.' "$log" || true)
-	if ! grep -qE '^\[ +PASSED +\] ' "$log" && [ "$failed" -eq 0 ]; then
-		echo "FAIL core tests did not finish (log: $log)"
-		tail -n 30 "$log" | sed 's/^/    /'
-		failed=1
-	fi
-	grep -B2 -A12 -E 'Failure$|ERROR: AddressSanitizer|runtime error:' "$log" | head -n 60 | sed 's/^/    /' || true
-	tests_count "$passed" "$failed"
+	"$bin" --gtest_output="xml:$report" >"$log" 2>&1 || rc=$?
+	tests_report core "$report" "$rc" "$log"
 }
 
 # A fixed seed and run count keep the test run repeatable; `tools/dev fuzz`
-# explores for longer.
+# explores for longer. libFuzzer exits non-zero on any finding (the targets
+# are built so that undefined behaviour aborts).
 tests_fuzz() {
-	local runs="$1" f name log
+	local runs="$1" f name found=0
 	for f in build/fuzz/*; do
 		[ -x "$f" ] || continue
+		found=1
 		name=$(basename "$f")
-		log="$TESTS_LOG_DIR/$name.log"
 		mkdir -p "build/fuzz-corpus/$name"
-		if "$f" -seed=1 -runs="$runs" "build/fuzz-corpus/$name" >"$log" 2>&1; then
-			echo "PASS fuzz::$name ($(grep -oE 'Done [0-9]+ runs in [0-9]+ second' "$log" | tail -n 1))"
-			tests_count 1 0
-		else
-			echo "FAIL fuzz::$name (log: $log)"
-			grep -A20 -E 'ERROR|runtime error' "$log" | head -n 30 | sed 's/^/    /'
-			tests_count 0 1
-		fi
+		tests_step "fuzz::$name" "$f" -seed=1 -runs="$runs" "build/fuzz-corpus/$name"
 	done
+	if [ "$found" -eq 0 ]; then
+		echo "FAIL fuzz::<no fuzz target was built>"
+		tests_count 0 1
+	fi
 }
 
-# Adds the counts of a runner's closing line "N passed, N failed" in log; a
-# missing line or a non-zero exit with no failure counted is one failure.
-tests_closing_line() {
-	local label="$1" log="$2" rc="$3" line passed failed
-	line=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$log" | tail -n 1 || true)
-	if [ -z "$line" ]; then
-		echo "FAIL $label tests did not finish (exit $rc; log: $log)"
-		tail -n 30 "$log" | sed 's/^/    /'
-		tests_count 0 1
-		return
-	fi
-	passed=${line%% passed*}
-	failed=${line#*, }
-	failed=${failed%% failed}
-	tests_count "$passed" "$failed"
-	if [ "$rc" -ne 0 ] && [ "$failed" -eq 0 ]; then
-		echo "FAIL $label runner exited with code $rc (log: $log)"
-		tests_count 0 1
-	fi
+# Runs a command with DRAGIMATION_TEST_REPORT set and counts its report:
+# prefix, log name, command...
+tests_reported() {
+	local prefix="$1" name="$2" log report rc=0
+	shift 2
+	log="$TESTS_LOG_DIR/$name.log"
+	report=$(tests_report_path "$name")
+	DRAGIMATION_TEST_REPORT="$REPO/$report" "$@" >"$log" 2>&1 || rc=$?
+	tests_report "$prefix" "$report" "$rc" "$log"
 }
 
 tests_gdscript() {
-	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/gdscript.log" rc=0
-	"$godot" --headless --path "$repo" -s res://tests/runner/run_tests.gd >"$log" 2>&1 || rc=$?
-	grep -E '^(PASS|FAIL|    )' "$log" | sed -E 's/^PASS /PASS gd::/; s/^FAIL /FAIL gd::/' || true
-	tests_closing_line gdscript "$log" "$rc"
+	tests_reported gd gdscript "$1" --headless --path "$2" -s res://tests/runner/run_tests.gd
 }
 
 # The demo's main scene, headless, as `tools/dev demo` runs it: exit 0 and
@@ -118,8 +119,9 @@ tests_demo() {
 }
 
 # Editor tests (tests/editor) inside a headless editor, driven by the plugin.
-tests_editor() {
-	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/editor.log" rc=0
+# Extra environment (e.g. DRAGIMATION_EDITOR_TEST_ONLY) passes through.
+tests_run_editor() {
+	local godot="$1" repo="$2" log="$3"
 	DRAGIMATION_EDITOR_TESTS=res://tests/runner/editor_entry.gd timeout 300 \
 		"$godot" --headless --editor --path "$repo" >"$log" 2>&1 &
 	local editor=$!
@@ -131,9 +133,14 @@ tests_editor() {
 		fi
 		sleep 1
 	done
-	wait "$editor" || rc=$?
-	grep -E '^(PASS|FAIL|    )' "$log" | sed -E 's/^PASS /PASS editor::/; s/^FAIL /FAIL editor::/' || true
-	tests_closing_line editor "$log" "$rc"
+	wait "$editor"
+}
+
+tests_editor() {
+	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/editor.log" report rc=0
+	report=$(tests_report_path editor)
+	DRAGIMATION_TEST_REPORT="$REPO/$report" tests_run_editor "$godot" "$repo" "$log" || rc=$?
+	tests_report editor "$report" "$rc" "$log"
 	# What the plugin creates must be freed with it (a reference cycle leaks).
 	if grep -q 'still in use at exit' "$log"; then
 		echo "FAIL editor::no_leak_at_exit ($(grep -m1 'still in use at exit' "$log"))"
@@ -146,43 +153,39 @@ tests_editor() {
 
 # The command line from outside, on a throwaway project with the shared data.
 tests_cli() {
-	local log="$TESTS_LOG_DIR/cli.log" rc=0
-	GODOT="$1" python3 tests/cli/test_cli.py >"$log" 2>&1 || rc=$?
-	grep -E '^(PASS|FAIL|    )' "$log" || true
-	tests_closing_line cli "$log" "$rc"
+	GODOT="$1" tests_reported cli cli python3 tests/cli/test_cli.py
 }
 
 # The addon zip installed into a fresh project, and the Windows DLL.
 tests_package() {
-	local log="$TESTS_LOG_DIR/package.log" rc=0
-	GODOT="$1" python3 tests/package/test_package.py >"$log" 2>&1 || rc=$?
-	grep -E '^(PASS|FAIL|    )' "$log" || true
-	tests_closing_line package "$log" "$rc"
+	GODOT="$1" tests_reported package package python3 tests/package/test_package.py
+}
+
+# The harness itself: a failing test of every kind is counted exactly once.
+tests_harness() {
+	GODOT="$1" tests_reported harness harness python3 tests/harness/test_harness.py
 }
 
 # The real assets of ../shared/data, imported in a throwaway project.
 tests_assets() {
-	local godot="$1" log="$TESTS_LOG_DIR/assets.log" project rc=0
+	local godot="$1" log="$TESTS_LOG_DIR/assets.log" project report rc=0
+	report=$(tests_report_path assets)
 	project=$(mktemp -d)
 	if ! GODOT="$godot" python3 tools/asset_project.py "$project" --with tests/runner \
 		--with tests/timing/fixtures.gd --with tests/assets >"$log" 2>&1; then
-		echo "FAIL assets: the asset project could not be made (log: $log)"
+		echo "FAIL assets::<the asset project could not be made> (log: $log)"
 		tests_count 0 1
 		rm -rf "$project"
 		return
 	fi
-	"$godot" --headless --path "$project" -s res://tests/runner/run_tests.gd -- res://tests/assets >>"$log" 2>&1 || rc=$?
-	grep -E '^(PASS|FAIL|    [^ \[])' "$log" | sed -E 's/^PASS /PASS assets::/; s/^FAIL /FAIL assets::/' || true
-	tests_closing_line assets "$log" "$rc"
+	DRAGIMATION_TEST_REPORT="$REPO/$report" "$godot" --headless --path "$project" \
+		-s res://tests/runner/run_tests.gd -- res://tests/assets >>"$log" 2>&1 || rc=$?
+	tests_report assets "$report" "$rc" "$log"
 	rm -rf "$project"
 }
 
-# Windowed editor checks under Xvfb: only where Xvfb is installed.
+# Windowed editor checks under Xvfb, each a test by its exit status.
 tests_windowed() {
-	if ! command -v Xvfb >/dev/null 2>&1; then
-		echo "note: Xvfb is not installed; windowed checks not run"
-		return
-	fi
 	local f
 	for f in tests/windowed/*.sh; do
 		[ -f "$f" ] || continue

@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""Tests of the test harness itself: a failing test of every kind (a
+GoogleTest TEST, one TEST_P instance, a GDScript test, an editor test, a
+Python case) is counted exactly once by the reader tools/dev test uses
+(tools/lib/test_report.py), a run that dies or says nothing is a failure,
+and a skipped test is not a pass. The fixtures fail on purpose; they live in
+tests/harness/fixtures and no suite collects them."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+GODOT = os.environ["GODOT"]
+READER = os.path.join(REPO, "tools", "lib", "test_report.py")
+FIXTURES = os.path.join(REPO, "tests", "harness", "fixtures")
+sys.path.insert(0, os.path.join(REPO, "tools"))
+import test_checks  # noqa: E402  (a sibling tool, found through the path above)
+
+
+def read(report, code, prefix="x"):
+    """What the reader makes of a report and exit status: (passed, failed, lines)."""
+    p = subprocess.run([sys.executable, READER, prefix, report, str(code)], capture_output=True, text=True,
+                       timeout=60)
+    assert p.returncode == 0, p.stderr
+    lines = p.stdout.splitlines()
+    tag, passed, failed = lines[-1].split()
+    assert tag == "COUNTS", lines[-1]
+    return int(passed), int(failed), lines[:-1]
+
+
+def fail_lines(lines):
+    return [line for line in lines if line.startswith("FAIL ")]
+
+
+def once_each(lines, names):
+    fails = fail_lines(lines)
+    for name in names:
+        hits = [line for line in fails if name in line]
+        assert len(hits) == 1, "%s counted %d times in %s" % (name, len(hits), fails)
+
+
+def main():
+    c = test_checks.Checks("harness")
+    work = tempfile.mkdtemp(prefix="dragimation-harness-")
+
+    def gtest_fail_and_param_instance_once():
+        binary = os.path.join(work, "failing_gtest")
+        built = subprocess.run(["g++", "-std=c++17", os.path.join(FIXTURES, "failing_gtest.cpp"), "-o", binary,
+                                "-lgtest", "-lgtest_main", "-pthread"], capture_output=True, text=True)
+        assert built.returncode == 0, built.stderr[-2000:]
+        report = os.path.join(work, "gtest.xml")
+        run = subprocess.run([binary, "--gtest_output=xml:" + report], capture_output=True, text=True)
+        assert run.returncode != 0, "the fixture fails, so its exit status is not 0"
+        passed, failed, lines = read(report, run.returncode)
+        assert (passed, failed) == (3, 2), (passed, failed, lines)
+        once_each(lines, ["HarnessFixture.Fails", "Values/HarnessParam.OnlyTwoFails/1"])
+
+    def gdscript_failure_and_no_assertion_once():
+        report = os.path.join(work, "gd.json")
+        env = dict(os.environ, DRAGIMATION_TEST_REPORT=report)
+        run = subprocess.run([GODOT, "--headless", "--path", REPO, "-s", "res://tests/runner/run_tests.gd", "--",
+                              "res://tests/harness/fixtures/fixture_counts.gd"], env=env, capture_output=True,
+                             text=True, timeout=300)
+        assert run.returncode == 1, "exit status %d" % run.returncode
+        passed, failed, lines = read(report, run.returncode)
+        assert (passed, failed) == (1, 2), (passed, failed, lines)
+        once_each(lines, ["test_fails_an_assertion", "test_makes_no_assertion"])
+
+    def editor_failure_once():
+        report = os.path.join(work, "editor.json")
+        log = os.path.join(work, "editor.log")
+        env = dict(os.environ, DRAGIMATION_TEST_REPORT=report,
+                   DRAGIMATION_EDITOR_TEST_ONLY="res://tests/harness/fixtures/fixture_counts.gd")
+        # The same launcher tools/dev test uses for the editor suite.
+        script = 'source tools/lib/tests.sh && tests_run_editor "$1" "$2" "$3"'
+        run = subprocess.run(["bash", "-c", script, "run_editor", GODOT, REPO, log], cwd=REPO, env=env,
+                             capture_output=True, text=True, timeout=400)
+        passed, failed, lines = read(report, run.returncode)
+        assert run.returncode != 0, "the editor run failed a test, so its exit status is not 0"
+        assert (passed, failed) == (1, 2), (passed, failed, lines)
+        once_each(lines, ["test_fails_an_assertion", "test_makes_no_assertion"])
+
+    def python_case_once():
+        report = os.path.join(work, "py.json")
+        inner = test_checks.Checks("fixture")
+        saved = os.environ.get("DRAGIMATION_TEST_REPORT")
+        os.environ["DRAGIMATION_TEST_REPORT"] = report
+        try:
+            inner.case("passes", lambda: None)
+            inner.case("fails", lambda: (_ for _ in ()).throw(AssertionError("fails on purpose")))
+            code = inner.close()
+        finally:
+            if saved is None:
+                del os.environ["DRAGIMATION_TEST_REPORT"]
+            else:
+                os.environ["DRAGIMATION_TEST_REPORT"] = saved
+        passed, failed, lines = read(report, code)
+        assert code == 1 and (passed, failed) == (1, 1), (code, passed, failed, lines)
+        once_each(lines, ["::fails"])
+
+    def a_dead_or_silent_runner_fails():
+        missing = os.path.join(work, "never-written.json")
+        assert read(missing, 0)[:2] == (0, 1), "no report is a failure"
+        assert read(missing, 139)[:2] == (0, 1), "a crash without a report is one failure"
+        unfinished = os.path.join(work, "unfinished.json")
+        with open(unfinished, "w") as f:
+            json.dump({"tests": [{"name": "a", "status": "passed"}]}, f)
+        assert read(unfinished, 0)[:2] == (1, 1), "a report without finished=true adds a failure"
+        empty = os.path.join(work, "empty.json")
+        with open(empty, "w") as f:
+            json.dump({"finished": True, "tests": []}, f)
+        assert read(empty, 0)[:2] == (0, 1), "a run of no test is a failure"
+        passing = os.path.join(work, "passing.json")
+        with open(passing, "w") as f:
+            json.dump({"finished": True, "tests": [{"name": "a", "status": "passed"}]}, f)
+        assert read(passing, 0)[:2] == (1, 0)
+        assert read(passing, 1)[:2] == (1, 1), "a non-zero exit with every test passed is a failure"
+        truncated = os.path.join(work, "truncated.xml")
+        with open(truncated, "w") as f:
+            f.write('<?xml version="1.0"?><testsuites tests="2"><testsuite name="S"><testcase name="a"')
+        assert read(truncated, 0)[:2] == (0, 1), "a truncated report is a failure"
+
+    def a_skipped_gtest_is_not_a_pass():
+        report = os.path.join(work, "skipped.xml")
+        with open(report, "w") as f:
+            f.write('<?xml version="1.0"?><testsuites tests="2"><testsuite name="S" tests="2">'
+                    '<testcase name="ran" status="run" result="completed" classname="S"/>'
+                    '<testcase name="skipped" status="run" result="skipped" classname="S"/>'
+                    '</testsuite></testsuites>')
+        passed, failed, lines = read(report, 0)
+        assert (passed, failed) == (1, 1), (passed, failed, lines)
+
+    for name, fn in [
+        ("gtest_fail_and_param_instance_once", gtest_fail_and_param_instance_once),
+        ("gdscript_failure_and_no_assertion_once", gdscript_failure_and_no_assertion_once),
+        ("editor_failure_once", editor_failure_once),
+        ("python_case_once", python_case_once),
+        ("a_dead_or_silent_runner_fails", a_dead_or_silent_runner_fails),
+        ("a_skipped_gtest_is_not_a_pass", a_skipped_gtest_is_not_a_pass),
+    ]:
+        c.case(name, fn)
+    return c.close()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
