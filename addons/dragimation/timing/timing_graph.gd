@@ -1,0 +1,268 @@
+@tool
+extends Control
+## The timing graph: the acted curve of a kept timing, source time (up)
+## against playback time (right), with the diagonal of the authored timing
+## for reference, a tick per key on both axes, the acted speed as the curve's
+## colour (blue slower than authored, orange faster) with its factor written
+## on wide spans, the playhead, and zoom (wheel; double-click fits).
+##
+## A beat (a key time) is a dot on the curve: drag it along playback time to
+## move it (it stays between its neighbours), right-click it to put it back.
+## The graph only shows and asks: it emits what the user did and the owner
+## turns that into an edit (one undo step) and calls set_timing again.
+## Runtime-safe: no editor API.
+
+## While a beat is dragged: where it would go.
+signal beat_dragging(index: int, playback: float)
+## A beat was dropped at playback (seconds) on release.
+signal beat_moved(index: int, playback: float)
+## The user asked to put a beat back where the authored timing had it.
+signal beat_reset(index: int)
+
+## How near (px) a press must be to a beat to take it.
+const PICK_RADIUS: float = 8.0
+## Room (px) for the axes' ticks and labels, left and bottom.
+const AXIS_ROOM: float = 22.0
+## A dragged beat keeps this far (s) from its neighbours, so order is kept.
+const MIN_GAP: float = 1e-3
+const SLOW_COLOR: Color = Color(0.35, 0.6, 1.0)
+const EVEN_COLOR: Color = Color(0.92, 0.92, 0.92)
+const FAST_COLOR: Color = Color(1.0, 0.55, 0.15)
+
+## The playback time the playhead shows, or NAN for none.
+var playhead: float = NAN
+## Why the last set_timing was refused ("" after one that was taken).
+var error_message: String = ""
+
+var _source: PackedFloat64Array = PackedFloat64Array()
+var _playback: PackedFloat64Array = PackedFloat64Array()
+var _beat_source: PackedFloat64Array = PackedFloat64Array()
+var _beat_now: PackedFloat64Array = PackedFloat64Array()
+# Visible range in seconds, kept in doubles (a Rect2 is 32-bit): playback
+# from _x0 over _w, source from _y0 over _h.
+var _x0: float = 0.0
+var _y0: float = 0.0
+var _w: float = 1.0
+var _h: float = 1.0
+var _drag: int = -1
+var _drag_to: float = 0.0
+
+
+## Shows a timing: the map (source non-decreasing, playback strictly
+## increasing, the same count, at least two) and its beats (the keys'
+## authored source times and their playback times now, ascending). Returns
+## OK, or ERR_INVALID_PARAMETER with error_message set and nothing changed.
+func set_timing(
+	source: PackedFloat64Array,
+	playback: PackedFloat64Array,
+	beat_source: PackedFloat64Array,
+	beat_now: PackedFloat64Array
+) -> Error:
+	var problem: String = _check(source, playback, beat_source, beat_now)
+	error_message = problem
+	if not problem.is_empty():
+		return ERR_INVALID_PARAMETER
+	var refit: bool = _source.is_empty()
+	_source = source.duplicate()
+	_playback = playback.duplicate()
+	_beat_source = beat_source.duplicate()
+	_beat_now = beat_now.duplicate()
+	_drag = -1
+	if refit:
+		fit()
+	queue_redraw()
+	return OK
+
+
+## Number of beats shown.
+func beat_count() -> int:
+	return _beat_now.size()
+
+
+## Shows the whole timing, diagonal included.
+func fit() -> void:
+	var top_p: float = _playback[_playback.size() - 1] if not _playback.is_empty() else 1.0
+	var top_s: float = _source[_source.size() - 1] if not _source.is_empty() else 1.0
+	var extent: float = maxf(maxf(top_p, top_s), 1e-3)
+	_x0 = -0.03 * extent
+	_y0 = -0.03 * extent
+	_w = 1.06 * extent
+	_h = 1.06 * extent
+	queue_redraw()
+
+
+## The visible range: position and size in (playback, source) seconds.
+func get_view() -> Rect2:
+	return Rect2(_x0, _y0, _w, _h)
+
+
+## Zooms by factor (> 1 closer) about a point on screen, which stays put.
+func zoom_at(at: Vector2, factor: float) -> void:
+	if not (factor > 0.0 and is_finite(factor)):
+		return
+	var ax: float = playback_at_x(at.x)
+	var ay: float = source_at_y(at.y)
+	_x0 = ax - (ax - _x0) / factor
+	_y0 = ay - (ay - _y0) / factor
+	_w /= factor
+	_h /= factor
+	queue_redraw()
+
+
+## Where (playback, source) in seconds is drawn.
+func to_screen(playback: float, source: float) -> Vector2:
+	var plot: Rect2 = _plot_rect()
+	var u: float = (playback - _x0) / _w
+	var v: float = (source - _y0) / _h
+	return Vector2(plot.position.x + u * plot.size.x, plot.end.y - v * plot.size.y)
+
+
+## The playback time (s) drawn at screen x.
+func playback_at_x(x: float) -> float:
+	var plot: Rect2 = _plot_rect()
+	return _x0 + (x - plot.position.x) / plot.size.x * _w
+
+
+## The source time (s) drawn at screen y.
+func source_at_y(y: float) -> float:
+	var plot: Rect2 = _plot_rect()
+	return _y0 + (plot.end.y - y) / plot.size.y * _h
+
+
+## The beat drawn nearest to a point within PICK_RADIUS, or -1.
+func beat_at(at: Vector2) -> int:
+	var best: int = -1
+	var best_d: float = PICK_RADIUS
+	for i: int in _beat_now.size():
+		var d: float = to_screen(_beat_now[i], _beat_source[i]).distance_to(at)
+		if d <= best_d:
+			best = i
+			best_d = d
+	return best
+
+
+## The acted speed of span i of the map: source seconds per playback second
+## (1 is the authored pace, 0 a hold).
+func span_speed(i: int) -> float:
+	return (_source[i + 1] - _source[i]) / (_playback[i + 1] - _playback[i])
+
+
+## Where a drag of beat index to playback would leave it: between its
+## neighbours (order is kept) and not before 0.
+func drag_limit(index: int, playback: float) -> float:
+	var low: float = _beat_now[index - 1] + MIN_GAP if index > 0 else 0.0
+	var high: float = _beat_now[index + 1] - MIN_GAP if index + 1 < _beat_now.size() else INF
+	return clampf(playback, low, high)
+
+
+func _gui_input(event: InputEvent) -> void:
+	var button: InputEventMouseButton = event as InputEventMouseButton
+	if button != null:
+		_on_button(button)
+	elif event is InputEventMouseMotion and _drag >= 0:
+		_drag_to = drag_limit(_drag, playback_at_x(event.position.x))
+		beat_dragging.emit(_drag, _drag_to)
+		queue_redraw()
+		accept_event()
+
+
+func _on_button(event: InputEventMouseButton) -> void:
+	if event.pressed and event.button_index == MOUSE_BUTTON_WHEEL_UP:
+		zoom_at(event.position, 1.25)
+	elif event.pressed and event.button_index == MOUSE_BUTTON_WHEEL_DOWN:
+		zoom_at(event.position, 0.8)
+	elif event.button_index == MOUSE_BUTTON_LEFT and event.pressed and event.double_click:
+		fit()
+	elif event.button_index == MOUSE_BUTTON_LEFT and event.pressed:
+		_drag = beat_at(event.position)
+		if _drag >= 0:
+			_drag_to = _beat_now[_drag]
+	elif event.button_index == MOUSE_BUTTON_LEFT and _drag >= 0:
+		var index: int = _drag
+		_drag = -1
+		queue_redraw()
+		if _drag_to != _beat_now[index]:
+			beat_moved.emit(index, _drag_to)
+	elif event.button_index == MOUSE_BUTTON_RIGHT and event.pressed:
+		var index: int = beat_at(event.position)
+		if index >= 0:
+			beat_reset.emit(index)
+	else:
+		return
+	accept_event()
+
+
+func _draw() -> void:
+	var plot: Rect2 = _plot_rect()
+	draw_rect(Rect2(Vector2.ZERO, size), Color(0.1, 0.1, 0.12))
+	draw_rect(plot, Color(0.3, 0.3, 0.33), false)
+	if _source.size() < 2:
+		return
+	var top: float = maxf(_playback[_playback.size() - 1], _source[_source.size() - 1])
+	draw_dashed_line(to_screen(0.0, 0.0), to_screen(top, top), Color(0.5, 0.5, 0.5), 1.0, 4.0)
+	var font: Font = get_theme_default_font()
+	for i: int in _source.size() - 1:
+		var a: Vector2 = to_screen(_playback[i], _source[i])
+		var b: Vector2 = to_screen(_playback[i + 1], _source[i + 1])
+		var speed: float = span_speed(i)
+		draw_line(a, b, _speed_color(speed), 2.0, true)
+		if b.x - a.x > 56.0 and font != null:
+			draw_string(font, (a + b) * 0.5 + Vector2(4, -6), "x%.2f" % speed, 0, -1, 11)
+	for i: int in _beat_now.size():
+		var now: float = _drag_to if i == _drag else _beat_now[i]
+		var at: Vector2 = to_screen(now, _beat_source[i])
+		draw_line(Vector2(at.x, plot.end.y), Vector2(at.x, plot.end.y + 5.0), EVEN_COLOR)
+		draw_line(Vector2(plot.position.x - 5.0, at.y), Vector2(plot.position.x, at.y), EVEN_COLOR)
+		draw_circle(at, 4.0 if i != _drag else 6.0, Color.WHITE)
+	if is_finite(playhead):
+		var x: float = to_screen(playhead, 0.0).x
+		draw_line(Vector2(x, plot.position.y), Vector2(x, plot.end.y), Color(1.0, 0.3, 0.3), 1.5)
+	if font != null:
+		var end_p: float = _playback[_playback.size() - 1]
+		var end_s: float = _source[_source.size() - 1]
+		var x_end: float = to_screen(end_p, 0.0).x
+		draw_string(font, Vector2(x_end - 16.0, size.y - 4.0), "%.2f s" % end_p, 0, -1, 10)
+		draw_string(font, Vector2(plot.position.x + 2.0, size.y - 4.0), "playback", 0, -1, 11)
+		draw_string(font, Vector2(2.0, to_screen(0.0, end_s).y - 4.0), "%.2f" % end_s, 0, -1, 10)
+		draw_string(font, Vector2(2.0, plot.position.y + 10.0), "source", 0, -1, 11)
+
+
+func _plot_rect() -> Rect2:
+	var room: Vector2 = Vector2(AXIS_ROOM, AXIS_ROOM)
+	var inner: Vector2 = (size - room - Vector2(6.0, 6.0)).max(Vector2(1.0, 1.0))
+	return Rect2(Vector2(AXIS_ROOM, 6.0), inner)
+
+
+static func _speed_color(speed: float) -> Color:
+	if speed < 1.0:
+		return EVEN_COLOR.lerp(SLOW_COLOR, clampf(1.0 - speed, 0.0, 1.0))
+	return EVEN_COLOR.lerp(FAST_COLOR, clampf((speed - 1.0) / 2.0, 0.0, 1.0))
+
+
+static func _check(
+	source: PackedFloat64Array,
+	playback: PackedFloat64Array,
+	beat_source: PackedFloat64Array,
+	beat_now: PackedFloat64Array
+) -> String:
+	if source.size() < 2 or source.size() != playback.size():
+		return (
+			"a timing needs at least two (source, playback) pairs of the same count (got %d and %d)"
+			% [source.size(), playback.size()]
+		)
+	if beat_source.size() != beat_now.size():
+		return (
+			"every beat needs a source and a playback time (got %d and %d)"
+			% [beat_source.size(), beat_now.size()]
+		)
+	for i: int in source.size():
+		if not (is_finite(source[i]) and is_finite(playback[i])):
+			return "the timing has a value that is not a finite number at pair %d" % i
+		if i > 0 and (source[i] < source[i - 1] or playback[i] <= playback[i - 1]):
+			return "the timing goes back at pair %d" % i
+	for i: int in beat_now.size():
+		if not (is_finite(beat_source[i]) and is_finite(beat_now[i])):
+			return "beat %d is not a finite number" % i
+		if i > 0 and beat_now[i] <= beat_now[i - 1]:
+			return "beat %d is not after beat %d" % [i, i - 1]
+	return ""
