@@ -3,6 +3,7 @@
 #   scons target=template_release
 #   scons tests                 the GoogleTest binary for the core (ASan/UBSan)
 #   scons fuzz                  libFuzzer targets (clang)
+#   scons bench                 the core benchmark (optimised, no sanitizers)
 # GODOT (environment) names the Godot whose gdextension_interface.h is dumped.
 import os
 
@@ -88,7 +89,8 @@ Alias("library", library)
 # Core tests: the core alone, with sanitizers, against Debian's GoogleTest.
 test_env = env.Clone()
 test_env.Append(CPPPATH=["gdextension/src"])
-san = ["-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-fno-sanitize-recover=undefined"]
+# Undefined behaviour must abort, or a failing test would print and go on.
+san = ["-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-fno-sanitize-recover=all"]
 test_env.Append(CXXFLAGS=["-O1", "-g"] + san, LINKFLAGS=san, LIBS=["gtest", "gtest_main", "pthread"])
 test_objs = [
     test_env.Object("build/obj/tests/" + src.replace("/", "_").replace(".cpp", ""), src)
@@ -100,7 +102,7 @@ Alias("tests", tests)
 # Fuzz targets: clang's libFuzzer with the same sanitizers.
 fuzz_env = env.Clone(CXX="clang++")
 fuzz_env.Append(CPPPATH=["gdextension/src"])
-fsan = ["-fsanitize=fuzzer,address,undefined", "-fno-omit-frame-pointer"]
+fsan = ["-fsanitize=fuzzer,address,undefined", "-fno-omit-frame-pointer", "-fno-sanitize-recover=all"]
 fuzz_env.Append(CXXFLAGS=["-O1", "-g"] + fsan, LINKFLAGS=fsan)
 fuzzers = []
 for src in Glob("gdextension/tests/fuzz_*.cpp", strings=True):
@@ -109,3 +111,14 @@ for src in Glob("gdextension/tests/fuzz_*.cpp", strings=True):
     objs.append(fuzz_env.Object("build/obj/fuzz/" + name, src))
     fuzzers.append(fuzz_env.Program("build/fuzz/" + name, objs))
 Alias("fuzz", fuzzers)
+
+# The core benchmark: what only a benchmark needs (the brute-force projector,
+# huge smoothing) stays out of the shipping library's bound classes.
+bench_env = env.Clone()
+bench_env.Append(CPPPATH=["gdextension/src"], CXXFLAGS=["-O2"], CPPDEFINES=["NDEBUG"])
+bench_objs = [
+    bench_env.Object("build/obj/bench/" + src.replace("/", "_").replace(".cpp", ""), src)
+    for src in core_sources + Glob("gdextension/bench/*.cpp", strings=True)
+]
+bench = bench_env.Program("build/bench/core_bench", bench_objs)
+Alias("bench", bench)

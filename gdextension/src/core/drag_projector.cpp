@@ -22,9 +22,18 @@ double minimise_on_segment(Vec3 p, Vec3 a, Vec3 d, double lo, double w, double c
 
 } // namespace
 
+Status DragProjector::set_k(double k) {
+	if (!(k >= 0.0 && k <= kMaxK)) {
+		return Status::fail(Code::invalid_argument, "k must be a number from 0 to 1000");
+	}
+	k_ = k;
+	return Status::success();
+}
+
 bool DragProjector::begin(Vec3 press, double radius, double start_arc) {
 	active_ = false;
-	if (path_ == nullptr || path_->size() < 2 || !is_finite(press) || !std::isfinite(start_arc)) {
+	if (path_ == nullptr || path_->size() < 2 || !is_finite(press) || !std::isfinite(start_arc) || !(radius >= 0.0) ||
+	        !std::isfinite(radius)) {
 		return false;
 	}
 	const double s = std::clamp(start_arc, 0.0, path_->length());

@@ -11,6 +11,7 @@
 #include <cstddef>
 
 #include "motion_path.h"
+#include "status.h"
 #include "vec.h"
 
 namespace dragimation {
@@ -28,11 +29,15 @@ class DragProjector {
 public:
 	// The path is borrowed: it must outlive the projector's use of it.
 	void set_path(const MotionPath *path) { path_ = path; }
-	void set_k(double k) { k_ = (k >= 0.0 && k == k) ? k : 0.0; }
+	// k is a weight from 0 to kMaxK; anything else is refused and k stays.
+	static constexpr double kMaxK = 1000.0;
+	Status set_k(double k);
 	double k() const { return k_; }
 
 	// Starts a drag at the active arc length start_arc when the press lies
-	// within radius of the path's point there; otherwise no drag starts.
+	// within radius of the path's point there; otherwise no drag starts. A
+	// press, radius or arc that is not a finite number (or a negative radius)
+	// never starts one.
 	bool begin(Vec3 press, double radius, double start_arc);
 	bool active() const { return active_; }
 	void end() { active_ = false; }
@@ -44,7 +49,6 @@ public:
 	Projection move_bruteforce(Vec3 p);
 
 	double active_arc() const { return arc_; }
-	std::size_t active_segment() const { return segment_; }
 
 private:
 	struct Scan {

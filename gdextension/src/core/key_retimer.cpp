@@ -31,13 +31,22 @@ Status retime_keys(const TimeMap &map, const std::vector<double> &times, const R
 	const double step = options.snap_step;
 	for (std::size_t i = 0; i < times.size(); ++i) {
 		double t = map.playback_at(times[i]);
+		if (!std::isfinite(t)) {
+			return Status::fail(Code::not_finite, "key " + std::to_string(i) + " would move to a time that is not a finite number");
+		}
 		if (step > 0.0) {
 			t = std::round(t / step) * step;
-		}
-		const double gap =
-		        step > 0.0 ? step : (i > 0 ? std::max(options.min_separation, options.relative_separation * std::abs(result[i - 1])) : 0.0);
-		if (i > 0 && t < result[i - 1] + gap) {
-			t = step > 0.0 ? std::round((result[i - 1] + step) / step) * step : result[i - 1] + gap;
+			if (i > 0 && t < result[i - 1] + step) {
+				t = std::round((result[i - 1] + step) / step) * step;
+			}
+		} else if (i > 0) {
+			const double previous = result[i - 1];
+			const double wanted = std::min(options.min_separation, times[i] - times[i - 1]);
+			const double host = options.relative_separation * std::max(std::abs(previous), std::abs(t));
+			const double gap = std::max(wanted, host);
+			if (t - previous < gap) {
+				t = previous + gap;
+			}
 		}
 		result[i] = t;
 	}
@@ -54,9 +63,13 @@ double local_rate(const TimeMap &map, double s) {
 
 } // namespace
 
-void scale_handles(const TimeMap &map, const std::vector<double> &old_times, const std::vector<double> &new_times,
+Status scale_handles(const TimeMap &map, const std::vector<double> &old_times, const std::vector<double> &new_times,
         std::vector<double> *in_offsets, std::vector<double> *out_offsets) {
 	const std::size_t n = old_times.size();
+	if (new_times.size() != n || (in_offsets != nullptr && in_offsets->size() != n) ||
+	        (out_offsets != nullptr && out_offsets->size() != n)) {
+		return Status::fail(Code::invalid_argument, "old times, new times and handle offsets must have one entry per key");
+	}
 	for (std::size_t i = 0; i < n; ++i) {
 		double in_ratio;
 		double out_ratio;
@@ -70,13 +83,19 @@ void scale_handles(const TimeMap &map, const std::vector<double> &old_times, con
 		} else {
 			out_ratio = local_rate(map, old_times[i]);
 		}
-		if (in_offsets != nullptr && i < in_offsets->size()) {
+		if (in_offsets != nullptr) {
 			(*in_offsets)[i] *= in_ratio;
 		}
-		if (out_offsets != nullptr && i < out_offsets->size()) {
+		if (out_offsets != nullptr) {
 			(*out_offsets)[i] *= out_ratio;
 		}
 	}
+	for (std::size_t i = 0; i < n; ++i) {
+		if ((in_offsets != nullptr && !std::isfinite((*in_offsets)[i])) || (out_offsets != nullptr && !std::isfinite((*out_offsets)[i]))) {
+			return Status::fail(Code::not_finite, "handle " + std::to_string(i) + " would get an offset that is not a finite number");
+		}
+	}
+	return Status::success();
 }
 
 } // namespace dragimation

@@ -10,12 +10,12 @@
 namespace dragimation {
 
 struct RetimeOptions {
-	// No two keys of a track may end closer than this (seconds): a fast
-	// performance must never merge keys.
+	// The gap wanted between two keys of a track after retiming (seconds), so
+	// a fast performance does not merge them; keys that were closer than this
+	// before keep at least the gap they had.
 	double min_separation = 1e-4;
-	// The gap also grows with the time itself by this factor, for hosts that
-	// treat keys within a relative epsilon as one (Godot merges keys closer
-	// than 1e-5 * t when inserting).
+	// The gap a host needs at time t is at least this times |t| (Godot treats
+	// keys within 1e-5 * t as one when inserting). Never waived.
 	double relative_separation = 0.0;
 	// > 0: snap each new time to a multiple of this step. Two keys that would
 	// share a frame are never merged: the later one moves to the next free
@@ -23,14 +23,19 @@ struct RetimeOptions {
 	double snap_step = 0.0;
 };
 
-// Times must be finite and strictly increasing (one track's keys).
+// Times must be finite and strictly increasing (one track's keys). Without
+// snapping, a key lands exactly where the map puts it unless that is closer
+// to the previous key than the gap required there; only then is it pushed to
+// the previous key plus that gap. The gap never depends on how far earlier
+// keys were pushed, so an identity map leaves every key bit for bit.
 Status retime_keys(const TimeMap &map, const std::vector<double> &times, const RetimeOptions &options, std::vector<double> *out);
 
 // Scales bezier handle time offsets by how each key's spacing to its
 // neighbour changed (Terra & Metoyer): in-handles by the spacing to the
 // previous key, out-handles by the spacing to the next. A key without that
-// neighbour uses the map's local rate. Values are untouched.
-void scale_handles(const TimeMap &map, const std::vector<double> &old_times, const std::vector<double> &new_times,
+// neighbour uses the map's local rate. Values are untouched. All three
+// arrays (and out_offsets, when given) must have one entry per key.
+Status scale_handles(const TimeMap &map, const std::vector<double> &old_times, const std::vector<double> &new_times,
         std::vector<double> *in_offsets, std::vector<double> *out_offsets);
 
 } // namespace dragimation

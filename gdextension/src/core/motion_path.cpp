@@ -95,45 +95,54 @@ Status MotionPath::build(const std::vector<double> &times, const std::vector<Vec
 	return Status::success();
 }
 
-void MotionPath::smooth(double sigma) {
-	// Weights by arc distance, not by index: samples are regular in arc length
-	// except where slow stretches keep extra ones.
-	const std::size_t n = size();
-	const double reach = 3.0 * sigma;
-	smoothed_.assign(points_.size(), Vec3{});
+namespace {
+
+// One box pass of half-width reach over arc length: each inner sample becomes
+// the mean of the samples within a symmetric window around it, shrunk near
+// the ends so they do not pull the path inward. Both window edges only move
+// forward (each is a max/min of non-decreasing functions of arc), so a
+// running sum makes the pass linear in the samples whatever the reach.
+void box_pass(const std::vector<double> &arcs, const std::vector<Vec3> &in, double reach, std::vector<Vec3> *out) {
+	const std::size_t n = arcs.size();
+	// Sums relative to the first point keep precision on far-off coordinates.
+	const Vec3 origin = in.front();
+	(*out)[0] = in[0];
+	(*out)[n - 1] = in[n - 1];
 	std::size_t lo = 0;
-	std::size_t hi = 0;
-	for (std::size_t i = 0; i < n; ++i) {
-		// Ends keep their place so the drag still starts and stops on the feature.
-		if (i == 0 || i + 1 == n) {
-			smoothed_[i] = points_[i];
-			continue;
-		}
-		// A symmetric window, shrunk near the ends so they do not pull the
-		// path inward.
-		const double room = std::min({reach, arcs_[i] - arcs_.front(), arcs_.back() - arcs_[i]});
-		while (arcs_[i] - arcs_[lo] > room) {
-			++lo;
-		}
-		if (hi < i) {
-			hi = i;
-		}
-		while (hi + 1 < n && arcs_[hi + 1] - arcs_[i] <= room) {
+	std::size_t hi = 0; // the window is [lo, hi)
+	Vec3 sum{};
+	for (std::size_t i = 1; i + 1 < n; ++i) {
+		const double room = std::min({reach, arcs[i] - arcs.front(), arcs.back() - arcs[i]});
+		while (hi < n && arcs[hi] - arcs[i] <= room) {
+			sum = sum + (in[hi] - origin);
 			++hi;
 		}
-		while (hi > i && arcs_[hi] - arcs_[i] > room) {
-			--hi;
+		while (lo < i && arcs[i] - arcs[lo] > room) {
+			sum = sum - (in[lo] - origin);
+			++lo;
 		}
-		Vec3 sum{};
-		double wsum = 0.0;
-		for (std::size_t k = lo; k <= hi; ++k) {
-			const double x = (arcs_[k] - arcs_[i]) / sigma;
-			const double w = std::exp(-0.5 * x * x);
-			sum = sum + points_[k] * w;
-			wsum += w;
-		}
-		smoothed_[i] = sum * (1.0 / wsum);
-		if (!is_finite(smoothed_[i])) {
+		(*out)[i] = origin + sum * (1.0 / static_cast<double>(hi - lo));
+	}
+}
+
+} // namespace
+
+void MotionPath::smooth(double sigma) {
+	// Three box passes of half-width sigma make a kernel of standard deviation
+	// sigma reaching 3 sigma, close to a Gaussian, in time linear in the
+	// samples for any sigma (a direct Gaussian costs samples x kernel width).
+	// Ends keep their place so the drag still starts and stops on the feature.
+	if (size() < 3) {
+		return;
+	}
+	std::vector<Vec3> scratch(points_.size());
+	smoothed_.assign(points_.size(), Vec3{});
+	box_pass(arcs_, points_, sigma, &scratch);
+	box_pass(arcs_, scratch, sigma, &smoothed_);
+	box_pass(arcs_, smoothed_, sigma, &scratch);
+	smoothed_.swap(scratch);
+	for (const Vec3 &p : smoothed_) {
+		if (!is_finite(p)) {
 			// Coordinates this large overflow when summed: project unsmoothed.
 			smoothed_.clear();
 			return;
@@ -151,6 +160,9 @@ std::size_t MotionPath::segment_at(double s) const {
 }
 
 Vec3 MotionPath::point_at(double s) const {
+	if (std::isnan(s)) {
+		return {s, s, s};
+	}
 	if (arcs_.empty()) {
 		return {};
 	}
@@ -162,6 +174,9 @@ Vec3 MotionPath::point_at(double s) const {
 }
 
 double MotionPath::time_at(double s) const {
+	if (std::isnan(s)) {
+		return s;
+	}
 	if (arcs_.empty()) {
 		return 0.0;
 	}
@@ -173,6 +188,9 @@ double MotionPath::time_at(double s) const {
 }
 
 double MotionPath::arc_at_time(double t) const {
+	if (std::isnan(t)) {
+		return t; // no sample holds NaN: searching for one would read before the start
+	}
 	if (arcs_.empty()) {
 		return 0.0;
 	}

@@ -38,6 +38,7 @@ public:
 	Vec3 point_at(double s) const;
 	double time_at(double s) const;
 	// The first arc length at which the path reaches source time t (clamped).
+	// NaN in gives NaN out, here and in point_at and time_at.
 	double arc_at_time(double t) const;
 
 private:

@@ -36,8 +36,8 @@ Status TimeMap::finalize(double t0, double t1, double acting_speed) {
 	if (!std::isfinite(t0) || !std::isfinite(t1) || !(t1 >= t0)) {
 		return Status::fail(Code::invalid_argument, "the animation range is not valid");
 	}
-	if (!(acting_speed > 0.0) || !std::isfinite(acting_speed)) {
-		return Status::fail(Code::invalid_argument, "acting speed must be a positive number");
+	if (!(acting_speed >= kMinActingSpeed && acting_speed <= kMaxActingSpeed)) {
+		return Status::fail(Code::invalid_argument, "acting speed must be a number from 0.01 to 100");
 	}
 	const double first_source = source_.front();
 	const double first_playback = playback_.front();
@@ -61,9 +61,12 @@ Status TimeMap::finalize(double t0, double t1, double acting_speed) {
 		src.push_back(t1);
 		pb.push_back(t1 + dilation);
 	}
-	// Scaling can round two close playback times together; keep them ordered.
-	for (std::size_t i = 1; i < pb.size(); ++i) {
-		if (!(pb[i] > pb[i - 1])) {
+	// Scaling can round two close playback times together, or overflow.
+	for (std::size_t i = 0; i < pb.size(); ++i) {
+		if (!std::isfinite(pb[i])) {
+			return Status::fail(Code::not_finite, "the performance's playback times overflow once scaled by the acting speed");
+		}
+		if (i > 0 && !(pb[i] > pb[i - 1])) {
 			return Status::fail(Code::not_monotonic, "playback times too close to tell apart after scaling");
 		}
 	}
@@ -104,6 +107,9 @@ void TimeMap::clear() {
 }
 
 double TimeMap::source_at(double p) const {
+	if (std::isnan(p)) {
+		return p; // no stretch holds NaN: searching for one would read past the end
+	}
 	if (source_.empty()) {
 		return p;
 	}
@@ -120,6 +126,9 @@ double TimeMap::source_at(double p) const {
 }
 
 double TimeMap::playback_at(double s) const {
+	if (std::isnan(s)) {
+		return s;
+	}
 	if (source_.empty()) {
 		return s;
 	}
@@ -150,6 +159,9 @@ double TimeMap::playback_at(double s) const {
 namespace dragimation {
 
 double TimeMap::rate_at(double s) const {
+	if (std::isnan(s)) {
+		return s;
+	}
 	if (source_.size() < 2 || s < source_.front() || s > source_.back()) {
 		return 1.0;
 	}

@@ -12,6 +12,11 @@ namespace dragimation {
 
 class TimeMap {
 public:
+	// Acting slower or faster than this is a mistake in a setting, not a
+	// performance: the resulting timing would be 100 times off.
+	static constexpr double kMinActingSpeed = 0.01;
+	static constexpr double kMaxActingSpeed = 100.0;
+
 	// Records one tuple while acting. Rejects a source time that goes back
 	// and a playback time that does not move forward: the forward-only rule.
 	Status add(double source, double playback);
@@ -31,6 +36,7 @@ public:
 	const std::vector<double> &playback() const { return playback_; }
 
 	// Source time shown at playback time p (the performance's forward map).
+	// NaN in gives NaN out, here and in playback_at and rate_at.
 	double source_at(double playback) const;
 	// The first playback time at which the performance reached source time s:
 	// the inverse that retiming uses. Outside the map both extend with slope 1.

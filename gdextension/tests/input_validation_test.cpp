@@ -1,0 +1,143 @@
+// Hostile input to the core: NaN, infinities and absurd settings are refused
+// or answered with NaN, never read out of bounds, clamped or turned into 0.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/drag_projector.h"
+#include "core/key_retimer.h"
+#include "core/motion_path.h"
+#include "core/time_map.h"
+#include "test_paths.h"
+
+namespace dragimation {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(InputValidation, TimeMapAnswersNaNWithNaN) {
+	TimeMap m;
+	ASSERT_TRUE(m.assign_finalized({0.0, 1.0, 2.0}, {0.0, 0.5, 3.0}).ok());
+	EXPECT_TRUE(std::isnan(m.source_at(kNaN)));
+	EXPECT_TRUE(std::isnan(m.playback_at(kNaN)));
+	EXPECT_TRUE(std::isnan(m.rate_at(kNaN)));
+	EXPECT_EQ(m.source_at(kInf), kInf);
+	EXPECT_EQ(m.playback_at(-kInf), -kInf);
+}
+
+TEST(InputValidation, MotionPathAnswersNaNWithNaN) {
+	const auto s = testing::line(100.0, 2.0, 5);
+	MotionPath path;
+	ASSERT_TRUE(path.build(s.times, s.points, 1.0, 0.0).ok());
+	EXPECT_TRUE(std::isnan(path.arc_at_time(kNaN)));
+	EXPECT_TRUE(std::isnan(path.time_at(kNaN)));
+	EXPECT_TRUE(std::isnan(path.point_at(kNaN).x));
+	EXPECT_EQ(path.arc_at_time(kInf), 100.0);
+}
+
+TEST(InputValidation, ActingSpeedOutsideItsRangeIsRefused) {
+	for (double speed : {1e308, kInf, kNaN, 0.0, -1.0, 1e-300, 0.009, 100.5}) {
+		TimeMap m;
+		ASSERT_TRUE(m.add(0.0, 0.0).ok());
+		ASSERT_TRUE(m.add(1.0, 1.0).ok());
+		EXPECT_EQ(m.finalize(0.0, 1.0, speed).code, Code::invalid_argument) << speed;
+		EXPECT_FALSE(m.finalized());
+	}
+	TimeMap m;
+	ASSERT_TRUE(m.add(0.0, 0.0).ok());
+	ASSERT_TRUE(m.add(1.0, 1.0).ok());
+	EXPECT_TRUE(m.finalize(0.0, 1.0, 100.0).ok());
+}
+
+TEST(InputValidation, OverflowingPlaybackIsRefused) {
+	TimeMap m;
+	ASSERT_TRUE(m.add(0.0, -1e307).ok());
+	ASSERT_TRUE(m.add(1.0, 1e307 * 17).ok());
+	EXPECT_EQ(m.finalize(0.0, 1.0, 100.0).code, Code::not_finite);
+	EXPECT_FALSE(m.finalized());
+}
+
+TEST(InputValidation, KOutsideItsRangeIsRefusedAndKept) {
+	DragProjector p;
+	ASSERT_TRUE(p.set_k(2.0).ok());
+	for (double k : {kInf, -kInf, kNaN, -0.1, 1000.5, 1e308}) {
+		EXPECT_EQ(p.set_k(k).code, Code::invalid_argument) << k;
+		EXPECT_EQ(p.k(), 2.0) << "a refused k leaves the previous one";
+	}
+	EXPECT_TRUE(p.set_k(0.0).ok());
+	EXPECT_TRUE(p.set_k(1000.0).ok());
+}
+
+TEST(InputValidation, BeginRefusesNonFiniteRadiusPressOrArc) {
+	const auto s = testing::line(100.0, 1.0, 2);
+	MotionPath path;
+	ASSERT_TRUE(path.build(s.times, s.points, 1.0, 0.0).ok());
+	DragProjector p;
+	p.set_path(&path);
+	// A NaN radius used to start a drag anywhere (length > NaN is false).
+	EXPECT_FALSE(p.begin({500, 500, 0}, kNaN, 0.0));
+	EXPECT_FALSE(p.begin({0, 0, 0}, kNaN, 0.0));
+	EXPECT_FALSE(p.begin({0, 0, 0}, -1.0, 0.0));
+	EXPECT_FALSE(p.begin({0, 0, 0}, kInf, 0.0));
+	EXPECT_FALSE(p.begin({kNaN, 0, 0}, 24.0, 0.0));
+	EXPECT_FALSE(p.begin({0, 0, 0}, 24.0, path.arc_at_time(kNaN)));
+	EXPECT_FALSE(p.active());
+	EXPECT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0));
+}
+
+TEST(InputValidation, ScaleHandlesRefusesMismatchedSizes) {
+	TimeMap m;
+	ASSERT_TRUE(m.assign_finalized({0.0, 1.0}, {0.0, 2.0}).ok());
+	std::vector<double> in{-0.1, -0.2};
+	std::vector<double> out{0.1};
+	EXPECT_EQ(scale_handles(m, {0.0, 1.0}, {0.0, 2.0}, &in, &out).code, Code::invalid_argument);
+	EXPECT_EQ(scale_handles(m, {0.0, 1.0}, {0.0}, &in, nullptr).code, Code::invalid_argument);
+	EXPECT_EQ(in, (std::vector<double>{-0.1, -0.2})) << "nothing scaled on refusal";
+	EXPECT_TRUE(scale_handles(m, {0.0, 1.0}, {0.0, 2.0}, &in, nullptr).ok());
+	EXPECT_DOUBLE_EQ(in[1], -0.4);
+}
+
+// The smoothing is a kernel of standard deviation sigma: on a straight line
+// it changes nothing inside, and at a cusp it lifts the floor point about as
+// a Gaussian would (the old direct Gaussian lifted it 3.9 px at sigma 8).
+TEST(InputValidation, SmoothingKeepsALineAndRoundsACusp) {
+	const auto line = testing::line(400.0, 1.0, 2);
+	MotionPath straight;
+	ASSERT_TRUE(straight.build(line.times, line.points, 1.0, 8.0).ok());
+	for (std::size_t i = 0; i < straight.size(); ++i) {
+		EXPECT_NEAR(straight.projection_points()[i].x, straight.points()[i].x, 1e-9);
+		EXPECT_NEAR(straight.projection_points()[i].y, 0.0, 1e-9);
+	}
+	// A V with its tip at (100, 100): a Gaussian of sigma 8 over arc length
+	// lifts the tip by 8 * sqrt(2/pi) * sin(45 deg) = 4.51 px.
+	MotionPath v;
+	ASSERT_TRUE(v.build({0.0, 1.0, 2.0}, {{0, 0, 0}, {100, 100, 0}, {200, 0, 0}}, 1.0, 8.0).ok());
+	double top = 0.0;
+	for (const Vec3 &p : v.projection_points()) {
+		top = std::max(top, p.y);
+	}
+	EXPECT_NEAR(100.0 - top, 4.51, 0.6);
+}
+
+// A sigma far beyond the path's length smooths (the window is bounded by the
+// ends) and keeps the ends; tools/dev bench measures that it costs about what
+// a small sigma does (the direct Gaussian took 2400 times as long).
+TEST(InputValidation, HugeSigmaSmoothsWithinTheEnds) {
+	const auto s = testing::bounces(40, 10.0, 400);
+	MotionPath huge;
+	ASSERT_TRUE(huge.build(s.times, s.points, 0.25, 1e9).ok());
+	ASSERT_GT(huge.size(), 50000u);
+	EXPECT_EQ(huge.projection_points().front().x, huge.points().front().x) << "ends stay";
+	EXPECT_EQ(huge.projection_points().back().y, huge.points().back().y);
+	for (const Vec3 &p : huge.projection_points()) {
+		ASSERT_TRUE(is_finite(p));
+		ASSERT_LE(p.y, 300.0 + 1e-9) << "a mean of the path's points stays within its extent";
+		ASSERT_GE(p.y, 150.0 - 1e-9);
+	}
+}
+
+} // namespace
+} // namespace dragimation
