@@ -58,15 +58,14 @@ static func run(
 
 ## Retimes scene's animation by map and scores it against the target.
 static func apply(scene: RefCounted, map: DragimationTimeMap) -> Dictionary:
-	var result: Dictionary = DragimationRetimer.plan(scene.animation, map, 0.0)
-	if not result.ok:
-		return {"ok": false, "error": result.error, "error_frames": NAN}
-	DragimationRetimer.apply(scene.animation, result.plan)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(scene.animation, map, 0.0)
+	if not result.is_ok():
+		return {"ok": false, "error": result.message, "error_frames": NAN}
 	var achieved: PackedFloat64Array = scene.key_times()
 	return {
 		"ok": true,
 		"error": "",
-		"plan": result.plan,
+		"plan": result,
 		"achieved": achieved,
 		"error_frames": Score.frame_error(achieved, scene.target_keys, scene.fps),
 	}
@@ -75,7 +74,9 @@ static func apply(scene: RefCounted, map: DragimationTimeMap) -> Dictionary:
 ## Puts the scene back to its equally spaced keys after apply().
 static func revert(scene: RefCounted, result: Dictionary) -> void:
 	if result.get("ok", false):
-		DragimationRetimer.revert(scene.animation, result.plan)
+		var outcome: DragimationOutcome = DragimationRetimer.revert(scene.animation, result.plan)
+		if not outcome.is_ok():
+			push_error("Dragimation: " + outcome.message)
 
 
 # A scrubbing hand shows the same source time and carries the same jitter

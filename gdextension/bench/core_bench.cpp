@@ -93,8 +93,8 @@ int main(int argc, char **argv) {
 		first = false;
 	}
 	json += "\n  ],\n  \"core_smoothing\": [\n";
-	// 80k input samples resampled at 1 px: the path a long clip gives.
-	std::printf("path smoothing: ms per build of an 80000-sample path\n");
+	// 114k input samples (a long clip) resampled at 1 px.
+	std::printf("path smoothing: ms per build of a smoothed path (about 206k samples)\n");
 	std::printf("%14s %10s\n", "sigma px", "ms");
 	const double sigmas[] = {0.0, 8.0, 1e3, 1e9};
 	first = true;

@@ -27,8 +27,8 @@ func test_identity_map_leaves_every_animation_unchanged() -> void:
 			var copy: Animation = animation.duplicate(true)
 			var before: Array = Fixtures.dump(copy)
 			var map: DragimationTimeMap = Fixtures.time_map([0.0, copy.length], [0.0, copy.length])
-			var result: Dictionary = DragimationRetimer.retime(copy, map)
-			assert_true(result.ok, "%s %s: %s" % [file, name, result.error])
+			var result: DragimationRetimePlan = DragimationRetimer.retime(copy, map)
+			assert_true(result.is_ok(), "%s %s: %s" % [file, name, result.message])
 			assert_eq(Fixtures.dump(copy), before, "%s %s unchanged key by key" % [file, name])
 	)
 
@@ -41,8 +41,8 @@ func test_random_monotonic_map() -> void:
 			var copy: Animation = animation.duplicate(true)
 			var before: Array = Fixtures.dump(copy)
 			var map: DragimationTimeMap = _random_map(rng, copy.length)
-			var result: Dictionary = DragimationRetimer.retime(copy, map)
-			assert_true(result.ok, "%s %s: %s" % [file, name, result.error])
+			var result: DragimationRetimePlan = DragimationRetimer.retime(copy, map)
+			assert_true(result.is_ok(), "%s %s: %s" % [file, name, result.message])
 			var after: Array = Fixtures.dump(copy)
 			assert_almost_eq(
 				copy.length, map.playback_at(animation.length), 1e-5, "%s %s length" % [file, name]
@@ -76,10 +76,12 @@ func test_undo_restores_every_animation_exactly() -> void:
 		func(file: String, name: String, animation: Animation) -> void:
 			var copy: Animation = animation.duplicate(true)
 			var before: Array = Fixtures.dump(copy)
-			var planned: Dictionary = DragimationRetimer.plan(copy, _random_map(rng, copy.length))
-			assert_true(planned.ok, "%s %s: %s" % [file, name, planned.error])
-			DragimationRetimer.apply(copy, planned.plan)
-			DragimationRetimer.revert(copy, planned.plan)
+			var planned: DragimationRetimePlan = DragimationRetimer.plan(
+				copy, _random_map(rng, copy.length)
+			)
+			assert_true(planned.is_ok(), "%s %s: %s" % [file, name, planned.message])
+			DragimationRetimer.apply(copy, planned)
+			DragimationRetimer.revert(copy, planned)
 			assert_eq(Fixtures.dump(copy), before, "%s %s restored exactly" % [file, name])
 	)
 
@@ -97,9 +99,9 @@ func test_imported_animations_are_refused_untouched() -> void:
 				var map: DragimationTimeMap = Fixtures.time_map(
 					[0.0, animation.length], [0.0, animation.length * 2.0]
 				)
-				var result: Dictionary = DragimationRetimer.retime(animation, map)
-				assert_false(result.ok, "%s %s must be refused" % [file, name])
-				assert_has(result.error, "read-only")
+				var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
+				assert_false(result.is_ok(), "%s %s must be refused" % [file, name])
+				assert_has(result.message, "read-only")
 				assert_eq(Fixtures.dump(animation), before, "%s %s untouched" % [file, name])
 				refused += 1
 		root.free()
@@ -142,8 +144,8 @@ func test_fox_bone_drag_reaches_target_timing() -> void:
 		drag.motion(_project(view, PackedVector3Array([cursor]))[0], 50.0 + p)
 	var map: DragimationTimeMap = drag.finish(0.0, length)
 	assert_not_null(map, drag.error)
-	var result: Dictionary = DragimationRetimer.retime(animation, map)
-	assert_true(result.ok, result.error)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
+	assert_true(result.is_ok(), result.message)
 	var new_times: PackedFloat64Array = _all_key_times(animation)
 	assert_eq(new_times.size(), old_times.size(), "every bone key kept")
 	var worst: float = 0.0

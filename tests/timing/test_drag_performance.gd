@@ -155,8 +155,8 @@ func _perform(speed: float, hold: float, k: float) -> Array[float]:
 		drag.motion(_ball.position, start + p / speed)
 	var map: DragimationTimeMap = drag.finish(0.0, animation.length)
 	assert_not_null(map, drag.error)
-	var result: Dictionary = DragimationRetimer.retime(animation, map)
-	assert_true(result.ok, result.error)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
+	assert_true(result.is_ok(), result.message)
 	var out: Array[float] = []
 	var track: int = 0
 	for i: int in SOURCE_KEYS.size():

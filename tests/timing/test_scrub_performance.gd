@@ -22,8 +22,8 @@ func test_perfect_scrub_reaches_the_target_timing() -> void:
 		scrub.motion(scrub.x_at(TargetTiming.source_at(p, TARGET_KEYS, SOURCE_KEYS)), 20.0 + p)
 	var map: DragimationTimeMap = scrub.finish()
 	assert_not_null(map, scrub.error)
-	var result: Dictionary = DragimationRetimer.retime(animation, map)
-	assert_true(result.ok, result.error)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
+	assert_true(result.is_ok(), result.message)
 	for i: int in SOURCE_KEYS.size():
 		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
 
@@ -75,8 +75,8 @@ func test_half_speed_scrub() -> void:
 	assert_true(scrub.begin(X0, 0.0))
 	for e: int in range(1, 4001):
 		scrub.motion(scrub.x_at(e / 2000.0), e / 1000.0)
-	var result: Dictionary = DragimationRetimer.retime(animation, scrub.finish())
-	assert_true(result.ok, result.error)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, scrub.finish())
+	assert_true(result.is_ok(), result.message)
 	assert_almost_eq(
 		animation.track_get_key_time(0, 4), 2.0, 0.001, "4 s acted at 0.5x play in 2 s"
 	)

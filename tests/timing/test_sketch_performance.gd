@@ -167,8 +167,8 @@ func _apply(sketch: DragimationSketchPerformance) -> Array[float]:
 	var out: Array[float] = []
 	if map == null:
 		return out
-	var result: Dictionary = DragimationRetimer.retime(animation, map)
-	assert_true(result.ok, result.get("error", ""))
+	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
+	assert_true(result.is_ok(), result.message)
 	for i: int in SOURCE_KEYS.size():
 		out.append(animation.track_get_key_time(0, i) - TARGET_KEYS[i])
 	return out

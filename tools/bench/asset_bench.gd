@@ -49,9 +49,9 @@ func _run() -> void:
 				)
 			)
 			var t0: int = Time.get_ticks_usec()
-			var result: Dictionary = DragimationRetimer.retime(copy, map)
+			var result: DragimationRetimePlan = DragimationRetimer.retime(copy, map)
 			retime_ms = minf(retime_ms, (Time.get_ticks_usec() - t0) / 1000.0)
-			keys = result.plan.key_count if result.ok else -1
+			keys = result.key_count if result.is_ok() else -1
 		(
 			rows
 			. append(

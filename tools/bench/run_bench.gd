@@ -16,21 +16,11 @@ func _initialize() -> void:
 	print(
 		"projection: ns per drag event (%d events, %.0f px apart)" % [DRAG_EVENTS, EVENT_ADVANCE_PX]
 	)
-	print("%10s %14s %14s %14s" % ["samples", "cpp", "cpp brute", "gdscript"])
+	print("%10s %14s %14s" % ["samples", "cpp (bound)", "gdscript"])
 	for n: int in SIZES:
 		var row: Dictionary = _projection(n)
 		results.projection.append(row)
-		print(
-			(
-				"%10d %14.0f %14.0f %14.0f"
-				% [
-					n,
-					row.cpp_ns_per_event,
-					row.cpp_bruteforce_ns_per_event,
-					row.gdscript_ns_per_event
-				]
-			)
-		)
+		print("%10d %14.0f %14.0f" % [n, row.cpp_ns_per_event, row.gdscript_ns_per_event])
 	print("retime: ms per retime of an Animation (100 tracks)")
 	for keys: int in KEY_COUNTS:
 		var row: Dictionary = _retime(keys)
@@ -43,6 +33,19 @@ func _initialize() -> void:
 	print("cpp per-event cost, 1e6 samples / 1e3 samples: %.2fx (target <= 3x)" % growth)
 	print("gdscript brute force / cpp at 1e5 samples: %.0fx (target >= 100x)" % speedup)
 	print("1e5 keys retimed in %.2f ms (target <= 50 ms)" % results.retime[2].ms)
+	# The core alone (projector against its brute-force reference, smoothing
+	# at any sigma): gdextension/bench/core_bench.cpp, run by tools/dev bench.
+	var core_file: String = "res://build/bench/core_results.json"
+	if FileAccess.file_exists(core_file):
+		var core: Dictionary = JSON.parse_string(FileAccess.get_file_as_string(core_file))
+		results.merge(core)
+		for row: Dictionary in core.core_smoothing:
+			print(
+				(
+					"core smoothing, sigma %g px: %.1f ms for %d samples"
+					% [row.sigma_px, row.ms, row.samples]
+				)
+			)
 	var editor_file: String = "res://build/bench/editor_results.json"
 	if FileAccess.file_exists(editor_file):
 		var editor: Dictionary = JSON.parse_string(FileAccess.get_file_as_string(editor_file))
@@ -106,8 +109,7 @@ func _projection(n: int) -> Dictionary:
 		var index: int = mini(resampled.size() - 1, roundi((e + 1) * EVENT_ADVANCE_PX))
 		cursors.append(resampled[index] + Vector2(0.8, -0.6))
 	var start: Vector2 = resampled[0]
-	var cpp: float = _time_drag(projector, start, cursors, false)
-	var brute: float = _time_drag(projector, start, cursors, true)
+	var cpp: float = _time_drag(projector, start, cursors)
 	# The GDScript baseline is slow by design; fewer events keep it short.
 	var gd_events: int = clampi(int(3e6 / n), 3, DRAG_EVENTS)
 	var gd: GdBruteForce = GdBruteForce.new(resampled, K)
@@ -118,19 +120,22 @@ func _projection(n: int) -> Dictionary:
 	return {
 		"samples": n,
 		"cpp_ns_per_event": cpp,
-		"cpp_bruteforce_ns_per_event": brute,
 		"gdscript_ns_per_event": gd_ns,
 	}
 
 
+# Through the bound class, one call per event as the editor makes them.
 func _time_drag(
-	projector: DragimationDragProjector, start: Vector2, cursors: PackedVector2Array, brute: bool
+	projector: DragimationDragProjector, start: Vector2, cursors: PackedVector2Array
 ) -> float:
 	var best: float = INF
 	for repeat: int in 3:
-		projector.begin(start, 24.0, 0.0)
+		if projector.begin(start, 24.0, 0.0) != OK:
+			push_error(projector.get_error_message())
+			return NAN
 		var t0: int = Time.get_ticks_usec()
-		projector.move_many(cursors, brute)
+		for cursor: Vector2 in cursors:
+			projector.move(cursor)
 		best = minf(best, (Time.get_ticks_usec() - t0) * 1000.0 / cursors.size())
 	return best
 
@@ -152,8 +157,8 @@ func _retime(keys: int) -> Dictionary:
 		p += 0.3 + 0.2 * sin(i * 0.1) * sin(i * 0.1)
 	map.finalize(0.0, length, 1.0)
 	var t0: int = Time.get_ticks_usec()
-	var result: Dictionary = DragimationRetimer.retime(animation, map)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
 	var ms: float = (Time.get_ticks_usec() - t0) / 1000.0
-	if not result.ok:
-		push_error(result.error)
+	if not result.is_ok():
+		push_error(result.message)
 	return {"keys": keys, "ms": ms}

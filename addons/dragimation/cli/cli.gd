@@ -100,9 +100,9 @@ func _retime_entry(
 		return "error: '%s' lives in %s; retime that file" % [entry.qualified, own_file]
 	if imported:
 		animation = animation.duplicate(true)
-	var result: Dictionary = DragimationRetimer.retime(animation, map)
-	if not result.ok:
-		return "error: " + result.error
+	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
+	if not result.is_ok():
+		return "error: " + result.message
 	var written: String = ""
 	if imported:
 		written = SafeWrite.save(animation, out, false)
@@ -112,7 +112,7 @@ func _retime_entry(
 	if written.begins_with("error: "):
 		return written
 	var note: Dictionary = {
-		"animation": entry.qualified, "written": written, "keys": result.plan.key_count
+		"animation": entry.qualified, "written": written, "keys": result.key_count
 	}
 	if imported:
 		note["note"] = "the import is read-only; the retimed animation was written to %s" % written
@@ -204,7 +204,7 @@ func _read_map(path: String) -> DragimationTimeMap:
 		return null
 	var map: DragimationTimeMap = DragimationTimeMap.new()
 	if map.from_dictionary(json.data) != OK:
-		_map_error = "time map %s: %s" % [path, map.get_error()]
+		_map_error = "time map %s: %s" % [path, map.get_error_message()]
 		return null
 	return map
 

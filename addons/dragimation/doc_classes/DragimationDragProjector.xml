@@ -5,17 +5,18 @@
 	</brief_description>
 	<description>
 		Holds a screen-space motion path and the active point of a drag. Each cursor position is projected forward only along the path with Dragicevic's arc-length continuity metric D = sqrt(dx^2 + dy^2 + (k * arc distance)^2), which keeps the drag on its branch where the path crosses or folds; the projector then slides to the Euclidean closest point on that branch, so a cursor exactly on the path is followed without lag for any k. The cost of an event does not grow with the path's length.
+		[b]Errors:[/b] a method that can fail returns an [enum Error] ([constant OK] on success) or, when it returns a value, an empty one; [method get_error_message] then says what went wrong. The message describes the last call only: every other call clears it first, so it is never an older call's.
 	</description>
 	<tutorials>
 	</tutorials>
 	<methods>
 		<method name="begin">
-			<return type="bool" />
+			<return type="int" enum="Error" />
 			<param index="0" name="press" type="Vector2" />
 			<param index="1" name="radius" type="float" />
 			<param index="2" name="start_time" type="float" />
 			<description>
-				Starts a drag at source time [param start_time] when [param press] is within [param radius] pixels of the feature there. Returns false when no drag started.
+				Starts a drag at source time [param start_time] when [param press] lies within [param radius] pixels of the path's point there: [constant OK]. [constant FAILED] when the press is not near the feature, [constant ERR_UNCONFIGURED] without a path, [constant ERR_INVALID_PARAMETER] for a press, radius or time that is not a finite number or a negative radius. Ends any drag in progress first.
 			</description>
 		</method>
 		<method name="end">
@@ -42,22 +43,16 @@
 				The source time the drag has reached.
 			</description>
 		</method>
-		<method name="get_error" qualifiers="const">
+		<method name="get_error_message" qualifiers="const">
 			<return type="String" />
 			<description>
-				Why the last call failed, or an empty string.
+				What went wrong in the last call, or an empty string when it succeeded. Reading it does not clear it.
 			</description>
 		</method>
 		<method name="get_k" qualifiers="const">
 			<return type="float" />
 			<description>
 				The weight of the arc-length term.
-			</description>
-		</method>
-		<method name="get_path_length" qualifiers="const">
-			<return type="float" />
-			<description>
-				The screen path's length in pixels.
 			</description>
 		</method>
 		<method name="get_points_2d" qualifiers="const">
@@ -85,36 +80,21 @@
 				Projects a cursor motion. Returns [code]moved[/code], [code]arc[/code], [code]time[/code] (source time) and [code]point[/code].
 			</description>
 		</method>
-		<method name="move_bruteforce">
-			<return type="Dictionary" />
-			<param index="0" name="cursor" type="Vector2" />
-			<description>
-				The same by a full forward scan of eq. 1 alone: the reference the benchmark compares against.
-			</description>
-		</method>
-		<method name="move_many">
-			<return type="PackedFloat64Array" />
-			<param index="0" name="cursors" type="PackedVector2Array" />
-			<param index="1" name="bruteforce" type="bool" />
-			<description>
-				Projects a whole drag and returns the source time after each event.
-			</description>
-		</method>
 		<method name="set_k">
-			<return type="void" />
+			<return type="int" enum="Error" />
 			<param index="0" name="k" type="float" />
 			<description>
-				Sets the weight of the arc-length term (the paper's k, 0.5 by default).
+				Sets the arc-length weight k of eq. 1 (0 to 1000; 0.5 by default). Anything else (negative, NaN, infinite, larger) is refused with [constant ERR_INVALID_PARAMETER] and k stays as it was.
 			</description>
 		</method>
 		<method name="set_path_2d">
-			<return type="int" />
+			<return type="int" enum="Error" />
 			<param index="0" name="times" type="PackedFloat64Array" />
 			<param index="1" name="points" type="PackedVector2Array" />
 			<param index="2" name="spacing" type="float" />
 			<param index="3" name="sigma" type="float" />
 			<description>
-				Sets the path from the feature's screen positions and their source times. Returns [constant OK] or an error code with [method get_error] saying why.
+				Sets the path from the feature's screen positions and their source times. Returns [constant OK], or an error with [method get_error_message] saying why. Ends any drag in progress.
 			</description>
 		</method>
 	</methods>

@@ -4,17 +4,18 @@
 		A performance's time map: (source time, playback time) tuples.
 	</brief_description>
 	<description>
-		Records the timing an animator acted (paper section 4.4). Tuples only move forward: a source time that goes back or a playback time that does not advance is refused. [method finalize] aligns playback to the first source time and covers the animation's whole range, so keys before the acted range stay and keys after it shift. Retiming moves each key to the playback time at which the performance reached it. Saved as a Dictionary (and so JSON) with [method to_dictionary].
+		Records the timing an animator acted (paper section 4.4). Tuples only move forward: a source time that goes back or a playback time that does not advance is refused. [method finalize] aligns playback to the first source time and covers the animation's whole range, so keys before the acted range stay and keys after it shift. Retiming moves each key to the playback time at which the performance reached it; an identity map leaves every key bit for bit. Saved as a Dictionary (and so JSON) with [method to_dictionary].
+		[b]Errors:[/b] a method that can fail returns an [enum Error] ([constant OK] on success) or, when it returns a value, an empty one; [method get_error_message] then says what went wrong. The message describes the last call only: every other call clears it first, so it is never an older call's.
 	</description>
 	<tutorials>
 	</tutorials>
 	<methods>
 		<method name="add">
-			<return type="bool" />
+			<return type="int" enum="Error" />
 			<param index="0" name="source" type="float" />
 			<param index="1" name="playback" type="float" />
 			<description>
-				Records a tuple; false (with [method get_error]) when it breaks the forward-only rule.
+				Records a tuple. [constant ERR_INVALID_DATA] when it breaks the forward-only rule or is not finite.
 			</description>
 		</method>
 		<method name="clear">
@@ -24,25 +25,25 @@
 			</description>
 		</method>
 		<method name="finalize">
-			<return type="int" />
+			<return type="int" enum="Error" />
 			<param index="0" name="t0" type="float" />
 			<param index="1" name="t1" type="float" />
 			<param index="2" name="acting_speed" type="float" />
 			<description>
-				Finishes the map over the animation range [[param t0], [param t1]]. A performance acted at [param acting_speed] 0.5 (slow motion) gives a timing twice as fast.
+				Finishes the map over the animation range [[param t0], [param t1]]. A performance acted at [param acting_speed] 0.5 (slow motion) gives a timing twice as fast; an acting speed outside 0.01 to 100 is refused with [constant ERR_INVALID_PARAMETER], an empty map or playback times that overflow with [constant ERR_INVALID_DATA].
 			</description>
 		</method>
 		<method name="from_dictionary">
-			<return type="int" />
+			<return type="int" enum="Error" />
 			<param index="0" name="data" type="Dictionary" />
 			<description>
-				Reads a finalized map written by [method to_dictionary]; anything else is refused with a message and the map is left as it was.
+				Reads a finalized map written by [method to_dictionary] (or parsed from its JSON). The schema is strict: [code]"format"[/code] exactly [code]"dragimation-time-map"[/code], [code]"version"[/code] exactly the number 1, [code]"source"[/code] and [code]"playback"[/code] lists of equal length holding only finite numbers (no strings, null, bools, lists or objects) with room in a 32-bit float (key times are stored as such), no negative playback time, source times non-decreasing and playback times strictly increasing. Anything else returns [constant ERR_INVALID_DATA] with a message naming the entry, and the map is left as it was.
 			</description>
 		</method>
-		<method name="get_error" qualifiers="const">
+		<method name="get_error_message" qualifiers="const">
 			<return type="String" />
 			<description>
-				Why the last call failed, or an empty string.
+				What went wrong in the last call, or an empty string when it succeeded. Reading it does not clear it.
 			</description>
 		</method>
 		<method name="get_playback" qualifiers="const">
@@ -67,7 +68,7 @@
 			<return type="float" />
 			<param index="0" name="source" type="float" />
 			<description>
-				The first playback time at which the performance reached source time [param source].
+				The first playback time at which the performance reached source time [param source]; NaN for NaN.
 			</description>
 		</method>
 		<method name="retime_keys">
@@ -77,25 +78,25 @@
 			<param index="2" name="relative_separation" type="float" />
 			<param index="3" name="snap_step" type="float" />
 			<description>
-				New times for one track's keys. No two keys end closer than [param min_separation] seconds (or [param relative_separation] times their time); with [param snap_step] above zero, keys snap to that step and a key that would share a frame moves to the next free one. Empty with [method get_error] on bad input.
+				New times for one track's keys (finite, strictly increasing). A key lands exactly where the map puts it unless that is closer to the previous key than the gap required there: [param min_separation] seconds (or the gap the keys had, if smaller) and at least [param relative_separation] times the time; only then is it pushed to the previous key plus that gap. With [param snap_step] above zero, keys snap to that step and a key that would share a frame moves to the next free one. Empty, with a message, on bad input.
 			</description>
 		</method>
-		<method name="scale_in_handles" qualifiers="const">
+		<method name="scale_in_handles">
 			<return type="PackedFloat64Array" />
 			<param index="0" name="old_times" type="PackedFloat64Array" />
 			<param index="1" name="new_times" type="PackedFloat64Array" />
 			<param index="2" name="offsets" type="PackedFloat64Array" />
 			<description>
-				Bezier in-handle time offsets scaled by how the spacing to the previous key changed.
+				Bezier in-handle time offsets scaled by how the spacing to the previous key changed. The three arrays must have one entry per key; otherwise empty, with a message.
 			</description>
 		</method>
-		<method name="scale_out_handles" qualifiers="const">
+		<method name="scale_out_handles">
 			<return type="PackedFloat64Array" />
 			<param index="0" name="old_times" type="PackedFloat64Array" />
 			<param index="1" name="new_times" type="PackedFloat64Array" />
 			<param index="2" name="offsets" type="PackedFloat64Array" />
 			<description>
-				Bezier out-handle time offsets scaled by how the spacing to the next key changed.
+				Bezier out-handle time offsets scaled by how the spacing to the next key changed. The three arrays must have one entry per key; otherwise empty, with a message.
 			</description>
 		</method>
 		<method name="size" qualifiers="const">
@@ -108,7 +109,7 @@
 			<return type="float" />
 			<param index="0" name="playback" type="float" />
 			<description>
-				The source time shown at playback time [param playback].
+				The source time shown at playback time [param playback]; NaN for NaN.
 			</description>
 		</method>
 		<method name="to_dictionary" qualifiers="const">

@@ -323,7 +323,7 @@ func _can_perform(no_path: String) -> bool:
 	var animation: Animation = get_animation()
 	if feature == null or animation == null:
 		return false
-	var problem: String = DragimationRetimer.check_editable(animation)
+	var problem: String = DragimationRetimer.check_editable(animation).message
 	if not problem.is_empty():
 		_refuse_action(problem)
 		return false
@@ -383,12 +383,12 @@ func apply_map(map: DragimationTimeMap, restore_time: float) -> void:
 func _apply_map(map: DragimationTimeMap) -> void:
 	var animation: Animation = get_animation()
 	var snap: float = animation.step if bool(Settings.value("snap_to_frames")) else 0.0
-	var result: Dictionary = DragimationRetimer.plan(animation, map, snap)
-	if not result.ok:
-		_refuse_action(result.error)
+	var result: DragimationRetimePlan = DragimationRetimer.plan(animation, map, snap)
+	if not result.is_ok():
+		_refuse_action(result.message)
 		player.seek(_drag_start_time, true)
 		return
-	var action: RefCounted = RetimeAction.new(animation, result.plan)
+	var action: RefCounted = RetimeAction.new(animation, result)
 	if undo_redo != null:
 		undo_redo.create_action(
 			"Dragimation: retime '%s'" % animation_name, UndoRedo.MERGE_DISABLE, player
@@ -481,7 +481,7 @@ func _blocking_problem() -> String:
 	var animation: Animation = get_animation()
 	if animation == null:
 		return "Pick an animation to time."
-	var problem: String = DragimationRetimer.check_editable(animation)
+	var problem: String = DragimationRetimer.check_editable(animation).message
 	if not problem.is_empty():
 		return problem
 	if not _path_dirty and _points.size() >= 2 and _path_length() <= 1e-6:

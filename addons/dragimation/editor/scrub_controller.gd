@@ -22,7 +22,7 @@ func begin(x: float, x0: float, x1: float) -> bool:
 	if animation == null:
 		_tool._refuse_action("Select an animated node and pick an animation to scrub.")
 		return false
-	var problem: String = DragimationRetimer.check_editable(animation)
+	var problem: String = DragimationRetimer.check_editable(animation).message
 	if not problem.is_empty():
 		_tool._refuse_action(problem)
 		return false

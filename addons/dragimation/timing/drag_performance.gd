@@ -29,7 +29,7 @@ var _projector: DragimationDragProjector = DragimationDragProjector.new()
 func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool:
 	_active = false
 	if _projector.set_path_2d(times, screen_points, spacing, smoothing_sigma) != OK:
-		error = _projector.get_error()
+		error = _projector.get_error_message()
 		return false
 	error = ""
 	return true
@@ -38,11 +38,14 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 ## Starts the drag when press is within the proximity radius of the feature
 ## at source_time. playback_time is the wall clock in seconds.
 func begin(press: Vector2, source_time: float, playback_time: float) -> bool:
-	_projector.set_k(k)
+	_active = false
 	_time_map.clear()
-	_active = _projector.begin(press, proximity_radius, source_time)
+	if _projector.set_k(k) != OK:
+		error = _projector.get_error_message()
+		return false
+	_active = _projector.begin(press, proximity_radius, source_time) == OK
 	if not _active:
-		error = _projector.get_error()
+		error = _projector.get_error_message()
 		return false
 	_source_time = _projector.get_active_time()
 	_time_map.add(_source_time, playback_time)

@@ -34,6 +34,6 @@ func _finish_map(t0: float, t1: float, idle: String, still: String) -> Dragimati
 		error = still
 		return null
 	if _time_map.finalize(t0, t1, acting_speed) != OK:
-		error = _time_map.get_error()
+		error = _time_map.get_error_message()
 		return null
 	return _time_map

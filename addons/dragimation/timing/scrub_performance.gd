@@ -43,8 +43,8 @@ func x_at(t: float) -> float:
 func begin(x: float, playback_time: float) -> bool:
 	_time_map.clear()
 	_source_time = time_at(x)
-	_active = _time_map.add(_source_time, playback_time)
-	error = "" if _active else _time_map.get_error()
+	_active = _time_map.add(_source_time, playback_time) == OK
+	error = "" if _active else _time_map.get_error_message()
 	return _active
 
 

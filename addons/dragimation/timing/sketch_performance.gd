@@ -235,7 +235,7 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 		_salient[Which.STROKE]
 	)
 	if playback.is_empty():
-		error = _matcher.get_error()
+		error = _matcher.get_error_message()
 		return null
 	_time_map.clear()
 	for i: int in playback.size():

@@ -36,6 +36,7 @@ namespace gdx {
 	X(packed_vector2_array_operator_index_const, GDExtensionInterfacePackedVector2ArrayOperatorIndexConst)                                 \
 	X(packed_vector3_array_operator_index, GDExtensionInterfacePackedVector3ArrayOperatorIndex)                                            \
 	X(packed_vector3_array_operator_index_const, GDExtensionInterfacePackedVector3ArrayOperatorIndexConst)                                 \
+	X(array_operator_index_const, GDExtensionInterfaceArrayOperatorIndexConst)                                                             \
 	X(dictionary_operator_index, GDExtensionInterfaceDictionaryOperatorIndex)                                                              \
 	X(dictionary_operator_index_const, GDExtensionInterfaceDictionaryOperatorIndexConst)                                                   \
 	X(object_set_instance, GDExtensionInterfaceObjectSetInstance)                                                                          \

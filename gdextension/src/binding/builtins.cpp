@@ -39,6 +39,7 @@ bool load_builtins() {
 	bool ok = load_type(GDEXTENSION_VARIANT_TYPE_STRING_NAME, true);
 	ok = load_type(GDEXTENSION_VARIANT_TYPE_STRING, true) && ok;
 	ok = load_type(GDEXTENSION_VARIANT_TYPE_DICTIONARY, true) && ok;
+	ok = load_type(GDEXTENSION_VARIANT_TYPE_ARRAY, true) && ok;
 	const GDExtensionVariantType packed[] = {
 	        GDEXTENSION_VARIANT_TYPE_PACKED_FLOAT64_ARRAY,
 	        GDEXTENSION_VARIANT_TYPE_PACKED_FLOAT32_ARRAY,
@@ -56,7 +57,8 @@ bool load_builtins() {
 		ok = ok && g_ops[type].size != nullptr && g_ops[type].resize != nullptr;
 	}
 	g_ops[GDEXTENSION_VARIANT_TYPE_DICTIONARY].has = builtin_method(GDEXTENSION_VARIANT_TYPE_DICTIONARY, "has", kHasHash);
-	return ok && g_ops[GDEXTENSION_VARIANT_TYPE_DICTIONARY].has != nullptr;
+	g_ops[GDEXTENSION_VARIANT_TYPE_ARRAY].size = builtin_method(GDEXTENSION_VARIANT_TYPE_ARRAY, "size", kSizeHash);
+	return ok && g_ops[GDEXTENSION_VARIANT_TYPE_DICTIONARY].has != nullptr && g_ops[GDEXTENSION_VARIANT_TYPE_ARRAY].size != nullptr;
 }
 
 String::String(const std::string &text) : Builtin(Uninitialized{}) {
@@ -163,6 +165,16 @@ template class Packed<GDEXTENSION_VARIANT_TYPE_PACKED_FLOAT32_ARRAY, float>;
 template class Packed<GDEXTENSION_VARIANT_TYPE_PACKED_INT32_ARRAY, std::int32_t>;
 template class Packed<GDEXTENSION_VARIANT_TYPE_PACKED_VECTOR2_ARRAY, Vector2>;
 template class Packed<GDEXTENSION_VARIANT_TYPE_PACKED_VECTOR3_ARRAY, Vector3>;
+
+std::int64_t Array::size() const {
+	std::int64_t n = 0;
+	ops(GDEXTENSION_VARIANT_TYPE_ARRAY).size(const_cast<std::uint8_t *>(storage_), nullptr, &n, 0);
+	return n;
+}
+
+const Variant &Array::at(std::int64_t i) const {
+	return *static_cast<const Variant *>(api.array_operator_index_const(storage_, i));
+}
 
 namespace {
 

@@ -142,6 +142,15 @@ template <class P> void assign(P *packed, const std::vector<typename P::Element>
 	}
 }
 
+// A Variant array, read only: what JSON gives for a list.
+class Array : public Builtin<GDEXTENSION_VARIANT_TYPE_ARRAY, 8> {
+public:
+	using Builtin::Builtin;
+	std::int64_t size() const;
+	// Element i, 0 <= i < size().
+	const Variant &at(std::int64_t i) const;
+};
+
 class Dictionary : public Builtin<GDEXTENSION_VARIANT_TYPE_DICTIONARY, 8> {
 public:
 	using Builtin::Builtin;

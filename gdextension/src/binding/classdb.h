@@ -21,6 +21,12 @@ struct Instance {
 	GDExtensionObjectPtr owner = nullptr;
 };
 
+// A class with a member `std::string error_message` has it cleared before
+// every bound call but its getter (bound with message_getter), so the message
+// always describes the last call, never an older one.
+template <class C, class = void> struct HasErrorMessage : std::false_type {};
+template <class C> struct HasErrorMessage<C, std::void_t<decltype(std::declval<C &>().error_message)>> : std::true_type {};
+
 template <class M> struct MethodTraits;
 template <class C, class R, class... A> struct MethodTraits<R (C::*)(A...)> {
 	using Class = C;
@@ -35,9 +41,9 @@ template <class C, class R, class... A> struct MethodTraits<R (C::*)(A...) const
 	static constexpr bool is_const = true;
 };
 
-template <auto M> struct Thunk {
+// M may be a method of a base of C, the registered class the engine hands us.
+template <auto M, class C, bool ClearsMessage> struct Thunk {
 	using T = MethodTraits<decltype(M)>;
-	using C = typename T::Class;
 	using R = typename T::Return;
 	using Args = typename T::Args;
 	static constexpr std::size_t count = std::tuple_size<Args>::value;
@@ -47,8 +53,15 @@ template <auto M> struct Thunk {
 		        *static_cast<const typename Arg<std::tuple_element_t<I, Args>>::Native *>(args[I]))...};
 	}
 
+	static void clear_message([[maybe_unused]] C *self) {
+		if constexpr (ClearsMessage && HasErrorMessage<C>::value) {
+			self->error_message.clear();
+		}
+	}
+
 	static void ptrcall(void *, GDExtensionClassInstancePtr instance, const GDExtensionConstTypePtr *args, GDExtensionTypePtr r_ret) {
 		C *self = static_cast<C *>(instance);
+		clear_message(self);
 		Args values = ptr_args(args, std::make_index_sequence<count>{});
 		if constexpr (std::is_void_v<R>) {
 			std::apply([self](auto &&...a) { (self->*M)(a...); }, values);
@@ -93,6 +106,7 @@ template <auto M> struct Thunk {
 			return;
 		}
 		C *self = static_cast<C *>(instance);
+		clear_message(self);
 		if constexpr (std::is_void_v<R>) {
 			std::apply([self](auto &&...a) { (self->*M)(a...); }, values);
 		} else {
@@ -110,7 +124,14 @@ public:
 	explicit ClassBinder(const char *class_name) : class_name_(class_name) {}
 
 	template <auto M> void method(const char *name, std::initializer_list<const char *> arg_names = {}) {
-		using Th = Thunk<M>;
+		bind<Thunk<M, C, true>>(name, arg_names);
+	}
+
+	// The one method that reads the last call's error message without clearing it.
+	template <auto M> void message_getter(const char *name) { bind<Thunk<M, C, false>>(name, {}); }
+
+private:
+	template <class Th> void bind(const char *name, std::initializer_list<const char *> arg_names) {
 		GDExtensionPropertyInfo ret = property_info(GDEXTENSION_VARIANT_TYPE_NIL, "");
 		GDExtensionClassMethodArgumentMetadata ret_meta = GDEXTENSION_METHOD_ARGUMENT_METADATA_NONE;
 		if constexpr (!std::is_void_v<typename Th::R>) {
@@ -135,7 +156,6 @@ public:
 		api.classdb_register_extension_class_method(api.library, gdx::name(class_name_), &info);
 	}
 
-private:
 	template <class Args, std::size_t... I>
 	static void describe_args(std::initializer_list<const char *> names, std::vector<GDExtensionPropertyInfo> *infos,
 	        std::vector<GDExtensionClassMethodArgumentMetadata> *metas, std::index_sequence<I...>) {

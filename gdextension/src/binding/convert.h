@@ -76,6 +76,14 @@ template <> struct Arg<Dictionary> {
 	static void to_native(Dictionary *n, const Dictionary &v) { *n = v; }
 };
 
+template <> struct Arg<Array> {
+	using Native = Array;
+	static constexpr GDExtensionVariantType type = GDEXTENSION_VARIANT_TYPE_ARRAY;
+	static constexpr GDExtensionClassMethodArgumentMetadata metadata = GDEXTENSION_METHOD_ARGUMENT_METADATA_NONE;
+	static Array from_native(const Array &n) { return n; }
+	static void to_native(Array *n, const Array &v) { *n = v; }
+};
+
 // Natives that own memory need Uninitialized construction before the engine
 // writes into them; plain values do not.
 template <class N> struct Slot {
@@ -89,6 +97,7 @@ template <class N> struct OwnedSlot {
 template <> struct Slot<String> : OwnedSlot<String> {};
 template <> struct Slot<StringName> : OwnedSlot<StringName> {};
 template <> struct Slot<Dictionary> : OwnedSlot<Dictionary> {};
+template <> struct Slot<Array> : OwnedSlot<Array> {};
 template <> struct Slot<PackedFloat64Array> : OwnedSlot<PackedFloat64Array> {};
 template <> struct Slot<PackedFloat32Array> : OwnedSlot<PackedFloat32Array> {};
 template <> struct Slot<PackedInt32Array> : OwnedSlot<PackedInt32Array> {};
@@ -105,6 +114,9 @@ inline const void *native_ptr(const StringName &n) {
 	return n.ptr();
 }
 inline const void *native_ptr(const Dictionary &n) {
+	return n.ptr();
+}
+inline const void *native_ptr(const Array &n) {
 	return n.ptr();
 }
 template <GDExtensionVariantType T, class E> const void *native_ptr(const Packed<T, E> &n) {

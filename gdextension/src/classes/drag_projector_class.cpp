@@ -1,7 +1,8 @@
 #include "drag_projector_class.h"
 
+#include <cmath>
+
 #include "motion_path_class.h"
-#include "status_code.h"
 
 namespace dragimation {
 
@@ -21,37 +22,31 @@ gdx::Dictionary describe(const Projection &p) {
 std::int64_t DragProjectorClass::set_path_2d(
         const std::vector<double> &times, const std::vector<gdx::Vector2> &points, double spacing, double sigma) {
 	projector.end();
-	const Status s = path.build(times, from_godot(points), spacing, sigma);
-	error = s.message;
-	return error_code(s);
+	return report(path.build(times, from_godot(points), spacing, sigma));
 }
 
-bool DragProjectorClass::begin(gdx::Vector2 press, double radius, double start_time) {
+std::int64_t DragProjectorClass::begin(gdx::Vector2 press, double radius, double start_time) {
+	projector.end();
 	if (path.size() < 2) {
-		error = "no motion path to drag along";
-		return false;
+		return fail(kErrUnconfigured, "no motion path to drag along");
 	}
-	const bool started = projector.begin({press.x, press.y, 0.0}, radius, path.arc_at_time(start_time));
-	error = started ? std::string() : std::string("the press was not near the feature");
-	return started;
+	if (!std::isfinite(press.x) || !std::isfinite(press.y)) {
+		return fail(kErrInvalidParameter, "the press is not a finite point");
+	}
+	if (!(radius >= 0.0) || !std::isfinite(radius)) {
+		return fail(kErrInvalidParameter, "the proximity radius must be a finite number, 0 or more");
+	}
+	if (!std::isfinite(start_time)) {
+		return fail(kErrInvalidParameter, "the start time is not a finite number");
+	}
+	if (!projector.begin({press.x, press.y, 0.0}, radius, path.arc_at_time(start_time))) {
+		return fail(kFailed, "the press was not near the feature");
+	}
+	return kOk;
 }
 
 gdx::Dictionary DragProjectorClass::move(gdx::Vector2 cursor) {
 	return describe(projector.move({cursor.x, cursor.y, 0.0}));
-}
-
-gdx::Dictionary DragProjectorClass::move_bruteforce(gdx::Vector2 cursor) {
-	return describe(projector.move_bruteforce({cursor.x, cursor.y, 0.0}));
-}
-
-std::vector<double> DragProjectorClass::move_many(const std::vector<gdx::Vector2> &cursors, bool bruteforce) {
-	std::vector<double> times;
-	times.reserve(cursors.size());
-	for (const auto &c : cursors) {
-		const Vec3 p{c.x, c.y, 0.0};
-		times.push_back(bruteforce ? projector.move_bruteforce(p).time : projector.move(p).time);
-	}
-	return times;
 }
 
 gdx::Vector2 DragProjectorClass::get_active_point() const {
@@ -69,19 +64,16 @@ std::vector<gdx::Vector2> DragProjectorClass::get_points_2d() const {
 
 void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
 	b.method<&DragProjectorClass::set_path_2d>("set_path_2d", {"times", "points", "spacing", "sigma"});
-	b.method<&DragProjectorClass::get_error>("get_error");
+	b.message_getter<&DragProjectorClass::get_error_message>("get_error_message");
 	b.method<&DragProjectorClass::set_k>("set_k", {"k"});
 	b.method<&DragProjectorClass::get_k>("get_k");
 	b.method<&DragProjectorClass::begin>("begin", {"press", "radius", "start_time"});
 	b.method<&DragProjectorClass::is_active>("is_active");
 	b.method<&DragProjectorClass::end>("end");
 	b.method<&DragProjectorClass::move>("move", {"cursor"});
-	b.method<&DragProjectorClass::move_bruteforce>("move_bruteforce", {"cursor"});
-	b.method<&DragProjectorClass::move_many>("move_many", {"cursors", "bruteforce"});
 	b.method<&DragProjectorClass::get_active_arc>("get_active_arc");
 	b.method<&DragProjectorClass::get_active_time>("get_active_time");
 	b.method<&DragProjectorClass::get_active_point>("get_active_point");
-	b.method<&DragProjectorClass::get_path_length>("get_path_length");
 	b.method<&DragProjectorClass::get_sample_count>("get_sample_count");
 	b.method<&DragProjectorClass::get_points_2d>("get_points_2d");
 }

@@ -5,34 +5,28 @@
 #include <string>
 #include <vector>
 
-#include "../binding/classdb.h"
 #include "../core/drag_projector.h"
 #include "../core/motion_path.h"
+#include "reporting.h"
 
 namespace dragimation {
 
-struct DragProjectorClass : gdx::Instance {
+struct DragProjectorClass : Reporting {
 	MotionPath path;
 	DragProjector projector;
-	std::string error;
 
 	DragProjectorClass() { projector.set_path(&path); }
 
 	std::int64_t set_path_2d(const std::vector<double> &times, const std::vector<gdx::Vector2> &points, double spacing, double sigma);
-	std::string get_error() const { return error; }
-	void set_k(double k) { projector.set_k(k); }
+	std::int64_t set_k(double k) { return report(projector.set_k(k)); }
 	double get_k() const { return projector.k(); }
-	bool begin(gdx::Vector2 press, double radius, double start_time);
+	std::int64_t begin(gdx::Vector2 press, double radius, double start_time);
 	bool is_active() const { return projector.active(); }
 	void end() { projector.end(); }
 	gdx::Dictionary move(gdx::Vector2 cursor);
-	gdx::Dictionary move_bruteforce(gdx::Vector2 cursor);
-	// Runs a whole drag's events and returns the source time after each.
-	std::vector<double> move_many(const std::vector<gdx::Vector2> &cursors, bool bruteforce);
 	double get_active_arc() const { return projector.active_arc(); }
 	double get_active_time() const { return path.time_at(projector.active_arc()); }
 	gdx::Vector2 get_active_point() const;
-	double get_path_length() const { return path.length(); }
 	std::int64_t get_sample_count() const { return static_cast<std::int64_t>(path.size()); }
 	std::vector<gdx::Vector2> get_points_2d() const;
 

@@ -1,7 +1,5 @@
 #include "motion_path_class.h"
 
-#include "status_code.h"
-
 namespace dragimation {
 
 std::vector<Vec3> from_godot(const std::vector<gdx::Vector3> &points) {
@@ -29,18 +27,9 @@ gdx::Vector2 to_godot2(Vec3 v) {
 	return {static_cast<float>(v.x), static_cast<float>(v.y)};
 }
 
-std::int64_t MotionPathClass::build(
-        const std::vector<double> &times, const std::vector<gdx::Vector3> &points, double spacing, double sigma) {
-	const Status s = path.build(times, from_godot(points), spacing, sigma);
-	error = s.message;
-	return error_code(s);
-}
-
 std::int64_t MotionPathClass::build_2d(
         const std::vector<double> &times, const std::vector<gdx::Vector2> &points, double spacing, double sigma) {
-	const Status s = path.build(times, from_godot(points), spacing, sigma);
-	error = s.message;
-	return error_code(s);
+	return report(path.build(times, from_godot(points), spacing, sigma));
 }
 
 std::vector<gdx::Vector3> MotionPathClass::get_points() const {
@@ -71,9 +60,8 @@ std::vector<gdx::Vector3> MotionPathClass::get_projection_points() const {
 }
 
 void MotionPathClass::bind(gdx::ClassBinder<MotionPathClass> &b) {
-	b.method<&MotionPathClass::build>("build", {"times", "points", "spacing", "sigma"});
 	b.method<&MotionPathClass::build_2d>("build_2d", {"times", "points", "spacing", "sigma"});
-	b.method<&MotionPathClass::get_error>("get_error");
+	b.message_getter<&MotionPathClass::get_error_message>("get_error_message");
 	b.method<&MotionPathClass::get_length>("get_length");
 	b.method<&MotionPathClass::get_sample_count>("get_sample_count");
 	b.method<&MotionPathClass::get_start_time>("get_start_time");

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "../binding/classdb.h"
 #include "../core/motion_path.h"
+#include "reporting.h"
 
 namespace dragimation {
 
@@ -15,13 +15,10 @@ std::vector<Vec3> from_godot(const std::vector<gdx::Vector2> &points);
 gdx::Vector3 to_godot3(Vec3 v);
 gdx::Vector2 to_godot2(Vec3 v);
 
-struct MotionPathClass : gdx::Instance {
+struct MotionPathClass : Reporting {
 	MotionPath path;
-	std::string error;
 
-	std::int64_t build(const std::vector<double> &times, const std::vector<gdx::Vector3> &points, double spacing, double sigma);
 	std::int64_t build_2d(const std::vector<double> &times, const std::vector<gdx::Vector2> &points, double spacing, double sigma);
-	std::string get_error() const { return error; }
 	double get_length() const { return path.length(); }
 	std::int64_t get_sample_count() const { return static_cast<std::int64_t>(path.size()); }
 	double get_start_time() const { return path.start_time(); }

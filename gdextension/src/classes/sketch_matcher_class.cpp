@@ -1,5 +1,7 @@
 #include "sketch_matcher_class.h"
 
+#include <cmath>
+
 #include "../core/salient_points.h"
 #include "../core/sketch_match.h"
 #include "motion_path_class.h"
@@ -8,21 +10,26 @@ namespace dragimation {
 
 namespace {
 
-// Negative indices cannot come from the core; they become an index the
-// core's range check refuses, so the error names the curve.
-std::vector<std::size_t> to_indices(const std::vector<std::int32_t> &in) {
-	std::vector<std::size_t> out;
-	out.reserve(in.size());
+// False when an index is negative (no curve has such a point).
+bool to_indices(const std::vector<std::int32_t> &in, std::vector<std::size_t> *out) {
+	out->reserve(in.size());
 	for (std::int32_t i : in) {
-		out.push_back(i < 0 ? 0 : static_cast<std::size_t>(i));
+		if (i < 0) {
+			return false;
+		}
+		out->push_back(static_cast<std::size_t>(i));
 	}
-	return out;
+	return true;
 }
 
 } // namespace
 
-std::vector<std::int32_t> SketchMatcherClass::find_salient_points(const std::vector<gdx::Vector2> &points, double threshold) const {
+std::vector<std::int32_t> SketchMatcherClass::find_salient_points(const std::vector<gdx::Vector2> &points, double threshold) {
 	std::vector<std::int32_t> out;
+	if (!(threshold >= 0.0) || !std::isfinite(threshold)) {
+		fail(kErrInvalidParameter, "the salient point threshold must be a finite number, 0 or more");
+		return out;
+	}
 	for (std::size_t i : salient_points(from_godot(points), threshold)) {
 		out.push_back(static_cast<std::int32_t>(i));
 	}
@@ -34,17 +41,23 @@ std::vector<double> SketchMatcherClass::match(const std::vector<double> &path_ti
         const std::vector<gdx::Vector2> &stroke_points, const std::vector<std::int32_t> &stroke_salient) {
 	const TimedCurve path{path_times, from_godot(path_points)};
 	const TimedCurve stroke{stroke_times, from_godot(stroke_points)};
+	std::vector<std::size_t> path_indices;
+	std::vector<std::size_t> stroke_indices;
 	std::vector<double> playback;
-	const Status s = match_sketch(path, to_indices(path_salient), stroke, to_indices(stroke_salient), &playback);
-	error = s.message;
-	return playback;
+	if (!to_indices(path_salient, &path_indices) || !to_indices(stroke_salient, &stroke_indices)) {
+		fail(kErrInvalidParameter, "a salient point index is negative");
+		return playback;
+	}
+	const Status s = match_sketch(path, path_indices, stroke, stroke_indices, &playback);
+	report(s);
+	return s.ok() ? playback : std::vector<double>{};
 }
 
 void SketchMatcherClass::bind(gdx::ClassBinder<SketchMatcherClass> &b) {
 	b.method<&SketchMatcherClass::find_salient_points>("find_salient_points", {"points", "threshold"});
 	b.method<&SketchMatcherClass::match>(
 	        "match", {"path_times", "path_points", "path_salient", "stroke_times", "stroke_points", "stroke_salient"});
-	b.method<&SketchMatcherClass::get_error>("get_error");
+	b.message_getter<&SketchMatcherClass::get_error_message>("get_error_message");
 }
 
 } // namespace dragimation

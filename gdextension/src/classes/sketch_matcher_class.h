@@ -6,18 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "../binding/classdb.h"
+#include "reporting.h"
 
 namespace dragimation {
 
-struct SketchMatcherClass : gdx::Instance {
-	std::string error;
-
-	std::vector<std::int32_t> find_salient_points(const std::vector<gdx::Vector2> &points, double threshold) const;
+struct SketchMatcherClass : Reporting {
+	std::vector<std::int32_t> find_salient_points(const std::vector<gdx::Vector2> &points, double threshold);
 	std::vector<double> match(const std::vector<double> &path_times, const std::vector<gdx::Vector2> &path_points,
 	        const std::vector<std::int32_t> &path_salient, const std::vector<double> &stroke_times,
 	        const std::vector<gdx::Vector2> &stroke_points, const std::vector<std::int32_t> &stroke_salient);
-	std::string get_error() const { return error; }
 
 	static void bind(gdx::ClassBinder<SketchMatcherClass> &b);
 };

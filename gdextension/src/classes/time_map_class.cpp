@@ -1,75 +1,32 @@
 #include "time_map_class.h"
 
 #include "../core/key_retimer.h"
-#include "status_code.h"
+#include "time_map_reader.h"
 
 namespace dragimation {
 
-namespace {
-
-constexpr const char *kFormat = "dragimation-time-map";
-constexpr std::int64_t kVersion = 1;
-
-} // namespace
-
-bool TimeMapClass::add(double source, double playback) {
-	const Status s = map.add(source, playback);
-	error = s.message;
-	return s.ok();
+std::int64_t TimeMapClass::add(double source, double playback) {
+	return report(map.add(source, playback));
 }
 
 std::int64_t TimeMapClass::finalize(double t0, double t1, double acting_speed) {
-	const Status s = map.finalize(t0, t1, acting_speed);
-	error = s.message;
-	return error_code(s);
-}
-
-void TimeMapClass::clear() {
-	map.clear();
-	error.clear();
+	return report(map.finalize(t0, t1, acting_speed));
 }
 
 gdx::Dictionary TimeMapClass::to_dictionary() const {
 	gdx::Dictionary d;
-	d.set("format", gdx::to_variant(std::string(kFormat)));
-	d.set("version", gdx::to_variant(kVersion));
+	d.set("format", gdx::to_variant(std::string("dragimation-time-map")));
+	d.set("version", gdx::to_variant(std::int64_t{1}));
 	d.set("source", gdx::to_variant(map.source()));
 	d.set("playback", gdx::to_variant(map.playback()));
 	return d;
 }
 
+// Whatever is wrong with a file's content is bad data, not a bad argument.
 std::int64_t TimeMapClass::from_dictionary(const gdx::Dictionary &d) {
-	std::string format;
-	std::int64_t version = 0;
-	std::vector<double> source;
-	std::vector<double> playback;
-	const gdx::Variant *v = d.get("format");
-	if (v == nullptr || !gdx::from_variant(*v, &format) || format != kFormat) {
-		error = "not a Dragimation time map (\"format\" must be \"dragimation-time-map\")";
-		return 30;
-	}
-	v = d.get("version");
-	if (v == nullptr || !gdx::from_variant(*v, &version) || version != kVersion) {
-		error = "unsupported time map version (this build reads version 1)";
-		return 30;
-	}
-	v = d.get("source");
-	if (v == nullptr || !gdx::from_variant(*v, &source)) {
-		error = "time map \"source\" is missing or not an array of numbers";
-		return 30;
-	}
-	v = d.get("playback");
-	if (v == nullptr || !gdx::from_variant(*v, &playback)) {
-		error = "time map \"playback\" is missing or not an array of numbers";
-		return 30;
-	}
-	TimeMap loaded;
-	const Status s = loaded.assign_finalized(source, playback);
-	error = s.message;
-	if (s.ok()) {
-		map = loaded;
-	}
-	return error_code(s);
+	const Status s = read_time_map(d, &map);
+	report(s);
+	return s.ok() ? kOk : kErrInvalidData;
 }
 
 std::vector<double> TimeMapClass::retime_keys(
@@ -80,33 +37,31 @@ std::vector<double> TimeMapClass::retime_keys(
 	options.snap_step = snap_step;
 	std::vector<double> out;
 	const Status s = dragimation::retime_keys(map, times, options, &out);
-	error = s.message;
+	report(s);
 	return s.ok() ? out : std::vector<double>{};
 }
 
 std::vector<double> TimeMapClass::scale_in_handles(
-        const std::vector<double> &old_times, const std::vector<double> &new_times, const std::vector<double> &offsets) const {
+        const std::vector<double> &old_times, const std::vector<double> &new_times, const std::vector<double> &offsets) {
 	std::vector<double> out(offsets);
-	if (old_times.size() == new_times.size() && offsets.size() == old_times.size()) {
-		scale_handles(map, old_times, new_times, &out, nullptr);
-	}
-	return out;
+	const Status s = scale_handles(map, old_times, new_times, &out, nullptr);
+	report(s);
+	return s.ok() ? out : std::vector<double>{};
 }
 
 std::vector<double> TimeMapClass::scale_out_handles(
-        const std::vector<double> &old_times, const std::vector<double> &new_times, const std::vector<double> &offsets) const {
+        const std::vector<double> &old_times, const std::vector<double> &new_times, const std::vector<double> &offsets) {
 	std::vector<double> out(offsets);
-	if (old_times.size() == new_times.size() && offsets.size() == old_times.size()) {
-		scale_handles(map, old_times, new_times, nullptr, &out);
-	}
-	return out;
+	const Status s = scale_handles(map, old_times, new_times, nullptr, &out);
+	report(s);
+	return s.ok() ? out : std::vector<double>{};
 }
 
 void TimeMapClass::bind(gdx::ClassBinder<TimeMapClass> &b) {
 	b.method<&TimeMapClass::add>("add", {"source", "playback"});
 	b.method<&TimeMapClass::finalize>("finalize", {"t0", "t1", "acting_speed"});
 	b.method<&TimeMapClass::clear>("clear");
-	b.method<&TimeMapClass::get_error>("get_error");
+	b.message_getter<&TimeMapClass::get_error_message>("get_error_message");
 	b.method<&TimeMapClass::is_finalized>("is_finalized");
 	b.method<&TimeMapClass::size>("size");
 	b.method<&TimeMapClass::get_source>("get_source");

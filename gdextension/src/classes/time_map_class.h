@@ -6,19 +6,17 @@
 #include <string>
 #include <vector>
 
-#include "../binding/classdb.h"
 #include "../core/time_map.h"
+#include "reporting.h"
 
 namespace dragimation {
 
-struct TimeMapClass : gdx::Instance {
+struct TimeMapClass : Reporting {
 	TimeMap map;
-	std::string error;
 
-	bool add(double source, double playback);
+	std::int64_t add(double source, double playback);
 	std::int64_t finalize(double t0, double t1, double acting_speed);
-	void clear();
-	std::string get_error() const { return error; }
+	void clear() { map.clear(); }
 	bool is_finalized() const { return map.finalized(); }
 	std::int64_t size() const { return static_cast<std::int64_t>(map.size()); }
 	std::vector<double> get_source() const { return map.source(); }
@@ -29,9 +27,9 @@ struct TimeMapClass : gdx::Instance {
 	std::int64_t from_dictionary(const gdx::Dictionary &d);
 	std::vector<double> retime_keys(const std::vector<double> &times, double min_separation, double relative_separation, double snap_step);
 	std::vector<double> scale_in_handles(
-	        const std::vector<double> &old_times, const std::vector<double> &new_times, const std::vector<double> &offsets) const;
+	        const std::vector<double> &old_times, const std::vector<double> &new_times, const std::vector<double> &offsets);
 	std::vector<double> scale_out_handles(
-	        const std::vector<double> &old_times, const std::vector<double> &new_times, const std::vector<double> &offsets) const;
+	        const std::vector<double> &old_times, const std::vector<double> &new_times, const std::vector<double> &offsets);
 
 	static void bind(gdx::ClassBinder<TimeMapClass> &b);
 };

@@ -1,0 +1,18 @@
+// The strict schema of a saved time map (a Dictionary, as JSON gives it).
+#pragma once
+
+#include "../binding/builtins.h"
+#include "../core/status.h"
+#include "../core/time_map.h"
+
+namespace dragimation {
+
+// Reads {"format": "dragimation-time-map", "version": 1, "source": [...],
+// "playback": [...]} into out, or refuses it (out untouched): the format
+// string exact, the version exactly the number 1, both lists of finite
+// numbers (no strings, null, bools, lists or objects) with room in a 32-bit
+// float (key times are stored as such), no negative playback time, equal
+// lengths, and the invariants of a finalized map.
+Status read_time_map(const gdx::Dictionary &d, TimeMap *out);
+
+} // namespace dragimation
