@@ -4,6 +4,7 @@
 #   scons tests                 the GoogleTest binary for the core (ASan/UBSan)
 #   scons fuzz                  libFuzzer targets (clang)
 #   scons bench                 the core benchmark (optimised, no sanitizers)
+#   scons smoke                 the binding's test library (tests/binding/smoke/bin)
 # GODOT (environment) names the Godot whose gdextension_interface.h is dumped.
 import os
 
@@ -85,6 +86,25 @@ library = lib_env.SharedLibrary(
 )
 Default(library)
 Alias("library", library)
+
+# The binding's test library: the binding with DragimationSmoke and its own
+# entry point instead of the product's classes. Linux only; never packaged.
+if env["platform"] == "linux":
+    smoke_env = lib_env.Clone()
+    smoke_env.Append(CPPPATH=["gdextension/src"])
+    smoke_objs = [
+        smoke_env.SharedObject("build/obj/smoke/" + src.replace("/", "_").replace(".cpp", ""), src)
+        for src in Glob("gdextension/src/binding/*.cpp", strings=True) + Glob("gdextension/tests/binding/*.cpp", strings=True)
+        if not src.endswith("/entry.cpp")
+    ]
+    for obj in smoke_objs:
+        smoke_env.Depends(obj, header)
+    smoke = smoke_env.SharedLibrary(
+        "tests/binding/smoke/bin/libdragimation_smoke.linux.x86_64.so", smoke_objs, SHLIBPREFIX="", SHLIBSUFFIX=".so"
+    )
+    Alias("smoke", smoke)
+else:
+    Alias("smoke", [])
 
 # Core tests: the core alone, with sanitizers, against Debian's GoogleTest.
 test_env = env.Clone()

@@ -3,6 +3,8 @@ extends "res://tests/runner/test_case.gd"
 ## in the class reference XML the editor's help loads.
 
 const DOCS: String = "res://addons/dragimation/doc_classes"
+## Registered by the binding's test library (test_smoke.gd), never shipped.
+const TEST_ONLY: Array[StringName] = [&"DragimationSmoke"]
 
 
 func test_every_registered_class_and_method_is_documented() -> void:
@@ -11,6 +13,7 @@ func test_every_registered_class_and_method_is_documented() -> void:
 		if (
 			name.begins_with("Dragimation")
 			and ClassDB.class_get_api_type(name) == ClassDB.API_EXTENSION
+			and not StringName(name) in TEST_ONLY
 		):
 			classes.append(name)
 	assert_gt(classes.size(), 3, "the extension's classes are registered")

@@ -4,13 +4,11 @@
 #include "drag_projector_class.h"
 #include "motion_path_class.h"
 #include "sketch_matcher_class.h"
-#include "smoke_class.h"
 #include "time_map_class.h"
 
 namespace dragimation {
 
 void register_classes() {
-	gdx::register_class<SmokeClass>("DragimationSmoke");
 	gdx::register_class<MotionPathClass>("DragimationMotionPath");
 	gdx::register_class<DragProjectorClass>("DragimationDragProjector");
 	gdx::register_class<TimeMapClass>("DragimationTimeMap");

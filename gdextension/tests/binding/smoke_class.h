@@ -1,11 +1,12 @@
 // DragimationSmoke: proves every type the binding converts, both call paths.
+// It lives in a test library of its own (smoke_entry.cpp), never the product.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "../binding/classdb.h"
+#include "binding/classdb.h"
 
 namespace dragimation {
 
