@@ -1,6 +1,7 @@
 // libFuzzer target: random tuples, maps and cursors through the time map,
 // the retimer and the projector. Any crash or sanitizer report is a bug; the
 // invariants below are checked on every input.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -65,6 +66,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
 		check(map.source()[i] >= map.source()[i - 1]);
 		check(map.playback()[i] > map.playback()[i - 1]);
 	}
+	// Lookups take any double, NaN and infinities included (NaN read out of
+	// bounds here once).
+	for (int i = 0; i < 4; ++i) {
+		const double q = r.next();
+		const double s = map.source_at(q);
+		const double p = map.playback_at(q);
+		check(!std::isnan(q) || (std::isnan(s) && std::isnan(p)));
+		(void)map.rate_at(q);
+	}
 	if (map.finalize(r.next(), r.next(), r.next()).ok()) {
 		std::vector<double> keys;
 		double t = r.next();
@@ -73,10 +83,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
 			t += std::fabs(r.next()) + 1e-3;
 		}
 		std::vector<double> out;
-		if (retime_keys(map, keys, {}, &out).ok()) {
+		RetimeOptions options;
+		options.relative_separation = count(r.next(), 3) * 1e-5;
+		if (retime_keys(map, keys, options, &out).ok()) {
 			check(out.size() == keys.size());
-			for (std::size_t i = 1; i < out.size(); ++i) {
-				check(!(out[i] < out[i - 1]));
+			for (std::size_t i = 0; i < out.size(); ++i) {
+				const double mapped = map.playback_at(keys[i]);
+				check(out[i] >= mapped); // a push only goes forward
+				if (i > 0) {
+					check(out[i] > out[i - 1]);
+					// Pushed only on a real collision, and then to exactly the gap.
+					const double gap = std::max(std::min(options.min_separation, keys[i] - keys[i - 1]),
+					        options.relative_separation * std::max(std::fabs(out[i - 1]), std::fabs(mapped)));
+					check(out[i] == mapped || out[i] == out[i - 1] + gap);
+					check(out[i] == mapped || mapped - out[i - 1] < gap);
+				} else {
+					check(out[i] == mapped);
+				}
 			}
 		}
 	}
@@ -93,7 +116,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
 	if (spacing > 1e-3 && path.build(times, points, spacing, static_cast<double>(count(r.next(), 10))).ok() && path.size() < 200000u) {
 		DragProjector projector;
 		projector.set_path(&path);
-		projector.set_k(count(r.next(), 4) * 0.5);
+		check(projector.set_k(count(r.next(), 4) * 0.5).ok());
+		check(!projector.set_k(r.next() * 1e306).ok() || projector.k() <= DragProjector::kMaxK);
+		const double t = r.next();
+		const double arc = path.arc_at_time(t);
+		check(std::isnan(t) == std::isnan(arc));
+		check(std::isnan(arc) || (arc >= 0.0 && arc <= path.length()));
+		check(!projector.begin(path.point_at(0.0), r.next() * std::nan(""), 0.0));
 		const Vec3 start = path.point_at(0.0);
 		if (projector.begin(start, 1.0, 0.0)) {
 			double previous = 0.0;

@@ -100,6 +100,15 @@ TEST(InputValidation, ScaleHandlesRefusesMismatchedSizes) {
 	EXPECT_DOUBLE_EQ(in[1], -0.4);
 }
 
+TEST(InputValidation, KeysThatCannotBeKeptApartAreRefused) {
+	// Near 1e20 s a double cannot tell t from t + 0.1 ms: refuse, never merge.
+	TimeMap m;
+	ASSERT_TRUE(m.assign_finalized({0.0, 2.0}, {1e20, 1e20 + 65536.0}).ok());
+	std::vector<double> out{42.0};
+	EXPECT_EQ(retime_keys(m, {0.5, 0.5000001}, RetimeOptions{}, &out).code, Code::not_monotonic);
+	EXPECT_EQ(out, std::vector<double>{42.0});
+}
+
 // The smoothing is a kernel of standard deviation sigma: on a straight line
 // it changes nothing inside, and at a cusp it lifts the floor point about as
 // a Gaussian would (the old direct Gaussian lifted it 3.9 px at sigma 8).

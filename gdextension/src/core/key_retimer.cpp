@@ -48,6 +48,11 @@ Status retime_keys(const TimeMap &map, const std::vector<double> &times, const R
 				t = previous + gap;
 			}
 		}
+		if (i > 0 && !(t > result[i - 1])) {
+			// At times this large a double cannot hold two keys the gap apart.
+			return Status::fail(Code::not_monotonic,
+			        "key " + std::to_string(i) + " would land on the key before it (times too large to keep keys apart)");
+		}
 		result[i] = t;
 	}
 	*out = std::move(result);
