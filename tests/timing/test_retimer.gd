@@ -198,6 +198,21 @@ func test_maps_godot_cannot_hold_are_refused() -> void:
 	assert_eq(Fixtures.dump(a), before, "nothing written")
 
 
+func test_a_key_already_past_the_end_moves_with_the_map() -> void:
+	# As the platformer's coin: length 1.0, last key at 1.0005 (never played).
+	var a: Animation = Animation.new()
+	a.length = 1.0
+	var t: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(t, "N:x")
+	a.track_insert_key(t, 0.0, 0.0)
+	a.track_insert_key(t, 1.0005, 1.0)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(
+		a, Fixtures.time_map([0.0, 1.0], [0.0, 0.5])
+	)
+	assert_true(result.is_ok(), result.message)
+	assert_almost_eq(a.track_get_key_time(t, 1), 0.5005, 1e-9, "it stays past the end")
+
+
 func test_length_holds_the_last_key() -> void:
 	var a: Animation = Animation.new()
 	a.length = 1.0

@@ -93,7 +93,8 @@ static func plan(
 					% [track, animation.track_get_path(track), time_map.get_error_message()]
 				)
 			)
-		if count > 0 and (new_times[0] < 0.0 or new_times[count - 1] > new_length):
+		var outside: int = _first_pushed_outside(old_times, new_times, animation.length, new_length)
+		if outside >= 0:
 			return result.refuse(
 				ERR_INVALID_DATA,
 				(
@@ -102,12 +103,7 @@ static func plan(
 						+ "(0 to %.6f s): the performance passes its keys too fast to keep them "
 						+ "apart, or the time map does not cover the clip. Perform it again."
 					)
-					% [
-						track,
-						animation.track_get_path(track),
-						new_times[0] if new_times[0] < 0.0 else new_times[count - 1],
-						new_length
-					]
+					% [track, animation.track_get_path(track), new_times[outside], new_length]
 				)
 			)
 		var entry: Dictionary = {
@@ -332,6 +328,23 @@ static func _check_matches(
 						ERR_INVALID_DATA, changed % ("key %d of track %d changed" % [key, track])
 					)
 	return outcome
+
+
+# The first key that was inside the clip [0, old_length] and would land
+# outside [0, new_length], or -1. A key the clip never played (past its end,
+# as some real scenes have) moves with the map and is not a reason to refuse.
+static func _first_pushed_outside(
+	old_times: PackedFloat64Array,
+	new_times: PackedFloat64Array,
+	old_length: float,
+	new_length: float
+) -> int:
+	for key: int in old_times.size():
+		if old_times[key] < 0.0 or old_times[key] > old_length:
+			continue
+		if new_times[key] < 0.0 or new_times[key] > new_length:
+			return key
+	return -1
 
 
 # The length the animation will hold: Animation stores it as a 32-bit float,
