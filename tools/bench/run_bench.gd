@@ -42,7 +42,7 @@ func _initialize() -> void:
 		for row: Dictionary in core.core_smoothing:
 			print(
 				(
-					"core smoothing, sigma %g px: %.1f ms for %d samples"
+					"core smoothing, sigma %s px: %.1f ms for %d samples"
 					% [row.sigma_px, row.ms, row.samples]
 				)
 			)
