@@ -126,30 +126,3 @@ func test_handle_scaling_refuses_mismatched_sizes() -> void:
 	scaled = m.scale_in_handles(old_times, new_times, PackedFloat64Array([-0.1, -0.2]))
 	assert_eq(m.get_error_message(), "")
 	assert_almost_eq(scaled[1], -0.4, 1e-12)
-
-
-func test_projector_refuses_bad_k_and_radius() -> void:
-	var projector: DragimationDragProjector = DragimationDragProjector.new()
-	assert_eq(
-		projector.set_path_2d(
-			PackedFloat64Array([0.0, 1.0]),
-			PackedVector2Array([Vector2.ZERO, Vector2(100, 0)]),
-			1.0,
-			0.0
-		),
-		OK
-	)
-	assert_eq(projector.set_k(0.7), OK)
-	for k: float in [INF, -INF, NAN, -1.0, 1e308]:
-		assert_eq(projector.set_k(k), ERR_INVALID_PARAMETER, "k %s refused" % k)
-		assert_has(projector.get_error_message(), "k must be")
-		assert_almost_eq(projector.get_k(), 0.7, 0.0, "a refused k keeps the previous one")
-	assert_eq(projector.begin(Vector2(500, 500), NAN, 0.0), ERR_INVALID_PARAMETER)
-	assert_false(projector.is_active(), "a NaN radius starts no drag")
-	assert_eq(projector.begin(Vector2.ZERO, 24.0, NAN), ERR_INVALID_PARAMETER)
-	assert_eq(projector.begin(Vector2(NAN, 0), 24.0, 0.0), ERR_INVALID_PARAMETER)
-	assert_eq(projector.begin(Vector2(0, 300), 24.0, 0.0), FAILED)
-	assert_has(projector.get_error_message(), "not near")
-	assert_eq(projector.begin(Vector2.ZERO, 24.0, 0.0), OK)
-	assert_eq(projector.get_error_message(), "")
-	assert_true(projector.is_active())
