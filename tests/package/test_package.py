@@ -31,12 +31,12 @@ func _initialize() -> void:
 	map.add(1.0, 10.5)
 	map.add(2.0, 12.5)
 	map.finalize(0.0, 2.0, 1.0)
-	var result: Dictionary = DragimationRetimer.retime(animation, map)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
 	var times := []
 	for k in animation.track_get_key_count(track):
 		times.append(animation.track_get_key_time(track, k))
-	print("RETIMED ", result.ok, " ", times)
-	quit(0 if result.ok else 1)
+	print("RETIMED ", result.is_ok(), " ", times, " ", result.message)
+	quit(0 if result.is_ok() else 1)
 """
 
 
