@@ -113,7 +113,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
 	}
 	MotionPath path;
 	const double spacing = std::fabs(r.next());
-	if (spacing > 1e-3 && path.build(times, points, spacing, static_cast<double>(count(r.next(), 10))).ok() && path.size() < 200000u) {
+	// Paths of millions of samples are the benchmark's business: they only
+	// slow the search down here.
+	double reach = 0.0;
+	for (std::size_t i = 1; i < points.size(); ++i) {
+		reach += length(points[i] - points[i - 1]);
+	}
+	const bool small = std::isfinite(reach) && spacing > 1e-3 && reach / spacing < 200000.0;
+	if (small && path.build(times, points, spacing, static_cast<double>(count(r.next(), 10))).ok()) {
 		DragProjector projector;
 		projector.set_path(&path);
 		check(projector.set_k(count(r.next(), 4) * 0.5).ok());
