@@ -12,11 +12,21 @@ extends SceneTree
 const AnimationJson := preload("res://addons/dragimation/cli/animation_json.gd")
 const SceneAnimations := preload("res://addons/dragimation/cli/scene_animations.gd")
 const SafeWrite := preload("res://addons/dragimation/cli/safe_write.gd")
+const ResourceText := preload("res://addons/dragimation/cli/resource_text.gd")
+const RetimeWriter := preload("res://addons/dragimation/cli/retime_writer.gd")
+const LoadErrors := preload("res://addons/dragimation/cli/load_errors.gd")
 const PathChart := preload("res://addons/dragimation/cli/path_chart.gd")
 const COMMANDS: PackedStringArray = ["inspect", "retime", "path"]
 const VALUE_FLAGS: PackedStringArray = [
 	"--player", "--animation", "--timemap", "--out", "--feature", "--png"
 ]
+const SWITCHES: PackedStringArray = ["--force"]
+const TEXT_OR_BINARY: Dictionary = {
+	"tscn": ["a scene", ["tscn", "scn"]],
+	"scn": ["a scene", ["tscn", "scn"]],
+	"tres": ["an animation resource", ["tres", "res"]],
+	"res": ["an animation resource", ["tres", "res"]],
+}
 
 var _map_error: String = ""
 
@@ -30,6 +40,8 @@ func _main() -> void:
 	# Scenes from other projects may name scripts this one lacks; that is not
 	# what the command is about.
 	ResourceLoader.set_abort_on_missing_resources(false)
+	SceneAnimations.errors = LoadErrors.new()
+	OS.add_logger(SceneAnimations.errors)
 	var args: Dictionary = _parse(OS.get_cmdline_user_args())
 	if args.has("error"):
 		_fail(args.error)
@@ -66,17 +78,25 @@ func _inspect(args: Dictionary) -> String:
 
 func _retime(args: Dictionary) -> String:
 	var problem: String = _require(args, ["--animation", "--timemap"])
+	if problem.is_empty():
+		problem = _check_target(args)
 	var map: DragimationTimeMap = null
 	if problem.is_empty():
 		map = _read_map(args["--timemap"])
 		problem = _map_error if map == null else ""
 	if not problem.is_empty():
 		return "error: " + problem
-	return _on_entry(
+	var held: Dictionary = SafeWrite.lock(args.target)
+	if held.has("error"):
+		return "error: " + held.error
+	SafeWrite.clean_stale(args.target)
+	var result: String = _on_entry(
 		args,
 		false,
 		func(s: Dictionary, e: Dictionary) -> String: return _retime_entry(args, map, s, e)
 	)
+	SafeWrite.unlock(held)
+	return result
 
 
 func _retime_entry(
@@ -86,8 +106,7 @@ func _retime_entry(
 	var imported: bool = (
 		source.imported or not DragimationRetimer.imported_source(animation).is_empty()
 	)
-	var out: String = args.get("--out", "")
-	if imported and (out.is_empty() or out.get_extension() != "tres"):
+	if imported and (not args.has("--out") or args["--out"].get_extension() != "tres"):
 		return (
 			(
 				"error: '%s' belongs to the imported file %s and is read-only; "
@@ -95,32 +114,44 @@ func _retime_entry(
 			)
 			+ "give --out FILE.tres to write the retimed copy there"
 		)
-	var own_file: String = animation.resource_path
-	if not imported and own_file.get_extension() in ["tres", "res"] and own_file != source.path:
-		return "error: '%s' lives in %s; retime that file" % [entry.qualified, own_file]
+	var section: Variant = null
+	if not imported:
+		section = ResourceText.section_of(animation, source.path)
+		if section == null:
+			return (
+				"error: '%s' of %s is stored in %s, not in %s; retime that file"
+				% [entry.qualified, _player_label(entry), animation.resource_path, args.file]
+			)
+	var problem: String = _map_fits(args, map, entry)
+	if not problem.is_empty():
+		return "error: " + problem
 	if imported:
 		animation = animation.duplicate(true)
 	var result: Dictionary = DragimationRetimer.retime(animation, map)
 	if not result.ok:
-		return "error: " + result.error
-	var written: String = ""
-	if imported:
-		written = SafeWrite.save(animation, out, false)
-	else:
-		var target: String = out if not out.is_empty() else args.file
-		written = SafeWrite.save(SceneAnimations.resource_to_save(source), target, out.is_empty())
-	if written.begins_with("error: "):
-		return written
+		return "error: %s, '%s': %s" % [args.file, entry.qualified, result.error]
+	var written: Dictionary = RetimeWriter.write(args, source, entry, animation, section)
+	if written.has("error"):
+		return "error: " + written.error
 	var note: Dictionary = {
-		"animation": entry.qualified, "written": written, "keys": result.plan.key_count
+		"animation": entry.qualified,
+		"written": args.get("--out", args.file),
+		"keys": result.plan.key_count,
+		"backup": written.get("backup", ""),
 	}
+	if written.get("unchanged", false):
+		note["note"] = "the retime changes nothing; %s was left as it was" % args.file
 	if imported:
-		note["note"] = "the import is read-only; the retimed animation was written to %s" % written
+		note["note"] = (
+			"the import is read-only; the retimed animation was written to %s" % note.written
+		)
 	return JSON.stringify(note, "", true, true)
 
 
 func _path(args: Dictionary) -> String:
 	var problem: String = _require(args, ["--animation", "--feature"])
+	if problem.is_empty() and args.has("--png"):
+		problem = _check_new_file(args, "--png", ["png"], "a chart")
 	if not problem.is_empty():
 		return "error: " + problem
 	return _on_entry(
@@ -159,7 +190,7 @@ func _path_entry(args: Dictionary, source: Dictionary, entry: Dictionary) -> Str
 		"samples_per_second": DragimationPathSampler.DEFAULT_RATE,
 	}
 	if args.has("--png"):
-		var chart: String = PathChart.write(args["--png"], sampled.times, sampled.points, step)
+		var chart: String = _write_png(args, PathChart.draw(sampled.times, sampled.points, step))
 		if not chart.is_empty():
 			return "error: " + chart
 		out["png"] = args["--png"]
@@ -173,12 +204,118 @@ func _on_entry(args: Dictionary, in_tree: bool, action: Callable) -> String:
 		return "error: " + source.error
 	var entry: Dictionary = SceneAnimations.find(source, args["--animation"])
 	var result: String = ""
-	if entry.is_empty():
+	if entry.has("error"):
+		result = "error: " + entry.error
+	elif entry.is_empty():
 		result = "error: no animation named '%s' in %s" % [args["--animation"], args.file]
 	else:
 		result = action.call(source, entry)
 	SceneAnimations.close(source)
 	return result
+
+
+# Where retime writes (args.target, absolute) and whether in place
+# (args.in_place); "" or what is wrong with it.
+func _check_target(args: Dictionary) -> String:
+	var input: String = _absolute(args.file)
+	var kind: String = args.file.get_extension().to_lower()
+	if args.has("--out") and _absolute(args["--out"]) == input:
+		args.erase("--out")
+	args["in_place"] = not args.has("--out")
+	args["target"] = input
+	if args.in_place:
+		if kind in ["scn", "res"]:
+			return (
+				(
+					"%s is a binary file; Dragimation retimes only text files (.tscn, .tres) in "
+					+ "place, so that nothing else in them changes; give --out NAME.%s for a "
+					+ "retimed text copy"
+				)
+				% [args.file, "tscn" if kind == "scn" else "tres"]
+			)
+		if SafeWrite.is_link(input):
+			return "%s is a symbolic link; retime the file it points to, or give --out" % args.file
+		return ""
+	var allowed: Array = ["tres", "res"]
+	var what: String = "an imported animation"
+	if TEXT_OR_BINARY.has(kind):
+		what = TEXT_OR_BINARY[kind][0]
+		allowed = TEXT_OR_BINARY[kind][1]
+	var problem: String = _check_new_file(args, "--out", allowed, what)
+	args["target"] = _absolute(args["--out"]) if problem.is_empty() else ""
+	return problem
+
+
+# "" when flag names a file that may be written: a name with an allowed
+# extension, in a folder that exists, not an existing file unless --force.
+func _check_new_file(args: Dictionary, flag: String, allowed: Array, what: String) -> String:
+	var file: String = args[flag]
+	if file.strip_edges().is_empty():
+		return "%s needs a file name (it was given empty)" % flag
+	var extension: String = file.get_extension().to_lower()
+	if not extension in allowed:
+		return (
+			"%s must go to %s, not .%s (%s %s)"
+			% [
+				what,
+				"/".join(allowed.map(func(e: String) -> String: return "." + e)),
+				extension,
+				flag,
+				file
+			]
+		)
+	var absolute: String = _absolute(file)
+	if not DirAccess.dir_exists_absolute(absolute.get_base_dir()):
+		return (
+			"the folder %s of %s %s does not exist; create it first"
+			% [absolute.get_base_dir(), flag, file]
+		)
+	if DirAccess.dir_exists_absolute(absolute):
+		return "%s %s is a folder; give a file name" % [flag, file]
+	if (
+		(FileAccess.file_exists(absolute) or SafeWrite.is_link(absolute))
+		and not args.has("--force")
+	):
+		return "%s %s already exists; give --force to replace it, or another name" % [flag, file]
+	return ""
+
+
+# Writes the chart with the same safety as a retime (lock, temp, check).
+func _write_png(args: Dictionary, image: Image) -> String:
+	var target: String = _absolute(args["--png"])
+	var data: PackedByteArray = image.save_png_to_buffer()
+	var held: Dictionary = SafeWrite.lock(target)
+	if held.has("error"):
+		return held.error
+	SafeWrite.clean_stale(target)
+	var written: Dictionary = SafeWrite.write_file(
+		target, data, PackedByteArray(), false, Callable()
+	)
+	SafeWrite.unlock(held)
+	return written.get("error", "")
+
+
+# "" when map reaches into animation at all, or what is wrong.
+func _map_fits(args: Dictionary, map: DragimationTimeMap, entry: Dictionary) -> String:
+	var source: PackedFloat64Array = map.get_source()
+	var length: float = (entry.animation as Animation).length
+	if source.is_empty() or source[0] < length:
+		return ""
+	return (
+		(
+			"the time map %s starts at %s s of source time, past the end of '%s' in %s "
+			+ "(%s s long); use a map recorded on this animation"
+		)
+		% [args["--timemap"], source[0], entry.qualified, args.file, length]
+	)
+
+
+func _player_label(entry: Dictionary) -> String:
+	return "the player %s" % entry.player_path if entry.player != null else "the resource"
+
+
+func _absolute(file: String) -> String:
+	return ProjectSettings.globalize_path(SceneAnimations.localize(file)).simplify_path()
 
 
 func _require(args: Dictionary, flags: Array) -> String:
@@ -221,6 +358,9 @@ func _parse(argv: PackedStringArray) -> Dictionary:
 				return {"error": "%s needs a value" % a}
 			out[a] = argv[i + 1]
 			i += 2
+		elif a in SWITCHES:
+			out[a] = true
+			i += 1
 		elif a.begins_with("--"):
 			return {"error": "unknown option %s" % a}
 		elif not out.has("file"):
@@ -234,5 +374,5 @@ func _parse(argv: PackedStringArray) -> Dictionary:
 
 
 func _fail(message: String) -> void:
-	printerr("dragimation: " + message)
+	printerr("dragimation: " + " ".join(message.split("\n", false)))
 	quit(1)

@@ -12,6 +12,12 @@ const PATH_COLOR: Color = Color(1.0, 0.55, 0.1)
 static func write(
 	path: String, times: PackedFloat64Array, points: PackedVector3Array, frame_step: float
 ) -> String:
+	var err: Error = draw(times, points, frame_step).save_png(path)
+	return "" if err == OK else "could not write %s (%s)" % [path, error_string(err)]
+
+
+## Draws the chart (the command line writes it with safe_write.gd).
+static func draw(times: PackedFloat64Array, points: PackedVector3Array, frame_step: float) -> Image:
 	var flat: PackedVector2Array = _flatten(points)
 	var image: Image = Image.create(SIZE.x, SIZE.y, false, Image.FORMAT_RGBA8)
 	image.fill(Color(0.13, 0.14, 0.17))
@@ -29,8 +35,7 @@ static func write(
 				_line(image, p - n, p + n, Color.WHITE)
 	_dot(image, screen[0], Color(0.4, 0.9, 0.4))
 	_dot(image, screen[screen.size() - 1], Color(0.9, 0.4, 0.4))
-	var err: Error = image.save_png(path)
-	return "" if err == OK else "could not write %s (%s)" % [path, error_string(err)]
+	return image
 
 
 static func _flatten(points: PackedVector3Array) -> PackedVector2Array:

@@ -1,33 +1,277 @@
 extends RefCounted
-## Writes a resource so that a failure never leaves a half-written file: save
-## to a temporary file beside the target, then rename it over the target.
+## Replaces a file so that nothing is ever half written, lost or raced:
+## the target is locked against other Dragimation runs, the new content goes
+## to an unpredictable temporary file beside it and is read back and checked
+## before anything else happens, an in-place write first keeps the old
+## content as a new numbered backup (FILE.bak, then FILE.bak.2, ...), and one
+## rename puts the result in place. Every function takes absolute paths.
+
+## How long a run waits for another run that holds the same target.
+const WAIT_SECONDS: float = 60.0
+## Where no /proc tells whether a lock's holder lives, a lock this old is stale.
+const STALE_LOCK_SECONDS: int = 600
+const TEMP_MARK: String = ".dragimation-tmp"
+const LOCK_MARK: String = ".dragimation-lock"
 
 
-## Saves resource to target (res:// or an absolute path). backup: first copy
-## the existing target to target + ".bak". Returns the path written, or
-## "error: ..." with the original untouched.
-static func save(resource: Resource, target: String, backup: bool) -> String:
-	var local: String = (
-		target if target.begins_with("res://") else ProjectSettings.localize_path(target)
-	)
-	var absolute: String = ProjectSettings.globalize_path(local)
-	var dir: String = absolute.get_base_dir()
-	if not DirAccess.dir_exists_absolute(dir):
-		return "error: the folder %s does not exist" % dir
-	var temporary: String = dir.path_join(
-		".%s.dragimation-tmp.%s" % [absolute.get_file().get_basename(), absolute.get_extension()]
-	)
-	var err: Error = ResourceSaver.save(resource, temporary)
+## Takes the lock of target (a folder .NAME.dragimation-lock beside it
+## holding the owner's pid), waiting up to WAIT_SECONDS for another run.
+## Returns {"path"} or {"error"}.
+static func lock(target: String) -> Dictionary:
+	var lock_dir: String = _beside(target, LOCK_MARK)
+	var me: String = owner_id()
+	# The owner file is written before the folder gets the lock's name, so a
+	# lock is never seen without its owner (rename fails onto a full folder).
+	var staged: String = _beside(target, ".%s-new" % _tag())
+	var err: Error = DirAccess.make_dir_absolute(staged)
+	if err == OK:
+		err = _write_small(staged.path_join("owner"), me)
 	if err != OK:
-		DirAccess.remove_absolute(temporary)
-		return "error: could not write %s (%s)" % [target, error_string(err)]
-	if backup and FileAccess.file_exists(absolute):
-		err = DirAccess.copy_absolute(absolute, absolute + ".bak")
-		if err != OK:
-			DirAccess.remove_absolute(temporary)
-			return "error: could not write the backup %s.bak (%s)" % [target, error_string(err)]
-	err = DirAccess.rename_absolute(temporary, absolute)
-	if err != OK:
-		DirAccess.remove_absolute(temporary)
-		return "error: could not replace %s (%s)" % [target, error_string(err)]
-	return target
+		_remove_tree(staged)
+		return {
+			"error":
+			(
+				"cannot create the lock %s beside %s (%s); check the folder is writable"
+				% [lock_dir.get_file(), target, error_string(err)]
+			)
+		}
+	var deadline: int = Time.get_ticks_msec() + int(WAIT_SECONDS * 1000.0)
+	while DirAccess.rename_absolute(staged, lock_dir) != OK:
+		var holder: String = _read_small(lock_dir.path_join("owner"))
+		if not holder.is_empty() and not _alive(holder, lock_dir):
+			_break_stale(target, lock_dir, holder)
+			continue
+		if Time.get_ticks_msec() > deadline:
+			_remove_tree(staged)
+			return {
+				"error":
+				(
+					(
+						"%s is being written by another Dragimation run (process %s) for over %d s; "
+						+ "try again when it has finished, or remove %s if no such run exists"
+					)
+					% [target, holder.get_slice(" ", 0), int(WAIT_SECONDS), lock_dir]
+				)
+			}
+		OS.delay_msec(20)
+	return {"path": lock_dir}
+
+
+## Gives a lock taken by lock() back.
+static func unlock(held: Dictionary) -> void:
+	if held.has("path"):
+		_remove_tree(held.path)
+
+
+## Removes what our own earlier runs left beside target when they were killed:
+## temporary files and lock stages whose process is gone. Call with the lock held.
+static func clean_stale(target: String) -> void:
+	var dir: DirAccess = DirAccess.open(target.get_base_dir())
+	if dir == null:
+		return
+	dir.include_hidden = true
+	var prefix: String = ".%s." % target.get_file()
+	for name: String in Array(dir.get_files()) + Array(dir.get_directories()):
+		if not name.begins_with(prefix) or name == _beside(target, LOCK_MARK).get_file():
+			continue
+		var rest: String = name.substr(prefix.length())
+		var parts: PackedStringArray = rest.split("-", false)
+		if parts.size() < 3 or not parts[0].is_valid_int() or not parts[1].is_valid_int():
+			continue
+		if not (name.contains(TEMP_MARK) or name.ends_with("-new") or name.ends_with("-dead")):
+			continue
+		var path: String = target.get_base_dir().path_join(name)
+		if dir.is_link(path) or _alive("%s %s" % [parts[0], parts[1]], path):
+			continue
+		_remove_tree(path)
+
+
+## The path of a fresh, unpredictable temporary file beside target, with
+## target's extension (Godot's loaders and savers go by it).
+static func temp_path(target: String) -> String:
+	return _beside(target, ".%s%s.%s" % [_tag(), TEMP_MARK, target.get_extension()])
+
+
+## Writes data to path, which must not exist (not even as a symlink), then
+## reads it back. Returns "" or what went wrong; on failure path is removed.
+static func write_new(path: String, data: PackedByteArray) -> String:
+	if FileAccess.file_exists(path) or _is_link(path) or DirAccess.dir_exists_absolute(path):
+		return "%s already exists" % path
+	var file: FileAccess = FileAccess.open(path, FileAccess.WRITE)
+	if file == null:
+		return "cannot create %s (%s)" % [path, error_string(FileAccess.get_open_error())]
+	var stored: bool = file.store_buffer(data)
+	var err: Error = file.get_error()
+	file.close()
+	if not stored or err != OK:
+		_remove_file(path)
+		return "writing %s failed (%s); is the disk full?" % [path, error_string(err)]
+	return check_bytes(path, data)
+
+
+## "" when path holds exactly data; otherwise removes path and says so.
+static func check_bytes(path: String, data: PackedByteArray) -> String:
+	var back: PackedByteArray = FileAccess.get_file_as_bytes(path)
+	if _is_link(path) or back.size() != data.size() or back != data:
+		_remove_file(path)
+		return (
+			"the disk kept %d of the %d bytes written to %s; is it full?"
+			% [back.size(), data.size(), path]
+		)
+	return ""
+
+
+## Puts the finished temporary file temp in place of target. backup: target's
+## current content original is first kept in a new backup file (never one
+## that exists). Returns {"backup": path or ""} or {"error"}; on error target
+## is as it was and temp is removed.
+static func replace(
+	temp: String, target: String, original: PackedByteArray, backup: bool
+) -> Dictionary:
+	var kept: String = ""
+	if FileAccess.file_exists(target):
+		var mode: int = FileAccess.get_unix_permissions(target)
+		if mode != 0:
+			FileAccess.set_unix_permissions(temp, mode)
+	if backup:
+		kept = _free_backup_name(target)
+		var staged: String = temp_path(target)
+		var problem: String = write_new(staged, original)
+		if problem.is_empty():
+			if FileAccess.file_exists(target):
+				FileAccess.set_unix_permissions(staged, FileAccess.get_unix_permissions(target))
+			if DirAccess.rename_absolute(staged, kept) != OK:
+				problem = "cannot create the backup %s" % kept
+		if not problem.is_empty():
+			_remove_file(staged)
+			_remove_file(temp)
+			return {
+				"error": "cannot keep a backup of %s: %s; nothing was changed" % [target, problem]
+			}
+	if _is_link(temp) or DirAccess.rename_absolute(temp, target) != OK:
+		_remove_file(temp)
+		if not kept.is_empty():
+			_remove_file(kept)
+		return {
+			"error":
+			"cannot replace %s (the folder refused the rename); nothing was changed" % target
+		}
+	return {"backup": kept}
+
+
+## Writes data as target in one step (see replace). check: called with the
+## finished temporary path, returns "" when it holds what it should.
+static func write_file(
+	target: String, data: PackedByteArray, original: PackedByteArray, backup: bool, check: Callable
+) -> Dictionary:
+	var temp: String = temp_path(target)
+	var problem: String = write_new(temp, data)
+	if problem.is_empty() and check.is_valid():
+		problem = check.call(temp)
+	if not problem.is_empty():
+		_remove_file(temp)
+		return {"error": problem + "; %s was not changed" % target}
+	return replace(temp, target, original, backup)
+
+
+## True when path is a symbolic link (dangling or not).
+static func is_link(path: String) -> bool:
+	return _is_link(path)
+
+
+## "PID START": this process, told apart from a later one with the same pid.
+static func owner_id() -> String:
+	return "%d %s" % [OS.get_process_id(), _start_time(OS.get_process_id())]
+
+
+static func _alive(holder: String, path: String) -> bool:
+	var pid: String = holder.get_slice(" ", 0)
+	if DirAccess.dir_exists_absolute("/proc/self"):
+		if not pid.is_valid_int():
+			return false
+		return _start_time(pid.to_int()) == holder.get_slice(" ", 1)
+	var age: int = int(Time.get_unix_time_from_system()) - FileAccess.get_modified_time(path)
+	return age < STALE_LOCK_SECONDS
+
+
+# Field 22 of /proc/PID/stat (after the command, which may hold spaces);
+# "0" where there is no /proc, "" when the process does not exist.
+static func _start_time(pid: int) -> String:
+	if not DirAccess.dir_exists_absolute("/proc/self"):
+		return "0"
+	var file: FileAccess = FileAccess.open("/proc/%d/stat" % pid, FileAccess.READ)
+	if file == null:
+		return ""
+	var line: String = file.get_line()
+	var fields: PackedStringArray = line.substr(line.rfind(")") + 2).split(" ")
+	return fields[19] if fields.size() > 19 else ""
+
+
+# Moves a dead holder's lock aside, then removes it if it still names that
+# holder (a live run may have taken the lock in between: it gets it back).
+static func _break_stale(target: String, lock_dir: String, holder: String) -> void:
+	var grave: String = _beside(target, ".%s-dead" % _tag())
+	if DirAccess.rename_absolute(lock_dir, grave) != OK:
+		return
+	if _read_small(grave.path_join("owner")) == holder:
+		_remove_tree(grave)
+	elif DirAccess.rename_absolute(grave, lock_dir) != OK:
+		_remove_tree(grave)
+
+
+static func _free_backup_name(target: String) -> String:
+	var name: String = target + ".bak"
+	var n: int = 1
+	while FileAccess.file_exists(name) or _is_link(name) or DirAccess.dir_exists_absolute(name):
+		n += 1
+		name = "%s.bak.%d" % [target, n]
+	return name
+
+
+# dir/.FILE + suffix, beside target.
+static func _beside(target: String, suffix: String) -> String:
+	var stem: String = ".%s" % target.get_file()
+	if suffix.begins_with("."):
+		return target.get_base_dir().path_join(stem + suffix)
+	return target.get_base_dir().path_join(stem + "." + suffix)
+
+
+# PID-START-RANDOM: whose it is (for clean_stale) and unguessable.
+static func _tag() -> String:
+	return (
+		"%s-%s"
+		% [owner_id().replace(" ", "-"), Crypto.new().generate_random_bytes(16).hex_encode()]
+	)
+
+
+static func _is_link(path: String) -> bool:
+	var dir: DirAccess = DirAccess.open(path.get_base_dir())
+	return dir != null and dir.is_link(path)
+
+
+static func _write_small(path: String, text: String) -> Error:
+	var file: FileAccess = FileAccess.open(path, FileAccess.WRITE)
+	if file == null:
+		return FileAccess.get_open_error()
+	file.store_string(text)
+	var err: Error = file.get_error()
+	file.close()
+	return err if err != OK else (OK if _read_small(path) == text else ERR_FILE_CANT_WRITE)
+
+
+static func _read_small(path: String) -> String:
+	if _is_link(path) or not FileAccess.file_exists(path):
+		return ""
+	return FileAccess.get_file_as_string(path)
+
+
+static func _remove_file(path: String) -> void:
+	if FileAccess.file_exists(path) or _is_link(path):
+		DirAccess.remove_absolute(path)
+
+
+# Removes a lock or stage folder of ours (an owner file at most) or a file.
+static func _remove_tree(path: String) -> void:
+	if DirAccess.dir_exists_absolute(path) and not _is_link(path):
+		_remove_file(path.path_join("owner"))
+	DirAccess.remove_absolute(path)

@@ -4,17 +4,30 @@ extends RefCounted
 
 const EDITABLE: PackedStringArray = ["tscn", "scn", "tres", "res"]
 
+## Set by the command line: what Godot reported while loading (load_errors.gd).
+static var errors: Logger = null
+
 
 ## Returns {"root", "resource", "imported", "animations": [{"player",
 ## "player_path", "library", "name", "qualified", "animation"}]} or {"error"}.
 ## in_tree: add the scene to the running tree (sampling needs it).
 static func open(file: String, player_path: String = "", in_tree: bool = false) -> Dictionary:
 	var path: String = localize(file)
-	if not ResourceLoader.exists(path):
-		return {"error": "no such file %s" % file}
+	var problem: String = _unopenable(file, path)
+	if not problem.is_empty():
+		return {"error": problem}
+	if errors != null:
+		errors.clear()
 	var resource: Resource = ResourceLoader.load(path, "", ResourceLoader.CACHE_MODE_IGNORE)
 	if resource == null:
-		return {"error": "%s could not be loaded" % file}
+		var why: String = errors.first() if errors != null else ""
+		return {
+			"error":
+			(
+				"%s could not be loaded%s; open it in Godot's editor to fix it, or restore it"
+				% [file, (": " + why) if not why.is_empty() else ""]
+			)
+		}
 	var out: Dictionary = {
 		"root": null,
 		"resource": resource,
@@ -53,21 +66,25 @@ static func open(file: String, player_path: String = "", in_tree: bool = false) 
 	return out
 
 
-## The entry named qualified ("name" or "library/name"), or {}.
+## The entry named qualified ("name" or "library/name"), {} when there is
+## none, or {"error"} when players at different paths both hold one.
 static func find(source: Dictionary, qualified: String) -> Dictionary:
+	var found: Array[Dictionary] = []
 	for entry: Dictionary in source.animations:
 		if entry.qualified == qualified:
-			return entry
-	return {}
-
-
-## What to write back after a change: the scene packed again, or the resource.
-static func resource_to_save(source: Dictionary) -> Resource:
-	if source.root == null:
-		return source.resource
-	var scene: PackedScene = PackedScene.new()
-	scene.pack(source.root)
-	return scene
+			found.append(entry)
+	if found.size() > 1:
+		var players: PackedStringArray = []
+		for entry: Dictionary in found:
+			players.append(entry.player_path)
+		return {
+			"error":
+			(
+				"animation '%s' is in %d players of %s (%s); pick one with --player"
+				% [qualified, found.size(), source.path, ", ".join(players)]
+			)
+		}
+	return found[0] if not found.is_empty() else {}
 
 
 ## Frees what open() instantiated.
@@ -86,6 +103,40 @@ static func localize(file: String) -> String:
 	if file.is_absolute_path():
 		return ProjectSettings.localize_path(file)
 	return "res://" + file
+
+
+# Why file (res:// path) cannot be opened, or "".
+static func _unopenable(file: String, path: String) -> String:
+	var absolute: String = ProjectSettings.globalize_path(path)
+	if DirAccess.dir_exists_absolute(absolute):
+		return (
+			(
+				"%s is a folder; give a scene (.tscn, .scn), an animation resource (.tres, .res) "
+				% file
+			)
+			+ "or an imported file (.glb, .gltf, ...) in it"
+		)
+	if not FileAccess.file_exists(absolute):
+		return "no such file %s; check the path" % file
+	if not ResourceLoader.exists(path):
+		return (
+			(
+				"%s is not a file Godot opens as a scene or animation (.%s); give a .tscn, "
+				+ ".scn, .tres, .res or an imported file such as .glb"
+			)
+			% [file, path.get_extension()]
+		)
+	for dependency: String in ResourceLoader.get_dependencies(path):
+		var needed: String = dependency.get_slice("::", dependency.get_slice_count("::") - 1)
+		if (
+			needed.get_extension().to_lower() in ["tscn", "scn"]
+			and not ResourceLoader.exists(needed)
+		):
+			return (
+				"%s instances the scene %s, which is missing; restore it or remove the instance"
+				% [file, needed]
+			)
+	return ""
 
 
 static func _add_mixer(out: Dictionary, root: Node, mixer: Node) -> void:

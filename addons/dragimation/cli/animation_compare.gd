@@ -1,0 +1,63 @@
+extends RefCounted
+## Tells whether two animations hold the same tracks and keys, to check that
+## what was written loads back as the retime made it.
+
+
+## "" when a and b match track for track and key for key (times, values,
+## transitions, Bezier handles) and in length; else the first difference.
+static func difference(a: Animation, b: Animation) -> String:
+	if a == null or b == null:
+		return "the animation is missing"
+	if a.length != b.length:
+		return "length %s, expected %s" % [b.length, a.length]
+	if a.get_track_count() != b.get_track_count():
+		return "%d tracks, expected %d" % [b.get_track_count(), a.get_track_count()]
+	for t: int in a.get_track_count():
+		var where: String = "track %d (%s)" % [t, a.track_get_path(t)]
+		if a.track_get_type(t) != b.track_get_type(t) or a.track_get_path(t) != b.track_get_path(t):
+			return "%s is another track" % where
+		var count: int = a.track_get_key_count(t)
+		if count != b.track_get_key_count(t):
+			return "%s has %d keys, expected %d" % [where, b.track_get_key_count(t), count]
+		for k: int in count:
+			if a.track_get_key_time(t, k) != b.track_get_key_time(t, k):
+				return (
+					"%s key %d at %s s, expected %s s"
+					% [where, k, b.track_get_key_time(t, k), a.track_get_key_time(t, k)]
+				)
+			if a.track_get_key_transition(t, k) != b.track_get_key_transition(t, k):
+				return "%s key %d has another transition" % [where, k]
+			if not _same(a.track_get_key_value(t, k), b.track_get_key_value(t, k)):
+				return "%s key %d has another value" % [where, k]
+	return ""
+
+
+# Values loaded twice hold different objects for one resource: compare those
+# by where they come from.
+static func _same(x: Variant, y: Variant) -> bool:
+	if typeof(x) != typeof(y):
+		return false
+	if x is Object:
+		return (
+			x == y
+			or (
+				x is Resource
+				and y is Resource
+				and (x as Resource).resource_path == (y as Resource).resource_path
+			)
+		)
+	if x is Dictionary:
+		if (x as Dictionary).size() != (y as Dictionary).size():
+			return false
+		for key: Variant in x:
+			if not (y as Dictionary).has(key) or not _same(x[key], y[key]):
+				return false
+		return true
+	if x is Array:
+		if (x as Array).size() != (y as Array).size():
+			return false
+		for i: int in (x as Array).size():
+			if not _same(x[i], y[i]):
+				return false
+		return true
+	return x == y or (typeof(x) == TYPE_FLOAT and is_nan(x) and is_nan(y))
