@@ -5,6 +5,8 @@ extends RefCounted
 
 ## "" when a and b match track for track and key for key (times, values,
 ## transitions, Bezier handles) and in length; else the first difference.
+## Key times and float values are compared as the 32-bit floats that the
+## file formats store them in.
 static func difference(a: Animation, b: Animation) -> String:
 	if a == null or b == null:
 		return "the animation is missing"
@@ -20,7 +22,7 @@ static func difference(a: Animation, b: Animation) -> String:
 		if count != b.track_get_key_count(t):
 			return "%s has %d keys, expected %d" % [where, b.track_get_key_count(t), count]
 		for k: int in count:
-			if a.track_get_key_time(t, k) != b.track_get_key_time(t, k):
+			if _f32(a.track_get_key_time(t, k)) != _f32(b.track_get_key_time(t, k)):
 				return (
 					"%s key %d at %s s, expected %s s"
 					% [where, k, b.track_get_key_time(t, k), a.track_get_key_time(t, k)]
@@ -60,4 +62,10 @@ static func _same(x: Variant, y: Variant) -> bool:
 			if not _same(x[i], y[i]):
 				return false
 		return true
-	return x == y or (typeof(x) == TYPE_FLOAT and is_nan(x) and is_nan(y))
+	if typeof(x) == TYPE_FLOAT:
+		return _f32(x) == _f32(y) or (is_nan(x) and is_nan(y))
+	return x == y
+
+
+static func _f32(x: float) -> float:
+	return PackedFloat32Array([x])[0]

@@ -168,7 +168,9 @@ static func _edit_length(
 ) -> void:
 	if values.has("length"):
 		var span: Vector2i = values.length
-		if text.substr(span.x, span.y - span.x).to_float() != length:
+		# Animation keeps its length as a 32-bit float.
+		var old: float = text.substr(span.x, span.y - span.x).to_float()
+		if PackedFloat32Array([old])[0] != PackedFloat32Array([length])[0]:
 			edits.append([span.x, span.y, var_to_str(length)])
 	elif length != 1.0:
 		# 1.0 is the default, which the saver leaves out; it writes length

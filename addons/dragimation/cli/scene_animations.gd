@@ -20,7 +20,7 @@ static func open(file: String, player_path: String = "", in_tree: bool = false) 
 		errors.clear()
 	var resource: Resource = ResourceLoader.load(path, "", ResourceLoader.CACHE_MODE_IGNORE)
 	if resource == null:
-		var why: String = errors.first() if errors != null else ""
+		var why: String = errors.first(path) if errors != null else ""
 		return {
 			"error":
 			(
