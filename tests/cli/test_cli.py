@@ -99,6 +99,46 @@ def assets(project):
     return sorted(found)
 
 
+def sections(data):
+    """The file's sections: the text from one line starting with "[" to the next."""
+    out, current = [], []
+    for line in data.decode().split("\n"):
+        if line.startswith("[") and current:
+            out.append(current)
+            current = []
+        current.append(line)
+    out.append(current)
+    return out
+
+
+def outside_changes(before, after, name):
+    """What changed in after besides the Animation called name's key times,
+    Bezier points and length."""
+    old, new = sections(before), sections(after)
+    if len(old) != len(new):
+        return ["%d sections became %d" % (len(old), len(new))]
+    problems, changed = [], []
+    for a, b in zip(old, new):
+        if a == b:
+            continue
+        if not a[0].startswith('[sub_resource type="Animation"') or ('resource_name = "%s"' % name not in a
+                                                                      and any(x.startswith("resource_name") for x in a)):
+            problems.append("section %s changed" % a[0])
+            continue
+        changed.append(a[0])
+        # The saver leaves out the default length (1.0): a retime may add the line.
+        a = [x for x in a if not x.startswith("length = ")]
+        b = [y for y in b if not y.startswith("length = ")]
+        for x, y in zip(a, b):
+            if x != y and not (x.split(" ")[0] == y.split(" ")[0] and x.startswith(('"times": ', '"points": '))):
+                problems.append("%s: %r became %r" % (a[0], x, y))
+        if len(a) != len(b):
+            problems.append("%s: %d lines became %d" % (a[0], len(a), len(b)))
+    if len(changed) != 1:
+        problems.append("%d Animation sections changed: %s" % (len(changed), changed))
+    return problems
+
+
 def main():
     project = make_project()
     c = Checks(project)
@@ -108,13 +148,16 @@ def main():
         code, first, err = c.cli("inspect", ball)
         assert code == 0, err
         identity = write_map(project, "identity.json", [0.0, 2.0], [0.0, 2.0])
+        with open(ball, "rb") as f:
+            original = f.read()
         code, out, err = c.cli("retime", ball, "--animation", "hop", "--timemap", identity)
         assert code == 0, err
-        assert os.path.exists(ball + ".bak"), "in place writes FILE.bak first"
+        with open(ball, "rb") as f:
+            assert f.read() == original, "an identity retime changed the file"
+        assert not os.path.exists(ball + ".bak"), "a retime that changes nothing needs no backup"
         code, second, err = c.cli("inspect", ball)
         assert code == 0, err
         assert first == second, "inspect after an identity retime differs:\n%s\n%s" % (first, second)
-        os.remove(ball + ".bak")
 
     def known_map():
         target = os.path.join(project, "scenes", "known.tscn")
@@ -235,6 +278,59 @@ def main():
                                     break
         assert not problems, "\n".join(problems[:20])
 
+    def every_scene_in_place_keeps_its_bytes():
+        scenes = [rel for rel in assets(project) if rel.endswith(".tscn")]
+        assert scenes, "no scenes in the shared data"
+        problems = []
+        tried = 0
+        for rel in scenes:
+            path = os.path.join(project, rel)
+            with open(path, "rb") as f:
+                original = f.read()
+            code, out, err = c.cli("inspect", path)
+            if code != 0:
+                problems.append("%s: %s" % (rel, err))
+                continue
+            for anim in json.loads(out)["animations"]:
+                if anim["name"].endswith("RESET"):
+                    continue
+                tried += 1
+                label = "%s %s" % (rel, anim["name"])
+                length = anim["length"]
+                same = write_map(project, "same.json", [0.0, length], [0.0, length])
+                code, _, err = c.cli("retime", path, "--animation", anim["name"], "--timemap", same)
+                with open(path, "rb") as f:
+                    if code != 0 or f.read() != original or os.path.exists(path + ".bak"):
+                        problems.append("%s: an identity retime is not byte-identical (%s)" % (label, err))
+                # Over every key (spinning has one past its length), so all scale.
+                end = max([length] + [t for track in anim["tracks"] for t in track["times"]])
+                half = write_map(project, "half.json", [0.0, end], [0.0, end * 0.5])
+                code, _, err = c.cli("retime", path, "--animation", anim["name"], "--timemap", half)
+                if code != 0:
+                    problems.append("%s: %s" % (label, err))
+                    continue
+                with open(path, "rb") as f:
+                    changed = f.read()
+                with open(path + ".bak", "rb") as f:
+                    if f.read() != original:
+                        problems.append("%s: the backup is not the original" % label)
+                problems += ["%s: %s" % (label, p) for p in outside_changes(original, changed, anim["name"])]
+                code, out2, err = c.cli("inspect", path, "--animation", anim["name"])
+                got = json.loads(out2)["animations"][0] if code == 0 else None
+                if got is None:
+                    problems.append("%s: the result does not load: %s" % (label, err))
+                else:
+                    for old, new in zip(anim["tracks"], got["tracks"]):
+                        if len(old["times"]) != len(new["times"]) or any(
+                                abs(a * 0.5 - b) > 1e-5 for a, b in zip(old["times"], new["times"])):
+                            problems.append("%s: %s keys %s -> %s" % (label, old["path"], old["times"], new["times"]))
+                with open(path, "wb") as f:
+                    f.write(original)
+                os.remove(path + ".bak")
+        assert tried, "no animations tried"
+        assert not problems, "\n".join(problems[:20])
+        print("    %d animations in %d scenes" % (tried, len(scenes)))
+
     def path_with_png():
         png = os.path.join(project, "chart.png")
         code, out, err = c.cli("path", ball, "--animation", "hop", "--feature", "Coin", "--png", png)
@@ -267,6 +363,7 @@ def main():
         ("bad_inputs_change_nothing", bad_inputs),
         ("every_asset_inspects", every_asset_inspects),
         ("every_asset_retimes", every_asset_retimes),
+        ("every_scene_in_place_keeps_its_bytes", every_scene_in_place_keeps_its_bytes),
         ("path_with_png", path_with_png),
         ("bone_path", bone_path),
     ]:
