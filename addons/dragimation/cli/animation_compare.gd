@@ -40,14 +40,7 @@ static func _same(x: Variant, y: Variant) -> bool:
 	if typeof(x) != typeof(y):
 		return false
 	if x is Object:
-		return (
-			x == y
-			or (
-				x is Resource
-				and y is Resource
-				and (x as Resource).resource_path == (y as Resource).resource_path
-			)
-		)
+		return x == y or (x is Resource and y is Resource and _same_resource(x, y))
 	if x is Dictionary:
 		if (x as Dictionary).size() != (y as Dictionary).size():
 			return false
@@ -65,6 +58,16 @@ static func _same(x: Variant, y: Variant) -> bool:
 	if typeof(x) == TYPE_FLOAT:
 		return _f32(x) == _f32(y) or (is_nan(x) and is_nan(y))
 	return x == y
+
+
+# One file's resource, or the same built-in one (same id) of two files.
+static func _same_resource(x: Resource, y: Resource) -> bool:
+	if not x.resource_path.contains("::") or not y.resource_path.contains("::"):
+		return x.resource_path == y.resource_path and not x.resource_path.is_empty()
+	return (
+		x.get_class() == y.get_class()
+		and x.resource_path.get_slice("::", 1) == y.resource_path.get_slice("::", 1)
+	)
 
 
 static func _f32(x: float) -> float:

@@ -217,6 +217,9 @@ func _on_entry(args: Dictionary, in_tree: bool, action: Callable) -> String:
 # Where retime writes (args.target, absolute) and whether in place
 # (args.in_place); "" or what is wrong with it.
 func _check_target(args: Dictionary) -> String:
+	var unopenable: String = SceneAnimations.unopenable(args.file)
+	if not unopenable.is_empty():
+		return unopenable
 	var input: String = _absolute(args.file)
 	var kind: String = args.file.get_extension().to_lower()
 	if args.has("--out") and _absolute(args["--out"]) == input:

@@ -13,7 +13,7 @@ static var errors: Logger = null
 ## in_tree: add the scene to the running tree (sampling needs it).
 static func open(file: String, player_path: String = "", in_tree: bool = false) -> Dictionary:
 	var path: String = localize(file)
-	var problem: String = _unopenable(file, path)
+	var problem: String = unopenable(file)
 	if not problem.is_empty():
 		return {"error": problem}
 	if errors != null:
@@ -105,8 +105,10 @@ static func localize(file: String) -> String:
 	return "res://" + file
 
 
-# Why file (res:// path) cannot be opened, or "".
-static func _unopenable(file: String, path: String) -> String:
+## Why file cannot be opened (a folder, missing, not a scene or animation,
+## a missing sub-scene), or "".
+static func unopenable(file: String) -> String:
+	var path: String = localize(file)
 	var absolute: String = ProjectSettings.globalize_path(path)
 	if DirAccess.dir_exists_absolute(absolute):
 		return (

@@ -1,0 +1,158 @@
+extends "res://tests/runner/test_case.gd"
+## The command line's text edit of an Animation (resource_text.gd) on every
+## track kind: what it writes is what Godot's own saver writes, and nothing
+## else of the file changes.
+
+const Fixtures := preload("res://tests/timing/fixtures.gd")
+const ResourceText := preload("res://addons/dragimation/cli/resource_text.gd")
+const AnimationCompare := preload("res://addons/dragimation/cli/animation_compare.gd")
+const FOLDER: String = "user://test_resource_text"
+
+
+func before_each() -> void:
+	DirAccess.make_dir_recursive_absolute(FOLDER)
+
+
+func after_each() -> void:
+	for name: String in DirAccess.get_files_at(FOLDER):
+		DirAccess.remove_absolute(FOLDER.path_join(name))
+
+
+func test_edit_writes_what_the_saver_writes() -> void:
+	var text: String = _saved(Fixtures.every_track_kind(), "before.tres")
+	var loaded: Animation = _load_text(text, "loaded.tres")
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 2.5])
+	var result: Dictionary = DragimationRetimer.retime(loaded, m)
+	assert_true(result.ok, result.error)
+	var edited: Dictionary = ResourceText.retime_section(text, "", loaded)
+	assert_false(edited.has("error"), str(edited.get("error")))
+	assert_ne(edited.text, text, "the retime changed the text")
+	# The saver writes the retimed animation: the edit must agree with it
+	# byte for byte (every track kind, Bezier handles, the length).
+	assert_eq(edited.text, _saved(loaded, "after.tres"))
+	var back: Animation = _load_text(edited.text, "back.tres")
+	assert_eq(AnimationCompare.difference(loaded, back), "", "loads as retimed")
+
+
+func test_identity_leaves_the_text_as_it_was() -> void:
+	var text: String = _saved(Fixtures.every_track_kind(), "before.tres")
+	var loaded: Animation = _load_text(text, "loaded.tres")
+	var result: Dictionary = DragimationRetimer.retime(
+		loaded, Fixtures.time_map([0.0, 3.0], [0.0, 3.0])
+	)
+	assert_true(result.ok, result.error)
+	assert_eq(ResourceText.retime_section(text, "", loaded).get("text"), text)
+
+
+func test_only_the_named_section_changes() -> void:
+	var library: AnimationLibrary = AnimationLibrary.new()
+	library.add_animation(&"first", Fixtures.every_track_kind())
+	library.add_animation(&"second", Fixtures.every_track_kind())
+	ResourceSaver.save(library, FOLDER.path_join("library.tres"))
+	var text: String = FileAccess.get_file_as_string(FOLDER.path_join("library.tres"))
+	var loaded: AnimationLibrary = ResourceLoader.load(
+		FOLDER.path_join("library.tres"), "", ResourceLoader.CACHE_MODE_IGNORE
+	)
+	var second: Animation = loaded.get_animation(&"second")
+	var first_before: String = var_to_str(loaded.get_animation(&"first").get("tracks/1/keys"))
+	DragimationRetimer.retime(second, Fixtures.time_map([0.0, 3.0], [0.0, 6.0]))
+	var id: Variant = ResourceText.section_of(second, second.resource_path.get_slice("::", 0))
+	assert_true(id is String and not (id as String).is_empty(), "a sub_resource id")
+	var edited: Dictionary = ResourceText.retime_section(text, id, second)
+	assert_false(edited.has("error"), str(edited.get("error")))
+	var back: AnimationLibrary = _load_library(edited.text)
+	assert_eq(AnimationCompare.difference(second, back.get_animation(&"second")), "")
+	assert_eq(var_to_str(back.get_animation(&"first").get("tracks/1/keys")), first_before)
+	var changed: int = 0
+	var old_lines: PackedStringArray = text.split("\n")
+	var new_lines: PackedStringArray = (edited.text as String).split("\n")
+	assert_eq(new_lines.size(), old_lines.size(), "no line added or lost")
+	for i: int in mini(old_lines.size(), new_lines.size()):
+		if old_lines[i] != new_lines[i]:
+			changed += 1
+			assert_true(
+				(
+					new_lines[i].begins_with("length = ")
+					or new_lines[i].begins_with('"times": ')
+					or new_lines[i].begins_with('"points": ')
+					or new_lines[i].begins_with("tracks/")
+				),
+				"only times, points and length lines change: %s" % new_lines[i]
+			)
+	assert_gt(changed, 3, "the retime changed lines")
+
+
+func test_crlf_text_keeps_its_line_ends() -> void:
+	var text: String = _saved(Fixtures.every_track_kind(), "before.tres").replace("\n", "\r\n")
+	var loaded: Animation = _load_text(text, "crlf.tres")
+	DragimationRetimer.retime(loaded, Fixtures.time_map([0.0, 3.0], [0.0, 1.5]))
+	var edited: Dictionary = ResourceText.retime_section(text, "", loaded)
+	assert_false(edited.has("error"), str(edited.get("error")))
+	assert_eq((edited.text as String).count("\r\n"), text.count("\r\n"), "every CRLF kept")
+	assert_eq((edited.text as String).count("\n"), text.count("\n"), "no bare LF added")
+	assert_eq(AnimationCompare.difference(loaded, _load_text(edited.text, "crlf2.tres")), "")
+
+
+func test_default_length_line_is_added_where_the_saver_puts_it() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	a.length = 1.0
+	a.resource_name = "clip"
+	var text: String = _saved(a, "before.tres")
+	assert_false(text.contains("\nlength = "), "the saver leaves the default out")
+	var loaded: Animation = _load_text(text, "loaded.tres")
+	DragimationRetimer.retime(loaded, Fixtures.time_map([0.0, 3.0], [0.0, 6.0]))
+	assert_eq(
+		ResourceText.retime_section(text, "", loaded).get("text"), _saved(loaded, "after.tres")
+	)
+
+
+func test_set_property_adds_then_replaces_one_line() -> void:
+	var text: String = _saved(Fixtures.every_track_kind(), "before.tres")
+	var once: Dictionary = ResourceText.set_property(
+		text, "", "metadata/dragimation_timing", {"keys": [1.0, 2.0]}
+	)
+	var twice: Dictionary = ResourceText.set_property(
+		once.text, "", "metadata/dragimation_timing", {"keys": [3.0]}
+	)
+	assert_eq((twice.text as String).count("metadata/dragimation_timing = "), 1)
+	var back: Animation = _load_text(twice.text, "meta.tres")
+	assert_eq(back.get_meta("dragimation_timing"), {"keys": [3.0]})
+	assert_eq(
+		AnimationCompare.difference(_load_text(text, "plain.tres"), back), "", "keys untouched"
+	)
+	var missing: Dictionary = ResourceText.set_property(text, "Nope", "metadata/x", 1)
+	assert_true(missing.has("error") and (missing.error as String).contains("Nope"), str(missing))
+
+
+func test_a_section_of_another_type_is_refused() -> void:
+	var text: String = _saved(Fixtures.every_track_kind(), "before.tres")
+	var sub: RegExMatch = (
+		RegEx.create_from_string('\\[sub_resource type="(\\w+)" id="([^"]+)"').search(text)
+	)
+	assert_not_null(sub, "the audio stream is a sub_resource")
+	var edited: Dictionary = ResourceText.retime_section(
+		text, sub.get_string(2), Fixtures.every_track_kind()
+	)
+	assert_true((edited.get("error", "") as String).contains("not an Animation"), str(edited))
+
+
+func _saved(a: Animation, name: String) -> String:
+	var path: String = FOLDER.path_join(name)
+	assert_eq(ResourceSaver.save(a, path), OK, "saved %s" % name)
+	return FileAccess.get_file_as_string(path)
+
+
+func _load_text(text: String, name: String) -> Animation:
+	var path: String = FOLDER.path_join(name)
+	var f: FileAccess = FileAccess.open(path, FileAccess.WRITE)
+	f.store_string(text)
+	f.close()
+	return ResourceLoader.load(path, "", ResourceLoader.CACHE_MODE_IGNORE)
+
+
+func _load_library(text: String) -> AnimationLibrary:
+	var path: String = FOLDER.path_join("library_back.tres")
+	var f: FileAccess = FileAccess.open(path, FileAccess.WRITE)
+	f.store_string(text)
+	f.close()
+	return ResourceLoader.load(path, "", ResourceLoader.CACHE_MODE_IGNORE)
