@@ -340,6 +340,8 @@ tracks/0/keys = {
         victim = c.write(os.path.join(d, "victim.txt"), "keep me\n")
         os.symlink(victim, target + ".bak")
         os.chmod(target, 0o640)
+        if os.geteuid() == 0:
+            os.chown(target, 65534, 65534)
         code, out, err = c.run("retime", target, "--animation", "hop", "--timemap", c.map(d, 2.0))
         assert code == 0, err
         assert read(victim) == b"keep me\n", "the backup followed the planted symlink"
@@ -347,6 +349,9 @@ tracks/0/keys = {
         assert os.path.exists(target + ".bak.2"), "the backup went to the next free name"
         assert (os.stat(target).st_mode & 0o777) == 0o640, "mode %o" % (os.stat(target).st_mode & 0o777)
         assert (os.stat(target + ".bak.2").st_mode & 0o777) == 0o640
+        if os.geteuid() == 0:
+            owners = [(os.stat(p).st_uid, os.stat(p).st_gid) for p in (target, target + ".bak.2")]
+            assert owners == [(65534, 65534)] * 2, "owners %s" % owners
         link = os.path.join(d, "link.tscn")
         os.symlink(target, link)
         # tools/dev resolves a linked input: the file linked to is retimed, the link stays.
@@ -515,6 +520,67 @@ func _initialize() -> void:
                                        '"keys": [3.0]\n}\n'), text
         c.inspect(target)
 
+    def a_second_run_waits():
+        d = c.fresh_dir()
+        target = c.write(os.path.join(d, "s.tscn"), scene())
+        lock = os.path.join(d, ".s.tscn.dragimation-lock")
+        os.makedirs(lock)
+        with open("/proc/self/stat") as f:
+            start = f.read().rsplit(")", 1)[1].split()[19]
+        c.write(os.path.join(lock, "owner"), "%d %s" % (os.getpid(), start))
+        began = time.time()
+        p = c.start("retime", target, "--animation", "hop", "--timemap", c.map(d, 2.0))
+        time.sleep(3.0)
+        assert p.poll() is None, "the run did not wait for the live holder"
+        assert read(target) == scene().encode(), "written while another run held the lock"
+        os.remove(os.path.join(lock, "owner"))
+        os.rmdir(lock)
+        out, err = p.communicate(timeout=120)
+        assert p.returncode == 0, err
+        assert time.time() - began >= 3.0
+        assert c.inspect(target)["length"] == 4.0
+
+    def resources_and_odd_names():
+        d = c.fresh_dir()
+        rel = os.path.relpath(d, project)
+        folder = os.path.join(d, "a folder é")
+        os.makedirs(folder)
+        target = c.write(os.path.join(folder, "my scene.tscn"), scene())
+        code, out, err = c.run("retime", target, "--animation", "hop", "--timemap", c.map(d, 2.0))
+        assert code == 0, err
+        assert c.inspect(target)["length"] == 4.0 and os.path.exists(target + ".bak")
+        script = c.write(os.path.join(project, "to_resources.gd"), """extends SceneTree
+func _initialize() -> void:
+	var scene: Node = load("res://%s/a folder é/my scene.tscn").instantiate()
+	var library: AnimationLibrary = scene.get_node("Player").get_animation_library(&"")
+	ResourceSaver.save(library.get_animation(&"hop"), "res://%s/hop.tres")
+	ResourceSaver.save(library.get_animation(&"hop"), "res://%s/hop.res")
+	ResourceSaver.save(library, "res://%s/library.tres")
+	scene.free()
+	quit()
+""" % (rel, rel, rel, rel))
+        subprocess.run([GODOT, "--headless", "--path", project, "-s", "res://to_resources.gd"], capture_output=True,
+                       timeout=120)
+        os.remove(script)
+        for name in ("hop.tres", "library.tres"):
+            path = os.path.join(d, name)
+            before = read(path)
+            code, out, err = c.run("retime", path, "--animation", "hop", "--timemap", c.map(d, 0.5))
+            assert code == 0, "%s: %s" % (name, err)
+            assert read(path + ".bak") == before, name
+            assert c.inspect(path)["length"] == 2.0, name
+            changed = [x for x, y in zip(before.decode().splitlines(), read(path).decode().splitlines()) if x != y]
+            assert all(x.startswith(("length = ", '"times": ')) for x in changed), "%s: %s" % (name, changed)
+        binary = os.path.join(d, "hop.res")
+        refusal(c, ["retime", binary, "--animation", "hop", "--timemap", c.map(d, 0.5)], ["binary", "--out NAME.tres"],
+                d, "hop.res")
+        copy = os.path.join(d, "copy.tres")
+        refusal(c, ["retime", binary, "--animation", "hop", "--timemap", c.map(d, 0.5), "--out", copy + ".tscn"],
+                ["an animation resource must go to .tres/.res"], d, "copy.tres.tscn")
+        code, out, err = c.run("retime", binary, "--animation", "hop", "--timemap", c.map(d, 0.5), "--out", copy)
+        assert code == 0, err
+        assert c.inspect(copy)["length"] == 2.0
+
     for name, fn in [
         ("two_concurrent_runs", concurrent(2)),
         ("eight_concurrent_runs", concurrent(8)),
@@ -530,6 +596,8 @@ func _initialize() -> void:
         ("ambiguous_name_refused", ambiguous_name),
         ("messages_say_what_is_wrong", messages_say_what_is_wrong),
         ("timing_metadata_line", timing_metadata_line),
+        ("a_second_run_waits", a_second_run_waits),
+        ("resources_and_odd_names", resources_and_odd_names),
     ]:
         if len(sys.argv) > 1 and name not in sys.argv[1:]:
             continue

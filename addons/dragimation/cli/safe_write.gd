@@ -106,6 +106,9 @@ static func write_new(path: String, data: PackedByteArray) -> String:
 	if not stored or err != OK:
 		_remove_file(path)
 		return "writing %s failed (%s); is the disk full?" % [path, error_string(err)]
+	if not _sync([path]):
+		_remove_file(path)
+		return "%s could not be flushed to the disk" % path
 	return check_bytes(path, data)
 
 
@@ -129,17 +132,13 @@ static func replace(
 	temp: String, target: String, original: PackedByteArray, backup: bool
 ) -> Dictionary:
 	var kept: String = ""
-	if FileAccess.file_exists(target):
-		var mode: int = FileAccess.get_unix_permissions(target)
-		if mode != 0:
-			FileAccess.set_unix_permissions(temp, mode)
+	_keep_mode_and_owner(target, temp)
 	if backup:
 		kept = _free_backup_name(target)
 		var staged: String = temp_path(target)
 		var problem: String = write_new(staged, original)
 		if problem.is_empty():
-			if FileAccess.file_exists(target):
-				FileAccess.set_unix_permissions(staged, FileAccess.get_unix_permissions(target))
+			_keep_mode_and_owner(target, staged)
 			if DirAccess.rename_absolute(staged, kept) != OK:
 				problem = "cannot create the backup %s" % kept
 		if not problem.is_empty():
@@ -156,6 +155,8 @@ static func replace(
 			"error":
 			"cannot replace %s (the folder refused the rename); nothing was changed" % target
 		}
+	# The renames are done; a folder that cannot be flushed changes nothing now.
+	_sync([target.get_base_dir()])
 	return {"backup": kept}
 
 
@@ -172,6 +173,27 @@ static func write_file(
 		_remove_file(temp)
 		return {"error": problem + "; %s was not changed" % target}
 	return replace(temp, target, original, backup)
+
+
+# Gives path the mode (and, where the user may, the owner) of reference.
+static func _keep_mode_and_owner(reference: String, path: String) -> void:
+	if not FileAccess.file_exists(reference):
+		return
+	var mode: int = FileAccess.get_unix_permissions(reference)
+	if mode != 0:
+		FileAccess.set_unix_permissions(path, mode)
+	if OS.has_feature("linuxbsd"):
+		# Only root may give a file away; for others it is theirs already.
+		OS.execute("chown", ["-h", "--reference=" + reference, "--", path])
+
+
+# fsync through coreutils' sync (Godot's FileAccess has none): true when
+# flushed, or where there is no sync to run.
+static func _sync(paths: Array) -> bool:
+	if not OS.has_feature("linuxbsd"):
+		return true
+	var code: int = OS.execute("sync", ["--"] + paths)
+	return code == 0 or code == 127 or code == -1
 
 
 ## True when path is a symbolic link (dangling or not).
