@@ -301,10 +301,16 @@ tracks/0/keys = {
 '''
         text = scene(extra_section=tricky, extra_nodes='\n[node name="Label" type="Label" parent="."]\n'
                      'text = "two\n[lines] length = 3"\n')
+        # A library entry whose resource is gone stays as it is.
+        text = text.replace('[ext_resource type="Script"',
+                            '[ext_resource type="Animation" path="res://gone.tres" id="3_gone"]\n'
+                            '[ext_resource type="Script"').replace(
+            '&"hop": SubResource("Animation_a")', '&"gone": ExtResource("3_gone"),\n&"hop": SubResource("Animation_a")')
         target = c.write(os.path.join(d, "s.tscn"), text)
         code, out, err = c.run("retime", target, "--animation", "hop", "--timemap", c.map(d, 2.0))
         assert code == 0, err
         new = read(target).decode()
+        assert '&"gone": ExtResource("3_gone")' in new
         expected = text.replace("length = 2\n", "length = 4.0\n").replace(
             '"times": PackedFloat32Array(0, 0.5, 1, 1.5, 2)', '"times": PackedFloat32Array(0, 1, 2, 3, 4)')
         assert new == expected, "bytes outside the retimed values changed:\n%s" % "\n".join(
@@ -387,7 +393,8 @@ tracks/0/keys = {
         m = c.map(d, 0.5)
         outcomes = []
         left = 0
-        for delay in (0.2, 0.35, 0.5, 0.65, 0.8, 1.0, 1.3, 1.7):
+        names = set()
+        for delay in (0.2, 0.5, 0.8, 1.1, 1.4, 1.7, 2.0, 2.5, 3.0):
             p = subprocess.Popen([GODOT, "--headless", "--path", project, "-s", "res://addons/dragimation/cli/cli.gd",
                                   "--", "retime", target, "--animation", "hop", "--timemap", m],
                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -399,12 +406,15 @@ tracks/0/keys = {
                 "length %s" % length)
             outcomes.append(length)
             left += len(ours_left(d))
+            names.update(n for n in ours_left(d) if n != ".s.tscn.dragimation-lock")
             c.inspect(target)
+        pattern = re.compile(r"^\.s\.tscn\.\d+-\d+-[0-9a-f]{32}(\.dragimation-tmp\.tscn|-new|-dead)$")
+        assert all(pattern.match(n) for n in names), "temp names not PID-START-128 random bits: %s" % names
         # The next run removes what the killed ones left.
         code, out, err = c.run("retime", target, "--animation", "hop", "--timemap", c.map(d, 1.0))
         assert code == 0, err
         assert not ours_left(d), "left behind: %s" % ours_left(d)
-        print("    lengths after each kill: %s; leftovers seen: %d" % (outcomes, left))
+        print("    lengths after each kill: %s; leftovers seen: %d, their names %d" % (outcomes, left, len(names)))
 
     def killed_godot_says_so():
         d = c.fresh_dir()
