@@ -31,7 +31,7 @@ static func lock(target: String) -> Dictionary:
 		return {
 			"error":
 			(
-				"cannot create the lock %s beside %s (%s); check the folder is writable"
+				"cannot create the lock %s beside %s (%s); check the folder is writable and the disk has room"
 				% [lock_dir.get_file(), target, error_string(err)]
 			)
 		}
@@ -105,7 +105,7 @@ static func write_new(path: String, data: PackedByteArray) -> String:
 	file.close()
 	if not stored or err != OK:
 		_remove_file(path)
-		return "writing %s failed (%s); is the disk full?" % [path, error_string(err)]
+		return "writing %s failed (%s, is the disk full?)" % [path, error_string(err)]
 	if not _sync([path]):
 		_remove_file(path)
 		return "%s could not be flushed to the disk" % path
@@ -118,7 +118,7 @@ static func check_bytes(path: String, data: PackedByteArray) -> String:
 	if _is_link(path) or back.size() != data.size() or back != data:
 		_remove_file(path)
 		return (
-			"the disk kept %d of the %d bytes written to %s; is it full?"
+			"the disk kept %d of the %d bytes written to %s (is the disk full?)"
 			% [back.size(), data.size(), path]
 		)
 	return ""
