@@ -292,8 +292,6 @@ def main():
                 problems.append("%s: %s" % (rel, err))
                 continue
             for anim in json.loads(out)["animations"]:
-                if anim["name"].endswith("RESET"):
-                    continue
                 tried += 1
                 label = "%s %s" % (rel, anim["name"])
                 length = anim["length"]
@@ -302,9 +300,11 @@ def main():
                 with open(path, "rb") as f:
                     if code != 0 or f.read() != original or os.path.exists(path + ".bak"):
                         problems.append("%s: an identity retime is not byte-identical (%s)" % (label, err))
-                # Over every key (spinning has one past its length), so all scale.
+                # Over every key (spinning has one past its length), so all scale;
+                # a RESET of 1 ms is stretched (Godot's shortest clip is 1 ms).
                 end = max([length] + [t for track in anim["tracks"] for t in track["times"]])
-                half = write_map(project, "half.json", [0.0, end], [0.0, end * 0.5])
+                factor = 0.5 if length * 0.5 >= 0.001 else 2.0
+                half = write_map(project, "half.json", [0.0, end], [0.0, end * factor])
                 code, _, err = c.cli("retime", path, "--animation", anim["name"], "--timemap", half)
                 if code != 0:
                     problems.append("%s: %s" % (label, err))
@@ -322,7 +322,7 @@ def main():
                 else:
                     for old, new in zip(anim["tracks"], got["tracks"]):
                         if len(old["times"]) != len(new["times"]) or any(
-                                abs(a * 0.5 - b) > 1e-5 for a, b in zip(old["times"], new["times"])):
+                                abs(a * factor - b) > 1e-5 for a, b in zip(old["times"], new["times"])):
                             problems.append("%s: %s keys %s -> %s" % (label, old["path"], old["times"], new["times"]))
                 with open(path, "wb") as f:
                     f.write(original)

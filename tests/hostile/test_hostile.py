@@ -463,6 +463,7 @@ tracks/0/keys = {
                                                    'instance=ExtResource("9")]\n\n[connection'))
         outside = c.write(os.path.join(d, "late.json"), json.dumps(dict(MAP, source=[50.0, 60.0],
                                                                        playback=[0.0, 1.0])))
+        tiny = c.write(os.path.join(d, "tiny.json"), json.dumps(dict(MAP, source=[0.0, 2.0], playback=[0.0, 1e-4])))
         notobject = c.write(os.path.join(d, "list.json"), "[1, 2]")
         binary = os.path.join(d, "s.scn")
         script = c.write(os.path.join(project, "to_binary.gd"), 'extends SceneTree\nfunc _initialize() -> void:\n'
@@ -486,6 +487,7 @@ tracks/0/keys = {
             (["retime", target, "--animation", "hop", "--timemap", notobject], ["not a JSON object"], "list.json"),
             (["retime", binary, "--animation", "hop", "--timemap", m], ["binary", "--out"], "s.scn"),
             (["retime", target, "--animation", "fly", "--timemap", m], ["no animation named 'fly'"], "s.tscn"),
+            (["retime", target, "--animation", "hop", "--timemap", tiny], ["shorter than Godot's shortest"], "s.tscn"),
         ]
         problems = []
         for args, words, name in cases:

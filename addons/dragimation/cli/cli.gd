@@ -106,30 +106,28 @@ func _retime_entry(
 	var imported: bool = (
 		source.imported or not DragimationRetimer.imported_source(animation).is_empty()
 	)
-	if imported and (not args.has("--out") or args["--out"].get_extension() != "tres"):
-		return (
-			(
-				"error: '%s' belongs to the imported file %s and is read-only; "
-				% [entry.qualified, args.file]
-			)
-			+ "give --out FILE.tres to write the retimed copy there"
-		)
-	var section: Variant = null
-	if not imported:
-		section = ResourceText.section_of(animation, source.path)
-		if section == null:
-			return (
-				"error: '%s' of %s is stored in %s, not in %s; retime that file"
-				% [entry.qualified, _player_label(entry), animation.resource_path, args.file]
-			)
-	var problem: String = _map_fits(args, map, entry)
+	var section: Variant = null if imported else ResourceText.section_of(animation, source.path)
+	var problem: String = _cannot_retime(args, map, source, entry, imported)
 	if not problem.is_empty():
 		return "error: " + problem
 	if imported:
 		animation = animation.duplicate(true)
 	var result: Dictionary = DragimationRetimer.retime(animation, map)
-	if not result.ok:
-		return "error: %s, '%s': %s" % [args.file, entry.qualified, result.error]
+	problem = ("%s, '%s': %s" % [args.file, entry.qualified, result.error] if not result.ok else "")
+	# Animation refuses lengths under 1 ms and keeps the old one: say so.
+	if (
+		result.ok
+		and absf(animation.length - result.plan.new_length) > 1e-6 * maxf(1.0, animation.length)
+	):
+		problem = (
+			(
+				"the time map makes '%s' in %s %s s long, shorter than Godot's "
+				+ "shortest animation (%s s); use a map that keeps it longer"
+			)
+			% [entry.qualified, args.file, result.plan.new_length, animation.length]
+		)
+	if not problem.is_empty():
+		return "error: " + problem
 	var written: Dictionary = RetimeWriter.write(args, source, entry, animation, section)
 	if written.has("error"):
 		return "error: " + written.error
@@ -146,6 +144,24 @@ func _retime_entry(
 			"the import is read-only; the retimed animation was written to %s" % note.written
 		)
 	return JSON.stringify(note, "", true, true)
+
+
+# Why entry of source cannot be retimed as args ask, or "".
+func _cannot_retime(
+	args: Dictionary, map: DragimationTimeMap, source: Dictionary, entry: Dictionary, imported: bool
+) -> String:
+	var animation: Animation = entry.animation
+	if imported and (not args.has("--out") or args["--out"].get_extension() != "tres"):
+		return (
+			"'%s' belongs to the imported file %s and is read-only; " % [entry.qualified, args.file]
+			+ "give --out FILE.tres to write the retimed copy there"
+		)
+	if not imported and ResourceText.section_of(animation, source.path) == null:
+		return (
+			"'%s' of %s is stored in %s, not in %s; retime that file"
+			% [entry.qualified, _player_label(entry), animation.resource_path, args.file]
+		)
+	return _map_fits(args, map, entry)
 
 
 func _path(args: Dictionary) -> String:
