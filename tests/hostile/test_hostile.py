@@ -552,6 +552,24 @@ func _initialize() -> void:
         assert time.time() - began >= 3.0
         assert c.inspect(target)["length"] == 4.0
 
+    def a_held_lock_times_out_clearly():
+        d = c.fresh_dir()
+        target = c.write(os.path.join(d, "s.tscn"), scene())
+        lock = os.path.join(d, ".s.tscn.dragimation-lock")
+        os.makedirs(lock)
+        with open("/proc/self/stat") as f:
+            start = f.read().rsplit(")", 1)[1].split()[19]
+        c.write(os.path.join(lock, "owner"), "%d %s" % (os.getpid(), start))
+        m = c.map(d, 2.0)
+        before = snapshot(d)
+        began = time.time()
+        code, out, err = c.run("retime", target, "--animation", "hop", "--timemap", m,
+                               env=dict(os.environ, DRAGIMATION_LOCK_WAIT_SECONDS="2"))
+        assert code == 1 and len(err) == 1, (code, err)
+        assert "another Dragimation run (process %d)" % os.getpid() in err[0] and "s.tscn" in err[0], err
+        assert time.time() - began >= 2.0, "gave up before the wait"
+        assert snapshot(d) == before, "files changed"
+
     def resources_and_odd_names():
         d = c.fresh_dir()
         rel = os.path.relpath(d, project)
@@ -609,6 +627,7 @@ func _initialize() -> void:
         ("messages_say_what_is_wrong", messages_say_what_is_wrong),
         ("timing_metadata_line", timing_metadata_line),
         ("a_second_run_waits", a_second_run_waits),
+        ("a_held_lock_times_out_clearly", a_held_lock_times_out_clearly),
         ("resources_and_odd_names", resources_and_odd_names),
     ]:
         if len(sys.argv) > 1 and name not in sys.argv[1:]:

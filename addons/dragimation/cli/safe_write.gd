@@ -6,7 +6,8 @@ extends RefCounted
 ## content as a new numbered backup (FILE.bak, then FILE.bak.2, ...), and one
 ## rename puts the result in place. Every function takes absolute paths.
 
-## How long a run waits for another run that holds the same target.
+## How long a run waits for another run that holds the same target, unless
+## the environment variable DRAGIMATION_LOCK_WAIT_SECONDS says otherwise.
 const WAIT_SECONDS: float = 60.0
 ## Where no /proc tells whether a lock's holder lives, a lock this old is stale.
 const STALE_LOCK_SECONDS: int = 600
@@ -35,25 +36,34 @@ static func lock(target: String) -> Dictionary:
 				% [lock_dir.get_file(), target, error_string(err)]
 			)
 		}
-	var deadline: int = Time.get_ticks_msec() + int(WAIT_SECONDS * 1000.0)
+	var wait: float = WAIT_SECONDS
+	var asked: String = OS.get_environment("DRAGIMATION_LOCK_WAIT_SECONDS")
+	if asked.is_valid_float() and asked.to_float() >= 0.0:
+		wait = asked.to_float()
+	var deadline: int = Time.get_ticks_msec() + int(wait * 1000.0)
 	while DirAccess.rename_absolute(staged, lock_dir) != OK:
 		var holder: String = _read_small(lock_dir.path_join("owner"))
-		if not holder.is_empty() and not _alive(holder, lock_dir):
-			_break_stale(target, lock_dir, holder)
-			continue
 		if Time.get_ticks_msec() > deadline:
 			_remove_tree(staged)
 			return {
 				"error":
 				(
 					(
-						"%s is being written by another Dragimation run (process %s) for over %d s; "
+						"%s is being written by another Dragimation run (process %s) for over %s s; "
 						+ "try again when it has finished, or remove %s if no such run exists"
 					)
-					% [target, holder.get_slice(" ", 0), int(WAIT_SECONDS), lock_dir]
+					% [
+						target,
+						holder.get_slice(" ", 0) if not holder.is_empty() else "unknown",
+						wait,
+						lock_dir
+					]
 				)
 			}
-		OS.delay_msec(20)
+		if not holder.is_empty() and not _alive(holder, lock_dir):
+			_break_stale(target, lock_dir, holder)
+		else:
+			OS.delay_msec(20)
 	return {"path": lock_dir}
 
 
