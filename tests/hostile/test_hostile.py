@@ -115,9 +115,9 @@ class Hostile(test_checks.Checks):
         data = dict(MAP, source=source or [0.0, 1e6], playback=[0.0, 1e6 * factor])
         return self.write(os.path.join(folder, name or "map_%s.json" % factor), json.dumps(data))
 
-    def run(self, *args, env=None, timeout=300):
+    def run(self, *args, env=None, timeout=300, cwd=None):
         p = subprocess.run([DEV, *args, "--project", self.project], capture_output=True, text=True,
-                           timeout=timeout, env=env)
+                           timeout=timeout, env=env, cwd=cwd)
         return p.returncode, p.stdout, [line for line in p.stderr.splitlines() if line.strip()]
 
     def start(self, *args):
@@ -570,6 +570,16 @@ func _initialize() -> void:
         assert time.time() - began >= 2.0, "gave up before the wait"
         assert snapshot(d) == before, "files changed"
 
+    def relative_paths_are_the_callers():
+        d = c.fresh_dir()
+        c.write(os.path.join(d, "s.tscn"), scene())
+        c.map(d, 2.0, name="m.json")
+        code, out, err = c.run("retime", "s.tscn", "--animation", "hop", "--timemap", "m.json", "--out", "o.tscn",
+                               cwd=d)
+        assert code == 0, err
+        assert os.path.exists(os.path.join(d, "o.tscn")), "--out went elsewhere"
+        assert c.inspect(os.path.join(d, "o.tscn"))["length"] == 4.0
+
     def resources_and_odd_names():
         d = c.fresh_dir()
         rel = os.path.relpath(d, project)
@@ -629,6 +639,7 @@ func _initialize() -> void:
         ("a_second_run_waits", a_second_run_waits),
         ("a_held_lock_times_out_clearly", a_held_lock_times_out_clearly),
         ("resources_and_odd_names", resources_and_odd_names),
+        ("relative_paths_are_the_callers", relative_paths_are_the_callers),
     ]:
         if len(sys.argv) > 1 and name not in sys.argv[1:]:
             continue
