@@ -156,6 +156,12 @@ tests_cli() {
 	GODOT="$1" tests_reported cli cli python3 tests/cli/test_cli.py
 }
 
+# The command line as a hostile user runs it (tests/hostile): concurrent
+# runs, a full disk (a small tmpfs, so root), symlinks, kills, bad input.
+tests_hostile() {
+	GODOT="$1" tests_reported hostile hostile python3 tests/hostile/test_hostile.py
+}
+
 # The addon zip installed into a fresh project, and the Windows DLL.
 tests_package() {
 	GODOT="$1" tests_reported package package python3 tests/package/test_package.py
