@@ -487,7 +487,7 @@ tracks/0/keys = {
             (["retime", target, "--animation", "hop", "--timemap", notobject], ["not a JSON object"], "list.json"),
             (["retime", binary, "--animation", "hop", "--timemap", m], ["binary", "--out"], "s.scn"),
             (["retime", target, "--animation", "fly", "--timemap", m], ["no animation named 'fly'"], "s.tscn"),
-            (["retime", target, "--animation", "hop", "--timemap", tiny], ["shorter than Godot's shortest"], "s.tscn"),
+            (["retime", target, "--animation", "hop", "--timemap", tiny], ["which Godot cannot hold"], "s.tscn"),
         ]
         problems = []
         for args, words, name in cases:

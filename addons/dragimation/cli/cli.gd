@@ -113,19 +113,9 @@ func _retime_entry(
 	if imported:
 		animation = animation.duplicate(true)
 	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
-	problem = ("%s, '%s': %s" % [args.file, entry.qualified, result.message] if not result.is_ok() else "")
-	# Animation refuses lengths under 1 ms and keeps the old one: say so.
-	if (
-		result.is_ok()
-		and absf(animation.length - result.new_length) > 1e-6 * maxf(1.0, animation.length)
-	):
-		problem = (
-			(
-				"the time map makes '%s' in %s %s s long, shorter than Godot's "
-				+ "shortest animation (%s s); use a map that keeps it longer"
-			)
-			% [entry.qualified, args.file, result.new_length, animation.length]
-		)
+	problem = (
+		"%s, '%s': %s" % [args.file, entry.qualified, result.message] if not result.is_ok() else ""
+	)
 	if not problem.is_empty():
 		return "error: " + problem
 	var written: Dictionary = RetimeWriter.write(args, source, entry, animation, section)
