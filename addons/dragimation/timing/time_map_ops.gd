@@ -1,0 +1,244 @@
+extends RefCounted
+## Operations on finalized time maps that a kept timing needs: composing two
+## timings, scaling playback to keep a loop's length, a performance that
+## wraps across a loop's seam, and the small playback warps that move or
+## reset one beat. Every operation returns a new map and leaves its inputs
+## as they were.
+##
+## Results are Dictionaries {"error": Error, "message": String, "map":
+## DragimationTimeMap}: "map" is a finalized map when "error" is OK, null
+## otherwise. Runtime-safe: no editor API.
+
+
+## The timing of first followed by then: playback_at(s) of the result is
+## then.playback_at(first.playback_at(s)). A hold in either map (one source
+## time over a playback stretch) stays a hold.
+static func compose(first: DragimationTimeMap, then: DragimationTimeMap) -> Dictionary:
+	var problem: String = _check_finalized(first, "the first timing")
+	if problem.is_empty():
+		problem = _check_finalized(then, "the timing applied after it")
+	if not problem.is_empty():
+		return _refuse(ERR_INVALID_PARAMETER, problem)
+	var first_source: PackedFloat64Array = first.get_source()
+	var first_playback: PackedFloat64Array = first.get_playback()
+	var then_source: PackedFloat64Array = then.get_source()
+	var then_playback: PackedFloat64Array = then.get_playback()
+	# Every break of the result lies at a break of one of the two maps, in the
+	# time between them (first's playback = then's source).
+	var middle: PackedFloat64Array = first_playback.duplicate()
+	middle.append_array(then_source)
+	middle.sort()
+	var source: PackedFloat64Array = PackedFloat64Array()
+	var playback: PackedFloat64Array = PackedFloat64Array()
+	var j: int = 0
+	var previous: float = NAN
+	for x: float in middle:
+		if x == previous:
+			continue
+		previous = x
+		var s: float = _source_at(first_source, first_playback, x)
+		while j < then_source.size() and then_source[j] < x:
+			j += 1
+		if j < then_source.size() and then_source[j] == x:
+			while j < then_source.size() and then_source[j] == x:
+				source.append(s)
+				playback.append(then_playback[j])
+				j += 1
+		else:
+			source.append(s)
+			playback.append(then.playback_at(x))
+	return _make(source, playback, "the composed timing")
+
+
+## map with every playback time multiplied by factor (about playback 0).
+static func scale_playback(map: DragimationTimeMap, factor: float) -> Dictionary:
+	var problem: String = _check_finalized(map, "the timing")
+	if not problem.is_empty():
+		return _refuse(ERR_INVALID_PARAMETER, problem)
+	if not is_finite(factor) or factor <= 0.0:
+		return _refuse(ERR_INVALID_PARAMETER, "the playback scale must be a positive number")
+	var playback: PackedFloat64Array = map.get_playback()
+	if factor != 1.0:
+		for i: int in playback.size():
+			playback[i] *= factor
+	return _make(map.get_source(), playback, "the scaled timing")
+
+
+## map scaled in playback so that the clip keeps its length: playback times
+## multiplied by length / playback_at(length). Needs playback_at(0) = 0, so
+## that the loop still starts at 0.
+static func keep_length(map: DragimationTimeMap, length: float) -> Dictionary:
+	var problem: String = _check_finalized(map, "the timing")
+	if not problem.is_empty():
+		return _refuse(ERR_INVALID_PARAMETER, problem)
+	if not is_finite(length) or length <= 0.0:
+		return _refuse(ERR_INVALID_PARAMETER, "the clip length must be a positive number")
+	if map.playback_at(0.0) != 0.0:
+		return _refuse(
+			ERR_INVALID_DATA,
+			(
+				"the timing does not start at 0 (source 0 plays at %s s), so it cannot keep the length"
+				% map.playback_at(0.0)
+			)
+		)
+	var end: float = map.playback_at(length)
+	if not is_finite(end) or end <= 0.0:
+		return _refuse(ERR_INVALID_DATA, "the timing gives the clip no length to scale")
+	return scale_playback(map, length / end)
+
+
+## Finalizes the tuples of a performance over a loop of length that may have
+## crossed the seam once (its source time drops from near length to near 0).
+## The result covers [0, length]: the part acted after the seam starts at
+## playback 0, the part before it ends the clip, the stretch not acted
+## between them keeps its duration, and the seam plays where the performance
+## crossed it. Without a drop this is DragimationTimeMap.finalize.
+static func wrap_seam(
+	source: PackedFloat64Array, playback: PackedFloat64Array, length: float, acting_speed: float
+) -> Dictionary:
+	if source.size() != playback.size():
+		return _refuse(ERR_INVALID_PARAMETER, "source and playback differ in length")
+	if source.size() < 2:
+		return _refuse(ERR_INVALID_PARAMETER, "nothing was performed (fewer than two tuples)")
+	if not is_finite(length) or length <= 0.0:
+		return _refuse(ERR_INVALID_PARAMETER, "the loop length must be a positive number")
+	if not is_finite(acting_speed) or acting_speed <= 0.0:
+		return _refuse(ERR_INVALID_PARAMETER, "the acting speed must be a positive number")
+	var seam: int = -1
+	for i: int in source.size():
+		if not is_finite(source[i]) or not is_finite(playback[i]):
+			return _refuse(ERR_INVALID_DATA, "tuple %d is not a finite number" % i)
+		if source[i] < 0.0 or source[i] > length:
+			return _refuse(ERR_INVALID_DATA, "tuple %d lies outside the loop [0, %s]" % [i, length])
+		if i > 0 and not playback[i] > playback[i - 1]:
+			return _refuse(ERR_INVALID_DATA, "playback times do not increase at tuple %d" % i)
+		if i > 0 and source[i] < source[i - 1]:
+			if seam >= 0:
+				return _refuse(ERR_INVALID_DATA, "the performance crossed the loop's seam twice")
+			seam = i
+	if seam < 0:
+		var plain: DragimationTimeMap = DragimationTimeMap.new()
+		for i: int in source.size():
+			plain.add(source[i], playback[i])
+		if plain.finalize(0.0, length, acting_speed) != OK:
+			return _refuse(ERR_INVALID_DATA, plain.get_error())
+		return {"error": OK, "message": "", "map": plain}
+	if source[source.size() - 1] > source[0]:
+		return _refuse(ERR_INVALID_DATA, "the performance went round the loop more than once")
+	var before_end: float = length - source[seam - 1]
+	var after_start: float = source[seam]
+	var gap: float = playback[seam] - playback[seam - 1]
+	var crossed: float = (
+		playback[seam - 1] + gap * 0.5
+		if before_end + after_start == 0.0
+		else playback[seam - 1] + gap * before_end / (before_end + after_start)
+	)
+	var out_source: PackedFloat64Array = PackedFloat64Array([0.0])
+	var out_playback: PackedFloat64Array = PackedFloat64Array([0.0])
+	for i: int in range(seam, source.size()):
+		_append_new(out_source, out_playback, source[i], (playback[i] - crossed) * acting_speed)
+	# Not acted: from the last acted source after the seam to the first before it.
+	var resume: float = (
+		out_playback[out_playback.size() - 1] + (source[0] - source[source.size() - 1])
+	)
+	_append_new(out_source, out_playback, source[0], resume)
+	for i: int in range(1, seam):
+		_append_new(
+			out_source, out_playback, source[i], resume + (playback[i] - playback[0]) * acting_speed
+		)
+	_append_new(out_source, out_playback, length, resume + (crossed - playback[0]) * acting_speed)
+	return _make(out_source, out_playback, "the wrapped timing")
+
+
+## A playback warp that moves the beat at playback time beat to moved_to,
+## stretching the spans to the neighbouring beats before and after (NAN when
+## there is none: the warp then shifts everything on that side). Applied to
+## the animation as it plays now, it is the edit "move this beat".
+static func move_beat(before: float, beat: float, after: float, moved_to: float) -> Dictionary:
+	for value: float in [beat, moved_to]:
+		if not is_finite(value):
+			return _refuse(ERR_INVALID_PARAMETER, "a beat's time must be a finite number")
+	if is_inf(before) or is_inf(after):
+		return _refuse(ERR_INVALID_PARAMETER, "a neighbouring beat's time must be finite")
+	if moved_to < 0.0:
+		return _refuse(ERR_INVALID_PARAMETER, "a beat cannot move before the clip's start")
+	if not is_nan(before) and not moved_to > before:
+		return _refuse(
+			ERR_INVALID_PARAMETER,
+			"a beat cannot move to or past the beat before it (at %s s); the order is kept" % before
+		)
+	if not is_nan(after) and not moved_to < after:
+		return _refuse(
+			ERR_INVALID_PARAMETER,
+			"a beat cannot move to or past the beat after it (at %s s); the order is kept" % after
+		)
+	var source: PackedFloat64Array = PackedFloat64Array()
+	var playback: PackedFloat64Array = PackedFloat64Array()
+	if not is_nan(before):
+		source.append(before)
+		playback.append(before)
+	source.append(beat)
+	playback.append(moved_to)
+	if not is_nan(after):
+		source.append(after)
+		playback.append(after)
+	return _make(source, playback, "the moved beat")
+
+
+# Source time shown at playback x by a map (its inverse, slope 1 outside).
+# A stretch that the map leaves untouched gives x back bit for bit.
+static func _source_at(source: PackedFloat64Array, playback: PackedFloat64Array, x: float) -> float:
+	var n: int = source.size()
+	if x <= playback[0]:
+		return x if source[0] == playback[0] else source[0] + (x - playback[0])
+	if x >= playback[n - 1]:
+		return x if source[n - 1] == playback[n - 1] else source[n - 1] + (x - playback[n - 1])
+	var j: int = playback.bsearch(x, false)
+	if playback[j - 1] == x:
+		return source[j - 1]
+	if source[j - 1] == playback[j - 1] and source[j] == playback[j]:
+		return x
+	var u: float = (x - playback[j - 1]) / (playback[j] - playback[j - 1])
+	return source[j - 1] + (source[j] - source[j - 1]) * u
+
+
+static func _append_new(
+	source: PackedFloat64Array, playback: PackedFloat64Array, s: float, p: float
+) -> void:
+	var n: int = source.size()
+	if n > 0 and source[n - 1] == s and playback[n - 1] == p:
+		return
+	source.append(s)
+	playback.append(p)
+
+
+static func _make(
+	source: PackedFloat64Array, playback: PackedFloat64Array, what: String
+) -> Dictionary:
+	var map: DragimationTimeMap = DragimationTimeMap.new()
+	var err: Error = (
+		map
+		. from_dictionary(
+			{
+				"format": "dragimation-time-map",
+				"version": 1,
+				"source": source,
+				"playback": playback,
+			}
+		)
+	)
+	if err != OK:
+		return _refuse(ERR_INVALID_DATA, "%s is not valid: %s" % [what, map.get_error()])
+	return {"error": OK, "message": "", "map": map}
+
+
+static func _check_finalized(map: DragimationTimeMap, what: String) -> String:
+	if map == null:
+		return "%s is missing" % what
+	if not map.is_finalized():
+		return "%s is not finished (not finalized)" % what
+	return ""
+
+
+static func _refuse(err: Error, message: String) -> Dictionary:
+	return {"error": err, "message": message, "map": null}
