@@ -1,0 +1,221 @@
+extends RefCounted
+## A retime that keeps the timing: plans a time map's retime of an animation
+## (over a scope of tracks) together with the animation's DragimationTiming
+## record after it, so that applying both is one step and reverting it gives
+## back every key and the record as they were (the editor's undo step).
+## Also the edits of a kept timing, each a pass of its own: move one beat,
+## reset one beat, reset the whole timing. Runtime-safe: no editor API.
+##
+## Results are Dictionaries {"error": Error, "message": String, "pass":
+## Dictionary}; a pass holds "plan" (a DragimationRetimer plan), "before" and
+## "after" (the metadata value or null) and "moves" (false when no key and not
+## the length changes: then nothing is recorded and nothing need be written).
+
+const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
+const TimeMapOps := preload("res://addons/dragimation/timing/time_map_ops.gd")
+
+
+## Plans map (finalized, in the clip's time as it plays now) on animation.
+## scope: the track indices to retime (empty: all). restart: when the keys
+## changed since the recorded timing, drop that record and start a new one
+## from the keys as they are (otherwise that is refused, so the recorded
+## reset stays exact).
+static func plan(
+	animation: Animation,
+	map: DragimationTimeMap,
+	scope: PackedInt32Array = PackedInt32Array(),
+	technique: String = "retime",
+	settings: Dictionary = {},
+	snap_step: float = 0.0,
+	restart: bool = false
+) -> Dictionary:
+	var timing: Dictionary = _timing_for(animation, restart)
+	if timing.error != OK:
+		return timing
+	var record: DragimationTiming = timing.timing
+	var planned: Dictionary = DragimationRetimer.plan(animation, map, snap_step)
+	if not planned.ok:
+		return _refuse(ERR_INVALID_DATA, planned.error)
+	var retime_plan: Dictionary = planned.plan
+	if not scope.is_empty():
+		var narrowed: Dictionary = TrackScope.restrict(animation, retime_plan, scope)
+		if narrowed.error != OK:
+			return _refuse(narrowed.error, narrowed.message)
+		retime_plan = narrowed.plan
+	var moves: bool = retime_plan.new_length != retime_plan.old_length
+	for entry: Dictionary in retime_plan.tracks:
+		if entry.old != entry.new:
+			moves = true
+	var after: Variant = _stored(animation)
+	if moves:
+		var next: Dictionary = record.with_pass(map, retime_plan, technique, settings)
+		if next.error != OK:
+			return _refuse(next.error, next.message)
+		after = (next.timing as DragimationTiming).to_data()
+	return _done(retime_plan, _stored(animation), after, moves, timing.note)
+
+
+## Plans putting every key back where it was before the first timing, and
+## removing the record.
+static func reset_all(animation: Animation) -> Dictionary:
+	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	if not record.get_error().is_empty():
+		return _refuse(ERR_INVALID_DATA, record.get_error())
+	if record.is_empty():
+		return _refuse(ERR_DOES_NOT_EXIST, "the animation has no recorded timing to reset")
+	var planned: Dictionary = record.reset_plan(animation)
+	if planned.error != OK:
+		return _refuse(planned.error, "cannot reset the timing: " + planned.message)
+	return _done(planned.plan, _stored(animation), null, true, "")
+
+
+## The beats of animation's timing: the distinct original key times of the
+## tracks in scope (empty: all), sorted, with the playback time each has now.
+## Returns {"source": PackedFloat64Array, "playback": PackedFloat64Array}.
+static func beats(animation: Animation, scope: PackedInt32Array = PackedInt32Array()) -> Dictionary:
+	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	var times: PackedFloat64Array = PackedFloat64Array()
+	for t: int in record.tracks.size():
+		if scope.is_empty() or t in scope:
+			times.append_array(record.tracks[t].original)
+	times.sort()
+	var source: PackedFloat64Array = PackedFloat64Array()
+	for time: float in times:
+		if source.is_empty() or source[source.size() - 1] != time:
+			source.append(time)
+	var map: DragimationTimeMap = record.get_map()
+	var playback: PackedFloat64Array = PackedFloat64Array()
+	for time: float in source:
+		playback.append(map.playback_at(time))
+	return {"source": source, "playback": playback}
+
+
+## Plans moving beat index (see [method beats]) to playback time moved_to:
+## the spans to the neighbouring beats stretch, the order is kept, beats
+## after the next one keep their time (the last beat moves the clip's end).
+static func move_beat(
+	animation: Animation, index: int, moved_to: float, scope: PackedInt32Array = PackedInt32Array()
+) -> Dictionary:
+	var found: Dictionary = beats(animation, scope)
+	var playback: PackedFloat64Array = found.playback
+	if index < 0 or index >= playback.size():
+		return _refuse(
+			ERR_PARAMETER_RANGE_ERROR,
+			"there is no beat %d (the timing has %d)" % [index, playback.size()]
+		)
+	return _warp(animation, playback, index, moved_to, scope, "move beat")
+
+
+## Plans resetting beat index: it goes back to its original place between the
+## neighbouring beats (their spacing as authored), which stay where they are.
+static func reset_beat(
+	animation: Animation, index: int, scope: PackedInt32Array = PackedInt32Array()
+) -> Dictionary:
+	var found: Dictionary = beats(animation, scope)
+	var source: PackedFloat64Array = found.source
+	var playback: PackedFloat64Array = found.playback
+	var n: int = source.size()
+	if index < 0 or index >= n:
+		return _refuse(
+			ERR_PARAMETER_RANGE_ERROR, "there is no beat %d (the timing has %d)" % [index, n]
+		)
+	var to: float = source[index]
+	if index > 0 and index < n - 1:
+		var u: float = (source[index] - source[index - 1]) / (source[index + 1] - source[index - 1])
+		to = playback[index - 1] + u * (playback[index + 1] - playback[index - 1])
+	elif index > 0:
+		to = playback[index - 1] + (source[index] - source[index - 1])
+	elif index < n - 1:
+		to = playback[index + 1] - (source[index + 1] - source[index])
+	return _warp(animation, playback, index, to, scope, "reset beat")
+
+
+## Carries out a pass: the retime and the record after it.
+static func apply(animation: Animation, timing_pass: Dictionary) -> void:
+	if not timing_pass.moves:
+		return
+	DragimationRetimer.apply(animation, timing_pass.plan)
+	_restore(animation, timing_pass.after)
+
+
+## Takes a pass back: every key, the length and the record as they were.
+static func revert(animation: Animation, timing_pass: Dictionary) -> void:
+	if not timing_pass.moves:
+		return
+	DragimationRetimer.revert(animation, timing_pass.plan)
+	_restore(animation, timing_pass.before)
+
+
+static func _warp(
+	animation: Animation,
+	playback: PackedFloat64Array,
+	index: int,
+	to: float,
+	scope: PackedInt32Array,
+	technique: String
+) -> Dictionary:
+	var n: int = playback.size()
+	var before: float = playback[index - 1] if index > 0 else NAN
+	var after: float = playback[index + 1] if index < n - 1 else NAN
+	var warp: Dictionary = TimeMapOps.move_beat(before, playback[index], after, to)
+	if warp.error != OK:
+		return _refuse(warp.error, warp.message)
+	return plan(animation, warp.map, scope, technique, {"beat": index, "to": to})
+
+
+static func _timing_for(animation: Animation, restart: bool) -> Dictionary:
+	if animation == null:
+		return _refuse(ERR_INVALID_PARAMETER, "there is no animation to retime")
+	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	var note: String = ""
+	var problem: String = record.get_error()
+	if problem.is_empty() and not record.is_empty() and record.check(animation) != OK:
+		problem = record.get_error()
+	if not problem.is_empty():
+		if not restart:
+			return _refuse(
+				ERR_INVALID_DATA,
+				(
+					(
+						"%s; refused so that resetting the timing stays exact (to drop the recorded timing "
+						+ "and start a new one from the keys as they are now, restart the timing)"
+					)
+					% problem
+				)
+			)
+		note = (
+			"the recorded timing was dropped (%s); a new timing starts from the keys as they are now"
+			% problem
+		)
+		record = DragimationTiming.from_keys(animation)
+	return {"error": OK, "message": "", "timing": record, "note": note}
+
+
+static func _stored(animation: Animation) -> Variant:
+	if animation.has_meta(DragimationTiming.META_KEY):
+		var data: Variant = animation.get_meta(DragimationTiming.META_KEY)
+		return data.duplicate(true) if data is Dictionary else data
+	return null
+
+
+static func _restore(animation: Animation, data: Variant) -> void:
+	if data == null:
+		if animation.has_meta(DragimationTiming.META_KEY):
+			animation.remove_meta(DragimationTiming.META_KEY)
+	else:
+		animation.set_meta(DragimationTiming.META_KEY, data)
+
+
+static func _done(
+	retime_plan: Dictionary, before: Variant, after: Variant, moves: bool, note: String
+) -> Dictionary:
+	return {
+		"error": OK,
+		"message": "",
+		"pass":
+		{"plan": retime_plan, "before": before, "after": after, "moves": moves, "note": note},
+	}
+
+
+static func _refuse(err: Error, message: String) -> Dictionary:
+	return {"error": err, "message": message, "pass": {}}

@@ -1,0 +1,134 @@
+extends RefCounted
+## Which tracks of an animation a timing retimes: all of them, the feature's
+## (the node or bone and what hangs below it), a checked list, or those whose
+## path matches a glob. A scope is a sorted PackedInt32Array of track
+## indices; [method restrict] narrows a DragimationRetimer plan to it, so the
+## other tracks keep their keys exactly. Runtime-safe: no editor API.
+
+
+## Every track of animation.
+static func all_tracks(animation: Animation) -> PackedInt32Array:
+	var out: PackedInt32Array = PackedInt32Array()
+	for t: int in animation.get_track_count():
+		out.append(t)
+	return out
+
+
+## The tracks whose path, as `inspect` prints it ("Node:property",
+## "Skeleton3D:bone"), matches glob (String.match: * and ?, case-sensitive).
+static func matching(animation: Animation, glob: String) -> PackedInt32Array:
+	var out: PackedInt32Array = PackedInt32Array()
+	for t: int in animation.get_track_count():
+		if str(animation.track_get_path(t)).match(glob):
+			out.append(t)
+	return out
+
+
+## The tracks whose path is one of paths (a checked list). Returns {"error",
+## "message", "tracks"}; a path no track has is refused.
+static func from_paths(animation: Animation, paths: PackedStringArray) -> Dictionary:
+	var out: PackedInt32Array = PackedInt32Array()
+	for path: String in paths:
+		var found: bool = false
+		for t: int in animation.get_track_count():
+			if str(animation.track_get_path(t)) == path:
+				found = true
+				if not t in out:
+					out.append(t)
+		if not found:
+			return {
+				"error": ERR_DOES_NOT_EXIST,
+				"message": "the animation has no track '%s'" % path,
+				"tracks": PackedInt32Array()
+			}
+	out.sort()
+	return {"error": OK, "message": "", "tracks": out}
+
+
+## The feature's tracks: those animating feature or a node below it, and,
+## when bone >= 0 on a Skeleton3D, only that bone and the bones below it.
+## root is the node the animation's paths start from (the player's root
+## node).
+static func for_feature(
+	animation: Animation, root: Node, feature: Node, bone: int = -1
+) -> PackedInt32Array:
+	var out: PackedInt32Array = PackedInt32Array()
+	if animation == null or root == null or feature == null:
+		return out
+	var skeleton: Skeleton3D = feature as Skeleton3D if bone >= 0 else null
+	for t: int in animation.get_track_count():
+		var path: NodePath = animation.track_get_path(t)
+		var target: Node = root.get_node_or_null(NodePath(path.get_concatenated_names()))
+		if target == null:
+			continue
+		if skeleton != null:
+			if target != skeleton or path.get_subname_count() == 0:
+				continue
+			var track_bone: int = skeleton.find_bone(path.get_subname(0))
+			if track_bone >= 0 and _bone_below(skeleton, track_bone, bone):
+				out.append(t)
+		elif target == feature or feature.is_ancestor_of(target):
+			out.append(t)
+	return out
+
+
+## retime_plan (from DragimationRetimer.plan) with only the tracks in scope;
+## the others are left out, so applying it keeps their keys exactly. Returns
+## {"error", "message", "plan"}: refused when scope is empty, names a track
+## the plan lacks, or a track left out has a key after the retimed length.
+static func restrict(
+	animation: Animation, retime_plan: Dictionary, scope: PackedInt32Array
+) -> Dictionary:
+	if scope.is_empty():
+		return _refuse(
+			ERR_INVALID_PARAMETER, "no track is in the scope, so nothing would be retimed"
+		)
+	var kept: Array[Dictionary] = []
+	var key_count: int = 0
+	for t: int in scope:
+		if t < 0 or t >= animation.get_track_count():
+			return _refuse(
+				ERR_INVALID_PARAMETER, "the scope names track %d, which does not exist" % t
+			)
+	for entry: Dictionary in retime_plan.tracks:
+		if entry.track in scope:
+			kept.append(entry)
+			key_count += (entry.new as PackedFloat64Array).size()
+	var new_length: float = retime_plan.new_length
+	for t: int in animation.get_track_count():
+		if t in scope:
+			continue
+		var count: int = animation.track_get_key_count(t)
+		if count > 0 and animation.track_get_key_time(t, count - 1) > new_length:
+			return _refuse(
+				ERR_INVALID_DATA,
+				(
+					(
+						"track %d (%s) is not in the scope and has a key at %s s, after the retimed "
+						+ "clip's end (%s s); put it in the scope or keep the length"
+					)
+					% [
+						t,
+						animation.track_get_path(t),
+						animation.track_get_key_time(t, count - 1),
+						new_length
+					]
+				)
+			)
+	var out: Dictionary = retime_plan.duplicate()
+	out.tracks = kept
+	out.key_count = key_count
+	return {"error": OK, "message": "", "plan": out}
+
+
+static func _bone_below(skeleton: Skeleton3D, bone: int, ancestor: int) -> bool:
+	var b: int = bone
+	while b >= 0:
+		if b == ancestor:
+			return true
+		b = skeleton.get_bone_parent(b)
+	return false
+
+
+static func _refuse(err: Error, message: String) -> Dictionary:
+	return {"error": err, "message": message, "plan": {}}

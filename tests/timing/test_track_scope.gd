@@ -1,0 +1,88 @@
+extends "res://tests/runner/test_case.gd"
+## Which tracks a timing retimes: all, the feature's (node or bone and what
+## hangs below it), a checked list, a glob; plans narrowed to a scope.
+
+const Fixtures := preload("res://tests/timing/fixtures.gd")
+const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
+
+
+func test_glob_over_paths_as_inspect_prints_them() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	assert_eq(TrackScope.matching(a, "Node3D"), PackedInt32Array([1, 2, 3]))
+	assert_eq(TrackScope.matching(a, "Node:*"), PackedInt32Array([0, 5, 9]))
+	assert_eq(TrackScope.matching(a, "*"), TrackScope.all_tracks(a))
+	assert_eq(TrackScope.matching(a, "nothing*"), PackedInt32Array())
+	assert_eq(TrackScope.matching(a, "node3d"), PackedInt32Array(), "case-sensitive, as paths are")
+
+
+func test_checked_list() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var found: Dictionary = TrackScope.from_paths(a, PackedStringArray(["Mesh:smile", "Node3D"]))
+	assert_eq(found.error, OK, found.message)
+	assert_eq(found.tracks, PackedInt32Array([1, 2, 3, 4]))
+	var missing: Dictionary = TrackScope.from_paths(a, PackedStringArray(["Ghost:x"]))
+	assert_eq(missing.error, ERR_DOES_NOT_EXIST)
+	assert_has(missing.message, "Ghost:x")
+
+
+func test_feature_tracks_are_the_node_and_below() -> void:
+	var root: Node3D = add_child_autofree(Node3D.new())
+	var arm: Node3D = Node3D.new()
+	arm.name = "Arm"
+	root.add_child(arm)
+	var hand: Node3D = Node3D.new()
+	hand.name = "Hand"
+	arm.add_child(hand)
+	var other: Node3D = Node3D.new()
+	other.name = "Other"
+	root.add_child(other)
+	var skeleton: Skeleton3D = Skeleton3D.new()
+	skeleton.name = "Skeleton"
+	root.add_child(skeleton)
+	for bone: String in ["hips", "spine", "head", "leg"]:
+		skeleton.add_bone(bone)
+	skeleton.set_bone_parent(1, 0)
+	skeleton.set_bone_parent(2, 1)
+	skeleton.set_bone_parent(3, 0)
+	var a: Animation = Animation.new()
+	for path: String in [
+		"Arm",
+		"Arm/Hand:position",
+		"Other:position",
+		"Skeleton:spine",
+		"Skeleton:head",
+		"Skeleton:leg",
+		"Gone"
+	]:
+		var t: int = a.add_track(Animation.TYPE_VALUE)
+		a.track_set_path(t, path)
+	assert_eq(TrackScope.for_feature(a, root, arm), PackedInt32Array([0, 1]))
+	assert_eq(TrackScope.for_feature(a, root, hand), PackedInt32Array([1]))
+	assert_eq(
+		TrackScope.for_feature(a, root, skeleton, 1), PackedInt32Array([3, 4]), "spine and head"
+	)
+	assert_eq(TrackScope.for_feature(a, root, skeleton, 2), PackedInt32Array([4]))
+	assert_eq(TrackScope.for_feature(a, root, skeleton), PackedInt32Array([3, 4, 5]), "the node")
+	assert_eq(TrackScope.for_feature(a, root, null), PackedInt32Array())
+
+
+func test_restrict_refuses_what_it_cannot_keep() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var planned: Dictionary = DragimationRetimer.plan(a, Fixtures.time_map([0.0, 3.0], [0.0, 1.5]))
+	assert_true(planned.ok, planned.error)
+	var empty: Dictionary = TrackScope.restrict(a, planned.plan, PackedInt32Array())
+	assert_eq(empty.error, ERR_INVALID_PARAMETER)
+	assert_has(empty.message, "no track")
+	var wrong: Dictionary = TrackScope.restrict(a, planned.plan, PackedInt32Array([42]))
+	assert_has(wrong.message, "track 42")
+	# Shrinking the clip to 1.5 s would leave track 0's key at 2.9 s past its end.
+	var left: Dictionary = TrackScope.restrict(a, planned.plan, PackedInt32Array([1]))
+	assert_eq(left.error, ERR_INVALID_DATA)
+	assert_has(left.message, "Node:modulate")
+	var longer: Dictionary = DragimationRetimer.plan(a, Fixtures.time_map([0.0, 3.0], [0.0, 4.0]))
+	var kept: Dictionary = TrackScope.restrict(a, longer.plan, PackedInt32Array([1]))
+	assert_eq(kept.error, OK, kept.message)
+	assert_eq(kept.plan.tracks.size(), 1)
+	assert_eq(kept.plan.tracks[0].track, 1)
+	assert_eq(kept.plan.key_count, 7)
+	assert_eq(longer.plan.tracks.size(), a.get_track_count(), "the plan given is left as it was")
