@@ -5,6 +5,8 @@ extends SceneTree
 ## (tools/dev inspect|retime|path wrap this). Commands:
 ##   inspect FILE [--player NODEPATH] [--animation NAME]
 ##   retime FILE --animation NAME --timemap MAP.json [--player NODEPATH] [--out FILE2]
+##          [--tracks GLOB] [--keep-length] [--restart-timing]
+##   timing FILE --animation NAME [--player NODEPATH]
 ##   path FILE --animation NAME --feature NODEPATH[:bone] [--player NODEPATH] [--png OUT.png]
 ## JSON goes to stdout with sorted keys and floats that round-trip. On bad
 ## input the exit code is 1, one line goes to stderr, and no file changes.
@@ -13,10 +15,13 @@ const AnimationJson := preload("res://addons/dragimation/cli/animation_json.gd")
 const SceneAnimations := preload("res://addons/dragimation/cli/scene_animations.gd")
 const SafeWrite := preload("res://addons/dragimation/cli/safe_write.gd")
 const PathChart := preload("res://addons/dragimation/cli/path_chart.gd")
-const COMMANDS: PackedStringArray = ["inspect", "retime", "path"]
+# Kept timing (issue 15): the `timing` command, --tracks, --keep-length, --restart-timing.
+const TimingCommand := preload("res://addons/dragimation/cli/timing_command.gd")
+const COMMANDS: PackedStringArray = ["inspect", "retime", "path", "timing"]
 const VALUE_FLAGS: PackedStringArray = [
-	"--player", "--animation", "--timemap", "--out", "--feature", "--png"
+	"--player", "--animation", "--timemap", "--out", "--feature", "--png", "--tracks"
 ]
+const SWITCHES: PackedStringArray = ["--keep-length", "--restart-timing"]
 
 var _map_error: String = ""
 
@@ -42,6 +47,8 @@ func _main() -> void:
 			result = _retime(args)
 		"path":
 			result = _path(args)
+		"timing":
+			result = _timing(args)
 	if result.begins_with("error: "):
 		_fail(result.substr(7))
 		return
@@ -100,7 +107,7 @@ func _retime_entry(
 		return "error: '%s' lives in %s; retime that file" % [entry.qualified, own_file]
 	if imported:
 		animation = animation.duplicate(true)
-	var result: Dictionary = DragimationRetimer.retime(animation, map)
+	var result: Dictionary = TimingCommand.retime(animation, map, args)
 	if not result.ok:
 		return "error: " + result.error
 	var written: String = ""
@@ -116,7 +123,18 @@ func _retime_entry(
 	}
 	if imported:
 		note["note"] = "the import is read-only; the retimed animation was written to %s" % written
+	if not result.note.is_empty():
+		note["timing"] = result.note
 	return JSON.stringify(note, "", true, true)
+
+
+func _timing(args: Dictionary) -> String:
+	var problem: String = _require(args, ["--animation"])
+	if not problem.is_empty():
+		return "error: " + problem
+	return _on_entry(
+		args, false, func(_s: Dictionary, e: Dictionary) -> String: return TimingCommand.describe(e)
+	)
 
 
 func _path(args: Dictionary) -> String:
@@ -211,7 +229,7 @@ func _read_map(path: String) -> DragimationTimeMap:
 
 func _parse(argv: PackedStringArray) -> Dictionary:
 	if argv.is_empty() or not argv[0] in COMMANDS:
-		return {"error": "usage: inspect|retime|path FILE [options] (see tools/dev help)"}
+		return {"error": "usage: inspect|retime|path|timing FILE [options] (see tools/dev help)"}
 	var out: Dictionary = {"command": argv[0]}
 	var i: int = 1
 	while i < argv.size():
@@ -221,6 +239,9 @@ func _parse(argv: PackedStringArray) -> Dictionary:
 				return {"error": "%s needs a value" % a}
 			out[a] = argv[i + 1]
 			i += 2
+		elif a in SWITCHES:
+			out[a] = true
+			i += 1
 		elif a.begins_with("--"):
 			return {"error": "unknown option %s" % a}
 		elif not out.has("file"):
