@@ -31,7 +31,7 @@ func test_a_pass_records_and_one_step_takes_it_back() -> void:
 	var a: Animation = Fixtures.every_track_kind()
 	var before: Array = Fixtures.dump(a)
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0, 3.0], [0.0, 0.4, 2.4, 2.9])
-	var planned: Dictionary = TimingPass.plan(a, m, PackedInt32Array(), "drag", {"k": 0.5})
+	var planned: Dictionary = TimingPass.plan(a, m, {"technique": "drag", "settings": {"k": 0.5}})
 	assert_eq(planned.error, OK, planned.message)
 	assert_eq(Fixtures.dump(a), before, "planning changes nothing")
 	assert_false(a.has_meta(DragimationTiming.META_KEY))
@@ -87,7 +87,9 @@ func test_reset_puts_every_key_back_exactly() -> void:
 		Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0]),
 		Fixtures.time_map([0.0, 2.5, 3.0], [0.0, 0.7, 4.1]),
 	]:
-		var planned: Dictionary = TimingPass.plan(a, m, PackedInt32Array(), "drag", {}, 1.0 / 30.0)
+		var planned: Dictionary = TimingPass.plan(
+			a, m, {"technique": "drag", "snap_step": 1.0 / 30.0}
+		)
 		assert_eq(planned.error, OK, planned.message)
 		TimingPass.apply(a, planned.pass)
 	assert_ne(Fixtures.dump(a), before)
@@ -108,7 +110,7 @@ func test_reset_puts_every_key_back_exactly() -> void:
 func test_the_record_is_plain_data_and_survives_saving() -> void:
 	var a: Animation = Fixtures.every_track_kind()
 	var planned: Dictionary = TimingPass.plan(
-		a, Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0]), PackedInt32Array(), "scrub"
+		a, Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0]), {"technique": "scrub"}
 	)
 	TimingPass.apply(a, planned.pass)
 	var text: String = var_to_str(a.get_meta(DragimationTiming.META_KEY))
@@ -146,7 +148,7 @@ func test_changed_keys_are_refused_or_restart_on_request() -> void:
 	assert_has(reset.message, "added or removed")
 	assert_eq(Fixtures.dump(a), changed, "nothing moved")
 	assert_eq(a.get_meta(DragimationTiming.META_KEY), meta, "the record kept")
-	var restarted: Dictionary = TimingPass.plan(a, m, PackedInt32Array(), "retime", {}, 0.0, true)
+	var restarted: Dictionary = TimingPass.plan(a, m, {"restart": true})
 	assert_eq(restarted.error, OK, restarted.message)
 	assert_has(restarted.pass.note, "dropped")
 	TimingPass.apply(a, restarted.pass)
@@ -211,7 +213,7 @@ func test_scope_keeps_other_tracks_exactly() -> void:
 	var before: Array = Fixtures.dump(a)
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 0.5, 3.0])
 	var scope: PackedInt32Array = PackedInt32Array([1, 5])
-	var planned: Dictionary = TimingPass.plan(a, m, scope, "drag")
+	var planned: Dictionary = TimingPass.plan(a, m, {"scope": scope, "technique": "drag"})
 	assert_eq(planned.error, OK, planned.message)
 	TimingPass.apply(a, planned.pass)
 	var after: Array = Fixtures.dump(a)
@@ -283,7 +285,7 @@ func test_a_saved_timing_reused_on_another_clip() -> void:
 	assert_eq(saved.from_dictionary(JSON.parse_string(JSON.stringify(file))), OK, saved.get_error())
 	var run: Animation = _five_keys()
 	run.track_set_path(0, "Other:position")
-	var planned: Dictionary = TimingPass.plan(run, saved, PackedInt32Array(), "reuse")
+	var planned: Dictionary = TimingPass.plan(run, saved, {"technique": "reuse"})
 	assert_eq(planned.error, OK, planned.message)
 	TimingPass.apply(run, planned.pass)
 	assert_eq(Fixtures.times(run, 0), Fixtures.times(walk, 0), "the family shares the timing")
@@ -320,6 +322,7 @@ func _assert_plain(value: Variant) -> void:
 					TYPE_BOOL,
 					TYPE_PACKED_FLOAT64_ARRAY,
 					TYPE_PACKED_INT64_ARRAY,
+					TYPE_PACKED_INT32_ARRAY,
 					TYPE_PACKED_STRING_ARRAY
 				],
 				typeof(value),

@@ -7,33 +7,41 @@ extends RefCounted
 ## reset one beat, reset the whole timing. Runtime-safe: no editor API.
 ##
 ## Results are Dictionaries {"error": Error, "message": String, "pass":
-## Dictionary}; a pass holds "plan" (a DragimationRetimer plan), "before" and
-## "after" (the metadata value or null) and "moves" (false when no key and not
-## the length changes: then nothing is recorded and nothing need be written).
+## Dictionary}; a pass holds "plan" (a DragimationRetimer plan), "added" and
+## "removed" (acted in-betweens inserted after it and removed before it),
+## "before" and "after" (the metadata value or null), "note" (what the caller
+## should tell the user, or "") and "moves" (false when no key and not the
+## length changes: then nothing is recorded and nothing need be written).
 
 const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
 const TimeMapOps := preload("res://addons/dragimation/timing/time_map_ops.gd")
+const InbetweenKeys := preload("res://addons/dragimation/timing/inbetween_keys.gd")
 
 
 ## Plans map (finalized, in the clip's time as it plays now) on animation.
-## scope: the track indices to retime (empty: all). restart: when the keys
+## options (all optional): "scope" (PackedInt32Array of track indices; empty
+## or absent: all), "technique" (String, recorded), "settings" (Dictionary,
+## recorded), "snap_step" (seconds, 0: off), "restart" (bool: when the keys
 ## changed since the recorded timing, drop that record and start a new one
-## from the keys as they are (otherwise that is refused, so the recorded
-## reset stays exact).
+## from the keys as they are; otherwise that is refused, so the recorded
+## reset stays exact), "inbetweens" (tolerance in source seconds, absent:
+## off; see InbetweenKeys; "inbetween_step" the frame step, default the
+## animation's step or 1/30 s).
 static func plan(
-	animation: Animation,
-	map: DragimationTimeMap,
-	scope: PackedInt32Array = PackedInt32Array(),
-	technique: String = "retime",
-	settings: Dictionary = {},
-	snap_step: float = 0.0,
-	restart: bool = false
+	animation: Animation, map: DragimationTimeMap, options: Dictionary = {}
 ) -> Dictionary:
-	var timing: Dictionary = _timing_for(animation, restart)
+	var known: PackedStringArray = [
+		"scope", "technique", "settings", "snap_step", "restart", "inbetweens", "inbetween_step"
+	]
+	for key: Variant in options:
+		if not key in known:
+			return _refuse(ERR_INVALID_PARAMETER, "unknown retime option '%s'" % key)
+	var scope: PackedInt32Array = options.get("scope", PackedInt32Array())
+	var timing: Dictionary = _timing_for(animation, options.get("restart", false))
 	if timing.error != OK:
 		return timing
 	var record: DragimationTiming = timing.timing
-	var planned: Dictionary = DragimationRetimer.plan(animation, map, snap_step)
+	var planned: Dictionary = DragimationRetimer.plan(animation, map, options.get("snap_step", 0.0))
 	if not planned.ok:
 		return _refuse(ERR_INVALID_DATA, planned.error)
 	var retime_plan: Dictionary = planned.plan
@@ -46,13 +54,28 @@ static func plan(
 	for entry: Dictionary in retime_plan.tracks:
 		if entry.old != entry.new:
 			moves = true
+	var added: Array[Dictionary] = []
+	if moves and options.has("inbetweens"):
+		var step: float = options.get(
+			"inbetween_step", animation.step if animation.step > 0.0 else 1.0 / 30.0
+		)
+		var found: Dictionary = InbetweenKeys.plan(
+			animation, map, retime_plan, options.inbetweens, step
+		)
+		if found.error != OK:
+			return _refuse(found.error, found.message)
+		added = found.added
 	var after: Variant = _stored(animation)
 	if moves:
-		var next: Dictionary = record.with_pass(map, retime_plan, technique, settings)
+		var next: Dictionary = record.with_pass(
+			map, retime_plan, options.get("technique", "retime"), options.get("settings", {}), added
+		)
 		if next.error != OK:
 			return _refuse(next.error, next.message)
 		after = (next.timing as DragimationTiming).to_data()
-	return _done(retime_plan, _stored(animation), after, moves, timing.note)
+	var done: Dictionary = _done(retime_plan, _stored(animation), after, moves, timing.note)
+	done.pass.added = added
+	return done
 
 
 ## Plans putting every key back where it was before the first timing, and
@@ -66,7 +89,9 @@ static func reset_all(animation: Animation) -> Dictionary:
 	var planned: Dictionary = record.reset_plan(animation)
 	if planned.error != OK:
 		return _refuse(planned.error, "cannot reset the timing: " + planned.message)
-	return _done(planned.plan, _stored(animation), null, true, "")
+	var done: Dictionary = _done(planned.plan, _stored(animation), null, true, "")
+	done.pass.removed = planned.removed
+	return done
 
 
 ## The beats of animation's timing: the distinct original key times of the
@@ -134,7 +159,11 @@ static func reset_beat(
 static func apply(animation: Animation, timing_pass: Dictionary) -> void:
 	if not timing_pass.moves:
 		return
+	for key: Dictionary in timing_pass.removed:
+		var index: int = animation.track_find_key(key.track, key.time, Animation.FIND_MODE_EXACT)
+		animation.track_remove_key(key.track, index)
 	DragimationRetimer.apply(animation, timing_pass.plan)
+	InbetweenKeys.apply(animation, timing_pass.added)
 	_restore(animation, timing_pass.after)
 
 
@@ -142,7 +171,10 @@ static func apply(animation: Animation, timing_pass: Dictionary) -> void:
 static func revert(animation: Animation, timing_pass: Dictionary) -> void:
 	if not timing_pass.moves:
 		return
+	InbetweenKeys.revert(animation, timing_pass.added)
 	DragimationRetimer.revert(animation, timing_pass.plan)
+	for key: Dictionary in timing_pass.removed:
+		animation.track_insert_key(key.track, key.time, key.value, key.transition)
 	_restore(animation, timing_pass.before)
 
 
@@ -160,7 +192,11 @@ static func _warp(
 	var warp: Dictionary = TimeMapOps.move_beat(before, playback[index], after, to)
 	if warp.error != OK:
 		return _refuse(warp.error, warp.message)
-	return plan(animation, warp.map, scope, technique, {"beat": index, "to": to})
+	return plan(
+		animation,
+		warp.map,
+		{"scope": scope, "technique": technique, "settings": {"beat": index, "to": to}}
+	)
 
 
 static func _timing_for(animation: Animation, restart: bool) -> Dictionary:
@@ -213,7 +249,15 @@ static func _done(
 		"error": OK,
 		"message": "",
 		"pass":
-		{"plan": retime_plan, "before": before, "after": after, "moves": moves, "note": note},
+		{
+			"plan": retime_plan,
+			"added": [],
+			"removed": [],
+			"before": before,
+			"after": after,
+			"moves": moves,
+			"note": note,
+		},
 	}
 
 

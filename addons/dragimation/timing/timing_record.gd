@@ -32,7 +32,9 @@ const EXACT_KEYS: PackedStringArray = ["original", "in_x", "out_x"]
 ## One entry per track, in track order: {"path": String, "type": int
 ## (Animation.TrackType), "original": PackedFloat64Array (key times before the
 ## first timing), "now": PackedFloat64Array (key times after the last one)};
-## a bezier track also has "in_x" and "out_x", its handles' original times.
+## a bezier track also has "in_x" and "out_x", its handles' original times;
+## "inbetween": PackedInt32Array, 1 for each key now that a timing added (an
+## acted in-between), 0 for the authored ones.
 @export var tracks: Array[Dictionary] = []
 ## The composed time map, original source time to playback time now (empty
 ## while no timing was applied).
@@ -157,10 +159,15 @@ func check(animation: Animation) -> Error:
 
 ## This timing followed by one more: map (finalized, in the clip's time as it
 ## plays now) applied by retime_plan (a DragimationRetimer plan of the same
-## animation; its tracks are the ones retimed). Returns {"error", "message",
-## "timing"}; this timing is left as it was.
+## animation; its tracks are the ones retimed) and the in-betweens added
+## after it (see InbetweenKeys: {"track", "time"}). Returns {"error",
+## "message", "timing"}; this timing is left as it was.
 func with_pass(
-	map: DragimationTimeMap, retime_plan: Dictionary, technique: String, settings: Dictionary = {}
+	map: DragimationTimeMap,
+	retime_plan: Dictionary,
+	technique: String,
+	settings: Dictionary = {},
+	added: Array = []
 ) -> Dictionary:
 	var composed: DragimationTimeMap = map
 	if not is_empty():
@@ -183,6 +190,15 @@ func with_pass(
 		var new_times: PackedFloat64Array = entry.new
 		next.tracks[track]["now"] = new_times.duplicate()
 		scope.append(next.tracks[track].path)
+	for key: Dictionary in added:
+		var entry: Dictionary = next.tracks[key.track]
+		var now: PackedFloat64Array = entry.now
+		var mask: PackedInt32Array = entry.inbetween
+		var at: int = now.bsearch(key.time)
+		now.insert(at, key.time)
+		mask.insert(at, 1)
+		entry.now = now
+		entry.inbetween = mask
 	(
 		next
 		. passes
@@ -199,19 +215,37 @@ func with_pass(
 	return {"error": OK, "message": "", "timing": next}
 
 
-## A DragimationRetimer plan that puts every key of animation back where it
-## was before the first timing (times, bezier handles and length, exactly).
-## Returns {"error", "message", "plan"}; refused when the keys changed since.
+## What puts every key of animation back where it was before the first
+## timing (times, bezier handles and length, exactly): the acted in-betweens
+## to remove first ("removed": {"track", "time", "value", "transition"}),
+## then a DragimationRetimer plan of the authored keys ("plan"). Returns
+## {"error", "message", "plan", "removed"}; refused when the keys changed.
 func reset_plan(animation: Animation) -> Dictionary:
 	if check(animation) != OK:
-		return {"error": ERR_INVALID_DATA, "message": _error, "plan": {}}
+		return {"error": ERR_INVALID_DATA, "message": _error, "plan": {}, "removed": []}
 	var plan_tracks: Array[Dictionary] = []
+	var removed: Array[Dictionary] = []
 	for t: int in tracks.size():
 		var entry: Dictionary = tracks[t]
 		var original: PackedFloat64Array = entry.original
 		var old_times: PackedFloat64Array = PackedFloat64Array()
-		for k: int in original.size():
-			old_times.append(animation.track_get_key_time(t, k))
+		var mask: PackedInt32Array = entry.inbetween
+		for k: int in mask.size():
+			var time: float = animation.track_get_key_time(t, k)
+			if mask[k] == 0:
+				old_times.append(time)
+			else:
+				(
+					removed
+					. append(
+						{
+							"track": t,
+							"time": time,
+							"value": animation.track_get_key_value(t, k),
+							"transition": animation.track_get_key_transition(t, k),
+						}
+					)
+				)
 		var step: Dictionary = {"track": t, "old": old_times, "new": original.duplicate()}
 		if entry.has("in_x"):
 			var old_keys: Array[Array] = []
@@ -232,6 +266,7 @@ func reset_plan(animation: Animation) -> Dictionary:
 	return {
 		"error": OK,
 		"message": "",
+		"removed": removed,
 		"plan":
 		{
 			"tracks": plan_tracks,
@@ -312,6 +347,7 @@ func _capture(animation: Animation) -> void:
 			"type": animation.track_get_type(t),
 			"original": times,
 			"now": times.duplicate(),
+			"inbetween": _zeros(times.size()),
 		}
 		if animation.track_get_type(t) == Animation.TYPE_BEZIER:
 			var in_x: PackedFloat64Array = PackedFloat64Array()
@@ -386,8 +422,27 @@ static func _decode_track(entry: Variant) -> Variant:
 		out[key] = times
 	var count: int = (out.original as PackedFloat64Array).size()
 	for key: String in keys:
-		if (out[key] as PackedFloat64Array).size() != count:
+		if key != "now" and (out[key] as PackedFloat64Array).size() != count:
 			return "%s has %d times, original %d" % [key, out[key].size(), count]
+	var mask: Variant = entry.get("inbetween")
+	if (
+		typeof(mask) != TYPE_PACKED_INT32_ARRAY
+		or (mask as PackedInt32Array).size() != out.now.size()
+	):
+		return "inbetween is not a PackedInt32Array as long as now"
+	if (
+		(mask as PackedInt32Array).count(0) != count
+		or (mask as PackedInt32Array).count(1) + count != out.now.size()
+	):
+		return "inbetween marks other than the keys added to the original ones"
+	out["inbetween"] = (mask as PackedInt32Array).duplicate()
+	return out
+
+
+static func _zeros(count: int) -> PackedInt32Array:
+	var out: PackedInt32Array = PackedInt32Array()
+	out.resize(count)
+	out.fill(0)
 	return out
 
 
