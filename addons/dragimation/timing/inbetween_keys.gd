@@ -8,8 +8,9 @@ extends RefCounted
 ## the performance reached source_at(f). Where the two differ by more than
 ## the tolerance (in source seconds) at a frame, a key is added at the frame
 ## of the largest difference, with the pose of the acted source time, and
-## both halves are checked again. A tolerance of 0 adds a key at every frame
-## where they differ at all. Tracks that do not blend poses (method, audio,
+## both halves are checked again, so keys land where the acted timing bends
+## and no more are added than the tolerance needs (with 0, every departure
+## above rounding counts). Tracks that do not blend poses (method, audio,
 ## animation, nearest or discrete value tracks) and bezier tracks (an added
 ## key would need handles the performance does not give) get none.
 ## Runtime-safe: no editor API.

@@ -55,7 +55,7 @@ static func plan(
 		if entry.old != entry.new:
 			moves = true
 	var added: Array[Dictionary] = []
-	if moves and options.has("inbetweens"):
+	if options.has("inbetweens"):
 		var step: float = options.get(
 			"inbetween_step", animation.step if animation.step > 0.0 else 1.0 / 30.0
 		)
@@ -65,6 +65,7 @@ static func plan(
 		if found.error != OK:
 			return _refuse(found.error, found.message)
 		added = found.added
+		moves = moves or not added.is_empty()
 	var after: Variant = _stored(animation)
 	if moves:
 		var next: Dictionary = record.with_pass(
