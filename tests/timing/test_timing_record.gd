@@ -5,6 +5,7 @@ extends "res://tests/runner/test_case.gd"
 
 const Fixtures := preload("res://tests/timing/fixtures.gd")
 const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
+const TimeMapOps := preload("res://addons/dragimation/timing/time_map_ops.gd")
 const SAVED: String = "user://dragimation_test_timing.tres"
 
 
@@ -289,6 +290,50 @@ func test_a_saved_timing_reused_on_another_clip() -> void:
 	assert_eq(planned.error, OK, planned.message)
 	TimingPass.apply(run, planned.pass)
 	assert_eq(Fixtures.times(run, 0), Fixtures.times(walk, 0), "the family shares the timing")
+
+
+func test_re_acting_a_part_replaces_only_that_range() -> void:
+	var a: Animation = _five_keys()
+	var first: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0], [0.0, 0.4, 2.4])
+	TimingPass.apply(a, TimingPass.plan(a, first).pass)
+	var now: PackedFloat64Array = Fixtures.times(a, 0)
+	assert_eq(now, PackedFloat64Array([0.0, 0.2, 0.4, 1.4, 2.4]))
+	# A performance over the clip's current [0.4, 1.4] only, as the
+	# performances record it (wall clock 10..11.5 s).
+	var part: DragimationTimeMap = DragimationTimeMap.new()
+	for tuple: Array in [[0.4, 10.0], [0.9, 10.8], [1.4, 11.5]]:
+		assert_true(part.add(tuple[0], tuple[1]))
+	assert_eq(part.finalize(0.0, a.length, 1.0), OK, part.get_error())
+	var planned: Dictionary = TimingPass.plan(a, part, {"technique": "scrub"})
+	assert_eq(planned.error, OK, planned.message)
+	TimingPass.apply(a, planned.pass)
+	var after: PackedFloat64Array = Fixtures.times(a, 0)
+	assert_eq(after[0], now[0], "keys before the range stay exactly")
+	assert_eq(after[1], now[1])
+	assert_eq(after[2], now[2], "the range's first key stays")
+	assert_almost_eq(after[3], 1.9, 1e-12, "the range's end takes the new acting")
+	assert_almost_eq(after[4], 2.9, 1e-12, "keys after shift by the range's change (+0.5 s)")
+	_assert_keys_follow(a, DragimationTiming.from_animation(a))
+
+
+func test_a_loop_acted_across_its_seam_keeps_its_length() -> void:
+	var a: Animation = _five_keys()
+	a.loop_mode = Animation.LOOP_LINEAR
+	# From source 1.5 over the seam to 0.5: the last quarter slow, the first fast.
+	var acted: Dictionary = TimeMapOps.wrap_seam(
+		PackedFloat64Array([1.5, 2.0, 0.5]), PackedFloat64Array([3.0, 4.0, 4.25]), a.length, 1.0
+	)
+	assert_eq(acted.error, OK, acted.message)
+	var kept: Dictionary = TimeMapOps.keep_length(acted.map, a.length)
+	assert_eq(kept.error, OK, kept.message)
+	var planned: Dictionary = TimingPass.plan(a, kept.map, {"technique": "drag"})
+	assert_eq(planned.error, OK, planned.message)
+	TimingPass.apply(a, planned.pass)
+	assert_eq(a.length, 2.0, "the loop keeps its length")
+	# Unscaled: 0.5 -> 0.25, 1.5 -> 1.25, 2.0 -> 2.25; scaled by 2 / 2.25.
+	var expected: Array = [0.0, 0.25, 0.75, 1.25, 2.25]
+	for k: int in 5:
+		assert_almost_eq(Fixtures.times(a, 0)[k], expected[k] * 2.0 / 2.25, 1e-9, "key %d" % k)
 
 
 func _assert_keys_follow(a: Animation, timing: DragimationTiming) -> void:
