@@ -306,6 +306,23 @@ def main():
             problems.append("files changed: %s" % changed)
         assert not problems, "\n".join(problems)
 
+    def inbetweens():
+        scene = fresh("inbetweens.tscn")
+        before = {t["path"]: t for t in inspect(scene, "walk")["tracks"]}
+        ease = test_cli.write_map(project, "ease.json", [0.0, 0.5, 1.0, 1.5, 2.0], [0.0, 0.9, 1.5, 1.8, 2.0])
+        retime(scene, "walk", ease, "--tracks", "Body/Arm*", "--inbetweens", "0")
+        after = {t["path"]: t for t in inspect(scene, "walk")["tracks"]}
+        assert after["Body:position"] == before["Body:position"], "out of scope: no in-betweens"
+        times = after["Body/Arm:rotation"]["times"]
+        # Keys 0, 1, 2 s go to 0, 1.5, 2; the map bends at 0.9 and 1.8 s (the
+        # clip's frames are 1/30 s): in-betweens there, on a frame.
+        assert len(times) == 5, times
+        for got, want in zip(times, [0.0, 0.9, 1.5, 1.8, 2.0]):
+            assert abs(got - want) < 1.0 / 30 + 1e-6, times
+        for bad in ["abc", "-1", "nan", "inf"]:
+            code, _, err = c.cli("retime", scene, "--animation", "walk", "--timemap", ease, "--inbetweens", bad)
+            assert code == 1 and len(err) == 1 and "--inbetweens needs" in err[0], (bad, err)
+
     def hand_broken_record_refused():
         scene = fresh("broken.tscn")
         m = test_cli.write_map(project, "third.json", [0.0, 2.0], [0.0, 1.0])
@@ -332,6 +349,7 @@ def main():
         ("changed_keys_refused_then_restarted", changed_keys_refused_then_restarted),
         ("bad_inputs_change_nothing", bad_inputs),
         ("hand_broken_record_refused", hand_broken_record_refused),
+        ("inbetweens", inbetweens),
     ]:
         c.case(name, fn)
     shutil.rmtree(project, ignore_errors=True)

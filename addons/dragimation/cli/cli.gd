@@ -5,7 +5,7 @@ extends SceneTree
 ## (tools/dev inspect|retime|path wrap this). Commands:
 ##   inspect FILE [--player NODEPATH] [--animation NAME]
 ##   retime FILE --animation NAME --timemap MAP.json [--player NODEPATH] [--out FILE2]
-##          [--tracks GLOB] [--keep-length] [--restart-timing]
+##          [--tracks GLOB] [--keep-length] [--inbetweens SECONDS] [--restart-timing]
 ##   timing FILE --animation NAME [--player NODEPATH]
 ##   path FILE --animation NAME --feature NODEPATH[:bone] [--player NODEPATH] [--png OUT.png]
 ## JSON goes to stdout with sorted keys and floats that round-trip. On bad
@@ -19,7 +19,14 @@ const PathChart := preload("res://addons/dragimation/cli/path_chart.gd")
 const TimingCommand := preload("res://addons/dragimation/cli/timing_command.gd")
 const COMMANDS: PackedStringArray = ["inspect", "retime", "path", "timing"]
 const VALUE_FLAGS: PackedStringArray = [
-	"--player", "--animation", "--timemap", "--out", "--feature", "--png", "--tracks"
+	"--player",
+	"--animation",
+	"--timemap",
+	"--out",
+	"--feature",
+	"--png",
+	"--tracks",
+	"--inbetweens"
 ]
 const SWITCHES: PackedStringArray = ["--keep-length", "--restart-timing"]
 

@@ -2,8 +2,8 @@ extends RefCounted
 ## The command line's side of a kept timing: `timing` prints an animation's
 ## timing as a time-map file, and `retime` goes through here so that a retime
 ## from the command line is recorded like one from the editor, optionally
-## over some tracks (--tracks GLOB) and keeping a loop's length
-## (--keep-length).
+## over some tracks (--tracks GLOB), keeping a loop's length (--keep-length)
+## and adding acted in-betweens (--inbetweens TOLERANCE, in seconds).
 
 const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
 const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
@@ -49,24 +49,29 @@ static func retime(animation: Animation, map: DragimationTimeMap, args: Dictiona
 		if kept.error != OK:
 			return _refuse("--keep-length: " + kept.message)
 		map = kept.map
+	var options: Dictionary = {
+		"scope": scope,
+		"technique": TECHNIQUE,
+		"restart": args.has("--restart-timing"),
+	}
+	if args.has("--inbetweens"):
+		var text: String = args["--inbetweens"]
+		if not text.is_valid_float() or not is_finite(text.to_float()) or text.to_float() < 0.0:
+			return _refuse(
+				(
+					"--inbetweens needs a tolerance of 0 or more seconds of source time, not '%s'"
+					% text
+				)
+			)
+		options["inbetweens"] = text.to_float()
 	var settings: Dictionary = {
 		"timemap": String(args.get("--timemap", "")).get_file(),
 		"tracks": args.get("--tracks", "*"),
 		"keep_length": args.has("--keep-length"),
+		"inbetweens": args.get("--inbetweens", ""),
 	}
-	var planned: Dictionary = (
-		TimingPass
-		. plan(
-			animation,
-			map,
-			{
-				"scope": scope,
-				"technique": TECHNIQUE,
-				"settings": settings,
-				"restart": args.has("--restart-timing"),
-			}
-		)
-	)
+	options["settings"] = settings
+	var planned: Dictionary = TimingPass.plan(animation, map, options)
 	if planned.error != OK:
 		var message: String = planned.message.replace("restart the timing", "give --restart-timing")
 		return _refuse(message)

@@ -10,15 +10,17 @@ extends RefCounted
 ## of the largest difference, with the pose of the acted source time, and
 ## both halves are checked again, so keys land where the acted timing bends
 ## and no more are added than the tolerance needs (with 0, every departure
-## above rounding counts). Tracks that do not blend poses (method, audio,
+## above a microsecond counts). Tracks that do not blend poses (method, audio,
 ## animation, nearest or discrete value tracks) and bezier tracks (an added
 ## key would need handles the performance does not give) get none.
 ## Runtime-safe: no editor API.
 
 ## Frames closer than this fraction of a frame to a key are not candidates.
 const KEY_CLEARANCE: float = 0.25
-## Departures below this (seconds) are rounding, not acting.
-const ROUNDING: float = 1e-9
+## Departures below this (seconds of source time) are rounding, not acting:
+## a microsecond is far below a frame, and frame times themselves are rounded
+## (a 1/30 s step is stored in 32 bits).
+const ROUNDING: float = 1e-6
 ## Track types whose keys blend into poses besides value tracks.
 const BLENDED: Array[Animation.TrackType] = [
 	Animation.TYPE_POSITION_3D,
