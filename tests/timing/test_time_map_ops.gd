@@ -198,3 +198,39 @@ func test_move_beat_keeps_the_order() -> void:
 		var result: Dictionary = TimeMapOps.move_beat(c[0], c[1], c[2], c[3])
 		assert_eq(result.error, ERR_INVALID_PARAMETER, str(c))
 		assert_has(result.message, c[4], str(c))
+
+
+func test_compose_where_the_maps_cover_different_ranges() -> void:
+	var first: DragimationTimeMap = Fixtures.time_map([0.0, 3.0], [0.0, 6.0])
+	var then: DragimationTimeMap = Fixtures.time_map([1.0, 2.0], [1.0, 1.5])
+	var result: Dictionary = TimeMapOps.compose(first, then)
+	assert_eq(result.error, OK, result.message)
+	for s: float in [-1.0, 0.0, 0.25, 0.5, 0.75, 1.0, 2.0, 3.0, 4.0]:
+		assert_almost_eq(
+			(result.map as DragimationTimeMap).playback_at(s),
+			then.playback_at(first.playback_at(s)),
+			1e-12,
+			"source %s (outside a map it extends with slope 1)" % s
+		)
+
+
+func test_compose_huge_maps() -> void:
+	var source: PackedFloat64Array = PackedFloat64Array()
+	var playback: PackedFloat64Array = PackedFloat64Array()
+	var other: PackedFloat64Array = PackedFloat64Array()
+	var n: int = 50000
+	for i: int in n:
+		var s: float = float(i) / n * 100.0
+		source.append(s)
+		playback.append(s + 0.5 * sin(s))
+		other.append(s * 1.01 + 0.3 * sin(3.0 * s))
+	var first: DragimationTimeMap = Fixtures.time_map(Array(source), Array(playback))
+	var then: DragimationTimeMap = Fixtures.time_map(Array(source), Array(other))
+	assert_true(first.is_finalized() and then.is_finalized(), "both maps valid")
+	var result: Dictionary = TimeMapOps.compose(first, then)
+	assert_eq(result.error, OK, result.message)
+	var both: DragimationTimeMap = result.map
+	assert_lt(both.size(), 2 * n + 1, "no more tuples than both maps' breaks")
+	for i: int in 101:
+		var s: float = i * 0.99
+		assert_almost_eq(both.playback_at(s), then.playback_at(first.playback_at(s)), 1e-9)
