@@ -93,6 +93,14 @@ func test_bad_options_are_refused() -> void:
 		{"inbetweens": 0.1, "inbetween_step": 0.0},
 		{"inbetweens": 0.1, "inbetween_step": INF},
 		{"in_betweens": 0.1},
+		{"scope": "Ball:x"},
+		{"scope": [0]},
+		{"technique": 3},
+		{"settings": []},
+		{"restart": 1},
+		{"inbetweens": "0.1"},
+		{"snap_step": NAN},
+		{"snap_step": -0.1},
 	]:
 		var refused: Dictionary = TimingPass.plan(a, _ease(), bad)
 		assert_eq(refused.error, ERR_INVALID_PARAMETER, str(bad))

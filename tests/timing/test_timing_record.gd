@@ -207,6 +207,9 @@ func test_malformed_records_are_refused() -> void:
 		assert_has(refused.message, "not valid", label)
 		assert_eq(Fixtures.dump(a), before, label + ": nothing moved")
 		assert_ne(TimingPass.reset_all(a).error, OK, label)
+		var beat: Dictionary = TimingPass.move_beat(a, 0, 0.1)
+		assert_eq(beat.error, ERR_INVALID_DATA, label)
+		assert_has(beat.message, "not valid", label)
 
 
 func test_scope_keeps_other_tracks_exactly() -> void:

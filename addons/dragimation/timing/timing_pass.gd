@@ -30,12 +30,9 @@ const InbetweenKeys := preload("res://addons/dragimation/timing/inbetween_keys.g
 static func plan(
 	animation: Animation, map: DragimationTimeMap, options: Dictionary = {}
 ) -> Dictionary:
-	var known: PackedStringArray = [
-		"scope", "technique", "settings", "snap_step", "restart", "inbetweens", "inbetween_step"
-	]
-	for key: Variant in options:
-		if not key in known:
-			return _refuse(ERR_INVALID_PARAMETER, "unknown retime option '%s'" % key)
+	var problem: String = _check_options(options)
+	if not problem.is_empty():
+		return _refuse(ERR_INVALID_PARAMETER, problem)
 	var scope: PackedInt32Array = options.get("scope", PackedInt32Array())
 	var timing: Dictionary = _timing_for(animation, options.get("restart", false))
 	if timing.error != OK:
@@ -97,7 +94,8 @@ static func reset_all(animation: Animation) -> Dictionary:
 
 ## The beats of animation's timing: the distinct original key times of the
 ## tracks in scope (empty: all), sorted, with the playback time each has now.
-## Returns {"source": PackedFloat64Array, "playback": PackedFloat64Array}.
+## Returns {"source": PackedFloat64Array, "playback": PackedFloat64Array,
+## "error": String} ("error" says why the record cannot be read, or is "").
 static func beats(animation: Animation, scope: PackedInt32Array = PackedInt32Array()) -> Dictionary:
 	var record: DragimationTiming = DragimationTiming.from_animation(animation)
 	var times: PackedFloat64Array = PackedFloat64Array()
@@ -113,7 +111,7 @@ static func beats(animation: Animation, scope: PackedInt32Array = PackedInt32Arr
 	var playback: PackedFloat64Array = PackedFloat64Array()
 	for time: float in source:
 		playback.append(map.playback_at(time))
-	return {"source": source, "playback": playback}
+	return {"source": source, "playback": playback, "error": record.get_error()}
 
 
 ## Plans moving beat index (see [method beats]) to playback time moved_to:
@@ -123,6 +121,8 @@ static func move_beat(
 	animation: Animation, index: int, moved_to: float, scope: PackedInt32Array = PackedInt32Array()
 ) -> Dictionary:
 	var found: Dictionary = beats(animation, scope)
+	if not found.error.is_empty():
+		return _refuse(ERR_INVALID_DATA, found.error)
 	var playback: PackedFloat64Array = found.playback
 	if index < 0 or index >= playback.size():
 		return _refuse(
@@ -138,6 +138,8 @@ static func reset_beat(
 	animation: Animation, index: int, scope: PackedInt32Array = PackedInt32Array()
 ) -> Dictionary:
 	var found: Dictionary = beats(animation, scope)
+	if not found.error.is_empty():
+		return _refuse(ERR_INVALID_DATA, found.error)
 	var source: PackedFloat64Array = found.source
 	var playback: PackedFloat64Array = found.playback
 	var n: int = source.size()
@@ -198,6 +200,30 @@ static func _warp(
 		warp.map,
 		{"scope": scope, "technique": technique, "settings": {"beat": index, "to": to}}
 	)
+
+
+static func _check_options(options: Dictionary) -> String:
+	var types: Dictionary = {
+		"scope": [TYPE_PACKED_INT32_ARRAY],
+		"technique": [TYPE_STRING],
+		"settings": [TYPE_DICTIONARY],
+		"snap_step": [TYPE_FLOAT, TYPE_INT],
+		"restart": [TYPE_BOOL],
+		"inbetweens": [TYPE_FLOAT, TYPE_INT],
+		"inbetween_step": [TYPE_FLOAT, TYPE_INT],
+	}
+	for key: Variant in options:
+		if not types.has(key):
+			return "unknown retime option '%s'" % key
+		if not typeof(options[key]) in types[key]:
+			return (
+				"the retime option '%s' has the wrong type (%s)"
+				% [key, type_string(typeof(options[key]))]
+			)
+	var snap: float = options.get("snap_step", 0.0)
+	if not is_finite(snap) or snap < 0.0:
+		return "the snap step must be 0 (off) or a positive number of seconds"
+	return ""
 
 
 static func _timing_for(animation: Animation, restart: bool) -> Dictionary:
