@@ -234,3 +234,38 @@ func test_compose_huge_maps() -> void:
 	for i: int in 101:
 		var s: float = i * 0.99
 		assert_almost_eq(both.playback_at(s), then.playback_at(first.playback_at(s)), 1e-9)
+
+
+func test_compose_matches_nesting_on_random_maps() -> void:
+	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+	rng.seed = 15
+	var worst: float = 0.0
+	for trial: int in 200:
+		var first: DragimationTimeMap = _random_map(rng)
+		var then: DragimationTimeMap = _random_map(rng)
+		var result: Dictionary = TimeMapOps.compose(first, then)
+		assert_eq(result.error, OK, "trial %d: %s" % [trial, result.message])
+		if result.error != OK:
+			continue
+		var both: DragimationTimeMap = result.map
+		for i: int in 40:
+			var s: float = rng.randf_range(-1.0, 6.0)
+			worst = maxf(worst, absf(both.playback_at(s) - then.playback_at(first.playback_at(s))))
+		# Every tuple's source time, holds included: the composed map arrives
+		# where the first arrived.
+		for held: float in first.get_source():
+			worst = maxf(
+				worst, absf(both.playback_at(held) - then.playback_at(first.playback_at(held)))
+			)
+	assert_lt(worst, 1e-9, "composed = nested on every sample")
+
+
+# A finalized map over about [0, 5] with 2-10 tuples, some of them holds.
+func _random_map(rng: RandomNumberGenerator) -> DragimationTimeMap:
+	var source: Array = [0.0]
+	var playback: Array = [rng.randf_range(-0.5, 0.5)]
+	for i: int in rng.randi_range(1, 9):
+		var hold: bool = rng.randf() < 0.25
+		source.append(source[-1] + (0.0 if hold else rng.randf_range(0.05, 1.0)))
+		playback.append(playback[-1] + rng.randf_range(0.01, 1.5))
+	return Fixtures.time_map(source, playback)

@@ -339,6 +339,52 @@ func test_a_loop_acted_across_its_seam_keeps_its_length() -> void:
 		assert_almost_eq(Fixtures.times(a, 0)[k], expected[k] * 2.0 / 2.25, 1e-9, "key %d" % k)
 
 
+func test_random_passes_then_reset_give_back_every_key() -> void:
+	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+	rng.seed = 1512
+	var applied: int = 0
+	var refused: int = 0
+	for trial: int in 30:
+		var a: Animation = Fixtures.every_track_kind()
+		var before: Array = Fixtures.dump(a)
+		for i: int in rng.randi_range(1, 5):
+			var length: float = a.length
+			var source: Array = [0.0]
+			var playback: Array = [0.0]
+			for j: int in rng.randi_range(1, 6):
+				source.append(minf(length, source[-1] + rng.randf_range(0.0, length / 2.0)))
+				playback.append(playback[-1] + rng.randf_range(0.05, length / 2.0))
+			var options: Dictionary = {"technique": "random"}
+			if rng.randf() < 0.3:
+				options["scope"] = PackedInt32Array([1, 2, 5])
+			if rng.randf() < 0.3:
+				options["inbetweens"] = rng.randf_range(0.0, 0.05)
+			if rng.randf() < 0.3:
+				options["snap_step"] = 1.0 / 30.0
+			var state: Array = Fixtures.dump(a)
+			var planned: Dictionary = TimingPass.plan(
+				a, Fixtures.time_map(source, playback), options
+			)
+			if planned.error != OK:
+				refused += 1
+				assert_eq(Fixtures.dump(a), state, "a refused pass changes nothing")
+				continue
+			TimingPass.apply(a, planned.pass)
+			applied += 1
+			var timing: DragimationTiming = DragimationTiming.from_animation(a)
+			assert_eq(timing.check(a), OK, "trial %d: %s" % [trial, timing.get_error()])
+		if not a.has_meta(DragimationTiming.META_KEY):
+			continue
+		var moved: Array = Fixtures.dump(a)
+		var reset: Dictionary = TimingPass.reset_all(a)
+		assert_eq(reset.error, OK, reset.message)
+		TimingPass.apply(a, reset.pass)
+		assert_eq(Fixtures.dump(a), before, "trial %d: reset gives back every key" % trial)
+		TimingPass.revert(a, reset.pass)
+		assert_eq(Fixtures.dump(a), moved, "trial %d: and its undo the timed keys" % trial)
+	assert_gt(applied, 40, "most passes applied (%d refused)" % refused)
+
+
 func _assert_keys_follow(a: Animation, timing: DragimationTiming) -> void:
 	var map: DragimationTimeMap = timing.get_map()
 	for t: int in a.get_track_count():
