@@ -323,6 +323,27 @@ def main():
             code, _, err = c.cli("retime", scene, "--animation", "walk", "--timemap", ease, "--inbetweens", bad)
             assert code == 1 and len(err) == 1 and "--inbetweens needs" in err[0], (bad, err)
 
+    def real_asset_scoped_and_kept():
+        fox = "res://data/gltf/Fox/Fox.glb"
+        assert os.path.exists(os.path.join(project, "data", "gltf", "Fox", "Fox.glb")), "Fox.glb is missing"
+        clips = [a for a in json.loads(c.cli("inspect", fox)[1])["animations"] if not a["name"].endswith("RESET")]
+        clip = clips[0]
+        glob = clip["tracks"][0]["path"]
+        length = clip["length"]
+        data = timing(fox, clip["name"])
+        assert data["source"] == [0.0, length] and data["playback"] == [0.0, length], "an import has no timing"
+        m = test_cli.write_map(project, "fox.json", [0.0, length / 2, length], [0.0, length * 0.7, length * 1.2])
+        out = os.path.join(project, "fox_clip.tres")
+        retime(fox, clip["name"], m, "--out", out, "--tracks", glob, "--keep-length")
+        got = inspect(out, json.loads(c.cli("inspect", out)[1])["animations"][0]["name"])
+        assert abs(got["length"] - length) < 1e-6, (got["length"], length)
+        changed = [t["path"] for t, o in zip(got["tracks"], clip["tracks"]) if t["times"] != o["times"]]
+        assert changed and set(changed) == {glob}, "only %s retimed, got %s" % (glob, changed[:5])
+        for t, o in zip(got["tracks"], clip["tracks"]):
+            assert t["path"] == o["path"] and len(t["times"]) == len(o["times"]), t["path"]
+        kept = timing(out, got["name"])
+        assert abs(playback_at(kept["source"], kept["playback"], length) - length) < 1e-9, "the kept map keeps the length"
+
     def hand_broken_record_refused():
         scene = fresh("broken.tscn")
         m = test_cli.write_map(project, "third.json", [0.0, 2.0], [0.0, 1.0])
@@ -350,6 +371,7 @@ def main():
         ("bad_inputs_change_nothing", bad_inputs),
         ("hand_broken_record_refused", hand_broken_record_refused),
         ("inbetweens", inbetweens),
+        ("real_asset_scoped_and_kept", real_asset_scoped_and_kept),
     ]:
         c.case(name, fn)
     shutil.rmtree(project, ignore_errors=True)
