@@ -15,19 +15,14 @@ const AnimationJson := preload("res://addons/dragimation/cli/animation_json.gd")
 const SceneAnimations := preload("res://addons/dragimation/cli/scene_animations.gd")
 const SafeWrite := preload("res://addons/dragimation/cli/safe_write.gd")
 const PathChart := preload("res://addons/dragimation/cli/path_chart.gd")
-# Kept timing (issue 15): the `timing` command, --tracks, --keep-length, --restart-timing.
+# Kept timing (issue 15): the `timing` command and retime's --tracks,
+# --inbetweens, --keep-length, --restart-timing.
 const TimingCommand := preload("res://addons/dragimation/cli/timing_command.gd")
 const COMMANDS: PackedStringArray = ["inspect", "retime", "path", "timing"]
 const VALUE_FLAGS: PackedStringArray = [
-	"--player",
-	"--animation",
-	"--timemap",
-	"--out",
-	"--feature",
-	"--png",
-	"--tracks",
-	"--inbetweens"
+	"--player", "--animation", "--timemap", "--out", "--feature", "--png"
 ]
+const TIMING_VALUE_FLAGS: PackedStringArray = ["--tracks", "--inbetweens"]
 const SWITCHES: PackedStringArray = ["--keep-length", "--restart-timing"]
 
 var _map_error: String = ""
@@ -241,7 +236,7 @@ func _parse(argv: PackedStringArray) -> Dictionary:
 	var i: int = 1
 	while i < argv.size():
 		var a: String = argv[i]
-		if a in VALUE_FLAGS:
+		if a in VALUE_FLAGS or a in TIMING_VALUE_FLAGS:
 			if i + 1 >= argv.size():
 				return {"error": "%s needs a value" % a}
 			out[a] = argv[i + 1]
