@@ -158,6 +158,22 @@ func test_changed_keys_are_refused_or_restart_on_request() -> void:
 	assert_eq(timing.tracks[0].original.size(), 4, "from the keys as they were")
 	TimingPass.revert(a, restarted.pass)
 	assert_eq(a.get_meta(DragimationTiming.META_KEY), meta, "undo brings the old record back")
+	# A renamed node keeps its timing; a track of another type does not.
+	var renamed: Animation = Fixtures.every_track_kind()
+	TimingPass.apply(renamed, TimingPass.plan(renamed, m).pass)
+	renamed.track_set_path(1, "Renamed")
+	var again: Dictionary = TimingPass.plan(renamed, Fixtures.time_map([0.0, 2.0], [0.0, 2.5]))
+	assert_eq(again.error, OK, again.message)
+	TimingPass.apply(renamed, again.pass)
+	var followed: DragimationTiming = DragimationTiming.from_animation(renamed)
+	assert_eq(followed.tracks[1].path, "Renamed", "the record follows the rename")
+	assert_eq(followed.passes[1].scope[1], "Renamed")
+	var retyped: Animation = Fixtures.every_track_kind()
+	TimingPass.apply(retyped, TimingPass.plan(retyped, m).pass)
+	var data: Dictionary = retyped.get_meta(DragimationTiming.META_KEY).duplicate(true)
+	data.tracks[1].type = Animation.TYPE_SCALE_3D
+	retyped.set_meta(DragimationTiming.META_KEY, data)
+	assert_has(TimingPass.plan(retyped, m).message, "another type")
 	# A key moved by hand counts as a change too.
 	var b: Animation = Fixtures.every_track_kind()
 	TimingPass.apply(b, TimingPass.plan(b, m).pass)

@@ -251,6 +251,7 @@ static func _timing_for(animation: Animation, restart: bool) -> Dictionary:
 			% problem
 		)
 		record = DragimationTiming.from_keys(animation)
+	record.follow_paths(animation)
 	return {"error": OK, "message": "", "timing": record, "note": note}
 
 

@@ -116,8 +116,9 @@ func to_time_map_file() -> Dictionary:
 	return _map_data(Array(map.get_source()), Array(map.get_playback()))
 
 
-## OK when animation has exactly the keys this record left (same tracks, same
-## key counts, same times); otherwise ERR_INVALID_DATA and get_error() says
+## OK when animation has exactly the keys this record left (same tracks and
+## track types, same key counts, same times; a track's path may have changed,
+## as renaming a node does); otherwise ERR_INVALID_DATA and get_error() says
 ## what changed.
 func check(animation: Animation) -> Error:
 	_error = ""
@@ -133,9 +134,13 @@ func check(animation: Animation) -> Error:
 	for t: int in tracks.size():
 		var entry: Dictionary = tracks[t]
 		var path: String = str(animation.track_get_path(t))
-		if path != entry.path or animation.track_get_type(t) != entry.type:
+		# A renamed node renames its tracks' paths: that is the same track.
+		if animation.track_get_type(t) != entry.type:
 			return _fail(
-				"track %d is now %s, the timing was recorded on %s" % [t, path, entry.path]
+				(
+					"track %d (%s) is of another type than the one the timing was recorded on (%s)"
+					% [t, path, entry.path]
+				)
 			)
 		var now: PackedFloat64Array = entry.now
 		if animation.track_get_key_count(t) != now.size():
@@ -155,6 +160,13 @@ func check(animation: Animation) -> Error:
 					)
 				)
 	return OK
+
+
+## Takes the track paths as animation has them now (after a node was
+## renamed); call after [method check] passed.
+func follow_paths(animation: Animation) -> void:
+	for t: int in mini(tracks.size(), animation.get_track_count()):
+		tracks[t].path = str(animation.track_get_path(t))
 
 
 ## This timing followed by one more: map (finalized, in the clip's time as it
