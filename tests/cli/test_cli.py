@@ -8,6 +8,7 @@ Prints a line per test and closes with "N passed, N failed".
 import hashlib
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -111,6 +112,21 @@ def sections(data):
     return out
 
 
+def without_timing(lines):
+    """The section's lines less its metadata/dragimation_timing property
+    (its value may span lines, up to the next property or a blank line)."""
+    out, inside = [], False
+    for line in lines:
+        if line.startswith("metadata/dragimation_timing = "):
+            inside = True
+            continue
+        if inside and (line == "" or re.match(r"^[A-Za-z0-9_/]+ = ", line)):
+            inside = False
+        if not inside:
+            out.append(line)
+    return out
+
+
 def outside_changes(before, after, name):
     """What changed in after besides the Animation called name's key times,
     Bezier points and length."""
@@ -129,6 +145,8 @@ def outside_changes(before, after, name):
         # The saver leaves out the default length (1.0): a retime may add the line.
         a = [x for x in a if not x.startswith("length = ")]
         b = [y for y in b if not y.startswith("length = ")]
+        # A retime records itself in the Animation's kept timing (one property).
+        a, b = without_timing(a), without_timing(b)
         for x, y in zip(a, b):
             if x != y and not (x.split(" ")[0] == y.split(" ")[0] and x.startswith(('"times": ', '"points": '))):
                 problems.append("%s: %r became %r" % (a[0], x, y))

@@ -156,6 +156,11 @@ tests_cli() {
 	GODOT="$1" tests_reported cli cli python3 tests/cli/test_cli.py
 }
 
+# The kept timing from the command line (tests/cli/test_timing_cli.py).
+tests_timing_cli() {
+	GODOT="$1" tests_reported cli timing_cli python3 tests/cli/test_timing_cli.py
+}
+
 # The command line as a hostile user runs it (tests/hostile): concurrent
 # runs, a full disk (a small tmpfs, so root), symlinks, kills, bad input.
 tests_hostile() {

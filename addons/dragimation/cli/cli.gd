@@ -5,6 +5,8 @@ extends SceneTree
 ## (tools/dev inspect|retime|path wrap this). Commands:
 ##   inspect FILE [--player NODEPATH] [--animation NAME]
 ##   retime FILE --animation NAME --timemap MAP.json [--player NODEPATH] [--out FILE2]
+##          [--tracks GLOB] [--keep-length] [--inbetweens SECONDS] [--restart-timing]
+##   timing FILE --animation NAME [--player NODEPATH]
 ##   path FILE --animation NAME --feature NODEPATH[:bone] [--player NODEPATH] [--png OUT.png]
 ## JSON goes to stdout with sorted keys and floats that round-trip. On bad
 ## input the exit code is 1, one line goes to stderr, and no file changes.
@@ -16,11 +18,15 @@ const ResourceText := preload("res://addons/dragimation/cli/resource_text.gd")
 const RetimeWriter := preload("res://addons/dragimation/cli/retime_writer.gd")
 const LoadErrors := preload("res://addons/dragimation/cli/load_errors.gd")
 const PathChart := preload("res://addons/dragimation/cli/path_chart.gd")
-const COMMANDS: PackedStringArray = ["inspect", "retime", "path"]
+# Kept timing (issue 15): the `timing` command and retime's --tracks,
+# --inbetweens, --keep-length, --restart-timing.
+const TimingCommand := preload("res://addons/dragimation/cli/timing_command.gd")
+const COMMANDS: PackedStringArray = ["inspect", "retime", "path", "timing"]
 const VALUE_FLAGS: PackedStringArray = [
 	"--player", "--animation", "--timemap", "--out", "--feature", "--png"
 ]
-const SWITCHES: PackedStringArray = ["--force"]
+const SWITCHES: PackedStringArray = ["--force", "--keep-length", "--restart-timing"]
+const TIMING_VALUE_FLAGS: PackedStringArray = ["--tracks", "--inbetweens"]
 const TEXT_OR_BINARY: Dictionary = {
 	"tscn": ["a scene", ["tscn", "scn"]],
 	"scn": ["a scene", ["tscn", "scn"]],
@@ -54,6 +60,8 @@ func _main() -> void:
 			result = _retime(args)
 		"path":
 			result = _path(args)
+		"timing":
+			result = _timing(args)
 	if result.begins_with("error: "):
 		_fail(result.substr(7))
 		return
@@ -112,19 +120,16 @@ func _retime_entry(
 		return "error: " + problem
 	if imported:
 		animation = animation.duplicate(true)
-	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
-	problem = (
-		"%s, '%s': %s" % [args.file, entry.qualified, result.message] if not result.is_ok() else ""
-	)
-	if not problem.is_empty():
-		return "error: " + problem
+	var result: Dictionary = TimingCommand.retime(animation, map, args)
+	if not result.ok:
+		return "error: %s, '%s': %s" % [args.file, entry.qualified, result.error]
 	var written: Dictionary = RetimeWriter.write(args, source, entry, animation, section)
 	if written.has("error"):
 		return "error: " + written.error
 	var note: Dictionary = {
 		"animation": entry.qualified,
 		"written": args.get("--out", args.file),
-		"keys": result.key_count,
+		"keys": result.plan.key_count,
 		"backup": written.get("backup", ""),
 	}
 	if written.get("unchanged", false):
@@ -133,6 +138,8 @@ func _retime_entry(
 		note["note"] = (
 			"the import is read-only; the retimed animation was written to %s" % note.written
 		)
+	if not result.note.is_empty():
+		note["timing"] = result.note
 	return JSON.stringify(note, "", true, true)
 
 
@@ -152,6 +159,15 @@ func _cannot_retime(
 			% [entry.qualified, _player_label(entry), animation.resource_path, args.file]
 		)
 	return _map_fits(args, map, entry)
+
+
+func _timing(args: Dictionary) -> String:
+	var problem: String = _require(args, ["--animation"])
+	if not problem.is_empty():
+		return "error: " + problem
+	return _on_entry(
+		args, false, func(_s: Dictionary, e: Dictionary) -> String: return TimingCommand.describe(e)
+	)
 
 
 func _path(args: Dictionary) -> String:
@@ -357,12 +373,12 @@ func _read_map(path: String) -> DragimationTimeMap:
 
 func _parse(argv: PackedStringArray) -> Dictionary:
 	if argv.is_empty() or not argv[0] in COMMANDS:
-		return {"error": "usage: inspect|retime|path FILE [options] (see tools/dev help)"}
+		return {"error": "usage: inspect|retime|path|timing FILE [options] (see tools/dev help)"}
 	var out: Dictionary = {"command": argv[0]}
 	var i: int = 1
 	while i < argv.size():
 		var a: String = argv[i]
-		if a in VALUE_FLAGS:
+		if a in VALUE_FLAGS or a in TIMING_VALUE_FLAGS:
 			if i + 1 >= argv.size():
 				return {"error": "%s needs a value" % a}
 			out[a] = argv[i + 1]

@@ -118,7 +118,27 @@ static func _trim_end(text: String, stop: int) -> int:
 	return stop
 
 
+# Edits the numbers that moved; a track whose key count changed (acted
+# in-betweens added, or removed by a reset) is written whole, as the saver
+# writes it, when its keys are plain data.
 static func _edit_keys(text: String, span: Vector2i, keys: Variant, edits: Array[Array]) -> String:
+	var precise: Array[Array] = []
+	var problem: String = _edit_key_numbers(text, span, keys, precise)
+	if problem.is_empty():
+		edits.append_array(precise)
+		return ""
+	if not problem.contains("numbers in the file"):
+		return problem
+	var written: String = var_to_str(keys)
+	if written.contains("Object(") or written.contains("Resource("):
+		return "its key count changed and its keys hold resources, which cannot be written here"
+	edits.append([span.x, span.y, written])
+	return ""
+
+
+static func _edit_key_numbers(
+	text: String, span: Vector2i, keys: Variant, edits: Array[Array]
+) -> String:
 	var old: String = text.substr(span.x, span.y - span.x)
 	if keys is PackedFloat32Array:
 		var m: RegExMatch = RegEx.create_from_string(r"^PackedFloat32Array\(([^)]*)\)$").search(old)

@@ -1,0 +1,91 @@
+extends RefCounted
+## The command line's side of a kept timing: `timing` prints an animation's
+## timing as a time-map file, and `retime` goes through here so that a retime
+## from the command line is recorded like one from the editor, optionally
+## over some tracks (--tracks GLOB), keeping a loop's length (--keep-length)
+## and adding acted in-betweens (--inbetweens TOLERANCE, in seconds).
+
+const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
+const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
+const TimeMapOps := preload("res://addons/dragimation/timing/time_map_ops.gd")
+## The technique a command-line retime records.
+const TECHNIQUE: String = "command line"
+
+
+## `timing FILE --animation A`: the composition of every timing applied to
+## the animation since its keys were authored, as {"format":
+## "dragimation-time-map", "version": 1, "source", "playback"} JSON (the
+## identity over the clip when none was), or "error: ...".
+static func describe(entry: Dictionary) -> String:
+	var animation: Animation = entry.animation
+	var timing: DragimationTiming = DragimationTiming.from_animation(animation)
+	if not timing.get_error().is_empty():
+		return "error: '%s': %s" % [entry.qualified, timing.get_error()]
+	if not timing.is_empty() and timing.check(animation) != OK:
+		return (
+			"error: '%s' no longer has the keys its timing was recorded on: %s"
+			% [entry.qualified, timing.get_error()]
+		)
+	return JSON.stringify(timing.to_time_map_file(), "", true, true)
+
+
+## Retimes animation by map as `retime` asks (args: the parsed command line)
+## and records it in the animation's timing. Returns {"ok", "error", "plan",
+## "moves", "note"}: on failure the animation is untouched.
+static func retime(animation: Animation, map: DragimationTimeMap, args: Dictionary) -> Dictionary:
+	var scope: PackedInt32Array = PackedInt32Array()
+	if args.has("--tracks"):
+		var glob: String = args["--tracks"]
+		scope = TrackScope.matching(animation, glob)
+		if scope.is_empty():
+			return _refuse(
+				(
+					"no track of the animation matches --tracks '%s' (paths as `inspect` prints them)"
+					% glob
+				)
+			)
+	if args.has("--keep-length"):
+		var kept: Dictionary = TimeMapOps.keep_length(map, animation.length)
+		if kept.error != OK:
+			return _refuse("--keep-length: " + kept.message)
+		map = kept.map
+	var options: Dictionary = {
+		"scope": scope,
+		"technique": TECHNIQUE,
+		"restart": args.has("--restart-timing"),
+	}
+	if args.has("--inbetweens"):
+		var text: String = args["--inbetweens"]
+		if not text.is_valid_float() or not is_finite(text.to_float()) or text.to_float() < 0.0:
+			return _refuse(
+				(
+					"--inbetweens needs a tolerance of 0 or more seconds of source time, not '%s'"
+					% text
+				)
+			)
+		options["inbetweens"] = text.to_float()
+	var settings: Dictionary = {
+		"timemap": String(args.get("--timemap", "")).get_file(),
+		"tracks": args.get("--tracks", "*"),
+		"keep_length": args.has("--keep-length"),
+		"inbetweens": args.get("--inbetweens", ""),
+	}
+	options["settings"] = settings
+	var planned: Dictionary = TimingPass.plan(animation, map, options)
+	if planned.error != OK:
+		var message: String = planned.message.replace("restart the timing", "give --restart-timing")
+		return _refuse(message)
+	var applied: DragimationOutcome = TimingPass.apply(animation, planned.pass)
+	if not applied.is_ok():
+		return _refuse(applied.message)
+	return {
+		"ok": true,
+		"error": "",
+		"plan": planned.pass.plan,
+		"moves": planned.pass.moves,
+		"note": planned.pass.note,
+	}
+
+
+static func _refuse(message: String) -> Dictionary:
+	return {"ok": false, "error": message, "plan": null, "moves": false, "note": ""}
