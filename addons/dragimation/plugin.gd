@@ -15,7 +15,6 @@ var _dock: Dock
 var _button_3d: Button
 var _button_2d: Button
 var _camera: Camera3D
-var _test_runner: Object
 
 
 func _enter_tree() -> void:
@@ -35,7 +34,6 @@ func _enter_tree() -> void:
 	add_control_to_container(CONTAINER_SPATIAL_EDITOR_MENU, _button_3d)
 	add_control_to_container(CONTAINER_CANVAS_EDITOR_MENU, _button_2d)
 	EditorInterface.get_selection().selection_changed.connect(_on_selection_changed)
-	_run_editor_tests_if_asked()
 
 
 func _exit_tree() -> void:
@@ -180,18 +178,3 @@ func _on_action_refused(text: String) -> void:
 
 func _on_retimed(_animation: Animation) -> void:
 	update_overlays()
-
-
-# Headless editor tests: DRAGIMATION_EDITOR_TESTS names a runner script that
-# drives this plugin once the editor is up, then quits with its result.
-func _run_editor_tests_if_asked() -> void:
-	var runner_path: String = OS.get_environment("DRAGIMATION_EDITOR_TESTS")
-	if runner_path.is_empty() or Engine.has_meta(&"dragimation_editor_tests_started"):
-		return
-	Engine.set_meta(&"dragimation_editor_tests_started", true)
-	var runner: Script = load(runner_path)
-	if runner == null:
-		push_error("Dragimation: cannot load editor test runner %s" % runner_path)
-		return
-	_test_runner = runner.new()
-	_test_runner.call_deferred(&"run", self)

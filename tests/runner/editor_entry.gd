@@ -1,8 +1,8 @@
 @tool
 extends RefCounted
-## Runs the editor tests (tests/editor) inside a running editor. The plugin
-## starts it when DRAGIMATION_EDITOR_TESTS names this script; it quits the
-## editor with exit code 1 on any failure. DRAGIMATION_EDITOR_TEST_ONLY may
+## Runs the editor tests (tests/editor) inside a running editor. The test-only
+## plugin (editor_plugin/) starts it when DRAGIMATION_EDITOR_TESTS names this
+## script; it quits the editor with exit code 1 on any failure. DRAGIMATION_EDITOR_TEST_ONLY may
 ## name one file (and, after a colon, one test).
 
 const SuiteRunner := preload("res://tests/runner/suite_runner.gd")

@@ -1,12 +1,13 @@
 # shellcheck shell=bash
 # Makes the throwaway asset project the real-content windowed checks open:
 # the addon, the shared data imported (tools/asset_project.py), the windowed
-# driver and what it preloads; the 2D platformer's level/ and player/ moved to
-# the paths its scenes name. Sets WINDOWED_PROJECT. Needs GODOT and REPO.
+# driver and what it preloads, the test-only plugin that starts it; the 2D
+# platformer's level/ and player/ moved to the paths its scenes name. Sets WINDOWED_PROJECT. Needs GODOT and REPO.
 windowed_asset_project() {
 	WINDOWED_PROJECT=$(mktemp -d)
-	python3 "$REPO/tools/asset_project.py" "$WINDOWED_PROJECT" --with tests/windowed --with tests/timing/target_timing.gd >/dev/null
-	printf '\n[editor_plugins]\n\nenabled=PackedStringArray("res://addons/dragimation/plugin.cfg")\n' \
+	python3 "$REPO/tools/asset_project.py" "$WINDOWED_PROJECT" --with tests/windowed --with tests/timing/target_timing.gd \
+		--with tests/runner/editor_plugin >/dev/null
+	printf '\n[editor_plugins]\n\nenabled=PackedStringArray("res://addons/dragimation/plugin.cfg", "res://tests/runner/editor_plugin/plugin.cfg")\n' \
 		>>"$WINDOWED_PROJECT/project.godot"
 	local platformer="$WINDOWED_PROJECT/data/godot/2d_platformer"
 	mv "$platformer/level" "$platformer/player" "$WINDOWED_PROJECT/"
