@@ -53,6 +53,14 @@ func _exit_tree() -> void:
 	_camera = null
 
 
+# A drag or scrub the editor window loses the pointer to is cancelled, and
+# the scene goes back, as with Escape.
+func _notification(what: int) -> void:
+	if what == NOTIFICATION_APPLICATION_FOCUS_OUT and tool != null and tool.enabled:
+		tool.cancel()
+		update_overlays()
+
+
 # The current point follows the review playback.
 func _process(delta: float) -> void:
 	if tool != null and tool.is_reviewing():

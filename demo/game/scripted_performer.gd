@@ -14,7 +14,7 @@ extends RefCounted
 ##   of it smoothed by a Gaussian of this many pixels of arc length, so cusps
 ##   are rounded off (the timing along it stays right).
 
-const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
+const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
 
 ## The documented models, by name.
 const MODELS: Dictionary = {

@@ -8,7 +8,7 @@ signal trial_finished(result: Dictionary)
 signal said(text: String)
 
 const Trial := preload("res://demo/game/trial.gd")
-const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
+const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
 const PATH_COLOR := Color(1.0, 0.55, 0.1)
 const BAR_MARGIN: float = 40.0
 const PICK: float = 12.0

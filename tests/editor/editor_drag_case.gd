@@ -7,7 +7,7 @@ extends "res://tests/runner/test_case.gd"
 
 const Fixtures := preload("res://tests/timing/fixtures.gd")
 const TargetTiming := preload("res://tests/timing/target_timing.gd")
-const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
+const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
 const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const EVENT_RATE: float = 1000.0
@@ -165,7 +165,7 @@ func test_scrub_timeline_retimes_and_undoes() -> void:
 	press.pressed = true
 	press.position = Vector2(ends.x, 20)
 	timeline._gui_input(press)
-	assert_true(timeline.scrub.is_scrubbing(), "a press on the bar starts scrubbing")
+	assert_true(_tool.scrub.is_performing(), "a press on the bar starts scrubbing")
 	var events: int = ceili(TARGET_KEYS[-1] * EVENT_RATE)
 	for e: int in range(1, events + 1):
 		var p: float = e / EVENT_RATE
@@ -176,17 +176,14 @@ func test_scrub_timeline_retimes_and_undoes() -> void:
 		timeline._gui_input(motion)
 		if e == events / 2:
 			assert_almost_eq(
-				_tool.current_time(),
-				timeline.scrub.get_source_time(),
-				1e-9,
-				"the playhead shows it"
+				_tool.current_time(), _tool.scrub.get_source_time(), 1e-9, "the playhead shows it"
 			)
 			assert_gt(_tool.current_time(), 0.5)
 	var release: InputEventMouseButton = InputEventMouseButton.new()
 	release.button_index = MOUSE_BUTTON_LEFT
 	release.position = Vector2(ends.y, 20)
 	timeline._gui_input(release)
-	assert_false(timeline.scrub.is_scrubbing(), _tool.message)
+	assert_false(_tool.scrub.is_performing(), _tool.message)
 	assert_eq(_tool.message, "", "no complaint")
 	for i: int in SOURCE_KEYS.size():
 		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
@@ -265,7 +262,7 @@ func test_sketch_other_buttons_do_not_end_a_stroke() -> void:
 # Picks Sketching in the dock; returns its controller.
 func _sketch_mode() -> RefCounted:
 	_plugin._dock._on_technique_selected(1)
-	return _plugin._dock.sketch
+	return _tool.sketch
 
 
 # Draws a copy of the path as the viewport shows it, shrunk to 70 % beside

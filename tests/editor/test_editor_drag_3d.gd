@@ -14,7 +14,6 @@ func test_static_feature_and_unanimated_node_explain() -> void:
 	await _select("Post")
 	assert_eq(_tool.player, _scene.get_node("Player"))
 	_tool.path()
-	_tool._update_message()
 	assert_has(_tool.message, "does not move")
 	assert_false(_press(_screen(Vector3(0, -1, -1))))
 	await _select("Loose")

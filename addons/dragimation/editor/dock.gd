@@ -1,10 +1,10 @@
 @tool
 extends EditorDock
 ## The Dragimation dock: which player, animation and feature (or bone) the
-## tool times, and what it has to say.
+## tool times, the technique, the Scrubbing timeline, and what the tool has
+## to say. It shows and asks; the tool does the work.
 
 const ScrubTimeline := preload("res://addons/dragimation/editor/scrub_timeline.gd")
-const SketchController := preload("res://addons/dragimation/editor/sketch_controller.gd")
 const HELP: String = (
 	"Turn on Dragimation in the 3D or 2D toolbar, press on the highlighted point "
 	+ "and drag it along the orange path at the pace you want. Release to retime; "
@@ -14,10 +14,8 @@ const HELP: String = (
 	+ "right-click removes), then Apply or Enter."
 )
 
-## The Scrubbing timeline.
+## The Scrubbing timeline (it shows the tool's Scrubbing controller).
 var timeline: ScrubTimeline
-## The Sketching controller the viewport's presses go to in Sketch mode.
-var sketch: SketchController
 
 var _tool: RefCounted
 var _players: OptionButton
@@ -57,7 +55,6 @@ func _init(tool: RefCounted) -> void:
 	_technique.add_item("Drag the feature (Dragimation)")
 	_technique.add_item("Sketch the path (Sketching)")
 	_technique.tooltip_text = "What a press in the viewport does."
-	sketch = SketchController.new(tool)
 	var sketch_row: HBoxContainer = HBoxContainer.new()
 	_apply = Button.new()
 	_apply.text = "Apply sketch"
@@ -67,7 +64,7 @@ func _init(tool: RefCounted) -> void:
 	var clear: Button = Button.new()
 	clear.text = "Clear"
 	clear.tooltip_text = "Drop the stroke (Escape in the viewport)."
-	clear.pressed.connect(sketch.cancel)
+	clear.pressed.connect(_tool.cancel)
 	sketch_row.add_child(clear)
 	box.add_child(sketch_row)
 	var scrub_label: Label = Label.new()
@@ -149,39 +146,30 @@ func _make_option(handler: String) -> OptionButton:
 func _on_player_selected(index: int) -> void:
 	if not _updating:
 		_tool.set_player(_tool.players[index])
-		refresh()
 
 
 func _on_animation_selected(index: int) -> void:
 	if not _updating:
 		_tool.set_animation(StringName(_animations.get_item_text(index)))
-		refresh()
-		_tool.target_changed.emit()
 
 
 func _on_bone_selected(index: int) -> void:
 	if not _updating and _tool.feature is Skeleton3D:
 		_tool.set_bone((_tool.feature as Skeleton3D).find_bone(_bones.get_item_text(index)))
-		_tool.target_changed.emit()
 
 
 func _on_technique_selected(index: int) -> void:
 	if not _updating:
-		_tool.cancel()
-		_tool.technique = index
-		refresh()
-		_tool.target_changed.emit()
+		_tool.set_technique(index)
 
 
 func _on_apply_pressed() -> void:
-	sketch.apply()
-	_tool.target_changed.emit()
+	_tool.apply_sketch()
 
 
 func _on_make_own_pressed() -> void:
 	_tool.make_own_resource()
 	refresh()
-	_tool.target_changed.emit()
 
 
 func _on_message(text: String, is_error: bool) -> void:

@@ -1,11 +1,12 @@
 @tool
 extends RefCounted
-## The Dragimation tool in the editor: what is being timed, its motion path,
-## and the drag (a small state machine: _begin, _move, _commit, _cancel).
-##
-## The plugin forwards viewport input and drawing here with a function that
-## maps a global position to the viewport's screen, so the same code serves
-## the 3D and the 2D editor.
+## The Dragimation tool in the editor: what is timed (player, animation,
+## feature or bone) and its motion path, and which technique controller
+## (timing/*_controller.gd) the viewport's and the timeline's events go to,
+## each with the time it arrived. Every controller's time map goes through
+## the one retime service. The plugin forwards input and drawing with a
+## function that maps a global position to the viewport's screen, so the
+## same code serves the 3D and the 2D editor.
 
 signal message_changed(text: String, is_error: bool)
 ## A problem with something the user just did (a press, a release).
@@ -13,14 +14,19 @@ signal action_refused(text: String)
 signal target_changed
 signal retimed(animation: Animation)
 
-## How a viewport press times the animation: drag the feature along its
-## path (Dragimation), or draw a stroke anywhere and match it (Sketching).
+## What a viewport press does: drag the feature along its path
+## (Dragimation), or draw a stroke anywhere and match it (Sketching).
 enum Technique { DRAG, SKETCH }
 
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TargetFinder := preload("res://addons/dragimation/editor/target_finder.gd")
-const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
-const RetimeAction := preload("res://addons/dragimation/editor/retime_action.gd")
+const FeaturePath := preload("res://addons/dragimation/editor/feature_path.gd")
+const RetimeService := preload("res://addons/dragimation/editor/retime_service.gd")
+const OwnResource := preload("res://addons/dragimation/editor/own_resource.gd")
+const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
+const DragController := preload("res://addons/dragimation/timing/drag_controller.gd")
+const ScrubController := preload("res://addons/dragimation/timing/scrub_controller.gd")
+const SketchController := preload("res://addons/dragimation/timing/sketch_controller.gd")
 
 ## True while the toolbar toggle is on.
 var enabled: bool = false
@@ -33,36 +39,37 @@ var player: AnimationPlayer
 var players: Array[AnimationPlayer] = []
 ## The animation being timed.
 var animation_name: StringName = &""
-## The undo manager the commit goes through (null in tests that do not need it).
-var undo_redo: EditorUndoRedoManager
-## Seconds on a monotonic clock; tests replace it.
+## Seconds on a monotonic clock, the time every event arrives at; tests replace it.
 var clock: Callable = func() -> float: return Time.get_ticks_usec() / 1e6
 ## The last message shown to the user.
 var message: String = ""
-## The Scrubbing controller (scrub_controller.gd), whose playhead time the
-## scene shows while it scrubs; held weakly, since it holds this tool. It also
-## calls _say, _refuse_action and _stop_review: those are internal to the
-## editor tool, not to this file.
-var scrubber: WeakRef
-## The Sketching controller (sketch_controller.gd), held weakly like the
-## scrubber; viewport input goes to it while technique is SKETCH. It also
-## calls _can_perform and _project, internal to the editor tool.
-var sketcher: WeakRef
 ## The technique viewport presses use.
 var technique: Technique = Technique.DRAG
+## The controllers of the three techniques (Scrubbing's events come from the dock's timeline).
+var drag: DragController = DragController.new()
+var scrub: ScrubController = ScrubController.new()
+var sketch: SketchController = SketchController.new()
+## The undo manager commits go through (null: no undo step, in tests).
+var undo_redo: EditorUndoRedoManager:
+	get:
+		return _service.undo_redo
+	set(value):
+		_service.undo_redo = value
 
-var _times: PackedFloat64Array = PackedFloat64Array()
-var _points: PackedVector3Array = PackedVector3Array()
-var _key_times: PackedFloat64Array = PackedFloat64Array()
-var _path_dirty: bool = true
+var _service: RetimeService = RetimeService.new()
+var _path: FeaturePath = FeaturePath.new()
 var _watched: Animation
-var _drag: DragimationDragPerformance
-var _drag_start_time: float = 0.0
-var _reviewing: bool = false
-var _view_key: Variant = null
-var _screen_cache: PackedVector2Array = PackedVector2Array()
-var _drawables: Dictionary = {}
-var _review_time: float = 0.0
+
+
+func _init() -> void:
+	for controller: RefCounted in [drag, scrub, sketch]:
+		controller.said.connect(_say)
+		controller.refused.connect(_refuse_action)
+	drag.finished.connect(_on_drag_finished)
+	scrub.finished.connect(_on_scrub_finished)
+	sketch.finished.connect(_on_sketch_finished)
+	_service.refused.connect(_refuse_action)
+	_service.committed.connect(_on_committed)
 
 
 ## Goes back to the real clock (after a test replaced it).
@@ -72,19 +79,17 @@ func use_wall_clock() -> void:
 
 ## Chooses what to time from the edited scene and the selected node.
 func select(scene_root: Node, node: Node) -> void:
-	cancel()
-	_stop_review()
 	feature = null
 	bone = -1
 	player = null
 	players = []
-	animation_name = &""
 	if node is Node2D or node is Node3D:
 		feature = node
 		players = TargetFinder.players_for(scene_root, node)
-		if not players.is_empty():
-			set_player(players[0])
-	_update_message()
+	if not players.is_empty():
+		set_player(players[0])
+	else:
+		set_animation(&"")
 	target_changed.emit()
 
 
@@ -96,14 +101,12 @@ func set_player(p: AnimationPlayer) -> void:
 	# RESET is only ever timed when the user picks it.
 	if not assigned.is_empty() and assigned in names and assigned != "RESET":
 		set_animation(StringName(assigned))
-	elif not names.is_empty():
-		set_animation(StringName(names[0]))
 	else:
-		set_animation(&"")
+		set_animation(StringName(names[0]) if not names.is_empty() else &"")
 	if feature is Skeleton3D and bone < 0:
 		var bones: PackedStringArray = animated_bones()
 		if not bones.is_empty():
-			bone = (feature as Skeleton3D).find_bone(bones[0])
+			set_bone((feature as Skeleton3D).find_bone(bones[0]))
 
 
 ## Animations of the player that move the feature.
@@ -122,22 +125,36 @@ func animated_bones() -> PackedStringArray:
 
 ## Chooses the animation to time.
 func set_animation(name: StringName) -> void:
+	cancel()
+	_service.review.stop()
 	animation_name = name
 	var animation: Animation = get_animation()
-	if _watched != null and _watched.changed.is_connected(_on_animation_changed):
-		_watched.changed.disconnect(_on_animation_changed)
+	if _watched != null and _watched.changed.is_connected(_path.invalidate):
+		_watched.changed.disconnect(_path.invalidate)
 	_watched = animation
 	if animation != null:
-		animation.changed.connect(_on_animation_changed)
-	_path_dirty = true
+		animation.changed.connect(_path.invalidate)
+	for controller: RefCounted in [drag, scrub, sketch]:
+		controller.set_target(player, name)
+	_path.invalidate()
 	_update_message()
+	target_changed.emit()
 
 
 ## Chooses the bone of a Skeleton3D feature.
 func set_bone(index: int) -> void:
+	cancel()
 	bone = index
-	_path_dirty = true
+	_path.invalidate()
 	_update_message()
+	target_changed.emit()
+
+
+## Chooses what a viewport press does; drops what is in progress.
+func set_technique(value: Technique) -> void:
+	cancel()
+	technique = value
+	target_changed.emit()
 
 
 ## The animation being timed, or null.
@@ -154,171 +171,129 @@ func needs_own_resource() -> bool:
 	return animation != null and not DragimationRetimer.imported_source(animation).is_empty()
 
 
-## The Godot way out of a read-only imported animation: save a copy to its own
-## .tres beside the edited scene and put it in place of the original in the
-## player's library (one undo step). folder: where to save (default: the
-## edited scene's folder). Returns the saved path, or "" with the message set.
+## Saves a read-only imported animation to its own .tres in folder (default:
+## the edited scene's folder) and times that. Returns the path, or "".
 func make_own_resource(folder: String = "") -> String:
-	var animation: Animation = get_animation()
-	if animation == null or not needs_own_resource():
+	if not needs_own_resource():
 		return ""
-	var parts: PackedStringArray = String(animation_name).split("/")
-	var library_name: StringName = StringName(parts[0]) if parts.size() > 1 else &""
-	var clip: StringName = StringName(parts[parts.size() - 1])
-	var old_library: AnimationLibrary = player.get_animation_library(library_name)
 	if folder.is_empty():
 		var scene: Node = EditorInterface.get_edited_scene_root()
-		folder = (
-			scene.scene_file_path.get_base_dir()
-			if scene != null and not scene.scene_file_path.is_empty()
-			else "res://"
-		)
-	var path: String = _free_path(folder, "%s.tres" % String(clip).validate_filename())
-	var copy: Animation = animation.duplicate(true)
-	copy.resource_name = clip
-	var err: Error = ResourceSaver.save(copy, path)
-	if err != OK:
-		_refuse_action("Could not save %s (%s)." % [path, error_string(err)])
+		var has_file: bool = scene != null and not scene.scene_file_path.is_empty()
+		folder = scene.scene_file_path.get_base_dir() if has_file else "res://"
+	var error: PackedStringArray = PackedStringArray()
+	var path: String = OwnResource.save_copy(player, animation_name, folder, undo_redo, error)
+	if path.is_empty():
+		_refuse_action(error[0])
 		return ""
-	copy.take_over_path(path)
-	var new_library: AnimationLibrary = AnimationLibrary.new()
-	for name: StringName in old_library.get_animation_list():
-		new_library.add_animation(name, copy if name == clip else old_library.get_animation(name))
-	if undo_redo != null:
-		undo_redo.create_action(
-			"Dragimation: save '%s' to %s" % [animation_name, path], UndoRedo.MERGE_DISABLE, player
-		)
-		undo_redo.add_do_method(player, &"remove_animation_library", library_name)
-		undo_redo.add_do_method(player, &"add_animation_library", library_name, new_library)
-		undo_redo.add_undo_method(player, &"remove_animation_library", library_name)
-		undo_redo.add_undo_method(player, &"add_animation_library", library_name, old_library)
-		undo_redo.commit_action(true)
-	else:
-		player.remove_animation_library(library_name)
-		player.add_animation_library(library_name, new_library)
 	set_animation(animation_name)
 	_say("Saved the animation to %s; it is yours to time now." % path, false)
 	return path
 
 
-## True when a drag is in progress.
+## True from a press on the feature to its release.
 func is_dragging() -> bool:
-	return _drag != null and _drag.is_active()
+	return drag.is_armed_or_dragging()
 
 
 ## True while the retimed animation plays for review.
 func is_reviewing() -> bool:
-	return _reviewing
+	return _service.review.is_running()
 
 
-## The sampled path (global positions) and its source times; resampled only
-## after the animation or the target changed.
+## Moves the review playback on by delta seconds, looping.
+func advance_review(delta: float) -> void:
+	_service.review.advance(delta)
+
+
+## The sampled path (global positions) and its source times.
 func path() -> Dictionary:
-	if _path_dirty:
-		_resample()
-	return {"times": _times, "points": _points}
+	if not _path.is_sampled():
+		if not _path.update(player, animation_name, feature, bone) and not _path.error.is_empty():
+			_say(_path.error, true)
+		else:
+			_update_message()
+	return {"times": _path.times, "points": _path.points}
 
 
 ## Handles a viewport event. to_screen maps a global position (Vector3; 2D
-## has z = 0) to the viewport. Returns true when the tool used the event.
+## has z = 0) to the viewport; view_key identifies the view while the
+## projection holds. Returns true when the tool used the event.
 func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null) -> bool:
 	if not enabled:
 		return false
-	var sketch: RefCounted = _held(sketcher)
-	if technique == Technique.SKETCH and sketch != null:
-		return sketch.gui_input(event, to_screen, view_key)
-	var used: bool = false
-	if event is InputEventKey:
-		used = event.pressed and event.keycode == KEY_ESCAPE and is_dragging()
-		if used:
-			_cancel()
-	elif event is InputEventMouseButton and event.button_index == MOUSE_BUTTON_LEFT:
-		if event.pressed:
-			_stop_review()
-			used = _begin(event.position, to_screen, view_key)
-		elif is_dragging():
-			_commit()
-			used = true
-	elif event is InputEventMouseMotion and is_dragging():
-		_move(event.position)
-		used = true
-	return used
+	var controller: RefCounted = sketch if technique == Technique.SKETCH else drag
+	var starts: bool = event is InputEventMouseButton and event.pressed
+	starts = starts and event.button_index == MOUSE_BUTTON_LEFT
+	if starts and not (controller == sketch and sketch.has_stroke()):
+		_service.review.stop()
+		if not _can_perform("There is no motion path to drag along."):
+			return false
+		_configure()
+		controller.set_path(_path.times, _path.screen(to_screen, view_key), _length())
+	return controller.pointer_event(event, clock.call())
 
 
-## Draws the path overlay. view_key identifies the view (camera or canvas
-## transform and viewport size): while it stays the same, the projected path,
-## its ticks and key markers are reused, so a drag event only redraws.
+## Handles an event of the dock's Scrubbing timeline, whose bar spans x0..x1.
+func timeline_input(event: InputEvent, x0: float, x1: float, height: float) -> bool:
+	if event is InputEventMouseButton and event.pressed and event.button_index == MOUSE_BUTTON_LEFT:
+		_service.review.stop()
+		if get_animation() == null:
+			_refuse_action("Select an animated node and pick an animation to scrub.")
+			return false
+		var problem: String = DragimationRetimer.check_editable(get_animation())
+		if not problem.is_empty():
+			_refuse_action(problem)
+			return false
+		_configure()
+		scrub.bar = Rect2(x0, 0.0, x1 - x0, height)
+		scrub.grab_margin = x0
+		scrub.set_path(PackedFloat64Array(), PackedVector2Array(), _length())
+	return scrub.pointer_event(event, clock.call())
+
+
+## Retimes by the waiting sketch (the dock's Apply).
+func apply_sketch() -> bool:
+	return sketch.apply()
+
+
+## Draws the path overlay; the projected path, its ticks and key markers are
+## reused while view_key stays the same, so a drag event only redraws.
 func draw(overlay: Control, to_screen: Callable, view_key: Variant = null) -> void:
 	if not enabled or feature == null or get_animation() == null:
 		return
-	var data: Dictionary = path()
-	if _points.size() < 2:
+	path()
+	if _path.points.size() < 2:
 		return
-	var screen: PackedVector2Array = _project(to_screen, view_key)
-	if _drawables.is_empty():
-		var animation: Animation = get_animation()
-		var step: float = animation.step if animation.step > 0.0 else 1.0 / 30.0
-		_drawables = PathOverlay.build(screen, data.times, step, _key_times)
-	var color: Color = Settings.value("path_color")
-	var sketch: RefCounted = _held(sketcher)
-	if sketch != null:
-		color = sketch.path_color(color)
-	PathOverlay.draw(
-		overlay, _drawables, PathOverlay.point_at(screen, data.times, current_time()), color
-	)
-	if sketch != null:
-		sketch.draw(overlay, to_screen, view_key)
-
-
-# The controller a weak reference holds, or null.
-func _held(controller: WeakRef) -> RefCounted:
-	return controller.get_ref() if controller != null else null
-
-
-# The path's samples on screen, reused while view_key is unchanged (null:
-# always projected anew).
-func _project(to_screen: Callable, view_key: Variant = null) -> PackedVector2Array:
-	if view_key != null and view_key == _view_key and _screen_cache.size() == _points.size():
-		return _screen_cache
-	var screen: PackedVector2Array = PackedVector2Array()
-	screen.resize(_points.size())
-	for i: int in _points.size():
-		screen[i] = to_screen.call(_points[i])
-	_screen_cache = screen
-	_view_key = view_key
-	_drawables = {}
-	return screen
+	var screen: PackedVector2Array = _path.screen(to_screen, view_key)
+	var step: float = get_animation().step if get_animation().step > 0.0 else 1.0 / 30.0
+	var color: Color = sketch.path_color(Settings.value("path_color"))
+	var current: Vector2 = PathOverlay.point_at(screen, _path.times, current_time())
+	PathOverlay.draw(overlay, _path.drawables(step), current, color)
+	if technique == Technique.SKETCH:
+		sketch.set_path(_path.times, screen, _length())
+		sketch.draw(overlay)
 
 
 ## The source time the scene shows.
 func current_time() -> float:
-	if is_dragging():
-		return _drag.get_source_time()
-	var scrub: RefCounted = _held(scrubber)
-	if scrub != null and scrub.is_scrubbing():
+	if drag.is_dragging():
+		return drag.get_source_time()
+	if scrub.is_performing():
 		return scrub.get_source_time()
-	if _reviewing:
-		return _review_time
-	if player != null and StringName(player.assigned_animation) == animation_name:
-		return player.current_animation_position
-	return 0.0
+	if is_reviewing():
+		return _service.review.get_time()
+	return drag.shown_time()
 
 
-## Drops a drag in progress and puts the scene back where it was.
+## Drops a performance in progress and puts the scene back where it was.
 func cancel() -> void:
-	if is_dragging():
-		_cancel()
-	var scrub: RefCounted = _held(scrubber)
-	if scrub != null:
-		scrub.cancel()
-	var sketch: RefCounted = _held(sketcher)
-	if sketch != null:
-		sketch.cancel()
+	drag.cancel()
+	scrub.cancel()
+	sketch.cancel()
 
 
 # Whether a performance may start on the target now; says why not (a
 # refusal for an animation that cannot be edited, a message otherwise).
-# no_path: what to say when there is no path. Samples the path if needed.
 func _can_perform(no_path: String) -> bool:
 	var animation: Animation = get_animation()
 	if feature == null or animation == null:
@@ -329,148 +304,40 @@ func _can_perform(no_path: String) -> bool:
 		return false
 	path()
 	var blocking: String = _blocking_problem()
-	if _points.size() < 2 or not blocking.is_empty():
+	if _path.points.size() < 2 or not blocking.is_empty():
 		_say(blocking if not blocking.is_empty() else no_path, true)
 		return false
 	return true
 
 
-func _begin(press: Vector2, to_screen: Callable, view_key: Variant) -> bool:
-	if not _can_perform("There is no motion path to drag along."):
-		return false
-	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+func _configure() -> void:
 	drag.k = Settings.value("k")
 	drag.smoothing_sigma = Settings.value("smoothing_sigma_px")
 	drag.proximity_radius = Settings.value("proximity_radius_px")
-	drag.acting_speed = Settings.value("acting_speed")
-	if not drag.setup(_times, _project(to_screen, view_key)):
-		_refuse_action("Cannot drag this path: %s." % drag.error)
-		return false
-	var start: float = current_time()
-	if not drag.begin(press, start, clock.call()):
-		# Not near the feature: the press belongs to the editor.
-		_say("Press on the highlighted point (the feature) to start a drag.", false)
-		return false
-	_drag = drag
-	_drag_start_time = start
-	player.assigned_animation = animation_name
-	_say("", false)
-	return true
+	sketch.threshold = Settings.value("sketch_threshold_px")
+	for controller: RefCounted in [drag, scrub, sketch]:
+		controller.acting_speed = Settings.value("acting_speed")
 
 
-func _move(cursor: Vector2) -> void:
-	var source: float = _drag.motion(cursor, clock.call())
-	player.seek(source, true)
+func _length() -> float:
+	return get_animation().length if get_animation() != null else 0.0
 
 
-func _commit() -> void:
-	var animation: Animation = get_animation()
-	var map: DragimationTimeMap = _drag.finish(0.0, animation.length)
-	if map == null:
-		_say("Nothing was retimed: %s" % _drag.error, false)
-		player.seek(_drag_start_time, true)
-		return
-	_apply_map(map)
+func _on_drag_finished(map: DragimationTimeMap) -> void:
+	_service.commit(player, animation_name, map, drag)
 
 
-## Where every technique ends: one time map, one retime, one undo step, then
-## the review loop. restore_time: where the scene goes back to on refusal.
-func apply_map(map: DragimationTimeMap, restore_time: float) -> void:
-	_drag_start_time = restore_time
-	_apply_map(map)
+func _on_scrub_finished(map: DragimationTimeMap) -> void:
+	_service.commit(player, animation_name, map, scrub)
 
 
-func _apply_map(map: DragimationTimeMap) -> void:
-	var animation: Animation = get_animation()
-	var snap: float = animation.step if bool(Settings.value("snap_to_frames")) else 0.0
-	var result: Dictionary = DragimationRetimer.plan(animation, map, snap)
-	if not result.ok:
-		_refuse_action(result.error)
-		player.seek(_drag_start_time, true)
-		return
-	var action: RefCounted = RetimeAction.new(animation, result.plan)
-	if undo_redo != null:
-		undo_redo.create_action(
-			"Dragimation: retime '%s'" % animation_name, UndoRedo.MERGE_DISABLE, player
-		)
-		undo_redo.add_do_method(action, &"apply")
-		undo_redo.add_undo_method(action, &"revert")
-		undo_redo.commit_action(true)
-	else:
-		action.apply()
-	_path_dirty = true
+func _on_sketch_finished(map: DragimationTimeMap) -> void:
+	_service.commit(player, animation_name, map, sketch)
+
+
+func _on_committed(animation: Animation) -> void:
+	_path.invalidate()
 	retimed.emit(animation)
-	_start_review()
-
-
-func _cancel() -> void:
-	_drag.cancel()
-	player.seek(_drag_start_time, true)
-	_say("Drag cancelled; nothing changed.", false)
-
-
-# The paper's review step: the result plays in a loop until the next click.
-# The editor does not advance a player on its own, so the tool does, from
-# advance_review() each frame.
-func _start_review() -> void:
-	if player == null:
-		return
-	_reviewing = true
-	_review_time = 0.0
-	player.seek(0.0, true)
-
-
-## Moves the review playback on by delta seconds, looping.
-func advance_review(delta: float) -> void:
-	var animation: Animation = get_animation()
-	if not _reviewing or animation == null or not is_instance_valid(player):
-		return
-	_review_time = fmod(_review_time + delta, maxf(animation.length, 1e-3))
-	player.seek(_review_time, true)
-
-
-func _stop_review() -> void:
-	_reviewing = false
-
-
-func _on_animation_changed() -> void:
-	_path_dirty = true
-
-
-func _resample() -> void:
-	_path_dirty = false
-	_view_key = null
-	_drawables = {}
-	_times = PackedFloat64Array()
-	_points = PackedVector3Array()
-	_key_times = PackedFloat64Array()
-	var animation: Animation = get_animation()
-	if feature == null or animation == null:
-		return
-	var sampled: Dictionary = DragimationPathSampler.sample(player, animation_name, feature, bone)
-	if not sampled.ok:
-		_say(sampled.error, true)
-		return
-	_times = sampled.times
-	_points = sampled.points
-	_key_times = PathOverlay.key_times(animation)
-	_update_message()
-
-
-func _free_path(folder: String, file: String) -> String:
-	var path: String = folder.path_join(file)
-	var n: int = 2
-	while FileAccess.file_exists(path):
-		path = folder.path_join("%s_%d.%s" % [file.get_basename(), n, file.get_extension()])
-		n += 1
-	return path
-
-
-func _path_length() -> float:
-	var total: float = 0.0
-	for i: int in range(1, _points.size()):
-		total += _points[i].distance_to(_points[i - 1])
-	return total
 
 
 func _blocking_problem() -> String:
@@ -484,7 +351,7 @@ func _blocking_problem() -> String:
 	var problem: String = DragimationRetimer.check_editable(animation)
 	if not problem.is_empty():
 		return problem
-	if not _path_dirty and _points.size() >= 2 and _path_length() <= 1e-6:
+	if _path.is_sampled() and _path.points.size() >= 2 and _path.world_length() <= 1e-6:
 		return (
 			"%s does not move in '%s': there is no path to drag along."
 			% [feature.name, animation_name]

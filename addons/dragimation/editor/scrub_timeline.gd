@@ -7,17 +7,13 @@ extends Control
 const MARGIN: float = 10.0
 const BAR_HEIGHT: float = 22.0
 
-const ScrubController := preload("res://addons/dragimation/editor/scrub_controller.gd")
-const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
+const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
 
-## What the timeline drives.
-var scrub: ScrubController
 var _tool: RefCounted
 
 
 func _init(tool: RefCounted) -> void:
 	_tool = tool
-	scrub = ScrubController.new(tool)
 	custom_minimum_size = Vector2(160, 44)
 	focus_mode = Control.FOCUS_CLICK
 	tooltip_text = "Scrubbing: press on the bar and drag right at the pace you want."
@@ -29,32 +25,16 @@ func bar_ends() -> Vector2:
 
 
 func _process(_delta: float) -> void:
-	if scrub.is_scrubbing() or _tool.is_reviewing():
+	if _tool.scrub.is_performing() or _tool.is_reviewing():
 		queue_redraw()
 
 
+# The tool routes the events to its Scrubbing controller; this only shows.
 func _gui_input(event: InputEvent) -> void:
 	var ends: Vector2 = bar_ends()
-	if event is InputEventMouseButton and event.button_index == MOUSE_BUTTON_LEFT:
-		if event.pressed:
-			if scrub.begin(event.position.x, ends.x, ends.y):
-				accept_event()
-		elif scrub.is_scrubbing():
-			scrub.end()
-			accept_event()
-		queue_redraw()
-	elif event is InputEventMouseMotion and scrub.is_scrubbing():
-		scrub.move(event.position.x)
+	if _tool.timeline_input(event, ends.x, ends.y, size.y):
 		accept_event()
-		queue_redraw()
-	elif (
-		event is InputEventKey
-		and event.pressed
-		and event.keycode == KEY_ESCAPE
-		and scrub.is_scrubbing()
-	):
-		scrub.cancel()
-		accept_event()
+	if event is InputEventMouseButton or event is InputEventMouseMotion or event is InputEventKey:
 		queue_redraw()
 
 
@@ -78,8 +58,7 @@ func _draw() -> void:
 	for t: float in PathOverlay.key_times(animation):
 		var x: float = lerpf(ends.x, ends.y, t / length)
 		draw_rect(Rect2(x - 2.0, top + 2.0, 4.0, 8.0), Color(1.0, 0.55, 0.1))
-	var shown: float = scrub.get_source_time() if scrub.is_scrubbing() else _tool.current_time()
-	var head: float = lerpf(ends.x, ends.y, clampf(shown / length, 0.0, 1.0))
+	var head: float = lerpf(ends.x, ends.y, clampf(_tool.current_time() / length, 0.0, 1.0))
 	draw_line(
 		Vector2(head, top - 4.0), Vector2(head, top + BAR_HEIGHT + 4.0), Color(1.0, 0.95, 0.4), 2.0
 	)

@@ -1,43 +1,36 @@
-@tool
-extends RefCounted
-## Sketching in the editor (Terra & Metoyer, paper 4.1): the stroke is drawn
-## anywhere in the viewport, then matched to the motion path by salient
-## points that can be fixed by hand before Apply. Drag a numbered point to
-## move it, Ctrl+click a curve to add one, right-click a point to remove it;
-## Enter applies, Escape drops the stroke. Apply hands the time map to the
-## tool, so it retimes, undoes and reviews like Dragimation.
+extends "res://addons/dragimation/timing/technique_controller.gd"
+## Sketching's gestures (Terra & Metoyer, paper 4.1): a left press anywhere
+## starts a stroke, drawn at the pace wanted; on release the salient points
+## of the stroke and the path are matched, and can be fixed by hand before
+## apply(): drag a numbered point to move it, Ctrl+click a curve to add one,
+## right-click a point to remove it. Enter applies (finished(map)), Escape
+## drops the stroke. Draws the stroke and the numbered points.
 
-const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
+const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
 ## How close a click must be to a salient point or a curve, in pixels.
 const PICK_RADIUS: float = 12.0
 const PATH := DragimationSketchPerformance.Which.PATH
 const STROKE := DragimationSketchPerformance.Which.STROKE
 
-var _tool: RefCounted
+## Salient-point prominence in pixels (see DragimationSketchPerformance.threshold).
+var threshold: float = 10.0
+
 var _sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
 ## The salient point being moved: Vector2i(curve, number), x < 0 when none.
 var _moving: Vector2i = Vector2i(-1, -1)
-var _view_key: Variant = null
 
 
-func _init(tool: RefCounted) -> void:
-	_tool = tool
-	_tool.sketcher = weakref(self)
-
-
-## Handles a viewport event while the tool is in Sketching mode. Returns
-## true when it used the event.
-func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant) -> bool:
+func pointer_event(event: InputEvent, now: float) -> bool:
 	if event is InputEventKey:
 		return _key(event)
 	if event is InputEventMouseButton:
 		if event.pressed:
-			return _press(event, to_screen, view_key)
-		# Only the left button draws and moves points; the others stay the editor's.
+			return _press(event, now)
+		# Only the left button draws and moves points; the others stay the front end's.
 		return _release() if event.button_index == MOUSE_BUTTON_LEFT else false
 	if event is InputEventMouseMotion:
 		if _sketch.is_drawing():
-			_sketch.motion(event.position, _tool.clock.call())
+			_sketch.motion(event.position, now)
 			return true
 		if _moving.x >= 0:
 			_sketch.move_salient(_moving.x, _moving.y, event.position)
@@ -46,7 +39,15 @@ func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant) -> boo
 	return false
 
 
-## True when a finished stroke waits for Apply.
+## The path moved on screen (the view changed): a waiting stroke keeps its
+## salient points, which follow the path.
+func set_path(times: PackedFloat64Array, screen: PackedVector2Array, length: float) -> void:
+	super(times, screen, length)
+	if has_stroke():
+		_sketch.reproject(screen)
+
+
+## True when a finished stroke waits for apply().
 func has_stroke() -> bool:
 	return _sketch.has_stroke()
 
@@ -56,24 +57,24 @@ func is_drawing() -> bool:
 	return _sketch.is_drawing()
 
 
-## The performance (for tests and the dock's status).
+## The performance (its curves and salient points).
 func get_sketch() -> DragimationSketchPerformance:
 	return _sketch
 
 
-## Retimes by the stroke. False (with the tool's message set) when the
-## salient points do not match or there is nothing to apply.
+## Retimes by the waiting stroke: finished(map), or refused(message) when
+## there is none or its salient points do not match (the stroke stays).
 func apply() -> bool:
-	var animation: Animation = _tool.get_animation()
-	if animation == null or not has_stroke():
-		_tool._refuse_action("Draw a stroke in the viewport first, then apply.")
+	if not has_stroke():
+		refused.emit("Draw a stroke in the viewport first, then apply.")
 		return false
-	_sketch.acting_speed = _tool.Settings.value("acting_speed")
-	var map: DragimationTimeMap = _sketch.finish(0.0, animation.length)
+	_sketch.acting_speed = acting_speed
+	var map: DragimationTimeMap = _sketch.finish(0.0, _length)
 	if map == null:
-		_tool._refuse_action("Nothing was retimed: %s" % _sketch.error)
+		refused.emit("Nothing was retimed: %s" % _sketch.error)
 		return false
-	_tool.apply_map(map, _tool.current_time())
+	_moving = Vector2i(-1, -1)
+	finished.emit(map)
 	return true
 
 
@@ -82,7 +83,8 @@ func cancel() -> void:
 	if has_stroke() or _sketch.is_drawing():
 		_sketch.cancel()
 		_moving = Vector2i(-1, -1)
-		_tool._say("Sketch cleared; nothing changed.", false)
+		said.emit("Sketch cleared; nothing changed.", false)
+	super()
 
 
 ## The path colour while a stroke waits: green when the salient points
@@ -92,10 +94,7 @@ func path_color(fallback: Color) -> Color:
 
 
 ## Draws the stroke and the numbered salient points of both curves.
-func draw(overlay: Control, to_screen: Callable, view_key: Variant) -> void:
-	if has_stroke() and view_key != _view_key:
-		_sketch.reproject(_tool._project(to_screen, view_key))
-		_view_key = view_key
+func draw(overlay: Control) -> void:
 	PathOverlay.draw_sketch(overlay, _sketch)
 
 
@@ -113,17 +112,19 @@ func _key(event: InputEventKey) -> bool:
 
 func _release() -> bool:
 	if _sketch.is_drawing():
-		if _sketch.end_stroke():
+		var stroke_ok: bool = _sketch.end_stroke()
+		_end_performance(stroke_ok)
+		if stroke_ok:
 			_report()
 		else:
-			_tool._say("Nothing to match: %s" % _sketch.error, false)
+			said.emit("Nothing to match: %s" % _sketch.error, false)
 		return true
 	var was_moving: bool = _moving.x >= 0
 	_moving = Vector2i(-1, -1)
 	return was_moving
 
 
-func _press(event: InputEventMouseButton, to_screen: Callable, view_key: Variant) -> bool:
+func _press(event: InputEventMouseButton, now: float) -> bool:
 	var hit: Vector2i = (
 		_sketch.salient_under(event.position, PICK_RADIUS) if has_stroke() else Vector2i(-1, -1)
 	)
@@ -143,30 +144,27 @@ func _press(event: InputEventMouseButton, to_screen: Callable, view_key: Variant
 		if hit.x >= 0:
 			_moving = hit
 			return true
-	return _begin_stroke(event.position, to_screen, view_key)
+	return _begin_stroke(event.position, now)
 
 
-func _begin_stroke(pen: Vector2, to_screen: Callable, view_key: Variant) -> bool:
-	_tool._stop_review()
-	if not _tool._can_perform("There is no motion path."):
+# The performance is the stroke, pen down to pen up; it does not move the scene.
+func _begin_stroke(pen: Vector2, now: float) -> bool:
+	_sketch.threshold = threshold
+	if not _sketch.setup(_times, _screen):
+		refused.emit("Cannot sketch this path: %s" % _sketch.error)
 		return false
-	var data: Dictionary = _tool.path()
-	_sketch.threshold = _tool.Settings.value("sketch_threshold_px")
-	if not _sketch.setup(data.times, _tool._project(to_screen, view_key)):
-		_tool._refuse_action("Cannot sketch this path: %s" % _sketch.error)
-		return false
-	_view_key = view_key
-	_sketch.begin(pen, _tool.clock.call())
-	_tool._say("Drawing: release to match the stroke to the path.", false)
+	_sketch.begin(pen, now)
+	_start_performance(0.0, false)
+	said.emit("Drawing: release to match the stroke to the path.", false)
 	return true
 
 
-# The dock says how far the match is from green and what to do about it.
+# Says how far the match is from green and what to do about it.
 func _report() -> void:
 	var on_path: int = _sketch.get_salient(PATH).size()
 	var on_stroke: int = _sketch.get_salient(STROKE).size()
 	if _sketch.is_matched():
-		_tool._say(
+		said.emit(
 			"Matched: %d salient points on each curve. Enter (or Apply) retimes." % on_path, false
 		)
 		return
@@ -175,7 +173,7 @@ func _report() -> void:
 		if on_stroke > on_path
 		else "add %d to the stroke" % (on_path - on_stroke)
 	)
-	_tool._say(
+	said.emit(
 		(
 			(
 				"Path %d, stroke %d salient points: %s or change the path's "

@@ -1,0 +1,83 @@
+@tool
+extends RefCounted
+## The timed feature's motion path in the editor: sampled over the animation
+## only after the animation or the target changed, projected onto the
+## viewport only after the view changed, and what the overlay draws of it.
+
+const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
+
+## Source times of the samples, their global positions, the keys' times.
+var times: PackedFloat64Array = PackedFloat64Array()
+var points: PackedVector3Array = PackedVector3Array()
+var key_times: PackedFloat64Array = PackedFloat64Array()
+## Why the last sampling failed ("" when it did not).
+var error: String = ""
+
+var _dirty: bool = true
+var _view_key: Variant = null
+var _screen: PackedVector2Array = PackedVector2Array()
+var _drawables: Dictionary = {}
+
+
+## Samples again on the next use (the animation or the target changed).
+func invalidate() -> void:
+	_dirty = true
+
+
+## True once sampled and not invalidated since.
+func is_sampled() -> bool:
+	return not _dirty
+
+
+## Samples feature's path (bone: -1 or a Skeleton3D bone) over animation
+## animation_name of player when it is stale. False (with error) on failure.
+func update(player: AnimationPlayer, animation_name: StringName, feature: Node, bone: int) -> bool:
+	if not _dirty:
+		return error.is_empty()
+	_dirty = false
+	_view_key = null
+	_drawables = {}
+	times = PackedFloat64Array()
+	points = PackedVector3Array()
+	key_times = PackedFloat64Array()
+	error = ""
+	if feature == null or player == null or not player.has_animation(animation_name):
+		return false
+	var sampled: Dictionary = DragimationPathSampler.sample(player, animation_name, feature, bone)
+	if not sampled.ok:
+		error = sampled.error
+		return false
+	times = sampled.times
+	points = sampled.points
+	key_times = PathOverlay.key_times(player.get_animation(animation_name))
+	return true
+
+
+## The samples on screen; reused while view_key is unchanged (null: always
+## projected anew). to_screen maps a global Vector3 (2D: z = 0) to the view.
+func screen(to_screen: Callable, view_key: Variant = null) -> PackedVector2Array:
+	if view_key != null and view_key == _view_key and _screen.size() == points.size():
+		return _screen
+	var out: PackedVector2Array = PackedVector2Array()
+	out.resize(points.size())
+	for i: int in points.size():
+		out[i] = to_screen.call(points[i])
+	_screen = out
+	_view_key = view_key
+	_drawables = {}
+	return out
+
+
+## What PathOverlay.draw needs for the last projection, made once per view.
+func drawables(frame_step: float) -> Dictionary:
+	if _drawables.is_empty():
+		_drawables = PathOverlay.build(_screen, times, frame_step, key_times)
+	return _drawables
+
+
+## The path's length in the world.
+func world_length() -> float:
+	var total: float = 0.0
+	for i: int in range(1, points.size()):
+		total += points[i].distance_to(points[i - 1])
+	return total

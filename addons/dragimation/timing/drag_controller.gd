@@ -1,0 +1,106 @@
+extends "res://addons/dragimation/timing/technique_controller.gd"
+## Dragimation's gestures (paper 4.3), a small state machine as in Godot's
+## animation track editor: a left press near the feature arms; a move past
+## START_DISTANCE starts the drag (the scene follows the feature along its
+## path); the release ends it with finished(map). A release without that
+## move is a click: it is not the drag's (pointer_event returns false), and
+## nothing changed. Escape or cancel() drops an armed press or a drag and
+## puts the scene back.
+
+## How far (px) the pointer must move from the press before a drag starts.
+const START_DISTANCE: float = 4.0
+
+## Arc-length weight of eq. 1 (the paper's k).
+var k: float = 0.5
+## Gaussian smoothing of the projected path, in pixels of arc length.
+var smoothing_sigma: float = 0.0
+## How close to the feature (px) a press must be.
+var proximity_radius: float = 24.0
+## What a press away from the feature is told.
+var press_hint: String = "Press on the highlighted point (the feature) to start a drag."
+
+var _drag: DragimationDragPerformance
+var _press: Vector2 = Vector2.ZERO
+
+
+func pointer_event(event: InputEvent, now: float) -> bool:
+	if event is InputEventKey:
+		var escape: bool = event.pressed and event.keycode == KEY_ESCAPE
+		if escape and is_armed_or_dragging():
+			cancel()
+			said.emit("Drag cancelled; nothing changed.", false)
+			return true
+		return false
+	if event is InputEventMouseButton and event.button_index == MOUSE_BUTTON_LEFT:
+		return _on_press(event.position, now) if event.pressed else _on_release()
+	if event is InputEventMouseMotion and _drag != null:
+		_on_motion(event.position, now)
+		return true
+	return false
+
+
+## True between a press near the feature and its release.
+func is_armed_or_dragging() -> bool:
+	return _drag != null
+
+
+## True once the pointer moved past START_DISTANCE (a drag, not a click).
+func is_dragging() -> bool:
+	return _drag != null and is_performing()
+
+
+func get_source_time() -> float:
+	return _drag.get_source_time() if _drag != null else shown_time()
+
+
+func cancel() -> void:
+	if _drag != null:
+		_drag.cancel()
+		_drag = null
+	super()
+
+
+func _on_press(at: Vector2, now: float) -> bool:
+	cancel()
+	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+	drag.k = k
+	drag.smoothing_sigma = smoothing_sigma
+	drag.proximity_radius = proximity_radius
+	drag.acting_speed = acting_speed
+	if not drag.setup(_times, _screen):
+		refused.emit("Cannot drag this path: %s." % drag.error)
+		return false
+	if not drag.begin(at, shown_time(), now):
+		# Not near the feature: the press belongs to the front end.
+		said.emit(press_hint, false)
+		return false
+	_drag = drag
+	_press = at
+	said.emit("", false)
+	return true
+
+
+func _on_motion(at: Vector2, now: float) -> void:
+	if not is_performing():
+		if at.distance_to(_press) <= START_DISTANCE:
+			return
+		_start_performance(_drag.get_source_time())
+	_seek(_drag.motion(at, now))
+
+
+func _on_release() -> bool:
+	if _drag == null:
+		return false
+	var drag: DragimationDragPerformance = _drag
+	_drag = null
+	if not is_performing():
+		# A click: Godot's own selection gets it.
+		drag.cancel()
+		return false
+	var map: DragimationTimeMap = drag.finish(0.0, _length)
+	_end_performance(map != null)
+	if map == null:
+		said.emit("Nothing was retimed: %s" % drag.error, false)
+	else:
+		finished.emit(map)
+	return true

@@ -1,0 +1,117 @@
+extends RefCounted
+## What the three technique controllers share (drag, scrub, sketch): pointer
+## events in, with the time each happened, a performance in between, and one
+## of two endings: finished(map) to commit, or refused(message). A front end
+## (the editor tool, the demo's stage view) routes every pointer event of
+## the technique to pointer_event() and commits the map; the controller seeks
+## the scene live and, when a performance is cancelled or ends with nothing,
+## puts the assigned animation, the playhead and the scene back as they were.
+##
+## Runtime-safe: no editor API.
+
+## A performance ended with a time map to commit.
+signal finished(map: DragimationTimeMap)
+## Something the user just did cannot time the animation; nothing changed.
+signal refused(message: String)
+## A status line for the front end ("" clears it).
+signal said(message: String, is_error: bool)
+
+const ScenePose := preload("res://addons/dragimation/timing/scene_pose.gd")
+
+## Playback speed while acting: 0.5 acts in slow motion, a timing twice as fast.
+var acting_speed: float = 1.0
+
+var _player: AnimationPlayer
+var _animation_name: StringName = &""
+var _times: PackedFloat64Array = PackedFloat64Array()
+var _screen: PackedVector2Array = PackedVector2Array()
+var _length: float = 0.0
+var _performing: bool = false
+var _restore_assigned: StringName = &""
+var _restore_time: float = 0.0
+var _restore_pose: RefCounted
+
+
+## What the performance seeks live: player and the animation timed.
+func set_target(player: AnimationPlayer, animation_name: StringName) -> void:
+	cancel()
+	_player = player
+	_animation_name = animation_name
+
+
+## The feature's motion path: source times, where each sample shows on
+## screen (the controller's event coordinates), and the animation's length.
+func set_path(times: PackedFloat64Array, screen: PackedVector2Array, length: float) -> void:
+	_times = times
+	_screen = screen
+	_length = length
+
+
+## Handles one pointer or key event that happened at now (seconds, on a
+## monotonic clock). Returns true when the technique used it.
+func pointer_event(_event: InputEvent, _now: float) -> bool:
+	return false
+
+
+## True while a performance is in progress (the scene follows it).
+func is_performing() -> bool:
+	return _performing
+
+
+## The source time the performance shows.
+func get_source_time() -> float:
+	return 0.0
+
+
+## Drops what is in progress; the scene goes back to where it was.
+func cancel() -> void:
+	if _performing:
+		_end_performance(false)
+
+
+## The source time the player shows now (0 when it shows another animation).
+func shown_time() -> float:
+	if not is_instance_valid(_player) or _player.assigned_animation != _animation_name:
+		return 0.0
+	return _player.current_animation_position
+
+
+## Puts the assigned animation, the playhead and the scene back as they were
+## before the last performance (a front end that refuses its map calls it).
+func put_back() -> void:
+	if not is_instance_valid(_player) or _restore_pose == null:
+		return
+	# An animation that was never assigned cannot be unassigned; the pose
+	# below still puts the scene back.
+	if not _restore_assigned.is_empty() and _player.has_animation(_restore_assigned):
+		_player.assigned_animation = _restore_assigned
+		_player.seek(_restore_time, true)
+	_restore_pose.restore()
+
+
+# The one place a performance starts. follows: the scene follows the
+# performance from source_time (what to restore is remembered first); a
+# sketch's stroke leaves the scene alone.
+func _start_performance(source_time: float, follows: bool = true) -> void:
+	_performing = true
+	_restore_pose = null
+	if not follows or not is_instance_valid(_player):
+		return
+	_restore_assigned = StringName(_player.assigned_animation)
+	_restore_time = shown_time()
+	_restore_pose = ScenePose.capture(_player, _player.get_animation(_animation_name))
+	_player.assigned_animation = _animation_name
+	_seek(source_time)
+
+
+# The one place a performance ends. kept: it gave a map to commit (the
+# scene stays); otherwise everything is put back.
+func _end_performance(kept: bool) -> void:
+	_performing = false
+	if not kept:
+		put_back()
+
+
+func _seek(source_time: float) -> void:
+	if is_instance_valid(_player):
+		_player.seek(source_time, true)
