@@ -1,17 +1,21 @@
 extends Control
 ## One 3D view of a demo scene. The main view takes a player's performance
 ## with the current technique (C drag the feature, B scrub the bar at the
-## bottom, A sketch and Apply) and shows the path; after a trial, and in the
-## reference view, the result plays in a loop.
+## bottom, A sketch and Apply) through the same technique controllers the
+## editor uses, and shows the path; after a trial, and in the reference
+## view, the result plays in a loop.
 
 signal trial_finished(result: Dictionary)
 signal said(text: String)
 
 const Trial := preload("res://demo/game/trial.gd")
 const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
+const DragController := preload("res://addons/dragimation/timing/drag_controller.gd")
+const ScrubController := preload("res://addons/dragimation/timing/scrub_controller.gd")
+const SketchController := preload("res://addons/dragimation/timing/sketch_controller.gd")
+const ReviewLoop := preload("res://addons/dragimation/timing/review_loop.gd")
 const PATH_COLOR := Color(1.0, 0.55, 0.1)
 const BAR_MARGIN: float = 40.0
-const PICK: float = 12.0
 
 ## "A", "B" or "C".
 var technique: String = "C"
@@ -23,11 +27,10 @@ var _scene: RefCounted
 var _screen: PackedVector2Array = PackedVector2Array()
 var _drawables: Dictionary = {}
 var _result: Dictionary = {}
-var _loop_time: float = 0.0
-var _drag: DragimationDragPerformance = DragimationDragPerformance.new()
-var _scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
-var _sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
-var _moving: Vector2i = Vector2i(-1, -1)
+var _review: ReviewLoop = ReviewLoop.new()
+var _drag: DragController = DragController.new()
+var _scrub: ScrubController = ScrubController.new()
+var _sketch: SketchController = SketchController.new()
 
 
 func _init(interactive: bool) -> void:
@@ -47,6 +50,13 @@ func _init(interactive: bool) -> void:
 	_overlay.draw.connect(_draw_overlay)
 	add_child(_overlay)
 	_drag.proximity_radius = 32.0
+	_drag.press_hint = "Press on the yellow point (the feature) to drag it."
+	_scrub.press_hint = "Press on the bar at the bottom and drag it to the right."
+	_scrub.grab_margin = 12.0
+	for controller: RefCounted in [_drag, _scrub, _sketch]:
+		controller.finished.connect(_finish)
+		controller.said.connect(_on_said)
+		controller.refused.connect(said.emit)
 	# The stretched viewport has its new size once the container has.
 	container.resized.connect(_refresh_path, CONNECT_DEFERRED)
 
@@ -61,18 +71,22 @@ func show_scene(scene: RefCounted) -> void:
 		return
 	_viewport.add_child(scene.root)
 	scene.camera.make_current()
+	for controller: RefCounted in [_drag, _scrub, _sketch]:
+		controller.set_target(scene.player, &"act")
 	_refresh_path()
 
 
 ## Plays a trial's result (from trial.gd) in a loop.
 func show_result(result: Dictionary) -> void:
 	_result = result
-	_loop_time = 0.0
 	_refresh_path()
+	if result.get("ok", false):
+		_review.start(_scene.player, &"act")
 
 
 ## Back to the equally spaced keys, nothing playing.
 func reset() -> void:
+	_review.stop()
 	_drag.cancel()
 	_scrub.cancel()
 	_sketch.cancel()
@@ -91,11 +105,7 @@ func apply_sketch() -> void:
 	if not _sketch.has_stroke():
 		said.emit("Draw a stroke first.")
 		return
-	var map: DragimationTimeMap = _sketch.finish(0.0, _scene.animation.length)
-	if map == null:
-		said.emit(_sketch.error)
-		return
-	_finish(map)
+	_sketch.apply()
 
 
 ## The demo scene shown (demo_scene.gd), or null.
@@ -120,118 +130,46 @@ func bar_point(u: float) -> Vector2:
 
 
 func _process(delta: float) -> void:
-	if _scene != null and _result.get("ok", false):
-		_loop_time = fmod(_loop_time + delta, maxf(_scene.animation.length, 1e-3))
-		_seek(_loop_time)
+	_review.advance(delta)
 	_overlay.queue_redraw()
 
 
+# Every pointer event goes to the technique's controller with its time; a
+# new performance first resets the last trial.
 func _gui_input(event: InputEvent) -> void:
 	if not _interactive or _scene == null:
 		return
-	if event is InputEventMouseButton:
-		if event.pressed:
-			_press(event)
-		elif event.button_index == MOUSE_BUTTON_LEFT:
-			_release()
-	elif event is InputEventMouseMotion:
-		_motion(event.position)
+	var controller: RefCounted = _controller()
+	var press: bool = event is InputEventMouseButton and event.pressed
+	if press and event.button_index == MOUSE_BUTTON_LEFT and not _sketch.has_stroke():
+		reset()
+		controller.set_path(_scene.times, _screen, _scene.animation.length)
+		_scrub.bar = _bar()
+	controller.pointer_event(event, Time.get_ticks_usec() / 1e6)
 
 
-func _press(event: InputEventMouseButton) -> void:
-	if technique == "A" and _sketch.has_stroke() and _edit_sketch(event):
-		return
-	if event.button_index != MOUSE_BUTTON_LEFT:
-		return
-	reset()
-	var now: float = Time.get_ticks_usec() / 1e6
+func _controller() -> RefCounted:
 	match technique:
-		"C":
-			_drag.setup(_scene.times, _screen)
-			if not _drag.begin(event.position, 0.0, now):
-				said.emit("Press on the yellow point (the feature) to drag it.")
-		"B":
-			var bar: Rect2 = _bar()
-			if bar.grow(12.0).has_point(event.position):
-				_scrub.setup(bar.position.x, bar.end.x, 0.0, _scene.animation.length)
-				_scrub.begin(event.position.x, now)
-			else:
-				said.emit("Press on the bar at the bottom and drag it to the right.")
 		"A":
-			_sketch.setup(_scene.times, _screen)
-			_sketch.begin(event.position, now)
-
-
-func _motion(at: Vector2) -> void:
-	var now: float = Time.get_ticks_usec() / 1e6
-	if _drag.is_active():
-		_seek(_drag.motion(at, now))
-	elif _scrub.is_active():
-		_seek(_scrub.motion(at.x, now))
-	elif _sketch.is_drawing():
-		_sketch.motion(at, now)
-	elif _moving.x >= 0:
-		_sketch.move_salient(_moving.x, _moving.y, at)
-
-
-func _release() -> void:
-	_moving = Vector2i(-1, -1)
-	var map: DragimationTimeMap = null
-	var why: String = ""
-	if _drag.is_active():
-		map = _drag.finish(0.0, _scene.animation.length)
-		why = _drag.error
-	elif _scrub.is_active():
-		map = _scrub.finish()
-		why = _scrub.error
-	elif _sketch.is_drawing():
-		if _sketch.end_stroke():
-			said.emit(_sketch_state())
-		else:
-			said.emit(_sketch.error)
-		return
-	else:
-		return
-	if map == null:
-		said.emit("Nothing was timed: %s" % why)
-		_seek(0.0)
-		return
-	_finish(map)
+			return _sketch
+		"B":
+			return _scrub
+	return _drag
 
 
 func _finish(map: DragimationTimeMap) -> void:
 	var result: Dictionary = Trial.apply(_scene, map)
 	if not result.ok:
+		_controller().put_back()
 		said.emit("Nothing was timed: %s" % result.error)
 		return
 	show_result(result)
 	trial_finished.emit(result)
 
 
-# Ctrl+click adds a salient point, right-click removes one, a press on one
-# moves it. True when the press edited the match.
-func _edit_sketch(event: InputEventMouseButton) -> bool:
-	var hit: Vector2i = _sketch.salient_under(event.position, PICK)
-	var edited: bool = false
-	if event.button_index == MOUSE_BUTTON_RIGHT:
-		edited = hit.x >= 0 and _sketch.remove_salient(hit.x, hit.y)
-	elif event.button_index == MOUSE_BUTTON_LEFT and event.ctrl_pressed:
-		edited = _sketch.add_salient_at(event.position, PICK)
-	elif event.button_index == MOUSE_BUTTON_LEFT and hit.x >= 0:
-		_moving = hit
-		edited = true
-	if edited:
-		said.emit(_sketch_state())
-	return edited
-
-
-func _sketch_state() -> String:
-	if _sketch.is_matched():
-		return "Matched (green): Apply or Enter times the scene."
-	return (
-		"Path %d, stroke %d salient points: fix them until the path is green."
-		% [_sketch.get_salient(0).size(), _sketch.get_salient(1).size()]
-	)
+func _on_said(text: String, _is_error: bool) -> void:
+	if not text.is_empty():
+		said.emit(text)
 
 
 func _seek(t: float) -> void:
@@ -241,9 +179,13 @@ func _seek(t: float) -> void:
 
 
 func _current_time() -> float:
-	if _scene == null or str(_scene.player.assigned_animation) != "act":
-		return 0.0
-	return _scene.player.current_animation_position
+	if _drag.is_dragging():
+		return _drag.get_source_time()
+	if _scrub.is_performing():
+		return _scrub.get_source_time()
+	if _review.is_running():
+		return _review.get_time()
+	return _drag.shown_time()
 
 
 func _refresh_path() -> void:
@@ -255,8 +197,9 @@ func _refresh_path() -> void:
 	_drawables = PathOverlay.build(
 		_screen, _scene.times, 1.0 / _scene.fps, PathOverlay.key_times(_scene.animation)
 	)
-	if _sketch.has_stroke():
-		_sketch.reproject(_screen)
+	for controller: RefCounted in [_drag, _scrub, _sketch]:
+		controller.set_path(_scene.times, _screen, _scene.animation.length)
+	_scrub.bar = _bar()
 
 
 func _bar() -> Rect2:
@@ -266,16 +209,15 @@ func _bar() -> Rect2:
 func _draw_overlay() -> void:
 	if _scene == null or _drawables.is_empty() or not _interactive:
 		return
-	var color: Color = PathOverlay.sketch_color(_sketch, PATH_COLOR)
+	var color: Color = _sketch.path_color(PATH_COLOR)
 	var current: Vector2 = PathOverlay.point_at(_screen, _scene.times, _current_time())
 	PathOverlay.draw(_overlay, _drawables, current, color)
 	if technique == "A":
-		PathOverlay.draw_sketch(_overlay, _sketch)
+		_sketch.draw(_overlay)
 	if technique == "B":
 		var bar: Rect2 = _bar()
 		_overlay.draw_rect(bar, Color(0.1, 0.1, 0.12, 0.85))
-		var shown: float = _scrub.get_source_time() if _scrub.is_active() else _current_time()
-		var x: float = lerpf(bar.position.x, bar.end.x, shown / _scene.animation.length)
+		var x: float = _scrub.x_at(_current_time())
 		_overlay.draw_line(
 			Vector2(x, bar.position.y - 4), Vector2(x, bar.end.y + 4), Color(1, 0.95, 0.4), 3.0
 		)

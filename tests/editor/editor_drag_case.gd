@@ -16,6 +16,7 @@ var _plugin: EditorPlugin
 var _tool: RefCounted
 var _scene: Node
 var _now: float = 100.0
+var _wall_clock: Callable
 
 
 ## The scene to open.
@@ -48,6 +49,7 @@ func before_each() -> void:
 	_scene = EditorInterface.get_edited_scene_root()
 	# The suite object lives through all its tests: start each one's clock anew.
 	_now = 100.0
+	_wall_clock = _tool.clock
 	_tool.clock = func() -> float: return _now
 	_plugin._on_toggled(true)
 	await _select(_feature_name())
@@ -56,7 +58,7 @@ func before_each() -> void:
 func after_each() -> void:
 	_plugin._dock._on_technique_selected(0)
 	_plugin._on_toggled(false)
-	_tool.use_wall_clock()
+	_tool.clock = _wall_clock
 
 
 func test_selecting_finds_player_and_animation() -> void:

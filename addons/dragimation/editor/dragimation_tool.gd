@@ -72,11 +72,6 @@ func _init() -> void:
 	_service.committed.connect(_on_committed)
 
 
-## Goes back to the real clock (after a test replaced it).
-func use_wall_clock() -> void:
-	clock = func() -> float: return Time.get_ticks_usec() / 1e6
-
-
 ## Chooses what to time from the edited scene and the selected node.
 func select(scene_root: Node, node: Node) -> void:
 	feature = null
