@@ -112,6 +112,79 @@ func test_escape_cancels_and_restores() -> void:
 	assert_eq(Fixtures.dump(animation), before, "nothing retimed")
 
 
+func test_click_without_moving_falls_through() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var version: int = _history().get_version()
+	var at: Vector2 = _screen(DragimationPathSampler.feature_position(_feature()))
+	assert_true(_press(at), "a press on the feature arms a drag")
+	assert_true(_tool.is_dragging(), "armed")
+	assert_false(_tool.drag.is_dragging(), "not a drag before it moves")
+	assert_false(_release_used(at), "the click's release is Godot's (its selection)")
+	assert_false(_tool.is_dragging())
+	assert_eq(Fixtures.dump(animation), before, "nothing retimed")
+	assert_eq(_history().get_version(), version, "no undo step")
+
+
+func test_a_move_within_the_threshold_is_still_a_click() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var ball: Node = _feature()
+	var start: Variant = ball.position
+	var at: Vector2 = _screen(DragimationPathSampler.feature_position(ball))
+	assert_true(_press(at))
+	_motion(at + Vector2(2, 2))
+	assert_false(_tool.drag.is_dragging(), "3 px is not a drag")
+	assert_eq(ball.position, start, "the scene does not move before the drag starts")
+	_motion(at + Vector2(1, 0))
+	assert_false(_release_used(at + Vector2(1, 0)))
+	assert_eq(Fixtures.dump(animation), before)
+
+
+func test_escape_restores_assigned_animation_playhead_and_scene() -> void:
+	var player: AnimationPlayer = _tool.player
+	var ball: Node = _feature()
+	# Another clip shown at 1.0 s, holding the feature where the timed one starts.
+	var hold: Animation = Animation.new()
+	hold.length = 2.0
+	var track: int = hold.add_track(Animation.TYPE_VALUE)
+	hold.track_set_path(track, NodePath("%s:position" % _feature_name()))
+	var start: Variant = DragimationPathSampler.feature_position(ball)
+	hold.track_insert_key(track, 0.0, ball.position)
+	var library: AnimationLibrary = AnimationLibrary.new()
+	library.add_animation(&"hold", hold)
+	player.add_animation_library(&"test", library)
+	player.assigned_animation = &"test/hold"
+	player.seek(1.0, true)
+	# An unkeyed nudge the animation would overwrite: it must come back too.
+	ball.position += Vector3(0, 0, 0.01) if ball is Node3D else Vector2(0, 0.25)
+	var nudged: Variant = ball.position
+	assert_true(_press(_screen(start)))
+	_motion(_screen(TargetTiming.world_at(_tool.path(), 0.7)))
+	assert_true(_tool.drag.is_dragging(), "past the threshold the drag starts")
+	assert_ne(ball.position, nudged, "the scene follows the drag")
+	assert_true(_key(KEY_ESCAPE), "Escape cancels")
+	assert_eq(StringName(player.assigned_animation), &"test/hold", "the assigned animation is back")
+	assert_almost_eq(player.current_animation_position, 1.0, 1e-9, "the playhead is back")
+	assert_eq(ball.position, nudged, "the scene is back exactly")
+	player.remove_animation_library(&"test")
+
+
+func test_losing_focus_cancels_a_drag() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var ball: Node = _feature()
+	var start: Variant = ball.position
+	assert_true(_press(_screen(DragimationPathSampler.feature_position(ball))))
+	_motion(_screen(TargetTiming.world_at(_tool.path(), 0.7)))
+	assert_true(_tool.drag.is_dragging())
+	_plugin.notification(Node.NOTIFICATION_APPLICATION_FOCUS_OUT)
+	assert_false(_tool.is_dragging(), "the drag is dropped")
+	assert_almost_eq(ball.position, start, 1e-6, "the scene is back")
+	assert_false(_release_used(_screen(TargetTiming.world_at(_tool.path(), 0.7))))
+	assert_eq(Fixtures.dump(animation), before, "nothing retimed")
+
+
 func test_press_away_from_feature_goes_to_editor() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
@@ -341,8 +414,16 @@ func _motion(at: Vector2) -> void:
 
 
 func _release(at: Vector2) -> void:
+	_release_used(at)
+
+
+func _release_used(at: Vector2) -> bool:
 	var event: InputEventMouseButton = InputEventMouseButton.new()
 	event.button_index = MOUSE_BUTTON_LEFT
 	event.pressed = false
 	event.position = at
-	_send(event)
+	return _send(event)
+
+
+func _feature() -> Node:
+	return _scene.get_node(_feature_name())

@@ -98,7 +98,7 @@ func _start_performance(source_time: float, follows: bool = true) -> void:
 	if not follows or not is_instance_valid(_player):
 		return
 	_restore_assigned = StringName(_player.assigned_animation)
-	_restore_time = shown_time()
+	_restore_time = 0.0 if _restore_assigned.is_empty() else _player.current_animation_position
 	_restore_pose = ScenePose.capture(_player, _player.get_animation(_animation_name))
 	_player.assigned_animation = _animation_name
 	_seek(source_time)
