@@ -119,7 +119,7 @@ func test_click_without_moving_falls_through() -> void:
 	var at: Vector2 = _screen(DragimationPathSampler.feature_position(_feature()))
 	assert_true(_press(at), "a press on the feature arms a drag")
 	assert_true(_tool.is_dragging(), "armed")
-	assert_false(_tool.drag.is_dragging(), "not a drag before it moves")
+	assert_false(_tool.techniques.drag.is_dragging(), "not a drag before it moves")
 	assert_false(_release_used(at), "the click's release is Godot's (its selection)")
 	assert_false(_tool.is_dragging())
 	assert_eq(Fixtures.dump(animation), before, "nothing retimed")
@@ -134,7 +134,7 @@ func test_a_move_within_the_threshold_is_still_a_click() -> void:
 	var at: Vector2 = _screen(DragimationPathSampler.feature_position(ball))
 	assert_true(_press(at))
 	_motion(at + Vector2(2, 2))
-	assert_false(_tool.drag.is_dragging(), "3 px is not a drag")
+	assert_false(_tool.techniques.drag.is_dragging(), "3 px is not a drag")
 	assert_eq(ball.position, start, "the scene does not move before the drag starts")
 	_motion(at + Vector2(1, 0))
 	assert_false(_release_used(at + Vector2(1, 0)))
@@ -161,7 +161,7 @@ func test_escape_restores_assigned_animation_playhead_and_scene() -> void:
 	var nudged: Variant = ball.position
 	assert_true(_press(_screen(start)))
 	_motion(_screen(TargetTiming.world_at(_tool.path(), 0.7)))
-	assert_true(_tool.drag.is_dragging(), "past the threshold the drag starts")
+	assert_true(_tool.techniques.drag.is_dragging(), "past the threshold the drag starts")
 	assert_ne(ball.position, nudged, "the scene follows the drag")
 	assert_true(_key(KEY_ESCAPE), "Escape cancels")
 	assert_eq(StringName(player.assigned_animation), &"test/hold", "the assigned animation is back")
@@ -177,7 +177,7 @@ func test_losing_focus_cancels_a_drag() -> void:
 	var start: Variant = ball.position
 	assert_true(_press(_screen(DragimationPathSampler.feature_position(ball))))
 	_motion(_screen(TargetTiming.world_at(_tool.path(), 0.7)))
-	assert_true(_tool.drag.is_dragging())
+	assert_true(_tool.techniques.drag.is_dragging())
 	_plugin.notification(Node.NOTIFICATION_APPLICATION_FOCUS_OUT)
 	assert_false(_tool.is_dragging(), "the drag is dropped")
 	assert_almost_eq(ball.position, start, 1e-6, "the scene is back")
@@ -240,7 +240,7 @@ func test_scrub_timeline_retimes_and_undoes() -> void:
 	press.pressed = true
 	press.position = Vector2(ends.x, 20)
 	timeline._gui_input(press)
-	assert_true(_tool.scrub.is_performing(), "a press on the bar starts scrubbing")
+	assert_true(_tool.techniques.scrub.is_performing(), "a press on the bar starts scrubbing")
 	var events: int = ceili(TARGET_KEYS[-1] * EVENT_RATE)
 	for e: int in range(1, events + 1):
 		var p: float = e / EVENT_RATE
@@ -251,14 +251,17 @@ func test_scrub_timeline_retimes_and_undoes() -> void:
 		timeline._gui_input(motion)
 		if e == events / 2:
 			assert_almost_eq(
-				_tool.current_time(), _tool.scrub.get_source_time(), 1e-9, "the playhead shows it"
+				_tool.current_time(),
+				_tool.techniques.scrub.get_source_time(),
+				1e-9,
+				"the playhead shows it"
 			)
 			assert_gt(_tool.current_time(), 0.5)
 	var release: InputEventMouseButton = InputEventMouseButton.new()
 	release.button_index = MOUSE_BUTTON_LEFT
 	release.position = Vector2(ends.y, 20)
 	timeline._gui_input(release)
-	assert_false(_tool.scrub.is_performing(), _tool.message)
+	assert_false(_tool.techniques.scrub.is_performing(), _tool.message)
 	assert_eq(_tool.message, "", "no complaint")
 	for i: int in SOURCE_KEYS.size():
 		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
@@ -337,7 +340,7 @@ func test_sketch_other_buttons_do_not_end_a_stroke() -> void:
 # Picks Sketching in the dock; returns its controller.
 func _sketch_mode() -> RefCounted:
 	_plugin._dock._on_technique_selected(1)
-	return _tool.sketch
+	return _tool.techniques.sketch
 
 
 # Draws a copy of the path as the viewport shows it, shrunk to 70 % beside

@@ -140,7 +140,7 @@ func run(plugin: EditorPlugin) -> void:
 	while _times(animation) == before and waited < 120.0:
 		await tree.create_timer(0.2).timeout
 		waited += 0.2
-		if is_sketch and tool.sketch.has_stroke():
+		if is_sketch and tool.techniques.sketch.has_stroke():
 			matched_message = tool.message
 	var after: PackedFloat64Array = _times(animation)
 	_write(

@@ -4,6 +4,7 @@ extends EditorDock
 ## tool times, the technique, the Scrubbing timeline, and what the tool has
 ## to say. It shows and asks; the tool does the work.
 
+const DragimationTool := preload("res://addons/dragimation/editor/dragimation_tool.gd")
 const ScrubTimeline := preload("res://addons/dragimation/editor/scrub_timeline.gd")
 const HELP: String = (
 	"Turn on Dragimation in the 3D or 2D toolbar, press on the highlighted point "
@@ -17,7 +18,7 @@ const HELP: String = (
 ## The Scrubbing timeline (it shows the tool's Scrubbing controller).
 var timeline: ScrubTimeline
 
-var _tool: RefCounted
+var _tool: DragimationTool
 var _players: OptionButton
 var _animations: OptionButton
 var _feature: Label
@@ -29,7 +30,7 @@ var _apply: Button
 var _updating: bool = false
 
 
-func _init(tool: RefCounted) -> void:
+func _init(tool: DragimationTool) -> void:
 	_tool = tool
 	name = "Dragimation"
 	set_title("Dragimation")

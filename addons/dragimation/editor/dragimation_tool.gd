@@ -23,10 +23,7 @@ const TargetFinder := preload("res://addons/dragimation/editor/target_finder.gd"
 const FeaturePath := preload("res://addons/dragimation/editor/feature_path.gd")
 const RetimeService := preload("res://addons/dragimation/editor/retime_service.gd")
 const OwnResource := preload("res://addons/dragimation/editor/own_resource.gd")
-const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
-const DragController := preload("res://addons/dragimation/timing/drag_controller.gd")
-const ScrubController := preload("res://addons/dragimation/timing/scrub_controller.gd")
-const SketchController := preload("res://addons/dragimation/timing/sketch_controller.gd")
+const Techniques := preload("res://addons/dragimation/editor/techniques.gd")
 
 ## True while the toolbar toggle is on.
 var enabled: bool = false
@@ -45,10 +42,8 @@ var clock: Callable = func() -> float: return Time.get_ticks_usec() / 1e6
 var message: String = ""
 ## The technique viewport presses use.
 var technique: Technique = Technique.DRAG
-## The controllers of the three techniques (Scrubbing's events come from the dock's timeline).
-var drag: DragController = DragController.new()
-var scrub: ScrubController = ScrubController.new()
-var sketch: SketchController = SketchController.new()
+## The three technique controllers the events go to.
+var techniques: Techniques = Techniques.new()
 ## The undo manager commits go through (null: no undo step, in tests).
 var undo_redo: EditorUndoRedoManager:
 	get:
@@ -62,12 +57,9 @@ var _watched: Animation
 
 
 func _init() -> void:
-	for controller: RefCounted in [drag, scrub, sketch]:
-		controller.said.connect(_say)
-		controller.refused.connect(_refuse_action)
-	drag.finished.connect(_on_drag_finished)
-	scrub.finished.connect(_on_scrub_finished)
-	sketch.finished.connect(_on_sketch_finished)
+	techniques.said.connect(_say)
+	techniques.refused.connect(_refuse_action)
+	techniques.finished.connect(_on_finished)
 	_service.refused.connect(_refuse_action)
 	_service.committed.connect(_on_committed)
 
@@ -129,8 +121,7 @@ func set_animation(name: StringName) -> void:
 	_watched = animation
 	if animation != null:
 		animation.changed.connect(_path.invalidate)
-	for controller: RefCounted in [drag, scrub, sketch]:
-		controller.set_target(player, name)
+	techniques.set_target(player, name)
 	_path.invalidate()
 	_update_message()
 	target_changed.emit()
@@ -171,10 +162,6 @@ func needs_own_resource() -> bool:
 func make_own_resource(folder: String = "") -> String:
 	if not needs_own_resource():
 		return ""
-	if folder.is_empty():
-		var scene: Node = EditorInterface.get_edited_scene_root()
-		var has_file: bool = scene != null and not scene.scene_file_path.is_empty()
-		folder = scene.scene_file_path.get_base_dir() if has_file else "res://"
 	var error: PackedStringArray = PackedStringArray()
 	var path: String = OwnResource.save_copy(player, animation_name, folder, undo_redo, error)
 	if path.is_empty():
@@ -187,7 +174,7 @@ func make_own_resource(folder: String = "") -> String:
 
 ## True from a press on the feature to its release.
 func is_dragging() -> bool:
-	return drag.is_armed_or_dragging()
+	return techniques.drag.is_armed_or_dragging()
 
 
 ## True while the retimed animation plays for review.
@@ -216,14 +203,15 @@ func path() -> Dictionary:
 func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null) -> bool:
 	if not enabled:
 		return false
-	var controller: RefCounted = sketch if technique == Technique.SKETCH else drag
+	var sketching: bool = technique == Technique.SKETCH
+	var controller: RefCounted = techniques.sketch if sketching else techniques.drag
 	var starts: bool = event is InputEventMouseButton and event.pressed
 	starts = starts and event.button_index == MOUSE_BUTTON_LEFT
-	if starts and not (controller == sketch and sketch.has_stroke()):
+	if starts and not (sketching and techniques.sketch.has_stroke()):
 		_service.review.stop()
 		if not _can_perform("There is no motion path to drag along."):
 			return false
-		_configure()
+		techniques.configure()
 		controller.set_path(_path.times, _path.screen(to_screen, view_key), _length())
 	return controller.pointer_event(event, clock.call())
 
@@ -239,16 +227,16 @@ func timeline_input(event: InputEvent, x0: float, x1: float, height: float) -> b
 		if not problem.is_empty():
 			_refuse_action(problem)
 			return false
-		_configure()
-		scrub.bar = Rect2(x0, 0.0, x1 - x0, height)
-		scrub.grab_margin = x0
-		scrub.set_path(PackedFloat64Array(), PackedVector2Array(), _length())
-	return scrub.pointer_event(event, clock.call())
+		techniques.configure()
+		techniques.scrub.bar = Rect2(x0, 0.0, x1 - x0, height)
+		techniques.scrub.grab_margin = x0
+		techniques.scrub.set_path(PackedFloat64Array(), PackedVector2Array(), _length())
+	return techniques.scrub.pointer_event(event, clock.call())
 
 
 ## Retimes by the waiting sketch (the dock's Apply).
 func apply_sketch() -> bool:
-	return sketch.apply()
+	return techniques.sketch.apply()
 
 
 ## Draws the path overlay; the projected path, its ticks and key markers are
@@ -261,9 +249,8 @@ func draw(overlay: Control, to_screen: Callable, view_key: Variant = null) -> vo
 		return
 	var screen: PackedVector2Array = _path.screen(to_screen, view_key)
 	var step: float = get_animation().step if get_animation().step > 0.0 else 1.0 / 30.0
-	var color: Color = sketch.path_color(Settings.value("path_color"))
-	var current: Vector2 = PathOverlay.point_at(screen, _path.times, current_time())
-	PathOverlay.draw(overlay, _path.drawables(step), current, color)
+	var sketch: RefCounted = techniques.sketch
+	_path.draw(overlay, step, current_time(), sketch.path_color(Settings.value("path_color")))
 	if technique == Technique.SKETCH:
 		sketch.set_path(_path.times, screen, _length())
 		sketch.draw(overlay)
@@ -271,20 +258,17 @@ func draw(overlay: Control, to_screen: Callable, view_key: Variant = null) -> vo
 
 ## The source time the scene shows.
 func current_time() -> float:
-	if drag.is_dragging():
-		return drag.get_source_time()
-	if scrub.is_performing():
-		return scrub.get_source_time()
+	var performed: float = techniques.performed_time()
+	if not is_nan(performed):
+		return performed
 	if is_reviewing():
 		return _service.review.get_time()
-	return drag.shown_time()
+	return techniques.drag.shown_time()
 
 
 ## Drops a performance in progress and puts the scene back where it was.
 func cancel() -> void:
-	drag.cancel()
-	scrub.cancel()
-	sketch.cancel()
+	techniques.cancel()
 
 
 # Whether a performance may start on the target now; says why not (a
@@ -305,29 +289,12 @@ func _can_perform(no_path: String) -> bool:
 	return true
 
 
-func _configure() -> void:
-	drag.k = Settings.value("k")
-	drag.smoothing_sigma = Settings.value("smoothing_sigma_px")
-	drag.proximity_radius = Settings.value("proximity_radius_px")
-	sketch.threshold = Settings.value("sketch_threshold_px")
-	for controller: RefCounted in [drag, scrub, sketch]:
-		controller.acting_speed = Settings.value("acting_speed")
-
-
 func _length() -> float:
 	return get_animation().length if get_animation() != null else 0.0
 
 
-func _on_drag_finished(map: DragimationTimeMap) -> void:
-	_service.commit(player, animation_name, map, drag)
-
-
-func _on_scrub_finished(map: DragimationTimeMap) -> void:
-	_service.commit(player, animation_name, map, scrub)
-
-
-func _on_sketch_finished(map: DragimationTimeMap) -> void:
-	_service.commit(player, animation_name, map, sketch)
+func _on_finished(map: DragimationTimeMap, controller: RefCounted) -> void:
+	_service.commit(player, animation_name, map, controller)
 
 
 func _on_committed(animation: Animation) -> void:
@@ -336,22 +303,9 @@ func _on_committed(animation: Animation) -> void:
 
 
 func _blocking_problem() -> String:
-	if feature == null:
-		return "Select a Node2D or Node3D to time its motion."
-	if player == null:
-		return "No AnimationPlayer in this scene animates %s." % feature.name
-	var animation: Animation = get_animation()
-	if animation == null:
-		return "Pick an animation to time."
-	var problem: String = DragimationRetimer.check_editable(animation)
-	if not problem.is_empty():
-		return problem
-	if _path.is_sampled() and _path.points.size() >= 2 and _path.world_length() <= 1e-6:
-		return (
-			"%s does not move in '%s': there is no path to drag along."
-			% [feature.name, animation_name]
-		)
-	return ""
+	var moves: bool = not _path.is_sampled() or _path.points.size() < 2
+	moves = moves or _path.world_length() > 1e-6
+	return TargetFinder.problem(feature, player, get_animation(), animation_name, moves)
 
 
 func _update_message() -> void:

@@ -68,11 +68,12 @@ func screen(to_screen: Callable, view_key: Variant = null) -> PackedVector2Array
 	return out
 
 
-## What PathOverlay.draw needs for the last projection, made once per view.
-func drawables(frame_step: float) -> Dictionary:
+## Draws the last projection (ticks every frame_step, the current point at
+## source time current) in color; what it draws is made once per view.
+func draw(overlay: Control, frame_step: float, current: float, color: Color) -> void:
 	if _drawables.is_empty():
 		_drawables = PathOverlay.build(_screen, times, frame_step, key_times)
-	return _drawables
+	PathOverlay.draw(overlay, _drawables, PathOverlay.point_at(_screen, times, current), color)
 
 
 ## The path's length in the world.

@@ -5,8 +5,9 @@ extends RefCounted
 ## step. The import itself is never written.
 
 
-## Saves animation_name of player to a free name in folder and swaps it into
-## the player's library. Returns the saved path, or "" with why in error[0].
+## Saves animation_name of player to a free name in folder (default: the
+## edited scene's) and swaps it into the player's library. Returns the saved
+## path, or "" with why in error[0].
 static func save_copy(
 	player: AnimationPlayer,
 	animation_name: StringName,
@@ -14,6 +15,10 @@ static func save_copy(
 	undo_redo: EditorUndoRedoManager,
 	error: PackedStringArray
 ) -> String:
+	if folder.is_empty():
+		var scene: Node = EditorInterface.get_edited_scene_root()
+		var has_file: bool = scene != null and not scene.scene_file_path.is_empty()
+		folder = scene.scene_file_path.get_base_dir() if has_file else "res://"
 	var animation: Animation = player.get_animation(animation_name)
 	var parts: PackedStringArray = String(animation_name).split("/")
 	var library_name: StringName = StringName(parts[0]) if parts.size() > 1 else &""

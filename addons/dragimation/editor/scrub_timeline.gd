@@ -4,15 +4,16 @@ extends Control
 ## with frame and key ticks and the playhead. Press on the bar and drag to the
 ## right at the pace you want; release retimes; Escape cancels.
 
+const DragimationTool := preload("res://addons/dragimation/editor/dragimation_tool.gd")
 const MARGIN: float = 10.0
 const BAR_HEIGHT: float = 22.0
 
 const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
 
-var _tool: RefCounted
+var _tool: DragimationTool
 
 
-func _init(tool: RefCounted) -> void:
+func _init(tool: DragimationTool) -> void:
 	_tool = tool
 	custom_minimum_size = Vector2(160, 44)
 	focus_mode = Control.FOCUS_CLICK
@@ -25,7 +26,7 @@ func bar_ends() -> Vector2:
 
 
 func _process(_delta: float) -> void:
-	if _tool.scrub.is_performing() or _tool.is_reviewing():
+	if _tool.techniques.scrub.is_performing() or _tool.is_reviewing():
 		queue_redraw()
 
 

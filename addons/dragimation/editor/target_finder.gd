@@ -57,6 +57,32 @@ static func animated_bones(
 	return bones
 
 
+## What keeps feature from being timed with animation (animation_name of
+## player), or "" when nothing does; moves: whether its path has a length.
+static func problem(
+	feature: Node,
+	player: AnimationPlayer,
+	animation: Animation,
+	animation_name: StringName,
+	moves: bool
+) -> String:
+	if feature == null:
+		return "Select a Node2D or Node3D to time its motion."
+	if player == null:
+		return "No AnimationPlayer in this scene animates %s." % feature.name
+	if animation == null:
+		return "Pick an animation to time."
+	var editable: String = DragimationRetimer.check_editable(animation)
+	if not editable.is_empty():
+		return editable
+	if not moves:
+		return (
+			"%s does not move in '%s': there is no path to drag along."
+			% [feature.name, animation_name]
+		)
+	return ""
+
+
 # 2: a track targets the feature itself; 1: an ancestor; 0: neither.
 static func _reach(player: AnimationPlayer, feature: Node) -> int:
 	var best: int = 0

@@ -1,0 +1,75 @@
+@tool
+extends RefCounted
+## The editor's three technique controllers (timing/*_controller.gd), set up
+## from the editor settings before each performance, with one set of signals
+## for the tool: what they say, what they refuse, and each time map with the
+## controller that performed it (to put the scene back if the map is refused).
+
+signal said(text: String, is_error: bool)
+signal refused(text: String)
+signal finished(map: DragimationTimeMap, controller: RefCounted)
+
+const Settings := preload("res://addons/dragimation/editor/settings.gd")
+const DragController := preload("res://addons/dragimation/timing/drag_controller.gd")
+const ScrubController := preload("res://addons/dragimation/timing/scrub_controller.gd")
+const SketchController := preload("res://addons/dragimation/timing/sketch_controller.gd")
+
+## Dragimation: the viewport's events while the technique is DRAG.
+var drag: DragController = DragController.new()
+## Scrubbing: the dock's timeline's events.
+var scrub: ScrubController = ScrubController.new()
+## Sketching: the viewport's events while the technique is SKETCH.
+var sketch: SketchController = SketchController.new()
+
+
+func _init() -> void:
+	for controller: RefCounted in [drag, scrub, sketch]:
+		controller.said.connect(said.emit)
+		controller.refused.connect(refused.emit)
+	drag.finished.connect(_on_drag_finished)
+	scrub.finished.connect(_on_scrub_finished)
+	sketch.finished.connect(_on_sketch_finished)
+
+
+## Points every controller at animation_name of player.
+func set_target(player: AnimationPlayer, animation_name: StringName) -> void:
+	for controller: RefCounted in [drag, scrub, sketch]:
+		controller.set_target(player, animation_name)
+
+
+## Reads the editor settings into the controllers.
+func configure() -> void:
+	drag.k = Settings.value("k")
+	drag.smoothing_sigma = Settings.value("smoothing_sigma_px")
+	drag.proximity_radius = Settings.value("proximity_radius_px")
+	sketch.threshold = Settings.value("sketch_threshold_px")
+	for controller: RefCounted in [drag, scrub, sketch]:
+		controller.acting_speed = Settings.value("acting_speed")
+
+
+## Drops whatever is in progress; the scene goes back.
+func cancel() -> void:
+	drag.cancel()
+	scrub.cancel()
+	sketch.cancel()
+
+
+## The source time a performance in progress shows, or NAN when none does.
+func performed_time() -> float:
+	if drag.is_dragging():
+		return drag.get_source_time()
+	if scrub.is_performing():
+		return scrub.get_source_time()
+	return NAN
+
+
+func _on_drag_finished(map: DragimationTimeMap) -> void:
+	finished.emit(map, drag)
+
+
+func _on_scrub_finished(map: DragimationTimeMap) -> void:
+	finished.emit(map, scrub)
+
+
+func _on_sketch_finished(map: DragimationTimeMap) -> void:
+	finished.emit(map, sketch)
