@@ -117,10 +117,12 @@ tests_demo() {
 	fi
 }
 
-# Editor tests (tests/editor) inside a headless editor, driven by the plugin.
+# Editor tests (tests/editor, or the folder $3 with label $4, e.g. the soak
+# test) inside a headless editor, started by the test-only plugin.
 tests_editor() {
-	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/editor.log" rc=0
-	DRAGIMATION_EDITOR_TESTS=res://tests/runner/editor_entry.gd timeout 300 \
+	local godot="$1" repo="$2" only="${3:-}" label="${4:-editor}" rc=0
+	local log="$TESTS_LOG_DIR/$label.log"
+	DRAGIMATION_EDITOR_TEST_ONLY="$only" DRAGIMATION_EDITOR_TESTS=res://tests/runner/editor_entry.gd timeout 300 \
 		"$godot" --headless --editor --path "$repo" >"$log" 2>&1 &
 	local editor=$!
 	# A plugin that does not load never starts the tests: stop waiting then.
@@ -132,14 +134,14 @@ tests_editor() {
 		sleep 1
 	done
 	wait "$editor" || rc=$?
-	grep -E '^(PASS|FAIL|    )' "$log" | sed -E 's/^PASS /PASS editor::/; s/^FAIL /FAIL editor::/' || true
-	tests_closing_line editor "$log" "$rc"
+	grep -E '^(PASS|FAIL|    )|^soak: ' "$log" | sed -E "s/^PASS /PASS $label::/; s/^FAIL /FAIL $label::/" || true
+	tests_closing_line "$label" "$log" "$rc"
 	# What the plugin creates must be freed with it (a reference cycle leaks).
 	if grep -q 'still in use at exit' "$log"; then
-		echo "FAIL editor::no_leak_at_exit ($(grep -m1 'still in use at exit' "$log"))"
+		echo "FAIL $label::no_leak_at_exit ($(grep -m1 'still in use at exit' "$log"))"
 		tests_count 0 1
 	else
-		echo "PASS editor::no_leak_at_exit"
+		echo "PASS $label::no_leak_at_exit"
 		tests_count 1 0
 	fi
 }
