@@ -136,11 +136,6 @@ func fail_test(text: String) -> void:
 	_record(false, "failed", text)
 
 
-## Counts as an assertion that passed, for tests whose check is that nothing failed.
-func pass_test(_text: String = "") -> void:
-	_record(true, "", "")
-
-
 func _record(ok: bool, detail: String, text: String) -> void:
 	assertion_count += 1
 	if ok:

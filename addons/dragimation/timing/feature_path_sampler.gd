@@ -14,8 +14,7 @@ const DEFAULT_RATE: float = 480.0
 
 ## Samples feature (bone >= 0: that bone of the Skeleton3D feature) over the
 ## player's animation animation_name. Returns {"ok", "error", "times":
-## PackedFloat64Array, "points": PackedVector3Array, "is_2d": bool}; 2D points
-## have z = 0.
+## PackedFloat64Array, "points": PackedVector3Array}; 2D points have z = 0.
 static func sample(
 	player: AnimationPlayer,
 	animation_name: StringName,
@@ -42,7 +41,7 @@ static func sample(
 	seeker.get_parent().remove_child(seeker)
 	seeker.free()
 	restore(saved)
-	return {"ok": true, "error": "", "times": times, "points": points, "is_2d": feature is Node2D}
+	return {"ok": true, "error": "", "times": times, "points": points}
 
 
 ## The feature's global position now (2D as z = 0).
