@@ -5,8 +5,8 @@ extends SceneTree
 ## Runs every test_*.gd under res://tests (or the file or folder given), every
 ## test_* method in each (or just the one named), prints a line per test and
 ## closes with "N passed, N failed". Exit code 1 on any failure. Tests under
-## tests/editor need the editor and run through editor_entry.gd instead;
-## tests/assets need the imported shared assets (tools/asset_project.py).
+## tests/editor and tests/soak need the editor and run through
+## editor_entry.gd instead; tests/assets need the imported shared assets (tools/asset_project.py).
 
 const SuiteRunner := preload("res://tests/runner/suite_runner.gd")
 
@@ -19,6 +19,7 @@ func _run() -> void:
 	var args: PackedStringArray = OS.get_cmdline_user_args()
 	var runner: SuiteRunner = SuiteRunner.new()
 	runner.skip_dirs.append("editor")
+	runner.skip_dirs.append("soak")
 	runner.skip_dirs.append("assets")
 	runner.open()
 	await runner.run(
