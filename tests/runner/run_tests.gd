@@ -6,7 +6,8 @@ extends SceneTree
 ## test_* method in each (or just the one named), prints a line per test and
 ## closes with "N passed, N failed". Exit code 1 on any failure. Tests under
 ## tests/editor and tests/soak need the editor and run through
-## editor_entry.gd instead; tests/assets need the imported shared assets (tools/asset_project.py).
+## editor_entry.gd instead; tests/assets need the imported shared assets
+## (tools/asset_project.py).
 
 const SuiteRunner := preload("res://tests/runner/suite_runner.gd")
 
