@@ -83,13 +83,7 @@ func select(scene_root: Node, node: Node) -> void:
 ## Picks one of the candidate players and its default animation.
 func set_player(p: AnimationPlayer) -> void:
 	player = p
-	var names: PackedStringArray = available_animations()
-	var assigned: String = player.assigned_animation if player != null else ""
-	# RESET is only ever timed when the user picks it.
-	if not assigned.is_empty() and assigned in names and assigned != "RESET":
-		set_animation(StringName(assigned))
-	else:
-		set_animation(StringName(names[0]) if not names.is_empty() else &"")
+	set_animation(TargetFinder.default_animation(player, feature))
 	if feature is Skeleton3D and bone < 0:
 		var bones: PackedStringArray = animated_bones()
 		if not bones.is_empty():
@@ -220,12 +214,7 @@ func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null)
 func timeline_input(event: InputEvent, x0: float, x1: float, height: float) -> bool:
 	if event is InputEventMouseButton and event.pressed and event.button_index == MOUSE_BUTTON_LEFT:
 		_service.review.stop()
-		if get_animation() == null:
-			_refuse_action("Select an animated node and pick an animation to scrub.")
-			return false
-		var problem: String = DragimationRetimer.check_editable(get_animation())
-		if not problem.is_empty():
-			_refuse_action(problem)
+		if not _editable("Select an animated node and pick an animation to scrub."):
 			return false
 		techniques.configure()
 		techniques.scrub.bar = Rect2(x0, 0.0, x1 - x0, height)
@@ -274,12 +263,7 @@ func cancel() -> void:
 # Whether a performance may start on the target now; says why not (a
 # refusal for an animation that cannot be edited, a message otherwise).
 func _can_perform(no_path: String) -> bool:
-	var animation: Animation = get_animation()
-	if feature == null or animation == null:
-		return false
-	var problem: String = DragimationRetimer.check_editable(animation)
-	if not problem.is_empty():
-		_refuse_action(problem)
+	if feature == null or get_animation() == null or not _editable(""):
 		return false
 	path()
 	var blocking: String = _blocking_problem()
@@ -287,6 +271,18 @@ func _can_perform(no_path: String) -> bool:
 		_say(blocking if not blocking.is_empty() else no_path, true)
 		return false
 	return true
+
+
+# Whether the animation exists and may be retimed; refuses why not
+# (missing: what to say when there is no animation).
+func _editable(missing: String) -> bool:
+	var animation: Animation = get_animation()
+	var problem: String = (
+		missing if animation == null else DragimationRetimer.check_editable(animation)
+	)
+	if not problem.is_empty():
+		_refuse_action(problem)
+	return animation != null and problem.is_empty()
 
 
 func _length() -> float:

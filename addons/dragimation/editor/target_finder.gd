@@ -39,6 +39,18 @@ static func animations_for(player: AnimationPlayer, feature: Node) -> PackedStri
 	return names
 
 
+## The animation to time first: the player's assigned one when it moves
+## feature (and is not RESET, timed only when picked), else the first that does.
+static func default_animation(player: AnimationPlayer, feature: Node) -> StringName:
+	if player == null or feature == null:
+		return &""
+	var names: PackedStringArray = animations_for(player, feature)
+	var assigned: String = player.assigned_animation
+	if not assigned.is_empty() and assigned in names and assigned != "RESET":
+		return StringName(assigned)
+	return StringName(names[0]) if not names.is_empty() else &""
+
+
 ## Bones of skeleton that the player's animation animates, by name.
 static func animated_bones(
 	player: AnimationPlayer, animation: Animation, skeleton: Skeleton3D
