@@ -102,6 +102,29 @@ func test_drag_escape_restores_assigned_animation_playhead_and_pose() -> void:
 	assert_eq(_maps.size(), 0)
 
 
+func test_a_non_finite_event_drops_the_performance_and_says_so() -> void:
+	var drag: RefCounted = _controller(DragController.new())
+	var start: Vector2 = _ball.position
+	assert_true(drag.pointer_event(_button(_at(0.0), true), 1.0))
+	drag.pointer_event(_motion(_at(0.4)), 1.2)
+	assert_true(drag.is_performing())
+	assert_true(drag.pointer_event(_motion(Vector2(NAN, 10)), 1.3), "a NaN motion is handled")
+	assert_false(drag.is_armed_or_dragging(), "the drag is dropped")
+	assert_eq(_refusals.size(), 1, "and the user told")
+	assert_eq(_ball.position, start, "the scene is back")
+	assert_false(drag.pointer_event(_button(_at(0.4), false), 1.4))
+	assert_eq(_maps.size(), 0, "nothing to commit")
+	var scrub: RefCounted = _controller(ScrubController.new())
+	scrub.bar = Rect2(100, 0, 600, 20)
+	assert_true(scrub.pointer_event(_button(Vector2(100, 10), true), 2.0))
+	assert_true(scrub.pointer_event(_motion(Vector2(400, 10)), INF), "an infinite time too")
+	assert_false(scrub.is_performing())
+	assert_eq(_refusals.size(), 2)
+	var sketch: RefCounted = _controller(SketchController.new())
+	assert_false(sketch.pointer_event(_motion(Vector2(INF, 0)), 3.0), "idle: not the sketch's")
+	assert_eq(_refusals.size(), 2, "nothing to refuse while idle")
+
+
 func test_scrub_bar_press_outside_inside_and_finish() -> void:
 	var scrub: RefCounted = _controller(ScrubController.new())
 	scrub.bar = Rect2(100, 0, 600, 20)

@@ -24,6 +24,8 @@ var _press: Vector2 = Vector2.ZERO
 
 
 func pointer_event(event: InputEvent, now: float) -> bool:
+	if _rejects(event, now):
+		return true
 	if event is InputEventKey:
 		var escape: bool = event.pressed and event.keycode == KEY_ESCAPE
 		if escape and is_armed_or_dragging():
@@ -58,6 +60,10 @@ func cancel() -> void:
 		_drag.cancel()
 		_drag = null
 	super()
+
+
+func _busy() -> bool:
+	return _drag != null
 
 
 func _on_press(at: Vector2, now: float) -> bool:

@@ -16,6 +16,8 @@ var _scrub: DragimationScrubPerformance
 
 
 func pointer_event(event: InputEvent, now: float) -> bool:
+	if _rejects(event, now):
+		return true
 	if event is InputEventKey:
 		if event.pressed and event.keycode == KEY_ESCAPE and is_performing():
 			cancel()

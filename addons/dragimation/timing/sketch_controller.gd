@@ -21,6 +21,8 @@ var _moving: Vector2i = Vector2i(-1, -1)
 
 
 func pointer_event(event: InputEvent, now: float) -> bool:
+	if _rejects(event, now):
+		return true
 	if event is InputEventKey:
 		return _key(event)
 	if event is InputEventMouseButton:
@@ -29,13 +31,7 @@ func pointer_event(event: InputEvent, now: float) -> bool:
 		# Only the left button draws and moves points; the others stay the front end's.
 		return _release() if event.button_index == MOUSE_BUTTON_LEFT else false
 	if event is InputEventMouseMotion:
-		if _sketch.is_drawing():
-			_sketch.motion(event.position, now)
-			return true
-		if _moving.x >= 0:
-			_sketch.move_salient(_moving.x, _moving.y, event.position)
-			_report()
-			return true
+		return _motion(event.position, now)
 	return false
 
 
@@ -98,6 +94,11 @@ func draw(overlay: Control) -> void:
 	PathOverlay.draw_sketch(overlay, _sketch)
 
 
+# A stroke being drawn or a point being moved.
+func _busy() -> bool:
+	return _sketch.is_drawing() or _moving.x >= 0
+
+
 func _key(event: InputEventKey) -> bool:
 	if not event.pressed or event.echo:
 		return false
@@ -106,6 +107,17 @@ func _key(event: InputEventKey) -> bool:
 		return true
 	if event.keycode in [KEY_ENTER, KEY_KP_ENTER] and has_stroke():
 		apply()
+		return true
+	return false
+
+
+func _motion(at: Vector2, now: float) -> bool:
+	if _sketch.is_drawing():
+		_sketch.motion(at, now)
+		return true
+	if _moving.x >= 0:
+		_sketch.move_salient(_moving.x, _moving.y, at)
+		_report()
 		return true
 	return false
 

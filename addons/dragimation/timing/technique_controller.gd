@@ -89,6 +89,25 @@ func put_back() -> void:
 	_restore_pose.restore()
 
 
+# True (after dropping what is in progress and saying so) when event has no
+# finite position or now is not finite: such an event cannot be timed. Only
+# while busy; otherwise the event is not the technique's anyway.
+func _rejects(event: InputEvent, now: float) -> bool:
+	var at: Vector2 = (
+		(event as InputEventMouse).position if event is InputEventMouse else Vector2.ZERO
+	)
+	if (is_finite(now) and is_finite(at.x) and is_finite(at.y)) or not _busy():
+		return false
+	cancel()
+	refused.emit("An input event had no finite position or time; nothing was timed.")
+	return true
+
+
+# True while events belong to the technique (a performance in progress).
+func _busy() -> bool:
+	return _performing
+
+
 # The one place a performance starts. follows: the scene follows the
 # performance from source_time (what to restore is remembered first); a
 # sketch's stroke leaves the scene alone.
