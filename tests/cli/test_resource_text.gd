@@ -22,8 +22,8 @@ func test_edit_writes_what_the_saver_writes() -> void:
 	var text: String = _saved(Fixtures.every_track_kind(), "before.tres")
 	var loaded: Animation = _load_text(text, "loaded.tres")
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 2.5])
-	var result: Dictionary = DragimationRetimer.retime(loaded, m)
-	assert_true(result.ok, result.error)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(loaded, m)
+	assert_true(result.is_ok(), result.message)
 	var edited: Dictionary = ResourceText.retime_section(text, "", loaded)
 	assert_false(edited.has("error"), str(edited.get("error")))
 	assert_ne(edited.text, text, "the retime changed the text")
@@ -37,10 +37,10 @@ func test_edit_writes_what_the_saver_writes() -> void:
 func test_identity_leaves_the_text_as_it_was() -> void:
 	var text: String = _saved(Fixtures.every_track_kind(), "before.tres")
 	var loaded: Animation = _load_text(text, "loaded.tres")
-	var result: Dictionary = DragimationRetimer.retime(
+	var result: DragimationRetimePlan = DragimationRetimer.retime(
 		loaded, Fixtures.time_map([0.0, 3.0], [0.0, 3.0])
 	)
-	assert_true(result.ok, result.error)
+	assert_true(result.is_ok(), result.message)
 	assert_eq(ResourceText.retime_section(text, "", loaded).get("text"), text)
 
 

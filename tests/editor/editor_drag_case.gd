@@ -7,7 +7,7 @@ extends "res://tests/runner/test_case.gd"
 
 const Fixtures := preload("res://tests/timing/fixtures.gd")
 const TargetTiming := preload("res://tests/timing/target_timing.gd")
-const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
+const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
 const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const EVENT_RATE: float = 1000.0
@@ -16,6 +16,7 @@ var _plugin: EditorPlugin
 var _tool: RefCounted
 var _scene: Node
 var _now: float = 100.0
+var _wall_clock: Callable
 
 
 ## The scene to open.
@@ -48,6 +49,7 @@ func before_each() -> void:
 	_scene = EditorInterface.get_edited_scene_root()
 	# The suite object lives through all its tests: start each one's clock anew.
 	_now = 100.0
+	_wall_clock = _tool.clock
 	_tool.clock = func() -> float: return _now
 	_plugin._on_toggled(true)
 	await _select(_feature_name())
@@ -56,7 +58,7 @@ func before_each() -> void:
 func after_each() -> void:
 	_plugin._dock._on_technique_selected(0)
 	_plugin._on_toggled(false)
-	_tool.use_wall_clock()
+	_tool.clock = _wall_clock
 
 
 func test_selecting_finds_player_and_animation() -> void:
@@ -107,6 +109,79 @@ func test_escape_cancels_and_restores() -> void:
 	assert_false(_tool.is_dragging())
 	assert_almost_eq(ball.position, start, 1e-4, "back where it was")
 	_release(_screen(TargetTiming.world_at(_tool.path(), 0.7)))
+	assert_eq(Fixtures.dump(animation), before, "nothing retimed")
+
+
+func test_click_without_moving_falls_through() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var version: int = _history().get_version()
+	var at: Vector2 = _screen(DragimationPathSampler.feature_position(_feature()))
+	assert_true(_press(at), "a press on the feature arms a drag")
+	assert_true(_tool.is_dragging(), "armed")
+	assert_false(_tool.techniques.drag.is_dragging(), "not a drag before it moves")
+	assert_false(_release_used(at), "the click's release is Godot's (its selection)")
+	assert_false(_tool.is_dragging())
+	assert_eq(Fixtures.dump(animation), before, "nothing retimed")
+	assert_eq(_history().get_version(), version, "no undo step")
+
+
+func test_a_move_within_the_threshold_is_still_a_click() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var ball: Node = _feature()
+	var start: Variant = ball.position
+	var at: Vector2 = _screen(DragimationPathSampler.feature_position(ball))
+	assert_true(_press(at))
+	_motion(at + Vector2(2, 2))
+	assert_false(_tool.techniques.drag.is_dragging(), "3 px is not a drag")
+	assert_eq(ball.position, start, "the scene does not move before the drag starts")
+	_motion(at + Vector2(1, 0))
+	assert_false(_release_used(at + Vector2(1, 0)))
+	assert_eq(Fixtures.dump(animation), before)
+
+
+func test_escape_restores_assigned_animation_playhead_and_scene() -> void:
+	var player: AnimationPlayer = _tool.player
+	var ball: Node = _feature()
+	# Another clip shown at 1.0 s, holding the feature where the timed one starts.
+	var hold: Animation = Animation.new()
+	hold.length = 2.0
+	var track: int = hold.add_track(Animation.TYPE_VALUE)
+	hold.track_set_path(track, NodePath("%s:position" % _feature_name()))
+	var start: Variant = DragimationPathSampler.feature_position(ball)
+	hold.track_insert_key(track, 0.0, ball.position)
+	var library: AnimationLibrary = AnimationLibrary.new()
+	library.add_animation(&"hold", hold)
+	player.add_animation_library(&"test", library)
+	player.assigned_animation = &"test/hold"
+	player.seek(1.0, true)
+	# An unkeyed nudge the animation would overwrite: it must come back too.
+	ball.position += Vector3(0, 0, 0.01) if ball is Node3D else Vector2(0, 0.25)
+	var nudged: Variant = ball.position
+	assert_true(_press(_screen(start)))
+	_motion(_screen(TargetTiming.world_at(_tool.path(), 0.7)))
+	assert_true(_tool.techniques.drag.is_dragging(), "past the threshold the drag starts")
+	assert_ne(ball.position, nudged, "the scene follows the drag")
+	assert_true(_key(KEY_ESCAPE), "Escape cancels")
+	assert_eq(StringName(player.assigned_animation), &"test/hold", "the assigned animation is back")
+	assert_almost_eq(player.current_animation_position, 1.0, 1e-9, "the playhead is back")
+	assert_eq(ball.position, nudged, "the scene is back exactly")
+	player.remove_animation_library(&"test")
+
+
+func test_losing_focus_cancels_a_drag() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var ball: Node = _feature()
+	var start: Variant = ball.position
+	assert_true(_press(_screen(DragimationPathSampler.feature_position(ball))))
+	_motion(_screen(TargetTiming.world_at(_tool.path(), 0.7)))
+	assert_true(_tool.techniques.drag.is_dragging())
+	_plugin.notification(Node.NOTIFICATION_APPLICATION_FOCUS_OUT)
+	assert_false(_tool.is_dragging(), "the drag is dropped")
+	assert_almost_eq(ball.position, start, 1e-6, "the scene is back")
+	assert_false(_release_used(_screen(TargetTiming.world_at(_tool.path(), 0.7))))
 	assert_eq(Fixtures.dump(animation), before, "nothing retimed")
 
 
@@ -165,7 +240,7 @@ func test_scrub_timeline_retimes_and_undoes() -> void:
 	press.pressed = true
 	press.position = Vector2(ends.x, 20)
 	timeline._gui_input(press)
-	assert_true(timeline.scrub.is_scrubbing(), "a press on the bar starts scrubbing")
+	assert_true(_tool.techniques.scrub.is_performing(), "a press on the bar starts scrubbing")
 	var events: int = ceili(TARGET_KEYS[-1] * EVENT_RATE)
 	for e: int in range(1, events + 1):
 		var p: float = e / EVENT_RATE
@@ -177,7 +252,7 @@ func test_scrub_timeline_retimes_and_undoes() -> void:
 		if e == events / 2:
 			assert_almost_eq(
 				_tool.current_time(),
-				timeline.scrub.get_source_time(),
+				_tool.techniques.scrub.get_source_time(),
 				1e-9,
 				"the playhead shows it"
 			)
@@ -186,7 +261,7 @@ func test_scrub_timeline_retimes_and_undoes() -> void:
 	release.button_index = MOUSE_BUTTON_LEFT
 	release.position = Vector2(ends.y, 20)
 	timeline._gui_input(release)
-	assert_false(timeline.scrub.is_scrubbing(), _tool.message)
+	assert_false(_tool.techniques.scrub.is_performing(), _tool.message)
 	assert_eq(_tool.message, "", "no complaint")
 	for i: int in SOURCE_KEYS.size():
 		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
@@ -265,7 +340,7 @@ func test_sketch_other_buttons_do_not_end_a_stroke() -> void:
 # Picks Sketching in the dock; returns its controller.
 func _sketch_mode() -> RefCounted:
 	_plugin._dock._on_technique_selected(1)
-	return _plugin._dock.sketch
+	return _tool.techniques.sketch
 
 
 # Draws a copy of the path as the viewport shows it, shrunk to 70 % beside
@@ -342,8 +417,16 @@ func _motion(at: Vector2) -> void:
 
 
 func _release(at: Vector2) -> void:
+	_release_used(at)
+
+
+func _release_used(at: Vector2) -> bool:
 	var event: InputEventMouseButton = InputEventMouseButton.new()
 	event.button_index = MOUSE_BUTTON_LEFT
 	event.pressed = false
 	event.position = at
-	_send(event)
+	return _send(event)
+
+
+func _feature() -> Node:
+	return _scene.get_node(_feature_name())

@@ -118,8 +118,8 @@ tests_demo() {
 	fi
 }
 
-# Editor tests (tests/editor) inside a headless editor, driven by the plugin.
-# Extra environment (e.g. DRAGIMATION_EDITOR_TEST_ONLY) passes through.
+# Runs the editor with the tests' driver (started by the test-only plugin);
+# extra environment (DRAGIMATION_EDITOR_TEST_ONLY, the report) passes through.
 tests_run_editor() {
 	local godot="$1" repo="$2" log="$3"
 	DRAGIMATION_EDITOR_TESTS=res://tests/runner/editor_entry.gd timeout 300 \
@@ -136,17 +136,22 @@ tests_run_editor() {
 	wait "$editor"
 }
 
+# Editor tests (tests/editor, or the folder $3 with label $4, e.g. the soak
+# test) inside a headless editor.
 tests_editor() {
-	local godot="$1" repo="$2" log="$TESTS_LOG_DIR/editor.log" report rc=0
-	report=$(tests_report_path editor)
-	DRAGIMATION_TEST_REPORT="$REPO/$report" tests_run_editor "$godot" "$repo" "$log" || rc=$?
-	tests_report editor "$report" "$rc" "$log"
+	local godot="$1" repo="$2" only="${3:-}" label="${4:-editor}" report rc=0
+	local log="$TESTS_LOG_DIR/$label.log"
+	report=$(tests_report_path "$label")
+	DRAGIMATION_EDITOR_TEST_ONLY="$only" DRAGIMATION_TEST_REPORT="$REPO/$report" \
+		tests_run_editor "$godot" "$repo" "$log" || rc=$?
+	grep -E '^soak: ' "$log" | sed 's/^/    /' || true
+	tests_report "$label" "$report" "$rc" "$log"
 	# What the plugin creates must be freed with it (a reference cycle leaks).
 	if grep -q 'still in use at exit' "$log"; then
-		echo "FAIL editor::no_leak_at_exit ($(grep -m1 'still in use at exit' "$log"))"
+		echo "FAIL $label::no_leak_at_exit ($(grep -m1 'still in use at exit' "$log"))"
 		tests_count 0 1
 	else
-		echo "PASS editor::no_leak_at_exit"
+		echo "PASS $label::no_leak_at_exit"
 		tests_count 1 0
 	fi
 }

@@ -39,6 +39,18 @@ static func animations_for(player: AnimationPlayer, feature: Node) -> PackedStri
 	return names
 
 
+## The animation to time first: the player's assigned one when it moves
+## feature (and is not RESET, timed only when picked), else the first that does.
+static func default_animation(player: AnimationPlayer, feature: Node) -> StringName:
+	if player == null or feature == null:
+		return &""
+	var names: PackedStringArray = animations_for(player, feature)
+	var assigned: String = player.assigned_animation
+	if not assigned.is_empty() and assigned in names and assigned != "RESET":
+		return StringName(assigned)
+	return StringName(names[0]) if not names.is_empty() else &""
+
+
 ## Bones of skeleton that the player's animation animates, by name.
 static func animated_bones(
 	player: AnimationPlayer, animation: Animation, skeleton: Skeleton3D
@@ -55,6 +67,32 @@ static func animated_bones(
 		if not bone.is_empty() and skeleton.find_bone(bone) >= 0 and not bone in bones:
 			bones.append(bone)
 	return bones
+
+
+## What keeps feature from being timed with animation (animation_name of
+## player), or "" when nothing does; moves: whether its path has a length.
+static func problem(
+	feature: Node,
+	player: AnimationPlayer,
+	animation: Animation,
+	animation_name: StringName,
+	moves: bool
+) -> String:
+	if feature == null:
+		return "Select a Node2D or Node3D to time its motion."
+	if player == null:
+		return "No AnimationPlayer in this scene animates %s." % feature.name
+	if animation == null:
+		return "Pick an animation to time."
+	var editable: String = DragimationRetimer.check_editable(animation).message
+	if not editable.is_empty():
+		return editable
+	if not moves:
+		return (
+			"%s does not move in '%s': there is no path to drag along."
+			% [feature.name, animation_name]
+		)
+	return ""
 
 
 # 2: a track targets the feature itself; 1: an ancestor; 0: neither.
