@@ -145,6 +145,23 @@ def snapshot(folder):
     return out
 
 
+def without_timing(text):
+    """text less the metadata/dragimation_timing property a retime records in
+    the Animation it retimes (a value that spans lines up to its closing
+    brace), and the line break the property was added after."""
+    lines = text.split("\n")
+    out, inside = [], False
+    for line in lines:
+        if line.startswith("metadata/dragimation_timing = "):
+            inside = not line.endswith("}") and line.endswith("{")
+            continue
+        if inside:
+            inside = line != "}"
+            continue
+        out.append(line)
+    return "\n".join(out)
+
+
 def read(path):
     with open(path, "rb") as f:
         return f.read()
@@ -313,6 +330,9 @@ tracks/0/keys = {
         assert '&"gone": ExtResource("3_gone")' in new
         expected = text.replace("length = 2\n", "length = 4.0\n").replace(
             '"times": PackedFloat32Array(0, 0.5, 1, 1.5, 2)', '"times": PackedFloat32Array(0, 1, 2, 3, 4)')
+        # The retime records itself in the Animation's kept timing; nothing else moves.
+        assert "metadata/dragimation_timing = {" in new, "the retime was recorded"
+        new = without_timing(new)
         assert new == expected, "bytes outside the retimed values changed:\n%s" % "\n".join(
             line for line in new.splitlines() if line not in expected.splitlines())
         assert c.inspect(target)["tracks"][0]["times"] == [0, 1, 2, 3, 4]
@@ -609,8 +629,12 @@ func _initialize() -> void:
             assert code == 0, "%s: %s" % (name, err)
             assert read(path + ".bak") == before, name
             assert c.inspect(path)["length"] == 2.0, name
-            changed = [x for x, y in zip(before.decode().splitlines(), read(path).decode().splitlines()) if x != y]
-            assert all(x.startswith(("length = ", '"times": ')) for x in changed), "%s: %s" % (name, changed)
+            # The saver leaves out the default length (1.0): a retime may add it.
+            old_lines = [x for x in without_timing(before.decode()).splitlines() if not x.startswith("length = ")]
+            new_lines = [x for x in without_timing(read(path).decode()).splitlines() if not x.startswith("length = ")]
+            assert len(new_lines) == len(old_lines), "%s: %d lines became %d" % (name, len(old_lines), len(new_lines))
+            changed = [x for x, y in zip(old_lines, new_lines) if x != y]
+            assert all(x.startswith('"times": ') for x in changed), "%s: %s" % (name, changed)
         binary = os.path.join(d, "hop.res")
         refusal(c, ["retime", binary, "--animation", "hop", "--timemap", c.map(d, 0.5)], ["binary", "--out NAME.tres"],
                 d, "hop.res")
