@@ -145,31 +145,34 @@ func _press(event: InputEventMouseButton) -> void:
 		return
 	reset()
 	var now: float = Time.get_ticks_usec() / 1e6
+	# Issue 16 hook: the frame an event arrived in times the events of a burst.
+	var frame: int = Engine.get_process_frames()
 	match technique:
 		"C":
 			_drag.setup(_scene.times, _screen)
-			if not _drag.begin(event.position, 0.0, now):
+			if not _drag.begin(event.position, 0.0, now, frame):
 				said.emit("Press on the yellow point (the feature) to drag it.")
 		"B":
 			var bar: Rect2 = _bar()
 			if bar.grow(12.0).has_point(event.position):
 				_scrub.setup(bar.position.x, bar.end.x, 0.0, _scene.animation.length)
-				_scrub.begin(event.position.x, now)
+				_scrub.begin(event.position.x, now, frame)
 			else:
 				said.emit("Press on the bar at the bottom and drag it to the right.")
 		"A":
 			_sketch.setup(_scene.times, _screen)
-			_sketch.begin(event.position, now)
+			_sketch.begin(event.position, now, frame)
 
 
 func _motion(at: Vector2) -> void:
 	var now: float = Time.get_ticks_usec() / 1e6
+	var frame: int = Engine.get_process_frames()
 	if _drag.is_active():
-		_seek(_drag.motion(at, now))
+		_seek(_drag.motion(at, now, frame))
 	elif _scrub.is_active():
-		_seek(_scrub.motion(at.x, now))
+		_seek(_scrub.motion(at.x, now, frame))
 	elif _sketch.is_drawing():
-		_sketch.motion(at, now)
+		_sketch.motion(at, now, frame)
 	elif _moving.x >= 0:
 		_sketch.move_salient(_moving.x, _moving.y, at)
 

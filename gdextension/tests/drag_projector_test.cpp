@@ -112,6 +112,62 @@ TEST(DragProjector, JitterDoesNotJumpAheadAtCusps) {
 	}
 }
 
+// Jitter ratchets the forward-only active point ahead of the cursor; the raw
+// projection (within the hysteresis window behind it) is not biased so.
+TEST(DragProjector, RawProjectionIsNotRatchetedByJitter) {
+	const MotionPath path = build(testing::line(2000.0, 1.0, 2));
+	DragProjector p;
+	p.set_path(&path);
+	p.set_hysteresis(12.0);
+	ASSERT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0));
+	std::mt19937 rng(3);
+	std::normal_distribution<double> jitter(0.0, 2.0);
+	double active_bias = 0.0;
+	double raw_bias = 0.0;
+	const int events = 1000;
+	for (int e = 1; e <= events; ++e) {
+		const double s = 1.5 * e;
+		const Projection r = p.move({s + jitter(rng), jitter(rng), 0.0});
+		EXPECT_LE(r.raw_arc, r.arc);
+		EXPECT_GE(r.raw_arc, r.arc - 12.0 - 1e-9);
+		active_bias += (r.arc - s) / events;
+		raw_bias += (r.raw_arc - s) / events;
+	}
+	EXPECT_GT(active_bias, 0.5) << "the forward-only point runs ahead";
+	EXPECT_LT(std::abs(raw_bias), 0.1 * active_bias) << "the raw projection does not: " << raw_bias;
+}
+
+// A hand that turns back before the end of a path retracing itself is on the
+// way back as soon as it moves back, with the cursor's direction weighed.
+TEST(DragProjector, DirectionTakesAnEarlyTurnOnARetracingPath) {
+	testing::Samples s;
+	for (int i = 0; i <= 200; ++i) {
+		const double x = i <= 100 ? i : 200 - i;
+		s.times.push_back(i / 100.0);
+		s.points.push_back({x, 0.0, 0.0});
+	}
+	const MotionPath path = build(s);
+	for (const double weight : {0.0, 40.0}) {
+		DragProjector p;
+		p.set_path(&path);
+		p.set_direction_weight(weight);
+		ASSERT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0));
+		for (int x = 1; x <= 80; ++x) {
+			p.move({static_cast<double>(x), 0.0, 0.0});
+		}
+		// Turned back 20 px short of the end, then 10 px back.
+		double arc = 0.0;
+		for (int x = 79; x >= 70; --x) {
+			arc = p.move({static_cast<double>(x), 0.0, 0.0}).arc;
+		}
+		if (weight > 0.0) {
+			EXPECT_NEAR(arc, 130.0, 1.0) << "on the way back at x = 70";
+		} else {
+			EXPECT_NEAR(arc, 80.0, 1.0) << "without it, held where it turned";
+		}
+	}
+}
+
 TEST(DragProjector, EventCostDoesNotGrowWithPathLength) {
 	std::size_t scanned_short = 0;
 	std::size_t scanned_long = 0;

@@ -49,6 +49,8 @@ func before_each() -> void:
 	# The suite object lives through all its tests: start each one's clock anew.
 	_now = 100.0
 	_tool.clock = func() -> float: return _now
+	# Scripted events carry their own times, not their frame's.
+	_tool.burst = func() -> int: return -1
 	_plugin._on_toggled(true)
 	await _select(_feature_name())
 

@@ -37,6 +37,10 @@ var animation_name: StringName = &""
 var undo_redo: EditorUndoRedoManager
 ## Seconds on a monotonic clock; tests replace it.
 var clock: Callable = func() -> float: return Time.get_ticks_usec() / 1e6
+## The frame an event arrives in: events of one frame are timed over the
+## interval since the previous one (-1: each event's clock time is exact;
+## tests that script the clock use that). Issue 16 hook.
+var burst: Callable = func() -> int: return Engine.get_process_frames()
 ## The last message shown to the user.
 var message: String = ""
 ## The Scrubbing controller (scrub_controller.gd), whose playhead time the
@@ -68,6 +72,7 @@ var _review_time: float = 0.0
 ## Goes back to the real clock (after a test replaced it).
 func use_wall_clock() -> void:
 	clock = func() -> float: return Time.get_ticks_usec() / 1e6
+	burst = func() -> int: return Engine.get_process_frames()
 
 
 ## Chooses what to time from the edited scene and the selected node.
@@ -347,7 +352,7 @@ func _begin(press: Vector2, to_screen: Callable, view_key: Variant) -> bool:
 		_refuse_action("Cannot drag this path: %s." % drag.error)
 		return false
 	var start: float = current_time()
-	if not drag.begin(press, start, clock.call()):
+	if not drag.begin(press, start, clock.call(), burst.call()):
 		# Not near the feature: the press belongs to the editor.
 		_say("Press on the highlighted point (the feature) to start a drag.", false)
 		return false
@@ -359,7 +364,7 @@ func _begin(press: Vector2, to_screen: Callable, view_key: Variant) -> bool:
 
 
 func _move(cursor: Vector2) -> void:
-	var source: float = _drag.motion(cursor, clock.call())
+	var source: float = _drag.motion(cursor, clock.call(), burst.call())
 	player.seek(source, true)
 
 

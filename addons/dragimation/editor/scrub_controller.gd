@@ -28,7 +28,10 @@ func begin(x: float, x0: float, x1: float) -> bool:
 		return false
 	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 	scrub.acting_speed = _tool.Settings.value("acting_speed")
-	if not scrub.setup(x0, x1, 0.0, animation.length) or not scrub.begin(x, _tool.clock.call()):
+	if (
+		not scrub.setup(x0, x1, 0.0, animation.length)
+		or not scrub.begin(x, _tool.clock.call(), _tool.burst.call())
+	):
 		_tool._refuse_action(scrub.error)
 		return false
 	_start_time = _tool.current_time()
@@ -41,7 +44,7 @@ func begin(x: float, x0: float, x1: float) -> bool:
 ## Moves the playhead to screen x (forward only); the scene follows.
 func move(x: float) -> void:
 	if is_scrubbing():
-		_tool.player.seek(_scrub.motion(x, _tool.clock.call()), true)
+		_tool.player.seek(_scrub.motion(x, _tool.clock.call(), _tool.burst.call()), true)
 
 
 ## Ends and retimes by the scrub.

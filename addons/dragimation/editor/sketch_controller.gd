@@ -37,7 +37,7 @@ func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant) -> boo
 		return _release() if event.button_index == MOUSE_BUTTON_LEFT else false
 	if event is InputEventMouseMotion:
 		if _sketch.is_drawing():
-			_sketch.motion(event.position, _tool.clock.call())
+			_sketch.motion(event.position, _tool.clock.call(), _tool.burst.call())
 			return true
 		if _moving.x >= 0:
 			_sketch.move_salient(_moving.x, _moving.y, event.position)
@@ -156,7 +156,7 @@ func _begin_stroke(pen: Vector2, to_screen: Callable, view_key: Variant) -> bool
 		_tool._refuse_action("Cannot sketch this path: %s" % _sketch.error)
 		return false
 	_view_key = view_key
-	_sketch.begin(pen, _tool.clock.call())
+	_sketch.begin(pen, _tool.clock.call(), _tool.burst.call())
 	_tool._say("Drawing: release to match the stroke to the path.", false)
 	return true
 

@@ -3,12 +3,14 @@ extends "res://addons/dragimation/timing/performance.gd"
 ## One Dragimation performance: the press, the drag along the feature's
 ## screen-space motion path, and the time map it records (paper 4.3).
 ##
-## Runtime-safe: the editor tool and the demo drive it the same way.
+## Runtime-safe: the editor tool and the demo drive it the same way. Pass
+## each event's frame (Engine.get_process_frames()) as its burst, so the
+## events one frame delivered are timed over the interval they happened in.
 ## [codeblock]
 ## var drag := DragimationDragPerformance.new()
 ## drag.setup(times, screen_points)        # the path as the camera sees it
-## if drag.begin(press, current_time, now):  # near the feature?
-##     drag.motion(cursor, now)               # -> source time to seek to
+## if drag.begin(press, current_time, now, frame):  # near the feature?
+##     drag.motion(cursor, now, frame)                # -> source time to seek to
 ## var time_map := drag.finish(0.0, animation.length)
 ## [/codeblock]
 
@@ -20,14 +22,23 @@ var smoothing_sigma: float = 0.0
 var proximity_radius: float = 24.0
 ## Screen-space spacing of the resampled path, in pixels.
 var spacing: float = 1.0
+## How far (pixels of arc) the recorded timing may fall behind the point
+## shown, so a shaky hand is not ratcheted forward (0: forward only).
+var hysteresis: float = 12.0
+## How much the cursor's direction weighs in choosing the branch, in pixels:
+## a segment running against the motion costs as much as being this far off
+## it (0: off). It takes a hand that turns back before the end of the path.
+var direction_weight: float = 0.0
 
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
+var _press: Vector2 = Vector2.ZERO
 
 
 ## Sets the path: source times and where the feature is on screen at each.
 ## Returns false (with error) on a path that cannot be dragged.
 func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool:
 	_active = false
+	_release_input()
 	if _projector.set_path_2d(times, screen_points, spacing, smoothing_sigma) != OK:
 		error = _projector.get_error()
 		return false
@@ -36,28 +47,33 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 
 
 ## Starts the drag when press is within the proximity radius of the feature
-## at source_time. playback_time is the wall clock in seconds.
-func begin(press: Vector2, source_time: float, playback_time: float) -> bool:
+## at source_time. playback_time is the wall clock in seconds; burst the
+## frame the event arrived in (-1: its time is exact).
+func begin(press: Vector2, source_time: float, playback_time: float, burst: int = -1) -> bool:
 	_projector.set_k(k)
+	_projector.set_hysteresis(hysteresis)
+	_projector.set_direction_weight(direction_weight)
 	_time_map.clear()
 	_active = _projector.begin(press, proximity_radius, source_time)
 	if not _active:
 		error = _projector.get_error()
 		return false
 	_source_time = _projector.get_active_time()
-	_time_map.add(_source_time, playback_time)
+	_press = press
+	_record_press(_source_time, playback_time, burst)
 	error = ""
 	return true
 
 
-## Projects a cursor motion and records it. Returns the source time to show.
-func motion(cursor: Vector2, playback_time: float) -> float:
+## Projects a cursor motion and records it. Returns the source time to show
+## (it only moves forward; the map is fitted to every event at the end).
+func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 	if not _active:
 		return _source_time
 	var result: Dictionary = _projector.move(cursor)
 	_source_time = result.time
-	# Two events with one timestamp carry no timing; the map keeps the first.
-	_time_map.add(_source_time, playback_time)
+	var moved: bool = cursor != _press
+	_record(result.get("raw_time", result.time), playback_time, burst, moved)
 	return _source_time
 
 
@@ -65,12 +81,15 @@ func motion(cursor: Vector2, playback_time: float) -> float:
 ## (with error) when nothing usable was performed.
 func finish(t0: float, t1: float) -> DragimationTimeMap:
 	_projector.end()
+	if _active:
+		_build_map(true)
 	return _finish_map(t0, t1, "No drag was in progress.", "The drag did not move along the path.")
 
 
 ## Drops the drag; nothing is recorded.
 func cancel() -> void:
 	_active = false
+	_release_input()
 	_projector.end()
 	_time_map.clear()
 

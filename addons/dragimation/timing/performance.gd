@@ -1,6 +1,17 @@
 extends RefCounted
-## What every performance shares (Dragimation, Scrubbing): the time map it
-## records, the source time it shows, and how it ends.
+## What every performance shares (Dragimation, Scrubbing, Sketching): the
+## time map it records, the source time it shows, and how it ends.
+##
+## The clock starts when the feature first moves, not at the press, and a
+## rest (a gap with no events) becomes a hold: the stretch before it ends at
+## the arrival, the motion after it starts at the departure. Every event is
+## timed on its own (event_timing.gd), and input accumulation is off while
+## the performance runs (input_accumulation.gd).
+
+const EventTiming := preload("res://addons/dragimation/timing/event_timing.gd")
+const InputAccumulation := preload("res://addons/dragimation/timing/input_accumulation.gd")
+## An interval between two events longer than this many event periods holds a rest.
+const REST_PERIODS: float = 2.5
 
 ## Playback speed while acting: 0.5 acts in slow motion, giving a timing twice as fast.
 var acting_speed: float = 1.0
@@ -10,6 +21,20 @@ var error: String = ""
 var _time_map: DragimationTimeMap = DragimationTimeMap.new()
 var _source_time: float = 0.0
 var _active: bool = false
+var _timing: EventTiming = EventTiming.new()
+# Per recorded event: the source time it showed, and whether it counts (the
+# press, and every event from the first one that moved).
+var _sources: PackedFloat64Array = PackedFloat64Array()
+var _counts: Array[bool] = []
+var _moving: bool = false
+var _holding_input: bool = false
+
+
+func _notification(what: int) -> void:
+	# A performance dropped while it ran still gives the setting back.
+	if what == NOTIFICATION_PREDELETE and _holding_input:
+		_holding_input = false
+		InputAccumulation.release()
 
 
 ## True while the performance is in progress.
@@ -22,11 +47,72 @@ func get_source_time() -> float:
 	return _source_time
 
 
+## True once the feature has moved (the performance's clock has started).
+func has_moved() -> bool:
+	return _moving
+
+
+# Starts recording at the press: source shown, when and in which burst.
+func _record_press(source: float, arrival: float, burst: int) -> void:
+	_timing.clear()
+	_sources = PackedFloat64Array()
+	_counts = []
+	_moving = false
+	_record(source, arrival, burst, false)
+	_counts[0] = true
+	_hold_input()
+
+
+# Records one event. moved: the pointer moved since the press; events before
+# the first such one are a pause after the press and cost nothing.
+func _record(source: float, arrival: float, burst: int, moved: bool) -> void:
+	_timing.add(arrival, burst)
+	_moving = _moving or moved
+	_sources.append(source)
+	_counts.append(_moving)
+
+
+# Builds the time map from the recorded events. monotone: fit the sources
+# with the closest non-decreasing sequence (least squares) instead of taking
+# them as they are, so noise neither ratchets the timing forward nor is lost.
+func _build_map(monotone: bool) -> void:
+	_time_map.clear()
+	var times: PackedFloat64Array = _timing.times()
+	var period: float = _timing.period()
+	var picked: PackedInt32Array = PackedInt32Array()
+	for i: int in range(1, _sources.size()):
+		if _counts[i]:
+			picked.append(i)
+	if picked.is_empty():
+		return
+	var values: PackedFloat64Array = PackedFloat64Array()
+	for i: int in picked:
+		values.append(_sources[i])
+	if monotone:
+		values = _non_decreasing(values)
+	var start: float = _sources[0]
+	# The feature left the press point between the poll before the first
+	# event that moved and that event: half a period before it.
+	_time_map.add(start, times[picked[0]] - 0.5 * period)
+	var previous: float = start
+	for n: int in picked.size():
+		var s: float = maxf(values[n], previous)
+		var t: float = times[picked[n]]
+		if n > 0 and t - times[picked[n - 1]] > REST_PERIODS * period:
+			# A rest: held from the arrival until the departure, which was
+			# half a period before the first event after it.
+			_time_map.add(previous, t - 0.5 * period)
+		# Two events with one time carry no timing; the map keeps the first.
+		_time_map.add(s, t)
+		previous = s
+
+
 # Ends the performance: the finalized map over [t0, t1], or null with error
 # set to idle (nothing in progress) or still (nothing moved).
 func _finish_map(t0: float, t1: float, idle: String, still: String) -> DragimationTimeMap:
 	var was_active: bool = _active
 	_active = false
+	_release_input()
 	if not was_active:
 		error = idle
 		return null
@@ -37,3 +123,36 @@ func _finish_map(t0: float, t1: float, idle: String, still: String) -> Dragimati
 		error = _time_map.get_error()
 		return null
 	return _time_map
+
+
+func _hold_input() -> void:
+	if not _holding_input:
+		_holding_input = true
+		InputAccumulation.hold()
+
+
+func _release_input() -> void:
+	if _holding_input:
+		_holding_input = false
+		InputAccumulation.release()
+
+
+# Pool adjacent violators: the non-decreasing sequence nearest to values.
+static func _non_decreasing(values: PackedFloat64Array) -> PackedFloat64Array:
+	var means: PackedFloat64Array = PackedFloat64Array()
+	var weights: PackedInt32Array = PackedInt32Array()
+	for v: float in values:
+		means.append(v)
+		weights.append(1)
+		while means.size() > 1 and means[-2] > means[-1]:
+			var w: int = weights[-2] + weights[-1]
+			var m: float = (means[-2] * weights[-2] + means[-1] * weights[-1]) / w
+			means.resize(means.size() - 1)
+			weights.resize(weights.size() - 1)
+			means[-1] = m
+			weights[-1] = w
+	var out: PackedFloat64Array = PackedFloat64Array()
+	for b: int in means.size():
+		for i: int in weights[b]:
+			out.append(means[b])
+	return out

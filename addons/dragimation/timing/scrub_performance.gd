@@ -9,11 +9,13 @@ var _x0: float = 0.0
 var _x1: float = 1.0
 var _t0: float = 0.0
 var _t1: float = 1.0
+var _press_x: float = 0.0
 
 
 ## Sets the timeline: x0..x1 on screen show source times t0..t1.
 func setup(x0: float, x1: float, t0: float, t1: float) -> bool:
 	_active = false
+	_release_input()
 	if not (is_finite(x0) and is_finite(x1) and x1 > x0):
 		error = "The timeline has no width."
 		return false
@@ -39,32 +41,44 @@ func x_at(t: float) -> float:
 
 
 ## Starts scrubbing at screen x (the playhead jumps there); playback_time is
-## the wall clock in seconds.
-func begin(x: float, playback_time: float) -> bool:
+## the wall clock in seconds, burst the frame the event arrived in (-1: its
+## time is exact).
+func begin(x: float, playback_time: float, burst: int = -1) -> bool:
+	_release_input()
 	_time_map.clear()
+	if not (is_finite(x) and is_finite(playback_time)):
+		error = "The press position or time is not a finite number."
+		return false
 	_source_time = time_at(x)
-	_active = _time_map.add(_source_time, playback_time)
-	error = "" if _active else _time_map.get_error()
-	return _active
+	_press_x = x
+	_record_press(_source_time, playback_time, burst)
+	_active = true
+	error = ""
+	return true
 
 
 ## Moves the playhead to screen x, never backwards. Returns the source time to show.
-func motion(x: float, playback_time: float) -> float:
-	if not _active:
+func motion(x: float, playback_time: float, burst: int = -1) -> float:
+	if not _active or not is_finite(x):
 		return _source_time
-	_source_time = maxf(_source_time, time_at(x))
-	# Two events with one timestamp carry no timing; the map keeps the first.
-	_time_map.add(_source_time, playback_time)
+	var at: float = time_at(x)
+	_source_time = maxf(_source_time, at)
+	# The map is fitted to every event at the end, so a shaky hand moving
+	# back a little is not lost, nor ratcheted forward.
+	_record(at, playback_time, burst, x != _press_x)
 	return _source_time
 
 
 ## Ends scrubbing and returns the finalized time map over the timeline's
 ## range, or null (with error) when nothing usable was performed.
 func finish() -> DragimationTimeMap:
+	if _active:
+		_build_map(true)
 	return _finish_map(_t0, _t1, "No scrub was in progress.", "The playhead did not move.")
 
 
 ## Drops the scrub; nothing is recorded.
 func cancel() -> void:
 	_active = false
+	_release_input()
 	_time_map.clear()

@@ -30,6 +30,8 @@ var _stroke_times: PackedFloat64Array = PackedFloat64Array()
 var _stroke_points: PackedVector2Array = PackedVector2Array()
 var _salient: Array[PackedInt32Array] = [PackedInt32Array(), PackedInt32Array()]
 var _drawing: bool = false
+# The event each stroke point came from (its index in the event timing).
+var _stroke_events: PackedInt32Array = PackedInt32Array()
 
 
 ## Sets the motion path (source times and where the feature is on screen at
@@ -56,14 +58,21 @@ func reproject(screen_points: PackedVector2Array) -> bool:
 	return true
 
 
-## Starts a stroke at pen position (anywhere); pen_time is the wall clock in seconds.
-func begin(pen: Vector2, pen_time: float) -> bool:
+## Starts a stroke at pen position (anywhere); pen_time is the wall clock in
+## seconds, burst the frame the event arrived in (-1: its time is exact).
+## The stroke's clock starts when the pen first moves.
+func begin(pen: Vector2, pen_time: float, burst: int = -1) -> bool:
 	if _path_points.size() < 2:
 		error = "There is no motion path to sketch."
 		return false
+	if not (is_finite(pen.x) and is_finite(pen.y) and is_finite(pen_time)):
+		error = "The pen position or time is not a finite number."
+		return false
 	_stroke_points = PackedVector2Array([pen])
 	_stroke_times = PackedFloat64Array([pen_time])
+	_stroke_events = PackedInt32Array([0])
 	_salient[Which.STROKE] = PackedInt32Array()
+	_record_press(0.0, pen_time, burst)
 	_drawing = true
 	_active = true
 	error = ""
@@ -71,15 +80,18 @@ func begin(pen: Vector2, pen_time: float) -> bool:
 
 
 ## Records one pen sample (x, y, t) of the stroke.
-func motion(pen: Vector2, pen_time: float) -> void:
+func motion(pen: Vector2, pen_time: float, burst: int = -1) -> void:
 	if not _drawing or not (is_finite(pen.x) and is_finite(pen.y) and is_finite(pen_time)):
 		return
 	var last: int = _stroke_points.size() - 1
-	# A repeated position or a clock going back carries no pace.
+	# Every event counts for when the events of its frame happened...
+	_record(0.0, pen_time, burst, pen != _stroke_points[0])
+	# ...but a repeated position or a clock going back carries no pace.
 	if pen_time < _stroke_times[last] or pen == _stroke_points[last]:
 		return
 	_stroke_points.append(pen)
 	_stroke_times.append(pen_time)
+	_stroke_events.append(_timing.size() - 1)
 
 
 ## Lifts the pen: finds the stroke's salient points. False (with error) when
@@ -89,6 +101,8 @@ func end_stroke() -> bool:
 		error = "No stroke was being drawn."
 		return false
 	_drawing = false
+	_release_input()
+	_time_stroke()
 	if _stroke_points.size() < 2 or _stroke_times[-1] <= _stroke_times[0]:
 		cancel()
 		error = "The stroke was too short to time anything."
@@ -262,9 +276,23 @@ func cancel() -> void:
 func _drop_stroke() -> void:
 	_active = false
 	_drawing = false
+	_release_input()
+	_stroke_events = PackedInt32Array()
 	_stroke_points = PackedVector2Array()
 	_stroke_times = PackedFloat64Array()
 	_salient[Which.STROKE] = PackedInt32Array()
+
+
+# Each stroke point at its event's own time; the pen left its first point
+# half an event period before the first point that moved (a pause after the
+# press costs nothing).
+func _time_stroke() -> void:
+	if _stroke_events.size() < 2:
+		return
+	var times: PackedFloat64Array = _timing.times()
+	for n: int in range(1, _stroke_events.size()):
+		_stroke_times[n] = times[_stroke_events[n]]
+	_stroke_times[0] = _stroke_times[1] - 0.5 * _timing.period()
 
 
 func _nearest(points: PackedVector2Array, position: Vector2, lo: int, hi: int) -> int:

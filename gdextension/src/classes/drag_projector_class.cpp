@@ -12,6 +12,7 @@ gdx::Dictionary describe(const Projection &p) {
 	d.set("moved", gdx::to_variant(p.moved));
 	d.set("arc", gdx::to_variant(p.arc));
 	d.set("time", gdx::to_variant(p.time));
+	d.set("raw_time", gdx::to_variant(p.raw_time));
 	d.set("point", gdx::to_variant(to_godot2(p.point)));
 	return d;
 }
@@ -84,6 +85,10 @@ void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
 	b.method<&DragProjectorClass::get_path_length>("get_path_length");
 	b.method<&DragProjectorClass::get_sample_count>("get_sample_count");
 	b.method<&DragProjectorClass::get_points_2d>("get_points_2d");
+	b.method<&DragProjectorClass::set_hysteresis>("set_hysteresis", {"pixels"});
+	b.method<&DragProjectorClass::get_hysteresis>("get_hysteresis");
+	b.method<&DragProjectorClass::set_direction_weight>("set_direction_weight", {"pixels"});
+	b.method<&DragProjectorClass::get_direction_weight>("get_direction_weight");
 }
 
 } // namespace dragimation

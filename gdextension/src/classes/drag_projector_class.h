@@ -22,6 +22,10 @@ struct DragProjectorClass : gdx::Instance {
 	std::string get_error() const { return error; }
 	void set_k(double k) { projector.set_k(k); }
 	double get_k() const { return projector.k(); }
+	void set_hysteresis(double pixels) { projector.set_hysteresis(pixels); }
+	double get_hysteresis() const { return projector.hysteresis(); }
+	void set_direction_weight(double pixels) { projector.set_direction_weight(pixels); }
+	double get_direction_weight() const { return projector.direction_weight(); }
 	bool begin(gdx::Vector2 press, double radius, double start_time);
 	bool is_active() const { return projector.active(); }
 	void end() { projector.end(); }

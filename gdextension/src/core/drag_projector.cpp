@@ -35,6 +35,8 @@ bool DragProjector::begin(Vec3 press, double radius, double start_arc) {
 	segment_ = seg;
 	u_ = u;
 	arc_ = s;
+	history_size_ = 0;
+	history_next_ = 0;
 	if (length(press - seg_point(seg, u)) > radius) {
 		return false;
 	}
@@ -65,13 +67,19 @@ Projection DragProjector::move(Vec3 p) {
 			out.time = path_->time_at(arc_);
 			out.point = seg_point(segment_, u_);
 		}
+		out.raw_arc = out.arc;
+		out.raw_time = out.time;
 		return out;
 	}
 	const auto &pts = path_->projection_points();
 	const std::size_t last = path_->size() - 1;
 
 	// Choose the branch: minimise eq. 1 over the path ahead.
-	const Scan best = scan(p, true);
+	const Vec3 heading = cursor_direction(p);
+	history_[history_next_] = p;
+	history_next_ = (history_next_ + 1) % kHistory;
+	history_size_ = std::min(history_size_ + 1, kHistory);
+	const Scan best = scan(p, true, heading);
 	std::size_t scanned = best.scanned;
 
 	// Slide to the Euclidean closest point on that branch: a descent from the
@@ -102,21 +110,75 @@ Projection DragProjector::move(Vec3 p) {
 		dist2 = nd2;
 		++scanned;
 	}
-	return finish(seg, u, scanned);
+	Projection moved = finish(seg, u, scanned);
+	moved.raw_arc = raw_arc(p, moved.arc);
+	moved.raw_time = path_->time_at(moved.raw_arc);
+	return moved;
 }
 
 Projection DragProjector::move_bruteforce(Vec3 p) {
 	if (!active_ || path_ == nullptr || !is_finite(p)) {
 		return move(p);
 	}
-	const Scan best = scan(p, false);
-	return finish(best.segment, best.u, best.scanned);
+	const Scan best = scan(p, false, Vec3{});
+	Projection out = finish(best.segment, best.u, best.scanned);
+	out.raw_arc = out.arc;
+	out.raw_time = out.time;
+	return out;
+}
+
+// The unit direction from the latest earlier cursor at least kDirectionSpan
+// away to p, or zero when the cursor has not moved that far lately.
+Vec3 DragProjector::cursor_direction(Vec3 p) const {
+	if (!(direction_ > 0.0)) {
+		return Vec3{};
+	}
+	for (std::size_t n = 1; n <= history_size_; ++n) {
+		const Vec3 q = history_[(history_next_ + kHistory - n) % kHistory];
+		const double d = length(p - q);
+		if (d >= kDirectionSpan) {
+			return (p - q) * (1.0 / d);
+		}
+	}
+	return Vec3{};
+}
+
+// The Euclidean closest point to p on the path between arc - hysteresis and
+// arc (the active point just reached).
+double DragProjector::raw_arc(Vec3 p, double arc) const {
+	const auto &pts = path_->projection_points();
+	const auto &arcs = path_->arcs();
+	const double lo = std::max(0.0, arc - hysteresis_);
+	const std::size_t first = path_->segment_at(lo);
+	const std::size_t last = path_->segment_at(arc);
+	double best_arc = arc;
+	const Vec3 at = path_->point_at(arc);
+	double best_d2 = dot(p - at, p - at);
+	for (std::size_t i = first; i <= last; ++i) {
+		const double span = arcs[i + 1] - arcs[i];
+		if (!(span > 0.0)) {
+			continue;
+		}
+		const double u_lo = std::clamp((lo - arcs[i]) / span, 0.0, 1.0);
+		const double u_hi = std::clamp((arc - arcs[i]) / span, 0.0, 1.0);
+		const Vec3 a = pts[i];
+		const Vec3 d = pts[i + 1] - a;
+		double u = minimise_on_segment(p, a, d, u_lo, 0.0, 0.0, 0.0);
+		u = std::min(u, u_hi);
+		const Vec3 q = lerp(a, pts[i + 1], u);
+		const double d2 = dot(p - q, p - q);
+		if (d2 < best_d2) {
+			best_d2 = d2;
+			best_arc = arcs[i] + span * u;
+		}
+	}
+	return best_arc;
 }
 
 // D >= k * arc distance, so with early_stop the scan ends once a segment
 // starts further than best_d / k ahead: no later one can win, and the scan's
 // length depends on the cursor, not on the path.
-DragProjector::Scan DragProjector::scan(Vec3 p, bool early_stop) const {
+DragProjector::Scan DragProjector::scan(Vec3 p, bool early_stop, Vec3 heading) const {
 	const auto &pts = path_->projection_points();
 	const auto &arcs = path_->arcs();
 	const std::size_t last = path_->size() - 1;
@@ -133,7 +195,13 @@ DragProjector::Scan DragProjector::scan(Vec3 p, bool early_stop) const {
 		const double u = minimise_on_segment(p, a, pts[i + 1] - a, u_floor(i), w, c, len);
 		const Vec3 q = lerp(a, pts[i + 1], u);
 		const double ds = c + len * u;
-		const double d2 = dot(p - q, p - q) + w * ds * ds;
+		double d2 = dot(p - q, p - q) + w * ds * ds;
+		const double seg_len = length(pts[i + 1] - a);
+		if (seg_len > 0.0) {
+			// 0 along the cursor's motion, the weight's square against it.
+			const double along = dot(heading, pts[i + 1] - a) / seg_len;
+			d2 += direction_ * direction_ * 0.5 * (1.0 - along) * dot(heading, heading);
+		}
 		if (d2 < best.d2) {
 			best = {i, u, d2, best.scanned};
 		}

@@ -6,9 +6,20 @@
 // k^2/(1+k^2) of each event's advance, so a perfect performer would lag.
 // We therefore use D only to choose the branch, then slide to the Euclidean
 // closest point on that branch, never behind the active point.
+//
+// Two additions for a real hand. The branch choice also weighs the cursor's
+// recent direction against each segment's (a hand turning back before the
+// end of a retracing path, or rounding a cusp, is on the branch it now moves
+// along). And each move also reports a raw projection: the Euclidean closest
+// point within a hysteresis window behind the active point, which, unlike the
+// forward-only active point, is not ratcheted forward by jitter; a
+// performance fits its time map to those.
 #pragma once
 
+#include <array>
 #include <cstddef>
+
+#include <cmath>
 
 #include "motion_path.h"
 #include "vec.h"
@@ -19,6 +30,8 @@ struct Projection {
 	bool moved = false; // the active point advanced
 	double arc = 0.0;
 	double time = 0.0;
+	double raw_arc = 0.0; // the closest point within the hysteresis window
+	double raw_time = 0.0;
 	Vec3 point;
 	std::size_t segment = 0;
 	std::size_t segments_scanned = 0; // the work this event cost
@@ -30,6 +43,13 @@ public:
 	void set_path(const MotionPath *path) { path_ = path; }
 	void set_k(double k) { k_ = (k >= 0.0 && k == k) ? k : 0.0; }
 	double k() const { return k_; }
+	// How far (arc length) the raw projection may fall behind the active point.
+	void set_hysteresis(double h) { hysteresis_ = (h >= 0.0 && std::isfinite(h)) ? h : 0.0; }
+	double hysteresis() const { return hysteresis_; }
+	// The weight of the cursor's direction in the branch choice, as a length:
+	// a segment running against the cursor's motion costs its square (0: off).
+	void set_direction_weight(double w) { direction_ = (w >= 0.0 && std::isfinite(w)) ? w : 0.0; }
+	double direction_weight() const { return direction_; }
 
 	// Starts a drag at the active arc length start_arc when the press lies
 	// within radius of the path's point there; otherwise no drag starts.
@@ -53,14 +73,25 @@ private:
 		double d2;
 		std::size_t scanned;
 	};
-	Scan scan(Vec3 p, bool early_stop) const;
+	Scan scan(Vec3 p, bool early_stop, Vec3 heading) const;
 	Projection finish(std::size_t seg, double u, std::size_t scanned);
 	Vec3 seg_point(std::size_t seg, double u) const;
 	double seg_arc(std::size_t seg, double u) const;
 	double u_floor(std::size_t seg) const;
+	Vec3 cursor_direction(Vec3 p) const;
+	double raw_arc(Vec3 p, double arc) const;
+
+	// A cursor must have moved this far for its direction to count.
+	static constexpr double kDirectionSpan = 6.0;
+	static constexpr std::size_t kHistory = 32;
 
 	const MotionPath *path_ = nullptr;
 	double k_ = 0.5;
+	double hysteresis_ = 12.0;
+	double direction_ = 0.0;
+	std::array<Vec3, kHistory> history_{};
+	std::size_t history_size_ = 0;
+	std::size_t history_next_ = 0;
 	bool active_ = false;
 	double arc_ = 0.0;
 	std::size_t segment_ = 0;
