@@ -2,66 +2,130 @@ extends RefCounted
 ## Synthetic performers for the demo's scripted trials and the quality
 ## benchmark. A performer acts the scene's target timing: at playback time p
 ## it shows the source time the target timing reaches at p and puts the
-## cursor (or pen) where the feature is then on screen. The noise models:
+## cursor (or pen) where the feature is then on screen. Every technique gets
+## the same motor model in its own input space, in pixels (trial.gd maps
+## the same hand onto the path, the scrub bar or the sketch). The models:
 ##
 ## - rate: input events per second (a mouse ~1000 Hz here, a pen 120 Hz).
-## - jitter_px: Gaussian noise on each event's position, sigma in pixels
-##   (independent per event, so it is modelled at a pen's 120 Hz: a hand's
-##   tremor is not new at every event of a 1000 Hz mouse).
-## - lag_s: reaction lag: the performer shows what the target timing showed
-##   lag_s seconds earlier (and goes on that long after its end).
+## - jitter_px: Gaussian noise on each event's position, sigma in pixels,
+##   independent per event.
+## - speed_noise: signal-dependent noise: sigma grows by this many pixels per
+##   pixel/second of hand speed (Harris & Wolpert), correlated over noise_s.
+## - noise_s: correlation time of the noise (0: white, new at every event).
+## - lag_s: reaction pause: the hand rests on the feature this long after
+##   the press before it moves (a resting mouse sends no events).
 ## - corner_px: corner cutting: the hand follows the path lazily, on a copy
 ##   of it smoothed by a Gaussian of this many pixels of arc length, so cusps
 ##   are rounded off (the timing along it stays right).
+## - min_jerk: between keys the hand moves as a minimum-jerk movement
+##   (Flash & Hogan), still reaching each key at its target time.
+## - tempo_sd: tempo drift: the performer's clock runs fast or slow by a
+##   Gaussian factor of this sigma (3 %: a person's timing error grows with
+##   the length of what they act, as the paper's study found).
 
 const PathOverlay := preload("res://addons/dragimation/editor/path_overlay.gd")
 
 ## The documented models, by name.
 const MODELS: Dictionary = {
-	"perfect": {"rate": 1000.0, "jitter_px": 0.0, "lag_s": 0.0, "corner_px": 0.0},
-	"jitter_2px": {"rate": 120.0, "jitter_px": 2.0, "lag_s": 0.0, "corner_px": 0.0},
-	"lag_80ms": {"rate": 1000.0, "jitter_px": 0.0, "lag_s": 0.08, "corner_px": 0.0},
-	"corner_cutting": {"rate": 1000.0, "jitter_px": 0.0, "lag_s": 0.0, "corner_px": 24.0},
-	"pen_120hz": {"rate": 120.0, "jitter_px": 0.0, "lag_s": 0.0, "corner_px": 0.0},
+	"perfect": {"rate": 1000.0},
+	"jitter_2px": {"rate": 120.0, "jitter_px": 2.0},
+	"jitter_2px_1000hz": {"rate": 1000.0, "jitter_px": 2.0},
+	"lag_80ms": {"rate": 1000.0, "lag_s": 0.08},
+	"corner_cutting": {"rate": 1000.0, "corner_px": 24.0},
+	"pen_120hz": {"rate": 120.0},
+	"human":
+	{
+		"rate": 125.0,
+		"jitter_px": 0.5,
+		"speed_noise": 0.004,
+		"noise_s": 0.05,
+		"lag_s": 0.2,
+		"corner_px": 8.0,
+		"min_jerk": true,
+		"tempo_sd": 0.03,
+	},
 }
 
 
+## A model's parameter, 0 (or off) when it does not set it.
+static func param(model: Dictionary, name: String) -> Variant:
+	return model.get(name, false if name == "min_jerk" else 0.0)
+
+
+## True when the model draws random numbers (runs need several seeds).
+static func is_noisy(model: Dictionary) -> bool:
+	return (
+		float(param(model, "jitter_px")) > 0.0
+		or float(param(model, "speed_noise")) > 0.0
+		or float(param(model, "tempo_sd")) > 0.0
+	)
+
+
 ## The source time the target timing shows at playback time p (keys at
-## source[i] play at target[i]; linear between, clamped at the ends).
-static func source_at(p: float, target: PackedFloat64Array, source: PackedFloat64Array) -> float:
+## source[i] play at target[i]; linear between, or a minimum-jerk profile
+## with min_jerk; clamped at the ends).
+static func source_at(
+	p: float, target: PackedFloat64Array, source: PackedFloat64Array, min_jerk: bool = false
+) -> float:
 	if p <= target[0]:
 		return source[0]
 	for i: int in range(1, target.size()):
 		if p <= target[i]:
 			var u: float = (p - target[i - 1]) / (target[i] - target[i - 1])
+			if min_jerk:
+				u = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u)
 			return lerpf(source[i - 1], source[i], u)
 	return source[source.size() - 1]
 
 
 ## The events of one performance of scene by model: [{"t": playback
 ## seconds, "source": source time shown, "at": screen position, "jitter":
-## the noise in it}], first at t = 0. rng makes the noise repeatable.
+## the noise in it}], first at t = 0 (the press). rng makes the noise repeatable.
 static func perform(
 	scene: RefCounted, screen: PackedVector2Array, model: Dictionary, rng: RandomNumberGenerator
 ) -> Array[Dictionary]:
 	var guide_times: PackedFloat64Array = scene.times
 	var guide: PackedVector2Array = screen
-	if model.corner_px > 0.0:
+	var corner: float = param(model, "corner_px")
+	if corner > 0.0:
 		var rounded: DragimationMotionPath = DragimationMotionPath.new()
-		if rounded.build_2d(scene.times, screen, 1.0, model.corner_px) == OK:
+		if rounded.build_2d(scene.times, screen, 1.0, corner) == OK:
 			guide_times = rounded.get_times()
 			guide = PackedVector2Array()
 			for p: Vector3 in rounded.get_projection_points():
 				guide.append(Vector2(p.x, p.y))
-	var end: float = scene.target_keys[scene.target_keys.size() - 1] + model.lag_s
-	var count: int = ceili(end * model.rate)
+	var rate: float = model.rate
+	var lag: float = param(model, "lag_s")
+	var jitter_px: float = param(model, "jitter_px")
+	var speed_noise: float = param(model, "speed_noise")
+	var noise_s: float = param(model, "noise_s")
+	var min_jerk: bool = param(model, "min_jerk")
+	var tempo: float = 1.0 + rng.randfn(0.0, param(model, "tempo_sd")) if is_noisy(model) else 1.0
+	# The performer's clock runs at tempo: what it means to show at target
+	# time p it shows at p * tempo.
+	var acted_end: float = scene.target_keys[scene.target_keys.size() - 1] * tempo
+	var end: float = acted_end + lag
+	var count: int = ceili(end * rate)
+	var keep: float = exp(-1.0 / (rate * noise_s)) if noise_s > 0.0 else 0.0
+	var noise: Vector2 = Vector2.ZERO
+	var previous: Vector2 = PathOverlay.point_at(guide, guide_times, scene.source_keys[0])
 	var events: Array[Dictionary] = []
 	for e: int in count + 1:
-		var t: float = minf(end, e / model.rate)
-		var s: float = source_at(t - model.lag_s, scene.target_keys, scene.source_keys)
-		var jitter: Vector2 = Vector2.ZERO
-		if model.jitter_px > 0.0:
-			jitter = Vector2(rng.randfn(0.0, model.jitter_px), rng.randfn(0.0, model.jitter_px))
-		var at: Vector2 = PathOverlay.point_at(guide, guide_times, s) + jitter
-		events.append({"t": t, "source": s, "at": at, "jitter": jitter})
+		var t: float = minf(end, e / rate)
+		# The press, then nothing while the hand rests after it.
+		if e > 0 and t <= lag:
+			continue
+		var s: float = source_at(
+			maxf(0.0, t - lag) / tempo, scene.target_keys, scene.source_keys, min_jerk
+		)
+		var on_path: Vector2 = PathOverlay.point_at(guide, guide_times, s)
+		var sigma: float = jitter_px + speed_noise * on_path.distance_to(previous) * rate
+		previous = on_path
+		var fresh: Vector2 = (
+			Vector2(rng.randfn(0.0, 1.0), rng.randfn(0.0, 1.0)) if sigma > 0.0 else Vector2.ZERO
+		)
+		# Correlated noise keeps its sigma: the fresh part is scaled down.
+		noise = noise * keep + fresh * sqrt(1.0 - keep * keep)
+		var jitter: Vector2 = noise * sigma if e > 0 else Vector2.ZERO
+		events.append({"t": t, "source": s, "at": on_path + jitter, "jitter": jitter})
 	return events

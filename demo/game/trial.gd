@@ -8,8 +8,10 @@ const Score := preload("res://demo/game/timing_score.gd")
 
 ## Technique codes and names, as the study coded them.
 const TECHNIQUES: Dictionary = {"A": "Sketching", "B": "Scrubbing", "C": "Dragimation"}
-## The virtual timeline scripted scrubs use, in pixels.
-const TIMELINE: Vector2 = Vector2(100.0, 900.0)
+## The timeline scripted scrubs use, in pixels: the dock's bar at the
+## editor's default dock width (280 px, the bar 10 px in from each side), so
+## a hand's pixel of noise costs the scrubber what it costs in the editor.
+const TIMELINE: Vector2 = Vector2(10.0, 270.0)
 ## Where a scripted sketch is drawn: 70 % of the path's size, beside it.
 const SKETCH_SCALE: float = 0.7
 const SKETCH_OFFSET: Vector2 = Vector2(40.0, 60.0)
@@ -96,7 +98,9 @@ static func _sketch(
 		return sketch
 	var origin: Vector2 = screen[0]
 	for i: int in events.size():
-		var pen: Vector2 = origin + (events[i].at - origin) * SKETCH_SCALE + SKETCH_OFFSET
+		# The drawing is smaller than the path; the hand's noise is not.
+		var drawn: Vector2 = events[i].at - events[i].jitter - origin
+		var pen: Vector2 = origin + drawn * SKETCH_SCALE + SKETCH_OFFSET + events[i].jitter
 		if i == 0:
 			sketch.begin(pen, events[i].t)
 		else:

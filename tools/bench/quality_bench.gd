@@ -1,18 +1,23 @@
 extends SceneTree
 ## Timing quality (`tools/dev bench`, section "quality"): synthetic performers
-## (demo/game/scripted_performer.gd, models documented there) time every demo
-## scene with every technique; each cell is the mean frame error over seeded
-## runs. Writes build/bench/quality.json and quality.png (mean error per
-## performer and technique over the scenes, as the paper's Fig. 7), and
-## checks the targets: a perfect performer within 0.05 frames everywhere, and
-## cusp smoothing lowering Dragimation's error on the bouncing ball under
-## corner cutting.
+## (demo/game/scripted_performer.gd, models documented there; every technique
+## gets the same motor model in its own input space) time every demo scene
+## with every technique; each cell is the mean frame error over 20 seeded
+## runs with its 95 % interval and the mean signed error (late > 0). Writes
+## build/bench/quality.json, quality.png (mean error per performer and
+## technique over the scenes) and quality_human.png (the human-like model per
+## scene and technique with 95 % intervals, as the paper's Fig. 7). Checks
+## the targets: a perfect performer within 0.05 frames everywhere (the exit
+## code), and reports Dragimation's: perfect <= 0.01, corner cutting <= 0.5,
+## 2 px jitter at 120 and 1000 Hz <= 0.25, mean signed within +-0.05.
 
 const DemoScene := preload("res://demo/game/demo_scene.gd")
 const Performer := preload("res://demo/game/scripted_performer.gd")
 const Trial := preload("res://demo/game/trial.gd")
 const PixelText := preload("res://tools/bench/pixel_text.gd")
-const SEEDS: int = 5
+const SEEDS: int = 20
+## Student's t at 97.5 % for SEEDS - 1 degrees of freedom.
+const T_95: float = 2.093
 const TECHNIQUES: Array[String] = ["A", "B", "C"]
 const COLORS: Array[Color] = [
 	Color(0.35, 0.65, 0.95), Color(0.95, 0.6, 0.25), Color(0.4, 0.85, 0.45)
@@ -47,17 +52,20 @@ func _run() -> void:
 		scene.unmount()
 	var smoothing: Dictionary = _smoothing()
 	var helps: bool = smoothing.error_frames.min() < smoothing.error_frames[0]
+	var dragimation: Dictionary = _dragimation_targets(results)
 	var report: Dictionary = {
 		"seeds": SEEDS,
 		"models": Performer.MODELS,
 		"techniques": Trial.TECHNIQUES,
 		"results": results,
+		"ranking_human": _ranking(results, "human"),
 		"smoothing_on_bouncing_ball_corner_cutting": smoothing,
 		"targets":
 		{
 			"perfect_worst_frames": worst_perfect,
 			"perfect_within_0.05_frames": worst_perfect <= PERFECT_LIMIT,
 			"smoothing_lowers_corner_cutting_error": helps,
+			"dragimation": dragimation,
 		},
 	}
 	var file: FileAccess = FileAccess.open(out_dir.path_join("quality.json"), FileAccess.WRITE)
@@ -77,18 +85,35 @@ func _run() -> void:
 		)
 	)
 	print("cusp smoothing helps under corner cutting: %s" % ("yes" if helps else "NO"))
+	for name: String in dragimation:
+		var row: Dictionary = dragimation[name]
+		print(
+			(
+				"Dragimation %s: worst %.3f frames (target %s): %s"
+				% [name, row.worst, row.target, "met" if row.met else "MISSED"]
+			)
+		)
+	print(
+		(
+			"ranking by the human-like model (mean frames over the scenes): %s"
+			% str(report.ranking_human)
+		)
+	)
 	_chart(results, out_dir.path_join("quality.png"))
+	_human_chart(results, out_dir.path_join("quality_human.png"))
 	print("wrote %s and quality.png" % out_dir.path_join("quality.json"))
 	quit(0 if worst_perfect <= PERFECT_LIMIT and helps else 1)
 
 
 # Mean frame error of one technique and performer on scene over the seeds
-# (one run when the model has no noise).
+# (one run when the model has no noise), its 95 % interval and the mean
+# signed error.
 func _cell(
 	scene: RefCounted, technique: String, model: Dictionary, options: Dictionary
 ) -> Dictionary:
-	var runs: int = SEEDS if model.jitter_px > 0.0 else 1
-	var total: float = 0.0
+	var runs: int = SEEDS if Performer.is_noisy(model) else 1
+	var errors: Array[float] = []
+	var signed: float = 0.0
 	var failed: int = 0
 	var screen: PackedVector2Array = scene.screen_path()
 	for s: int in runs:
@@ -97,12 +122,122 @@ func _cell(
 		var events: Array[Dictionary] = Performer.perform(scene, screen, model, rng)
 		var result: Dictionary = Trial.run(scene, technique, events, options)
 		if result.ok:
-			total += result.error_frames
+			errors.append(result.error_frames)
+			var achieved: PackedFloat64Array = result.achieved
+			var total: float = 0.0
+			for i: int in achieved.size():
+				total += achieved[i] - scene.target_keys[i]
+			signed += total / achieved.size() * scene.fps
 			Trial.revert(scene, result)
 		else:
 			failed += 1
-	var ok: int = runs - failed
-	return {"mean_frames": total / ok if ok > 0 else NAN, "runs": runs, "failed": failed}
+	var ok: int = errors.size()
+	var mean: float = NAN
+	var half: float = 0.0
+	if ok > 0:
+		mean = 0.0
+		for e: float in errors:
+			mean += e / ok
+		if ok > 1:
+			var variance: float = 0.0
+			for e: float in errors:
+				variance += (e - mean) * (e - mean) / (ok - 1)
+			half = T_95 * sqrt(variance / ok)
+	return {
+		"mean_frames": mean,
+		"ci95_frames": [mean - half, mean + half],
+		"mean_signed_frames": signed / ok if ok > 0 else NAN,
+		"runs": runs,
+		"failed": failed,
+	}
+
+
+# Dragimation's targets over the scenes: worst cell per check.
+func _dragimation_targets(results: Dictionary) -> Dictionary:
+	var checks: Dictionary = {
+		"perfect": ["perfect", "mean_frames", 0.01],
+		"corner_cutting": ["corner_cutting", "mean_frames", 0.5],
+		"jitter_2px_120hz": ["jitter_2px", "mean_frames", 0.25],
+		"jitter_2px_1000hz": ["jitter_2px_1000hz", "mean_frames", 0.25],
+		"signed_jitter_120hz": ["jitter_2px", "mean_signed_frames", 0.05],
+		"signed_jitter_1000hz": ["jitter_2px_1000hz", "mean_signed_frames", 0.05],
+		"signed_perfect": ["perfect", "mean_signed_frames", 0.05],
+	}
+	var out: Dictionary = {}
+	for check: String in checks:
+		var model: String = checks[check][0]
+		var field: String = checks[check][1]
+		var worst: float = 0.0
+		for name: String in results:
+			var v: float = results[name]["C"][model][field]
+			worst = maxf(worst, absf(v) if not is_nan(v) else INF)
+		out[check] = {"worst": worst, "target": checks[check][2], "met": worst <= checks[check][2]}
+	return out
+
+
+# Techniques by their mean error over the scenes under model, best first.
+func _ranking(results: Dictionary, model: String) -> Array:
+	var rows: Array = []
+	for technique: String in TECHNIQUES:
+		var total: float = 0.0
+		for name: String in results:
+			total += results[name][technique][model].mean_frames / results.size()
+		rows.append({"technique": Trial.TECHNIQUES[technique], "mean_frames": total})
+	rows.sort_custom(
+		func(a: Dictionary, b: Dictionary) -> bool: return a.mean_frames < b.mean_frames
+	)
+	return rows
+
+
+# As the paper's Fig. 7: per scene, the human-like model's mean error of A,
+# B and C with its 95 % interval.
+func _human_chart(results: Dictionary, path: String) -> void:
+	var size: Vector2i = Vector2i(1000, 520)
+	var image: Image = Image.create(size.x, size.y, false, Image.FORMAT_RGBA8)
+	image.fill(Color(0.13, 0.14, 0.17))
+	var top: float = 0.1
+	for name: String in results:
+		for technique: String in TECHNIQUES:
+			top = maxf(top, results[name][technique].human.ci95_frames[1])
+	var plot: Rect2i = Rect2i(70, 60, size.x - 100, size.y - 140)
+	image.fill_rect(Rect2i(plot.position.x, plot.end.y, plot.size.x, 2), Color(0.7, 0.7, 0.7))
+	image.fill_rect(Rect2i(plot.position.x, plot.position.y, 2, plot.size.y), Color(0.7, 0.7, 0.7))
+	PixelText.draw(
+		image,
+		Vector2i(70, 16),
+		"HUMAN-LIKE PERFORMER: MEAN FRAME ERROR, 95% INTERVAL",
+		3,
+		Color.WHITE
+	)
+	PixelText.draw(image, Vector2i(6, plot.position.y - 4), "%.2f" % top, 2, Color.WHITE)
+	PixelText.draw(image, Vector2i(6, plot.end.y - 10), "0", 2, Color.WHITE)
+	var names: Array = results.keys()
+	var group: int = plot.size.x / names.size()
+	for g: int in names.size():
+		var x0: int = plot.position.x + g * group + 14
+		for b: int in TECHNIQUES.size():
+			var cell: Dictionary = results[names[g]][TECHNIQUES[b]].human
+			var h: int = _bar_height(cell.mean_frames, top, plot.size.y)
+			var bar: Rect2i = Rect2i(x0 + b * 44, plot.end.y - h, 38, h)
+			image.fill_rect(bar, COLORS[b])
+			var lo: int = plot.end.y - _bar_height(cell.ci95_frames[0], top, plot.size.y)
+			var hi: int = plot.end.y - _bar_height(cell.ci95_frames[1], top, plot.size.y)
+			image.fill_rect(Rect2i(bar.position.x + 18, hi, 2, maxi(1, lo - hi)), Color.WHITE)
+			image.fill_rect(Rect2i(bar.position.x + 12, hi, 14, 2), Color.WHITE)
+			image.fill_rect(Rect2i(bar.position.x + 12, lo, 14, 2), Color.WHITE)
+			PixelText.draw(
+				image, Vector2i(bar.position.x + 12, plot.end.y + 8), TECHNIQUES[b], 3, COLORS[b]
+			)
+		PixelText.draw(
+			image, Vector2i(x0, plot.end.y + 34), str(names[g]).replace("_", " "), 2, Color.WHITE
+		)
+	var legend: String = "A SKETCHING   B SCRUBBING   C DRAGIMATION"
+	PixelText.draw(image, Vector2i(70, size.y - 30), legend, 3, Color(0.8, 0.8, 0.8))
+	image.save_png(path)
+
+
+func _bar_height(value: float, top: float, height: int) -> int:
+	return roundi(height * clampf(value / top, 0.0, 1.0)) if not is_nan(value) else 0
 
 
 func _smoothing() -> Dictionary:

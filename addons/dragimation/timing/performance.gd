@@ -91,9 +91,7 @@ func _build_map(monotone: bool) -> void:
 	if monotone:
 		values = _non_decreasing(values)
 	var start: float = _sources[0]
-	# The feature left the press point between the poll before the first
-	# event that moved and that event: half a period before it.
-	_time_map.add(start, times[picked[0]] - 0.5 * period)
+	_time_map.add(start, _departure(times[0], times[picked[0]], period))
 	var previous: float = start
 	for n: int in picked.size():
 		var s: float = maxf(values[n], previous)
@@ -105,6 +103,16 @@ func _build_map(monotone: bool) -> void:
 		# Two events with one time carry no timing; the map keeps the first.
 		_time_map.add(s, t)
 		previous = s
+
+
+# When the feature left the press point, from the press at pressed and the
+# first event that moved at first. Moving on from the press (the first event
+# within a period and a half of it): at the press. After a pause: between
+# the poll before that event and the event, so half a period before it.
+static func _departure(pressed: float, first: float, period: float) -> float:
+	if first - pressed <= 1.5 * period:
+		return pressed
+	return first - 0.5 * period
 
 
 # Ends the performance: the finalized map over [t0, t1], or null with error

@@ -284,15 +284,14 @@ func _drop_stroke() -> void:
 
 
 # Each stroke point at its event's own time; the pen left its first point
-# half an event period before the first point that moved (a pause after the
-# press costs nothing).
+# when it first moved (a pause after the press costs nothing).
 func _time_stroke() -> void:
 	if _stroke_events.size() < 2:
 		return
 	var times: PackedFloat64Array = _timing.times()
 	for n: int in range(1, _stroke_events.size()):
 		_stroke_times[n] = times[_stroke_events[n]]
-	_stroke_times[0] = _stroke_times[1] - 0.5 * _timing.period()
+	_stroke_times[0] = _departure(times[0], _stroke_times[1], _timing.period())
 
 
 func _nearest(points: PackedVector2Array, position: Vector2, lo: int, hi: int) -> int:
