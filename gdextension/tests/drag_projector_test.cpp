@@ -155,13 +155,13 @@ TEST(DragProjector, DirectionTakesAnEarlyTurnOnARetracingPath) {
 		for (int x = 1; x <= 80; ++x) {
 			p.move({static_cast<double>(x), 0.0, 0.0});
 		}
-		// Turned back 20 px short of the end, then 10 px back.
+		// Turned back 20 px short of the end, then 30 px back.
 		double arc = 0.0;
-		for (int x = 79; x >= 70; --x) {
+		for (int x = 79; x >= 50; --x) {
 			arc = p.move({static_cast<double>(x), 0.0, 0.0}).arc;
 		}
 		if (weight > 0.0) {
-			EXPECT_NEAR(arc, 130.0, 1.0) << "on the way back at x = 70";
+			EXPECT_NEAR(arc, 150.0, 1.0) << "on the way back at x = 50";
 		} else {
 			EXPECT_NEAR(arc, 80.0, 1.0) << "without it, held where it turned";
 		}

@@ -93,6 +93,12 @@ func _run() -> void:
 				% [name, row.worst, row.target, "met" if row.met else "MISSED"]
 			)
 		)
+	var cost: float = 0.0
+	for name: String in results:
+		cost = maxf(cost, results[name]["C"]["human"].trial_us_per_event)
+	print(
+		"Dragimation trial, human-like model: worst %.1f us per event (timing, fit, retime)" % cost
+	)
 	print(
 		(
 			"ranking by the human-like model (mean frames over the scenes): %s"
@@ -115,12 +121,17 @@ func _cell(
 	var errors: Array[float] = []
 	var signed: float = 0.0
 	var failed: int = 0
+	var spent_us: int = 0
+	var event_count: int = 0
 	var screen: PackedVector2Array = scene.screen_path()
 	for s: int in runs:
 		var rng: RandomNumberGenerator = RandomNumberGenerator.new()
 		rng.seed = 1000 + s
 		var events: Array[Dictionary] = Performer.perform(scene, screen, model, rng)
+		var t0: int = Time.get_ticks_usec()
 		var result: Dictionary = Trial.run(scene, technique, events, options)
+		spent_us += Time.get_ticks_usec() - t0
+		event_count += events.size()
 		if result.ok:
 			errors.append(result.error_frames)
 			var achieved: PackedFloat64Array = result.achieved
@@ -149,6 +160,8 @@ func _cell(
 		"mean_signed_frames": signed / ok if ok > 0 else NAN,
 		"runs": runs,
 		"failed": failed,
+		# The whole trial (events, timing, fit, retime) per event.
+		"trial_us_per_event": float(spent_us) / maxi(event_count, 1),
 	}
 
 
@@ -205,7 +218,7 @@ func _human_chart(results: Dictionary, path: String) -> void:
 	PixelText.draw(
 		image,
 		Vector2i(70, 16),
-		"HUMAN-LIKE PERFORMER: MEAN FRAME ERROR, 95% INTERVAL",
+		"HUMAN-LIKE PERFORMER: MEAN FRAME ERROR AND 95 PCT INTERVAL",
 		3,
 		Color.WHITE
 	)

@@ -23,11 +23,14 @@ var proximity_radius: float = 24.0
 ## Screen-space spacing of the resampled path, in pixels.
 var spacing: float = 1.0
 ## How far (pixels of arc) the recorded timing may fall behind the point
-## shown, so a shaky hand is not ratcheted forward (0: forward only).
-var hysteresis: float = 12.0
+## shown, so a shaky hand is not ratcheted forward (0: forward only). 24 is
+## what the quality benchmark picked (12 left head_turn's 1000 Hz jitter at
+## 0.66 frames, 24 and 40 at 0.26).
+var hysteresis: float = 24.0
 ## How much the cursor's direction weighs in choosing the branch, in pixels:
 ## a segment running against the motion costs as much as being this far off
-## it (0: off). It takes a hand that turns back before the end of the path.
+## it (0: off). Off by default: in the quality benchmark it did not lower
+## corner cutting on any scene and raised it on the bouncing ball.
 var direction_weight: float = 0.0
 
 var _projector: DragimationDragProjector = DragimationDragProjector.new()

@@ -35,8 +35,7 @@ bool DragProjector::begin(Vec3 press, double radius, double start_arc) {
 	segment_ = seg;
 	u_ = u;
 	arc_ = s;
-	history_size_ = 0;
-	history_next_ = 0;
+	trail_ = press;
 	if (length(press - seg_point(seg, u)) > radius) {
 		return false;
 	}
@@ -76,9 +75,6 @@ Projection DragProjector::move(Vec3 p) {
 
 	// Choose the branch: minimise eq. 1 over the path ahead.
 	const Vec3 heading = cursor_direction(p);
-	history_[history_next_] = p;
-	history_next_ = (history_next_ + 1) % kHistory;
-	history_size_ = std::min(history_size_ + 1, kHistory);
 	const Scan best = scan(p, true, heading);
 	std::size_t scanned = best.scanned;
 
@@ -127,20 +123,17 @@ Projection DragProjector::move_bruteforce(Vec3 p) {
 	return out;
 }
 
-// The unit direction from the latest earlier cursor at least kDirectionSpan
-// away to p, or zero when the cursor has not moved that far lately.
-Vec3 DragProjector::cursor_direction(Vec3 p) const {
-	if (!(direction_ > 0.0)) {
+// The unit direction of the cursor's last kDirectionSpan of motion (from the
+// trail it pulls along to p), or zero before it has moved that far.
+Vec3 DragProjector::cursor_direction(Vec3 p) {
+	const double d = length(p - trail_);
+	if (d > kDirectionSpan) {
+		trail_ = p - (p - trail_) * (kDirectionSpan / d);
+	}
+	if (!(direction_ > 0.0) || d < kDirectionSpan) {
 		return Vec3{};
 	}
-	for (std::size_t n = 1; n <= history_size_; ++n) {
-		const Vec3 q = history_[(history_next_ + kHistory - n) % kHistory];
-		const double d = length(p - q);
-		if (d >= kDirectionSpan) {
-			return (p - q) * (1.0 / d);
-		}
-	}
-	return Vec3{};
+	return (p - trail_) * (1.0 / kDirectionSpan);
 }
 
 // The Euclidean closest point to p on the path between arc - hysteresis and

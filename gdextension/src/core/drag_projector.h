@@ -16,7 +16,6 @@
 // performance fits its time map to those.
 #pragma once
 
-#include <array>
 #include <cstddef>
 
 #include <cmath>
@@ -78,20 +77,18 @@ private:
 	Vec3 seg_point(std::size_t seg, double u) const;
 	double seg_arc(std::size_t seg, double u) const;
 	double u_floor(std::size_t seg) const;
-	Vec3 cursor_direction(Vec3 p) const;
+	Vec3 cursor_direction(Vec3 p);
 	double raw_arc(Vec3 p, double arc) const;
 
-	// A cursor must have moved this far for its direction to count.
-	static constexpr double kDirectionSpan = 6.0;
-	static constexpr std::size_t kHistory = 32;
+	// The cursor's direction is that of the last kDirectionSpan of its motion.
+	static constexpr double kDirectionSpan = 12.0;
 
 	const MotionPath *path_ = nullptr;
 	double k_ = 0.5;
-	double hysteresis_ = 12.0;
+	double hysteresis_ = 24.0;
 	double direction_ = 0.0;
-	std::array<Vec3, kHistory> history_{};
-	std::size_t history_size_ = 0;
-	std::size_t history_next_ = 0;
+	// A point pulled behind the cursor on a string kDirectionSpan long.
+	Vec3 trail_{};
 	bool active_ = false;
 	double arc_ = 0.0;
 	std::size_t segment_ = 0;
