@@ -19,7 +19,8 @@ const SKETCH_OFFSET: Vector2 = Vector2(40.0, 60.0)
 
 ## Performs events ([{"t", "source", "at"}]) with technique on scene and
 ## retimes its animation. options: "sigma" (Dragimation's smoothing, px),
-## "hysteresis" and "direction" (its projection, px; see drag_performance.gd),
+## "hysteresis", "direction" and "band" (its projection, px; see
+## drag_performance.gd),
 ## "threshold" (Sketching's salient threshold, px; raised step by step up to
 ## 60 px when the curves do not match, as a player would fix a match).
 ## Returns {"ok", "error", "plan" (to revert), "achieved", "error_frames"}.
@@ -35,6 +36,7 @@ static func run(
 			drag.smoothing_sigma = options.get("sigma", drag.smoothing_sigma)
 			drag.hysteresis = options.get("hysteresis", drag.hysteresis)
 			drag.direction_weight = options.get("direction", drag.direction_weight)
+			drag.fit_band = options.get("band", drag.fit_band)
 			drag.proximity_radius = 48.0
 			if drag.setup(scene.times, screen) and drag.begin(events[0].at, 0.0, events[0].t):
 				for e: Dictionary in events.slice(1):

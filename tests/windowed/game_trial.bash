@@ -1,7 +1,7 @@
 # shellcheck shell=bash
 # Windowed check of the demo game: one trial on the tutorial scene with
 # technique $1 (A sketch and Enter, B scrub the bar, C drag the feature),
-# performed with xdotool; the trial must be scored and written to the CSV.
+# performed with XTest at the plan's pace; the trial must be scored and written to the CSV.
 # Screenshots go to build/screenshots/game_<technique>_*.png. Sourced by the
 # game_*.sh checks, which set REPO.
 set -euo pipefail
@@ -45,8 +45,8 @@ r = rows[0]
 err = float(r["error_frames"])
 assert r["technique"] == sys.argv[2] and r["scene"] == "tutorial_jump", r
 assert math.isfinite(err), r
-# The pointer follows the target's pace 10 ms a step (a little slower, the
-# moves themselves take time): the game must time it close to the target.
-assert err < 12.0, "%.2f frames off the target: the performed pace was not recorded" % err
+# The pointer follows the target's pace exactly, 10 ms a step, after a 0.3 s
+# rest after the press: the game must time it within a frame of the target.
+assert err < 1.0, "%.2f frames off the target: the performed pace was not recorded" % err
 print("game trial scored: %s %s trial %s, %.2f frames off the target" % (r["scene"], r["technique"], r["trial"], err))
 PY

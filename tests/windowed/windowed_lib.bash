@@ -1,6 +1,6 @@
 # shellcheck shell=bash
-# Runs the real editor under Xvfb with a window manager, drags with xdotool
-# along the path the driver reports, and saves screenshots. Sourced by the
+# Runs the real editor under Xvfb with a window manager, drags with XTest
+# (xtest_pointer.py) along the path the driver reports, and saves screenshots. Sourced by the
 # windowed checks; needs GODOT and REPO.
 # shellcheck source=tests/windowed/windowed_moves.bash
 source "$REPO/tests/windowed/windowed_moves.bash"
@@ -98,11 +98,11 @@ assert len(after) == len(before), "key count changed: %r -> %r" % (before, after
 assert all(b > a for a, b in zip(after, after[1:])), "keys out of order: %r" % after
 assert after != before, "the performance did not retime the animation (%s)" % r["message"]
 if r.get("target_keys"):
-    # The pointer followed the target's pace 10 ms a step (a little slower:
-    # the moves take time); the retime must come out near that timing.
+    # The pointer followed the target's pace exactly, 10 ms a step, after a
+    # 0.3 s rest after the press: the retime must land within a frame of it.
     error = sum(abs(a - t) for a, t in zip(after, r["target_keys"])) / len(after) * 30.0
     print("%.2f frames off the target timing (30 fps)" % error)
-    assert error < 12.0, "the performed pace was not what the retime recorded"
+    assert error < 1.0, "%.2f frames off: the performed pace was not what the retime recorded" % error
 if r.get("imported_message"):
     print("the dock said of the imported clip: %s" % r["imported_message"])
 if r.get("bone", -1) >= 0:

@@ -1,35 +1,15 @@
 # shellcheck shell=bash
 # What the windowed checks do with the pointer and files, shared.
 
-# Moves the pointer through "x,y" points 10 ms apart in one xdotool process
-# (one process per point is several times slower than the pace asked for),
-# taking a screenshot to $3 a third of the way in without pausing the moves.
-move_along() {
-	local display="$1" points="$2" shot="$3" args=() p n=0
-	for p in $points; do
-		args+=(mousemove "${p%,*}" "${p#*,}" sleep 0.01)
-		n=$((n + 1))
-	done
-	(sleep "$(python3 -c "print($n * 0.012 / 3)")" && DISPLAY="$display" import -window root "$shot") &
-	local shooter=$!
-	DISPLAY="$display" xdotool "${args[@]}"
-	wait "$shooter" || true
-}
-
-# Performs the plan ($2: JSON with "points") as one press-drag-release,
-# screenshots $3_during.png; a sketch ($4 = sketch) then waits for Apply:
-# screenshot $3_matched.png, then Enter.
+# Performs the plan ($2: JSON with "points", 10 ms apart) as one
+# press-drag-release at an exact wall-clock pace (xtest_pointer.py: XTest
+# from one process, each move at its planned time, after resting 0.3 s
+# after the press), screenshots $3_during.png; a sketch ($4 = sketch) then
+# waits for Apply: screenshot $3_matched.png, then Enter.
 perform_plan() {
-	local display="$1" plan="$2" shots="$3" kind="${4:-drag}" points first started
-	points=$(python3 -c "import json,sys; print(' '.join('%d,%d' % tuple(p) for p in json.load(open(sys.argv[1]))['points']))" "$plan")
-	first=${points%% *}
-	DISPLAY="$display" xdotool mousemove "${first%,*}" "${first#*,}"
-	sleep 0.3
-	DISPLAY="$display" xdotool mousedown 1
-	started=$(date +%s.%N)
-	move_along "$display" "$points" "${shots}_during.png"
-	echo "performed in $(python3 -c "import time; print('%.2f' % (time.time() - $started))") s"
-	DISPLAY="$display" xdotool mouseup 1
+	local display="$1" plan="$2" shots="$3" kind="${4:-drag}"
+	# Debian's python3 has python3-xlib, whatever python3 is first on PATH.
+	DISPLAY="$display" /usr/bin/python3 "$REPO/tests/windowed/xtest_pointer.py" "$plan" "${shots}_during.png" --pause 0.3
 	if [ "$kind" = "sketch" ]; then
 		sleep 1.5
 		DISPLAY="$display" import -window root "${shots}_matched.png"

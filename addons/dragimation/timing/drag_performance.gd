@@ -32,9 +32,16 @@ var hysteresis: float = 24.0
 ## it (0: off). Off by default: in the quality benchmark it did not lower
 ## corner cutting on any scene and raised it on the bouncing ball.
 var direction_weight: float = 0.0
+## Half-width (pixels of arc) of the band around the live projection in
+## which the whole drag is fitted to the path when it ends (0: no fit, the
+## live projections stand).
+var fit_band: float = 96.0
 
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
 var _press: Vector2 = Vector2.ZERO
+# Every event's cursor and live arc length, for the fit at the end.
+var _cursors: PackedVector2Array = PackedVector2Array()
+var _arcs: PackedFloat64Array = PackedFloat64Array()
 
 
 ## Sets the path: source times and where the feature is on screen at each.
@@ -63,6 +70,8 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 		return false
 	_source_time = _projector.get_active_time()
 	_press = press
+	_cursors = PackedVector2Array([press])
+	_arcs = PackedFloat64Array([_projector.get_active_arc()])
 	_record_press(_source_time, playback_time, burst)
 	error = ""
 	return true
@@ -77,6 +86,8 @@ func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 	_source_time = result.time
 	var moved: bool = cursor != _press
 	_record(result.get("raw_time", result.time), playback_time, burst, moved)
+	_cursors.append(cursor)
+	_arcs.append(result.arc)
 	return _source_time
 
 
@@ -85,6 +96,10 @@ func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 func finish(t0: float, t1: float) -> DragimationTimeMap:
 	_projector.end()
 	if _active:
+		if fit_band > 0.0:
+			var fitted: PackedFloat64Array = _projector.fit_times(_cursors, _arcs, fit_band)
+			if fitted.size() == _sources.size():
+				_sources = fitted
 		_build_map(true)
 	return _finish_map(t0, t1, "No drag was in progress.", "The drag did not move along the path.")
 

@@ -1,5 +1,6 @@
 #include "drag_projector_class.h"
 
+#include "../core/path_fit.h"
 #include "motion_path_class.h"
 #include "status_code.h"
 
@@ -68,6 +69,25 @@ std::vector<gdx::Vector2> DragProjectorClass::get_points_2d() const {
 	return out;
 }
 
+std::vector<double> DragProjectorClass::fit_times(
+        const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs, double band) const {
+	std::vector<Vec3> points;
+	points.reserve(cursors.size());
+	for (const auto &c : cursors) {
+		points.push_back({c.x, c.y, 0.0});
+	}
+	std::vector<double> times;
+	if (path.size() < 2) {
+		return times;
+	}
+	const std::vector<double> arcs = fit_arcs(path, points, live_arcs, band);
+	times.reserve(arcs.size());
+	for (const double a : arcs) {
+		times.push_back(path.time_at(a));
+	}
+	return times;
+}
+
 void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
 	b.method<&DragProjectorClass::set_path_2d>("set_path_2d", {"times", "points", "spacing", "sigma"});
 	b.method<&DragProjectorClass::get_error>("get_error");
@@ -89,6 +109,7 @@ void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
 	b.method<&DragProjectorClass::get_hysteresis>("get_hysteresis");
 	b.method<&DragProjectorClass::set_direction_weight>("set_direction_weight", {"pixels"});
 	b.method<&DragProjectorClass::get_direction_weight>("get_direction_weight");
+	b.method<&DragProjectorClass::fit_times>("fit_times", {"cursors", "live_arcs", "band"});
 }
 
 } // namespace dragimation

@@ -39,6 +39,9 @@ struct DragProjectorClass : gdx::Instance {
 	double get_path_length() const { return path.length(); }
 	std::int64_t get_sample_count() const { return static_cast<std::int64_t>(path.size()); }
 	std::vector<gdx::Vector2> get_points_2d() const;
+	// The source times a whole drag reached (core/path_fit.h): cursors[0] is
+	// the press, live_arcs each event's live arc length, band the half-width.
+	std::vector<double> fit_times(const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs, double band) const;
 
 	static void bind(gdx::ClassBinder<DragProjectorClass> &b);
 };
