@@ -19,6 +19,8 @@ extends RefCounted
 ##   are rounded off (the timing along it stays right).
 ## - min_jerk: between keys the hand moves as a minimum-jerk movement
 ##   (Flash & Hogan), still reaching each key at its target time.
+## - pixels: the pointer reports whole pixels, and nothing until it has moved
+##   one (a mouse); trial.gd rounds in each technique's own space.
 ## - tempo_sd: tempo drift: the performer's clock runs fast or slow by a
 ##   Gaussian factor of this sigma (3 %: a person's timing error grows with
 ##   the length of what they act, as the paper's study found).
@@ -33,6 +35,7 @@ const MODELS: Dictionary = {
 	"lag_80ms": {"rate": 1000.0, "lag_s": 0.08},
 	"corner_cutting": {"rate": 1000.0, "corner_px": 24.0},
 	"pen_120hz": {"rate": 120.0},
+	"mouse_pixels": {"rate": 1000.0, "pixels": true},
 	"human":
 	{
 		"rate": 125.0,
@@ -42,6 +45,7 @@ const MODELS: Dictionary = {
 		"lag_s": 0.2,
 		"corner_px": 8.0,
 		"min_jerk": true,
+		"pixels": true,
 		"tempo_sd": 0.03,
 	},
 }
@@ -49,7 +53,7 @@ const MODELS: Dictionary = {
 
 ## A model's parameter, 0 (or off) when it does not set it.
 static func param(model: Dictionary, name: String) -> Variant:
-	return model.get(name, false if name == "min_jerk" else 0.0)
+	return model.get(name, false if name in ["min_jerk", "pixels"] else 0.0)
 
 
 ## True when the model draws random numbers (runs need several seeds).
@@ -100,6 +104,7 @@ static func perform(
 	var speed_noise: float = param(model, "speed_noise")
 	var noise_s: float = param(model, "noise_s")
 	var min_jerk: bool = param(model, "min_jerk")
+	var pixels: bool = param(model, "pixels")
 	var tempo: float = 1.0 + rng.randfn(0.0, param(model, "tempo_sd")) if is_noisy(model) else 1.0
 	# The performer's clock runs at tempo: what it means to show at target
 	# time p it shows at p * tempo.
@@ -127,5 +132,7 @@ static func perform(
 		# Correlated noise keeps its sigma: the fresh part is scaled down.
 		noise = noise * keep + fresh * sqrt(1.0 - keep * keep)
 		var jitter: Vector2 = noise * sigma if e > 0 else Vector2.ZERO
-		events.append({"t": t, "source": s, "at": on_path + jitter, "jitter": jitter})
+		events.append(
+			{"t": t, "source": s, "at": on_path + jitter, "jitter": jitter, "pixels": pixels}
+		)
 	return events

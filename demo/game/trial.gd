@@ -38,17 +38,24 @@ static func run(
 			drag.direction_weight = options.get("direction", drag.direction_weight)
 			drag.fit_band = options.get("band", drag.fit_band)
 			drag.proximity_radius = 48.0
-			if drag.setup(scene.times, screen) and drag.begin(events[0].at, 0.0, events[0].t):
+			var at: Vector2 = _pixel(events[0], events[0].at)
+			if drag.setup(scene.times, screen) and drag.begin(at, 0.0, events[0].t):
 				for e: Dictionary in events.slice(1):
-					drag.motion(e.at, e.t)
+					# A mouse reports nothing until it has moved a whole pixel.
+					if _pixel(e, e.at) != at:
+						at = _pixel(e, e.at)
+						drag.motion(at, e.t)
 				map = drag.finish(0.0, scene.animation.length)
 			why = drag.error
 		"B":
 			var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 			var ok: bool = scrub.setup(TIMELINE.x, TIMELINE.y, 0.0, scene.animation.length)
-			if ok and scrub.begin(_scrub_x(scrub, events[0]), events[0].t):
+			var x: float = _scrub_x(scrub, events[0])
+			if ok and scrub.begin(x, events[0].t):
 				for e: Dictionary in events.slice(1):
-					scrub.motion(_scrub_x(scrub, e), e.t)
+					if _scrub_x(scrub, e) != x:
+						x = _scrub_x(scrub, e)
+						scrub.motion(x, e.t)
 				map = scrub.finish()
 			why = scrub.error
 		"A":
@@ -88,7 +95,12 @@ static func revert(scene: RefCounted, result: Dictionary) -> void:
 # A scrubbing hand shows the same source time and carries the same jitter
 # (along the bar); a straight bar has no corners to cut.
 static func _scrub_x(scrub: DragimationScrubPerformance, e: Dictionary) -> float:
-	return scrub.x_at(e.source) + e.jitter.x
+	return _pixel(e, Vector2(scrub.x_at(e.source) + e.jitter.x, 0.0)).x
+
+
+# Where a pointer reporting whole pixels (a mouse: the event's "pixels") shows at.
+static func _pixel(e: Dictionary, at: Vector2) -> Vector2:
+	return at.round() if e.get("pixels", false) else at
 
 
 static func _sketch(
@@ -102,7 +114,9 @@ static func _sketch(
 	for i: int in events.size():
 		# The drawing is smaller than the path; the hand's noise is not.
 		var drawn: Vector2 = events[i].at - events[i].jitter - origin
-		var pen: Vector2 = origin + drawn * SKETCH_SCALE + SKETCH_OFFSET + events[i].jitter
+		var pen: Vector2 = _pixel(
+			events[i], origin + drawn * SKETCH_SCALE + SKETCH_OFFSET + events[i].jitter
+		)
 		if i == 0:
 			sketch.begin(pen, events[i].t)
 		else:

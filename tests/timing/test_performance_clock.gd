@@ -218,3 +218,51 @@ func _bursts(fps: float, sketch_offset: Vector2 = Vector2.INF) -> Array[Dictiona
 		var arrival: float = press_time + frame_phase + f / fps + 2e-4 * handled
 		out.append({"at": e.at, "arrival": arrival, "frame": f})
 	return out
+
+
+func test_a_hand_turning_short_of_a_hairpin_is_timed_where_it_turned() -> void:
+	# Out along y = 0 to x = 100 in 1 s, back along y = 4 in the next second.
+	var times: PackedFloat64Array = PackedFloat64Array()
+	var points: PackedVector2Array = PackedVector2Array()
+	for i: int in 201:
+		times.append(i / 100.0)
+		points.append(ORIGIN + (Vector2(i, 0) if i <= 100 else Vector2(200 - i, 4)))
+	for band: float in [96.0, 0.0]:
+		var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+		drag.fit_band = band
+		assert_true(drag.setup(times, points), drag.error)
+		assert_true(drag.begin(ORIGIN, 0.0, 10.0))
+		# The hand turns 12 px short, at the turn's time, 100 events a second.
+		for e: int in range(1, 201):
+			var t: float = e / 100.0
+			var x: float = 88.0 * (t if t <= 1.0 else 2.0 - t)
+			drag.motion(ORIGIN + Vector2(x, 0.0 if t <= 1.0 else 4.0), 10.0 + t)
+		var map: DragimationTimeMap = drag.finish(0.0, 2.0)
+		assert_not_null(map, drag.error)
+		var turn: float = map.playback_at(1.0) - map.playback_at(0.0)
+		if band > 0.0:
+			assert_almost_eq(turn, 1.0, 1.0 / 30.0, "fitted: the turn where the hand turned")
+		else:
+			assert_gt(turn, 1.0 + 2.0 / 30.0, "live only: the turn comes late")
+
+
+func test_the_monotone_fit_of_a_shaky_hand_follows_the_ramp() -> void:
+	# Noisy values of a steady ramp: pooled blocks run between their centres
+	# instead of standing flat, so the fit stays closer to the ramp.
+	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+	rng.seed = 5
+	var values: PackedFloat64Array = PackedFloat64Array()
+	var at: PackedFloat64Array = PackedFloat64Array()
+	for i: int in 2000:
+		at.append(i * 0.001)
+		values.append(i * 0.001 + rng.randfn(0.0, 0.05))
+	var fitted: PackedFloat64Array = DragimationDragPerformance._non_decreasing(values, at)
+	var squares: float = 0.0
+	for i: int in fitted.size():
+		squares += (fitted[i] - at[i]) * (fitted[i] - at[i]) / fitted.size()
+	# Measured: 8.7 ms between the centres, 11.2 ms with flat blocks.
+	assert_lt(sqrt(squares), 0.01, "closer to the ramp than flat blocks (noise 50 ms)")
+	for i: int in range(1, fitted.size()):
+		if fitted[i] < fitted[i - 1]:
+			fail_test("the fit goes back at %d" % i)
+			return

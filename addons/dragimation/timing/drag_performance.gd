@@ -84,8 +84,7 @@ func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 		return _source_time
 	var result: Dictionary = _projector.move(cursor)
 	_source_time = result.time
-	var moved: bool = cursor != _press
-	_record(result.get("raw_time", result.time), playback_time, burst, moved)
+	_record(result.get("raw_time", result.time), playback_time, burst, cursor.distance_to(_press))
 	_cursors.append(cursor)
 	_arcs.append(result.arc)
 	return _source_time

@@ -58,16 +58,17 @@ func _record_press(source: float, arrival: float, burst: int) -> void:
 	_sources = PackedFloat64Array()
 	_counts = []
 	_moving = false
-	_record(source, arrival, burst, false)
+	_record(source, arrival, burst, 0.0)
 	_counts[0] = true
 	_hold_input()
 
 
-# Records one event. moved: the pointer moved since the press; events before
-# the first such one are a pause after the press and cost nothing.
-func _record(source: float, arrival: float, burst: int, moved: bool) -> void:
+# Records one event. distance: how far (pixels) the pointer is from the
+# press; events before the first one away from it are a pause after the
+# press and cost nothing.
+func _record(source: float, arrival: float, burst: int, distance: float) -> void:
 	_timing.add(arrival, burst)
-	_moving = _moving or moved
+	_moving = _moving or distance > 0.0
 	_sources.append(source)
 	_counts.append(_moving)
 
@@ -94,7 +95,7 @@ func _build_map(monotone: bool) -> void:
 			at.append(times[i])
 		values = _non_decreasing(values, at)
 	var start: float = _sources[0]
-	_time_map.add(start, _departure(times[0], times[picked[0]], period))
+	_time_map.add(start, _departure(times, picked[0], period))
 	var previous: float = start
 	for n: int in picked.size():
 		var s: float = maxf(values[n], previous)
@@ -108,14 +109,14 @@ func _build_map(monotone: bool) -> void:
 		previous = s
 
 
-# When the feature left the press point, from the press at pressed and the
-# first event that moved at first. Moving on from the press (the first event
-# within a period and a half of it): at the press. After a pause: between
-# the poll before that event and the event, so half a period before it.
-static func _departure(pressed: float, first: float, period: float) -> float:
-	if first - pressed <= 1.5 * period:
-		return pressed
-	return first - 0.5 * period
+# When the feature left the press point; first: the first event that moved.
+# Moving on from the press (that event within a period and a half of it): at
+# the press. After a pause: between the poll before that event (which saw no
+# motion) and the event, so half a period before it.
+func _departure(times: PackedFloat64Array, first: int, period: float) -> float:
+	if times[first] - times[0] <= 1.5 * period:
+		return times[0]
+	return times[first] - 0.5 * period
 
 
 # Ends the performance: the finalized map over [t0, t1], or null with error

@@ -65,7 +65,7 @@ func motion(x: float, playback_time: float, burst: int = -1) -> float:
 	_source_time = maxf(_source_time, at)
 	# The map is fitted to every event at the end, so a shaky hand moving
 	# back a little is not lost, nor ratcheted forward.
-	_record(at, playback_time, burst, x != _press_x)
+	_record(at, playback_time, burst, absf(x - _press_x))
 	return _source_time
 
 

@@ -85,7 +85,7 @@ func motion(pen: Vector2, pen_time: float, burst: int = -1) -> void:
 		return
 	var last: int = _stroke_points.size() - 1
 	# Every event counts for when the events of its frame happened...
-	_record(0.0, pen_time, burst, pen != _stroke_points[0])
+	_record(0.0, pen_time, burst, pen.distance_to(_stroke_points[0]))
 	# ...but a repeated position or a clock going back carries no pace.
 	if pen_time < _stroke_times[last] or pen == _stroke_points[last]:
 		return
@@ -107,7 +107,7 @@ func end_stroke() -> bool:
 		cancel()
 		error = "The stroke was too short to time anything."
 		return false
-	_salient[Which.STROKE] = _matcher.find_salient_points(_stroke_points, threshold)
+	_salient[Which.STROKE] = _centred(_matcher.find_salient_points(_stroke_points, threshold))
 	error = ""
 	return true
 
@@ -117,7 +117,7 @@ func end_stroke() -> bool:
 func detect() -> void:
 	_salient[Which.PATH] = _matcher.find_salient_points(_path_points, threshold)
 	if has_stroke():
-		_salient[Which.STROKE] = _matcher.find_salient_points(_stroke_points, threshold)
+		_salient[Which.STROKE] = _centred(_matcher.find_salient_points(_stroke_points, threshold))
 
 
 ## True while the pen is down.
@@ -291,7 +291,37 @@ func _time_stroke() -> void:
 	var times: PackedFloat64Array = _timing.times()
 	for n: int in range(1, _stroke_events.size()):
 		_stroke_times[n] = times[_stroke_events[n]]
-	_stroke_times[0] = _departure(times[0], _stroke_times[1], _timing.period())
+	_stroke_times[0] = _departure(times, _stroke_events[1], _timing.period())
+
+
+# Pen positions are whole pixels, so around an extremum the pen runs along
+# one row (or column) for a while, and the extremum the matcher finds is one
+# end of that run: up to half the run early or late. The salient point
+# moves to the run's middle in time (kept between its neighbours).
+func _centred(found: PackedInt32Array) -> PackedInt32Array:
+	var out: PackedInt32Array = found.duplicate()
+	var last: int = _stroke_points.size() - 1
+	for n: int in out.size():
+		var k: int = out[n]
+		var best: Vector2i = Vector2i(k, k)
+		for axis: int in 2:
+			var lo: int = k
+			var hi: int = k
+			while lo > 0 and _stroke_points[lo - 1][axis] == _stroke_points[k][axis]:
+				lo -= 1
+			while hi < last and _stroke_points[hi + 1][axis] == _stroke_points[k][axis]:
+				hi += 1
+			if hi - lo > best.y - best.x:
+				best = Vector2i(lo, hi)
+		var middle: float = (_stroke_times[best.x] + _stroke_times[best.y]) / 2.0
+		var at: int = best.x
+		for i: int in range(best.x, best.y + 1):
+			if absf(_stroke_times[i] - middle) < absf(_stroke_times[at] - middle):
+				at = i
+		var floor_index: int = (out[n - 1] + 1) if n > 0 else 1
+		var ceiling: int = (found[n + 1] - 1) if n + 1 < out.size() else last - 1
+		out[n] = clampi(at, floor_index, maxi(floor_index, ceiling))
+	return out
 
 
 func _nearest(points: PackedVector2Array, position: Vector2, lo: int, hi: int) -> int:
