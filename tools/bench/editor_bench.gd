@@ -2,8 +2,12 @@
 extends RefCounted
 ## Editor benchmark, run by `tools/dev bench` inside a headless editor: one
 ## drag event of the Dragimation tool (projection, seeking the scene, the
-## overlay redraw) on a path of about 10k samples. Writes
-## build/bench/editor_results.json and quits the editor.
+## overlay redraw) on a path of about 10k samples: from the event's arrival
+## to the scene shown at its source time (the input figure). Then what the
+## release adds with the new timing: the same drag replayed through a
+## DragimationDragPerformance (events timed, the whole drag fitted to the
+## path, the map built). Writes build/bench/editor_results.json and quits the
+## editor.
 
 const DURATION: float = 10000.0 / DragimationPathSampler.DEFAULT_RATE
 const EVENTS: int = 300
@@ -48,10 +52,12 @@ func run(plugin: EditorPlugin) -> void:
 	var input_us: int = 0
 	var worst_us: int = 0
 	var data: Dictionary = tool.path()
+	var cursors: PackedVector2Array = PackedVector2Array()
 	for e: int in EVENTS:
 		var index: int = mini(samples - 1, (e + 1) * 4)
 		var motion: InputEventMouseMotion = InputEventMouseMotion.new()
 		motion.position = camera.unproject_position(data.points[index])
+		cursors.append(motion.position)
 		now[0] += 1.0 / 60.0
 		var before_draw: int = draw_us[0]
 		var i0: int = Time.get_ticks_usec()
@@ -63,6 +69,7 @@ func run(plugin: EditorPlugin) -> void:
 		worst_us = maxi(worst_us, spent + draw_us[0] - before_draw)
 	tool.cancel()
 	tool.enabled = false
+	var release: Dictionary = _release_cost(data, to_screen, press.position, cursors)
 	var result: Dictionary = {
 		"editor_drag_event":
 		{
@@ -74,7 +81,9 @@ func run(plugin: EditorPlugin) -> void:
 			"draw_ms_per_event": draw_us[0] / 1000.0 / EVENTS,
 			"total_ms_per_event": (input_us + draw_us[0]) / 1000.0 / EVENTS,
 			"worst_total_ms": worst_us / 1000.0,
-		}
+			"event_to_scene_ms": input_us / 1000.0 / EVENTS,
+		},
+		"editor_drag_release": release,
 	}
 	overlay.queue_free()
 	scene.queue_free()
@@ -85,6 +94,33 @@ func run(plugin: EditorPlugin) -> void:
 	file.close()
 	print(JSON.stringify(result))
 	tree.quit(0)
+
+
+# The release's share with the new timing: the drag's events replayed
+# through a performance (projection per event, then finish: event times, the
+# fit, the map), in ms.
+func _release_cost(
+	data: Dictionary, to_screen: Callable, press: Vector2, cursors: PackedVector2Array
+) -> Dictionary:
+	var screen: PackedVector2Array = PackedVector2Array()
+	for p: Vector3 in data.points:
+		screen.append(to_screen.call(p))
+	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+	if not drag.setup(data.times, screen) or not drag.begin(press, 0.0, 0.0):
+		return {"error": drag.error}
+	var t0: int = Time.get_ticks_usec()
+	for e: int in cursors.size():
+		drag.motion(cursors[e], (e + 1) / 60.0)
+	var motion_us: int = Time.get_ticks_usec() - t0
+	t0 = Time.get_ticks_usec()
+	var map: DragimationTimeMap = drag.finish(0.0, DURATION)
+	var finish_us: int = Time.get_ticks_usec() - t0
+	return {
+		"events": cursors.size(),
+		"motion_ms_per_event": motion_us / 1000.0 / maxi(cursors.size(), 1),
+		"finish_ms": finish_us / 1000.0,
+		"map_ok": map != null,
+	}
 
 
 # A ball bouncing along x for DURATION seconds, a key every half second.

@@ -63,6 +63,18 @@ func _initialize() -> void:
 				]
 			)
 		)
+		if editor.has("editor_drag_release"):
+			var r: Dictionary = editor.editor_drag_release
+			print(
+				(
+					"editor drag release (%d events): %.3f ms per event projected, finish %.2f ms"
+					% [
+						r.get("events", 0),
+						r.get("motion_ms_per_event", NAN),
+						r.get("finish_ms", NAN)
+					]
+				)
+			)
 	var asset_file: String = "res://build/bench/asset_results.json"
 	if FileAccess.file_exists(asset_file):
 		var assets: Dictionary = JSON.parse_string(FileAccess.get_file_as_string(asset_file))

@@ -42,10 +42,31 @@
 				The source time the drag has reached.
 			</description>
 		</method>
+		<method name="fit_times" qualifiers="const">
+			<return type="PackedFloat64Array" />
+			<param index="0" name="cursors" type="PackedVector2Array" />
+			<param index="1" name="live_arcs" type="PackedFloat64Array" />
+			<param index="2" name="band" type="float" />
+			<description>
+				Fits a whole drag to the path once it is over: the non-decreasing assignment of every cursor event to a point of the path that minimises the summed squared distances, searched within [param band] pixels of arc around each event's live arc length ([param live_arcs]; the first cursor is the press, fixed there), each then refined onto the segments beside its point. Returns the source time of every event; where the hand rounds off a turn of a path whose way back runs close to its way out, the turn lands where the hand turned. Returns the live arcs' times when the input does not fit (sizes differ, a value is not finite, over 8 million cells).
+			</description>
+		</method>
 		<method name="get_error" qualifiers="const">
 			<return type="String" />
 			<description>
 				Why the last call failed, or an empty string.
+			</description>
+		</method>
+		<method name="get_direction_weight" qualifiers="const">
+			<return type="float" />
+			<description>
+				The weight of the cursor's direction in the branch choice, in pixels.
+			</description>
+		</method>
+		<method name="get_hysteresis" qualifiers="const">
+			<return type="float" />
+			<description>
+				How far (pixels of arc) the raw projection may fall behind the active point.
 			</description>
 		</method>
 		<method name="get_k" qualifiers="const">
@@ -82,7 +103,7 @@
 			<return type="Dictionary" />
 			<param index="0" name="cursor" type="Vector2" />
 			<description>
-				Projects a cursor motion. Returns [code]moved[/code], [code]arc[/code], [code]time[/code] (source time) and [code]point[/code].
+				Projects a cursor motion. Returns [code]moved[/code], [code]arc[/code], [code]time[/code] (source time), [code]raw_time[/code] (the source time of the closest point within the hysteresis window behind the active point, see [method set_hysteresis]) and [code]point[/code].
 			</description>
 		</method>
 		<method name="move_bruteforce">
@@ -98,6 +119,20 @@
 			<param index="1" name="bruteforce" type="bool" />
 			<description>
 				Projects a whole drag and returns the source time after each event.
+			</description>
+		</method>
+		<method name="set_direction_weight">
+			<return type="void" />
+			<param index="0" name="pixels" type="float" />
+			<description>
+				Weighs the cursor's direction (over its last 12 pixels of motion) in the branch choice: a segment running against it costs as much as being [param pixels] away from it (0, the default: off). Negative or non-finite values turn it off.
+			</description>
+		</method>
+		<method name="set_hysteresis">
+			<return type="void" />
+			<param index="0" name="pixels" type="float" />
+			<description>
+				How far (pixels of arc) behind the forward-only active point the raw projection ([code]raw_time[/code] of [method move]) may fall (24 by default): the Euclidean closest point within that window, which jitter does not ratchet forward. Negative or non-finite values give 0.
 			</description>
 		</method>
 		<method name="set_k">
