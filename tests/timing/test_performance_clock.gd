@@ -266,3 +266,26 @@ func test_the_monotone_fit_of_a_shaky_hand_follows_the_ramp() -> void:
 		if fitted[i] < fitted[i - 1]:
 			fail_test("the fit goes back at %d" % i)
 			return
+
+
+func test_a_stalled_frame_is_not_a_rest() -> void:
+	# One merged event per 30 fps frame (as with accumulated input), no pause,
+	# and the program deaf from 0.4 s to 0.7 s of the performance while the
+	# pointer goes on at its steady pace: the motion across the stall is no
+	# hold (taken for a rest, 0.55 s would come out at about 0.68 s).
+	var drag: DragimationDragPerformance = _line_drag()
+	assert_true(drag.begin(ORIGIN, 0.0, 50.0, 0))
+	for f: int in range(1, 80):
+		var t: float = f / 30.0
+		if t > 0.4 and t < 0.7:
+			continue
+		var s: float = TargetTiming.source_at(t, TARGET_KEYS, SOURCE_KEYS)
+		drag.motion((ORIGIN + Vector2(PX_PER_SECOND * s, 0.0)).round(), 50.0 + t, f)
+	var map: DragimationTimeMap = drag.finish(0.0, 2.0)
+	assert_not_null(map, drag.error)
+	var start: float = map.playback_at(0.0)
+	var inside: float = TargetTiming.source_at(0.55, TARGET_KEYS, SOURCE_KEYS)
+	assert_almost_eq(map.playback_at(inside) - start, 0.55, 1.0 / 30.0, "inside the stall")
+	for i: int in SOURCE_KEYS.size():
+		var got: float = map.playback_at(SOURCE_KEYS[i]) - start
+		assert_almost_eq(got, TARGET_KEYS[i], 1.0 / 30.0, "key %d" % i)

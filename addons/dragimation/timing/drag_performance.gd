@@ -38,7 +38,6 @@ var direction_weight: float = 0.0
 var fit_band: float = 96.0
 
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
-var _press: Vector2 = Vector2.ZERO
 # Every event's cursor and live arc length, for the fit at the end.
 var _cursors: PackedVector2Array = PackedVector2Array()
 var _arcs: PackedFloat64Array = PackedFloat64Array()
@@ -69,10 +68,9 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 		error = _projector.get_error()
 		return false
 	_source_time = _projector.get_active_time()
-	_press = press
 	_cursors = PackedVector2Array([press])
 	_arcs = PackedFloat64Array([_projector.get_active_arc()])
-	_record_press(_source_time, playback_time, burst)
+	_record_press(_source_time, playback_time, burst, press)
 	error = ""
 	return true
 
@@ -84,7 +82,7 @@ func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 		return _source_time
 	var result: Dictionary = _projector.move(cursor)
 	_source_time = result.time
-	_record(result.get("raw_time", result.time), playback_time, burst, cursor.distance_to(_press))
+	_record(result.get("raw_time", result.time), playback_time, burst, cursor)
 	_cursors.append(cursor)
 	_arcs.append(result.arc)
 	return _source_time

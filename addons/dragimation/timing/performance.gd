@@ -12,6 +12,8 @@ const EventTiming := preload("res://addons/dragimation/timing/event_timing.gd")
 const InputAccumulation := preload("res://addons/dragimation/timing/input_accumulation.gd")
 ## An interval between two events longer than this many event periods holds a rest.
 const REST_PERIODS: float = 2.5
+## ...unless the pointer moved more than this many usual steps across it.
+const STALL_STEPS: float = 4.0
 
 ## Playback speed while acting: 0.5 acts in slow motion, giving a timing twice as fast.
 var acting_speed: float = 1.0
@@ -26,6 +28,7 @@ var _timing: EventTiming = EventTiming.new()
 # press, and every event from the first one that moved).
 var _sources: PackedFloat64Array = PackedFloat64Array()
 var _counts: Array[bool] = []
+var _positions: PackedVector2Array = PackedVector2Array()
 var _moving: bool = false
 var _holding_input: bool = false
 
@@ -52,25 +55,27 @@ func has_moved() -> bool:
 	return _moving
 
 
-# Starts recording at the press: source shown, when and in which burst.
-func _record_press(source: float, arrival: float, burst: int) -> void:
+# Starts recording at the press: source shown, when, in which burst and
+# where on screen.
+func _record_press(source: float, arrival: float, burst: int, at: Vector2) -> void:
 	_timing.clear()
 	_sources = PackedFloat64Array()
 	_counts = []
+	_positions = PackedVector2Array()
 	_moving = false
-	_record(source, arrival, burst, 0.0)
+	_record(source, arrival, burst, at)
 	_counts[0] = true
 	_hold_input()
 
 
-# Records one event. distance: how far (pixels) the pointer is from the
-# press; events before the first one away from it are a pause after the
-# press and cost nothing.
-func _record(source: float, arrival: float, burst: int, distance: float) -> void:
+# Records one event, the pointer at screen position at; events before the
+# first one away from the press are a pause after it and cost nothing.
+func _record(source: float, arrival: float, burst: int, at: Vector2) -> void:
 	_timing.add(arrival, burst)
-	_moving = _moving or distance > 0.0
+	_moving = _moving or (not _positions.is_empty() and at != _positions[0])
 	_sources.append(source)
 	_counts.append(_moving)
+	_positions.append(at)
 
 
 # Builds the time map from the recorded events. monotone: fit the sources
@@ -94,16 +99,25 @@ func _build_map(monotone: bool) -> void:
 		for i: int in picked:
 			at.append(times[i])
 		values = _non_decreasing(values, at)
+	var speed: Vector2 = _typical_motion(times, picked, period)
 	var start: float = _sources[0]
-	_time_map.add(start, _departure(times, picked[0], period))
+	_time_map.add(start, _departure(times, picked[0], period, speed))
 	var previous: float = start
 	for n: int in picked.size():
 		var s: float = maxf(values[n], previous)
 		var t: float = times[picked[n]]
-		if n > 0 and t - times[picked[n - 1]] > REST_PERIODS * period:
-			# A rest: held from the arrival until the departure, which was
-			# half a period before the first event after it.
-			_time_map.add(previous, t - 0.5 * period)
+		var before: float = times[picked[n - 1]] if n > 0 else t
+		if n > 0 and t - before > REST_PERIODS * period:
+			var moved: float = _positions[picked[n]].distance_to(_positions[picked[n - 1]])
+			if moved <= STALL_STEPS * speed.x:
+				# A rest: held from the arrival until the departure, which was
+				# half a period before the first event after it.
+				_time_map.add(previous, t - 0.5 * period)
+			elif speed.y > 0.0:
+				# The pointer went on while the program did not listen (a
+				# stalled frame): it set off as long before as the way it went
+				# takes at its usual speed.
+				_time_map.add(previous, maxf(before, t - moved / speed.y))
 		# Two events with one time carry no timing; the map keeps the first.
 		_time_map.add(s, t)
 		previous = s
@@ -112,11 +126,35 @@ func _build_map(monotone: bool) -> void:
 # When the feature left the press point; first: the first event that moved.
 # Moving on from the press (that event within a period and a half of it): at
 # the press. After a pause: between the poll before that event (which saw no
-# motion) and the event, so half a period before it.
-func _departure(times: PackedFloat64Array, first: int, period: float) -> float:
+# motion) and the event, so half a period before it; unless that event is
+# many steps away (the program did not listen for a while): then as long
+# before as the way takes at the usual speed (not before the press).
+func _departure(times: PackedFloat64Array, first: int, period: float, speed: Vector2) -> float:
 	if times[first] - times[0] <= 1.5 * period:
 		return times[0]
+	var moved: float = _positions[first].distance_to(_positions[0])
+	if moved > STALL_STEPS * speed.x and speed.y > 0.0:
+		return maxf(times[0], times[first] - moved / speed.y)
 	return times[first] - 0.5 * period
+
+
+# The pointer's usual motion between events that follow each other within a
+# rest's interval: Vector2(median step in pixels, median speed in pixels per
+# second); a step is at least a pixel.
+func _typical_motion(times: PackedFloat64Array, picked: PackedInt32Array, period: float) -> Vector2:
+	var steps: PackedFloat64Array = PackedFloat64Array()
+	var speeds: PackedFloat64Array = PackedFloat64Array()
+	for n: int in range(1, picked.size()):
+		var dt: float = times[picked[n]] - times[picked[n - 1]]
+		var d: float = _positions[picked[n]].distance_to(_positions[picked[n - 1]])
+		if dt > 0.0 and dt <= REST_PERIODS * period and d > 0.0:
+			steps.append(d)
+			speeds.append(d / dt)
+	if steps.is_empty():
+		return Vector2(1.0, 0.0)
+	steps.sort()
+	speeds.sort()
+	return Vector2(maxf(1.0, steps[steps.size() / 2]), speeds[speeds.size() / 2])
 
 
 # Ends the performance: the finalized map over [t0, t1], or null with error

@@ -9,7 +9,6 @@ var _x0: float = 0.0
 var _x1: float = 1.0
 var _t0: float = 0.0
 var _t1: float = 1.0
-var _press_x: float = 0.0
 
 
 ## Sets the timeline: x0..x1 on screen show source times t0..t1.
@@ -50,8 +49,7 @@ func begin(x: float, playback_time: float, burst: int = -1) -> bool:
 		error = "The press position or time is not a finite number."
 		return false
 	_source_time = time_at(x)
-	_press_x = x
-	_record_press(_source_time, playback_time, burst)
+	_record_press(_source_time, playback_time, burst, Vector2(x, 0.0))
 	_active = true
 	error = ""
 	return true
@@ -65,7 +63,7 @@ func motion(x: float, playback_time: float, burst: int = -1) -> float:
 	_source_time = maxf(_source_time, at)
 	# The map is fitted to every event at the end, so a shaky hand moving
 	# back a little is not lost, nor ratcheted forward.
-	_record(at, playback_time, burst, absf(x - _press_x))
+	_record(at, playback_time, burst, Vector2(x, 0.0))
 	return _source_time
 
 

@@ -72,7 +72,7 @@ func begin(pen: Vector2, pen_time: float, burst: int = -1) -> bool:
 	_stroke_times = PackedFloat64Array([pen_time])
 	_stroke_events = PackedInt32Array([0])
 	_salient[Which.STROKE] = PackedInt32Array()
-	_record_press(0.0, pen_time, burst)
+	_record_press(0.0, pen_time, burst, pen)
 	_drawing = true
 	_active = true
 	error = ""
@@ -85,7 +85,7 @@ func motion(pen: Vector2, pen_time: float, burst: int = -1) -> void:
 		return
 	var last: int = _stroke_points.size() - 1
 	# Every event counts for when the events of its frame happened...
-	_record(0.0, pen_time, burst, pen.distance_to(_stroke_points[0]))
+	_record(0.0, pen_time, burst, pen)
 	# ...but a repeated position or a clock going back carries no pace.
 	if pen_time < _stroke_times[last] or pen == _stroke_points[last]:
 		return
@@ -291,7 +291,12 @@ func _time_stroke() -> void:
 	var times: PackedFloat64Array = _timing.times()
 	for n: int in range(1, _stroke_events.size()):
 		_stroke_times[n] = times[_stroke_events[n]]
-	_stroke_times[0] = _departure(times, _stroke_events[1], _timing.period())
+	var picked: PackedInt32Array = PackedInt32Array()
+	for i: int in range(1, _timing.size()):
+		if _counts[i]:
+			picked.append(i)
+	var speed: Vector2 = _typical_motion(times, picked, _timing.period())
+	_stroke_times[0] = _departure(times, _stroke_events[1], _timing.period(), speed)
 
 
 # Pen positions are whole pixels, so around an extremum the pen runs along
