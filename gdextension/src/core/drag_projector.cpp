@@ -142,8 +142,10 @@ double DragProjector::raw_arc(Vec3 p, double arc) const {
 	const auto &pts = path_->projection_points();
 	const auto &arcs = path_->arcs();
 	const double lo = std::max(0.0, arc - hysteresis_);
-	const std::size_t first = path_->segment_at(lo);
 	const std::size_t last = path_->segment_at(arc);
+	// A finely resampled path would make the window many segments long: an
+	// event's cost stays bounded, the window shorter there.
+	const std::size_t first = std::max(path_->segment_at(lo), last > kRawSegments ? last - kRawSegments : 0);
 	double best_arc = arc;
 	const Vec3 at = path_->point_at(arc);
 	double best_d2 = dot(p - at, p - at);
@@ -189,7 +191,7 @@ DragProjector::Scan DragProjector::scan(Vec3 p, bool early_stop, Vec3 heading) c
 		const Vec3 q = lerp(a, pts[i + 1], u);
 		const double ds = c + len * u;
 		double d2 = dot(p - q, p - q) + w * ds * ds;
-		const double seg_len = length(pts[i + 1] - a);
+		const double seg_len = direction_ > 0.0 ? length(pts[i + 1] - a) : 0.0;
 		if (seg_len > 0.0) {
 			// 0 along the cursor's motion, the weight's square against it.
 			const double along = dot(heading, pts[i + 1] - a) / seg_len;

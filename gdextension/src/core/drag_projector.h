@@ -82,6 +82,8 @@ private:
 
 	// The cursor's direction is that of the last kDirectionSpan of its motion.
 	static constexpr double kDirectionSpan = 12.0;
+	// At most this many segments of the hysteresis window are searched.
+	static constexpr std::size_t kRawSegments = 256;
 
 	const MotionPath *path_ = nullptr;
 	double k_ = 0.5;
