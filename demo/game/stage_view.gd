@@ -145,7 +145,8 @@ func _gui_input(event: InputEvent) -> void:
 		reset()
 		controller.set_path(_scene.times, _screen, _scene.animation.length)
 		_scrub.bar = _bar()
-	controller.pointer_event(event, Time.get_ticks_usec() / 1e6)
+	# The frame the event is handled in: a frame's events are timed across it.
+	controller.pointer_event(event, Time.get_ticks_usec() / 1e6, Engine.get_process_frames())
 
 
 func _controller() -> RefCounted:

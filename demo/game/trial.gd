@@ -8,8 +8,10 @@ const Score := preload("res://demo/game/timing_score.gd")
 
 ## Technique codes and names, as the study coded them.
 const TECHNIQUES: Dictionary = {"A": "Sketching", "B": "Scrubbing", "C": "Dragimation"}
-## The virtual timeline scripted scrubs use, in pixels.
-const TIMELINE: Vector2 = Vector2(100.0, 900.0)
+## The timeline scripted scrubs use, in pixels: the dock's bar at the
+## editor's default dock width (280 px, the bar 10 px in from each side), so
+## a hand's pixel of noise costs the scrubber what it costs in the editor.
+const TIMELINE: Vector2 = Vector2(10.0, 270.0)
 ## Where a scripted sketch is drawn: 70 % of the path's size, beside it.
 const SKETCH_SCALE: float = 0.7
 const SKETCH_OFFSET: Vector2 = Vector2(40.0, 60.0)
@@ -17,6 +19,8 @@ const SKETCH_OFFSET: Vector2 = Vector2(40.0, 60.0)
 
 ## Performs events ([{"t", "source", "at"}]) with technique on scene and
 ## retimes its animation. options: "sigma" (Dragimation's smoothing, px),
+## "hysteresis", "direction" and "band" (its projection, px; see
+## drag_performance.gd),
 ## "threshold" (Sketching's salient threshold, px; raised step by step up to
 ## 60 px when the curves do not match, as a player would fix a match).
 ## Returns {"ok", "error", "plan" (to revert), "achieved", "error_frames"}.
@@ -29,19 +33,29 @@ static func run(
 	match technique:
 		"C":
 			var drag: DragimationDragPerformance = DragimationDragPerformance.new()
-			drag.smoothing_sigma = options.get("sigma", 0.0)
+			drag.smoothing_sigma = options.get("sigma", drag.smoothing_sigma)
+			drag.hysteresis = options.get("hysteresis", drag.hysteresis)
+			drag.direction_weight = options.get("direction", drag.direction_weight)
+			drag.fit_band = options.get("band", drag.fit_band)
 			drag.proximity_radius = 48.0
-			if drag.setup(scene.times, screen) and drag.begin(events[0].at, 0.0, events[0].t):
+			var at: Vector2 = _pixel(events[0], events[0].at)
+			if drag.setup(scene.times, screen) and drag.begin(at, 0.0, events[0].t):
 				for e: Dictionary in events.slice(1):
-					drag.motion(e.at, e.t)
+					# A mouse reports nothing until it has moved a whole pixel.
+					if _pixel(e, e.at) != at:
+						at = _pixel(e, e.at)
+						drag.motion(at, e.t)
 				map = drag.finish(0.0, scene.animation.length)
 			why = drag.error
 		"B":
 			var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 			var ok: bool = scrub.setup(TIMELINE.x, TIMELINE.y, 0.0, scene.animation.length)
-			if ok and scrub.begin(_scrub_x(scrub, events[0]), events[0].t):
+			var x: float = _scrub_x(scrub, events[0])
+			if ok and scrub.begin(x, events[0].t):
 				for e: Dictionary in events.slice(1):
-					scrub.motion(_scrub_x(scrub, e), e.t)
+					if _scrub_x(scrub, e) != x:
+						x = _scrub_x(scrub, e)
+						scrub.motion(x, e.t)
 				map = scrub.finish()
 			why = scrub.error
 		"A":
@@ -82,7 +96,12 @@ static func revert(scene: RefCounted, result: Dictionary) -> void:
 # A scrubbing hand shows the same source time and carries the same jitter
 # (along the bar); a straight bar has no corners to cut.
 static func _scrub_x(scrub: DragimationScrubPerformance, e: Dictionary) -> float:
-	return scrub.x_at(e.source) + e.jitter.x
+	return _pixel(e, Vector2(scrub.x_at(e.source) + e.jitter.x, 0.0)).x
+
+
+# Where a pointer reporting whole pixels (a mouse: the event's "pixels") shows at.
+static func _pixel(e: Dictionary, at: Vector2) -> Vector2:
+	return at.round() if e.get("pixels", false) else at
 
 
 static func _sketch(
@@ -94,7 +113,11 @@ static func _sketch(
 		return sketch
 	var origin: Vector2 = screen[0]
 	for i: int in events.size():
-		var pen: Vector2 = origin + (events[i].at - origin) * SKETCH_SCALE + SKETCH_OFFSET
+		# The drawing is smaller than the path; the hand's noise is not.
+		var drawn: Vector2 = events[i].at - events[i].jitter - origin
+		var pen: Vector2 = _pixel(
+			events[i], origin + drawn * SKETCH_SCALE + SKETCH_OFFSET + events[i].jitter
+		)
 		if i == 0:
 			sketch.begin(pen, events[i].t)
 		else:

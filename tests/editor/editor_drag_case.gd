@@ -51,6 +51,8 @@ func before_each() -> void:
 	_now = 100.0
 	_wall_clock = _tool.clock
 	_tool.clock = func() -> float: return _now
+	# Scripted events carry their own times, not their frame's.
+	_tool.burst = func() -> int: return -1
 	_plugin._on_toggled(true)
 	await _select(_feature_name())
 

@@ -49,6 +49,7 @@ var _plugin: EditorPlugin
 var _tool: RefCounted
 var _now: float = 1000.0
 var _wall_clock: Callable
+var _frame_burst: Callable
 var _bad_undo: int = 0
 var _bad_redo: int = 0
 var _not_retimed: int = 0
@@ -59,6 +60,9 @@ func before_each() -> void:
 	_tool = _plugin.tool
 	_wall_clock = _tool.clock
 	_tool.clock = func() -> float: return _now
+	# Scripted events carry their own times (no frame bursts to spread).
+	_frame_burst = _tool.burst
+	_tool.burst = func() -> int: return -1
 	_plugin._on_toggled(true)
 
 
@@ -66,6 +70,7 @@ func after_each() -> void:
 	_tool.set_technique(_tool.Technique.DRAG)
 	_plugin._on_toggled(false)
 	_tool.clock = _wall_clock
+	_tool.burst = _frame_burst
 
 
 func test_a_thousand_performances_undo_exactly_and_stay_bounded() -> void:

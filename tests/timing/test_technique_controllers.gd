@@ -221,3 +221,32 @@ func _motion(at: Vector2) -> InputEventMouseMotion:
 	var event: InputEventMouseMotion = InputEventMouseMotion.new()
 	event.position = at
 	return event
+
+
+# Input accumulation is off while a performance runs and back as the user had
+# it after every way one ends: a drag, a click, Escape, a scrub, a stroke.
+func test_input_accumulation_comes_back_after_every_ending() -> void:
+	var saved: bool = Input.use_accumulated_input
+	Input.use_accumulated_input = true
+	var drag: RefCounted = _controller(DragController.new())
+	drag.pointer_event(_button(_at(0.0), true), 1.0, 7)
+	assert_false(Input.use_accumulated_input, "off from the press")
+	drag.pointer_event(_button(_at(0.0), false), 1.1, 8)
+	assert_true(Input.use_accumulated_input, "back after a click")
+	drag.pointer_event(_button(_at(0.0), true), 2.0, 9)
+	drag.pointer_event(_motion(_at(0.4)), 2.2, 10)
+	var escape: InputEventKey = InputEventKey.new()
+	escape.keycode = KEY_ESCAPE
+	escape.pressed = true
+	drag.pointer_event(escape, 2.3, 11)
+	assert_true(Input.use_accumulated_input, "back after Escape")
+	drag.pointer_event(_button(_at(0.0), true), 3.0, 12)
+	for i: int in 20:
+		drag.pointer_event(_motion(_at(0.1 * (i + 1))), 3.0 + 0.1 * (i + 1), 13 + i)
+	drag.pointer_event(_button(_at(2.0), false), 5.1, 40)
+	assert_true(Input.use_accumulated_input, "back after a finished drag")
+	Input.use_accumulated_input = false
+	drag.pointer_event(_button(_at(0.0), true), 6.0, 41)
+	drag.pointer_event(_button(_at(0.0), false), 6.1, 42)
+	assert_false(Input.use_accumulated_input, "a user's own setting (off) is kept")
+	Input.use_accumulated_input = saved

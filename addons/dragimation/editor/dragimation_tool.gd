@@ -38,6 +38,10 @@ var players: Array[AnimationPlayer] = []
 var animation_name: StringName = &""
 ## Seconds on a monotonic clock, the time every event arrives at; tests replace it.
 var clock: Callable = func() -> float: return Time.get_ticks_usec() / 1e6
+## The frame an event is handled in: the editor handles a frame's events in
+## one burst, and a performance times them across the frame. Tests whose
+## events carry their own times make it return -1.
+var burst: Callable = func() -> int: return Engine.get_process_frames()
 ## The last message shown to the user.
 var message: String = ""
 ## The technique viewport presses use.
@@ -207,7 +211,7 @@ func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null)
 			return false
 		techniques.configure()
 		controller.set_path(_path.times, _path.screen(to_screen, view_key), _length())
-	return controller.pointer_event(event, clock.call())
+	return controller.pointer_event(event, clock.call(), burst.call())
 
 
 ## Handles an event of the dock's Scrubbing timeline, whose bar spans x0..x1.
@@ -220,7 +224,7 @@ func timeline_input(event: InputEvent, x0: float, x1: float, height: float) -> b
 		techniques.scrub.bar = Rect2(x0, 0.0, x1 - x0, height)
 		techniques.scrub.grab_margin = x0
 		techniques.scrub.set_path(PackedFloat64Array(), PackedVector2Array(), _length())
-	return techniques.scrub.pointer_event(event, clock.call())
+	return techniques.scrub.pointer_event(event, clock.call(), burst.call())
 
 
 ## Retimes by the waiting sketch (the dock's Apply).

@@ -23,7 +23,7 @@ var _drag: DragimationDragPerformance
 var _press: Vector2 = Vector2.ZERO
 
 
-func pointer_event(event: InputEvent, now: float) -> bool:
+func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
 	if _rejects(event, now):
 		return true
 	if event is InputEventKey:
@@ -34,9 +34,9 @@ func pointer_event(event: InputEvent, now: float) -> bool:
 			return true
 		return false
 	if event is InputEventMouseButton and event.button_index == MOUSE_BUTTON_LEFT:
-		return _on_press(event.position, now) if event.pressed else _on_release()
+		return _on_press(event.position, now, burst) if event.pressed else _on_release()
 	if event is InputEventMouseMotion and _drag != null:
-		_on_motion(event.position, now)
+		_on_motion(event.position, now, burst)
 		return true
 	return false
 
@@ -66,7 +66,7 @@ func _busy() -> bool:
 	return _drag != null
 
 
-func _on_press(at: Vector2, now: float) -> bool:
+func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	cancel()
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 	drag.k = k
@@ -76,7 +76,7 @@ func _on_press(at: Vector2, now: float) -> bool:
 	if not drag.setup(_times, _screen):
 		refused.emit("Cannot drag this path: %s." % drag.error)
 		return false
-	if not drag.begin(at, shown_time(), now):
+	if not drag.begin(at, shown_time(), now, burst):
 		# Not near the feature: the press belongs to the front end.
 		said.emit(press_hint, false)
 		return false
@@ -86,12 +86,12 @@ func _on_press(at: Vector2, now: float) -> bool:
 	return true
 
 
-func _on_motion(at: Vector2, now: float) -> void:
+func _on_motion(at: Vector2, now: float, burst: int) -> void:
 	if not is_performing():
 		if at.distance_to(_press) <= START_DISTANCE:
 			return
 		_start_performance(_drag.get_source_time())
-	_seek(_drag.motion(at, now))
+	_seek(_drag.motion(at, now, burst))
 
 
 func _on_release() -> bool:

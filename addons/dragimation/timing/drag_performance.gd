@@ -3,12 +3,14 @@ extends "res://addons/dragimation/timing/performance.gd"
 ## One Dragimation performance: the press, the drag along the feature's
 ## screen-space motion path, and the time map it records (paper 4.3).
 ##
-## Runtime-safe: the editor tool and the demo drive it the same way.
+## Runtime-safe: the editor tool and the demo drive it the same way. Pass
+## each event's frame (Engine.get_process_frames()) as its burst, so the
+## events one frame delivered are timed over the interval they happened in.
 ## [codeblock]
 ## var drag := DragimationDragPerformance.new()
 ## drag.setup(times, screen_points)        # the path as the camera sees it
-## if drag.begin(press, current_time, now):  # near the feature?
-##     drag.motion(cursor, now)               # -> source time to seek to
+## if drag.begin(press, current_time, now, frame):  # near the feature?
+##     drag.motion(cursor, now, frame)                # -> source time to seek to
 ## var time_map := drag.finish(0.0, animation.length)
 ## [/codeblock]
 
@@ -20,14 +22,32 @@ var smoothing_sigma: float = 0.0
 var proximity_radius: float = 24.0
 ## Screen-space spacing of the resampled path, in pixels.
 var spacing: float = 1.0
+## How far (pixels of arc) the recorded timing may fall behind the point
+## shown, so a shaky hand is not ratcheted forward (0: forward only). 24 is
+## what the quality benchmark picked (12 left head_turn's 1000 Hz jitter at
+## 0.66 frames, 24 and 40 at 0.26).
+var hysteresis: float = 24.0
+## How much the cursor's direction weighs in choosing the branch, in pixels:
+## a segment running against the motion costs as much as being this far off
+## it (0: off). Off by default: in the quality benchmark it did not lower
+## corner cutting on any scene and raised it on the bouncing ball.
+var direction_weight: float = 0.0
+## Half-width (pixels of arc) of the band around the live projection in
+## which the whole drag is fitted to the path when it ends (0: no fit, the
+## live projections stand).
+var fit_band: float = 96.0
 
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
+# Every event's cursor and live arc length, for the fit at the end.
+var _cursors: PackedVector2Array = PackedVector2Array()
+var _arcs: PackedFloat64Array = PackedFloat64Array()
 
 
 ## Sets the path: source times and where the feature is on screen at each.
 ## Returns false (with error) on a path that cannot be dragged.
 func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool:
 	_active = false
+	_release_input()
 	if _projector.set_path_2d(times, screen_points, spacing, smoothing_sigma) != OK:
 		error = _projector.get_error_message()
 		return false
@@ -36,11 +56,16 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 
 
 ## Starts the drag when press is within the proximity radius of the feature
-## at source_time. playback_time is the wall clock in seconds.
-func begin(press: Vector2, source_time: float, playback_time: float) -> bool:
+## at source_time. playback_time is the wall clock in seconds; burst the
+## frame the event arrived in (-1: its time is exact).
+func begin(press: Vector2, source_time: float, playback_time: float, burst: int = -1) -> bool:
 	_active = false
 	_time_map.clear()
-	if _projector.set_k(k) != OK:
+	if (
+		_projector.set_k(k) != OK
+		or _projector.set_hysteresis(hysteresis) != OK
+		or _projector.set_direction_weight(direction_weight) != OK
+	):
 		error = _projector.get_error_message()
 		return false
 	_active = _projector.begin(press, proximity_radius, source_time) == OK
@@ -48,19 +73,23 @@ func begin(press: Vector2, source_time: float, playback_time: float) -> bool:
 		error = _projector.get_error_message()
 		return false
 	_source_time = _projector.get_active_time()
-	_time_map.add(_source_time, playback_time)
+	_cursors = PackedVector2Array([press])
+	_arcs = PackedFloat64Array([_projector.get_active_arc()])
+	_record_press(_source_time, playback_time, burst, press)
 	error = ""
 	return true
 
 
-## Projects a cursor motion and records it. Returns the source time to show.
-func motion(cursor: Vector2, playback_time: float) -> float:
+## Projects a cursor motion and records it. Returns the source time to show
+## (it only moves forward; the map is fitted to every event at the end).
+func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 	if not _active:
 		return _source_time
 	var result: Dictionary = _projector.move(cursor)
 	_source_time = result.time
-	# Two events with one timestamp carry no timing; the map keeps the first.
-	_time_map.add(_source_time, playback_time)
+	_record(result.get("raw_time", result.time), playback_time, burst, cursor)
+	_cursors.append(cursor)
+	_arcs.append(result.arc)
 	return _source_time
 
 
@@ -68,12 +97,19 @@ func motion(cursor: Vector2, playback_time: float) -> float:
 ## (with error) when nothing usable was performed.
 func finish(t0: float, t1: float) -> DragimationTimeMap:
 	_projector.end()
+	if _active:
+		if fit_band > 0.0:
+			var fitted: PackedFloat64Array = _projector.fit_times(_cursors, _arcs, fit_band)
+			if fitted.size() == _sources.size():
+				_sources = fitted
+		_build_map(true)
 	return _finish_map(t0, t1, "No drag was in progress.", "The drag did not move along the path.")
 
 
 ## Drops the drag; nothing is recorded.
 func cancel() -> void:
 	_active = false
+	_release_input()
 	_projector.end()
 	_time_map.clear()
 

@@ -1,6 +1,19 @@
 extends RefCounted
-## What every performance shares (Dragimation, Scrubbing): the time map it
-## records, the source time it shows, and how it ends.
+## What every performance shares (Dragimation, Scrubbing, Sketching): the
+## time map it records, the source time it shows, and how it ends.
+##
+## The clock starts when the feature first moves, not at the press, and a
+## rest (a gap with no events) becomes a hold: the stretch before it ends at
+## the arrival, the motion after it starts at the departure. Every event is
+## timed on its own (event_timing.gd), and input accumulation is off while
+## the performance runs (input_accumulation.gd).
+
+const EventTiming := preload("res://addons/dragimation/timing/event_timing.gd")
+const InputAccumulation := preload("res://addons/dragimation/timing/input_accumulation.gd")
+## An interval between two events longer than this many event periods holds a rest.
+const REST_PERIODS: float = 2.5
+## ...unless the pointer moved more than this many usual steps across it.
+const STALL_STEPS: float = 4.0
 
 ## Playback speed while acting: 0.5 acts in slow motion, giving a timing twice as fast.
 var acting_speed: float = 1.0
@@ -10,6 +23,21 @@ var error: String = ""
 var _time_map: DragimationTimeMap = DragimationTimeMap.new()
 var _source_time: float = 0.0
 var _active: bool = false
+var _timing: EventTiming = EventTiming.new()
+# Per recorded event: the source time it showed, and whether it counts (the
+# press, and every event from the first one that moved).
+var _sources: PackedFloat64Array = PackedFloat64Array()
+var _counts: Array[bool] = []
+var _positions: PackedVector2Array = PackedVector2Array()
+var _moving: bool = false
+var _holding_input: bool = false
+
+
+func _notification(what: int) -> void:
+	# A performance dropped while it ran still gives the setting back.
+	if what == NOTIFICATION_PREDELETE and _holding_input:
+		_holding_input = false
+		InputAccumulation.release()
 
 
 ## True while the performance is in progress.
@@ -22,11 +50,119 @@ func get_source_time() -> float:
 	return _source_time
 
 
+## True once the feature has moved (the performance's clock has started).
+func has_moved() -> bool:
+	return _moving
+
+
+# Starts recording at the press: source shown, when, in which burst and
+# where on screen.
+func _record_press(source: float, arrival: float, burst: int, at: Vector2) -> void:
+	_timing.clear()
+	_sources = PackedFloat64Array()
+	_counts = []
+	_positions = PackedVector2Array()
+	_moving = false
+	_record(source, arrival, burst, at)
+	_counts[0] = true
+	_hold_input()
+
+
+# Records one event, the pointer at screen position at; events before the
+# first one away from the press are a pause after it and cost nothing.
+func _record(source: float, arrival: float, burst: int, at: Vector2) -> void:
+	_timing.add(arrival, burst)
+	_moving = _moving or (not _positions.is_empty() and at != _positions[0])
+	_sources.append(source)
+	_counts.append(_moving)
+	_positions.append(at)
+
+
+# Builds the time map from the recorded events. monotone: fit the sources
+# with the closest non-decreasing sequence (least squares) instead of taking
+# them as they are, so noise neither ratchets the timing forward nor is lost.
+func _build_map(monotone: bool) -> void:
+	_time_map.clear()
+	var times: PackedFloat64Array = _timing.times()
+	var period: float = _timing.period()
+	var picked: PackedInt32Array = PackedInt32Array()
+	for i: int in range(1, _sources.size()):
+		if _counts[i]:
+			picked.append(i)
+	if picked.is_empty():
+		return
+	var values: PackedFloat64Array = PackedFloat64Array()
+	for i: int in picked:
+		values.append(_sources[i])
+	if monotone:
+		var at: PackedFloat64Array = PackedFloat64Array()
+		for i: int in picked:
+			at.append(times[i])
+		values = _non_decreasing(values, at)
+	var speed: Vector2 = _typical_motion(times, picked, period)
+	var start: float = _sources[0]
+	_time_map.add(start, _departure(times, picked[0], period, speed))
+	var previous: float = start
+	for n: int in picked.size():
+		var s: float = maxf(values[n], previous)
+		var t: float = times[picked[n]]
+		var before: float = times[picked[n - 1]] if n > 0 else t
+		if n > 0 and t - before > REST_PERIODS * period:
+			var moved: float = _positions[picked[n]].distance_to(_positions[picked[n - 1]])
+			if moved <= STALL_STEPS * speed.x:
+				# A rest: held from the arrival until the departure, which was
+				# half a period before the first event after it.
+				_time_map.add(previous, t - 0.5 * period)
+			elif speed.y > 0.0:
+				# The pointer went on while the program did not listen (a
+				# stalled frame): it set off as long before as the way it went
+				# takes at its usual speed.
+				_time_map.add(previous, maxf(before, t - moved / speed.y))
+		# Two events with one time carry no timing; the map keeps the first.
+		_time_map.add(s, t)
+		previous = s
+
+
+# When the feature left the press point; first: the first event that moved.
+# Moving on from the press (that event within a period and a half of it): at
+# the press. After a pause: between the poll before that event (which saw no
+# motion) and the event, so half a period before it; unless that event is
+# many steps away (the program did not listen for a while): then as long
+# before as the way takes at the usual speed (not before the press).
+func _departure(times: PackedFloat64Array, first: int, period: float, speed: Vector2) -> float:
+	if times[first] - times[0] <= 1.5 * period:
+		return times[0]
+	var moved: float = _positions[first].distance_to(_positions[0])
+	if moved > STALL_STEPS * speed.x and speed.y > 0.0:
+		return maxf(times[0], times[first] - moved / speed.y)
+	return times[first] - 0.5 * period
+
+
+# The pointer's usual motion between events that follow each other within a
+# rest's interval: Vector2(median step in pixels, median speed in pixels per
+# second); a step is at least a pixel.
+func _typical_motion(times: PackedFloat64Array, picked: PackedInt32Array, period: float) -> Vector2:
+	var steps: PackedFloat64Array = PackedFloat64Array()
+	var speeds: PackedFloat64Array = PackedFloat64Array()
+	for n: int in range(1, picked.size()):
+		var dt: float = times[picked[n]] - times[picked[n - 1]]
+		var d: float = _positions[picked[n]].distance_to(_positions[picked[n - 1]])
+		if dt > 0.0 and dt <= REST_PERIODS * period and d > 0.0:
+			steps.append(d)
+			speeds.append(d / dt)
+	if steps.is_empty():
+		return Vector2(1.0, 0.0)
+	steps.sort()
+	speeds.sort()
+	return Vector2(maxf(1.0, steps[steps.size() / 2]), speeds[speeds.size() / 2])
+
+
 # Ends the performance: the finalized map over [t0, t1], or null with error
 # set to idle (nothing in progress) or still (nothing moved).
 func _finish_map(t0: float, t1: float, idle: String, still: String) -> DragimationTimeMap:
 	var was_active: bool = _active
 	_active = false
+	_release_input()
 	if not was_active:
 		error = idle
 		return null
@@ -37,3 +173,72 @@ func _finish_map(t0: float, t1: float, idle: String, still: String) -> Dragimati
 		error = _time_map.get_error_message()
 		return null
 	return _time_map
+
+
+func _hold_input() -> void:
+	if not _holding_input:
+		_holding_input = true
+		InputAccumulation.hold()
+
+
+func _release_input() -> void:
+	if _holding_input:
+		_holding_input = false
+		InputAccumulation.release()
+
+
+# Pool adjacent violators: the non-decreasing sequence nearest to values
+# (at times at). A pooled block would be flat, and a flat block reaches its
+# value at its first event, early by half the block: so inside pooled blocks
+# the values run linearly between the blocks' centres instead.
+static func _non_decreasing(
+	values: PackedFloat64Array, at: PackedFloat64Array
+) -> PackedFloat64Array:
+	var means: PackedFloat64Array = PackedFloat64Array()
+	var weights: PackedInt32Array = PackedInt32Array()
+	for v: float in values:
+		means.append(v)
+		weights.append(1)
+		while means.size() > 1 and means[-2] > means[-1]:
+			var w: int = weights[-2] + weights[-1]
+			var m: float = (means[-2] * weights[-2] + means[-1] * weights[-1]) / w
+			means.resize(means.size() - 1)
+			weights.resize(weights.size() - 1)
+			means[-1] = m
+			weights[-1] = w
+	# Each block's centre in time.
+	var centres: PackedFloat64Array = PackedFloat64Array()
+	var first: int = 0
+	for b: int in means.size():
+		var total: float = 0.0
+		for i: int in range(first, first + weights[b]):
+			total += at[i]
+		centres.append(total / weights[b])
+		first += weights[b]
+	var out: PackedFloat64Array = PackedFloat64Array()
+	first = 0
+	for b: int in means.size():
+		for i: int in range(first, first + weights[b]):
+			if weights[b] == 1:
+				out.append(means[b])
+			elif at[i] < centres[b]:
+				out.append(_between(at[i], centres, means, b - 1, b))
+			else:
+				out.append(_between(at[i], centres, means, b, b + 1))
+		first += weights[b]
+	return out
+
+
+# The value at time t on the line through blocks a and b's centres (the
+# block's own value where a or b is past the ends).
+static func _between(
+	t: float, centres: PackedFloat64Array, means: PackedFloat64Array, a: int, b: int
+) -> float:
+	if a < 0:
+		return means[b]
+	if b >= means.size():
+		return means[a]
+	var span: float = centres[b] - centres[a]
+	if not (span > 0.0):
+		return means[a]
+	return lerpf(means[a], means[b], clampf((t - centres[a]) / span, 0.0, 1.0))

@@ -15,7 +15,7 @@ var press_hint: String = ""
 var _scrub: DragimationScrubPerformance
 
 
-func pointer_event(event: InputEvent, now: float) -> bool:
+func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
 	if _rejects(event, now):
 		return true
 	if event is InputEventKey:
@@ -25,9 +25,9 @@ func pointer_event(event: InputEvent, now: float) -> bool:
 			return true
 		return false
 	if event is InputEventMouseButton and event.button_index == MOUSE_BUTTON_LEFT:
-		return _on_press(event.position, now) if event.pressed else _on_release()
+		return _on_press(event.position, now, burst) if event.pressed else _on_release()
 	if event is InputEventMouseMotion and is_performing():
-		_seek(_scrub.motion(event.position.x, now))
+		_seek(_scrub.motion(event.position.x, now, burst))
 		return true
 	return false
 
@@ -47,7 +47,7 @@ func cancel() -> void:
 	super()
 
 
-func _on_press(at: Vector2, now: float) -> bool:
+func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	cancel()
 	if not bar.grow(grab_margin).has_point(at):
 		if not press_hint.is_empty():
@@ -55,7 +55,10 @@ func _on_press(at: Vector2, now: float) -> bool:
 		return false
 	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 	scrub.acting_speed = acting_speed
-	if not scrub.setup(bar.position.x, bar.end.x, 0.0, _length) or not scrub.begin(at.x, now):
+	if (
+		not scrub.setup(bar.position.x, bar.end.x, 0.0, _length)
+		or not scrub.begin(at.x, now, burst)
+	):
 		refused.emit(scrub.error)
 		return false
 	_scrub = scrub

@@ -20,18 +20,18 @@ var _sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
 var _moving: Vector2i = Vector2i(-1, -1)
 
 
-func pointer_event(event: InputEvent, now: float) -> bool:
+func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
 	if _rejects(event, now):
 		return true
 	if event is InputEventKey:
 		return _key(event)
 	if event is InputEventMouseButton:
 		if event.pressed:
-			return _press(event, now)
+			return _press(event, now, burst)
 		# Only the left button draws and moves points; the others stay the front end's.
 		return _release() if event.button_index == MOUSE_BUTTON_LEFT else false
 	if event is InputEventMouseMotion:
-		return _motion(event.position, now)
+		return _motion(event.position, now, burst)
 	return false
 
 
@@ -111,9 +111,9 @@ func _key(event: InputEventKey) -> bool:
 	return false
 
 
-func _motion(at: Vector2, now: float) -> bool:
+func _motion(at: Vector2, now: float, burst: int) -> bool:
 	if _sketch.is_drawing():
-		_sketch.motion(at, now)
+		_sketch.motion(at, now, burst)
 		return true
 	if _moving.x >= 0:
 		_sketch.move_salient(_moving.x, _moving.y, at)
@@ -136,7 +136,7 @@ func _release() -> bool:
 	return was_moving
 
 
-func _press(event: InputEventMouseButton, now: float) -> bool:
+func _press(event: InputEventMouseButton, now: float, burst: int) -> bool:
 	var hit: Vector2i = (
 		_sketch.salient_under(event.position, PICK_RADIUS) if has_stroke() else Vector2i(-1, -1)
 	)
@@ -156,16 +156,16 @@ func _press(event: InputEventMouseButton, now: float) -> bool:
 		if hit.x >= 0:
 			_moving = hit
 			return true
-	return _begin_stroke(event.position, now)
+	return _begin_stroke(event.position, now, burst)
 
 
 # The performance is the stroke, pen down to pen up; it does not move the scene.
-func _begin_stroke(pen: Vector2, now: float) -> bool:
+func _begin_stroke(pen: Vector2, now: float, burst: int) -> bool:
 	_sketch.threshold = threshold
 	if not _sketch.setup(_times, _screen):
 		refused.emit("Cannot sketch this path: %s" % _sketch.error)
 		return false
-	_sketch.begin(pen, now)
+	_sketch.begin(pen, now, burst)
 	_start_performance(0.0, false)
 	said.emit("Drawing: release to match the stroke to the path.", false)
 	return true

@@ -47,9 +47,12 @@ func set_path(times: PackedFloat64Array, screen: PackedVector2Array, length: flo
 	_length = length
 
 
-## Handles one pointer or key event that happened at now (seconds, on a
-## monotonic clock). Returns true when the technique used it.
-func pointer_event(_event: InputEvent, _now: float) -> bool:
+## Handles one pointer or key event that was handled at now (seconds, on a
+## monotonic clock) in the front end's frame burst (Engine's process frame;
+## -1 when now is the event's own exact time, as in scripted input): the
+## events of one frame are timed across the frame (see event_timing.gd).
+## Returns true when the technique used it.
+func pointer_event(_event: InputEvent, _now: float, _burst: int = -1) -> bool:
 	return false
 
 

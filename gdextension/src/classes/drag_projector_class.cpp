@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "../core/path_fit.h"
 #include "motion_path_class.h"
 
 namespace dragimation {
@@ -13,6 +14,7 @@ gdx::Dictionary describe(const Projection &p) {
 	d.set("moved", gdx::to_variant(p.moved));
 	d.set("arc", gdx::to_variant(p.arc));
 	d.set("time", gdx::to_variant(p.time));
+	d.set("raw_time", gdx::to_variant(p.raw_time));
 	d.set("point", gdx::to_variant(to_godot2(p.point)));
 	return d;
 }
@@ -62,6 +64,25 @@ std::vector<gdx::Vector2> DragProjectorClass::get_points_2d() const {
 	return out;
 }
 
+std::vector<double> DragProjectorClass::fit_times(
+        const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs, double band) const {
+	std::vector<Vec3> points;
+	points.reserve(cursors.size());
+	for (const auto &c : cursors) {
+		points.push_back({c.x, c.y, 0.0});
+	}
+	std::vector<double> times;
+	if (path.size() < 2) {
+		return times;
+	}
+	const std::vector<double> arcs = fit_arcs(path, points, live_arcs, band);
+	times.reserve(arcs.size());
+	for (const double a : arcs) {
+		times.push_back(path.time_at(a));
+	}
+	return times;
+}
+
 void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
 	b.method<&DragProjectorClass::set_path_2d>("set_path_2d", {"times", "points", "spacing", "sigma"});
 	b.message_getter<&DragProjectorClass::get_error_message>("get_error_message");
@@ -76,6 +97,11 @@ void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
 	b.method<&DragProjectorClass::get_active_point>("get_active_point");
 	b.method<&DragProjectorClass::get_sample_count>("get_sample_count");
 	b.method<&DragProjectorClass::get_points_2d>("get_points_2d");
+	b.method<&DragProjectorClass::set_hysteresis>("set_hysteresis", {"pixels"});
+	b.method<&DragProjectorClass::get_hysteresis>("get_hysteresis");
+	b.method<&DragProjectorClass::set_direction_weight>("set_direction_weight", {"pixels"});
+	b.method<&DragProjectorClass::get_direction_weight>("get_direction_weight");
+	b.method<&DragProjectorClass::fit_times>("fit_times", {"cursors", "live_arcs", "band"});
 }
 
 } // namespace dragimation

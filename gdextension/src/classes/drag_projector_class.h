@@ -20,6 +20,10 @@ struct DragProjectorClass : Reporting {
 	std::int64_t set_path_2d(const std::vector<double> &times, const std::vector<gdx::Vector2> &points, double spacing, double sigma);
 	std::int64_t set_k(double k) { return report(projector.set_k(k)); }
 	double get_k() const { return projector.k(); }
+	std::int64_t set_hysteresis(double pixels) { return report(projector.set_hysteresis(pixels)); }
+	double get_hysteresis() const { return projector.hysteresis(); }
+	std::int64_t set_direction_weight(double pixels) { return report(projector.set_direction_weight(pixels)); }
+	double get_direction_weight() const { return projector.direction_weight(); }
 	std::int64_t begin(gdx::Vector2 press, double radius, double start_time);
 	bool is_active() const { return projector.active(); }
 	void end() { projector.end(); }
@@ -29,6 +33,9 @@ struct DragProjectorClass : Reporting {
 	gdx::Vector2 get_active_point() const;
 	std::int64_t get_sample_count() const { return static_cast<std::int64_t>(path.size()); }
 	std::vector<gdx::Vector2> get_points_2d() const;
+	// The source times a whole drag reached (core/path_fit.h): cursors[0] is
+	// the press, live_arcs each event's live arc length, band the half-width.
+	std::vector<double> fit_times(const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs, double band) const;
 
 	static void bind(gdx::ClassBinder<DragProjectorClass> &b);
 };
