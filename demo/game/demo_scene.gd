@@ -58,9 +58,9 @@ func unmount() -> void:
 
 ## Samples the feature's path; call once the root is in a tree.
 func sample() -> bool:
-	var sampled: Dictionary = DragimationPathSampler.sample(player, &"act", feature)
-	if not sampled.ok:
-		error = sampled.error
+	var sampled: DragimationSampledPath = DragimationPathSampler.sample(player, &"act", feature)
+	if not sampled.is_ok():
+		error = sampled.message
 		return false
 	times = sampled.times
 	points = sampled.points

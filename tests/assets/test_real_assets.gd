@@ -121,10 +121,10 @@ func test_fox_bone_drag_reaches_target_timing() -> void:
 	var skeleton: Skeleton3D = root.find_children("*", "Skeleton3D")[0]
 	var bone: int = skeleton.find_bone("b_Head_05")
 	assert_gt(bone, -1, "the Fox has a head bone")
-	var sampled: Dictionary = DragimationPathSampler.sample(
+	var sampled: DragimationSampledPath = DragimationPathSampler.sample(
 		player, qualified, skeleton, bone, SAMPLE_RATE
 	)
-	assert_true(sampled.ok, sampled.get("error", ""))
+	assert_true(sampled.is_ok(), sampled.message)
 	var view: Dictionary = _front_view(sampled.points)
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 	assert_true(drag.setup(sampled.times, _project(view, sampled.points)), drag.error)

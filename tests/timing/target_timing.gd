@@ -14,8 +14,9 @@ static func source_at(p: float, target_keys: Array[float], source_keys: Array[fl
 	return source_keys[-1]
 
 
-## The point of a sampled path ({"times", "points"}) at source time t.
-static func world_at(path: Dictionary, t: float) -> Vector3:
+## The point of a sampled path (anything with "times" and "points") at
+## source time t.
+static func world_at(path: Variant, t: float) -> Vector3:
 	var times: PackedFloat64Array = path.times
 	var points: PackedVector3Array = path.points
 	var i: int = clampi(times.bsearch(t), 1, times.size() - 1)

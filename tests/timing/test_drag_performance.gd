@@ -29,8 +29,8 @@ func _fresh_scene() -> void:
 
 func test_sampler_follows_the_animation_and_restores() -> void:
 	_ball.position = Vector2(7, 7)
-	var sampled: Dictionary = DragimationPathSampler.sample(_player, &"bounce", _ball)
-	assert_true(sampled.ok, sampled.get("error", ""))
+	var sampled: DragimationSampledPath = DragimationPathSampler.sample(_player, &"bounce", _ball)
+	assert_true(sampled.is_ok(), sampled.message)
 	assert_eq(_ball.position, Vector2(7, 7), "sampling restores the scene exactly")
 	assert_eq(str(_player.assigned_animation), "", "the player is left as it was")
 	assert_eq(_player.get_child_count(true), 0)
@@ -124,7 +124,7 @@ func test_release_without_motion_gives_no_map() -> void:
 
 
 func _setup_drag(k: float) -> DragimationDragPerformance:
-	var sampled: Dictionary = DragimationPathSampler.sample(_player, &"bounce", _ball)
+	var sampled: DragimationSampledPath = DragimationPathSampler.sample(_player, &"bounce", _ball)
 	var screen: PackedVector2Array = PackedVector2Array()
 	for p: Vector3 in sampled.points:
 		screen.append(Vector2(p.x, p.y))
@@ -169,8 +169,8 @@ func test_looping_clip_path_closes() -> void:
 	var animation: Animation = _player.get_animation(&"bounce")
 	animation.loop_mode = Animation.LOOP_LINEAR
 	animation.length = 2.5
-	var sampled: Dictionary = DragimationPathSampler.sample(_player, &"bounce", _ball)
-	assert_true(sampled.ok, sampled.get("error", ""))
+	var sampled: DragimationSampledPath = DragimationPathSampler.sample(_player, &"bounce", _ball)
+	assert_true(sampled.is_ok(), sampled.message)
 	var points: PackedVector3Array = sampled.points
 	assert_almost_eq(points[points.size() - 1], points[0], 1e-3, "the path returns to its start")
 	var half: Vector3 = points[int(2.25 * DragimationPathSampler.DEFAULT_RATE)]

@@ -12,7 +12,7 @@ const PATH := DragimationSketchPerformance.Which.PATH
 
 var _player: AnimationPlayer
 var _ball: Node2D
-var _path: Dictionary
+var _path: DragimationSampledPath
 
 
 func before_each() -> void:

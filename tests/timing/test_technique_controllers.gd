@@ -28,7 +28,7 @@ func before_each() -> void:
 	_root = add_child_autofree(Fixtures.bouncing_ball_2d())
 	_player = _root.get_node("Player")
 	_ball = _root.get_node("Ball")
-	var sampled: Dictionary = DragimationPathSampler.sample(_player, &"bounce", _ball)
+	var sampled: DragimationSampledPath = DragimationPathSampler.sample(_player, &"bounce", _ball)
 	_path = {"times": sampled.times, "points": sampled.points}
 	_player.assigned_animation = &"bounce"
 	_player.seek(0.0, true)
@@ -42,7 +42,7 @@ func test_drag_press_arms_a_move_starts_release_finishes() -> void:
 	var start: Vector2 = _at(0.0)
 	assert_true(drag.pointer_event(_button(start, true), 10.0), "a press on the ball is used")
 	assert_false(drag.is_performing(), "armed, not started")
-	assert_true(drag.pointer_event(_motion(start + Vector2(3, 0)), 10.01))
+	assert_true(drag.pointer_event(_motion(start + Vector2(3, 0)), 10.0005))
 	assert_false(drag.is_performing(), "3 px is within the threshold")
 	assert_eq(_ball.position, start, "the scene has not moved")
 	for e: int in range(1, 2201):

@@ -27,7 +27,7 @@ func _run() -> void:
 		var samples: int = 0
 		for r: int in REPEATS:
 			var t0: int = Time.get_ticks_usec()
-			var sampled: Dictionary = DragimationPathSampler.sample(
+			var sampled: DragimationSampledPath = DragimationPathSampler.sample(
 				player, clip, skeleton, bone, RATE
 			)
 			sample_ms = minf(sample_ms, (Time.get_ticks_usec() - t0) / 1000.0)

@@ -195,9 +195,11 @@ func _path_entry(args: Dictionary, source: Dictionary, entry: Dictionary) -> Str
 		)
 		if bone < 0:
 			return "error: no bone '%s' on %s" % [spec.get_slice(":", 1), spec.get_slice(":", 0)]
-	var sampled: Dictionary = DragimationPathSampler.sample(entry.player, entry.name, feature, bone)
-	if not sampled.ok:
-		return "error: " + sampled.error
+	var sampled: DragimationSampledPath = DragimationPathSampler.sample(
+		entry.player, entry.name, feature, bone
+	)
+	if not sampled.is_ok():
+		return "error: " + sampled.message
 	var animation: Animation = entry.animation
 	var step: float = animation.step if animation.step > 0.0 else 1.0 / 30.0
 	var points: Array = []

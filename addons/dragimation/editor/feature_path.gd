@@ -43,9 +43,11 @@ func update(player: AnimationPlayer, animation_name: StringName, feature: Node, 
 	error = ""
 	if feature == null or player == null or not player.has_animation(animation_name):
 		return false
-	var sampled: Dictionary = DragimationPathSampler.sample(player, animation_name, feature, bone)
-	if not sampled.ok:
-		error = sampled.error
+	var sampled: DragimationSampledPath = DragimationPathSampler.sample(
+		player, animation_name, feature, bone
+	)
+	if not sampled.is_ok():
+		error = sampled.message
 		return false
 	times = sampled.times
 	points = sampled.points

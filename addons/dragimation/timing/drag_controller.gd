@@ -86,12 +86,16 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	return true
 
 
+# Every motion goes to the performance, also those before the drag passes
+# START_DISTANCE: its clock starts where the motion starts, not where the
+# drag became a drag. The scene follows from START_DISTANCE on.
 func _on_motion(at: Vector2, now: float, burst: int) -> void:
+	var source: float = _drag.motion(at, now, burst)
 	if not is_performing():
 		if at.distance_to(_press) <= START_DISTANCE:
 			return
-		_start_performance(_drag.get_source_time())
-	_seek(_drag.motion(at, now, burst))
+		_start_performance(source)
+	_seek(source)
 
 
 func _on_release() -> bool:

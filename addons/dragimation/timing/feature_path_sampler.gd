@@ -13,18 +13,20 @@ const DEFAULT_RATE: float = 480.0
 
 
 ## Samples feature (bone >= 0: that bone of the Skeleton3D feature) over the
-## player's animation animation_name. Returns {"ok", "error", "times":
-## PackedFloat64Array, "points": PackedVector3Array}; 2D points have z = 0.
+## player's animation animation_name. The result's error is OK with its
+## times and points, or says why the path could not be sampled.
 static func sample(
 	player: AnimationPlayer,
 	animation_name: StringName,
 	feature: Node,
 	bone: int = -1,
 	rate: float = DEFAULT_RATE
-) -> Dictionary:
+) -> DragimationSampledPath:
+	var result: DragimationSampledPath = DragimationSampledPath.new()
 	var problem: String = _check(player, animation_name, feature, bone, rate)
 	if not problem.is_empty():
-		return {"ok": false, "error": problem}
+		result.refuse(ERR_INVALID_PARAMETER, problem)
+		return result
 	var animation: Animation = player.get_animation(animation_name)
 	var saved: Array = snapshot(player, animation)
 	var seeker: AnimationPlayer = _make_seeker(player, animation)
@@ -41,7 +43,9 @@ static func sample(
 	seeker.get_parent().remove_child(seeker)
 	seeker.free()
 	restore(saved)
-	return {"ok": true, "error": "", "times": times, "points": points}
+	result.times = times
+	result.points = points
+	return result
 
 
 ## The feature's global position now (2D as z = 0).
