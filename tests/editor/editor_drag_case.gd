@@ -79,6 +79,7 @@ func test_drag_retimes_as_performed_and_undo_redo() -> void:
 		assert_almost_eq(got, TARGET_KEYS[i], 0.001, "key %d at its target time" % i)
 	assert_almost_eq(animation.length, 2.2, 0.001)
 	assert_true(_tool.is_reviewing(), "the result plays for review")
+	_assert_kept(animation, "drag")
 	var ball: Node = _scene.get_node(_feature_name())
 	var shown: Variant = ball.position
 	for i: int in 20:
@@ -89,6 +90,7 @@ func test_drag_retimes_as_performed_and_undo_redo() -> void:
 	var history: UndoRedo = _history()
 	assert_true(history.undo(), "one undo step")
 	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
+	assert_false(animation.has_meta(DragimationTiming.META_KEY), "undo drops the kept timing")
 	assert_true(history.redo())
 	assert_almost_eq(animation.track_get_key_time(0, 1), 0.3, 0.001, "redo reapplies")
 	history.undo()
@@ -265,8 +267,10 @@ func test_scrub_timeline_retimes_and_undoes() -> void:
 	assert_eq(_tool.message, "", "no complaint")
 	for i: int in SOURCE_KEYS.size():
 		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
+	_assert_kept(animation, "scrub")
 	assert_true(_history().undo(), "one undo step")
 	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
+	assert_false(animation.has_meta(DragimationTiming.META_KEY), "undo drops the kept timing")
 
 
 func test_sketch_applies_when_green_and_undoes() -> void:
@@ -283,8 +287,10 @@ func test_sketch_applies_when_green_and_undoes() -> void:
 	for i: int in SOURCE_KEYS.size():
 		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
 	assert_false(sketch.has_stroke(), "the stroke is spent")
+	_assert_kept(animation, "sketch")
 	assert_true(_history().undo(), "one undo step")
 	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
+	assert_false(animation.has_meta(DragimationTiming.META_KEY), "undo drops the kept timing")
 
 
 func test_sketch_wiggle_is_red_then_fixed_by_hand() -> void:
@@ -430,3 +436,12 @@ func _release_used(at: Vector2) -> bool:
 
 func _feature() -> Node:
 	return _scene.get_node(_feature_name())
+
+
+# The performance was kept as the clip's timing, by technique.
+func _assert_kept(animation: Animation, technique: String) -> void:
+	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	assert_eq(record.get_error(), "")
+	assert_eq(record.passes.size(), 1, "the performance is kept as a timing")
+	if record.passes.size() == 1:
+		assert_eq(record.passes[0].technique, technique)

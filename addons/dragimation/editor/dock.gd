@@ -6,6 +6,7 @@ extends EditorDock
 
 const DragimationTool := preload("res://addons/dragimation/editor/dragimation_tool.gd")
 const ScrubTimeline := preload("res://addons/dragimation/editor/scrub_timeline.gd")
+const TimingPanel := preload("res://addons/dragimation/editor/timing_panel.gd")
 const HELP: String = (
 	"Turn on Dragimation in the 3D or 2D toolbar, press on the highlighted point "
 	+ "and drag it along the orange path at the pace you want. Release to retime; "
@@ -17,6 +18,8 @@ const HELP: String = (
 
 ## The Scrubbing timeline (it shows the tool's Scrubbing controller).
 var timeline: ScrubTimeline
+## The kept timing's graph and its edits.
+var timing: TimingPanel
 
 var _tool: DragimationTool
 var _players: OptionButton
@@ -73,6 +76,8 @@ func _init(tool: DragimationTool) -> void:
 	box.add_child(scrub_label)
 	timeline = ScrubTimeline.new(tool)
 	box.add_child(timeline)
+	timing = TimingPanel.new(tool)
+	box.add_child(timing)
 	_message = Label.new()
 	_message.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
 	_message.custom_minimum_size = Vector2(160, 0)

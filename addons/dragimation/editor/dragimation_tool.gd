@@ -51,6 +51,12 @@ var undo_redo: EditorUndoRedoManager:
 	set(value):
 		_service.undo_redo = value
 
+## The retime service every timing edit goes through (the timing panel's
+## beats, reset and reuse call it with the tool's player and animation).
+var service: RetimeService:
+	get:
+		return _service
+
 var _service: RetimeService = RetimeService.new()
 var _path: FeaturePath = FeaturePath.new()
 var _watched: Animation
@@ -62,6 +68,7 @@ func _init() -> void:
 	techniques.finished.connect(_on_finished)
 	_service.refused.connect(_refuse_action)
 	_service.committed.connect(_on_committed)
+	_service.noted.connect(_say.bind(false))
 
 
 ## Chooses what to time from the edited scene and the selected node.
@@ -73,6 +80,8 @@ func select(scene_root: Node, node: Node) -> void:
 	if node is Node2D or node is Node3D:
 		feature = node
 		players = TargetFinder.players_for(scene_root, node)
+	_service.feature = feature
+	_service.bone = bone
 	if not players.is_empty():
 		set_player(players[0])
 	else:
@@ -125,6 +134,7 @@ func set_animation(name: StringName) -> void:
 func set_bone(index: int) -> void:
 	cancel()
 	bone = index
+	_service.bone = index
 	_path.invalidate()
 	_update_message()
 	target_changed.emit()
@@ -290,7 +300,10 @@ func _length() -> float:
 
 
 func _on_finished(map: DragimationTimeMap, controller: RefCounted) -> void:
-	_service.commit(player, animation_name, map, controller)
+	var technique_name: String = "sketch" if controller == techniques.sketch else "drag"
+	if controller == techniques.scrub:
+		technique_name = "scrub"
+	_service.commit(player, animation_name, map, controller, technique_name)
 
 
 func _on_committed(animation: Animation) -> void:

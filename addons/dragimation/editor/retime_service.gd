@@ -1,48 +1,252 @@
 @tool
 extends RefCounted
-## The one way a technique's time map becomes a retime in the editor, for
-## every technique: the plan (all keys or none), snapped to frames when set,
-## one named undo step, then the review loop. A refused plan puts the scene
-## back through the controller that performed it.
+## The one way a timing changes in the editor: a technique's time map, a
+## beat moved or reset, the whole timing reset, or a kept timing applied to
+## another clip. Each is planned with TimingPass (the retime, all keys or
+## none, and the clip's kept timing after it), snapped to frames when set,
+## over the tracks in scope, and committed as one named undo step; a
+## performance then starts the review loop. A refused performance puts the
+## scene back through the controller that performed it.
 
 signal committed(animation: Animation)
 signal refused(message: String)
+## Something the user should know about a commit that went through.
+signal noted(message: String)
 
-const RetimeAction := preload("res://addons/dragimation/editor/retime_action.gd")
+const PassAction := preload("res://addons/dragimation/editor/timing_pass_action.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const ReviewLoop := preload("res://addons/dragimation/timing/review_loop.gd")
+const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
+const TimeMapOps := preload("res://addons/dragimation/timing/time_map_ops.gd")
+const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
 
 ## The undo manager commits go through (null: applied without an undo step).
 var undo_redo: EditorUndoRedoManager
 ## The result looping after a commit, until the next press.
 var review: ReviewLoop = ReviewLoop.new()
+## The feature (and its bone, or -1) the scope "the feature's tracks" means.
+var feature: Node
+var bone: int = -1
 
 
-## Retimes animation_name of player by map as one undo step and starts the
-## review. controller: the technique controller that performed map.
+## Retimes animation_name of player by map (performed by technique) as one
+## undo step and starts the review. controller: the technique controller
+## that performed map. When the keys were changed by hand since the kept
+## timing, that timing is dropped and a new one starts (the message says so).
 func commit(
 	player: AnimationPlayer,
 	animation_name: StringName,
 	map: DragimationTimeMap,
-	controller: RefCounted
+	controller: RefCounted,
+	technique: String = "retime"
 ) -> Error:
 	var animation: Animation = player.get_animation(animation_name)
-	var snap: float = animation.step if bool(Settings.value("snap_to_frames")) else 0.0
-	var result: DragimationRetimePlan = DragimationRetimer.plan(animation, map, snap)
-	if not result.is_ok():
+	var planned: Dictionary = _plan_map(player, animation, map, technique, {}, true)
+	if planned.error != OK:
 		controller.put_back()
-		refused.emit(result.message)
-		return result.error
-	var action: RefCounted = RetimeAction.new(animation, result)
-	if undo_redo != null:
-		undo_redo.create_action(
-			"Dragimation: retime '%s'" % animation_name, UndoRedo.MERGE_DISABLE, player
-		)
-		undo_redo.add_do_method(action, &"apply")
-		undo_redo.add_undo_method(action, &"revert")
-		undo_redo.commit_action(true)
-	else:
-		action.apply()
-	committed.emit(animation)
+		refused.emit(planned.message)
+		return planned.error
+	_commit(player, animation, planned.pass, "Dragimation: retime '%s'" % animation_name)
 	review.start(player, animation_name)
 	return OK
+
+
+## Moves beat index (TimingPass.beats over the scope) to playback time to.
+func move_beat(player: AnimationPlayer, animation_name: StringName, index: int, to: float) -> Error:
+	var found: Dictionary = _edit_target(player, animation_name)
+	if found.error == OK:
+		found = TimingPass.move_beat(found.animation, index, to, found.tracks)
+	return _commit_planned(player, animation_name, found, "Dragimation: move beat")
+
+
+## Puts beat index back between its neighbours as authored.
+func reset_beat(player: AnimationPlayer, animation_name: StringName, index: int) -> Error:
+	var found: Dictionary = _edit_target(player, animation_name)
+	if found.error == OK:
+		found = TimingPass.reset_beat(found.animation, index, found.tracks)
+	return _commit_planned(player, animation_name, found, "Dragimation: reset beat")
+
+
+## Puts every key back exactly where it was before the first timing and
+## drops the kept timing.
+func reset_all(player: AnimationPlayer, animation_name: StringName) -> Error:
+	var found: Dictionary = _edit_target(player, animation_name)
+	if found.error == OK:
+		found = TimingPass.reset_all(found.animation)
+	return _commit_planned(player, animation_name, found, "Dragimation: reset timing")
+
+
+## Applies the kept timing of from_name to to_name (both of player) as a
+## pass of its own. A clip of another length gets the map scaled to its
+## length (source and playback alike), and the message says so.
+func apply_timing_to(player: AnimationPlayer, from_name: StringName, to_name: StringName) -> Error:
+	var found: Dictionary = _reuse_map(player, from_name, to_name)
+	if found.error != OK:
+		return _refuse(found.error, found.message)
+	var settings: Dictionary = {"from": String(from_name), "scale": found.factor}
+	var planned: Dictionary = _plan_map(
+		player, player.get_animation(to_name), found.map, "reuse", settings, false
+	)
+	var name: String = "Dragimation: apply the timing of '%s' to '%s'" % [from_name, to_name]
+	var err: Error = _commit_planned(player, to_name, planned, name)
+	if err == OK and found.factor != 1.0:
+		noted.emit(found.note)
+	return err
+
+
+## The tracks of animation the timing works on, by the setting time_tracks:
+## {"error", "message", "tracks"} (empty tracks: all of them). The feature's
+## tracks are refused when the feature has none in the animation.
+func scope(player: AnimationPlayer, animation: Animation) -> Dictionary:
+	var out: Dictionary = {"error": OK, "message": "", "tracks": PackedInt32Array()}
+	if int(Settings.value("time_tracks")) != Settings.TimeTracks.FEATURE:
+		return out
+	var root: Node = player.get_node_or_null(player.root_node)
+	out.tracks = TrackScope.for_feature(animation, root, feature, bone)
+	if out.tracks.is_empty():
+		out.error = ERR_DOES_NOT_EXIST
+		out.message = (
+			"The feature has no tracks of its own in this animation; time all tracks "
+			+ "(Time: All tracks) or select the animated node."
+		)
+	return out
+
+
+## map with source and playback times multiplied by factor (a timing made
+## for a clip of another length).
+static func scaled_map(map: DragimationTimeMap, factor: float) -> Dictionary:
+	var source: PackedFloat64Array = map.get_source()
+	var playback: PackedFloat64Array = map.get_playback()
+	for i: int in source.size():
+		source[i] *= factor
+		playback[i] *= factor
+	var out: DragimationTimeMap = DragimationTimeMap.new()
+	var err: Error = (
+		out
+		. from_dictionary(
+			{
+				"format": "dragimation-time-map",
+				"version": 1,
+				"source": source,
+				"playback": playback,
+			}
+		)
+	)
+	if err != OK:
+		return {"error": err, "message": out.get_error_message(), "map": null}
+	return {"error": OK, "message": "", "map": out}
+
+
+# Plans map on animation with the options the settings give: scope, snap,
+# the loop's length kept, the acted in-betweens.
+func _plan_map(
+	player: AnimationPlayer,
+	animation: Animation,
+	map: DragimationTimeMap,
+	technique: String,
+	settings: Dictionary,
+	restart: bool
+) -> Dictionary:
+	var found: Dictionary = scope(player, animation)
+	if found.error != OK:
+		return found
+	var recorded: Dictionary = settings.duplicate()
+	for name: String in ["k", "acting_speed", "snap_to_frames", "time_tracks"]:
+		recorded[name] = Settings.value(name)
+	var options: Dictionary = {
+		"scope": found.tracks, "technique": technique, "restart": restart, "settings": recorded
+	}
+	if bool(Settings.value("snap_to_frames")):
+		options.snap_step = animation.step
+	if bool(Settings.value("keep_inbetweens")):
+		options.inbetweens = float(Settings.value("inbetween_tolerance_s"))
+		recorded.inbetween_tolerance_s = options.inbetweens
+	if animation.loop_mode != Animation.LOOP_NONE and bool(Settings.value("keep_loop_length")):
+		var kept: Dictionary = TimeMapOps.keep_length(map, animation.length)
+		if kept.error != OK:
+			return kept
+		map = kept.map
+		recorded.keep_loop_length = true
+	return TimingPass.plan(animation, map, options)
+
+
+func _commit_planned(
+	player: AnimationPlayer, animation_name: StringName, planned: Dictionary, action_name: String
+) -> Error:
+	if planned.error != OK:
+		return _refuse(planned.error, planned.message)
+	_commit(player, player.get_animation(animation_name), planned.pass, action_name)
+	return OK
+
+
+# The animation an edit works on and its scope: {"error", "message",
+# "animation", "tracks"}; stops the review (the edit shows its result).
+func _edit_target(player: AnimationPlayer, animation_name: StringName) -> Dictionary:
+	review.stop()
+	if player == null or not player.has_animation(animation_name):
+		return {"error": ERR_DOES_NOT_EXIST, "message": "Pick an animation to edit its timing."}
+	var animation: Animation = player.get_animation(animation_name)
+	var editable: DragimationOutcome = DragimationRetimer.check_editable(animation)
+	if not editable.is_ok():
+		return {"error": editable.error, "message": editable.message}
+	var found: Dictionary = scope(player, animation)
+	found.animation = animation
+	return found
+
+
+# The kept timing of from_name as a map for to_name: {"error", "message",
+# "map", "factor" (the scale to to_name's length), "note"}.
+func _reuse_map(player: AnimationPlayer, from_name: StringName, to_name: StringName) -> Dictionary:
+	var out: Dictionary = _edit_target(player, from_name)
+	if out.error != OK:
+		return out
+	out.factor = 1.0
+	out.note = ""
+	var record: DragimationTiming = DragimationTiming.from_animation(out.animation)
+	var target: Animation = player.get_animation(to_name) if player.has_animation(to_name) else null
+	var editable: DragimationOutcome = (
+		DragimationRetimer.check_editable(target) if target != null else DragimationOutcome.new()
+	)
+	if from_name == to_name or target == null:
+		editable.refuse(ERR_INVALID_PARAMETER, "Pick another animation of the same player.")
+	elif not record.get_error().is_empty():
+		editable.refuse(ERR_INVALID_DATA, "The kept timing cannot be read: " + record.get_error())
+	elif record.is_empty() or record.original_length <= 0.0:
+		editable.refuse(ERR_DOES_NOT_EXIST, "'%s' has no kept timing to apply yet." % from_name)
+	if not editable.is_ok():
+		return {"error": editable.error, "message": editable.message}
+	out.map = record.get_map()
+	out.factor = target.length / record.original_length
+	if out.factor != 1.0:
+		var fitted: Dictionary = scaled_map(out.map, out.factor)
+		if fitted.error != OK:
+			return fitted
+		out.map = fitted.map
+		out.note = (
+			"The timing of '%s' (%.3f s) was scaled to the length of '%s' (%.3f s)."
+			% [from_name, record.original_length, to_name, target.length]
+		)
+	return out
+
+
+func _commit(
+	player: AnimationPlayer, animation: Animation, timing_pass: Dictionary, action_name: String
+) -> void:
+	if timing_pass.moves:
+		var action: RefCounted = PassAction.new(animation, timing_pass)
+		if undo_redo != null:
+			undo_redo.create_action(action_name, UndoRedo.MERGE_DISABLE, player)
+			undo_redo.add_do_method(action, &"apply")
+			undo_redo.add_undo_method(action, &"revert")
+			undo_redo.commit_action(true)
+		else:
+			action.apply()
+	committed.emit(animation)
+	var note: String = timing_pass.note
+	if not note.is_empty():
+		noted.emit(note[0].to_upper() + note.substr(1) + ".")
+
+
+func _refuse(err: Error, message: String) -> Error:
+	refused.emit(message)
+	return err

@@ -3,6 +3,9 @@ extends RefCounted
 ## Dragimation's editor settings, under dragimation/ in Editor Settings.
 ## Defaults follow the paper (k = 0.5).
 
+## The values of time_tracks.
+enum TimeTracks { ALL, FEATURE }
+
 const PREFIX: String = "dragimation/"
 ## name -> [default, type, hint, hint string]
 const DEFINITIONS: Dictionary = {
@@ -15,6 +18,14 @@ const DEFINITIONS: Dictionary = {
 	"sketch_threshold_px": [10.0, TYPE_FLOAT, PROPERTY_HINT_RANGE, "1,100,0.5,suffix:px"],
 	"snap_to_frames": [false, TYPE_BOOL, PROPERTY_HINT_NONE, ""],
 	"path_color": [Color(1.0, 0.55, 0.1), TYPE_COLOR, PROPERTY_HINT_NONE, ""],
+	# Which tracks a timing retimes: every track of the clip (0), or only the
+	# feature's, the node or bone and what hangs below it (1).
+	"time_tracks": [0, TYPE_INT, PROPERTY_HINT_ENUM, "All tracks,The feature's tracks"],
+	"keep_loop_length": [true, TYPE_BOOL, PROPERTY_HINT_NONE, ""],
+	"keep_inbetweens": [false, TYPE_BOOL, PROPERTY_HINT_NONE, ""],
+	# How far (source seconds) the acted timing may depart from the
+	# interpolation before an in-between key is added.
+	"inbetween_tolerance_s": [0.02, TYPE_FLOAT, PROPERTY_HINT_RANGE, "0,0.5,0.005,suffix:s"],
 }
 
 
@@ -43,3 +54,10 @@ static func value(name: String) -> Variant:
 	if settings != null and settings.has_setting(path):
 		return settings.get_setting(path)
 	return DEFINITIONS[name][0]
+
+
+## Sets setting name (without the prefix); ignored outside the editor.
+static func set_value(name: String, to: Variant) -> void:
+	var settings: EditorSettings = EditorInterface.get_editor_settings()
+	if settings != null:
+		settings.set_setting(PREFIX + name, to)
