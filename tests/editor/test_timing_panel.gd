@@ -310,6 +310,44 @@ func test_apply_this_timing_to_another_animation() -> void:
 	player.get_animation_library(&"").remove_animation(&"slow")
 
 
+func test_a_kept_timing_that_cannot_be_read_is_said_and_kept_until_replaced() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	for garbage: Variant in [42, "timing", {"format": "dragimation-timing", "version": 9}]:
+		animation.set_meta(META, garbage)
+		_panel.refresh()
+		assert_has(_panel.summary.text, "cannot be read", "shown for %s" % [garbage])
+		var version: int = _history().get_version()
+		_panel._on_reset_pressed()
+		_panel._on_beat_moved(1, 0.2)
+		assert_eq(_history().get_version(), version, "no undo step")
+		assert_eq(Fixtures.dump(animation), before, "the keys untouched")
+		assert_eq(animation.get_meta(META), garbage, "the metadata untouched")
+		# A performance starts a new timing and says the old one was dropped;
+		# its undo gives the unreadable data back as it was.
+		assert_eq(_perform([0.0, 2.0], [0.0, 2.5]), OK, _tool.message)
+		assert_has(_tool.message, "dropped")
+		assert_eq(DragimationTiming.from_animation(animation).passes.size(), 1)
+		assert_true(_history().undo())
+		assert_eq(Fixtures.dump(animation), before)
+		assert_eq(animation.get_meta(META), garbage)
+	animation.remove_meta(META)
+
+
+func test_undo_and_redo_refresh_the_graph() -> void:
+	var animation: Animation = _tool.get_animation()
+	_perform([0.0, 2.0], [0.0, 4.0])
+	assert_has(_panel.summary.text, "1 pass (drag); 4.00 s")
+	_history().undo()
+	await get_tree().process_frame
+	assert_has(_panel.summary.text, "No timing kept yet", "undo shows the identity again")
+	_history().redo()
+	await get_tree().process_frame
+	assert_has(_panel.summary.text, "1 pass (drag)")
+	assert_almost_eq(_panel.graph.get_view().size.x, 4.0 * 1.06, 1e-6, "fitted to the new length")
+	assert_eq(animation.length, 4.0)
+
+
 func _perform(source: Array, playback: Array, controller: RefCounted = null) -> Error:
 	var by: RefCounted = controller if controller != null else _tool.techniques.drag
 	var technique: String = "drag"

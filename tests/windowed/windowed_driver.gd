@@ -4,10 +4,13 @@ extends RefCounted
 ## opens the test scene, selects the feature, turns the tool on, and writes
 ## the screen points of the performance: along the path (modes 3d, 2d), along
 ## the dock's timeline (scrub), or a stroke beside the path (sketch). Then
-## waits for the animation to be retimed and writes the outcome. Files go to
-## DRAGIMATION_WINDOWED_DIR.
+## waits for the animation to be retimed and writes the outcome. Mode graph
+## is a 3D drag, then the dock's timing graph: it writes where a beat is and
+## where to drag it (graph.json), waits for the shell's drag and reports the
+## beat edit. Files go to DRAGIMATION_WINDOWED_DIR.
 
 const TargetTiming := preload("res://tests/timing/target_timing.gd")
+const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
 const SCENE_3D: String = "res://tests/editor/scenes/ball_3d.tscn"
 const SCENE_2D: String = "res://tests/editor/scenes/ball_2d.tscn"
 ## Source time the performer should show at each tenth of a second of a 2.2 s drag.
@@ -142,10 +145,14 @@ func run(plugin: EditorPlugin) -> void:
 		waited += 0.2
 		if is_sketch and tool.techniques.sketch.has_stroke():
 			matched_message = tool.message
+	var graph_step: Dictionary = {}
+	if mode == "graph":
+		graph_step = await _drag_a_beat(plugin, out_dir, animation)
 	var after: PackedFloat64Array = _times(animation)
 	_write(
 		out_dir.path_join("result.json"),
 		{
+			"graph": graph_step,
 			"keys_before": before,
 			"target_keys": TARGET_KEYS if ball_target else [],
 			"keys_after": after,
@@ -166,6 +173,65 @@ func run(plugin: EditorPlugin) -> void:
 		await tree.create_timer(0.2).timeout
 		waited += 0.2
 	tree.quit(0)
+
+
+# Shows the dock's timing graph after the drag, writes where beat 2 is on
+# screen and where to drag it (halfway to beat 1), and the dock's rectangle
+# for the screenshot; waits for the shell's drag; returns what it did.
+func _drag_a_beat(plugin: EditorPlugin, out_dir: String, animation: Animation) -> Dictionary:
+	var tree: SceneTree = plugin.get_tree()
+	var dock: Control = plugin._dock
+	dock.make_visible()
+	var graph: Control = dock.timing.graph
+	for i: int in 10:
+		await tree.process_frame
+	(dock.get_child(0) as ScrollContainer).ensure_control_visible(dock.timing)
+	for i: int in 20:
+		await tree.process_frame
+	var beats: Dictionary = TimingPass.beats(animation)
+	var beat: int = 2
+	var to: float = (beats.playback[beat - 1] + beats.playback[beat]) / 2.0
+	var window: Vector2 = Vector2(DisplayServer.window_get_position())
+	var at: Vector2 = window + graph.get_global_rect().position
+	var from: Vector2 = at + graph.to_screen(beats.playback[beat], beats.source[beat])
+	var target: Vector2 = at + graph.to_screen(to, beats.source[beat])
+	target = Vector2(roundf(target.x), roundf(target.y))
+	var rect: Rect2 = dock.get_global_rect()
+	var keys: PackedFloat64Array = _times(animation)
+	_write(
+		out_dir.path_join("graph.json"),
+		{
+			"from": [roundi(from.x), roundi(from.y)],
+			"to": [target.x, target.y],
+			"dock":
+			[rect.position.x + window.x, rect.position.y + window.y, rect.size.x, rect.size.y],
+			"beats": beats.source.size(),
+		}
+	)
+	var waited: float = 0.0
+	while not FileAccess.file_exists(out_dir.path_join("graph_dragged")) and waited < 60.0:
+		await tree.create_timer(0.2).timeout
+		waited += 0.2
+	for i: int in 10:
+		await tree.process_frame
+	var manager: EditorUndoRedoManager = plugin.get_undo_redo()
+	var history: UndoRedo = manager.get_history_undo_redo(
+		manager.get_object_history_id(plugin.tool.player)
+	)
+	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	var techniques: PackedStringArray = PackedStringArray()
+	for entry: Dictionary in record.passes:
+		techniques.append(entry.technique)
+	return {
+		"keys_retimed": keys,
+		"keys_edited": _times(animation),
+		"beat": beat,
+		"moved_to": graph.playback_at_x(target.x - at.x),
+		"action": history.get_current_action_name(),
+		"passes": techniques,
+		"beats": graph.beat_count(),
+		"message": plugin.tool.message,
+	}
 
 
 func _feature(scene: Node, mode: String) -> Node:

@@ -78,6 +78,10 @@ windowed_drag() {
 	sleep 2
 	DISPLAY="$display" import -window root "$out/${mode}_before.png"
 	perform_plan "$display" "$work/plan.json" "$out/${mode}" "$([ "$mode" = sketch ] && echo sketch)"
+	# A check may go on in the same editor (it defines after_perform).
+	if [ "$(type -t after_perform)" = function ]; then
+		after_perform "$display" "$work" "$out" "$editor"
+	fi
 	wait_for_file "$work/result.json" 60 || true
 	sleep 1
 	DISPLAY="$display" import -window root "$out/${mode}_after.png"

@@ -28,6 +28,7 @@ var _targets: OptionButton
 var _apply_to: Button
 var _watched: Animation
 var _shown: Animation
+var _extent: float = NAN
 var _pending: bool = false
 
 
@@ -123,6 +124,11 @@ func refresh() -> void:
 			if n != _tool.animation_name:
 				_targets.add_item(String(n))
 	_apply_to.disabled = _targets.item_count == 0
+	if _targets.item_count == 0:
+		_targets.add_item("(no other animation)")
+	_targets.disabled = _apply_to.disabled
+	var loops: bool = animation != null and animation.loop_mode != Animation.LOOP_NONE
+	_keep_length.disabled = not loops
 	if animation == null:
 		graph.visible = false
 		_reset.disabled = true
@@ -146,8 +152,12 @@ func refresh() -> void:
 	if err != OK:
 		summary.text = "The timing cannot be shown: " + graph.error_message
 		return
-	if animation != _shown:
+	# Fit again for another clip or a timing of another length (a user's
+	# zoom stays while the extent does).
+	var extent: float = maxf(map.get_source()[-1], map.get_playback()[-1])
+	if animation != _shown or extent != _extent:
 		_shown = animation
+		_extent = extent
 		graph.fit()
 	summary.text = _describe(record, animation)
 
@@ -178,8 +188,14 @@ func _describe(record: DragimationTiming, animation: Animation) -> String:
 	for entry: Dictionary in record.passes:
 		names.append(String(entry.get("technique", "retime")))
 	return (
-		"%d passes (%s); %.2f s, authored %.2f s."
-		% [names.size(), ", ".join(names), animation.length, record.original_length]
+		"%d %s (%s); %.2f s, authored %.2f s."
+		% [
+			names.size(),
+			"pass" if names.size() == 1 else "passes",
+			", ".join(names),
+			animation.length,
+			record.original_length
+		]
 	)
 
 
