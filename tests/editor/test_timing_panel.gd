@@ -63,6 +63,20 @@ func test_no_timing_shows_the_identity_and_every_key_as_a_beat() -> void:
 	assert_eq(_panel.graph.beat_count(), 5, "0, 0.5, 1, 1.5 and 2 s")
 	assert_has(_panel.summary.text, "No timing kept yet")
 	assert_true(_panel._reset.disabled, "nothing to reset")
+	var settings: EditorSettings = EditorInterface.get_editor_settings()
+	for name: String in ["time_tracks", "keep_loop_length", "keep_inbetweens"]:
+		assert_true(settings.has_setting("dragimation/" + name), "%s is an Editor Setting" % name)
+
+
+func test_the_playhead_follows_the_scene() -> void:
+	var player: AnimationPlayer = _tool.player
+	player.assigned_animation = &"bounce"
+	player.seek(0.7, true)
+	_panel._process(0.0)
+	assert_almost_eq(_panel.graph.playhead, 0.7, 1e-6)
+	player.seek(1.25, true)
+	_panel._process(0.0)
+	assert_almost_eq(_panel.graph.playhead, 1.25, 1e-6)
 
 
 func test_each_performance_is_kept_and_undo_is_exact() -> void:
@@ -115,7 +129,9 @@ func test_dragging_a_beat_moves_it_as_one_undo_step() -> void:
 	var motion: InputEventMouseMotion = InputEventMouseMotion.new()
 	motion.position = to
 	graph._gui_input(motion)
+	var view: Rect2 = graph.get_view()
 	graph._gui_input(_button(to, MOUSE_BUTTON_LEFT, false))
+	assert_eq(graph.get_view(), view, "the zoom stays while the timing keeps its extent")
 	assert_eq(_history().get_version(), version + 1, "one undo step")
 	assert_eq(_history().get_current_action_name(), "Dragimation: move beat")
 	var moved_to: float = graph.playback_at_x(to.x)
@@ -125,9 +141,14 @@ func test_dragging_a_beat_moves_it_as_one_undo_step() -> void:
 	var record: DragimationTiming = DragimationTiming.from_animation(animation)
 	assert_eq(record.passes.size(), 2)
 	assert_eq(record.passes[1].technique, "move beat")
+	var moved: Array = Fixtures.dump(animation)
+	var moved_meta: Variant = animation.get_meta(META).duplicate(true)
 	assert_true(_history().undo())
 	assert_eq(Fixtures.dump(animation), before, "undo: keys and length exactly")
 	assert_eq(animation.get_meta(META), meta, "undo: the kept timing exactly")
+	assert_true(_history().redo())
+	assert_eq(Fixtures.dump(animation), moved, "redo: the moved beat again")
+	assert_eq(animation.get_meta(META), moved_meta)
 
 
 func test_right_click_resets_a_beat_as_one_undo_step() -> void:
@@ -176,6 +197,9 @@ func test_reset_timing_puts_every_key_back_exactly() -> void:
 	assert_true(_history().undo())
 	assert_eq(Fixtures.dump(animation), edited, "undo: the edited timing again")
 	assert_eq(animation.get_meta(META), meta)
+	assert_true(_history().redo())
+	assert_eq(Fixtures.dump(animation), original, "redo: reset again")
+	assert_false(animation.has_meta(META))
 
 
 func test_refusals_are_said_and_leave_the_clip_untouched() -> void:
@@ -304,6 +328,14 @@ func test_apply_this_timing_to_another_animation() -> void:
 	var record: DragimationTiming = DragimationTiming.from_animation(slow)
 	assert_eq(record.passes[0].technique, "reuse")
 	assert_eq(record.passes[0].settings.from, "bounce")
+	var applied: Array = Fixtures.dump(slow)
+	var applied_meta: Variant = slow.get_meta(META).duplicate(true)
+	assert_eq(DragimationTiming.from_animation(bounce).passes.size(), 1, "the source keeps its own")
+	assert_true(_history().undo())
+	assert_eq(Fixtures.dump(slow), untouched)
+	assert_true(_history().redo())
+	assert_eq(Fixtures.dump(slow), applied, "redo")
+	assert_eq(slow.get_meta(META), applied_meta)
 	assert_true(_history().undo())
 	assert_eq(Fixtures.dump(slow), untouched, "undo: slow exactly as it was")
 	assert_false(slow.has_meta(META))
