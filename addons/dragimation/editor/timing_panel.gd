@@ -135,8 +135,9 @@ func refresh() -> void:
 		_apply_to.disabled = true
 		summary.text = "Pick an animation to see its timing."
 		return
-	graph.visible = true
 	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	# A timing that cannot be shown hides the graph (not another clip's).
+	graph.visible = false
 	_reset.disabled = record.is_empty()
 	_apply_to.disabled = _apply_to.disabled or record.is_empty()
 	if not record.get_error().is_empty():
@@ -152,6 +153,7 @@ func refresh() -> void:
 	if err != OK:
 		summary.text = "The timing cannot be shown: " + graph.error_message
 		return
+	graph.visible = true
 	# Fit again for another clip or a timing of another length (a user's
 	# zoom stays while the extent does).
 	var extent: float = maxf(map.get_source()[-1], map.get_playback()[-1])
