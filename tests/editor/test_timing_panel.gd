@@ -131,6 +131,8 @@ func test_dragging_a_beat_moves_it_as_one_undo_step() -> void:
 	var motion: InputEventMouseMotion = InputEventMouseMotion.new()
 	motion.position = to
 	graph._gui_input(motion)
+	assert_has(_panel.summary.text, "Beat 3: ", "the line says where the beat would go")
+	assert_eq(_history().get_version(), version, "nothing is committed before the release")
 	var view: Rect2 = graph.get_view()
 	graph._gui_input(_button(to, MOUSE_BUTTON_LEFT, false))
 	assert_eq(graph.get_view(), view, "the zoom stays while the timing keeps its extent")

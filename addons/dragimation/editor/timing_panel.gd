@@ -45,6 +45,7 @@ func _init(tool: DragimationTool) -> void:
 		"The kept timing: source time (up) against playback time (right). Drag a beat "
 		+ "to move it, right-click to reset it; wheel zooms, double-click fits."
 	)
+	graph.beat_dragging.connect(_on_beat_dragging)
 	graph.beat_moved.connect(_on_beat_moved)
 	graph.beat_reset.connect(_on_beat_reset)
 	add_child(graph)
@@ -144,9 +145,7 @@ func refresh() -> void:
 		summary.text = "The kept timing cannot be read: " + record.get_error()
 		return
 	var map: DragimationTimeMap = record.get_map()
-	var found: Dictionary = _tool.service.scope(_tool.player, animation)
-	var scope: PackedInt32Array = found.tracks if found.error == OK else PackedInt32Array()
-	var beats: Dictionary = TimingPass.beats(animation, scope)
+	var beats: Dictionary = TimingPass.beats(animation, _scope_tracks())
 	var err: Error = graph.set_timing(
 		map.get_source(), map.get_playback(), beats.source, beats.playback
 	)
@@ -220,6 +219,21 @@ func _on_animation_changed() -> void:
 
 func _on_retimed(_animation: Animation) -> void:
 	refresh()
+
+
+# Says where the dragged beat would go, before the release commits it.
+func _on_beat_dragging(index: int, playback: float) -> void:
+	var beats: Dictionary = TimingPass.beats(_tool.get_animation(), _scope_tracks())
+	if index < beats.playback.size():
+		summary.text = (
+			"Beat %d: %.3f s -> %.3f s (release to move it)"
+			% [index + 1, beats.playback[index], playback]
+		)
+
+
+func _scope_tracks() -> PackedInt32Array:
+	var found: Dictionary = _tool.service.scope(_tool.player, _tool.get_animation())
+	return found.tracks if found.error == OK else PackedInt32Array()
 
 
 func _on_beat_moved(index: int, playback: float) -> void:
