@@ -48,5 +48,5 @@ assert g["action"] == "Dragimation: move beat", "undo step: %r" % g["action"]
 assert abs(edited[beat] - g["moved_to"]) < 0.02, "beat %d at %s, dragged to %s" % (beat, edited[beat], g["moved_to"])
 assert abs(edited[beat - 1] - retimed[beat - 1]) < 1e-3 and abs(edited[beat + 1] - retimed[beat + 1]) < 1e-3, \
     "the neighbours moved: %r -> %r" % (retimed, edited)
-print("beat %d dragged on the graph: %.3f s -> %.3f s (%d beats shown)" % (beat, retimed[beat], edited[beat], g["beats"]))
+print("beat %d of %d dragged on the graph: %.3f s -> %.3f s" % (beat + 1, g["beats"], retimed[beat], edited[beat]))
 PY
