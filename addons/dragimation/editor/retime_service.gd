@@ -112,31 +112,6 @@ func scope(player: AnimationPlayer, animation: Animation) -> Dictionary:
 	return out
 
 
-## map with source and playback times multiplied by factor (a timing made
-## for a clip of another length).
-static func scaled_map(map: DragimationTimeMap, factor: float) -> Dictionary:
-	var source: PackedFloat64Array = map.get_source()
-	var playback: PackedFloat64Array = map.get_playback()
-	for i: int in source.size():
-		source[i] *= factor
-		playback[i] *= factor
-	var out: DragimationTimeMap = DragimationTimeMap.new()
-	var err: Error = (
-		out
-		. from_dictionary(
-			{
-				"format": "dragimation-time-map",
-				"version": 1,
-				"source": source,
-				"playback": playback,
-			}
-		)
-	)
-	if err != OK:
-		return {"error": err, "message": out.get_error_message(), "map": null}
-	return {"error": OK, "message": "", "map": out}
-
-
 # Plans map on animation with the options the settings give: scope, snap,
 # the loop's length kept, the acted in-betweens.
 func _plan_map(
@@ -218,7 +193,7 @@ func _reuse_map(player: AnimationPlayer, from_name: StringName, to_name: StringN
 	out.map = record.get_map()
 	out.factor = target.length / record.original_length
 	if out.factor != 1.0:
-		var fitted: Dictionary = scaled_map(out.map, out.factor)
+		var fitted: Dictionary = TimeMapOps.scale_both(out.map, out.factor)
 		if fitted.error != OK:
 			return fitted
 		out.map = fitted.map

@@ -50,6 +50,22 @@ static func compose(first: DragimationTimeMap, then: DragimationTimeMap) -> Dict
 	return _make(source, playback, "the composed timing")
 
 
+## map with every source and playback time multiplied by factor: a timing
+## made for a clip of one length fitted to a clip factor times as long.
+static func scale_both(map: DragimationTimeMap, factor: float) -> Dictionary:
+	var problem: String = _check_finalized(map, "the timing")
+	if not problem.is_empty():
+		return _refuse(ERR_INVALID_PARAMETER, problem)
+	if not is_finite(factor) or factor <= 0.0:
+		return _refuse(ERR_INVALID_PARAMETER, "the time scale must be a positive number")
+	var source: PackedFloat64Array = map.get_source()
+	var playback: PackedFloat64Array = map.get_playback()
+	for i: int in source.size():
+		source[i] *= factor
+		playback[i] *= factor
+	return _make(source, playback, "the fitted timing")
+
+
 ## map with every playback time multiplied by factor (about playback 0).
 static func scale_playback(map: DragimationTimeMap, factor: float) -> Dictionary:
 	var problem: String = _check_finalized(map, "the timing")
