@@ -74,10 +74,10 @@ func test_the_playhead_follows_the_scene() -> void:
 	var player: AnimationPlayer = _tool.player
 	player.assigned_animation = &"bounce"
 	player.seek(0.7, true)
-	_panel._process(0.0)
+	_panel.show_playhead()
 	assert_almost_eq(_panel.graph.playhead, 0.7, 1e-6)
 	player.seek(1.25, true)
-	_panel._process(0.0)
+	_panel.show_playhead()
 	assert_almost_eq(_panel.graph.playhead, 1.25, 1e-6)
 
 

@@ -164,7 +164,14 @@ func refresh() -> void:
 
 
 func _process(_delta: float) -> void:
-	if not is_visible_in_tree() or _tool.get_animation() == null:
+	if is_visible_in_tree():
+		show_playhead()
+
+
+## Moves the graph's playhead to where the scene is (each frame while the
+## panel shows).
+func show_playhead() -> void:
+	if _tool.get_animation() == null:
 		return
 	var now: float = _tool.current_time()
 	if now != graph.playhead and not (is_nan(now) and is_nan(graph.playhead)):
