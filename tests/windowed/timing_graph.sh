@@ -29,7 +29,14 @@ after_perform() {
 	points=$(python3 -c "
 fx, fy, tx, ty = map(int, '${from/,/ } ${to/,/ }'.split())
 print(' '.join('%d,%d' % (round(fx + (tx - fx) * i / 20), round(fy + (ty - fy) * i / 20)) for i in range(1, 21)))")
-	move_along "$display" "$points" "$out/graph_dragging.png"
+	# A beat is moved by hand, not acted: the pace does not matter here.
+	local p n=0
+	for p in $points; do
+		DISPLAY="$display" xdotool mousemove "${p%,*}" "${p#*,}"
+		sleep 0.03
+		n=$((n + 1))
+		[ "$n" -eq 10 ] && DISPLAY="$display" import -window root "$out/graph_dragging.png"
+	done
 	sleep 0.2
 	DISPLAY="$display" xdotool mouseup 1
 	sleep 1
