@@ -224,7 +224,7 @@ func _draw() -> void:
 		draw_string(font, Vector2(x_end - 16.0, size.y - 4.0), "%.2f s" % end_p, 0, -1, 10)
 		draw_string(font, Vector2(plot.position.x + 2.0, size.y - 4.0), "playback", 0, -1, 11)
 		draw_string(font, Vector2(2.0, to_screen(0.0, end_s).y - 4.0), "%.2f" % end_s, 0, -1, 10)
-		draw_string(font, Vector2(2.0, plot.position.y + 10.0), "source", 0, -1, 11)
+		draw_string(font, plot.position + Vector2(4.0, 12.0), "source", 0, -1, 11)
 
 
 func _plot_rect() -> Rect2:
