@@ -1,6 +1,7 @@
 extends "res://addons/dragimation/timing/technique_controller.gd"
 ## Dragimation's gestures (paper 4.3), a small state machine as in Godot's
-## animation track editor: a left press near the feature arms; a move past
+## animation track editor: a left press near the feature, or near any point
+## of its path (to act that part again), arms; a move past
 ## START_DISTANCE starts the drag (the scene follows the feature along its
 ## path); the release ends it with finished(map). A release without that
 ## move is a click: it is not the drag's (pointer_event returns false), and
@@ -14,10 +15,13 @@ const START_DISTANCE: float = 4.0
 var k: float = 0.5
 ## Gaussian smoothing of the projected path, in pixels of arc length.
 var smoothing_sigma: float = 0.0
-## How close to the feature (px) a press must be.
+## How close to the feature or its path (px) a press must be.
 var proximity_radius: float = 24.0
 ## What a press away from the feature is told.
-var press_hint: String = "Press on the highlighted point (the feature) to start a drag."
+var press_hint: String = (
+	"Press on the highlighted point (the feature), or on its path to act a part again,"
+	+ " to start a drag."
+)
 
 var _drag: DragimationDragPerformance
 var _press: Vector2 = Vector2.ZERO

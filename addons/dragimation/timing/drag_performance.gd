@@ -9,10 +9,18 @@ extends "res://addons/dragimation/timing/performance.gd"
 ## [codeblock]
 ## var drag := DragimationDragPerformance.new()
 ## drag.setup(times, screen_points)        # the path as the camera sees it
-## if drag.begin(press, current_time, now, frame):  # near the feature?
+## if drag.begin(press, current_time, now, frame):  # near the path?
 ##     drag.motion(cursor, now, frame)                # -> source time to seek to
 ## var time_map := drag.finish(0.0, animation.length)
 ## [/codeblock]
+
+# Still stretches (helper H's part).
+## How far (px) a stretch of the path may wander and still stand still: two
+## keys at one pose project to one point, give or take rounding.
+const STILL_PIXELS: float = 0.5
+## How near (px) the still point the drag counts as resting at it: the path
+## is resampled every pixel and the fit lands within a few of the cursor.
+const STILL_REACH: float = 4.0
 
 ## Arc-length weight of eq. 1 (the paper's k).
 var k: float = 0.5
@@ -37,6 +45,15 @@ var direction_weight: float = 0.0
 ## live projections stand).
 var fit_band: float = 96.0
 
+# --- Press anywhere on the path, and still stretches (helper H) ---
+# The path as set up (unsmoothed), for where a press starts.
+var _path_times: PackedFloat64Array = PackedFloat64Array()
+var _path_points: PackedVector2Array = PackedVector2Array()
+# Four numbers per still stretch: the first and last source time it stands
+# still, and the earliest and latest source time within STILL_REACH of it.
+var _still: PackedFloat64Array = PackedFloat64Array()
+# --- end of helper H's fields ---
+
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
 # Every event's cursor and live arc length, for the fit at the end.
 var _cursors: PackedVector2Array = PackedVector2Array()
@@ -51,12 +68,18 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 	if _projector.set_path_2d(times, screen_points, spacing, smoothing_sigma) != OK:
 		error = _projector.get_error_message()
 		return false
+	_path_times = times
+	_path_points = screen_points
+	_find_still_stretches()
 	error = ""
 	return true
 
 
-## Starts the drag when press is within the proximity radius of the feature
-## at source_time. playback_time is the wall clock in seconds; burst the
+## Starts the drag when press is within the proximity radius of the path:
+## at source_time when it is that near the feature there, otherwise at the
+## nearest point of the path (where the path passes the press more than
+## once, the pass nearest in time to source_time), so a part of the timing
+## can be acted again. playback_time is the wall clock in seconds; burst the
 ## frame the event arrived in (-1: its time is exact).
 func begin(press: Vector2, source_time: float, playback_time: float, burst: int = -1) -> bool:
 	_active = false
@@ -68,7 +91,15 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 	):
 		error = _projector.get_error_message()
 		return false
-	_active = _projector.begin(press, proximity_radius, source_time) == OK
+	var start: float = start_time_for(press, source_time)
+	var radius: float = proximity_radius
+	if is_nan(start):
+		start = source_time  # the projector says why the press is refused
+	elif start != source_time:
+		# The press is within the radius of the unsmoothed path; the
+		# projector's resampled path may lie a sample's width off it.
+		radius += 2.0 * spacing
+	_active = _projector.begin(press, radius, start) == OK
 	if not _active:
 		error = _projector.get_error_message()
 		return false
@@ -117,3 +148,90 @@ func cancel() -> void:
 ## The point on the screen path the drag has reached.
 func get_active_point() -> Vector2:
 	return _projector.get_active_point()
+
+
+# --- Press anywhere on the path, and still stretches (helper H) ---
+
+
+## The source time a press at press starts the drag from: source_time when
+## the press is within the proximity radius of the feature there; otherwise
+## the nearest point of the path within the radius, of the pass nearest in
+## time to source_time; NAN when no point of the path is that near (or the
+## path is not set up).
+func start_time_for(press: Vector2, source_time: float) -> float:
+	if _path_times.size() < 2 or not (is_finite(press.x) and is_finite(press.y)):
+		return NAN
+	if _point_at(source_time).distance_to(press) <= proximity_radius:
+		return source_time
+	var best: float = NAN
+	var run_distance: float = INF
+	var run_time: float = NAN
+	for i: int in _path_times.size() - 1:
+		var a: Vector2 = _path_points[i]
+		var d: Vector2 = _path_points[i + 1] - a
+		var u: float = 0.0
+		if d.length_squared() > 0.0:
+			u = clampf((press - a).dot(d) / d.length_squared(), 0.0, 1.0)
+		var distance: float = press.distance_to(a + d * u)
+		if distance <= proximity_radius:
+			# One pass near the press: its nearest point.
+			if distance < run_distance:
+				run_distance = distance
+				run_time = lerpf(_path_times[i], _path_times[i + 1], u)
+		elif not is_nan(run_time):
+			best = _nearer_in_time(best, run_time, source_time)
+			run_distance = INF
+			run_time = NAN
+	return _nearer_in_time(best, run_time, source_time)
+
+
+# Of two candidate start times (NAN: none), the one nearer source_time.
+static func _nearer_in_time(a: float, b: float, source_time: float) -> float:
+	if is_nan(a):
+		return b
+	if is_nan(b):
+		return a
+	return b if absf(b - source_time) < absf(a - source_time) else a
+
+
+# Where the unsmoothed path shows the feature at source time t.
+func _point_at(t: float) -> Vector2:
+	var n: int = _path_times.size()
+	if t <= _path_times[0] or is_nan(t):
+		return _path_points[0]
+	if t >= _path_times[n - 1]:
+		return _path_points[n - 1]
+	var j: int = _path_times.bsearch(t)
+	var span: float = _path_times[j] - _path_times[j - 1]
+	var u: float = (t - _path_times[j - 1]) / span if span > 0.0 else 1.0
+	return _path_points[j - 1].lerp(_path_points[j], u)
+
+
+# Finds the stretches where the feature stands still (samples within
+# STILL_PIXELS of the first for some time) and the time window around each
+# in which the path stays within STILL_REACH of it.
+func _find_still_stretches() -> void:
+	_still = PackedFloat64Array()
+	var n: int = _path_times.size()
+	var i: int = 0
+	while i < n - 1:
+		var j: int = i
+		while j + 1 < n and _path_points[j + 1].distance_to(_path_points[i]) <= STILL_PIXELS:
+			j += 1
+		if j > i and _path_times[j] > _path_times[i]:
+			var lo: int = i
+			while lo > 0 and _path_points[lo - 1].distance_to(_path_points[i]) <= STILL_REACH:
+				lo -= 1
+			var hi: int = j
+			while hi + 1 < n and _path_points[hi + 1].distance_to(_path_points[i]) <= STILL_REACH:
+				hi += 1
+			_still.append_array([_path_times[i], _path_times[j], _path_times[lo], _path_times[hi]])
+		i = j + 1
+
+
+func _still_stretch(source: float) -> PackedFloat64Array:
+	for k: int in range(0, _still.size(), 4):
+		if source >= _still[k + 2] and source <= _still[k + 3]:
+			return _still.slice(k, k + 2)
+	return PackedFloat64Array()
+# --- end of helper H's part ---

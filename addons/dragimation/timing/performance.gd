@@ -107,12 +107,16 @@ func _build_map(monotone: bool) -> void:
 		var s: float = maxf(values[n], previous)
 		var t: float = times[picked[n]]
 		var before: float = times[picked[n - 1]] if n > 0 else t
+		if n + 1 < picked.size() and _is_rest(times, picked, n + 1, period, speed):
+			s = _arrival_at_still(s, previous)
 		if n > 0 and t - before > REST_PERIODS * period:
 			var moved: float = _positions[picked[n]].distance_to(_positions[picked[n - 1]])
 			if moved <= STALL_STEPS * speed.x:
 				# A rest: held from the arrival until the departure, which was
 				# half a period before the first event after it.
-				_time_map.add(previous, t - 0.5 * period)
+				var held: float = _departure_from_still(previous)
+				_time_map.add(held, t - 0.5 * period)
+				s = maxf(s, held)
 			elif speed.y > 0.0:
 				# The pointer went on while the program did not listen (a
 				# stalled frame): it set off as long before as the way it went
@@ -121,6 +125,45 @@ func _build_map(monotone: bool) -> void:
 		# Two events with one time carry no timing; the map keeps the first.
 		_time_map.add(s, t)
 		previous = s
+
+
+# --- Rests where the motion stands still (helper H) ---
+
+
+# The still stretch of the path around source time source: its first and
+# last source time, or empty where the feature does not stand still there.
+# A performance over a path (the drag) knows them.
+func _still_stretch(_source: float) -> PackedFloat64Array:
+	return PackedFloat64Array()
+
+
+# The source an event followed by a rest arrives at: the first pose of the
+# still stretch it rests at (not before the previous one), so the rest is
+# given to the stretch; otherwise s as recorded.
+func _arrival_at_still(s: float, previous: float) -> float:
+	var still: PackedFloat64Array = _still_stretch(s)
+	return s if still.is_empty() else maxf(previous, minf(s, still[0]))
+
+
+# The source a rest at source leaves from: the last pose of the still stretch
+# it rests at, so the stretch plays for as long as the rest; otherwise the
+# rest holds source.
+func _departure_from_still(source: float) -> float:
+	var still: PackedFloat64Array = _still_stretch(source)
+	return source if still.is_empty() else maxf(source, still[1])
+
+
+# True when picked event n comes after a rest: a long interval across which
+# the pointer hardly moved.
+func _is_rest(
+	times: PackedFloat64Array, picked: PackedInt32Array, n: int, period: float, speed: Vector2
+) -> bool:
+	if times[picked[n]] - times[picked[n - 1]] <= REST_PERIODS * period:
+		return false
+	return _positions[picked[n]].distance_to(_positions[picked[n - 1]]) <= STALL_STEPS * speed.x
+
+
+# --- end of helper H's part ---
 
 
 # When the feature left the press point; first: the first event that moved.
