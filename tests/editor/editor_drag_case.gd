@@ -275,6 +275,79 @@ func test_scrub_timeline_retimes_and_undoes() -> void:
 	assert_false(animation.has_meta(DragimationTiming.META_KEY), "undo drops the kept timing")
 
 
+func test_a_partial_drag_replaces_only_its_range() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var beats_before: PackedFloat64Array = _beats()
+	# The playhead at 0; the press on the path where it is at 1 s, then the
+	# way to 1.25 s acted in 0.5 s: twice as slow.
+	_tool.player.assigned_animation = _tool.animation_name
+	_tool.player.seek(0.0, true)
+	assert_true(_press(_screen(TargetTiming.world_at(_tool.path(), 1.0))), _tool.message)
+	for e: int in range(1, 501):
+		var p: float = e / EVENT_RATE
+		_now = 100.0 + p
+		_motion(_screen(TargetTiming.world_at(_tool.path(), 1.0 + 0.5 * p)))
+	_release(_screen(TargetTiming.world_at(_tool.path(), 1.25)))
+	assert_eq(_tool.message, "", "no complaint")
+	var got: PackedFloat64Array = Fixtures.times(animation, 0)
+	for i: int in 3:
+		assert_eq(got[i], SOURCE_KEYS[i], "key %d before the acted range: exactly" % i)
+	var shift: float = got[3] - SOURCE_KEYS[3]
+	assert_almost_eq(shift, 0.25, 0.005, "the range took 0.25 s longer")
+	assert_almost_eq(got[4] - SOURCE_KEYS[4], shift, 1e-9, "every later key: the same shift")
+	_assert_kept(animation, "drag")
+	_plugin._dock.timing.refresh()
+	var beats: PackedFloat64Array = _beats()
+	assert_eq(beats.size(), beats_before.size(), "the graph shows every beat")
+	for i: int in 3:
+		assert_eq(beats[i], beats_before[i], "beat %d keeps its playback time exactly" % i)
+	for i: int in range(3, beats.size()):
+		assert_almost_eq(beats[i] - beats_before[i], shift, 1e-9, "beat %d shifts" % i)
+	assert_true(_history().undo(), "one undo step")
+	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
+
+
+func test_a_partial_scrub_replaces_only_its_range() -> void:
+	var animation: Animation = _tool.get_animation()
+	var timeline: Control = _plugin._dock.timeline
+	timeline.size = Vector2(420, 44)
+	var ends: Vector2 = timeline.bar_ends()
+	var x_at: Callable = func(t: float) -> float: return lerpf(ends.x, ends.y, t / 2.0)
+	var press: InputEventMouseButton = _button_event(Vector2(x_at.call(1.0), 20), true)
+	timeline._gui_input(press)
+	assert_true(_tool.techniques.scrub.is_performing(), "a press mid-bar starts scrubbing there")
+	for e: int in range(1, 501):
+		var p: float = e / EVENT_RATE
+		_now = 100.0 + p
+		var motion: InputEventMouseMotion = InputEventMouseMotion.new()
+		motion.position = Vector2(x_at.call(1.0 + 0.5 * p), 20)
+		timeline._gui_input(motion)
+	timeline._gui_input(_button_event(Vector2(x_at.call(1.25), 20), false))
+	assert_eq(_tool.message, "", "no complaint")
+	var got: PackedFloat64Array = Fixtures.times(animation, 0)
+	for i: int in 3:
+		assert_eq(got[i], SOURCE_KEYS[i], "key %d before the scrubbed range: exactly" % i)
+	var shift: float = got[3] - SOURCE_KEYS[3]
+	assert_almost_eq(shift, 0.25, 0.005)
+	assert_almost_eq(got[4] - SOURCE_KEYS[4], shift, 1e-9, "every later key: the same shift")
+	assert_true(_history().undo(), "one undo step")
+
+
+# The beats the dock's timing graph shows: each key's playback time now.
+func _beats() -> PackedFloat64Array:
+	_plugin._dock.timing.refresh()
+	return _plugin._dock.timing.graph._beat_now.duplicate()
+
+
+func _button_event(at: Vector2, pressed: bool) -> InputEventMouseButton:
+	var event: InputEventMouseButton = InputEventMouseButton.new()
+	event.button_index = MOUSE_BUTTON_LEFT
+	event.pressed = pressed
+	event.position = at
+	return event
+
+
 func test_sketch_applies_when_green_and_undoes() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
