@@ -1,10 +1,12 @@
 extends "res://tests/runner/test_case.gd"
 ## Re-acting a part of a timing (a drag pressed anywhere on the path, a scrub
-## pressed anywhere on the bar) and rests where the motion stands still
-## (issue 15, items 4 and 7a): scripted performers, the recorded map and the
-## retimed keys.
+## pressed anywhere on the bar), rests where the motion stands still, and
+## held poses (a pause with Shift held) (issue 15, items 4 and 7): scripted
+## performers, the recorded map and the retimed keys.
 
 const Fixtures := preload("res://tests/timing/fixtures.gd")
+const HeldPoses := preload("res://addons/dragimation/timing/held_poses.gd")
+const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
 const EVENT_RATE: float = 1000.0
 
 var _player: AnimationPlayer
@@ -191,3 +193,92 @@ func _drag_over(
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 	assert_true(drag.setup(sampled.times, screen), drag.error)
 	return drag
+
+
+func test_a_pause_with_shift_held_is_a_held_pose() -> void:
+	var drag: DragimationDragPerformance = _drag_over(_player, &"bounce", _ball)
+	var timing: Dictionary = _shift_pause(drag, true)
+	var map: DragimationTimeMap = timing.map
+	var held: PackedFloat64Array = drag.get_held_poses()
+	assert_eq(held.size(), 1, "one pause with Shift held")
+	assert_almost_eq(held[0], 0.25, 0.005, "the pose where the pause was")
+	var span: PackedFloat64Array = HeldPoses.hold_at(map, held[0])
+	assert_eq(span.size(), 2)
+	assert_almost_eq(span[0], 0.25, 0.003, "held from the arrival")
+	assert_almost_eq(span[1], 0.75, 0.003, "to the departure")
+
+
+func test_a_pause_without_shift_keys_no_pose() -> void:
+	var drag: DragimationDragPerformance = _drag_over(_player, &"bounce", _ball)
+	_shift_pause(drag, false)
+	assert_eq(drag.get_held_poses().size(), 0)
+
+
+func test_a_held_pose_is_a_key_pair_and_reverts_exactly() -> void:
+	var animation: Animation = _player.get_animation(&"bounce")
+	var before: Array = Fixtures.dump(animation)
+	var drag: DragimationDragPerformance = _drag_over(_player, &"bounce", _ball)
+	var map: DragimationTimeMap = _shift_pause(drag, true).map
+	var s: float = drag.get_held_poses()[0]
+	var pose: Vector2 = animation.value_track_interpolate(0, s)
+	var span: PackedFloat64Array = HeldPoses.hold_at(map, s)
+	var planned: Dictionary = TimingPass.plan(
+		animation, map, {"holds": drag.get_held_poses(), "technique": "drag"}
+	)
+	assert_eq(planned.error, OK, planned.message)
+	assert_eq(Fixtures.dump(animation), before, "planning changes nothing")
+	assert_true(TimingPass.apply(animation, planned.pass).is_ok())
+	assert_eq(animation.track_get_key_count(0), 7, "the five keys and the pair")
+	for at: float in span:
+		var k: int = animation.track_find_key(0, at, Animation.FIND_MODE_EXACT)
+		assert_true(k >= 0, "a key at %s" % at)
+		if k >= 0:
+			assert_eq(animation.track_get_key_value(0, k), pose, "the pose of the pause")
+	var mid: Vector2 = animation.value_track_interpolate(0, 0.5 * (span[0] + span[1]))
+	assert_almost_eq(mid, pose, 1e-3, "held through the pause")
+	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	assert_eq(record.get_error(), "")
+	assert_true(TimingPass.revert(animation, planned.pass).is_ok())
+	assert_eq(Fixtures.dump(animation), before, "undo: exactly as before")
+	assert_true(TimingPass.apply(animation, planned.pass).is_ok())
+	var reset: Dictionary = TimingPass.reset_all(animation)
+	assert_eq(reset.error, OK, reset.message)
+	assert_true(TimingPass.apply(animation, reset.pass).is_ok())
+	assert_eq(Fixtures.dump(animation), before, "Reset timing removes the pair")
+
+
+func test_a_held_pose_the_timing_does_not_hold_is_refused() -> void:
+	var animation: Animation = _player.get_animation(&"bounce")
+	var before: Array = Fixtures.dump(animation)
+	var map: DragimationTimeMap = Fixtures.time_map([0.0, 2.0], [0.0, 3.0])
+	for holds: PackedFloat64Array in [
+		PackedFloat64Array([1.0]), PackedFloat64Array([NAN]), PackedFloat64Array([INF])
+	]:
+		var planned: Dictionary = TimingPass.plan(animation, map, {"holds": holds})
+		assert_eq(planned.error, ERR_INVALID_PARAMETER)
+		assert_has(planned.message, "holds no pose")
+	var wrong: Dictionary = TimingPass.plan(animation, map, {"holds": [1.0]})
+	assert_has(wrong.message, "wrong type")
+	assert_eq(Fixtures.dump(animation), before, "nothing changed")
+
+
+# Drags from the start to 0.25 s in 0.25 s, pauses 0.5 s (Shift held through
+# it when shift), and on to 1 s in 0.75 s. Returns {"map"}.
+func _shift_pause(drag: DragimationDragPerformance, shift: bool) -> Dictionary:
+	var path: Array[Vector2] = [Vector2(100, 400), Vector2(250, 150), Vector2(400, 400)]
+	assert_true(drag.begin(path[0], 0.0, 10.0), drag.error)
+	for e: int in range(1, 251):
+		drag.motion(path[0].lerp(path[1], e / 500.0), 10.0 + e / EVENT_RATE)
+	if shift:
+		drag.mark_shift(true, 10.4)
+		drag.mark_shift(false, 10.7)
+	var from: Vector2 = path[0].lerp(path[1], 0.5)
+	for e: int in range(1, 751):
+		var u: float = e / 750.0
+		var at: Vector2 = from.lerp(path[1], minf(1.0, 2.0 * u))
+		if u > 0.5:
+			at = path[1].lerp(path[2], 2.0 * u - 1.0)
+		drag.motion(at, 10.75 + e / EVENT_RATE)
+	var map: DragimationTimeMap = drag.finish(0.0, 2.0)
+	assert_not_null(map, drag.error)
+	return {"map": map}

@@ -41,7 +41,10 @@ func commit(
 	technique: String = "retime"
 ) -> Error:
 	var animation: Animation = player.get_animation(animation_name)
-	var planned: Dictionary = _plan_map(player, animation, map, technique, {}, true)
+	var holds: Variant = controller.get("held_poses") if controller != null else null
+	var planned: Dictionary = _plan_map(
+		player, animation, map, technique, {}, true, holds if holds is PackedFloat64Array else null
+	)
 	if planned.error != OK:
 		controller.put_back()
 		refused.emit(planned.message)
@@ -120,7 +123,8 @@ func _plan_map(
 	map: DragimationTimeMap,
 	technique: String,
 	settings: Dictionary,
-	restart: bool
+	restart: bool,
+	holds: Variant = null
 ) -> Dictionary:
 	var found: Dictionary = scope(player, animation)
 	if found.error != OK:
@@ -136,6 +140,9 @@ func _plan_map(
 	if bool(Settings.value("keep_inbetweens")):
 		options.inbetweens = float(Settings.value("inbetween_tolerance_s"))
 		recorded.inbetween_tolerance_s = options.inbetweens
+	if holds is PackedFloat64Array and not (holds as PackedFloat64Array).is_empty():
+		options.holds = holds
+		recorded.held_poses = (holds as PackedFloat64Array).size()
 	if animation.loop_mode != Animation.LOOP_NONE and bool(Settings.value("keep_loop_length")):
 		var kept: Dictionary = TimeMapOps.keep_length(map, animation.length)
 		if kept.error != OK:

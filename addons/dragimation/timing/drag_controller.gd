@@ -30,13 +30,14 @@ var _press: Vector2 = Vector2.ZERO
 func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
 	if _rejects(event, now):
 		return true
+	if _drag != null and event is InputEventWithModifiers:
+		# Shift held through a pause makes it a held pose (helper H).
+		var shift: bool = event.shift_pressed
+		if event is InputEventKey and event.keycode == KEY_SHIFT:
+			shift = event.pressed
+		_drag.mark_shift(shift, now)
 	if event is InputEventKey:
-		var escape: bool = event.pressed and event.keycode == KEY_ESCAPE
-		if escape and is_armed_or_dragging():
-			cancel()
-			said.emit("Drag cancelled; nothing changed.", false)
-			return true
-		return false
+		return _on_key(event)
 	if event is InputEventMouseButton and event.button_index == MOUSE_BUTTON_LEFT:
 		return _on_press(event.position, now, burst) if event.pressed else _on_release()
 	if event is InputEventMouseMotion and _drag != null:
@@ -68,6 +69,17 @@ func cancel() -> void:
 
 func _busy() -> bool:
 	return _drag != null
+
+
+# Escape drops the drag; Shift during a drag is the drag's (a held pose).
+func _on_key(event: InputEventKey) -> bool:
+	if _drag != null and event.keycode == KEY_SHIFT:
+		return true
+	if event.pressed and event.keycode == KEY_ESCAPE and is_armed_or_dragging():
+		cancel()
+		said.emit("Drag cancelled; nothing changed.", false)
+		return true
+	return false
 
 
 func _on_press(at: Vector2, now: float, burst: int) -> bool:
@@ -112,6 +124,7 @@ func _on_release() -> bool:
 		drag.cancel()
 		return false
 	var map: DragimationTimeMap = drag.finish(0.0, _length)
+	held_poses = drag.get_held_poses() if map != null else PackedFloat64Array()
 	_end_performance(map != null)
 	if map == null:
 		said.emit("Nothing was retimed: %s" % drag.error, false)

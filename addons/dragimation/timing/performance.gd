@@ -31,6 +31,11 @@ var _counts: Array[bool] = []
 var _positions: PackedVector2Array = PackedVector2Array()
 var _moving: bool = false
 var _holding_input: bool = false
+# Held poses (helper H): when Shift went down and up (pairs of wall-clock
+# times; up INF while held), and the source times the last map holds for a
+# pause with Shift held.
+var _shift_spans: PackedFloat64Array = PackedFloat64Array()
+var _held_poses: PackedFloat64Array = PackedFloat64Array()
 
 
 func _notification(what: int) -> void:
@@ -63,6 +68,8 @@ func _record_press(source: float, arrival: float, burst: int, at: Vector2) -> vo
 	_counts = []
 	_positions = PackedVector2Array()
 	_moving = false
+	_shift_spans = PackedFloat64Array()
+	_held_poses = PackedFloat64Array()
 	_record(source, arrival, burst, at)
 	_counts[0] = true
 	_hold_input()
@@ -108,13 +115,18 @@ func _build_map(monotone: bool) -> void:
 		var t: float = times[picked[n]]
 		var before: float = times[picked[n - 1]] if n > 0 else t
 		if n + 1 < picked.size() and _is_rest(times, picked, n + 1, period, speed):
-			s = _arrival_at_still(s, previous)
+			if not _shift_during(t, times[picked[n + 1]]):
+				s = _arrival_at_still(s, previous)
 		if n > 0 and t - before > REST_PERIODS * period:
 			var moved: float = _positions[picked[n]].distance_to(_positions[picked[n - 1]])
 			if moved <= STALL_STEPS * speed.x:
 				# A rest: held from the arrival until the departure, which was
 				# half a period before the first event after it.
-				var held: float = _departure_from_still(previous)
+				var held: float = previous
+				if _shift_during(before, t):
+					_held_poses.append(previous)
+				else:
+					held = _departure_from_still(previous)
 				_time_map.add(held, t - 0.5 * period)
 				s = maxf(s, held)
 			elif speed.y > 0.0:
@@ -127,7 +139,33 @@ func _build_map(monotone: bool) -> void:
 		previous = s
 
 
-# --- Rests where the motion stands still (helper H) ---
+# --- Rests where the motion stands still, and held poses (helper H) ---
+
+
+## Tells the performance that Shift went down (or up) at playback_time (the
+## wall clock the events use): a pause with Shift down becomes a held pose.
+func mark_shift(down: bool, playback_time: float) -> void:
+	if not is_finite(playback_time):
+		return
+	var is_down: bool = not _shift_spans.is_empty() and _shift_spans[-1] == INF
+	if down and not is_down:
+		_shift_spans.append_array([playback_time, INF])
+	elif not down and is_down:
+		_shift_spans[-1] = playback_time
+
+
+## The source times at which the last map holds a pose for a pause made with
+## Shift held (each a hold of two tuples; see held_poses.gd).
+func get_held_poses() -> PackedFloat64Array:
+	return _held_poses.duplicate()
+
+
+# True when Shift was down at some time between from and to.
+func _shift_during(from: float, to: float) -> bool:
+	for i: int in range(0, _shift_spans.size(), 2):
+		if _shift_spans[i] < to and _shift_spans[i + 1] > from:
+			return true
+	return false
 
 
 # The still stretch of the path around source time source: its first and

@@ -20,6 +20,10 @@ const ScenePose := preload("res://addons/dragimation/timing/scene_pose.gd")
 
 ## Playback speed while acting: 0.5 acts in slow motion, a timing twice as fast.
 var acting_speed: float = 1.0
+## The source times at which the last finished map holds a pose the user
+## asked to key (a pause with Shift held); the front end commits them with
+## the map (TimingPass option "holds").
+var held_poses: PackedFloat64Array = PackedFloat64Array()
 
 var _player: AnimationPlayer
 var _animation_name: StringName = &""

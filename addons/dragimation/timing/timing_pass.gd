@@ -16,6 +16,7 @@ extends RefCounted
 const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
 const TimeMapOps := preload("res://addons/dragimation/timing/time_map_ops.gd")
 const InbetweenKeys := preload("res://addons/dragimation/timing/inbetween_keys.gd")
+const HeldPoses := preload("res://addons/dragimation/timing/held_poses.gd")
 
 
 ## Plans map (finalized, in the clip's time as it plays now) on animation.
@@ -26,7 +27,8 @@ const InbetweenKeys := preload("res://addons/dragimation/timing/inbetween_keys.g
 ## from the keys as they are; otherwise that is refused, so the recorded
 ## reset stays exact), "inbetweens" (tolerance in source seconds, absent:
 ## off; see InbetweenKeys; "inbetween_step" the frame step, default the
-## animation's step or 1/30 s).
+## animation's step or 1/30 s), "holds" (PackedFloat64Array: source times
+## where map holds a pose to key as a held pose, see HeldPoses).
 static func plan(
 	animation: Animation, map: DragimationTimeMap, options: Dictionary = {}
 ) -> Dictionary:
@@ -63,6 +65,12 @@ static func plan(
 		if found.error != OK:
 			return _refuse(found.error, found.message)
 		added = found.added
+		moves = moves or not added.is_empty()
+	if options.has("holds") and not (options.holds as PackedFloat64Array).is_empty():
+		var held: Dictionary = HeldPoses.plan(animation, map, retime_plan, options.holds)
+		if held.error != OK:
+			return _refuse(held.error, held.message)
+		added = HeldPoses.merge(added, held.added)
 		moves = moves or not added.is_empty()
 	var after: Variant = _stored(animation)
 	if moves:
@@ -241,6 +249,7 @@ static func _check_options(options: Dictionary) -> String:
 		"restart": [TYPE_BOOL],
 		"inbetweens": [TYPE_FLOAT, TYPE_INT],
 		"inbetween_step": [TYPE_FLOAT, TYPE_INT],
+		"holds": [TYPE_PACKED_FLOAT64_ARRAY],
 	}
 	for key: Variant in options:
 		if not types.has(key):
