@@ -334,6 +334,46 @@ func test_a_partial_scrub_replaces_only_its_range() -> void:
 	assert_true(_history().undo(), "one undo step")
 
 
+func test_a_pause_with_shift_held_keys_a_held_pose() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var keys: int = animation.track_get_key_count(0)
+	var version: int = _history().get_version()
+	assert_true(_press(_screen(DragimationPathSampler.feature_position(_feature()))))
+	# To 0.25 s in 0.25 s, a 0.5 s pause with Shift held, on to 1 s.
+	for e: int in range(1, 251):
+		_now = 100.0 + e / EVENT_RATE
+		_motion(_screen(TargetTiming.world_at(_tool.path(), e / EVENT_RATE)))
+	_now = 100.4
+	assert_true(_send(_shift(true)), "Shift during a drag is the drag's")
+	_now = 100.7
+	assert_true(_send(_shift(false)))
+	for e: int in range(1, 751):
+		_now = 100.75 + e / EVENT_RATE
+		_motion(_screen(TargetTiming.world_at(_tool.path(), 0.25 + e / EVENT_RATE)))
+	_release(_screen(TargetTiming.world_at(_tool.path(), 1.0)))
+	assert_eq(_tool.message, "", "no complaint")
+	assert_eq(_tool.techniques.drag.held_poses.size(), 1, "one held pose")
+	assert_eq(animation.track_get_key_count(0), keys + 2, "a key pair on the feature's track")
+	var pair: PackedFloat64Array = PackedFloat64Array()
+	for k: int in animation.track_get_key_count(0):
+		var t: float = animation.track_get_key_time(0, k)
+		if absf(t - 0.25) < 0.01 or absf(t - 0.75) < 0.01:
+			pair.append(t)
+	assert_eq(pair.size(), 2, "at the pause's start and end")
+	assert_eq(_history().get_version(), version + 1, "one undo step")
+	assert_true(_history().undo())
+	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
+
+
+func _shift(pressed: bool) -> InputEventKey:
+	var event: InputEventKey = InputEventKey.new()
+	event.keycode = KEY_SHIFT
+	event.pressed = pressed
+	event.shift_pressed = pressed
+	return event
+
+
 # The beats the dock's timing graph shows: each key's playback time now.
 func _beats() -> PackedFloat64Array:
 	_plugin._dock.timing.refresh()
