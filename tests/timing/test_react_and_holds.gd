@@ -282,3 +282,24 @@ func _shift_pause(drag: DragimationDragPerformance, shift: bool) -> Dictionary:
 	var map: DragimationTimeMap = drag.finish(0.0, 2.0)
 	assert_not_null(map, drag.error)
 	return {"map": map}
+
+
+func test_a_held_pose_keys_only_the_tracks_in_scope_and_keeps_a_key_there() -> void:
+	var scene: Node = add_child_autofree(_still_in_the_middle())
+	var animation: Animation = (scene.get_node("Player") as AnimationPlayer).get_animation(&"pause")
+	var before: Array = Fixtures.dump(animation)
+	var ball: PackedFloat64Array = Fixtures.times(animation, 0)
+	# Held at 0.6 s (where the rotation has a key) from 0.6 s to 1 s.
+	var map: DragimationTimeMap = Fixtures.time_map([0.0, 0.6, 0.6, 1.5], [0.0, 0.6, 1.0, 1.9])
+	var planned: Dictionary = TimingPass.plan(
+		animation, map, {"holds": PackedFloat64Array([0.6]), "scope": PackedInt32Array([1])}
+	)
+	assert_eq(planned.error, OK, planned.message)
+	assert_true(TimingPass.apply(animation, planned.pass).is_ok())
+	assert_eq(Fixtures.times(animation, 0), ball, "the track out of scope: key for key")
+	var turn: PackedFloat64Array = Fixtures.times(animation, 1)
+	assert_eq(turn.size(), 5, "the key at 0.6 s stays; one key added at 1 s")
+	assert_almost_eq(turn[2], 1.0, 1e-9)
+	assert_almost_eq(animation.track_get_key_value(1, 2), 0.5, 1e-6, "the pose at 0.6 s")
+	assert_true(TimingPass.revert(animation, planned.pass).is_ok())
+	assert_eq(Fixtures.dump(animation), before)
