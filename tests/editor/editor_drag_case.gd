@@ -353,7 +353,7 @@ func test_a_pause_with_shift_held_keys_a_held_pose() -> void:
 		_motion(_screen(TargetTiming.world_at(_tool.path(), 0.25 + e / EVENT_RATE)))
 	_release(_screen(TargetTiming.world_at(_tool.path(), 1.0)))
 	assert_eq(_tool.message, "", "no complaint")
-	assert_eq(_tool.techniques.drag.held_poses.size(), 1, "one held pose")
+	assert_eq(_tool.techniques.drag.held_poses.size(), 0, "the commit took the held pose")
 	assert_eq(animation.track_get_key_count(0), keys + 2, "a key pair on the feature's track")
 	var pair: PackedFloat64Array = PackedFloat64Array()
 	for k: int in animation.track_get_key_count(0):

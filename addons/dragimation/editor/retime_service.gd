@@ -41,7 +41,10 @@ func commit(
 	technique: String = "retime"
 ) -> Error:
 	var animation: Animation = player.get_animation(animation_name)
+	# The held poses belong to this map alone: taken, so no later map gets them.
 	var holds: Variant = controller.get("held_poses") if controller != null else null
+	if holds is PackedFloat64Array:
+		controller.set("held_poses", PackedFloat64Array())
 	var planned: Dictionary = _plan_map(
 		player, animation, map, technique, {}, true, holds if holds is PackedFloat64Array else null
 	)

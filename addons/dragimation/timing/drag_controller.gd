@@ -84,6 +84,7 @@ func _on_key(event: InputEventKey) -> bool:
 
 func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	cancel()
+	held_poses = PackedFloat64Array()
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 	drag.k = k
 	drag.smoothing_sigma = smoothing_sigma
