@@ -1,6 +1,7 @@
 extends "res://addons/dragimation/timing/technique_controller.gd"
 ## Dragimation's gestures (paper 4.3), a small state machine as in Godot's
-## animation track editor: a left press near the feature arms; a move past
+## animation track editor: a left press near the feature, or near any point
+## of its path (to act that part again), arms; a move past
 ## START_DISTANCE starts the drag (the scene follows the feature along its
 ## path); the release ends it with finished(map). A release without that
 ## move is a click: it is not the drag's (pointer_event returns false), and
@@ -14,10 +15,13 @@ const START_DISTANCE: float = 4.0
 var k: float = 0.5
 ## Gaussian smoothing of the projected path, in pixels of arc length.
 var smoothing_sigma: float = 0.0
-## How close to the feature (px) a press must be.
+## How close to the feature or its path (px) a press must be.
 var proximity_radius: float = 24.0
 ## What a press away from the feature is told.
-var press_hint: String = "Press on the highlighted point (the feature) to start a drag."
+var press_hint: String = (
+	"Press on the highlighted point (the feature), or on its path to act a part again,"
+	+ " to start a drag."
+)
 
 var _drag: DragimationDragPerformance
 var _press: Vector2 = Vector2.ZERO
@@ -26,13 +30,14 @@ var _press: Vector2 = Vector2.ZERO
 func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
 	if _rejects(event, now):
 		return true
+	if _drag != null and event is InputEventWithModifiers:
+		# Shift held through a pause makes it a held pose (helper H).
+		var shift: bool = event.shift_pressed
+		if event is InputEventKey and event.keycode == KEY_SHIFT:
+			shift = event.pressed
+		_drag.mark_shift(shift, now)
 	if event is InputEventKey:
-		var escape: bool = event.pressed and event.keycode == KEY_ESCAPE
-		if escape and is_armed_or_dragging():
-			cancel()
-			said.emit("Drag cancelled; nothing changed.", false)
-			return true
-		return false
+		return _on_key(event)
 	if event is InputEventMouseButton and event.button_index == MOUSE_BUTTON_LEFT:
 		return _on_press(event.position, now, burst) if event.pressed else _on_release()
 	if event is InputEventMouseMotion and _drag != null:
@@ -66,8 +71,20 @@ func _busy() -> bool:
 	return _drag != null
 
 
+# Escape drops the drag; Shift during a drag is the drag's (a held pose).
+func _on_key(event: InputEventKey) -> bool:
+	if _drag != null and event.keycode == KEY_SHIFT:
+		return true
+	if event.pressed and event.keycode == KEY_ESCAPE and is_armed_or_dragging():
+		cancel()
+		said.emit("Drag cancelled; nothing changed.", false)
+		return true
+	return false
+
+
 func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	cancel()
+	held_poses = PackedFloat64Array()
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 	drag.k = k
 	drag.smoothing_sigma = smoothing_sigma
@@ -108,6 +125,7 @@ func _on_release() -> bool:
 		drag.cancel()
 		return false
 	var map: DragimationTimeMap = drag.finish(0.0, _length)
+	held_poses = drag.get_held_poses() if map != null else PackedFloat64Array()
 	_end_performance(map != null)
 	if map == null:
 		said.emit("Nothing was retimed: %s" % drag.error, false)
