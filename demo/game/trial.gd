@@ -37,6 +37,7 @@ static func run(
 			drag.hysteresis = options.get("hysteresis", drag.hysteresis)
 			drag.direction_weight = options.get("direction", drag.direction_weight)
 			drag.fit_band = options.get("band", drag.fit_band)
+			drag.fit_rounding = options.get("rounding", drag.fit_rounding)
 			drag.proximity_radius = 48.0
 			var at: Vector2 = _pixel(events[0], events[0].at)
 			if drag.setup(scene.times, screen) and drag.begin(at, 0.0, events[0].t):

@@ -90,5 +90,72 @@ TEST(PathFit, BadInputLeavesTheLiveArcs) {
 	EXPECT_EQ(fit_arcs(path, many, many_live, 96.0), many_live);
 }
 
+// Down to a sharp tip at (100, 100) and up again, one sample a pixel of arc.
+MotionPath vee(double sigma) {
+	testing::Samples s;
+	for (int i = 0; i <= 200; ++i) {
+		s.times.push_back(i / 200.0);
+		s.points.push_back({static_cast<double>(i), 100.0 - std::abs(100.0 - i), 0.0});
+	}
+	MotionPath path;
+	EXPECT_TRUE(path.build(s.times, s.points, 1.0, sigma).ok());
+	return path;
+}
+
+// A hand that rounds the tip off as the path smoothed by 16 px does: matched
+// to the rounded copy it is timed where it rounds the tip; matched to the
+// path alone it is not (while the hand is within kOnPath of the path the
+// two agree).
+TEST(PathFit, ARoundedCornerIsTimedOnTheRoundedCopy) {
+	const MotionPath path = vee(0.0);
+	const MotionPath rounded = vee(16.0);
+	ASSERT_EQ(rounded.size(), path.size());
+	std::vector<Vec3> cursors;
+	std::vector<double> truth;
+	for (std::size_t j = 0; j < path.size(); ++j) {
+		cursors.push_back(rounded.projection_points()[j]);
+		truth.push_back(path.arcs()[j]);
+	}
+	const std::vector<double> live = live_arcs(path, cursors);
+	const std::vector<double> with = fit_arcs(path, cursors, live, 96.0, rounded.projection_points());
+	const std::vector<double> without = fit_arcs(path, cursors, live, 96.0);
+	ASSERT_EQ(with.size(), cursors.size());
+	// Around the tip (the key there) the rounded match is exact, the path's is
+	// off by the cut; elsewhere the rounded copy never makes the fit worse.
+	const double tip = 100.0 * std::sqrt(2.0);
+	double worst_tip_with = 0.0;
+	double worst_tip_without = 0.0;
+	for (std::size_t j = 1; j < cursors.size(); ++j) {
+		if (std::abs(truth[j] - tip) <= 6.0) {
+			worst_tip_with = std::max(worst_tip_with, std::abs(with[j] - truth[j]));
+			worst_tip_without = std::max(worst_tip_without, std::abs(without[j] - truth[j]));
+		}
+		EXPECT_LE(std::abs(with[j] - truth[j]), std::abs(without[j] - truth[j]) + 1e-9) << "event " << j;
+	}
+	EXPECT_LT(worst_tip_with, 0.5);
+	EXPECT_GT(worst_tip_without, 5.0);
+}
+
+// A shaken hand within kOnPath of the path is on it: the rounded copy does
+// not change its fit.
+TEST(PathFit, AShakenHandNearThePathIgnoresTheRoundedCopy) {
+	const MotionPath path = vee(0.0);
+	const MotionPath rounded = vee(16.0);
+	std::mt19937 rng(7);
+	std::uniform_real_distribution<double> shake(-0.5, 0.5);
+	std::vector<Vec3> cursors;
+	for (std::size_t j = 0; j < path.size(); ++j) {
+		const Vec3 p = path.points()[j];
+		cursors.push_back({p.x + (j > 0 ? shake(rng) : 0.0), p.y + (j > 0 ? shake(rng) : 0.0), 0.0});
+	}
+	const std::vector<double> live = live_arcs(path, cursors);
+	const std::vector<double> with = fit_arcs(path, cursors, live, 96.0, rounded.projection_points());
+	const std::vector<double> without = fit_arcs(path, cursors, live, 96.0);
+	ASSERT_EQ(with.size(), without.size());
+	for (std::size_t j = 0; j < with.size(); ++j) {
+		EXPECT_DOUBLE_EQ(with[j], without[j]) << "event " << j;
+	}
+}
+
 } // namespace
 } // namespace dragimation

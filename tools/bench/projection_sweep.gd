@@ -3,15 +3,16 @@ extends SceneTree
 ## "projection sweep"): each configuration of drag_performance.gd's options
 ## times every demo scene with the performers whose error the projection
 ## decides (perfect, 2 px jitter at 120 and 1000 Hz, corner cutting, the
-## human-like model), 8 seeds each. Prints mean and mean signed frames per
-## scene and writes build/bench/projection_sweep.json; the defaults are the
-## configuration named "default", and the sweep shows why.
+## human-like model), 20 seeds each (as the quality benchmark). Prints
+## mean and mean signed frames per scene and writes
+## build/bench/projection_sweep.json; the defaults are the configuration
+## named "default", and the sweep shows why.
 ## Optional user argument: a JSON list of configurations to run instead.
 
 const DemoScene := preload("res://demo/game/demo_scene.gd")
 const Performer := preload("res://demo/game/scripted_performer.gd")
 const Trial := preload("res://demo/game/trial.gd")
-const SEEDS: int = 8
+const SEEDS: int = 20
 const MODELS: Array[String] = [
 	"perfect", "jitter_2px", "jitter_2px_1000hz", "corner_cutting", "human"
 ]
@@ -23,6 +24,8 @@ const CONFIGS: Array[Dictionary] = [
 	{"name": "fit band 160", "band": 160.0},
 	{"name": "direction 40", "direction": 40.0},
 	{"name": "smoothing 8", "sigma": 8.0},
+	{"name": "no fit rounding", "rounding": 0.0},
+	{"name": "fit rounding 24", "rounding": 24.0},
 ]
 
 

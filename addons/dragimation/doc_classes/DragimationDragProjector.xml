@@ -49,7 +49,7 @@
 			<param index="1" name="live_arcs" type="PackedFloat64Array" />
 			<param index="2" name="band" type="float" />
 			<description>
-				Fits a whole drag to the path once it is over: the non-decreasing assignment of every cursor event to a point of the path that minimises the summed squared distances, searched within [param band] pixels of arc around each event's live arc length ([param live_arcs]; the first cursor is the press, fixed there), each then refined onto the segments beside its point. Returns the source time of every event; where the hand rounds off a turn of a path whose way back runs close to its way out, the turn lands where the hand turned. Returns the live arcs' times when the input does not fit (sizes differ, a value is not finite, over 8 million cells).
+				Fits a whole drag to the path once it is over: the non-decreasing assignment of every cursor event to a point of the path that minimises the summed squared distances, searched within [param band] pixels of arc around each event's live arc length ([param live_arcs]; the first cursor is the press, fixed there), each then refined onto the segments beside its point. Returns the source time of every event; where the hand rounds off a turn of a path whose way back runs close to its way out, the turn lands where the hand turned. Returns the live arcs' times when the input does not fit (sizes differ, a value is not finite, over 8 million cells). With a fit rounding ([method set_fit_rounding]), an event more than 4 pixels from the path in its band costs its distance to the path or to the path smoothed by the rounding at the same sample, whichever is nearer, so a hand that cuts a cusp is timed where it rounds it.
 			</description>
 		</method>
 		<method name="get_error_message" qualifiers="const">
@@ -62,6 +62,12 @@
 			<return type="float" />
 			<description>
 				The weight of the cursor's direction in the branch choice, in pixels.
+			</description>
+		</method>
+		<method name="get_fit_rounding" qualifiers="const">
+			<return type="float" />
+			<description>
+				How far (pixels of arc) [method fit_times] rounds the path's cusps off (0: not at all).
 			</description>
 		</method>
 		<method name="get_hysteresis" qualifiers="const">
@@ -106,6 +112,13 @@
 			<param index="0" name="pixels" type="float" />
 			<description>
 				Weighs the cursor's direction (over its last 12 pixels of motion) in the branch choice: a segment running against it costs as much as being [param pixels] away from it (0, the default: off). A value outside 0 to 1e6 (or not a number) is refused with [constant ERR_INVALID_PARAMETER] and the weight stays as it was.
+			</description>
+		</method>
+		<method name="set_fit_rounding">
+			<return type="int" enum="Error" />
+			<param index="0" name="pixels" type="float" />
+			<description>
+				Sets how far (pixels of arc, Gaussian sigma) [method fit_times] rounds the path's cusps off for a hand that cuts corners (0, the default: the path alone). Takes effect at the next [method set_path_2d], which builds the rounded copy. A value outside 0 to 1e6 (or not a number) is refused with [constant ERR_INVALID_PARAMETER] and the rounding stays as it was.
 			</description>
 		</method>
 		<method name="set_hysteresis">

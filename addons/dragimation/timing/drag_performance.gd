@@ -36,6 +36,10 @@ var direction_weight: float = 0.0
 ## which the whole drag is fitted to the path when it ends (0: no fit, the
 ## live projections stand).
 var fit_band: float = 96.0
+## How far (pixels of arc) the fit rounds the path's cusps off, for a hand
+## that cuts corners: each event is matched to the path or to its copy
+## smoothed by this much, whichever is nearer (0: the path alone).
+var fit_rounding: float = 16.0
 
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
 # Every event's cursor and live arc length, for the fit at the end.
@@ -48,7 +52,10 @@ var _arcs: PackedFloat64Array = PackedFloat64Array()
 func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool:
 	_active = false
 	_release_input()
-	if _projector.set_path_2d(times, screen_points, spacing, smoothing_sigma) != OK:
+	if (
+		_projector.set_fit_rounding(fit_rounding) != OK
+		or _projector.set_path_2d(times, screen_points, spacing, smoothing_sigma) != OK
+	):
 		error = _projector.get_error_message()
 		return false
 	error = ""

@@ -24,7 +24,21 @@ gdx::Dictionary describe(const Projection &p) {
 std::int64_t DragProjectorClass::set_path_2d(
         const std::vector<double> &times, const std::vector<gdx::Vector2> &points, double spacing, double sigma) {
 	projector.end();
-	return report(path.build(times, from_godot(points), spacing, sigma));
+	rounded = MotionPath();
+	const std::int64_t built = report(path.build(times, from_godot(points), spacing, sigma));
+	if (built == kOk && fit_rounding > 0.0) {
+		// The same samples as path (same input and spacing), smoothed.
+		return report(rounded.build(times, from_godot(points), spacing, fit_rounding));
+	}
+	return built;
+}
+
+std::int64_t DragProjectorClass::set_fit_rounding(double pixels) {
+	if (!(pixels >= 0.0 && pixels <= DragProjector::kMaxLength)) {
+		return fail(kErrInvalidParameter, "the fit rounding must be a length from 0 to 1e6");
+	}
+	fit_rounding = pixels;
+	return kOk;
 }
 
 std::int64_t DragProjectorClass::begin(gdx::Vector2 press, double radius, double start_time) {
@@ -75,7 +89,8 @@ std::vector<double> DragProjectorClass::fit_times(
 	if (path.size() < 2) {
 		return times;
 	}
-	const std::vector<double> arcs = fit_arcs(path, points, live_arcs, band);
+	const std::vector<double> arcs =
+	        fit_arcs(path, points, live_arcs, band, rounded.size() == path.size() ? rounded.projection_points() : std::vector<Vec3>{});
 	times.reserve(arcs.size());
 	for (const double a : arcs) {
 		times.push_back(path.time_at(a));
@@ -101,6 +116,8 @@ void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
 	b.method<&DragProjectorClass::get_hysteresis>("get_hysteresis");
 	b.method<&DragProjectorClass::set_direction_weight>("set_direction_weight", {"pixels"});
 	b.method<&DragProjectorClass::get_direction_weight>("get_direction_weight");
+	b.method<&DragProjectorClass::set_fit_rounding>("set_fit_rounding", {"pixels"});
+	b.method<&DragProjectorClass::get_fit_rounding>("get_fit_rounding");
 	b.method<&DragProjectorClass::fit_times>("fit_times", {"cursors", "live_arcs", "band"});
 }
 

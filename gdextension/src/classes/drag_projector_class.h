@@ -13,11 +13,18 @@ namespace dragimation {
 
 struct DragProjectorClass : Reporting {
 	MotionPath path;
+	// The path smoothed by fit_rounding pixels of arc (empty when 0), for the fit.
+	MotionPath rounded;
+	double fit_rounding = 0.0;
 	DragProjector projector;
 
 	DragProjectorClass() { projector.set_path(&path); }
 
 	std::int64_t set_path_2d(const std::vector<double> &times, const std::vector<gdx::Vector2> &points, double spacing, double sigma);
+	// How much the fit rounds the path's cusps off (core/path_fit.h), in
+	// pixels of arc; takes effect at the next set_path_2d.
+	std::int64_t set_fit_rounding(double pixels);
+	double get_fit_rounding() const { return fit_rounding; }
 	std::int64_t set_k(double k) { return report(projector.set_k(k)); }
 	double get_k() const { return projector.k(); }
 	std::int64_t set_hysteresis(double pixels) { return report(projector.set_hysteresis(pixels)); }

@@ -9,9 +9,18 @@ namespace dragimation {
 
 namespace {
 
-// The arc of the point nearest to p on the segments beside sample j.
-double refine(const MotionPath &path, Vec3 p, std::size_t j) {
-	const auto &pts = path.projection_points();
+// The arc of the point nearest to p on the segments beside sample j (of the
+// rounded copy when p is nearer to it there).
+double refine(const MotionPath &path, Vec3 p, std::size_t j, const std::vector<Vec3> *rounded) {
+	const auto *points = &path.projection_points();
+	if (rounded != nullptr) {
+		const Vec3 d = p - (*points)[j];
+		const Vec3 r = p - (*rounded)[j];
+		if (dot(r, r) < dot(d, d)) {
+			points = rounded;
+		}
+	}
+	const auto &pts = *points;
 	const auto &arcs = path.arcs();
 	double best_arc = arcs[j];
 	double best_d2 = dot(p - pts[j], p - pts[j]);
@@ -33,7 +42,8 @@ double refine(const MotionPath &path, Vec3 p, std::size_t j) {
 
 } // namespace
 
-std::vector<double> fit_arcs(const MotionPath &path, const std::vector<Vec3> &cursors, const std::vector<double> &live, double band) {
+std::vector<double> fit_arcs(const MotionPath &path, const std::vector<Vec3> &cursors, const std::vector<double> &live, double band,
+        const std::vector<Vec3> &rounded) {
 	const std::size_t n = cursors.size();
 	if (n != live.size() || n < 2 || path.size() < 2 || !(band >= 0.0) || !std::isfinite(band)) {
 		return live;
@@ -45,9 +55,11 @@ std::vector<double> fit_arcs(const MotionPath &path, const std::vector<Vec3> &cu
 	}
 	const auto &pts = path.projection_points();
 	const auto &arcs = path.arcs();
+	const bool round = rounded.size() == pts.size();
 	// Each event's band of samples [first, last].
 	std::vector<std::size_t> first(n);
 	std::vector<std::size_t> last(n);
+	std::vector<bool> cut(n, false);
 	std::size_t cells = 0;
 	for (std::size_t i = 0; i < n; ++i) {
 		const double lo = i == 0 ? live[0] : live[i] - band;
@@ -60,6 +72,15 @@ std::vector<double> fit_arcs(const MotionPath &path, const std::vector<Vec3> &cu
 			// A band never starts before the previous one: the fit only goes forward.
 			first[i] = std::max(first[i], first[i - 1]);
 			last[i] = std::max(last[i], first[i]);
+		}
+		if (round) {
+			// An event this near the path is on it, shaken: not a cut corner.
+			double nearest = std::numeric_limits<double>::infinity();
+			for (std::size_t j = first[i]; j <= last[i]; ++j) {
+				const Vec3 d = cursors[i] - pts[j];
+				nearest = std::min(nearest, dot(d, d));
+			}
+			cut[i] = nearest > kOnPath * kOnPath;
 		}
 		cells += last[i] - first[i] + 1;
 		if (cells > kMaxFitCells) {
@@ -97,7 +118,12 @@ std::vector<double> fit_arcs(const MotionPath &path, const std::vector<Vec3> &cu
 			}
 			if (best < inf) {
 				const Vec3 d = cursors[i] - pts[j];
-				current[w] = best + dot(d, d);
+				double d2 = dot(d, d);
+				if (cut[i]) {
+					const Vec3 r = cursors[i] - rounded[j];
+					d2 = cut[i] ? std::min(d2, dot(r, r)) : d2;
+				}
+				current[w] = best + d2;
 			}
 			from[at + w] = best_j;
 		}
@@ -126,7 +152,7 @@ std::vector<double> fit_arcs(const MotionPath &path, const std::vector<Vec3> &cu
 	std::vector<double> out(n);
 	out[0] = live[0];
 	for (std::size_t i = 1; i < n; ++i) {
-		out[i] = refine(path, cursors[i], chosen[i]);
+		out[i] = refine(path, cursors[i], chosen[i], cut[i] ? &rounded : nullptr);
 	}
 	return out;
 }

@@ -20,13 +20,23 @@ namespace dragimation {
 
 // More cells than this (events x band) is not fitted: the live arcs stand.
 constexpr std::size_t kMaxFitCells = 8000000;
+// An event within this distance of the path (in its band) is taken to be on
+// it, shaken by the hand, and never matched to the rounded copy.
+constexpr double kOnPath = 4.0;
 
+// rounded (optional, one point per sample of path, or empty) is the path's
+// points smoothed over arc length: an event costs its squared distance to the
+// path or to the rounded copy at the same sample, whichever is nearer, so a
+// hand that rounds off a cusp is matched where it rounds it (away from cusps
+// the copy lies on the path and changes nothing).
+//
 // cursors[0] is the press, fixed at live[0]; live holds each event's live
 // arc length (the band's centre); band is the half-width in arc length.
 // Returns one arc length per event: the assignment is non-decreasing, the
 // refinement may step back by up to a sample where the hand shook; the live
 // arcs when the input does not fit (sizes differ, too many cells, a
 // non-finite value).
-std::vector<double> fit_arcs(const MotionPath &path, const std::vector<Vec3> &cursors, const std::vector<double> &live, double band);
+std::vector<double> fit_arcs(const MotionPath &path, const std::vector<Vec3> &cursors, const std::vector<double> &live, double band,
+        const std::vector<Vec3> &rounded = {});
 
 } // namespace dragimation
