@@ -104,8 +104,8 @@ MotionPath vee(double sigma) {
 
 // A hand that rounds the tip off as the path smoothed by 16 px does: matched
 // to the rounded copy it is timed where it rounds the tip; matched to the
-// path alone it is not (while the hand is within kOnPath of the path the
-// two agree).
+// path alone it is not (where the hand's mean offset is within kOnPath of
+// the path the two agree).
 TEST(PathFit, ARoundedCornerIsTimedOnTheRoundedCopy) {
 	const MotionPath path = vee(0.0);
 	const MotionPath rounded = vee(16.0);
@@ -136,13 +136,13 @@ TEST(PathFit, ARoundedCornerIsTimedOnTheRoundedCopy) {
 	EXPECT_GT(worst_tip_without, 5.0);
 }
 
-// A shaken hand within kOnPath of the path is on it: the rounded copy does
-// not change its fit.
+// A hand shaking by 1.5 px (sigma) is often over kOnPath off the path at one
+// event, but its mean offset is not: the rounded copy does not change its fit.
 TEST(PathFit, AShakenHandNearThePathIgnoresTheRoundedCopy) {
 	const MotionPath path = vee(0.0);
 	const MotionPath rounded = vee(16.0);
 	std::mt19937 rng(7);
-	std::uniform_real_distribution<double> shake(-0.5, 0.5);
+	std::normal_distribution<double> shake(0.0, 1.5);
 	std::vector<Vec3> cursors;
 	for (std::size_t j = 0; j < path.size(); ++j) {
 		const Vec3 p = path.points()[j];

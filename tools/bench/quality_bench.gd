@@ -74,7 +74,7 @@ func _run() -> void:
 	_print_table(results)
 	print(
 		(
-			"smoothing sigma px %s -> Dragimation error %s frames (ball, corner cutting)"
+			"smoothing sigma px %s -> Dragimation error %s frames (ball, corner cutting, no fit rounding)"
 			% [str(smoothing.sigma_px), _list(smoothing.error_frames)]
 		)
 	)
@@ -253,13 +253,18 @@ func _bar_height(value: float, top: float, height: int) -> int:
 	return roundi(height * clampf(value / top, 0.0, 1.0)) if not is_nan(value) else 0
 
 
+# The projection's own smoothing on the ball under corner cutting, with the
+# fit's rounding off (with it on, the fit already times the cut corners and
+# smoothing the path has nothing left to win; the sweep shows both).
 func _smoothing() -> Dictionary:
 	var scene: RefCounted = DemoScene.open("bouncing_ball")
 	scene.mount(root)
 	scene.sample()
 	var errors: Array[float] = []
 	for sigma: float in SMOOTHING_PX:
-		var cell: Dictionary = _cell(scene, "C", Performer.MODELS.corner_cutting, {"sigma": sigma})
+		var cell: Dictionary = _cell(
+			scene, "C", Performer.MODELS.corner_cutting, {"sigma": sigma, "rounding": 0.0}
+		)
 		errors.append(cell.mean_frames)
 	scene.unmount()
 	return {"sigma_px": SMOOTHING_PX, "error_frames": errors}

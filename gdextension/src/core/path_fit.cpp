@@ -60,6 +60,7 @@ std::vector<double> fit_arcs(const MotionPath &path, const std::vector<Vec3> &cu
 	std::vector<std::size_t> first(n);
 	std::vector<std::size_t> last(n);
 	std::vector<bool> cut(n, false);
+	std::vector<Vec3> off(n, Vec3{});
 	std::size_t cells = 0;
 	for (std::size_t i = 0; i < n; ++i) {
 		const double lo = i == 0 ? live[0] : live[i] - band;
@@ -74,17 +75,33 @@ std::vector<double> fit_arcs(const MotionPath &path, const std::vector<Vec3> &cu
 			last[i] = std::max(last[i], first[i]);
 		}
 		if (round) {
-			// An event this near the path is on it, shaken: not a cut corner.
 			double nearest = std::numeric_limits<double>::infinity();
 			for (std::size_t j = first[i]; j <= last[i]; ++j) {
 				const Vec3 d = cursors[i] - pts[j];
-				nearest = std::min(nearest, dot(d, d));
+				if (dot(d, d) < nearest) {
+					nearest = dot(d, d);
+					off[i] = d;
+				}
 			}
-			cut[i] = nearest > kOnPath * kOnPath;
 		}
 		cells += last[i] - first[i] + 1;
 		if (cells > kMaxFitCells) {
 			return live;
+		}
+	}
+	if (round) {
+		// A hand that cuts a corner stays off the path on one side for many
+		// events; a shaking one scatters around it: an event is cutting when
+		// the mean of its neighbours' offsets from the path is over kOnPath.
+		for (std::size_t i = 1; i < n; ++i) {
+			const std::size_t lo = i > kCutEvents ? i - kCutEvents : 1;
+			const std::size_t hi = std::min(n - 1, i + kCutEvents);
+			Vec3 sum{};
+			for (std::size_t e = lo; e <= hi; ++e) {
+				sum = sum + off[e];
+			}
+			const Vec3 mean = sum * (1.0 / static_cast<double>(hi - lo + 1));
+			cut[i] = dot(mean, mean) > kOnPath * kOnPath;
 		}
 	}
 	const double inf = std::numeric_limits<double>::infinity();
@@ -121,7 +138,7 @@ std::vector<double> fit_arcs(const MotionPath &path, const std::vector<Vec3> &cu
 				double d2 = dot(d, d);
 				if (cut[i]) {
 					const Vec3 r = cursors[i] - rounded[j];
-					d2 = cut[i] ? std::min(d2, dot(r, r)) : d2;
+					d2 = std::min(d2, dot(r, r));
 				}
 				current[w] = best + d2;
 			}

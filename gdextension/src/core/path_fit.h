@@ -20,9 +20,11 @@ namespace dragimation {
 
 // More cells than this (events x band) is not fitted: the live arcs stand.
 constexpr std::size_t kMaxFitCells = 8000000;
-// An event within this distance of the path (in its band) is taken to be on
-// it, shaken by the hand, and never matched to the rounded copy.
-constexpr double kOnPath = 4.0;
+// An event is matched to the rounded copy only where the mean offset from the
+// path of the events within kCutEvents of it is over kOnPath: a hand that
+// cuts a corner stays off on one side, a shaking one averages out.
+constexpr double kOnPath = 2.0;
+constexpr std::size_t kCutEvents = 4;
 
 // rounded (optional, one point per sample of path, or empty) is the path's
 // points smoothed over arc length: an event costs its squared distance to the
