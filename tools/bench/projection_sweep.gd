@@ -25,6 +25,10 @@ const CONFIGS: Array[Dictionary] = [
 	{"name": "direction 40", "direction": 40.0},
 	{"name": "smoothing 8", "sigma": 8.0},
 	{"name": "no fit rounding", "rounding": 0.0},
+	{"name": "fit rounding 12", "rounding": 12.0},
+	{"name": "fit rounding 20", "rounding": 20.0},
+	# The corner_cutting model's own rounding: a near-zero score there is by
+	# construction, so the default (16) stays below it.
 	{"name": "fit rounding 24", "rounding": 24.0},
 ]
 
