@@ -177,3 +177,42 @@ func test_looping_clip_path_closes() -> void:
 	assert_almost_eq(
 		half, (Vector3(600, 400, 0) + Vector3(100, 400, 0)) / 2.0, 1e-2, "wrapping back"
 	)
+
+
+# A drag released a few pixels short of the path's end (a shaking hand
+# cannot pass the end) reached the end at its last event; one released
+# well before the end did not: the rest runs out at the authored pace.
+func test_a_release_at_the_end_reaches_it_a_release_before_does_not() -> void:
+	var sampled: DragimationSampledPath = DragimationPathSampler.sample(_player, &"bounce", _ball)
+	assert_true(sampled.is_ok(), sampled.message)
+	var end: Vector3 = sampled.points[sampled.points.size() - 1]
+	for short: float in [3.0, 30.0]:
+		_fresh_scene()
+		var stop: float = 2.0
+		for i: int in range(sampled.times.size() - 1, -1, -1):
+			if sampled.points[i].distance_to(end) >= short:
+				stop = sampled.times[i]
+				break
+		var drag: DragimationDragPerformance = _setup_drag(0.5)
+		var animation: Animation = _player.get_animation(&"bounce")
+		_player.assigned_animation = &"bounce"
+		_player.seek(0.0, true)
+		assert_true(drag.begin(_ball.position, 0.0, 10.0), drag.error)
+		var last: float = 10.0
+		for e: int in range(1, ceili(TARGET_KEYS[-1] * EVENT_RATE) + 1):
+			var p: float = e / EVENT_RATE
+			var s: float = TargetTiming.source_at(p, TARGET_KEYS, SOURCE_KEYS)
+			if s > stop:
+				break
+			_player.seek(s, true)
+			last = 10.0 + p
+			drag.motion(_ball.position, last)
+		var map: DragimationTimeMap = drag.finish(0.0, animation.length)
+		assert_not_null(map, drag.error)
+		var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
+		assert_true(result.is_ok(), result.message)
+		var end_key: float = animation.track_get_key_time(0, SOURCE_KEYS.size() - 1)
+		if short < DragimationDragPerformance.END_REACH:
+			assert_almost_eq(end_key, last - 10.0, 2e-3, "%s px short: the end is reached" % short)
+		else:
+			assert_gt(end_key, last - 10.0 + 0.5 * (2.0 - stop), "%s px short: not reached" % short)

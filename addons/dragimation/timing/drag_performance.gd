@@ -21,6 +21,10 @@ const STILL_PIXELS: float = 0.5
 ## How near (px) the still point the drag counts as resting at it: the path
 ## is resampled every pixel and the fit lands within a few of the cursor.
 const STILL_REACH: float = 4.0
+## How near (px) the path's end a drag's last event must be, along the path
+## and on screen, for the drag to have reached the end (a shaking hand
+## cannot pass the end, so it stops a little short of it on average).
+const END_REACH: float = 6.0
 
 ## Arc-length weight of eq. 1 (the paper's k).
 var k: float = 0.5
@@ -140,6 +144,7 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 			var fitted: PackedFloat64Array = _projector.fit_times(_cursors, _arcs, fit_band)
 			if fitted.size() == _sources.size():
 				_sources = fitted
+		_reach_end()
 		_build_map(true)
 	return _finish_map(t0, t1, "No drag was in progress.", "The drag did not move along the path.")
 
@@ -199,6 +204,31 @@ static func _nearer_in_time(a: float, b: float, source_time: float) -> float:
 	if is_nan(b):
 		return a
 	return b if absf(b - source_time) < absf(a - source_time) else a
+
+
+# A shaking hand cannot pass the path's end, so the projection of its last
+# events falls short of the end on average, and the map would run the rest
+# out at the authored pace (the last key late). A drag whose last event is
+# within END_REACH px of the end, along the path and on screen, reached it.
+func _reach_end() -> void:
+	var last: int = _sources.size() - 1
+	while last > 0 and not _counts[last]:
+		last -= 1
+	if last <= 0 or _path_times.size() < 2 or _cursors.size() != _sources.size():
+		return
+	var n: int = _path_times.size()
+	var end_time: float = _path_times[n - 1]
+	if not (_sources[last] < end_time):
+		return
+	var along: float = 0.0
+	var at: Vector2 = _point_at(_sources[last])
+	for i: int in range(_path_times.bsearch(_sources[last], false), n):
+		along += at.distance_to(_path_points[i])
+		at = _path_points[i]
+		if along > END_REACH:
+			return
+	if _cursors[last].distance_to(_path_points[n - 1]) <= END_REACH:
+		_sources[last] = end_time
 
 
 # Where the unsmoothed path shows the feature at source time t.
