@@ -126,9 +126,5 @@ func _on_release() -> bool:
 		return false
 	var map: DragimationTimeMap = drag.finish(0.0, _length)
 	held_poses = drag.get_held_poses() if map != null else PackedFloat64Array()
-	_end_performance(map != null)
-	if map == null:
-		said.emit("Nothing was retimed: %s" % drag.error, false)
-	else:
-		finished.emit(map)
+	_conclude(map, drag.error)
 	return true

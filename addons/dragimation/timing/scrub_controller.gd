@@ -70,10 +70,5 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 func _on_release() -> bool:
 	if not is_performing():
 		return false
-	var map: DragimationTimeMap = _scrub.finish()
-	_end_performance(map != null)
-	if map == null:
-		said.emit("Nothing was retimed: %s" % _scrub.error, false)
-	else:
-		finished.emit(map)
+	_conclude(_scrub.finish(), _scrub.error)
 	return true

@@ -130,6 +130,16 @@ func _start_performance(source_time: float, follows: bool = true) -> void:
 	_seek(source_time)
 
 
+# Ends the performance with its map (null: it gave none, because why) and
+# says so: finished(map) to commit, or the reason nothing was retimed.
+func _conclude(map: DragimationTimeMap, why: String) -> void:
+	_end_performance(map != null)
+	if map == null:
+		said.emit("Nothing was retimed: %s" % why, false)
+	else:
+		finished.emit(map)
+
+
 # The one place a performance ends. kept: it gave a map to commit (the
 # scene stays); otherwise everything is put back.
 func _end_performance(kept: bool) -> void:

@@ -53,31 +53,32 @@ static func compose(first: DragimationTimeMap, then: DragimationTimeMap) -> Dict
 ## map with every source and playback time multiplied by factor: a timing
 ## made for a clip of one length fitted to a clip factor times as long.
 static func scale_both(map: DragimationTimeMap, factor: float) -> Dictionary:
-	var problem: String = _check_finalized(map, "the timing")
-	if not problem.is_empty():
-		return _refuse(ERR_INVALID_PARAMETER, problem)
-	if not is_finite(factor) or factor <= 0.0:
-		return _refuse(ERR_INVALID_PARAMETER, "the time scale must be a positive number")
-	var source: PackedFloat64Array = map.get_source()
-	var playback: PackedFloat64Array = map.get_playback()
-	for i: int in source.size():
-		source[i] *= factor
-		playback[i] *= factor
-	return _make(source, playback, "the fitted timing")
+	return _scaled(map, factor, true, "the time scale", "the fitted timing")
 
 
 ## map with every playback time multiplied by factor (about playback 0).
 static func scale_playback(map: DragimationTimeMap, factor: float) -> Dictionary:
+	return _scaled(map, factor, false, "the playback scale", "the scaled timing")
+
+
+# map's playback times (and its source times too, when both) multiplied by
+# factor; what: the factor's name in a refusal, result: the result's.
+static func _scaled(
+	map: DragimationTimeMap, factor: float, both: bool, what: String, result: String
+) -> Dictionary:
 	var problem: String = _check_finalized(map, "the timing")
 	if not problem.is_empty():
 		return _refuse(ERR_INVALID_PARAMETER, problem)
 	if not is_finite(factor) or factor <= 0.0:
-		return _refuse(ERR_INVALID_PARAMETER, "the playback scale must be a positive number")
+		return _refuse(ERR_INVALID_PARAMETER, "%s must be a positive number" % what)
+	var source: PackedFloat64Array = map.get_source()
 	var playback: PackedFloat64Array = map.get_playback()
 	if factor != 1.0:
 		for i: int in playback.size():
 			playback[i] *= factor
-	return _make(map.get_source(), playback, "the scaled timing")
+			if both:
+				source[i] *= factor
+	return _make(source, playback, result)
 
 
 ## map scaled in playback so that the clip keeps its length: playback times
