@@ -97,7 +97,6 @@ func _retime(args: Dictionary) -> String:
 	var held: Dictionary = SafeWrite.lock(args.target)
 	if held.has("error"):
 		return "error: " + held.error
-	SafeWrite.clean_stale(args.target)
 	var result: String = _on_entry(
 		args,
 		false,
@@ -115,7 +114,7 @@ func _retime_entry(
 		source.imported or not DragimationRetimer.imported_source(animation).is_empty()
 	)
 	var section: Variant = null if imported else ResourceText.section_of(animation, source.path)
-	var problem: String = _cannot_retime(args, map, source, entry, imported)
+	var problem: String = _cannot_retime(args, map, entry, imported, section)
 	if not problem.is_empty():
 		return "error: " + problem
 	if imported:
@@ -143,9 +142,11 @@ func _retime_entry(
 	return JSON.stringify(note, "", true, true)
 
 
-# Why entry of source cannot be retimed as args ask, or "".
+# Why entry cannot be retimed as args ask, or "". section: the
+# Animation's section in the file (ResourceText.section_of), null when it is
+# stored elsewhere.
 func _cannot_retime(
-	args: Dictionary, map: DragimationTimeMap, source: Dictionary, entry: Dictionary, imported: bool
+	args: Dictionary, map: DragimationTimeMap, entry: Dictionary, imported: bool, section: Variant
 ) -> String:
 	var animation: Animation = entry.animation
 	if imported and (not args.has("--out") or args["--out"].get_extension() != "tres"):
@@ -153,7 +154,7 @@ func _cannot_retime(
 			"'%s' belongs to the imported file %s and is read-only; " % [entry.qualified, args.file]
 			+ "give --out FILE.tres to write the retimed copy there"
 		)
-	if not imported and ResourceText.section_of(animation, source.path) == null:
+	if not imported and section == null:
 		return (
 			"'%s' of %s is stored in %s, not in %s; retime that file"
 			% [entry.qualified, _player_label(entry), animation.resource_path, args.file]
@@ -314,7 +315,6 @@ func _write_png(args: Dictionary, image: Image) -> String:
 	var held: Dictionary = SafeWrite.lock(target)
 	if held.has("error"):
 		return held.error
-	SafeWrite.clean_stale(target)
 	var written: Dictionary = SafeWrite.write_file(
 		target, data, PackedByteArray(), false, Callable()
 	)

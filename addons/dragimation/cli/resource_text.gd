@@ -13,6 +13,9 @@ const _HEADERS: String = r'(?m)"(?:[^"\\]|\\.)*"|^\['
 const _PROPERTIES: String = r'(?m)"(?:[^"\\]|\\.)*"|^([A-Za-z0-9_/]+) = '
 const _HEADER_ID: String = r'\bid="([^"]*)"'
 const _HEADER_TYPE: String = r'\btype="([^"]*)"'
+# What the number edit answers when a track's key count changed: the track is
+# then written whole.
+const _COUNT_CHANGED: String = "the key count changed"
 
 
 ## Rewrites the section of the Animation with id section_id ("" for the
@@ -127,7 +130,7 @@ static func _edit_keys(text: String, span: Vector2i, keys: Variant, edits: Array
 	if problem.is_empty():
 		edits.append_array(precise)
 		return ""
-	if not problem.contains("numbers in the file"):
+	if problem != _COUNT_CHANGED:
 		return problem
 	var written: String = var_to_str(keys)
 	if written.contains("Object(") or written.contains("Resource("):
@@ -156,6 +159,8 @@ static func _edit_key_numbers(
 		if m == null:
 			return 'no "%s" entry' % entry
 		var problem: String = _edit_floats(span.x + m.get_start(1), m.get_string(1), value, edits)
+		if problem == _COUNT_CHANGED:
+			return problem
 		if not problem.is_empty():
 			return '"%s": %s' % [entry, problem]
 	return ""
@@ -167,7 +172,7 @@ static func _edit_floats(
 ) -> String:
 	var tokens: PackedStringArray = inner.split(",") if not inner.strip_edges().is_empty() else []
 	if tokens.size() != values.size():
-		return "%d numbers in the file, %d loaded" % [tokens.size(), values.size()]
+		return _COUNT_CHANGED
 	var old: PackedFloat32Array = PackedFloat32Array()
 	old.resize(tokens.size())
 	for i: int in tokens.size():

@@ -59,13 +59,7 @@ static func write(
 	var problem: String = "" if err == OK else "cannot write %s (%s)" % [target, error_string(err)]
 	if problem.is_empty() and SafeWrite.is_link(temp):
 		problem = "%s turned into a symbolic link while it was written" % temp
-	if problem.is_empty():
-		problem = check.call(temp)
-	if not problem.is_empty():
-		if FileAccess.file_exists(temp) or SafeWrite.is_link(temp):
-			DirAccess.remove_absolute(temp)
-		return {"error": problem + "; %s was not changed" % target}
-	return SafeWrite.replace(temp, target, original, args.in_place)
+	return SafeWrite.commit(temp, target, original, args.in_place, problem, check)
 
 
 # "" when the file at temp loads and holds animation as retimed.

@@ -16,7 +16,8 @@ const LOCK_MARK: String = ".dragimation-lock"
 
 
 ## Takes the lock of target (a folder .NAME.dragimation-lock beside it
-## holding the owner's pid), waiting up to WAIT_SECONDS for another run.
+## holding the owner's pid), waiting up to WAIT_SECONDS for another run, then
+## removes what killed runs of ours left beside target (clean_stale).
 ## Returns {"path"} or {"error"}.
 static func lock(target: String) -> Dictionary:
 	var lock_dir: String = _beside(target, LOCK_MARK)
@@ -64,6 +65,7 @@ static func lock(target: String) -> Dictionary:
 			_break_stale(target, lock_dir, holder)
 		else:
 			OS.delay_msec(20)
+	clean_stale(target)
 	return {"path": lock_dir}
 
 
@@ -105,7 +107,7 @@ static func temp_path(target: String) -> String:
 ## Writes data to path, which must not exist (not even as a symlink), then
 ## reads it back. Returns "" or what went wrong; on failure path is removed.
 static func write_new(path: String, data: PackedByteArray) -> String:
-	if FileAccess.file_exists(path) or _is_link(path) or DirAccess.dir_exists_absolute(path):
+	if FileAccess.file_exists(path) or is_link(path) or DirAccess.dir_exists_absolute(path):
 		return "%s already exists" % path
 	var file: FileAccess = FileAccess.open(path, FileAccess.WRITE)
 	if file == null:
@@ -125,7 +127,7 @@ static func write_new(path: String, data: PackedByteArray) -> String:
 ## "" when path holds exactly data; otherwise removes path and says so.
 static func check_bytes(path: String, data: PackedByteArray) -> String:
 	var back: PackedByteArray = FileAccess.get_file_as_bytes(path)
-	if _is_link(path) or back.size() != data.size() or back != data:
+	if is_link(path) or back.size() != data.size() or back != data:
 		_remove_file(path)
 		return (
 			"the disk kept %d of the %d bytes written to %s (is the disk full?)"
@@ -157,7 +159,7 @@ static func replace(
 			return {
 				"error": "cannot keep a backup of %s: %s; nothing was changed" % [target, problem]
 			}
-	if _is_link(temp) or DirAccess.rename_absolute(temp, target) != OK:
+	if is_link(temp) or DirAccess.rename_absolute(temp, target) != OK:
 		_remove_file(temp)
 		if not kept.is_empty():
 			_remove_file(kept)
@@ -176,7 +178,21 @@ static func write_file(
 	target: String, data: PackedByteArray, original: PackedByteArray, backup: bool, check: Callable
 ) -> Dictionary:
 	var temp: String = temp_path(target)
-	var problem: String = write_new(temp, data)
+	return commit(temp, target, original, backup, write_new(temp, data), check)
+
+
+## Finishes a write whose new content is at temp (from temp_path): problem
+## is "" or why writing it failed; check (when valid) is called with temp and
+## returns "" when it holds what it should. On any problem temp is removed and
+## target left as it was; otherwise target is replaced (see replace).
+static func commit(
+	temp: String,
+	target: String,
+	original: PackedByteArray,
+	backup: bool,
+	problem: String,
+	check: Callable
+) -> Dictionary:
 	if problem.is_empty() and check.is_valid():
 		problem = check.call(temp)
 	if not problem.is_empty():
@@ -204,11 +220,6 @@ static func _sync(paths: Array) -> bool:
 		return true
 	var code: int = OS.execute("sync", ["--"] + paths)
 	return code == 0 or code == 127 or code == -1
-
-
-## True when path is a symbolic link (dangling or not).
-static func is_link(path: String) -> bool:
-	return _is_link(path)
 
 
 ## "PID START": this process, told apart from a later one with the same pid.
@@ -254,7 +265,7 @@ static func _break_stale(target: String, lock_dir: String, holder: String) -> vo
 static func _free_backup_name(target: String) -> String:
 	var name: String = target + ".bak"
 	var n: int = 1
-	while FileAccess.file_exists(name) or _is_link(name) or DirAccess.dir_exists_absolute(name):
+	while FileAccess.file_exists(name) or is_link(name) or DirAccess.dir_exists_absolute(name):
 		n += 1
 		name = "%s.bak.%d" % [target, n]
 	return name
@@ -276,7 +287,8 @@ static func _tag() -> String:
 	)
 
 
-static func _is_link(path: String) -> bool:
+## True when path is a symbolic link (dangling or not).
+static func is_link(path: String) -> bool:
 	var dir: DirAccess = DirAccess.open(path.get_base_dir())
 	return dir != null and dir.is_link(path)
 
@@ -292,18 +304,18 @@ static func _write_small(path: String, text: String) -> Error:
 
 
 static func _read_small(path: String) -> String:
-	if _is_link(path) or not FileAccess.file_exists(path):
+	if is_link(path) or not FileAccess.file_exists(path):
 		return ""
 	return FileAccess.get_file_as_string(path)
 
 
 static func _remove_file(path: String) -> void:
-	if FileAccess.file_exists(path) or _is_link(path):
+	if FileAccess.file_exists(path) or is_link(path):
 		DirAccess.remove_absolute(path)
 
 
 # Removes a lock or stage folder of ours (an owner file at most) or a file.
 static func _remove_tree(path: String) -> void:
-	if DirAccess.dir_exists_absolute(path) and not _is_link(path):
+	if DirAccess.dir_exists_absolute(path) and not is_link(path):
 		_remove_file(path.path_join("owner"))
 	DirAccess.remove_absolute(path)
