@@ -86,11 +86,11 @@ func select(scene_root: Node, node: Node) -> void:
 		players = TargetFinder.players_for(scene_root, node)
 	_service.feature = feature
 	_service.bone = bone
+	# Both ways end in set_animation (and set_bone), which say target_changed.
 	if not players.is_empty():
 		set_player(players[0])
 	else:
 		set_animation(&"")
-	target_changed.emit()
 
 
 ## Picks one of the candidate players and its default animation.

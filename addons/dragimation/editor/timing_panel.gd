@@ -230,11 +230,10 @@ func _on_retimed(_animation: Animation) -> void:
 
 # Says where the dragged beat would go, before the release commits it.
 func _on_beat_dragging(index: int, playback: float) -> void:
-	var beats: Dictionary = TimingPass.beats(_tool.get_animation(), _scope_tracks())
-	if index < beats.playback.size():
+	if index < graph.beat_count():
 		summary.text = (
 			"Beat %d: %.3f s -> %.3f s (release to move it)"
-			% [index + 1, beats.playback[index], playback]
+			% [index + 1, graph.beat_time(index), playback]
 		)
 
 

@@ -17,6 +17,7 @@ extends "res://addons/dragimation/timing/performance.gd"
 # Still stretches (helper H's part).
 ## How far (px) a stretch of the path may wander and still stand still: two
 ## keys at one pose project to one point, give or take rounding.
+const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
 const STILL_PIXELS: float = 0.5
 ## How near (px) the still point the drag counts as resting at it: the path
 ## is resampled every pixel and the fit lands within a few of the cursor.
@@ -63,8 +64,8 @@ var _still: PackedFloat64Array = PackedFloat64Array()
 # --- end of helper H's fields ---
 
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
-# Every event's cursor and live arc length, for the fit at the end.
-var _cursors: PackedVector2Array = PackedVector2Array()
+# Every event's live arc length, for the fit at the end (the cursors are
+# the recorded positions).
 var _arcs: PackedFloat64Array = PackedFloat64Array()
 
 
@@ -115,7 +116,6 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 		error = _projector.get_error_message()
 		return false
 	_source_time = _projector.get_active_time()
-	_cursors = PackedVector2Array([press])
 	_arcs = PackedFloat64Array([_projector.get_active_arc()])
 	_record_press(_source_time, playback_time, burst, press)
 	error = ""
@@ -130,7 +130,6 @@ func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 	var result: Dictionary = _projector.move(cursor)
 	_source_time = result.time
 	_record(result.get("raw_time", result.time), playback_time, burst, cursor)
-	_cursors.append(cursor)
 	_arcs.append(result.arc)
 	return _source_time
 
@@ -141,7 +140,7 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 	_projector.end()
 	if _active:
 		if fit_band > 0.0:
-			var fitted: PackedFloat64Array = _projector.fit_times(_cursors, _arcs, fit_band)
+			var fitted: PackedFloat64Array = _projector.fit_times(_positions, _arcs, fit_band)
 			if fitted.size() == _sources.size():
 				_sources = fitted
 		_reach_end()
@@ -173,7 +172,12 @@ func get_active_point() -> Vector2:
 func start_time_for(press: Vector2, source_time: float) -> float:
 	if _path_times.size() < 2 or not (is_finite(press.x) and is_finite(press.y)):
 		return NAN
-	if _point_at(source_time).distance_to(press) <= proximity_radius:
+	var shown: Vector2 = (
+		_path_points[0]
+		if is_nan(source_time)
+		else PathOverlay.point_at(_path_points, _path_times, source_time)
+	)
+	if shown.distance_to(press) <= proximity_radius:
 		return source_time
 	var best: float = NAN
 	var run_distance: float = INF
@@ -214,34 +218,21 @@ func _reach_end() -> void:
 	var last: int = _sources.size() - 1
 	while last > 0 and not _counts[last]:
 		last -= 1
-	if last <= 0 or _path_times.size() < 2 or _cursors.size() != _sources.size():
+	if last <= 0 or _path_times.size() < 2:
 		return
 	var n: int = _path_times.size()
 	var end_time: float = _path_times[n - 1]
 	if not (_sources[last] < end_time):
 		return
 	var along: float = 0.0
-	var at: Vector2 = _point_at(_sources[last])
+	var at: Vector2 = PathOverlay.point_at(_path_points, _path_times, _sources[last])
 	for i: int in range(_path_times.bsearch(_sources[last], false), n):
 		along += at.distance_to(_path_points[i])
 		at = _path_points[i]
 		if along > END_REACH:
 			return
-	if _cursors[last].distance_to(_path_points[n - 1]) <= END_REACH:
+	if _positions[last].distance_to(_path_points[n - 1]) <= END_REACH:
 		_sources[last] = end_time
-
-
-# Where the unsmoothed path shows the feature at source time t.
-func _point_at(t: float) -> Vector2:
-	var n: int = _path_times.size()
-	if t <= _path_times[0] or is_nan(t):
-		return _path_points[0]
-	if t >= _path_times[n - 1]:
-		return _path_points[n - 1]
-	var j: int = _path_times.bsearch(t)
-	var span: float = _path_times[j] - _path_times[j - 1]
-	var u: float = (t - _path_times[j - 1]) / span if span > 0.0 else 1.0
-	return _path_points[j - 1].lerp(_path_points[j], u)
 
 
 # Finds the stretches where the feature stands still (samples within

@@ -75,6 +75,15 @@ func _record_press(source: float, arrival: float, burst: int, at: Vector2) -> vo
 	_hold_input()
 
 
+# The events after the press that count (from the first one away from it).
+func _counted_events() -> PackedInt32Array:
+	var picked: PackedInt32Array = PackedInt32Array()
+	for i: int in range(1, _counts.size()):
+		if _counts[i]:
+			picked.append(i)
+	return picked
+
+
 # Records one event, the pointer at screen position at; events before the
 # first one away from the press are a pause after it and cost nothing.
 func _record(source: float, arrival: float, burst: int, at: Vector2) -> void:
@@ -92,10 +101,7 @@ func _build_map(monotone: bool) -> void:
 	_time_map.clear()
 	var times: PackedFloat64Array = _timing.times()
 	var period: float = _timing.period()
-	var picked: PackedInt32Array = PackedInt32Array()
-	for i: int in range(1, _sources.size()):
-		if _counts[i]:
-			picked.append(i)
+	var picked: PackedInt32Array = _counted_events()
 	if picked.is_empty():
 		return
 	var values: PackedFloat64Array = PackedFloat64Array()

@@ -291,12 +291,9 @@ func _time_stroke() -> void:
 	var times: PackedFloat64Array = _timing.times()
 	for n: int in range(1, _stroke_events.size()):
 		_stroke_times[n] = times[_stroke_events[n]]
-	var picked: PackedInt32Array = PackedInt32Array()
-	for i: int in range(1, _timing.size()):
-		if _counts[i]:
-			picked.append(i)
-	var speed: Vector2 = _typical_motion(times, picked, _timing.period())
-	_stroke_times[0] = _departure(times, _stroke_events[1], _timing.period(), speed)
+	var period: float = _timing.period()
+	var speed: Vector2 = _typical_motion(times, _counted_events(), period)
+	_stroke_times[0] = _departure(times, _stroke_events[1], period, speed)
 
 
 # Pen positions are whole pixels, so around an extremum the pen runs along

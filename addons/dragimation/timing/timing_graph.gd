@@ -79,6 +79,11 @@ func beat_count() -> int:
 	return _beat_now.size()
 
 
+## The playback time (s) beat index has now.
+func beat_time(index: int) -> float:
+	return _beat_now[index]
+
+
 ## Shows the whole timing, diagonal included.
 func fit() -> void:
 	var top_p: float = _playback[_playback.size() - 1] if not _playback.is_empty() else 1.0

@@ -184,20 +184,14 @@ static func apply(animation: Animation, timing_pass: Dictionary) -> DragimationO
 				"The animation changed since this timing was planned; nothing was moved."
 			)
 		found.append(index)
-	if removed.is_empty():
-		var applied: DragimationOutcome = DragimationRetimer.apply(animation, timing_pass.plan)
-		if not applied.is_ok():
-			return applied
-	else:
-		for i: int in range(removed.size() - 1, -1, -1):
-			animation.track_remove_key(removed[i].track, found[i])
-		var applied_after: DragimationOutcome = DragimationRetimer.apply(
-			animation, timing_pass.plan
-		)
-		if not applied_after.is_ok():
-			for key: Dictionary in removed:
-				animation.track_insert_key(key.track, key.time, key.value, key.transition)
-			return applied_after
+	# The in-betweens a reset removes go first: the plan's keys are the others.
+	for i: int in range(removed.size() - 1, -1, -1):
+		animation.track_remove_key(removed[i].track, found[i])
+	var applied: DragimationOutcome = DragimationRetimer.apply(animation, timing_pass.plan)
+	if not applied.is_ok():
+		for key: Dictionary in removed:
+			animation.track_insert_key(key.track, key.time, key.value, key.transition)
+		return applied
 	InbetweenKeys.apply(animation, timing_pass.added)
 	_restore(animation, timing_pass.after)
 	return outcome
@@ -302,11 +296,7 @@ static func _stored(animation: Animation) -> Variant:
 
 
 static func _restore(animation: Animation, data: Variant) -> void:
-	if data == null:
-		if animation.has_meta(DragimationTiming.META_KEY):
-			animation.remove_meta(DragimationTiming.META_KEY)
-	else:
-		animation.set_meta(DragimationTiming.META_KEY, data)
+	DragimationTiming.write_data(animation, data)
 
 
 static func _done(

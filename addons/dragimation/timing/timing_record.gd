@@ -89,11 +89,17 @@ func is_empty() -> bool:
 
 ## Writes the record into animation's metadata (an empty timing removes it).
 func store_in(animation: Animation) -> void:
-	if is_empty():
+	write_data(animation, null if is_empty() else to_data())
+
+
+## Puts data (a record's to_data(), or null for none) in animation's
+## metadata, removing the entry for null.
+static func write_data(animation: Animation, data: Variant) -> void:
+	if data == null:
 		if animation.has_meta(META_KEY):
 			animation.remove_meta(META_KEY)
-		return
-	animation.set_meta(META_KEY, to_data())
+	else:
+		animation.set_meta(META_KEY, data)
 
 
 ## The composed timing as a finalized map; an empty timing gives the identity
