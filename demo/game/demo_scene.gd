@@ -21,7 +21,6 @@ var target_keys: PackedFloat64Array = PackedFloat64Array()
 ## The feature's sampled path: source times and global positions.
 var times: PackedFloat64Array = PackedFloat64Array()
 var points: PackedVector3Array = PackedVector3Array()
-var error: String = ""
 var _viewport: SubViewport
 
 
@@ -30,8 +29,9 @@ var _viewport: SubViewport
 static func open(scene_name: String) -> RefCounted:
 	var scene: RefCounted = new()
 	scene.name = scene_name
-	if not scene._load():
-		push_error("demo scene %s: %s" % [scene_name, scene.error])
+	var loaded: DragimationOutcome = scene._load()
+	if not loaded.is_ok():
+		push_error("demo scene %s: %s" % [scene_name, loaded.message])
 		return null
 	return scene
 
@@ -56,15 +56,14 @@ func unmount() -> void:
 		root.free()
 
 
-## Samples the feature's path; call once the root is in a tree.
-func sample() -> bool:
+## Samples the feature's path; call once the root is in a tree. The
+## outcome says why when it could not be sampled (times and points stay).
+func sample() -> DragimationOutcome:
 	var sampled: DragimationSampledPath = DragimationPathSampler.sample(player, &"act", feature)
-	if not sampled.is_ok():
-		error = sampled.message
-		return false
-	times = sampled.times
-	points = sampled.points
-	return true
+	if sampled.is_ok():
+		times = sampled.times
+		points = sampled.points
+	return sampled
 
 
 ## The path as the scene's camera shows it.
@@ -94,21 +93,23 @@ func target_map() -> DragimationTimeMap:
 	return map
 
 
-func _load() -> bool:
+func _load() -> DragimationOutcome:
 	var base: String = "res://demo/scenes/%s" % name
 	var packed: PackedScene = load(base + ".tscn") as PackedScene
 	var text: String = FileAccess.get_file_as_string(base + ".target.json")
 	var target: Variant = JSON.parse_string(text)
 	if packed == null or not target is Dictionary:
-		error = "missing %s.tscn or its .target.json" % base
-		return false
+		return DragimationOutcome.failed(
+			ERR_FILE_NOT_FOUND, "missing %s.tscn or its .target.json" % base
+		)
 	root = packed.instantiate() as Node3D
 	player = root.get_node_or_null(NodePath(target.get("player", "Player"))) as AnimationPlayer
 	feature = root.get_node_or_null(NodePath(target.get("feature", ""))) as Node3D
 	camera = root.get_node_or_null("Camera") as Camera3D
 	if player == null or feature == null or camera == null:
-		error = "the scene lacks its player, feature or camera"
-		return false
+		return DragimationOutcome.failed(
+			ERR_INVALID_DATA, "the scene lacks its player, feature or camera"
+		)
 	# Instances of one scene share its animation resource: each demo scene
 	# retimes a copy of its own, so the reference view and reloads stay put.
 	var shared: AnimationLibrary = player.get_animation_library(&"")
@@ -124,9 +125,11 @@ func _load() -> bool:
 	source_keys = PackedFloat64Array(target.get("source_keys", []))
 	target_keys = PackedFloat64Array(target.get("target_keys", []))
 	if animation == null or source_keys.size() != target_keys.size() or source_keys.size() < 2:
-		error = "the target timing does not fit the animation"
-		return false
+		return DragimationOutcome.failed(
+			ERR_INVALID_DATA, "the target timing does not fit the animation"
+		)
 	if key_times().size() != source_keys.size():
-		error = "the scene's keys are not the ones its target timing names"
-		return false
-	return true
+		return DragimationOutcome.failed(
+			ERR_INVALID_DATA, "the scene's keys are not the ones its target timing names"
+		)
+	return DragimationOutcome.ok()

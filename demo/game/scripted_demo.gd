@@ -38,22 +38,25 @@ static func run(parent: Node, out_dir: String) -> int:
 
 
 static func _one(scene: RefCounted, out_dir: String) -> String:
-	if not scene.sample():
-		return "FAIL %s: %s" % [scene.name, scene.error]
+	var sampled: DragimationOutcome = scene.sample()
+	if not sampled.is_ok():
+		return "FAIL %s: %s" % [scene.name, sampled.message]
 	var before: float = Score.frame_error(scene.key_times(), scene.target_keys, scene.fps)
 	var screen: PackedVector2Array = scene.screen_path()
 	var before_chart: String = _chart(scene, screen, out_dir.path_join(scene.name + "_before.png"))
 	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
 	var events: Array[Dictionary] = Performer.perform(scene, screen, Performer.MODELS.perfect, rng)
-	var result: Dictionary = Trial.run(scene, "C", events)
-	if not result.ok:
-		return "FAIL %s: %s" % [scene.name, result.error]
-	scene.sample()
+	var result: DragimationOutcome = Trial.run(scene, "C", events)
+	if not result.is_ok():
+		return "FAIL %s: %s" % [scene.name, result.message]
+	sampled = scene.sample()
+	if not sampled.is_ok():
+		return "FAIL %s: %s" % [scene.name, sampled.message]
 	var after_chart: String = _chart(
 		scene, scene.screen_path(), out_dir.path_join(scene.name + "_after.png")
 	)
 	_side_by_side(before_chart, after_chart, out_dir.path_join(scene.name + ".png"))
-	var after: float = result.error_frames
+	var after: float = result.value.error_frames
 	return (
 		"%s %-14s before %6.3f frames, after %6.4f frames (%d keys; chart %s)"
 		% [

@@ -5,7 +5,9 @@ extends Control
 ## editor uses, and shows the path; after a trial, and in the reference
 ## view, the result plays in a loop.
 
-signal trial_finished(result: Dictionary)
+## A trial retimed the scene: its score (trial.gd's apply: "achieved",
+## "error_frames", "plan").
+signal trial_finished(score: Dictionary)
 signal said(text: String)
 
 const Trial := preload("res://demo/game/trial.gd")
@@ -26,7 +28,7 @@ var _overlay: Control
 var _scene: RefCounted
 var _screen: PackedVector2Array = PackedVector2Array()
 var _drawables: Dictionary = {}
-var _result: Dictionary = {}
+var _result: DragimationOutcome = null
 var _review: ReviewLoop = ReviewLoop.new()
 var _drag: DragController = DragController.new()
 var _scrub: ScrubController = ScrubController.new()
@@ -66,7 +68,7 @@ func show_scene(scene: RefCounted) -> void:
 	if _scene != null:
 		_scene.root.queue_free()
 	_scene = scene
-	_result = {}
+	_result = null
 	if scene == null:
 		return
 	_viewport.add_child(scene.root)
@@ -76,12 +78,14 @@ func show_scene(scene: RefCounted) -> void:
 	_refresh_path()
 
 
-## Plays a trial's result (from trial.gd) in a loop.
-func show_result(result: Dictionary) -> void:
+## Plays a trial's result (from trial.gd) in a loop; says why when it failed.
+func show_result(result: DragimationOutcome) -> void:
 	_result = result
 	_refresh_path()
-	if result.get("ok", false):
+	if result.is_ok():
 		_review.start(_scene.player, &"act")
+	else:
+		said.emit("Nothing was timed: %s" % result.message)
 
 
 ## Back to the equally spaced keys, nothing playing.
@@ -90,9 +94,9 @@ func reset() -> void:
 	_drag.cancel()
 	_scrub.cancel()
 	_sketch.cancel()
-	if _scene != null and not _result.is_empty():
+	if _scene != null and _result != null:
 		Trial.revert(_scene, _result)
-		_result = {}
+		_result = null
 		# The keys are back, so the path's timing is the one sampled before.
 		_refresh_path()
 	_seek(0.0)
@@ -159,13 +163,13 @@ func _controller() -> RefCounted:
 
 
 func _finish(map: DragimationTimeMap) -> void:
-	var result: Dictionary = Trial.apply(_scene, map)
-	if not result.ok:
+	var result: DragimationOutcome = Trial.apply(_scene, map)
+	if not result.is_ok():
 		_controller().put_back()
-		said.emit("Nothing was timed: %s" % result.error)
+		said.emit("Nothing was timed: %s" % result.message)
 		return
 	show_result(result)
-	trial_finished.emit(result)
+	trial_finished.emit(result.value)
 
 
 func _on_said(text: String, _is_error: bool) -> void:
@@ -193,7 +197,9 @@ func _refresh_path() -> void:
 	_drawables = {}
 	if _scene == null or not _scene.root.is_inside_tree():
 		return
-	_scene.sample()
+	var sampled: DragimationOutcome = _scene.sample()
+	if not sampled.is_ok():
+		said.emit("The path cannot be shown: %s" % sampled.message)
 	_screen = _scene.screen_path()
 	_drawables = PathOverlay.build(
 		_screen, _scene.times, 1.0 / _scene.fps, PathOverlay.key_times(_scene.animation)

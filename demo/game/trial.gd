@@ -23,13 +23,13 @@ const SKETCH_OFFSET: Vector2 = Vector2(40.0, 60.0)
 ## drag_performance.gd),
 ## "threshold" (Sketching's salient threshold, px; raised step by step up to
 ## 60 px when the curves do not match, as a player would fix a match).
-## Returns {"ok", "error", "plan" (to revert), "achieved", "error_frames"}.
+## The outcome's value is the trial's score, as [method apply] gives it.
 static func run(
 	scene: RefCounted, technique: String, events: Array[Dictionary], options: Dictionary = {}
-) -> Dictionary:
+) -> DragimationOutcome:
 	var screen: PackedVector2Array = scene.screen_path()
 	var map: DragimationTimeMap = null
-	var why: String = ""
+	var why: DragimationOutcome
 	match technique:
 		"C":
 			var drag: DragimationDragPerformance = DragimationDragPerformance.new()
@@ -47,7 +47,7 @@ static func run(
 						at = _pixel(e, e.at)
 						drag.motion(at, e.t)
 				map = drag.finish(0.0, scene.animation.length)
-			why = drag.error
+			why = drag.failure()
 		"B":
 			var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 			var ok: bool = scrub.setup(TIMELINE.x, TIMELINE.y, 0.0, scene.animation.length)
@@ -58,38 +58,57 @@ static func run(
 						x = _scrub_x(scrub, e)
 						scrub.motion(x, e.t)
 				map = scrub.finish()
-			why = scrub.error
+			why = scrub.failure()
 		"A":
 			var sketch: DragimationSketchPerformance = _sketch(scene, screen, events, options)
+			why = sketch.failure()
 			if sketch.is_matched():
 				map = sketch.finish(0.0, scene.animation.length)
-			why = sketch.error
+				why = sketch.failure()
+			elif why.is_ok():
+				why = DragimationOutcome.failed(
+					ERR_INVALID_DATA,
+					(
+						"the sketch did not match (path %d, stroke %d salient points)"
+						% [sketch.get_salient(0).size(), sketch.get_salient(1).size()]
+					)
+				)
 		_:
-			why = "unknown technique %s" % technique
+			why = DragimationOutcome.failed(
+				ERR_INVALID_PARAMETER, "unknown technique %s" % technique
+			)
 	if map == null:
-		return {"ok": false, "error": why, "error_frames": NAN}
+		return why
 	return apply(scene, map)
 
 
-## Retimes scene's animation by map and scores it against the target.
-static func apply(scene: RefCounted, map: DragimationTimeMap) -> Dictionary:
+## Retimes scene's animation by map and scores it against the target. The
+## outcome's value is the score: {"plan" (to revert), "achieved" (the key
+## times), "error_frames"}.
+static func apply(scene: RefCounted, map: DragimationTimeMap) -> DragimationOutcome:
 	var result: DragimationRetimePlan = DragimationRetimer.retime(scene.animation, map, 0.0)
 	if not result.is_ok():
-		return {"ok": false, "error": result.message, "error_frames": NAN}
+		return result
 	var achieved: PackedFloat64Array = scene.key_times()
-	return {
-		"ok": true,
-		"error": "",
-		"plan": result,
-		"achieved": achieved,
-		"error_frames": Score.frame_error(achieved, scene.target_keys, scene.fps),
-	}
+	return (
+		DragimationOutcome
+		. ok(
+			{
+				"plan": result,
+				"achieved": achieved,
+				"error_frames": Score.frame_error(achieved, scene.target_keys, scene.fps),
+			}
+		)
+	)
 
 
-## Puts the scene back to its equally spaced keys after apply().
-static func revert(scene: RefCounted, result: Dictionary) -> void:
-	if result.get("ok", false):
-		var outcome: DragimationOutcome = DragimationRetimer.revert(scene.animation, result.plan)
+## Puts the scene back to its equally spaced keys after a trial that
+## succeeded (result: what run() or apply() gave).
+static func revert(scene: RefCounted, result: DragimationOutcome) -> void:
+	if result.is_ok():
+		var outcome: DragimationOutcome = DragimationRetimer.revert(
+			scene.animation, result.value.plan
+		)
 		if not outcome.is_ok():
 			push_error("Dragimation: " + outcome.message)
 
@@ -128,9 +147,4 @@ static func _sketch(
 	while not sketch.is_matched() and sketch.threshold < 60.0:
 		sketch.threshold += 5.0
 		sketch.detect()
-	if not sketch.is_matched():
-		sketch.error = (
-			"the sketch did not match (path %d, stroke %d salient points)"
-			% [sketch.get_salient(0).size(), sketch.get_salient(1).size()]
-		)
 	return sketch

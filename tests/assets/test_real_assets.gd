@@ -127,13 +127,15 @@ func test_fox_bone_drag_reaches_target_timing() -> void:
 	assert_true(sampled.is_ok(), sampled.message)
 	var view: Dictionary = _front_view(sampled.points)
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
-	assert_true(drag.setup(sampled.times, _project(view, sampled.points)), drag.error)
+	assert_true(drag.setup(sampled.times, _project(view, sampled.points)), drag.failure().message)
 	var old_times: PackedFloat64Array = _all_key_times(animation)
 	var length: float = animation.length
 	player.assigned_animation = qualified
 	player.seek(0.0, true)
 	var here: Vector3 = DragimationPathSampler.feature_position(skeleton, bone)
-	assert_true(drag.begin(_project(view, PackedVector3Array([here]))[0], 0.0, 50.0), drag.error)
+	assert_true(
+		drag.begin(_project(view, PackedVector3Array([here]))[0], 0.0, 50.0), drag.failure().message
+	)
 	# The target: slow in, fast out (playback = source^1.3 scaled to 1.2x length).
 	var total: float = length * 1.2
 	var events: int = ceili(total * 1000.0)
@@ -143,7 +145,7 @@ func test_fox_bone_drag_reaches_target_timing() -> void:
 		var cursor: Vector3 = DragimationPathSampler.feature_position(skeleton, bone)
 		drag.motion(_project(view, PackedVector3Array([cursor]))[0], 50.0 + p)
 	var map: DragimationTimeMap = drag.finish(0.0, length)
-	assert_not_null(map, drag.error)
+	assert_not_null(map, drag.failure().message)
 	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
 	assert_true(result.is_ok(), result.message)
 	var new_times: PackedFloat64Array = _all_key_times(animation)

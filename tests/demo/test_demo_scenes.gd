@@ -66,19 +66,21 @@ func test_perfect_performers_reach_every_target() -> void:
 			var events: Array[Dictionary] = Performer.perform(
 				scene, scene.screen_path(), Performer.MODELS.perfect, rng
 			)
-			var result: Dictionary = Trial.run(scene, technique, events)
-			assert_true(result.ok, "%s %s: %s" % [name, technique, result.error])
-			if result.ok:
-				assert_lt(result.error_frames, 0.05, "%s %s within 0.05 frames" % [name, technique])
+			var result: DragimationOutcome = Trial.run(scene, technique, events)
+			assert_true(result.is_ok(), "%s %s: %s" % [name, technique, result.message])
+			if result.is_ok():
+				assert_lt(
+					result.value.error_frames, 0.05, "%s %s within 0.05 frames" % [name, technique]
+				)
 				Trial.revert(scene, result)
 				_assert_same_keys(scene.key_times(), scene.source_keys, "revert restores the keys")
 
 
 func test_the_reference_map_plays_the_target() -> void:
 	var scene: RefCounted = DemoScene.open("bouncing_ball")
-	var result: Dictionary = Trial.apply(scene, scene.target_map())
-	assert_true(result.ok)
-	assert_lt(result.error_frames, 1e-3, "the reference is the target")
+	var result: DragimationOutcome = Trial.apply(scene, scene.target_map())
+	assert_true(result.is_ok())
+	assert_lt(result.value.error_frames, 1e-3, "the reference is the target")
 	scene.root.free()
 
 
@@ -120,7 +122,8 @@ func _scene_in_tree(name: String) -> RefCounted:
 	var scene: RefCounted = DemoScene.open(name)
 	var holder: Node = add_child_autofree(Node.new())
 	scene.mount(holder)
-	assert_true(scene.sample(), scene.error)
+	var sampled: DragimationOutcome = scene.sample()
+	assert_true(sampled.is_ok(), sampled.message)
 	return scene
 
 

@@ -76,7 +76,7 @@ func test_press_far_from_feature_starts_nothing() -> void:
 	var drag: DragimationDragPerformance = _setup_drag(0.5)
 	assert_false(drag.begin(Vector2(600, 100), 0.0, 0.0))
 	assert_false(drag.is_active())
-	assert_has(drag.error, "not near")
+	assert_has(drag.failure().message, "not near")
 	assert_null(drag.finish(0.0, 2.0))
 
 
@@ -101,26 +101,26 @@ func test_static_feature_is_refused() -> void:
 		[Vector2(5, 5), Vector2(5, 5), Vector2(5, 5)]
 	)
 	assert_false(drag.setup(times, points))
-	assert_has(drag.error, "does not move")
+	assert_has(drag.failure().message, "does not move")
 
 
 func test_bad_samples_are_refused() -> void:
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 	var nan_points: PackedVector2Array = PackedVector2Array([Vector2(0, 0), Vector2(NAN, 1)])
 	assert_false(drag.setup(PackedFloat64Array([0.0, 1.0]), nan_points))
-	assert_has(drag.error, "finite")
+	assert_has(drag.failure().message, "finite")
 	var ok_points: PackedVector2Array = PackedVector2Array([Vector2(0, 0), Vector2(9, 1)])
 	assert_false(drag.setup(PackedFloat64Array([1.0, 0.0]), ok_points))
-	assert_has(drag.error, "backwards")
+	assert_has(drag.failure().message, "backwards")
 	assert_false(drag.setup(PackedFloat64Array([0.0]), PackedVector2Array([Vector2.ZERO])))
-	assert_has(drag.error, "at least two")
+	assert_has(drag.failure().message, "at least two")
 
 
 func test_release_without_motion_gives_no_map() -> void:
 	var drag: DragimationDragPerformance = _setup_drag(0.5)
 	assert_true(drag.begin(Vector2(100, 400), 0.0, 0.0))
 	assert_null(drag.finish(0.0, 2.0))
-	assert_has(drag.error, "did not move")
+	assert_has(drag.failure().message, "did not move")
 
 
 func _setup_drag(k: float) -> DragimationDragPerformance:
@@ -130,7 +130,7 @@ func _setup_drag(k: float) -> DragimationDragPerformance:
 		screen.append(Vector2(p.x, p.y))
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 	drag.k = k
-	assert_true(drag.setup(sampled.times, screen), drag.error)
+	assert_true(drag.setup(sampled.times, screen), drag.failure().message)
 	return drag
 
 
@@ -146,7 +146,7 @@ func _perform(speed: float, hold: float, k: float) -> Array[float]:
 	var start: float = 10.0
 	_player.assigned_animation = &"bounce"
 	_player.seek(0.0, true)
-	assert_true(drag.begin(_ball.position, 0.0, start), drag.error)
+	assert_true(drag.begin(_ball.position, 0.0, start), drag.failure().message)
 	var events: int = ceili(total * EVENT_RATE)
 	for e: int in range(1, events + 1):
 		var p: float = minf(total, e / EVENT_RATE)
@@ -154,7 +154,7 @@ func _perform(speed: float, hold: float, k: float) -> Array[float]:
 		_player.seek(TargetTiming.source_at(acted, TARGET_KEYS, SOURCE_KEYS), true)
 		drag.motion(_ball.position, start + p / speed)
 	var map: DragimationTimeMap = drag.finish(0.0, animation.length)
-	assert_not_null(map, drag.error)
+	assert_not_null(map, drag.failure().message)
 	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
 	assert_true(result.is_ok(), result.message)
 	var out: Array[float] = []
@@ -197,7 +197,7 @@ func test_a_release_at_the_end_reaches_it_a_release_before_does_not() -> void:
 		var animation: Animation = _player.get_animation(&"bounce")
 		_player.assigned_animation = &"bounce"
 		_player.seek(0.0, true)
-		assert_true(drag.begin(_ball.position, 0.0, 10.0), drag.error)
+		assert_true(drag.begin(_ball.position, 0.0, 10.0), drag.failure().message)
 		var last: float = 10.0
 		for e: int in range(1, ceili(TARGET_KEYS[-1] * EVENT_RATE) + 1):
 			var p: float = e / EVENT_RATE
@@ -208,7 +208,7 @@ func test_a_release_at_the_end_reaches_it_a_release_before_does_not() -> void:
 			last = 10.0 + p
 			drag.motion(_ball.position, last)
 		var map: DragimationTimeMap = drag.finish(0.0, animation.length)
-		assert_not_null(map, drag.error)
+		assert_not_null(map, drag.failure().message)
 		var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
 		assert_true(result.is_ok(), result.message)
 		var end_key: float = animation.track_get_key_time(0, SOURCE_KEYS.size() - 1)

@@ -68,13 +68,17 @@ func test_drag_pauses_and_bursts_at_30_fps() -> void:
 func test_scrub_pauses_and_bursts_at_10_and_30_fps() -> void:
 	for fps: float in [10.0, 30.0]:
 		var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
-		assert_true(scrub.setup(ORIGIN.x, ORIGIN.x + 2.0 * PX_PER_SECOND, 0.0, 2.0), scrub.error)
+		assert_true(
+			scrub.setup(ORIGIN.x, ORIGIN.x + 2.0 * PX_PER_SECOND, 0.0, 2.0), scrub.failure().message
+		)
 		var bursts: Array[Dictionary] = _bursts(fps)
-		assert_true(scrub.begin(ORIGIN.x, bursts[0].arrival, bursts[0].frame), scrub.error)
+		assert_true(
+			scrub.begin(ORIGIN.x, bursts[0].arrival, bursts[0].frame), scrub.failure().message
+		)
 		for b: Dictionary in bursts.slice(1):
 			scrub.motion(b.at.x, b.arrival, b.frame)
 		var map: DragimationTimeMap = scrub.finish()
-		assert_not_null(map, scrub.error)
+		assert_not_null(map, scrub.failure().message)
 		_assert_map(map, "scrub at %d fps" % fps)
 
 
@@ -87,15 +91,15 @@ func test_sketch_pauses_and_bursts_at_10_and_30_fps() -> void:
 			times.append(i / 100.0)
 			path.append(_on_v(i / 100.0))
 		var sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
-		assert_true(sketch.setup(times, path), sketch.error)
+		assert_true(sketch.setup(times, path), sketch.failure().message)
 		var bursts: Array[Dictionary] = _bursts(fps, Vector2(0, 200))
 		assert_true(sketch.begin(bursts[0].at, bursts[0].arrival, bursts[0].frame))
 		for b: Dictionary in bursts.slice(1):
 			sketch.motion(b.at, b.arrival, b.frame)
-		assert_true(sketch.end_stroke(), sketch.error)
+		assert_true(sketch.end_stroke(), sketch.failure().message)
 		assert_true(sketch.is_matched(), "path and stroke turn once each")
 		var map: DragimationTimeMap = sketch.finish(0.0, 2.0)
-		assert_not_null(map, sketch.error)
+		assert_not_null(map, sketch.failure().message)
 		# A sketch times its salient points (and the ends) exactly; between
 		# them it spreads time along the stroke, which a pause bends, so only
 		# those are checked.
@@ -145,11 +149,13 @@ func test_input_accumulation_is_off_while_performing_and_restored() -> void:
 func _check_drag(fps: float) -> void:
 	var drag: DragimationDragPerformance = _line_drag()
 	var bursts: Array[Dictionary] = _bursts(fps)
-	assert_true(drag.begin(bursts[0].at, 0.0, bursts[0].arrival, bursts[0].frame), drag.error)
+	assert_true(
+		drag.begin(bursts[0].at, 0.0, bursts[0].arrival, bursts[0].frame), drag.failure().message
+	)
 	for b: Dictionary in bursts.slice(1):
 		drag.motion(b.at, b.arrival, b.frame)
 	var map: DragimationTimeMap = drag.finish(0.0, 2.0)
-	assert_not_null(map, drag.error)
+	assert_not_null(map, drag.failure().message)
 	_assert_map(map, "drag at %d fps" % fps)
 
 
@@ -159,7 +165,7 @@ func _line_drag() -> DragimationDragPerformance:
 		[ORIGIN, ORIGIN + Vector2(2.0 * PX_PER_SECOND, 0)]
 	)
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
-	assert_true(drag.setup(times, points), drag.error)
+	assert_true(drag.setup(times, points), drag.failure().message)
 	return drag
 
 
@@ -230,7 +236,7 @@ func test_a_hand_turning_short_of_a_hairpin_is_timed_where_it_turned() -> void:
 	for band: float in [96.0, 0.0]:
 		var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 		drag.fit_band = band
-		assert_true(drag.setup(times, points), drag.error)
+		assert_true(drag.setup(times, points), drag.failure().message)
 		assert_true(drag.begin(ORIGIN, 0.0, 10.0))
 		# The hand turns 12 px short, at the turn's time, 100 events a second.
 		for e: int in range(1, 201):
@@ -238,7 +244,7 @@ func test_a_hand_turning_short_of_a_hairpin_is_timed_where_it_turned() -> void:
 			var x: float = 88.0 * (t if t <= 1.0 else 2.0 - t)
 			drag.motion(ORIGIN + Vector2(x, 0.0 if t <= 1.0 else 4.0), 10.0 + t)
 		var map: DragimationTimeMap = drag.finish(0.0, 2.0)
-		assert_not_null(map, drag.error)
+		assert_not_null(map, drag.failure().message)
 		var turn: float = map.playback_at(1.0) - map.playback_at(0.0)
 		if band > 0.0:
 			assert_almost_eq(turn, 1.0, 1.0 / 30.0, "fitted: the turn where the hand turned")
@@ -282,7 +288,7 @@ func test_a_stalled_frame_is_not_a_rest() -> void:
 		var s: float = TargetTiming.source_at(t, TARGET_KEYS, SOURCE_KEYS)
 		drag.motion((ORIGIN + Vector2(PX_PER_SECOND * s, 0.0)).round(), 50.0 + t, f)
 	var map: DragimationTimeMap = drag.finish(0.0, 2.0)
-	assert_not_null(map, drag.error)
+	assert_not_null(map, drag.failure().message)
 	var start: float = map.playback_at(0.0)
 	var inside: float = TargetTiming.source_at(0.55, TARGET_KEYS, SOURCE_KEYS)
 	assert_almost_eq(map.playback_at(inside) - start, 0.55, 1.0 / 30.0, "inside the stall")

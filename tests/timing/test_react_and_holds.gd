@@ -23,7 +23,7 @@ func test_a_press_on_the_path_starts_at_the_nearest_point() -> void:
 	var drag: DragimationDragPerformance = _drag_over(_player, &"bounce", _ball)
 	# The bounce touches down at (400, 400) at 1 s; the feature shows 0 s.
 	assert_almost_eq(drag.start_time_for(Vector2(400, 410), 0.0), 1.0, 1e-3)
-	assert_true(drag.begin(Vector2(400, 410), 0.0, 5.0), drag.error)
+	assert_true(drag.begin(Vector2(400, 410), 0.0, 5.0), drag.failure().message)
 	assert_almost_eq(drag.get_source_time(), 1.0, 0.01, "the drag starts at 1 s, not at 0")
 	assert_almost_eq(drag.get_active_point(), Vector2(400, 400), 2.0)
 
@@ -38,7 +38,7 @@ func test_a_press_away_from_the_path_starts_nothing() -> void:
 	var drag: DragimationDragPerformance = _drag_over(_player, &"bounce", _ball)
 	assert_true(is_nan(drag.start_time_for(Vector2(400, 100), 0.0)))
 	assert_false(drag.begin(Vector2(400, 100), 0.0, 0.0))
-	assert_has(drag.error, "not near")
+	assert_has(drag.failure().message, "not near")
 	assert_true(is_nan(drag.start_time_for(Vector2(NAN, 400), 0.0)), "no NaN press")
 
 
@@ -49,7 +49,7 @@ func test_where_the_path_passes_twice_the_pass_nearest_the_shown_time() -> void:
 	var points: PackedVector2Array = PackedVector2Array(
 		[Vector2(0, 0), Vector2(100, 0), Vector2(100, 100), Vector2(50, -50)]
 	)
-	assert_true(drag.setup(times, points), drag.error)
+	assert_true(drag.setup(times, points), drag.failure().message)
 	var cross: Vector2 = Vector2(200.0 / 3.0, 0.0)
 	assert_almost_eq(drag.start_time_for(cross, 0.0), 2.0 / 3.0, 1e-6)
 	assert_almost_eq(drag.start_time_for(cross, 1.5), 2.0 / 3.0, 1e-6)
@@ -61,13 +61,13 @@ func test_a_partial_drag_keeps_the_keys_before_and_shifts_those_after() -> void:
 	var animation: Animation = _player.get_animation(&"bounce")
 	var drag: DragimationDragPerformance = _drag_over(_player, &"bounce", _ball)
 	# From the touch-down (1 s) to the second apex (1.5 s), acted in 1 s.
-	assert_true(drag.begin(Vector2(400, 400), 0.0, 10.0), drag.error)
+	assert_true(drag.begin(Vector2(400, 400), 0.0, 10.0), drag.failure().message)
 	var events: int = int(EVENT_RATE)
 	for e: int in range(1, events + 1):
 		var p: float = float(e) / EVENT_RATE
 		drag.motion(Vector2(400, 400).lerp(Vector2(500, 250), p), 10.0 + p)
 	var map: DragimationTimeMap = drag.finish(0.0, animation.length)
-	assert_not_null(map, drag.error)
+	assert_not_null(map, drag.failure().message)
 	assert_almost_eq(map.get_source()[map.get_source().size() - 2], 1.5, 0.01)
 	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
 	assert_true(result.is_ok(), result.message)
@@ -86,14 +86,14 @@ func test_a_partial_drag_keeps_the_keys_before_and_shifts_those_after() -> void:
 func test_a_partial_scrub_keeps_the_keys_before_and_shifts_those_after() -> void:
 	var animation: Animation = _player.get_animation(&"bounce")
 	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
-	assert_true(scrub.setup(0.0, 200.0, 0.0, 2.0), scrub.error)
+	assert_true(scrub.setup(0.0, 200.0, 0.0, 2.0), scrub.failure().message)
 	# Pressed at 1 s on the bar, dragged to 1.5 s in 1 s.
-	assert_true(scrub.begin(100.0, 10.0), scrub.error)
+	assert_true(scrub.begin(100.0, 10.0), scrub.failure().message)
 	for e: int in range(1, int(EVENT_RATE) + 1):
 		var p: float = float(e) / EVENT_RATE
 		scrub.motion(100.0 + 50.0 * p, 10.0 + p)
 	var map: DragimationTimeMap = scrub.finish()
-	assert_not_null(map, scrub.error)
+	assert_not_null(map, scrub.failure().message)
 	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
 	assert_true(result.is_ok(), result.message)
 	var got: PackedFloat64Array = Fixtures.times(animation, 0)
@@ -109,14 +109,14 @@ func test_a_rest_where_the_motion_stands_still_gives_that_stretch_the_rest() -> 
 	var player: AnimationPlayer = scene.get_node("Player")
 	var animation: Animation = player.get_animation(&"pause")
 	var drag: DragimationDragPerformance = _drag_over(player, &"pause", scene.get_node("Ball"))
-	assert_true(drag.begin(Vector2(100, 400), 0.0, 10.0), drag.error)
+	assert_true(drag.begin(Vector2(100, 400), 0.0, 10.0), drag.failure().message)
 	# 0.5 s to the still point, 0.8 s resting there (no events), 0.5 s on.
 	for e: int in range(1, 501):
 		drag.motion(Vector2(100.0 + 0.4 * e, 400), 10.0 + e / EVENT_RATE)
 	for e: int in range(1, 501):
 		drag.motion(Vector2(300.0 + 0.4 * e, 400), 11.3 + e / EVENT_RATE)
 	var map: DragimationTimeMap = drag.finish(0.0, animation.length)
-	assert_not_null(map, drag.error)
+	assert_not_null(map, drag.failure().message)
 	assert_almost_eq(map.playback_at(0.5), 0.5, 0.003, "arrives at the pose at 0.5 s")
 	assert_almost_eq(map.playback_at(0.75), 0.9, 0.003, "spread over the rest")
 	assert_almost_eq(map.playback_at(1.0), 1.3, 0.003, "leaves it when the rest ends")
@@ -137,14 +137,14 @@ func test_a_rest_mid_motion_is_still_a_hold_before_it_moves_on() -> void:
 	var scene: Node = add_child_autofree(_still_in_the_middle())
 	var player: AnimationPlayer = scene.get_node("Player")
 	var drag: DragimationDragPerformance = _drag_over(player, &"pause", scene.get_node("Ball"))
-	assert_true(drag.begin(Vector2(100, 400), 0.0, 10.0), drag.error)
+	assert_true(drag.begin(Vector2(100, 400), 0.0, 10.0), drag.failure().message)
 	# Rest 0.5 s at x = 200 (0.25 s), far from the still pose.
 	for e: int in range(1, 251):
 		drag.motion(Vector2(100.0 + 0.4 * e, 400), 10.0 + e / EVENT_RATE)
 	for e: int in range(1, 1001):
 		drag.motion(Vector2(200.0 + 0.3 * e, 400), 10.75 + e / EVENT_RATE)
 	var map: DragimationTimeMap = drag.finish(0.0, 1.5)
-	assert_not_null(map, drag.error)
+	assert_not_null(map, drag.failure().message)
 	var reached: float = 0.75 + 100.0 / 300.0
 	assert_almost_eq(map.playback_at(0.5), reached, 0.003, "the still pose after the hold")
 	assert_almost_eq(map.playback_at(1.0), reached, 0.005, "passed without resting: no time")
@@ -191,7 +191,7 @@ func _drag_over(
 	for p: Vector3 in sampled.points:
 		screen.append(Vector2(p.x, p.y))
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
-	assert_true(drag.setup(sampled.times, screen), drag.error)
+	assert_true(drag.setup(sampled.times, screen), drag.failure().message)
 	return drag
 
 
@@ -222,12 +222,12 @@ func test_a_held_pose_is_a_key_pair_and_reverts_exactly() -> void:
 	var s: float = drag.get_held_poses()[0]
 	var pose: Vector2 = animation.value_track_interpolate(0, s)
 	var span: PackedFloat64Array = HeldPoses.hold_at(map, s)
-	var planned: Dictionary = TimingPass.plan(
+	var planned: DragimationOutcome = TimingPass.plan(
 		animation, map, {"holds": drag.get_held_poses(), "technique": "drag"}
 	)
 	assert_eq(planned.error, OK, planned.message)
 	assert_eq(Fixtures.dump(animation), before, "planning changes nothing")
-	assert_true(TimingPass.apply(animation, planned.pass).is_ok())
+	assert_true(TimingPass.apply(animation, planned.value).is_ok())
 	assert_eq(animation.track_get_key_count(0), 7, "the five keys and the pair")
 	for at: float in span:
 		var k: int = animation.track_find_key(0, at, Animation.FIND_MODE_EXACT)
@@ -238,12 +238,12 @@ func test_a_held_pose_is_a_key_pair_and_reverts_exactly() -> void:
 	assert_almost_eq(mid, pose, 1e-3, "held through the pause")
 	var record: DragimationTiming = DragimationTiming.from_animation(animation)
 	assert_eq(record.get_error(), "")
-	assert_true(TimingPass.revert(animation, planned.pass).is_ok())
+	assert_true(TimingPass.revert(animation, planned.value).is_ok())
 	assert_eq(Fixtures.dump(animation), before, "undo: exactly as before")
-	assert_true(TimingPass.apply(animation, planned.pass).is_ok())
-	var reset: Dictionary = TimingPass.reset_all(animation)
+	assert_true(TimingPass.apply(animation, planned.value).is_ok())
+	var reset: DragimationOutcome = TimingPass.reset_all(animation)
 	assert_eq(reset.error, OK, reset.message)
-	assert_true(TimingPass.apply(animation, reset.pass).is_ok())
+	assert_true(TimingPass.apply(animation, reset.value).is_ok())
 	assert_eq(Fixtures.dump(animation), before, "Reset timing removes the pair")
 
 
@@ -254,10 +254,10 @@ func test_a_held_pose_the_timing_does_not_hold_is_refused() -> void:
 	for holds: PackedFloat64Array in [
 		PackedFloat64Array([1.0]), PackedFloat64Array([NAN]), PackedFloat64Array([INF])
 	]:
-		var planned: Dictionary = TimingPass.plan(animation, map, {"holds": holds})
+		var planned: DragimationOutcome = TimingPass.plan(animation, map, {"holds": holds})
 		assert_eq(planned.error, ERR_INVALID_PARAMETER)
 		assert_has(planned.message, "holds no pose")
-	var wrong: Dictionary = TimingPass.plan(animation, map, {"holds": [1.0]})
+	var wrong: DragimationOutcome = TimingPass.plan(animation, map, {"holds": [1.0]})
 	assert_has(wrong.message, "wrong type")
 	assert_eq(Fixtures.dump(animation), before, "nothing changed")
 
@@ -266,7 +266,7 @@ func test_a_held_pose_the_timing_does_not_hold_is_refused() -> void:
 # it when shift), and on to 1 s in 0.75 s. Returns {"map"}.
 func _shift_pause(drag: DragimationDragPerformance, shift: bool) -> Dictionary:
 	var path: Array[Vector2] = [Vector2(100, 400), Vector2(250, 150), Vector2(400, 400)]
-	assert_true(drag.begin(path[0], 0.0, 10.0), drag.error)
+	assert_true(drag.begin(path[0], 0.0, 10.0), drag.failure().message)
 	for e: int in range(1, 251):
 		drag.motion(path[0].lerp(path[1], e / 500.0), 10.0 + e / EVENT_RATE)
 	if shift:
@@ -280,7 +280,7 @@ func _shift_pause(drag: DragimationDragPerformance, shift: bool) -> Dictionary:
 			at = path[1].lerp(path[2], 2.0 * u - 1.0)
 		drag.motion(at, 10.75 + e / EVENT_RATE)
 	var map: DragimationTimeMap = drag.finish(0.0, 2.0)
-	assert_not_null(map, drag.error)
+	assert_not_null(map, drag.failure().message)
 	return {"map": map}
 
 
@@ -291,15 +291,15 @@ func test_a_held_pose_keys_only_the_tracks_in_scope_and_keeps_a_key_there() -> v
 	var ball: PackedFloat64Array = Fixtures.times(animation, 0)
 	# Held at 0.6 s (where the rotation has a key) from 0.6 s to 1 s.
 	var map: DragimationTimeMap = Fixtures.time_map([0.0, 0.6, 0.6, 1.5], [0.0, 0.6, 1.0, 1.9])
-	var planned: Dictionary = TimingPass.plan(
+	var planned: DragimationOutcome = TimingPass.plan(
 		animation, map, {"holds": PackedFloat64Array([0.6]), "scope": PackedInt32Array([1])}
 	)
 	assert_eq(planned.error, OK, planned.message)
-	assert_true(TimingPass.apply(animation, planned.pass).is_ok())
+	assert_true(TimingPass.apply(animation, planned.value).is_ok())
 	assert_eq(Fixtures.times(animation, 0), ball, "the track out of scope: key for key")
 	var turn: PackedFloat64Array = Fixtures.times(animation, 1)
 	assert_eq(turn.size(), 5, "the key at 0.6 s stays; one key added at 1 s")
 	assert_almost_eq(turn[2], 1.0, 1e-9)
 	assert_almost_eq(animation.track_get_key_value(1, 2), 0.5, 1e-6, "the pose at 0.6 s")
-	assert_true(TimingPass.revert(animation, planned.pass).is_ok())
+	assert_true(TimingPass.revert(animation, planned.value).is_ok())
 	assert_eq(Fixtures.dump(animation), before)

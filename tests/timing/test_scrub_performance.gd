@@ -14,14 +14,14 @@ const X1: float = 700.0
 func test_perfect_scrub_reaches_the_target_timing() -> void:
 	var animation: Animation = _animation()
 	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
-	assert_true(scrub.setup(X0, X1, 0.0, animation.length), scrub.error)
+	assert_true(scrub.setup(X0, X1, 0.0, animation.length), scrub.failure().message)
 	assert_true(scrub.begin(X0, 20.0))
 	var events: int = ceili(TARGET_KEYS[-1] * 1000.0)
 	for e: int in range(1, events + 1):
 		var p: float = e / 1000.0
 		scrub.motion(scrub.x_at(TargetTiming.source_at(p, TARGET_KEYS, SOURCE_KEYS)), 20.0 + p)
 	var map: DragimationTimeMap = scrub.finish()
-	assert_not_null(map, scrub.error)
+	assert_not_null(map, scrub.failure().message)
 	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
 	assert_true(result.is_ok(), result.message)
 	for i: int in SOURCE_KEYS.size():
@@ -57,14 +57,19 @@ func test_sub_frame_positions() -> void:
 func test_bad_timelines_and_empty_scrubs() -> void:
 	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 	assert_false(scrub.setup(10.0, 10.0, 0.0, 2.0))
-	assert_has(scrub.error, "no width")
+	assert_eq(scrub.failure().error, ERR_INVALID_PARAMETER)
+	assert_has(scrub.failure().message, "no width")
 	assert_false(scrub.setup(0.0, 100.0, 0.0, 0.0))
-	assert_has(scrub.error, "no length")
+	assert_has(scrub.failure().message, "no length")
 	assert_true(scrub.setup(0.0, 100.0, 0.0, 2.0))
+	assert_true(scrub.failure().is_ok(), "a call that succeeds clears the failure")
+	assert_eq(scrub.failure().message, "")
 	assert_null(scrub.finish(), "nothing in progress")
+	assert_eq(scrub.failure().error, ERR_UNCONFIGURED)
 	assert_true(scrub.begin(50.0, 0.0))
 	assert_null(scrub.finish())
-	assert_has(scrub.error, "did not move")
+	assert_eq(scrub.failure().error, ERR_INVALID_DATA)
+	assert_has(scrub.failure().message, "did not move")
 
 
 func test_half_speed_scrub() -> void:

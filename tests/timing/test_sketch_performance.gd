@@ -27,7 +27,7 @@ func test_copied_shape_reproduces_the_target_timing() -> void:
 		before_each()
 		var sketch: DragimationSketchPerformance = _setup()
 		_draw(sketch, 0.6, Vector2(300, -80), rate, 0.0)
-		assert_true(sketch.end_stroke(), sketch.error)
+		assert_true(sketch.end_stroke(), sketch.failure().message)
 		assert_eq(sketch.get_salient(PATH).size(), 3, "two apexes and the floor between")
 		assert_true(sketch.is_matched(), "same count: green")
 		var errors: Array[float] = _apply(sketch)
@@ -42,11 +42,11 @@ func test_extra_wiggle_is_red_until_removed() -> void:
 	var animation: Animation = _player.get_animation(&"bounce")
 	var before: PackedFloat64Array = _key_times(animation)
 	var wiggle: Vector2 = _draw(sketch, 1.0, Vector2(0, 0), 1000.0, 40.0)
-	assert_true(sketch.end_stroke(), sketch.error)
+	assert_true(sketch.end_stroke(), sketch.failure().message)
 	assert_false(sketch.is_matched(), "the wiggle adds salient points: red")
 	assert_eq(sketch.mismatch(), 2)
 	assert_null(sketch.finish(0.0, animation.length))
-	assert_has(sketch.error, "The path has 3 salient points and the stroke 5")
+	assert_has(sketch.failure().message, "The path has 3 salient points and the stroke 5")
 	assert_eq(_key_times(animation), before, "a refused apply leaves the animation alone")
 	assert_true(sketch.has_stroke(), "the stroke stays to be fixed")
 	# The animator removes the wiggle's two points (the ones nearest to it).
@@ -93,10 +93,10 @@ func test_cancel_and_bad_strokes_record_nothing() -> void:
 	var animation: Animation = _player.get_animation(&"bounce")
 	var before: PackedFloat64Array = _key_times(animation)
 	assert_null(sketch.finish(0.0, 2.0), "no stroke yet")
-	assert_has(sketch.error, "Draw a stroke")
+	assert_has(sketch.failure().message, "Draw a stroke")
 	assert_true(sketch.begin(Vector2(10, 10), 5.0))
 	assert_false(sketch.end_stroke(), "a dot is no stroke")
-	assert_has(sketch.error, "too short")
+	assert_has(sketch.failure().message, "too short")
 	assert_false(sketch.has_stroke())
 	_draw(sketch, 1.0, Vector2.ZERO, 1000.0, 0.0)
 	assert_true(sketch.end_stroke())
@@ -123,7 +123,7 @@ func test_threshold_is_a_prominence_in_pixels() -> void:
 
 func _setup() -> DragimationSketchPerformance:
 	var sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
-	assert_true(sketch.setup(_path.times, _screen(_path.points)), sketch.error)
+	assert_true(sketch.setup(_path.times, _screen(_path.points)), sketch.failure().message)
 	return sketch
 
 
@@ -163,7 +163,7 @@ func _draw(
 func _apply(sketch: DragimationSketchPerformance) -> Array[float]:
 	var animation: Animation = _player.get_animation(&"bounce")
 	var map: DragimationTimeMap = sketch.finish(0.0, animation.length)
-	assert_not_null(map, sketch.error)
+	assert_not_null(map, sketch.failure().message)
 	var out: Array[float] = []
 	if map == null:
 		return out
@@ -191,9 +191,9 @@ func test_a_moved_view_keeps_the_stroke_and_the_points() -> void:
 	var moved: PackedVector2Array = PackedVector2Array()
 	for p: Vector2 in sketch.get_points(PATH):
 		moved.append(p * 0.5 + Vector2(40, 10))
-	assert_true(sketch.reproject(moved), sketch.error)
+	assert_true(sketch.reproject(moved), sketch.failure().message)
 	assert_eq(sketch.get_salient(PATH), salient, "the points stay on the same samples")
 	assert_true(sketch.has_stroke(), "the stroke waits still")
 	assert_eq(sketch.get_points(PATH)[0], moved[0])
 	assert_false(sketch.reproject(PackedVector2Array([Vector2.ZERO])), "another path is refused")
-	assert_has(sketch.error, "draw the stroke again")
+	assert_has(sketch.failure().message, "draw the stroke again")

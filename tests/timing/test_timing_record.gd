@@ -32,11 +32,13 @@ func test_a_pass_records_and_one_step_takes_it_back() -> void:
 	var a: Animation = Fixtures.every_track_kind()
 	var before: Array = Fixtures.dump(a)
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0, 3.0], [0.0, 0.4, 2.4, 2.9])
-	var planned: Dictionary = TimingPass.plan(a, m, {"technique": "drag", "settings": {"k": 0.5}})
+	var planned: DragimationOutcome = TimingPass.plan(
+		a, m, {"technique": "drag", "settings": {"k": 0.5}}
+	)
 	assert_eq(planned.error, OK, planned.message)
 	assert_eq(Fixtures.dump(a), before, "planning changes nothing")
 	assert_false(a.has_meta(DragimationTiming.META_KEY))
-	TimingPass.apply(a, planned.pass)
+	TimingPass.apply(a, planned.value)
 	var timing: DragimationTiming = DragimationTiming.from_animation(a)
 	assert_eq(timing.get_error(), "")
 	assert_eq(timing.passes.size(), 1)
@@ -46,7 +48,7 @@ func test_a_pass_records_and_one_step_takes_it_back() -> void:
 	assert_eq(timing.source, m.get_source())
 	assert_eq(timing.check(a), OK, timing.get_error())
 	_assert_keys_follow(a, timing)
-	TimingPass.revert(a, planned.pass)
+	TimingPass.revert(a, planned.value)
 	assert_eq(Fixtures.dump(a), before, "undo gives back every key")
 	assert_false(a.has_meta(DragimationTiming.META_KEY), "and the record as it was (none)")
 
@@ -59,9 +61,9 @@ func test_successive_timings_compose() -> void:
 		Fixtures.time_map([0.0, 1.0, 1.0, 2.0], [0.0, 1.0, 1.5, 2.5]),
 	]
 	for m: DragimationTimeMap in maps:
-		var planned: Dictionary = TimingPass.plan(a, m)
+		var planned: DragimationOutcome = TimingPass.plan(a, m)
 		assert_eq(planned.error, OK, planned.message)
-		TimingPass.apply(a, planned.pass)
+		TimingPass.apply(a, planned.value)
 	var timing: DragimationTiming = DragimationTiming.from_animation(a)
 	assert_eq(timing.passes.size(), 3)
 	assert_eq(timing.check(a), OK, timing.get_error())
@@ -73,10 +75,10 @@ func test_successive_timings_compose() -> void:
 func test_identity_records_nothing() -> void:
 	var a: Animation = Fixtures.every_track_kind()
 	var before: Array = Fixtures.dump(a)
-	var planned: Dictionary = TimingPass.plan(a, Fixtures.time_map([0.0, 3.0], [0.0, 3.0]))
+	var planned: DragimationOutcome = TimingPass.plan(a, Fixtures.time_map([0.0, 3.0], [0.0, 3.0]))
 	assert_eq(planned.error, OK, planned.message)
-	assert_false(planned.pass.moves)
-	TimingPass.apply(a, planned.pass)
+	assert_false(planned.value.moves)
+	TimingPass.apply(a, planned.value)
 	assert_false(a.has_meta(DragimationTiming.META_KEY))
 	assert_eq(Fixtures.dump(a), before)
 
@@ -88,32 +90,32 @@ func test_reset_puts_every_key_back_exactly() -> void:
 		Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0]),
 		Fixtures.time_map([0.0, 2.5, 3.0], [0.0, 0.7, 4.1]),
 	]:
-		var planned: Dictionary = TimingPass.plan(
+		var planned: DragimationOutcome = TimingPass.plan(
 			a, m, {"technique": "drag", "snap_step": 1.0 / 30.0}
 		)
 		assert_eq(planned.error, OK, planned.message)
-		TimingPass.apply(a, planned.pass)
+		TimingPass.apply(a, planned.value)
 	assert_ne(Fixtures.dump(a), before)
 	var moved: Array = Fixtures.dump(a)
-	var reset: Dictionary = TimingPass.reset_all(a)
+	var reset: DragimationOutcome = TimingPass.reset_all(a)
 	assert_eq(reset.error, OK, reset.message)
-	TimingPass.apply(a, reset.pass)
+	TimingPass.apply(a, reset.value)
 	assert_eq(Fixtures.dump(a), before, "keys, bezier handles and length back exactly")
 	assert_false(a.has_meta(DragimationTiming.META_KEY))
-	TimingPass.revert(a, reset.pass)
+	TimingPass.revert(a, reset.value)
 	assert_eq(Fixtures.dump(a), moved, "the reset is one undo step")
 	assert_true(a.has_meta(DragimationTiming.META_KEY))
-	var none: Dictionary = TimingPass.reset_all(Fixtures.every_track_kind())
+	var none: DragimationOutcome = TimingPass.reset_all(Fixtures.every_track_kind())
 	assert_eq(none.error, ERR_DOES_NOT_EXIST)
 	assert_has(none.message, "no recorded timing")
 
 
 func test_the_record_is_plain_data_and_survives_saving() -> void:
 	var a: Animation = Fixtures.every_track_kind()
-	var planned: Dictionary = TimingPass.plan(
+	var planned: DragimationOutcome = TimingPass.plan(
 		a, Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0]), {"technique": "scrub"}
 	)
-	TimingPass.apply(a, planned.pass)
+	TimingPass.apply(a, planned.value)
 	var text: String = var_to_str(a.get_meta(DragimationTiming.META_KEY))
 	for word: String in ["Object", "Resource", "Script", "res://"]:
 		assert_false(text.contains(word), "no %s in the record" % word)
@@ -124,9 +126,9 @@ func test_the_record_is_plain_data_and_survives_saving() -> void:
 	assert_eq(timing.get_error(), "")
 	assert_eq(timing.passes[0].technique, "scrub")
 	assert_eq(timing.check(back), OK, "the reloaded keys match the record: " + timing.get_error())
-	var reset: Dictionary = TimingPass.reset_all(back)
+	var reset: DragimationOutcome = TimingPass.reset_all(back)
 	assert_eq(reset.error, OK, reset.message)
-	TimingPass.apply(back, reset.pass)
+	TimingPass.apply(back, reset.value)
 	# A reload makes its own audio stream; everything else must be as authored.
 	assert_eq(
 		_without_streams(back), _without_streams(Fixtures.every_track_kind()), "reset after reload"
@@ -136,47 +138,49 @@ func test_the_record_is_plain_data_and_survives_saving() -> void:
 func test_changed_keys_are_refused_or_restart_on_request() -> void:
 	var a: Animation = Fixtures.every_track_kind()
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 3.0], [0.0, 2.0])
-	TimingPass.apply(a, TimingPass.plan(a, m).pass)
+	TimingPass.apply(a, TimingPass.plan(a, m).value)
 	a.track_insert_key(0, 0.5, Color.WHITE)
 	var changed: Array = Fixtures.dump(a)
 	var meta: Variant = a.get_meta(DragimationTiming.META_KEY).duplicate(true)
-	var refused: Dictionary = TimingPass.plan(a, m)
+	var refused: DragimationOutcome = TimingPass.plan(a, m)
 	assert_eq(refused.error, ERR_INVALID_DATA)
 	assert_has(refused.message, "added or removed on track 0")
 	assert_has(refused.message, "restart the timing")
-	var reset: Dictionary = TimingPass.reset_all(a)
+	var reset: DragimationOutcome = TimingPass.reset_all(a)
 	assert_eq(reset.error, ERR_INVALID_DATA)
 	assert_has(reset.message, "added or removed")
 	assert_eq(Fixtures.dump(a), changed, "nothing moved")
 	assert_eq(a.get_meta(DragimationTiming.META_KEY), meta, "the record kept")
-	var restarted: Dictionary = TimingPass.plan(a, m, {"restart": true})
+	var restarted: DragimationOutcome = TimingPass.plan(a, m, {"restart": true})
 	assert_eq(restarted.error, OK, restarted.message)
-	assert_has(restarted.pass.note, "dropped")
-	TimingPass.apply(a, restarted.pass)
+	assert_has(restarted.value.note, "dropped")
+	TimingPass.apply(a, restarted.value)
 	var timing: DragimationTiming = DragimationTiming.from_animation(a)
 	assert_eq(timing.passes.size(), 1, "a new timing")
 	assert_eq(timing.tracks[0].original.size(), 4, "from the keys as they were")
-	TimingPass.revert(a, restarted.pass)
+	TimingPass.revert(a, restarted.value)
 	assert_eq(a.get_meta(DragimationTiming.META_KEY), meta, "undo brings the old record back")
 	# A renamed node keeps its timing; a track of another type does not.
 	var renamed: Animation = Fixtures.every_track_kind()
-	TimingPass.apply(renamed, TimingPass.plan(renamed, m).pass)
+	TimingPass.apply(renamed, TimingPass.plan(renamed, m).value)
 	renamed.track_set_path(1, "Renamed")
-	var again: Dictionary = TimingPass.plan(renamed, Fixtures.time_map([0.0, 2.0], [0.0, 2.5]))
+	var again: DragimationOutcome = TimingPass.plan(
+		renamed, Fixtures.time_map([0.0, 2.0], [0.0, 2.5])
+	)
 	assert_eq(again.error, OK, again.message)
-	TimingPass.apply(renamed, again.pass)
+	TimingPass.apply(renamed, again.value)
 	var followed: DragimationTiming = DragimationTiming.from_animation(renamed)
 	assert_eq(followed.tracks[1].path, "Renamed", "the record follows the rename")
 	assert_eq(followed.passes[1].scope[1], "Renamed")
 	var retyped: Animation = Fixtures.every_track_kind()
-	TimingPass.apply(retyped, TimingPass.plan(retyped, m).pass)
+	TimingPass.apply(retyped, TimingPass.plan(retyped, m).value)
 	var data: Dictionary = retyped.get_meta(DragimationTiming.META_KEY).duplicate(true)
 	data.tracks[1].type = Animation.TYPE_SCALE_3D
 	retyped.set_meta(DragimationTiming.META_KEY, data)
 	assert_has(TimingPass.plan(retyped, m).message, "another type")
 	# A key moved by hand counts as a change too.
 	var b: Animation = Fixtures.every_track_kind()
-	TimingPass.apply(b, TimingPass.plan(b, m).pass)
+	TimingPass.apply(b, TimingPass.plan(b, m).value)
 	b.track_set_key_time(1, 0, 0.05)
 	assert_has(TimingPass.plan(b, m).message, "moved since")
 
@@ -184,7 +188,7 @@ func test_changed_keys_are_refused_or_restart_on_request() -> void:
 func test_malformed_records_are_refused() -> void:
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 3.0], [0.0, 2.0])
 	var good: Animation = Fixtures.every_track_kind()
-	TimingPass.apply(good, TimingPass.plan(good, m).pass)
+	TimingPass.apply(good, TimingPass.plan(good, m).value)
 	var data: Dictionary = good.get_meta(DragimationTiming.META_KEY)
 	var bad_map: Dictionary = data.duplicate(true)
 	bad_map.playback = PackedFloat64Array([0.0, 0.0])
@@ -218,12 +222,12 @@ func test_malformed_records_are_refused() -> void:
 		var before: Array = Fixtures.dump(a)
 		var timing: DragimationTiming = DragimationTiming.from_animation(a)
 		assert_has(timing.get_error(), "not valid", label)
-		var refused: Dictionary = TimingPass.plan(a, m)
+		var refused: DragimationOutcome = TimingPass.plan(a, m)
 		assert_eq(refused.error, ERR_INVALID_DATA, label)
 		assert_has(refused.message, "not valid", label)
 		assert_eq(Fixtures.dump(a), before, label + ": nothing moved")
 		assert_ne(TimingPass.reset_all(a).error, OK, label)
-		var beat: Dictionary = TimingPass.move_beat(a, 0, 0.1)
+		var beat: DragimationOutcome = TimingPass.move_beat(a, 0, 0.1)
 		assert_eq(beat.error, ERR_INVALID_DATA, label)
 		assert_has(beat.message, "not valid", label)
 
@@ -233,9 +237,9 @@ func test_scope_keeps_other_tracks_exactly() -> void:
 	var before: Array = Fixtures.dump(a)
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 0.5, 3.0])
 	var scope: PackedInt32Array = PackedInt32Array([1, 5])
-	var planned: Dictionary = TimingPass.plan(a, m, {"scope": scope, "technique": "drag"})
+	var planned: DragimationOutcome = TimingPass.plan(a, m, {"scope": scope, "technique": "drag"})
 	assert_eq(planned.error, OK, planned.message)
-	TimingPass.apply(a, planned.pass)
+	TimingPass.apply(a, planned.value)
 	var after: Array = Fixtures.dump(a)
 	for t: int in a.get_track_count():
 		if t in scope:
@@ -245,37 +249,37 @@ func test_scope_keeps_other_tracks_exactly() -> void:
 	var timing: DragimationTiming = DragimationTiming.from_animation(a)
 	assert_eq(timing.passes[0].scope, PackedStringArray(["Node3D", "Node:position:x"]))
 	assert_eq(timing.check(a), OK, timing.get_error())
-	var reset: Dictionary = TimingPass.reset_all(a)
-	TimingPass.apply(a, reset.pass)
+	var reset: DragimationOutcome = TimingPass.reset_all(a)
+	TimingPass.apply(a, reset.value)
 	assert_eq(Fixtures.dump(a), before)
 
 
 func test_beats_move_and_reset() -> void:
 	var a: Animation = _five_keys()
-	var beats: Dictionary = TimingPass.beats(a)
-	assert_eq(beats.source, PackedFloat64Array([0.0, 0.5, 1.0, 1.5, 2.0]))
-	var moved: Dictionary = TimingPass.move_beat(a, 2, 1.25)
+	var beats: DragimationOutcome = TimingPass.beats(a)
+	assert_eq(beats.value.source, PackedFloat64Array([0.0, 0.5, 1.0, 1.5, 2.0]))
+	var moved: DragimationOutcome = TimingPass.move_beat(a, 2, 1.25)
 	assert_eq(moved.error, OK, moved.message)
-	TimingPass.apply(a, moved.pass)
+	TimingPass.apply(a, moved.value)
 	assert_eq(Fixtures.times(a, 0)[1], 0.5, "the beat before stays")
 	assert_almost_eq(Fixtures.times(a, 0)[2], 1.25, 1e-12, "the beat moved")
 	assert_eq(Fixtures.times(a, 0)[3], 1.5, "the beat after stays")
 	var timing: DragimationTiming = DragimationTiming.from_animation(a)
 	assert_eq(timing.passes[0].technique, "move beat")
 	_assert_keys_follow(a, timing)
-	var again: Dictionary = TimingPass.beats(a)
-	assert_almost_eq(again.playback[2], 1.25, 1e-12, "beats read the kept timing")
-	var reset: Dictionary = TimingPass.reset_beat(a, 2)
+	var again: DragimationOutcome = TimingPass.beats(a)
+	assert_almost_eq(again.value.playback[2], 1.25, 1e-12, "beats read the kept timing")
+	var reset: DragimationOutcome = TimingPass.reset_beat(a, 2)
 	assert_eq(reset.error, OK, reset.message)
-	TimingPass.apply(a, reset.pass)
+	TimingPass.apply(a, reset.value)
 	assert_almost_eq(Fixtures.times(a, 0)[2], 1.0, 1e-12, "back between its neighbours")
 	assert_eq(DragimationTiming.from_animation(a).passes.size(), 2, "each edit is a pass")
-	var last: Dictionary = TimingPass.move_beat(a, 4, 3.0)
+	var last: DragimationOutcome = TimingPass.move_beat(a, 4, 3.0)
 	assert_eq(last.error, OK, last.message)
-	TimingPass.apply(a, last.pass)
+	TimingPass.apply(a, last.value)
 	assert_almost_eq(a.length, 3.0, 1e-6, "the last beat moves the end")
-	var whole: Dictionary = TimingPass.reset_all(a)
-	TimingPass.apply(a, whole.pass)
+	var whole: DragimationOutcome = TimingPass.reset_all(a)
+	TimingPass.apply(a, whole.value)
 	assert_eq(Fixtures.dump(a), Fixtures.dump(_five_keys()))
 
 
@@ -299,7 +303,7 @@ func test_beat_edits_refuse_bad_input() -> void:
 func test_a_saved_timing_reused_on_another_clip() -> void:
 	var walk: Animation = _five_keys()
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0], [0.0, 0.3, 2.0])
-	TimingPass.apply(walk, TimingPass.plan(walk, m).pass)
+	TimingPass.apply(walk, TimingPass.plan(walk, m).value)
 	var file: Dictionary = DragimationTiming.from_animation(walk).to_time_map_file()
 	var saved: DragimationTimeMap = DragimationTimeMap.new()
 	assert_eq(
@@ -309,16 +313,16 @@ func test_a_saved_timing_reused_on_another_clip() -> void:
 	)
 	var run: Animation = _five_keys()
 	run.track_set_path(0, "Other:position")
-	var planned: Dictionary = TimingPass.plan(run, saved, {"technique": "reuse"})
+	var planned: DragimationOutcome = TimingPass.plan(run, saved, {"technique": "reuse"})
 	assert_eq(planned.error, OK, planned.message)
-	TimingPass.apply(run, planned.pass)
+	TimingPass.apply(run, planned.value)
 	assert_eq(Fixtures.times(run, 0), Fixtures.times(walk, 0), "the family shares the timing")
 
 
 func test_re_acting_a_part_replaces_only_that_range() -> void:
 	var a: Animation = _five_keys()
 	var first: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0], [0.0, 0.4, 2.4])
-	TimingPass.apply(a, TimingPass.plan(a, first).pass)
+	TimingPass.apply(a, TimingPass.plan(a, first).value)
 	var now: PackedFloat64Array = Fixtures.times(a, 0)
 	assert_eq(now, PackedFloat64Array([0.0, 0.2, 0.4, 1.4, 2.4]))
 	# A performance over the clip's current [0.4, 1.4] only, as the
@@ -327,9 +331,9 @@ func test_re_acting_a_part_replaces_only_that_range() -> void:
 	for tuple: Array in [[0.4, 10.0], [0.9, 10.8], [1.4, 11.5]]:
 		assert_eq(part.add(tuple[0], tuple[1]), OK)
 	assert_eq(part.finalize(0.0, a.length, 1.0), OK, part.get_error_message())
-	var planned: Dictionary = TimingPass.plan(a, part, {"technique": "scrub"})
+	var planned: DragimationOutcome = TimingPass.plan(a, part, {"technique": "scrub"})
 	assert_eq(planned.error, OK, planned.message)
-	TimingPass.apply(a, planned.pass)
+	TimingPass.apply(a, planned.value)
 	var after: PackedFloat64Array = Fixtures.times(a, 0)
 	assert_eq(after[0], now[0], "keys before the range stay exactly")
 	assert_eq(after[1], now[1])
@@ -343,15 +347,15 @@ func test_a_loop_acted_across_its_seam_keeps_its_length() -> void:
 	var a: Animation = _five_keys()
 	a.loop_mode = Animation.LOOP_LINEAR
 	# From source 1.5 over the seam to 0.5: the last quarter slow, the first fast.
-	var acted: Dictionary = TimeMapOps.wrap_seam(
+	var acted: DragimationOutcome = TimeMapOps.wrap_seam(
 		PackedFloat64Array([1.5, 2.0, 0.5]), PackedFloat64Array([3.0, 4.0, 4.25]), a.length, 1.0
 	)
 	assert_eq(acted.error, OK, acted.message)
-	var kept: Dictionary = TimeMapOps.keep_length(acted.map, a.length)
+	var kept: DragimationOutcome = TimeMapOps.keep_length(acted.value, a.length)
 	assert_eq(kept.error, OK, kept.message)
-	var planned: Dictionary = TimingPass.plan(a, kept.map, {"technique": "drag"})
+	var planned: DragimationOutcome = TimingPass.plan(a, kept.value, {"technique": "drag"})
 	assert_eq(planned.error, OK, planned.message)
-	TimingPass.apply(a, planned.pass)
+	TimingPass.apply(a, planned.value)
 	assert_eq(a.length, 2.0, "the loop keeps its length")
 	# Unscaled: 0.5 -> 0.25, 1.5 -> 1.25, 2.0 -> 2.25; scaled by 2 / 2.25.
 	var expected: Array = [0.0, 0.25, 0.75, 1.25, 2.25]
@@ -382,25 +386,25 @@ func test_random_passes_then_reset_give_back_every_key() -> void:
 			if rng.randf() < 0.3:
 				options["snap_step"] = 1.0 / 30.0
 			var state: Array = Fixtures.dump(a)
-			var planned: Dictionary = TimingPass.plan(
+			var planned: DragimationOutcome = TimingPass.plan(
 				a, Fixtures.time_map(source, playback), options
 			)
 			if planned.error != OK:
 				refused += 1
 				assert_eq(Fixtures.dump(a), state, "a refused pass changes nothing")
 				continue
-			TimingPass.apply(a, planned.pass)
+			TimingPass.apply(a, planned.value)
 			applied += 1
 			var timing: DragimationTiming = DragimationTiming.from_animation(a)
 			assert_eq(timing.check(a), OK, "trial %d: %s" % [trial, timing.get_error()])
 		if not a.has_meta(DragimationTiming.META_KEY):
 			continue
 		var moved: Array = Fixtures.dump(a)
-		var reset: Dictionary = TimingPass.reset_all(a)
+		var reset: DragimationOutcome = TimingPass.reset_all(a)
 		assert_eq(reset.error, OK, reset.message)
-		TimingPass.apply(a, reset.pass)
+		TimingPass.apply(a, reset.value)
 		assert_eq(Fixtures.dump(a), before, "trial %d: reset gives back every key" % trial)
-		TimingPass.revert(a, reset.pass)
+		TimingPass.revert(a, reset.value)
 		assert_eq(Fixtures.dump(a), moved, "trial %d: and its undo the timed keys" % trial)
 	assert_gt(applied, 40, "most passes applied (%d refused)" % refused)
 

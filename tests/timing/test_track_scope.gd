@@ -17,10 +17,12 @@ func test_glob_over_paths_as_inspect_prints_them() -> void:
 
 func test_checked_list() -> void:
 	var a: Animation = Fixtures.every_track_kind()
-	var found: Dictionary = TrackScope.from_paths(a, PackedStringArray(["Mesh:smile", "Node3D"]))
+	var found: DragimationOutcome = TrackScope.from_paths(
+		a, PackedStringArray(["Mesh:smile", "Node3D"])
+	)
 	assert_eq(found.error, OK, found.message)
-	assert_eq(found.tracks, PackedInt32Array([1, 2, 3, 4]))
-	var missing: Dictionary = TrackScope.from_paths(a, PackedStringArray(["Ghost:x"]))
+	assert_eq(found.value, PackedInt32Array([1, 2, 3, 4]))
+	var missing: DragimationOutcome = TrackScope.from_paths(a, PackedStringArray(["Ghost:x"]))
 	assert_eq(missing.error, ERR_DOES_NOT_EXIST)
 	assert_has(missing.message, "Ghost:x")
 
@@ -72,29 +74,29 @@ func test_restrict_refuses_what_it_cannot_keep() -> void:
 		a, Fixtures.time_map([0.0, 3.0], [0.0, 1.5])
 	)
 	assert_true(planned.is_ok(), planned.message)
-	var empty: Dictionary = TrackScope.restrict(a, planned, PackedInt32Array())
+	var empty: DragimationOutcome = TrackScope.restrict(a, planned, PackedInt32Array())
 	assert_eq(empty.error, ERR_INVALID_PARAMETER)
 	assert_has(empty.message, "no track")
-	var wrong: Dictionary = TrackScope.restrict(a, planned, PackedInt32Array([42]))
+	var wrong: DragimationOutcome = TrackScope.restrict(a, planned, PackedInt32Array([42]))
 	assert_has(wrong.message, "track 42")
 	# Shrinking the clip to 1.5 s would leave track 0's key at 2.9 s past its end.
-	var left: Dictionary = TrackScope.restrict(a, planned, PackedInt32Array([1]))
+	var left: DragimationOutcome = TrackScope.restrict(a, planned, PackedInt32Array([1]))
 	assert_eq(left.error, ERR_INVALID_DATA)
 	assert_has(left.message, "Node:modulate")
 	var longer: DragimationRetimePlan = DragimationRetimer.plan(
 		a, Fixtures.time_map([0.0, 3.0], [0.0, 4.0])
 	)
-	var kept: Dictionary = TrackScope.restrict(a, longer, PackedInt32Array([1]))
+	var kept: DragimationOutcome = TrackScope.restrict(a, longer, PackedInt32Array([1]))
 	assert_eq(kept.error, OK, kept.message)
 	# Every track stays in the plan (the retimer checks the whole clip), the
 	# ones out of scope with their keys where they are.
-	assert_eq(kept.plan.tracks.size(), a.get_track_count())
-	for entry: Dictionary in kept.plan.tracks:
+	assert_eq(kept.value.tracks.size(), a.get_track_count())
+	for entry: Dictionary in kept.value.tracks:
 		if entry.track == 1:
 			assert_ne(entry.new, entry.old, "the track in scope moves")
 		else:
 			assert_eq(entry.new, entry.old, "track %d out of scope stays" % entry.track)
 			assert_false(entry.in_scope)
-	var applied: DragimationOutcome = DragimationRetimer.apply(a, kept.plan)
+	var applied: DragimationOutcome = DragimationRetimer.apply(a, kept.value)
 	assert_true(applied.is_ok(), "the narrowed plan applies: " + applied.message)
 	assert_ne(longer.tracks[0].new, longer.tracks[0].old, "the plan given is left as it was")

@@ -188,13 +188,13 @@ func _drag_a_beat(plugin: EditorPlugin, out_dir: String, animation: Animation) -
 	(dock.get_child(0) as ScrollContainer).ensure_control_visible(dock.timing)
 	for i: int in 20:
 		await tree.process_frame
-	var beats: Dictionary = TimingPass.beats(animation)
+	var beats: DragimationOutcome = TimingPass.beats(animation)
 	var beat: int = 2
-	var to: float = (beats.playback[beat - 1] + beats.playback[beat]) / 2.0
+	var to: float = (beats.value.playback[beat - 1] + beats.value.playback[beat]) / 2.0
 	var window: Vector2 = Vector2(DisplayServer.window_get_position())
 	var at: Vector2 = window + graph.get_global_rect().position
-	var from: Vector2 = at + graph.to_screen(beats.playback[beat], beats.source[beat])
-	var target: Vector2 = at + graph.to_screen(to, beats.source[beat])
+	var from: Vector2 = at + graph.to_screen(beats.value.playback[beat], beats.value.source[beat])
+	var target: Vector2 = at + graph.to_screen(to, beats.value.source[beat])
 	target = Vector2(roundf(target.x), roundf(target.y))
 	var rect: Rect2 = dock.get_global_rect()
 	var keys: PackedFloat64Array = _times(animation)
@@ -205,7 +205,7 @@ func _drag_a_beat(plugin: EditorPlugin, out_dir: String, animation: Animation) -
 			"to": [target.x, target.y],
 			"dock":
 			[rect.position.x + window.x, rect.position.y + window.y, rect.size.x, rect.size.y],
-			"beats": beats.source.size(),
+			"beats": beats.value.source.size(),
 		}
 	)
 	var waited: float = 0.0

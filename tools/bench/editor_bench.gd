@@ -108,7 +108,7 @@ func _release_cost(
 		screen.append(to_screen.call(p))
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 	if not drag.setup(data.times, screen) or not drag.begin(press, 0.0, 0.0):
-		return {"error": drag.error}
+		return {"error": drag.failure().message}
 	var t0: int = Time.get_ticks_usec()
 	for e: int in cursors.size():
 		drag.motion(cursors[e], (e + 1) / 60.0)

@@ -46,7 +46,9 @@ func _run() -> void:
 	for name: String in DemoScene.NAMES:
 		var scene: RefCounted = DemoScene.open(name)
 		scene.mount(root)
-		scene.sample()
+		var sampled: DragimationOutcome = scene.sample()
+		if not sampled.is_ok():
+			push_error("%s: %s" % [scene.name, sampled.message])
 		scenes.append(scene)
 	var report: Array = []
 	for config: Dictionary in configs:
@@ -84,12 +86,12 @@ func _cell(scene: RefCounted, model: Dictionary, options: Dictionary) -> Diction
 		var rng: RandomNumberGenerator = RandomNumberGenerator.new()
 		rng.seed = 1000 + s
 		var events: Array[Dictionary] = Performer.perform(scene, screen, model, rng)
-		var result: Dictionary = Trial.run(scene, "C", events, options)
-		if not result.ok:
+		var result: DragimationOutcome = Trial.run(scene, "C", events, options)
+		if not result.is_ok():
 			continue
 		ok += 1
-		total += result.error_frames
-		var achieved: PackedFloat64Array = result.achieved
+		total += result.value.error_frames
+		var achieved: PackedFloat64Array = result.value.achieved
 		for i: int in achieved.size():
 			signed += (achieved[i] - scene.target_keys[i]) * scene.fps / achieved.size()
 		Trial.revert(scene, result)

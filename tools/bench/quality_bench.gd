@@ -38,7 +38,9 @@ func _run() -> void:
 	for name: String in DemoScene.NAMES:
 		var scene: RefCounted = DemoScene.open(name)
 		scene.mount(root)
-		scene.sample()
+		var sampled: DragimationOutcome = scene.sample()
+		if not sampled.is_ok():
+			push_error("%s: %s" % [scene.name, sampled.message])
 		results[name] = {}
 		for technique: String in TECHNIQUES:
 			results[name][technique] = {}
@@ -129,12 +131,12 @@ func _cell(
 		rng.seed = 1000 + s
 		var events: Array[Dictionary] = Performer.perform(scene, screen, model, rng)
 		var t0: int = Time.get_ticks_usec()
-		var result: Dictionary = Trial.run(scene, technique, events, options)
+		var result: DragimationOutcome = Trial.run(scene, technique, events, options)
 		spent_us += Time.get_ticks_usec() - t0
 		event_count += events.size()
-		if result.ok:
-			errors.append(result.error_frames)
-			var achieved: PackedFloat64Array = result.achieved
+		if result.is_ok():
+			errors.append(result.value.error_frames)
+			var achieved: PackedFloat64Array = result.value.achieved
 			var total: float = 0.0
 			for i: int in achieved.size():
 				total += achieved[i] - scene.target_keys[i]
@@ -259,7 +261,9 @@ func _bar_height(value: float, top: float, height: int) -> int:
 func _smoothing() -> Dictionary:
 	var scene: RefCounted = DemoScene.open("bouncing_ball")
 	scene.mount(root)
-	scene.sample()
+	var sampled: DragimationOutcome = scene.sample()
+	if not sampled.is_ok():
+		push_error("%s: %s" % [scene.name, sampled.message])
 	var errors: Array[float] = []
 	for sigma: float in SMOOTHING_PX:
 		var cell: Dictionary = _cell(

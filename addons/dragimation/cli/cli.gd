@@ -119,16 +119,16 @@ func _retime_entry(
 		return "error: " + problem
 	if imported:
 		animation = animation.duplicate(true)
-	var result: Dictionary = TimingCommand.retime(animation, map, args)
-	if not result.ok:
-		return "error: %s, '%s': %s" % [args.file, entry.qualified, result.error]
+	var result: DragimationOutcome = TimingCommand.retime(animation, map, args)
+	if not result.is_ok():
+		return "error: %s, '%s': %s" % [args.file, entry.qualified, result.message]
 	var written: Dictionary = RetimeWriter.write(args, source, entry, animation, section)
 	if written.has("error"):
 		return "error: " + written.error
 	var note: Dictionary = {
 		"animation": entry.qualified,
 		"written": args.get("--out", args.file),
-		"keys": result.plan.key_count,
+		"keys": result.value.plan.key_count,
 		"backup": written.get("backup", ""),
 	}
 	if written.get("unchanged", false):
@@ -137,8 +137,8 @@ func _retime_entry(
 		note["note"] = (
 			"the import is read-only; the retimed animation was written to %s" % note.written
 		)
-	if not result.note.is_empty():
-		note["timing"] = result.note
+	if not result.value.note.is_empty():
+		note["timing"] = result.value.note
 	return JSON.stringify(note, "", true, true)
 
 

@@ -19,45 +19,68 @@ const TECHNIQUE: String = "command line"
 static func describe(entry: Dictionary) -> String:
 	var animation: Animation = entry.animation
 	var timing: DragimationTiming = DragimationTiming.from_animation(animation)
-	if not timing.get_error().is_empty():
-		return "error: '%s': %s" % [entry.qualified, timing.get_error()]
-	if not timing.is_empty() and timing.check(animation) != OK:
-		return (
-			"error: '%s' no longer has the keys its timing was recorded on: %s"
-			% [entry.qualified, timing.get_error()]
-		)
+	var problem: String = TimingPass.record_problem(timing, animation)
+	if not problem.is_empty():
+		return "error: '%s': %s" % [entry.qualified, problem]
 	return JSON.stringify(timing.to_time_map_file(), "", true, true)
 
 
 ## Retimes animation by map as `retime` asks (args: the parsed command line)
-## and records it in the animation's timing. Returns {"ok", "error", "plan",
-## "moves", "note"}: on failure the animation is untouched.
-static func retime(animation: Animation, map: DragimationTimeMap, args: Dictionary) -> Dictionary:
+## and records it in the animation's timing. The outcome's value is the pass
+## (TimingPass: "plan", "moves", "note"...); on failure the animation is
+## untouched.
+static func retime(
+	animation: Animation, map: DragimationTimeMap, args: Dictionary
+) -> DragimationOutcome:
 	var scope: PackedInt32Array = PackedInt32Array()
 	if args.has("--tracks"):
 		var glob: String = args["--tracks"]
 		scope = TrackScope.matching(animation, glob)
 		if scope.is_empty():
-			return _refuse(
-				(
-					"no track of the animation matches --tracks '%s' (paths as `inspect` prints them)"
-					% glob
+			return (
+				DragimationOutcome
+				. failed(
+					ERR_DOES_NOT_EXIST,
+					(
+						"no track of the animation matches --tracks '%s' (paths as `inspect` prints them)"
+						% glob
+					)
+				)
+			)
+	var restart: bool = args.has("--restart-timing")
+	if not restart:
+		var problem: String = TimingPass.record_problem(
+			DragimationTiming.from_animation(animation), animation
+		)
+		if not problem.is_empty():
+			return (
+				DragimationOutcome
+				. failed(
+					ERR_INVALID_DATA,
+					(
+						(
+							"%s; refused so that resetting the timing stays exact (give --restart-timing "
+							+ "to drop the recorded timing and start a new one from the keys as they are now)"
+						)
+						% problem
+					)
 				)
 			)
 	if args.has("--keep-length"):
-		var kept: Dictionary = TimeMapOps.keep_length(map, animation.length)
-		if kept.error != OK:
-			return _refuse("--keep-length: " + kept.message)
-		map = kept.map
+		var kept: DragimationOutcome = TimeMapOps.keep_length(map, animation.length)
+		if not kept.is_ok():
+			return DragimationOutcome.failed(kept.error, "--keep-length: " + kept.message)
+		map = kept.value
 	var options: Dictionary = {
 		"scope": scope,
 		"technique": TECHNIQUE,
-		"restart": args.has("--restart-timing"),
+		"restart": restart,
 	}
 	if args.has("--inbetweens"):
 		var text: String = args["--inbetweens"]
 		if not text.is_valid_float() or not is_finite(text.to_float()) or text.to_float() < 0.0:
-			return _refuse(
+			return DragimationOutcome.failed(
+				ERR_INVALID_PARAMETER,
 				(
 					"--inbetweens needs a tolerance of 0 or more seconds of source time, not '%s'"
 					% text
@@ -71,21 +94,10 @@ static func retime(animation: Animation, map: DragimationTimeMap, args: Dictiona
 		"inbetweens": args.get("--inbetweens", ""),
 	}
 	options["settings"] = settings
-	var planned: Dictionary = TimingPass.plan(animation, map, options)
-	if planned.error != OK:
-		var message: String = planned.message.replace("restart the timing", "give --restart-timing")
-		return _refuse(message)
-	var applied: DragimationOutcome = TimingPass.apply(animation, planned.pass)
+	var planned: DragimationOutcome = TimingPass.plan(animation, map, options)
+	if not planned.is_ok():
+		return planned
+	var applied: DragimationOutcome = TimingPass.apply(animation, planned.value)
 	if not applied.is_ok():
-		return _refuse(applied.message)
-	return {
-		"ok": true,
-		"error": "",
-		"plan": planned.pass.plan,
-		"moves": planned.pass.moves,
-		"note": planned.pass.note,
-	}
-
-
-static func _refuse(message: String) -> Dictionary:
-	return {"ok": false, "error": message, "plan": null, "moves": false, "note": ""}
+		return applied
+	return planned

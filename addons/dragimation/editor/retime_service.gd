@@ -45,40 +45,40 @@ func commit(
 	var holds: Variant = controller.get("held_poses") if controller != null else null
 	if holds is PackedFloat64Array:
 		controller.set("held_poses", PackedFloat64Array())
-	var planned: Dictionary = _plan_map(
+	var planned: DragimationOutcome = _plan_map(
 		player, animation, map, technique, {}, true, holds if holds is PackedFloat64Array else null
 	)
-	if planned.error != OK:
+	if not planned.is_ok():
 		controller.put_back()
 		refused.emit(planned.message)
 		return planned.error
-	_commit(player, animation, planned.pass, "Dragimation: retime '%s'" % animation_name)
+	_commit(player, animation, planned.value, "Dragimation: retime '%s'" % animation_name)
 	review.start(player, animation_name)
 	return OK
 
 
 ## Moves beat index (TimingPass.beats over the scope) to playback time to.
 func move_beat(player: AnimationPlayer, animation_name: StringName, index: int, to: float) -> Error:
-	var found: Dictionary = _edit_target(player, animation_name)
-	if found.error == OK:
-		found = TimingPass.move_beat(found.animation, index, to, found.tracks)
+	var found: DragimationOutcome = _edit_target(player, animation_name)
+	if found.is_ok():
+		found = TimingPass.move_beat(found.value.animation, index, to, found.value.tracks)
 	return _commit_planned(player, animation_name, found, "Dragimation: move beat")
 
 
 ## Puts beat index back between its neighbours as authored.
 func reset_beat(player: AnimationPlayer, animation_name: StringName, index: int) -> Error:
-	var found: Dictionary = _edit_target(player, animation_name)
-	if found.error == OK:
-		found = TimingPass.reset_beat(found.animation, index, found.tracks)
+	var found: DragimationOutcome = _edit_target(player, animation_name)
+	if found.is_ok():
+		found = TimingPass.reset_beat(found.value.animation, index, found.value.tracks)
 	return _commit_planned(player, animation_name, found, "Dragimation: reset beat")
 
 
 ## Puts every key back exactly where it was before the first timing and
 ## drops the kept timing.
 func reset_all(player: AnimationPlayer, animation_name: StringName) -> Error:
-	var found: Dictionary = _edit_target(player, animation_name)
-	if found.error == OK:
-		found = TimingPass.reset_all(found.animation)
+	var found: DragimationOutcome = _edit_target(player, animation_name)
+	if found.is_ok():
+		found = TimingPass.reset_all(found.value.animation)
 	return _commit_planned(player, animation_name, found, "Dragimation: reset timing")
 
 
@@ -86,36 +86,38 @@ func reset_all(player: AnimationPlayer, animation_name: StringName) -> Error:
 ## pass of its own. A clip of another length gets the map scaled to its
 ## length (source and playback alike), and the message says so.
 func apply_timing_to(player: AnimationPlayer, from_name: StringName, to_name: StringName) -> Error:
-	var found: Dictionary = _reuse_map(player, from_name, to_name)
-	if found.error != OK:
+	var found: DragimationOutcome = _reuse_map(player, from_name, to_name)
+	if not found.is_ok():
 		return _refuse(found.error, found.message)
-	var settings: Dictionary = {"from": String(from_name), "scale": found.factor}
-	var planned: Dictionary = _plan_map(
-		player, player.get_animation(to_name), found.map, "reuse", settings, false
+	var reuse: Dictionary = found.value
+	var settings: Dictionary = {"from": String(from_name), "scale": reuse.factor}
+	var planned: DragimationOutcome = _plan_map(
+		player, player.get_animation(to_name), reuse.map, "reuse", settings, false
 	)
 	var name: String = "Dragimation: apply the timing of '%s' to '%s'" % [from_name, to_name]
 	var err: Error = _commit_planned(player, to_name, planned, name)
-	if err == OK and found.factor != 1.0:
-		noted.emit(found.note)
+	if err == OK and reuse.factor != 1.0:
+		noted.emit(reuse.note)
 	return err
 
 
 ## The tracks of animation the timing works on, by the setting time_tracks:
-## {"error", "message", "tracks"} (empty tracks: all of them). The feature's
-## tracks are refused when the feature has none in the animation.
-func scope(player: AnimationPlayer, animation: Animation) -> Dictionary:
-	var out: Dictionary = {"error": OK, "message": "", "tracks": PackedInt32Array()}
+## the outcome's value is a PackedInt32Array (empty: all of them). The
+## feature's tracks are refused when the feature has none in the animation.
+func scope(player: AnimationPlayer, animation: Animation) -> DragimationOutcome:
 	if int(Settings.value("time_tracks")) != Settings.TimeTracks.FEATURE:
-		return out
+		return DragimationOutcome.ok(PackedInt32Array())
 	var root: Node = player.get_node_or_null(player.root_node)
-	out.tracks = TrackScope.for_feature(animation, root, feature, bone)
-	if out.tracks.is_empty():
-		out.error = ERR_DOES_NOT_EXIST
-		out.message = (
-			"The feature has no tracks of its own in this animation; time all tracks "
-			+ "(Time: All tracks) or select the animated node."
+	var tracks: PackedInt32Array = TrackScope.for_feature(animation, root, feature, bone)
+	if tracks.is_empty():
+		return DragimationOutcome.failed(
+			ERR_DOES_NOT_EXIST,
+			(
+				"The feature has no tracks of its own in this animation; time all tracks "
+				+ "(Time: All tracks) or select the animated node."
+			)
 		)
-	return out
+	return DragimationOutcome.ok(tracks)
 
 
 # Plans map on animation with the options the settings give: scope, snap,
@@ -128,15 +130,15 @@ func _plan_map(
 	settings: Dictionary,
 	restart: bool,
 	holds: Variant = null
-) -> Dictionary:
-	var found: Dictionary = scope(player, animation)
-	if found.error != OK:
+) -> DragimationOutcome:
+	var found: DragimationOutcome = scope(player, animation)
+	if not found.is_ok():
 		return found
 	var recorded: Dictionary = settings.duplicate()
 	for name: String in ["k", "acting_speed", "snap_to_frames", "time_tracks"]:
 		recorded[name] = Settings.value(name)
 	var options: Dictionary = {
-		"scope": found.tracks, "technique": technique, "restart": restart, "settings": recorded
+		"scope": found.value, "technique": technique, "restart": restart, "settings": recorded
 	}
 	if bool(Settings.value("snap_to_frames")):
 		options.snap_step = animation.step
@@ -147,47 +149,54 @@ func _plan_map(
 		options.holds = holds
 		recorded.held_poses = (holds as PackedFloat64Array).size()
 	if animation.loop_mode != Animation.LOOP_NONE and bool(Settings.value("keep_loop_length")):
-		var kept: Dictionary = TimeMapOps.keep_length(map, animation.length)
-		if kept.error != OK:
+		var kept: DragimationOutcome = TimeMapOps.keep_length(map, animation.length)
+		if not kept.is_ok():
 			return kept
-		map = kept.map
+		map = kept.value
 		recorded.keep_loop_length = true
 	return TimingPass.plan(animation, map, options)
 
 
 func _commit_planned(
-	player: AnimationPlayer, animation_name: StringName, planned: Dictionary, action_name: String
+	player: AnimationPlayer,
+	animation_name: StringName,
+	planned: DragimationOutcome,
+	action_name: String
 ) -> Error:
-	if planned.error != OK:
+	if not planned.is_ok():
 		return _refuse(planned.error, planned.message)
-	_commit(player, player.get_animation(animation_name), planned.pass, action_name)
+	_commit(player, player.get_animation(animation_name), planned.value, action_name)
 	return OK
 
 
-# The animation an edit works on and its scope: {"error", "message",
-# "animation", "tracks"}; stops the review (the edit shows its result).
-func _edit_target(player: AnimationPlayer, animation_name: StringName) -> Dictionary:
+# The animation an edit works on and its scope: value {"animation",
+# "tracks"}; stops the review (the edit shows its result).
+func _edit_target(player: AnimationPlayer, animation_name: StringName) -> DragimationOutcome:
 	review.stop()
 	if player == null or not player.has_animation(animation_name):
-		return {"error": ERR_DOES_NOT_EXIST, "message": "Pick an animation to edit its timing."}
+		return DragimationOutcome.failed(
+			ERR_DOES_NOT_EXIST, "Pick an animation to edit its timing."
+		)
 	var animation: Animation = player.get_animation(animation_name)
 	var editable: DragimationOutcome = DragimationRetimer.check_editable(animation)
 	if not editable.is_ok():
-		return {"error": editable.error, "message": editable.message}
-	var found: Dictionary = scope(player, animation)
-	found.animation = animation
-	return found
+		return editable
+	var found: DragimationOutcome = scope(player, animation)
+	if not found.is_ok():
+		return found
+	return DragimationOutcome.ok({"animation": animation, "tracks": found.value})
 
 
-# The kept timing of from_name as a map for to_name: {"error", "message",
-# "map", "factor" (the scale to to_name's length), "note"}.
-func _reuse_map(player: AnimationPlayer, from_name: StringName, to_name: StringName) -> Dictionary:
-	var out: Dictionary = _edit_target(player, from_name)
-	if out.error != OK:
-		return out
-	out.factor = 1.0
-	out.note = ""
-	var record: DragimationTiming = DragimationTiming.from_animation(out.animation)
+# The kept timing of from_name as a map for to_name: value {"map", "factor"
+# (the scale to to_name's length), "note"}.
+func _reuse_map(
+	player: AnimationPlayer, from_name: StringName, to_name: StringName
+) -> DragimationOutcome:
+	var found: DragimationOutcome = _edit_target(player, from_name)
+	if not found.is_ok():
+		return found
+	var out: Dictionary = {"factor": 1.0, "note": ""}
+	var record: DragimationTiming = DragimationTiming.from_animation(found.value.animation)
 	var target: Animation = player.get_animation(to_name) if player.has_animation(to_name) else null
 	var editable: DragimationOutcome = (
 		DragimationRetimer.check_editable(target) if target != null else DragimationOutcome.new()
@@ -199,19 +208,19 @@ func _reuse_map(player: AnimationPlayer, from_name: StringName, to_name: StringN
 	elif record.is_empty() or record.original_length <= 0.0:
 		editable.refuse(ERR_DOES_NOT_EXIST, "'%s' has no kept timing to apply yet." % from_name)
 	if not editable.is_ok():
-		return {"error": editable.error, "message": editable.message}
+		return editable
 	out.map = record.get_map()
 	out.factor = target.length / record.original_length
 	if out.factor != 1.0:
-		var fitted: Dictionary = TimeMapOps.scale_both(out.map, out.factor)
-		if fitted.error != OK:
+		var fitted: DragimationOutcome = TimeMapOps.scale_both(out.map, out.factor)
+		if not fitted.is_ok():
 			return fitted
-		out.map = fitted.map
+		out.map = fitted.value
 		out.note = (
 			"The timing of '%s' (%.3f s) was scaled to the length of '%s' (%.3f s)."
 			% [from_name, record.original_length, to_name, target.length]
 		)
-	return out
+	return DragimationOutcome.ok(out)
 
 
 func _commit(

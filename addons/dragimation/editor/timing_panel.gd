@@ -145,9 +145,12 @@ func refresh() -> void:
 		summary.text = "The kept timing cannot be read: " + record.get_error()
 		return
 	var map: DragimationTimeMap = record.get_map()
-	var beats: Dictionary = TimingPass.beats(animation, _scope_tracks())
+	var found: DragimationOutcome = TimingPass.beats(animation, _scope_tracks())
+	if not found.is_ok():
+		summary.text = "The kept timing cannot be read: " + found.message
+		return
 	var err: Error = graph.set_timing(
-		map.get_source(), map.get_playback(), beats.source, beats.playback
+		map.get_source(), map.get_playback(), found.value.source, found.value.playback
 	)
 	if err != OK:
 		summary.text = "The timing cannot be shown: " + graph.error_message
@@ -238,8 +241,8 @@ func _on_beat_dragging(index: int, playback: float) -> void:
 
 
 func _scope_tracks() -> PackedInt32Array:
-	var found: Dictionary = _tool.service.scope(_tool.player, _tool.get_animation())
-	return found.tracks if found.error == OK else PackedInt32Array()
+	var found: DragimationOutcome = _tool.service.scope(_tool.player, _tool.get_animation())
+	return found.value if found.is_ok() else PackedInt32Array()
 
 
 func _on_beat_moved(index: int, playback: float) -> void:

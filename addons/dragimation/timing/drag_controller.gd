@@ -91,7 +91,7 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	drag.proximity_radius = proximity_radius
 	drag.acting_speed = acting_speed
 	if not drag.setup(_times, _screen):
-		refused.emit("Cannot drag this path: %s." % drag.error)
+		refused.emit("Cannot drag this path: %s." % drag.failure().message)
 		return false
 	if not drag.begin(at, shown_time(), now, burst):
 		# Not near the feature: the press belongs to the front end.
@@ -126,5 +126,5 @@ func _on_release() -> bool:
 		return false
 	var map: DragimationTimeMap = drag.finish(0.0, _length)
 	held_poses = drag.get_held_poses() if map != null else PackedFloat64Array()
-	_conclude(map, drag.error)
+	_conclude(map, drag.failure().message)
 	return true

@@ -70,20 +70,20 @@ var _arcs: PackedFloat64Array = PackedFloat64Array()
 
 
 ## Sets the path: source times and where the feature is on screen at each.
-## Returns false (with error) on a path that cannot be dragged.
+## Returns false (see [method failure]) on a path that cannot be dragged.
 func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool:
 	_active = false
 	_release_input()
-	if (
-		_projector.set_fit_rounding(fit_rounding) != OK
-		or _projector.set_path_2d(times, screen_points, spacing, smoothing_sigma) != OK
-	):
-		error = _projector.get_error_message()
+	var err: Error = _projector.set_fit_rounding(fit_rounding)
+	if err == OK:
+		err = _projector.set_path_2d(times, screen_points, spacing, smoothing_sigma)
+	if err != OK:
+		_fail(err, _projector.get_error_message())
 		return false
 	_path_times = times
 	_path_points = screen_points
 	_find_still_stretches()
-	error = ""
+	_succeed()
 	return true
 
 
@@ -96,12 +96,13 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 func begin(press: Vector2, source_time: float, playback_time: float, burst: int = -1) -> bool:
 	_active = false
 	_time_map.clear()
-	if (
-		_projector.set_k(k) != OK
-		or _projector.set_hysteresis(hysteresis) != OK
-		or _projector.set_direction_weight(direction_weight) != OK
-	):
-		error = _projector.get_error_message()
+	var err: Error = _projector.set_k(k)
+	if err == OK:
+		err = _projector.set_hysteresis(hysteresis)
+	if err == OK:
+		err = _projector.set_direction_weight(direction_weight)
+	if err != OK:
+		_fail(err, _projector.get_error_message())
 		return false
 	var start: float = start_time_for(press, source_time)
 	var radius: float = proximity_radius
@@ -111,14 +112,15 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 		# The press is within the radius of the unsmoothed path; the
 		# projector's resampled path may lie a sample's width off it.
 		radius += 2.0 * spacing
-	_active = _projector.begin(press, radius, start) == OK
+	err = _projector.begin(press, radius, start)
+	_active = err == OK
 	if not _active:
-		error = _projector.get_error_message()
+		_fail(err, _projector.get_error_message())
 		return false
 	_source_time = _projector.get_active_time()
 	_arcs = PackedFloat64Array([_projector.get_active_arc()])
 	_record_press(_source_time, playback_time, burst, press)
-	error = ""
+	_succeed()
 	return true
 
 
@@ -135,7 +137,7 @@ func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 
 
 ## Ends the drag and returns the finalized time map over [t0, t1], or null
-## (with error) when nothing usable was performed.
+## (see [method failure]) when nothing usable was performed.
 func finish(t0: float, t1: float) -> DragimationTimeMap:
 	_projector.end()
 	if _active:

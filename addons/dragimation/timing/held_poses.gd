@@ -17,22 +17,26 @@ const KEY_NEAR: float = 1e-6
 
 ## The keys to add for the holds of map at source times sources, from
 ## animation before the retime and retime_plan (a DragimationRetimer plan of
-## map over it). Returns {"error", "message", "added": Array of {"track",
-## "time" (playback), "value"}} in track order and, per track, time order,
-## as InbetweenKeys.plan; a source time where map holds nothing is refused.
+## map over it). The outcome's value is an Array[Dictionary] of {"track",
+## "time" (playback), "value"} in track order and, per track, time order, as
+## InbetweenKeys.plan gives; a source time where map holds nothing is refused.
 static func plan(
 	animation: Animation,
 	map: DragimationTimeMap,
 	retime_plan: DragimationRetimePlan,
 	sources: PackedFloat64Array
-) -> Dictionary:
+) -> DragimationOutcome:
 	if map == null or not map.is_finalized():
-		return _refuse("the timing is not finished (the time map is not finalized)")
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "the timing is not finished (the time map is not finalized)"
+		)
 	var spans: PackedFloat64Array = PackedFloat64Array()
 	for s: float in sources:
 		var span: PackedFloat64Array = hold_at(map, s)
 		if span.is_empty():
-			return _refuse("the timing holds no pose at source time %s" % s)
+			return DragimationOutcome.failed(
+				ERR_INVALID_PARAMETER, "the timing holds no pose at source time %s" % s
+			)
 		spans.append_array([s, span[0], span[1]])
 	var added: Array[Dictionary] = []
 	for entry: Dictionary in retime_plan.tracks:
@@ -52,7 +56,7 @@ static func plan(
 					keys.append({"track": track, "time": at, "value": value})
 		keys.sort_custom(func(a: Dictionary, b: Dictionary) -> bool: return a.time < b.time)
 		added.append_array(keys)
-	return {"error": OK, "message": "", "added": added}
+	return DragimationOutcome.ok(added)
 
 
 ## Where map holds source time s: [first, last playback time] of the run of
@@ -102,7 +106,3 @@ static func _has(keys: Array[Dictionary], at: float) -> bool:
 		if absf(key.time - at) <= KEY_NEAR:
 			return true
 	return false
-
-
-static func _refuse(message: String) -> Dictionary:
-	return {"error": ERR_INVALID_PARAMETER, "message": message, "added": []}

@@ -32,21 +32,28 @@ const BLENDED: Array[Animation.TrackType] = [
 
 ## The keys to add, from animation before the retime (its poses) and
 ## retime_plan (a DragimationRetimer plan of map over the same animation).
-## Returns {"error", "message", "added": Array of {"track": int, "time":
-## float (playback), "value"}} in track order and, per track, time order.
+## The outcome's value is an Array[Dictionary] of {"track": int, "time":
+## float (playback), "value"} in track order and, per track, time order.
 static func plan(
 	animation: Animation,
 	map: DragimationTimeMap,
 	retime_plan: DragimationRetimePlan,
 	tolerance: float,
 	frame_step: float
-) -> Dictionary:
+) -> DragimationOutcome:
 	if not is_finite(tolerance) or tolerance < 0.0:
-		return _refuse("the in-between tolerance must be 0 or more seconds")
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "the in-between tolerance must be 0 or more seconds"
+		)
 	if not is_finite(frame_step) or frame_step <= 0.0:
-		return _refuse("the frame step for in-betweens must be a positive number of seconds")
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER,
+			"the frame step for in-betweens must be a positive number of seconds"
+		)
 	if map == null or not map.is_finalized():
-		return _refuse("the timing is not finished (the time map is not finalized)")
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "the timing is not finished (the time map is not finalized)"
+		)
 	var added: Array[Dictionary] = []
 	for entry: Dictionary in retime_plan.tracks:
 		var track: int = entry.track
@@ -68,7 +75,7 @@ static func plan(
 				added.append(
 					{"track": track, "time": key.time, "value": pose(animation, track, key.source)}
 				)
-	return {"error": OK, "message": "", "added": added}
+	return DragimationOutcome.ok(added)
 
 
 ## True when track interpolates between its keys, so in-betweens change it.
@@ -140,7 +147,3 @@ static func _split(
 	found.append({"time": at, "source": acted_at})
 	_split(map, step, tolerance, [t0, s0, at, acted_at], found)
 	_split(map, step, tolerance, [at, acted_at, t1, s1], found)
-
-
-static func _refuse(message: String) -> Dictionary:
-	return {"error": ERR_INVALID_PARAMETER, "message": message, "added": []}

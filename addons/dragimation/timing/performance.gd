@@ -17,9 +17,9 @@ const STALL_STEPS: float = 4.0
 
 ## Playback speed while acting: 0.5 acts in slow motion, giving a timing twice as fast.
 var acting_speed: float = 1.0
-## Why the last call failed ("" when it did not).
-var error: String = ""
 
+# Why the last call failed (OK when it did not).
+var _failure: DragimationOutcome = DragimationOutcome.new()
 var _time_map: DragimationTimeMap = DragimationTimeMap.new()
 var _source_time: float = 0.0
 var _active: bool = false
@@ -58,6 +58,22 @@ func get_source_time() -> float:
 ## True once the feature has moved (the performance's clock has started).
 func has_moved() -> bool:
 	return _moving
+
+
+## Why the last call that returned false or null failed: an outcome with
+## Godot's Error and a message (OK and empty after a call that succeeded).
+func failure() -> DragimationOutcome:
+	return _failure
+
+
+# The last call failed with why and text.
+func _fail(why: Error, text: String) -> void:
+	_failure = DragimationOutcome.failed(why, text)
+
+
+# The last call succeeded.
+func _succeed() -> void:
+	_failure = DragimationOutcome.new()
 
 
 # Starts recording at the press: source shown, when, in which burst and
@@ -244,21 +260,23 @@ func _typical_motion(times: PackedFloat64Array, picked: PackedInt32Array, period
 	return Vector2(maxf(1.0, steps[steps.size() / 2]), speeds[speeds.size() / 2])
 
 
-# Ends the performance: the finalized map over [t0, t1], or null with error
-# set to idle (nothing in progress) or still (nothing moved).
+# Ends the performance: the finalized map over [t0, t1], or null with the
+# failure idle (nothing in progress) or still (nothing moved).
 func _finish_map(t0: float, t1: float, idle: String, still: String) -> DragimationTimeMap:
 	var was_active: bool = _active
 	_active = false
 	_release_input()
 	if not was_active:
-		error = idle
+		_fail(ERR_UNCONFIGURED, idle)
 		return null
 	if _time_map.size() < 2:
-		error = still
+		_fail(ERR_INVALID_DATA, still)
 		return null
-	if _time_map.finalize(t0, t1, acting_speed) != OK:
-		error = _time_map.get_error_message()
+	var finalized: Error = _time_map.finalize(t0, t1, acting_speed)
+	if finalized != OK:
+		_fail(finalized, _time_map.get_error_message())
 		return null
+	_succeed()
 	return _time_map
 
 

@@ -59,7 +59,7 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 		not scrub.setup(bar.position.x, bar.end.x, 0.0, _length)
 		or not scrub.begin(at.x, now, burst)
 	):
-		refused.emit(scrub.error)
+		refused.emit(scrub.failure().message)
 		return false
 	_scrub = scrub
 	_start_performance(scrub.get_source_time())
@@ -70,5 +70,5 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 func _on_release() -> bool:
 	if not is_performing():
 		return false
-	_conclude(_scrub.finish(), _scrub.error)
+	_conclude(_scrub.finish(), _scrub.failure().message)
 	return true

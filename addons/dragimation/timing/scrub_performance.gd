@@ -16,16 +16,16 @@ func setup(x0: float, x1: float, t0: float, t1: float) -> bool:
 	_active = false
 	_release_input()
 	if not (is_finite(x0) and is_finite(x1) and x1 > x0):
-		error = "The timeline has no width."
+		_fail(ERR_INVALID_PARAMETER, "The timeline has no width.")
 		return false
 	if not (is_finite(t0) and is_finite(t1) and t1 > t0):
-		error = "The animation has no length to scrub."
+		_fail(ERR_INVALID_PARAMETER, "The animation has no length to scrub.")
 		return false
 	_x0 = x0
 	_x1 = x1
 	_t0 = t0
 	_t1 = t1
-	error = ""
+	_succeed()
 	return true
 
 
@@ -46,12 +46,12 @@ func begin(x: float, playback_time: float, burst: int = -1) -> bool:
 	_release_input()
 	_time_map.clear()
 	if not (is_finite(x) and is_finite(playback_time)):
-		error = "The press position or time is not a finite number."
+		_fail(ERR_INVALID_PARAMETER, "The press position or time is not a finite number.")
 		return false
 	_source_time = time_at(x)
 	_record_press(_source_time, playback_time, burst, Vector2(x, 0.0))
 	_active = true
-	error = ""
+	_succeed()
 	return true
 
 
@@ -68,7 +68,7 @@ func motion(x: float, playback_time: float, burst: int = -1) -> float:
 
 
 ## Ends scrubbing and returns the finalized time map over the timeline's
-## range, or null (with error) when nothing usable was performed.
+## range, or null (see [method failure]) when nothing usable was performed.
 func finish() -> DragimationTimeMap:
 	if _active:
 		_build_map(true)

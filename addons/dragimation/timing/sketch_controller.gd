@@ -67,7 +67,7 @@ func apply() -> bool:
 	_sketch.acting_speed = acting_speed
 	var map: DragimationTimeMap = _sketch.finish(0.0, _length)
 	if map == null:
-		refused.emit("Nothing was retimed: %s" % _sketch.error)
+		refused.emit("Nothing was retimed: %s" % _sketch.failure().message)
 		return false
 	_moving = Vector2i(-1, -1)
 	finished.emit(map)
@@ -129,7 +129,7 @@ func _release() -> bool:
 		if stroke_ok:
 			_report()
 		else:
-			said.emit("Nothing to match: %s" % _sketch.error, false)
+			said.emit("Nothing to match: %s" % _sketch.failure().message, false)
 		return true
 	var was_moving: bool = _moving.x >= 0
 	_moving = Vector2i(-1, -1)
@@ -163,7 +163,7 @@ func _press(event: InputEventMouseButton, now: float, burst: int) -> bool:
 func _begin_stroke(pen: Vector2, now: float, burst: int) -> bool:
 	_sketch.threshold = threshold
 	if not _sketch.setup(_times, _screen):
-		refused.emit("Cannot sketch this path: %s" % _sketch.error)
+		refused.emit("Cannot sketch this path: %s" % _sketch.failure().message)
 		return false
 	_sketch.begin(pen, now, burst)
 	_start_performance(0.0, false)

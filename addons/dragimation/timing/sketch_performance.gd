@@ -39,12 +39,12 @@ var _stroke_events: PackedInt32Array = PackedInt32Array()
 func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool:
 	cancel()
 	if times.size() != screen_points.size() or times.size() < 2:
-		error = "The motion path needs at least two points, each with a time."
+		_fail(ERR_INVALID_PARAMETER, "The motion path needs at least two points, each with a time.")
 		return false
 	_path_times = times
 	_path_points = screen_points
 	_salient[Which.PATH] = _matcher.find_salient_points(screen_points, threshold)
-	error = ""
+	_succeed()
 	return true
 
 
@@ -52,9 +52,10 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 ## and the stroke: the samples are the same, only where they show moved.
 func reproject(screen_points: PackedVector2Array) -> bool:
 	if screen_points.size() != _path_points.size():
-		error = "The motion path changed; draw the stroke again."
+		_fail(ERR_INVALID_PARAMETER, "The motion path changed; draw the stroke again.")
 		return false
 	_path_points = screen_points
+	_succeed()
 	return true
 
 
@@ -63,10 +64,10 @@ func reproject(screen_points: PackedVector2Array) -> bool:
 ## The stroke's clock starts when the pen first moves.
 func begin(pen: Vector2, pen_time: float, burst: int = -1) -> bool:
 	if _path_points.size() < 2:
-		error = "There is no motion path to sketch."
+		_fail(ERR_UNCONFIGURED, "There is no motion path to sketch.")
 		return false
 	if not (is_finite(pen.x) and is_finite(pen.y) and is_finite(pen_time)):
-		error = "The pen position or time is not a finite number."
+		_fail(ERR_INVALID_PARAMETER, "The pen position or time is not a finite number.")
 		return false
 	_stroke_points = PackedVector2Array([pen])
 	_stroke_times = PackedFloat64Array([pen_time])
@@ -75,7 +76,7 @@ func begin(pen: Vector2, pen_time: float, burst: int = -1) -> bool:
 	_record_press(0.0, pen_time, burst, pen)
 	_drawing = true
 	_active = true
-	error = ""
+	_succeed()
 	return true
 
 
@@ -94,21 +95,22 @@ func motion(pen: Vector2, pen_time: float, burst: int = -1) -> void:
 	_stroke_events.append(_timing.size() - 1)
 
 
-## Lifts the pen: finds the stroke's salient points. False (with error) when
+## Lifts the pen: finds the stroke's salient points. False (see
+## [method failure]) when
 ## the stroke is too short to time anything; the stroke is then dropped.
 func end_stroke() -> bool:
 	if not _drawing:
-		error = "No stroke was being drawn."
+		_fail(ERR_UNCONFIGURED, "No stroke was being drawn.")
 		return false
 	_drawing = false
 	_release_input()
 	_time_stroke()
 	if _stroke_points.size() < 2 or _stroke_times[-1] <= _stroke_times[0]:
 		cancel()
-		error = "The stroke was too short to time anything."
+		_fail(ERR_INVALID_DATA, "The stroke was too short to time anything.")
 		return false
 	_salient[Which.STROKE] = _centred(_matcher.find_salient_points(_stroke_points, threshold))
-	error = ""
+	_succeed()
 	return true
 
 
@@ -225,19 +227,22 @@ func move_salient(curve: Which, n: int, position: Vector2) -> bool:
 
 
 ## Matches the stroke to the path and returns the finalized time map over
-## [t0, t1], or null (with error) when there is no stroke or the salient
+## [t0, t1], or null (see [method failure]) when there is no stroke or the salient
 ## points do not match. The stroke is kept on failure, so it can be fixed.
 func finish(t0: float, t1: float) -> DragimationTimeMap:
 	if not has_stroke():
-		error = "Draw a stroke first."
+		_fail(ERR_UNCONFIGURED, "Draw a stroke first.")
 		return null
 	if mismatch() != 0:
-		error = (
+		_fail(
+			ERR_INVALID_DATA,
 			(
-				"The path has %d salient points and the stroke %d: add or remove "
-				+ "points until the path turns green."
+				(
+					"The path has %d salient points and the stroke %d: add or remove "
+					+ "points until the path turns green."
+				)
+				% [_salient[Which.PATH].size(), _salient[Which.STROKE].size()]
 			)
-			% [_salient[Which.PATH].size(), _salient[Which.STROKE].size()]
 		)
 		return null
 	var playback: PackedFloat64Array = _matcher.match(
@@ -249,7 +254,7 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 		_salient[Which.STROKE]
 	)
 	if playback.is_empty():
-		error = _matcher.get_error_message()
+		_fail(ERR_INVALID_DATA, _matcher.get_error_message())
 		return null
 	_time_map.clear()
 	for i: int in playback.size():

@@ -5,20 +5,19 @@ extends RefCounted
 ## reset one beat. Every operation returns a new map and leaves its inputs
 ## as they were.
 ##
-## Results are Dictionaries {"error": Error, "message": String, "map":
-## DragimationTimeMap}: "map" is a finalized map when "error" is OK, null
-## otherwise. Runtime-safe: no editor API.
+## Results are DragimationOutcome: its value is the new finalized
+## DragimationTimeMap when it is OK. Runtime-safe: no editor API.
 
 
 ## The timing of first followed by then: playback_at(s) of the result is
 ## then.playback_at(first.playback_at(s)). A hold in either map (one source
 ## time over a playback stretch) stays a hold.
-static func compose(first: DragimationTimeMap, then: DragimationTimeMap) -> Dictionary:
+static func compose(first: DragimationTimeMap, then: DragimationTimeMap) -> DragimationOutcome:
 	var problem: String = _check_finalized(first, "the first timing")
 	if problem.is_empty():
 		problem = _check_finalized(then, "the timing applied after it")
 	if not problem.is_empty():
-		return _refuse(ERR_INVALID_PARAMETER, problem)
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
 	var first_source: PackedFloat64Array = first.get_source()
 	var first_playback: PackedFloat64Array = first.get_playback()
 	var then_source: PackedFloat64Array = then.get_source()
@@ -52,12 +51,12 @@ static func compose(first: DragimationTimeMap, then: DragimationTimeMap) -> Dict
 
 ## map with every source and playback time multiplied by factor: a timing
 ## made for a clip of one length fitted to a clip factor times as long.
-static func scale_both(map: DragimationTimeMap, factor: float) -> Dictionary:
+static func scale_both(map: DragimationTimeMap, factor: float) -> DragimationOutcome:
 	return _scaled(map, factor, true, "the time scale", "the fitted timing")
 
 
 ## map with every playback time multiplied by factor (about playback 0).
-static func scale_playback(map: DragimationTimeMap, factor: float) -> Dictionary:
+static func scale_playback(map: DragimationTimeMap, factor: float) -> DragimationOutcome:
 	return _scaled(map, factor, false, "the playback scale", "the scaled timing")
 
 
@@ -65,12 +64,14 @@ static func scale_playback(map: DragimationTimeMap, factor: float) -> Dictionary
 # factor; what: the factor's name in a refusal, result: the result's.
 static func _scaled(
 	map: DragimationTimeMap, factor: float, both: bool, what: String, result: String
-) -> Dictionary:
+) -> DragimationOutcome:
 	var problem: String = _check_finalized(map, "the timing")
 	if not problem.is_empty():
-		return _refuse(ERR_INVALID_PARAMETER, problem)
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
 	if not is_finite(factor) or factor <= 0.0:
-		return _refuse(ERR_INVALID_PARAMETER, "%s must be a positive number" % what)
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "%s must be a positive number" % what
+		)
 	var source: PackedFloat64Array = map.get_source()
 	var playback: PackedFloat64Array = map.get_playback()
 	if factor != 1.0:
@@ -84,23 +85,30 @@ static func _scaled(
 ## map scaled in playback so that the clip keeps its length: playback times
 ## multiplied by length / playback_at(length). Needs playback_at(0) = 0, so
 ## that the loop still starts at 0.
-static func keep_length(map: DragimationTimeMap, length: float) -> Dictionary:
+static func keep_length(map: DragimationTimeMap, length: float) -> DragimationOutcome:
 	var problem: String = _check_finalized(map, "the timing")
 	if not problem.is_empty():
-		return _refuse(ERR_INVALID_PARAMETER, problem)
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
 	if not is_finite(length) or length <= 0.0:
-		return _refuse(ERR_INVALID_PARAMETER, "the clip length must be a positive number")
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "the clip length must be a positive number"
+		)
 	if map.playback_at(0.0) != 0.0:
-		return _refuse(
-			ERR_INVALID_DATA,
-			(
-				"the timing does not start at 0 (source 0 plays at %s s), so it cannot keep the length"
-				% map.playback_at(0.0)
+		return (
+			DragimationOutcome
+			. failed(
+				ERR_INVALID_DATA,
+				(
+					"the timing does not start at 0 (source 0 plays at %s s), so it cannot keep the length"
+					% map.playback_at(0.0)
+				)
 			)
 		)
 	var end: float = map.playback_at(length)
 	if not is_finite(end) or end <= 0.0:
-		return _refuse(ERR_INVALID_DATA, "the timing gives the clip no length to scale")
+		return DragimationOutcome.failed(
+			ERR_INVALID_DATA, "the timing gives the clip no length to scale"
+		)
 	return scale_playback(map, length / end)
 
 
@@ -112,36 +120,54 @@ static func keep_length(map: DragimationTimeMap, length: float) -> Dictionary:
 ## crossed it. Without a drop this is DragimationTimeMap.finalize.
 static func wrap_seam(
 	source: PackedFloat64Array, playback: PackedFloat64Array, length: float, acting_speed: float
-) -> Dictionary:
+) -> DragimationOutcome:
 	if source.size() != playback.size():
-		return _refuse(ERR_INVALID_PARAMETER, "source and playback differ in length")
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "source and playback differ in length"
+		)
 	if source.size() < 2:
-		return _refuse(ERR_INVALID_PARAMETER, "nothing was performed (fewer than two tuples)")
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "nothing was performed (fewer than two tuples)"
+		)
 	if not is_finite(length) or length <= 0.0:
-		return _refuse(ERR_INVALID_PARAMETER, "the loop length must be a positive number")
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "the loop length must be a positive number"
+		)
 	if not is_finite(acting_speed) or acting_speed <= 0.0:
-		return _refuse(ERR_INVALID_PARAMETER, "the acting speed must be a positive number")
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "the acting speed must be a positive number"
+		)
 	var seam: int = -1
 	for i: int in source.size():
 		if not is_finite(source[i]) or not is_finite(playback[i]):
-			return _refuse(ERR_INVALID_DATA, "tuple %d is not a finite number" % i)
+			return DragimationOutcome.failed(
+				ERR_INVALID_DATA, "tuple %d is not a finite number" % i
+			)
 		if source[i] < 0.0 or source[i] > length:
-			return _refuse(ERR_INVALID_DATA, "tuple %d lies outside the loop [0, %s]" % [i, length])
+			return DragimationOutcome.failed(
+				ERR_INVALID_DATA, "tuple %d lies outside the loop [0, %s]" % [i, length]
+			)
 		if i > 0 and not playback[i] > playback[i - 1]:
-			return _refuse(ERR_INVALID_DATA, "playback times do not increase at tuple %d" % i)
+			return DragimationOutcome.failed(
+				ERR_INVALID_DATA, "playback times do not increase at tuple %d" % i
+			)
 		if i > 0 and source[i] < source[i - 1]:
 			if seam >= 0:
-				return _refuse(ERR_INVALID_DATA, "the performance crossed the loop's seam twice")
+				return DragimationOutcome.failed(
+					ERR_INVALID_DATA, "the performance crossed the loop's seam twice"
+				)
 			seam = i
 	if seam < 0:
 		var plain: DragimationTimeMap = DragimationTimeMap.new()
 		for i: int in source.size():
 			plain.add(source[i], playback[i])
 		if plain.finalize(0.0, length, acting_speed) != OK:
-			return _refuse(ERR_INVALID_DATA, plain.get_error_message())
-		return {"error": OK, "message": "", "map": plain}
+			return DragimationOutcome.failed(ERR_INVALID_DATA, plain.get_error_message())
+		return DragimationOutcome.ok(plain)
 	if source[source.size() - 1] > source[0]:
-		return _refuse(ERR_INVALID_DATA, "the performance went round the loop more than once")
+		return DragimationOutcome.failed(
+			ERR_INVALID_DATA, "the performance went round the loop more than once"
+		)
 	var before_end: float = length - source[seam - 1]
 	var after_start: float = source[seam]
 	var gap: float = playback[seam] - playback[seam - 1]
@@ -171,21 +197,29 @@ static func wrap_seam(
 ## stretching the spans to the neighbouring beats before and after (NAN when
 ## there is none: the warp then shifts everything on that side). Applied to
 ## the animation as it plays now, it is the edit "move this beat".
-static func move_beat(before: float, beat: float, after: float, moved_to: float) -> Dictionary:
+static func move_beat(
+	before: float, beat: float, after: float, moved_to: float
+) -> DragimationOutcome:
 	for value: float in [beat, moved_to]:
 		if not is_finite(value):
-			return _refuse(ERR_INVALID_PARAMETER, "a beat's time must be a finite number")
+			return DragimationOutcome.failed(
+				ERR_INVALID_PARAMETER, "a beat's time must be a finite number"
+			)
 	if is_inf(before) or is_inf(after):
-		return _refuse(ERR_INVALID_PARAMETER, "a neighbouring beat's time must be finite")
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "a neighbouring beat's time must be finite"
+		)
 	if moved_to < 0.0:
-		return _refuse(ERR_INVALID_PARAMETER, "a beat cannot move before the clip's start")
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "a beat cannot move before the clip's start"
+		)
 	if not is_nan(before) and not moved_to > before:
-		return _refuse(
+		return DragimationOutcome.failed(
 			ERR_INVALID_PARAMETER,
 			"a beat cannot move to or past the beat before it (at %s s); the order is kept" % before
 		)
 	if not is_nan(after) and not moved_to < after:
-		return _refuse(
+		return DragimationOutcome.failed(
 			ERR_INVALID_PARAMETER,
 			"a beat cannot move to or past the beat after it (at %s s); the order is kept" % after
 		)
@@ -231,7 +265,7 @@ static func _append_new(
 
 static func _make(
 	source: PackedFloat64Array, playback: PackedFloat64Array, what: String
-) -> Dictionary:
+) -> DragimationOutcome:
 	var map: DragimationTimeMap = DragimationTimeMap.new()
 	var err: Error = (
 		map
@@ -245,8 +279,10 @@ static func _make(
 		)
 	)
 	if err != OK:
-		return _refuse(ERR_INVALID_DATA, "%s is not valid: %s" % [what, map.get_error_message()])
-	return {"error": OK, "message": "", "map": map}
+		return DragimationOutcome.failed(
+			ERR_INVALID_DATA, "%s is not valid: %s" % [what, map.get_error_message()]
+		)
+	return DragimationOutcome.ok(map)
 
 
 static func _check_finalized(map: DragimationTimeMap, what: String) -> String:
@@ -255,7 +291,3 @@ static func _check_finalized(map: DragimationTimeMap, what: String) -> String:
 	if not map.is_finalized():
 		return "%s is not finished (not finalized)" % what
 	return ""
-
-
-static func _refuse(err: Error, message: String) -> Dictionary:
-	return {"error": err, "message": message, "map": null}

@@ -6,8 +6,8 @@ extends RefCounted
 ## Also the edits of a kept timing, each a pass of its own: move one beat,
 ## reset one beat, reset the whole timing. Runtime-safe: no editor API.
 ##
-## Results are Dictionaries {"error": Error, "message": String, "pass":
-## Dictionary}; a pass holds "plan" (a DragimationRetimer plan), "added" and
+## Plans are DragimationOutcome whose value, when OK, is the pass: a
+## Dictionary holding "plan" (a DragimationRetimer plan), "added" and
 ## "removed" (acted in-betweens inserted after it and removed before it),
 ## "before" and "after" (the metadata value or null), "note" (what the caller
 ## should tell the user, or "") and "moves" (false when no key and not the
@@ -31,25 +31,25 @@ const HeldPoses := preload("res://addons/dragimation/timing/held_poses.gd")
 ## where map holds a pose to key as a held pose, see HeldPoses).
 static func plan(
 	animation: Animation, map: DragimationTimeMap, options: Dictionary = {}
-) -> Dictionary:
+) -> DragimationOutcome:
 	var problem: String = _check_options(options)
 	if not problem.is_empty():
-		return _refuse(ERR_INVALID_PARAMETER, problem)
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
 	var scope: PackedInt32Array = options.get("scope", PackedInt32Array())
-	var timing: Dictionary = _timing_for(animation, options.get("restart", false))
-	if timing.error != OK:
+	var timing: DragimationOutcome = _timing_for(animation, options.get("restart", false))
+	if not timing.is_ok():
 		return timing
-	var record: DragimationTiming = timing.timing
+	var record: DragimationTiming = timing.value.timing
 	var retime_plan: DragimationRetimePlan = DragimationRetimer.plan(
 		animation, map, options.get("snap_step", 0.0)
 	)
 	if not retime_plan.is_ok():
-		return _refuse(retime_plan.error, retime_plan.message)
+		return DragimationOutcome.failed(retime_plan.error, retime_plan.message)
 	if not scope.is_empty():
-		var narrowed: Dictionary = TrackScope.restrict(animation, retime_plan, scope)
-		if narrowed.error != OK:
-			return _refuse(narrowed.error, narrowed.message)
-		retime_plan = narrowed.plan
+		var narrowed: DragimationOutcome = TrackScope.restrict(animation, retime_plan, scope)
+		if not narrowed.is_ok():
+			return narrowed
+		retime_plan = narrowed.value
 	var moves: bool = retime_plan.new_length != retime_plan.old_length
 	for entry: Dictionary in retime_plan.tracks:
 		if entry.old != entry.new:
@@ -59,54 +59,64 @@ static func plan(
 		var step: float = options.get(
 			"inbetween_step", animation.step if animation.step > 0.0 else 1.0 / 30.0
 		)
-		var found: Dictionary = InbetweenKeys.plan(
+		var found: DragimationOutcome = InbetweenKeys.plan(
 			animation, map, retime_plan, options.inbetweens, step
 		)
-		if found.error != OK:
-			return _refuse(found.error, found.message)
-		added = found.added
+		if not found.is_ok():
+			return found
+		added = found.value
 		moves = moves or not added.is_empty()
 	if options.has("holds") and not (options.holds as PackedFloat64Array).is_empty():
-		var held: Dictionary = HeldPoses.plan(animation, map, retime_plan, options.holds)
-		if held.error != OK:
-			return _refuse(held.error, held.message)
-		added = HeldPoses.merge(added, held.added)
+		var held: DragimationOutcome = HeldPoses.plan(animation, map, retime_plan, options.holds)
+		if not held.is_ok():
+			return held
+		added = HeldPoses.merge(added, held.value)
 		moves = moves or not added.is_empty()
 	var after: Variant = _stored(animation)
 	if moves:
-		var next: Dictionary = record.with_pass(
+		var next: DragimationOutcome = record.with_pass(
 			map, retime_plan, options.get("technique", "retime"), options.get("settings", {}), added
 		)
-		if next.error != OK:
-			return _refuse(next.error, next.message)
-		after = (next.timing as DragimationTiming).to_data()
-	var done: Dictionary = _done(retime_plan, _stored(animation), after, moves, timing.note)
-	done.pass.added = added
+		if not next.is_ok():
+			return next
+		after = (next.value as DragimationTiming).to_data()
+	var done: DragimationOutcome = _done(
+		retime_plan, _stored(animation), after, moves, timing.value.note
+	)
+	done.value.added = added
 	return done
 
 
 ## Plans putting every key back where it was before the first timing, and
 ## removing the record.
-static func reset_all(animation: Animation) -> Dictionary:
+static func reset_all(animation: Animation) -> DragimationOutcome:
 	var record: DragimationTiming = DragimationTiming.from_animation(animation)
 	if not record.get_error().is_empty():
-		return _refuse(ERR_INVALID_DATA, record.get_error())
+		return DragimationOutcome.failed(ERR_INVALID_DATA, record.get_error())
 	if record.is_empty():
-		return _refuse(ERR_DOES_NOT_EXIST, "the animation has no recorded timing to reset")
-	var planned: Dictionary = record.reset_plan(animation)
-	if planned.error != OK:
-		return _refuse(planned.error, "cannot reset the timing: " + planned.message)
-	var done: Dictionary = _done(planned.plan, _stored(animation), null, true, "")
-	done.pass.removed = planned.removed
+		return DragimationOutcome.failed(
+			ERR_DOES_NOT_EXIST, "the animation has no recorded timing to reset"
+		)
+	var planned: DragimationOutcome = record.reset_plan(animation)
+	if not planned.is_ok():
+		return DragimationOutcome.failed(
+			planned.error, "cannot reset the timing: " + planned.message
+		)
+	var done: DragimationOutcome = _done(planned.value.plan, _stored(animation), null, true, "")
+	done.value.removed = planned.value.removed
 	return done
 
 
 ## The beats of animation's timing: the distinct original key times of the
 ## tracks in scope (empty: all), sorted, with the playback time each has now.
-## Returns {"source": PackedFloat64Array, "playback": PackedFloat64Array,
-## "error": String} ("error" says why the record cannot be read, or is "").
-static func beats(animation: Animation, scope: PackedInt32Array = PackedInt32Array()) -> Dictionary:
+## The outcome's value is {"source": PackedFloat64Array, "playback":
+## PackedFloat64Array}; refused when the record cannot be read.
+static func beats(
+	animation: Animation, scope: PackedInt32Array = PackedInt32Array()
+) -> DragimationOutcome:
 	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	if not record.get_error().is_empty():
+		return DragimationOutcome.failed(ERR_INVALID_DATA, record.get_error())
 	var times: PackedFloat64Array = PackedFloat64Array()
 	for t: int in record.tracks.size():
 		if scope.is_empty() or t in scope:
@@ -120,7 +130,7 @@ static func beats(animation: Animation, scope: PackedInt32Array = PackedInt32Arr
 	var playback: PackedFloat64Array = PackedFloat64Array()
 	for time: float in source:
 		playback.append(map.playback_at(time))
-	return {"source": source, "playback": playback, "error": record.get_error()}
+	return DragimationOutcome.ok({"source": source, "playback": playback})
 
 
 ## Plans moving beat index (see [method beats]) to playback time moved_to:
@@ -128,13 +138,13 @@ static func beats(animation: Animation, scope: PackedInt32Array = PackedInt32Arr
 ## after the next one keep their time (the last beat moves the clip's end).
 static func move_beat(
 	animation: Animation, index: int, moved_to: float, scope: PackedInt32Array = PackedInt32Array()
-) -> Dictionary:
-	var found: Dictionary = beats(animation, scope)
-	if not found.error.is_empty():
-		return _refuse(ERR_INVALID_DATA, found.error)
-	var playback: PackedFloat64Array = found.playback
+) -> DragimationOutcome:
+	var found: DragimationOutcome = beats(animation, scope)
+	if not found.is_ok():
+		return found
+	var playback: PackedFloat64Array = found.value.playback
 	if index < 0 or index >= playback.size():
-		return _refuse(
+		return DragimationOutcome.failed(
 			ERR_PARAMETER_RANGE_ERROR,
 			"there is no beat %d (the timing has %d)" % [index, playback.size()]
 		)
@@ -145,15 +155,15 @@ static func move_beat(
 ## neighbouring beats (their spacing as authored), which stay where they are.
 static func reset_beat(
 	animation: Animation, index: int, scope: PackedInt32Array = PackedInt32Array()
-) -> Dictionary:
-	var found: Dictionary = beats(animation, scope)
-	if not found.error.is_empty():
-		return _refuse(ERR_INVALID_DATA, found.error)
-	var source: PackedFloat64Array = found.source
-	var playback: PackedFloat64Array = found.playback
+) -> DragimationOutcome:
+	var found: DragimationOutcome = beats(animation, scope)
+	if not found.is_ok():
+		return found
+	var source: PackedFloat64Array = found.value.source
+	var playback: PackedFloat64Array = found.value.playback
 	var n: int = source.size()
 	if index < 0 or index >= n:
-		return _refuse(
+		return DragimationOutcome.failed(
 			ERR_PARAMETER_RANGE_ERROR, "there is no beat %d (the timing has %d)" % [index, n]
 		)
 	var to: float = source[index]
@@ -220,16 +230,16 @@ static func _warp(
 	to: float,
 	scope: PackedInt32Array,
 	technique: String
-) -> Dictionary:
+) -> DragimationOutcome:
 	var n: int = playback.size()
 	var before: float = playback[index - 1] if index > 0 else NAN
 	var after: float = playback[index + 1] if index < n - 1 else NAN
-	var warp: Dictionary = TimeMapOps.move_beat(before, playback[index], after, to)
-	if warp.error != OK:
-		return _refuse(warp.error, warp.message)
+	var warp: DragimationOutcome = TimeMapOps.move_beat(before, playback[index], after, to)
+	if not warp.is_ok():
+		return warp
 	return plan(
 		animation,
-		warp.map,
+		warp.value,
 		{"scope": scope, "technique": technique, "settings": {"beat": index, "to": to}}
 	)
 
@@ -259,24 +269,37 @@ static func _check_options(options: Dictionary) -> String:
 	return ""
 
 
-static func _timing_for(animation: Animation, restart: bool) -> Dictionary:
-	if animation == null:
-		return _refuse(ERR_INVALID_PARAMETER, "there is no animation to retime")
-	var record: DragimationTiming = DragimationTiming.from_animation(animation)
-	var note: String = ""
+# The record a pass carries on: value {"timing", "note"}.
+## Why record, the kept timing of animation, cannot be carried on by
+## another pass: it could not be read, or animation's keys are no longer the
+## ones it was recorded on (changed by hand); "" when it can (an empty record
+## can). A plan refuses such a record unless "restart" is given.
+static func record_problem(record: DragimationTiming, animation: Animation) -> String:
 	var problem: String = record.get_error()
 	if problem.is_empty() and not record.is_empty() and record.check(animation) != OK:
 		problem = record.get_error()
+	return problem
+
+
+static func _timing_for(animation: Animation, restart: bool) -> DragimationOutcome:
+	if animation == null:
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, "there is no animation to retime")
+	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	var note: String = ""
+	var problem: String = record_problem(record, animation)
 	if not problem.is_empty():
 		if not restart:
-			return _refuse(
-				ERR_INVALID_DATA,
-				(
+			return (
+				DragimationOutcome
+				. failed(
+					ERR_INVALID_DATA,
 					(
-						"%s; refused so that resetting the timing stays exact (to drop the recorded timing "
-						+ "and start a new one from the keys as they are now, restart the timing)"
+						(
+							"%s; refused so that resetting the timing stays exact (to drop the recorded timing "
+							+ "and start a new one from the keys as they are now, restart the timing)"
+						)
+						% problem
 					)
-					% problem
 				)
 			)
 		note = (
@@ -285,7 +308,7 @@ static func _timing_for(animation: Animation, restart: bool) -> Dictionary:
 		)
 		record = DragimationTiming.from_keys(animation)
 	record.follow_paths(animation)
-	return {"error": OK, "message": "", "timing": record, "note": note}
+	return DragimationOutcome.ok({"timing": record, "note": note})
 
 
 static func _stored(animation: Animation) -> Variant:
@@ -301,22 +324,18 @@ static func _restore(animation: Animation, data: Variant) -> void:
 
 static func _done(
 	retime_plan: DragimationRetimePlan, before: Variant, after: Variant, moves: bool, note: String
-) -> Dictionary:
-	return {
-		"error": OK,
-		"message": "",
-		"pass":
-		{
-			"plan": retime_plan,
-			"added": [],
-			"removed": [],
-			"before": before,
-			"after": after,
-			"moves": moves,
-			"note": note,
-		},
-	}
-
-
-static func _refuse(err: Error, message: String) -> Dictionary:
-	return {"error": err, "message": message, "pass": {}}
+) -> DragimationOutcome:
+	return (
+		DragimationOutcome
+		. ok(
+			{
+				"plan": retime_plan,
+				"added": [],
+				"removed": [],
+				"before": before,
+				"after": after,
+				"moves": moves,
+				"note": note,
+			}
+		)
+	)

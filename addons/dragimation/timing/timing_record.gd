@@ -178,21 +178,21 @@ func follow_paths(animation: Animation) -> void:
 ## This timing followed by one more: map (finalized, in the clip's time as it
 ## plays now) applied by retime_plan (a DragimationRetimer plan of the same
 ## animation; its tracks are the ones retimed) and the in-betweens added
-## after it (see InbetweenKeys: {"track", "time"}). Returns {"error",
-## "message", "timing"}; this timing is left as it was.
+## after it (see InbetweenKeys: {"track", "time"}). The outcome's value is
+## the DragimationTiming after it; this timing is left as it was.
 func with_pass(
 	map: DragimationTimeMap,
 	retime_plan: DragimationRetimePlan,
 	technique: String,
 	settings: Dictionary = {},
 	added: Array = []
-) -> Dictionary:
+) -> DragimationOutcome:
 	var composed: DragimationTimeMap = map
 	if not is_empty():
-		var result: Dictionary = TimeMapOps.compose(get_map(), map)
-		if result.error != OK:
-			return {"error": result.error, "message": result.message, "timing": null}
-		composed = result.map
+		var result: DragimationOutcome = TimeMapOps.compose(get_map(), map)
+		if not result.is_ok():
+			return result
+		composed = result.value
 	var next: DragimationTiming = duplicate_timing()
 	next.source = composed.get_source()
 	next.playback = composed.get_playback()
@@ -200,11 +200,10 @@ func with_pass(
 	for entry: Dictionary in retime_plan.tracks:
 		var track: int = entry.track
 		if track < 0 or track >= next.tracks.size():
-			return {
-				"error": ERR_INVALID_PARAMETER,
-				"message": "the retime plan names track %d, which the timing does not know" % track,
-				"timing": null
-			}
+			return DragimationOutcome.failed(
+				ERR_INVALID_PARAMETER,
+				"the retime plan names track %d, which the timing does not know" % track
+			)
 		if not entry.get("in_scope", true):
 			continue
 		var new_times: PackedFloat64Array = entry.new
@@ -232,17 +231,17 @@ func with_pass(
 			}
 		)
 	)
-	return {"error": OK, "message": "", "timing": next}
+	return DragimationOutcome.ok(next)
 
 
 ## What puts every key of animation back where it was before the first
 ## timing (times, bezier handles and length, exactly): the acted in-betweens
 ## to remove first ("removed": {"track", "time", "value", "transition"}),
-## then a DragimationRetimer plan of the authored keys ("plan"). Returns
-## {"error", "message", "plan", "removed"}; refused when the keys changed.
-func reset_plan(animation: Animation) -> Dictionary:
+## then a DragimationRetimer plan of the authored keys ("plan"): the
+## outcome's value is {"plan", "removed"}; refused when the keys changed.
+func reset_plan(animation: Animation) -> DragimationOutcome:
 	if check(animation) != OK:
-		return {"error": ERR_INVALID_DATA, "message": _error, "plan": null, "removed": []}
+		return DragimationOutcome.failed(ERR_INVALID_DATA, _error)
 	var plan_tracks: Array[Dictionary] = []
 	var removed: Array[Dictionary] = []
 	for t: int in tracks.size():
@@ -292,7 +291,7 @@ func reset_plan(animation: Animation) -> Dictionary:
 	back.new_length = original_length
 	for step: Dictionary in plan_tracks:
 		back.key_count += (step.new as PackedFloat64Array).size()
-	return {"error": OK, "message": "", "removed": removed, "plan": back}
+	return DragimationOutcome.ok({"removed": removed, "plan": back})
 
 
 ## A deep copy (its own arrays and dictionaries).

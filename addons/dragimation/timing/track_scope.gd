@@ -24,9 +24,9 @@ static func matching(animation: Animation, glob: String) -> PackedInt32Array:
 	return out
 
 
-## The tracks whose path is one of paths (a checked list). Returns {"error",
-## "message", "tracks"}; a path no track has is refused.
-static func from_paths(animation: Animation, paths: PackedStringArray) -> Dictionary:
+## The tracks whose path is one of paths (a checked list): an outcome whose
+## value is the PackedInt32Array of them; a path no track has is refused.
+static func from_paths(animation: Animation, paths: PackedStringArray) -> DragimationOutcome:
 	var out: PackedInt32Array = PackedInt32Array()
 	for path: String in paths:
 		var found: bool = false
@@ -36,13 +36,11 @@ static func from_paths(animation: Animation, paths: PackedStringArray) -> Dictio
 				if not t in out:
 					out.append(t)
 		if not found:
-			return {
-				"error": ERR_DOES_NOT_EXIST,
-				"message": "the animation has no track '%s'" % path,
-				"tracks": PackedInt32Array()
-			}
+			return DragimationOutcome.failed(
+				ERR_DOES_NOT_EXIST, "the animation has no track '%s'" % path
+			)
 	out.sort()
-	return {"error": OK, "message": "", "tracks": out}
+	return DragimationOutcome.ok(out)
 
 
 ## The feature's tracks: those animating feature or a node below it, and,
@@ -73,21 +71,22 @@ static func for_feature(
 
 
 ## retime_plan (from DragimationRetimer.plan) with only the tracks in scope;
-## the others are left out, so applying it keeps their keys exactly. Returns
-## {"error", "message", "plan"}: refused when scope is empty, names a track
-## the plan lacks, or a track left out has a key after the retimed length.
+## the others are left out, so applying it keeps their keys exactly. The
+## outcome's value is the narrowed DragimationRetimePlan; refused when scope
+## is empty, names a track the plan lacks, or a track left out has a key
+## after the retimed length.
 static func restrict(
 	animation: Animation, retime_plan: DragimationRetimePlan, scope: PackedInt32Array
-) -> Dictionary:
+) -> DragimationOutcome:
 	if scope.is_empty():
-		return _refuse(
+		return DragimationOutcome.failed(
 			ERR_INVALID_PARAMETER, "no track is in the scope, so nothing would be retimed"
 		)
 	var kept: Array[Dictionary] = []
 	var key_count: int = 0
 	for t: int in scope:
 		if t < 0 or t >= animation.get_track_count():
-			return _refuse(
+			return DragimationOutcome.failed(
 				ERR_INVALID_PARAMETER, "the scope names track %d, which does not exist" % t
 			)
 	# A track out of scope stays in the plan with its keys where they are, so
@@ -107,19 +106,22 @@ static func restrict(
 			continue
 		var count: int = animation.track_get_key_count(t)
 		if count > 0 and animation.track_get_key_time(t, count - 1) > new_length:
-			return _refuse(
-				ERR_INVALID_DATA,
-				(
+			return (
+				DragimationOutcome
+				. failed(
+					ERR_INVALID_DATA,
 					(
-						"track %d (%s) is not in the scope and has a key at %s s, after the retimed "
-						+ "clip's end (%s s); put it in the scope or keep the length"
+						(
+							"track %d (%s) is not in the scope and has a key at %s s, after the retimed "
+							+ "clip's end (%s s); put it in the scope or keep the length"
+						)
+						% [
+							t,
+							animation.track_get_path(t),
+							animation.track_get_key_time(t, count - 1),
+							new_length
+						]
 					)
-					% [
-						t,
-						animation.track_get_path(t),
-						animation.track_get_key_time(t, count - 1),
-						new_length
-					]
 				)
 			)
 	var out: DragimationRetimePlan = DragimationRetimePlan.new()
@@ -127,7 +129,7 @@ static func restrict(
 	out.old_length = retime_plan.old_length
 	out.new_length = new_length
 	out.key_count = key_count
-	return {"error": OK, "message": "", "plan": out}
+	return DragimationOutcome.ok(out)
 
 
 static func _bone_below(skeleton: Skeleton3D, bone: int, ancestor: int) -> bool:
@@ -137,7 +139,3 @@ static func _bone_below(skeleton: Skeleton3D, bone: int, ancestor: int) -> bool:
 			return true
 		b = skeleton.get_bone_parent(b)
 	return false
-
-
-static func _refuse(err: Error, message: String) -> Dictionary:
-	return {"error": err, "message": message, "plan": {}}
