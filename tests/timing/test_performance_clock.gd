@@ -26,7 +26,7 @@ func test_exact_event_times_come_back_unchanged() -> void:
 	var expected: PackedFloat64Array = PackedFloat64Array([5.0, 5.01, 5.02, 5.5, 5.51, 5.52])
 	for t: float in expected:
 		timing.add(t)
-	var got: PackedFloat64Array = timing.times()
+	var got: PackedFloat64Array = timing.times(timing.period())
 	for i: int in expected.size():
 		assert_almost_eq(got[i], expected[i], 1e-9, "event %d" % i)
 	assert_almost_eq(timing.period(), 0.01, 1e-9)
@@ -38,7 +38,7 @@ func test_a_full_burst_is_spread_over_its_frame() -> void:
 	for frame: int in 4:
 		for i: int in 10:
 			timing.add(1.0 + 0.1 * frame, frame)
-	var got: PackedFloat64Array = timing.times()
+	var got: PackedFloat64Array = timing.times(timing.period())
 	assert_almost_eq(timing.period(), 0.01, 1e-9)
 	for i: int in range(10, 40):
 		assert_almost_eq(got[i], 0.91 + 0.01 * i, 1e-9, "event %d at its own time" % i)
@@ -52,7 +52,7 @@ func test_a_burst_after_a_rest_ends_when_it_arrived() -> void:
 	# Still for 0.6 s, then 3 events in the last 30 ms before frame 9.
 	for i: int in 3:
 		timing.add(1.9, 9)
-	var got: PackedFloat64Array = timing.times()
+	var got: PackedFloat64Array = timing.times(timing.period())
 	assert_almost_eq(got[30], 1.88, 1e-9)
 	assert_almost_eq(got[32], 1.9, 1e-9)
 

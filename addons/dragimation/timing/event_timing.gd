@@ -69,14 +69,16 @@ func period() -> float:
 
 
 ## Each event's estimated time, in order and strictly increasing.
-func times() -> PackedFloat64Array:
+## event_period: [method period] of these events (the caller needs it too,
+## so it is estimated once).
+func times(event_period: float) -> PackedFloat64Array:
 	var out: PackedFloat64Array = PackedFloat64Array()
 	out.resize(_arrivals.size())
 	if _arrivals.is_empty():
 		return out
 	var starts: PackedInt32Array = _burst_starts()
 	var count: int = starts.size() - 1
-	var p: float = period()
+	var p: float = event_period
 	var gaps: PackedFloat64Array = PackedFloat64Array()
 	gaps.resize(count)
 	gaps[0] = INF

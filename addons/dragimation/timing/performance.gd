@@ -8,6 +8,10 @@ extends RefCounted
 ## timed on its own (event_timing.gd), and input accumulation is off while
 ## the performance runs (input_accumulation.gd).
 
+# What the interval before a counted event was: as usual, a rest (long, the
+# pointer hardly moved), or a stalled frame (long, the pointer went on).
+enum Gap { STEADY, REST, STALL }
+
 const EventTiming := preload("res://addons/dragimation/timing/event_timing.gd")
 const InputAccumulation := preload("res://addons/dragimation/timing/input_accumulation.gd")
 ## An interval between two events longer than this many event periods holds a rest.
@@ -115,8 +119,8 @@ func _record(source: float, arrival: float, burst: int, at: Vector2) -> void:
 # them as they are, so noise neither ratchets the timing forward nor is lost.
 func _build_map(monotone: bool) -> void:
 	_time_map.clear()
-	var times: PackedFloat64Array = _timing.times()
 	var period: float = _timing.period()
+	var times: PackedFloat64Array = _timing.times(period)
 	var picked: PackedInt32Array = _counted_events()
 	if picked.is_empty():
 		return
@@ -129,6 +133,7 @@ func _build_map(monotone: bool) -> void:
 			at.append(times[i])
 		values = _non_decreasing(values, at)
 	var speed: Vector2 = _typical_motion(times, picked, period)
+	var gaps: Array[Gap] = _gaps(times, picked, period, speed)
 	var start: float = _sources[0]
 	_time_map.add(start, _departure(times, picked[0], period, speed))
 	var previous: float = start
@@ -136,26 +141,25 @@ func _build_map(monotone: bool) -> void:
 		var s: float = maxf(values[n], previous)
 		var t: float = times[picked[n]]
 		var before: float = times[picked[n - 1]] if n > 0 else t
-		if n + 1 < picked.size() and _is_rest(times, picked, n + 1, period, speed):
+		if n + 1 < picked.size() and gaps[n + 1] == Gap.REST:
 			if not _shift_during(t, times[picked[n + 1]]):
 				s = _arrival_at_still(s, previous)
-		if n > 0 and t - before > REST_PERIODS * period:
+		if gaps[n] == Gap.REST:
+			# A rest: held from the arrival until the departure, which was
+			# half a period before the first event after it.
+			var held: float = previous
+			if _shift_during(before, t):
+				_held_poses.append(previous)
+			else:
+				held = _departure_from_still(previous)
+			_time_map.add(held, t - 0.5 * period)
+			s = maxf(s, held)
+		elif gaps[n] == Gap.STALL and speed.y > 0.0:
+			# The pointer went on while the program did not listen (a stalled
+			# frame): it set off as long before as the way it went takes at
+			# its usual speed.
 			var moved: float = _positions[picked[n]].distance_to(_positions[picked[n - 1]])
-			if moved <= STALL_STEPS * speed.x:
-				# A rest: held from the arrival until the departure, which was
-				# half a period before the first event after it.
-				var held: float = previous
-				if _shift_during(before, t):
-					_held_poses.append(previous)
-				else:
-					held = _departure_from_still(previous)
-				_time_map.add(held, t - 0.5 * period)
-				s = maxf(s, held)
-			elif speed.y > 0.0:
-				# The pointer went on while the program did not listen (a
-				# stalled frame): it set off as long before as the way it went
-				# takes at its usual speed.
-				_time_map.add(previous, maxf(before, t - moved / speed.y))
+			_time_map.add(previous, maxf(before, t - moved / speed.y))
 		# Two events with one time carry no timing; the map keeps the first.
 		_time_map.add(s, t)
 		previous = s
@@ -213,14 +217,21 @@ func _departure_from_still(source: float) -> float:
 	return source if still.is_empty() else maxf(source, still[1])
 
 
-# True when picked event n comes after a rest: a long interval across which
-# the pointer hardly moved.
-func _is_rest(
-	times: PackedFloat64Array, picked: PackedInt32Array, n: int, period: float, speed: Vector2
-) -> bool:
-	if times[picked[n]] - times[picked[n - 1]] <= REST_PERIODS * period:
-		return false
-	return _positions[picked[n]].distance_to(_positions[picked[n - 1]]) <= STALL_STEPS * speed.x
+# What the interval before each picked event was (the first: STEADY): a
+# rest when long and the pointer hardly moved across it, a stalled frame
+# when long and it went on.
+func _gaps(
+	times: PackedFloat64Array, picked: PackedInt32Array, period: float, speed: Vector2
+) -> Array[Gap]:
+	var out: Array[Gap] = [Gap.STEADY]
+	for n: int in range(1, picked.size()):
+		if times[picked[n]] - times[picked[n - 1]] <= REST_PERIODS * period:
+			out.append(Gap.STEADY)
+		elif _positions[picked[n]].distance_to(_positions[picked[n - 1]]) <= STALL_STEPS * speed.x:
+			out.append(Gap.REST)
+		else:
+			out.append(Gap.STALL)
+	return out
 
 
 # --- end of helper H's part ---

@@ -293,10 +293,10 @@ func _drop_stroke() -> void:
 func _time_stroke() -> void:
 	if _stroke_events.size() < 2:
 		return
-	var times: PackedFloat64Array = _timing.times()
+	var period: float = _timing.period()
+	var times: PackedFloat64Array = _timing.times(period)
 	for n: int in range(1, _stroke_events.size()):
 		_stroke_times[n] = times[_stroke_events[n]]
-	var period: float = _timing.period()
 	var speed: Vector2 = _typical_motion(times, _counted_events(), period)
 	_stroke_times[0] = _departure(times, _stroke_events[1], period, speed)
 
