@@ -7,6 +7,7 @@ extends EditorPlugin
 const DragimationTool := preload("res://addons/dragimation/editor/dragimation_tool.gd")
 const Dock := preload("res://addons/dragimation/editor/dock.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
+const ClickReplay := preload("res://addons/dragimation/editor/click_replay.gd")
 const ICON: Texture2D = preload("res://addons/dragimation/icons/dragimation.svg")
 
 ## The tool the toolbar toggles drive (tests reach it through the plugin).
@@ -15,6 +16,7 @@ var _dock: Dock
 var _button_3d: Button
 var _button_2d: Button
 var _camera: Camera3D
+var _clicks: ClickReplay = ClickReplay.new()
 
 
 func _enter_tree() -> void:
@@ -83,8 +85,12 @@ func _handles(object: Object) -> bool:
 
 
 func _forward_3d_gui_input(viewport_camera: Camera3D, event: InputEvent) -> int:
+	if _clicks.is_replaying():
+		return AFTER_GUI_INPUT_PASS
 	_camera = viewport_camera
+	var armed: bool = tool.is_dragging()
 	var used: bool = tool.gui_input(event, _to_screen_3d, _view_key_3d())
+	used = _clicks.pass_on(event, armed, used, viewport_camera.get_viewport()) or used
 	if used or tool.is_dragging():
 		update_overlays()
 	if event is InputEventMouseMotion and tool.enabled:
@@ -101,7 +107,12 @@ func _forward_3d_draw_over_viewport(overlay: Control) -> void:
 
 
 func _forward_canvas_gui_input(event: InputEvent) -> bool:
+	if _clicks.is_replaying():
+		return false
+	var armed: bool = tool.is_dragging()
 	var used: bool = tool.gui_input(event, _to_screen_2d, _view_key_2d())
+	var viewport: SubViewport = EditorInterface.get_editor_viewport_2d()
+	used = _clicks.pass_on(event, armed, used, viewport) or used
 	if used or tool.is_dragging():
 		update_overlays()
 	return used

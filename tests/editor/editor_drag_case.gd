@@ -124,7 +124,9 @@ func test_click_without_moving_falls_through() -> void:
 	assert_true(_press(at), "a press on the feature arms a drag")
 	assert_true(_tool.is_dragging(), "armed")
 	assert_false(_tool.techniques.drag.is_dragging(), "not a drag before it moves")
-	assert_false(_release_used(at), "the click's release is Godot's (its selection)")
+	# These events never went through the window (no global_position), so
+	# they are not replayed (editor_click_case.gd pushes real clicks).
+	assert_false(_release_used(at), "a made-up click's release is not replayed, it goes on")
 	assert_false(_tool.is_dragging())
 	assert_eq(Fixtures.dump(animation), before, "nothing retimed")
 	assert_eq(_history().get_version(), version, "no undo step")

@@ -1,0 +1,230 @@
+@tool
+extends "res://tests/runner/test_case.gd"
+## A click on the feature in the real (headless) editor, pushed into the
+## editor's window as the OS would send it, so Godot's own 2D or 3D editor
+## handles what the plugin lets through. Another node (the pad) lies under
+## the feature: a click there must select the pad, as without the plugin; a
+## click and a move must drag without the editor moving or selecting
+## anything. Subclasses say which scene, feature, pad and viewport.
+
+const TargetTiming := preload("res://tests/timing/target_timing.gd")
+
+var _plugin: EditorPlugin
+var _tool: RefCounted
+var _scene: Node
+var _pad: Node
+var _now: float = 100.0
+## Events the tool was handed (it reads its clock once for each).
+var _routed: int = 0
+var _wall_clock: Callable
+
+
+## The scene to open.
+func _scene_path() -> String:
+	return ""
+
+
+## The main screen ("2D", "3D") and the animated node to select.
+func _screen_name() -> String:
+	return ""
+
+
+func _feature_name() -> String:
+	return ""
+
+
+## A node that picks up clicks, to add at the feature's place.
+func _make_pad() -> Node:
+	return null
+
+
+## The editor SubViewport the scene shows in.
+func _viewport() -> SubViewport:
+	return null
+
+
+## Where a global position is in the viewport (the tool's screen).
+func _screen(_world: Vector3) -> Vector2:
+	return Vector2.ZERO
+
+
+func before_each() -> void:
+	_plugin = Engine.get_meta(&"dragimation_plugin")
+	_tool = _plugin.tool
+	EditorInterface.open_scene_from_path(_scene_path())
+	EditorInterface.reload_scene_from_path(_scene_path())
+	EditorInterface.set_main_screen_editor(_screen_name())
+	for i: int in 3:
+		await get_tree().process_frame
+	_scene = EditorInterface.get_edited_scene_root()
+	(_scene.get_node("Player") as AnimationPlayer).seek(_start_time(), true)
+	_pad = _make_pad()
+	_pad.name = "Pad"
+	_scene.add_child(_pad)
+	_pad.owner = _scene
+	_now = 100.0
+	_routed = 0
+	_wall_clock = _tool.clock
+	_tool.clock = func() -> float:
+		_routed += 1
+		return _now
+	_tool.burst = func() -> int: return -1
+	await _select(_feature())
+	for i: int in 3:
+		await get_tree().process_frame
+
+
+func after_each() -> void:
+	_plugin._on_toggled(false)
+	_tool.clock = _wall_clock
+	if is_instance_valid(_pad):
+		_pad.free()
+
+
+func test_a_click_on_the_feature_selects_as_without_the_plugin() -> void:
+	var at: Vector2 = _feature_on_screen()
+	await _click(at)
+	var without: Array[Node] = EditorInterface.get_selection().get_selected_nodes()
+	assert_eq(without, [_pad] as Array[Node], "without the plugin the click selects the pad")
+	await _select(_feature())
+	_plugin._on_toggled(true)
+	var version: int = _history().get_version()
+	_routed = 0
+	await _click(at)
+	assert_eq(
+		EditorInterface.get_selection().get_selected_nodes(), without, "the same with the plugin"
+	)
+	assert_eq(_routed, 2, "the tool got the press and the release, not the replayed pair")
+	assert_false(_tool.is_dragging(), "no drag armed by the replay")
+	assert_false(_plugin._clicks.is_replaying())
+	assert_eq(_history().get_version(), version, "no undo step")
+
+
+func test_a_second_click_falls_through_too() -> void:
+	_plugin._on_toggled(true)
+	for n: int in 2:
+		await _select(_feature())
+		await _click(_feature_on_screen())
+		assert_eq(
+			EditorInterface.get_selection().get_selected_nodes(),
+			[_pad] as Array[Node],
+			"click %d selects the pad" % n
+		)
+	assert_eq(_routed, 4, "each click's pair reached the tool once")
+
+
+func test_a_click_and_move_drags_and_the_editor_does_nothing() -> void:
+	_plugin._on_toggled(true)
+	var animation: Animation = _tool.get_animation()
+	var before: PackedFloat64Array = _key_times(animation)
+	var version: int = _history().get_version()
+	var path: Dictionary = _tool.path()
+	var window: Window = _window()
+	var offset: Vector2 = _viewport().get_parent().get_global_rect().position
+	var start: float = _start_time()
+	window.push_input(_button(_feature_on_screen(), true))
+	for e: int in range(1, 101):
+		_now = 100.0 + e * 0.01
+		var motion: InputEventMouseMotion = InputEventMouseMotion.new()
+		motion.position = offset + _screen(TargetTiming.world_at(path, start + e * 0.0025))
+		motion.global_position = motion.position
+		motion.button_mask = MOUSE_BUTTON_MASK_LEFT
+		window.push_input(motion)
+		if e == 50:
+			assert_true(_tool.techniques.drag.is_dragging(), "the move started a drag")
+	var end: Vector2 = offset + _screen(TargetTiming.world_at(path, start + 0.25))
+	window.push_input(_button(end, false))
+	for i: int in 3:
+		await get_tree().process_frame
+	assert_false(_tool.is_dragging())
+	assert_ne(_key_times(animation), before, "the drag retimed the keys")
+	assert_eq(_history().get_version(), version + 1, "one undo step, no editor move or grab")
+	assert_has(_history().get_current_action_name(), "Dragimation: retime")
+	assert_eq(
+		EditorInterface.get_selection().get_selected_nodes(),
+		[_feature()] as Array[Node],
+		"the editor selected nothing (the pad lies under the press)"
+	)
+	assert_true(_history().undo())
+	assert_eq(_key_times(animation), before, "undo restores the keys")
+
+
+func test_escape_then_release_replays_nothing() -> void:
+	_plugin._on_toggled(true)
+	var window: Window = _window()
+	window.push_input(_button(_feature_on_screen(), true))
+	assert_true(_tool.is_dragging(), "armed")
+	var escape: InputEventKey = InputEventKey.new()
+	escape.keycode = KEY_ESCAPE
+	escape.pressed = true
+	assert_true(_send_key(escape), "Escape drops the press")
+	window.push_input(_button(_feature_on_screen(), false))
+	for i: int in 3:
+		await get_tree().process_frame
+	assert_eq(
+		EditorInterface.get_selection().get_selected_nodes(),
+		[_feature()] as Array[Node],
+		"a dropped press is not replayed: nothing selected"
+	)
+
+
+## Hands a key to the plugin's viewport hook; true when the tool used it.
+func _send_key(_event: InputEventKey) -> bool:
+	return false
+
+
+# The source time the feature shows when a test starts.
+func _start_time() -> float:
+	return 0.0
+
+
+func _feature() -> Node:
+	return _scene.get_node(_feature_name())
+
+
+func _feature_on_screen() -> Vector2:
+	var offset: Vector2 = _viewport().get_parent().get_global_rect().position
+	return offset + _screen(DragimationPathSampler.feature_position(_feature()))
+
+
+func _window() -> Window:
+	return _viewport().get_parent().get_window()
+
+
+func _button(at: Vector2, pressed: bool) -> InputEventMouseButton:
+	var event: InputEventMouseButton = InputEventMouseButton.new()
+	event.button_index = MOUSE_BUTTON_LEFT
+	event.pressed = pressed
+	event.button_mask = MOUSE_BUTTON_MASK_LEFT if pressed else 0
+	event.position = at
+	event.global_position = at
+	return event
+
+
+# A click as the OS sends it, one frame between the press and the release.
+func _click(at: Vector2) -> void:
+	_window().push_input(_button(at, true))
+	await get_tree().process_frame
+	_window().push_input(_button(at, false))
+	for i: int in 3:
+		await get_tree().process_frame
+
+
+func _select(node: Node) -> void:
+	var selection: EditorSelection = EditorInterface.get_selection()
+	selection.clear()
+	selection.add_node(node)
+	await get_tree().process_frame
+	_plugin._on_selection_changed()
+
+
+func _history() -> UndoRedo:
+	var manager: EditorUndoRedoManager = _plugin.get_undo_redo()
+	return manager.get_history_undo_redo(manager.get_object_history_id(_scene))
+
+
+func _key_times(animation: Animation) -> PackedFloat64Array:
+	var out: PackedFloat64Array = PackedFloat64Array()
+	for k: int in animation.track_get_key_count(0):
+		out.append(animation.track_get_key_time(0, k))
+	return out
