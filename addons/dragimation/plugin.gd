@@ -25,7 +25,7 @@ func _enter_tree() -> void:
 		return
 	Settings.register(EditorInterface.get_editor_settings())
 	tool = DragimationTool.new()
-	tool.undo_redo = get_undo_redo()
+	tool.service.undo_redo = get_undo_redo()
 	tool.target_changed.connect(update_overlays)
 	tool.action_refused.connect(_on_action_refused)
 	tool.retimed.connect(_on_retimed)

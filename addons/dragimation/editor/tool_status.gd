@@ -1,0 +1,83 @@
+@tool
+extends RefCounted
+## What the tool tells the user, and when it refuses: one status line (what
+## blocks timing the target, or a note), refusals of something the user just
+## did (also shown as a toast), and the checks a press passes before a
+## performance starts on the target, each saying why not when it fails.
+
+## The status line changed ("" clears it).
+signal said(text: String, is_error: bool)
+## Something the user just did cannot go on; the line says why.
+signal refused(text: String)
+
+const TargetFinder := preload("res://addons/dragimation/editor/target_finder.gd")
+const FeaturePath := preload("res://addons/dragimation/editor/feature_path.gd")
+
+## The last line said.
+var text: String = ""
+
+var _path: FeaturePath
+
+
+## path: the tool's feature path, which the checks read.
+func _init(path: FeaturePath) -> void:
+	_path = path
+
+
+## Shows line on the status line (is_error: as a problem).
+func say(line: String, is_error: bool) -> void:
+	text = line
+	said.emit(line, is_error)
+
+
+## Refuses what the user just did and says why.
+func refuse(line: String) -> void:
+	say(line, true)
+	refused.emit(line)
+
+
+## What blocks timing animation (animation_name of player) on feature, or "".
+## A path not sampled yet is taken to move.
+func blocking(
+	feature: Node, player: AnimationPlayer, animation: Animation, animation_name: StringName
+) -> String:
+	var moves: bool = not _path.is_sampled() or _path.points.size() < 2
+	moves = moves or _path.world_length() > 1e-6
+	return TargetFinder.problem(feature, player, animation, animation_name, moves)
+
+
+## Says what blocks timing the target, or clears the line; without a feature
+## there is nothing wrong yet, only what to do.
+func show_blocking(
+	feature: Node, player: AnimationPlayer, animation: Animation, animation_name: StringName
+) -> void:
+	var problem: String = blocking(feature, player, animation, animation_name)
+	say(problem, not problem.is_empty() and feature != null)
+
+
+## Whether animation exists and may be retimed; refuses why not (missing:
+## the words when there is no animation).
+func editable(animation: Animation, missing: String) -> bool:
+	var problem: String = (
+		missing if animation == null else DragimationRetimer.check_editable(animation).message
+	)
+	if not problem.is_empty():
+		refuse(problem)
+	return animation != null and problem.is_empty()
+
+
+## Whether a performance may start on the target, whose path the caller has
+## sampled; says why not (a refusal for an animation that cannot be edited,
+## the blocking problem or no_path otherwise).
+func may_perform(
+	feature: Node,
+	player: AnimationPlayer,
+	animation: Animation,
+	animation_name: StringName,
+	no_path: String
+) -> bool:
+	var problem: String = blocking(feature, player, animation, animation_name)
+	if _path.points.size() < 2 or not problem.is_empty():
+		say(problem if not problem.is_empty() else no_path, true)
+		return false
+	return true
