@@ -247,8 +247,8 @@ func test_refusals_are_said_and_leave_the_clip_untouched() -> void:
 func test_the_feature_scope_keeps_other_tracks_exactly() -> void:
 	var animation: Animation = _tool.get_animation()
 	var post: PackedFloat64Array = Fixtures.times(animation, POST)
-	_panel._scope.select(1)
-	_panel._scope.item_selected.emit(1)
+	_panel.options.scope.select(1)
+	_panel.options.scope.item_selected.emit(1)
 	assert_eq(Settings.value("time_tracks"), 1, "the option is an Editor Setting")
 	assert_eq(_panel.graph.beat_count(), 5, "the ball's beats")
 	var before: Array = Fixtures.dump(animation)
@@ -271,7 +271,7 @@ func test_a_loop_keeps_its_length() -> void:
 	assert_almost_eq(animation.track_get_key_time(BALL, 2), 1.0 / 3.0, 1e-5, "scaled by 2/3")
 	assert_true(_history().undo())
 	assert_eq(Fixtures.dump(animation), before)
-	_panel._keep_length.button_pressed = false
+	_panel.options.keep_length.button_pressed = false
 	assert_false(bool(Settings.value("keep_loop_length")), "the check box is the setting")
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 0.5, 3.0]), OK, _tool.message)
 	assert_almost_eq(animation.length, 3.0, 1e-6, "off: the acted length")
@@ -283,8 +283,8 @@ func test_acted_inbetweens_are_kept_and_undone() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
 	var keys: int = animation.track_get_key_count(BALL)
-	_panel._inbetweens.button_pressed = true
-	_panel._tolerance.value = 0.01
+	_panel.options.inbetweens.button_pressed = true
+	_panel.options.tolerance.value = 0.01
 	assert_eq(Settings.value("inbetween_tolerance_s"), 0.01)
 	# An ease acted inside the span 0.5..1 s, which the keys alone cannot show.
 	var source: Array = [0.0, 0.5, 0.6, 1.0, 2.0]

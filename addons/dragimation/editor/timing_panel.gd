@@ -2,14 +2,15 @@
 extends VBoxContainer
 ## The dock's timing panel: the kept timing of the animation being timed as
 ## a graph (the identity while none is kept), its beats, the playhead where
-## the scene is; dragging a beat moves it, right-click resets it. Below it
-## the options of the next timing (which tracks, the loop's length, the
-## acted in-betweens; Editor Settings under dragimation/), Reset timing, and
-## Apply this timing to another animation of the same player. It shows and
-## asks; the tool does the work, each edit one undo step.
+## the scene is, and a summary line (timing_summary.gd); dragging a beat
+## moves it, right-click resets it. Below it the options of the next timing
+## (timing_options.gd), Reset timing, and Apply this timing to another
+## animation of the same player. It shows and asks; the tool's retime
+## service does the work, each edit one undo step.
 
 const DragimationTool := preload("res://addons/dragimation/editor/dragimation_tool.gd")
-const Settings := preload("res://addons/dragimation/editor/settings.gd")
+const TimingOptions := preload("res://addons/dragimation/editor/timing_options.gd")
+const TimingSummary := preload("res://addons/dragimation/editor/timing_summary.gd")
 const TimingGraph := preload("res://addons/dragimation/timing/timing_graph.gd")
 const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
 
@@ -17,12 +18,10 @@ const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
 var graph: TimingGraph
 ## What the graph shows, in a line ("No timing kept yet", the passes...).
 var summary: Label
+## The options of the next timing.
+var options: TimingOptions
 
 var _tool: DragimationTool
-var _scope: OptionButton
-var _keep_length: CheckBox
-var _inbetweens: CheckBox
-var _tolerance: SpinBox
 var _reset: Button
 var _targets: OptionButton
 var _apply_to: Button
@@ -54,36 +53,9 @@ func _init(tool: DragimationTool) -> void:
 	summary.custom_minimum_size = Vector2(160, 0)
 	summary.modulate = Color(1, 1, 1, 0.7)
 	add_child(summary)
-	_scope = OptionButton.new()
-	_scope.add_item("All tracks")
-	_scope.add_item("The feature's tracks")
-	_scope.tooltip_text = (
-		"Which tracks a timing moves: every track of the clip (the whole character keeps "
-		+ "in step), or only the feature's node or bone and what hangs below it."
-	)
-	_scope.item_selected.connect(_on_scope_selected)
-	add_child(_row("Time", _scope))
-	_keep_length = _check("Keep the loop length", "keep_loop_length")
-	_keep_length.tooltip_text = (
-		"For a looping clip: scale the acted timing " + "so the clip keeps its length."
-	)
-	add_child(_keep_length)
-	var inbetween_row: HBoxContainer = HBoxContainer.new()
-	_inbetweens = _check("Keep the acted in-betweens", "keep_inbetweens")
-	_inbetweens.tooltip_text = (
-		"Add keys where the acted timing departs from the interpolation by more than "
-		+ "the tolerance, so every frame follows the performance."
-	)
-	inbetween_row.add_child(_inbetweens)
-	_tolerance = SpinBox.new()
-	_tolerance.min_value = 0.0
-	_tolerance.max_value = 0.5
-	_tolerance.step = 0.005
-	_tolerance.suffix = "s"
-	_tolerance.tooltip_text = "Tolerance (source seconds) of the acted in-betweens."
-	_tolerance.value_changed.connect(_on_tolerance_changed)
-	inbetween_row.add_child(_tolerance)
-	add_child(inbetween_row)
+	options = TimingOptions.new()
+	options.scope_changed.connect(refresh)
+	add_child(options)
 	_reset = Button.new()
 	_reset.text = "Reset timing"
 	_reset.tooltip_text = "Put every key back where it was before the first timing (undoable)."
@@ -115,10 +87,7 @@ func refresh() -> void:
 	_pending = false
 	var animation: Animation = _tool.get_animation()
 	_watch(animation)
-	_scope.select(int(Settings.value("time_tracks")))
-	_keep_length.set_pressed_no_signal(bool(Settings.value("keep_loop_length")))
-	_inbetweens.set_pressed_no_signal(bool(Settings.value("keep_inbetweens")))
-	_tolerance.set_value_no_signal(float(Settings.value("inbetween_tolerance_s")))
+	options.refresh(animation)
 	_targets.clear()
 	if _tool.player != null and animation != null:
 		for n: StringName in _tool.player.get_animation_list():
@@ -128,13 +97,11 @@ func refresh() -> void:
 	if _targets.item_count == 0:
 		_targets.add_item("(no other animation)")
 	_targets.disabled = _apply_to.disabled
-	var loops: bool = animation != null and animation.loop_mode != Animation.LOOP_NONE
-	_keep_length.disabled = not loops
 	if animation == null:
 		graph.visible = false
 		_reset.disabled = true
 		_apply_to.disabled = true
-		summary.text = "Pick an animation to see its timing."
+		summary.text = TimingSummary.NO_ANIMATION
 		return
 	var record: DragimationTiming = DragimationTiming.from_animation(animation)
 	# A timing that cannot be shown hides the graph (not another clip's).
@@ -142,7 +109,7 @@ func refresh() -> void:
 	_reset.disabled = record.is_empty()
 	_apply_to.disabled = _apply_to.disabled or record.is_empty()
 	if not record.get_error().is_empty():
-		summary.text = "The kept timing cannot be read: " + record.get_error()
+		summary.text = TimingSummary.unreadable(record.get_error())
 		return
 	var map: DragimationTimeMap = record.get_map()
 	var beats: Dictionary = TimingPass.beats(animation, _scope_tracks())
@@ -150,7 +117,7 @@ func refresh() -> void:
 		map.get_source(), map.get_playback(), beats.source, beats.playback
 	)
 	if err != OK:
-		summary.text = "The timing cannot be shown: " + graph.error_message
+		summary.text = TimingSummary.unshown(graph.error_message)
 		return
 	graph.visible = true
 	# Fit again for another clip or a timing of another length (a user's
@@ -160,7 +127,7 @@ func refresh() -> void:
 		_shown = animation
 		_extent = extent
 		graph.fit()
-	summary.text = _describe(record, animation)
+	summary.text = TimingSummary.describe(record, animation)
 
 
 func _process(_delta: float) -> void:
@@ -177,34 +144,6 @@ func show_playhead() -> void:
 	if now != graph.playhead and not (is_nan(now) and is_nan(graph.playhead)):
 		graph.playhead = now
 		graph.queue_redraw()
-
-
-func _describe(record: DragimationTiming, animation: Animation) -> String:
-	if record.is_empty():
-		return (
-			"No timing kept yet: the diagonal is the clip as authored (%.2f s)." % animation.length
-		)
-	if record.check(animation) != OK:
-		return (
-			(
-				"The keys were changed since this timing (%s): beats cannot be edited; the next "
-				+ "performance starts a new timing."
-			)
-			% record.get_error()
-		)
-	var names: PackedStringArray = PackedStringArray()
-	for entry: Dictionary in record.passes:
-		names.append(String(entry.get("technique", "retime")))
-	return (
-		"%d %s (%s); %.2f s, authored %.2f s."
-		% [
-			names.size(),
-			"pass" if names.size() == 1 else "passes",
-			", ".join(names),
-			animation.length,
-			record.original_length
-		]
-	)
 
 
 func _watch(animation: Animation) -> void:
@@ -231,10 +170,7 @@ func _on_retimed(_animation: Animation) -> void:
 # Says where the dragged beat would go, before the release commits it.
 func _on_beat_dragging(index: int, playback: float) -> void:
 	if index < graph.beat_count():
-		summary.text = (
-			"Beat %d: %.3f s -> %.3f s (release to move it)"
-			% [index + 1, graph.beat_time(index), playback]
-		)
+		summary.text = TimingSummary.dragging(index, graph.beat_time(index), playback)
 
 
 func _scope_tracks() -> PackedInt32Array:
@@ -266,29 +202,3 @@ func _on_apply_to_pressed() -> void:
 		var other: StringName = StringName(_targets.get_item_text(_targets.selected))
 		_tool.service.apply_timing_to(_tool.player, _tool.animation_name, other)
 		refresh()
-
-
-func _on_scope_selected(index: int) -> void:
-	Settings.set_value("time_tracks", index)
-	refresh()
-
-
-func _on_tolerance_changed(value: float) -> void:
-	Settings.set_value("inbetween_tolerance_s", value)
-
-
-func _check(text: String, setting: String) -> CheckBox:
-	var box: CheckBox = CheckBox.new()
-	box.text = text
-	box.toggled.connect(func(on: bool) -> void: Settings.set_value(setting, on))
-	return box
-
-
-func _row(text: String, control: Control) -> HBoxContainer:
-	var row: HBoxContainer = HBoxContainer.new()
-	var label: Label = Label.new()
-	label.text = text
-	row.add_child(label)
-	control.size_flags_horizontal = Control.SIZE_EXPAND_FILL
-	row.add_child(control)
-	return row

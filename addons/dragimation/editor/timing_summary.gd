@@ -1,0 +1,52 @@
+@tool
+extends RefCounted
+## The words of the timing panel's summary line: what the graph shows (no
+## timing kept, the passes of the kept one, keys changed since), why it
+## shows nothing, and where a dragged beat would go.
+
+## Without an animation.
+const NO_ANIMATION: String = "Pick an animation to see its timing."
+
+
+## The line for record, the kept timing of animation.
+static func describe(record: DragimationTiming, animation: Animation) -> String:
+	if record.is_empty():
+		return (
+			"No timing kept yet: the diagonal is the clip as authored (%.2f s)." % animation.length
+		)
+	if record.check(animation) != OK:
+		return (
+			(
+				"The keys were changed since this timing (%s): beats cannot be edited; the next "
+				+ "performance starts a new timing."
+			)
+			% record.get_error()
+		)
+	var names: PackedStringArray = PackedStringArray()
+	for entry: Dictionary in record.passes:
+		names.append(String(entry.get("technique", "retime")))
+	return (
+		"%d %s (%s); %.2f s, authored %.2f s."
+		% [
+			names.size(),
+			"pass" if names.size() == 1 else "passes",
+			", ".join(names),
+			animation.length,
+			record.original_length
+		]
+	)
+
+
+## A kept timing that cannot be read (error: why).
+static func unreadable(error: String) -> String:
+	return "The kept timing cannot be read: " + error
+
+
+## A kept timing the graph refused (error: the graph's message).
+static func unshown(error: String) -> String:
+	return "The timing cannot be shown: " + error
+
+
+## Beat index (from 0) dragged from playback time from to playback time to.
+static func dragging(index: int, from: float, to: float) -> String:
+	return "Beat %d: %.3f s -> %.3f s (release to move it)" % [index + 1, from, to]
