@@ -51,7 +51,7 @@ double drag_ns(const MotionPath &path, bool bruteforce) {
 		DragProjector projector;
 		projector.set_path(&path);
 		(void)projector.set_k(kK);
-		if (!projector.begin(pts.front(), 24.0, 0.0)) {
+		if (!projector.begin(pts.front(), 24.0, 0.0).ok()) {
 			std::fprintf(stderr, "core_bench: the drag did not start\n");
 			return -1.0;
 		}

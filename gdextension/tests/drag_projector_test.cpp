@@ -19,20 +19,20 @@ TEST(DragProjector, StartsOnlyNearTheFeature) {
 	const MotionPath path = build(testing::line(100.0, 1.0, 2));
 	DragProjector p;
 	p.set_path(&path);
-	EXPECT_FALSE(p.begin({50.0, 30.0, 0.0}, 24.0, 0.0));
+	EXPECT_FALSE(p.begin({50.0, 30.0, 0.0}, 24.0, 0.0).ok());
 	EXPECT_FALSE(p.active());
-	EXPECT_TRUE(p.begin({3.0, 4.0, 0.0}, 24.0, 0.0));
+	EXPECT_TRUE(p.begin({3.0, 4.0, 0.0}, 24.0, 0.0).ok());
 	EXPECT_TRUE(p.active());
 	// Starting mid-path: the feature is at arc 50.
-	EXPECT_FALSE(p.begin({0.0, 0.0, 0.0}, 24.0, 50.0));
-	EXPECT_TRUE(p.begin({45.0, 0.0, 0.0}, 24.0, 50.0));
+	EXPECT_FALSE(p.begin({0.0, 0.0, 0.0}, 24.0, 50.0).ok());
+	EXPECT_TRUE(p.begin({45.0, 0.0, 0.0}, 24.0, 50.0).ok());
 }
 
 TEST(DragProjector, ProjectsOntoSegmentsNotSamples) {
 	const MotionPath path = build(testing::line(100.0, 1.0, 2), 10.0);
 	DragProjector p;
 	p.set_path(&path);
-	ASSERT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0));
+	ASSERT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0).ok());
 	const Projection r = p.move({12.5, 3.0, 0.0});
 	EXPECT_TRUE(r.moved);
 	EXPECT_NEAR(r.arc, 12.5, 1e-9);
@@ -43,7 +43,7 @@ TEST(DragProjector, ForwardOnly) {
 	const MotionPath path = build(testing::line(100.0, 1.0, 2));
 	DragProjector p;
 	p.set_path(&path);
-	ASSERT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0));
+	ASSERT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0).ok());
 	EXPECT_NEAR(p.move({40.0, 0, 0}).arc, 40.0, 1e-9);
 	const Projection back = p.move({10.0, 0, 0});
 	EXPECT_FALSE(back.moved);
@@ -60,7 +60,7 @@ TEST_P(PerfectPerformer, ReachesEveryPointWithoutLag) {
 	DragProjector p;
 	p.set_path(&path);
 	p.set_k(GetParam());
-	ASSERT_TRUE(p.begin(path.point_at(0.0), 24.0, 0.0));
+	ASSERT_TRUE(p.begin(path.point_at(0.0), 24.0, 0.0).ok());
 	double worst = 0.0;
 	const int events = 400;
 	for (int e = 1; e <= events; ++e) {
@@ -80,7 +80,7 @@ TEST(DragProjector, StaysOnItsBranchAtACrossing) {
 	const MotionPath path = build(testing::figure_eight(100.0, 2.0, 2000));
 	DragProjector p;
 	p.set_path(&path);
-	ASSERT_TRUE(p.begin(path.point_at(0.0), 24.0, 0.0));
+	ASSERT_TRUE(p.begin(path.point_at(0.0), 24.0, 0.0).ok());
 	const double half = path.length() / 2.0;
 	for (int e = 1; e <= 100; ++e) {
 		p.move(path.point_at(half * e / 100.0 - 1.0));
@@ -96,7 +96,7 @@ TEST(DragProjector, JitterDoesNotJumpAheadAtCusps) {
 	const MotionPath path = build(testing::bounces(5, 5.0, 60));
 	DragProjector p;
 	p.set_path(&path);
-	ASSERT_TRUE(p.begin(path.point_at(0.0), 24.0, 0.0));
+	ASSERT_TRUE(p.begin(path.point_at(0.0), 24.0, 0.0).ok());
 	std::mt19937 rng(7);
 	std::normal_distribution<double> jitter(0.0, 2.0);
 	double previous = 0.0;
@@ -119,7 +119,7 @@ TEST(DragProjector, RawProjectionIsNotRatchetedByJitter) {
 	DragProjector p;
 	p.set_path(&path);
 	p.set_hysteresis(12.0);
-	ASSERT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0));
+	ASSERT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0).ok());
 	std::mt19937 rng(3);
 	std::normal_distribution<double> jitter(0.0, 2.0);
 	double active_bias = 0.0;
@@ -151,7 +151,7 @@ TEST(DragProjector, DirectionTakesAnEarlyTurnOnARetracingPath) {
 		DragProjector p;
 		p.set_path(&path);
 		p.set_direction_weight(weight);
-		ASSERT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0));
+		ASSERT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0).ok());
 		for (int x = 1; x <= 80; ++x) {
 			p.move({static_cast<double>(x), 0.0, 0.0});
 		}
@@ -176,7 +176,7 @@ TEST(DragProjector, EventCostDoesNotGrowWithPathLength) {
 		const MotionPath path = build(testing::bounces(bounces, bounces * 1.0, 60));
 		DragProjector p;
 		p.set_path(&path);
-		ASSERT_TRUE(p.begin(path.point_at(0.0), 24.0, 0.0));
+		ASSERT_TRUE(p.begin(path.point_at(0.0), 24.0, 0.0).ok());
 		std::size_t total = 0;
 		for (int e = 1; e <= 200; ++e) {
 			total += p.move(path.point_at(3.0 * e)).segments_scanned;
@@ -192,8 +192,8 @@ TEST(DragProjector, BruteForceAgreesOnASimplePath) {
 	DragProjector brute;
 	fast.set_path(&path);
 	brute.set_path(&path);
-	ASSERT_TRUE(fast.begin({0, 0, 0}, 24, 0));
-	ASSERT_TRUE(brute.begin({0, 0, 0}, 24, 0));
+	ASSERT_TRUE(fast.begin({0, 0, 0}, 24, 0).ok());
+	ASSERT_TRUE(brute.begin({0, 0, 0}, 24, 0).ok());
 	fast.set_k(0.0);
 	brute.set_k(0.0);
 	for (double x = 5; x <= 100; x += 5) {
@@ -205,7 +205,7 @@ TEST(DragProjector, IgnoresNonFiniteCursor) {
 	const MotionPath path = build(testing::line(100.0, 1.0, 2));
 	DragProjector p;
 	p.set_path(&path);
-	ASSERT_TRUE(p.begin({0, 0, 0}, 24, 0));
+	ASSERT_TRUE(p.begin({0, 0, 0}, 24, 0).ok());
 	p.move({30, 0, 0});
 	const Projection r = p.move({std::nan(""), 0, 0});
 	EXPECT_FALSE(r.moved);

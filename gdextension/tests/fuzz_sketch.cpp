@@ -77,8 +77,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
 	const dragimation::TimedCurve path = walk(&in, n_path);
 	const dragimation::TimedCurve stroke = walk(&in, n_stroke);
 
-	const auto path_salient = dragimation::salient_points(path.points, threshold);
-	const auto stroke_salient = dragimation::salient_points(stroke.points, threshold);
+	std::vector<size_t> path_salient;
+	std::vector<size_t> stroke_salient;
+	check(dragimation::salient_points(path.points, threshold, &path_salient).ok(), "a threshold of 0 or more is valid");
+	check(dragimation::salient_points(stroke.points, threshold, &stroke_salient).ok(), "a threshold of 0 or more is valid");
 	for (size_t i = 0; i < path_salient.size(); ++i) {
 		check(path_salient[i] > 0 && path_salient[i] + 1 < n_path, "salient point inside the curve");
 		check(i == 0 || path_salient[i] > path_salient[i - 1], "salient points in order");

@@ -129,9 +129,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
 		const double arc = path.arc_at_time(t);
 		check(std::isnan(t) == std::isnan(arc));
 		check(std::isnan(arc) || (arc >= 0.0 && arc <= path.length()));
-		check(!projector.begin(path.point_at(0.0), r.next() * std::nan(""), 0.0));
+		check(!projector.begin(path.point_at(0.0), r.next() * std::nan(""), 0.0).ok());
 		const Vec3 start = path.point_at(0.0);
-		if (projector.begin(start, 1.0, 0.0)) {
+		if (projector.begin(start, 1.0, 0.0).ok()) {
 			double previous = 0.0;
 			for (int i = 0; i < 16; ++i) {
 				const Projection p = projector.move({r.next(), r.next(), 0.0});

@@ -9,6 +9,7 @@
 #include "core/drag_projector.h"
 #include "core/key_retimer.h"
 #include "core/motion_path.h"
+#include "core/path_fit.h"
 #include "core/time_map.h"
 #include "test_paths.h"
 
@@ -78,14 +79,48 @@ TEST(InputValidation, BeginRefusesNonFiniteRadiusPressOrArc) {
 	DragProjector p;
 	p.set_path(&path);
 	// A NaN radius used to start a drag anywhere (length > NaN is false).
-	EXPECT_FALSE(p.begin({500, 500, 0}, kNaN, 0.0));
-	EXPECT_FALSE(p.begin({0, 0, 0}, kNaN, 0.0));
-	EXPECT_FALSE(p.begin({0, 0, 0}, -1.0, 0.0));
-	EXPECT_FALSE(p.begin({0, 0, 0}, kInf, 0.0));
-	EXPECT_FALSE(p.begin({kNaN, 0, 0}, 24.0, 0.0));
-	EXPECT_FALSE(p.begin({0, 0, 0}, 24.0, path.arc_at_time(kNaN)));
+	EXPECT_EQ(p.begin({500, 500, 0}, kNaN, 0.0).code, Code::invalid_argument);
+	EXPECT_EQ(p.begin({0, 0, 0}, kNaN, 0.0).code, Code::invalid_argument);
+	EXPECT_EQ(p.begin({0, 0, 0}, -1.0, 0.0).code, Code::invalid_argument);
+	EXPECT_EQ(p.begin({0, 0, 0}, kInf, 0.0).message, "the proximity radius must be a finite number, 0 or more");
+	EXPECT_EQ(p.begin({kNaN, 0, 0}, 24.0, 0.0).message, "the press is not a finite point");
+	EXPECT_EQ(p.begin({0, 0, 0}, 24.0, path.arc_at_time(kNaN)).code, Code::invalid_argument);
 	EXPECT_FALSE(p.active());
-	EXPECT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0));
+	EXPECT_TRUE(p.begin({0, 0, 0}, 24.0, 0.0).ok());
+	EXPECT_EQ(p.begin({0, 300, 0}, 24.0, 0.0).code, Code::not_near);
+	EXPECT_FALSE(p.active()) << "a refused press ends the drag before it";
+}
+
+TEST(InputValidation, BeginAtTimeRefusesATimeThatIsNotFinite) {
+	const auto s = testing::line(100.0, 1.0, 2);
+	MotionPath path;
+	ASSERT_TRUE(path.build(s.times, s.points, 1.0, 0.0).ok());
+	DragProjector p;
+	EXPECT_EQ(p.begin_at_time({0, 0, 0}, 24.0, 0.0).code, Code::no_path);
+	p.set_path(&path);
+	// The path clamps an infinite time to its end: it must not get that far.
+	for (double t : {kInf, -kInf, kNaN}) {
+		const Status refused = p.begin_at_time({100, 0, 0}, 24.0, t);
+		EXPECT_EQ(refused.code, Code::invalid_argument) << t;
+		EXPECT_EQ(refused.message, "the start time is not a finite number") << t;
+	}
+	// A bad press is named before a bad time, as begin names it.
+	EXPECT_EQ(p.begin_at_time({kNaN, 0, 0}, 24.0, kNaN).message, "the press is not a finite point");
+	EXPECT_EQ(p.begin_at_time({0, 0, 0}, 24.0, 0.5).code, Code::not_near);
+	ASSERT_TRUE(p.begin_at_time({50, 3, 0}, 24.0, 0.5).ok());
+	EXPECT_DOUBLE_EQ(p.active_arc(), path.arc_at_time(0.5));
+	EXPECT_TRUE(p.active());
+}
+
+TEST(InputValidation, FitRoundingIsALengthUpTo1e6) {
+	for (double pixels : {kNaN, -kInf, kInf, -0.5, 1e6 + 1.0}) {
+		const Status refused = check_fit_rounding(pixels);
+		EXPECT_EQ(refused.code, Code::invalid_argument) << pixels;
+		EXPECT_EQ(refused.message, "the fit rounding must be a length from 0 to 1e6") << pixels;
+	}
+	for (double pixels : {0.0, 16.0, 1e6}) {
+		EXPECT_TRUE(check_fit_rounding(pixels).ok()) << pixels;
+	}
 }
 
 TEST(InputValidation, ScaleHandlesRefusesMismatchedSizes) {

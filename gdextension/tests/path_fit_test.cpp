@@ -30,7 +30,7 @@ MotionPath hairpin() {
 std::vector<double> live_arcs(const MotionPath &path, const std::vector<Vec3> &cursors) {
 	DragProjector p;
 	p.set_path(&path);
-	EXPECT_TRUE(p.begin(cursors[0], 24.0, 0.0));
+	EXPECT_TRUE(p.begin(cursors[0], 24.0, 0.0).ok());
 	std::vector<double> arcs{p.active_arc()};
 	for (std::size_t i = 1; i < cursors.size(); ++i) {
 		arcs.push_back(p.move(cursors[i]).arc);

@@ -13,6 +13,13 @@ namespace {
 using testing::bounces;
 using testing::Samples;
 
+// The salient points of a threshold the tests know is valid.
+std::vector<std::size_t> salient(const std::vector<Vec3> &points, double threshold) {
+	std::vector<std::size_t> found;
+	EXPECT_TRUE(salient_points(points, threshold, &found).ok());
+	return found;
+}
+
 TimedCurve curve_of(const Samples &s) {
 	return {s.times, s.points};
 }
@@ -48,7 +55,7 @@ template <class Warp> TimedCurve copy_stroke(const Samples &path, double scale, 
 TEST(SalientPoints, BouncingBallCuspsAndApexes) {
 	// Three bounces: apexes (y minima on screen) and two floor cusps between.
 	const Samples s = bounces(3, 3.0, 60);
-	const auto found = salient_points(s.points, 10.0);
+	const auto found = salient(s.points, 10.0);
 	ASSERT_EQ(found.size(), 5u);
 	EXPECT_NEAR(s.times[found[0]], 0.5, 1e-9);
 	EXPECT_NEAR(s.times[found[1]], 1.0, 1e-9);
@@ -64,8 +71,8 @@ TEST(SalientPoints, ThresholdFiltersSmallWiggles) {
 		const double bump = (i > 40 && i < 60) ? 3.0 * std::sin((i - 40) * M_PI / 20.0) : 0.0;
 		pts.push_back({i * 2.0, 50.0 - bump, 0.0});
 	}
-	EXPECT_EQ(salient_points(pts, 2.0).size(), 1u);
-	EXPECT_TRUE(salient_points(pts, 5.0).empty());
+	EXPECT_EQ(salient(pts, 2.0).size(), 1u);
+	EXPECT_TRUE(salient(pts, 5.0).empty());
 }
 
 TEST(SalientPoints, PlateauGivesItsMiddle) {
@@ -74,7 +81,7 @@ TEST(SalientPoints, PlateauGivesItsMiddle) {
 		const double y = i < 10 ? i * 10.0 : (i <= 20 ? 100.0 : 100.0 - (i - 20) * 10.0);
 		pts.push_back({0.0, y, 0.0});
 	}
-	const auto found = salient_points(pts, 5.0);
+	const auto found = salient(pts, 5.0);
 	ASSERT_EQ(found.size(), 1u);
 	EXPECT_EQ(found[0], 15u);
 }
@@ -87,19 +94,42 @@ TEST(SalientPoints, CornerOfBothAxesIsOnePoint) {
 		const double u = i / 40.0;
 		v.push_back(u <= 0.5 ? Vec3{u * 200.0, u * 200.0, 0.0} : Vec3{200.0 - u * 200.0 + 0.0 * u, 200.0 - u * 200.0, 0.0});
 	}
-	EXPECT_EQ(salient_points(v, 10.0).size(), 1u);
+	EXPECT_EQ(salient(v, 10.0).size(), 1u);
 	std::vector<Vec3> circle;
 	for (int i = 0; i <= 400; ++i) {
 		const double a = i * 2.0 * M_PI / 400.0 * 0.99;
 		circle.push_back({100.0 * std::cos(a), 100.0 * std::sin(a), 0.0});
 	}
-	EXPECT_EQ(salient_points(circle, 10.0).size(), 3u);
+	EXPECT_EQ(salient(circle, 10.0).size(), 3u);
 }
 
 TEST(SalientPoints, DegenerateInputGivesNone) {
-	EXPECT_TRUE(salient_points({}, 5.0).empty());
-	EXPECT_TRUE(salient_points({{0, 0, 0}, {1, 1, 0}}, 5.0).empty());
-	EXPECT_TRUE(salient_points({{0, 0, 0}, {10, 10, 0}, {0, 0, 0}}, std::nan("")).empty());
+	EXPECT_TRUE(salient({}, 5.0).empty());
+	EXPECT_TRUE(salient({{0, 0, 0}, {1, 1, 0}}, 5.0).empty());
+}
+
+TEST(SalientPoints, AThresholdThatIsNotALengthIsRefused) {
+	const std::vector<Vec3> v{{0, 0, 0}, {10, 10, 0}, {20, 0, 0}};
+	for (double threshold : {std::nan(""), -1.0, -HUGE_VAL, HUGE_VAL}) {
+		std::vector<std::size_t> out{7};
+		const Status refused = salient_points(v, threshold, &out);
+		EXPECT_EQ(refused.code, Code::invalid_argument) << threshold;
+		EXPECT_EQ(refused.message, "the salient point threshold must be a finite number, 0 or more");
+		EXPECT_EQ(out, std::vector<std::size_t>{7}) << "nothing written on refusal";
+	}
+	std::vector<std::size_t> out{7};
+	EXPECT_TRUE(salient_points(v, 0.0, &out).ok()) << "0 is a threshold";
+	EXPECT_EQ(out, std::vector<std::size_t>{1});
+}
+
+TEST(SketchMatch, NegativeSalientIndicesAreRefused) {
+	std::vector<std::size_t> out{7};
+	const Status refused = salient_indices({3, -1, 5}, &out);
+	EXPECT_EQ(refused.code, Code::invalid_argument);
+	EXPECT_EQ(refused.message, "a salient point index is negative");
+	EXPECT_EQ(out, std::vector<std::size_t>{7}) << "nothing written on refusal";
+	ASSERT_TRUE(salient_indices({3, 4, 2147483647}, &out).ok());
+	EXPECT_EQ(out, (std::vector<std::size_t>{3, 4, 2147483647u}));
 }
 
 TEST(SketchMatch, CopiedShapeReproducesThePace) {
@@ -107,8 +137,8 @@ TEST(SketchMatch, CopiedShapeReproducesThePace) {
 	// The animator wants an ease-in: pen time = t^2 / 3 (slow start, fast end).
 	auto warp = [](double t) { return t * t / 3.0 + 0.2 * t; };
 	const TimedCurve stroke = copy_stroke(path, 0.5, {40.0, 20.0, 0.0}, warp, 240.0);
-	const auto path_salient = salient_points(path.points, 10.0);
-	const auto stroke_salient = salient_points(stroke.points, 10.0);
+	const auto path_salient = salient(path.points, 10.0);
+	const auto stroke_salient = salient(stroke.points, 10.0);
 	ASSERT_EQ(path_salient.size(), stroke_salient.size());
 	std::vector<double> playback;
 	ASSERT_TRUE(match_sketch(curve_of(path), path_salient, stroke, stroke_salient, &playback).ok());
@@ -134,8 +164,8 @@ TEST(SketchMatch, ExtraWiggleIsACountMismatchUntilRemoved) {
 	for (std::size_t i = w0; i < w1; ++i) {
 		stroke.points[i].y -= 20.0 * std::sin(static_cast<double>(i - w0) * M_PI / 10.0);
 	}
-	const auto path_salient = salient_points(path.points, 10.0);
-	auto stroke_salient = salient_points(stroke.points, 10.0);
+	const auto path_salient = salient(path.points, 10.0);
+	auto stroke_salient = salient(stroke.points, 10.0);
 	ASSERT_EQ(stroke_salient.size(), path_salient.size() + 2);
 	std::vector<double> playback{42.0};
 	const Status mismatch = match_sketch(curve_of(path), path_salient, stroke, stroke_salient, &playback);

@@ -1,7 +1,5 @@
 #include "drag_projector_class.h"
 
-#include <cmath>
-
 #include "../core/path_fit.h"
 #include "motion_path_class.h"
 
@@ -34,31 +32,15 @@ std::int64_t DragProjectorClass::set_path_2d(
 }
 
 std::int64_t DragProjectorClass::set_fit_rounding(double pixels) {
-	if (!(pixels >= 0.0 && pixels <= DragProjector::kMaxLength)) {
-		return fail(kErrInvalidParameter, "the fit rounding must be a length from 0 to 1e6");
+	const Status s = check_fit_rounding(pixels);
+	if (s.ok()) {
+		fit_rounding = pixels;
 	}
-	fit_rounding = pixels;
-	return kOk;
+	return report(s);
 }
 
 std::int64_t DragProjectorClass::begin(gdx::Vector2 press, double radius, double start_time) {
-	projector.end();
-	if (path.size() < 2) {
-		return fail(kErrUnconfigured, "no motion path to drag along");
-	}
-	if (!std::isfinite(press.x) || !std::isfinite(press.y)) {
-		return fail(kErrInvalidParameter, "the press is not a finite point");
-	}
-	if (!(radius >= 0.0) || !std::isfinite(radius)) {
-		return fail(kErrInvalidParameter, "the proximity radius must be a finite number, 0 or more");
-	}
-	if (!std::isfinite(start_time)) {
-		return fail(kErrInvalidParameter, "the start time is not a finite number");
-	}
-	if (!projector.begin({press.x, press.y, 0.0}, radius, path.arc_at_time(start_time))) {
-		return fail(kFailed, "the press was not near the feature");
-	}
-	return kOk;
+	return report(projector.begin_at_time({press.x, press.y, 0.0}, radius, start_time));
 }
 
 gdx::Dictionary DragProjectorClass::move(gdx::Vector2 cursor) {

@@ -22,16 +22,19 @@ enum GodotError : std::int64_t {
 };
 
 // ERR_INVALID_PARAMETER for bad arguments, ERR_INVALID_DATA for bad data,
-// ERR_UNCONFIGURED when a step was skipped (retiming an unfinalized map).
+// ERR_UNCONFIGURED when a step was skipped (retiming an unfinalized map,
+// dragging without a path), FAILED for a press that starts no drag.
 inline std::int64_t error_code(const Status &s) {
 	switch (s.code) {
 		case Code::ok:
 			return kOk;
 		case Code::invalid_argument:
-		case Code::too_far:
 			return kErrInvalidParameter;
 		case Code::not_finalized:
+		case Code::no_path:
 			return kErrUnconfigured;
+		case Code::not_near:
+			return kFailed;
 		default:
 			return kErrInvalidData;
 	}
@@ -45,10 +48,6 @@ struct Reporting : gdx::Instance {
 	std::int64_t report(const Status &s) {
 		error_message = s.message;
 		return error_code(s);
-	}
-	std::int64_t fail(std::int64_t error, std::string message) {
-		error_message = std::move(message);
-		return error;
 	}
 };
 

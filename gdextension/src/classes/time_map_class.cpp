@@ -22,11 +22,8 @@ gdx::Dictionary TimeMapClass::to_dictionary() const {
 	return d;
 }
 
-// Whatever is wrong with a file's content is bad data, not a bad argument.
 std::int64_t TimeMapClass::from_dictionary(const gdx::Dictionary &d) {
-	const Status s = read_time_map(d, &map);
-	report(s);
-	return s.ok() ? kOk : kErrInvalidData;
+	return report(read_time_map(d, &map));
 }
 
 std::vector<double> TimeMapClass::retime_keys(

@@ -35,19 +35,19 @@ Status read_list(const gdx::Dictionary &d, const char *key, std::vector<double> 
 	const std::string name = std::string("\"") + key + "\"";
 	const gdx::Variant *v = d.get(key);
 	if (v == nullptr) {
-		return Status::fail(Code::invalid_argument, "time map " + name + " is missing");
+		return Status::fail(Code::invalid_data, "time map " + name + " is missing");
 	}
 	switch (v->type()) {
 		case GDEXTENSION_VARIANT_TYPE_ARRAY: {
 			gdx::Array list;
 			if (!gdx::from_variant(*v, &list)) {
-				return Status::fail(Code::invalid_argument, "time map " + name + " is not a list of numbers");
+				return Status::fail(Code::invalid_data, "time map " + name + " is not a list of numbers");
 			}
 			const std::int64_t n = list.size();
 			out->resize(static_cast<std::size_t>(n));
 			for (std::int64_t i = 0; i < n; ++i) {
 				if (!read_number(list.at(i), &(*out)[static_cast<std::size_t>(i)])) {
-					return Status::fail(Code::invalid_argument, "time map " + name + " entry " + std::to_string(i) + " is not a number");
+					return Status::fail(Code::invalid_data, "time map " + name + " entry " + std::to_string(i) + " is not a number");
 				}
 			}
 			break;
@@ -55,18 +55,18 @@ Status read_list(const gdx::Dictionary &d, const char *key, std::vector<double> 
 		case GDEXTENSION_VARIANT_TYPE_PACKED_FLOAT64_ARRAY:
 		case GDEXTENSION_VARIANT_TYPE_PACKED_FLOAT32_ARRAY:
 			if (!gdx::from_variant(*v, out)) {
-				return Status::fail(Code::invalid_argument, "time map " + name + " is not a list of numbers");
+				return Status::fail(Code::invalid_data, "time map " + name + " is not a list of numbers");
 			}
 			break;
 		default:
-			return Status::fail(Code::invalid_argument, "time map " + name + " is not a list of numbers");
+			return Status::fail(Code::invalid_data, "time map " + name + " is not a list of numbers");
 	}
 	for (std::size_t i = 0; i < out->size(); ++i) {
 		const double x = (*out)[i];
 		if (!std::isfinite(x) || std::fabs(x) > static_cast<double>(FLT_MAX)) {
 			return Status::fail(
-			        Code::not_finite, "time map " + name + " entry " + std::to_string(i) +
-			                                  " is not a finite number with room in a 32-bit float (key times are stored as such)");
+			        Code::invalid_data, "time map " + name + " entry " + std::to_string(i) +
+			                                    " is not a finite number with room in a 32-bit float (key times are stored as such)");
 		}
 	}
 	return Status::success();
@@ -78,12 +78,12 @@ Status read_time_map(const gdx::Dictionary &d, TimeMap *out) {
 	const gdx::Variant *v = d.get("format");
 	std::string format;
 	if (v == nullptr || v->type() != GDEXTENSION_VARIANT_TYPE_STRING || !gdx::from_variant(*v, &format) || format != kFormat) {
-		return Status::fail(Code::invalid_argument, "not a Dragimation time map (\"format\" must be \"dragimation-time-map\")");
+		return Status::fail(Code::invalid_data, "not a Dragimation time map (\"format\" must be \"dragimation-time-map\")");
 	}
 	v = d.get("version");
 	double version = 0.0;
 	if (v == nullptr || !read_number(*v, &version) || version != 1.0) {
-		return Status::fail(Code::invalid_argument, "unsupported time map version (\"version\" must be the number 1)");
+		return Status::fail(Code::invalid_data, "unsupported time map version (\"version\" must be the number 1)");
 	}
 	std::vector<double> source;
 	std::vector<double> playback;
@@ -97,15 +97,17 @@ Status read_time_map(const gdx::Dictionary &d, TimeMap *out) {
 	}
 	for (std::size_t i = 0; i < playback.size(); ++i) {
 		if (playback[i] < 0.0) {
-			return Status::fail(Code::invalid_argument,
-			        "time map \"playback\" entry " + std::to_string(i) + " is negative (a key there would never play)");
+			return Status::fail(
+			        Code::invalid_data, "time map \"playback\" entry " + std::to_string(i) + " is negative (a key there would never play)");
 		}
 	}
 	TimeMap loaded;
 	s = loaded.assign_finalized(source, playback);
-	if (s.ok()) {
-		*out = std::move(loaded);
+	if (!s.ok()) {
+		// A map that breaks the invariants is bad content, whatever the core calls it.
+		return Status::fail(Code::invalid_data, s.message);
 	}
+	*out = std::move(loaded);
 	return s;
 }
 

@@ -12,7 +12,8 @@ namespace dragimation {
 // string exact, the version exactly the number 1, both lists of finite
 // numbers (no strings, null, bools, lists or objects) with room in a 32-bit
 // float (key times are stored as such), no negative playback time, equal
-// lengths, and the invariants of a finalized map.
+// lengths, and the invariants of a finalized map. Every refusal is
+// Code::invalid_data: whatever is wrong with a file's content is bad data.
 Status read_time_map(const gdx::Dictionary &d, TimeMap *out);
 
 } // namespace dragimation

@@ -46,11 +46,41 @@ Status DragProjector::set_direction_weight(double w) {
 	return Status::success();
 }
 
-bool DragProjector::begin(Vec3 press, double radius, double start_arc) {
+// What keeps any press from starting a drag, whatever its start.
+Status DragProjector::check_press(Vec3 press, double radius) const {
+	if (path_ == nullptr || path_->size() < 2) {
+		return Status::fail(Code::no_path, "no motion path to drag along");
+	}
+	if (!is_finite(press)) {
+		return Status::fail(Code::invalid_argument, "the press is not a finite point");
+	}
+	if (!(radius >= 0.0) || !std::isfinite(radius)) {
+		return Status::fail(Code::invalid_argument, "the proximity radius must be a finite number, 0 or more");
+	}
+	return Status::success();
+}
+
+Status DragProjector::begin_at_time(Vec3 press, double radius, double start_time) {
 	active_ = false;
-	if (path_ == nullptr || path_->size() < 2 || !is_finite(press) || !std::isfinite(start_arc) || !(radius >= 0.0) ||
-	        !std::isfinite(radius)) {
-		return false;
+	Status refused = check_press(press, radius);
+	if (!refused.ok()) {
+		return refused;
+	}
+	// arc_at_time clamps, so an infinite time must be refused before it.
+	if (!std::isfinite(start_time)) {
+		return Status::fail(Code::invalid_argument, "the start time is not a finite number");
+	}
+	return begin(press, radius, path_->arc_at_time(start_time));
+}
+
+Status DragProjector::begin(Vec3 press, double radius, double start_arc) {
+	active_ = false;
+	Status refused = check_press(press, radius);
+	if (!refused.ok()) {
+		return refused;
+	}
+	if (!std::isfinite(start_arc)) {
+		return Status::fail(Code::invalid_argument, "the start arc length is not a finite number");
 	}
 	const double s = std::clamp(start_arc, 0.0, path_->length());
 	const std::size_t seg = path_->segment_at(s);
@@ -62,10 +92,10 @@ bool DragProjector::begin(Vec3 press, double radius, double start_arc) {
 	arc_ = s;
 	trail_ = press;
 	if (length(press - seg_point(seg, u)) > radius) {
-		return false;
+		return Status::fail(Code::not_near, "the press was not near the feature");
 	}
 	active_ = true;
-	return true;
+	return Status::success();
 }
 
 Vec3 DragProjector::seg_point(std::size_t seg, double u) const {

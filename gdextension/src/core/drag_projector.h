@@ -57,10 +57,13 @@ public:
 	double direction_weight() const { return direction_; }
 
 	// Starts a drag at the active arc length start_arc when the press lies
-	// within radius of the path's point there; otherwise no drag starts. A
-	// press, radius or arc that is not a finite number (or a negative radius)
-	// never starts one.
-	bool begin(Vec3 press, double radius, double start_arc);
+	// within radius of the path's point there; otherwise no drag starts and
+	// the status says why: no_path without a path of two samples or more,
+	// invalid_argument for a press, radius or arc that is not a finite number
+	// (or a negative radius), not_near for a press too far from that point.
+	Status begin(Vec3 press, double radius, double start_arc);
+	// The same at the path's first arc length reaching source time start_time.
+	Status begin_at_time(Vec3 press, double radius, double start_time);
 	bool active() const { return active_; }
 	void end() { active_ = false; }
 
@@ -79,6 +82,7 @@ private:
 		double d2;
 		std::size_t scanned;
 	};
+	Status check_press(Vec3 press, double radius) const;
 	Scan scan(Vec3 p, bool early_stop, Vec3 heading) const;
 	Projection finish(std::size_t seg, double u, std::size_t scanned);
 	Vec3 seg_point(std::size_t seg, double u) const;

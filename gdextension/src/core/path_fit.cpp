@@ -42,6 +42,13 @@ double refine(const MotionPath &path, Vec3 p, std::size_t j, const std::vector<V
 
 } // namespace
 
+Status check_fit_rounding(double pixels) {
+	if (!(pixels >= 0.0 && pixels <= kMaxFitRounding)) {
+		return Status::fail(Code::invalid_argument, "the fit rounding must be a length from 0 to 1e6");
+	}
+	return Status::success();
+}
+
 std::vector<double> fit_arcs(const MotionPath &path, const std::vector<Vec3> &cursors, const std::vector<double> &live, double band,
         const std::vector<Vec3> &rounded) {
 	const std::size_t n = cursors.size();

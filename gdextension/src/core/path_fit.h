@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "motion_path.h"
+#include "status.h"
 #include "vec.h"
 
 namespace dragimation {
@@ -25,6 +26,11 @@ constexpr std::size_t kMaxFitCells = 8000000;
 // cuts a corner stays off on one side, a shaking one averages out.
 constexpr double kOnPath = 2.0;
 constexpr std::size_t kCutEvents = 4;
+
+// How far the rounded copy below rounds the path's cusps off, in pixels of
+// arc (its smoothing sigma): a length from 0 (no copy) to kMaxFitRounding.
+constexpr double kMaxFitRounding = 1e6;
+Status check_fit_rounding(double pixels);
 
 // rounded (optional, one point per sample of path, or empty) is the path's
 // points smoothed over arc length: an event costs its squared distance to the

@@ -57,10 +57,14 @@ std::vector<double> arc_lengths_2d(const std::vector<Vec3> &points) {
 	return arcs;
 }
 
-std::vector<std::size_t> salient_points(const std::vector<Vec3> &points, double threshold) {
+Status salient_points(const std::vector<Vec3> &points, double threshold, std::vector<std::size_t> *out) {
+	if (!(threshold >= 0.0) || !std::isfinite(threshold)) {
+		return Status::fail(Code::invalid_argument, "the salient point threshold must be a finite number, 0 or more");
+	}
 	std::vector<std::size_t> found;
-	if (points.size() < 3 || !std::isfinite(threshold)) {
-		return found;
+	if (points.size() < 3) {
+		out->clear();
+		return Status::success();
 	}
 	// A zero threshold would count every wobble of float noise.
 	const double t = std::max(threshold, 1e-9);
@@ -81,7 +85,8 @@ std::vector<std::size_t> salient_points(const std::vector<Vec3> &points, double 
 	}
 	const std::size_t n = points.size();
 	merged.erase(std::remove_if(merged.begin(), merged.end(), [n](std::size_t i) { return i == 0 || i + 1 >= n; }), merged.end());
-	return merged;
+	*out = std::move(merged);
+	return Status::success();
 }
 
 } // namespace dragimation

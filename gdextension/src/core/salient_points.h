@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "status.h"
 #include "vec.h"
 
 namespace dragimation {
@@ -15,8 +16,9 @@ namespace dragimation {
 // it turns again: a jittery pen or a sampled path makes tiny extrema that
 // would otherwise cut the curves into segments the other curve lacks. On a
 // flat top the middle of the plateau is taken. An x and a y extremum closer
-// than `threshold` in arc length are one corner and give one point.
-std::vector<std::size_t> salient_points(const std::vector<Vec3> &points, double threshold);
+// than `threshold` in arc length are one corner and give one point. A
+// threshold that is not a finite number, 0 or more, is refused (out untouched).
+Status salient_points(const std::vector<Vec3> &points, double threshold, std::vector<std::size_t> *out);
 
 // Cumulative arc length of a polyline (z ignored: curves are on screen).
 std::vector<double> arc_lengths_2d(const std::vector<Vec3> &points);

@@ -67,6 +67,19 @@ double time_at_arc(const std::vector<double> &arcs, const std::vector<double> &t
 
 } // namespace
 
+Status salient_indices(const std::vector<std::int32_t> &in, std::vector<std::size_t> *out) {
+	std::vector<std::size_t> indices;
+	indices.reserve(in.size());
+	for (const std::int32_t i : in) {
+		if (i < 0) {
+			return Status::fail(Code::invalid_argument, "a salient point index is negative");
+		}
+		indices.push_back(static_cast<std::size_t>(i));
+	}
+	*out = std::move(indices);
+	return Status::success();
+}
+
 Status match_sketch(const TimedCurve &path, const std::vector<std::size_t> &path_salient, const TimedCurve &stroke,
         const std::vector<std::size_t> &stroke_salient, std::vector<double> *playback) {
 	Status s = check_curve(path, "motion path");

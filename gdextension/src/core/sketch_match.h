@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "status.h"
@@ -18,6 +19,10 @@ struct TimedCurve {
 	std::vector<double> times;
 	std::vector<Vec3> points;
 };
+
+// Salient point indices as a caller holds them (32-bit, signed), refused
+// when one is negative: no curve has such a point (out untouched).
+Status salient_indices(const std::vector<std::int32_t> &in, std::vector<std::size_t> *out);
 
 // For every point of the path, the playback time the stroke gives it.
 // Salient indices must be strictly increasing, interior to their curve and

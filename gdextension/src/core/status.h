@@ -16,7 +16,9 @@ enum class Code {
 	zero_length,
 	not_monotonic,
 	not_finalized,
-	too_far,
+	invalid_data, // a saved file's content
+	no_path,      // a drag asked for before there is a path to drag along
+	not_near,     // a press too far from the feature to start a drag
 };
 
 struct Status {
