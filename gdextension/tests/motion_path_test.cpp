@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "core/motion_path.h"
@@ -20,6 +21,50 @@ TEST(MotionPath, ResamplesAtRegularArcLength) {
 	}
 	EXPECT_NEAR(path.time_at(50.0), 1.0, 1e-12);
 	EXPECT_NEAR(path.point_at(25.0).x, 25.0, 1e-12);
+}
+
+// Bit for bit: the fit's rounded copy must lie on the same samples.
+void expect_same_bits(const std::vector<Vec3> &a, const std::vector<Vec3> &b) {
+	ASSERT_EQ(a.size(), b.size());
+	for (std::size_t i = 0; i < a.size(); ++i) {
+		ASSERT_EQ(std::memcmp(&a[i], &b[i], sizeof(Vec3)), 0) << i;
+	}
+}
+
+TEST(MotionPath, SmoothedCopyIsWhatBuildGivesWithThatSigma) {
+	const auto s = testing::bounces(3, 2.0, 40);
+	MotionPath path;
+	ASSERT_TRUE(path.build(s.times, s.points, 1.5, 2.0).ok());
+	const std::vector<Vec3> own = path.projection_points();
+	for (double sigma : {0.0, 2.0, 16.0, 1e9}) {
+		MotionPath built;
+		ASSERT_TRUE(built.build(s.times, s.points, 1.5, sigma).ok());
+		MotionPath copy;
+		ASSERT_TRUE(path.smoothed_copy(sigma, &copy).ok()) << sigma;
+		ASSERT_EQ(std::memcmp(copy.arcs().data(), built.arcs().data(), built.size() * sizeof(double)), 0) << sigma;
+		ASSERT_EQ(std::memcmp(copy.times().data(), built.times().data(), built.size() * sizeof(double)), 0) << sigma;
+		expect_same_bits(copy.points(), built.points());
+		expect_same_bits(copy.projection_points(), built.projection_points());
+	}
+	MotionPath copy;
+	ASSERT_TRUE(path.smoothed_copy(0.0, &copy).ok());
+	expect_same_bits(copy.projection_points(), path.points());
+	expect_same_bits(path.projection_points(), own);
+}
+
+TEST(MotionPath, SmoothedCopyRefusesABadSigmaOrNoPath) {
+	const auto s = testing::line(100.0, 1.0, 3);
+	MotionPath path;
+	MotionPath out;
+	EXPECT_EQ(path.smoothed_copy(1.0, &out).code, Code::too_few);
+	ASSERT_TRUE(path.build(s.times, s.points, 1.0, 0.0).ok());
+	ASSERT_TRUE(out.build(s.times, s.points, 10.0, 0.0).ok());
+	for (double sigma : {-1.0, std::nan(""), HUGE_VAL}) {
+		const Status refused = path.smoothed_copy(sigma, &out);
+		EXPECT_EQ(refused.code, Code::invalid_argument) << sigma;
+		EXPECT_EQ(refused.message, "smoothing sigma must be zero or positive");
+		EXPECT_EQ(out.size(), 11u) << "out untouched";
+	}
 }
 
 TEST(MotionPath, SpacingIsSpatialNotTemporal) {

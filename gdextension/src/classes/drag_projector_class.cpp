@@ -25,8 +25,7 @@ std::int64_t DragProjectorClass::set_path_2d(
 	rounded = MotionPath();
 	const std::int64_t built = report(path.build(times, from_godot(points), spacing, sigma));
 	if (built == kOk && fit_rounding > 0.0) {
-		// The same samples as path (same input and spacing), smoothed.
-		return report(rounded.build(times, from_godot(points), spacing, fit_rounding));
+		return report(path.smoothed_copy(fit_rounding, &rounded));
 	}
 	return built;
 }

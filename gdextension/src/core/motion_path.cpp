@@ -95,6 +95,24 @@ Status MotionPath::build(const std::vector<double> &times, const std::vector<Vec
 	return Status::success();
 }
 
+Status MotionPath::smoothed_copy(double sigma, MotionPath *out) const {
+	if (!(sigma >= 0.0) || !std::isfinite(sigma)) {
+		return Status::fail(Code::invalid_argument, "smoothing sigma must be zero or positive");
+	}
+	if (arcs_.size() < 2) {
+		return Status::fail(Code::too_few, "a motion path needs at least two samples");
+	}
+	MotionPath copy;
+	copy.arcs_ = arcs_;
+	copy.times_ = times_;
+	copy.points_ = points_;
+	if (sigma > 0.0) {
+		copy.smooth(sigma);
+	}
+	*out = std::move(copy);
+	return Status::success();
+}
+
 namespace {
 
 // One box pass of half-width reach over arc length: each inner sample becomes

@@ -21,6 +21,12 @@ public:
 	// sigma >= 0 smooths the positions used for projection (0: no smoothing).
 	Status build(const std::vector<double> &times, const std::vector<Vec3> &points, double spacing, double sigma);
 
+	// Into out: this path's samples with their projection points smoothed by
+	// sigma instead, bit for bit what build would make from the same input
+	// with that sigma, without resampling it again. Refuses a sigma that is
+	// not zero or positive, or a path not built (out untouched).
+	Status smoothed_copy(double sigma, MotionPath *out) const;
+
 	bool empty() const { return arcs_.empty(); }
 	std::size_t size() const { return arcs_.size(); }
 	double length() const { return arcs_.empty() ? 0.0 : arcs_.back(); }
