@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "core/key_retimer.h"
@@ -53,6 +54,44 @@ TEST(TimeMap, HoldKeysPlayWhenReached) {
 	EXPECT_DOUBLE_EQ(m.playback_at(1.0), 1.0);
 	EXPECT_DOUBLE_EQ(m.playback_at(1.5), 3.5);
 	EXPECT_DOUBLE_EQ(m.source_at(2.0), 1.0);
+}
+
+bool same_bits(double a, double b) {
+	return std::memcmp(&a, &b, sizeof(double)) == 0;
+}
+
+// A kept timing composes maps through source_at: an untouched part must come
+// through bit for bit, as it does through playback_at.
+TEST(TimeMap, SourceAtIsTheIdentityBitForBitWhereTheMapIs) {
+	TimeMap m;
+	// Untouched before 0.3, acted over [0.3, 0.7], untouched again from 0.9.
+	ASSERT_TRUE(m.assign_finalized({0.3, 0.5, 0.9, 1.7}, {0.3, 0.8, 0.9, 1.7}).ok());
+	std::mt19937 rng(7);
+	std::uniform_real_distribution<double> before(-50.0, 0.3);
+	std::uniform_real_distribution<double> inside(0.9, 1.7);
+	std::uniform_real_distribution<double> after(1.7, 1e6);
+	for (int i = 0; i < 2000; ++i) {
+		for (double p : {before(rng), inside(rng), after(rng)}) {
+			ASSERT_TRUE(same_bits(m.source_at(p), p)) << std::hexfloat << p << " gave " << m.source_at(p);
+		}
+	}
+	EXPECT_TRUE(same_bits(m.source_at(-HUGE_VAL), -HUGE_VAL));
+	EXPECT_TRUE(same_bits(m.source_at(HUGE_VAL), HUGE_VAL));
+	// An acted stretch still interpolates; a shifted end still extends.
+	EXPECT_DOUBLE_EQ(m.source_at(0.55), 0.4);
+	TimeMap shifted;
+	ASSERT_TRUE(shifted.assign_finalized({0.0, 1.0}, {0.5, 1.5}).ok());
+	EXPECT_DOUBLE_EQ(shifted.source_at(0.0), -0.5);
+	EXPECT_DOUBLE_EQ(shifted.source_at(2.0), 1.5);
+}
+
+TEST(TimeMap, SourceAtATuplesPlaybackIsItsSourceExactly) {
+	TimeMap m;
+	ASSERT_TRUE(m.assign_finalized({-1.0, -0.0, 0.1, 0.7, 2.0}, {-1.0, 0.35, 0.6, 0.95, 3.0}).ok());
+	for (std::size_t i = 0; i < m.size(); ++i) {
+		EXPECT_TRUE(same_bits(m.source_at(m.playback()[i]), m.source()[i])) << i;
+	}
+	EXPECT_TRUE(std::signbit(m.source_at(0.35))) << "-0.0 stays -0.0";
 }
 
 TEST(TimeMap, RejectsBadFinalize) {

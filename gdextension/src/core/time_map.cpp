@@ -113,14 +113,23 @@ double TimeMap::source_at(double p) const {
 	if (source_.empty()) {
 		return p;
 	}
+	// An untouched end or stretch (source = playback) gives p back bit for
+	// bit, and a tuple's playback time its source time: s + (p - s) and an
+	// interpolation at u = 0 can round away from them (-0.0 + 0.0 is +0.0).
 	if (p <= playback_.front()) {
-		return source_.front() + (p - playback_.front());
+		return source_.front() == playback_.front() ? p : source_.front() + (p - playback_.front());
 	}
 	if (p >= playback_.back()) {
-		return source_.back() + (p - playback_.back());
+		return source_.back() == playback_.back() ? p : source_.back() + (p - playback_.back());
 	}
 	auto it = std::upper_bound(playback_.begin(), playback_.end(), p);
 	const std::size_t j = static_cast<std::size_t>(it - playback_.begin());
+	if (playback_[j - 1] == p) {
+		return source_[j - 1];
+	}
+	if (source_[j - 1] == playback_[j - 1] && source_[j] == playback_[j]) {
+		return p;
+	}
 	const double u = (p - playback_[j - 1]) / (playback_[j] - playback_[j - 1]);
 	return source_[j - 1] + (source_[j] - source_[j - 1]) * u;
 }

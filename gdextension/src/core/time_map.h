@@ -36,7 +36,9 @@ public:
 	const std::vector<double> &playback() const { return playback_; }
 
 	// Source time shown at playback time p (the performance's forward map).
-	// NaN in gives NaN out, here and in playback_at and rate_at.
+	// Where the map is the identity (an end or a stretch with source =
+	// playback) it is p bit for bit; at a tuple's playback time, that tuple's
+	// source time. NaN in gives NaN out, here and in playback_at and rate_at.
 	double source_at(double playback) const;
 	// The first playback time at which the performance reached source time s:
 	// the inverse that retiming uses. Outside the map both extend with slope 1.
