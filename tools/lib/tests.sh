@@ -184,8 +184,7 @@ tests_harness() {
 
 # The real assets of ../shared/data, imported in a throwaway project.
 tests_assets() {
-	local godot="$1" log="$TESTS_LOG_DIR/assets.log" project report rc=0
-	report=$(tests_report_path assets)
+	local godot="$1" log="$TESTS_LOG_DIR/assets_project.log" project
 	project=$(mktemp -d)
 	if ! GODOT="$godot" python3 tools/asset_project.py "$project" --with tests/runner \
 		--with tests/timing/fixtures.gd --with tests/assets >"$log" 2>&1; then
@@ -194,9 +193,8 @@ tests_assets() {
 		rm -rf "$project"
 		return
 	fi
-	DRAGIMATION_TEST_REPORT="$REPO/$report" "$godot" --headless --path "$project" \
-		-s res://tests/runner/run_tests.gd -- res://tests/assets >>"$log" 2>&1 || rc=$?
-	tests_report assets "$report" "$rc" "$log"
+	tests_reported assets assets "$godot" --headless --path "$project" \
+		-s res://tests/runner/run_tests.gd -- res://tests/assets
 	rm -rf "$project"
 }
 
