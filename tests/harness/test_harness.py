@@ -3,8 +3,10 @@
 GoogleTest TEST, one TEST_P instance, a GDScript test, an editor test, a
 Python case) is counted exactly once by the reader tools/dev test uses
 (tools/lib/test_report.py), a run that dies or says nothing is a failure,
-and a skipped test is not a pass. The fixtures fail on purpose; they live in
-tests/harness/fixtures and no suite collects them."""
+a skipped test is not a pass, and a report whose totals disagree with its
+list of tests is a failure (so the real writers, read here, agree). The
+fixtures fail on purpose; they live in tests/harness/fixtures and no suite
+collects them."""
 import json
 import os
 import subprocess
@@ -106,15 +108,15 @@ def main():
         assert read(missing, 139)[:2] == (0, 1), "a crash without a report is one failure"
         unfinished = os.path.join(work, "unfinished.json")
         with open(unfinished, "w") as f:
-            json.dump({"tests": [{"name": "a", "status": "passed"}]}, f)
+            json.dump({"passed": 1, "failed": 0, "tests": [{"name": "a", "status": "passed"}]}, f)
         assert read(unfinished, 0)[:2] == (1, 1), "a report without finished=true adds a failure"
         empty = os.path.join(work, "empty.json")
         with open(empty, "w") as f:
-            json.dump({"finished": True, "tests": []}, f)
+            json.dump({"finished": True, "passed": 0, "failed": 0, "tests": []}, f)
         assert read(empty, 0)[:2] == (0, 1), "a run of no test is a failure"
         passing = os.path.join(work, "passing.json")
         with open(passing, "w") as f:
-            json.dump({"finished": True, "tests": [{"name": "a", "status": "passed"}]}, f)
+            json.dump({"finished": True, "passed": 1, "failed": 0, "tests": [{"name": "a", "status": "passed"}]}, f)
         assert read(passing, 0)[:2] == (1, 0)
         assert read(passing, 1)[:2] == (1, 1), "a non-zero exit with every test passed is a failure"
         truncated = os.path.join(work, "truncated.xml")
@@ -125,12 +127,57 @@ def main():
     def a_skipped_gtest_is_not_a_pass():
         report = os.path.join(work, "skipped.xml")
         with open(report, "w") as f:
-            f.write('<?xml version="1.0"?><testsuites tests="2"><testsuite name="S" tests="2">'
+            f.write('<?xml version="1.0"?><testsuites tests="2" failures="0"><testsuite name="S" tests="2">'
                     '<testcase name="ran" status="run" result="completed" classname="S"/>'
                     '<testcase name="skipped" status="run" result="skipped" classname="S"/>'
                     '</testsuite></testsuites>')
         passed, failed, lines = read(report, 0)
         assert (passed, failed) == (1, 1), (passed, failed, lines)
+
+    def a_report_whose_totals_disagree_fails():
+        def json_report(name, totals, statuses):
+            path = os.path.join(work, name + ".json")
+            tests = [{"name": "t%d" % i, "status": s} for i, s in enumerate(statuses)]
+            with open(path, "w") as f:
+                json.dump(dict(totals, finished=True, tests=tests), f)
+            return read(path, 0 if "failed" not in statuses else 1)
+
+        def disagrees(lines):
+            return [line for line in fail_lines(lines) if "totals disagree" in line]
+
+        passed, failed, lines = json_report("agree", {"passed": 1, "failed": 1}, ["passed", "failed"])
+        assert (passed, failed) == (1, 1) and not disagrees(lines), lines
+        for why, totals in [
+            ("a test too many", {"passed": 2, "failed": 0}),
+            ("a failure too many", {"passed": 1, "failed": 1}),
+            ("no totals", {}),
+            ("one total", {"passed": 1}),
+            ("a total as text", {"passed": "1", "failed": 0}),
+            ("a total as a bool", {"passed": True, "failed": False}),
+            ("a total as a float", {"passed": 1.0, "failed": 0}),
+            ("a negative total", {"passed": -1, "failed": 0}),
+        ]:
+            passed, failed, lines = json_report("disagree", totals, ["passed"])
+            assert (passed, failed) == (1, 1), (why, passed, failed, lines)
+            assert len(disagrees(lines)) == 1, (why, lines)
+        passed, failed, lines = json_report("hidden", {"passed": 2, "failed": 0}, ["passed", "failed"])
+        assert (passed, failed) == (1, 2), (passed, failed, lines)
+
+        def gtest_report(failures):
+            path = os.path.join(work, "totals.xml")
+            with open(path, "w") as f:
+                f.write('<?xml version="1.0"?><testsuites tests="2"%s><testsuite name="S" tests="2">'
+                        '<testcase name="ok" status="run" result="completed" classname="S"/>'
+                        '<testcase name="bad" status="run" result="completed" classname="S">'
+                        '<failure message="on purpose"/><failure message="twice"/></testcase>'
+                        '</testsuite></testsuites>' % failures)
+            return read(path, 1)
+
+        passed, failed, lines = gtest_report(' failures="1"')
+        assert (passed, failed) == (1, 1) and not disagrees(lines), lines
+        for failures in [' failures="0"', ' failures="2"', '', ' failures="one"']:
+            passed, failed, lines = gtest_report(failures)
+            assert (passed, failed) == (1, 2) and len(disagrees(lines)) == 1, (failures, lines)
 
     for name, fn in [
         ("gtest_fail_and_param_instance_once", gtest_fail_and_param_instance_once),
@@ -139,6 +186,7 @@ def main():
         ("python_case_once", python_case_once),
         ("a_dead_or_silent_runner_fails", a_dead_or_silent_runner_fails),
         ("a_skipped_gtest_is_not_a_pass", a_skipped_gtest_is_not_a_pass),
+        ("a_report_whose_totals_disagree_fails", a_report_whose_totals_disagree_fails),
     ]:
         c.case(name, fn)
     return c.close()

@@ -14,7 +14,9 @@ when something went wrong.
 Every test is counted once, from the report. A skipped or disabled test is
 a failure (it proves nothing). A missing, unreadable or unfinished report is
 one more failure, and so is a non-zero exit status with no failing test in
-the report (a crash after the last test, a sanitizer report at exit).
+the report (a crash after the last test, a sanitizer report at exit), and a
+report whose own totals (JSON "passed"/"failed", GoogleTest's "tests" and
+"failures") disagree with its list of tests: its writer lost or doubled one.
 """
 import json
 import sys
@@ -41,17 +43,28 @@ class Verdict:
                 self.lines.append("    " + line)
 
 
+class TotalsDisagree(ValueError):
+    """A report's own totals are not those of its list of tests."""
+
+
+def is_count(value):
+    """A whole number of tests, as a report states it (a bool is not one)."""
+    return isinstance(value, int) and not isinstance(value, bool) and value >= 0
+
+
 def read_gtest(verdict, path):
     """Reads GoogleTest XML; returns False when it is not a whole report."""
     root = ET.parse(path).getroot()
     if root.tag != "testsuites":
         raise ValueError("not a GoogleTest report (root <%s>)" % root.tag)
     seen = 0
+    failing = 0
     for suite in root.iter("testsuite"):
         for case in suite.iter("testcase"):
             seen += 1
             name = "%s.%s" % (case.get("classname", suite.get("name", "?")), case.get("name", "?"))
             problems = case.findall("failure") + case.findall("error")
+            failing += 1 if problems else 0
             details = []
             for p in problems:
                 details.extend((p.get("message") or p.text or "failure").splitlines())
@@ -60,6 +73,10 @@ def read_gtest(verdict, path):
                 problems.append(case)
             verdict.test(name, not problems, details)
     declared = int(root.get("tests", "-1"))
+    if seen > 0 and declared == seen:
+        failures = root.get("failures")
+        if failures is None or not failures.isdigit() or int(failures) != failing:
+            raise TotalsDisagree("it says %s failed, its list has %d failing" % (failures, failing))
     return seen > 0 and declared == seen
 
 
@@ -69,11 +86,17 @@ def read_json(verdict, path):
         data = json.load(f)
     if not isinstance(data, dict) or not isinstance(data.get("tests"), list):
         raise ValueError("not a test report (no 'tests' list)")
+    listed = {"passed": 0, "failed": 0}
     for t in data["tests"]:
         status = t.get("status")
         if status not in ("passed", "failed"):
             raise ValueError("test %r has status %r" % (t.get("name"), status))
+        listed[status] += 1
         verdict.test(str(t.get("name")), status == "passed", [str(d) for d in t.get("details", [])])
+    stated = {key: data.get(key) for key in listed}
+    if not all(is_count(v) for v in stated.values()) or stated != listed:
+        raise TotalsDisagree("it says passed %r, failed %r; its list has passed %d, failed %d"
+                             % (stated["passed"], stated["failed"], listed["passed"], listed["failed"]))
     return data.get("finished") is True
 
 
@@ -95,6 +118,8 @@ def main(argv):
             problem = "the report is not complete (the run stopped part-way)"
     except FileNotFoundError:
         problem = "wrote no report"
+    except TotalsDisagree as e:
+        problem = "wrote a report whose totals disagree with its tests (%s)" % e
     except (ValueError, ET.ParseError, json.JSONDecodeError, UnicodeDecodeError) as e:
         problem = "wrote a report that cannot be read (%s)" % e
     if not problem and verdict.passed + verdict.failed == 0:
