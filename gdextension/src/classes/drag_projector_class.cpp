@@ -51,12 +51,7 @@ gdx::Vector2 DragProjectorClass::get_active_point() const {
 }
 
 std::vector<gdx::Vector2> DragProjectorClass::get_points_2d() const {
-	std::vector<gdx::Vector2> out;
-	out.reserve(path.size());
-	for (const Vec3 &p : path.points()) {
-		out.push_back(to_godot2(p));
-	}
-	return out;
+	return to_godot2(path.points());
 }
 
 std::vector<double> DragProjectorClass::fit_times(

@@ -2,22 +2,40 @@
 
 namespace dragimation {
 
-std::vector<Vec3> from_godot(const std::vector<gdx::Vector3> &points) {
+namespace {
+
+Vec3 vec3(const gdx::Vector3 &p) {
+	return {p.x, p.y, p.z};
+}
+Vec3 vec3(const gdx::Vector2 &p) {
+	return {p.x, p.y, 0.0};
+}
+
+template <class V> std::vector<Vec3> all_from_godot(const std::vector<V> &points) {
 	std::vector<Vec3> out;
 	out.reserve(points.size());
-	for (const auto &p : points) {
-		out.push_back({p.x, p.y, p.z});
+	for (const V &p : points) {
+		out.push_back(vec3(p));
 	}
 	return out;
 }
 
-std::vector<Vec3> from_godot(const std::vector<gdx::Vector2> &points) {
-	std::vector<Vec3> out;
+template <class V, V (*Convert)(Vec3)> std::vector<V> all_to_godot(const std::vector<Vec3> &points) {
+	std::vector<V> out;
 	out.reserve(points.size());
-	for (const auto &p : points) {
-		out.push_back({p.x, p.y, 0.0});
+	for (const Vec3 &p : points) {
+		out.push_back(Convert(p));
 	}
 	return out;
+}
+
+} // namespace
+
+std::vector<Vec3> from_godot(const std::vector<gdx::Vector3> &points) {
+	return all_from_godot(points);
+}
+std::vector<Vec3> from_godot(const std::vector<gdx::Vector2> &points) {
+	return all_from_godot(points);
 }
 
 gdx::Vector3 to_godot3(Vec3 v) {
@@ -26,37 +44,16 @@ gdx::Vector3 to_godot3(Vec3 v) {
 gdx::Vector2 to_godot2(Vec3 v) {
 	return {static_cast<float>(v.x), static_cast<float>(v.y)};
 }
+std::vector<gdx::Vector3> to_godot3(const std::vector<Vec3> &points) {
+	return all_to_godot<gdx::Vector3, to_godot3>(points);
+}
+std::vector<gdx::Vector2> to_godot2(const std::vector<Vec3> &points) {
+	return all_to_godot<gdx::Vector2, to_godot2>(points);
+}
 
 std::int64_t MotionPathClass::build_2d(
         const std::vector<double> &times, const std::vector<gdx::Vector2> &points, double spacing, double sigma) {
 	return report(path.build(times, from_godot(points), spacing, sigma));
-}
-
-std::vector<gdx::Vector3> MotionPathClass::get_points() const {
-	std::vector<gdx::Vector3> out;
-	out.reserve(path.size());
-	for (const Vec3 &p : path.points()) {
-		out.push_back(to_godot3(p));
-	}
-	return out;
-}
-
-std::vector<gdx::Vector2> MotionPathClass::get_points_2d() const {
-	std::vector<gdx::Vector2> out;
-	out.reserve(path.size());
-	for (const Vec3 &p : path.points()) {
-		out.push_back(to_godot2(p));
-	}
-	return out;
-}
-
-std::vector<gdx::Vector3> MotionPathClass::get_projection_points() const {
-	std::vector<gdx::Vector3> out;
-	out.reserve(path.size());
-	for (const Vec3 &p : path.projection_points()) {
-		out.push_back(to_godot3(p));
-	}
-	return out;
 }
 
 void MotionPathClass::bind(gdx::ClassBinder<MotionPathClass> &b) {

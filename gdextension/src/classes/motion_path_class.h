@@ -14,6 +14,8 @@ std::vector<Vec3> from_godot(const std::vector<gdx::Vector3> &points);
 std::vector<Vec3> from_godot(const std::vector<gdx::Vector2> &points);
 gdx::Vector3 to_godot3(Vec3 v);
 gdx::Vector2 to_godot2(Vec3 v);
+std::vector<gdx::Vector3> to_godot3(const std::vector<Vec3> &points);
+std::vector<gdx::Vector2> to_godot2(const std::vector<Vec3> &points);
 
 struct MotionPathClass : Reporting {
 	MotionPath path;
@@ -25,9 +27,9 @@ struct MotionPathClass : Reporting {
 	double get_end_time() const { return path.end_time(); }
 	std::vector<double> get_times() const { return path.times(); }
 	std::vector<double> get_arcs() const { return path.arcs(); }
-	std::vector<gdx::Vector3> get_points() const;
-	std::vector<gdx::Vector2> get_points_2d() const;
-	std::vector<gdx::Vector3> get_projection_points() const;
+	std::vector<gdx::Vector3> get_points() const { return to_godot3(path.points()); }
+	std::vector<gdx::Vector2> get_points_2d() const { return to_godot2(path.points()); }
+	std::vector<gdx::Vector3> get_projection_points() const { return to_godot3(path.projection_points()); }
 	gdx::Vector3 point_at(double s) const { return to_godot3(path.point_at(s)); }
 	double time_at(double s) const { return path.time_at(s); }
 	double arc_at_time(double t) const { return path.arc_at_time(t); }

@@ -46,8 +46,17 @@ Status DragProjector::set_direction_weight(double w) {
 	return Status::success();
 }
 
-// What keeps any press from starting a drag, whatever its start.
-Status DragProjector::check_press(Vec3 press, double radius) const {
+Status DragProjector::begin(Vec3 press, double radius, double start_arc) {
+	return start(press, radius, start_arc, false);
+}
+
+Status DragProjector::begin_at_time(Vec3 press, double radius, double start_time) {
+	return start(press, radius, start_time, true);
+}
+
+// begin and begin_at_time: at is an arc length, or a source time when at_is_time.
+Status DragProjector::start(Vec3 press, double radius, double at, bool at_is_time) {
+	active_ = false;
 	if (path_ == nullptr || path_->size() < 2) {
 		return Status::fail(Code::no_path, "no motion path to drag along");
 	}
@@ -57,31 +66,12 @@ Status DragProjector::check_press(Vec3 press, double radius) const {
 	if (!(radius >= 0.0) || !std::isfinite(radius)) {
 		return Status::fail(Code::invalid_argument, "the proximity radius must be a finite number, 0 or more");
 	}
-	return Status::success();
-}
-
-Status DragProjector::begin_at_time(Vec3 press, double radius, double start_time) {
-	active_ = false;
-	Status refused = check_press(press, radius);
-	if (!refused.ok()) {
-		return refused;
-	}
 	// arc_at_time clamps, so an infinite time must be refused before it.
-	if (!std::isfinite(start_time)) {
-		return Status::fail(Code::invalid_argument, "the start time is not a finite number");
+	if (!std::isfinite(at)) {
+		return Status::fail(Code::invalid_argument,
+		        at_is_time ? "the start time is not a finite number" : "the start arc length is not a finite number");
 	}
-	return begin(press, radius, path_->arc_at_time(start_time));
-}
-
-Status DragProjector::begin(Vec3 press, double radius, double start_arc) {
-	active_ = false;
-	Status refused = check_press(press, radius);
-	if (!refused.ok()) {
-		return refused;
-	}
-	if (!std::isfinite(start_arc)) {
-		return Status::fail(Code::invalid_argument, "the start arc length is not a finite number");
-	}
+	const double start_arc = at_is_time ? path_->arc_at_time(at) : at;
 	const double s = std::clamp(start_arc, 0.0, path_->length());
 	const std::size_t seg = path_->segment_at(s);
 	const auto &arcs = path_->arcs();

@@ -82,7 +82,7 @@ private:
 		double d2;
 		std::size_t scanned;
 	};
-	Status check_press(Vec3 press, double radius) const;
+	Status start(Vec3 press, double radius, double at, bool at_is_time);
 	Scan scan(Vec3 p, bool early_stop, Vec3 heading) const;
 	Projection finish(std::size_t seg, double u, std::size_t scanned);
 	Vec3 seg_point(std::size_t seg, double u) const;
