@@ -1,7 +1,5 @@
 #include "drag_projector_class.h"
 
-#include <cmath>
-
 #include "../core/path_fit.h"
 #include "motion_path_class.h"
 
@@ -27,38 +25,21 @@ std::int64_t DragProjectorClass::set_path_2d(
 	rounded = MotionPath();
 	const std::int64_t built = report(path.build(times, from_godot(points), spacing, sigma));
 	if (built == kOk && fit_rounding > 0.0) {
-		// The same samples as path (same input and spacing), smoothed.
-		return report(rounded.build(times, from_godot(points), spacing, fit_rounding));
+		return report(path.smoothed_copy(fit_rounding, &rounded));
 	}
 	return built;
 }
 
 std::int64_t DragProjectorClass::set_fit_rounding(double pixels) {
-	if (!(pixels >= 0.0 && pixels <= DragProjector::kMaxLength)) {
-		return fail(kErrInvalidParameter, "the fit rounding must be a length from 0 to 1e6");
+	const Status s = check_fit_rounding(pixels);
+	if (s.ok()) {
+		fit_rounding = pixels;
 	}
-	fit_rounding = pixels;
-	return kOk;
+	return report(s);
 }
 
 std::int64_t DragProjectorClass::begin(gdx::Vector2 press, double radius, double start_time) {
-	projector.end();
-	if (path.size() < 2) {
-		return fail(kErrUnconfigured, "no motion path to drag along");
-	}
-	if (!std::isfinite(press.x) || !std::isfinite(press.y)) {
-		return fail(kErrInvalidParameter, "the press is not a finite point");
-	}
-	if (!(radius >= 0.0) || !std::isfinite(radius)) {
-		return fail(kErrInvalidParameter, "the proximity radius must be a finite number, 0 or more");
-	}
-	if (!std::isfinite(start_time)) {
-		return fail(kErrInvalidParameter, "the start time is not a finite number");
-	}
-	if (!projector.begin({press.x, press.y, 0.0}, radius, path.arc_at_time(start_time))) {
-		return fail(kFailed, "the press was not near the feature");
-	}
-	return kOk;
+	return report(projector.begin_at_time({press.x, press.y, 0.0}, radius, start_time));
 }
 
 gdx::Dictionary DragProjectorClass::move(gdx::Vector2 cursor) {
@@ -70,12 +51,7 @@ gdx::Vector2 DragProjectorClass::get_active_point() const {
 }
 
 std::vector<gdx::Vector2> DragProjectorClass::get_points_2d() const {
-	std::vector<gdx::Vector2> out;
-	out.reserve(path.size());
-	for (const Vec3 &p : path.points()) {
-		out.push_back(to_godot2(p));
-	}
-	return out;
+	return to_godot2(path.points());
 }
 
 std::vector<double> DragProjectorClass::fit_times(

@@ -46,12 +46,32 @@ Status DragProjector::set_direction_weight(double w) {
 	return Status::success();
 }
 
-bool DragProjector::begin(Vec3 press, double radius, double start_arc) {
+Status DragProjector::begin(Vec3 press, double radius, double start_arc) {
+	return start(press, radius, start_arc, false);
+}
+
+Status DragProjector::begin_at_time(Vec3 press, double radius, double start_time) {
+	return start(press, radius, start_time, true);
+}
+
+// begin and begin_at_time: at is an arc length, or a source time when at_is_time.
+Status DragProjector::start(Vec3 press, double radius, double at, bool at_is_time) {
 	active_ = false;
-	if (path_ == nullptr || path_->size() < 2 || !is_finite(press) || !std::isfinite(start_arc) || !(radius >= 0.0) ||
-	        !std::isfinite(radius)) {
-		return false;
+	if (path_ == nullptr || path_->size() < 2) {
+		return Status::fail(Code::no_path, "no motion path to drag along");
 	}
+	if (!is_finite(press)) {
+		return Status::fail(Code::invalid_argument, "the press is not a finite point");
+	}
+	if (!(radius >= 0.0) || !std::isfinite(radius)) {
+		return Status::fail(Code::invalid_argument, "the proximity radius must be a finite number, 0 or more");
+	}
+	// arc_at_time clamps, so an infinite time must be refused before it.
+	if (!std::isfinite(at)) {
+		return Status::fail(Code::invalid_argument,
+		        at_is_time ? "the start time is not a finite number" : "the start arc length is not a finite number");
+	}
+	const double start_arc = at_is_time ? path_->arc_at_time(at) : at;
 	const double s = std::clamp(start_arc, 0.0, path_->length());
 	const std::size_t seg = path_->segment_at(s);
 	const auto &arcs = path_->arcs();
@@ -62,10 +82,10 @@ bool DragProjector::begin(Vec3 press, double radius, double start_arc) {
 	arc_ = s;
 	trail_ = press;
 	if (length(press - seg_point(seg, u)) > radius) {
-		return false;
+		return Status::fail(Code::not_near, "the press was not near the feature");
 	}
 	active_ = true;
-	return true;
+	return Status::success();
 }
 
 Vec3 DragProjector::seg_point(std::size_t seg, double u) const {
