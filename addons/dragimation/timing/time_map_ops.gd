@@ -18,7 +18,6 @@ static func compose(first: DragimationTimeMap, then: DragimationTimeMap) -> Drag
 		problem = _check_finalized(then, "the timing applied after it")
 	if not problem.is_empty():
 		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
-	var first_source: PackedFloat64Array = first.get_source()
 	var first_playback: PackedFloat64Array = first.get_playback()
 	var then_source: PackedFloat64Array = then.get_source()
 	var then_playback: PackedFloat64Array = then.get_playback()
@@ -35,7 +34,7 @@ static func compose(first: DragimationTimeMap, then: DragimationTimeMap) -> Drag
 		if x == previous:
 			continue
 		previous = x
-		var s: float = _source_at(first_source, first_playback, x)
+		var s: float = first.source_at(x)
 		while j < then_source.size() and then_source[j] < x:
 			j += 1
 		if j < then_source.size() and then_source[j] == x:
@@ -234,23 +233,6 @@ static func move_beat(
 		source.append(after)
 		playback.append(after)
 	return _make(source, playback, "the moved beat")
-
-
-# Source time shown at playback x by a map (its inverse, slope 1 outside).
-# A stretch that the map leaves untouched gives x back bit for bit.
-static func _source_at(source: PackedFloat64Array, playback: PackedFloat64Array, x: float) -> float:
-	var n: int = source.size()
-	if x <= playback[0]:
-		return x if source[0] == playback[0] else source[0] + (x - playback[0])
-	if x >= playback[n - 1]:
-		return x if source[n - 1] == playback[n - 1] else source[n - 1] + (x - playback[n - 1])
-	var j: int = playback.bsearch(x, false)
-	if playback[j - 1] == x:
-		return source[j - 1]
-	if source[j - 1] == playback[j - 1] and source[j] == playback[j]:
-		return x
-	var u: float = (x - playback[j - 1]) / (playback[j] - playback[j - 1])
-	return source[j - 1] + (source[j] - source[j - 1]) * u
 
 
 static func _append_new(
