@@ -68,21 +68,9 @@ template <> struct Arg<std::vector<std::int32_t>> : PackedArg<PackedInt32Array> 
 template <> struct Arg<std::vector<Vector2>> : PackedArg<PackedVector2Array> {};
 template <> struct Arg<std::vector<Vector3>> : PackedArg<PackedVector3Array> {};
 
-template <> struct Arg<Dictionary> {
-	using Native = Dictionary;
-	static constexpr GDExtensionVariantType type = GDEXTENSION_VARIANT_TYPE_DICTIONARY;
-	static constexpr GDExtensionClassMethodArgumentMetadata metadata = GDEXTENSION_METHOD_ARGUMENT_METADATA_NONE;
-	static Dictionary from_native(const Dictionary &n) { return n; }
-	static void to_native(Dictionary *n, const Dictionary &v) { *n = v; }
-};
-
-template <> struct Arg<Array> {
-	using Native = Array;
-	static constexpr GDExtensionVariantType type = GDEXTENSION_VARIANT_TYPE_ARRAY;
-	static constexpr GDExtensionClassMethodArgumentMetadata metadata = GDEXTENSION_METHOD_ARGUMENT_METADATA_NONE;
-	static Array from_native(const Array &n) { return n; }
-	static void to_native(Array *n, const Array &v) { *n = v; }
-};
+// Copied in and out like a plain value (their copies share the engine's data).
+template <> struct Arg<Dictionary> : PodArg<Dictionary, Dictionary, GDEXTENSION_VARIANT_TYPE_DICTIONARY> {};
+template <> struct Arg<Array> : PodArg<Array, Array, GDEXTENSION_VARIANT_TYPE_ARRAY> {};
 
 // Natives that own memory need Uninitialized construction before the engine
 // writes into them; plain values do not.
