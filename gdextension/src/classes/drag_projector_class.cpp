@@ -56,11 +56,7 @@ std::vector<gdx::Vector2> DragProjectorClass::get_points_2d() const {
 
 std::vector<double> DragProjectorClass::fit_times(
         const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs, double band) const {
-	std::vector<Vec3> points;
-	points.reserve(cursors.size());
-	for (const auto &c : cursors) {
-		points.push_back({c.x, c.y, 0.0});
-	}
+	const std::vector<Vec3> points = from_godot(cursors);
 	std::vector<double> times;
 	if (path.size() < 2) {
 		return times;
