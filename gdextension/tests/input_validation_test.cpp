@@ -112,6 +112,32 @@ TEST(InputValidation, BeginAtTimeRefusesATimeThatIsNotFinite) {
 	EXPECT_TRUE(p.active());
 }
 
+TEST(InputValidation, ASavedMapIsRefusedAsBadDataAndLeavesTheMap) {
+	TimeMap m;
+	ASSERT_TRUE(m.assign_saved({0.0, 1.0}, {0.0, 2.0}).ok());
+	const struct {
+		std::vector<double> source, playback;
+		const char *says;
+	} bad[] = {
+	        {{0.0, kNaN}, {0.0, 1.0}, "time map \"source\" entry 1 is not a finite number with room in a 32-bit float"},
+	        {{0.0, 3.5e38}, {0.0, 1.0}, "time map \"source\" entry 1 is not a finite number with room in a 32-bit float"},
+	        {{0.0, 1.0}, {-kInf, 1.0}, "time map \"playback\" entry 0 is not a finite number"},
+	        {{0.0, 1.0}, {0.0, 1e300}, "time map \"playback\" entry 1 is not a finite number"},
+	        {{0.0, 1.0}, {-6.0, 1.0}, "time map \"playback\" entry 0 is negative (a key there would never play)"},
+	        {{0.0, 1.0}, {0.0, 0.0}, "playback times do not strictly increase at tuple 1"},
+	        {{1.0, 0.0}, {0.0, 1.0}, "source times decrease at tuple 1"},
+	        {{0.0, 1.0, 2.0}, {0.0, 1.0}, "source and playback differ in length"},
+	        {{}, {}, "a time map needs at least one tuple"},
+	};
+	for (const auto &b : bad) {
+		const Status refused = m.assign_saved(b.source, b.playback);
+		EXPECT_EQ(refused.code, Code::invalid_data) << b.says;
+		EXPECT_EQ(refused.message.rfind(b.says, 0), 0u) << refused.message;
+		EXPECT_EQ(m.playback(), (std::vector<double>{0.0, 2.0})) << "a refused file keeps the old map";
+	}
+	EXPECT_TRUE(m.assign_saved({0.0, 3.4e38}, {0.0, 3.4e38}).ok()) << "room in a float is enough";
+}
+
 TEST(InputValidation, FitRoundingIsALengthUpTo1e6) {
 	for (double pixels : {kNaN, -kInf, kInf, -0.5, 1e6 + 1.0}) {
 		const Status refused = check_fit_rounding(pixels);

@@ -1,7 +1,5 @@
 #include "time_map_reader.h"
 
-#include <cfloat>
-#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -61,14 +59,6 @@ Status read_list(const gdx::Dictionary &d, const char *key, std::vector<double> 
 		default:
 			return Status::fail(Code::invalid_data, "time map " + name + " is not a list of numbers");
 	}
-	for (std::size_t i = 0; i < out->size(); ++i) {
-		const double x = (*out)[i];
-		if (!std::isfinite(x) || std::fabs(x) > static_cast<double>(FLT_MAX)) {
-			return Status::fail(
-			        Code::invalid_data, "time map " + name + " entry " + std::to_string(i) +
-			                                    " is not a finite number with room in a 32-bit float (key times are stored as such)");
-		}
-	}
 	return Status::success();
 }
 
@@ -95,20 +85,7 @@ Status read_time_map(const gdx::Dictionary &d, TimeMap *out) {
 	if (!s.ok()) {
 		return s;
 	}
-	for (std::size_t i = 0; i < playback.size(); ++i) {
-		if (playback[i] < 0.0) {
-			return Status::fail(
-			        Code::invalid_data, "time map \"playback\" entry " + std::to_string(i) + " is negative (a key there would never play)");
-		}
-	}
-	TimeMap loaded;
-	s = loaded.assign_finalized(source, playback);
-	if (!s.ok()) {
-		// A map that breaks the invariants is bad content, whatever the core calls it.
-		return Status::fail(Code::invalid_data, s.message);
-	}
-	*out = std::move(loaded);
-	return s;
+	return out->assign_saved(source, playback);
 }
 
 } // namespace dragimation

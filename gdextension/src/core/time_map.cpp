@@ -1,6 +1,7 @@
 #include "time_map.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <string>
 
@@ -98,6 +99,43 @@ Status TimeMap::assign_finalized(const std::vector<double> &source, const std::v
 	playback_ = playback;
 	finalized_ = true;
 	return Status::success();
+}
+
+namespace {
+
+Status check_saved(const std::vector<double> &times, const char *name) {
+	for (std::size_t i = 0; i < times.size(); ++i) {
+		if (!std::isfinite(times[i]) || std::fabs(times[i]) > static_cast<double>(FLT_MAX)) {
+			return Status::fail(
+			        Code::invalid_data, std::string("time map \"") + name + "\" entry " + std::to_string(i) +
+			                                    " is not a finite number with room in a 32-bit float (key times are stored as such)");
+		}
+	}
+	return Status::success();
+}
+
+} // namespace
+
+Status TimeMap::assign_saved(const std::vector<double> &source, const std::vector<double> &playback) {
+	Status s = check_saved(source, "source");
+	if (s.ok()) {
+		s = check_saved(playback, "playback");
+	}
+	if (!s.ok()) {
+		return s;
+	}
+	for (std::size_t i = 0; i < playback.size(); ++i) {
+		if (playback[i] < 0.0) {
+			return Status::fail(
+			        Code::invalid_data, "time map \"playback\" entry " + std::to_string(i) + " is negative (a key there would never play)");
+		}
+	}
+	s = assign_finalized(source, playback);
+	if (!s.ok()) {
+		// A map that breaks the invariants is bad content, whatever its code here.
+		return Status::fail(Code::invalid_data, s.message);
+	}
+	return s;
 }
 
 void TimeMap::clear() {

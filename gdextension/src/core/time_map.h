@@ -26,8 +26,13 @@ public:
 	// animation's range [t0, t1]: (t0, t0) before, (t1, t1 + dilation) after.
 	Status finalize(double t0, double t1, double acting_speed);
 
-	// Replaces the map with an already finalized one (from a saved file).
+	// Replaces the map with an already finalized one.
 	Status assign_finalized(const std::vector<double> &source, const std::vector<double> &playback);
+	// The same for the lists of a saved file, which must also hold only
+	// finite numbers with room in a 32-bit float (key times are stored as
+	// such) and no negative playback time. Every refusal is invalid_data:
+	// whatever is wrong with a file's content is bad data.
+	Status assign_saved(const std::vector<double> &source, const std::vector<double> &playback);
 
 	void clear();
 	bool finalized() const { return finalized_; }
