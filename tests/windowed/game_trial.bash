@@ -37,7 +37,7 @@ if [ ! -f "$work/trials.csv" ]; then
 	exit 1
 fi
 cp "$work/trials.csv" "$out/game_${technique}_trials.csv"
-python3 - "$work/trials.csv" "$technique" "$work/plan.json" <<'PY'
+python3 - "$work/trials.csv" "$technique" <<'PY'
 import csv, json, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 1, "one trial expected, got %d" % len(rows)
@@ -46,14 +46,8 @@ err = float(r["error_frames"])
 assert r["technique"] == sys.argv[2] and r["scene"] == "tutorial_jump", r
 assert math.isfinite(err), r
 # The pointer follows the target's pace exactly, 10 ms a step, after a 0.3 s
-# rest after the press: the game must time it within a frame of the target.
-# The clock starts when the pointer first moves a whole pixel; where the
-# plan creeps less than a pixel at first, every key after the first may come
-# that much early, so that much is allowed on top.
-points = json.load(open(sys.argv[3]))["points"]
-first = next((i for i, p in enumerate(points) if p != points[0]), 0)
-keys = int(r["keys"])
-creep = max(0.0, (first - 0.5) * 0.01) * 30.0 * (keys - 1) / keys
-assert err < 1.0 + creep, "%.2f frames off the target (allowed 1 + %.2f for the plan's creep): the performed pace was not recorded" % (err, creep)
-print("game trial scored: %s %s trial %s, %.2f frames off the target (the plan first moves at step %d)" % (r["scene"], r["technique"], r["trial"], err, first))
+# rest after the press, departing by a whole pixel at its first step
+# (xtest_pointer.py): the game must time it within a frame of the target.
+assert err < 1.0, "%.2f frames off the target: the performed pace was not recorded" % err
+print("game trial scored: %s %s trial %s, %.2f frames off the target" % (r["scene"], r["technique"], r["trial"], err))
 PY

@@ -103,16 +103,11 @@ assert all(b > a for a, b in zip(after, after[1:])), "keys out of order: %r" % a
 assert after != before, "the performance did not retime the animation (%s)" % r["message"]
 if r.get("target_keys"):
     # The pointer followed the target's pace exactly, 10 ms a step, after a
-    # 0.3 s rest after the press: the retime must land within a frame of it.
-    # The clock starts when the pointer first moves a whole pixel; where the
-    # plan creeps less than a pixel at first, the target starts then too
-    # (half a step before that point, as the tool places it).
-    points = json.load(open(sys.argv[2]))["points"]
-    first = next((i for i, p in enumerate(points) if p != points[0]), 0)
-    offset = max(0.0, (first - 0.5) * 0.01)
-    target = [0.0] + [t - offset for t in r["target_keys"][1:]]
+    # 0.3 s rest after the press, departing by a whole pixel at its first
+    # step (xtest_pointer.py): the retime must land within a frame of it.
+    target = r["target_keys"]
     error = sum(abs(a - t) for a, t in zip(after, target)) / len(after) * 30.0
-    print("%.2f frames off the target timing (30 fps; the plan first moves at %.3f s)" % (error, offset))
+    print("%.2f frames off the target timing (30 fps)" % error)
     assert error < 1.0, "%.2f frames off: the performed pace was not what the retime recorded" % error
 if r.get("imported_message"):
     print("the dock said of the imported clip: %s" % r["imported_message"])

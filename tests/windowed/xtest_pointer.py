@@ -33,6 +33,14 @@ def wait_until(deadline):
         time.sleep(left - 0.002 if left > 0.003 else 0)
 
 
+def depart_at_first_step(points):
+    """The plan with the steps before its first whole-pixel move at that move."""
+    first = next((i for i, p in enumerate(points) if p != points[0]), None)
+    if first is None or first == 1:
+        return points
+    return [points[0]] + [points[first]] * (first - 1) + points[first:]
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("plan")
@@ -44,6 +52,7 @@ def main():
     if not points:
         print("the plan has no points", file=sys.stderr)
         return 1
+    points = depart_at_first_step(points)
     d = display.Display(os.environ["DISPLAY"])
 
     def move(x, y):
