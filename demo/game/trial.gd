@@ -19,7 +19,8 @@ const SKETCH_OFFSET: Vector2 = Vector2(40.0, 60.0)
 
 ## Performs events ([{"t", "source", "at"}]) with technique on scene and
 ## retimes its animation. options: "sigma" (Dragimation's smoothing, px),
-## "hysteresis", "direction" and "band" (its projection, px; see
+## "hysteresis", "direction" and "band" (its projection, px), "trend" (its
+## fit's trend filter, s/px; see
 ## drag_performance.gd),
 ## "threshold" (Sketching's salient threshold, px; raised step by step up to
 ## 60 px when the curves do not match, as a player would fix a match).
@@ -38,6 +39,7 @@ static func run(
 			drag.direction_weight = options.get("direction", drag.direction_weight)
 			drag.fit_band = options.get("band", drag.fit_band)
 			drag.fit_rounding = options.get("rounding", drag.fit_rounding)
+			drag.fit_trend = options.get("trend", drag.fit_trend)
 			drag.proximity_radius = 48.0
 			var at: Vector2 = _pixel(events[0], events[0].at)
 			if drag.setup(scene.times, screen) and drag.begin(at, 0.0, events[0].t):

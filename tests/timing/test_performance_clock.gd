@@ -289,3 +289,37 @@ func test_a_stalled_frame_is_not_a_rest() -> void:
 	for i: int in SOURCE_KEYS.size():
 		var got: float = map.playback_at(SOURCE_KEYS[i]) - start
 		assert_almost_eq(got, TARGET_KEYS[i], 1.0 / 30.0, "key %d" % i)
+
+
+func test_the_trend_filter_times_a_shaky_hand_closer() -> void:
+	# A straight path, 100 px per second of source time; the hand acts half
+	# speed for 1 s, then 1.5 times, with 2 px of jitter at 120 Hz.
+	var times: PackedFloat64Array = PackedFloat64Array()
+	var points: PackedVector2Array = PackedVector2Array()
+	for i: int in 201:
+		times.append(i / 100.0)
+		points.append(ORIGIN + Vector2(i, 0))
+	var keys: PackedFloat64Array = PackedFloat64Array([0.25, 0.5, 1.25, 1.75])
+	var targets: PackedFloat64Array = PackedFloat64Array([0.5, 1.0, 1.5, 1.8333])
+	var errors: Array[float] = []
+	for trend: float in [0.0, 2.0]:
+		var total: float = 0.0
+		for run: int in 10:
+			var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+			rng.seed = 100 + run
+			var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+			drag.fit_trend = trend
+			assert_true(drag.setup(times, points), drag.error)
+			assert_true(drag.begin(ORIGIN, 0.0, 10.0))
+			for e: int in range(1, 241):
+				var t: float = e / 120.0
+				var s: float = 0.5 * t if t <= 1.0 else 0.5 + 1.5 * (t - 1.0)
+				var jitter: Vector2 = Vector2(rng.randfn(0.0, 2.0), rng.randfn(0.0, 2.0))
+				drag.motion(ORIGIN + Vector2(100.0 * s, 0.0) + jitter, 10.0 + t)
+			var map: DragimationTimeMap = drag.finish(0.0, 2.0)
+			assert_not_null(map, drag.error)
+			for k: int in keys.size():
+				total += absf(map.playback_at(keys[k]) - targets[k]) * 30.0 / (10 * keys.size())
+		errors.append(total)
+	assert_lt(errors[1], 0.8 * errors[0], "filtered %.3f vs %.3f frames" % [errors[1], errors[0]])
+	assert_lt(errors[1], 0.25, "filtered %.3f frames" % errors[1])

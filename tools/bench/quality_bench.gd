@@ -23,6 +23,9 @@ const COLORS: Array[Color] = [
 	Color(0.35, 0.65, 0.95), Color(0.95, 0.6, 0.25), Color(0.4, 0.85, 0.45)
 ]
 const SMOOTHING_PX: Array[float] = [0.0, 4.0, 8.0, 16.0]
+## The fit's trend filter (drag_performance.gd fit_trend) tried on the
+## scene and performer it was chosen on.
+const TREND: Array[float] = [0.0, 1.0, 2.0, 4.0]
 const PERFECT_LIMIT: float = 0.05
 
 
@@ -51,6 +54,7 @@ func _run() -> void:
 					)
 		scene.unmount()
 	var smoothing: Dictionary = _smoothing()
+	var trend: Dictionary = _trend_sweep()
 	var helps: bool = smoothing.error_frames.min() < smoothing.error_frames[0]
 	var dragimation: Dictionary = _dragimation_targets(results)
 	var report: Dictionary = {
@@ -60,6 +64,7 @@ func _run() -> void:
 		"results": results,
 		"ranking_human": _ranking(results, "human"),
 		"smoothing_on_bouncing_ball_corner_cutting": smoothing,
+		"fit_trend_sweep": trend,
 		"targets":
 		{
 			"perfect_worst_frames": worst_perfect,
@@ -76,6 +81,12 @@ func _run() -> void:
 		(
 			"smoothing sigma px %s -> Dragimation error %s frames (ball, corner cutting, no fit rounding)"
 			% [str(smoothing.sigma_px), _list(smoothing.error_frames)]
+		)
+	)
+	print(
+		(
+			"fit trend %s -> Dragimation error %s frames (%s, %s)"
+			% [str(trend.trend), _list(trend.error_frames), trend.scene, trend.model]
 		)
 	)
 	print(
@@ -268,6 +279,28 @@ func _smoothing() -> Dictionary:
 		errors.append(cell.mean_frames)
 	scene.unmount()
 	return {"sigma_px": SMOOTHING_PX, "error_frames": errors}
+
+
+# Dragimation with each TREND on head_turn under 2 px jitter at 120 Hz (the
+# row the filter was chosen for; every other row is in the main table).
+func _trend_sweep() -> Dictionary:
+	var scene: RefCounted = DemoScene.open("head_turn")
+	scene.mount(root)
+	scene.sample()
+	var errors: Array[float] = []
+	var signed: Array[float] = []
+	for trend: float in TREND:
+		var cell: Dictionary = _cell(scene, "C", Performer.MODELS.jitter_2px, {"trend": trend})
+		errors.append(cell.mean_frames)
+		signed.append(cell.mean_signed_frames)
+	scene.unmount()
+	return {
+		"scene": "head_turn",
+		"model": "jitter_2px",
+		"trend": TREND,
+		"error_frames": errors,
+		"mean_signed_frames": signed,
+	}
 
 
 func _print_table(results: Dictionary) -> void:

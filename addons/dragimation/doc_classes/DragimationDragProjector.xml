@@ -48,8 +48,11 @@
 			<param index="0" name="cursors" type="PackedVector2Array" />
 			<param index="1" name="live_arcs" type="PackedFloat64Array" />
 			<param index="2" name="band" type="float" />
+			<param index="3" name="times" type="PackedFloat64Array" />
+			<param index="4" name="trend" type="float" />
 			<description>
 				Fits a whole drag to the path once it is over: the non-decreasing assignment of every cursor event to a point of the path that minimises the summed squared distances, searched within [param band] pixels of arc around each event's live arc length ([param live_arcs]; the first cursor is the press, fixed there), each then refined onto the segments beside its point. Returns the source time of every event; where the hand rounds off a turn of a path whose way back runs close to its way out, the turn lands where the hand turned. Returns the live arcs' times when the input does not fit (sizes differ, a value is not finite, over 8 million cells). With a fit rounding ([method set_fit_rounding]), an event whose neighbours (4 events either side) lie on average more than 2 pixels off the path on one side (a cut corner, not a shake) costs its distance to the path or to the path smoothed by the rounding at the same sample, whichever is nearer, so a hand that cuts a cusp is timed where it rounds it.
+				Then, when [param trend] is over 0 and the cursors shake (the jitter measured from their second differences is over 1 square pixel per axis: a steady hand or a mouse's whole-pixel steps are left as they are), the source times are smoothed over the events' [param times] (seconds, strictly increasing, one per cursor) by an l1 trend filter: source time against playback time becomes piecewise linear, with as few changes of pace as the jitter allows, each change costing [param trend] times the jitter's variance (as seconds of source time at the path's typical speed). Each stretch between rests (intervals over 2.5 usual ones) is filtered on its own; the press and the last event keep their times. With [param times] of another size, or not increasing, the fitted times stand unsmoothed.
 			</description>
 		</method>
 		<method name="get_error_message" qualifiers="const">

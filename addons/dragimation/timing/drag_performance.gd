@@ -53,6 +53,13 @@ var fit_band: float = 96.0
 ## that cuts corners: each event is matched to the path or to its copy
 ## smoothed by this much, whichever is nearer (0: the path alone).
 var fit_rounding: float = 16.0
+## How firmly the fitted drag is held to a few changes of pace against the
+## hand's jitter (the trend filter of core/path_fit_trend.h, weighed by the
+## jitter measured in the drag itself, so a steady hand, and a mouse's
+## whole-pixel steps, are left as they are; 0: off). 2 is what the quality
+## benchmark picked (`fit_trend_sweep` in quality.json: 2 px jitter at 120 Hz
+## on head_turn 0.280 frames off, 0.243 at 2; 1 and 4 did less well).
+var fit_trend: float = 2.0
 
 # --- Press anywhere on the path, and still stretches (helper H) ---
 # The path as set up (unsmoothed), for where a press starts.
@@ -140,7 +147,9 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 	_projector.end()
 	if _active:
 		if fit_band > 0.0:
-			var fitted: PackedFloat64Array = _projector.fit_times(_positions, _arcs, fit_band)
+			var fitted: PackedFloat64Array = _projector.fit_times(
+				_positions, _arcs, fit_band, _timing.times(), fit_trend
+			)
 			if fitted.size() == _sources.size():
 				_sources = fitted
 		_reach_end()

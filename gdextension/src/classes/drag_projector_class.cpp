@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "../core/path_fit.h"
+#include "../core/path_fit_trend.h"
 #include "motion_path_class.h"
 
 namespace dragimation {
@@ -78,24 +79,19 @@ std::vector<gdx::Vector2> DragProjectorClass::get_points_2d() const {
 	return out;
 }
 
-std::vector<double> DragProjectorClass::fit_times(
-        const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs, double band) const {
+std::vector<double> DragProjectorClass::fit_times(const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs,
+        double band, const std::vector<double> &event_times, double trend) const {
 	std::vector<Vec3> points;
 	points.reserve(cursors.size());
 	for (const auto &c : cursors) {
 		points.push_back({c.x, c.y, 0.0});
 	}
-	std::vector<double> times;
 	if (path.size() < 2) {
-		return times;
+		return {};
 	}
 	const std::vector<double> arcs =
 	        fit_arcs(path, points, live_arcs, band, rounded.size() == path.size() ? rounded.projection_points() : std::vector<Vec3>{});
-	times.reserve(arcs.size());
-	for (const double a : arcs) {
-		times.push_back(path.time_at(a));
-	}
-	return times;
+	return trend_times(path, event_times, arcs, trend, jitter_variance(points));
 }
 
 void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
@@ -118,7 +114,7 @@ void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
 	b.method<&DragProjectorClass::get_direction_weight>("get_direction_weight");
 	b.method<&DragProjectorClass::set_fit_rounding>("set_fit_rounding", {"pixels"});
 	b.method<&DragProjectorClass::get_fit_rounding>("get_fit_rounding");
-	b.method<&DragProjectorClass::fit_times>("fit_times", {"cursors", "live_arcs", "band"});
+	b.method<&DragProjectorClass::fit_times>("fit_times", {"cursors", "live_arcs", "band", "times", "trend"});
 }
 
 } // namespace dragimation

@@ -41,8 +41,11 @@ struct DragProjectorClass : Reporting {
 	std::int64_t get_sample_count() const { return static_cast<std::int64_t>(path.size()); }
 	std::vector<gdx::Vector2> get_points_2d() const;
 	// The source times a whole drag reached (core/path_fit.h): cursors[0] is
-	// the press, live_arcs each event's live arc length, band the half-width.
-	std::vector<double> fit_times(const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs, double band) const;
+	// the press, live_arcs each event's live arc length, band the half-width;
+	// then smoothed over the events' times by the trend filter of stiffness
+	// trend (core/path_fit_trend.h; 0: off).
+	std::vector<double> fit_times(const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs, double band,
+	        const std::vector<double> &event_times, double trend) const;
 
 	static void bind(gdx::ClassBinder<DragProjectorClass> &b);
 };
