@@ -1,6 +1,7 @@
 #include "drag_projector_class.h"
 
 #include "../core/path_fit.h"
+#include "../core/path_fit_trend.h"
 #include "motion_path_class.h"
 
 namespace dragimation {
@@ -54,20 +55,15 @@ std::vector<gdx::Vector2> DragProjectorClass::get_points_2d() const {
 	return to_godot2(path.points());
 }
 
-std::vector<double> DragProjectorClass::fit_times(
-        const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs, double band) const {
+std::vector<double> DragProjectorClass::fit_times(const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs,
+        double band, const std::vector<double> &event_times, double trend) const {
 	const std::vector<Vec3> points = from_godot(cursors);
-	std::vector<double> times;
 	if (path.size() < 2) {
-		return times;
+		return {};
 	}
 	const std::vector<double> arcs =
 	        fit_arcs(path, points, live_arcs, band, rounded.size() == path.size() ? rounded.projection_points() : std::vector<Vec3>{});
-	times.reserve(arcs.size());
-	for (const double a : arcs) {
-		times.push_back(path.time_at(a));
-	}
-	return times;
+	return trend_times(path, event_times, arcs, trend, jitter_variance(points));
 }
 
 void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
@@ -90,7 +86,7 @@ void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
 	b.method<&DragProjectorClass::get_direction_weight>("get_direction_weight");
 	b.method<&DragProjectorClass::set_fit_rounding>("set_fit_rounding", {"pixels"});
 	b.method<&DragProjectorClass::get_fit_rounding>("get_fit_rounding");
-	b.method<&DragProjectorClass::fit_times>("fit_times", {"cursors", "live_arcs", "band"});
+	b.method<&DragProjectorClass::fit_times>("fit_times", {"cursors", "live_arcs", "band", "times", "trend"});
 }
 
 } // namespace dragimation
