@@ -7,25 +7,14 @@
 source "$REPO/tests/windowed/windowed_lib.bash"
 
 windowed_click() {
-	local mode="$1" out="$REPO/build/screenshots" display="" work x y n
-	# A display another run holds would get this run's clicks: take a free one.
-	for n in $(shuf -i 90-98); do
-		[ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ] || { display=":$n"; break; }
-	done
-	if [ -z "$display" ]; then
-		echo "no free X display in :90-:98"
-		return 1
-	fi
+	local mode="$1" out="$REPO/build/screenshots" display work x y
+	display=$(free_display 90 98)
 	work=$(mktemp -d)
 	mkdir -p "$out"
 	start_display "$display" "$work"
-	if ! kill -0 "$XVFB_PID" 2>/dev/null; then
-		echo "Xvfb did not start on $display (rerun); its log:"
-		cat "$work/xvfb.log"
-		return 1
-	fi
 	# shellcheck disable=SC2064
-	trap "kill $XVFB_PID 2>/dev/null || true; pkill -P $$ 2>/dev/null || true; rm -rf '$work' || true" RETURN
+	# EXIT too: a failing step ends the script without returning.
+	trap "kill $XVFB_PID 2>/dev/null || true; pkill -P $$ 2>/dev/null || true; rm -rf '$work' || true" RETURN EXIT
 	rm -f "$REPO"/.godot/editor/ball_*-editstate-*.cfg
 	DISPLAY="$display" DRAGIMATION_EDITOR_TESTS=res://tests/windowed/click_driver.gd \
 		DRAGIMATION_WINDOWED_DIR="$work" DRAGIMATION_WINDOWED_MODE="$mode" \

@@ -9,7 +9,7 @@ technique="$1"
 out="$REPO/build/screenshots"
 # shellcheck source=tests/windowed/windowed_moves.bash
 source "$REPO/tests/windowed/windowed_moves.bash"
-display=":$((80 + RANDOM % 9))"
+display=$(free_display 80 88)
 work=$(mktemp -d)
 mkdir -p "$out"
 start_display "$display" "$work"

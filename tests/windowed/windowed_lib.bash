@@ -37,13 +37,15 @@ set_view() {
 
 windowed_drag() {
 	local mode="$1" out="$REPO/build/screenshots" project="${WINDOWED_PROJECT:-$REPO}"
-	local display=":$((90 + RANDOM % 9))" work
+	local display work
+	display=$(free_display 90 98)
 	work=$(mktemp -d)
 	mkdir -p "$out"
 	start_display "$display" "$work"
 	# shellcheck disable=SC2064
 	# Each step may find its process gone already; none of that is a failure.
-	trap "kill $XVFB_PID 2>/dev/null || true; pkill -P $$ 2>/dev/null || true; rm -rf '$work' || true" RETURN
+	# EXIT too: a failing step ends the script without returning.
+	trap "kill $XVFB_PID 2>/dev/null || true; pkill -P $$ 2>/dev/null || true; rm -rf '$work' || true" RETURN EXIT
 	# Start from the editor's default view of the test scenes, not one left
 	# by an earlier (headless) session.
 	rm -f "$project"/.godot/editor/ball_*-editstate-*.cfg

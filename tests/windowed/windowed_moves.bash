@@ -31,12 +31,32 @@ wait_for_file() {
 	[ -f "$1" ]
 }
 
+# Prints a display in :$1..:$2 that no X server holds (other runs on this
+# machine use the same range; a taken one would get this run's pointer).
+free_display() {
+	local n
+	for n in $(shuf -i "$1-$2"); do
+		if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then
+			echo ":$n"
+			return 0
+		fi
+	done
+	echo "no free X display in :$1..:$2" >&2
+	return 1
+}
+
 # Starts Xvfb on display $1 (1600x900) with a window manager (without one
 # the editor never gets a drag's release), logs in folder $2; sets XVFB_PID.
+# Fails when Xvfb does not start (the display was taken after all).
 start_display() {
 	Xvfb "$1" -screen 0 1600x900x24 >"$2/xvfb.log" 2>&1 &
 	XVFB_PID=$!
 	sleep 1
+	if ! kill -0 "$XVFB_PID" 2>/dev/null; then
+		echo "Xvfb did not start on $1 (rerun); its log:" >&2
+		cat "$2/xvfb.log" >&2
+		return 1
+	fi
 	DISPLAY="$1" openbox >"$2/openbox.log" 2>&1 &
 	sleep 1
 }
