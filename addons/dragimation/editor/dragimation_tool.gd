@@ -1,13 +1,14 @@
 @tool
 extends "res://addons/dragimation/editor/timing_target.gd"
-## The Dragimation tool in the editor: on the target (timing_target.gd: the
-## feature or bone, player and animation) and its motion path, which
-## technique controller (timing/*_controller.gd) the viewport's and the
-## timeline's events go to, each with the time it arrived. Every controller's
-## time map goes through the one retime service; what the tool says and
-## refuses is tool_status.gd's. The plugin forwards input and drawing with a
-## function that maps a global position to the viewport's screen, so the
-## same code serves the 3D and the 2D editor.
+## The Dragimation tool in the editor. On top of the target
+## (timing_target.gd: the feature or bone, the player, the animation) it keeps
+## the feature's motion path and routes the viewport's and the timeline's
+## events to a technique controller (timing/*_controller.gd), each with the
+## time it arrived; every controller's time map goes through the one retime
+## service, and what the tool says and refuses is tool_status.gd's. The
+## plugin forwards input and drawing with a function that maps a global
+## position to the viewport's screen, so the same code serves the 3D and the
+## 2D editor.
 
 signal message_changed(text: String, is_error: bool)
 ## A problem with something the user just did (a press, a release).
