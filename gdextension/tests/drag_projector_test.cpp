@@ -51,6 +51,37 @@ TEST(DragProjector, ForwardOnly) {
 	EXPECT_NEAR(p.move({60.0, 0, 0}).arc, 60.0, 1e-9);
 }
 
+// A looping clip's path is dragged across its seam as the loop laid twice
+// (timing/loop_seam.gd): the forward-only rule needs no exception. Passing
+// the seam point, where the path's start lies under its end, the drag goes
+// on into the second round instead of back to the start, and a hand shaking
+// back over the seam does not take it back.
+TEST(DragProjector, CrossesALoopsSeamForwardOnItsSecondRound) {
+	testing::Samples twice;
+	const double kPi = std::acos(-1.0);
+	const int per_round = 400;
+	for (int i = 0; i <= 2 * per_round; ++i) {
+		const double t = static_cast<double>(i) / per_round; // two rounds of a 1 s loop
+		twice.times.push_back(t);
+		twice.points.push_back({100.0 * std::cos(2.0 * kPi * t), 100.0 * std::sin(2.0 * kPi * t), 0.0});
+	}
+	const MotionPath path = build(twice);
+	DragProjector p;
+	p.set_path(&path);
+	const auto on_circle = [&](double t) { return Vec3{100.0 * std::cos(2.0 * kPi * t), 100.0 * std::sin(2.0 * kPi * t), 0.0}; };
+	ASSERT_TRUE(p.begin(on_circle(0.75), 24.0, path.arc_at_time(0.75)));
+	double previous = 0.75;
+	for (int e = 1; e <= 500; ++e) {
+		const double target = 0.75 + 0.5 * e / 500.0;
+		const Projection r = p.move(on_circle(target));
+		EXPECT_GE(r.time, previous) << "event " << e;
+		EXPECT_NEAR(r.time, target, 2e-3) << "event " << e;
+		previous = r.time;
+	}
+	EXPECT_NEAR(p.move(on_circle(0.99)).time, 1.25, 2e-3) << "no way back over the seam";
+	EXPECT_NEAR(p.move(on_circle(1.3)).time, 1.3, 2e-3);
+}
+
 // A performer whose cursor is exactly on the path at the target's pace is
 // reproduced exactly, for any k (no lag behind the cursor).
 class PerfectPerformer : public ::testing::TestWithParam<double> {};

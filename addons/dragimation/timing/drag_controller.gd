@@ -90,6 +90,7 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	drag.smoothing_sigma = smoothing_sigma
 	drag.proximity_radius = proximity_radius
 	drag.acting_speed = acting_speed
+	drag.loop_length = _loop_length()
 	if not drag.setup(_times, _screen):
 		refused.emit("Cannot drag this path: %s." % drag.error)
 		return false

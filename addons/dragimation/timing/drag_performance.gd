@@ -67,13 +67,24 @@ var _projector: DragimationDragProjector = DragimationDragProjector.new()
 # Every event's live arc length, for the fit at the end (the cursors are
 # the recorded positions).
 var _arcs: PackedFloat64Array = PackedFloat64Array()
+# Where the drag can end: the path's end, or on a loop, once round from the start.
+var _end_time: float = 0.0
 
 
 ## Sets the path: source times and where the feature is on screen at each.
+## On a loop (loop_length > 0) the path must run from 0 to loop_length: it
+## is gone round once more past its end, so a drag may cross the seam.
 ## Returns false (with error) on a path that cannot be dragged.
 func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool:
 	_active = false
 	_release_input()
+	if loop_length > 0.0:
+		var unrolled: Array = LoopSeam.unroll(times, screen_points, loop_length)
+		if unrolled.is_empty():
+			error = "the path of a looping clip must run from 0 to its length %s" % loop_length
+			return false
+		times = unrolled[0]
+		screen_points = unrolled[1]
 	if (
 		_projector.set_fit_rounding(fit_rounding) != OK
 		or _projector.set_path_2d(times, screen_points, spacing, smoothing_sigma) != OK
@@ -104,6 +115,8 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 		error = _projector.get_error_message()
 		return false
 	var start: float = start_time_for(press, source_time)
+	if loop_length > 0.0 and start > loop_length:
+		start -= loop_length  # the same point, on the loop's first time round
 	var radius: float = proximity_radius
 	if is_nan(start):
 		start = source_time  # the projector says why the press is refused
@@ -116,6 +129,9 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 		error = _projector.get_error_message()
 		return false
 	_source_time = _projector.get_active_time()
+	_end_time = _path_times[_path_times.size() - 1]
+	if loop_length > 0.0:
+		_end_time = minf(_end_time, _source_time + loop_length)
 	_arcs = PackedFloat64Array([_projector.get_active_arc()])
 	_record_press(_source_time, playback_time, burst, press)
 	error = ""
@@ -123,15 +139,16 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 
 
 ## Projects a cursor motion and records it. Returns the source time to show
-## (it only moves forward; the map is fitted to every event at the end).
+## (it only moves forward, on a loop on through the seam from the start; the
+## map is fitted to every event at the end).
 func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 	if not _active:
-		return _source_time
+		return get_source_time()
 	var result: Dictionary = _projector.move(cursor)
 	_source_time = result.time
 	_record(result.get("raw_time", result.time), playback_time, burst, cursor)
 	_arcs.append(result.arc)
-	return _source_time
+	return get_source_time()
 
 
 ## Ends the drag and returns the finalized time map over [t0, t1], or null
@@ -214,6 +231,7 @@ static func _nearer_in_time(a: float, b: float, source_time: float) -> float:
 # events falls short of the end on average, and the map would run the rest
 # out at the authored pace (the last key late). A drag whose last event is
 # within END_REACH px of the end, along the path and on screen, reached it.
+# On a loop the end is once round from the start.
 func _reach_end() -> void:
 	var last: int = _sources.size() - 1
 	while last > 0 and not _counts[last]:
@@ -221,17 +239,23 @@ func _reach_end() -> void:
 	if last <= 0 or _path_times.size() < 2:
 		return
 	var n: int = _path_times.size()
-	var end_time: float = _path_times[n - 1]
+	var end_time: float = _end_time
 	if not (_sources[last] < end_time):
 		return
+	var end_point: Vector2 = _path_points[n - 1]
+	if end_time < _path_times[n - 1]:
+		end_point = PathOverlay.point_at(_path_points, _path_times, end_time)
 	var along: float = 0.0
 	var at: Vector2 = PathOverlay.point_at(_path_points, _path_times, _sources[last])
 	for i: int in range(_path_times.bsearch(_sources[last], false), n):
+		if _path_times[i] > end_time:
+			along += at.distance_to(end_point)
+			break
 		along += at.distance_to(_path_points[i])
 		at = _path_points[i]
 		if along > END_REACH:
 			return
-	if _positions[last].distance_to(_path_points[n - 1]) <= END_REACH:
+	if along <= END_REACH and _positions[last].distance_to(end_point) <= END_REACH:
 		_sources[last] = end_time
 
 

@@ -10,6 +10,7 @@ extends RefCounted
 
 const EventTiming := preload("res://addons/dragimation/timing/event_timing.gd")
 const InputAccumulation := preload("res://addons/dragimation/timing/input_accumulation.gd")
+const LoopSeam := preload("res://addons/dragimation/timing/loop_seam.gd")
 ## An interval between two events longer than this many event periods holds a rest.
 const REST_PERIODS: float = 2.5
 ## ...unless the pointer moved more than this many usual steps across it.
@@ -19,6 +20,11 @@ const STALL_STEPS: float = 4.0
 var acting_speed: float = 1.0
 ## Why the last call failed ("" when it did not).
 var error: String = ""
+## The clip's length when it loops: the performance may then pass the clip's
+## end once and go on from its start, at most once round (see loop_seam.gd);
+## 0 when the clip does not loop (the performance stops at its end). Set it
+## before setup().
+var loop_length: float = 0.0
 
 var _time_map: DragimationTimeMap = DragimationTimeMap.new()
 var _source_time: float = 0.0
@@ -50,9 +56,9 @@ func is_active() -> bool:
 	return _active
 
 
-## The source time the performance shows.
+## The source time the performance shows (on a loop, the time round it).
 func get_source_time() -> float:
-	return _source_time
+	return LoopSeam.on_loop(_source_time, loop_length)
 
 
 ## True once the feature has moved (the performance's clock has started).
@@ -163,7 +169,10 @@ func mark_shift(down: bool, playback_time: float) -> void:
 ## The source times at which the last map holds a pose for a pause made with
 ## Shift held (each a hold of two tuples; see held_poses.gd).
 func get_held_poses() -> PackedFloat64Array:
-	return _held_poses.duplicate()
+	var held: PackedFloat64Array = _held_poses.duplicate()
+	for i: int in held.size():
+		held[i] = LoopSeam.on_loop(held[i], loop_length)
+	return held
 
 
 # True when Shift was down at some time between from and to.
@@ -256,9 +265,27 @@ func _finish_map(t0: float, t1: float, idle: String, still: String) -> Dragimati
 	if _time_map.size() < 2:
 		error = still
 		return null
+	if loop_length > 0.0:
+		return _finish_loop(t0, t1)
 	if _time_map.finalize(t0, t1, acting_speed) != OK:
 		error = _time_map.get_error_message()
 		return null
+	return _time_map
+
+
+# The map of a performance on a loop, which may have crossed its seam: the
+# whole loop [0, loop_length], or null (with error).
+func _finish_loop(t0: float, t1: float) -> DragimationTimeMap:
+	if t0 != 0.0 or t1 != loop_length:
+		error = "a performance on a looping clip covers the whole loop [0, %s]" % loop_length
+		return null
+	var result: Dictionary = LoopSeam.finish(
+		_time_map.get_source(), _time_map.get_playback(), loop_length, acting_speed
+	)
+	if result.error != OK:
+		error = result.message
+		return null
+	_time_map = result.map
 	return _time_map
 
 

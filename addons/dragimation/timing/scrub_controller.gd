@@ -55,6 +55,7 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 		return false
 	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 	scrub.acting_speed = acting_speed
+	scrub.loop_length = _loop_length()
 	if (
 		not scrub.setup(bar.position.x, bar.end.x, 0.0, _length)
 		or not scrub.begin(at.x, now, burst)

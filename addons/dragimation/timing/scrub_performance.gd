@@ -4,6 +4,10 @@ extends "res://addons/dragimation/timing/performance.gd"
 ## timeline whose x maps linearly to source time. The playhead only moves
 ## forward (left to right), at sub-frame resolution, and each motion records
 ## (source time, playback time) for the same time map as Dragimation.
+## On a loop (loop_length > 0, the timeline showing the whole loop from 0)
+## the pointer going on right past the bar's end goes on from the loop's
+## start, as if the bar were laid again after its end: a scrub may cross the
+## seam once (see loop_seam.gd).
 
 var _x0: float = 0.0
 var _x1: float = 1.0
@@ -20,6 +24,9 @@ func setup(x0: float, x1: float, t0: float, t1: float) -> bool:
 		return false
 	if not (is_finite(t0) and is_finite(t1) and t1 > t0):
 		error = "The animation has no length to scrub."
+		return false
+	if loop_length > 0.0 and (t0 != 0.0 or t1 != loop_length):
+		error = "The timeline of a looping clip must show the whole loop."
 		return false
 	_x0 = x0
 	_x1 = x1
@@ -58,13 +65,13 @@ func begin(x: float, playback_time: float, burst: int = -1) -> bool:
 ## Moves the playhead to screen x, never backwards. Returns the source time to show.
 func motion(x: float, playback_time: float, burst: int = -1) -> float:
 	if not _active or not is_finite(x):
-		return _source_time
-	var at: float = time_at(x)
+		return get_source_time()
+	var at: float = _acted_time(x)
 	_source_time = maxf(_source_time, at)
 	# The map is fitted to every event at the end, so a shaky hand moving
 	# back a little is not lost, nor ratcheted forward.
 	_record(at, playback_time, burst, Vector2(x, 0.0))
-	return _source_time
+	return get_source_time()
 
 
 ## Ends scrubbing and returns the finalized time map over the timeline's
@@ -80,3 +87,12 @@ func cancel() -> void:
 	_active = false
 	_release_input()
 	_time_map.clear()
+
+
+# The source time the pointer at x acts: the bar's, and on a loop, past the
+# bar's end the next time round (the bar laid again after it), up to a
+# second loop's end.
+func _acted_time(x: float) -> float:
+	if loop_length > 0.0 and x > _x1:
+		return minf(_t1 + (x - _x1) / (_x1 - _x0) * (_t1 - _t0), 2.0 * _t1)
+	return time_at(x)

@@ -148,6 +148,15 @@ func _end_performance(kept: bool) -> void:
 		put_back()
 
 
+# The timed clip's length when it loops (a performance may then cross its
+# seam), 0 when it does not.
+func _loop_length() -> float:
+	if not is_instance_valid(_player) or not _player.has_animation(_animation_name):
+		return 0.0
+	var animation: Animation = _player.get_animation(_animation_name)
+	return _length if animation.loop_mode != Animation.LOOP_NONE and _length > 0.0 else 0.0
+
+
 func _seek(source_time: float) -> void:
 	if is_instance_valid(_player):
 		_player.seek(source_time, true)
