@@ -408,6 +408,51 @@ func test_sketch_applies_when_green_and_undoes() -> void:
 	assert_false(animation.has_meta(DragimationTiming.META_KEY), "undo drops the kept timing")
 
 
+func test_a_partial_sketch_replaces_only_its_range() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var beats_before: PackedFloat64Array = _beats()
+	var sketch: RefCounted = _sketch_mode()
+	# Over the path from 0.75 s to 1.75 s: the floor (1 s) in 0.4 s, the
+	# second apex (1.5 s) 0.3 s later, the end of the stroke 0.5 s after that.
+	var path: Dictionary = _tool.path()
+	var sources: Array[float] = [0.75, 1.0, 1.5, 1.75]
+	var pen: Array[float] = [0.0, 0.4, 0.7, 1.2]
+	for e: int in int(pen[-1] * EVENT_RATE) + 1:
+		var p: float = e / EVENT_RATE
+		_now = 300.0 + p
+		var j: int = 0
+		while j + 2 < pen.size() and p > pen[j + 1]:
+			j += 1
+		var s: float = lerpf(sources[j], sources[j + 1], (p - pen[j]) / (pen[j + 1] - pen[j]))
+		var at: Vector2 = _screen(TargetTiming.world_at(path, s))
+		if e == 0:
+			assert_true(_press(at), "a press on the path starts a stroke")
+		else:
+			_motion(at)
+	_release(_screen(TargetTiming.world_at(path, 1.75)))
+	assert_has(_tool.message, "Matched", "the part's salient points match")
+	assert_almost_eq(sketch.get_sketch().part, Vector2(0.75, 1.75), 0.01, "the part drawn over")
+	assert_true(_key(KEY_ENTER), "Enter applies")
+	var got: PackedFloat64Array = Fixtures.times(animation, 0)
+	assert_eq(got.size(), SOURCE_KEYS.size(), "no key lost or added")
+	for i: int in 2:
+		assert_eq(got[i], SOURCE_KEYS[i], "key %d before the sketched part: exactly" % i)
+	assert_almost_eq(got[2], 1.15, 0.005, "the floor as drawn")
+	assert_almost_eq(got[3], 1.45, 0.005, "the apex as drawn")
+	var shift: float = got[4] - SOURCE_KEYS[4]
+	assert_almost_eq(shift, 0.2, 0.005, "after the part: its 0.2 s longer")
+	_assert_kept(animation, "sketch")
+	_plugin._dock.timing.refresh()
+	var beats: PackedFloat64Array = _beats()
+	assert_eq(beats.size(), beats_before.size(), "the graph shows every beat")
+	for i: int in 2:
+		assert_eq(beats[i], beats_before[i], "beat %d keeps its playback time exactly" % i)
+	assert_almost_eq(beats[4] - beats_before[4], shift, 1e-9, "the last beat shifts")
+	assert_true(_history().undo(), "one undo step")
+	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
+
+
 func test_sketch_wiggle_is_red_then_fixed_by_hand() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)

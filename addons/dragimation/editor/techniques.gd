@@ -43,6 +43,7 @@ func configure() -> void:
 	drag.smoothing_sigma = Settings.value("smoothing_sigma_px")
 	drag.proximity_radius = Settings.value("proximity_radius_px")
 	sketch.threshold = Settings.value("sketch_threshold_px")
+	sketch.part_reach = Settings.value("proximity_radius_px")
 	for controller: RefCounted in [drag, scrub, sketch]:
 		controller.acting_speed = Settings.value("acting_speed")
 

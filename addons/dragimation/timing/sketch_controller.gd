@@ -14,6 +14,9 @@ const STROKE := DragimationSketchPerformance.Which.STROKE
 
 ## Salient-point prominence in pixels (see DragimationSketchPerformance.threshold).
 var threshold: float = 10.0
+## How near the path (px) a stroke must begin and end to re-act only that
+## part (see DragimationSketchPerformance.part_reach).
+var part_reach: float = 24.0
 
 var _sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
 ## The salient point being moved: Vector2i(curve, number), x < 0 when none.
@@ -162,6 +165,7 @@ func _press(event: InputEventMouseButton, now: float, burst: int) -> bool:
 # The performance is the stroke, pen down to pen up; it does not move the scene.
 func _begin_stroke(pen: Vector2, now: float, burst: int) -> bool:
 	_sketch.threshold = threshold
+	_sketch.part_reach = part_reach
 	if not _sketch.setup(_times, _screen):
 		refused.emit("Cannot sketch this path: %s" % _sketch.error)
 		return false

@@ -18,10 +18,25 @@ extends "res://addons/dragimation/timing/performance.gd"
 ## Which curve a salient point belongs to.
 enum Which { PATH, STROKE }
 
+## How near (px, along the path) the path's start or end a stroke drawn over
+## the path must begin or end for that end to be the path's own.
+const PART_SNAP: float = 8.0
+
 ## Prominence in pixels an extremum needs to be salient: the curve must come
 ## back at least this far along x (or y) on both sides before it turns again.
 ## Larger ignores more pen jitter; smaller finds gentler bends.
 var threshold: float = 10.0
+## How near the path (px) a stroke must begin and end to re-act only the
+## part of the path between (the editor gives proximity_radius_px). A stroke
+## drawn away from the path times the whole path.
+var part_reach: float = 24.0
+## The part of the path the stroke times (read only): its first and last
+## source time, the path's own ends unless the stroke re-acts a part.
+var part: Vector2:
+	get:
+		if _path_times.is_empty():
+			return Vector2.ZERO
+		return Vector2(_path_times[_part.x], _path_times[_part.y])
 
 var _matcher: DragimationSketchMatcher = DragimationSketchMatcher.new()
 var _path_times: PackedFloat64Array = PackedFloat64Array()
@@ -32,6 +47,11 @@ var _salient: Array[PackedInt32Array] = [PackedInt32Array(), PackedInt32Array()]
 var _drawing: bool = false
 # The event each stroke point came from (its index in the event timing).
 var _stroke_events: PackedInt32Array = PackedInt32Array()
+# Re-acting a part: every salient point of the path, the path's arc length
+# at each sample, and the first and last sample the stroke times.
+var _path_salient_all: PackedInt32Array = PackedInt32Array()
+var _path_arcs: PackedFloat64Array = PackedFloat64Array()
+var _part: Vector2i = Vector2i(0, 0)
 
 
 ## Sets the motion path (source times and where the feature is on screen at
@@ -43,7 +63,9 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 		return false
 	_path_times = times
 	_path_points = screen_points
-	_salient[Which.PATH] = _matcher.find_salient_points(screen_points, threshold)
+	_measure_path()
+	_path_salient_all = _matcher.find_salient_points(screen_points, threshold)
+	_whole_path()
 	error = ""
 	return true
 
@@ -55,6 +77,7 @@ func reproject(screen_points: PackedVector2Array) -> bool:
 		error = "The motion path changed; draw the stroke again."
 		return false
 	_path_points = screen_points
+	_measure_path()
 	return true
 
 
@@ -108,6 +131,7 @@ func end_stroke() -> bool:
 		error = "The stroke was too short to time anything."
 		return false
 	_salient[Which.STROKE] = _centred(_matcher.find_salient_points(_stroke_points, threshold))
+	_choose_part()
 	error = ""
 	return true
 
@@ -115,9 +139,11 @@ func end_stroke() -> bool:
 ## Finds the salient points of both curves again with the current
 ## threshold, dropping manual edits.
 func detect() -> void:
-	_salient[Which.PATH] = _matcher.find_salient_points(_path_points, threshold)
+	_path_salient_all = _matcher.find_salient_points(_path_points, threshold)
+	_whole_path()
 	if has_stroke():
 		_salient[Which.STROKE] = _centred(_matcher.find_salient_points(_stroke_points, threshold))
+		_choose_part()
 
 
 ## True while the pen is down.
@@ -188,11 +214,12 @@ func add_salient_at(position: Vector2, radius: float) -> bool:
 ## radius). Returns its number, or -1 when the curve is not that near, the
 ## point is an end of the curve, or it is already salient.
 func add_salient(curve: Which, position: Vector2, radius: float) -> int:
-	var index: int = _nearest(get_points(curve), position, 0, get_points(curve).size() - 1)
+	var ends: Vector2i = _ends(curve)
+	var index: int = _nearest(get_points(curve), position, ends.x, ends.y)
 	if index < 0 or get_points(curve)[index].distance_to(position) > radius:
 		return -1
 	var list: PackedInt32Array = _salient[curve]
-	if index == 0 or index == get_points(curve).size() - 1 or list.has(index):
+	if index == ends.x or index == ends.y or list.has(index):
 		return -1
 	var at: int = list.bsearch(index)
 	list.insert(at, index)
@@ -214,8 +241,9 @@ func move_salient(curve: Which, n: int, position: Vector2) -> bool:
 	var list: PackedInt32Array = _salient[curve]
 	if n < 0 or n >= list.size():
 		return false
-	var lo: int = (list[n - 1] + 1) if n > 0 else 1
-	var hi: int = (list[n + 1] - 1) if n + 1 < list.size() else get_points(curve).size() - 2
+	var ends: Vector2i = _ends(curve)
+	var lo: int = (list[n - 1] + 1) if n > 0 else ends.x + 1
+	var hi: int = (list[n + 1] - 1) if n + 1 < list.size() else ends.y - 1
 	var index: int = _nearest(get_points(curve), position, lo, hi)
 	if index < 0:
 		return false
@@ -240,10 +268,16 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 			% [_salient[Which.PATH].size(), _salient[Which.STROKE].size()]
 		)
 		return null
+	# Only the part of the path the stroke was drawn over (all of it, unless
+	# the stroke began or ended on the path away from its ends).
+	var part_salient: PackedInt32Array = _salient[Which.PATH].duplicate()
+	for n: int in part_salient.size():
+		part_salient[n] -= _part.x
+	var part_times: PackedFloat64Array = _path_times.slice(_part.x, _part.y + 1)
 	var playback: PackedFloat64Array = _matcher.match(
-		_path_times,
-		_path_points,
-		_salient[Which.PATH],
+		part_times,
+		_path_points.slice(_part.x, _part.y + 1),
+		part_salient,
 		_stroke_times,
 		_stroke_points,
 		_salient[Which.STROKE]
@@ -255,7 +289,7 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 	for i: int in playback.size():
 		# A stretch the feature stands still in takes no pen time; the map
 		# keeps the first point of it.
-		_time_map.add(_path_times[i], playback[i])
+		_time_map.add(part_times[i], playback[i])
 	var map: DragimationTimeMap = _finish_map(
 		t0, t1, "Draw a stroke first.", "The stroke gave no timing."
 	)
@@ -281,6 +315,91 @@ func _drop_stroke() -> void:
 	_stroke_points = PackedVector2Array()
 	_stroke_times = PackedFloat64Array()
 	_salient[Which.STROKE] = PackedInt32Array()
+	_whole_path()
+
+
+# --- Re-acting a part of the path ---
+
+
+# The whole path is timed, with all its salient points.
+func _whole_path() -> void:
+	_part = Vector2i(0, maxi(0, _path_points.size() - 1))
+	_salient[Which.PATH] = _path_salient_all.duplicate()
+
+
+# The first and last index a salient point of curve lies between.
+func _ends(curve: Which) -> Vector2i:
+	return _part if curve == Which.PATH else Vector2i(0, _stroke_points.size() - 1)
+
+
+func _measure_path() -> void:
+	_path_arcs = PackedFloat64Array([0.0])
+	for i: int in range(1, _path_points.size()):
+		_path_arcs.append(_path_arcs[i - 1] + _path_points[i].distance_to(_path_points[i - 1]))
+
+
+# A stroke that begins and ends within part_reach of the path times only the
+# part between: it starts at the path's point nearest the stroke's first one
+# (where the path passes there more than once, the pass that fits best),
+# takes the path's next salient points, as many as the stroke has, and ends
+# at the path's point nearest the stroke's last one before the salient point
+# after those. Of the candidates, the one whose ends and salient points lie
+# nearest the stroke's wins; with none, the whole path is timed (as when the
+# stroke is drawn away from it).
+func _choose_part() -> void:
+	_whole_path()
+	var n: int = _path_points.size()
+	if n < 2 or _stroke_points.size() < 2:
+		return
+	var first: Vector2 = _stroke_points[0]
+	var last: Vector2 = _stroke_points[_stroke_points.size() - 1]
+	var stroke_salient: PackedInt32Array = _salient[Which.STROKE]
+	var m: int = stroke_salient.size()
+	var best_fit: float = INF
+	for start: int in _passes_near(first):
+		var a: int = 0 if _path_arcs[start] <= PART_SNAP else start
+		var after: PackedInt32Array = PackedInt32Array()
+		for k: int in _path_salient_all:
+			if k > a:
+				after.append(k)
+		if after.size() < m:
+			continue
+		var lo: int = (after[m - 1] + 1) if m > 0 else a + 1
+		var hi: int = (after[m] - 1) if after.size() > m else n - 1
+		var b: int = _nearest(_path_points, last, lo, hi)
+		if b < 0 or _path_points[b].distance_to(last) > part_reach:
+			continue
+		if _path_arcs[n - 1] - _path_arcs[b] <= PART_SNAP:
+			b = n - 1
+		var fit: float = (
+			first.distance_squared_to(_path_points[a]) + last.distance_squared_to(_path_points[b])
+		)
+		for j: int in m:
+			fit += _stroke_points[stroke_salient[j]].distance_squared_to(_path_points[after[j]])
+		if fit < best_fit:
+			best_fit = fit
+			_part = Vector2i(a, b)
+			_salient[Which.PATH] = after.slice(0, m)
+
+
+# For each pass of the path within part_reach of at, the sample nearest it.
+func _passes_near(at: Vector2) -> PackedInt32Array:
+	var found: PackedInt32Array = PackedInt32Array()
+	var nearest: int = -1
+	for i: int in _path_points.size():
+		var d: float = _path_points[i].distance_to(at)
+		if d <= part_reach:
+			if nearest < 0 or d < _path_points[nearest].distance_to(at):
+				nearest = i
+		elif nearest >= 0:
+			found.append(nearest)
+			nearest = -1
+	if nearest >= 0:
+		found.append(nearest)
+	return found
+
+
+# --- end of re-acting a part ---
 
 
 # Each stroke point at its event's own time; the pen left its first point
