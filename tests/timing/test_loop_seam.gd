@@ -109,6 +109,19 @@ func test_a_whole_round_and_more_stays_at_where_it_started() -> void:
 	_check_keys(map, 0.6, 0.7, 1.0)
 
 
+func test_the_scene_shows_the_time_round_the_loop() -> void:
+	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
+	scrub.loop_length = LENGTH
+	assert_true(scrub.setup(0.0, 240.0, 0.0, LENGTH), scrub.error)
+	assert_true(scrub.begin(120.0, T0), scrub.error)
+	assert_almost_eq(scrub.get_source_time(), 0.6, 1e-9)
+	assert_almost_eq(scrub.motion(200.0, T0 + 0.1), 1.0, 1e-9)
+	assert_almost_eq(scrub.motion(260.0, T0 + 0.2), 0.1, 1e-9, "past the bar's end: round")
+	assert_almost_eq(scrub.motion(250.0, T0 + 0.3), 0.1, 1e-9, "still forward only")
+	assert_almost_eq(scrub.motion(400.0, T0 + 0.4), 0.6, 1e-9, "once round: where it started")
+	scrub.cancel()
+
+
 func test_a_clip_that_does_not_loop_stops_at_its_end() -> void:
 	var animation: Animation = _player.get_animation(&"walk")
 	animation.loop_mode = Animation.LOOP_NONE

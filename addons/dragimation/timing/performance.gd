@@ -56,9 +56,12 @@ func is_active() -> bool:
 	return _active
 
 
-## The source time the performance shows (on a loop, the time round it).
+## The source time the performance shows (on a loop, the time round it; once
+## round, it stays where it started).
 func get_source_time() -> float:
-	return LoopSeam.on_loop(_source_time, loop_length)
+	if loop_length > 0.0 and not _sources.is_empty():
+		return LoopSeam.on_loop(minf(_source_time, _sources[0] + loop_length), loop_length)
+	return _source_time
 
 
 ## True once the feature has moved (the performance's clock has started).
