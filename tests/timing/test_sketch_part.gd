@@ -68,6 +68,25 @@ func test_a_stroke_from_the_path_start_to_mid_way() -> void:
 	assert_almost_eq(got[4], 2.0 + (1.0 - 1.25), 0.002)
 
 
+func test_a_stroke_stopping_just_short_of_the_ends_times_all_of_the_path() -> void:
+	# About 15 px along the path from either end (the proximity radius is 24).
+	var sketch: DragimationSketchPerformance = _setup()
+	_draw(sketch, [0.03, 0.5, 1.0, 1.5, 1.96], [0.0, 0.3, 1.1, 1.4, 2.2])
+	assert_true(sketch.end_stroke(), sketch.error)
+	assert_eq(sketch.part, Vector2(0.0, 2.0), "the whole path")
+	assert_true(sketch.is_matched())
+	var got: PackedFloat64Array = _apply(sketch)
+	assert_eq(got[0], 0.0)
+	assert_almost_eq(got[1], 0.3, 0.002)
+	assert_almost_eq(got[2], 1.1, 0.002)
+	assert_almost_eq(got[3], 1.4, 0.002)
+	assert_almost_eq(got[4], 2.2, 0.002, "the stroke's end is the path's")
+	sketch.part_reach = 8.0
+	_draw(sketch, [0.03, 0.5, 1.0, 1.5, 1.96], [0.0, 0.3, 1.1, 1.4, 2.2])
+	assert_true(sketch.end_stroke(), sketch.error)
+	assert_gt(sketch.part.x, 0.0, "with a smaller reach: a part")
+
+
 func test_a_stroke_away_from_the_path_times_all_of_it() -> void:
 	var sketch: DragimationSketchPerformance = _setup()
 	_draw(sketch, [0.75, 1.0, 1.5, 1.75], [0.0, 0.4, 0.7, 1.2], Vector2(0, 200))
@@ -94,8 +113,8 @@ func test_hand_edits_stay_inside_the_part() -> void:
 
 func test_where_the_path_passes_twice_the_pass_that_fits() -> void:
 	# Right along y = 100 with a bump up at x = 200, a turn, back left along
-	# y = 120 with a bump down at x = 100. The stroke starts between the two
-	# passes (nearer the first) and draws the second pass's bump.
+	# y = 120 with a bump down at x = 100, on to x = -100. The stroke starts
+	# between the two passes (nearer the first) and draws the second's bump.
 	var times: PackedFloat64Array = PackedFloat64Array()
 	var points: PackedVector2Array = PackedVector2Array()
 	var corners: Array[Vector2] = [
@@ -108,7 +127,7 @@ func test_where_the_path_passes_twice_the_pass_that_fits() -> void:
 		Vector2(150, 120),
 		Vector2(100, 170),
 		Vector2(50, 120),
-		Vector2(0, 120),
+		Vector2(-100, 120),
 	]
 	for c: int in corners.size() - 1:
 		for i: int in 100:
@@ -130,7 +149,7 @@ func test_where_the_path_passes_twice_the_pass_that_fits() -> void:
 	assert_true(sketch.end_stroke(), sketch.error)
 	var part: Vector2 = sketch.part
 	assert_almost_eq(part.x, 6.0 - 5.0 / 150.0, 0.02, "starts on the second pass")
-	assert_almost_eq(part.y, 8.6, 0.02, "ends where the stroke does")
+	assert_almost_eq(part.y, 8.2, 0.02, "ends where the stroke does")
 	assert_true(sketch.is_matched())
 
 

@@ -18,17 +18,14 @@ extends "res://addons/dragimation/timing/performance.gd"
 ## Which curve a salient point belongs to.
 enum Which { PATH, STROKE }
 
-## How near (px, along the path) the path's start or end a stroke drawn over
-## the path must begin or end for that end to be the path's own.
-const PART_SNAP: float = 8.0
-
 ## Prominence in pixels an extremum needs to be salient: the curve must come
 ## back at least this far along x (or y) on both sides before it turns again.
 ## Larger ignores more pen jitter; smaller finds gentler bends.
 var threshold: float = 10.0
 ## How near the path (px) a stroke must begin and end to re-act only the
-## part of the path between (the editor gives proximity_radius_px). A stroke
-## drawn away from the path times the whole path.
+## part of the path between (the editor gives proximity_radius_px); within
+## as far along the path from the path's start or end, it begins or ends
+## there. A stroke drawn away from the path times the whole path.
 var part_reach: float = 24.0
 ## The part of the path the stroke times (read only): its first and last
 ## source time, the path's own ends unless the stroke re-acts a part.
@@ -357,7 +354,7 @@ func _choose_part() -> void:
 	var m: int = stroke_salient.size()
 	var best_fit: float = INF
 	for start: int in _passes_near(first):
-		var a: int = 0 if _path_arcs[start] <= PART_SNAP else start
+		var a: int = 0 if _path_arcs[start] <= part_reach else start
 		var after: PackedInt32Array = PackedInt32Array()
 		for k: int in _path_salient_all:
 			if k > a:
@@ -369,7 +366,7 @@ func _choose_part() -> void:
 		var b: int = _nearest(_path_points, last, lo, hi)
 		if b < 0 or _path_points[b].distance_to(last) > part_reach:
 			continue
-		if _path_arcs[n - 1] - _path_arcs[b] <= PART_SNAP:
+		if _path_arcs[n - 1] - _path_arcs[b] <= part_reach:
 			b = n - 1
 		var fit: float = (
 			first.distance_squared_to(_path_points[a]) + last.distance_squared_to(_path_points[b])
