@@ -154,6 +154,81 @@ func test_fox_bone_drag_reaches_target_timing() -> void:
 	assert_lt(worst, 0.001, "every bone track's keys within 1 ms of the target")
 
 
+# The Fox's Walk made to loop, its front paw dragged from mid-way over the
+# seam to 0.3 of the next time round at a slow-in pace (issue 15, item 6).
+func test_fox_walk_drag_across_the_seam() -> void:
+	var root: Node = Assets.instantiate("res://data/gltf/Fox/Fox.glb")
+	add_child_autofree(root)
+	var player: AnimationPlayer = Assets.players(root)[0]
+	var animation: Animation = player.get_animation(&"Walk").duplicate(true)
+	animation.loop_mode = Animation.LOOP_LINEAR
+	var library: AnimationLibrary = AnimationLibrary.new()
+	library.add_animation(&"Walk", animation)
+	player.add_animation_library(&"editable", library)
+	var qualified: StringName = &"editable/Walk"
+	var skeleton: Skeleton3D = root.find_children("*", "Skeleton3D")[0]
+	var bone: int = skeleton.find_bone("b_RightHand_08")
+	assert_gt(bone, -1, "the Fox has a front paw")
+	var sampled: DragimationSampledPath = DragimationPathSampler.sample(
+		player, qualified, skeleton, bone, SAMPLE_RATE
+	)
+	assert_true(sampled.is_ok(), sampled.message)
+	var view: Dictionary = _front_view(sampled.points)
+	var length: float = animation.length
+	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+	drag.loop_length = length
+	assert_true(drag.setup(sampled.times, _project(view, sampled.points)), drag.error)
+	var old_times: Array[PackedFloat64Array] = []
+	for t: int in animation.get_track_count():
+		old_times.append(Fixtures.times(animation, t))
+	var start: float = 0.5 * length
+	var stop: float = 1.3 * length  # on through the seam, to 0.3 of the loop
+	var total: float = 1.2 * (stop - start)
+	var paw_at: Callable = func(s: float) -> Vector2:
+		player.seek(fposmod(s, length) if s > length else s, true)
+		var at: Vector3 = DragimationPathSampler.feature_position(skeleton, bone)
+		return _project(view, PackedVector3Array([at]))[0]
+	player.assigned_animation = qualified
+	assert_true(drag.begin(paw_at.call(start), start, 50.0), drag.error)
+	var events: int = ceili(total * 1000.0)
+	for e: int in range(1, events + 1):
+		var p: float = total * e / events
+		var u: float = start + (stop - start) * pow(p / total, 1.0 / 1.3)
+		drag.motion(paw_at.call(u), 50.0 + p)
+	var map: DragimationTimeMap = drag.finish(0.0, length)
+	assert_not_null(map, drag.error)
+	if map == null:
+		return
+	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
+	assert_true(result.is_ok(), result.message)
+	# When the pace reaches unrolled source s, and where each key should land
+	# (TimeMapOps.wrap_seam: after the seam from 0, not acted kept, then the
+	# part before the seam).
+	var reached: Callable = func(s: float) -> float:
+		return total * pow((s - start) / (stop - start), 1.3)
+	var crossed: float = reached.call(length)
+	var resumed: float = reached.call(stop) - crossed
+	var after_seam: float = stop - length
+	var worst: float = 0.0
+	var keys: int = 0
+	for t: int in animation.get_track_count():
+		var got: PackedFloat64Array = Fixtures.times(animation, t)
+		assert_eq(got.size(), old_times[t].size(), "track %d: every key once" % t)
+		for i: int in mini(got.size(), old_times[t].size()):
+			var k: float = old_times[t][i]
+			var want: float = resumed + (start - after_seam) + reached.call(k)
+			if k <= after_seam:
+				want = reached.call(k + length) - crossed
+			elif k < start:
+				want = resumed + (k - after_seam)
+			worst = maxf(worst, absf(got[i] - want))
+			keys += 1
+			if i > 0 and not got[i] > got[i - 1]:
+				fail_test("track %d: key %d out of order" % [t, i])
+	assert_gt(keys, 100, "the Walk's keys")
+	assert_lt(worst, 0.25 / 30.0, "every key within a quarter frame of the pace (%s s)" % worst)
+
+
 func _each_animation(check: Callable) -> void:
 	var seen: int = 0
 	for file: String in Assets.files():
