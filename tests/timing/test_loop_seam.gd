@@ -89,6 +89,33 @@ func test_keep_the_loop_length_scales_a_wrapped_drag_to_the_loop() -> void:
 	assert_almost_eq(_player.get_animation(&"walk").length, LENGTH, 1e-6, "the length kept")
 
 
+func test_a_shaking_hand_across_the_seam_loses_and_doubles_no_key() -> void:
+	# 2 px of jitter at a 120 Hz mouse, seeded: the fit may pull events back
+	# and forth around the seam, but the map crosses it once (measured: keys
+	# within 0.1 frame).
+	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+	rng.seed = 15
+	var drag: RefCounted = _controller(DragController.new())
+	assert_true(drag.pointer_event(_button(_at(0.6), true), T0))
+	var end: float = _wall(0.6, 0.3 + LENGTH)
+	var w: float = T0
+	while w < end:
+		w = minf(end, w + 1.0 / 120.0)
+		var shake: Vector2 = Vector2(rng.randf_range(-2.0, 2.0), rng.randf_range(-2.0, 2.0))
+		drag.pointer_event(_motion(_at(_unrolled_at(0.6, w)) + shake), w)
+	drag.pointer_event(_button(_at(0.3 + LENGTH), false), end)
+	var map: DragimationTimeMap = _ended(true)
+	assert_not_null(map, ",".join(_said))
+	if map == null:
+		return
+	var got: PackedFloat64Array = _key_times(_player.get_animation(&"walk"))
+	assert_eq(got.size(), KEYS.size(), "every key once")
+	for i: int in range(1, got.size()):
+		assert_gt(got[i], got[i - 1], "order kept at key %d" % i)
+	for i: int in got.size():
+		assert_almost_eq(got[i], _expected(SPAN * i, 0.6, 0.3), FRAME / 4.0, "key %d" % i)
+
+
 func test_a_scrub_past_the_bar_end_goes_on_from_the_start() -> void:
 	var map: DragimationTimeMap = _scrub(0.6, 0.3 + LENGTH)
 	assert_not_null(map, ",".join(_said))
