@@ -315,7 +315,7 @@ func test_the_trend_filter_times_a_shaky_hand_closer() -> void:
 			rng.seed = 100 + run
 			var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 			drag.fit_trend = trend
-			assert_true(drag.setup(times, points), drag.error)
+			assert_true(drag.setup(times, points), drag.failure().message)
 			assert_true(drag.begin(ORIGIN, 0.0, 10.0))
 			for e: int in range(1, 241):
 				var t: float = e / 120.0
@@ -323,7 +323,7 @@ func test_the_trend_filter_times_a_shaky_hand_closer() -> void:
 				var jitter: Vector2 = Vector2(rng.randfn(0.0, 2.0), rng.randfn(0.0, 2.0))
 				drag.motion(ORIGIN + Vector2(100.0 * s, 0.0) + jitter, 10.0 + t)
 			var map: DragimationTimeMap = drag.finish(0.0, 2.0)
-			assert_not_null(map, drag.error)
+			assert_not_null(map, drag.failure().message)
 			for k: int in keys.size():
 				total += absf(map.playback_at(keys[k]) - targets[k]) * 30.0 / (10 * keys.size())
 		errors.append(total)

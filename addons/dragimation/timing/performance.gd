@@ -14,6 +14,7 @@ enum Gap { STEADY, REST, STALL }
 
 const EventTiming := preload("res://addons/dragimation/timing/event_timing.gd")
 const InputAccumulation := preload("res://addons/dragimation/timing/input_accumulation.gd")
+const LoopSeam := preload("res://addons/dragimation/timing/loop_seam.gd")
 ## An interval between two events longer than this many event periods holds a rest.
 const REST_PERIODS: float = 2.5
 ## ...unless the pointer moved more than this many usual steps across it.
@@ -21,6 +22,11 @@ const STALL_STEPS: float = 4.0
 
 ## Playback speed while acting: 0.5 acts in slow motion, giving a timing twice as fast.
 var acting_speed: float = 1.0
+## The clip's length when it loops: the performance may then pass the clip's
+## end once and go on from its start, at most once round (see loop_seam.gd);
+## 0 when the clip does not loop (the performance stops at its end). Set it
+## before setup().
+var loop_length: float = 0.0
 
 # Why the last call failed (OK when it did not).
 var _failure: DragimationOutcome = DragimationOutcome.new()
@@ -54,8 +60,11 @@ func is_active() -> bool:
 	return _active
 
 
-## The source time the performance shows.
+## The source time the performance shows (on a loop, the time round it; once
+## round, it stays where it started).
 func get_source_time() -> float:
+	if loop_length > 0.0 and not _sources.is_empty():
+		return LoopSeam.on_loop(minf(_source_time, _sources[0] + loop_length), loop_length)
 	return _source_time
 
 
@@ -183,7 +192,10 @@ func mark_shift(down: bool, playback_time: float) -> void:
 ## The source times at which the last map holds a pose for a pause made with
 ## Shift held (each a hold of two tuples; see held_poses.gd).
 func get_held_poses() -> PackedFloat64Array:
-	return _held_poses.duplicate()
+	var held: PackedFloat64Array = _held_poses.duplicate()
+	for i: int in held.size():
+		held[i] = LoopSeam.on_loop(held[i], loop_length)
+	return held
 
 
 # True when Shift was down at some time between from and to.
@@ -283,10 +295,32 @@ func _finish_map(t0: float, t1: float, idle: String, still: String) -> Dragimati
 	if _time_map.size() < 2:
 		_fail(ERR_INVALID_DATA, still)
 		return null
+	if loop_length > 0.0:
+		return _finish_loop(t0, t1)
 	var finalized: Error = _time_map.finalize(t0, t1, acting_speed)
 	if finalized != OK:
 		_fail(finalized, _time_map.get_error_message())
 		return null
+	_succeed()
+	return _time_map
+
+
+# The map of a performance on a loop, which may have crossed its seam: the
+# whole loop [0, loop_length], or null (with error).
+func _finish_loop(t0: float, t1: float) -> DragimationTimeMap:
+	if t0 != 0.0 or t1 != loop_length:
+		_fail(
+			ERR_INVALID_PARAMETER,
+			"a performance on a looping clip covers the whole loop [0, %s]" % loop_length
+		)
+		return null
+	var result: DragimationOutcome = LoopSeam.finish(
+		_time_map.get_source(), _time_map.get_playback(), loop_length, acting_speed
+	)
+	if not result.is_ok():
+		_fail(result.error, result.message)
+		return null
+	_time_map = result.value
 	_succeed()
 	return _time_map
 
