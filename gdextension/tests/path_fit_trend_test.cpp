@@ -102,6 +102,27 @@ TEST(PathFitTrend, BadInputLeavesTheValuesAsTheyWere) {
 	EXPECT_TRUE(std::isnan(out[2]));
 }
 
+// Two events a microsecond apart (event_timing.gd keeps the order that way
+// when a burst's times collide) make one row of the system very stiff: the
+// result stays finite and near the data.
+TEST(PathFitTrend, EventsAMicrosecondApartStayFinite) {
+	std::mt19937 rng(5);
+	std::normal_distribution<double> noise(0.0, 0.02);
+	std::vector<double> t;
+	std::vector<double> y;
+	for (int i = 0; i <= 120; ++i) {
+		t.push_back(i / 120.0 + (i > 60 ? 1e-6 - 1.0 / 120.0 : 0.0));
+		y.push_back(paced(t.back()) + noise(rng));
+	}
+	ASSERT_GT(t[61], t[60]);
+	const std::vector<double> x = trend_filter(t, y, 2.0 * 0.02 * 0.02);
+	ASSERT_EQ(x.size(), y.size());
+	for (std::size_t i = 0; i < x.size(); ++i) {
+		ASSERT_TRUE(std::isfinite(x[i])) << "value " << i;
+		EXPECT_NEAR(x[i], paced(t[i]), 0.06) << "value " << i;
+	}
+}
+
 TEST(PathFitTrend, TimesKeepThePressAndTheLastEventAndStayOnThePath) {
 	const MotionPath path = line();
 	std::mt19937 rng(3);
@@ -149,25 +170,27 @@ TEST(PathFitTrend, ASteadyHandOrNoStiffnessIsLeftAsItIs) {
 }
 
 // A rest (no events for a while) is a stop and a start: the stretches either
-// side are filtered apart, so the arrival is not rounded into the departure.
+// side are filtered apart, so neither corner is rounded off. Exact events
+// (told they shake, so the filter is on): each stretch is one pace and comes
+// back as it was (filtered across the rest, the corners came out rounded
+// by up to 5.6 ms).
 TEST(PathFitTrend, ARestSplitsTheStretches) {
 	const MotionPath path = line();
 	std::vector<double> times;
 	std::vector<double> arcs;
 	for (int i = 0; i <= 60; ++i) {
 		times.push_back(i / 120.0);
-		arcs.push_back(100.0 * times.back() + (i % 2 == 0 ? 1.0 : -1.0));
+		arcs.push_back(100.0 * times.back());
 	}
-	const double arrival = arcs.back();
 	for (int i = 1; i <= 60; ++i) {
 		times.push_back(1.5 + i / 120.0);
-		arcs.push_back(arrival + 100.0 * i / 120.0 + (i % 2 == 0 ? 1.0 : -1.0));
+		arcs.push_back(50.0 + 100.0 * i / 120.0);
 	}
 	const std::vector<double> out = trend_times(path, times, arcs, 2.0, 4.0);
-	// The last event before the rest stays near where the hand arrived,
-	// instead of being pulled towards the stretch after it.
-	EXPECT_NEAR(out[60], path.time_at(arrival), 0.02);
-	EXPECT_NEAR(out[61], path.time_at(arrival + 100.0 / 120.0), 0.02);
+	ASSERT_EQ(out.size(), arcs.size());
+	for (std::size_t i = 0; i < out.size(); ++i) {
+		EXPECT_NEAR(out[i], path.time_at(arcs[i]), 1e-3) << "event " << i;
+	}
 }
 
 } // namespace
