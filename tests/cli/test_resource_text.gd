@@ -24,13 +24,13 @@ func test_edit_writes_what_the_saver_writes() -> void:
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 2.5])
 	var result: DragimationRetimePlan = DragimationRetimer.retime(loaded, m)
 	assert_true(result.is_ok(), result.message)
-	var edited: Dictionary = ResourceText.retime_section(text, "", loaded)
-	assert_false(edited.has("error"), str(edited.get("error")))
-	assert_ne(edited.text, text, "the retime changed the text")
+	var edited: DragimationOutcome = ResourceText.retime_section(text, "", loaded)
+	assert_true(edited.is_ok(), edited.message)
+	assert_ne(edited.value, text, "the retime changed the text")
 	# The saver writes the retimed animation: the edit must agree with it
 	# byte for byte (every track kind, Bezier handles, the length).
-	assert_eq(edited.text, _saved(loaded, "after.tres"))
-	var back: Animation = _load_text(edited.text, "back.tres")
+	assert_eq(edited.value, _saved(loaded, "after.tres"))
+	var back: Animation = _load_text(edited.value, "back.tres")
 	assert_eq(AnimationCompare.difference(loaded, back), "", "loads as retimed")
 
 
@@ -41,7 +41,7 @@ func test_identity_leaves_the_text_as_it_was() -> void:
 		loaded, Fixtures.time_map([0.0, 3.0], [0.0, 3.0])
 	)
 	assert_true(result.is_ok(), result.message)
-	assert_eq(ResourceText.retime_section(text, "", loaded).get("text"), text)
+	assert_eq(ResourceText.retime_section(text, "", loaded).value, text)
 
 
 func test_only_the_named_section_changes() -> void:
@@ -58,14 +58,14 @@ func test_only_the_named_section_changes() -> void:
 	DragimationRetimer.retime(second, Fixtures.time_map([0.0, 3.0], [0.0, 6.0]))
 	var id: Variant = ResourceText.section_of(second, second.resource_path.get_slice("::", 0))
 	assert_true(id is String and not (id as String).is_empty(), "a sub_resource id")
-	var edited: Dictionary = ResourceText.retime_section(text, id, second)
-	assert_false(edited.has("error"), str(edited.get("error")))
-	var back: AnimationLibrary = _load_library(edited.text)
+	var edited: DragimationOutcome = ResourceText.retime_section(text, id, second)
+	assert_true(edited.is_ok(), edited.message)
+	var back: AnimationLibrary = _load_library(edited.value)
 	assert_eq(AnimationCompare.difference(second, back.get_animation(&"second")), "")
 	assert_eq(var_to_str(back.get_animation(&"first").get("tracks/1/keys")), first_before)
 	var changed: int = 0
 	var old_lines: PackedStringArray = text.split("\n")
-	var new_lines: PackedStringArray = (edited.text as String).split("\n")
+	var new_lines: PackedStringArray = (edited.value as String).split("\n")
 	assert_eq(new_lines.size(), old_lines.size(), "no line added or lost")
 	for i: int in mini(old_lines.size(), new_lines.size()):
 		if old_lines[i] != new_lines[i]:
@@ -86,11 +86,11 @@ func test_crlf_text_keeps_its_line_ends() -> void:
 	var text: String = _saved(Fixtures.every_track_kind(), "before.tres").replace("\n", "\r\n")
 	var loaded: Animation = _load_text(text, "crlf.tres")
 	DragimationRetimer.retime(loaded, Fixtures.time_map([0.0, 3.0], [0.0, 1.5]))
-	var edited: Dictionary = ResourceText.retime_section(text, "", loaded)
-	assert_false(edited.has("error"), str(edited.get("error")))
-	assert_eq((edited.text as String).count("\r\n"), text.count("\r\n"), "every CRLF kept")
-	assert_eq((edited.text as String).count("\n"), text.count("\n"), "no bare LF added")
-	assert_eq(AnimationCompare.difference(loaded, _load_text(edited.text, "crlf2.tres")), "")
+	var edited: DragimationOutcome = ResourceText.retime_section(text, "", loaded)
+	assert_true(edited.is_ok(), edited.message)
+	assert_eq((edited.value as String).count("\r\n"), text.count("\r\n"), "every CRLF kept")
+	assert_eq((edited.value as String).count("\n"), text.count("\n"), "no bare LF added")
+	assert_eq(AnimationCompare.difference(loaded, _load_text(edited.value, "crlf2.tres")), "")
 
 
 func test_default_length_line_is_added_where_the_saver_puts_it() -> void:
@@ -101,27 +101,26 @@ func test_default_length_line_is_added_where_the_saver_puts_it() -> void:
 	assert_false(text.contains("\nlength = "), "the saver leaves the default out")
 	var loaded: Animation = _load_text(text, "loaded.tres")
 	DragimationRetimer.retime(loaded, Fixtures.time_map([0.0, 3.0], [0.0, 6.0]))
-	assert_eq(
-		ResourceText.retime_section(text, "", loaded).get("text"), _saved(loaded, "after.tres")
-	)
+	assert_eq(ResourceText.retime_section(text, "", loaded).value, _saved(loaded, "after.tres"))
 
 
 func test_set_property_adds_then_replaces_one_line() -> void:
 	var text: String = _saved(Fixtures.every_track_kind(), "before.tres")
-	var once: Dictionary = ResourceText.set_property(
+	var once: DragimationOutcome = ResourceText.set_property(
 		text, "", "metadata/dragimation_timing", {"keys": [1.0, 2.0]}
 	)
-	var twice: Dictionary = ResourceText.set_property(
-		once.text, "", "metadata/dragimation_timing", {"keys": [3.0]}
+	var twice: DragimationOutcome = ResourceText.set_property(
+		once.value, "", "metadata/dragimation_timing", {"keys": [3.0]}
 	)
-	assert_eq((twice.text as String).count("metadata/dragimation_timing = "), 1)
-	var back: Animation = _load_text(twice.text, "meta.tres")
+	assert_eq((twice.value as String).count("metadata/dragimation_timing = "), 1)
+	var back: Animation = _load_text(twice.value, "meta.tres")
 	assert_eq(back.get_meta("dragimation_timing"), {"keys": [3.0]})
 	assert_eq(
 		AnimationCompare.difference(_load_text(text, "plain.tres"), back), "", "keys untouched"
 	)
-	var missing: Dictionary = ResourceText.set_property(text, "Nope", "metadata/x", 1)
-	assert_true(missing.has("error") and (missing.error as String).contains("Nope"), str(missing))
+	var missing: DragimationOutcome = ResourceText.set_property(text, "Nope", "metadata/x", 1)
+	assert_eq(missing.error, ERR_PARSE_ERROR)
+	assert_has(missing.message, "Nope")
 
 
 func test_a_section_of_another_type_is_refused() -> void:
@@ -130,10 +129,11 @@ func test_a_section_of_another_type_is_refused() -> void:
 		RegEx.create_from_string('\\[sub_resource type="(\\w+)" id="([^"]+)"').search(text)
 	)
 	assert_not_null(sub, "the audio stream is a sub_resource")
-	var edited: Dictionary = ResourceText.retime_section(
+	var edited: DragimationOutcome = ResourceText.retime_section(
 		text, sub.get_string(2), Fixtures.every_track_kind()
 	)
-	assert_true((edited.get("error", "") as String).contains("not an Animation"), str(edited))
+	assert_false(edited.is_ok())
+	assert_has(edited.message, "not an Animation")
 
 
 func _saved(a: Animation, name: String) -> String:

@@ -530,13 +530,13 @@ tracks/0/keys = {
 const ResourceText := preload("res://addons/dragimation/cli/resource_text.gd")
 func _initialize() -> void:
 	var text := FileAccess.get_file_as_string("res://%s")
-	var first: Dictionary = ResourceText.set_property(text, "Animation_a", "metadata/dragimation_timing", {"keys": [1.5, 2.0]})
-	var second: Dictionary = ResourceText.set_property(first.text, "Animation_a", "metadata/dragimation_timing", {"keys": [3.0]})
-	var missing: Dictionary = ResourceText.set_property(text, "Nope", "metadata/x", 1)
+	var first: DragimationOutcome = ResourceText.set_property(text, "Animation_a", "metadata/dragimation_timing", {"keys": [1.5, 2.0]})
+	var second: DragimationOutcome = ResourceText.set_property(first.value, "Animation_a", "metadata/dragimation_timing", {"keys": [3.0]})
+	var missing: DragimationOutcome = ResourceText.set_property(text, "Nope", "metadata/x", 1)
 	var f := FileAccess.open("res://%s", FileAccess.WRITE)
-	f.store_string(second.text)
+	f.store_string(second.value)
 	f.close()
-	print(JSON.stringify({"missing": missing.get("error", ""), "lines": second.text.count("dragimation_timing")}))
+	print(JSON.stringify({"missing": missing.message, "lines": second.value.count("dragimation_timing")}))
 	quit()
 ''' % (rel, rel))
         p = subprocess.run([GODOT, "--headless", "--path", project, "-s", "res://meta_check.gd"], capture_output=True,

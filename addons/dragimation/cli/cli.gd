@@ -34,8 +34,6 @@ const TEXT_OR_BINARY: Dictionary = {
 	"res": ["an animation resource", ["tres", "res"]],
 }
 
-var _map_error: String = ""
-
 
 func _initialize() -> void:
 	# The root joins the tree only after _initialize; sampling needs it there.
@@ -48,31 +46,31 @@ func _main() -> void:
 	ResourceLoader.set_abort_on_missing_resources(false)
 	SceneAnimations.errors = LoadErrors.new()
 	OS.add_logger(SceneAnimations.errors)
-	var args: Dictionary = _parse(OS.get_cmdline_user_args())
-	if args.has("error"):
-		_fail(args.error)
+	var result: DragimationOutcome = _parse(OS.get_cmdline_user_args())
+	if result.is_ok():
+		var args: Dictionary = result.value
+		match args.command:
+			"inspect":
+				result = _inspect(args)
+			"retime":
+				result = _retime(args)
+			"path":
+				result = _path(args)
+			"timing":
+				result = _timing(args)
+	if not result.is_ok():
+		_fail(result.message)
 		return
-	var result: String = ""
-	match args.command:
-		"inspect":
-			result = _inspect(args)
-		"retime":
-			result = _retime(args)
-		"path":
-			result = _path(args)
-		"timing":
-			result = _timing(args)
-	if result.begins_with("error: "):
-		_fail(result.substr(7))
-		return
-	print(result)
+	print(result.value)
 	quit(0)
 
 
-func _inspect(args: Dictionary) -> String:
-	var source: Dictionary = SceneAnimations.open(args.file, args.get("--player", ""))
-	if source.has("error"):
-		return "error: " + source.error
+# Every command gives an outcome whose value is the JSON text to print.
+func _inspect(args: Dictionary) -> DragimationOutcome:
+	var opened: DragimationOutcome = SceneAnimations.open(args.file, args.get("--player", ""))
+	if not opened.is_ok():
+		return opened
+	var source: Dictionary = opened.value
 	var out: Array = []
 	for entry: Dictionary in source.animations:
 		if args.has("--animation") and entry.qualified != args["--animation"]:
@@ -80,27 +78,28 @@ func _inspect(args: Dictionary) -> String:
 		out.append(AnimationJson.describe(entry))
 	SceneAnimations.close(source)
 	if args.has("--animation") and out.is_empty():
-		return "error: no animation named '%s' in %s" % [args["--animation"], args.file]
-	return JSON.stringify({"animations": out}, "", true, true)
+		return _no_animation(args)
+	return DragimationOutcome.ok(JSON.stringify({"animations": out}, "", true, true))
 
 
-func _retime(args: Dictionary) -> String:
+func _retime(args: Dictionary) -> DragimationOutcome:
 	var problem: String = _require(args, ["--animation", "--timemap"])
 	if problem.is_empty():
 		problem = _check_target(args)
-	var map: DragimationTimeMap = null
-	if problem.is_empty():
-		map = _read_map(args["--timemap"])
-		problem = _map_error if map == null else ""
 	if not problem.is_empty():
-		return "error: " + problem
-	var held: Dictionary = SafeWrite.lock(args.target)
-	if held.has("error"):
-		return "error: " + held.error
-	var result: String = _on_entry(
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
+	var read: DragimationOutcome = _read_map(args["--timemap"])
+	if not read.is_ok():
+		return read
+	var map: DragimationTimeMap = read.value
+	var held: DragimationOutcome = SafeWrite.lock(args.target)
+	if not held.is_ok():
+		return held
+	var result: DragimationOutcome = _on_entry(
 		args,
 		false,
-		func(s: Dictionary, e: Dictionary) -> String: return _retime_entry(args, map, s, e)
+		func(s: Dictionary, e: Dictionary) -> DragimationOutcome:
+			return _retime_entry(args, map, s, e)
 	)
 	SafeWrite.unlock(held)
 	return result
@@ -108,7 +107,7 @@ func _retime(args: Dictionary) -> String:
 
 func _retime_entry(
 	args: Dictionary, map: DragimationTimeMap, source: Dictionary, entry: Dictionary
-) -> String:
+) -> DragimationOutcome:
 	var animation: Animation = entry.animation
 	var imported: bool = (
 		source.imported or not DragimationRetimer.imported_source(animation).is_empty()
@@ -116,22 +115,25 @@ func _retime_entry(
 	var section: Variant = null if imported else ResourceText.section_of(animation, source.path)
 	var problem: String = _cannot_retime(args, map, entry, imported, section)
 	if not problem.is_empty():
-		return "error: " + problem
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
 	if imported:
 		animation = animation.duplicate(true)
 	var result: DragimationOutcome = TimingCommand.retime(animation, map, args)
 	if not result.is_ok():
-		return "error: %s, '%s': %s" % [args.file, entry.qualified, result.message]
-	var written: Dictionary = RetimeWriter.write(args, source, entry, animation, section)
-	if written.has("error"):
-		return "error: " + written.error
+		return DragimationOutcome.failed(
+			result.error, "%s, '%s': %s" % [args.file, entry.qualified, result.message]
+		)
+	var saved: DragimationOutcome = RetimeWriter.write(args, source, entry, animation, section)
+	if not saved.is_ok():
+		return saved
+	var written: Dictionary = saved.value
 	var note: Dictionary = {
 		"animation": entry.qualified,
 		"written": args.get("--out", args.file),
 		"keys": result.value.plan.key_count,
-		"backup": written.get("backup", ""),
+		"backup": written.backup,
 	}
-	if written.get("unchanged", false):
+	if written.unchanged:
 		note["note"] = "the retime changes nothing; %s was left as it was" % args.file
 	if imported:
 		note["note"] = (
@@ -139,7 +141,7 @@ func _retime_entry(
 		)
 	if not result.value.note.is_empty():
 		note["timing"] = result.value.note
-	return JSON.stringify(note, "", true, true)
+	return DragimationOutcome.ok(JSON.stringify(note, "", true, true))
 
 
 # Why entry cannot be retimed as args ask, or "". section: the
@@ -162,31 +164,37 @@ func _cannot_retime(
 	return _map_fits(args, map, entry)
 
 
-func _timing(args: Dictionary) -> String:
+func _timing(args: Dictionary) -> DragimationOutcome:
 	var problem: String = _require(args, ["--animation"])
 	if not problem.is_empty():
-		return "error: " + problem
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
 	return _on_entry(
-		args, false, func(_s: Dictionary, e: Dictionary) -> String: return TimingCommand.describe(e)
+		args,
+		false,
+		func(_s: Dictionary, e: Dictionary) -> DragimationOutcome: return TimingCommand.describe(e)
 	)
 
 
-func _path(args: Dictionary) -> String:
+func _path(args: Dictionary) -> DragimationOutcome:
 	var problem: String = _require(args, ["--animation", "--feature"])
 	if problem.is_empty() and args.has("--png"):
 		problem = _check_new_file(args, "--png", ["png"], "a chart")
 	if not problem.is_empty():
-		return "error: " + problem
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
 	return _on_entry(
-		args, true, func(s: Dictionary, e: Dictionary) -> String: return _path_entry(args, s, e)
+		args,
+		true,
+		func(s: Dictionary, e: Dictionary) -> DragimationOutcome: return _path_entry(args, s, e)
 	)
 
 
-func _path_entry(args: Dictionary, source: Dictionary, entry: Dictionary) -> String:
+func _path_entry(args: Dictionary, source: Dictionary, entry: Dictionary) -> DragimationOutcome:
 	var spec: String = args["--feature"]
 	var feature: Node = source.root.get_node_or_null(NodePath(spec.get_slice(":", 0)))
 	if feature == null:
-		return "error: no node '%s' in %s" % [spec.get_slice(":", 0), args.file]
+		return DragimationOutcome.failed(
+			ERR_DOES_NOT_EXIST, "no node '%s' in %s" % [spec.get_slice(":", 0), args.file]
+		)
 	var bone: int = -1
 	if spec.contains(":"):
 		bone = (
@@ -195,12 +203,15 @@ func _path_entry(args: Dictionary, source: Dictionary, entry: Dictionary) -> Str
 			else -1
 		)
 		if bone < 0:
-			return "error: no bone '%s' on %s" % [spec.get_slice(":", 1), spec.get_slice(":", 0)]
+			return DragimationOutcome.failed(
+				ERR_DOES_NOT_EXIST,
+				"no bone '%s' on %s" % [spec.get_slice(":", 1), spec.get_slice(":", 0)]
+			)
 	var sampled: DragimationSampledPath = DragimationPathSampler.sample(
 		entry.player, entry.name, feature, bone
 	)
 	if not sampled.is_ok():
-		return "error: " + sampled.message
+		return sampled
 	var animation: Animation = entry.animation
 	var step: float = animation.step if animation.step > 0.0 else 1.0 / 30.0
 	var points: Array = []
@@ -215,28 +226,37 @@ func _path_entry(args: Dictionary, source: Dictionary, entry: Dictionary) -> Str
 		"samples_per_second": DragimationPathSampler.DEFAULT_RATE,
 	}
 	if args.has("--png"):
-		var chart: String = _write_png(args, PathChart.draw(sampled.times, sampled.points, step))
-		if not chart.is_empty():
-			return "error: " + chart
+		var chart: DragimationOutcome = _write_png(
+			args, PathChart.draw(sampled.times, sampled.points, step)
+		)
+		if not chart.is_ok():
+			return chart
 		out["png"] = args["--png"]
-	return JSON.stringify(out, "", true, true)
+	return DragimationOutcome.ok(JSON.stringify(out, "", true, true))
 
 
-# Opens FILE, finds --animation in it, runs action(source, entry) and closes.
-func _on_entry(args: Dictionary, in_tree: bool, action: Callable) -> String:
-	var source: Dictionary = SceneAnimations.open(args.file, args.get("--player", ""), in_tree)
-	if source.has("error"):
-		return "error: " + source.error
-	var entry: Dictionary = SceneAnimations.find(source, args["--animation"])
-	var result: String = ""
-	if entry.has("error"):
-		result = "error: " + entry.error
-	elif entry.is_empty():
-		result = "error: no animation named '%s' in %s" % [args["--animation"], args.file]
-	else:
-		result = action.call(source, entry)
+# Opens FILE, finds --animation in it, runs action(source, entry) (which
+# gives the command's outcome) and closes.
+func _on_entry(args: Dictionary, in_tree: bool, action: Callable) -> DragimationOutcome:
+	var opened: DragimationOutcome = SceneAnimations.open(
+		args.file, args.get("--player", ""), in_tree
+	)
+	if not opened.is_ok():
+		return opened
+	var source: Dictionary = opened.value
+	var result: DragimationOutcome = SceneAnimations.find(source, args["--animation"])
+	if result.is_ok():
+		result = (
+			_no_animation(args) if result.value.is_empty() else action.call(source, result.value)
+		)
 	SceneAnimations.close(source)
 	return result
+
+
+func _no_animation(args: Dictionary) -> DragimationOutcome:
+	return DragimationOutcome.failed(
+		ERR_DOES_NOT_EXIST, "no animation named '%s' in %s" % [args["--animation"], args.file]
+	)
 
 
 # Where retime writes (args.target, absolute) and whether in place
@@ -309,17 +329,17 @@ func _check_new_file(args: Dictionary, flag: String, allowed: Array, what: Strin
 
 
 # Writes the chart with the same safety as a retime (lock, temp, check).
-func _write_png(args: Dictionary, image: Image) -> String:
+func _write_png(args: Dictionary, image: Image) -> DragimationOutcome:
 	var target: String = _absolute(args["--png"])
 	var data: PackedByteArray = image.save_png_to_buffer()
-	var held: Dictionary = SafeWrite.lock(target)
-	if held.has("error"):
-		return held.error
-	var written: Dictionary = SafeWrite.write_file(
+	var held: DragimationOutcome = SafeWrite.lock(target)
+	if not held.is_ok():
+		return held
+	var written: DragimationOutcome = SafeWrite.write_file(
 		target, data, PackedByteArray(), false, Callable()
 	)
 	SafeWrite.unlock(held)
-	return written.get("error", "")
+	return written
 
 
 # "" when map reaches into animation at all, or what is wrong.
@@ -352,52 +372,63 @@ func _require(args: Dictionary, flags: Array) -> String:
 	return ""
 
 
-func _read_map(path: String) -> DragimationTimeMap:
+# The time map file at path: the outcome's value is the map.
+func _read_map(path: String) -> DragimationOutcome:
 	if not FileAccess.file_exists(path):
-		_map_error = "time map file %s does not exist" % path
-		return null
-	var json: JSON = JSON.new()
-	if json.parse(FileAccess.get_file_as_string(path)) != OK:
-		_map_error = (
-			"time map %s is not valid JSON (line %d: %s)"
-			% [path, json.get_error_line(), json.get_error_message()]
+		return DragimationOutcome.failed(
+			ERR_FILE_NOT_FOUND, "time map file %s does not exist" % path
 		)
-		return null
+	var json: JSON = JSON.new()
+	var parsed: Error = json.parse(FileAccess.get_file_as_string(path))
+	if parsed != OK:
+		return DragimationOutcome.failed(
+			parsed,
+			(
+				"time map %s is not valid JSON (line %d: %s)"
+				% [path, json.get_error_line(), json.get_error_message()]
+			)
+		)
 	if typeof(json.data) != TYPE_DICTIONARY:
-		_map_error = "time map %s is not a JSON object" % path
-		return null
+		return DragimationOutcome.failed(
+			ERR_INVALID_DATA, "time map %s is not a JSON object" % path
+		)
 	var map: DragimationTimeMap = DragimationTimeMap.new()
-	if map.from_dictionary(json.data) != OK:
-		_map_error = "time map %s: %s" % [path, map.get_error_message()]
-		return null
-	return map
+	var err: Error = map.from_dictionary(json.data)
+	if err != OK:
+		return DragimationOutcome.failed(err, "time map %s: %s" % [path, map.get_error_message()])
+	return DragimationOutcome.ok(map)
 
 
-func _parse(argv: PackedStringArray) -> Dictionary:
+# The command line as {"command", "file", flag: value or true}.
+func _parse(argv: PackedStringArray) -> DragimationOutcome:
 	if argv.is_empty() or not argv[0] in COMMANDS:
-		return {"error": "usage: inspect|retime|path|timing FILE [options] (see tools/dev help)"}
+		return _usage("usage: inspect|retime|path|timing FILE [options] (see tools/dev help)")
 	var out: Dictionary = {"command": argv[0]}
 	var i: int = 1
 	while i < argv.size():
 		var a: String = argv[i]
 		if a in VALUE_FLAGS or a in TIMING_VALUE_FLAGS:
 			if i + 1 >= argv.size():
-				return {"error": "%s needs a value" % a}
+				return _usage("%s needs a value" % a)
 			out[a] = argv[i + 1]
 			i += 2
 		elif a in SWITCHES:
 			out[a] = true
 			i += 1
 		elif a.begins_with("--"):
-			return {"error": "unknown option %s" % a}
+			return _usage("unknown option %s" % a)
 		elif not out.has("file"):
 			out["file"] = a
 			i += 1
 		else:
-			return {"error": "unexpected argument %s" % a}
+			return _usage("unexpected argument %s" % a)
 	if not out.has("file"):
-		return {"error": "%s needs a FILE" % argv[0]}
-	return out
+		return _usage("%s needs a FILE" % argv[0])
+	return DragimationOutcome.ok(out)
+
+
+func _usage(message: String) -> DragimationOutcome:
+	return DragimationOutcome.failed(ERR_INVALID_PARAMETER, message)
 
 
 func _fail(message: String) -> void:

@@ -4,7 +4,8 @@ extends RefCounted
 ## Animation's section, the key times, Bezier handles and length that moved
 ## are rewritten in the form Godot's text saver writes (var_to_str), every
 ## token whose value stayed is kept as it was, and every other byte of the
-## file stays. Functions return {"text"} or {"error"}.
+## file stays. Functions return a DragimationOutcome whose value is the
+## edited text.
 
 # A quoted string (escapes included) or a section header at a line start:
 # strings go first so a "[" inside a multi-line string is never a header.
@@ -21,27 +22,34 @@ const _COUNT_CHANGED: String = "the key count changed"
 ## Rewrites the section of the Animation with id section_id ("" for the
 ## file's own [resource]) to hold animation's key times, Bezier points and
 ## length, and its metadata whose name begins with "dragimation_".
-static func retime_section(text: String, section_id: String, animation: Animation) -> Dictionary:
-	var section: Dictionary = _find_section(text, section_id)
-	if section.has("error"):
-		return section
+static func retime_section(
+	text: String, section_id: String, animation: Animation
+) -> DragimationOutcome:
+	var found: DragimationOutcome = _find_section(text, section_id)
+	if not found.is_ok():
+		return found
+	var section: Dictionary = found.value
 	var values: Dictionary = _properties(text, section)
 	var edits: Array[Array] = []
 	for track: int in animation.get_track_count():
 		var name: String = "tracks/%d/keys" % track
 		if not values.has(name):
-			return {"error": "the text has no %s in %s" % [name, _label(section_id)]}
+			return DragimationOutcome.failed(
+				ERR_PARSE_ERROR, "the text has no %s in %s" % [name, _label(section_id)]
+			)
 		var span: Vector2i = values[name]
 		var problem: String = _edit_keys(text, span, animation.get(name), edits)
 		if not problem.is_empty():
-			return {"error": "%s of %s: %s" % [name, _label(section_id), problem]}
+			return DragimationOutcome.failed(
+				ERR_PARSE_ERROR, "%s of %s: %s" % [name, _label(section_id), problem]
+			)
 	_edit_length(text, section, values, animation.length, edits)
 	for meta: StringName in animation.get_meta_list():
 		if String(meta).begins_with("dragimation_"):
 			_edit_property(
 				text, section, values, "metadata/%s" % meta, animation.get_meta(meta), edits
 			)
-	return {"text": _apply(text, edits)}
+	return DragimationOutcome.ok(_apply(text, edits))
 
 
 ## Sets one property line "name = <var_to_str(value)>" in the section with
@@ -50,13 +58,14 @@ static func retime_section(text: String, section_id: String, animation: Animatio
 ## example name "metadata/dragimation_timing" records a timing.
 static func set_property(
 	text: String, section_id: String, name: String, value: Variant
-) -> Dictionary:
-	var section: Dictionary = _find_section(text, section_id)
-	if section.has("error"):
-		return section
+) -> DragimationOutcome:
+	var found: DragimationOutcome = _find_section(text, section_id)
+	if not found.is_ok():
+		return found
+	var section: Dictionary = found.value
 	var edits: Array[Array] = []
 	_edit_property(text, section, _properties(text, section), name, value, edits)
-	return {"text": _apply(text, edits)}
+	return DragimationOutcome.ok(_apply(text, edits))
 
 
 ## The section id of animation inside the file at path ("" when animation is
@@ -70,8 +79,8 @@ static func section_of(animation: Animation, path: String) -> Variant:
 	return null
 
 
-# {"start", "body", "end"} of the section, or {"error"}.
-static func _find_section(text: String, section_id: String) -> Dictionary:
+# Value {"start", "body", "end"}: where the section is.
+static func _find_section(text: String, section_id: String) -> DragimationOutcome:
 	var headers: RegEx = RegEx.create_from_string(_HEADERS)
 	var id_re: RegEx = RegEx.create_from_string(_HEADER_ID)
 	var type_re: RegEx = RegEx.create_from_string(_HEADER_TYPE)
@@ -95,10 +104,14 @@ static func _find_section(text: String, section_id: String) -> Dictionary:
 		if not section_id.is_empty():
 			var type_match: RegExMatch = type_re.search(header)
 			if type_match == null or type_match.get_string(1) != "Animation":
-				return {"error": "%s is not an Animation" % _label(section_id)}
+				return DragimationOutcome.failed(
+					ERR_PARSE_ERROR, "%s is not an Animation" % _label(section_id)
+				)
 		var end: int = starts[i + 1] if i + 1 < starts.size() else text.length()
-		return {"start": starts[i], "body": mini(line_end + 1, end), "end": end}
-	return {"error": "the text has no %s" % _label(section_id)}
+		return DragimationOutcome.ok(
+			{"start": starts[i], "body": mini(line_end + 1, end), "end": end}
+		)
+	return DragimationOutcome.failed(ERR_PARSE_ERROR, "the text has no %s" % _label(section_id))
 
 
 # Property name -> Vector2i(value start, value end) in the section.

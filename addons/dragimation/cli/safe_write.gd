@@ -18,8 +18,8 @@ const LOCK_MARK: String = ".dragimation-lock"
 ## Takes the lock of target (a folder .NAME.dragimation-lock beside it
 ## holding the owner's pid), waiting up to WAIT_SECONDS for another run, then
 ## removes what killed runs of ours left beside target (clean_stale).
-## Returns {"path"} or {"error"}.
-static func lock(target: String) -> Dictionary:
+## The outcome's value is the lock's path (give the outcome to unlock).
+static func lock(target: String) -> DragimationOutcome:
 	var lock_dir: String = _beside(target, LOCK_MARK)
 	var me: String = owner_id()
 	# The owner file is written before the folder gets the lock's name, so a
@@ -30,13 +30,16 @@ static func lock(target: String) -> Dictionary:
 		err = _write_small(staged.path_join("owner"), me)
 	if err != OK:
 		_remove_tree(staged)
-		return {
-			"error":
-			(
-				"cannot create the lock %s beside %s (%s); check the folder is writable and the disk has room"
-				% [lock_dir.get_file(), target, error_string(err)]
+		return (
+			DragimationOutcome
+			. failed(
+				err,
+				(
+					"cannot create the lock %s beside %s (%s); check the folder is writable and the disk has room"
+					% [lock_dir.get_file(), target, error_string(err)]
+				)
 			)
-		}
+		)
 	var wait: float = WAIT_SECONDS
 	var asked: String = OS.get_environment("DRAGIMATION_LOCK_WAIT_SECONDS")
 	if asked.is_valid_float() and asked.to_float() >= 0.0:
@@ -46,33 +49,36 @@ static func lock(target: String) -> Dictionary:
 		var holder: String = _read_small(lock_dir.path_join("owner"))
 		if Time.get_ticks_msec() > deadline:
 			_remove_tree(staged)
-			return {
-				"error":
-				(
+			return (
+				DragimationOutcome
+				. failed(
+					ERR_BUSY,
 					(
-						"%s is being written by another Dragimation run (process %s) for over %s s; "
-						+ "try again when it has finished, or remove %s if no such run exists"
+						(
+							"%s is being written by another Dragimation run (process %s) for over %s s; "
+							+ "try again when it has finished, or remove %s if no such run exists"
+						)
+						% [
+							target,
+							holder.get_slice(" ", 0) if not holder.is_empty() else "unknown",
+							wait,
+							lock_dir
+						]
 					)
-					% [
-						target,
-						holder.get_slice(" ", 0) if not holder.is_empty() else "unknown",
-						wait,
-						lock_dir
-					]
 				)
-			}
+			)
 		if not holder.is_empty() and not _alive(holder, lock_dir):
 			_break_stale(target, lock_dir, holder)
 		else:
 			OS.delay_msec(20)
 	clean_stale(target)
-	return {"path": lock_dir}
+	return DragimationOutcome.ok(lock_dir)
 
 
-## Gives a lock taken by lock() back.
-static func unlock(held: Dictionary) -> void:
-	if held.has("path"):
-		_remove_tree(held.path)
+## Gives a lock taken by lock() back (held: what lock() returned).
+static func unlock(held: DragimationOutcome) -> void:
+	if held.is_ok():
+		_remove_tree(held.value)
 
 
 ## Removes what our own earlier runs left beside target when they were killed:
@@ -138,11 +144,11 @@ static func check_bytes(path: String, data: PackedByteArray) -> String:
 
 ## Puts the finished temporary file temp in place of target. backup: target's
 ## current content original is first kept in a new backup file (never one
-## that exists). Returns {"backup": path or ""} or {"error"}; on error target
-## is as it was and temp is removed.
+## that exists). The outcome's value is the backup's path, or "" when none
+## was kept; on error target is as it was and temp is removed.
 static func replace(
 	temp: String, target: String, original: PackedByteArray, backup: bool
-) -> Dictionary:
+) -> DragimationOutcome:
 	var kept: String = ""
 	_keep_mode_and_owner(target, temp)
 	if backup:
@@ -156,27 +162,28 @@ static func replace(
 		if not problem.is_empty():
 			_remove_file(staged)
 			_remove_file(temp)
-			return {
-				"error": "cannot keep a backup of %s: %s; nothing was changed" % [target, problem]
-			}
+			return DragimationOutcome.failed(
+				ERR_FILE_CANT_WRITE,
+				"cannot keep a backup of %s: %s; nothing was changed" % [target, problem]
+			)
 	if is_link(temp) or DirAccess.rename_absolute(temp, target) != OK:
 		_remove_file(temp)
 		if not kept.is_empty():
 			_remove_file(kept)
-		return {
-			"error":
+		return DragimationOutcome.failed(
+			ERR_FILE_CANT_WRITE,
 			"cannot replace %s (the folder refused the rename); nothing was changed" % target
-		}
+		)
 	# The renames are done; a folder that cannot be flushed changes nothing now.
 	_sync([target.get_base_dir()])
-	return {"backup": kept}
+	return DragimationOutcome.ok(kept)
 
 
 ## Writes data as target in one step (see replace). check: called with the
 ## finished temporary path, returns "" when it holds what it should.
 static func write_file(
 	target: String, data: PackedByteArray, original: PackedByteArray, backup: bool, check: Callable
-) -> Dictionary:
+) -> DragimationOutcome:
 	var temp: String = temp_path(target)
 	return commit(temp, target, original, backup, write_new(temp, data), check)
 
@@ -192,12 +199,14 @@ static func commit(
 	backup: bool,
 	problem: String,
 	check: Callable
-) -> Dictionary:
+) -> DragimationOutcome:
 	if problem.is_empty() and check.is_valid():
 		problem = check.call(temp)
 	if not problem.is_empty():
 		_remove_file(temp)
-		return {"error": problem + "; %s was not changed" % target}
+		return DragimationOutcome.failed(
+			ERR_FILE_CANT_WRITE, problem + "; %s was not changed" % target
+		)
 	return replace(temp, target, original, backup)
 
 

@@ -8,26 +8,29 @@ const EDITABLE: PackedStringArray = ["tscn", "scn", "tres", "res"]
 static var errors: Logger = null
 
 
-## Returns {"root", "resource", "imported", "animations": [{"player",
-## "player_path", "library", "name", "qualified", "animation"}]} or {"error"}.
-## in_tree: add the scene to the running tree (sampling needs it).
-static func open(file: String, player_path: String = "", in_tree: bool = false) -> Dictionary:
+## The outcome's value is the source: {"root", "resource", "imported",
+## "path", "animations": [{"player", "player_path", "library", "name",
+## "qualified", "animation"}]}. in_tree: add the scene to the running tree
+## (sampling needs it).
+static func open(
+	file: String, player_path: String = "", in_tree: bool = false
+) -> DragimationOutcome:
 	var path: String = localize(file)
 	var problem: String = unopenable(file)
 	if not problem.is_empty():
-		return {"error": problem}
+		return DragimationOutcome.failed(ERR_FILE_CANT_OPEN, problem)
 	if errors != null:
 		errors.clear()
 	var resource: Resource = ResourceLoader.load(path, "", ResourceLoader.CACHE_MODE_IGNORE)
 	if resource == null:
 		var why: String = errors.first(path) if errors != null else ""
-		return {
-			"error":
+		return DragimationOutcome.failed(
+			ERR_FILE_CORRUPT,
 			(
 				"%s could not be loaded%s; open it in Godot's editor to fix it, or restore it"
 				% [file, (": " + why) if not why.is_empty() else ""]
 			)
-		}
+		)
 	var out: Dictionary = {
 		"root": null,
 		"resource": resource,
@@ -38,7 +41,7 @@ static func open(file: String, player_path: String = "", in_tree: bool = false) 
 	if resource is PackedScene:
 		var root: Node = (resource as PackedScene).instantiate()
 		if root == null:
-			return {"error": "%s could not be instantiated" % file}
+			return DragimationOutcome.failed(ERR_CANT_CREATE, "%s could not be instantiated" % file)
 		out.root = root
 		if in_tree:
 			(Engine.get_main_loop() as SceneTree).root.add_child(root)
@@ -51,7 +54,9 @@ static func open(file: String, player_path: String = "", in_tree: bool = false) 
 			var player: Node = root.get_node_or_null(NodePath(player_path))
 			if not player is AnimationMixer:
 				close(out)
-				return {"error": "no AnimationPlayer '%s' in %s" % [player_path, file]}
+				return DragimationOutcome.failed(
+					ERR_DOES_NOT_EXIST, "no AnimationPlayer '%s' in %s" % [player_path, file]
+				)
 			players = [player]
 		for mixer: Node in players:
 			_add_mixer(out, root, mixer)
@@ -62,13 +67,16 @@ static func open(file: String, player_path: String = "", in_tree: bool = false) 
 		for name: StringName in library.get_animation_list():
 			out.animations.append(_entry(null, "", "", name, library.get_animation(name)))
 	else:
-		return {"error": "%s is neither a scene nor an animation resource" % file}
-	return out
+		return DragimationOutcome.failed(
+			ERR_FILE_UNRECOGNIZED, "%s is neither a scene nor an animation resource" % file
+		)
+	return DragimationOutcome.ok(out)
 
 
-## The entry named qualified ("name" or "library/name"), {} when there is
-## none, or {"error"} when players at different paths both hold one.
-static func find(source: Dictionary, qualified: String) -> Dictionary:
+## The entry named qualified ("name" or "library/name") as the outcome's
+## value, {} when there is none; refused when players at different paths
+## both hold one.
+static func find(source: Dictionary, qualified: String) -> DragimationOutcome:
 	var found: Array[Dictionary] = []
 	for entry: Dictionary in source.animations:
 		if entry.qualified == qualified:
@@ -77,14 +85,14 @@ static func find(source: Dictionary, qualified: String) -> Dictionary:
 		var players: PackedStringArray = []
 		for entry: Dictionary in found:
 			players.append(entry.player_path)
-		return {
-			"error":
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER,
 			(
 				"animation '%s' is in %d players of %s (%s); pick one with --player"
 				% [qualified, found.size(), source.path, ", ".join(players)]
 			)
-		}
-	return found[0] if not found.is_empty() else {}
+		)
+	return DragimationOutcome.ok(found[0] if not found.is_empty() else {})
 
 
 ## Frees what open() instantiated.

@@ -14,15 +14,15 @@ const TECHNIQUE: String = "command line"
 
 ## `timing FILE --animation A`: the composition of every timing applied to
 ## the animation since its keys were authored, as {"format":
-## "dragimation-time-map", "version": 1, "source", "playback"} JSON (the
-## identity over the clip when none was), or "error: ...".
-static func describe(entry: Dictionary) -> String:
+## "dragimation-time-map", "version": 1, "source", "playback"} JSON text as
+## the outcome's value (the identity over the clip when none was).
+static func describe(entry: Dictionary) -> DragimationOutcome:
 	var animation: Animation = entry.animation
 	var timing: DragimationTiming = DragimationTiming.from_animation(animation)
 	var problem: String = TimingPass.record_problem(timing, animation)
 	if not problem.is_empty():
-		return "error: '%s': %s" % [entry.qualified, problem]
-	return JSON.stringify(timing.to_time_map_file(), "", true, true)
+		return DragimationOutcome.failed(ERR_INVALID_DATA, "'%s': %s" % [entry.qualified, problem])
+	return DragimationOutcome.ok(JSON.stringify(timing.to_time_map_file(), "", true, true))
 
 
 ## Retimes animation by map as `retime` asks (args: the parsed command line)
