@@ -138,8 +138,15 @@ func test_the_record_is_plain_data_and_survives_saving() -> void:
 func test_changed_keys_are_refused_or_restart_on_request() -> void:
 	var a: Animation = Fixtures.every_track_kind()
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 3.0], [0.0, 2.0])
+	assert_eq(TimingPass.record_problem(DragimationTiming.from_animation(a), a), "", "no record")
 	TimingPass.apply(a, TimingPass.plan(a, m).value)
+	assert_eq(TimingPass.record_problem(DragimationTiming.from_animation(a), a), "", "it fits")
 	a.track_insert_key(0, 0.5, Color.WHITE)
+	assert_has(
+		TimingPass.record_problem(DragimationTiming.from_animation(a), a),
+		"added or removed on track 0",
+		"the one record check the command line words its own refusal with"
+	)
 	var changed: Array = Fixtures.dump(a)
 	var meta: Variant = a.get_meta(DragimationTiming.META_KEY).duplicate(true)
 	var refused: DragimationOutcome = TimingPass.plan(a, m)

@@ -198,8 +198,9 @@ func advance_review(delta: float) -> void:
 ## The sampled path (global positions) and its source times.
 func path() -> Dictionary:
 	if not _path.is_sampled():
-		if not _path.update(player, animation_name, feature, bone) and not _path.error.is_empty():
-			_say(_path.error, true)
+		var sampled: DragimationOutcome = _path.update(player, animation_name, feature, bone)
+		if not sampled.is_ok():
+			_say(sampled.message, true)
 		else:
 			_update_message()
 	return {"times": _path.times, "points": _path.points}

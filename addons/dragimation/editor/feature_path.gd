@@ -10,10 +10,10 @@ const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
 var times: PackedFloat64Array = PackedFloat64Array()
 var points: PackedVector3Array = PackedVector3Array()
 var key_times: PackedFloat64Array = PackedFloat64Array()
-## Why the last sampling failed ("" when it did not).
-var error: String = ""
 
 var _dirty: bool = true
+# How the last sampling went.
+var _sampled: DragimationOutcome = DragimationOutcome.ok()
 var _view_key: Variant = null
 var _screen: PackedVector2Array = PackedVector2Array()
 var _drawables: Dictionary = {}
@@ -30,29 +30,33 @@ func is_sampled() -> bool:
 
 
 ## Samples feature's path (bone: -1 or a Skeleton3D bone) over animation
-## animation_name of player when it is stale. False (with error) on failure.
-func update(player: AnimationPlayer, animation_name: StringName, feature: Node, bone: int) -> bool:
+## animation_name of player when it is stale, and says how the last
+## sampling went: refused when the path could not be sampled, OK (and no
+## path) when there is nothing to sample.
+func update(
+	player: AnimationPlayer, animation_name: StringName, feature: Node, bone: int
+) -> DragimationOutcome:
 	if not _dirty:
-		return error.is_empty()
+		return _sampled
 	_dirty = false
 	_view_key = null
 	_drawables = {}
 	times = PackedFloat64Array()
 	points = PackedVector3Array()
 	key_times = PackedFloat64Array()
-	error = ""
+	_sampled = DragimationOutcome.ok()
 	if feature == null or player == null or not player.has_animation(animation_name):
-		return false
+		return _sampled
 	var sampled: DragimationSampledPath = DragimationPathSampler.sample(
 		player, animation_name, feature, bone
 	)
 	if not sampled.is_ok():
-		error = sampled.message
-		return false
+		_sampled = sampled
+		return _sampled
 	times = sampled.times
 	points = sampled.points
 	key_times = PathOverlay.key_times(player.get_animation(animation_name))
-	return true
+	return _sampled
 
 
 ## The samples on screen; reused while view_key is unchanged (null: always
