@@ -123,6 +123,9 @@ func test_a_non_finite_event_drops_the_performance_and_says_so() -> void:
 	var sketch: RefCounted = _controller(SketchController.new())
 	assert_false(sketch.pointer_event(_motion(Vector2(INF, 0)), 3.0), "idle: not the sketch's")
 	assert_eq(_refusals.size(), 2, "nothing to refuse while idle")
+	sketch.pointer_event(_button(Vector2(50, 50), true), INF)
+	assert_false(sketch.is_performing(), "a stroke cannot start at an infinite time")
+	assert_eq(_refusals.size(), 3, "and the user is told")
 
 
 func test_scrub_bar_press_outside_inside_and_finish() -> void:

@@ -165,7 +165,9 @@ func _begin_stroke(pen: Vector2, now: float, burst: int) -> bool:
 	if not _sketch.setup(_times, _screen):
 		refused.emit("Cannot sketch this path: %s" % _sketch.failure().message)
 		return false
-	_sketch.begin(pen, now, burst)
+	if not _sketch.begin(pen, now, burst):
+		refused.emit("Cannot start a stroke here: %s" % _sketch.failure().message)
+		return false
 	_start_performance(0.0, false)
 	said.emit("Drawing: release to match the stroke to the path.", false)
 	return true

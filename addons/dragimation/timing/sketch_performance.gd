@@ -95,9 +95,9 @@ func motion(pen: Vector2, pen_time: float, burst: int = -1) -> void:
 	_stroke_events.append(_timing.size() - 1)
 
 
-## Lifts the pen: finds the stroke's salient points. False (see
-## [method failure]) when
-## the stroke is too short to time anything; the stroke is then dropped.
+## Lifts the pen: finds the stroke's salient points. False (see [method
+## failure]) when the stroke is too short to time anything; the stroke is
+## then dropped.
 func end_stroke() -> bool:
 	if not _drawing:
 		_fail(ERR_UNCONFIGURED, "No stroke was being drawn.")
@@ -227,8 +227,9 @@ func move_salient(curve: Which, n: int, position: Vector2) -> bool:
 
 
 ## Matches the stroke to the path and returns the finalized time map over
-## [t0, t1], or null (see [method failure]) when there is no stroke or the salient
-## points do not match. The stroke is kept on failure, so it can be fixed.
+## [t0, t1], or null (see [method failure]) when there is no stroke or the
+## salient points do not match. The stroke is kept on failure, so it can be
+## fixed.
 func finish(t0: float, t1: float) -> DragimationTimeMap:
 	if not has_stroke():
 		_fail(ERR_UNCONFIGURED, "Draw a stroke first.")
