@@ -37,35 +37,22 @@ static func retime(
 		var glob: String = args["--tracks"]
 		scope = TrackScope.matching(animation, glob)
 		if scope.is_empty():
-			return (
-				DragimationOutcome
-				. failed(
-					ERR_DOES_NOT_EXIST,
-					(
-						"no track of the animation matches --tracks '%s' (paths as `inspect` prints them)"
-						% glob
-					)
-				)
+			var none: String = (
+				"no track of the animation matches --tracks '%s' "
+				+ "(paths as `inspect` prints them)"
 			)
+			return DragimationOutcome.failed(ERR_DOES_NOT_EXIST, none % glob)
 	var restart: bool = args.has("--restart-timing")
 	if not restart:
 		var problem: String = TimingPass.record_problem(
 			DragimationTiming.from_animation(animation), animation
 		)
 		if not problem.is_empty():
-			return (
-				DragimationOutcome
-				. failed(
-					ERR_INVALID_DATA,
-					(
-						(
-							"%s; refused so that resetting the timing stays exact (give --restart-timing "
-							+ "to drop the recorded timing and start a new one from the keys as they are now)"
-						)
-						% problem
-					)
-				)
+			var refused: String = (
+				"%s; refused so that resetting the timing stays exact (give --restart-timing "
+				+ "to drop the recorded timing and start a new one from the keys as they are now)"
 			)
+			return DragimationOutcome.failed(ERR_INVALID_DATA, refused % problem)
 	if args.has("--keep-length"):
 		var kept: DragimationOutcome = TimeMapOps.keep_length(map, animation.length)
 		if not kept.is_ok():
