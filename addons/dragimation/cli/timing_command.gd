@@ -14,15 +14,15 @@ const TECHNIQUE: String = "command line"
 
 ## `timing FILE --animation A`: the composition of every timing applied to
 ## the animation since its keys were authored, as {"format":
-## "dragimation-time-map", "version": 1, "source", "playback"} JSON (the
-## identity over the clip when none was), or "error: ...".
-static func describe(entry: Dictionary) -> String:
+## "dragimation-time-map", "version": 1, "source", "playback"} JSON text as
+## the outcome's value (the identity over the clip when none was).
+static func describe(entry: Dictionary) -> DragimationOutcome:
 	var animation: Animation = entry.animation
 	var timing: DragimationTiming = DragimationTiming.from_animation(animation)
 	var problem: String = TimingPass.record_problem(timing, animation)
 	if not problem.is_empty():
-		return "error: '%s': %s" % [entry.qualified, problem]
-	return JSON.stringify(timing.to_time_map_file(), "", true, true)
+		return DragimationOutcome.failed(ERR_INVALID_DATA, "'%s': %s" % [entry.qualified, problem])
+	return DragimationOutcome.ok(JSON.stringify(timing.to_time_map_file(), "", true, true))
 
 
 ## Retimes animation by map as `retime` asks (args: the parsed command line)
@@ -37,35 +37,22 @@ static func retime(
 		var glob: String = args["--tracks"]
 		scope = TrackScope.matching(animation, glob)
 		if scope.is_empty():
-			return (
-				DragimationOutcome
-				. failed(
-					ERR_DOES_NOT_EXIST,
-					(
-						"no track of the animation matches --tracks '%s' (paths as `inspect` prints them)"
-						% glob
-					)
-				)
+			var none: String = (
+				"no track of the animation matches --tracks '%s' "
+				+ "(paths as `inspect` prints them)"
 			)
+			return DragimationOutcome.failed(ERR_DOES_NOT_EXIST, none % glob)
 	var restart: bool = args.has("--restart-timing")
 	if not restart:
 		var problem: String = TimingPass.record_problem(
 			DragimationTiming.from_animation(animation), animation
 		)
 		if not problem.is_empty():
-			return (
-				DragimationOutcome
-				. failed(
-					ERR_INVALID_DATA,
-					(
-						(
-							"%s; refused so that resetting the timing stays exact (give --restart-timing "
-							+ "to drop the recorded timing and start a new one from the keys as they are now)"
-						)
-						% problem
-					)
-				)
+			var refused: String = (
+				"%s; refused so that resetting the timing stays exact (give --restart-timing "
+				+ "to drop the recorded timing and start a new one from the keys as they are now)"
 			)
+			return DragimationOutcome.failed(ERR_INVALID_DATA, refused % problem)
 	if args.has("--keep-length"):
 		var kept: DragimationOutcome = TimeMapOps.keep_length(map, animation.length)
 		if not kept.is_ok():
