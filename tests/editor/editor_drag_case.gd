@@ -366,6 +366,105 @@ func test_a_pause_with_shift_held_keys_a_held_pose() -> void:
 	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
 
 
+func test_a_scrub_or_sketch_pause_with_shift_held_keys_a_held_pose() -> void:
+	_scrub_pause_with_shift()
+	_sketch_pause_with_shift()
+
+
+# Scrubs with a pause with Shift held: a key pair, one undo step, and Reset
+# timing removes it.
+func _scrub_pause_with_shift() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var keys: int = animation.track_get_key_count(0)
+	var version: int = _history().get_version()
+	var timeline: Control = _plugin._dock.timeline
+	timeline.size = Vector2(420, 44)
+	var ends: Vector2 = timeline.bar_ends()
+	var x_at: Callable = func(t: float) -> Vector2:
+		return Vector2(lerpf(ends.x, ends.y, t / 2.0), 20)
+	timeline._gui_input(_button_event(x_at.call(0.0), true))
+	assert_true(_tool.techniques.scrub.is_performing())
+	# To 0.25 s in 0.25 s, a 0.5 s pause with Shift held, on to 1 s.
+	for e: int in range(1, 251):
+		_now = 100.0 + e / EVENT_RATE
+		_timeline_motion(timeline, x_at.call(e / EVENT_RATE))
+	_now = 100.4
+	timeline._gui_input(_shift(true))
+	_now = 100.7
+	timeline._gui_input(_shift(false))
+	for e: int in range(1, 751):
+		_now = 100.75 + e / EVENT_RATE
+		_timeline_motion(timeline, x_at.call(0.25 + e / EVENT_RATE))
+	timeline._gui_input(_button_event(x_at.call(1.0), false))
+	assert_eq(_tool.message, "", "no complaint")
+	assert_eq(_tool.techniques.scrub.held_poses.size(), 0, "the commit took the held pose")
+	assert_eq(animation.track_get_key_count(0), keys + 2, "a key pair on the feature's track")
+	assert_eq(_pair_near(animation, 0.25, 0.75).size(), 2, "at the pause's start and end")
+	assert_eq(_history().get_version(), version + 1, "one undo step")
+	_assert_kept(animation, "scrub")
+	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name), OK, _tool.message)
+	assert_eq(Fixtures.dump(animation), before, "Reset timing removes the pair")
+	assert_true(_history().undo(), "the reset is undone")
+	assert_eq(animation.track_get_key_count(0), keys + 2)
+	assert_true(_history().undo())
+	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
+
+
+# Sketches with a pause with Shift held: a key pair, one undo step.
+func _sketch_pause_with_shift() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	var keys: int = animation.track_get_key_count(0)
+	var version: int = _history().get_version()
+	var sketch: RefCounted = _sketch_mode()
+	var path: Dictionary = _tool.path()
+	var start: Vector2 = _screen(path.points[0])
+	# A copy of the path beside it: to 0.25 s in 0.25 s, a 0.5 s pause with
+	# Shift held, on to the end at the authored pace.
+	var pen_at: Callable = func(source: float) -> Vector2:
+		var on_screen: Vector2 = _screen(TargetTiming.world_at(path, source))
+		return start + (on_screen - start) * 0.7 + Vector2(30, 40)
+	_now = 200.0
+	assert_true(_press(pen_at.call(0.0)))
+	for e: int in range(1, 251):
+		_now = 200.0 + e / EVENT_RATE
+		_motion(pen_at.call(e / EVENT_RATE))
+	_now = 200.4
+	assert_true(_send(_shift(true)), "Shift while drawing is the sketch's")
+	_now = 200.7
+	assert_true(_send(_shift(false)))
+	for e: int in range(1, 1751):
+		_now = 200.75 + e / EVENT_RATE
+		_motion(pen_at.call(0.25 + e / EVENT_RATE))
+	_release(pen_at.call(2.0))
+	assert_true(sketch.has_stroke(), _tool.message)
+	assert_has(_tool.message, "Matched")
+	assert_true(_key(KEY_ENTER), "Enter applies")
+	assert_eq(sketch.held_poses.size(), 0, "the commit took the held pose")
+	assert_eq(animation.track_get_key_count(0), keys + 2, "a key pair on the feature's track")
+	assert_eq(_pair_near(animation, 0.25, 0.75).size(), 2, "at the pause's start and end")
+	assert_eq(_history().get_version(), version + 1, "one undo step")
+	assert_true(_history().undo())
+	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
+
+
+func _timeline_motion(timeline: Control, at: Vector2) -> void:
+	var motion: InputEventMouseMotion = InputEventMouseMotion.new()
+	motion.position = at
+	timeline._gui_input(motion)
+
+
+# The keys of track 0 within 0.01 s of a or b.
+func _pair_near(animation: Animation, a: float, b: float) -> PackedFloat64Array:
+	var pair: PackedFloat64Array = PackedFloat64Array()
+	for k: int in animation.track_get_key_count(0):
+		var t: float = animation.track_get_key_time(0, k)
+		if absf(t - a) < 0.01 or absf(t - b) < 0.01:
+			pair.append(t)
+	return pair
+
+
 func _shift(pressed: bool) -> InputEventKey:
 	var event: InputEventKey = InputEventKey.new()
 	event.keycode = KEY_SHIFT

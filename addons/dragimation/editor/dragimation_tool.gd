@@ -234,6 +234,11 @@ func timeline_input(event: InputEvent, x0: float, x1: float, height: float) -> b
 		techniques.scrub.bar = Rect2(x0, 0.0, x1 - x0, height)
 		techniques.scrub.grab_margin = x0
 		techniques.scrub.set_path(PackedFloat64Array(), PackedVector2Array(), _length())
+		# The path only says where the feature stands still (a scrub needs none).
+		if _path.update(player, animation_name, feature, bone):
+			techniques.scrub.set_world_path(_path.times, _path.points)
+		else:
+			techniques.scrub.set_world_path(PackedFloat64Array(), PackedVector3Array())
 	return techniques.scrub.pointer_event(event, clock.call(), burst.call())
 
 

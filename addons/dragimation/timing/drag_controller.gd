@@ -30,12 +30,7 @@ var _press: Vector2 = Vector2.ZERO
 func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
 	if _rejects(event, now):
 		return true
-	if _drag != null and event is InputEventWithModifiers:
-		# Shift held through a pause makes it a held pose (helper H).
-		var shift: bool = event.shift_pressed
-		if event is InputEventKey and event.keycode == KEY_SHIFT:
-			shift = event.pressed
-		_drag.mark_shift(shift, now)
+	_mark_shift(_drag, event, now)
 	if event is InputEventKey:
 		return _on_key(event)
 	if event is InputEventMouseButton and event.button_index == MOUSE_BUTTON_LEFT:

@@ -14,14 +14,7 @@ extends "res://addons/dragimation/timing/performance.gd"
 ## var time_map := drag.finish(0.0, animation.length)
 ## [/codeblock]
 
-# Still stretches (helper H's part).
-## How far (px) a stretch of the path may wander and still stand still: two
-## keys at one pose project to one point, give or take rounding.
 const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
-const STILL_PIXELS: float = 0.5
-## How near (px) the still point the drag counts as resting at it: the path
-## is resampled every pixel and the fit lands within a few of the cursor.
-const STILL_REACH: float = 4.0
 ## How near (px) the path's end a drag's last event must be, along the path
 ## and on screen, for the drag to have reached the end (a shaking hand
 ## cannot pass the end, so it stops a little short of it on average).
@@ -58,9 +51,6 @@ var fit_rounding: float = 16.0
 # The path as set up (unsmoothed), for where a press starts.
 var _path_times: PackedFloat64Array = PackedFloat64Array()
 var _path_points: PackedVector2Array = PackedVector2Array()
-# Four numbers per still stretch: the first and last source time it stands
-# still, and the earliest and latest source time within STILL_REACH of it.
-var _still: PackedFloat64Array = PackedFloat64Array()
 # --- end of helper H's fields ---
 
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
@@ -82,7 +72,7 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 		return false
 	_path_times = times
 	_path_points = screen_points
-	_find_still_stretches()
+	_still = _find_still(times, screen_points, STILL_PIXELS, STILL_REACH)
 	error = ""
 	return true
 
@@ -234,32 +224,4 @@ func _reach_end() -> void:
 	if _positions[last].distance_to(_path_points[n - 1]) <= END_REACH:
 		_sources[last] = end_time
 
-
-# Finds the stretches where the feature stands still (samples within
-# STILL_PIXELS of the first for some time) and the time window around each
-# in which the path stays within STILL_REACH of it.
-func _find_still_stretches() -> void:
-	_still = PackedFloat64Array()
-	var n: int = _path_times.size()
-	var i: int = 0
-	while i < n - 1:
-		var j: int = i
-		while j + 1 < n and _path_points[j + 1].distance_to(_path_points[i]) <= STILL_PIXELS:
-			j += 1
-		if j > i and _path_times[j] > _path_times[i]:
-			var lo: int = i
-			while lo > 0 and _path_points[lo - 1].distance_to(_path_points[i]) <= STILL_REACH:
-				lo -= 1
-			var hi: int = j
-			while hi + 1 < n and _path_points[hi + 1].distance_to(_path_points[i]) <= STILL_REACH:
-				hi += 1
-			_still.append_array([_path_times[i], _path_times[j], _path_times[lo], _path_times[hi]])
-		i = j + 1
-
-
-func _still_stretch(source: float) -> PackedFloat64Array:
-	for k: int in range(0, _still.size(), 4):
-		if source >= _still[k + 2] and source <= _still[k + 3]:
-			return _still.slice(k, k + 2)
-	return PackedFloat64Array()
 # --- end of helper H's part ---

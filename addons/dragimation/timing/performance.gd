@@ -14,6 +14,12 @@ const InputAccumulation := preload("res://addons/dragimation/timing/input_accumu
 const REST_PERIODS: float = 2.5
 ## ...unless the pointer moved more than this many usual steps across it.
 const STALL_STEPS: float = 4.0
+## How far (px) a stretch of a path on screen may wander and still stand
+## still: two keys at one pose project to one point, give or take rounding.
+const STILL_PIXELS: float = 0.5
+## How near (px) the still point the pointer counts as resting at it: the
+## path is resampled every pixel and the fit lands within a few of the cursor.
+const STILL_REACH: float = 4.0
 
 ## Playback speed while acting: 0.5 acts in slow motion, giving a timing twice as fast.
 var acting_speed: float = 1.0
@@ -36,6 +42,9 @@ var _holding_input: bool = false
 # pause with Shift held.
 var _shift_spans: PackedFloat64Array = PackedFloat64Array()
 var _held_poses: PackedFloat64Array = PackedFloat64Array()
+# Four numbers per still stretch: the first and last source time it stands
+# still, and the earliest and latest source time a rest there counts for it.
+var _still: PackedFloat64Array = PackedFloat64Array()
 
 
 func _notification(what: int) -> void:
@@ -176,9 +185,38 @@ func _shift_during(from: float, to: float) -> bool:
 
 # The still stretch of the path around source time source: its first and
 # last source time, or empty where the feature does not stand still there.
-# A performance over a path (the drag) knows them.
-func _still_stretch(_source: float) -> PackedFloat64Array:
+func _still_stretch(source: float) -> PackedFloat64Array:
+	for k: int in range(0, _still.size(), 4):
+		if source >= _still[k + 2] and source <= _still[k + 3]:
+			return _still.slice(k, k + 2)
 	return PackedFloat64Array()
+
+
+# The stretches of a path (source times, and points: a PackedVector2Array on
+# screen or a PackedVector3Array in the world) where it stands still: samples
+# within still_distance of the first for some time; and around each the time
+# window in which the path stays within reach of it. Four numbers per
+# stretch, as _still holds them.
+static func _find_still(
+	times: PackedFloat64Array, points: Variant, still_distance: float, reach: float
+) -> PackedFloat64Array:
+	var out: PackedFloat64Array = PackedFloat64Array()
+	var n: int = mini(times.size(), points.size())
+	var i: int = 0
+	while i < n - 1:
+		var j: int = i
+		while j + 1 < n and points[j + 1].distance_to(points[i]) <= still_distance:
+			j += 1
+		if j > i and times[j] > times[i]:
+			var lo: int = i
+			while lo > 0 and points[lo - 1].distance_to(points[i]) <= reach:
+				lo -= 1
+			var hi: int = j
+			while hi + 1 < n and points[hi + 1].distance_to(points[i]) <= reach:
+				hi += 1
+			out.append_array([times[i], times[j], times[lo], times[hi]])
+		i = j + 1
+	return out
 
 
 # The source an event followed by a rest arrives at: the first pose of the

@@ -13,17 +13,17 @@ var grab_margin: float = 0.0
 var press_hint: String = ""
 
 var _scrub: DragimationScrubPerformance
+var _world_times: PackedFloat64Array = PackedFloat64Array()
+var _world_points: PackedVector3Array = PackedVector3Array()
 
 
 func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
 	if _rejects(event, now):
 		return true
+	if is_performing():
+		_mark_shift(_scrub, event, now)
 	if event is InputEventKey:
-		if event.pressed and event.keycode == KEY_ESCAPE and is_performing():
-			cancel()
-			said.emit("Scrub cancelled; nothing changed.", false)
-			return true
-		return false
+		return _on_key(event)
 	if event is InputEventMouseButton and event.button_index == MOUSE_BUTTON_LEFT:
 		return _on_press(event.position, now, burst) if event.pressed else _on_release()
 	if event is InputEventMouseMotion and is_performing():
@@ -34,6 +34,14 @@ func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
 
 func get_source_time() -> float:
 	return _scrub.get_source_time() if is_performing() else shown_time()
+
+
+## The feature's path in the world (points at source times), so a rest
+## where the feature stands still gives that stretch the time lingered
+## (empty: it stands still nowhere). The next press checks it.
+func set_world_path(times: PackedFloat64Array, points: PackedVector3Array) -> void:
+	_world_times = times
+	_world_points = points
 
 
 ## The bar's x at source time t.
@@ -47,8 +55,22 @@ func cancel() -> void:
 	super()
 
 
+# Escape drops the scrub; Shift during a scrub is the scrub's (a held pose).
+func _on_key(event: InputEventKey) -> bool:
+	if not is_performing():
+		return false
+	if event.keycode == KEY_SHIFT:
+		return true
+	if event.pressed and event.keycode == KEY_ESCAPE:
+		cancel()
+		said.emit("Scrub cancelled; nothing changed.", false)
+		return true
+	return false
+
+
 func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	cancel()
+	held_poses = PackedFloat64Array()
 	if not bar.grow(grab_margin).has_point(at):
 		if not press_hint.is_empty():
 			said.emit(press_hint, false)
@@ -57,6 +79,7 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	scrub.acting_speed = acting_speed
 	if (
 		not scrub.setup(bar.position.x, bar.end.x, 0.0, _length)
+		or not scrub.set_still_path(_world_times, _world_points)
 		or not scrub.begin(at.x, now, burst)
 	):
 		refused.emit(scrub.error)
@@ -70,5 +93,7 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 func _on_release() -> bool:
 	if not is_performing():
 		return false
-	_conclude(_scrub.finish(), _scrub.error)
+	var map: DragimationTimeMap = _scrub.finish()
+	held_poses = _scrub.get_held_poses() if map != null else PackedFloat64Array()
+	_conclude(map, _scrub.error)
 	return true

@@ -23,6 +23,8 @@ var _moving: Vector2i = Vector2i(-1, -1)
 func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
 	if _rejects(event, now):
 		return true
+	if _sketch.is_drawing():
+		_mark_shift(_sketch, event, now)
 	if event is InputEventKey:
 		return _key(event)
 	if event is InputEventMouseButton:
@@ -70,6 +72,7 @@ func apply() -> bool:
 		refused.emit("Nothing was retimed: %s" % _sketch.error)
 		return false
 	_moving = Vector2i(-1, -1)
+	held_poses = _sketch.get_held_poses()
 	finished.emit(map)
 	return true
 
@@ -100,6 +103,8 @@ func _busy() -> bool:
 
 
 func _key(event: InputEventKey) -> bool:
+	if event.keycode == KEY_SHIFT and _sketch.is_drawing():
+		return true  # a pause with Shift held is a held pose
 	if not event.pressed or event.echo:
 		return false
 	if event.keycode == KEY_ESCAPE and (has_stroke() or _sketch.is_drawing()):

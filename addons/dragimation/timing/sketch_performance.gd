@@ -44,6 +44,7 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 	_path_times = times
 	_path_points = screen_points
 	_salient[Which.PATH] = _matcher.find_salient_points(screen_points, threshold)
+	_still = _find_still(times, screen_points, STILL_PIXELS, STILL_REACH)
 	error = ""
 	return true
 
@@ -251,11 +252,7 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 	if playback.is_empty():
 		error = _matcher.get_error_message()
 		return null
-	_time_map.clear()
-	for i: int in playback.size():
-		# A stretch the feature stands still in takes no pen time; the map
-		# keeps the first point of it.
-		_time_map.add(_path_times[i], playback[i])
+	_add_matched(playback)
 	var map: DragimationTimeMap = _finish_map(
 		t0, t1, "Draw a stroke first.", "The stroke gave no timing."
 	)
@@ -281,6 +278,92 @@ func _drop_stroke() -> void:
 	_stroke_points = PackedVector2Array()
 	_stroke_times = PackedFloat64Array()
 	_salient[Which.STROKE] = PackedInt32Array()
+
+
+# The time map of the match (playback: the pen time of each path sample),
+# with the stroke's rests: a rest at a stretch the feature stands still in
+# gives that stretch the time rested (the match alone gives it none, as it
+# takes no pen); a rest with Shift held holds the pose there (a held pose);
+# any other rest is as matched. Elsewhere the map is the match.
+func _add_matched(playback: PackedFloat64Array) -> void:
+	_time_map.clear()
+	var holds: PackedFloat64Array = _rest_holds(playback)
+	# The map's tuples: source times and pen times, both non-decreasing.
+	var sources: PackedFloat64Array = PackedFloat64Array()
+	var times: PackedFloat64Array = PackedFloat64Array()
+	var k: int = 0
+	for j: int in playback.size() + 1:
+		while k < holds.size() and (j == playback.size() or playback[j] >= holds[k]):
+			# The samples of the still stretch arrived at before the rest are its.
+			while not sources.is_empty() and sources[-1] > holds[k + 2]:
+				sources.resize(sources.size() - 1)
+				times.resize(times.size() - 1)
+			_append_rising(sources, times, holds[k + 2], holds[k])
+			_append_rising(sources, times, holds[k + 3], holds[k + 1])
+			k += 4
+		if j == playback.size():
+			break
+		if k > 0 and (playback[j] <= holds[k - 3] or _path_times[j] < holds[k - 1]):
+			continue  # inside the last hold
+		_append_rising(sources, times, _path_times[j], playback[j])
+	for i: int in sources.size():
+		# A stretch the feature stands still in and is not rested at takes no
+		# pen time; the map keeps the first point of it.
+		_time_map.add(sources[i], times[i])
+
+
+# The holds the stroke's rests make: four numbers each (arrival and departure
+# pen times, the source held from and to); the source times of those with
+# Shift held go to _held_poses.
+func _rest_holds(playback: PackedFloat64Array) -> PackedFloat64Array:
+	_held_poses = PackedFloat64Array()
+	var out: PackedFloat64Array = PackedFloat64Array()
+	var rests: PackedFloat64Array = _stroke_rests()
+	for r: int in range(0, rests.size(), 2):
+		var at: float = _matched_source(playback, rests[r])
+		if _shift_during(rests[r], rests[r + 1]):
+			_held_poses.append(at)
+			out.append_array([rests[r], rests[r + 1], at, at])
+			continue
+		var still: PackedFloat64Array = _still_stretch(at)
+		if not still.is_empty():
+			out.append_array([rests[r], rests[r + 1], minf(at, still[0]), maxf(at, still[1])])
+	return out
+
+
+# The rests of the stroke after its first motion: [arrival, departure] pen
+# times (flat), where the pen stayed put longer than a rest's interval, as
+# for the drag (the departure half a period before the first event after).
+func _stroke_rests() -> PackedFloat64Array:
+	var out: PackedFloat64Array = PackedFloat64Array()
+	var times: PackedFloat64Array = _timing.times()
+	var period: float = _timing.period()
+	var speed: Vector2 = _typical_motion(times, _counted_events(), period)
+	for n: int in range(2, _stroke_events.size()):
+		if _is_rest(times, _stroke_events, n, period, speed):
+			out.append_array([_stroke_times[n - 1], _stroke_times[n] - 0.5 * period])
+	return out
+
+
+# The source time the match gives pen time t (the path samples' playback
+# times, non-decreasing): the first sample's at or after t, interpolated.
+func _matched_source(playback: PackedFloat64Array, t: float) -> float:
+	var i: int = playback.bsearch(t)
+	if i <= 0:
+		return _path_times[0]
+	if i >= playback.size():
+		return _path_times[-1]
+	var span: float = playback[i] - playback[i - 1]
+	var u: float = (t - playback[i - 1]) / span if span > 0.0 else 1.0
+	return lerpf(_path_times[i - 1], _path_times[i], u)
+
+
+static func _append_rising(
+	sources: PackedFloat64Array, times: PackedFloat64Array, s: float, t: float
+) -> void:
+	if sources.is_empty() or (s >= sources[-1] and t >= times[-1]):
+		sources.append(s)
+		times.append(t)
 
 
 # Each stroke point at its event's own time; the pen left its first point

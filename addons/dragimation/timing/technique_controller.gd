@@ -148,6 +148,18 @@ func _end_performance(kept: bool) -> void:
 		put_back()
 
 
+# Shift held through a pause makes it a held pose: tells performance (any
+# of the three) when Shift went down or up, from a Shift key event or the
+# modifiers any other event carries.
+func _mark_shift(performance: RefCounted, event: InputEvent, now: float) -> void:
+	if performance == null or not event is InputEventWithModifiers:
+		return
+	var shift: bool = (event as InputEventWithModifiers).shift_pressed
+	if event is InputEventKey and (event as InputEventKey).keycode == KEY_SHIFT:
+		shift = event.pressed
+	performance.mark_shift(shift, now)
+
+
 func _seek(source_time: float) -> void:
 	if is_instance_valid(_player):
 		_player.seek(source_time, true)
