@@ -25,6 +25,27 @@ func test_checked_list() -> void:
 	assert_has(missing.message, "Ghost:x")
 
 
+func test_paths_and_the_remembered_checked_list() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var paths: PackedStringArray = TrackScope.paths(a)
+	assert_eq(paths[0], "Node:modulate")
+	assert_eq(paths[1], "Node3D", "the position, rotation and scale tracks: one path")
+	assert_eq(paths.size(), a.get_track_count() - 2)
+	var none: Dictionary = TrackScope.checked(a)
+	assert_false(none.remembered, "nothing remembered yet")
+	for wrong: Variant in [["Node3D"], "Node3D", 7, PackedInt32Array([1])]:
+		a.set_meta(TrackScope.CHECKED_META, wrong)
+		assert_false(TrackScope.checked(a).remembered, "not a list of paths: %s" % [wrong])
+	a.set_meta(TrackScope.CHECKED_META, PackedStringArray(["Ghost:x", "Node3D", "Mesh:smile"]))
+	var kept: Dictionary = TrackScope.checked(a)
+	assert_true(kept.remembered)
+	assert_eq(kept.paths, PackedStringArray(["Node3D", "Mesh:smile"]))
+	assert_eq(kept.dropped, PackedStringArray(["Ghost:x"]))
+	a.set_meta(TrackScope.CHECKED_META, PackedStringArray())
+	assert_true(TrackScope.checked(a).remembered, "an empty list is a choice too")
+	assert_eq(TrackScope.checked(a).paths, PackedStringArray())
+
+
 func test_feature_tracks_are_the_node_and_below() -> void:
 	var root: Node3D = add_child_autofree(Node3D.new())
 	var arm: Node3D = Node3D.new()

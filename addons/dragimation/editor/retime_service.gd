@@ -28,6 +28,10 @@ var review: ReviewLoop = ReviewLoop.new()
 var feature: Node
 var bone: int = -1
 
+# What the scope of the change being planned has to say (checked tracks the
+# clip no longer has), told once the change is committed.
+var _scope_note: String = ""
+
 
 ## Retimes animation_name of player by map (performed by technique) as one
 ## undo step and starts the review. controller: the technique controller
@@ -76,7 +80,7 @@ func reset_beat(player: AnimationPlayer, animation_name: StringName, index: int)
 ## Puts every key back exactly where it was before the first timing and
 ## drops the kept timing.
 func reset_all(player: AnimationPlayer, animation_name: StringName) -> Error:
-	var found: Dictionary = _edit_target(player, animation_name)
+	var found: Dictionary = _edit_target(player, animation_name, false)
 	if found.error == OK:
 		found = TimingPass.reset_all(found.animation)
 	return _commit_planned(player, animation_name, found, "Dragimation: reset timing")
@@ -105,7 +109,10 @@ func apply_timing_to(player: AnimationPlayer, from_name: StringName, to_name: St
 ## tracks are refused when the feature has none in the animation.
 func scope(player: AnimationPlayer, animation: Animation) -> Dictionary:
 	var out: Dictionary = {"error": OK, "message": "", "tracks": PackedInt32Array()}
-	if int(Settings.value("time_tracks")) != Settings.TimeTracks.FEATURE:
+	var mode: int = int(Settings.value("time_tracks"))
+	if mode == Settings.TimeTracks.CHECKED:
+		return checked_scope(player, animation)
+	if mode != Settings.TimeTracks.FEATURE:
 		return out
 	var root: Node = player.get_node_or_null(player.root_node)
 	out.tracks = TrackScope.for_feature(animation, root, feature, bone)
@@ -114,6 +121,32 @@ func scope(player: AnimationPlayer, animation: Animation) -> Dictionary:
 		out.message = (
 			"The feature has no tracks of its own in this animation; time all tracks "
 			+ "(Time: All tracks) or select the animated node."
+		)
+	return out
+
+
+## The checked tracks of animation (the feature's until a list is
+## remembered): {"error", "message", "tracks", "note"}; the note names the
+## checked paths the clip no longer has (left out). Nothing checked is
+## refused.
+func checked_scope(player: AnimationPlayer, animation: Animation) -> Dictionary:
+	var checked: Dictionary = TrackScope.checked(animation)
+	var out: Dictionary = {"error": OK, "message": "", "note": ""}
+	if checked.remembered:
+		out.merge(TrackScope.from_paths(animation, checked.paths), true)
+	else:
+		var root: Node = player.get_node_or_null(player.root_node)
+		out.tracks = TrackScope.for_feature(animation, root, feature, bone)
+	if not checked.dropped.is_empty():
+		out.note = (
+			"The clip has no track %s any more: left out of the checked tracks."
+			% ", ".join(checked.dropped)
+		)
+	if out.error == OK and (out.tracks as PackedInt32Array).is_empty():
+		out.error = ERR_DOES_NOT_EXIST
+		out.message = (
+			"No track is checked, so nothing would be retimed: check the tracks to time "
+			+ "in the dock's list, or time all tracks (Time: All tracks)."
 		)
 	return out
 
@@ -132,6 +165,7 @@ func _plan_map(
 	var found: Dictionary = scope(player, animation)
 	if found.error != OK:
 		return found
+	_scope_note = found.get("note", "")
 	var recorded: Dictionary = settings.duplicate()
 	for name: String in ["k", "acting_speed", "snap_to_frames", "time_tracks"]:
 		recorded[name] = Settings.value(name)
@@ -165,8 +199,11 @@ func _commit_planned(
 
 
 # The animation an edit works on and its scope: {"error", "message",
-# "animation", "tracks"}; stops the review (the edit shows its result).
-func _edit_target(player: AnimationPlayer, animation_name: StringName) -> Dictionary:
+# "animation", "tracks"} (no tracks unless scoped); stops the review (the
+# edit shows its result).
+func _edit_target(
+	player: AnimationPlayer, animation_name: StringName, scoped: bool = true
+) -> Dictionary:
 	review.stop()
 	if player == null or not player.has_animation(animation_name):
 		return {"error": ERR_DOES_NOT_EXIST, "message": "Pick an animation to edit its timing."}
@@ -174,7 +211,9 @@ func _edit_target(player: AnimationPlayer, animation_name: StringName) -> Dictio
 	var editable: DragimationOutcome = DragimationRetimer.check_editable(animation)
 	if not editable.is_ok():
 		return {"error": editable.error, "message": editable.message}
-	var found: Dictionary = scope(player, animation)
+	# A reset puts every track back, whatever the scope (scoped false).
+	var found: Dictionary = scope(player, animation) if scoped else {"error": OK, "message": ""}
+	_scope_note = found.get("note", "")
 	found.animation = animation
 	return found
 
@@ -182,7 +221,7 @@ func _edit_target(player: AnimationPlayer, animation_name: StringName) -> Dictio
 # The kept timing of from_name as a map for to_name: {"error", "message",
 # "map", "factor" (the scale to to_name's length), "note"}.
 func _reuse_map(player: AnimationPlayer, from_name: StringName, to_name: StringName) -> Dictionary:
-	var out: Dictionary = _edit_target(player, from_name)
+	var out: Dictionary = _edit_target(player, from_name, false)
 	if out.error != OK:
 		return out
 	out.factor = 1.0
@@ -227,11 +266,18 @@ func _commit(
 		else:
 			action.apply()
 	committed.emit(animation)
+	var notes: PackedStringArray = PackedStringArray()
+	if not _scope_note.is_empty():
+		notes.append(_scope_note)
+		_scope_note = ""
 	var note: String = timing_pass.note
 	if not note.is_empty():
-		noted.emit(note[0].to_upper() + note.substr(1) + ".")
+		notes.append(note[0].to_upper() + note.substr(1) + ".")
+	if not notes.is_empty():
+		noted.emit(" ".join(notes))
 
 
 func _refuse(err: Error, message: String) -> Error:
+	_scope_note = ""
 	refused.emit(message)
 	return err

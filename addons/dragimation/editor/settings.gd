@@ -4,7 +4,7 @@ extends RefCounted
 ## Defaults follow the paper (k = 0.5).
 
 ## The values of time_tracks.
-enum TimeTracks { ALL, FEATURE }
+enum TimeTracks { ALL, FEATURE, CHECKED }
 
 const PREFIX: String = "dragimation/"
 ## name -> [default, type, hint, hint string]
@@ -18,9 +18,11 @@ const DEFINITIONS: Dictionary = {
 	"sketch_threshold_px": [10.0, TYPE_FLOAT, PROPERTY_HINT_RANGE, "1,100,0.5,suffix:px"],
 	"snap_to_frames": [false, TYPE_BOOL, PROPERTY_HINT_NONE, ""],
 	"path_color": [Color(1.0, 0.55, 0.1), TYPE_COLOR, PROPERTY_HINT_NONE, ""],
-	# Which tracks a timing retimes: every track of the clip (0), or only the
-	# feature's, the node or bone and what hangs below it (1).
-	"time_tracks": [0, TYPE_INT, PROPERTY_HINT_ENUM, "All tracks,The feature's tracks"],
+	# Which tracks a timing retimes: every track of the clip (0), only the
+	# feature's, the node or bone and what hangs below it (1), or those
+	# checked in the dock's list, remembered per clip (2).
+	"time_tracks":
+	[0, TYPE_INT, PROPERTY_HINT_ENUM, "All tracks,The feature's tracks,Checked tracks"],
 	"keep_loop_length": [true, TYPE_BOOL, PROPERTY_HINT_NONE, ""],
 	"keep_inbetweens": [false, TYPE_BOOL, PROPERTY_HINT_NONE, ""],
 	# How far (source seconds) the acted timing may depart from the

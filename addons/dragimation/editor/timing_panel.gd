@@ -12,6 +12,7 @@ const DragimationTool := preload("res://addons/dragimation/editor/dragimation_to
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TimingGraph := preload("res://addons/dragimation/timing/timing_graph.gd")
 const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
+const TrackList := preload("res://addons/dragimation/editor/track_list.gd")
 
 ## The graph of the kept timing.
 var graph: TimingGraph
@@ -20,6 +21,7 @@ var summary: Label
 
 var _tool: DragimationTool
 var _scope: OptionButton
+var _tracks: TrackList
 var _keep_length: CheckBox
 var _inbetweens: CheckBox
 var _tolerance: SpinBox
@@ -57,12 +59,17 @@ func _init(tool: DragimationTool) -> void:
 	_scope = OptionButton.new()
 	_scope.add_item("All tracks")
 	_scope.add_item("The feature's tracks")
+	_scope.add_item("Checked tracks")
 	_scope.tooltip_text = (
 		"Which tracks a timing moves: every track of the clip (the whole character keeps "
-		+ "in step), or only the feature's node or bone and what hangs below it."
+		+ "in step), only the feature's node or bone and what hangs below it, or those "
+		+ "checked in the list (remembered with the clip)."
 	)
 	_scope.item_selected.connect(_on_scope_selected)
 	add_child(_row("Time", _scope))
+	_tracks = TrackList.new(_tool)
+	_tracks.changed.connect(refresh, CONNECT_DEFERRED)
+	add_child(_tracks)
 	_keep_length = _check("Keep the loop length", "keep_loop_length")
 	_keep_length.tooltip_text = (
 		"For a looping clip: scale the acted timing " + "so the clip keeps its length."
@@ -116,6 +123,9 @@ func refresh() -> void:
 	var animation: Animation = _tool.get_animation()
 	_watch(animation)
 	_scope.select(int(Settings.value("time_tracks")))
+	_tracks.visible = _scope.selected == Settings.TimeTracks.CHECKED
+	if _tracks.visible:
+		_tracks.refresh()
 	_keep_length.set_pressed_no_signal(bool(Settings.value("keep_loop_length")))
 	_inbetweens.set_pressed_no_signal(bool(Settings.value("keep_inbetweens")))
 	_tolerance.set_value_no_signal(float(Settings.value("inbetween_tolerance_s")))

@@ -4,6 +4,13 @@ extends RefCounted
 ## path matches a glob. A scope is a sorted PackedInt32Array of track
 ## indices; [method restrict] narrows a DragimationRetimer plan to it, so the
 ## other tracks keep their keys exactly. Runtime-safe: no editor API.
+##
+## The checked list of a clip is remembered in its metadata (CHECKED_META,
+## the paths as `inspect` prints them), so it travels with the clip as its
+## kept timing does.
+
+## The metadata key of a clip's checked list (a PackedStringArray of paths).
+const CHECKED_META: StringName = &"dragimation_checked_tracks"
 
 
 ## Every track of animation.
@@ -43,6 +50,39 @@ static func from_paths(animation: Animation, paths: PackedStringArray) -> Dictio
 			}
 	out.sort()
 	return {"error": OK, "message": "", "tracks": out}
+
+
+## The track paths of animation, as `inspect` prints them, each once, in
+## track order (a node's position, rotation and scale tracks share a path).
+static func paths(animation: Animation) -> PackedStringArray:
+	var out: PackedStringArray = PackedStringArray()
+	for t: int in animation.get_track_count():
+		var path: String = str(animation.track_get_path(t))
+		if not path in out:
+			out.append(path)
+	return out
+
+
+## The checked list remembered for animation: {"remembered" (false before
+## the first choice), "paths" (those the clip has), "dropped" (those it no
+## longer has)}. A list that is not a list of strings is not remembered.
+static func checked(animation: Animation) -> Dictionary:
+	var out: Dictionary = {
+		"remembered": false, "paths": PackedStringArray(), "dropped": PackedStringArray()
+	}
+	var kept: Variant = (
+		animation.get_meta(CHECKED_META) if animation.has_meta(CHECKED_META) else null
+	)
+	if not kept is PackedStringArray:
+		return out
+	out.remembered = true
+	var have: PackedStringArray = paths(animation)
+	for path: String in kept as PackedStringArray:
+		if path in have:
+			out.paths.append(path)
+		else:
+			out.dropped.append(path)
+	return out
 
 
 ## The feature's tracks: those animating feature or a node below it, and,
