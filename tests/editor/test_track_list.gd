@@ -65,7 +65,7 @@ func test_the_list_shows_the_tracks_with_the_features_checked_first() -> void:
 	assert_true(_list.item_for("Ball").is_checked(0), "the feature's track is checked")
 	assert_false(_list.item_for("Post").is_checked(0))
 	assert_eq(_list.checked_paths(), PackedStringArray(["Ball"]))
-	assert_has(_list.item_for("Ball").get_tooltip_text(0), "position 3D")
+	assert_eq(_list.item_for("Ball").get_text(1), "position_3d", "its kind, as inspect names it")
 	assert_eq(_panel.graph.beat_count(), 5, "the beats of the checked track")
 	_panel._scope.select(Settings.TimeTracks.ALL)
 	_panel._scope.item_selected.emit(Settings.TimeTracks.ALL)

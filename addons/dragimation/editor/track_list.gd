@@ -2,7 +2,8 @@
 extends VBoxContainer
 ## The dock's checked list of tracks (Time: Checked tracks): the clip's
 ## track paths as `inspect` prints them, grouped under their node, each with
-## a check box (a Tree, as Godot's own docks list checkable things). The
+## a check box and its kinds as `inspect` names them (a Tree, as Godot's
+## own docks list checkable things). The
 ## feature's tracks show checked until a list is remembered; each change is
 ## remembered in the clip (TrackScope.CHECKED_META) as one undo step, and
 ## every retime, beat edit and reuse then times only the checked tracks.
@@ -14,17 +15,7 @@ signal changed
 
 const DragimationTool := preload("res://addons/dragimation/editor/dragimation_tool.gd")
 const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
-const KIND_NAMES: Dictionary = {
-	Animation.TYPE_VALUE: "value",
-	Animation.TYPE_POSITION_3D: "position 3D",
-	Animation.TYPE_ROTATION_3D: "rotation 3D",
-	Animation.TYPE_SCALE_3D: "scale 3D",
-	Animation.TYPE_BLEND_SHAPE: "blend shape",
-	Animation.TYPE_METHOD: "method",
-	Animation.TYPE_BEZIER: "bezier",
-	Animation.TYPE_AUDIO: "audio",
-	Animation.TYPE_ANIMATION: "animation",
-}
+const AnimationJson := preload("res://addons/dragimation/cli/animation_json.gd")
 
 ## The tracks, under one item per node; an item's metadata is its path
 ## (the node items': "").
@@ -40,6 +31,9 @@ func _init(tool: DragimationTool) -> void:
 	_tool = tool
 	tree = Tree.new()
 	tree.hide_root = true
+	tree.columns = 2
+	tree.set_column_expand_ratio(0, 3)
+	tree.set_column_expand_ratio(1, 2)
 	tree.custom_minimum_size = Vector2(160, 120)
 	tree.size_flags_horizontal = Control.SIZE_EXPAND_FILL
 	tree.tooltip_text = "The tracks a timing retimes; the others keep every key."
@@ -78,7 +72,8 @@ func refresh() -> void:
 		item.set_cell_mode(0, TreeItem.CELL_MODE_CHECK)
 		item.set_editable(0, true)
 		item.set_text(0, path)
-		item.set_tooltip_text(0, _kinds(path))
+		item.set_text(1, _kinds(path))
+		item.set_custom_color(1, Color(1, 1, 1, 0.6))
 		item.set_metadata(0, path)
 		item.set_checked(0, path in checked)
 	for group: TreeItem in groups.values():
@@ -183,12 +178,13 @@ func _show_group(group: TreeItem) -> void:
 	group.set_indeterminate(0, on > 0 and on < group.get_child_count())
 
 
-# What the tracks of path animate ("position 3D, rotation 3D"), for its tooltip.
+# The kinds of the tracks with path, as `inspect` names them
+# ("position_3d, rotation_3d").
 func _kinds(path: String) -> String:
 	var names: PackedStringArray = PackedStringArray()
 	for t: int in _animation.get_track_count():
 		if str(_animation.track_get_path(t)) == path:
-			var kind: String = KIND_NAMES.get(_animation.track_get_type(t), "track")
+			var kind: String = AnimationJson.TYPES[_animation.track_get_type(t)]
 			if not kind in names:
 				names.append(kind)
-	return "%s (%s)" % [path, ", ".join(names)]
+	return ", ".join(names)
