@@ -164,6 +164,21 @@ func test_a_checked_path_the_clip_no_longer_has_is_dropped_and_said() -> void:
 	)
 
 
+func test_a_list_that_cannot_be_read_is_said_and_refused_until_checked_again() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	animation.set_meta(TrackScope.CHECKED_META, ["Post"])
+	_panel.refresh()
+	assert_true(_list.note.visible)
+	assert_has(_list.note.text, "not a list of track paths")
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), ERR_INVALID_DATA)
+	assert_has(_tool.message, "check the tracks to time again")
+	assert_eq(Fixtures.dump(animation), before, "nothing changed")
+	_list.toggle(_list.item_for("Post"))
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+
+
 func test_the_list_is_remembered_per_animation() -> void:
 	var library: AnimationLibrary = _tool.player.get_animation_library(&"")
 	var other: Animation = _tool.get_animation().duplicate(true)

@@ -127,11 +127,22 @@ func scope(player: AnimationPlayer, animation: Animation) -> Dictionary:
 
 ## The checked tracks of animation (the feature's until a list is
 ## remembered): {"error", "message", "tracks", "note"}; the note names the
-## checked paths the clip no longer has (left out). Nothing checked is
-## refused.
+## checked paths the clip no longer has (left out). Nothing checked, or a
+## remembered list that cannot be read, is refused.
 func checked_scope(player: AnimationPlayer, animation: Animation) -> Dictionary:
 	var checked: Dictionary = TrackScope.checked(animation)
 	var out: Dictionary = {"error": OK, "message": "", "note": ""}
+	if checked.error != OK:
+		out.error = checked.error
+		out.message = (
+			(
+				"The clip's checked tracks (metadata %s) are not a list of track paths; "
+				+ "check the tracks to time again."
+			)
+			% TrackScope.CHECKED_META
+		)
+		out.tracks = PackedInt32Array()
+		return out
 	if checked.remembered:
 		out.merge(TrackScope.from_paths(animation, checked.paths), true)
 	else:

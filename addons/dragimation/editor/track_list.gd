@@ -78,7 +78,8 @@ func refresh() -> void:
 		item.set_checked(0, path in checked)
 	for group: TreeItem in groups.values():
 		_show_group(group)
-	note.text = found.get("note", "")
+	# What cannot be read, or was left out, is said below the list.
+	note.text = found.message if found.error == ERR_INVALID_DATA else found.get("note", "")
 	note.visible = not note.text.is_empty()
 
 

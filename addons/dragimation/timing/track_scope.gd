@@ -65,15 +65,20 @@ static func paths(animation: Animation) -> PackedStringArray:
 
 ## The checked list remembered for animation: {"remembered" (false before
 ## the first choice), "paths" (those the clip has), "dropped" (those it no
-## longer has)}. A list that is not a list of strings is not remembered.
+## longer has), "error" (OK, or ERR_INVALID_DATA when the metadata is not a
+## list of paths, e.g. edited by hand: then nothing is remembered)}.
 static func checked(animation: Animation) -> Dictionary:
 	var out: Dictionary = {
-		"remembered": false, "paths": PackedStringArray(), "dropped": PackedStringArray()
+		"remembered": false,
+		"paths": PackedStringArray(),
+		"dropped": PackedStringArray(),
+		"error": OK
 	}
-	var kept: Variant = (
-		animation.get_meta(CHECKED_META) if animation.has_meta(CHECKED_META) else null
-	)
+	if not animation.has_meta(CHECKED_META):
+		return out
+	var kept: Variant = animation.get_meta(CHECKED_META)
 	if not kept is PackedStringArray:
+		out.error = ERR_INVALID_DATA
 		return out
 	out.remembered = true
 	var have: PackedStringArray = paths(animation)
