@@ -281,10 +281,11 @@ func _drop_stroke() -> void:
 
 
 # The time map of the match (playback: the pen time of each path sample),
-# with the stroke's rests: a rest at a stretch the feature stands still in
-# gives that stretch the time rested (the match alone gives it none, as it
-# takes no pen); a rest with Shift held holds the pose there (a held pose);
-# any other rest is as matched. Elsewhere the map is the match.
+# with the stroke's rests: a rest at (or within STILL_REACH px of) a stretch
+# the feature stands still in gives that stretch the time rested, by the
+# drag's rule (the match alone spreads a rest over the stretch only when the
+# pen rests right on its point); a rest with Shift held holds the pose there
+# (a held pose); any other rest is as matched. Elsewhere the map is the match.
 func _add_matched(playback: PackedFloat64Array) -> void:
 	_time_map.clear()
 	var holds: PackedFloat64Array = _rest_holds(playback)
@@ -358,6 +359,7 @@ func _matched_source(playback: PackedFloat64Array, t: float) -> float:
 	return lerpf(_path_times[i - 1], _path_times[i], u)
 
 
+# Appends tuple (s, t) unless it would take the map back in either time.
 static func _append_rising(
 	sources: PackedFloat64Array, times: PackedFloat64Array, s: float, t: float
 ) -> void:
