@@ -195,11 +195,16 @@ func test_the_list_is_remembered_per_animation() -> void:
 	library.remove_animation(&"other")
 
 
-# Every key of track t: [time, value] pairs.
+# Every key of track t as bytes: time, value and transition.
 func _track(animation: Animation, t: int) -> Array:
 	var out: Array = []
 	for k: int in animation.track_get_key_count(t):
-		out.append([animation.track_get_key_time(t, k), animation.track_get_key_value(t, k)])
+		var key: Array = [
+			animation.track_get_key_time(t, k),
+			animation.track_get_key_value(t, k),
+			animation.track_get_key_transition(t, k)
+		]
+		out.append(var_to_bytes(key))
 	return out
 
 
