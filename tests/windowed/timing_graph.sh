@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Windowed check: drag the ball along its 3D path in the real editor, then
 # drag a beat of the dock's timing graph with the pointer; screenshots of the
-# dock with the graph before and after (build/screenshots/graph_*.png).
+# dock with the graph before and after (build/screenshots/graph_*.png). Then
+# Time: Checked tracks, and a click checks the Post track in the list
+# (graph_tracks.png).
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 # shellcheck source=tests/windowed/windowed_lib.bash
@@ -42,6 +44,18 @@ print(' '.join('%d,%d' % (round(fx + (tx - fx) * i / 20), round(fy + (ty - fy) *
 	sleep 1
 	DISPLAY="$display" import -window root -crop "$crop" +repage "$out/graph_edited.png"
 	touch "$work/graph_dragged"
+	if ! wait_for_file "$work/tracks.json" 60 "$editor"; then
+		echo "the editor did not show the checked list"
+		return 0
+	fi
+	sleep 1
+	local post
+	post=$(python3 -c "import json,sys; print('%d %d' % tuple(json.load(open(sys.argv[1]))['post']))" "$work/tracks.json")
+	DISPLAY="$display" xdotool mousemove "${post% *}" "${post#* }" click 1
+	sleep 1
+	crop=$(dock_crop "$work/tracks.json")
+	DISPLAY="$display" import -window root -crop "$crop" +repage "$out/graph_tracks.png"
+	touch "$work/tracks_clicked"
 }
 
 windowed_drag graph
@@ -56,4 +70,8 @@ assert abs(edited[beat] - g["moved_to"]) < 0.02, "beat %d at %s, dragged to %s" 
 assert abs(edited[beat - 1] - retimed[beat - 1]) < 1e-3 and abs(edited[beat + 1] - retimed[beat + 1]) < 1e-3, \
     "the neighbours moved: %r -> %r" % (retimed, edited)
 print("beat %d of %d dragged on the graph: %.3f s -> %.3f s" % (beat + 1, g["beats"], retimed[beat], edited[beat]))
+t = g["tracks"]
+assert t["checked"] == ["Ball", "Post"], "the click checked: %r" % t["checked"]
+assert t["action"] == "Dragimation: tracks to time", "undo step: %r" % t["action"]
+print("a click checked the Post track: %r" % t["checked"])
 PY

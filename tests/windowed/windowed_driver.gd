@@ -7,10 +7,14 @@ extends RefCounted
 ## waits for the animation to be retimed and writes the outcome. Mode graph
 ## is a 3D drag, then the dock's timing graph: it writes where a beat is and
 ## where to drag it (graph.json), waits for the shell's drag and reports the
-## beat edit. Files go to DRAGIMATION_WINDOWED_DIR.
+## beat edit; then shows Time: Checked tracks, writes where the Post track's
+## box is (tracks.json) and reports what the shell's click checked. Files go
+## to DRAGIMATION_WINDOWED_DIR.
 
 const TargetTiming := preload("res://tests/timing/target_timing.gd")
 const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
+const Settings := preload("res://addons/dragimation/editor/settings.gd")
+const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
 const SCENE_3D: String = "res://tests/editor/scenes/ball_3d.tscn"
 const SCENE_2D: String = "res://tests/editor/scenes/ball_2d.tscn"
 ## Source time the performer should show at each tenth of a second of a 2.2 s drag.
@@ -148,6 +152,7 @@ func run(plugin: EditorPlugin) -> void:
 	var graph_step: Dictionary = {}
 	if mode == "graph":
 		graph_step = await _drag_a_beat(plugin, out_dir, animation)
+		graph_step.tracks = await _check_a_track(plugin, out_dir, animation)
 	var after: PackedFloat64Array = _times(animation)
 	_write(
 		out_dir.path_join("result.json"),
@@ -232,6 +237,54 @@ func _drag_a_beat(plugin: EditorPlugin, out_dir: String, animation: Animation) -
 		"beats": graph.beat_count(),
 		"message": plugin.tool.message,
 	}
+
+
+# Shows Time: Checked tracks (the Editor Setting is put back after), writes
+# where the Post track's row is on screen and the dock's rectangle, waits
+# for the shell's click; returns the list the clip remembers and the undo
+# step's name.
+func _check_a_track(plugin: EditorPlugin, out_dir: String, animation: Animation) -> Dictionary:
+	var tree: SceneTree = plugin.get_tree()
+	var dock: Control = plugin._dock
+	var panel: Control = dock.timing
+	var saved: Variant = Settings.value("time_tracks")
+	panel._scope.select(Settings.TimeTracks.CHECKED)
+	panel._scope.item_selected.emit(Settings.TimeTracks.CHECKED)
+	for i: int in 10:
+		await tree.process_frame
+	(dock.get_child(0) as ScrollContainer).ensure_control_visible(panel._tracks)
+	for i: int in 20:
+		await tree.process_frame
+	var list: Tree = panel._tracks.tree
+	var row: Rect2 = list.get_item_area_rect(panel._tracks.item_for("Post"), 0)
+	var window: Vector2 = Vector2(DisplayServer.window_get_position())
+	var at: Vector2 = window + list.get_global_rect().position + row.get_center()
+	var rect: Rect2 = dock.get_global_rect()
+	_write(
+		out_dir.path_join("tracks.json"),
+		{
+			"post": [roundi(at.x), roundi(at.y)],
+			"dock":
+			[rect.position.x + window.x, rect.position.y + window.y, rect.size.x, rect.size.y],
+		}
+	)
+	var waited: float = 0.0
+	while not FileAccess.file_exists(out_dir.path_join("tracks_clicked")) and waited < 60.0:
+		await tree.create_timer(0.2).timeout
+		waited += 0.2
+	for i: int in 10:
+		await tree.process_frame
+	var manager: EditorUndoRedoManager = plugin.get_undo_redo()
+	var history: UndoRedo = manager.get_history_undo_redo(
+		manager.get_object_history_id(plugin.tool.player)
+	)
+	var kept: Variant = animation.get_meta(TrackScope.CHECKED_META, PackedStringArray())
+	var out: Dictionary = {
+		"checked": Array(kept as PackedStringArray) if kept is PackedStringArray else [],
+		"action": history.get_current_action_name(),
+	}
+	Settings.set_value("time_tracks", saved)
+	return out
 
 
 func _feature(scene: Node, mode: String) -> Node:
