@@ -133,6 +133,15 @@ func test_an_empty_list_refuses_the_performance_and_changes_nothing() -> void:
 	assert_eq(_list.checked_paths(), PackedStringArray())
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray())
 	var version: int = _history().get_version()
+	var timeline: Control = _plugin._dock.timeline
+	timeline.size = Vector2(420, 44)
+	var press: InputEventMouseButton = InputEventMouseButton.new()
+	press.button_index = MOUSE_BUTTON_LEFT
+	press.pressed = true
+	press.position = Vector2(timeline.bar_ends().x, 20)
+	timeline._gui_input(press)
+	assert_false(_tool.techniques.scrub.is_performing(), "no scrub starts")
+	assert_has(_tool.message, "No track is checked", "said at the press, before acting")
 	assert_eq(_perform([0.0, 2.0], [0.0, 3.0]), ERR_DOES_NOT_EXIST)
 	assert_has(_tool.message, "No track is checked")
 	assert_eq(Fixtures.dump(animation), timed, "nothing changed")

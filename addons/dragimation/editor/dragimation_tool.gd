@@ -292,13 +292,16 @@ func _can_perform(no_path: String) -> bool:
 	return true
 
 
-# Whether the animation exists and may be retimed; refuses why not
-# (missing: what to say when there is no animation).
+# Whether the animation exists and may be retimed over the tracks in scope;
+# refuses why not (missing: what to say when there is no animation), so
+# nobody acts a performance that cannot be kept.
 func _editable(missing: String) -> bool:
 	var animation: Animation = get_animation()
 	var problem: String = (
 		missing if animation == null else DragimationRetimer.check_editable(animation).message
 	)
+	if problem.is_empty() and animation != null:
+		problem = _service.scope(player, animation).message
 	if not problem.is_empty():
 		_refuse_action(problem)
 	return animation != null and problem.is_empty()
