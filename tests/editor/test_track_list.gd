@@ -188,6 +188,26 @@ func test_a_list_that_cannot_be_read_is_said_and_refused_until_checked_again() -
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 
 
+func test_a_clip_that_cannot_be_retimed_keeps_no_list() -> void:
+	var library: AnimationLibrary = _tool.player.get_animation_library(&"")
+	var packed: Animation = _tool.get_animation().duplicate(true)
+	packed.compress()
+	assert_eq(library.add_animation(&"packed", packed), OK)
+	_tool.set_animation(&"packed")
+	_panel.refresh()
+	var version: int = _history().get_version()
+	_list.toggle(_list.item_for("Post"))
+	for i: int in 2:
+		await get_tree().process_frame
+	assert_false(packed.has_meta(TrackScope.CHECKED_META), "nothing remembered")
+	assert_eq(_history().get_version(), version, "no undo step")
+	assert_false(_list.item_for("Post").is_checked(0), "the box goes back")
+	assert_true(_list.note.visible)
+	assert_has(_list.note.text, "compressed")
+	_tool.set_animation(&"bounce")
+	library.remove_animation(&"packed")
+
+
 func test_the_list_is_remembered_per_animation() -> void:
 	var library: AnimationLibrary = _tool.player.get_animation_library(&"")
 	var other: Animation = _tool.get_animation().duplicate(true)

@@ -129,7 +129,14 @@ func _on_item_edited() -> void:
 
 
 # A group's box checks or unchecks its tracks; a track's updates its group.
+# A clip that cannot be retimed (read-only, compressed) keeps no list: the
+# boxes go back and the note says why.
 func _apply(item: TreeItem) -> void:
+	var editable: DragimationOutcome = DragimationRetimer.check_editable(_animation)
+	if not editable.is_ok():
+		refresh.call_deferred()
+		_say.call_deferred(editable.message)
+		return
 	if String(item.get_metadata(0)).is_empty():
 		for child: TreeItem in item.get_children():
 			child.set_checked(0, item.is_checked(0))
@@ -161,6 +168,11 @@ func _remember(paths: PackedStringArray) -> void:
 		animation.set_meta(TrackScope.CHECKED_META, paths)
 	note.visible = false
 	changed.emit()
+
+
+func _say(text: String) -> void:
+	note.text = text
+	note.visible = not text.is_empty()
 
 
 # Undo and redo change the list: show it again.
