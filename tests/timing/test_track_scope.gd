@@ -27,6 +27,31 @@ func test_checked_list() -> void:
 	assert_has(missing.message, "Ghost:x")
 
 
+func test_paths_and_the_remembered_checked_list() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var paths: PackedStringArray = TrackScope.paths(a)
+	assert_eq(paths[0], "Node:modulate")
+	assert_eq(paths[1], "Node3D", "the position, rotation and scale tracks: one path")
+	assert_eq(paths.size(), a.get_track_count() - 2)
+	var none: DragimationOutcome = TrackScope.checked(a)
+	assert_eq(none.error, OK)
+	assert_false(none.value.remembered, "nothing remembered yet")
+	for wrong: Variant in [["Node3D"], "Node3D", 7, PackedInt32Array([1])]:
+		a.set_meta(TrackScope.CHECKED_META, wrong)
+		var read: DragimationOutcome = TrackScope.checked(a)
+		assert_eq(read.error, ERR_INVALID_DATA, "not a list of paths: %s" % [wrong])
+		assert_null(read.value)
+	a.set_meta(TrackScope.CHECKED_META, PackedStringArray(["Ghost:x", "Node3D", "Mesh:smile"]))
+	var kept: DragimationOutcome = TrackScope.checked(a)
+	assert_eq(kept.error, OK)
+	assert_true(kept.value.remembered)
+	assert_eq(kept.value.paths, PackedStringArray(["Node3D", "Mesh:smile"]))
+	assert_eq(kept.value.dropped, PackedStringArray(["Ghost:x"]))
+	a.set_meta(TrackScope.CHECKED_META, PackedStringArray())
+	assert_true(TrackScope.checked(a).value.remembered, "an empty list is a choice too")
+	assert_eq(TrackScope.checked(a).value.paths, PackedStringArray())
+
+
 func test_feature_tracks_are_the_node_and_below() -> void:
 	var root: Node3D = add_child_autofree(Node3D.new())
 	var arm: Node3D = Node3D.new()

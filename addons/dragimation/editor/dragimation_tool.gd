@@ -137,12 +137,17 @@ func timeline_input(event: InputEvent, x0: float, x1: float, height: float) -> b
 	if event is InputEventMouseButton and event.pressed and event.button_index == MOUSE_BUTTON_LEFT:
 		service.review.stop()
 		var missing: String = "Select an animated node and pick an animation to scrub."
-		if not _status.editable(get_animation(), missing):
+		if not _may_retime(get_animation(), missing):
 			return false
 		techniques.configure()
 		techniques.scrub.bar = Rect2(x0, 0.0, x1 - x0, height)
 		techniques.scrub.grab_margin = x0
 		techniques.scrub.set_path(PackedFloat64Array(), PackedVector2Array(), _length())
+		# The path only says where the feature stands still (a scrub needs none).
+		if _path.update(player, animation_name, feature, bone).is_ok():
+			techniques.scrub.set_world_path(_path.times, _path.points)
+		else:
+			techniques.scrub.set_world_path(PackedFloat64Array(), PackedVector3Array())
 	return techniques.scrub.pointer_event(event, clock.call(), burst.call())
 
 
@@ -186,10 +191,22 @@ func cancel() -> void:
 # Whether a performance may start on the target now; says why not.
 func _can_perform(no_path: String) -> bool:
 	var animation: Animation = get_animation()
-	if feature == null or animation == null or not _status.editable(animation, ""):
+	if feature == null or animation == null or not _may_retime(animation, ""):
 		return false
 	path()
 	return _status.may_perform(feature, player, animation, animation_name, no_path)
+
+
+# Whether animation may be retimed over the tracks in scope; refuses why not
+# (missing: what to say when there is no animation), so nobody acts a
+# performance that cannot be kept.
+func _may_retime(animation: Animation, missing: String) -> bool:
+	if not _status.editable(animation, missing):
+		return false
+	var scoped: DragimationOutcome = service.scope(player, animation)
+	if not scoped.is_ok():
+		_status.refuse(scoped.message)
+	return scoped.is_ok()
 
 
 func _length() -> float:

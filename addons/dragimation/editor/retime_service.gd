@@ -28,6 +28,10 @@ var review: ReviewLoop = ReviewLoop.new()
 var feature: Node
 var bone: int = -1
 
+# What the scope of the change being planned has to say (checked tracks the
+# clip no longer has), told once the change is committed.
+var _scope_note: String = ""
+
 
 ## Retimes animation_name of player by map (performed by technique) as one
 ## undo step and starts the review. controller: the technique controller
@@ -76,7 +80,7 @@ func reset_beat(player: AnimationPlayer, animation_name: StringName, index: int)
 ## Puts every key back exactly where it was before the first timing and
 ## drops the kept timing.
 func reset_all(player: AnimationPlayer, animation_name: StringName) -> Error:
-	var found: DragimationOutcome = _edit_target(player, animation_name)
+	var found: DragimationOutcome = _edit_target(player, animation_name, false)
 	if found.is_ok():
 		found = TimingPass.reset_all(found.value.animation)
 	return _commit_planned(player, animation_name, found, "Dragimation: reset timing")
@@ -105,7 +109,15 @@ func apply_timing_to(player: AnimationPlayer, from_name: StringName, to_name: St
 ## the outcome's value is a PackedInt32Array (empty: all of them). The
 ## feature's tracks are refused when the feature has none in the animation.
 func scope(player: AnimationPlayer, animation: Animation) -> DragimationOutcome:
-	if int(Settings.value("time_tracks")) != Settings.TimeTracks.FEATURE:
+	_scope_note = ""
+	var mode: int = int(Settings.value("time_tracks"))
+	if mode == Settings.TimeTracks.CHECKED:
+		var checked: DragimationOutcome = checked_scope(player, animation)
+		if not checked.is_ok():
+			return checked
+		_scope_note = checked.value.note
+		return DragimationOutcome.ok(checked.value.tracks)
+	if mode != Settings.TimeTracks.FEATURE:
 		return DragimationOutcome.ok(PackedInt32Array())
 	var root: Node = player.get_node_or_null(player.root_node)
 	var tracks: PackedInt32Array = TrackScope.for_feature(animation, root, feature, bone)
@@ -118,6 +130,42 @@ func scope(player: AnimationPlayer, animation: Animation) -> DragimationOutcome:
 			)
 		)
 	return DragimationOutcome.ok(tracks)
+
+
+## The checked tracks of animation (the feature's until a list is
+## remembered): the outcome's value is {"tracks", "note"}, the note naming
+## the checked paths the clip no longer has (left out). Nothing checked, or a
+## remembered list that cannot be read, is refused (the value then still
+## holds the tracks, empty, and the note).
+func checked_scope(player: AnimationPlayer, animation: Animation) -> DragimationOutcome:
+	var checked: DragimationOutcome = TrackScope.checked(animation)
+	if not checked.is_ok():
+		return checked
+	var out: Dictionary = {"tracks": PackedInt32Array(), "note": ""}
+	if checked.value.remembered:
+		var found: DragimationOutcome = TrackScope.from_paths(animation, checked.value.paths)
+		if not found.is_ok():
+			return found
+		out.tracks = found.value
+	else:
+		var root: Node = player.get_node_or_null(player.root_node)
+		out.tracks = TrackScope.for_feature(animation, root, feature, bone)
+	if not checked.value.dropped.is_empty():
+		out.note = (
+			"The clip has no track %s any more: left out of the checked tracks."
+			% ", ".join(checked.value.dropped)
+		)
+	if (out.tracks as PackedInt32Array).is_empty():
+		var none: DragimationOutcome = DragimationOutcome.failed(
+			ERR_DOES_NOT_EXIST,
+			(
+				"No track is checked, so nothing would be retimed: check the tracks to time "
+				+ "in the dock's list, or time all tracks (Time: All tracks)."
+			)
+		)
+		none.value = out
+		return none
+	return DragimationOutcome.ok(out)
 
 
 # Plans map on animation with the options the settings give: scope, snap,
@@ -170,8 +218,11 @@ func _commit_planned(
 
 
 # The animation an edit works on and its scope: value {"animation",
-# "tracks"}; stops the review (the edit shows its result).
-func _edit_target(player: AnimationPlayer, animation_name: StringName) -> DragimationOutcome:
+# "tracks"} (no tracks unless scoped: a reset puts every track back, whatever
+# the scope); stops the review (the edit shows its result).
+func _edit_target(
+	player: AnimationPlayer, animation_name: StringName, scoped: bool = true
+) -> DragimationOutcome:
 	review.stop()
 	if player == null or not player.has_animation(animation_name):
 		return DragimationOutcome.failed(
@@ -181,6 +232,8 @@ func _edit_target(player: AnimationPlayer, animation_name: StringName) -> Dragim
 	var editable: DragimationOutcome = DragimationRetimer.check_editable(animation)
 	if not editable.is_ok():
 		return editable
+	if not scoped:
+		return DragimationOutcome.ok({"animation": animation, "tracks": PackedInt32Array()})
 	var found: DragimationOutcome = scope(player, animation)
 	if not found.is_ok():
 		return found
@@ -192,7 +245,7 @@ func _edit_target(player: AnimationPlayer, animation_name: StringName) -> Dragim
 func _reuse_map(
 	player: AnimationPlayer, from_name: StringName, to_name: StringName
 ) -> DragimationOutcome:
-	var found: DragimationOutcome = _edit_target(player, from_name)
+	var found: DragimationOutcome = _edit_target(player, from_name, false)
 	if not found.is_ok():
 		return found
 	var out: Dictionary = {"factor": 1.0, "note": ""}
@@ -236,11 +289,18 @@ func _commit(
 		else:
 			action.apply()
 	committed.emit(animation)
+	var notes: PackedStringArray = PackedStringArray()
+	if not _scope_note.is_empty():
+		notes.append(_scope_note)
+		_scope_note = ""
 	var note: String = timing_pass.note
 	if not note.is_empty():
-		noted.emit(note[0].to_upper() + note.substr(1) + ".")
+		notes.append(note[0].to_upper() + note.substr(1) + ".")
+	if not notes.is_empty():
+		noted.emit(" ".join(notes))
 
 
 func _refuse(err: Error, message: String) -> Error:
+	_scope_note = ""
 	refused.emit(message)
 	return err

@@ -10,7 +10,7 @@ signal scope_changed
 
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 
-## All tracks, or the feature's (Settings.TimeTracks).
+## All tracks, the feature's, or those checked in the list (Settings.TimeTracks).
 var scope: OptionButton
 var keep_length: CheckBox
 var inbetweens: CheckBox
@@ -22,9 +22,11 @@ func _init() -> void:
 	scope = OptionButton.new()
 	scope.add_item("All tracks")
 	scope.add_item("The feature's tracks")
+	scope.add_item("Checked tracks")
 	scope.tooltip_text = (
 		"Which tracks a timing moves: every track of the clip (the whole character keeps "
-		+ "in step), or only the feature's node or bone and what hangs below it."
+		+ "in step), only the feature's node or bone and what hangs below it, or those "
+		+ "checked in the list (remembered with the clip)."
 	)
 	scope.item_selected.connect(_on_scope_selected)
 	add_child(_row("Time", scope))

@@ -9,10 +9,12 @@ extends VBoxContainer
 ## service does the work, each edit one undo step.
 
 const DragimationTool := preload("res://addons/dragimation/editor/dragimation_tool.gd")
+const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TimingOptions := preload("res://addons/dragimation/editor/timing_options.gd")
 const TimingSummary := preload("res://addons/dragimation/editor/timing_summary.gd")
 const TimingGraph := preload("res://addons/dragimation/timing/timing_graph.gd")
 const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
+const TrackList := preload("res://addons/dragimation/editor/track_list.gd")
 
 ## The graph of the kept timing.
 var graph: TimingGraph
@@ -20,6 +22,8 @@ var graph: TimingGraph
 var summary: Label
 ## The options of the next timing.
 var options: TimingOptions
+## The checked tracks' list, shown when the scope is Checked tracks.
+var tracks: TrackList
 
 var _tool: DragimationTool
 var _reset: Button
@@ -56,6 +60,9 @@ func _init(tool: DragimationTool) -> void:
 	options = TimingOptions.new()
 	options.scope_changed.connect(refresh)
 	add_child(options)
+	tracks = TrackList.new(_tool)
+	tracks.changed.connect(refresh, CONNECT_DEFERRED)
+	add_child(tracks)
 	_reset = Button.new()
 	_reset.text = "Reset timing"
 	_reset.tooltip_text = "Put every key back where it was before the first timing (undoable)."
@@ -88,6 +95,9 @@ func refresh() -> void:
 	var animation: Animation = _tool.get_animation()
 	_watch(animation)
 	options.refresh(animation)
+	tracks.visible = options.scope.selected == Settings.TimeTracks.CHECKED
+	if tracks.visible:
+		tracks.refresh()
 	_targets.clear()
 	if _tool.player != null and animation != null:
 		for n: StringName in _tool.player.get_animation_list():
@@ -112,7 +122,7 @@ func refresh() -> void:
 		summary.text = TimingSummary.unreadable(record.get_error())
 		return
 	var map: DragimationTimeMap = record.get_map()
-	var found: DragimationOutcome = TimingPass.beats(animation, _scope_tracks())
+	var found: DragimationOutcome = TimingPass.beats(animation, _scopetracks())
 	if not found.is_ok():
 		summary.text = "The kept timing cannot be read: " + found.message
 		return
@@ -176,7 +186,7 @@ func _on_beat_dragging(index: int, playback: float) -> void:
 		summary.text = TimingSummary.dragging(index, graph.beat_time(index), playback)
 
 
-func _scope_tracks() -> PackedInt32Array:
+func _scopetracks() -> PackedInt32Array:
 	var found: DragimationOutcome = _tool.service.scope(_tool.player, _tool.get_animation())
 	return found.value if found.is_ok() else PackedInt32Array()
 
