@@ -137,7 +137,7 @@ func timeline_input(event: InputEvent, x0: float, x1: float, height: float) -> b
 	if event is InputEventMouseButton and event.pressed and event.button_index == MOUSE_BUTTON_LEFT:
 		service.review.stop()
 		var missing: String = "Select an animated node and pick an animation to scrub."
-		if not _may_retime(get_animation(), missing):
+		if not _may_retime(get_animation(), missing, true):
 			return false
 		techniques.configure()
 		techniques.scrub.bar = Rect2(x0, 0.0, x1 - x0, height)
@@ -191,21 +191,26 @@ func cancel() -> void:
 # Whether a performance may start on the target now; says why not.
 func _can_perform(no_path: String) -> bool:
 	var animation: Animation = get_animation()
-	if feature == null or animation == null or not _may_retime(animation, ""):
+	if feature == null or animation == null or not _may_retime(animation, "", false):
 		return false
 	path()
 	return _status.may_perform(feature, player, animation, animation_name, no_path)
 
 
-# Whether animation may be retimed over the tracks in scope; refuses why not
+# Whether animation may be retimed over the tracks in scope; says why not
 # (missing: what to say when there is no animation), so nobody acts a
-# performance that cannot be kept.
-func _may_retime(animation: Animation, missing: String) -> bool:
+# performance that cannot be kept. A viewport press may be a click that
+# selects (loud false): an empty scope is then said on the status line, not
+# raised as a refusal on every click.
+func _may_retime(animation: Animation, missing: String, loud: bool) -> bool:
 	if not _status.editable(animation, missing):
 		return false
-	var scoped: DragimationOutcome = service.scope(player, animation)
+	var scoped: DragimationOutcome = service.choice.scope(player, animation)
 	if not scoped.is_ok():
-		_status.refuse(scoped.message)
+		if loud:
+			_status.refuse(scoped.message)
+		else:
+			_status.say(scoped.message, true)
 	return scoped.is_ok()
 
 
@@ -234,8 +239,8 @@ func _leave_target() -> void:
 # The controllers, the commit's scope and the path follow the new target; an
 # edit of the animation's keys samples the path again.
 func _enter_target() -> void:
-	service.feature = feature
-	service.bone = bone
+	service.choice.feature = feature
+	service.choice.bone = bone
 	var animation: Animation = get_animation()
 	if _watched != null and _watched.changed.is_connected(_path.invalidate):
 		_watched.changed.disconnect(_path.invalidate)

@@ -18,19 +18,14 @@ const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const ReviewLoop := preload("res://addons/dragimation/timing/review_loop.gd")
 const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
 const TimeMapOps := preload("res://addons/dragimation/timing/time_map_ops.gd")
-const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
+const TrackChoice := preload("res://addons/dragimation/editor/track_choice.gd")
 
 ## The undo manager commits go through (null: applied without an undo step).
 var undo_redo: EditorUndoRedoManager
 ## The result looping after a commit, until the next press.
 var review: ReviewLoop = ReviewLoop.new()
-## The feature (and its bone, or -1) the scope "the feature's tracks" means.
-var feature: Node
-var bone: int = -1
-
-# What the scope of the change being planned has to say (checked tracks the
-# clip no longer has), told once the change is committed.
-var _scope_note: String = ""
+## Which tracks every change works on (the feature's, the checked ones...).
+var choice: TrackChoice = TrackChoice.new()
 
 
 ## Retimes animation_name of player by map (performed by technique) as one
@@ -105,69 +100,6 @@ func apply_timing_to(player: AnimationPlayer, from_name: StringName, to_name: St
 	return err
 
 
-## The tracks of animation the timing works on, by the setting time_tracks:
-## the outcome's value is a PackedInt32Array (empty: all of them). The
-## feature's tracks are refused when the feature has none in the animation.
-func scope(player: AnimationPlayer, animation: Animation) -> DragimationOutcome:
-	_scope_note = ""
-	var mode: int = int(Settings.value("time_tracks"))
-	if mode == Settings.TimeTracks.CHECKED:
-		var checked: DragimationOutcome = checked_scope(player, animation)
-		if not checked.is_ok():
-			return checked
-		_scope_note = checked.value.note
-		return DragimationOutcome.ok(checked.value.tracks)
-	if mode != Settings.TimeTracks.FEATURE:
-		return DragimationOutcome.ok(PackedInt32Array())
-	var root: Node = player.get_node_or_null(player.root_node)
-	var tracks: PackedInt32Array = TrackScope.for_feature(animation, root, feature, bone)
-	if tracks.is_empty():
-		return DragimationOutcome.failed(
-			ERR_DOES_NOT_EXIST,
-			(
-				"The feature has no tracks of its own in this animation; time all tracks "
-				+ "(Time: All tracks) or select the animated node."
-			)
-		)
-	return DragimationOutcome.ok(tracks)
-
-
-## The checked tracks of animation (the feature's until a list is
-## remembered): the outcome's value is {"tracks", "note"}, the note naming
-## the checked paths the clip no longer has (left out). Nothing checked, or a
-## remembered list that cannot be read, is refused (the value then still
-## holds the tracks, empty, and the note).
-func checked_scope(player: AnimationPlayer, animation: Animation) -> DragimationOutcome:
-	var checked: DragimationOutcome = TrackScope.checked(animation)
-	if not checked.is_ok():
-		return checked
-	var out: Dictionary = {"tracks": PackedInt32Array(), "note": ""}
-	if checked.value.remembered:
-		var found: DragimationOutcome = TrackScope.from_paths(animation, checked.value.paths)
-		if not found.is_ok():
-			return found
-		out.tracks = found.value
-	else:
-		var root: Node = player.get_node_or_null(player.root_node)
-		out.tracks = TrackScope.for_feature(animation, root, feature, bone)
-	if not checked.value.dropped.is_empty():
-		out.note = (
-			"The clip has no track %s any more: left out of the checked tracks."
-			% ", ".join(checked.value.dropped)
-		)
-	if (out.tracks as PackedInt32Array).is_empty():
-		var none: DragimationOutcome = DragimationOutcome.failed(
-			ERR_DOES_NOT_EXIST,
-			(
-				"No track is checked, so nothing would be retimed: check the tracks to time "
-				+ "in the dock's list, or time all tracks (Time: All tracks)."
-			)
-		)
-		none.value = out
-		return none
-	return DragimationOutcome.ok(out)
-
-
 # Plans map on animation with the options the settings give: scope, snap,
 # the loop's length kept, the acted in-betweens.
 func _plan_map(
@@ -179,7 +111,7 @@ func _plan_map(
 	restart: bool,
 	holds: Variant = null
 ) -> DragimationOutcome:
-	var found: DragimationOutcome = scope(player, animation)
+	var found: DragimationOutcome = choice.scope(player, animation)
 	if not found.is_ok():
 		return found
 	var recorded: Dictionary = settings.duplicate()
@@ -234,7 +166,7 @@ func _edit_target(
 		return editable
 	if not scoped:
 		return DragimationOutcome.ok({"animation": animation, "tracks": PackedInt32Array()})
-	var found: DragimationOutcome = scope(player, animation)
+	var found: DragimationOutcome = choice.scope(player, animation)
 	if not found.is_ok():
 		return found
 	return DragimationOutcome.ok({"animation": animation, "tracks": found.value})
@@ -288,11 +220,13 @@ func _commit(
 			undo_redo.commit_action(true)
 		else:
 			action.apply()
+	# Taken before committed: the panel's refresh asks for a scope again.
+	var scope_note: String = choice.note
+	choice.note = ""
 	committed.emit(animation)
 	var notes: PackedStringArray = PackedStringArray()
-	if not _scope_note.is_empty():
-		notes.append(_scope_note)
-		_scope_note = ""
+	if not scope_note.is_empty():
+		notes.append(scope_note)
 	var note: String = timing_pass.note
 	if not note.is_empty():
 		notes.append(note[0].to_upper() + note.substr(1) + ".")
@@ -301,6 +235,6 @@ func _commit(
 
 
 func _refuse(err: Error, message: String) -> Error:
-	_scope_note = ""
+	choice.note = ""
 	refused.emit(message)
 	return err

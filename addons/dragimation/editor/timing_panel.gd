@@ -122,9 +122,14 @@ func refresh() -> void:
 		summary.text = TimingSummary.unreadable(record.get_error())
 		return
 	var map: DragimationTimeMap = record.get_map()
-	var found: DragimationOutcome = TimingPass.beats(animation, _scopetracks())
+	# The beats are the keys of the tracks in scope: no scope, no beats to show.
+	var scoped: DragimationOutcome = _tool.service.choice.scope(_tool.player, animation)
+	if not scoped.is_ok():
+		summary.text = scoped.message
+		return
+	var found: DragimationOutcome = TimingPass.beats(animation, scoped.value)
 	if not found.is_ok():
-		summary.text = "The kept timing cannot be read: " + found.message
+		summary.text = TimingSummary.unreadable(found.message)
 		return
 	var err: Error = graph.set_timing(
 		map.get_source(), map.get_playback(), found.value.source, found.value.playback
@@ -184,11 +189,6 @@ func _on_retimed(_animation: Animation) -> void:
 func _on_beat_dragging(index: int, playback: float) -> void:
 	if index < graph.beat_count():
 		summary.text = TimingSummary.dragging(index, graph.beat_time(index), playback)
-
-
-func _scopetracks() -> PackedInt32Array:
-	var found: DragimationOutcome = _tool.service.scope(_tool.player, _tool.get_animation())
-	return found.value if found.is_ok() else PackedInt32Array()
 
 
 func _on_beat_moved(index: int, playback: float) -> void:

@@ -53,8 +53,8 @@ func refresh() -> void:
 	note.visible = false
 	if _animation == null:
 		return
-	var found: DragimationOutcome = _tool.service.checked_scope(_tool.player, _animation)
-	var listed: Dictionary = found.value if found.value is Dictionary else {}
+	var found: DragimationOutcome = _tool.service.choice.checked(_tool.player, _animation)
+	var listed: Dictionary = found.value if found.is_ok() else {}
 	var checked: PackedStringArray = PackedStringArray()
 	for t: int in listed.get("tracks", PackedInt32Array()):
 		checked.append(str(_animation.track_get_path(t)))
@@ -80,7 +80,7 @@ func refresh() -> void:
 	for group: TreeItem in groups.values():
 		_show_group(group)
 	# What cannot be read, or was left out, is said below the list.
-	note.text = found.message if found.error == ERR_INVALID_DATA else listed.get("note", "")
+	note.text = found.message if not found.is_ok() else listed.get("note", "")
 	note.visible = not note.text.is_empty()
 
 

@@ -90,8 +90,11 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 		refused.emit("Cannot drag this path: %s." % drag.failure().message)
 		return false
 	if not drag.begin(at, shown_time(), now, burst):
-		# Not near the feature: the press belongs to the front end.
-		said.emit(press_hint, false)
+		# Not near the feature (FAILED): the press belongs to the front end.
+		if drag.failure().error == FAILED:
+			said.emit(press_hint, false)
+		else:
+			refused.emit("Cannot drag this path: %s." % drag.failure().message)
 		return false
 	_drag = drag
 	_press = at

@@ -54,11 +54,9 @@ var fit_rounding: float = 16.0
 ## on head_turn 0.280 frames off, 0.243 at 2; 1 and 4 did less well).
 var fit_trend: float = 2.0
 
-# --- Press anywhere on the path, and still stretches (helper H) ---
 # The path as set up (unsmoothed), for where a press starts.
 var _path_times: PackedFloat64Array = PackedFloat64Array()
 var _path_points: PackedVector2Array = PackedVector2Array()
-# --- end of helper H's fields ---
 
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
 # Every event's live arc length, for the fit at the end (the cursors are
@@ -114,6 +112,9 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 		err = _projector.set_direction_weight(direction_weight)
 	if err != OK:
 		_fail(err, _projector.get_error_message())
+		return false
+	if not (is_finite(fit_trend) and fit_trend >= 0.0):
+		_fail(ERR_INVALID_PARAMETER, "fit_trend must be a finite number >= 0, not %s" % fit_trend)
 		return false
 	var start: float = start_time_for(press, source_time)
 	if loop_length > 0.0 and start > loop_length:
@@ -180,9 +181,6 @@ func cancel() -> void:
 ## The point on the screen path the drag has reached.
 func get_active_point() -> Vector2:
 	return _projector.get_active_point()
-
-
-# --- Press anywhere on the path, and still stretches (helper H) ---
 
 
 ## The source time a press at press starts the drag from: source_time when
@@ -261,5 +259,3 @@ func _reach_end() -> void:
 			return
 	if along <= END_REACH and _positions[last].distance_to(end_point) <= END_REACH:
 		_sources[last] = end_time
-
-# --- end of helper H's part ---

@@ -47,7 +47,7 @@ var _counts: Array[bool] = []
 var _positions: PackedVector2Array = PackedVector2Array()
 var _moving: bool = false
 var _holding_input: bool = false
-# Held poses (helper H): when Shift went down and up (pairs of wall-clock
+# Held poses: when Shift went down and up (pairs of wall-clock
 # times; up INF while held), and the source times the last map holds for a
 # pause with Shift held.
 var _shift_spans: PackedFloat64Array = PackedFloat64Array()
@@ -183,9 +183,6 @@ func _build_map(monotone: bool) -> void:
 		previous = s
 
 
-# --- Rests where the motion stands still, and held poses (helper H) ---
-
-
 ## Tells the performance that Shift went down (or up) at playback_time (the
 ## wall clock the events use): a pause with Shift down becomes a held pose.
 func mark_shift(down: bool, playback_time: float) -> void:
@@ -282,9 +279,6 @@ func _gaps(
 		else:
 			out.append(Gap.STALL)
 	return out
-
-
-# --- end of helper H's part ---
 
 
 # When the feature left the press point; first: the first event that moved.
