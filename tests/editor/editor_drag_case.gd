@@ -383,6 +383,8 @@ func _scrub_or_sketch_pause_with_shift() -> void:
 # Scrubs with a pause with Shift held: a key pair, one undo step, and Reset
 # timing removes it.
 func _scrub_pause_with_shift() -> void:
+	# After the drag's part: a clock that only goes on.
+	var base: float = _now + 10.0
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
 	var keys: int = animation.track_get_key_count(0)
@@ -396,14 +398,14 @@ func _scrub_pause_with_shift() -> void:
 	assert_true(_tool.techniques.scrub.is_performing())
 	# To 0.25 s in 0.25 s, a 0.5 s pause with Shift held, on to 1 s.
 	for e: int in range(1, 251):
-		_now = 100.0 + e / EVENT_RATE
+		_now = base + e / EVENT_RATE
 		_timeline_motion(timeline, x_at.call(e / EVENT_RATE))
-	_now = 100.4
+	_now = base + 0.4
 	timeline._gui_input(_shift(true))
-	_now = 100.7
+	_now = base + 0.7
 	timeline._gui_input(_shift(false))
 	for e: int in range(1, 751):
-		_now = 100.75 + e / EVENT_RATE
+		_now = base + 0.75 + e / EVENT_RATE
 		_timeline_motion(timeline, x_at.call(0.25 + e / EVENT_RATE))
 	timeline._gui_input(_button_event(x_at.call(1.0), false))
 	assert_eq(_tool.message, "", "no complaint")
