@@ -9,6 +9,7 @@ extends "res://tests/runner/test_case.gd"
 const Fixtures := preload("res://tests/timing/fixtures.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
+const Probe := preload("res://tests/editor/track_list_probe.gd")
 const SCENE: String = "res://tests/editor/scenes/ball_3d.tscn"
 ## The ball's keys: 0, 0.5, 1, 1.5, 2 (track 0); the post's: 0, 2 (track 1).
 const BALL: int = 0
@@ -61,11 +62,13 @@ func test_the_list_shows_the_tracks_with_the_features_checked_first() -> void:
 	assert_eq(Settings.value("time_tracks"), Settings.TimeTracks.CHECKED, "an Editor Setting")
 	assert_true(_list.visible, "the list shows for Checked tracks")
 	assert_false(animation.has_meta(TrackScope.CHECKED_META), "nothing remembered yet")
-	assert_eq(_list.group_for("Ball").get_child_count(), 1, "grouped by node")
-	assert_true(_list.item_for("Ball").is_checked(0), "the feature's track is checked")
-	assert_false(_list.item_for("Post").is_checked(0))
+	assert_eq(Probe.group_for(_list, "Ball").get_child_count(), 1, "grouped by node")
+	assert_true(Probe.item_for(_list, "Ball").is_checked(0), "the feature's track is checked")
+	assert_false(Probe.item_for(_list, "Post").is_checked(0))
 	assert_eq(_list.checked_paths(), PackedStringArray(["Ball"]))
-	assert_eq(_list.item_for("Ball").get_text(1), "position_3d", "its kind, as inspect names it")
+	assert_eq(
+		Probe.item_for(_list, "Ball").get_text(1), "position_3d", "its kind, as inspect names it"
+	)
 	assert_eq(_panel.graph.beat_count(), 5, "the beats of the checked track")
 	_panel.options.scope.select(Settings.TimeTracks.ALL)
 	_panel.options.scope.item_selected.emit(Settings.TimeTracks.ALL)
@@ -75,14 +78,14 @@ func test_the_list_shows_the_tracks_with_the_features_checked_first() -> void:
 func test_a_change_is_remembered_in_the_clip_as_one_undo_step() -> void:
 	var animation: Animation = _tool.get_animation()
 	var version: int = _history().get_version()
-	_list.toggle(_list.item_for("Post"))
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	assert_eq(_history().get_version(), version + 1, "one undo step")
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Ball", "Post"]))
-	_list.toggle(_list.group_for("Ball"))
+	Probe.toggle(_list, Probe.group_for(_list, "Ball"))
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
 	_list.refresh()
-	assert_false(_list.item_for("Ball").is_checked(0), "shown as remembered")
-	assert_true(_list.item_for("Post").is_checked(0))
+	assert_false(Probe.item_for(_list, "Ball").is_checked(0), "shown as remembered")
+	assert_true(Probe.item_for(_list, "Post").is_checked(0))
 	# It travels with the clip: saved and loaded as the clip's metadata.
 	var file: String = "user://dragimation_track_list_test.tres"
 	assert_eq(ResourceSaver.save(animation, file), OK)
@@ -91,7 +94,7 @@ func test_a_change_is_remembered_in_the_clip_as_one_undo_step() -> void:
 	DirAccess.remove_absolute(ProjectSettings.globalize_path(file))
 	assert_true(_history().undo())
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Ball", "Post"]))
-	assert_true(_list.item_for("Ball").is_checked(0), "undo shows the list again")
+	assert_true(Probe.item_for(_list, "Ball").is_checked(0), "undo shows the list again")
 	assert_true(_history().undo())
 	assert_false(animation.has_meta(TrackScope.CHECKED_META), "undo forgets the first choice")
 
@@ -99,8 +102,8 @@ func test_a_change_is_remembered_in_the_clip_as_one_undo_step() -> void:
 func test_every_retime_times_only_the_checked_tracks() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
-	_list.toggle(_list.item_for("Post"))
-	_list.toggle(_list.item_for("Ball"))
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
+	Probe.toggle(_list, Probe.item_for(_list, "Ball"))
 	assert_eq(_list.checked_paths(), PackedStringArray(["Post"]))
 	var ball: Array = _track(animation, BALL)
 	_panel.refresh()
@@ -129,7 +132,7 @@ func test_an_empty_list_refuses_the_performance_and_changes_nothing() -> void:
 	var before: Array = Fixtures.dump(animation)
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 0.6, 2.0]), OK, _tool.message)
 	var timed: Array = Fixtures.dump(animation)
-	_list.toggle(_list.item_for("Ball"))
+	Probe.toggle(_list, Probe.item_for(_list, "Ball"))
 	assert_eq(_list.checked_paths(), PackedStringArray())
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray())
 	var version: int = _history().get_version()
@@ -165,7 +168,7 @@ func test_a_checked_path_the_clip_no_longer_has_is_dropped_and_said() -> void:
 	assert_has(_tool.message, "left out")
 	assert_eq(_track(animation, BALL), ball, "the ball keeps every key")
 	assert_almost_eq(animation.track_get_key_time(POST, 1), 2.2, 1e-6)
-	_list.toggle(_list.item_for("Ball"))
+	Probe.toggle(_list, Probe.item_for(_list, "Ball"))
 	assert_eq(
 		animation.get_meta(TrackScope.CHECKED_META),
 		PackedStringArray(["Ball", "Post"]),
@@ -183,7 +186,7 @@ func test_a_list_that_cannot_be_read_is_said_and_refused_until_checked_again() -
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), ERR_INVALID_DATA)
 	assert_has(_tool.message, "check the tracks to time again")
 	assert_eq(Fixtures.dump(animation), before, "nothing changed")
-	_list.toggle(_list.item_for("Post"))
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 
@@ -196,12 +199,12 @@ func test_a_clip_that_cannot_be_retimed_keeps_no_list() -> void:
 	_tool.set_animation(&"packed")
 	_panel.refresh()
 	var version: int = _history().get_version()
-	_list.toggle(_list.item_for("Post"))
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	for i: int in 2:
 		await get_tree().process_frame
 	assert_false(packed.has_meta(TrackScope.CHECKED_META), "nothing remembered")
 	assert_eq(_history().get_version(), version, "no undo step")
-	assert_false(_list.item_for("Post").is_checked(0), "the box goes back")
+	assert_false(Probe.item_for(_list, "Post").is_checked(0), "the box goes back")
 	assert_true(_list.note.visible)
 	assert_has(_list.note.text, "compressed")
 	_tool.set_animation(&"bounce")
@@ -214,7 +217,7 @@ func test_the_list_is_remembered_per_animation() -> void:
 	if other.has_meta(TrackScope.CHECKED_META):
 		other.remove_meta(TrackScope.CHECKED_META)
 	assert_eq(library.add_animation(&"other", other), OK)
-	_list.toggle(_list.item_for("Post"))
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	_tool.set_animation(&"other")
 	_panel.refresh()
 	assert_eq(_list.checked_paths(), PackedStringArray(["Ball"]), "the other clip: the feature's")

@@ -15,6 +15,7 @@ const TargetTiming := preload("res://tests/timing/target_timing.gd")
 const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
+const TrackListProbe := preload("res://tests/editor/track_list_probe.gd")
 const SCENE_3D: String = "res://tests/editor/scenes/ball_3d.tscn"
 const SCENE_2D: String = "res://tests/editor/scenes/ball_2d.tscn"
 ## Source time the performer should show at each tenth of a second of a 2.2 s drag.
@@ -256,7 +257,7 @@ func _check_a_track(plugin: EditorPlugin, out_dir: String, animation: Animation)
 	for i: int in 20:
 		await tree.process_frame
 	var list: Tree = panel.tracks.tree
-	var row: Rect2 = list.get_item_area_rect(panel.tracks.item_for("Post"), 0)
+	var row: Rect2 = list.get_item_area_rect(TrackListProbe.item_for(panel.tracks, "Post"), 0)
 	var window: Vector2 = Vector2(DisplayServer.window_get_position())
 	var at: Vector2 = window + list.get_global_rect().position + row.get_center()
 	var rect: Rect2 = dock.get_global_rect()

@@ -97,32 +97,6 @@ func checked_paths() -> PackedStringArray:
 	return out
 
 
-## The item of track path path, or null.
-func item_for(path: String) -> TreeItem:
-	var root: TreeItem = tree.get_root()
-	for group: TreeItem in root.get_children() if root != null else []:
-		for item: TreeItem in group.get_children():
-			if item.get_metadata(0) == path:
-				return item
-	return null
-
-
-## The group item of node (its path as the animation's tracks name it), or null.
-func group_for(node: String) -> TreeItem:
-	var root: TreeItem = tree.get_root()
-	for group: TreeItem in root.get_children() if root != null else []:
-		if group.get_text(0) == node:
-			return group
-	return null
-
-
-## Checks or unchecks item (a track or a node's group: all its tracks) as a
-## click on its box does, and remembers the list.
-func toggle(item: TreeItem) -> void:
-	item.set_checked(0, not item.is_checked(0))
-	_apply(item)
-
-
 func _on_item_edited() -> void:
 	var item: TreeItem = tree.get_edited()
 	if item != null:
