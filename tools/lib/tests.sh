@@ -79,8 +79,10 @@ tests_fuzz() {
 		[ -x "$f" ] || continue
 		found=1
 		name=$(basename "$f")
-		mkdir -p "build/fuzz-corpus/$name"
-		tests_step "fuzz::$name" "$f" -seed=1 -runs="$runs" "build/fuzz-corpus/$name"
+		# Findings (crash-, slow-unit-...) go under build/, never the checkout.
+		mkdir -p "build/fuzz-corpus/$name" build/fuzz-artifacts
+		tests_step "fuzz::$name" "$f" -seed=1 -runs="$runs" \
+			-artifact_prefix="build/fuzz-artifacts/$name-" "build/fuzz-corpus/$name"
 	done
 	if [ "$found" -eq 0 ]; then
 		echo "FAIL fuzz::<no fuzz target was built>"
