@@ -48,7 +48,8 @@ func commit(
 		player, animation, map, technique, {}, true, holds if holds is PackedFloat64Array else null
 	)
 	if not planned.is_ok():
-		controller.put_back()
+		if controller != null:
+			controller.put_back()
 		refused.emit(planned.message)
 		return planned.error
 	_commit(player, animation, planned.value, "Dragimation: retime '%s'" % animation_name)

@@ -160,8 +160,9 @@ static func wrap_seam(
 		var plain: DragimationTimeMap = DragimationTimeMap.new()
 		for i: int in source.size():
 			plain.add(source[i], playback[i])
-		if plain.finalize(0.0, length, acting_speed) != OK:
-			return DragimationOutcome.failed(ERR_INVALID_DATA, plain.get_error_message())
+		var finalized: Error = plain.finalize(0.0, length, acting_speed)
+		if finalized != OK:
+			return DragimationOutcome.failed(finalized, plain.get_error_message())
 		return DragimationOutcome.ok(plain)
 	if source[source.size() - 1] > source[0]:
 		return DragimationOutcome.failed(
