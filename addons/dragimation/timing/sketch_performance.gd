@@ -461,11 +461,12 @@ func _rest_holds(
 # for the drag (the departure half a period before the first event after).
 func _stroke_rests() -> PackedFloat64Array:
 	var out: PackedFloat64Array = PackedFloat64Array()
-	var times: PackedFloat64Array = _timing.times()
 	var period: float = _timing.period()
+	var times: PackedFloat64Array = _timing.times(period)
 	var speed: Vector2 = _typical_motion(times, _counted_events(), period)
+	var gaps: Array[Gap] = _gaps(times, _stroke_events, period, speed)
 	for n: int in range(2, _stroke_events.size()):
-		if _is_rest(times, _stroke_events, n, period, speed):
+		if gaps[n] == Gap.REST:
 			out.append_array([_stroke_times[n - 1], _stroke_times[n] - 0.5 * period])
 	return out
 
