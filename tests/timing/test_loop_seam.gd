@@ -150,8 +150,18 @@ func test_the_scene_shows_the_time_round_the_loop() -> void:
 
 
 func test_a_clip_that_does_not_loop_stops_at_its_end() -> void:
+	_check_stops_at_its_end(Animation.LOOP_NONE)
+
+
+# A ping-pong clip plays back from its end, not on from its start: the
+# path does not go on across the end, so a drag or scrub stops there.
+func test_a_ping_pong_clip_stops_at_its_end() -> void:
+	_check_stops_at_its_end(Animation.LOOP_PINGPONG)
+
+
+func _check_stops_at_its_end(mode: Animation.LoopMode) -> void:
 	var animation: Animation = _player.get_animation(&"walk")
-	animation.loop_mode = Animation.LOOP_NONE
+	animation.loop_mode = mode
 	var before: PackedFloat64Array = _key_times(animation)
 	for technique: String in ["drag", "scrub"]:
 		var map: DragimationTimeMap = (

@@ -148,13 +148,15 @@ func _end_performance(kept: bool) -> void:
 		put_back()
 
 
-# The timed clip's length when it loops (a performance may then cross its
-# seam), 0 when it does not.
+# The timed clip's length when it loops from its end to its start (a
+# performance may then cross its seam), 0 when it does not. A ping-pong clip
+# plays back from its end, which no forward-only map can act: a performance
+# stops at its end, as on a clip that does not loop.
 func _loop_length() -> float:
 	if not is_instance_valid(_player) or not _player.has_animation(_animation_name):
 		return 0.0
 	var animation: Animation = _player.get_animation(_animation_name)
-	return _length if animation.loop_mode != Animation.LOOP_NONE and _length > 0.0 else 0.0
+	return _length if animation.loop_mode == Animation.LOOP_LINEAR and _length > 0.0 else 0.0
 
 
 # Shift held through a pause makes it a held pose: tells performance (any
