@@ -56,5 +56,10 @@ static func finish(
 	var limit: float = source[0] + length
 	var wrapped: PackedFloat64Array = PackedFloat64Array()
 	for s: float in source:
+		# minf would turn a NaN into the limit: a pose nobody acted.
+		if not is_finite(s):
+			return DragimationOutcome.failed(
+				ERR_INVALID_DATA, "the performance has a source time that is not a finite number"
+			)
 		wrapped.append(on_loop(minf(s, limit), length))
 	return TimeMapOps.wrap_seam(wrapped, playback, length, acting_speed)
