@@ -224,6 +224,58 @@ func test_the_list_is_remembered_per_animation() -> void:
 	library.remove_animation(&"other")
 
 
+# Hostile: metadata that is not a list, replaced by a check and undone: the
+# garbage comes back as it was, and every key is byte-identical after each
+# undo and redo.
+func test_garbage_metadata_checked_over_then_undone_and_redone_exactly() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
+	animation.set_meta(TrackScope.CHECKED_META, 5)
+	_panel.refresh()
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), ERR_INVALID_DATA, "refused")
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "refused: nothing changed")
+	_list.toggle(_list.item_for("Post"))
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+	var timed: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
+	assert_ne(timed, before, "the post was timed")
+	assert_true(_history().undo())
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "undo: every key exactly")
+	assert_true(_history().undo())
+	assert_eq(typeof(animation.get_meta(TrackScope.CHECKED_META)), TYPE_INT, "the garbage back")
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), 5)
+	assert_true(_history().redo())
+	assert_true(_history().redo())
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), timed, "redo: the same keys")
+	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name), OK, _tool.message)
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "Reset timing: exactly")
+
+
+# Hostile: a huge list of duplicate and removed paths times the tracks it
+# names once each, says each removed path once, and resets exactly.
+func test_a_huge_list_of_duplicate_and_removed_paths() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
+	var paths: PackedStringArray = PackedStringArray()
+	for i: int in 5000:
+		paths.append_array(["Post", "Gone:position", "Post", "Ball"])
+	animation.set_meta(TrackScope.CHECKED_META, paths)
+	_panel.refresh()
+	assert_eq(_list.checked_paths(), PackedStringArray(["Ball", "Post"]))
+	assert_eq(_list.note.text.count("Gone:position"), 1, "a removed path is said once")
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+	assert_eq(_tool.message.count("Gone:position"), 1, "and once in the retime's message")
+	assert_eq(animation.track_get_key_count(BALL), 5, "no key doubled by a duplicate path")
+	assert_almost_eq(animation.track_get_key_time(POST, 1), 2.2, 1e-6)
+	var timed: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
+	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name), OK, _tool.message)
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "Reset timing: exactly")
+	assert_true(_history().undo())
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), timed, "undo the reset: the timing")
+	assert_true(_history().undo())
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "undo the retime: exactly")
+
+
 # Every key of track t as bytes: time, value and transition.
 func _track(animation: Animation, t: int) -> Array:
 	var out: Array = []

@@ -63,8 +63,9 @@ static func paths(animation: Animation) -> PackedStringArray:
 
 ## The checked list remembered for animation: the outcome's value is
 ## {"remembered" (false before the first choice), "paths" (those the clip
-## has), "dropped" (those it no longer has)}; refused (ERR_INVALID_DATA) when
-## the metadata is not a list of paths, e.g. edited by hand.
+## has), "dropped" (those it no longer has), each path once}; refused
+## (ERR_INVALID_DATA) when the metadata is not a list of paths, e.g. edited
+## by hand.
 static func checked(animation: Animation) -> DragimationOutcome:
 	var out: Dictionary = {
 		"remembered": false, "paths": PackedStringArray(), "dropped": PackedStringArray()
@@ -85,10 +86,12 @@ static func checked(animation: Animation) -> DragimationOutcome:
 		)
 	out.remembered = true
 	var have: PackedStringArray = paths(animation)
+	# Each path once: a list edited by hand may name one many times.
 	for path: String in kept as PackedStringArray:
 		if path in have:
-			out.paths.append(path)
-		else:
+			if not path in out.paths:
+				out.paths.append(path)
+		elif not path in out.dropped:
 			out.dropped.append(path)
 	return DragimationOutcome.ok(out)
 
