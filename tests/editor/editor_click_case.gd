@@ -168,6 +168,36 @@ func test_escape_then_release_replays_nothing() -> void:
 	)
 
 
+# Hostile: the scene is reloaded between the press and the release (the
+# pressed feature is gone): the release is not replayed into the new scene,
+# nothing is retimed, and no error is raised.
+func test_a_scene_change_between_press_and_release_replays_nothing() -> void:
+	_plugin._on_toggled(true)
+	var window: Window = _window()
+	var at: Vector2 = _feature_on_screen()
+	window.push_input(_button(at, true))
+	assert_true(_tool.is_dragging(), "armed")
+	EditorInterface.reload_scene_from_path(_scene_path())
+	for i: int in 3:
+		await get_tree().process_frame
+	_scene = EditorInterface.get_edited_scene_root()
+	assert_ne(_scene, null, "a scene is open")
+	var selected: Array[Node] = EditorInterface.get_selection().get_selected_nodes()
+	var version: int = _history().get_version() if _tool.player != null else -1
+	window.push_input(_button(at, false))
+	for i: int in 3:
+		await get_tree().process_frame
+	assert_false(_tool.is_dragging(), "nothing armed")
+	assert_false(_plugin._clicks.is_replaying())
+	assert_eq(
+		EditorInterface.get_selection().get_selected_nodes(),
+		selected,
+		"the press from the old scene is not replayed into the new one"
+	)
+	if version >= 0:
+		assert_eq(_history().get_version(), version, "no undo step")
+
+
 ## Hands a key to the plugin's viewport hook; true when the tool used it.
 func _send_key(_event: InputEventKey) -> bool:
 	return false
