@@ -131,6 +131,41 @@ func test_a_scrub_that_leaves_the_bar_and_comes_back_keeps_every_key_once() -> v
 		assert_gt(got[i], got[i - 1], "order kept at key %d" % i)
 
 
+func test_a_loop_scrub_pressed_at_the_bar_end_goes_round_once() -> void:
+	var animation: Animation = _animation()
+	animation.loop_mode = Animation.LOOP_LINEAR
+	var scrub: RefCounted = _scrub_controller()
+	var w: float = 10.0
+	assert_true(scrub.pointer_event(_button(Vector2(499.9, 10), true), w), "at the bar's end")
+	for e: int in range(1, 301):
+		w += 1.0 / 120.0
+		scrub.pointer_event(_motion(Vector2(500 + 2 * e, 10)), w)
+	scrub.pointer_event(_button(Vector2(1100, 10), false), w + 0.01)
+	assert_eq(_maps.size(), 1, ",".join(_said))
+	if _maps.size() != 1:
+		return
+	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, _maps[0])
+	assert_true(result.is_ok(), result.message)
+	var got: PackedFloat64Array = Fixtures.times(animation, 0)
+	assert_eq(got.size(), SOURCE_KEYS.size(), "no key lost or added")
+	for i: int in range(1, got.size()):
+		assert_gt(got[i], got[i - 1], "order kept at key %d" % i)
+
+
+func test_a_loop_of_length_zero_scrubs_nothing() -> void:
+	var animation: Animation = _animation()
+	animation.loop_mode = Animation.LOOP_LINEAR
+	var scrub: RefCounted = ScrubController.new()
+	scrub.set_target(_player, &"bounce")
+	scrub.set_path(_path.times, _screen(), 0.0)
+	scrub.bar = Rect2(0, 0, 500, 20)
+	scrub.refused.connect(func(text: String) -> void: _said.append(text))
+	scrub.pointer_event(_button(Vector2(100, 10), true), 10.0)
+	assert_false(scrub.is_performing(), "nothing to scrub")
+	assert_has(",".join(_said), "no length")
+	assert_eq(Fixtures.times(animation, 0), SOURCE_KEYS)
+
+
 func test_shift_tapped_rapidly_mid_scrub_makes_no_held_pose_while_moving() -> void:
 	var animation: Animation = _animation()
 	var scrub: RefCounted = _scrub_controller()

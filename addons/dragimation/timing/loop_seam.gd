@@ -54,12 +54,16 @@ static func finish(
 	if source.is_empty():
 		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, "nothing was performed")
 	var limit: float = source[0] + length
+	# Once round, the performance is back at its start exactly: (s + L) - L
+	# need not be s in floating point, and a hair off it the wrapped tail
+	# would hold one pose twice at one playback time (not a valid map). A
+	# start at 0 comes round to the loop's end.
+	var back: float = source[0] if source[0] > 0.0 else on_loop(limit, length)
 	var wrapped: PackedFloat64Array = PackedFloat64Array()
 	for s: float in source:
-		# minf would turn a NaN into the limit: a pose nobody acted.
 		if not is_finite(s):
 			return DragimationOutcome.failed(
 				ERR_INVALID_DATA, "the performance has a source time that is not a finite number"
 			)
-		wrapped.append(on_loop(minf(s, limit), length))
+		wrapped.append(back if s >= limit else on_loop(s, length))
 	return TimeMapOps.wrap_seam(wrapped, playback, length, acting_speed)
