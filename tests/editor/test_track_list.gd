@@ -247,8 +247,13 @@ func test_garbage_metadata_checked_over_then_undone_and_redone_exactly() -> void
 	assert_true(_history().redo())
 	assert_true(_history().redo())
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), timed, "redo: the same keys")
+	# The list turned to garbage again after the timing: Reset still works.
+	animation.set_meta(TrackScope.CHECKED_META, {"Post": 1})
 	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name), OK, _tool.message)
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "Reset timing: exactly")
+	assert_true(_history().undo())
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), timed, "undo the reset: the timing")
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), {"Post": 1}, "the list untouched")
 
 
 # Hostile: a huge list of duplicate and removed paths times the tracks it

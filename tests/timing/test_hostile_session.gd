@@ -10,6 +10,7 @@ const Fixtures := preload("res://tests/timing/fixtures.gd")
 const TargetTiming := preload("res://tests/timing/target_timing.gd")
 const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
 const LoopSeam := preload("res://addons/dragimation/timing/loop_seam.gd")
+const HeldPoses := preload("res://addons/dragimation/timing/held_poses.gd")
 const ScrubController := preload("res://addons/dragimation/timing/scrub_controller.gd")
 const SOURCE_KEYS: PackedFloat64Array = [0.0, 0.5, 1.0, 1.5, 2.0]
 const RATE: float = 1000.0
@@ -150,6 +151,39 @@ func test_a_loop_scrub_pressed_at_the_bar_end_goes_round_once() -> void:
 	assert_eq(got.size(), SOURCE_KEYS.size(), "no key lost or added")
 	for i: int in range(1, got.size()):
 		assert_gt(got[i], got[i - 1], "order kept at key %d" % i)
+
+
+func test_a_shift_pause_past_once_round_holds_where_the_scrub_started() -> void:
+	var animation: Animation = _animation()
+	animation.loop_mode = Animation.LOOP_LINEAR
+	var scrub: RefCounted = _scrub_controller()
+	var w: float = 10.0
+	assert_true(scrub.pointer_event(_button(Vector2(125, 10), true), w), "at 0.5 s")
+	for e: int in range(1, 301):
+		w += 1.0 / 120.0
+		scrub.pointer_event(_motion(Vector2(125 + 3 * e, 10)), w)
+	# Far past once round (1025 px: unrolled 4.1 s, the start is 2.5 s):
+	# Shift held through a pause there, then on.
+	scrub.pointer_event(_shift(true), w + 0.01)
+	w += 0.5
+	scrub.pointer_event(_shift(false), w)
+	for e: int in range(1, 11):
+		w += 1.0 / 120.0
+		scrub.pointer_event(_motion(Vector2(1025 + 3 * e, 10)), w)
+	scrub.pointer_event(_button(Vector2(1055, 10), false), w + 0.01)
+	assert_eq(_maps.size(), 1, ",".join(_said))
+	if _maps.size() != 1:
+		return
+	var map: DragimationTimeMap = _maps[0]
+	assert_eq(scrub.held_poses.size(), 1, "the pause is a held pose")
+	for held: float in scrub.held_poses:
+		assert_almost_eq(held, 0.5, 1e-9, "a pause past once round is at the start")
+		var hold: PackedFloat64Array = HeldPoses.hold_at(map, held)
+		assert_eq(hold.size(), 2, "the timing holds the pose it keys")
+		if hold.size() == 2:
+			assert_gt(hold[1] - hold[0], 0.4, "for about the pause")
+	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
+	assert_true(result.is_ok(), result.message)
 
 
 func test_a_loop_of_length_zero_scrubs_nothing() -> void:

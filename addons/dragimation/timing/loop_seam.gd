@@ -53,17 +53,22 @@ static func finish(
 ) -> DragimationOutcome:
 	if source.is_empty():
 		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, "nothing was performed")
-	var limit: float = source[0] + length
-	# Once round, the performance is back at its start exactly: (s + L) - L
-	# need not be s in floating point, and a hair off it the wrapped tail
-	# would hold one pose twice at one playback time (not a valid map). A
-	# start at 0 comes round to the loop's end.
-	var back: float = source[0] if source[0] > 0.0 else on_loop(limit, length)
 	var wrapped: PackedFloat64Array = PackedFloat64Array()
 	for s: float in source:
 		if not is_finite(s):
 			return DragimationOutcome.failed(
 				ERR_INVALID_DATA, "the performance has a source time that is not a finite number"
 			)
-		wrapped.append(back if s >= limit else on_loop(s, length))
+		wrapped.append(once_round(s, source[0], length))
 	return TimeMapOps.wrap_seam(wrapped, playback, length, acting_speed)
+
+
+## Unrolled source time s of a performance that started at start, on the
+## loop: past once round it stays at the start. Exactly the start: (start +
+## length) - length need not be start in floating point, and a hair off it
+## the wrapped map would hold one pose twice at one playback time. A start
+## at 0 comes round to the loop's end.
+static func once_round(s: float, start: float, length: float) -> float:
+	if length > 0.0 and s >= start + length:
+		return start if start > 0.0 else length
+	return on_loop(s, length)

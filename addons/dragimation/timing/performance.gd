@@ -73,7 +73,7 @@ func is_active() -> bool:
 ## round, it stays where it started).
 func get_source_time() -> float:
 	if loop_length > 0.0 and not _sources.is_empty():
-		return LoopSeam.on_loop(minf(_source_time, _sources[0] + loop_length), loop_length)
+		return LoopSeam.once_round(_source_time, _sources[0], loop_length)
 	return _source_time
 
 
@@ -202,8 +202,11 @@ func mark_shift(down: bool, playback_time: float) -> void:
 ## Shift held (each a hold of two tuples; see held_poses.gd).
 func get_held_poses() -> PackedFloat64Array:
 	var held: PackedFloat64Array = _held_poses.duplicate()
+	# A pause past once round holds where the performance started, as its
+	# map does.
+	var start: float = _sources[0] if not _sources.is_empty() else 0.0
 	for i: int in held.size():
-		held[i] = LoopSeam.on_loop(held[i], loop_length)
+		held[i] = LoopSeam.once_round(held[i], start, loop_length)
 	return held
 
 
