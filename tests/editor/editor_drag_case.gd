@@ -392,6 +392,8 @@ func _scrub_pause_with_shift() -> void:
 	var ends: Vector2 = timeline.bar_ends()
 	var x_at: Callable = func(t: float) -> Vector2:
 		return Vector2(lerpf(ends.x, ends.y, t / 2.0), 20)
+	# The clock where the drag before left it would run back from here.
+	_now = 100.0
 	timeline._gui_input(_button_event(x_at.call(0.0), true))
 	assert_true(_tool.techniques.scrub.is_performing())
 	# To 0.25 s in 0.25 s, a 0.5 s pause with Shift held, on to 1 s.
