@@ -136,6 +136,29 @@ func test_a_whole_round_and_more_stays_at_where_it_started() -> void:
 	_check_keys(map, 0.6, 0.7, 1.0)
 
 
+# Hostile: a drag that goes round twice. Past once round it holds where it
+# started, so every key is still retimed once, in order, the map ends at
+# the loop's end, and the stretch before the start lasts as acted.
+func test_a_drag_going_round_twice_retimes_every_key_once() -> void:
+	var map: DragimationTimeMap = _drag(0.6, 0.6 + 2.0 * LENGTH - 0.05)
+	assert_not_null(map, ",".join(_said))
+	if map == null:
+		return
+	assert_eq(map.get_source()[0], 0.0, "the map covers the loop")
+	assert_eq(map.get_source()[map.size() - 1], LENGTH)
+	var got: PackedFloat64Array = _key_times(_player.get_animation(&"walk"))
+	assert_eq(got.size(), KEYS.size(), "every key once")
+	for i: int in range(1, got.size()):
+		assert_gt(got[i], got[i - 1], "order kept at key %d" % i)
+	# Keys 0..2 (0 .. 0.4 s) were acted after the seam, as the first round
+	# took them. (The press at key 3's corner starts a hair before 0.6 s on
+	# the projector's smoothed path, so key 3 is the first key acted, before
+	# the seam: it plays after the hold.)
+	for i: int in 3:
+		assert_almost_eq(got[i], _expected(SPAN * i, 0.6, 0.6), FRAME / 4.0, "key %d" % i)
+	assert_gt(got[3] - got[2], LENGTH, "key 3 after the second round's hold")
+
+
 func test_the_scene_shows_the_time_round_the_loop() -> void:
 	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 	scrub.loop_length = LENGTH
