@@ -69,7 +69,7 @@ TEST(DragProjector, CrossesALoopsSeamForwardOnItsSecondRound) {
 	DragProjector p;
 	p.set_path(&path);
 	const auto on_circle = [&](double t) { return Vec3{100.0 * std::cos(2.0 * kPi * t), 100.0 * std::sin(2.0 * kPi * t), 0.0}; };
-	ASSERT_TRUE(p.begin(on_circle(0.75), 24.0, path.arc_at_time(0.75)));
+	ASSERT_TRUE(p.begin(on_circle(0.75), 24.0, path.arc_at_time(0.75)).ok());
 	double previous = 0.75;
 	for (int e = 1; e <= 500; ++e) {
 		const double target = 0.75 + 0.5 * e / 500.0;
