@@ -40,16 +40,17 @@ func pass_on(event: InputEvent, armed: bool, used: bool, viewport: Viewport) -> 
 	var holder: Control = viewport.get_parent() as Control
 	if holder == null or not holder.get_global_rect().has_point(press.global_position):
 		return false
-	_replay.call_deferred(press, button.duplicate(), holder.get_viewport())
+	# Held weakly: the window may be freed before the deferred call runs (a
+	# freed object cannot be passed as a typed argument).
+	_replay.call_deferred(press, button.duplicate(), weakref(holder.get_viewport()))
 	return true
 
 
 # The events' global_position is where they were in the window; a Window
 # takes events in its own coordinates.
-func _replay(
-	press: InputEventMouseButton, release: InputEventMouseButton, window: Viewport
-) -> void:
-	if not is_instance_valid(window):
+func _replay(press: InputEventMouseButton, release: InputEventMouseButton, held: WeakRef) -> void:
+	var window: Viewport = held.get_ref() as Viewport
+	if window == null:
 		return
 	_replaying = true
 	for event: InputEventMouseButton in [press, release]:
