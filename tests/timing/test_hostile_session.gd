@@ -186,6 +186,36 @@ func test_a_shift_pause_past_once_round_holds_where_the_scrub_started() -> void:
 	assert_true(result.is_ok(), result.message)
 
 
+func test_a_shift_pause_at_the_seam_is_held_by_the_timing() -> void:
+	var animation: Animation = _animation()
+	animation.loop_mode = Animation.LOOP_LINEAR
+	var scrub: RefCounted = _scrub_controller()
+	var w: float = 10.0
+	assert_true(scrub.pointer_event(_button(Vector2(125, 10), true), w), "at 0.5 s")
+	for e: int in range(1, 126):
+		w += 1.0 / 120.0
+		scrub.pointer_event(_motion(Vector2(125 + 3 * e, 10)), w)
+	# At the bar's end (the seam), Shift held through a pause, then on.
+	scrub.pointer_event(_shift(true), w + 0.01)
+	w += 0.5
+	scrub.pointer_event(_shift(false), w)
+	for e: int in range(1, 51):
+		w += 1.0 / 120.0
+		scrub.pointer_event(_motion(Vector2(500 + 3 * e, 10)), w)
+	scrub.pointer_event(_button(Vector2(650, 10), false), w + 0.01)
+	assert_eq(_maps.size(), 1, ",".join(_said))
+	if _maps.size() != 1:
+		return
+	assert_eq(scrub.held_poses.size(), 1, "the pause is a held pose")
+	for held: float in scrub.held_poses:
+		var hold: PackedFloat64Array = HeldPoses.hold_at(_maps[0], held)
+		assert_eq(hold.size(), 2, "the timing holds the pose it keys (at %s s)" % held)
+		if hold.size() == 2:
+			assert_gt(hold[1] - hold[0], 0.4, "for about the pause")
+	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, _maps[0])
+	assert_true(result.is_ok(), result.message)
+
+
 func test_a_loop_of_length_zero_scrubs_nothing() -> void:
 	var animation: Animation = _animation()
 	animation.loop_mode = Animation.LOOP_LINEAR
