@@ -198,6 +198,41 @@ func test_a_scene_change_between_press_and_release_replays_nothing() -> void:
 		assert_eq(_history().get_version(), version, "no undo step")
 
 
+# Hostile: the scene is reloaded in the middle of a drag (the reloaded
+# scene shares the cached clip): the release retimes nothing and the clip
+# keeps every key.
+func test_a_scene_change_mid_drag_retimes_nothing() -> void:
+	_plugin._on_toggled(true)
+	var animation: Animation = _tool.get_animation()
+	var before: PackedFloat64Array = _key_times(animation)
+	var path: Dictionary = _tool.path()
+	var window: Window = _window()
+	var offset: Vector2 = _viewport().get_parent().get_global_rect().position
+	var start: float = _start_time()
+	window.push_input(_button(_feature_on_screen(), true))
+	for e: int in range(1, 51):
+		_now = 100.0 + e * 0.01
+		var motion: InputEventMouseMotion = InputEventMouseMotion.new()
+		motion.position = offset + _screen(TargetTiming.world_at(path, start + e * 0.0025))
+		motion.global_position = motion.position
+		motion.button_mask = MOUSE_BUTTON_MASK_LEFT
+		window.push_input(motion)
+	assert_true(_tool.techniques.drag.is_dragging(), "dragging")
+	EditorInterface.reload_scene_from_path(_scene_path())
+	for i: int in 3:
+		await get_tree().process_frame
+	_scene = EditorInterface.get_edited_scene_root()
+	var end: Vector2 = offset + _screen(TargetTiming.world_at(path, start + 0.125))
+	window.push_input(_button(end, false))
+	for i: int in 3:
+		await get_tree().process_frame
+	assert_false(_tool.is_dragging(), "the drag is over")
+	assert_eq(_key_times(animation), before, "the clip keeps every key")
+	var now: Animation = _tool.get_animation()
+	if now != null:
+		assert_eq(_key_times(now), before, "the clip the new scene shows too")
+
+
 ## Hands a key to the plugin's viewport hook; true when the tool used it.
 func _send_key(_event: InputEventKey) -> bool:
 	return false
