@@ -168,6 +168,71 @@ func test_escape_then_release_replays_nothing() -> void:
 	)
 
 
+# Hostile: the scene is reloaded between the press and the release (the
+# pressed feature is gone): the release is not replayed into the new scene,
+# nothing is retimed, and no error is raised.
+func test_a_scene_change_between_press_and_release_replays_nothing() -> void:
+	_plugin._on_toggled(true)
+	var window: Window = _window()
+	var at: Vector2 = _feature_on_screen()
+	window.push_input(_button(at, true))
+	assert_true(_tool.is_dragging(), "armed")
+	EditorInterface.reload_scene_from_path(_scene_path())
+	for i: int in 3:
+		await get_tree().process_frame
+	_scene = EditorInterface.get_edited_scene_root()
+	assert_ne(_scene, null, "a scene is open")
+	var selected: Array[Node] = EditorInterface.get_selection().get_selected_nodes()
+	var version: int = _history().get_version() if _tool.player != null else -1
+	window.push_input(_button(at, false))
+	for i: int in 3:
+		await get_tree().process_frame
+	assert_false(_tool.is_dragging(), "nothing armed")
+	assert_false(_plugin._clicks.is_replaying())
+	assert_eq(
+		EditorInterface.get_selection().get_selected_nodes(),
+		selected,
+		"the press from the old scene is not replayed into the new one"
+	)
+	if version >= 0:
+		assert_eq(_history().get_version(), version, "no undo step")
+
+
+# Hostile: the scene is reloaded in the middle of a drag (the reloaded
+# scene shares the cached clip): the release retimes nothing and the clip
+# keeps every key.
+func test_a_scene_change_mid_drag_retimes_nothing() -> void:
+	_plugin._on_toggled(true)
+	var animation: Animation = _tool.get_animation()
+	var before: PackedFloat64Array = _key_times(animation)
+	var path: Dictionary = _tool.path()
+	var window: Window = _window()
+	var offset: Vector2 = _viewport().get_parent().get_global_rect().position
+	var start: float = _start_time()
+	window.push_input(_button(_feature_on_screen(), true))
+	for e: int in range(1, 51):
+		_now = 100.0 + e * 0.01
+		var motion: InputEventMouseMotion = InputEventMouseMotion.new()
+		motion.position = offset + _screen(TargetTiming.world_at(path, start + e * 0.0025))
+		motion.global_position = motion.position
+		motion.button_mask = MOUSE_BUTTON_MASK_LEFT
+		window.push_input(motion)
+	assert_true(_tool.techniques.drag.is_dragging(), "dragging")
+	EditorInterface.reload_scene_from_path(_scene_path())
+	for i: int in 3:
+		await get_tree().process_frame
+	_scene = EditorInterface.get_edited_scene_root()
+	var end: Vector2 = offset + _screen(TargetTiming.world_at(path, start + 0.125))
+	window.push_input(_button(end, false))
+	for i: int in 3:
+		await get_tree().process_frame
+	assert_false(_tool.is_dragging(), "the drag is over")
+	assert_eq(_key_times(animation), before, "the clip keeps every key")
+	var now: Animation = _tool.get_animation()
+	if now != null:
+		assert_eq(_key_times(now), before, "the clip the new scene shows too")
+
+
 ## Hands a key to the plugin's viewport hook; true when the tool used it.
 func _send_key(_event: InputEventKey) -> bool:
 	return false
