@@ -383,8 +383,6 @@ func _scrub_or_sketch_pause_with_shift() -> void:
 # Scrubs with a pause with Shift held: a key pair, one undo step, and Reset
 # timing removes it.
 func _scrub_pause_with_shift() -> void:
-	# After the drag's part: a clock that only goes on.
-	var base: float = _now + 10.0
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
 	var keys: int = animation.track_get_key_count(0)
@@ -394,8 +392,9 @@ func _scrub_pause_with_shift() -> void:
 	var ends: Vector2 = timeline.bar_ends()
 	var x_at: Callable = func(t: float) -> Vector2:
 		return Vector2(lerpf(ends.x, ends.y, t / 2.0), 20)
-	# The clock where the drag before left it would run back from here.
-	_now = 100.0
+	# After the drag's part: a clock that only goes on, from the press.
+	_now += 10.0
+	var base: float = _now
 	timeline._gui_input(_button_event(x_at.call(0.0), true))
 	assert_true(_tool.techniques.scrub.is_performing())
 	# To 0.25 s in 0.25 s, a 0.5 s pause with Shift held, on to 1 s.
