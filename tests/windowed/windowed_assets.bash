@@ -6,7 +6,7 @@
 windowed_asset_project() {
 	WINDOWED_PROJECT=$(mktemp -d)
 	python3 "$REPO/tools/asset_project.py" "$WINDOWED_PROJECT" --with tests/windowed --with tests/timing/target_timing.gd \
-		--with tests/runner/editor_plugin >/dev/null
+		--with tests/editor/track_list_probe.gd --with tests/runner/editor_plugin >/dev/null
 	printf '\n[editor_plugins]\n\nenabled=PackedStringArray("res://addons/dragimation/plugin.cfg", "res://tests/runner/editor_plugin/plugin.cfg")\n' \
 		>>"$WINDOWED_PROJECT/project.godot"
 	local platformer="$WINDOWED_PROJECT/data/godot/2d_platformer"
