@@ -237,7 +237,7 @@ func test_garbage_metadata_checked_over_then_undone_and_redone_exactly() -> void
 	_panel.refresh()
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), ERR_INVALID_DATA, "refused")
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "refused: nothing changed")
-	_list.toggle(_list.item_for("Post"))
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 	var timed: PackedByteArray = var_to_bytes(Fixtures.dump(animation))

@@ -62,7 +62,9 @@ func _init(tool: DragimationTool) -> void:
 	add_child(options)
 	tracks = TrackList.new(_tool)
 	tracks.changed.connect(refresh, CONNECT_DEFERRED)
-	add_child(tracks)
+	# Right below the Time row whose choice it belongs to.
+	options.add_child(tracks)
+	options.move_child(tracks, 1)
 	_reset = Button.new()
 	_reset.text = "Reset timing"
 	_reset.tooltip_text = "Put every key back where it was before the first timing (undoable)."
