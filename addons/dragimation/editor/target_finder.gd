@@ -84,9 +84,9 @@ static func problem(
 		return "No AnimationPlayer in this scene animates %s." % feature.name
 	if animation == null:
 		return "Pick an animation to time."
-	var editable: String = DragimationRetimer.check_editable(animation).message
-	if not editable.is_empty():
-		return editable
+	var editable: DragimationOutcome = DragimationRetimer.check_editable(animation)
+	if not editable.is_ok():
+		return editable.message
 	if not moves:
 		return (
 			"%s does not move in '%s': there is no path to drag along."

@@ -58,12 +58,14 @@ func show_blocking(
 ## Whether animation exists and may be retimed; refuses why not (missing:
 ## the words when there is no animation).
 func editable(animation: Animation, missing: String) -> bool:
-	var problem: String = (
-		missing if animation == null else DragimationRetimer.check_editable(animation).message
-	)
-	if not problem.is_empty():
-		refuse(problem)
-	return animation != null and problem.is_empty()
+	if animation == null:
+		if not missing.is_empty():
+			refuse(missing)
+		return false
+	var editable: DragimationOutcome = DragimationRetimer.check_editable(animation)
+	if not editable.is_ok():
+		refuse(editable.message)
+	return editable.is_ok()
 
 
 ## Whether a performance may start on the target, whose path the caller has
