@@ -43,16 +43,6 @@ static func retime(
 			)
 			return DragimationOutcome.failed(ERR_DOES_NOT_EXIST, none % glob)
 	var restart: bool = args.has("--restart-timing")
-	if not restart:
-		var problem: String = TimingPass.record_problem(
-			DragimationTiming.from_animation(animation), animation
-		)
-		if not problem.is_empty():
-			var refused: String = (
-				"%s; refused so that resetting the timing stays exact (give --restart-timing "
-				+ "to drop the recorded timing and start a new one from the keys as they are now)"
-			)
-			return DragimationOutcome.failed(ERR_INVALID_DATA, refused % problem)
 	if args.has("--keep-length"):
 		var kept: DragimationOutcome = TimeMapOps.keep_length(map, animation.length)
 		if not kept.is_ok():
@@ -62,6 +52,7 @@ static func retime(
 		"scope": scope,
 		"technique": TECHNIQUE,
 		"restart": restart,
+		"restart_how": "give --restart-timing",
 	}
 	if args.has("--inbetweens"):
 		var text: String = args["--inbetweens"]

@@ -25,9 +25,11 @@ const HeldPoses := preload("res://addons/dragimation/timing/held_poses.gd")
 ## recorded), "snap_step" (seconds, 0: off), "restart" (bool: when the keys
 ## changed since the recorded timing, drop that record and start a new one
 ## from the keys as they are; otherwise that is refused, so the recorded
-## reset stays exact), "inbetweens" (tolerance in source seconds, absent:
-## off; see InbetweenKeys; "inbetween_step" the frame step, default the
-## animation's step or 1/30 s), "holds" (PackedFloat64Array: source times
+## reset stays exact; "restart_how" (String) says how to ask for the
+## restart in that refusal, default "restart the timing"), "inbetweens"
+## (tolerance in source seconds, absent: off; see InbetweenKeys;
+## "inbetween_step" the frame step, default the animation's step or 1/30
+## s), "holds" (PackedFloat64Array: source times
 ## where map holds a pose to key as a held pose, see HeldPoses).
 static func plan(
 	animation: Animation, map: DragimationTimeMap, options: Dictionary = {}
@@ -36,7 +38,9 @@ static func plan(
 	if not problem.is_empty():
 		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
 	var scope: PackedInt32Array = options.get("scope", PackedInt32Array())
-	var timing: DragimationOutcome = _timing_for(animation, options.get("restart", false))
+	var timing: DragimationOutcome = _timing_for(
+		animation, options.get("restart", false), options.get("restart_how", "restart the timing")
+	)
 	if not timing.is_ok():
 		return timing
 	var record: DragimationTiming = timing.value.timing
@@ -251,6 +255,7 @@ static func _check_options(options: Dictionary) -> String:
 		"settings": [TYPE_DICTIONARY],
 		"snap_step": [TYPE_FLOAT, TYPE_INT],
 		"restart": [TYPE_BOOL],
+		"restart_how": [TYPE_STRING],
 		"inbetweens": [TYPE_FLOAT, TYPE_INT],
 		"inbetween_step": [TYPE_FLOAT, TYPE_INT],
 		"holds": [TYPE_PACKED_FLOAT64_ARRAY],
@@ -269,7 +274,6 @@ static func _check_options(options: Dictionary) -> String:
 	return ""
 
 
-# The record a pass carries on: value {"timing", "note"}.
 ## Why record, the kept timing of animation, cannot be carried on by
 ## another pass: it could not be read, or animation's keys are no longer the
 ## ones it was recorded on (changed by hand); "" when it can (an empty record
@@ -281,7 +285,10 @@ static func record_problem(record: DragimationTiming, animation: Animation) -> S
 	return problem
 
 
-static func _timing_for(animation: Animation, restart: bool) -> DragimationOutcome:
+# The record a pass carries on: value {"timing", "note"}; a record that
+# cannot be carried on is refused unless restart (how: the words that ask
+# for the restart).
+static func _timing_for(animation: Animation, restart: bool, how: String) -> DragimationOutcome:
 	if animation == null:
 		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, "there is no animation to retime")
 	var record: DragimationTiming = DragimationTiming.from_animation(animation)
@@ -296,9 +303,9 @@ static func _timing_for(animation: Animation, restart: bool) -> DragimationOutco
 					(
 						(
 							"%s; refused so that resetting the timing stays exact (to drop the recorded timing "
-							+ "and start a new one from the keys as they are now, restart the timing)"
+							+ "and start a new one from the keys as they are now, %s)"
 						)
-						% problem
+						% [problem, how]
 					)
 				)
 			)
