@@ -1,17 +1,8 @@
 extends RefCounted
 ## An animation as the plain data `inspect` prints.
 
-const TYPES: PackedStringArray = [
-	"value",
-	"position_3d",
-	"rotation_3d",
-	"scale_3d",
-	"blend_shape",
-	"method",
-	"bezier",
-	"audio",
-	"animation"
-]
+const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
+const TYPES: PackedStringArray = TrackScope.TYPES
 const INTERPOLATIONS: PackedStringArray = [
 	"nearest", "linear", "cubic", "linear_angle", "cubic_angle"
 ]

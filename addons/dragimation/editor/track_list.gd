@@ -15,7 +15,6 @@ signal changed
 
 const DragimationTool := preload("res://addons/dragimation/editor/dragimation_tool.gd")
 const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
-const AnimationJson := preload("res://addons/dragimation/cli/animation_json.gd")
 
 ## The tracks, under one item per node; an item's metadata is its path
 ## (the node items': "").
@@ -73,7 +72,7 @@ func refresh() -> void:
 		item.set_cell_mode(0, TreeItem.CELL_MODE_CHECK)
 		item.set_editable(0, true)
 		item.set_text(0, path)
-		item.set_text(1, _kinds(path))
+		item.set_text(1, ", ".join(TrackScope.kinds(_animation, path)))
 		item.set_custom_color(1, Color(1, 1, 1, 0.6))
 		item.set_metadata(0, path)
 		item.set_checked(0, path in checked)
@@ -164,15 +163,3 @@ func _show_group(group: TreeItem) -> void:
 		on += 1 if child.is_checked(0) else 0
 	group.set_checked(0, on > 0 and on == group.get_child_count())
 	group.set_indeterminate(0, on > 0 and on < group.get_child_count())
-
-
-# The kinds of the tracks with path, as `inspect` names them
-# ("position_3d, rotation_3d").
-func _kinds(path: String) -> String:
-	var names: PackedStringArray = PackedStringArray()
-	for t: int in _animation.get_track_count():
-		if str(_animation.track_get_path(t)) == path:
-			var kind: String = AnimationJson.TYPES[_animation.track_get_type(t)]
-			if not kind in names:
-				names.append(kind)
-	return ", ".join(names)

@@ -11,6 +11,18 @@ extends RefCounted
 
 ## The metadata key of a clip's checked list (a PackedStringArray of paths).
 const CHECKED_META: StringName = &"dragimation_checked_tracks"
+## The kinds of track by Animation.TrackType, as `inspect` names them.
+const TYPES: PackedStringArray = [
+	"value",
+	"position_3d",
+	"rotation_3d",
+	"scale_3d",
+	"blend_shape",
+	"method",
+	"bezier",
+	"audio",
+	"animation"
+]
 
 
 ## Every track of animation.
@@ -65,6 +77,18 @@ static func paths(animation: Animation) -> PackedStringArray:
 ## {"remembered" (false before the first choice), "paths" (those the clip
 ## has), "dropped" (those it no longer has), each path once}; refused
 ## (ERR_INVALID_DATA) when the metadata is not a list of paths, e.g. edited
+## The kinds (TYPES) of the tracks of animation with path path, each once,
+## in track order ("position_3d", "rotation_3d").
+static func kinds(animation: Animation, path: String) -> PackedStringArray:
+	var names: PackedStringArray = PackedStringArray()
+	for t: int in animation.get_track_count():
+		if str(animation.track_get_path(t)) == path:
+			var kind: String = TYPES[animation.track_get_type(t)]
+			if not kind in names:
+				names.append(kind)
+	return names
+
+
 ## by hand.
 static func checked(animation: Animation) -> DragimationOutcome:
 	var out: Dictionary = {
