@@ -5,7 +5,7 @@ extends EditorPlugin
 ## own; everything it adds in _enter_tree it removes in _exit_tree.
 
 const DragimationTool := preload("res://addons/dragimation/editor/dragimation_tool.gd")
-const Dock := preload("res://addons/dragimation/editor/dock.gd")
+const Dock := preload("res://addons/dragimation/editor/dock/dock.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const ClickReplay := preload("res://addons/dragimation/editor/click_replay.gd")
 const ICON: Texture2D = preload("res://addons/dragimation/icons/dragimation.svg")

@@ -9,7 +9,7 @@ const DemoScene := preload("res://demo/game/demo_scene.gd")
 const Performer := preload("res://demo/game/scripted_performer.gd")
 const Trial := preload("res://demo/game/trial.gd")
 const Score := preload("res://demo/game/timing_score.gd")
-const PathChart := preload("res://addons/dragimation/cli/path_chart.gd")
+const PathChart := preload("res://addons/dragimation/view/path_chart.gd")
 const LIMIT_FRAMES: float = 0.05
 
 

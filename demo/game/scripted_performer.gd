@@ -25,7 +25,7 @@ extends RefCounted
 ##   Gaussian factor of this sigma (3 %: a person's timing error grows with
 ##   the length of what they act, as the paper's study found).
 
-const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
+const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
 
 ## The documented models, by name.
 const MODELS: Dictionary = {

@@ -11,11 +11,11 @@ signal trial_finished(score: Dictionary)
 signal said(text: String)
 
 const Trial := preload("res://demo/game/trial.gd")
-const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
-const DragController := preload("res://addons/dragimation/timing/drag_controller.gd")
-const ScrubController := preload("res://addons/dragimation/timing/scrub_controller.gd")
-const SketchController := preload("res://addons/dragimation/timing/sketch_controller.gd")
-const ReviewLoop := preload("res://addons/dragimation/timing/review_loop.gd")
+const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
+const DragController := preload("res://addons/dragimation/techniques/drag/drag_controller.gd")
+const ScrubController := preload("res://addons/dragimation/techniques/scrub/scrub_controller.gd")
+const SketchController := preload("res://addons/dragimation/techniques/sketch/sketch_controller.gd")
+const ReviewLoop := preload("res://addons/dragimation/techniques/review_loop.gd")
 const PATH_COLOR := Color(1.0, 0.55, 0.1)
 const BAR_MARGIN: float = 40.0
 

@@ -4,7 +4,7 @@ extends "res://tests/runner/test_case.gd"
 ## samples, the Fox, Godot demo scenes), in a throwaway project that imported
 ## them. Run by tools/dev test through tools/asset_project.py.
 
-const Fixtures := preload("res://tests/timing/fixtures.gd")
+const Fixtures := preload("res://tests/support/fixtures.gd")
 const Assets := preload("res://tests/assets/asset_scenes.gd")
 ## Path samples per second for the Fox drag.
 const SAMPLE_RATE: float = DragimationPathSampler.DEFAULT_RATE

@@ -3,9 +3,9 @@ extends "res://tests/runner/test_case.gd"
 ## track kind: what it writes is what Godot's own saver writes, and nothing
 ## else of the file changes.
 
-const Fixtures := preload("res://tests/timing/fixtures.gd")
-const ResourceText := preload("res://addons/dragimation/cli/resource_text.gd")
-const AnimationCompare := preload("res://addons/dragimation/cli/animation_compare.gd")
+const Fixtures := preload("res://tests/support/fixtures.gd")
+const ResourceText := preload("res://addons/dragimation/cli/files/resource_text.gd")
+const AnimationCompare := preload("res://addons/dragimation/cli/files/animation_compare.gd")
 const FOLDER: String = "user://test_resource_text"
 
 

@@ -7,7 +7,7 @@ extends "res://tests/runner/test_case.gd"
 ## click and a move must drag without the editor moving or selecting
 ## anything. Subclasses say which scene, feature, pad and viewport.
 
-const TargetTiming := preload("res://tests/timing/target_timing.gd")
+const TargetTiming := preload("res://tests/support/target_timing.gd")
 
 var _plugin: EditorPlugin
 var _tool: RefCounted

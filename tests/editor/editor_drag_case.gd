@@ -5,9 +5,9 @@ extends "res://tests/runner/test_case.gd"
 ## Subclasses say which scene, feature and hook (3D or 2D); the runner runs
 ## these test_ methods once for each subclass.
 
-const Fixtures := preload("res://tests/timing/fixtures.gd")
-const TargetTiming := preload("res://tests/timing/target_timing.gd")
-const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
+const Fixtures := preload("res://tests/support/fixtures.gd")
+const TargetTiming := preload("res://tests/support/target_timing.gd")
+const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
 const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const EVENT_RATE: float = 1000.0

@@ -4,7 +4,7 @@ extends "res://tests/runner/test_case.gd"
 ## 6): the dock's scrub bar on the 2D ball's clip made to loop; the pointer
 ## going on right past the bar's end goes on from the clip's start.
 
-const Fixtures := preload("res://tests/timing/fixtures.gd")
+const Fixtures := preload("res://tests/support/fixtures.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const SCENE: String = "res://tests/editor/scenes/ball_2d.tscn"
 const EVENT_RATE: float = 1000.0

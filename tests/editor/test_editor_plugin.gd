@@ -3,7 +3,7 @@ extends "res://tests/runner/test_case.gd"
 ## Enabling and disabling the plugin leaves nothing behind, and the tool
 ## explains what it cannot time.
 
-const Fixtures := preload("res://tests/timing/fixtures.gd")
+const Fixtures := preload("res://tests/support/fixtures.gd")
 const PLUGIN_SCRIPT: String = "res://addons/dragimation/plugin.gd"
 
 

@@ -527,7 +527,7 @@ tracks/0/keys = {
         target = c.write(os.path.join(d, "s.tscn"), scene())
         rel = os.path.relpath(target, project)
         script = c.write(os.path.join(project, "meta_check.gd"), '''extends SceneTree
-const ResourceText := preload("res://addons/dragimation/cli/resource_text.gd")
+const ResourceText := preload("res://addons/dragimation/cli/files/resource_text.gd")
 func _initialize() -> void:
 	var text := FileAccess.get_file_as_string("res://%s")
 	var first: DragimationOutcome = ResourceText.set_property(text, "Animation_a", "metadata/dragimation_timing", {"keys": [1.5, 2.0]})

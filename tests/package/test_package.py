@@ -63,7 +63,7 @@ def main():
         for needed in ["plugin.cfg", "plugin.gd", "dragimation.gdextension", "LICENSE", "README.md",
                        "bin/libdragimation.linux.template_release.x86_64.so",
                        "bin/libdragimation.windows.template_release.x86_64.dll",
-                       "timing/animation_retimer.gd", "icons/dragimation.svg"]:
+                       "retime/dragimation_retimer.gd", "icons/dragimation.svg"]:
             assert "addons/dragimation/" + needed in names, "missing " + needed
         assert not [n for n in names if "template_debug" in n], "debug libraries are not shipped"
         version = re.search(r'version="([^"]+)"', open(os.path.join(REPO, "addons/dragimation/plugin.cfg")).read())

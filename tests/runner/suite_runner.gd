@@ -57,10 +57,13 @@ func collect(target: String) -> PackedStringArray:
 	for name: String in dir.get_files():
 		if name.begins_with("test_") and name.ends_with(".gd"):
 			out.append(target.path_join(name))
-	for sub: String in dir.get_directories():
+	out.sort()
+	# A folder's own files first, then its subfolders', each in name order.
+	var subs: PackedStringArray = dir.get_directories()
+	subs.sort()
+	for sub: String in subs:
 		if not sub in skip_dirs:
 			out.append_array(collect(target.path_join(sub)))
-	out.sort()
 	return out
 
 

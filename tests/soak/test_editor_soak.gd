@@ -24,8 +24,8 @@ class EmptyAction:
 		pass
 
 
-const Fixtures := preload("res://tests/timing/fixtures.gd")
-const TargetTiming := preload("res://tests/timing/target_timing.gd")
+const Fixtures := preload("res://tests/support/fixtures.gd")
+const TargetTiming := preload("res://tests/support/target_timing.gd")
 const PERFORMANCES: int = 1000
 const BLOCK: int = 100
 const WARM_UP: int = 30

@@ -11,11 +11,11 @@ extends RefCounted
 ## box is (tracks.json) and reports what the shell's click checked. Files go
 ## to DRAGIMATION_WINDOWED_DIR.
 
-const TargetTiming := preload("res://tests/timing/target_timing.gd")
-const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
+const TargetTiming := preload("res://tests/support/target_timing.gd")
+const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
-const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
-const TrackListProbe := preload("res://tests/editor/track_list_probe.gd")
+const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
+const TrackListProbe := preload("res://tests/editor/dock/track_list_probe.gd")
 const SCENE_3D: String = "res://tests/editor/scenes/ball_3d.tscn"
 const SCENE_2D: String = "res://tests/editor/scenes/ball_2d.tscn"
 ## Source time the performer should show at each tenth of a second of a 2.2 s drag.

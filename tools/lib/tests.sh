@@ -189,7 +189,7 @@ tests_assets() {
 	local godot="$1" log="$TESTS_LOG_DIR/assets_project.log" project
 	project=$(mktemp -d)
 	if ! GODOT="$godot" python3 tools/asset_project.py "$project" --with tests/runner \
-		--with tests/timing/fixtures.gd --with tests/assets >"$log" 2>&1; then
+		--with tests/support/fixtures.gd --with tests/assets >"$log" 2>&1; then
 		echo "FAIL assets::<the asset project could not be made> (log: $log)"
 		tests_count 0 1
 		rm -rf "$project"

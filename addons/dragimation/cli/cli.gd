@@ -11,16 +11,16 @@ extends SceneTree
 ## JSON goes to stdout with sorted keys and floats that round-trip. On bad
 ## input the exit code is 1, one line goes to stderr, and no file changes.
 
-const AnimationJson := preload("res://addons/dragimation/cli/animation_json.gd")
-const SceneAnimations := preload("res://addons/dragimation/cli/scene_animations.gd")
-const SafeWrite := preload("res://addons/dragimation/cli/safe_write.gd")
-const ResourceText := preload("res://addons/dragimation/cli/resource_text.gd")
-const RetimeWriter := preload("res://addons/dragimation/cli/retime_writer.gd")
-const LoadErrors := preload("res://addons/dragimation/cli/load_errors.gd")
-const PathChart := preload("res://addons/dragimation/cli/path_chart.gd")
+const AnimationJson := preload("res://addons/dragimation/cli/commands/animation_json.gd")
+const SceneAnimations := preload("res://addons/dragimation/cli/commands/scene_animations.gd")
+const SafeWrite := preload("res://addons/dragimation/cli/files/safe_write.gd")
+const ResourceText := preload("res://addons/dragimation/cli/files/resource_text.gd")
+const RetimeWriter := preload("res://addons/dragimation/cli/files/retime_writer.gd")
+const LoadErrors := preload("res://addons/dragimation/cli/files/load_errors.gd")
+const PathChart := preload("res://addons/dragimation/view/path_chart.gd")
 # Kept timing (issue 15): the `timing` command and retime's --tracks,
 # --inbetweens, --keep-length, --restart-timing.
-const TimingCommand := preload("res://addons/dragimation/cli/timing_command.gd")
+const TimingCommand := preload("res://addons/dragimation/cli/commands/timing_command.gd")
 const COMMANDS: PackedStringArray = ["inspect", "retime", "path", "timing"]
 const VALUE_FLAGS: PackedStringArray = [
 	"--player", "--animation", "--timemap", "--out", "--feature", "--png"

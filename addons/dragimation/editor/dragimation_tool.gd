@@ -3,7 +3,7 @@ extends "res://addons/dragimation/editor/timing_target.gd"
 ## The Dragimation tool in the editor. On top of the target
 ## (timing_target.gd: the feature or bone, the player, the animation) it keeps
 ## the feature's motion path and routes the viewport's and the timeline's
-## events to a technique controller (timing/*_controller.gd), each with the
+## events to a technique controller (techniques/*/*_controller.gd), each with the
 ## time it arrived; every controller's time map goes through the one retime
 ## service, and what the tool says and refuses is tool_status.gd's. The
 ## plugin forwards input and drawing with a function that maps a global

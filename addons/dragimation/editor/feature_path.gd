@@ -4,7 +4,7 @@ extends RefCounted
 ## only after the animation or the target changed, projected onto the
 ## viewport only after the view changed, and what the overlay draws of it.
 
-const PathOverlay := preload("res://addons/dragimation/timing/path_overlay.gd")
+const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
 
 ## Source times of the samples, their global positions, the keys' times.
 var times: PackedFloat64Array = PackedFloat64Array()

@@ -15,9 +15,9 @@ signal noted(message: String)
 
 const PassAction := preload("res://addons/dragimation/editor/timing_pass_action.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
-const ReviewLoop := preload("res://addons/dragimation/timing/review_loop.gd")
-const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
-const TimeMapOps := preload("res://addons/dragimation/timing/time_map_ops.gd")
+const ReviewLoop := preload("res://addons/dragimation/techniques/review_loop.gd")
+const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
+const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
 const TrackChoice := preload("res://addons/dragimation/editor/track_choice.gd")
 
 ## The undo manager commits go through (null: applied without an undo step).

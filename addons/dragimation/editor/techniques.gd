@@ -1,6 +1,6 @@
 @tool
 extends RefCounted
-## The editor's three technique controllers (timing/*_controller.gd), set up
+## The editor's three technique controllers (techniques/*/*_controller.gd), set up
 ## from the editor settings before each performance, with one set of signals
 ## for the tool: what they say, what they refuse, and each time map with the
 ## controller that performed it (to put the scene back if the map is refused).
@@ -10,9 +10,9 @@ signal refused(text: String)
 signal finished(map: DragimationTimeMap, controller: RefCounted)
 
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
-const DragController := preload("res://addons/dragimation/timing/drag_controller.gd")
-const ScrubController := preload("res://addons/dragimation/timing/scrub_controller.gd")
-const SketchController := preload("res://addons/dragimation/timing/sketch_controller.gd")
+const DragController := preload("res://addons/dragimation/techniques/drag/drag_controller.gd")
+const ScrubController := preload("res://addons/dragimation/techniques/scrub/scrub_controller.gd")
+const SketchController := preload("res://addons/dragimation/techniques/sketch/sketch_controller.gd")
 
 ## Dragimation: the viewport's events while the technique is DRAG.
 var drag: DragController = DragController.new()

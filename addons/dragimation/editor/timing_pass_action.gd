@@ -4,7 +4,7 @@ extends RefCounted
 ## timing after it): do applies it, undo reverts every key, the length and
 ## the record exactly.
 
-const TimingPass := preload("res://addons/dragimation/timing/timing_pass.gd")
+const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 
 var _animation: Animation
 var _pass: Dictionary

@@ -7,7 +7,7 @@ extends RefCounted
 ## dock's track list shows it.
 
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
-const TrackScope := preload("res://addons/dragimation/timing/track_scope.gd")
+const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
 
 # What an empty scope says, by Settings.TimeTracks.
 const NO_TRACK: Dictionary = {

@@ -1,0 +1,176 @@
+extends RefCounted
+## What the three technique controllers share (drag, scrub, sketch): pointer
+## events in, with the time each happened, a performance in between, and one
+## of two endings: finished(map) to commit, or refused(message). A front end
+## (the editor tool, the demo's stage view) routes every pointer event of
+## the technique to pointer_event() and commits the map; the controller seeks
+## the scene live and, when a performance is cancelled or ends with nothing,
+## puts the assigned animation, the playhead and the scene back as they were.
+##
+## Runtime-safe: no editor API.
+
+## A performance ended with a time map to commit.
+signal finished(map: DragimationTimeMap)
+## Something the user just did cannot time the animation; nothing changed.
+signal refused(message: String)
+## A status line for the front end ("" clears it).
+signal said(message: String, is_error: bool)
+
+const ScenePose := preload("res://addons/dragimation/techniques/scene_pose.gd")
+
+## Playback speed while acting: 0.5 acts in slow motion, a timing twice as fast.
+var acting_speed: float = 1.0
+## The source times at which the last finished map holds a pose the user
+## asked to key (a pause with Shift held); the front end commits them with
+## the map (TimingPass option "holds").
+var held_poses: PackedFloat64Array = PackedFloat64Array()
+
+var _player: AnimationPlayer
+var _animation_name: StringName = &""
+var _times: PackedFloat64Array = PackedFloat64Array()
+var _screen: PackedVector2Array = PackedVector2Array()
+var _length: float = 0.0
+var _performing: bool = false
+var _restore_assigned: StringName = &""
+var _restore_time: float = 0.0
+var _restore_pose: RefCounted
+
+
+## What the performance seeks live: player and the animation timed.
+func set_target(player: AnimationPlayer, animation_name: StringName) -> void:
+	cancel()
+	_player = player
+	_animation_name = animation_name
+
+
+## The feature's motion path: source times, where each sample shows on
+## screen (the controller's event coordinates), and the animation's length.
+func set_path(times: PackedFloat64Array, screen: PackedVector2Array, length: float) -> void:
+	_times = times
+	_screen = screen
+	_length = length
+
+
+## Handles one pointer or key event that was handled at now (seconds, on a
+## monotonic clock) in the front end's frame burst (Engine's process frame;
+## -1 when now is the event's own exact time, as in scripted input): the
+## events of one frame are timed across the frame (see event_timing.gd).
+## Returns true when the technique used it.
+func pointer_event(_event: InputEvent, _now: float, _burst: int = -1) -> bool:
+	return false
+
+
+## True while a performance is in progress (the scene follows it).
+func is_performing() -> bool:
+	return _performing
+
+
+## The source time the performance shows.
+func get_source_time() -> float:
+	return 0.0
+
+
+## Drops what is in progress; the scene goes back to where it was.
+func cancel() -> void:
+	if _performing:
+		_end_performance(false)
+
+
+## The source time the player shows now (0 when it shows another animation).
+func shown_time() -> float:
+	if not is_instance_valid(_player) or _player.assigned_animation != _animation_name:
+		return 0.0
+	return _player.current_animation_position
+
+
+## Puts the assigned animation, the playhead and the scene back as they were
+## before the last performance (a front end that refuses its map calls it).
+func put_back() -> void:
+	if not is_instance_valid(_player) or _restore_pose == null:
+		return
+	# An animation that was never assigned cannot be unassigned; the pose
+	# below still puts the scene back.
+	if not _restore_assigned.is_empty() and _player.has_animation(_restore_assigned):
+		_player.assigned_animation = _restore_assigned
+		_player.seek(_restore_time, true)
+	_restore_pose.restore()
+
+
+# True (after dropping what is in progress and saying so) when event has no
+# finite position or now is not finite: such an event cannot be timed. Only
+# while busy; otherwise the event is not the technique's anyway.
+func _rejects(event: InputEvent, now: float) -> bool:
+	var at: Vector2 = (
+		(event as InputEventMouse).position if event is InputEventMouse else Vector2.ZERO
+	)
+	if (is_finite(now) and is_finite(at.x) and is_finite(at.y)) or not _busy():
+		return false
+	cancel()
+	refused.emit("An input event had no finite position or time; nothing was timed.")
+	return true
+
+
+# True while events belong to the technique (a performance in progress).
+func _busy() -> bool:
+	return _performing
+
+
+# The one place a performance starts. follows: the scene follows the
+# performance from source_time (what to restore is remembered first); a
+# sketch's stroke leaves the scene alone.
+func _start_performance(source_time: float, follows: bool = true) -> void:
+	_performing = true
+	_restore_pose = null
+	if not follows or not is_instance_valid(_player):
+		return
+	_restore_assigned = StringName(_player.assigned_animation)
+	_restore_time = 0.0 if _restore_assigned.is_empty() else _player.current_animation_position
+	_restore_pose = ScenePose.capture(_player, _player.get_animation(_animation_name))
+	_player.assigned_animation = _animation_name
+	_seek(source_time)
+
+
+# Ends the performance with its map (null: it gave none, because why) and
+# says so: finished(map) to commit, or the reason nothing was retimed.
+func _conclude(map: DragimationTimeMap, why: String) -> void:
+	_end_performance(map != null)
+	if map == null:
+		said.emit("Nothing was retimed: %s" % why, false)
+	else:
+		finished.emit(map)
+
+
+# The one place a performance ends. kept: it gave a map to commit (the
+# scene stays); otherwise everything is put back.
+func _end_performance(kept: bool) -> void:
+	_performing = false
+	if not kept:
+		put_back()
+
+
+# The timed clip's length when it loops from its end to its start (a
+# performance may then cross its seam), 0 when it does not. A ping-pong clip
+# plays back from its end, which no forward-only map can act: a performance
+# stops at its end, as on a clip that does not loop.
+func _loop_length() -> float:
+	if not is_instance_valid(_player) or not _player.has_animation(_animation_name):
+		return 0.0
+	var animation: Animation = _player.get_animation(_animation_name)
+	return _length if animation.loop_mode == Animation.LOOP_LINEAR and _length > 0.0 else 0.0
+
+
+# Shift held through a pause makes it a held pose: tells performance (any
+# of the three) when Shift went down or up, from a Shift key event or the
+# modifiers any other event carries.
+func _mark_shift(performance: RefCounted, event: InputEvent, now: float) -> void:
+	if performance == null or not event is InputEventWithModifiers:
+		return
+	var shift: bool = (event as InputEventWithModifiers).shift_pressed
+	if event is InputEventKey and (event as InputEventKey).keycode == KEY_SHIFT:
+		shift = event.pressed
+	performance.mark_shift(shift, now)
+
+
+func _seek(source_time: float) -> void:
+	if is_instance_valid(_player):
+		_player.seek(source_time, true)

@@ -1,0 +1,144 @@
+@tool
+extends "res://tests/runner/test_case.gd"
+## The timing graph: geometry, picking a beat, dragging it along playback
+## (order kept), resetting it, zoom, the speed of a span, refused input, and
+## drawing without an error.
+
+const TimingGraph := preload("res://addons/dragimation/editor/dock/timing_graph.gd")
+
+var _moved: Array = []
+var _dragging: Array = []
+var _reset: Array = []
+
+
+func _graph() -> Control:
+	var graph: Control = TimingGraph.new()
+	graph.size = Vector2(400, 300)
+	add_child_autofree(graph)
+	# Authored keys at 0, 1, 2 s; acted: the first second slow (2 s), the
+	# second fast (0.5 s).
+	var err: Error = graph.set_timing(
+		PackedFloat64Array([0.0, 1.0, 2.0]),
+		PackedFloat64Array([0.0, 2.0, 2.5]),
+		PackedFloat64Array([0.0, 1.0, 2.0]),
+		PackedFloat64Array([0.0, 2.0, 2.5])
+	)
+	assert_eq(err, OK, graph.error_message)
+	_moved = []
+	_dragging = []
+	_reset = []
+	graph.beat_moved.connect(func(i: int, p: float) -> void: _moved.append([i, p]))
+	graph.beat_dragging.connect(func(i: int, p: float) -> void: _dragging.append([i, p]))
+	graph.beat_reset.connect(func(i: int) -> void: _reset.append(i))
+	return graph
+
+
+func _press(graph: Control, at: Vector2, button: MouseButton, pressed: bool) -> void:
+	var e: InputEventMouseButton = InputEventMouseButton.new()
+	e.button_index = button
+	e.pressed = pressed
+	e.position = at
+	graph._gui_input(e)
+
+
+func _move(graph: Control, at: Vector2) -> void:
+	var e: InputEventMouseMotion = InputEventMouseMotion.new()
+	e.position = at
+	graph._gui_input(e)
+
+
+func test_screen_and_time_round_trip() -> void:
+	var graph: Control = _graph()
+	# Screen points are 32-bit: a round trip is exact to a millionth of the view.
+	for p: Array in [[0.0, 0.0], [2.5, 2.0], [1.25, 0.4]]:
+		var at: Vector2 = graph.to_screen(p[0], p[1])
+		assert_almost_eq(graph.playback_at_x(at.x), p[0], 1e-5)
+		assert_almost_eq(graph.source_at_y(at.y), p[1], 1e-5)
+	assert_gt(graph.to_screen(1.0, 0.0).x, graph.to_screen(0.0, 0.0).x, "playback grows right")
+	assert_lt(graph.to_screen(0.0, 1.0).y, graph.to_screen(0.0, 0.0).y, "source grows up")
+
+
+func test_speed_of_each_span() -> void:
+	var graph: Control = _graph()
+	assert_almost_eq(graph.span_speed(0), 0.5, 1e-12, "acted at half speed")
+	assert_almost_eq(graph.span_speed(1), 2.0, 1e-12, "acted at double speed")
+
+
+func test_drag_a_beat_moves_it_between_its_neighbours() -> void:
+	var graph: Control = _graph()
+	var beat: Vector2 = graph.to_screen(2.0, 1.0)
+	assert_eq(graph.beat_at(beat + Vector2(3, -2)), 1, "a press near the beat takes it")
+	assert_eq(graph.beat_at(graph.to_screen(1.0, 1.5)), -1, "far from every beat")
+	_press(graph, beat, MOUSE_BUTTON_LEFT, true)
+	_move(graph, graph.to_screen(1.5, 1.0))
+	_press(graph, graph.to_screen(1.5, 1.0), MOUSE_BUTTON_LEFT, false)
+	assert_eq(_moved.size(), 1, "one move on release")
+	assert_eq(_moved[0][0], 1)
+	assert_almost_eq(_moved[0][1], 1.5, 1e-5)
+	assert_eq(_dragging.size(), 1, "the drag was previewed")
+	# Past the next beat (2.5 s): stops short of it.
+	_press(graph, beat, MOUSE_BUTTON_LEFT, true)
+	_move(graph, graph.to_screen(9.0, 1.0))
+	_press(graph, graph.to_screen(9.0, 1.0), MOUSE_BUTTON_LEFT, false)
+	assert_almost_eq(_moved[1][1], 2.5 - TimingGraph.MIN_GAP, 1e-9, "order is kept")
+	# The first beat cannot go before 0.
+	assert_almost_eq(graph.drag_limit(0, -3.0), 0.0, 0.0)
+
+
+func test_click_without_moving_changes_nothing() -> void:
+	var graph: Control = _graph()
+	var beat: Vector2 = graph.to_screen(2.0, 1.0)
+	_press(graph, beat, MOUSE_BUTTON_LEFT, true)
+	_press(graph, beat, MOUSE_BUTTON_LEFT, false)
+	assert_eq(_moved.size(), 0, "no edit from a click")
+
+
+func test_right_click_resets_a_beat() -> void:
+	var graph: Control = _graph()
+	_press(graph, graph.to_screen(2.5, 2.0), MOUSE_BUTTON_RIGHT, true)
+	assert_eq(_reset, [2])
+	_press(graph, graph.to_screen(1.0, 1.8), MOUSE_BUTTON_RIGHT, true)
+	assert_eq(_reset, [2], "a right-click away from every beat resets nothing")
+
+
+func test_zoom_keeps_the_point_under_the_cursor() -> void:
+	var graph: Control = _graph()
+	var at: Vector2 = graph.to_screen(1.0, 1.0)
+	var before: Rect2 = graph.get_view()
+	graph.zoom_at(at, 2.0)
+	assert_almost_eq(graph.get_view().size.x, before.size.x / 2.0, 1e-9)
+	assert_almost_eq(graph.playback_at_x(at.x), 1.0, 1e-5)
+	assert_almost_eq(graph.source_at_y(at.y), 1.0, 1e-5)
+	graph.fit()
+	assert_eq(graph.get_view(), before, "fit shows it all again")
+
+
+func test_bad_timings_are_refused_and_keep_the_shown_one() -> void:
+	var graph: Control = _graph()
+	var cases: Array = [
+		[[0.0], [0.0], [], []],
+		[[0.0, 1.0], [0.0, 0.0], [], []],
+		[[0.0, NAN], [0.0, 1.0], [], []],
+		[[1.0, 0.0], [0.0, 1.0], [], []],
+		[[0.0, 1.0], [0.0, 1.0], [0.0], []],
+		[[0.0, 1.0], [0.0, 1.0], [0.0, 1.0], [1.0, 1.0]],
+	]
+	for c: Array in cases:
+		var err: Error = graph.set_timing(
+			PackedFloat64Array(c[0]),
+			PackedFloat64Array(c[1]),
+			PackedFloat64Array(c[2]),
+			PackedFloat64Array(c[3])
+		)
+		assert_eq(err, ERR_INVALID_PARAMETER, str(c))
+		assert_ne(graph.error_message, "", "says why: %s" % str(c))
+	assert_eq(graph.beat_count(), 3, "the shown timing stays")
+
+
+func test_draws_without_an_error() -> void:
+	var graph: Control = _graph()
+	graph.playhead = 1.0
+	graph.queue_redraw()
+	await get_tree().process_frame
+	await get_tree().process_frame
+	assert_eq(graph.beat_count(), 3)

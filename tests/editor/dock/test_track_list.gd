@@ -1,0 +1,315 @@
+@tool
+extends "res://tests/runner/test_case.gd"
+## The dock's checked list of tracks (Time: Checked tracks) in the real
+## (headless) editor: the clip's tracks with the feature's checked the first
+## time, the list remembered in the clip as one undo step, every retime, beat
+## edit and reset over it, the tracks out of it kept key for key, an empty
+## list refused, a path the clip no longer has dropped and said.
+
+const Fixtures := preload("res://tests/support/fixtures.gd")
+const Settings := preload("res://addons/dragimation/editor/settings.gd")
+const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
+const Probe := preload("res://tests/editor/dock/track_list_probe.gd")
+const SCENE: String = "res://tests/editor/scenes/ball_3d.tscn"
+## The ball's keys: 0, 0.5, 1, 1.5, 2 (track 0); the post's: 0, 2 (track 1).
+const BALL: int = 0
+const POST: int = 1
+
+var _plugin: EditorPlugin
+var _tool: RefCounted
+var _panel: VBoxContainer
+var _list: VBoxContainer
+var _scene: Node
+var _saved: Variant
+var _start_version: int = 0
+
+
+func before_each() -> void:
+	_plugin = Engine.get_meta(&"dragimation_plugin")
+	_tool = _plugin.tool
+	_panel = _plugin._dock.timing
+	_list = _panel.tracks
+	_saved = Settings.value("time_tracks")
+	EditorInterface.open_scene_from_path(SCENE)
+	EditorInterface.reload_scene_from_path(SCENE)
+	for i: int in 3:
+		await get_tree().process_frame
+	_scene = EditorInterface.get_edited_scene_root()
+	_plugin._on_toggled(true)
+	var selection: EditorSelection = EditorInterface.get_selection()
+	selection.clear()
+	selection.add_node(_scene.get_node("Ball"))
+	await get_tree().process_frame
+	_plugin._on_selection_changed()
+	_start_version = _history().get_version()
+	_panel.options.scope.select(Settings.TimeTracks.CHECKED)
+	_panel.options.scope.item_selected.emit(Settings.TimeTracks.CHECKED)
+
+
+# The reloaded scene shares the cached clip: leave it as the scene has it.
+func after_each() -> void:
+	while _history().get_version() > _start_version and _history().undo():
+		pass
+	var animation: Animation = _tool.get_animation()
+	if animation != null and animation.has_meta(TrackScope.CHECKED_META):
+		animation.remove_meta(TrackScope.CHECKED_META)
+	_plugin._on_toggled(false)
+	Settings.set_value("time_tracks", _saved)
+
+
+func test_the_list_shows_the_tracks_with_the_features_checked_first() -> void:
+	var animation: Animation = _tool.get_animation()
+	assert_eq(Settings.value("time_tracks"), Settings.TimeTracks.CHECKED, "an Editor Setting")
+	assert_true(_list.visible, "the list shows for Checked tracks")
+	assert_false(animation.has_meta(TrackScope.CHECKED_META), "nothing remembered yet")
+	assert_eq(Probe.group_for(_list, "Ball").get_child_count(), 1, "grouped by node")
+	assert_true(Probe.item_for(_list, "Ball").is_checked(0), "the feature's track is checked")
+	assert_false(Probe.item_for(_list, "Post").is_checked(0))
+	assert_eq(_list.checked_paths(), PackedStringArray(["Ball"]))
+	assert_eq(
+		Probe.item_for(_list, "Ball").get_text(1), "position_3d", "its kind, as inspect names it"
+	)
+	assert_eq(_panel.graph.beat_count(), 5, "the beats of the checked track")
+	_panel.options.scope.select(Settings.TimeTracks.ALL)
+	_panel.options.scope.item_selected.emit(Settings.TimeTracks.ALL)
+	assert_false(_list.visible, "hidden for All tracks")
+
+
+func test_a_change_is_remembered_in_the_clip_as_one_undo_step() -> void:
+	var animation: Animation = _tool.get_animation()
+	var version: int = _history().get_version()
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
+	assert_eq(_history().get_version(), version + 1, "one undo step")
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Ball", "Post"]))
+	Probe.toggle(_list, Probe.group_for(_list, "Ball"))
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
+	_list.refresh()
+	assert_false(Probe.item_for(_list, "Ball").is_checked(0), "shown as remembered")
+	assert_true(Probe.item_for(_list, "Post").is_checked(0))
+	# It travels with the clip: saved and loaded as the clip's metadata.
+	var file: String = "user://dragimation_track_list_test.tres"
+	assert_eq(ResourceSaver.save(animation, file), OK)
+	var loaded: Animation = ResourceLoader.load(file, "", ResourceLoader.CACHE_MODE_IGNORE)
+	assert_eq(loaded.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
+	DirAccess.remove_absolute(ProjectSettings.globalize_path(file))
+	assert_true(_history().undo())
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Ball", "Post"]))
+	assert_true(Probe.item_for(_list, "Ball").is_checked(0), "undo shows the list again")
+	assert_true(_history().undo())
+	assert_false(animation.has_meta(TrackScope.CHECKED_META), "undo forgets the first choice")
+
+
+func test_every_retime_times_only_the_checked_tracks() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
+	Probe.toggle(_list, Probe.item_for(_list, "Ball"))
+	assert_eq(_list.checked_paths(), PackedStringArray(["Post"]))
+	var ball: Array = _track(animation, BALL)
+	_panel.refresh()
+	assert_eq(_panel.graph.beat_count(), 2, "the post's beats")
+	for technique: RefCounted in [
+		_tool.techniques.drag, _tool.techniques.scrub, _tool.techniques.sketch
+	]:
+		assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2], technique), OK, _tool.message)
+		assert_eq(_track(animation, BALL), ball, "the ball keeps every key exactly")
+		assert_almost_eq(animation.track_get_key_time(POST, 1), 2.2, 1e-6, "the post is timed")
+		var record: DragimationTiming = DragimationTiming.from_animation(animation)
+		assert_eq(record.passes[0].scope, PackedStringArray(["Post"]), "the scope is kept")
+		assert_true(_history().undo())
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+	assert_eq(_tool.service.move_beat(_tool.player, _tool.animation_name, 1, 3.0), OK)
+	assert_almost_eq(animation.track_get_key_time(POST, 1), 3.0, 1e-6, "a beat of the post")
+	assert_eq(_track(animation, BALL), ball, "a beat edit keeps the ball too")
+	assert_eq(_tool.service.reset_beat(_tool.player, _tool.animation_name, 1), OK)
+	assert_eq(_track(animation, BALL), ball)
+	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name), OK, _tool.message)
+	assert_eq(Fixtures.dump(animation), before, "Reset timing puts every key back exactly")
+
+
+func test_an_empty_list_refuses_the_performance_and_changes_nothing() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 0.6, 2.0]), OK, _tool.message)
+	var timed: Array = Fixtures.dump(animation)
+	Probe.toggle(_list, Probe.item_for(_list, "Ball"))
+	assert_eq(_list.checked_paths(), PackedStringArray())
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray())
+	var version: int = _history().get_version()
+	var timeline: Control = _plugin._dock.timeline
+	timeline.size = Vector2(420, 44)
+	var press: InputEventMouseButton = InputEventMouseButton.new()
+	press.button_index = MOUSE_BUTTON_LEFT
+	press.pressed = true
+	press.position = Vector2(timeline.bar_ends().x, 20)
+	timeline._gui_input(press)
+	assert_false(_tool.techniques.scrub.is_performing(), "no scrub starts")
+	assert_has(_tool.message, "No track is checked", "said at the press, before acting")
+	assert_eq(_perform([0.0, 2.0], [0.0, 3.0]), ERR_DOES_NOT_EXIST)
+	assert_has(_tool.message, "No track is checked")
+	assert_eq(Fixtures.dump(animation), timed, "nothing changed")
+	assert_eq(_history().get_version(), version, "no undo step")
+	assert_ne(_tool.service.move_beat(_tool.player, _tool.animation_name, 1, 0.8), OK)
+	assert_eq(Fixtures.dump(animation), timed, "a beat edit is refused too")
+	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name), OK, _tool.message)
+	assert_eq(Fixtures.dump(animation), before, "Reset timing works whatever is checked")
+
+
+func test_a_checked_path_the_clip_no_longer_has_is_dropped_and_said() -> void:
+	var animation: Animation = _tool.get_animation()
+	animation.set_meta(TrackScope.CHECKED_META, PackedStringArray(["Gone:position", "Post"]))
+	_panel.refresh()
+	assert_true(_list.note.visible)
+	assert_has(_list.note.text, "Gone:position")
+	assert_eq(_list.checked_paths(), PackedStringArray(["Post"]), "the list shows what exists")
+	var ball: Array = _track(animation, BALL)
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+	assert_has(_tool.message, "Gone:position", "the retime says so")
+	assert_has(_tool.message, "left out")
+	assert_eq(_track(animation, BALL), ball, "the ball keeps every key")
+	assert_almost_eq(animation.track_get_key_time(POST, 1), 2.2, 1e-6)
+	Probe.toggle(_list, Probe.item_for(_list, "Ball"))
+	assert_eq(
+		animation.get_meta(TrackScope.CHECKED_META),
+		PackedStringArray(["Ball", "Post"]),
+		"the next change forgets it"
+	)
+
+
+func test_a_list_that_cannot_be_read_is_said_and_refused_until_checked_again() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: Array = Fixtures.dump(animation)
+	animation.set_meta(TrackScope.CHECKED_META, ["Post"])
+	_panel.refresh()
+	assert_true(_list.note.visible)
+	assert_has(_list.note.text, "not a list of track paths")
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), ERR_INVALID_DATA)
+	assert_has(_tool.message, "check the tracks to time again")
+	assert_eq(Fixtures.dump(animation), before, "nothing changed")
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+
+
+func test_a_clip_that_cannot_be_retimed_keeps_no_list() -> void:
+	var library: AnimationLibrary = _tool.player.get_animation_library(&"")
+	var packed: Animation = _tool.get_animation().duplicate(true)
+	packed.compress()
+	assert_eq(library.add_animation(&"packed", packed), OK)
+	_tool.set_animation(&"packed")
+	_panel.refresh()
+	var version: int = _history().get_version()
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
+	for i: int in 2:
+		await get_tree().process_frame
+	assert_false(packed.has_meta(TrackScope.CHECKED_META), "nothing remembered")
+	assert_eq(_history().get_version(), version, "no undo step")
+	assert_false(Probe.item_for(_list, "Post").is_checked(0), "the box goes back")
+	assert_true(_list.note.visible)
+	assert_has(_list.note.text, "compressed")
+	_tool.set_animation(&"bounce")
+	library.remove_animation(&"packed")
+
+
+func test_the_list_is_remembered_per_animation() -> void:
+	var library: AnimationLibrary = _tool.player.get_animation_library(&"")
+	var other: Animation = _tool.get_animation().duplicate(true)
+	if other.has_meta(TrackScope.CHECKED_META):
+		other.remove_meta(TrackScope.CHECKED_META)
+	assert_eq(library.add_animation(&"other", other), OK)
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
+	_tool.set_animation(&"other")
+	_panel.refresh()
+	assert_eq(_list.checked_paths(), PackedStringArray(["Ball"]), "the other clip: the feature's")
+	_tool.set_animation(&"bounce")
+	_panel.refresh()
+	assert_eq(_list.checked_paths(), PackedStringArray(["Ball", "Post"]), "this clip's own")
+	library.remove_animation(&"other")
+
+
+# Hostile: metadata that is not a list, replaced by a check and undone: the
+# garbage comes back as it was, and every key is byte-identical after each
+# undo and redo.
+func test_garbage_metadata_checked_over_then_undone_and_redone_exactly() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
+	animation.set_meta(TrackScope.CHECKED_META, 5)
+	_panel.refresh()
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), ERR_INVALID_DATA, "refused")
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "refused: nothing changed")
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+	var timed: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
+	assert_ne(timed, before, "the post was timed")
+	assert_true(_history().undo())
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "undo: every key exactly")
+	assert_true(_history().undo())
+	assert_eq(typeof(animation.get_meta(TrackScope.CHECKED_META)), TYPE_INT, "the garbage back")
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), 5)
+	assert_true(_history().redo())
+	assert_true(_history().redo())
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), timed, "redo: the same keys")
+	# The list turned to garbage again after the timing: Reset still works.
+	animation.set_meta(TrackScope.CHECKED_META, {"Post": 1})
+	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name), OK, _tool.message)
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "Reset timing: exactly")
+	assert_true(_history().undo())
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), timed, "undo the reset: the timing")
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), {"Post": 1}, "the list untouched")
+
+
+# Hostile: a huge list of duplicate and removed paths times the tracks it
+# names once each, says each removed path once, and resets exactly.
+func test_a_huge_list_of_duplicate_and_removed_paths() -> void:
+	var animation: Animation = _tool.get_animation()
+	var before: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
+	var paths: PackedStringArray = PackedStringArray()
+	for i: int in 5000:
+		paths.append_array(["Post", "Gone:position", "Post", "Ball"])
+	animation.set_meta(TrackScope.CHECKED_META, paths)
+	_panel.refresh()
+	assert_eq(_list.checked_paths(), PackedStringArray(["Ball", "Post"]))
+	assert_eq(_list.note.text.count("Gone:position"), 1, "a removed path is said once")
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+	assert_eq(_tool.message.count("Gone:position"), 1, "and once in the retime's message")
+	assert_eq(animation.track_get_key_count(BALL), 5, "no key doubled by a duplicate path")
+	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	assert_eq(record.passes[-1].scope, PackedStringArray(["Ball", "Post"]), "kept once each")
+	assert_almost_eq(animation.track_get_key_time(POST, 1), 2.2, 1e-6)
+	var timed: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
+	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name), OK, _tool.message)
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "Reset timing: exactly")
+	assert_true(_history().undo())
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), timed, "undo the reset: the timing")
+	assert_true(_history().undo())
+	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "undo the retime: exactly")
+
+
+# Every key of track t as bytes: time, value and transition.
+func _track(animation: Animation, t: int) -> Array:
+	var out: Array = []
+	for k: int in animation.track_get_key_count(t):
+		var key: Array = [
+			animation.track_get_key_time(t, k),
+			animation.track_get_key_value(t, k),
+			animation.track_get_key_transition(t, k)
+		]
+		out.append(var_to_bytes(key))
+	return out
+
+
+func _perform(source: Array, playback: Array, controller: RefCounted = null) -> Error:
+	var by: RefCounted = controller if controller != null else _tool.techniques.drag
+	var technique: String = "drag"
+	if by == _tool.techniques.scrub:
+		technique = "scrub"
+	elif by == _tool.techniques.sketch:
+		technique = "sketch"
+	var map: DragimationTimeMap = Fixtures.time_map(source, playback)
+	return _tool.service.commit(_tool.player, _tool.animation_name, map, by, technique)
+
+
+func _history() -> UndoRedo:
+	var manager: EditorUndoRedoManager = _plugin.get_undo_redo()
+	return manager.get_history_undo_redo(manager.get_object_history_id(_tool.player))

@@ -1,0 +1,480 @@
+extends "res://tests/runner/test_case.gd"
+## The timing kept in an animation's metadata: recorded by every pass,
+## composed, reset exactly, saved and reloaded as plain data, refused when
+## the keys changed since; one step to apply and one to take back.
+
+const Fixtures := preload("res://tests/support/fixtures.gd")
+const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
+const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
+const SAVED: String = "user://dragimation_test_timing.tres"
+
+
+func after_each() -> void:
+	super.after_each()
+	if FileAccess.file_exists(SAVED):
+		DirAccess.remove_absolute(ProjectSettings.globalize_path(SAVED))
+
+
+func test_no_record_is_an_empty_timing_of_the_keys() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var timing: DragimationTiming = DragimationTiming.from_animation(a)
+	assert_eq(timing.get_error(), "")
+	assert_true(timing.is_empty())
+	assert_eq(timing.tracks.size(), a.get_track_count())
+	assert_eq(timing.tracks[1].original, Fixtures.times(a, 1))
+	assert_eq(timing.to_time_map_file().source, [0.0, 3.0], "the identity over the clip")
+	assert_eq(timing.to_time_map_file().playback, [0.0, 3.0])
+	timing.store_in(a)
+	assert_false(a.has_meta(DragimationTiming.META_KEY), "an empty timing stores nothing")
+
+
+func test_a_pass_records_and_one_step_takes_it_back() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var before: Array = Fixtures.dump(a)
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0, 3.0], [0.0, 0.4, 2.4, 2.9])
+	var planned: DragimationOutcome = TimingPass.plan(
+		a, m, {"technique": "drag", "settings": {"k": 0.5}}
+	)
+	assert_eq(planned.error, OK, planned.message)
+	assert_eq(Fixtures.dump(a), before, "planning changes nothing")
+	assert_false(a.has_meta(DragimationTiming.META_KEY))
+	TimingPass.apply(a, planned.value)
+	var timing: DragimationTiming = DragimationTiming.from_animation(a)
+	assert_eq(timing.get_error(), "")
+	assert_eq(timing.passes.size(), 1)
+	assert_eq(timing.passes[0].technique, "drag")
+	assert_eq(timing.passes[0].settings, {"k": 0.5})
+	assert_eq(timing.passes[0].scope.size(), a.get_track_count(), "every track in scope")
+	assert_eq(timing.source, m.get_source())
+	assert_eq(timing.check(a), OK, timing.get_error())
+	_assert_keys_follow(a, timing)
+	TimingPass.revert(a, planned.value)
+	assert_eq(Fixtures.dump(a), before, "undo gives back every key")
+	assert_false(a.has_meta(DragimationTiming.META_KEY), "and the record as it was (none)")
+
+
+func test_successive_timings_compose() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var maps: Array[DragimationTimeMap] = [
+		Fixtures.time_map([0.0, 1.0, 2.0, 3.0], [0.0, 0.4, 2.4, 2.9]),
+		Fixtures.time_map([0.0, 0.5, 2.9], [0.0, 1.5, 2.0]),
+		Fixtures.time_map([0.0, 1.0, 1.0, 2.0], [0.0, 1.0, 1.5, 2.5]),
+	]
+	for m: DragimationTimeMap in maps:
+		var planned: DragimationOutcome = TimingPass.plan(a, m)
+		assert_eq(planned.error, OK, planned.message)
+		TimingPass.apply(a, planned.value)
+	var timing: DragimationTiming = DragimationTiming.from_animation(a)
+	assert_eq(timing.passes.size(), 3)
+	assert_eq(timing.check(a), OK, timing.get_error())
+	_assert_keys_follow(a, timing)
+	var map: DragimationTimeMap = timing.get_map()
+	assert_almost_eq(map.playback_at(3.0), a.length, 1e-6, "the clip's length too (32-bit)")
+
+
+func test_identity_records_nothing() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var before: Array = Fixtures.dump(a)
+	var planned: DragimationOutcome = TimingPass.plan(a, Fixtures.time_map([0.0, 3.0], [0.0, 3.0]))
+	assert_eq(planned.error, OK, planned.message)
+	assert_false(planned.value.moves)
+	TimingPass.apply(a, planned.value)
+	assert_false(a.has_meta(DragimationTiming.META_KEY))
+	assert_eq(Fixtures.dump(a), before)
+
+
+func test_reset_puts_every_key_back_exactly() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var before: Array = Fixtures.dump(a)
+	for m: DragimationTimeMap in [
+		Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0]),
+		Fixtures.time_map([0.0, 2.5, 3.0], [0.0, 0.7, 4.1]),
+	]:
+		var planned: DragimationOutcome = TimingPass.plan(
+			a, m, {"technique": "drag", "snap_step": 1.0 / 30.0}
+		)
+		assert_eq(planned.error, OK, planned.message)
+		TimingPass.apply(a, planned.value)
+	assert_ne(Fixtures.dump(a), before)
+	var moved: Array = Fixtures.dump(a)
+	var reset: DragimationOutcome = TimingPass.reset_all(a)
+	assert_eq(reset.error, OK, reset.message)
+	TimingPass.apply(a, reset.value)
+	assert_eq(Fixtures.dump(a), before, "keys, bezier handles and length back exactly")
+	assert_false(a.has_meta(DragimationTiming.META_KEY))
+	TimingPass.revert(a, reset.value)
+	assert_eq(Fixtures.dump(a), moved, "the reset is one undo step")
+	assert_true(a.has_meta(DragimationTiming.META_KEY))
+	var none: DragimationOutcome = TimingPass.reset_all(Fixtures.every_track_kind())
+	assert_eq(none.error, ERR_DOES_NOT_EXIST)
+	assert_has(none.message, "no recorded timing")
+
+
+func test_the_record_is_plain_data_and_survives_saving() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var planned: DragimationOutcome = TimingPass.plan(
+		a, Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0]), {"technique": "scrub"}
+	)
+	TimingPass.apply(a, planned.value)
+	var text: String = var_to_str(a.get_meta(DragimationTiming.META_KEY))
+	for word: String in ["Object", "Resource", "Script", "res://"]:
+		assert_false(text.contains(word), "no %s in the record" % word)
+	_assert_plain(a.get_meta(DragimationTiming.META_KEY))
+	assert_eq(ResourceSaver.save(a, SAVED), OK)
+	var back: Animation = ResourceLoader.load(SAVED, "", ResourceLoader.CACHE_MODE_IGNORE)
+	var timing: DragimationTiming = DragimationTiming.from_animation(back)
+	assert_eq(timing.get_error(), "")
+	assert_eq(timing.passes[0].technique, "scrub")
+	assert_eq(timing.check(back), OK, "the reloaded keys match the record: " + timing.get_error())
+	var reset: DragimationOutcome = TimingPass.reset_all(back)
+	assert_eq(reset.error, OK, reset.message)
+	TimingPass.apply(back, reset.value)
+	# A reload makes its own audio stream; everything else must be as authored.
+	assert_eq(
+		_without_streams(back), _without_streams(Fixtures.every_track_kind()), "reset after reload"
+	)
+
+
+func test_changed_keys_are_refused_or_restart_on_request() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 3.0], [0.0, 2.0])
+	assert_eq(TimingPass.record_problem(DragimationTiming.from_animation(a), a), "", "no record")
+	TimingPass.apply(a, TimingPass.plan(a, m).value)
+	assert_eq(TimingPass.record_problem(DragimationTiming.from_animation(a), a), "", "it fits")
+	a.track_insert_key(0, 0.5, Color.WHITE)
+	assert_has(
+		TimingPass.record_problem(DragimationTiming.from_animation(a), a),
+		"added or removed on track 0",
+		"the one record check the command line words its own refusal with"
+	)
+	var changed: Array = Fixtures.dump(a)
+	var meta: Variant = a.get_meta(DragimationTiming.META_KEY).duplicate(true)
+	var refused: DragimationOutcome = TimingPass.plan(a, m)
+	assert_eq(refused.error, ERR_INVALID_DATA)
+	assert_has(refused.message, "added or removed on track 0")
+	assert_has(refused.message, "restart the timing")
+	var reset: DragimationOutcome = TimingPass.reset_all(a)
+	assert_eq(reset.error, ERR_INVALID_DATA)
+	assert_has(reset.message, "added or removed")
+	assert_eq(Fixtures.dump(a), changed, "nothing moved")
+	assert_eq(a.get_meta(DragimationTiming.META_KEY), meta, "the record kept")
+	var restarted: DragimationOutcome = TimingPass.plan(a, m, {"restart": true})
+	assert_eq(restarted.error, OK, restarted.message)
+	assert_has(restarted.value.note, "dropped")
+	TimingPass.apply(a, restarted.value)
+	var timing: DragimationTiming = DragimationTiming.from_animation(a)
+	assert_eq(timing.passes.size(), 1, "a new timing")
+	assert_eq(timing.tracks[0].original.size(), 4, "from the keys as they were")
+	TimingPass.revert(a, restarted.value)
+	assert_eq(a.get_meta(DragimationTiming.META_KEY), meta, "undo brings the old record back")
+	# A renamed node keeps its timing; a track of another type does not.
+	var renamed: Animation = Fixtures.every_track_kind()
+	TimingPass.apply(renamed, TimingPass.plan(renamed, m).value)
+	renamed.track_set_path(1, "Renamed")
+	var again: DragimationOutcome = TimingPass.plan(
+		renamed, Fixtures.time_map([0.0, 2.0], [0.0, 2.5])
+	)
+	assert_eq(again.error, OK, again.message)
+	TimingPass.apply(renamed, again.value)
+	var followed: DragimationTiming = DragimationTiming.from_animation(renamed)
+	assert_eq(followed.tracks[1].path, "Renamed", "the record follows the rename")
+	assert_eq(followed.passes[1].scope[1], "Renamed")
+	var retyped: Animation = Fixtures.every_track_kind()
+	TimingPass.apply(retyped, TimingPass.plan(retyped, m).value)
+	var data: Dictionary = retyped.get_meta(DragimationTiming.META_KEY).duplicate(true)
+	data.tracks[1].type = Animation.TYPE_SCALE_3D
+	retyped.set_meta(DragimationTiming.META_KEY, data)
+	assert_has(TimingPass.plan(retyped, m).message, "another type")
+	# A key moved by hand counts as a change too.
+	var b: Animation = Fixtures.every_track_kind()
+	TimingPass.apply(b, TimingPass.plan(b, m).value)
+	b.track_set_key_time(1, 0, 0.05)
+	assert_has(TimingPass.plan(b, m).message, "moved since")
+
+
+func test_malformed_records_are_refused() -> void:
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 3.0], [0.0, 2.0])
+	var good: Animation = Fixtures.every_track_kind()
+	TimingPass.apply(good, TimingPass.plan(good, m).value)
+	var data: Dictionary = good.get_meta(DragimationTiming.META_KEY)
+	var bad_map: Dictionary = data.duplicate(true)
+	bad_map.playback = PackedFloat64Array([0.0, 0.0])
+	var nan_track: Dictionary = data.duplicate(true)
+	nan_track.tracks[1].now[0] = NAN
+	var short_track: Dictionary = data.duplicate(true)
+	short_track.tracks[1].original = PackedInt64Array([0])
+	var nan_bits: Dictionary = data.duplicate(true)
+	nan_bits.tracks[5].in_x = PackedFloat64Array([NAN, 0.0, 0.0]).to_byte_array().to_int64_array()
+	var float_times: Dictionary = data.duplicate(true)
+	float_times.tracks[1].original = PackedFloat64Array(Fixtures.times(good, 1))
+	var no_passes: Dictionary = data.duplicate(true)
+	no_passes.passes = []
+	var cases: Dictionary = {
+		"not a dictionary": "timing",
+		"format": _with(data, "format", "other"),
+		"version": _with(data, "version", 2),
+		"length": _with(data, "original_length", NAN),
+		"map": bad_map,
+		"tracks type": _with(data, "tracks", {}),
+		"nan": nan_track,
+		"sizes": short_track,
+		"nan bits": nan_bits,
+		"times not as bits": float_times,
+		"passes": no_passes,
+		"empty": {},
+	}
+	for label: String in cases:
+		var a: Animation = Fixtures.every_track_kind()
+		a.set_meta(DragimationTiming.META_KEY, cases[label])
+		var before: Array = Fixtures.dump(a)
+		var timing: DragimationTiming = DragimationTiming.from_animation(a)
+		assert_has(timing.get_error(), "not valid", label)
+		var refused: DragimationOutcome = TimingPass.plan(a, m)
+		assert_eq(refused.error, ERR_INVALID_DATA, label)
+		assert_has(refused.message, "not valid", label)
+		assert_eq(Fixtures.dump(a), before, label + ": nothing moved")
+		assert_ne(TimingPass.reset_all(a).error, OK, label)
+		var beat: DragimationOutcome = TimingPass.move_beat(a, 0, 0.1)
+		assert_eq(beat.error, ERR_INVALID_DATA, label)
+		assert_has(beat.message, "not valid", label)
+
+
+func test_scope_keeps_other_tracks_exactly() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var before: Array = Fixtures.dump(a)
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 0.5, 3.0])
+	var scope: PackedInt32Array = PackedInt32Array([1, 5])
+	var planned: DragimationOutcome = TimingPass.plan(a, m, {"scope": scope, "technique": "drag"})
+	assert_eq(planned.error, OK, planned.message)
+	TimingPass.apply(a, planned.value)
+	var after: Array = Fixtures.dump(a)
+	for t: int in a.get_track_count():
+		if t in scope:
+			assert_ne(after[3 + t], before[3 + t], "track %d retimed" % t)
+		else:
+			assert_eq(after[3 + t], before[3 + t], "track %d kept key for key" % t)
+	var timing: DragimationTiming = DragimationTiming.from_animation(a)
+	assert_eq(timing.passes[0].scope, PackedStringArray(["Node3D", "Node:position:x"]))
+	assert_eq(timing.check(a), OK, timing.get_error())
+	var reset: DragimationOutcome = TimingPass.reset_all(a)
+	TimingPass.apply(a, reset.value)
+	assert_eq(Fixtures.dump(a), before)
+
+
+func test_beats_move_and_reset() -> void:
+	var a: Animation = _five_keys()
+	var beats: DragimationOutcome = TimingPass.beats(a)
+	assert_eq(beats.value.source, PackedFloat64Array([0.0, 0.5, 1.0, 1.5, 2.0]))
+	var moved: DragimationOutcome = TimingPass.move_beat(a, 2, 1.25)
+	assert_eq(moved.error, OK, moved.message)
+	TimingPass.apply(a, moved.value)
+	assert_eq(Fixtures.times(a, 0)[1], 0.5, "the beat before stays")
+	assert_almost_eq(Fixtures.times(a, 0)[2], 1.25, 1e-12, "the beat moved")
+	assert_eq(Fixtures.times(a, 0)[3], 1.5, "the beat after stays")
+	var timing: DragimationTiming = DragimationTiming.from_animation(a)
+	assert_eq(timing.passes[0].technique, "move beat")
+	_assert_keys_follow(a, timing)
+	var again: DragimationOutcome = TimingPass.beats(a)
+	assert_almost_eq(again.value.playback[2], 1.25, 1e-12, "beats read the kept timing")
+	var reset: DragimationOutcome = TimingPass.reset_beat(a, 2)
+	assert_eq(reset.error, OK, reset.message)
+	TimingPass.apply(a, reset.value)
+	assert_almost_eq(Fixtures.times(a, 0)[2], 1.0, 1e-12, "back between its neighbours")
+	assert_eq(DragimationTiming.from_animation(a).passes.size(), 2, "each edit is a pass")
+	var last: DragimationOutcome = TimingPass.move_beat(a, 4, 3.0)
+	assert_eq(last.error, OK, last.message)
+	TimingPass.apply(a, last.value)
+	assert_almost_eq(a.length, 3.0, 1e-6, "the last beat moves the end")
+	var whole: DragimationOutcome = TimingPass.reset_all(a)
+	TimingPass.apply(a, whole.value)
+	assert_eq(Fixtures.dump(a), Fixtures.dump(_five_keys()))
+
+
+func test_beat_edits_refuse_bad_input() -> void:
+	var a: Animation = _five_keys()
+	var before: Array = Fixtures.dump(a)
+	var cases: Array = [
+		[TimingPass.move_beat(a, 2, 0.5), "before it"],
+		[TimingPass.move_beat(a, 2, 1.6), "after it"],
+		[TimingPass.move_beat(a, 2, NAN), "finite"],
+		[TimingPass.move_beat(a, 7, 1.0), "no beat 7"],
+		[TimingPass.move_beat(a, -1, 1.0), "no beat -1"],
+		[TimingPass.reset_beat(a, 5), "no beat 5"],
+	]
+	for c: Array in cases:
+		assert_ne(c[0].error, OK, c[1])
+		assert_has(c[0].message, c[1])
+	assert_eq(Fixtures.dump(a), before)
+
+
+func test_a_saved_timing_reused_on_another_clip() -> void:
+	var walk: Animation = _five_keys()
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0], [0.0, 0.3, 2.0])
+	TimingPass.apply(walk, TimingPass.plan(walk, m).value)
+	var file: Dictionary = DragimationTiming.from_animation(walk).to_time_map_file()
+	var saved: DragimationTimeMap = DragimationTimeMap.new()
+	assert_eq(
+		saved.from_dictionary(JSON.parse_string(JSON.stringify(file))),
+		OK,
+		saved.get_error_message()
+	)
+	var run: Animation = _five_keys()
+	run.track_set_path(0, "Other:position")
+	var planned: DragimationOutcome = TimingPass.plan(run, saved, {"technique": "reuse"})
+	assert_eq(planned.error, OK, planned.message)
+	TimingPass.apply(run, planned.value)
+	assert_eq(Fixtures.times(run, 0), Fixtures.times(walk, 0), "the family shares the timing")
+
+
+func test_re_acting_a_part_replaces_only_that_range() -> void:
+	var a: Animation = _five_keys()
+	var first: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0], [0.0, 0.4, 2.4])
+	TimingPass.apply(a, TimingPass.plan(a, first).value)
+	var now: PackedFloat64Array = Fixtures.times(a, 0)
+	assert_eq(now, PackedFloat64Array([0.0, 0.2, 0.4, 1.4, 2.4]))
+	# A performance over the clip's current [0.4, 1.4] only, as the
+	# performances record it (wall clock 10..11.5 s).
+	var part: DragimationTimeMap = DragimationTimeMap.new()
+	for tuple: Array in [[0.4, 10.0], [0.9, 10.8], [1.4, 11.5]]:
+		assert_eq(part.add(tuple[0], tuple[1]), OK)
+	assert_eq(part.finalize(0.0, a.length, 1.0), OK, part.get_error_message())
+	var planned: DragimationOutcome = TimingPass.plan(a, part, {"technique": "scrub"})
+	assert_eq(planned.error, OK, planned.message)
+	TimingPass.apply(a, planned.value)
+	var after: PackedFloat64Array = Fixtures.times(a, 0)
+	assert_eq(after[0], now[0], "keys before the range stay exactly")
+	assert_eq(after[1], now[1])
+	assert_eq(after[2], now[2], "the range's first key stays")
+	assert_almost_eq(after[3], 1.9, 1e-12, "the range's end takes the new acting")
+	assert_almost_eq(after[4], 2.9, 1e-12, "keys after shift by the range's change (+0.5 s)")
+	_assert_keys_follow(a, DragimationTiming.from_animation(a))
+
+
+func test_a_loop_acted_across_its_seam_keeps_its_length() -> void:
+	var a: Animation = _five_keys()
+	a.loop_mode = Animation.LOOP_LINEAR
+	# From source 1.5 over the seam to 0.5: the last quarter slow, the first fast.
+	var acted: DragimationOutcome = TimeMapOps.wrap_seam(
+		PackedFloat64Array([1.5, 2.0, 0.5]), PackedFloat64Array([3.0, 4.0, 4.25]), a.length, 1.0
+	)
+	assert_eq(acted.error, OK, acted.message)
+	var kept: DragimationOutcome = TimeMapOps.keep_length(acted.value, a.length)
+	assert_eq(kept.error, OK, kept.message)
+	var planned: DragimationOutcome = TimingPass.plan(a, kept.value, {"technique": "drag"})
+	assert_eq(planned.error, OK, planned.message)
+	TimingPass.apply(a, planned.value)
+	assert_eq(a.length, 2.0, "the loop keeps its length")
+	# Unscaled: 0.5 -> 0.25, 1.5 -> 1.25, 2.0 -> 2.25; scaled by 2 / 2.25.
+	var expected: Array = [0.0, 0.25, 0.75, 1.25, 2.25]
+	for k: int in 5:
+		assert_almost_eq(Fixtures.times(a, 0)[k], expected[k] * 2.0 / 2.25, 1e-9, "key %d" % k)
+
+
+func test_random_passes_then_reset_give_back_every_key() -> void:
+	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+	rng.seed = 1512
+	var applied: int = 0
+	var refused: int = 0
+	for trial: int in 30:
+		var a: Animation = Fixtures.every_track_kind()
+		var before: Array = Fixtures.dump(a)
+		for i: int in rng.randi_range(1, 5):
+			var length: float = a.length
+			var source: Array = [0.0]
+			var playback: Array = [0.0]
+			for j: int in rng.randi_range(1, 6):
+				source.append(minf(length, source[-1] + rng.randf_range(0.0, length / 2.0)))
+				playback.append(playback[-1] + rng.randf_range(0.05, length / 2.0))
+			var options: Dictionary = {"technique": "random"}
+			if rng.randf() < 0.3:
+				options["scope"] = PackedInt32Array([1, 2, 5])
+			if rng.randf() < 0.3:
+				options["inbetweens"] = rng.randf_range(0.0, 0.05)
+			if rng.randf() < 0.3:
+				options["snap_step"] = 1.0 / 30.0
+			var state: Array = Fixtures.dump(a)
+			var planned: DragimationOutcome = TimingPass.plan(
+				a, Fixtures.time_map(source, playback), options
+			)
+			if planned.error != OK:
+				refused += 1
+				assert_eq(Fixtures.dump(a), state, "a refused pass changes nothing")
+				continue
+			TimingPass.apply(a, planned.value)
+			applied += 1
+			var timing: DragimationTiming = DragimationTiming.from_animation(a)
+			assert_eq(timing.check(a), OK, "trial %d: %s" % [trial, timing.get_error()])
+		if not a.has_meta(DragimationTiming.META_KEY):
+			continue
+		var moved: Array = Fixtures.dump(a)
+		var reset: DragimationOutcome = TimingPass.reset_all(a)
+		assert_eq(reset.error, OK, reset.message)
+		TimingPass.apply(a, reset.value)
+		assert_eq(Fixtures.dump(a), before, "trial %d: reset gives back every key" % trial)
+		TimingPass.revert(a, reset.value)
+		assert_eq(Fixtures.dump(a), moved, "trial %d: and its undo the timed keys" % trial)
+	assert_gt(applied, 40, "most passes applied (%d refused)" % refused)
+
+
+func _assert_keys_follow(a: Animation, timing: DragimationTiming) -> void:
+	var map: DragimationTimeMap = timing.get_map()
+	for t: int in a.get_track_count():
+		var original: PackedFloat64Array = timing.tracks[t].original
+		for k: int in original.size():
+			assert_almost_eq(
+				a.track_get_key_time(t, k),
+				map.playback_at(original[k]),
+				1e-9,
+				"track %d key %d: playback_at(original) is its time now" % [t, k]
+			)
+
+
+func _assert_plain(value: Variant) -> void:
+	match typeof(value):
+		TYPE_DICTIONARY:
+			for key: Variant in value:
+				assert_eq(typeof(key), TYPE_STRING, "keys are strings")
+				_assert_plain(value[key])
+		TYPE_ARRAY:
+			for item: Variant in value:
+				_assert_plain(item)
+		_:
+			assert_has(
+				[
+					TYPE_STRING,
+					TYPE_INT,
+					TYPE_FLOAT,
+					TYPE_BOOL,
+					TYPE_PACKED_FLOAT64_ARRAY,
+					TYPE_PACKED_INT64_ARRAY,
+					TYPE_PACKED_INT32_ARRAY,
+					TYPE_PACKED_STRING_ARRAY
+				],
+				typeof(value),
+				"plain value %s" % value
+			)
+
+
+func _without_streams(a: Animation) -> Array:
+	var out: Array = Fixtures.dump(a)
+	for t: int in a.get_track_count():
+		if a.track_get_type(t) == Animation.TYPE_AUDIO:
+			for key: Array in out[3 + t][out[3 + t].size() - 1]:
+				key[2][0] = null
+	return out
+
+
+func _with(data: Dictionary, key: String, value: Variant) -> Dictionary:
+	var out: Dictionary = data.duplicate(true)
+	out[key] = value
+	return out
+
+
+func _five_keys() -> Animation:
+	var a: Animation = Animation.new()
+	a.length = 2.0
+	var t: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(t, "Ball:position")
+	for i: int in 5:
+		a.track_insert_key(t, 0.5 * i, Vector2(i, i * i))
+	return a

@@ -1,0 +1,304 @@
+extends "res://tests/runner/test_case.gd"
+## The animation retimer on every track kind: exact, atomic, reversible.
+
+const Fixtures := preload("res://tests/support/fixtures.gd")
+
+
+func test_identity_map_changes_nothing() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var before: Array = Fixtures.dump(a)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(
+		a, Fixtures.time_map([0.0, 3.0], [0.0, 3.0])
+	)
+	assert_true(result.is_ok(), result.message)
+	assert_eq(Fixtures.dump(a), before)
+
+
+func test_every_key_moves_by_the_inverse_map() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var before: Array = Fixtures.dump(a)
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0, 3.0], [0.0, 0.4, 2.4, 2.9])
+	var result: DragimationRetimePlan = DragimationRetimer.retime(a, m)
+	assert_true(result.is_ok(), result.message)
+	assert_almost_eq(a.length, 2.9, 1e-6, "length follows the map (a 32-bit float)")
+	for t: int in a.get_track_count():
+		var old_keys: Array = before[3 + t][before[3 + t].size() - 1]
+		assert_eq(a.track_get_key_count(t), old_keys.size(), "track %d keeps every key" % t)
+		for k: int in old_keys.size():
+			var expected: float = m.playback_at(old_keys[k][0])
+			assert_almost_eq(a.track_get_key_time(t, k), expected, 1e-9, "track %d key %d" % [t, k])
+			assert_eq(a.track_get_key_transition(t, k), old_keys[k][1], "transition kept")
+			if a.track_get_type(t) != Animation.TYPE_BEZIER:
+				assert_eq(Fixtures._key_value(a, t, k), old_keys[k][2], "value kept")
+
+
+func test_bezier_handles_scale_with_spacing() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var t: int = 5
+	assert_eq(a.track_get_type(t), Animation.TYPE_BEZIER)
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0])
+	var result: DragimationRetimePlan = DragimationRetimer.retime(a, m)
+	assert_true(result.is_ok(), result.message)
+	# Key 1 was 1 s after key 0 and is now 2 s after it: its in-handle doubles in time.
+	assert_almost_eq(a.bezier_track_get_key_in_handle(t, 1), Vector2(-0.4, -1.0), 1e-6)
+	# Key 1 to key 2 went from 1.5 s to 0.75 s: the out-handle halves.
+	assert_almost_eq(a.bezier_track_get_key_out_handle(t, 1), Vector2(0.1, 1.0), 1e-6)
+	var before: Array = Fixtures.every_track_kind().track_get_key_value(t, 1)
+	var after: Array = a.track_get_key_value(t, 1)
+	assert_eq(after.size(), before.size(), "the key keeps its handle mode entry")
+	assert_eq(after.slice(5), before.slice(5), "handle mode unchanged")
+	assert_almost_eq(a.bezier_track_get_key_value(t, 1), 5.0, 1e-6, "values unchanged")
+
+
+func test_revert_restores_exactly() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var before: Array = Fixtures.dump(a)
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 0.5, 3.0], [0.0, 1.7, 2.0])
+	var result: DragimationRetimePlan = DragimationRetimer.plan(a, m)
+	assert_true(result.is_ok(), result.message)
+	assert_eq(Fixtures.dump(a), before, "planning changes nothing")
+	DragimationRetimer.apply(a, result)
+	assert_ne(Fixtures.dump(a), before)
+	DragimationRetimer.revert(a, result)
+	assert_eq(Fixtures.dump(a), before, "undo gives back every key exactly")
+	DragimationRetimer.apply(a, result)
+	var again: DragimationRetimePlan = DragimationRetimer.plan(a, m)
+	assert_true(again.is_ok())
+
+
+func test_keys_never_merge_or_reorder() -> void:
+	var a: Animation = Animation.new()
+	a.length = 10.0
+	var t: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(t, "N:x")
+	for i: int in 50:
+		a.track_insert_key(t, 0.2 * i, float(i))
+	# The whole range squeezed into 10 ms: the keys stay 0.1 ms apart.
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 10.0], [5.0, 5.01])
+	var result: DragimationRetimePlan = DragimationRetimer.retime(a, m)
+	assert_true(result.is_ok(), result.message)
+	assert_eq(a.track_get_key_count(t), 50)
+	for k: int in 50:
+		assert_eq(a.track_get_key_value(t, k), float(k), "key %d kept its value and place" % k)
+		if k > 0:
+			assert_gt(a.track_get_key_time(t, k), a.track_get_key_time(t, k - 1))
+
+
+func test_snap_to_frames() -> void:
+	var a: Animation = Animation.new()
+	a.length = 1.0
+	a.step = 0.1
+	var t: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(t, "N:x")
+	for i: int in 4:
+		a.track_insert_key(t, 0.25 * i, float(i))
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0], [0.0, 1.0])
+	var result: DragimationRetimePlan = DragimationRetimer.retime(a, m, a.step)
+	assert_true(result.is_ok(), result.message)
+	assert_eq(a.track_get_key_count(t), 4)
+	var times: PackedFloat64Array = Fixtures.times(a, t)
+	for k: int in 4:
+		assert_almost_eq(fmod(times[k] + 1e-9, 0.1), 0.0, 1e-6, "key %d on a frame" % k)
+
+
+func test_refuses_compressed_and_imported() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	a.take_over_path("res://characters/fox.glb::Animation_run")
+	var before: Array = Fixtures.dump(a)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(
+		a, Fixtures.time_map([0.0, 3.0], [0.0, 6.0])
+	)
+	assert_false(result.is_ok())
+	assert_has(result.message, "fox.glb")
+	assert_has(result.message, "read-only")
+	assert_eq(Fixtures.dump(a), before)
+	var b: Animation = Fixtures.every_track_kind()
+	b.take_over_path("res://scenes/level.tscn::Animation_x")
+	var editable: DragimationOutcome = DragimationRetimer.check_editable(b)
+	assert_eq(editable.error, OK, "a scene's built-in animation is editable")
+	assert_eq(editable.message, "")
+	assert_eq(DragimationRetimer.check_editable(a).error, ERR_FILE_NO_PERMISSION)
+	var c: Animation = Animation.new()
+	c.length = 1.0
+	var t: int = c.add_track(Animation.TYPE_POSITION_3D)
+	c.track_set_path(t, "N")
+	c.position_track_insert_key(t, 0.0, Vector3.ZERO)
+	c.position_track_insert_key(t, 1.0, Vector3.ONE)
+	c.compress()
+	assert_true(c.track_is_compressed(t))
+	var compressed: DragimationRetimePlan = DragimationRetimer.retime(
+		c, Fixtures.time_map([0.0, 1.0], [0.0, 2.0])
+	)
+	assert_false(compressed.is_ok())
+	assert_has(compressed.message, "compressed")
+	assert_almost_eq(c.length, 1.0, 0.0)
+
+
+func test_refuses_unfinished_map_and_null() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var before: Array = Fixtures.dump(a)
+	var m: DragimationTimeMap = DragimationTimeMap.new()
+	m.add(0.0, 0.0)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(a, m)
+	assert_false(result.is_ok())
+	assert_has(result.message, "not finalized")
+	assert_eq(Fixtures.dump(a), before)
+	assert_false(DragimationRetimer.retime(null, m).is_ok())
+
+
+func test_empty_and_single_key_tracks() -> void:
+	var a: Animation = Animation.new()
+	a.length = 2.0
+	a.add_track(Animation.TYPE_VALUE)
+	var t: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_insert_key(t, 1.0, 3)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(
+		a, Fixtures.time_map([0.0, 2.0], [0.0, 4.0])
+	)
+	assert_true(result.is_ok(), result.message)
+	assert_eq(a.track_get_key_count(0), 0)
+	assert_almost_eq(a.track_get_key_time(t, 0), 2.0, 1e-9)
+	assert_almost_eq(a.length, 4.0, 1e-9)
+
+
+func test_keys_squeezed_past_the_end_are_refused() -> void:
+	var a: Animation = Animation.new()
+	a.length = 10.0
+	var t: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(t, "N:x")
+	for i: int in 50:
+		a.track_insert_key(t, 0.2 * i, float(i))
+	var before: Array = Fixtures.dump(a)
+	# 50 keys 0.1 ms apart need 4.9 ms; the map gives the clip 1 ms.
+	var result: DragimationRetimePlan = DragimationRetimer.retime(
+		a, Fixtures.time_map([0.0, 10.0], [5.0, 5.001])
+	)
+	assert_eq(result.error, ERR_INVALID_DATA)
+	assert_has(result.message, "outside the retimed animation")
+	assert_eq(Fixtures.dump(a), before, "nothing written")
+
+
+func test_maps_godot_cannot_hold_are_refused() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var before: Array = Fixtures.dump(a)
+	# Ends below Godot's shortest length (it would become 0.001 with keys past it).
+	var tiny: DragimationRetimePlan = DragimationRetimer.retime(
+		a, Fixtures.time_map([0.0, 3.0], [0.0, 0.0002])
+	)
+	assert_eq(tiny.error, ERR_INVALID_DATA)
+	assert_has(tiny.message, "cannot hold")
+	# Finite as a double, infinite as the 32-bit float Godot stores a length in.
+	var huge: DragimationTimeMap = DragimationTimeMap.new()
+	assert_eq(huge.add(0.0, 0.0), OK)
+	assert_eq(huge.add(3.0, 3.5e38), OK)
+	assert_eq(huge.finalize(0.0, 3.0, 1.0), OK)
+	var overflow: DragimationRetimePlan = DragimationRetimer.retime(a, huge)
+	assert_eq(overflow.error, ERR_INVALID_DATA)
+	assert_has(overflow.message, "cannot hold")
+	assert_eq(Fixtures.dump(a), before, "nothing written")
+
+
+func test_a_key_already_past_the_end_moves_with_the_map() -> void:
+	# As the platformer's coin: length 1.0, last key at 1.0005 (never played).
+	var a: Animation = Animation.new()
+	a.length = 1.0
+	var t: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(t, "N:x")
+	a.track_insert_key(t, 0.0, 0.0)
+	a.track_insert_key(t, 1.0005, 1.0)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(
+		a, Fixtures.time_map([0.0, 1.0], [0.0, 0.5])
+	)
+	assert_true(result.is_ok(), result.message)
+	assert_almost_eq(a.track_get_key_time(t, 1), 0.5005, 1e-9, "it stays past the end")
+
+
+func test_length_holds_the_last_key() -> void:
+	var a: Animation = Animation.new()
+	a.length = 1.0
+	var t: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(t, "N:x")
+	a.track_insert_key(t, 0.0, 0.0)
+	a.track_insert_key(t, 1.0, 1.0)
+	var result: DragimationRetimePlan = DragimationRetimer.retime(
+		a, Fixtures.time_map([0.0, 1.0], [0.0, 1.0000001])
+	)
+	assert_true(result.is_ok(), result.message)
+	assert_true(a.track_get_key_time(t, 1) <= a.length, "the last key plays")
+
+
+func test_a_plan_for_a_changed_animation_is_refused() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0])
+	var planned: DragimationRetimePlan = DragimationRetimer.plan(a, m)
+	assert_true(planned.is_ok(), planned.message)
+	a.track_set_key_time(0, 1, a.track_get_key_time(0, 1) + 0.01)
+	var changed: Array = Fixtures.dump(a)
+	var outcome: DragimationOutcome = DragimationRetimer.apply(a, planned)
+	assert_eq(outcome.error, ERR_INVALID_DATA)
+	assert_has(outcome.message, "changed since")
+	assert_eq(Fixtures.dump(a), changed, "nothing moved")
+	assert_eq(DragimationRetimer.revert(a, planned).error, ERR_INVALID_DATA, "not applied")
+	var b: Animation = Fixtures.every_track_kind()
+	var for_b: DragimationRetimePlan = DragimationRetimer.plan(b, m)
+	b.remove_track(b.get_track_count() - 1)
+	assert_eq(DragimationRetimer.apply(b, for_b).error, ERR_INVALID_DATA, "a track removed")
+	var c: Animation = Fixtures.every_track_kind()
+	var for_c: DragimationRetimePlan = DragimationRetimer.plan(c, m)
+	c.bezier_track_set_key_value(5, 0, 42.0)
+	assert_eq(DragimationRetimer.apply(c, for_c).error, ERR_INVALID_DATA, "a bezier value edited")
+	var refused: DragimationRetimePlan = DragimationRetimer.plan(null, m)
+	assert_eq(DragimationRetimer.apply(c, refused).error, ERR_UNCONFIGURED)
+
+
+# Keys at i / rate over clips up to an hour: an identity map leaves every key
+# time and the length bit for bit. Godot itself cannot hold an hour at 240 Hz
+# (it merges keys within 1e-5 of their time: 36 ms there), so that is refused.
+func test_identity_keeps_long_dense_clips_bit_for_bit() -> void:
+	var clips: Array[Vector2] = [Vector2(600, 120), Vector2(3600, 24)]
+	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+	rng.seed = 14
+	for i: int in 4:
+		clips.append(Vector2(rng.randf_range(1.0, 900.0), [24, 30, 60, 120][i]))
+	for clip: Vector2 in clips:
+		var a: Animation = _clip(clip.x, clip.y)
+		var keys: PackedFloat64Array = Fixtures.times(a, 0)
+		var length: float = a.length
+		var result: DragimationRetimePlan = DragimationRetimer.retime(
+			a, Fixtures.time_map([0.0, a.length], [0.0, a.length])
+		)
+		assert_true(result.is_ok(), result.message)
+		assert_eq(
+			Fixtures.times(a, 0), keys, "%s s at %d Hz: key times bit for bit" % [clip.x, clip.y]
+		)
+		assert_eq(a.length, length, "and the length")
+	var hour: Animation = _clip(3600.0, 240.0)
+	var refused: DragimationRetimePlan = DragimationRetimer.retime(
+		hour, Fixtures.time_map([0.0, 3600.0], [0.0, 3600.0])
+	)
+	assert_eq(refused.error, ERR_INVALID_DATA)
+	assert_has(refused.message, "too close together")
+
+
+func _clip(seconds: float, rate: float) -> Animation:
+	var a: Animation = Animation.new()
+	var n: int = roundi(seconds * rate) + 1
+	a.length = (n - 1) / rate
+	var t: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(t, "N:x")
+	# Through the track's keys property, as a scene file loads them: inserting
+	# 864k keys one by one would merge the ones Godot finds too close.
+	var times: PackedFloat32Array = PackedFloat32Array()
+	var values: Array = []
+	times.resize(n)
+	values.resize(n)
+	for i: int in n:
+		times[i] = i / rate
+		values[i] = float(i)
+	var transitions: PackedFloat32Array = PackedFloat32Array()
+	transitions.resize(n)
+	transitions.fill(1.0)
+	a.set(
+		"tracks/0/keys", {"times": times, "transitions": transitions, "values": values, "update": 0}
+	)
+	return a

@@ -1,0 +1,127 @@
+extends "res://tests/runner/test_case.gd"
+## Which tracks a timing retimes: all, the feature's (node or bone and what
+## hangs below it), a checked list, a glob; plans narrowed to a scope.
+
+const Fixtures := preload("res://tests/support/fixtures.gd")
+const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
+
+
+func test_glob_over_paths_as_inspect_prints_them() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	assert_eq(TrackScope.matching(a, "Node3D"), PackedInt32Array([1, 2, 3]))
+	assert_eq(TrackScope.matching(a, "Node:*"), PackedInt32Array([0, 5, 9]))
+	assert_eq(TrackScope.matching(a, "*"), TrackScope.all_tracks(a))
+	assert_eq(TrackScope.matching(a, "nothing*"), PackedInt32Array())
+	assert_eq(TrackScope.matching(a, "node3d"), PackedInt32Array(), "case-sensitive, as paths are")
+
+
+func test_checked_list() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var found: DragimationOutcome = TrackScope.from_paths(
+		a, PackedStringArray(["Mesh:smile", "Node3D"])
+	)
+	assert_eq(found.error, OK, found.message)
+	assert_eq(found.value, PackedInt32Array([1, 2, 3, 4]))
+	var missing: DragimationOutcome = TrackScope.from_paths(a, PackedStringArray(["Ghost:x"]))
+	assert_eq(missing.error, ERR_DOES_NOT_EXIST)
+	assert_has(missing.message, "Ghost:x")
+
+
+func test_paths_and_the_remembered_checked_list() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var paths: PackedStringArray = TrackScope.paths(a)
+	assert_eq(paths[0], "Node:modulate")
+	assert_eq(paths[1], "Node3D", "the position, rotation and scale tracks: one path")
+	assert_eq(paths.size(), a.get_track_count() - 2)
+	var none: DragimationOutcome = TrackScope.checked(a)
+	assert_eq(none.error, OK)
+	assert_false(none.value.remembered, "nothing remembered yet")
+	for wrong: Variant in [["Node3D"], "Node3D", 7, PackedInt32Array([1])]:
+		a.set_meta(TrackScope.CHECKED_META, wrong)
+		var read: DragimationOutcome = TrackScope.checked(a)
+		assert_eq(read.error, ERR_INVALID_DATA, "not a list of paths: %s" % [wrong])
+		assert_null(read.value)
+	a.set_meta(TrackScope.CHECKED_META, PackedStringArray(["Ghost:x", "Node3D", "Mesh:smile"]))
+	var kept: DragimationOutcome = TrackScope.checked(a)
+	assert_eq(kept.error, OK)
+	assert_true(kept.value.remembered)
+	assert_eq(kept.value.paths, PackedStringArray(["Node3D", "Mesh:smile"]))
+	assert_eq(kept.value.dropped, PackedStringArray(["Ghost:x"]))
+	a.set_meta(TrackScope.CHECKED_META, PackedStringArray())
+	assert_true(TrackScope.checked(a).value.remembered, "an empty list is a choice too")
+	assert_eq(TrackScope.checked(a).value.paths, PackedStringArray())
+
+
+func test_feature_tracks_are_the_node_and_below() -> void:
+	var root: Node3D = add_child_autofree(Node3D.new())
+	var arm: Node3D = Node3D.new()
+	arm.name = "Arm"
+	root.add_child(arm)
+	var hand: Node3D = Node3D.new()
+	hand.name = "Hand"
+	arm.add_child(hand)
+	var other: Node3D = Node3D.new()
+	other.name = "Other"
+	root.add_child(other)
+	var skeleton: Skeleton3D = Skeleton3D.new()
+	skeleton.name = "Skeleton"
+	root.add_child(skeleton)
+	for bone: String in ["hips", "spine", "head", "leg"]:
+		skeleton.add_bone(bone)
+	skeleton.set_bone_parent(1, 0)
+	skeleton.set_bone_parent(2, 1)
+	skeleton.set_bone_parent(3, 0)
+	var a: Animation = Animation.new()
+	for path: String in [
+		"Arm",
+		"Arm/Hand:position",
+		"Other:position",
+		"Skeleton:spine",
+		"Skeleton:head",
+		"Skeleton:leg",
+		"Gone"
+	]:
+		var t: int = a.add_track(Animation.TYPE_VALUE)
+		a.track_set_path(t, path)
+	assert_eq(TrackScope.for_feature(a, root, arm), PackedInt32Array([0, 1]))
+	assert_eq(TrackScope.for_feature(a, root, hand), PackedInt32Array([1]))
+	assert_eq(
+		TrackScope.for_feature(a, root, skeleton, 1), PackedInt32Array([3, 4]), "spine and head"
+	)
+	assert_eq(TrackScope.for_feature(a, root, skeleton, 2), PackedInt32Array([4]))
+	assert_eq(TrackScope.for_feature(a, root, skeleton), PackedInt32Array([3, 4, 5]), "the node")
+	assert_eq(TrackScope.for_feature(a, root, null), PackedInt32Array())
+
+
+func test_restrict_refuses_what_it_cannot_keep() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var planned: DragimationRetimePlan = DragimationRetimer.plan(
+		a, Fixtures.time_map([0.0, 3.0], [0.0, 1.5])
+	)
+	assert_true(planned.is_ok(), planned.message)
+	var empty: DragimationOutcome = TrackScope.restrict(a, planned, PackedInt32Array())
+	assert_eq(empty.error, ERR_INVALID_PARAMETER)
+	assert_has(empty.message, "no track")
+	var wrong: DragimationOutcome = TrackScope.restrict(a, planned, PackedInt32Array([42]))
+	assert_has(wrong.message, "track 42")
+	# Shrinking the clip to 1.5 s would leave track 0's key at 2.9 s past its end.
+	var left: DragimationOutcome = TrackScope.restrict(a, planned, PackedInt32Array([1]))
+	assert_eq(left.error, ERR_INVALID_DATA)
+	assert_has(left.message, "Node:modulate")
+	var longer: DragimationRetimePlan = DragimationRetimer.plan(
+		a, Fixtures.time_map([0.0, 3.0], [0.0, 4.0])
+	)
+	var kept: DragimationOutcome = TrackScope.restrict(a, longer, PackedInt32Array([1]))
+	assert_eq(kept.error, OK, kept.message)
+	# Every track stays in the plan (the retimer checks the whole clip), the
+	# ones out of scope with their keys where they are.
+	assert_eq(kept.value.tracks.size(), a.get_track_count())
+	for entry: Dictionary in kept.value.tracks:
+		if entry.track == 1:
+			assert_ne(entry.new, entry.old, "the track in scope moves")
+		else:
+			assert_eq(entry.new, entry.old, "track %d out of scope stays" % entry.track)
+			assert_false(entry.in_scope)
+	var applied: DragimationOutcome = DragimationRetimer.apply(a, kept.value)
+	assert_true(applied.is_ok(), "the narrowed plan applies: " + applied.message)
+	assert_ne(longer.tracks[0].new, longer.tracks[0].old, "the plan given is left as it was")
