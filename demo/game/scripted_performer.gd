@@ -25,7 +25,7 @@ extends RefCounted
 ##   Gaussian factor of this sigma (3 %: a person's timing error grows with
 ##   the length of what they act, as the paper's study found).
 
-const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
+const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
 
 ## The documented models, by name.
 const MODELS: Dictionary = {
@@ -113,7 +113,7 @@ static func perform(
 	var count: int = ceili(end * rate)
 	var keep: float = exp(-1.0 / (rate * noise_s)) if noise_s > 0.0 else 0.0
 	var noise: Vector2 = Vector2.ZERO
-	var previous: Vector2 = PathOverlay.point_at(guide, guide_times, scene.source_keys[0])
+	var previous: Vector2 = ScreenPath.point_at(guide, guide_times, scene.source_keys[0])
 	var events: Array[Dictionary] = []
 	for e: int in count + 1:
 		var t: float = minf(end, e / rate)
@@ -123,7 +123,7 @@ static func perform(
 		var s: float = source_at(
 			maxf(0.0, t - lag) / tempo, scene.target_keys, scene.source_keys, min_jerk
 		)
-		var on_path: Vector2 = PathOverlay.point_at(guide, guide_times, s)
+		var on_path: Vector2 = ScreenPath.point_at(guide, guide_times, s)
 		var sigma: float = jitter_px + speed_noise * on_path.distance_to(previous) * rate
 		previous = on_path
 		var fresh: Vector2 = (

@@ -12,6 +12,7 @@ signal said(text: String)
 
 const Trial := preload("res://demo/game/trial.gd")
 const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
+const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
 const DragController := preload("res://addons/dragimation/techniques/drag/drag_controller.gd")
 const ScrubController := preload("res://addons/dragimation/techniques/scrub/scrub_controller.gd")
 const SketchController := preload("res://addons/dragimation/techniques/sketch/sketch_controller.gd")
@@ -121,7 +122,7 @@ func get_scene() -> RefCounted:
 func feature_on_screen(t: float) -> Vector2:
 	if _scene == null or _screen.is_empty():
 		return Vector2.ZERO
-	return get_global_rect().position + PathOverlay.point_at(_screen, _scene.times, t)
+	return get_global_rect().position + ScreenPath.point_at(_screen, _scene.times, t)
 
 
 ## The point of the scrub bar at fraction u of its length (window coordinates).
@@ -217,7 +218,7 @@ func _draw_overlay() -> void:
 	if _scene == null or _drawables.is_empty() or not _interactive:
 		return
 	var color: Color = _sketch.path_color(PATH_COLOR)
-	var current: Vector2 = PathOverlay.point_at(_screen, _scene.times, _current_time())
+	var current: Vector2 = ScreenPath.point_at(_screen, _scene.times, _current_time())
 	PathOverlay.draw(_overlay, _drawables, current, color)
 	if technique == "A":
 		_sketch.draw(_overlay)

@@ -7,7 +7,7 @@ extends "res://tests/runner/test_case.gd"
 
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
-const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
+const SketchDrawing := preload("res://addons/dragimation/techniques/sketch/sketch_drawing.gd")
 const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const EVENT_RATE: float = 1000.0
@@ -507,7 +507,7 @@ func test_sketch_applies_when_green_and_undoes() -> void:
 	_sketch_stroke(0.0)
 	assert_true(sketch.has_stroke(), _tool.message)
 	assert_has(_tool.message, "Matched")
-	assert_eq(sketch.path_color(Color.BLACK), PathOverlay.MATCHED, "the path shows green")
+	assert_eq(sketch.path_color(Color.BLACK), SketchDrawing.MATCHED, "the path shows green")
 	assert_eq(Fixtures.dump(animation), before, "nothing changes before Apply")
 	assert_true(_key(KEY_ENTER), "Enter applies")
 	for i: int in SOURCE_KEYS.size():
@@ -569,7 +569,7 @@ func test_sketch_wiggle_is_red_then_fixed_by_hand() -> void:
 	var before: Array = Fixtures.dump(animation)
 	var sketch: RefCounted = _sketch_mode()
 	var wiggle: Vector2 = _sketch_stroke(40.0)
-	assert_eq(sketch.path_color(Color.BLACK), PathOverlay.UNMATCHED, "an extra wiggle shows red")
+	assert_eq(sketch.path_color(Color.BLACK), SketchDrawing.UNMATCHED, "an extra wiggle shows red")
 	assert_has(_tool.message, "remove 2 from the stroke")
 	_key(KEY_ENTER)
 	assert_true(sketch.has_stroke(), "Enter is refused; the stroke stays to be fixed")
@@ -578,7 +578,7 @@ func test_sketch_wiggle_is_red_then_fixed_by_hand() -> void:
 	for n: int in 2:
 		var nearest: Vector2 = _nearest_salient(sketch.get_sketch(), wiggle)
 		assert_true(_click(nearest, MOUSE_BUTTON_RIGHT), "right-click removes a point")
-	assert_eq(sketch.path_color(Color.BLACK), PathOverlay.MATCHED, "green after the fix")
+	assert_eq(sketch.path_color(Color.BLACK), SketchDrawing.MATCHED, "green after the fix")
 	_plugin._dock._on_apply_pressed()
 	for i: int in SOURCE_KEYS.size():
 		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)

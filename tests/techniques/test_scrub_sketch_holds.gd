@@ -9,7 +9,7 @@ const Fixtures := preload("res://tests/support/fixtures.gd")
 const HeldPoses := preload("res://addons/dragimation/retime/held_poses.gd")
 const ReactAndHolds := preload("res://tests/techniques/test_react_and_holds.gd")
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
-const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
+const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
 const EVENT_RATE: float = 1000.0
 
 var _path_times: PackedFloat64Array = PackedFloat64Array()
@@ -249,8 +249,7 @@ func _sketch_over(scene: Node, name: StringName) -> DragimationSketchPerformance
 # through it when shift), on to the end (2 s) in 1.75 s. Returns the map.
 func _sketch_with_pause(sketch: DragimationSketchPerformance, shift: bool) -> DragimationTimeMap:
 	var points: PackedVector2Array = sketch.get_points(DragimationSketchPerformance.Which.PATH)
-	var at: Callable = func(s: float) -> Vector2:
-		return PathOverlay.point_at(points, _path_times, s)
+	var at: Callable = func(s: float) -> Vector2: return ScreenPath.point_at(points, _path_times, s)
 	assert_true(sketch.begin(at.call(0.0), 10.0), sketch.failure().message)
 	for e: int in range(1, 251):
 		sketch.motion(at.call(e / EVENT_RATE), 10.0 + e / EVENT_RATE)

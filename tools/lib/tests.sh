@@ -141,7 +141,8 @@ tests_run_editor() {
 # Editor tests (tests/editor, or the folder $3 with label $4, e.g. the soak
 # test) inside a headless editor.
 tests_editor() {
-	local godot="$1" repo="$2" only="${3:-}" label="${4:-editor}" report rc=0
+	# DRAGIMATION_EDITOR_TEST_ONLY (FILE[:TEST]) narrows the editor step to one file or test.
+	local godot="$1" repo="$2" only="${3:-${DRAGIMATION_EDITOR_TEST_ONLY:-}}" label="${4:-editor}" report rc=0
 	local log="$TESTS_LOG_DIR/$label.log"
 	report=$(tests_report_path "$label")
 	DRAGIMATION_EDITOR_TEST_ONLY="$only" DRAGIMATION_TEST_REPORT="$REPO/$report" \

@@ -5,6 +5,7 @@ extends RefCounted
 ## viewport only after the view changed, and what the overlay draws of it.
 
 const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
+const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
 
 ## Source times of the samples, their global positions, the keys' times.
 var times: PackedFloat64Array = PackedFloat64Array()
@@ -79,7 +80,7 @@ func screen(to_screen: Callable, view_key: Variant = null) -> PackedVector2Array
 func draw(overlay: Control, frame_step: float, current: float, color: Color) -> void:
 	if _drawables.is_empty():
 		_drawables = PathOverlay.build(_screen, times, frame_step, key_times)
-	PathOverlay.draw(overlay, _drawables, PathOverlay.point_at(_screen, times, current), color)
+	PathOverlay.draw(overlay, _drawables, ScreenPath.point_at(_screen, times, current), color)
 
 
 ## The path's length in the world.

@@ -7,11 +7,7 @@ extends RefCounted
 const TICK_HALF_LENGTH: float = 5.0
 const KEY_RADIUS: float = 4.5
 const CURRENT_RADIUS: float = 7.0
-## Sketching: the path when the salient points match, when they do not,
-## and the stroke.
-const MATCHED := Color(0.3, 0.9, 0.35)
-const UNMATCHED := Color(0.95, 0.25, 0.2)
-const STROKE_COLOR := Color(0.55, 0.8, 1.0)
+const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
 
 
 ## Precomputes what draw() needs for a path on screen: screen: the path's
@@ -31,7 +27,7 @@ static func build(
 		for f: int in frames + 1:
 			_tick(ticks, screen, times, f * frame_step)
 	for t: float in key_times:
-		keys.append(point_at(screen, times, t))
+		keys.append(ScreenPath.point_at(screen, times, t))
 	return {"path": _decimate(screen), "ticks": ticks, "keys": keys}
 
 
@@ -69,35 +65,6 @@ static func draw(overlay: Control, drawables: Dictionary, current: Vector2, colo
 	overlay.draw_arc(current, CURRENT_RADIUS, 0.0, TAU, 24, color, 2.0, true)
 
 
-## The path's colour beside sketch: green when its finished stroke
-## matches, red when not; fallback while there is no finished stroke.
-static func sketch_color(sketch: DragimationSketchPerformance, fallback: Color) -> Color:
-	if not sketch.has_stroke():
-		return fallback
-	return MATCHED if sketch.is_matched() else UNMATCHED
-
-
-## Draws sketch's stroke and, once the pen is up, the numbered salient
-## points of the path (in the path's colour) and of the stroke.
-static func draw_sketch(overlay: Control, sketch: DragimationSketchPerformance) -> void:
-	var stroke: PackedVector2Array = sketch.get_points(DragimationSketchPerformance.Which.STROKE)
-	if stroke.size() >= 2:
-		overlay.draw_polyline(stroke, Color(0, 0, 0, 0.45), 4.0, true)
-		overlay.draw_polyline(stroke, STROKE_COLOR, 2.0, true)
-	if not sketch.has_stroke():
-		return
-	var path: DragimationSketchPerformance.Which = DragimationSketchPerformance.Which.PATH
-	draw_salient(
-		overlay,
-		sketch.get_points(path),
-		sketch.get_salient(path),
-		sketch_color(sketch, STROKE_COLOR)
-	)
-	draw_salient(
-		overlay, stroke, sketch.get_salient(DragimationSketchPerformance.Which.STROKE), STROKE_COLOR
-	)
-
-
 ## Draws a Sketching curve's salient points (indices into points), numbered
 ## from 1 along the curve, so both curves' points can be told apart.
 static func draw_salient(
@@ -126,24 +93,13 @@ static func key_times(animation: Animation) -> PackedFloat64Array:
 	return out
 
 
-## The point of a sampled screen path at source time t (linear between samples).
-static func point_at(screen: PackedVector2Array, times: PackedFloat64Array, t: float) -> Vector2:
-	var i: int = times.bsearch(t)
-	if i <= 0:
-		return screen[0]
-	if i >= times.size():
-		return screen[screen.size() - 1]
-	var t0: float = times[i - 1]
-	var t1: float = times[i]
-	var u: float = 0.0 if t1 <= t0 else (t - t0) / (t1 - t0)
-	return screen[i - 1].lerp(screen[i], u)
-
-
 static func _tick(
 	ticks: PackedVector2Array, screen: PackedVector2Array, times: PackedFloat64Array, t: float
 ) -> void:
-	var p: Vector2 = point_at(screen, times, t)
-	var direction: Vector2 = point_at(screen, times, t + 1e-3) - point_at(screen, times, t - 1e-3)
+	var p: Vector2 = ScreenPath.point_at(screen, times, t)
+	var direction: Vector2 = (
+		ScreenPath.point_at(screen, times, t + 1e-3) - ScreenPath.point_at(screen, times, t - 1e-3)
+	)
 	if direction.length_squared() < 1e-12:
 		return
 	var normal: Vector2 = direction.normalized().orthogonal() * TICK_HALF_LENGTH

@@ -14,7 +14,7 @@ extends "res://addons/dragimation/techniques/performance.gd"
 ## var time_map := drag.finish(0.0, animation.length)
 ## [/codeblock]
 
-const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
+const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
 ## How near (px) the path's end a drag's last event must be, along the path
 ## and on screen, for the drag to have reached the end (a shaking hand
 ## cannot pass the end, so it stops a little short of it on average).
@@ -194,7 +194,7 @@ func start_time_for(press: Vector2, source_time: float) -> float:
 	var shown: Vector2 = (
 		_path_points[0]
 		if is_nan(source_time)
-		else PathOverlay.point_at(_path_points, _path_times, source_time)
+		else ScreenPath.point_at(_path_points, _path_times, source_time)
 	)
 	if shown.distance_to(press) <= proximity_radius:
 		return source_time
@@ -246,9 +246,9 @@ func _reach_end() -> void:
 		return
 	var end_point: Vector2 = _path_points[n - 1]
 	if end_time < _path_times[n - 1]:
-		end_point = PathOverlay.point_at(_path_points, _path_times, end_time)
+		end_point = ScreenPath.point_at(_path_points, _path_times, end_time)
 	var along: float = 0.0
-	var at: Vector2 = PathOverlay.point_at(_path_points, _path_times, _sources[last])
+	var at: Vector2 = ScreenPath.point_at(_path_points, _path_times, _sources[last])
 	for i: int in range(_path_times.bsearch(_sources[last], false), n):
 		if _path_times[i] > end_time:
 			along += at.distance_to(end_point)

@@ -6,7 +6,7 @@ extends "res://addons/dragimation/techniques/technique_controller.gd"
 ## right-click a point to remove it. Enter applies (finished(map)), Escape
 ## drops the stroke. Draws the stroke and the numbered points.
 
-const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
+const SketchDrawing := preload("res://addons/dragimation/techniques/sketch/sketch_drawing.gd")
 ## How close a click must be to a salient point or a curve, in pixels.
 const PICK_RADIUS: float = 12.0
 const PATH := DragimationSketchPerformance.Which.PATH
@@ -92,12 +92,12 @@ func cancel() -> void:
 ## The path colour while a stroke waits: green when the salient points
 ## match, red when not; fallback otherwise.
 func path_color(fallback: Color) -> Color:
-	return PathOverlay.sketch_color(_sketch, fallback)
+	return SketchDrawing.sketch_color(_sketch, fallback)
 
 
 ## Draws the stroke and the numbered salient points of both curves.
 func draw(overlay: Control) -> void:
-	PathOverlay.draw_sketch(overlay, _sketch)
+	SketchDrawing.draw_sketch(overlay, _sketch)
 
 
 # A stroke being drawn or a point being moved.
