@@ -32,3 +32,14 @@ func test_a_subclass_is_an_outcome() -> void:
 	assert_true(planned is DragimationOutcome)
 	assert_false(planned.is_ok())
 	assert_ne(planned.message, "")
+
+
+func test_with_context_puts_what_it_was_about_first_and_keeps_the_error() -> void:
+	var refused: DragimationOutcome = DragimationOutcome.failed(ERR_FILE_CANT_WRITE, "disk full")
+	var said: DragimationOutcome = refused.with_context("cannot write scene.tscn")
+	assert_eq(said.error, ERR_FILE_CANT_WRITE, "the cause's error is kept")
+	assert_eq(said.message, "cannot write scene.tscn: disk full")
+	assert_eq(refused.message, "disk full", "the original is left as it was")
+	var fine: DragimationOutcome = DragimationOutcome.ok(3)
+	assert_eq(fine.with_context("anything"), fine, "a success passes through")
+	assert_eq(fine.value, 3)

@@ -48,3 +48,12 @@ func refuse(why: Error, text: String) -> DragimationOutcome:
 	message = text
 	value = null
 	return self
+
+
+## This outcome with what it was about put before its message ("context:
+## message"), its error kept: the one way a caller adds context to a refusal
+## on its way to the boundary. A successful outcome is returned as it is.
+func with_context(context: String) -> DragimationOutcome:
+	if is_ok():
+		return self
+	return DragimationOutcome.failed(error, "%s: %s" % [context, message])
