@@ -13,9 +13,6 @@ signal said(text: String)
 const Trial := preload("res://demo/game/trial.gd")
 const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
 const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
-const DragController := preload("res://addons/dragimation/techniques/drag/drag_controller.gd")
-const ScrubController := preload("res://addons/dragimation/techniques/scrub/scrub_controller.gd")
-const SketchController := preload("res://addons/dragimation/techniques/sketch/sketch_controller.gd")
 const ReviewLoop := preload("res://addons/dragimation/techniques/review_loop.gd")
 const PATH_COLOR := Color(1.0, 0.55, 0.1)
 const BAR_MARGIN: float = 40.0
@@ -31,9 +28,9 @@ var _screen: PackedVector2Array = PackedVector2Array()
 var _drawables: Dictionary = {}
 var _result: DragimationOutcome = null
 var _review: ReviewLoop = ReviewLoop.new()
-var _drag: DragController = DragController.new()
-var _scrub: ScrubController = ScrubController.new()
-var _sketch: SketchController = SketchController.new()
+var _drag: DragimationDragController = DragimationDragController.new()
+var _scrub: DragimationScrubController = DragimationScrubController.new()
+var _sketch: DragimationSketchController = DragimationSketchController.new()
 
 
 func _init(interactive: bool) -> void:
@@ -144,7 +141,7 @@ func _process(delta: float) -> void:
 func _gui_input(event: InputEvent) -> void:
 	if not _interactive or _scene == null:
 		return
-	var controller: RefCounted = _controller()
+	var controller: DragimationTechniqueController = _controller()
 	var press: bool = event is InputEventMouseButton and event.pressed
 	if press and event.button_index == MOUSE_BUTTON_LEFT and not _sketch.has_stroke():
 		reset()
@@ -154,7 +151,7 @@ func _gui_input(event: InputEvent) -> void:
 	controller.pointer_event(event, Time.get_ticks_usec() / 1e6, Engine.get_process_frames())
 
 
-func _controller() -> RefCounted:
+func _controller() -> DragimationTechniqueController:
 	match technique:
 		"A":
 			return _sketch

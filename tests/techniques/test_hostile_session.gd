@@ -11,7 +11,6 @@ const TargetTiming := preload("res://tests/support/target_timing.gd")
 const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
 const LoopSeam := preload("res://addons/dragimation/techniques/loop_seam.gd")
 const HeldPoses := preload("res://addons/dragimation/retime/held_poses.gd")
-const ScrubController := preload("res://addons/dragimation/techniques/scrub/scrub_controller.gd")
 const SOURCE_KEYS: PackedFloat64Array = [0.0, 0.5, 1.0, 1.5, 2.0]
 const RATE: float = 1000.0
 const PEN_START: float = 50.0
@@ -219,7 +218,7 @@ func test_a_shift_pause_at_the_seam_is_held_by_the_timing() -> void:
 func test_a_loop_of_length_zero_scrubs_nothing() -> void:
 	var animation: Animation = _animation()
 	animation.loop_mode = Animation.LOOP_LINEAR
-	var scrub: RefCounted = ScrubController.new()
+	var scrub: RefCounted = DragimationScrubController.new()
 	scrub.set_target(_player, &"bounce")
 	scrub.set_path(_path.times, _screen(), 0.0)
 	scrub.bar = Rect2(0, 0, 500, 20)
@@ -348,7 +347,7 @@ func _check_applied(sketch: DragimationSketchPerformance) -> PackedFloat64Array:
 
 # A scrub controller over a 500 px bar showing the bounce's 2 s.
 func _scrub_controller() -> RefCounted:
-	var scrub: RefCounted = ScrubController.new()
+	var scrub: RefCounted = DragimationScrubController.new()
 	scrub.set_target(_player, &"bounce")
 	scrub.set_path(_path.times, _screen(), _animation().length)
 	scrub.bar = Rect2(0, 0, 500, 20)

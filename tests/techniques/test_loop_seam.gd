@@ -5,8 +5,6 @@ extends "res://tests/runner/test_case.gd"
 ## within a quarter frame of the scripted pace; a clip that does not loop
 ## stops at its end as before.
 
-const DragController := preload("res://addons/dragimation/techniques/drag/drag_controller.gd")
-const ScrubController := preload("res://addons/dragimation/techniques/scrub/scrub_controller.gd")
 const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
 const LoopSeam := preload("res://addons/dragimation/techniques/loop_seam.gd")
 const LENGTH: float = 1.2
@@ -95,7 +93,7 @@ func test_a_shaking_hand_across_the_seam_loses_and_doubles_no_key() -> void:
 	# within 0.1 frame).
 	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
 	rng.seed = 15
-	var drag: RefCounted = _controller(DragController.new())
+	var drag: RefCounted = _controller(DragimationDragController.new())
 	assert_true(drag.pointer_event(_button(_at(0.6), true), T0))
 	var end: float = _wall(0.6, 0.3 + LENGTH)
 	var w: float = T0
@@ -250,7 +248,7 @@ func test_a_looping_drag_refuses_a_path_that_is_not_the_loop() -> void:
 # pace, through the controller, and retimes the walk with the map (unless
 # not retime). Returns the map (null when none came).
 func _drag(start: float, stop: float, retime: bool = true) -> DragimationTimeMap:
-	var drag: RefCounted = _controller(DragController.new())
+	var drag: RefCounted = _controller(DragimationDragController.new())
 	var press: Vector2 = _at(start)
 	assert_true(drag.pointer_event(_button(press, true), T0), "the press on the path arms")
 	_perform(drag, start, stop, func(u: float) -> InputEvent: return _motion(_at(u)))
@@ -259,7 +257,7 @@ func _drag(start: float, stop: float, retime: bool = true) -> DragimationTimeMap
 
 
 func _scrub(start: float, stop: float, retime: bool = true) -> DragimationTimeMap:
-	var scrub: RefCounted = _controller(ScrubController.new())
+	var scrub: RefCounted = _controller(DragimationScrubController.new())
 	scrub.bar = Rect2(0, 0, LENGTH * BAR_PIXELS_PER_SECOND, 20)
 	var press: Vector2 = Vector2(start * BAR_PIXELS_PER_SECOND, 10)
 	assert_true(scrub.pointer_event(_button(press, true), T0), "the press on the bar starts")

@@ -1,5 +1,5 @@
 extends "res://tests/runner/test_case.gd"
-## The runtime-safe technique controllers (techniques/*/*_controller.gd) outside
+## The runtime-safe technique controllers (techniques/*/dragimation_*_controller.gd) outside
 ## the editor, on a 2D ball whose screen path is its own positions: the
 ## drag's state machine (press arms, a move past the threshold starts, a
 ## click falls through, Escape restores), the scrub's bar, the sketch's
@@ -7,9 +7,6 @@ extends "res://tests/runner/test_case.gd"
 
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
-const DragController := preload("res://addons/dragimation/techniques/drag/drag_controller.gd")
-const ScrubController := preload("res://addons/dragimation/techniques/scrub/scrub_controller.gd")
-const SketchController := preload("res://addons/dragimation/techniques/sketch/sketch_controller.gd")
 const ReviewLoop := preload("res://addons/dragimation/techniques/review_loop.gd")
 const ScenePose := preload("res://addons/dragimation/techniques/scene_pose.gd")
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
@@ -38,7 +35,7 @@ func before_each() -> void:
 
 
 func test_drag_press_arms_a_move_starts_release_finishes() -> void:
-	var drag: RefCounted = _controller(DragController.new())
+	var drag: RefCounted = _controller(DragimationDragController.new())
 	var start: Vector2 = _at(0.0)
 	assert_true(drag.pointer_event(_button(start, true), 10.0), "a press on the ball is used")
 	assert_false(drag.is_performing(), "armed, not started")
@@ -66,7 +63,7 @@ func test_drag_press_arms_a_move_starts_release_finishes() -> void:
 
 
 func test_drag_click_falls_through_and_far_press_is_refused_quietly() -> void:
-	var drag: RefCounted = _controller(DragController.new())
+	var drag: RefCounted = _controller(DragimationDragController.new())
 	assert_true(drag.pointer_event(_button(_at(0.0), true), 1.0))
 	assert_false(drag.pointer_event(_button(_at(0.0), false), 1.1), "a click's release is not used")
 	assert_false(drag.is_armed_or_dragging())
@@ -85,7 +82,7 @@ func test_drag_escape_restores_assigned_animation_playhead_and_pose() -> void:
 	_player.seek(0.75, true)
 	_ball.position = _at(0.0) + Vector2(0.5, 0)
 	var held: Vector2 = _ball.position
-	var drag: RefCounted = _controller(DragController.new())
+	var drag: RefCounted = _controller(DragimationDragController.new())
 	assert_true(drag.pointer_event(_button(_at(0.0), true), 1.0))
 	drag.pointer_event(_motion(_at(0.4)), 1.2)
 	assert_true(drag.is_performing())
@@ -103,7 +100,7 @@ func test_drag_escape_restores_assigned_animation_playhead_and_pose() -> void:
 
 
 func test_a_non_finite_event_drops_the_performance_and_says_so() -> void:
-	var drag: RefCounted = _controller(DragController.new())
+	var drag: RefCounted = _controller(DragimationDragController.new())
 	var start: Vector2 = _ball.position
 	assert_true(drag.pointer_event(_button(_at(0.0), true), 1.0))
 	drag.pointer_event(_motion(_at(0.4)), 1.2)
@@ -114,13 +111,13 @@ func test_a_non_finite_event_drops_the_performance_and_says_so() -> void:
 	assert_eq(_ball.position, start, "the scene is back")
 	assert_false(drag.pointer_event(_button(_at(0.4), false), 1.4))
 	assert_eq(_maps.size(), 0, "nothing to commit")
-	var scrub: RefCounted = _controller(ScrubController.new())
+	var scrub: RefCounted = _controller(DragimationScrubController.new())
 	scrub.bar = Rect2(100, 0, 600, 20)
 	assert_true(scrub.pointer_event(_button(Vector2(100, 10), true), 2.0))
 	assert_true(scrub.pointer_event(_motion(Vector2(400, 10)), INF), "an infinite time too")
 	assert_false(scrub.is_performing())
 	assert_eq(_refusals.size(), 2)
-	var sketch: RefCounted = _controller(SketchController.new())
+	var sketch: RefCounted = _controller(DragimationSketchController.new())
 	assert_false(sketch.pointer_event(_motion(Vector2(INF, 0)), 3.0), "idle: not the sketch's")
 	assert_eq(_refusals.size(), 2, "nothing to refuse while idle")
 	sketch.pointer_event(_button(Vector2(50, 50), true), INF)
@@ -129,7 +126,7 @@ func test_a_non_finite_event_drops_the_performance_and_says_so() -> void:
 
 
 func test_scrub_bar_press_outside_inside_and_finish() -> void:
-	var scrub: RefCounted = _controller(ScrubController.new())
+	var scrub: RefCounted = _controller(DragimationScrubController.new())
 	scrub.bar = Rect2(100, 0, 600, 20)
 	assert_false(scrub.pointer_event(_button(Vector2(50, 10), true), 1.0), "off the bar")
 	assert_true(scrub.pointer_event(_button(Vector2(100, 10), true), 1.0))
@@ -143,7 +140,7 @@ func test_scrub_bar_press_outside_inside_and_finish() -> void:
 
 
 func test_sketch_apply_without_or_with_an_unmatched_stroke_is_refused() -> void:
-	var sketch: RefCounted = _controller(SketchController.new())
+	var sketch: RefCounted = _controller(DragimationSketchController.new())
 	assert_false(sketch.apply())
 	assert_eq(_refusals.size(), 1, "no stroke: refused")
 	assert_true(
@@ -231,7 +228,7 @@ func _motion(at: Vector2) -> InputEventMouseMotion:
 func test_input_accumulation_comes_back_after_every_ending() -> void:
 	var saved: bool = Input.use_accumulated_input
 	Input.use_accumulated_input = true
-	var drag: RefCounted = _controller(DragController.new())
+	var drag: RefCounted = _controller(DragimationDragController.new())
 	drag.pointer_event(_button(_at(0.0), true), 1.0, 7)
 	assert_false(Input.use_accumulated_input, "off from the press")
 	drag.pointer_event(_button(_at(0.0), false), 1.1, 8)

@@ -3,7 +3,7 @@ extends "res://addons/dragimation/editor/timing_target.gd"
 ## The Dragimation tool in the editor. On top of the target
 ## (timing_target.gd: the feature or bone, the player, the animation) it keeps
 ## the feature's motion path and routes the viewport's and the timeline's
-## events to a technique controller (techniques/*/*_controller.gd), each with the
+## events to a technique controller (techniques/*/dragimation_*_controller.gd), each with the
 ## time it arrived; every controller's time map goes through the one retime
 ## service, and what the tool says and refuses is tool_status.gd's. The
 ## plugin forwards input and drawing with a function that maps a global
@@ -218,7 +218,7 @@ func _length() -> float:
 	return get_animation().length if get_animation() != null else 0.0
 
 
-func _on_finished(map: DragimationTimeMap, controller: RefCounted) -> void:
+func _on_finished(map: DragimationTimeMap, controller: DragimationTechniqueController) -> void:
 	var technique_name: String = "sketch" if controller == techniques.sketch else "drag"
 	if controller == techniques.scrub:
 		technique_name = "scrub"

@@ -36,17 +36,16 @@ func commit(
 	player: AnimationPlayer,
 	animation_name: StringName,
 	map: DragimationTimeMap,
-	controller: RefCounted,
+	controller: DragimationTechniqueController,
 	technique: String = "retime"
 ) -> Error:
 	var animation: Animation = player.get_animation(animation_name)
 	# The held poses belong to this map alone: taken, so no later map gets them.
-	var holds: Variant = controller.get("held_poses") if controller != null else null
-	if holds is PackedFloat64Array:
-		controller.set("held_poses", PackedFloat64Array())
-	var planned: DragimationOutcome = _plan_map(
-		player, animation, map, technique, {}, true, holds if holds is PackedFloat64Array else null
-	)
+	var holds: Variant = null
+	if controller != null:
+		holds = controller.held_poses
+		controller.held_poses = PackedFloat64Array()
+	var planned: DragimationOutcome = _plan_map(player, animation, map, technique, {}, true, holds)
 	if not planned.is_ok():
 		if controller != null:
 			controller.put_back()

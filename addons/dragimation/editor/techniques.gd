@@ -1,29 +1,26 @@
 @tool
 extends RefCounted
-## The editor's three technique controllers (techniques/*/*_controller.gd), set up
+## The editor's three technique controllers (techniques/*/dragimation_*_controller.gd), set up
 ## from the editor settings before each performance, with one set of signals
 ## for the tool: what they say, what they refuse, and each time map with the
 ## controller that performed it (to put the scene back if the map is refused).
 
 signal said(text: String, is_error: bool)
 signal refused(text: String)
-signal finished(map: DragimationTimeMap, controller: RefCounted)
+signal finished(map: DragimationTimeMap, controller: DragimationTechniqueController)
 
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
-const DragController := preload("res://addons/dragimation/techniques/drag/drag_controller.gd")
-const ScrubController := preload("res://addons/dragimation/techniques/scrub/scrub_controller.gd")
-const SketchController := preload("res://addons/dragimation/techniques/sketch/sketch_controller.gd")
 
 ## Dragimation: the viewport's events while the technique is DRAG.
-var drag: DragController = DragController.new()
+var drag: DragimationDragController = DragimationDragController.new()
 ## Scrubbing: the dock's timeline's events.
-var scrub: ScrubController = ScrubController.new()
+var scrub: DragimationScrubController = DragimationScrubController.new()
 ## Sketching: the viewport's events while the technique is SKETCH.
-var sketch: SketchController = SketchController.new()
+var sketch: DragimationSketchController = DragimationSketchController.new()
 
 
 func _init() -> void:
-	for controller: RefCounted in [drag, scrub, sketch]:
+	for controller: DragimationTechniqueController in [drag, scrub, sketch]:
 		controller.said.connect(said.emit)
 		controller.refused.connect(refused.emit)
 	drag.finished.connect(_on_drag_finished)
@@ -33,7 +30,7 @@ func _init() -> void:
 
 ## Points every controller at animation_name of player.
 func set_target(player: AnimationPlayer, animation_name: StringName) -> void:
-	for controller: RefCounted in [drag, scrub, sketch]:
+	for controller: DragimationTechniqueController in [drag, scrub, sketch]:
 		controller.set_target(player, animation_name)
 
 
@@ -44,7 +41,7 @@ func configure() -> void:
 	drag.proximity_radius = Settings.value("proximity_radius_px")
 	sketch.threshold = Settings.value("sketch_threshold_px")
 	sketch.part_reach = Settings.value("proximity_radius_px")
-	for controller: RefCounted in [drag, scrub, sketch]:
+	for controller: DragimationTechniqueController in [drag, scrub, sketch]:
 		controller.acting_speed = Settings.value("acting_speed")
 
 

@@ -1,5 +1,5 @@
 class_name DragimationDragPerformance
-extends "res://addons/dragimation/techniques/performance.gd"
+extends DragimationPerformance
 ## One Dragimation performance: the press, the drag along the feature's
 ## screen-space motion path, and the time map it records (paper 4.3).
 ##

@@ -1,5 +1,5 @@
 class_name DragimationScrubPerformance
-extends "res://addons/dragimation/techniques/performance.gd"
+extends DragimationPerformance
 ## One Scrubbing performance (paper 4.2): the playhead is dragged along a
 ## timeline whose x maps linearly to source time. The playhead only moves
 ## forward (left to right), at sub-frame resolution, and each motion records

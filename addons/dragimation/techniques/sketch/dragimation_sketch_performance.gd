@@ -1,5 +1,5 @@
 class_name DragimationSketchPerformance
-extends "res://addons/dragimation/techniques/performance.gd"
+extends DragimationPerformance
 ## One Sketching performance (Terra & Metoyer, paper 4.1): a stroke drawn at
 ## the pace the animator wants, matched to the feature's screen-space motion
 ## path by salient points (local minima and maxima in x and y). The match can

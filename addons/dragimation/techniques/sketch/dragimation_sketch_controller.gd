@@ -1,4 +1,5 @@
-extends "res://addons/dragimation/techniques/technique_controller.gd"
+class_name DragimationSketchController
+extends DragimationTechniqueController
 ## Sketching's gestures (Terra & Metoyer, paper 4.1): a left press anywhere
 ## starts a stroke, drawn at the pace wanted; on release the salient points
 ## of the stroke and the path are matched, and can be fixed by hand before

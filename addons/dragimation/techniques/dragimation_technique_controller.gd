@@ -1,3 +1,4 @@
+class_name DragimationTechniqueController
 extends RefCounted
 ## What the three technique controllers share (drag, scrub, sketch): pointer
 ## events in, with the time each happened, a performance in between, and one
@@ -162,7 +163,7 @@ func _loop_length() -> float:
 # Shift held through a pause makes it a held pose: tells performance (any
 # of the three) when Shift went down or up, from a Shift key event or the
 # modifiers any other event carries.
-func _mark_shift(performance: RefCounted, event: InputEvent, now: float) -> void:
+func _mark_shift(performance: DragimationPerformance, event: InputEvent, now: float) -> void:
 	if performance == null or not event is InputEventWithModifiers:
 		return
 	var shift: bool = (event as InputEventWithModifiers).shift_pressed

@@ -1,4 +1,5 @@
-extends "res://addons/dragimation/techniques/technique_controller.gd"
+class_name DragimationDragController
+extends DragimationTechniqueController
 ## Dragimation's gestures (paper 4.3), a small state machine as in Godot's
 ## animation track editor: a left press near the feature, or near any point
 ## of its path (to act that part again), arms; a move past

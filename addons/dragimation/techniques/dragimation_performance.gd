@@ -1,3 +1,4 @@
+class_name DragimationPerformance
 extends RefCounted
 ## What every performance shares (Dragimation, Scrubbing, Sketching): the
 ## time map it records, the source time it shows, and how it ends.

@@ -1,4 +1,5 @@
-extends "res://addons/dragimation/techniques/technique_controller.gd"
+class_name DragimationScrubController
+extends DragimationTechniqueController
 ## Scrubbing's gestures (paper 4.2): a left press on the bar starts (the
 ## playhead jumps under the pointer), moving right moves the playhead
 ## forward at sub-frame resolution and the scene follows, the release ends
