@@ -126,3 +126,23 @@ func test_handle_scaling_refuses_mismatched_sizes() -> void:
 	scaled = m.scale_in_handles(old_times, new_times, PackedFloat64Array([-0.1, -0.2]))
 	assert_eq(m.get_error_message(), "")
 	assert_almost_eq(scaled[1], -0.4, 1e-12)
+
+
+func test_the_non_decreasing_fit_pools_a_step_back_and_refuses_bad_lists() -> void:
+	var m: DragimationTimeMap = DragimationTimeMap.new()
+	var at: PackedFloat64Array = PackedFloat64Array([0.0, 1.0, 2.0, 3.0, 4.0])
+	var fitted: PackedFloat64Array = m.fit_non_decreasing(
+		PackedFloat64Array([0.0, 1.0, 3.0, 1.0, 4.0]), at
+	)
+	assert_eq(m.get_error_message(), "")
+	assert_eq(fitted.size(), 5)
+	for i: int in range(1, fitted.size()):
+		assert_true(fitted[i] >= fitted[i - 1], "never goes back (%d)" % i)
+	assert_almost_eq(fitted[2], 1.0 + 1.0 / 1.5, 1e-12, "pooled: on the line between the centres")
+	assert_eq(m.size(), 0, "the map itself is not used")
+	assert_true(m.fit_non_decreasing(PackedFloat64Array([1.0]), at).is_empty())
+	assert_has(m.get_error_message(), "differ in number")
+	assert_true(
+		m.fit_non_decreasing(PackedFloat64Array([NAN]), PackedFloat64Array([0.0])).is_empty()
+	)
+	assert_has(m.get_error_message(), "not a finite number")

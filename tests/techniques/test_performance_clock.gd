@@ -252,28 +252,6 @@ func test_a_hand_turning_short_of_a_hairpin_is_timed_where_it_turned() -> void:
 			assert_gt(turn, 1.0 + 2.0 / 30.0, "live only: the turn comes late")
 
 
-func test_the_monotone_fit_of_a_shaky_hand_follows_the_ramp() -> void:
-	# Noisy values of a steady ramp: pooled blocks run between their centres
-	# instead of standing flat, so the fit stays closer to the ramp.
-	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
-	rng.seed = 5
-	var values: PackedFloat64Array = PackedFloat64Array()
-	var at: PackedFloat64Array = PackedFloat64Array()
-	for i: int in 2000:
-		at.append(i * 0.001)
-		values.append(i * 0.001 + rng.randfn(0.0, 0.05))
-	var fitted: PackedFloat64Array = DragimationDragPerformance._non_decreasing(values, at)
-	var squares: float = 0.0
-	for i: int in fitted.size():
-		squares += (fitted[i] - at[i]) * (fitted[i] - at[i]) / fitted.size()
-	# Measured: 8.7 ms between the centres, 11.2 ms with flat blocks.
-	assert_lt(sqrt(squares), 0.01, "closer to the ramp than flat blocks (noise 50 ms)")
-	for i: int in range(1, fitted.size()):
-		if fitted[i] < fitted[i - 1]:
-			fail_test("the fit goes back at %d" % i)
-			return
-
-
 func test_a_stalled_frame_is_not_a_rest() -> void:
 	# One merged event per 30 fps frame (as with accumulated input), no pause,
 	# and the program deaf from 0.4 s to 0.7 s of the performance while the

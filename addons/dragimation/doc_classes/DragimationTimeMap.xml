@@ -71,6 +71,14 @@
 				The first playback time at which the performance reached source time [param source]; NaN for NaN.
 			</description>
 		</method>
+		<method name="fit_non_decreasing">
+			<return type="PackedFloat64Array" />
+			<param index="0" name="values" type="PackedFloat64Array" />
+			<param index="1" name="at" type="PackedFloat64Array" />
+			<description>
+				The non-decreasing sequence nearest (least squares) to [param values], each shown at the time of the same index in [param at]: a performance's source times fitted so a shaky hand is neither ratcheted forward nor lost. Where values are pooled, they run linearly in time between the pooled blocks' centres instead of standing flat. Does not use or change the map. Empty, with a message, when the lists differ in size or hold a number that is not finite.
+			</description>
+		</method>
 		<method name="retime_keys">
 			<return type="PackedFloat64Array" />
 			<param index="0" name="times" type="PackedFloat64Array" />

@@ -150,7 +150,9 @@ func _build_map(monotone: bool) -> void:
 		var at: PackedFloat64Array = PackedFloat64Array()
 		for i: int in picked:
 			at.append(times[i])
-		values = _non_decreasing(values, at)
+		var fitted: PackedFloat64Array = _time_map.fit_non_decreasing(values, at)
+		if fitted.size() == values.size():
+			values = fitted
 	var speed: Vector2 = _typical_motion(times, picked, period)
 	var gaps: Array[Gap] = _gaps(times, picked, period, speed)
 	var start: float = _sources[0]
@@ -371,60 +373,3 @@ func _release_input() -> void:
 	if _holding_input:
 		_holding_input = false
 		InputAccumulation.release()
-
-
-# Pool adjacent violators: the non-decreasing sequence nearest to values
-# (at times at). A pooled block would be flat, and a flat block reaches its
-# value at its first event, early by half the block: so inside pooled blocks
-# the values run linearly between the blocks' centres instead.
-static func _non_decreasing(
-	values: PackedFloat64Array, at: PackedFloat64Array
-) -> PackedFloat64Array:
-	var means: PackedFloat64Array = PackedFloat64Array()
-	var weights: PackedInt32Array = PackedInt32Array()
-	for v: float in values:
-		means.append(v)
-		weights.append(1)
-		while means.size() > 1 and means[-2] > means[-1]:
-			var w: int = weights[-2] + weights[-1]
-			var m: float = (means[-2] * weights[-2] + means[-1] * weights[-1]) / w
-			means.resize(means.size() - 1)
-			weights.resize(weights.size() - 1)
-			means[-1] = m
-			weights[-1] = w
-	# Each block's centre in time.
-	var centres: PackedFloat64Array = PackedFloat64Array()
-	var first: int = 0
-	for b: int in means.size():
-		var total: float = 0.0
-		for i: int in range(first, first + weights[b]):
-			total += at[i]
-		centres.append(total / weights[b])
-		first += weights[b]
-	var out: PackedFloat64Array = PackedFloat64Array()
-	first = 0
-	for b: int in means.size():
-		for i: int in range(first, first + weights[b]):
-			if weights[b] == 1:
-				out.append(means[b])
-			elif at[i] < centres[b]:
-				out.append(_between(at[i], centres, means, b - 1, b))
-			else:
-				out.append(_between(at[i], centres, means, b, b + 1))
-		first += weights[b]
-	return out
-
-
-# The value at time t on the line through blocks a and b's centres (the
-# block's own value where a or b is past the ends).
-static func _between(
-	t: float, centres: PackedFloat64Array, means: PackedFloat64Array, a: int, b: int
-) -> float:
-	if a < 0:
-		return means[b]
-	if b >= means.size():
-		return means[a]
-	var span: float = centres[b] - centres[a]
-	if not (span > 0.0):
-		return means[a]
-	return lerpf(means[a], means[b], clampf((t - centres[a]) / span, 0.0, 1.0))

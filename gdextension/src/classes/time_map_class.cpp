@@ -1,6 +1,7 @@
 #include "time_map_class.h"
 
 #include "../core/key_retimer.h"
+#include "../core/monotone_fit.h"
 #include "time_map_reader.h"
 
 namespace dragimation {
@@ -24,6 +25,12 @@ gdx::Dictionary TimeMapClass::to_dictionary() const {
 
 std::int64_t TimeMapClass::from_dictionary(const gdx::Dictionary &d) {
 	return report(read_time_map(d, &map));
+}
+
+std::vector<double> TimeMapClass::fit_non_decreasing(const std::vector<double> &values, const std::vector<double> &at) {
+	std::vector<double> out;
+	report(dragimation::fit_non_decreasing(values, at, &out));
+	return out;
 }
 
 std::vector<double> TimeMapClass::retime_keys(
@@ -67,6 +74,7 @@ void TimeMapClass::bind(gdx::ClassBinder<TimeMapClass> &b) {
 	b.method<&TimeMapClass::playback_at>("playback_at", {"source"});
 	b.method<&TimeMapClass::to_dictionary>("to_dictionary");
 	b.method<&TimeMapClass::from_dictionary>("from_dictionary", {"data"});
+	b.method<&TimeMapClass::fit_non_decreasing>("fit_non_decreasing", {"values", "at"});
 	b.method<&TimeMapClass::retime_keys>("retime_keys", {"times", "min_separation", "relative_separation", "snap_step"});
 	b.method<&TimeMapClass::scale_in_handles>("scale_in_handles", {"old_times", "new_times", "offsets"});
 	b.method<&TimeMapClass::scale_out_handles>("scale_out_handles", {"old_times", "new_times", "offsets"});
