@@ -8,6 +8,7 @@ extends "res://tests/runner/test_case.gd"
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const SketchDrawing := preload("res://addons/dragimation/techniques/sketch/sketch_drawing.gd")
+const SketchProbe := preload("res://tests/support/sketch_probe.gd")
 const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const EVENT_RATE: float = 1000.0
@@ -543,7 +544,9 @@ func test_a_partial_sketch_replaces_only_its_range() -> void:
 			_motion(at)
 	_release(_screen(TargetTiming.world_at(path, 1.75)))
 	assert_has(_tool.message, "Matched", "the part's salient points match")
-	assert_almost_eq(sketch.get_sketch().part, Vector2(0.75, 1.75), 0.01, "the part drawn over")
+	assert_almost_eq(
+		SketchProbe.performance(sketch).part, Vector2(0.75, 1.75), 0.01, "the part drawn over"
+	)
 	assert_true(_key(KEY_ENTER), "Enter applies")
 	var got: PackedFloat64Array = Fixtures.times(animation, 0)
 	assert_eq(got.size(), SOURCE_KEYS.size(), "no key lost or added")
@@ -576,7 +579,7 @@ func test_sketch_wiggle_is_red_then_fixed_by_hand() -> void:
 	assert_has(_tool.message, "salient points")
 	assert_eq(Fixtures.dump(animation), before, "refused: untouched")
 	for n: int in 2:
-		var nearest: Vector2 = _nearest_salient(sketch.get_sketch(), wiggle)
+		var nearest: Vector2 = _nearest_salient(SketchProbe.performance(sketch), wiggle)
 		assert_true(_click(nearest, MOUSE_BUTTON_RIGHT), "right-click removes a point")
 	assert_eq(sketch.path_color(Color.BLACK), SketchDrawing.MATCHED, "green after the fix")
 	_plugin._dock._on_apply_pressed()

@@ -64,6 +64,7 @@ var _projector: DragimationDragProjector = DragimationDragProjector.new()
 var _arcs: PackedFloat64Array = PackedFloat64Array()
 # Where the drag can end: the path's end, or on a loop, once round from the start.
 var _end_time: float = 0.0
+var _still: StillStretches = StillStretches.new()
 
 
 ## Sets the path: source times and where the feature is on screen at each.
@@ -71,8 +72,7 @@ var _end_time: float = 0.0
 ## is gone round once more past its end, so a drag may cross the seam.
 ## Returns false (see [method failure]) on a path that cannot be dragged.
 func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool:
-	_active = false
-	_release_input()
+	_stop()
 	if loop_length > 0.0:
 		var unrolled: Array = LoopSeam.unroll(times, screen_points, loop_length)
 		if unrolled.is_empty():
@@ -91,7 +91,7 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 		return false
 	_path_times = times
 	_path_points = screen_points
-	_still = _find_still(times, screen_points, STILL_PIXELS, STILL_REACH)
+	_still.find(times, screen_points, StillStretches.STILL_PIXELS, StillStretches.STILL_REACH)
 	_succeed()
 	return true
 
@@ -103,8 +103,7 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 ## can be acted again. playback_time is the wall clock in seconds; burst the
 ## frame the event arrived in (-1: its time is exact).
 func begin(press: Vector2, source_time: float, playback_time: float, burst: int = -1) -> bool:
-	_active = false
-	_time_map.clear()
+	_stop()
 	var err: Error = _projector.set_k(k)
 	if err == OK:
 		err = _projector.set_hysteresis(hysteresis)
@@ -127,16 +126,15 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 		# projector's resampled path may lie a sample's width off it.
 		radius += 2.0 * spacing
 	err = _projector.begin(press, radius, start)
-	_active = err == OK
-	if not _active:
+	if err != OK:
 		_fail(err, _projector.get_error_message())
 		return false
-	_source_time = _projector.get_active_time()
+	var from: float = _projector.get_active_time()
 	_end_time = _path_times[_path_times.size() - 1]
 	if loop_length > 0.0:
-		_end_time = minf(_end_time, _source_time + loop_length)
+		_end_time = minf(_end_time, from + loop_length)
 	_arcs = PackedFloat64Array([_projector.get_active_arc()])
-	_record_press(_source_time, playback_time, burst, press)
+	_start_recording(from, playback_time, burst, press)
 	_succeed()
 	return true
 
@@ -145,10 +143,10 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 ## (it only moves forward, on a loop on through the seam from the start; the
 ## map is fitted to every event at the end).
 func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
-	if not _active:
+	if not is_active():
 		return get_source_time()
 	var result: Dictionary = _projector.move(cursor)
-	_source_time = result.time
+	_show(result.time)
 	_record(result.get("raw_time", result.time), playback_time, burst, cursor)
 	_arcs.append(result.arc)
 	return get_source_time()
@@ -158,24 +156,28 @@ func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 ## (see [method failure]) when nothing usable was performed.
 func finish(t0: float, t1: float) -> DragimationTimeMap:
 	_projector.end()
-	if _active:
+	var map: DragimationTimeMap = DragimationTimeMap.new()
+	if is_active():
+		var events: EventLog = _recorded()
 		if fit_band > 0.0:
 			var fitted: PackedFloat64Array = _projector.fit_times(
-				_positions, _arcs, fit_band, _timing.times(_timing.period()), fit_trend
+				events.positions(), _arcs, fit_band, events.times(), fit_trend
 			)
-			if fitted.size() == _sources.size():
-				_sources = fitted
+			# The projector fits nothing it cannot (see fit_times): the live
+			# projections stand.
+			if fitted.size() == events.size():
+				events.set_sources(fitted)
 		_reach_end()
-		_build_map(true)
-	return _finish_map(t0, t1, "No drag was in progress.", "The drag did not move along the path.")
+		map = _acted_map(true, _still).map
+	return _finish_map(
+		map, t0, t1, "No drag was in progress.", "The drag did not move along the path."
+	)
 
 
 ## Drops the drag; nothing is recorded.
 func cancel() -> void:
-	_active = false
-	_release_input()
+	_stop()
 	_projector.end()
-	_time_map.clear()
 
 
 ## The point on the screen path the drag has reached.
@@ -235,21 +237,23 @@ static func _nearer_in_time(a: float, b: float, source_time: float) -> float:
 # within END_REACH px of the end, along the path and on screen, reached it.
 # On a loop the end is once round from the start.
 func _reach_end() -> void:
-	var last: int = _sources.size() - 1
-	while last > 0 and not _counts[last]:
+	var events: EventLog = _recorded()
+	var last: int = events.size() - 1
+	while last > 0 and not events.counts(last):
 		last -= 1
 	if last <= 0 or _path_times.size() < 2:
 		return
 	var n: int = _path_times.size()
 	var end_time: float = _end_time
-	if not (_sources[last] < end_time):
+	var reached: float = events.source(last)
+	if not (reached < end_time):
 		return
 	var end_point: Vector2 = _path_points[n - 1]
 	if end_time < _path_times[n - 1]:
 		end_point = ScreenPath.point_at(_path_points, _path_times, end_time)
 	var along: float = 0.0
-	var at: Vector2 = ScreenPath.point_at(_path_points, _path_times, _sources[last])
-	for i: int in range(_path_times.bsearch(_sources[last], false), n):
+	var at: Vector2 = ScreenPath.point_at(_path_points, _path_times, reached)
+	for i: int in range(_path_times.bsearch(reached, false), n):
 		if _path_times[i] > end_time:
 			along += at.distance_to(end_point)
 			break
@@ -257,5 +261,5 @@ func _reach_end() -> void:
 		at = _path_points[i]
 		if along > END_REACH:
 			return
-	if along <= END_REACH and _positions[last].distance_to(end_point) <= END_REACH:
-		_sources[last] = end_time
+	if along <= END_REACH and events.positions()[last].distance_to(end_point) <= END_REACH:
+		events.set_source(last, end_time)

@@ -22,16 +22,18 @@ var _x0: float = 0.0
 var _x1: float = 1.0
 var _t0: float = 0.0
 var _t1: float = 1.0
-# Four numbers per stretch where the feature stands still: its first and
-# last source time, and the source times a rest within STILL_REACH px of it
-# on the bar lies between.
-var _still_spans: PackedFloat64Array = PackedFloat64Array()
+# The source time the playhead shows: it only moves forward.
+var _playhead: float = 0.0
+# Where the feature stands still, and the source times a rest within
+# STILL_REACH px of each stretch on the bar lies between.
+var _still: StillStretches = StillStretches.new()
+# No still stretch for the acted map itself: the scrub spreads each one.
+var _no_still: StillStretches = StillStretches.new()
 
 
 ## Sets the timeline: x0..x1 on screen show source times t0..t1.
 func setup(x0: float, x1: float, t0: float, t1: float) -> bool:
-	_active = false
-	_release_input()
+	_stop()
 	if not (is_finite(x0) and is_finite(x1) and x1 > x0):
 		_fail(ERR_INVALID_PARAMETER, "The timeline has no width.")
 		return false
@@ -45,16 +47,16 @@ func setup(x0: float, x1: float, t0: float, t1: float) -> bool:
 	_x1 = x1
 	_t0 = t0
 	_t1 = t1
-	_still_spans = PackedFloat64Array()
+	_still.clear()
 	_succeed()
 	return true
 
 
 ## Where the feature stands still: its path in the world (points) at source
 ## times (after setup; empty arrays: nowhere). A rest of the playhead within
-## STILL_REACH px of such a stretch on the timeline gives it the time rested.
+## StillStretches.STILL_REACH px of such a stretch on the timeline gives it the time rested.
 func set_still_path(times: PackedFloat64Array, points: PackedVector3Array) -> bool:
-	_still_spans = PackedFloat64Array()
+	_still.clear()
 	if times.size() != points.size():
 		_fail(
 			ERR_INVALID_PARAMETER, "The feature's path has a different number of times and points."
@@ -71,14 +73,8 @@ func set_still_path(times: PackedFloat64Array, points: PackedVector3Array) -> bo
 		extent = AABB(points[i], Vector3.ZERO) if i == 0 else extent.expand(points[i])
 	if not (extent.size.length() > 0.0):
 		return true  # a feature that never moves has no stretch to give a rest
-	var found: PackedFloat64Array = _find_still(
-		times, points, STILL_PART * extent.size.length(), 0.0
-	)
-	var reach: float = STILL_REACH * (_t1 - _t0) / (_x1 - _x0)
-	for k: int in range(0, found.size(), 4):
-		found[k + 2] -= reach
-		found[k + 3] += reach
-	_still_spans = found
+	_still.find(times, points, STILL_PART * extent.size.length(), 0.0)
+	_still.widen(StillStretches.STILL_REACH * (_t1 - _t0) / (_x1 - _x0))
 	return true
 
 
@@ -96,24 +92,23 @@ func x_at(t: float) -> float:
 ## the wall clock in seconds, burst the frame the event arrived in (-1: its
 ## time is exact).
 func begin(x: float, playback_time: float, burst: int = -1) -> bool:
-	_release_input()
-	_time_map.clear()
+	_stop()
 	if not (is_finite(x) and is_finite(playback_time)):
 		_fail(ERR_INVALID_PARAMETER, "The press position or time is not a finite number.")
 		return false
-	_source_time = time_at(x)
-	_record_press(_source_time, playback_time, burst, Vector2(x, 0.0))
-	_active = true
+	_playhead = time_at(x)
+	_start_recording(_playhead, playback_time, burst, Vector2(x, 0.0))
 	_succeed()
 	return true
 
 
 ## Moves the playhead to screen x, never backwards. Returns the source time to show.
 func motion(x: float, playback_time: float, burst: int = -1) -> float:
-	if not _active or not is_finite(x):
+	if not is_active() or not is_finite(x):
 		return get_source_time()
 	var at: float = _acted_time(x)
-	_source_time = maxf(_source_time, at)
+	_playhead = maxf(_playhead, at)
+	_show(_playhead)
 	# The map is fitted to every event at the end, so a shaky hand moving
 	# back a little is not lost, nor ratcheted forward.
 	_record(at, playback_time, burst, Vector2(x, 0.0))
@@ -123,47 +118,52 @@ func motion(x: float, playback_time: float, burst: int = -1) -> float:
 ## Ends scrubbing and returns the finalized time map over the timeline's
 ## range, or null (see [method failure]) when nothing usable was performed.
 func finish() -> DragimationTimeMap:
-	if _active:
-		_build_map(true)
-		for k: int in range(0, _still_spans.size(), 4):
-			_spread_still(_still_spans.slice(k, k + 4))
-	return _finish_map(_t0, _t1, "No scrub was in progress.", "The playhead did not move.")
+	var map: DragimationTimeMap = DragimationTimeMap.new()
+	if is_active():
+		var acted: ActedMap = _acted_map(true, _no_still)
+		map = acted.map
+		for k: int in _still.count():
+			map = _spread_still(map, _still.stretch(k), acted.held_poses)
+	return _finish_map(map, _t0, _t1, "No scrub was in progress.", "The playhead did not move.")
 
 
-# When the map rests (holds a source time, not a held pose) within the
-# rest window of still (its first and last source time, the window's), the
-# stretch plays evenly from when the map reached it (or the rest began) to
-# when it left it (or the rest ended). A scrub that did not cross the whole
-# stretch keeps its map.
-func _spread_still(still: PackedFloat64Array) -> void:
-	var source: PackedFloat64Array = _time_map.get_source()
-	var playback: PackedFloat64Array = _time_map.get_playback()
+# The map with, where it rests (holds a source time, not one of held, the
+# held poses) within the rest window of still (its first and last source
+# time, the window's), the stretch playing evenly from when the map reached
+# it (or the rest began) to when it left it (or the rest ended). A scrub
+# that did not cross the whole stretch keeps its map.
+func _spread_still(
+	map: DragimationTimeMap, still: PackedFloat64Array, held: PackedFloat64Array
+) -> DragimationTimeMap:
+	var source: PackedFloat64Array = map.get_source()
+	var playback: PackedFloat64Array = map.get_playback()
 	var n: int = source.size()
 	if n < 2 or source[0] > still[0] or source[n - 1] < still[1]:
-		return
+		return map
 	var entry: float = INF
 	var leave: float = -INF
 	for i: int in n - 1:
 		var s: float = source[i]
-		if s == source[i + 1] and s >= still[2] and s <= still[3] and not _held_poses.has(s):
+		if s == source[i + 1] and s >= still[2] and s <= still[3] and not held.has(s):
 			entry = minf(entry, playback[i])
 			var j: int = i + 1
 			while j + 1 < n and source[j + 1] == s:
 				j += 1
 			leave = maxf(leave, playback[j])
 	if entry == INF:
-		return
+		return map
 	entry = minf(entry, _time_reaching(source, playback, still[0]))
 	leave = maxf(leave, _time_leaving(source, playback, still[1]))
-	_time_map.clear()
+	var spread: DragimationTimeMap = DragimationTimeMap.new()
 	for i: int in n:
 		if playback[i] < entry and source[i] < still[0]:
-			_time_map.add(source[i], playback[i])
-	_time_map.add(still[0], entry)
-	_time_map.add(still[1], leave)
+			spread.add(source[i], playback[i])
+	spread.add(still[0], entry)
+	spread.add(still[1], leave)
 	for i: int in n:
 		if playback[i] > leave and source[i] >= still[1]:
-			_time_map.add(source[i], playback[i])
+			spread.add(source[i], playback[i])
+	return spread
 
 
 # When the map (source non-decreasing) first reaches source time s.
@@ -188,9 +188,7 @@ static func _time_leaving(
 
 ## Drops the scrub; nothing is recorded.
 func cancel() -> void:
-	_active = false
-	_release_input()
-	_time_map.clear()
+	_stop()
 
 
 # The source time the pointer at x acts: the bar's, and on a loop, past the

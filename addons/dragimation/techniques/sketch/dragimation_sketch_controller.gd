@@ -59,11 +59,6 @@ func is_drawing() -> bool:
 	return _sketch.is_drawing()
 
 
-## The performance (its curves and salient points).
-func get_sketch() -> DragimationSketchPerformance:
-	return _sketch
-
-
 ## Retimes by the waiting stroke: finished(map), or refused(message) when
 ## there is none or its salient points do not match (the stroke stays).
 func apply() -> bool:

@@ -1,0 +1,90 @@
+extends RefCounted
+## The events one performance recorded, in order: when each arrived and in
+## which frame (timed by event_timing.gd), where the pointer was, the source
+## time it showed, and whether it counts. The press counts, then every event
+## from the first one away from the press: those before are the pause after
+## the press, which costs nothing.
+
+const EventTiming := preload("res://addons/dragimation/techniques/event_timing.gd")
+
+var _timing: EventTiming = EventTiming.new()
+var _sources: PackedFloat64Array = PackedFloat64Array()
+var _counts: Array[bool] = []
+var _positions: PackedVector2Array = PackedVector2Array()
+var _moving: bool = false
+
+
+## Forgets every event and starts with the press: the source it showed, when
+## it arrived, in which frame burst (-1: its time is exact) and where.
+func start(source: float, arrival: float, burst: int, at: Vector2) -> void:
+	_timing.clear()
+	_sources = PackedFloat64Array()
+	_counts = []
+	_positions = PackedVector2Array()
+	_moving = false
+	add(source, arrival, burst, at)
+	_counts[0] = true
+
+
+## Records one event after the press, the pointer at screen position at.
+func add(source: float, arrival: float, burst: int, at: Vector2) -> void:
+	_timing.add(arrival, burst)
+	_moving = _moving or (not _positions.is_empty() and at != _positions[0])
+	_sources.append(source)
+	_counts.append(_moving)
+	_positions.append(at)
+
+
+## How many events (the press included) were recorded.
+func size() -> int:
+	return _sources.size()
+
+
+## The source time each event showed.
+func sources() -> PackedFloat64Array:
+	return _sources
+
+
+## The source time event i showed.
+func source(i: int) -> float:
+	return _sources[i]
+
+
+## Replaces every event's source time (values: one per event), as a fit of
+## the whole performance gives them.
+func set_sources(values: PackedFloat64Array) -> void:
+	_sources = values
+
+
+## Replaces event i's source time.
+func set_source(i: int, value: float) -> void:
+	_sources[i] = value
+
+
+## Where the pointer was at each event.
+func positions() -> PackedVector2Array:
+	return _positions
+
+
+## True when event i counts (the press, or an event from the first motion on).
+func counts(i: int) -> bool:
+	return _counts[i]
+
+
+## The events after the press that count (from the first one away from it).
+func counted() -> PackedInt32Array:
+	var picked: PackedInt32Array = PackedInt32Array()
+	for i: int in range(1, _counts.size()):
+		if _counts[i]:
+			picked.append(i)
+	return picked
+
+
+## The pointer's event period, in seconds (event_timing.gd).
+func period() -> float:
+	return _timing.period()
+
+
+## Each event's estimated time at the pointer's event period.
+func times() -> PackedFloat64Array:
+	return _timing.times(_timing.period())
