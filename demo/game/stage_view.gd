@@ -14,6 +14,7 @@ const Trial := preload("res://demo/game/trial.gd")
 const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
 const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
 const ReviewLoop := preload("res://addons/dragimation/techniques/review_loop.gd")
+const InputAccumulation := preload("res://addons/dragimation/techniques/input_accumulation.gd")
 const PATH_COLOR := Color(1.0, 0.55, 0.1)
 const BAR_MARGIN: float = 40.0
 
@@ -31,6 +32,7 @@ var _review: ReviewLoop = ReviewLoop.new()
 var _drag: DragimationDragController = DragimationDragController.new()
 var _scrub: DragimationScrubController = DragimationScrubController.new()
 var _sketch: DragimationSketchController = DragimationSketchController.new()
+var _holding_input: bool = false
 
 
 func _init(interactive: bool) -> void:
@@ -129,6 +131,20 @@ func bar_point(u: float) -> Vector2:
 		get_global_rect().position
 		+ Vector2(lerpf(bar.position.x, bar.end.x, u), bar.get_center().y)
 	)
+
+
+# Input accumulation is off while the pointer is over an interactive stage:
+# the frame that handles a press may hold the first motions too, which
+# Godot would otherwise merge into one before the press reached the trial.
+func _notification(what: int) -> void:
+	var over: bool = what == NOTIFICATION_MOUSE_ENTER and _interactive
+	var leaves: bool = what in [NOTIFICATION_MOUSE_EXIT, NOTIFICATION_PREDELETE]
+	if over and not _holding_input:
+		_holding_input = true
+		InputAccumulation.hold()
+	elif leaves and _holding_input:
+		_holding_input = false
+		InputAccumulation.release()
 
 
 func _process(delta: float) -> void:

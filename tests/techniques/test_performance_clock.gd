@@ -1,5 +1,5 @@
 extends "res://tests/runner/test_case.gd"
-## The timing you act is the timing you get (issue 16): a scripted pointer
+## The timing you act is the timing you get: a scripted pointer
 ## on a known clock, with a pause after the press and one mid-way, its
 ## events handed over in bursts at slow editor frame rates, must give the
 ## time map it acted within a quarter of a 30 fps frame, with every technique.
@@ -34,17 +34,18 @@ func test_exact_event_times_come_back_unchanged() -> void:
 
 func test_a_full_burst_is_spread_over_its_frame() -> void:
 	var timing: EventTiming = EventTiming.new()
-	# Frames 0.1 s apart, 10 events each: a 100 Hz pointer.
+	# Frames 0.1 s apart, 10 events each: a 100 Hz pointer, whose events lie
+	# in the middle of their report periods on average.
 	for frame: int in 4:
 		for i: int in 10:
 			timing.add(1.0 + 0.1 * frame, frame)
 	var got: PackedFloat64Array = timing.times(timing.period())
 	assert_almost_eq(timing.period(), 0.01, 1e-9)
-	for i: int in range(10, 40):
-		assert_almost_eq(got[i], 0.91 + 0.01 * i, 1e-9, "event %d at its own time" % i)
+	for i: int in 40:
+		assert_almost_eq(got[i], 0.905 + 0.01 * i, 1e-6, "event %d at its own time" % i)
 
 
-func test_a_burst_after_a_rest_ends_when_it_arrived() -> void:
+func test_a_burst_after_a_rest_ends_half_a_period_before_it_arrived() -> void:
 	var timing: EventTiming = EventTiming.new()
 	for frame: int in 3:
 		for i: int in 10:
@@ -53,8 +54,8 @@ func test_a_burst_after_a_rest_ends_when_it_arrived() -> void:
 	for i: int in 3:
 		timing.add(1.9, 9)
 	var got: PackedFloat64Array = timing.times(timing.period())
-	assert_almost_eq(got[30], 1.88, 1e-9)
-	assert_almost_eq(got[32], 1.9, 1e-9)
+	assert_almost_eq(got[30], 1.875, 1e-6)
+	assert_almost_eq(got[32], 1.895, 1e-6)
 
 
 func test_drag_pauses_and_bursts_at_10_fps() -> void:

@@ -25,9 +25,19 @@ const RetimeService := preload("res://addons/dragimation/editor/retime_service.g
 const OwnResource := preload("res://addons/dragimation/editor/own_resource.gd")
 const Techniques := preload("res://addons/dragimation/editor/techniques.gd")
 const ToolStatus := preload("res://addons/dragimation/editor/tool_status.gd")
+const InputAccumulation := preload("res://addons/dragimation/techniques/input_accumulation.gd")
 
-## True while the toolbar toggle is on.
-var enabled: bool = false
+## True while the toolbar toggle is on. While it is, input accumulation is off
+## (input_accumulation.gd): the frame that handles a press may hold the first
+## motions too, and with accumulation on Godot would merge them into one
+## before the press reached the tool.
+var enabled: bool = false:
+	set(value):
+		if value and not enabled:
+			InputAccumulation.hold()
+		elif enabled and not value:
+			InputAccumulation.release()
+		enabled = value
 ## Seconds on a monotonic clock, the time every event arrives at; tests replace it.
 var clock: Callable = func() -> float: return Time.get_ticks_usec() / 1e6
 ## The frame an event is handled in: the editor handles a frame's events in
@@ -61,6 +71,12 @@ func _init() -> void:
 	service.refused.connect(_status.refuse)
 	service.committed.connect(_on_committed)
 	service.noted.connect(_status.say.bind(false))
+
+
+func _notification(what: int) -> void:
+	# A tool dropped while enabled still gives the setting back.
+	if what == NOTIFICATION_PREDELETE and enabled:
+		enabled = false
 
 
 ## Chooses what a viewport press does; drops what is in progress.
@@ -119,6 +135,9 @@ func path() -> Dictionary:
 func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null) -> bool:
 	if not enabled:
 		return false
+	# When the event arrived: before whatever a press then sets up.
+	var now: float = clock.call()
+	var frame: int = burst.call()
 	var sketching: bool = technique == Technique.SKETCH
 	var controller: RefCounted = techniques.sketch if sketching else techniques.drag
 	var starts: bool = event is InputEventMouseButton and event.pressed
@@ -129,11 +148,13 @@ func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null)
 			return false
 		techniques.configure()
 		controller.set_path(_path.times, _path.screen(to_screen, view_key), _length())
-	return controller.pointer_event(event, clock.call(), burst.call())
+	return controller.pointer_event(event, now, frame)
 
 
 ## Handles an event of the dock's Scrubbing timeline, whose bar spans x0..x1.
 func timeline_input(event: InputEvent, x0: float, x1: float, height: float) -> bool:
+	var now: float = clock.call()
+	var frame: int = burst.call()
 	if event is InputEventMouseButton and event.pressed and event.button_index == MOUSE_BUTTON_LEFT:
 		service.review.stop()
 		var missing: String = "Select an animated node and pick an animation to scrub."
@@ -148,7 +169,7 @@ func timeline_input(event: InputEvent, x0: float, x1: float, height: float) -> b
 			techniques.scrub.set_world_path(_path.times, _path.points)
 		else:
 			techniques.scrub.set_world_path(PackedFloat64Array(), PackedVector3Array())
-	return techniques.scrub.pointer_event(event, clock.call(), burst.call())
+	return techniques.scrub.pointer_event(event, now, frame)
 
 
 ## Retimes by the waiting sketch (the dock's Apply).

@@ -28,7 +28,7 @@ func start(source: float, arrival: float, burst: int, at: Vector2) -> void:
 
 ## Records one event after the press, the pointer at screen position at.
 func add(source: float, arrival: float, burst: int, at: Vector2) -> void:
-	_timing.add(arrival, burst)
+	_timing.add(arrival, burst, at, not _positions.is_empty())
 	_moving = _moving or (not _positions.is_empty() and at != _positions[0])
 	_sources.append(source)
 	_counts.append(_moving)
@@ -78,6 +78,14 @@ func counted() -> PackedInt32Array:
 		if _counts[i]:
 			picked.append(i)
 	return picked
+
+
+## The first event that counts after the press (size() when none does).
+func first_counted() -> int:
+	for i: int in range(1, _counts.size()):
+		if _counts[i]:
+			return i
+	return _counts.size()
 
 
 ## The pointer's event period, in seconds (event_timing.gd).

@@ -9,8 +9,10 @@ const MARGIN: float = 10.0
 const BAR_HEIGHT: float = 22.0
 
 const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
+const InputAccumulation := preload("res://addons/dragimation/techniques/input_accumulation.gd")
 
 var _tool: DragimationTool
+var _holding_input: bool = false
 
 
 func _init(tool: DragimationTool) -> void:
@@ -23,6 +25,20 @@ func _init(tool: DragimationTool) -> void:
 ## The bar's left and right ends, in this control's coordinates.
 func bar_ends() -> Vector2:
 	return Vector2(MARGIN, size.x - MARGIN)
+
+
+# Input accumulation is off while the pointer is over the bar: the frame
+# that handles a press may hold the first motions too, which Godot would
+# otherwise merge into one before the press reached the scrub.
+func _notification(what: int) -> void:
+	var over: bool = what == NOTIFICATION_MOUSE_ENTER
+	var leaves: bool = what in [NOTIFICATION_MOUSE_EXIT, NOTIFICATION_PREDELETE]
+	if over and not _holding_input:
+		_holding_input = true
+		InputAccumulation.hold()
+	elif leaves and _holding_input:
+		_holding_input = false
+		InputAccumulation.release()
 
 
 func _process(_delta: float) -> void:
