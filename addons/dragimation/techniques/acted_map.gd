@@ -7,9 +7,11 @@ extends RefCounted
 ## across a stalled frame the pointer went on at its usual speed.
 
 const EventLog := preload("res://addons/dragimation/techniques/event_log.gd")
+const PathCusps := preload("res://addons/dragimation/techniques/path_cusps.gd")
 const RestsAndStalls := preload("res://addons/dragimation/techniques/rests_and_stalls.gd")
 const ShiftSpans := preload("res://addons/dragimation/techniques/shift_spans.gd")
 const StillStretches := preload("res://addons/dragimation/techniques/still_stretches.gd")
+const WholePixels := preload("res://addons/dragimation/techniques/whole_pixels.gd")
 
 ## The map (empty when nothing after the press counts).
 var map: DragimationTimeMap = DragimationTimeMap.new()
@@ -20,8 +22,15 @@ var held_poses: PackedFloat64Array = PackedFloat64Array()
 ## Builds the map of events. monotone: fit the sources with the closest
 ## non-decreasing sequence (least squares) instead of taking them as they
 ## are, so noise neither ratchets the timing forward nor is lost. shift: when
-## Shift was held; still: where the path stands still.
-func build(events: EventLog, shift: ShiftSpans, still: StillStretches, monotone: bool) -> void:
+## Shift was held; still: where the path stands still; cusps: where it turns
+## sharply (path_cusps.gd), each crossed timed from the events either side.
+func build(
+	events: EventLog,
+	shift: ShiftSpans,
+	still: StillStretches,
+	monotone: bool,
+	cusps: PackedFloat64Array = PackedFloat64Array()
+) -> void:
 	map.clear()
 	held_poses = PackedFloat64Array()
 	var period: float = events.period()
@@ -33,32 +42,50 @@ func build(events: EventLog, shift: ShiftSpans, still: StillStretches, monotone:
 	var values: PackedFloat64Array = PackedFloat64Array()
 	for i: int in picked:
 		values.append(events.source(i))
+	var at: PackedFloat64Array = PackedFloat64Array()
+	for i: int in picked:
+		at.append(times[i])
 	if monotone:
-		var at: PackedFloat64Array = PackedFloat64Array()
-		for i: int in picked:
-			at.append(times[i])
 		values = map.fit_non_decreasing(values, at)
 	var speed: Vector2 = RestsAndStalls.typical_motion(times, positions, picked, period)
 	var gaps: Array[int] = RestsAndStalls.gaps(times, positions, picked, period, speed)
+	var steady: Array[bool] = []
+	for gap: int in gaps:
+		steady.append(gap == RestsAndStalls.Gap.STEADY)
+	# Both estimates undo what a whole-pixel pointer hides (path_cusps.gd,
+	# RestsAndStalls.arrival); finer positions show the hand where it was.
+	var whole: bool = WholePixels.are_whole(positions)
+	var crossings: PackedFloat64Array = PackedFloat64Array()
+	if whole:
+		crossings = PathCusps.time_crossings(cusps, at, values, steady)
+	var next_crossing: int = 0
 	var start: float = events.source(0)
-	map.add(start, RestsAndStalls.departure(times, positions, picked[0], period, speed))
+	# Not before the press, give or take its own estimate.
+	var earliest: float = times[0] - period
+	map.add(start, _set_off(start, at, values, 0, gaps, earliest, period))
 	var previous: float = start
+	# The first event since the hand last set off.
+	var moving_since: int = 0
 	for n: int in picked.size():
 		var s: float = maxf(values[n], previous)
 		var t: float = times[picked[n]]
 		var before: float = times[picked[n - 1]] if n > 0 else t
+		if gaps[n] != RestsAndStalls.Gap.STEADY:
+			moving_since = n
+		var stops: bool = n + 1 == picked.size() or gaps[n + 1] == RestsAndStalls.Gap.REST
+		if stops and n > moving_since and whole:
+			t = RestsAndStalls.arrival(at, values, moving_since, n)
 		if n + 1 < picked.size() and gaps[n + 1] == RestsAndStalls.Gap.REST:
 			if not shift.during(t, times[picked[n + 1]]):
 				s = still.arrival_at(s, previous)
 		if gaps[n] == RestsAndStalls.Gap.REST:
-			# A rest: held from the arrival until the departure, which was
-			# half a period before the first event after it.
+			# A rest: held from the arrival until the hand set off again.
 			var held: float = previous
 			if shift.during(before, t):
 				held_poses.append(previous)
 			else:
 				held = still.departure_from(previous)
-			map.add(held, t - 0.5 * period)
+			map.add(held, _set_off(held, at, values, n, gaps, before, period))
 			s = maxf(s, held)
 		elif gaps[n] == RestsAndStalls.Gap.STALL and speed.y > 0.0:
 			# The pointer went on while the program did not listen (a stalled
@@ -66,6 +93,29 @@ func build(events: EventLog, shift: ShiftSpans, still: StillStretches, monotone:
 			# its usual speed.
 			var moved: float = positions[picked[n]].distance_to(positions[picked[n - 1]])
 			map.add(previous, maxf(before, t - moved / speed.y))
+		while next_crossing < crossings.size() and crossings[next_crossing] <= s:
+			var cusp: float = crossings[next_crossing]
+			var crossed: float = crossings[next_crossing + 1]
+			if cusp > previous and crossed > before and crossed < t:
+				map.add(cusp, crossed)
+			next_crossing += 2
 		# Two events with one time carry no timing; the map keeps the first.
 		map.add(s, t)
 		previous = s
+
+
+# When the hand set off from held before event first (of at, values), read
+# from the events up to the next rest or stall (gaps).
+static func _set_off(
+	held: float,
+	at: PackedFloat64Array,
+	values: PackedFloat64Array,
+	first: int,
+	gaps: Array[int],
+	earliest: float,
+	period: float
+) -> float:
+	var end: int = first + 1
+	while end < gaps.size() and gaps[end] == RestsAndStalls.Gap.STEADY:
+		end += 1
+	return RestsAndStalls.set_off(held, at, values, first, end, earliest, period)

@@ -134,11 +134,13 @@ func _resume() -> void:
 	_active = true
 
 
-# The time map the recorded events acted (acted_map.gd), its held poses kept
-# for get_held_poses().
-func _acted_map(monotone: bool, still: StillStretches) -> ActedMap:
+# The time map the recorded events acted (acted_map.gd; cusps: the path's,
+# path_cusps.gd), its held poses kept for get_held_poses().
+func _acted_map(
+	monotone: bool, still: StillStretches, cusps: PackedFloat64Array = PackedFloat64Array()
+) -> ActedMap:
 	var acted: ActedMap = ActedMap.new()
-	acted.build(_events, _shift, still, monotone)
+	acted.build(_events, _shift, still, monotone, cusps)
 	_held_poses = acted.held_poses
 	return acted
 

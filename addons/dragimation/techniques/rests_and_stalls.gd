@@ -6,10 +6,18 @@ extends RefCounted
 
 enum Gap { STEADY, REST, STALL }
 
+const PaceLine := preload("res://addons/dragimation/techniques/pace_line.gd")
+
 ## An interval between two events longer than this many event periods holds a rest.
 const REST_PERIODS: float = 2.5
+## ...and more than this many times the intervals around it...
+const REST_RATIO: float = 3.0
 ## ...unless the pointer moved more than this many usual steps across it.
 const STALL_STEPS: float = 4.0
+## The hand's pace after it set off is read from at most this many events...
+const DEPARTURE_EVENTS: int = 6
+## ...within this many seconds of the first.
+const DEPARTURE_SPAN: float = 0.15
 
 
 ## The pointer's usual motion between events (times, positions; picked: the
@@ -39,7 +47,10 @@ static func typical_motion(
 
 ## What the interval before each picked event was (Gap values; the first
 ## STEADY): a rest when long and the pointer hardly moved across it, a
-## stalled frame when long and it went on. speed: typical_motion's.
+## stalled frame when long and it went on. Long: more than REST_PERIODS
+## event periods, and more than REST_RATIO times the intervals around it,
+## for a slow hand steps a pixel every few reports without resting.
+## speed: typical_motion's.
 static func gaps(
 	times: PackedFloat64Array,
 	positions: PackedVector2Array,
@@ -49,13 +60,28 @@ static func gaps(
 ) -> Array[int]:
 	var out: Array[int] = [Gap.STEADY]
 	for n: int in range(1, picked.size()):
-		if times[picked[n]] - times[picked[n - 1]] <= REST_PERIODS * period:
+		var gap: float = times[picked[n]] - times[picked[n - 1]]
+		if gap <= REST_PERIODS * period or gap <= REST_RATIO * _around(times, picked, n):
 			out.append(Gap.STEADY)
 		elif positions[picked[n]].distance_to(positions[picked[n - 1]]) <= STALL_STEPS * speed.x:
 			out.append(Gap.REST)
 		else:
 			out.append(Gap.STALL)
 	return out
+
+
+# The median interval between picked events around interval n (the one
+# before picked event n): up to two either side of it, itself left out;
+# 0 when there is none.
+static func _around(times: PackedFloat64Array, picked: PackedInt32Array, n: int) -> float:
+	var near: PackedFloat64Array = PackedFloat64Array()
+	for k: int in [n - 2, n - 1, n + 1, n + 2]:
+		if k >= 1 and k < picked.size():
+			near.append(times[picked[k]] - times[picked[k - 1]])
+	if near.is_empty():
+		return 0.0
+	near.sort()
+	return near[near.size() / 2]
 
 
 ## When the feature left the press point (event 0); first: the first event
@@ -78,3 +104,50 @@ static func departure(
 	if moved > STALL_STEPS * speed.x and speed.y > 0.0:
 		return maxf(times[0], times[first] - moved / speed.y)
 	return times[first] - 0.5 * period
+
+
+## When the hand set off from source held (at the press, or after a rest),
+## read from the events after it (at: their times, values: their source
+## times, from index first up to before end, the next rest or stall). Where
+## the feature starts slowly the first whole pixel comes several reports
+## after the hand set off, so the time is extrapolated back along the first
+## events' (source, time): the pace the hand acts is steady over a few
+## events (the path's own ease is in its source times). Not before
+## earliest; before the first event.
+static func set_off(
+	held: float,
+	at: PackedFloat64Array,
+	values: PackedFloat64Array,
+	first: int,
+	end: int,
+	earliest: float,
+	period: float
+) -> float:
+	var t0: float = at[first]
+	var latest: float = t0 - 0.25 * period
+	var last: int = mini(end, first + DEPARTURE_EVENTS)
+	while last > first + 1 and at[last - 1] - t0 > DEPARTURE_SPAN:
+		last -= 1
+	var line: PackedFloat64Array = PaceLine.fit(at, values, first, last)
+	if is_finite(line[0]):
+		var d: float = line[0] + line[1] * held
+		if is_finite(d):
+			return clampf(d, minf(earliest, latest), latest)
+	return clampf(t0 - 0.5 * period, minf(earliest, latest), latest)
+
+
+## When the hand arrived at the source time of event last (of at, values),
+## where a rest or the release follows it: the pointer reports the arrival
+## at its first report after it, up to a report late, so the time is read
+## from the pace of the events before it (from first on, since the last
+## rest) where there are enough; not before the event before.
+static func arrival(
+	at: PackedFloat64Array, values: PackedFloat64Array, first: int, last: int
+) -> float:
+	var from: int = maxi(first, last - DEPARTURE_EVENTS)
+	while from < last - 1 and at[last - 1] - at[from] > DEPARTURE_SPAN:
+		from += 1
+	var line: PackedFloat64Array = PaceLine.fit(at, values, from, last)
+	if last < 1 or not is_finite(line[0]):
+		return at[last]
+	return clampf(line[0] + line[1] * values[last], at[last - 1], at[last])

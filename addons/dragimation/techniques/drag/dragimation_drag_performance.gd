@@ -15,6 +15,8 @@ extends DragimationPerformance
 ## [/codeblock]
 
 const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
+const PathCusps := preload("res://addons/dragimation/techniques/path_cusps.gd")
+const WholePixels := preload("res://addons/dragimation/techniques/whole_pixels.gd")
 ## How near (px) the path's end a drag's last event must be, along the path
 ## and on screen, for the drag to have reached the end (a shaking hand
 ## cannot pass the end, so it stops a little short of it on average).
@@ -65,6 +67,7 @@ var _arcs: PackedFloat64Array = PackedFloat64Array()
 # Where the drag can end: the path's end, or on a loop, once round from the start.
 var _end_time: float = 0.0
 var _still: StillStretches = StillStretches.new()
+var _cusps: PackedFloat64Array = PackedFloat64Array()
 
 
 ## Sets the path: source times and where the feature is on screen at each.
@@ -92,6 +95,7 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 	_path_times = times
 	_path_points = screen_points
 	_still.find(times, screen_points, StillStretches.STILL_PIXELS, StillStretches.STILL_REACH)
+	_cusps = PathCusps.find(times, screen_points)
 	_succeed()
 	return true
 
@@ -160,15 +164,19 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 	if is_active():
 		var events: EventLog = _recorded()
 		if fit_band > 0.0:
+			var times: PackedFloat64Array = events.times()
+			var hand: PackedVector2Array = WholePixels.hand_positions(
+				events.positions(), times, events.first_counted(), events.period()
+			)
 			var fitted: PackedFloat64Array = _projector.fit_times(
-				events.positions(), _arcs, fit_band, events.times(), fit_trend
+				hand, _arcs, fit_band, times, fit_trend
 			)
 			# The projector fits nothing it cannot (see fit_times): the live
 			# projections stand.
 			if fitted.size() == events.size():
 				events.set_sources(fitted)
 		_reach_end()
-		map = _acted_map(true, _still).map
+		map = _acted_map(true, _still, _cusps).map
 	return _finish_map(
 		map, t0, t1, "No drag was in progress.", "The drag did not move along the path."
 	)

@@ -291,7 +291,9 @@ func _whole_path() -> void:
 # The stroke's salient points, and the part of the path they time.
 func _find_stroke_salient() -> void:
 	var found: PackedInt32Array = _matcher.find_salient_points(_stroke.points, threshold)
-	_salient.set_points(Which.STROKE, _stroke.centred(found))
+	var centred: PackedInt32Array = _stroke.centred(found)
+	_stroke.time_turns(centred)
+	_salient.set_points(Which.STROKE, centred)
 	_salient.set_points(
 		Which.PATH,
 		_part.choose(

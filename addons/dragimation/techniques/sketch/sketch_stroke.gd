@@ -4,7 +4,12 @@ extends RefCounted
 ## or a clock going back carries no pace and adds no point).
 
 const EventLog := preload("res://addons/dragimation/techniques/event_log.gd")
+const PaceLine := preload("res://addons/dragimation/techniques/pace_line.gd")
 const RestsAndStalls := preload("res://addons/dragimation/techniques/rests_and_stalls.gd")
+## A turn is timed from at most this many points on either side of it...
+const LEG_POINTS: int = 4
+## ...within this many seconds of it.
+const LEG_SPAN: float = 0.08
 
 ## The pen's points on screen.
 var points: PackedVector2Array = PackedVector2Array()
@@ -47,7 +52,9 @@ func size() -> int:
 
 ## Each point at its event's own time (log: the performance's events); the
 ## pen left its first point when it first moved (a pause after the press
-## costs nothing).
+## costs nothing), read from the pace of its first points along the stroke
+## (rests_and_stalls.gd), and arrived at its last one, where a pause (or the
+## release) follows, at the pace of the points before it.
 func retime(log: EventLog) -> void:
 	if events.size() < 2:
 		return
@@ -55,9 +62,23 @@ func retime(log: EventLog) -> void:
 	var at: PackedFloat64Array = log.times()
 	for n: int in range(1, events.size()):
 		times[n] = at[events[n]]
+	# How far along the stroke each point is: its pace is the pen's.
+	var along: PackedFloat64Array = PackedFloat64Array([0.0])
+	for n: int in range(1, points.size()):
+		along.append(along[n - 1] + points[n].distance_to(points[n - 1]))
 	var positions: PackedVector2Array = log.positions()
 	var speed: Vector2 = RestsAndStalls.typical_motion(at, positions, log.counted(), period)
-	times[0] = RestsAndStalls.departure(at, positions, events[1], period, speed)
+	var gaps: Array[int] = RestsAndStalls.gaps(at, positions, events, period, speed)
+	var end: int = 2
+	while end < events.size() and gaps[end] == RestsAndStalls.Gap.STEADY:
+		end += 1
+	var departed: float = RestsAndStalls.set_off(0.0, times, along, 1, end, at[0] - period, period)
+	var last: int = times.size() - 1
+	var since: int = last
+	while since > 1 and gaps[since] == RestsAndStalls.Gap.STEADY:
+		since -= 1
+	times[last] = RestsAndStalls.arrival(times, along, since, last)
+	times[0] = departed
 
 
 ## The salient points found (indices into points), each moved to the middle
@@ -89,3 +110,73 @@ func centred(found: PackedInt32Array) -> PackedInt32Array:
 		var ceiling: int = (found[n + 1] - 1) if n + 1 < out.size() else last - 1
 		out[n] = clampi(at, floor_index, maxi(floor_index, ceiling))
 	return out
+
+
+## Times each salient point (indices into points, as centred() gives them)
+## where the pen turned: where the lines through the points on either side
+## of it (off the whole-pixel row or column it turns on) meet, along the
+## axis it turns in. A sharp turn is passed between two reports, and the
+## point that shows it is the one reported after it; a rounded one runs
+## along its row for a while. Where the sides do not give two lines that
+## meet there, the point keeps its time.
+func time_turns(salient: PackedInt32Array) -> void:
+	for k: int in salient:
+		var turn: Vector2i = _turn(k)
+		if turn.x < 0:
+			continue
+		var row: float = points[k][turn.x]
+		# Each side's coordinate turned to rise with time.
+		var before: PackedFloat64Array = _leg(k, turn.x, row, -1, -turn.y)
+		var after: PackedFloat64Array = _leg(k, turn.x, row, 1, turn.y)
+		if not (is_finite(before[0]) and is_finite(after[0])) or before[1] == after[1]:
+			continue
+		# Each leg is time = a + b * value: where they meet.
+		var met: float = (after[0] - before[0]) / (before[1] - after[1])
+		var t: float = before[0] + before[1] * met
+		var lo: float = times[k - 1] if k > 0 else -INF
+		var hi: float = times[k + 1] if k + 1 < times.size() else INF
+		if is_finite(t) and t > lo and t < hi:
+			times[k] = t
+
+
+# Vector2i(the axis point k is an extremum of (0 x, 1 y), 1 for a minimum
+# or -1 for a maximum), or x -1 when it is neither.
+func _turn(k: int) -> Vector2i:
+	if k <= 0 or k >= points.size() - 1:
+		return Vector2i(-1, 0)
+	var best: Vector2i = Vector2i(-1, 0)
+	var best_run: int = -1
+	for axis: int in 2:
+		var lo: int = k
+		while lo > 0 and points[lo - 1][axis] == points[k][axis]:
+			lo -= 1
+		var hi: int = k
+		while hi < points.size() - 1 and points[hi + 1][axis] == points[k][axis]:
+			hi += 1
+		if lo == 0 or hi == points.size() - 1:
+			continue
+		var side: float = signf(points[lo - 1][axis] - points[k][axis])
+		if side == 0.0 or side != signf(points[hi + 1][axis] - points[k][axis]):
+			continue
+		if hi - lo > best_run:
+			best = Vector2i(axis, int(side))
+			best_run = hi - lo
+	return best
+
+
+# The line time = a + b * value (the axis' coordinate), [a, b], through the points
+# on one side (direction -1 or 1) of point k that are off row; rising:
+# 1 when the coordinate rises with time on that side, -1 when it falls.
+func _leg(k: int, axis: int, row: float, direction: int, rising: int) -> PackedFloat64Array:
+	var at: PackedFloat64Array = PackedFloat64Array()
+	var values: PackedFloat64Array = PackedFloat64Array()
+	var i: int = k + direction
+	while i >= 0 and i < points.size() and at.size() < LEG_POINTS:
+		if absf(times[i] - times[k]) > LEG_SPAN:
+			break
+		if points[i][axis] != row:
+			at.append(times[i])
+			values.append(points[i][axis] * rising)
+		i += direction
+	var line: PackedFloat64Array = PaceLine.fit(at, values, 0, at.size())
+	return PackedFloat64Array([line[0], line[1] * rising])
