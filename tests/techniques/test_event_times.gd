@@ -1,0 +1,161 @@
+extends "res://tests/runner/test_case.gd"
+## A quick reaction is not lost: a pointer at a mouse's report rate with
+## whole-pixel positions, its events delivered the way X11 and Godot deliver
+## them (tests/support/pointer_model.gd) at editor frame rates of 5 to 144
+## fps, with stalls of 50 to 400 ms at the press or mid-way and pauses of 0
+## to 0.6 s after the press, through each technique's controller: every key
+## lands within a quarter of a 30 fps frame of the pointer's own clock.
+
+const Fixtures := preload("res://tests/support/fixtures.gd")
+const PointerModel := preload("res://tests/support/pointer_model.gd")
+const TargetTiming := preload("res://tests/support/target_timing.gd")
+const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
+const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
+const FRAME: float = 1.0 / 30.0
+const TOLERANCE_FRAMES: float = 0.25
+const PAUSES: Array[float] = [0.0, 0.02, 0.05, 0.1, 0.3, 0.6]
+const FPS: Array[float] = [5.0, 10.0, 30.0, 144.0]
+const STALLS: Array[float] = [0.05, 0.15, 0.4]
+## Where the scrub's bar is, in the controller's coordinates.
+const BAR: Rect2 = Rect2(10, 0, 260, 20)
+## A sketch is drawn beside the path at this scale.
+const SKETCH_SCALE: float = 0.7
+const SKETCH_OFFSET: Vector2 = Vector2(60, 120)
+## The hand rests this long at the end before letting go.
+const END_REST: float = 0.08
+
+var _root: Node
+var _player: AnimationPlayer
+var _path: Dictionary
+var _maps: Array[DragimationTimeMap] = []
+
+
+func before_each() -> void:
+	_root = add_child_autofree(Fixtures.bouncing_ball_2d())
+	_player = _root.get_node("Player")
+	var ball: Node2D = _root.get_node("Ball")
+	var sampled: DragimationSampledPath = DragimationPathSampler.sample(_player, &"bounce", ball)
+	_path = {"times": sampled.times, "points": sampled.points}
+	_maps.clear()
+
+
+func test_a_drag_keeps_every_key_at_any_stall_pause_and_frame_rate() -> void:
+	_check_all("drag")
+
+
+# Every case of the matrix for technique; each one that misses says which.
+func _check_all(technique: String) -> void:
+	var worst: float = 0.0
+	var cases: int = 0
+	var missed: PackedStringArray = PackedStringArray()
+	for fps: float in FPS:
+		for pause: float in PAUSES:
+			for stall: Vector2 in _stalls():
+				var model: PointerModel = PointerModel.new()
+				model.fps = fps
+				model.stall_at_press = stall.x
+				model.stall_mid = stall.y
+				model.stall_at = pause + 1.0
+				var error: float = _worst_key_error(technique, model, pause)
+				cases += 1
+				worst = maxf(worst, error)
+				if not (error <= TOLERANCE_FRAMES):
+					missed.append(
+						(
+							"%d fps, pause %.2f s, stall %.2f s at the press, %.2f s mid-way: %.2f"
+							% [fps, pause, stall.x, stall.y, error]
+						)
+					)
+	assert_eq(cases, FPS.size() * PAUSES.size() * (1 + 2 * STALLS.size()))
+	assert_true(
+		missed.is_empty(),
+		(
+			"%s: %d of %d cases miss (frames off, worst key): %s"
+			% [technique, missed.size(), cases, "; ".join(missed)]
+		)
+	)
+	print("  %s: worst key %.3f frames over %d cases" % [technique, worst, cases])
+
+
+# No stall, then each stall at the press, then each mid-way.
+func _stalls() -> Array[Vector2]:
+	var out: Array[Vector2] = [Vector2.ZERO]
+	for s: float in STALLS:
+		out.append(Vector2(s, 0.0))
+	for s: float in STALLS:
+		out.append(Vector2(0.0, s))
+	return out
+
+
+# The worst key's error, in 30 fps frames, of one performance of the target
+# timing with technique, the pointer delivered by model, pause s after the
+# press (INF when the performance gave no map).
+func _worst_key_error(technique: String, model: PointerModel, pause: float) -> float:
+	var controller: DragimationTechniqueController = _controller(technique)
+	var hand: Callable = func(t: float) -> Vector2:
+		var s: float = TargetTiming.source_at(maxf(0.0, t - pause), TARGET_KEYS, SOURCE_KEYS)
+		return _input_at(technique, s)
+	var events: Array[Dictionary] = model.deliver(hand, pause + TARGET_KEYS[-1] + END_REST)
+	var now: float = 40.0
+	_maps.clear()
+	for e: Dictionary in events:
+		controller.pointer_event(_event(e), now + e.arrival, e.burst)
+	if technique == "sketch":
+		(controller as DragimationSketchController).apply()
+	if _maps.size() != 1:
+		return INF
+	var worst: float = 0.0
+	var start: float = _maps[0].playback_at(0.0)
+	for i: int in SOURCE_KEYS.size():
+		var got: float = _maps[0].playback_at(SOURCE_KEYS[i]) - start
+		worst = maxf(worst, absf(got - TARGET_KEYS[i]) / FRAME)
+	return worst
+
+
+func _controller(technique: String) -> DragimationTechniqueController:
+	var controller: DragimationTechniqueController
+	match technique:
+		"drag":
+			controller = DragimationDragController.new()
+		"scrub":
+			controller = DragimationScrubController.new()
+			(controller as DragimationScrubController).bar = BAR
+		_:
+			controller = DragimationSketchController.new()
+	controller.set_target(_player, &"bounce")
+	var screen: PackedVector2Array = PackedVector2Array()
+	for p: Vector3 in _path.points:
+		screen.append(Vector2(p.x, p.y))
+	controller.set_path(_path.times, screen, 2.0)
+	controller.finished.connect(func(map: DragimationTimeMap) -> void: _maps.append(map))
+	return controller
+
+
+# Where the hand puts the pointer to show source time s with technique.
+func _input_at(technique: String, s: float) -> Vector2:
+	match technique:
+		"scrub":
+			return Vector2(
+				lerpf(BAR.position.x, BAR.end.x, s / SOURCE_KEYS[-1]), BAR.get_center().y
+			)
+		"sketch":
+			var start: Vector2 = _on_path(0.0)
+			return start + (_on_path(s) - start) * SKETCH_SCALE + SKETCH_OFFSET
+	return _on_path(s)
+
+
+func _on_path(s: float) -> Vector2:
+	var p: Vector3 = TargetTiming.world_at(_path, s)
+	return Vector2(p.x, p.y)
+
+
+func _event(e: Dictionary) -> InputEvent:
+	if e.kind == "motion":
+		var motion: InputEventMouseMotion = InputEventMouseMotion.new()
+		motion.position = e.at
+		return motion
+	var button: InputEventMouseButton = InputEventMouseButton.new()
+	button.button_index = MOUSE_BUTTON_LEFT
+	button.pressed = e.kind == "press"
+	button.position = e.at
+	return button
