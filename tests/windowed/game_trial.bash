@@ -1,7 +1,9 @@
 # shellcheck shell=bash
-# Windowed check of the demo game: one trial on the tutorial scene with
+# Windowed check of the demo game: trials on the tutorial scene with
 # technique $1 (A sketch and Enter, B scrub the bar, C drag the feature),
-# performed with XTest at the plan's pace; the trial must be scored and written to the CSV.
+# performed with XTest at the plan's pace, one per pause after the press
+# (WINDOWED_PAUSES); each must be scored, written to the CSV and within
+# WINDOWED_TARGET frames of the target.
 # Screenshots go to build/screenshots/game_<technique>_*.png. Sourced by the
 # game_*.sh checks, which set REPO.
 set -euo pipefail
@@ -25,10 +27,20 @@ if ! wait_for_file "$work/plan.json" 90 "$game"; then
 fi
 sleep 1
 DISPLAY="$display" import -window root "$out/game_${technique}_before.png"
-perform_plan "$display" "$work/plan.json" "$out/game_${technique}" "$([ "$technique" = A ] && echo sketch)"
+# One trial per pause after the press; each is scored on its own row.
+n=0
+for pause in $WINDOWED_PAUSES; do
+	n=$((n + 1))
+	shots="$out/game_${technique}"
+	[ "$n" -gt 1 ] && shots="$out/game_${technique}_$n"
+	perform_plan "$display" "$work/plan.json" "$shots" "$([ "$technique" = A ] && echo sketch)" "$pause"
+	for _ in $(seq 20); do
+		[ -f "$work/trials.csv" ] && [ "$(($(wc -l <"$work/trials.csv") - 1))" -ge "$n" ] && break
+		sleep 1
+	done
+	sleep 1
+done
 echo "(the target lasts 2.3 s)"
-wait_for_file "$work/trials.csv" 20 || true
-sleep 1
 DISPLAY="$display" import -window root "$out/game_${technique}_after.png"
 kill $game 2>/dev/null || true
 if [ ! -f "$work/trials.csv" ]; then
@@ -37,17 +49,21 @@ if [ ! -f "$work/trials.csv" ]; then
 	exit 1
 fi
 cp "$work/trials.csv" "$out/game_${technique}_trials.csv"
-python3 - "$work/trials.csv" "$technique" <<'PY'
-import csv, json, math, sys
+python3 - "$work/trials.csv" "$technique" "$WINDOWED_TARGET" $WINDOWED_PAUSES <<'PY'
+import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
-assert len(rows) == 1, "one trial expected, got %d" % len(rows)
-r = rows[0]
-err = float(r["error_frames"])
-assert r["technique"] == sys.argv[2] and r["scene"] == "tutorial_jump", r
-assert math.isfinite(err), r
-# The pointer follows the target's pace exactly, 10 ms a step, after a 0.3 s
-# rest after the press, departing by a whole pixel at its first step
-# (xtest_pointer.py): the game must time it within a frame of the target.
-assert err < 1.0, "%.2f frames off the target: the performed pace was not recorded" % err
-print("game trial scored: %s %s trial %s, %.2f frames off the target" % (r["scene"], r["technique"], r["trial"], err))
+target, pauses = float(sys.argv[3]), sys.argv[4:]
+assert len(rows) == len(pauses), "one trial per pause expected (%d), got %d" % (len(pauses), len(rows))
+failed = []
+for r, pause in zip(rows, pauses):
+    err = float(r["error_frames"])
+    assert r["technique"] == sys.argv[2] and r["scene"] == "tutorial_jump", r
+    assert math.isfinite(err), r
+    # The pointer follows the target's pace exactly, 10 ms a step as planned
+    # in whole pixels, after the pause after the press: the game must time
+    # it where the plan put it.
+    print("game trial scored: %s %s trial %s, pause %s s: %.2f frames off the target" % (r["scene"], r["technique"], r["trial"], pause, err))
+    if not err <= target:
+        failed.append("pause %s s: %.2f frames off (target %.2f)" % (pause, err, target))
+assert not failed, "; ".join(failed)
 PY

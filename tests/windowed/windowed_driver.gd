@@ -32,8 +32,6 @@ func run(plugin: EditorPlugin) -> void:
 	var is_scrub: bool = mode == "scrub"
 	var is_sketch: bool = mode == "sketch"
 	var is_asset: bool = mode in ["coin", "fox"]
-	# The test ball's target only fits the test ball scenes.
-	var ball_target: bool = mode in ["3d", "2d", "scrub", "sketch"]
 	var scenes: Dictionary = {
 		"coin": "res://level/coin.tscn",
 		"fox": "res://fox_stage.tscn",
@@ -112,6 +110,8 @@ func run(plugin: EditorPlugin) -> void:
 	if not is_2d:
 		plugin._camera = EditorInterface.get_editor_viewport_3d(0).get_camera_3d()
 	var plan: Array = []
+	# The source time each point of the plan shows.
+	var sources: PackedFloat64Array = PackedFloat64Array()
 	var start: Vector2 = to_screen.call(tool.path().points[0])
 	var timeline: Control = plugin._dock.timeline
 	var bar: Vector2 = timeline.bar_ends()
@@ -133,6 +133,7 @@ func run(plugin: EditorPlugin) -> void:
 			s = start + (s - start) * 0.7 + Vector2(60, 120)
 		s += origin
 		plan.append([roundi(s.x), roundi(s.y)])
+		sources.append(source)
 	var camera: Camera3D = EditorInterface.get_editor_viewport_3d(0).get_camera_3d()
 	var debug: Dictionary = {
 		"origin": [origin.x, origin.y],
@@ -142,26 +143,36 @@ func run(plugin: EditorPlugin) -> void:
 		"viewport": str(EditorInterface.get_editor_viewport_3d(0).size),
 		"feature": str(feature.get("global_position")),
 	}
-	_write(out_dir.path_join("plan.json"), {"points": plan, "keys_before": before, "debug": debug})
+	_write(
+		out_dir.path_join("plan.json"),
+		{"points": plan, "sources": sources, "keys_before": before, "debug": debug}
+	)
 	plugin.update_overlays()
 	var matched_message: String = ""
-	while _times(animation) == before and waited < 120.0:
-		await tree.create_timer(0.2).timeout
-		waited += 0.2
-		if is_sketch and tool.techniques.sketch.has_stroke():
-			matched_message = tool.message
-	var graph_step: Dictionary = {}
-	if mode == "graph":
-		graph_step = await _drag_a_beat(plugin, out_dir, animation)
-		graph_step.tracks = await _check_a_track(plugin, out_dir, animation)
-	var after: PackedFloat64Array = _times(animation)
-	_write(
-		out_dir.path_join("result.json"),
-		{
-			"graph": graph_step,
+	# The shell performs the plan once per pause; each retime is undone
+	# before the next one, so every performance times the same keys.
+	var performances: int = (
+		OS.get_environment("DRAGIMATION_WINDOWED_PAUSES").split(" ", false).size()
+	)
+	var targets: PackedFloat64Array = PackedFloat64Array()
+	for k: float in before:
+		targets.append(_target_playback(k, animation.length))
+	var result: Dictionary = {}
+	for n: int in range(1, maxi(1, performances) + 1):
+		var arrivals: Array = []
+		tool.clock = func() -> float:
+			var t: float = Time.get_ticks_usec() / 1e6
+			arrivals.append([t, Engine.get_process_frames(), Time.get_unix_time_from_system()])
+			return t
+		while _times(animation) == before and waited < 120.0:
+			await tree.create_timer(0.2).timeout
+			waited += 0.2
+			if is_sketch and tool.techniques.sketch.has_stroke():
+				matched_message = tool.message
+		result = {
 			"keys_before": before,
-			"target_keys": TARGET_KEYS if ball_target else [],
-			"keys_after": after,
+			"target_keys": targets,
+			"keys_after": _times(animation),
 			"message": tool.message,
 			"matched_message": matched_message,
 			"imported_message": imported_message,
@@ -173,12 +184,50 @@ func run(plugin: EditorPlugin) -> void:
 				if feature is Skeleton3D and tool.bone >= 0
 				else ""
 			),
+			"arrivals": arrivals,
 		}
-	)
+		_write(out_dir.path_join("result_%d.json" % n), result)
+		if n < performances:
+			await _undo_retime(plugin, animation, before)
+			_write(out_dir.path_join("ready_%d" % (n + 1)), {})
+	tool.clock = func() -> float: return Time.get_ticks_usec() / 1e6
+	var graph_step: Dictionary = {}
+	if mode == "graph":
+		graph_step = await _drag_a_beat(plugin, out_dir, animation)
+		graph_step.tracks = await _check_a_track(plugin, out_dir, animation)
+	result.graph = graph_step
+	result.keys_after = _times(animation)
+	result.erase("arrivals")
+	_write(out_dir.path_join("result.json"), result)
 	while not FileAccess.file_exists(out_dir.path_join("done")) and waited < 240.0:
 		await tree.create_timer(0.2).timeout
 		waited += 0.2
 	tree.quit(0)
+
+
+# Undoes the last retime as the editor's Undo does, and waits until the keys
+# are back at before.
+func _undo_retime(plugin: EditorPlugin, animation: Animation, before: PackedFloat64Array) -> void:
+	var manager: EditorUndoRedoManager = plugin.get_undo_redo()
+	var history: UndoRedo = manager.get_history_undo_redo(
+		manager.get_object_history_id(plugin.tool.player)
+	)
+	history.undo()
+	for i: int in 30:
+		await plugin.get_tree().process_frame
+		if _times(animation) == before:
+			break
+
+
+# The playback time the plan shows source time source at: the inverse of
+# the target timing, stretched over a clip of length.
+func _target_playback(source: float, length: float) -> float:
+	var s: float = source / length * SOURCE_KEYS[-1]
+	for i: int in range(1, SOURCE_KEYS.size()):
+		if s <= SOURCE_KEYS[i]:
+			var u: float = (s - SOURCE_KEYS[i - 1]) / (SOURCE_KEYS[i] - SOURCE_KEYS[i - 1])
+			return lerpf(TARGET_KEYS[i - 1], TARGET_KEYS[i], u)
+	return TARGET_KEYS[-1] + (s - SOURCE_KEYS[-1])
 
 
 # Shows the dock's timing graph after the drag, writes where beat 2 is on

@@ -50,7 +50,7 @@ windowed_drag() {
 	# by an earlier (headless) session.
 	rm -f "$project"/.godot/editor/ball_*-editstate-*.cfg
 	DISPLAY="$display" DRAGIMATION_EDITOR_TESTS=res://tests/windowed/windowed_driver.gd \
-		DRAGIMATION_WINDOWED_DIR="$work" DRAGIMATION_WINDOWED_MODE="$mode" \
+		DRAGIMATION_WINDOWED_DIR="$work" DRAGIMATION_WINDOWED_MODE="$mode" DRAGIMATION_WINDOWED_PAUSES="$WINDOWED_PAUSES" \
 		"$GODOT" --editor --path "$project" --rendering-driver opengl3 --position 0,0 \
 		--resolution 1600x900 >"$work/editor.log" 2>&1 &
 	local editor=$!
@@ -79,7 +79,21 @@ windowed_drag() {
 	fi
 	sleep 2
 	DISPLAY="$display" import -window root "$out/${mode}_before.png"
-	perform_plan "$display" "$work/plan.json" "$out/${mode}" "$([ "$mode" = sketch ] && echo sketch)"
+	# The plan once per pause: the driver undoes each retime before the next.
+	local pause n=0 shots
+	for pause in $WINDOWED_PAUSES; do
+		n=$((n + 1))
+		shots="$out/${mode}"
+		[ "$n" -gt 1 ] && shots="$out/${mode}_$n"
+		if [ "$n" -gt 1 ] && ! wait_for_file "$work/ready_$n" 60 "$editor"; then
+			echo "the editor did not undo performance $((n - 1)); its log:"
+			tail -n 40 "$work/editor.log"
+			return 1
+		fi
+		sleep 1
+		perform_plan "$display" "$work/plan.json" "$shots" "$([ "$mode" = sketch ] && echo sketch)" "$pause"
+		wait_for_file "$work/result_$n.json" 60 "$editor" || true
+	done
 	# A check may go on in the same editor (it defines after_perform).
 	if [ "$(type -t after_perform)" = function ]; then
 		after_perform "$display" "$work" "$out" "$editor"
@@ -96,21 +110,57 @@ windowed_drag() {
 	fi
 	cp "$work/result.json" "$out/${mode}_result.json"
 	cp "$work/plan.json" "$out/${mode}_plan.json"
-	python3 - "$work/result.json" "$work/plan.json" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1]))
-before, after = r["keys_before"], r["keys_after"]
-assert len(after) == len(before), "key count changed: %r -> %r" % (before, after)
-assert all(b > a for a, b in zip(after, after[1:])), "keys out of order: %r" % after
-assert after != before, "the performance did not retime the animation (%s)" % r["message"]
-if r.get("target_keys"):
-    # The pointer followed the target's pace exactly, 10 ms a step, after a
-    # 0.3 s rest after the press, departing by a whole pixel at its first
-    # step (xtest_pointer.py): the retime must land within a frame of it.
-    target = r["target_keys"]
-    error = sum(abs(a - t) for a, t in zip(after, target)) / len(after) * 30.0
-    print("%.2f frames off the target timing (30 fps)" % error)
-    assert error < 1.0, "%.2f frames off: the performed pace was not what the retime recorded" % error
+	for f in "$work"/result_*.json; do
+		cp "$f" "$out/${mode}_$(basename "$f")"
+	done
+	python3 - "$work" "$WINDOWED_TARGET" "$out/${mode}" $WINDOWED_PAUSES <<'PY'
+import bisect, json, os, sys
+work, target, pauses, shots = sys.argv[1], float(sys.argv[2]), sys.argv[4:], sys.argv[3]
+final = json.load(open(os.path.join(work, "result.json")))
+plan = json.load(open(os.path.join(work, "plan.json")))
+
+
+def pointer_targets(keys, n):
+    """When the pointer showed each key's source time, seconds after it set
+    off: the plan's point showing it, at the time that move was sent."""
+    log = json.load(open(shots + ("_moves.json" if n == 1 else "_%d_moves.json" % n)))
+    start = log["press"] + log["pause"]
+    sent = [0.0] + [m[3] - start for m in log["moves"]]
+    sources = plan["sources"]
+    out = []
+    for k in keys:
+        i = min(max(bisect.bisect_left(sources, k), 1), len(sources) - 1)
+        span = sources[i] - sources[i - 1]
+        u = (k - sources[i - 1]) / span if span > 0 else 1.0
+        out.append(sent[i - 1] + u * (sent[i] - sent[i - 1]))
+    return out
+
+
+failed = []
+for n, pause in enumerate(pauses, start=1):
+    path = os.path.join(work, "result_%d.json" % n)
+    if not os.path.exists(path):
+        failed.append("performance %d (pause %s s) gave no result" % (n, pause))
+        continue
+    r = json.load(open(path))
+    before, after = r["keys_before"], r["keys_after"]
+    assert len(after) == len(before), "key count changed: %r -> %r" % (before, after)
+    assert all(b > a for a, b in zip(after, after[1:])), "keys out of order: %r" % after
+    assert after != before, "the performance did not retime the animation (%s)" % r["message"]
+    if r.get("target_keys"):
+        # The pointer followed the target's pace, 10 ms a step as planned in
+        # whole pixels, after the pause after the press: every key must land
+        # where the pointer showed its source time, by the pointer's own
+        # clock (when each move was sent, which the plan's time is not on a
+        # busy machine).
+        keys = pointer_targets(before, n)
+        error = sum(abs(a - t) for a, t in zip(after, keys)) / len(after) * 30.0
+        worst = max(abs(a - t) for a, t in zip(after, keys)) * 30.0
+        planned = sum(abs(a - t) for a, t in zip(after, r["target_keys"])) / len(after) * 30.0
+        print("pause %s s: %.2f frames off the target timing (30 fps; worst key %.2f; %.2f off the plan's times)" % (pause, error, worst, planned))
+        if not error <= target:
+            failed.append("pause %s s: %.2f frames off (target %.2f)" % (pause, error, target))
+r = final
 if r.get("imported_message"):
     print("the dock said of the imported clip: %s" % r["imported_message"])
 if r.get("bone", -1) >= 0:
@@ -122,6 +172,7 @@ if "matched_message" in r and r["matched_message"]:
 def show(keys):
     keys = [round(t, 3) for t in keys]
     return repr(keys) if len(keys) <= 12 else "%d keys %r ... %r" % (len(keys), keys[:4], keys[-2:])
-print("retimed: %s -> %s" % (show(before), show(after)))
+print("retimed: %s -> %s" % (show(r["keys_before"]), show(r["keys_after"])))
+assert not failed, "; ".join(failed)
 PY
 }

@@ -1,15 +1,29 @@
 # shellcheck shell=bash
 # What the windowed checks do with the pointer and files, shared.
 
+# The pauses after the press each check performs its plan with: a quick
+# reaction and a slow one.
+WINDOWED_PAUSES="${WINDOWED_PAUSES:-0.05 0.3}"
+# How many frames (30 fps) a check's mean key may be off the target; a
+# check with a busy loop beside the editor sets it higher.
+WINDOWED_TARGET="${WINDOWED_TARGET:-0.25}"
+
 # Performs the plan ($2: JSON with "points", 10 ms apart) as one
 # press-drag-release at an exact wall-clock pace (xtest_pointer.py: XTest
-# from one process, each move at its planned time, after resting 0.3 s
-# after the press), screenshots $3_during.png; a sketch ($4 = sketch) then
-# waits for Apply: screenshot $3_matched.png, then Enter.
+# from one process, each move at its planned time, after resting $5 s
+# after the press; when each move was sent logged to $3_moves.json),
+# screenshots $3_during.png; a sketch ($4 = sketch) then waits for Apply:
+# screenshot $3_matched.png, then Enter.
 perform_plan() {
-	local display="$1" plan="$2" shots="$3" kind="${4:-drag}"
+	local display="$1" plan="$2" shots="$3" kind="${4:-drag}" pause="${5:-0.3}"
 	# Debian's python3 has python3-xlib, whatever python3 is first on PATH.
-	DISPLAY="$display" /usr/bin/python3 "$REPO/tests/windowed/xtest_pointer.py" "$plan" "${shots}_during.png" --pause 0.3
+	# A hand is not held up by the scheduler: where the machine allows it,
+	# the pointer's process runs at real-time priority (the X server and the
+	# editor do not), so its moves keep their plan even under load.
+	local rt=()
+	chrt -f 10 true 2>/dev/null && rt=(chrt -f 10)
+	DISPLAY="$display" "${rt[@]}" /usr/bin/python3 "$REPO/tests/windowed/xtest_pointer.py" "$plan" "${shots}_during.png" \
+		--pause "$pause" --log "${shots}_moves.json"
 	if [ "$kind" = "sketch" ]; then
 		sleep 1.5
 		DISPLAY="$display" import -window root "${shots}_matched.png"
