@@ -216,6 +216,12 @@ def main():
             ("foreign map", ["retime", ball, "--animation", "hop", "--timemap", wrong], "format"),
             ("missing map", ["retime", ball, "--animation", "hop", "--timemap", broken + "x"], "does not exist"),
             ("no command", ["inspect"], "needs a FILE"),
+            ("unknown option", ["inspect", ball, "--colour", "red"], "unknown option --colour"),
+            ("option twice", ["retime", ball, "--animation", "hop", "--animation", "hop", "--timemap", good],
+             "--animation is given twice"),
+            ("another command's option", ["inspect", ball, "--timemap", good], "inspect does not take --timemap"),
+            ("value forgotten", ["retime", ball, "--animation", "hop", "--timemap", good, "--out", "--force"],
+             "--out needs a value"),
             ("compressed track", ["retime", os.path.join(project, "scenes", "compressed.tres"), "--animation",
                                   "packed", "--timemap", good], "is compressed"),
         ]

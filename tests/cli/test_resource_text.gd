@@ -31,7 +31,8 @@ func test_edit_writes_what_the_saver_writes() -> void:
 	# byte for byte (every track kind, Bezier handles, the length).
 	assert_eq(edited.value, _saved(loaded, "after.tres"))
 	var back: Animation = _load_text(edited.value, "back.tres")
-	assert_eq(AnimationCompare.difference(loaded, back), "", "loads as retimed")
+	var same: DragimationOutcome = AnimationCompare.compare(loaded, back)
+	assert_true(same.is_ok(), "loads as retimed: %s" % same.message)
 
 
 func test_identity_leaves_the_text_as_it_was() -> void:
@@ -61,7 +62,8 @@ func test_only_the_named_section_changes() -> void:
 	var edited: DragimationOutcome = ResourceText.retime_section(text, id, second)
 	assert_true(edited.is_ok(), edited.message)
 	var back: AnimationLibrary = _load_library(edited.value)
-	assert_eq(AnimationCompare.difference(second, back.get_animation(&"second")), "")
+	var same: DragimationOutcome = AnimationCompare.compare(second, back.get_animation(&"second"))
+	assert_true(same.is_ok(), same.message)
 	assert_eq(var_to_str(back.get_animation(&"first").get("tracks/1/keys")), first_before)
 	var changed: int = 0
 	var old_lines: PackedStringArray = text.split("\n")
@@ -90,7 +92,10 @@ func test_crlf_text_keeps_its_line_ends() -> void:
 	assert_true(edited.is_ok(), edited.message)
 	assert_eq((edited.value as String).count("\r\n"), text.count("\r\n"), "every CRLF kept")
 	assert_eq((edited.value as String).count("\n"), text.count("\n"), "no bare LF added")
-	assert_eq(AnimationCompare.difference(loaded, _load_text(edited.value, "crlf2.tres")), "")
+	var same: DragimationOutcome = AnimationCompare.compare(
+		loaded, _load_text(edited.value, "crlf2.tres")
+	)
+	assert_true(same.is_ok(), same.message)
 
 
 func test_default_length_line_is_added_where_the_saver_puts_it() -> void:
@@ -104,23 +109,36 @@ func test_default_length_line_is_added_where_the_saver_puts_it() -> void:
 	assert_eq(ResourceText.retime_section(text, "", loaded).value, _saved(loaded, "after.tres"))
 
 
-func test_set_property_adds_then_replaces_one_line() -> void:
+func test_timing_metadata_adds_then_replaces_one_line() -> void:
+	# The kept timing is written as the clip's one metadata line: added by the
+	# first retime that records one, replaced in place by the next.
 	var text: String = _saved(Fixtures.every_track_kind(), "before.tres")
-	var once: DragimationOutcome = ResourceText.set_property(
-		text, "", "metadata/dragimation_timing", {"keys": [1.0, 2.0]}
-	)
-	var twice: DragimationOutcome = ResourceText.set_property(
-		once.value, "", "metadata/dragimation_timing", {"keys": [3.0]}
-	)
+	var loaded: Animation = _load_text(text, "loaded.tres")
+	loaded.set_meta("dragimation_timing", {"keys": [1.0, 2.0]})
+	var once: DragimationOutcome = ResourceText.retime_section(text, "", loaded)
+	assert_true(once.is_ok(), once.message)
+	loaded.set_meta("dragimation_timing", {"keys": [3.0]})
+	var twice: DragimationOutcome = ResourceText.retime_section(once.value, "", loaded)
+	assert_true(twice.is_ok(), twice.message)
 	assert_eq((twice.value as String).count("metadata/dragimation_timing = "), 1)
 	var back: Animation = _load_text(twice.value, "meta.tres")
 	assert_eq(back.get_meta("dragimation_timing"), {"keys": [3.0]})
-	assert_eq(
-		AnimationCompare.difference(_load_text(text, "plain.tres"), back), "", "keys untouched"
-	)
-	var missing: DragimationOutcome = ResourceText.set_property(text, "Nope", "metadata/x", 1)
+	var same: DragimationOutcome = AnimationCompare.compare(_load_text(text, "plain.tres"), back)
+	assert_true(same.is_ok(), "keys untouched: %s" % same.message)
+	var missing: DragimationOutcome = ResourceText.retime_section(text, "Nope", loaded)
 	assert_eq(missing.error, ERR_PARSE_ERROR)
 	assert_has(missing.message, "Nope")
+
+
+func test_a_difference_is_refused_with_where_it_is() -> void:
+	var expected: Animation = Fixtures.every_track_kind()
+	var got: Animation = expected.duplicate(true)
+	got.track_set_key_time(1, 1, got.track_get_key_time(1, 1) + 0.25)
+	var compared: DragimationOutcome = AnimationCompare.compare(expected, got)
+	assert_false(compared.is_ok())
+	assert_eq(compared.error, ERR_INVALID_DATA)
+	assert_has(compared.message, "track 1")
+	assert_true(AnimationCompare.compare(got, got).is_ok(), "an animation is the same as itself")
 
 
 func test_a_section_of_another_type_is_refused() -> void:

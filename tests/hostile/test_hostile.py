@@ -267,6 +267,8 @@ def main():
                     seen["refused"] += 1
                     assert read(target) == text.encode(), "%d KiB: the original changed" % kib
                     assert len(err) == 1 and "s.tscn" in err[0], "%d KiB: stderr %r" % (kib, err)
+                    # The cause's own words reach the line, not only that it failed.
+                    assert re.search(r"disk|room|space", err[0]), "%d KiB: no cause in %r" % (kib, err)
                     assert files == ["s.tscn"], "%d KiB: left %s" % (kib, files)
                 assert not ours_left(disk), "%d KiB: left %s" % (kib, ours_left(disk))
             finally:
@@ -530,19 +532,26 @@ tracks/0/keys = {
 const ResourceText := preload("res://addons/dragimation/cli/files/resource_text.gd")
 func _initialize() -> void:
 	var text := FileAccess.get_file_as_string("res://%s")
-	var first: DragimationOutcome = ResourceText.set_property(text, "Animation_a", "metadata/dragimation_timing", {"keys": [1.5, 2.0]})
-	var second: DragimationOutcome = ResourceText.set_property(first.value, "Animation_a", "metadata/dragimation_timing", {"keys": [3.0]})
-	var missing: DragimationOutcome = ResourceText.set_property(text, "Nope", "metadata/x", 1)
+	var level: Node = (ResourceLoader.load("res://%s", "", ResourceLoader.CACHE_MODE_IGNORE) as PackedScene).instantiate()
+	var clip: Animation = level.get_node("Player").get_animation(&"hop")
+	var section: Variant = ResourceText.section_of(clip, "res://%s")
+	clip.set_meta("dragimation_timing", {"keys": [1.5, 2.0]})
+	var first: DragimationOutcome = ResourceText.retime_section(text, section, clip)
+	clip.set_meta("dragimation_timing", {"keys": [3.0]})
+	var second: DragimationOutcome = ResourceText.retime_section(first.value, section, clip)
+	var missing: DragimationOutcome = ResourceText.retime_section(text, "Nope", clip)
 	var f := FileAccess.open("res://%s", FileAccess.WRITE)
 	f.store_string(second.value)
 	f.close()
-	print(JSON.stringify({"missing": missing.message, "lines": second.value.count("dragimation_timing")}))
+	level.free()
+	print(JSON.stringify({"section": section, "missing": missing.message, "lines": second.value.count("dragimation_timing")}))
 	quit()
-''' % (rel, rel))
+''' % (rel, rel, rel, rel))
         p = subprocess.run([GODOT, "--headless", "--path", project, "-s", "res://meta_check.gd"], capture_output=True,
                            text=True, timeout=120)
         os.remove(script)
         got = json.loads([x for x in p.stdout.splitlines() if x.startswith("{")][-1])
+        assert got["section"] == "Animation_a", got
         assert got["lines"] == 1, "the property line was added twice: %s" % got
         assert "Nope" in got["missing"], got
         text = read(target).decode()

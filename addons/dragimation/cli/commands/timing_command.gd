@@ -1,21 +1,29 @@
 extends RefCounted
-## The command line's side of a kept timing: `timing` prints an animation's
-## timing as a time-map file, and `retime` goes through here so that a retime
-## from the command line is recorded like one from the editor, optionally
-## over some tracks (--tracks GLOB), keeping a loop's length (--keep-length)
-## and adding acted in-betweens (--inbetweens TOLERANCE, in seconds).
+## `timing FILE --animation A [--player P]`: the clip's kept timing as a time
+## map file, every timing applied since its keys were authored, composed
+## (the identity over the clip when none was). A retime from the command line
+## records its timing as one from the editor does (retime_command.gd).
 
+const CliArguments := preload("res://addons/dragimation/cli/cli_arguments.gd")
+const SceneAnimations := preload("res://addons/dragimation/cli/files/scene_animations.gd")
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
-const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
-const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
-## The technique a command-line retime records.
-const TECHNIQUE: String = "command line"
 
 
-## `timing FILE --animation A`: the composition of every timing applied to
-## the animation since its keys were authored, as {"format":
-## "dragimation-time-map", "version": 1, "source", "playback"} JSON text as
-## the outcome's value (the identity over the clip when none was).
+## The outcome's value is the JSON text to print.
+static func run(args: CliArguments) -> DragimationOutcome:
+	return SceneAnimations.with_entry(
+		args.file,
+		args.player,
+		args.animation,
+		false,
+		func(_s: Dictionary, e: Dictionary) -> DragimationOutcome: return describe(e)
+	)
+
+
+## The composition of every timing applied to the animation of entry (an
+## entry of SceneAnimations.open) since its keys were authored, as
+## {"format": "dragimation-time-map", "version": 1, "source", "playback"}
+## JSON text as the outcome's value.
 static func describe(entry: Dictionary) -> DragimationOutcome:
 	var animation: Animation = entry.animation
 	var timing: DragimationTiming = DragimationTiming.from_animation(animation)
@@ -23,59 +31,3 @@ static func describe(entry: Dictionary) -> DragimationOutcome:
 	if not problem.is_empty():
 		return DragimationOutcome.failed(ERR_INVALID_DATA, "'%s': %s" % [entry.qualified, problem])
 	return DragimationOutcome.ok(JSON.stringify(timing.to_time_map_file(), "", true, true))
-
-
-## Retimes animation by map as `retime` asks (args: the parsed command line)
-## and records it in the animation's timing. The outcome's value is the pass
-## (TimingPass: "plan", "moves", "note"...); on failure the animation is
-## untouched.
-static func retime(
-	animation: Animation, map: DragimationTimeMap, args: Dictionary
-) -> DragimationOutcome:
-	var scope: PackedInt32Array = PackedInt32Array()
-	if args.has("--tracks"):
-		var glob: String = args["--tracks"]
-		scope = TrackScope.matching(animation, glob)
-		if scope.is_empty():
-			var none: String = (
-				"no track of the animation matches --tracks '%s' "
-				+ "(paths as `inspect` prints them)"
-			)
-			return DragimationOutcome.failed(ERR_DOES_NOT_EXIST, none % glob)
-	var restart: bool = args.has("--restart-timing")
-	if args.has("--keep-length"):
-		var kept: DragimationOutcome = TimeMapOps.keep_length(map, animation.length)
-		if not kept.is_ok():
-			return DragimationOutcome.failed(kept.error, "--keep-length: " + kept.message)
-		map = kept.value
-	var options: Dictionary = {
-		"scope": scope,
-		"technique": TECHNIQUE,
-		"restart": restart,
-		"restart_how": "give --restart-timing",
-	}
-	if args.has("--inbetweens"):
-		var text: String = args["--inbetweens"]
-		if not text.is_valid_float() or not is_finite(text.to_float()) or text.to_float() < 0.0:
-			return DragimationOutcome.failed(
-				ERR_INVALID_PARAMETER,
-				(
-					"--inbetweens needs a tolerance of 0 or more seconds of source time, not '%s'"
-					% text
-				)
-			)
-		options["inbetweens"] = text.to_float()
-	var settings: Dictionary = {
-		"timemap": String(args.get("--timemap", "")).get_file(),
-		"tracks": args.get("--tracks", "*"),
-		"keep_length": args.has("--keep-length"),
-		"inbetweens": args.get("--inbetweens", ""),
-	}
-	options["settings"] = settings
-	var planned: DragimationOutcome = TimingPass.plan(animation, map, options)
-	if not planned.is_ok():
-		return planned
-	var applied: DragimationOutcome = TimingPass.apply(animation, planned.value)
-	if not applied.is_ok():
-		return applied
-	return planned

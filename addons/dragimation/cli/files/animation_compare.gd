@@ -3,11 +3,19 @@ extends RefCounted
 ## what was written loads back as the retime made it.
 
 
-## "" when a and b match track for track and key for key (times, values,
-## transitions, Bezier handles) and in length; else the first difference.
-## Key times and float values are compared as the 32-bit floats that the
-## file formats store them in.
-static func difference(a: Animation, b: Animation) -> String:
+## Ok when got matches expected track for track and key for key (times,
+## values, transitions, Bezier handles) and in length; else refused
+## (ERR_INVALID_DATA) with the first difference. Key times and float values
+## are compared as the 32-bit floats that the file formats store them in.
+static func compare(expected: Animation, got: Animation) -> DragimationOutcome:
+	var difference: String = _difference(expected, got)
+	if difference.is_empty():
+		return DragimationOutcome.ok()
+	return DragimationOutcome.failed(ERR_INVALID_DATA, difference)
+
+
+# "" or the first difference of b from a.
+static func _difference(a: Animation, b: Animation) -> String:
 	if a == null or b == null:
 		return "the animation is missing"
 	if a.length != b.length:

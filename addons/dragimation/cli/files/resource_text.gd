@@ -52,22 +52,6 @@ static func retime_section(
 	return DragimationOutcome.ok(_apply(text, edits))
 
 
-## Sets one property line "name = <var_to_str(value)>" in the section with
-## id section_id ("" for [resource]): replaces its value where the line
-## exists, else adds the line after the section's last property. For
-## example name "metadata/dragimation_timing" records a timing.
-static func set_property(
-	text: String, section_id: String, name: String, value: Variant
-) -> DragimationOutcome:
-	var found: DragimationOutcome = _find_section(text, section_id)
-	if not found.is_ok():
-		return found
-	var section: Dictionary = found.value
-	var edits: Array[Array] = []
-	_edit_property(text, section, _properties(text, section), name, value, edits)
-	return DragimationOutcome.ok(_apply(text, edits))
-
-
 ## The section id of animation inside the file at path ("" when animation is
 ## that file's own resource), or null when it is stored in another file.
 static func section_of(animation: Animation, path: String) -> Variant:

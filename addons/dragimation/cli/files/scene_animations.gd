@@ -2,6 +2,7 @@ extends RefCounted
 ## Opens a scene (.tscn, .scn, or an imported .glb/.gltf/...) or a resource
 ## (.tres/.res Animation or AnimationLibrary) and lists its animations.
 
+const FileNames := preload("res://addons/dragimation/cli/file_names.gd")
 const EDITABLE: PackedStringArray = ["tscn", "scn", "tres", "res"]
 
 ## Set by the command line: what Godot reported while loading (load_errors.gd).
@@ -15,10 +16,10 @@ static var errors: Logger = null
 static func open(
 	file: String, player_path: String = "", in_tree: bool = false
 ) -> DragimationOutcome:
-	var path: String = localize(file)
-	var problem: String = unopenable(file)
-	if not problem.is_empty():
-		return DragimationOutcome.failed(ERR_FILE_CANT_OPEN, problem)
+	var path: String = FileNames.localize(file)
+	var openable: DragimationOutcome = check_openable(file)
+	if not openable.is_ok():
+		return openable
 	if errors != null:
 		errors.clear()
 	var resource: Resource = ResourceLoader.load(path, "", ResourceLoader.CACHE_MODE_IGNORE)
@@ -95,6 +96,34 @@ static func find(source: Dictionary, qualified: String) -> DragimationOutcome:
 	return DragimationOutcome.ok(found[0] if not found.is_empty() else {})
 
 
+## Opens file, finds the animation named qualified in it (among player's,
+## when player is not ""), gives the outcome of action.call(source, entry)
+## and closes the file. in_tree: as for open.
+static func with_entry(
+	file: String, player: String, qualified: String, in_tree: bool, action: Callable
+) -> DragimationOutcome:
+	var opened: DragimationOutcome = open(file, player, in_tree)
+	if not opened.is_ok():
+		return opened
+	var source: Dictionary = opened.value
+	var result: DragimationOutcome = find(source, qualified)
+	if result.is_ok():
+		result = (
+			no_animation(qualified, file)
+			if result.value.is_empty()
+			else action.call(source, result.value)
+		)
+	close(source)
+	return result
+
+
+## The refusal of an animation that file does not hold.
+static func no_animation(qualified: String, file: String) -> DragimationOutcome:
+	return DragimationOutcome.failed(
+		ERR_DOES_NOT_EXIST, "no animation named '%s' in %s" % [qualified, file]
+	)
+
+
 ## Frees what open() instantiated.
 static func close(source: Dictionary) -> void:
 	var root: Node = source.get("root")
@@ -104,37 +133,39 @@ static func close(source: Dictionary) -> void:
 		root.free()
 
 
-## A res:// path for a path inside the project (absolute or relative).
-static func localize(file: String) -> String:
-	if file.begins_with("res://"):
-		return file
-	if file.is_absolute_path():
-		return ProjectSettings.localize_path(file)
-	return "res://" + file
-
-
-## Why file cannot be opened (a folder, missing, not a scene or animation,
-## a missing sub-scene), or "".
-static func unopenable(file: String) -> String:
-	var path: String = localize(file)
+## Ok when file can be opened; else why not: a folder, missing, not a
+## scene or animation, a missing sub-scene.
+static func check_openable(file: String) -> DragimationOutcome:
+	var path: String = FileNames.localize(file)
 	var absolute: String = ProjectSettings.globalize_path(path)
 	if DirAccess.dir_exists_absolute(absolute):
 		return (
-			(
-				"%s is a folder; give a scene (.tscn, .scn), an animation resource (.tres, .res) "
-				% file
+			DragimationOutcome
+			. failed(
+				ERR_FILE_CANT_OPEN,
+				(
+					(
+						"%s is a folder; give a scene (.tscn, .scn), an animation resource (.tres, .res) "
+						% file
+					)
+					+ "or an imported file (.glb, .gltf, ...) in it"
+				)
 			)
-			+ "or an imported file (.glb, .gltf, ...) in it"
 		)
 	if not FileAccess.file_exists(absolute):
-		return "no such file %s; check the path" % file
+		return DragimationOutcome.failed(
+			ERR_FILE_NOT_FOUND, "no such file %s; check the path" % file
+		)
 	if not ResourceLoader.exists(path):
-		return (
+		return DragimationOutcome.failed(
+			ERR_FILE_UNRECOGNIZED,
 			(
-				"%s is not a file Godot opens as a scene or animation (.%s); give a .tscn, "
-				+ ".scn, .tres, .res or an imported file such as .glb"
+				(
+					"%s is not a file Godot opens as a scene or animation (.%s); give a .tscn, "
+					+ ".scn, .tres, .res or an imported file such as .glb"
+				)
+				% [file, path.get_extension()]
 			)
-			% [file, path.get_extension()]
 		)
 	for dependency: String in ResourceLoader.get_dependencies(path):
 		var needed: String = dependency.get_slice("::", dependency.get_slice_count("::") - 1)
@@ -142,11 +173,14 @@ static func unopenable(file: String) -> String:
 			needed.get_extension().to_lower() in ["tscn", "scn"]
 			and not ResourceLoader.exists(needed)
 		):
-			return (
-				"%s instances the scene %s, which is missing; restore it or remove the instance"
-				% [file, needed]
+			return DragimationOutcome.failed(
+				ERR_FILE_MISSING_DEPENDENCIES,
+				(
+					"%s instances the scene %s, which is missing; restore it or remove the instance"
+					% [file, needed]
+				)
 			)
-	return ""
+	return DragimationOutcome.ok()
 
 
 static func _add_mixer(out: Dictionary, root: Node, mixer: Node) -> void:
