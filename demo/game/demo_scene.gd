@@ -24,16 +24,17 @@ var points: PackedVector3Array = PackedVector3Array()
 var _viewport: SubViewport
 
 
-## Instantiates scene name (not yet in a tree). Null with a printed error
-## when the scene or its target is missing or broken.
-static func open(scene_name: String) -> RefCounted:
+## Instantiates scene name (not yet in a tree). The outcome's value is the
+## scene; refused when the scene or its target is missing or broken.
+static func open(scene_name: String) -> DragimationOutcome:
 	var scene: RefCounted = new()
 	scene.name = scene_name
 	var loaded: DragimationOutcome = scene._load()
 	if not loaded.is_ok():
-		push_error("demo scene %s: %s" % [scene_name, loaded.message])
-		return null
-	return scene
+		if is_instance_valid(scene.root):
+			scene.root.free()
+		return loaded.with_context("demo scene %s" % scene_name)
+	return DragimationOutcome.ok(scene)
 
 
 ## Puts the scene under parent in a viewport of view_size of its own, so its

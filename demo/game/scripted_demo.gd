@@ -18,10 +18,12 @@ static func run(parent: Node, out_dir: String) -> int:
 	DirAccess.make_dir_recursive_absolute(out_dir)
 	var failures: int = 0
 	for name: String in DemoScene.NAMES:
-		var scene: RefCounted = DemoScene.open(name)
-		if scene == null:
+		var opened: DragimationOutcome = DemoScene.open(name)
+		if not opened.is_ok():
+			print("FAIL %s: %s" % [name, opened.message])
 			failures += 1
 			continue
+		var scene: RefCounted = opened.value
 		scene.mount(parent)
 		var line: String = _one(scene, out_dir)
 		print(line)

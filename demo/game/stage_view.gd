@@ -86,7 +86,7 @@ func show_result(result: DragimationOutcome) -> void:
 	if result.is_ok():
 		_review.start(_scene.player, &"act")
 	else:
-		said.emit("Nothing was timed: %s" % result.message)
+		said.emit(result.with_context("Nothing was timed").message)
 
 
 ## Back to the equally spaced keys, nothing playing.
@@ -96,7 +96,9 @@ func reset() -> void:
 	_scrub.cancel()
 	_sketch.cancel()
 	if _scene != null and _result != null:
-		Trial.revert(_scene, _result)
+		var reverted: DragimationOutcome = Trial.revert(_scene, _result)
+		if not reverted.is_ok():
+			said.emit(reverted.with_context("The keys could not be put back").message)
 		_result = null
 		# The keys are back, so the path's timing is the one sampled before.
 		_refresh_path()
@@ -167,7 +169,7 @@ func _finish(map: DragimationTimeMap) -> void:
 	var result: DragimationOutcome = Trial.apply(_scene, map)
 	if not result.is_ok():
 		_controller().put_back()
-		said.emit("Nothing was timed: %s" % result.message)
+		said.emit(result.with_context("Nothing was timed").message)
 		return
 	show_result(result)
 	trial_finished.emit(result.value)
@@ -200,7 +202,7 @@ func _refresh_path() -> void:
 		return
 	var sampled: DragimationOutcome = _scene.sample()
 	if not sampled.is_ok():
-		said.emit("The path cannot be shown: %s" % sampled.message)
+		said.emit(sampled.with_context("The path cannot be shown").message)
 	_screen = _scene.screen_path()
 	_drawables = PathOverlay.build(
 		_screen, _scene.times, 1.0 / _scene.fps, PathOverlay.key_times(_scene.animation)

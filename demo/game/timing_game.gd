@@ -114,12 +114,15 @@ func _write_check_plan(dir: String) -> void:
 
 func _on_scene_selected(index: int) -> void:
 	var name: String = DemoScene.NAMES[index]
-	_main.show_scene(DemoScene.open(name))
-	var reference: RefCounted = DemoScene.open(name)
-	_reference.show_scene(reference)
-	if reference != null:
-		_reference.show_result(Trial.apply(reference, reference.target_map()))
+	var opened: DragimationOutcome = DemoScene.open(name)
+	_main.show_scene(opened.value)
+	var reference: DragimationOutcome = DemoScene.open(name)
+	_reference.show_scene(reference.value)
+	if reference.is_ok():
+		_reference.show_result(Trial.apply(reference.value, reference.value.target_map()))
 	_on_technique_selected(_techniques.selected)
+	if not opened.is_ok():
+		_say(opened.message)
 
 
 func _on_technique_selected(index: int) -> void:

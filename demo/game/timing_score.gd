@@ -49,24 +49,3 @@ static func append_csv(path: String, rows: Array) -> Error:
 		file.store_csv_line(line)
 	file.close()
 	return OK
-
-
-## The CSV at path as Dictionaries keyed by CSV_HEADER (error_frames and
-## trial as numbers).
-static func read_csv(path: String) -> Array[Dictionary]:
-	var out: Array[Dictionary] = []
-	var file: FileAccess = FileAccess.open(path, FileAccess.READ)
-	if file == null:
-		return out
-	var header: PackedStringArray = file.get_csv_line()
-	while not file.eof_reached():
-		var line: PackedStringArray = file.get_csv_line()
-		if line.size() != header.size():
-			continue
-		var row: Dictionary = {}
-		for i: int in header.size():
-			row[header[i]] = line[i]
-		row.trial = int(row.trial)
-		row.error_frames = float(row.error_frames)
-		out.append(row)
-	return out

@@ -105,14 +105,12 @@ static func apply(scene: RefCounted, map: DragimationTimeMap) -> DragimationOutc
 
 
 ## Puts the scene back to its equally spaced keys after a trial that
-## succeeded (result: what run() or apply() gave).
-static func revert(scene: RefCounted, result: DragimationOutcome) -> void:
-	if result.is_ok():
-		var outcome: DragimationOutcome = DragimationRetimer.revert(
-			scene.animation, result.value.plan
-		)
-		if not outcome.is_ok():
-			push_error("Dragimation: " + outcome.message)
+## succeeded (result: what run() or apply() gave); a failed trial changed
+## nothing to put back.
+static func revert(scene: RefCounted, result: DragimationOutcome) -> DragimationOutcome:
+	if not result.is_ok():
+		return DragimationOutcome.ok()
+	return DragimationRetimer.revert(scene.animation, result.value.plan)
 
 
 # A scrubbing hand shows the same source time and carries the same jitter

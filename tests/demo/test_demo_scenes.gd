@@ -7,16 +7,18 @@ const DemoScene := preload("res://demo/game/demo_scene.gd")
 const Performer := preload("res://demo/game/scripted_performer.gd")
 const Trial := preload("res://demo/game/trial.gd")
 const Score := preload("res://demo/game/timing_score.gd")
+const TrialCsv := preload("res://tests/support/trial_csv.gd")
 const CSV: String = "user://test_demo_trials.csv"
 
 
 func test_every_scene_loads_with_equal_spacing_and_a_target() -> void:
 	assert_eq(DemoScene.NAMES.size(), 4)
 	for name: String in DemoScene.NAMES:
-		var scene: RefCounted = DemoScene.open(name)
-		assert_not_null(scene, name)
-		if scene == null:
+		var opened: DragimationOutcome = DemoScene.open(name)
+		assert_true(opened.is_ok(), opened.message)
+		if not opened.is_ok():
 			continue
+		var scene: RefCounted = opened.value
 		var keys: PackedFloat64Array = scene.key_times()
 		_assert_same_keys(keys, scene.source_keys, "%s: the keys the target names" % name)
 		var gap: float = keys[1] - keys[0]
@@ -32,11 +34,21 @@ func test_every_scene_loads_with_equal_spacing_and_a_target() -> void:
 		scene.root.free()
 
 
+func test_a_missing_scene_is_refused_with_its_name() -> void:
+	# The loader and the JSON parser each say it failed: three engine errors.
+	expect_engine_errors(3)
+	var opened: DragimationOutcome = DemoScene.open("no_such_scene")
+	assert_false(opened.is_ok())
+	assert_eq(opened.error, ERR_FILE_NOT_FOUND)
+	assert_has(opened.message, "demo scene no_such_scene: missing")
+	assert_null(opened.value)
+
+
 func test_committed_scenes_are_what_their_builders_make() -> void:
 	for name: String in DemoScene.NAMES:
 		var builder: GDScript = load("res://demo/scenes/build/%s.gd" % name)
 		var made: Dictionary = builder.build()
-		var scene: RefCounted = DemoScene.open(name)
+		var scene: RefCounted = DemoScene.open(name).value
 		var fresh: Animation = (made.root.get_node("Player") as AnimationPlayer).get_animation(
 			&"act"
 		)
@@ -72,12 +84,13 @@ func test_perfect_performers_reach_every_target() -> void:
 				assert_lt(
 					result.value.error_frames, 0.05, "%s %s within 0.05 frames" % [name, technique]
 				)
-				Trial.revert(scene, result)
+				var reverted: DragimationOutcome = Trial.revert(scene, result)
+				assert_true(reverted.is_ok(), reverted.message)
 				_assert_same_keys(scene.key_times(), scene.source_keys, "revert restores the keys")
 
 
 func test_the_reference_map_plays_the_target() -> void:
-	var scene: RefCounted = DemoScene.open("bouncing_ball")
+	var scene: RefCounted = DemoScene.open("bouncing_ball").value
 	var result: DragimationOutcome = Trial.apply(scene, scene.target_map())
 	assert_true(result.is_ok())
 	assert_lt(result.value.error_frames, 1e-3, "the reference is the target")
@@ -107,7 +120,7 @@ func test_csv_round_trips() -> void:
 	]
 	assert_eq(Score.append_csv(CSV, rows.slice(0, 1)), OK)
 	assert_eq(Score.append_csv(CSV, rows.slice(1)), OK, "appends to an existing file")
-	var back: Array[Dictionary] = Score.read_csv(CSV)
+	var back: Array[Dictionary] = TrialCsv.read(CSV)
 	assert_eq(back.size(), 2)
 	assert_eq(back[0].scene, "head_turn")
 	assert_eq(back[1].trial, 2)
@@ -119,7 +132,7 @@ func test_csv_round_trips() -> void:
 
 
 func _scene_in_tree(name: String) -> RefCounted:
-	var scene: RefCounted = DemoScene.open(name)
+	var scene: RefCounted = DemoScene.open(name).value
 	var holder: Node = add_child_autofree(Node.new())
 	scene.mount(holder)
 	var sampled: DragimationOutcome = scene.sample()

@@ -6,6 +6,7 @@ extends "res://tests/runner/test_case.gd"
 const TimingGame := preload("res://demo/game/timing_game.gd")
 const Performer := preload("res://demo/game/scripted_performer.gd")
 const Score := preload("res://demo/game/timing_score.gd")
+const TrialCsv := preload("res://tests/support/trial_csv.gd")
 const CSV: String = "user://test_timing_game.csv"
 
 
@@ -37,7 +38,7 @@ func test_a_dragged_trial_is_scored_and_recorded() -> void:
 	# Real-time events from a timer: a few frames of slack, not a perfect score.
 	assert_lt(error, 3.0, "a performer following the target scores near it")
 	assert_has(game._results.text, "1/10", "the results table counts the trial")
-	var rows: Array[Dictionary] = Score.read_csv(CSV)
+	var rows: Array[Dictionary] = TrialCsv.read(CSV)
 	assert_eq(rows.size(), 1, "one row in the CSV")
 	if rows.size() == 1:
 		assert_eq(rows[0].technique, "C")
@@ -81,7 +82,7 @@ func test_ten_trials_make_a_set_whose_best_counts() -> void:
 		game._on_trial_finished({"error_frames": e, "achieved": PackedFloat64Array([0.0, 1.0])})
 	assert_has(game._status.text, "last of 10: your best is 1.25 frames")
 	assert_has(game._results.text, "10/10    1.25", "the table shows the set's best")
-	assert_eq(Score.read_csv(CSV).size(), 10, "every trial is a CSV row")
+	assert_eq(TrialCsv.read(CSV).size(), 10, "every trial is a CSV row")
 	game._on_trial_finished({"error_frames": 9.0, "achieved": PackedFloat64Array([0.0, 1.0])})
 	assert_has(game._results.text, " 1/10    9.00", "an 11th trial starts a new set")
 	DirAccess.remove_absolute(ProjectSettings.globalize_path(CSV))

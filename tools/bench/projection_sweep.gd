@@ -44,7 +44,7 @@ func _run() -> void:
 		configs = JSON.parse_string(args[0])
 	var scenes: Array[RefCounted] = []
 	for name: String in DemoScene.NAMES:
-		var scene: RefCounted = DemoScene.open(name)
+		var scene: RefCounted = _open(name)
 		scene.mount(root)
 		var sampled: DragimationOutcome = scene.sample()
 		if not sampled.is_ok():
@@ -94,9 +94,24 @@ func _cell(scene: RefCounted, model: Dictionary, options: Dictionary) -> Diction
 		var achieved: PackedFloat64Array = result.value.achieved
 		for i: int in achieved.size():
 			signed += (achieved[i] - scene.target_keys[i]) * scene.fps / achieved.size()
-		Trial.revert(scene, result)
+		_revert(scene, result)
 	return {
 		"mean_frames": total / ok if ok > 0 else NAN,
 		"signed_frames": signed / ok if ok > 0 else NAN,
 		"failed": runs - ok,
 	}
+
+
+# A demo scene; one that does not open is said here and stops the run.
+func _open(scene_name: String) -> RefCounted:
+	var opened: DragimationOutcome = DemoScene.open(scene_name)
+	if not opened.is_ok():
+		push_error(opened.message)
+		quit(1)
+	return opened.value
+
+
+func _revert(scene: RefCounted, result: DragimationOutcome) -> void:
+	var reverted: DragimationOutcome = Trial.revert(scene, result)
+	if not reverted.is_ok():
+		push_error(reverted.message)

@@ -39,7 +39,7 @@ func _run() -> void:
 	var results: Dictionary = {}
 	var worst_perfect: float = 0.0
 	for name: String in DemoScene.NAMES:
-		var scene: RefCounted = DemoScene.open(name)
+		var scene: RefCounted = _open(name)
 		scene.mount(root)
 		var sampled: DragimationOutcome = scene.sample()
 		if not sampled.is_ok():
@@ -152,7 +152,7 @@ func _cell(
 			for i: int in achieved.size():
 				total += achieved[i] - scene.target_keys[i]
 			signed += total / achieved.size() * scene.fps
-			Trial.revert(scene, result)
+			_revert(scene, result)
 		else:
 			failed += 1
 	var ok: int = errors.size()
@@ -270,7 +270,7 @@ func _bar_height(value: float, top: float, height: int) -> int:
 # fit's rounding off (with it on, the fit already times the cut corners and
 # smoothing the path has nothing left to win; the sweep shows both).
 func _smoothing() -> Dictionary:
-	var scene: RefCounted = DemoScene.open("bouncing_ball")
+	var scene: RefCounted = _open("bouncing_ball")
 	scene.mount(root)
 	var sampled: DragimationOutcome = scene.sample()
 	if not sampled.is_ok():
@@ -288,7 +288,7 @@ func _smoothing() -> Dictionary:
 # Dragimation with each TREND on head_turn under 2 px jitter at 120 Hz (the
 # row the filter was chosen for; every other row is in the main table).
 func _trend_sweep() -> Dictionary:
-	var scene: RefCounted = DemoScene.open("head_turn")
+	var scene: RefCounted = _open("head_turn")
 	scene.mount(root)
 	scene.sample()
 	var errors: Array[float] = []
@@ -378,3 +378,18 @@ func _list(values: Array) -> String:
 	for v: float in values:
 		parts.append("%.3f" % v)
 	return "[%s]" % ", ".join(parts)
+
+
+# A demo scene; one that does not open is said here and stops the run.
+func _open(scene_name: String) -> RefCounted:
+	var opened: DragimationOutcome = DemoScene.open(scene_name)
+	if not opened.is_ok():
+		push_error(opened.message)
+		quit(1)
+	return opened.value
+
+
+func _revert(scene: RefCounted, result: DragimationOutcome) -> void:
+	var reverted: DragimationOutcome = Trial.revert(scene, result)
+	if not reverted.is_ok():
+		push_error(reverted.message)
