@@ -157,7 +157,7 @@ func test_fox_bone_drag_reaches_target_timing() -> void:
 
 
 # The Fox's Walk made to loop, its front paw dragged from mid-way over the
-# seam to 0.3 of the next time round at a slow-in pace (issue 15, item 6).
+# seam to 0.3 of the next time round at a slow-in pace.
 func test_fox_walk_drag_across_the_seam() -> void:
 	var root: Node = Assets.instantiate("res://data/gltf/Fox/Fox.glb")
 	add_child_autofree(root)
