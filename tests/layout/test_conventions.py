@@ -25,7 +25,7 @@ CONVENTION_ROOTS = ["addons/dragimation", "demo", "tools"]
 FIGURE_ROOTS = ["addons/dragimation", "demo"]
 # Where code comments may name no issue: every source file of the repository.
 COMMENT_ROOTS = ["addons", "demo", "tools", "tests", "gdextension"]
-COMMENT_FILES = ["SConstruct"]
+COMMENT_FILES = ["SConstruct", "tools/dev", ".ci/run"]
 COMMENT_ENDINGS = (".gd", ".py", ".sh", ".cpp", ".h")
 SKIPPED_FOLDERS = {".godot", "build", ".venv", "bin", "__pycache__"}
 

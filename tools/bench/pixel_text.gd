@@ -64,8 +64,3 @@ static func draw(image: Image, at: Vector2i, text: String, scale: int, color: Co
 						Rect2i(x + col * scale, at.y + row * scale, scale, scale), color
 					)
 		x += 4 * scale
-
-
-## Width in pixels of text drawn at scale.
-static func width(text: String, scale: int) -> int:
-	return text.length() * 4 * scale - scale
