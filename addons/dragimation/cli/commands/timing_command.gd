@@ -29,5 +29,7 @@ static func describe(entry: Dictionary) -> DragimationOutcome:
 	var timing: DragimationTiming = DragimationTiming.from_animation(animation)
 	var problem: String = TimingPass.record_problem(timing, animation)
 	if not problem.is_empty():
-		return DragimationOutcome.failed(ERR_INVALID_DATA, "'%s': %s" % [entry.qualified, problem])
+		return DragimationOutcome.failed(ERR_INVALID_DATA, problem).with_context(
+			"'%s'" % entry.qualified
+		)
 	return DragimationOutcome.ok(JSON.stringify(timing.to_time_map_file(), "", true, true))
