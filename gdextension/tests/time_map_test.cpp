@@ -158,6 +158,22 @@ TEST(KeyRetimer, SnapPushesCollidingKeysToTheNextFrame) {
 	EXPECT_NEAR(out[3], 3.0 / 30.0, 1e-12);
 }
 
+TEST(KeyRetimer, SnapLeavesKeysTheMapLeavesInPlace) {
+	// Identity up to 1 s (a part re-acted after it), then twice as slow.
+	TimeMap m;
+	ASSERT_TRUE(m.assign_finalized({0.0, 1.0, 2.0}, {0.0, 1.0, 3.0}).ok());
+	std::vector<double> out;
+	RetimeOptions o;
+	o.snap_step = 0.1;
+	ASSERT_TRUE(retime_keys(m, {0.0, 0.23, 0.26, 1.0, 1.52}, o, &out).ok());
+	ASSERT_EQ(out.size(), 5u);
+	EXPECT_EQ(out[0], 0.0);
+	EXPECT_EQ(out[1], 0.23) << "off the grid, but the map leaves it: exactly where it was";
+	EXPECT_EQ(out[2], 0.26) << "within a frame of the key before, neither moved";
+	EXPECT_EQ(out[3], 1.0);
+	EXPECT_NEAR(out[4], 2.0, 1e-12) << "2.04 snapped to the frame";
+}
+
 TEST(KeyRetimer, RejectsBadKeys) {
 	TimeMap unfinalized;
 	std::vector<double> out{42.0};

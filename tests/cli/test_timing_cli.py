@@ -221,6 +221,20 @@ def main():
         assert after["Body/Arm:rotation"]["times"] == [0.0, 1.5, 2.0], after["Body/Arm:rotation"]["times"]
         assert after["Body:position"]["transitions"] == before["Body:position"]["transitions"]
 
+    # A scoped timing that makes the clip faster leaves the tracks out of
+    # scope, keyed at the clip's end, as they were; the clip keeps the length
+    # they need (it was refused: "put it in the scope or keep the length").
+    def scoped_faster_keeps_the_others_and_the_length():
+        scene = fresh("scoped_faster.tscn")
+        before = {t["path"]: t for t in inspect(scene, "walk")["tracks"]}
+        m = test_cli.write_map(project, "shrink.json", [0.0, 2.0], [0.0, 1.0])
+        retime(scene, "walk", m, "--tracks", "Body*")
+        now = inspect(scene, "walk")
+        after = {t["path"]: t for t in now["tracks"]}
+        assert after["Shadow:scale"] == before["Shadow:scale"], "out of scope: every key as it was"
+        assert after["Body:position"]["times"] == [0.0, 0.25, 0.5, 0.75, 1.0], after["Body:position"]["times"]
+        assert now["length"] == 2.0, now["length"]
+
     def keep_length():
         scene = fresh("kept.tscn")
         m = test_cli.write_map(project, "longer.json", [0.0, 1.0, 2.0], [0.0, 2.0, 3.0])
@@ -287,9 +301,6 @@ def main():
              "does not start at 0"),
             ("timing without animation", ["timing", scene], "needs --animation"),
             ("timing of nothing", ["timing", scene, "--animation", "fly"], "no animation"),
-            ("short clip", ["retime", scene, "--animation", "walk", "--timemap",
-                            test_cli.write_map(project, "shrink.json", [0.0, 2.0], [0.0, 1.0]), "--tracks", "Body*"],
-             "Shadow:scale"),
         ]
         with open(scene, "a") as f:
             f.write("")
@@ -365,6 +376,7 @@ def main():
         ("the_scene_loads_without_the_addon", the_scene_loads_without_the_addon),
         ("identity_records_nothing", identity_records_nothing),
         ("tracks_glob_keeps_the_others", tracks_glob_keeps_the_others),
+        ("scoped_faster_keeps_the_others_and_the_length", scoped_faster_keeps_the_others_and_the_length),
         ("keep_length", keep_length),
         ("reuse_on_another_clip", reuse_on_another_clip),
         ("changed_keys_refused_then_restarted", changed_keys_refused_then_restarted),

@@ -711,8 +711,9 @@ func _feature() -> Node:
 
 # The performance was kept as the clip's timing, by technique.
 func _assert_kept(animation: Animation, technique: String) -> void:
-	var record: DragimationTiming = DragimationTiming.from_animation(animation)
-	assert_eq(record.get_error(), "")
+	var read: DragimationOutcome = DragimationTiming.read(animation)
+	assert_true(read.is_ok(), read.message)
+	var record: DragimationTiming = read.value
 	assert_eq(record.passes.size(), 1, "the performance is kept as a timing")
 	if record.passes.size() == 1:
 		assert_eq(record.passes[0].technique, technique)

@@ -6,6 +6,7 @@ extends "res://tests/runner/test_case.gd"
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
+const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
 const SAVED: String = "user://dragimation_test_timing.tres"
 
 
@@ -17,8 +18,9 @@ func after_each() -> void:
 
 func test_no_record_is_an_empty_timing_of_the_keys() -> void:
 	var a: Animation = Fixtures.every_track_kind()
-	var timing: DragimationTiming = DragimationTiming.from_animation(a)
-	assert_eq(timing.get_error(), "")
+	var read: DragimationOutcome = DragimationTiming.read(a)
+	assert_true(read.is_ok(), read.message)
+	var timing: DragimationTiming = read.value
 	assert_true(timing.is_empty())
 	assert_eq(timing.tracks.size(), a.get_track_count())
 	assert_eq(timing.tracks[1].original, Fixtures.times(a, 1))
@@ -33,20 +35,21 @@ func test_a_pass_records_and_one_step_takes_it_back() -> void:
 	var before: Array = Fixtures.dump(a)
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0, 3.0], [0.0, 0.4, 2.4, 2.9])
 	var planned: DragimationOutcome = TimingPass.plan(
-		a, m, {"technique": "drag", "settings": {"k": 0.5}}
+		a, m, Fixtures.options({"technique": "drag", "settings": {"k": 0.5}})
 	)
 	assert_eq(planned.error, OK, planned.message)
 	assert_eq(Fixtures.dump(a), before, "planning changes nothing")
 	assert_false(a.has_meta(DragimationTiming.META_KEY))
 	TimingPass.apply(a, planned.value)
-	var timing: DragimationTiming = DragimationTiming.from_animation(a)
-	assert_eq(timing.get_error(), "")
+	var read: DragimationOutcome = DragimationTiming.read(a)
+	assert_true(read.is_ok(), read.message)
+	var timing: DragimationTiming = read.value
 	assert_eq(timing.passes.size(), 1)
 	assert_eq(timing.passes[0].technique, "drag")
 	assert_eq(timing.passes[0].settings, {"k": 0.5})
-	assert_eq(timing.passes[0].scope.size(), a.get_track_count(), "every track in scope")
-	assert_eq(timing.source, m.get_source())
-	assert_eq(timing.check(a), OK, timing.get_error())
+	assert_true(timing.passes[0].timed_every_track(), "every track in scope")
+	assert_eq(timing.map_for().get_source(), m.get_source())
+	assert_true(timing.check(a).is_ok(), timing.check(a).message)
 	_assert_keys_follow(a, timing)
 	TimingPass.revert(a, planned.value)
 	assert_eq(Fixtures.dump(a), before, "undo gives back every key")
@@ -64,11 +67,11 @@ func test_successive_timings_compose() -> void:
 		var planned: DragimationOutcome = TimingPass.plan(a, m)
 		assert_eq(planned.error, OK, planned.message)
 		TimingPass.apply(a, planned.value)
-	var timing: DragimationTiming = DragimationTiming.from_animation(a)
+	var timing: DragimationTiming = DragimationTiming.read(a).value
 	assert_eq(timing.passes.size(), 3)
-	assert_eq(timing.check(a), OK, timing.get_error())
+	assert_true(timing.check(a).is_ok(), timing.check(a).message)
 	_assert_keys_follow(a, timing)
-	var map: DragimationTimeMap = timing.get_map()
+	var map: DragimationTimeMap = timing.map_for()
 	assert_almost_eq(map.playback_at(3.0), a.length, 1e-6, "the clip's length too (32-bit)")
 
 
@@ -91,7 +94,7 @@ func test_reset_puts_every_key_back_exactly() -> void:
 		Fixtures.time_map([0.0, 2.5, 3.0], [0.0, 0.7, 4.1]),
 	]:
 		var planned: DragimationOutcome = TimingPass.plan(
-			a, m, {"technique": "drag", "snap_step": 1.0 / 30.0}
+			a, m, Fixtures.options({"technique": "drag", "snap_step": 1.0 / 30.0})
 		)
 		assert_eq(planned.error, OK, planned.message)
 		TimingPass.apply(a, planned.value)
@@ -113,7 +116,9 @@ func test_reset_puts_every_key_back_exactly() -> void:
 func test_the_record_is_plain_data_and_survives_saving() -> void:
 	var a: Animation = Fixtures.every_track_kind()
 	var planned: DragimationOutcome = TimingPass.plan(
-		a, Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0]), {"technique": "scrub"}
+		a,
+		Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0]),
+		Fixtures.options({"technique": "scrub"})
 	)
 	TimingPass.apply(a, planned.value)
 	var text: String = var_to_str(a.get_meta(DragimationTiming.META_KEY))
@@ -122,10 +127,13 @@ func test_the_record_is_plain_data_and_survives_saving() -> void:
 	_assert_plain(a.get_meta(DragimationTiming.META_KEY))
 	assert_eq(ResourceSaver.save(a, SAVED), OK)
 	var back: Animation = ResourceLoader.load(SAVED, "", ResourceLoader.CACHE_MODE_IGNORE)
-	var timing: DragimationTiming = DragimationTiming.from_animation(back)
-	assert_eq(timing.get_error(), "")
+	var read: DragimationOutcome = DragimationTiming.read(back)
+	assert_true(read.is_ok(), read.message)
+	var timing: DragimationTiming = read.value
 	assert_eq(timing.passes[0].technique, "scrub")
-	assert_eq(timing.check(back), OK, "the reloaded keys match the record: " + timing.get_error())
+	assert_true(
+		timing.check(back).is_ok(), "the reloaded keys match: " + timing.check(back).message
+	)
 	var reset: DragimationOutcome = TimingPass.reset_all(back)
 	assert_eq(reset.error, OK, reset.message)
 	TimingPass.apply(back, reset.value)
@@ -138,12 +146,12 @@ func test_the_record_is_plain_data_and_survives_saving() -> void:
 func test_changed_keys_are_refused_or_restart_on_request() -> void:
 	var a: Animation = Fixtures.every_track_kind()
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 3.0], [0.0, 2.0])
-	assert_eq(TimingPass.record_problem(DragimationTiming.from_animation(a), a), "", "no record")
+	assert_true(DragimationTiming.read(a).value.check(a).is_ok(), "no record")
 	TimingPass.apply(a, TimingPass.plan(a, m).value)
-	assert_eq(TimingPass.record_problem(DragimationTiming.from_animation(a), a), "", "it fits")
+	assert_true(DragimationTiming.read(a).value.check(a).is_ok(), "it fits")
 	a.track_insert_key(0, 0.5, Color.WHITE)
 	assert_has(
-		TimingPass.record_problem(DragimationTiming.from_animation(a), a),
+		DragimationTiming.read(a).value.check(a).message,
 		"added or removed on track 0",
 		"the one record check the command line words its own refusal with"
 	)
@@ -158,16 +166,16 @@ func test_changed_keys_are_refused_or_restart_on_request() -> void:
 	assert_has(reset.message, "added or removed")
 	assert_eq(Fixtures.dump(a), changed, "nothing moved")
 	assert_eq(a.get_meta(DragimationTiming.META_KEY), meta, "the record kept")
-	var restarted: DragimationOutcome = TimingPass.plan(a, m, {"restart": true})
+	var restarted: DragimationOutcome = TimingPass.plan(a, m, Fixtures.options({"restart": true}))
 	assert_eq(restarted.error, OK, restarted.message)
 	assert_has(restarted.value.note, "dropped")
 	TimingPass.apply(a, restarted.value)
-	var timing: DragimationTiming = DragimationTiming.from_animation(a)
+	var timing: DragimationTiming = DragimationTiming.read(a).value
 	assert_eq(timing.passes.size(), 1, "a new timing")
 	assert_eq(timing.tracks[0].original.size(), 4, "from the keys as they were")
 	TimingPass.revert(a, restarted.value)
 	assert_eq(a.get_meta(DragimationTiming.META_KEY), meta, "undo brings the old record back")
-	# A renamed node keeps its timing; a track of another type does not.
+	# A renamed node keeps its timing; a track is known by path and type.
 	var renamed: Animation = Fixtures.every_track_kind()
 	TimingPass.apply(renamed, TimingPass.plan(renamed, m).value)
 	renamed.track_set_path(1, "Renamed")
@@ -176,15 +184,15 @@ func test_changed_keys_are_refused_or_restart_on_request() -> void:
 	)
 	assert_eq(again.error, OK, again.message)
 	TimingPass.apply(renamed, again.value)
-	var followed: DragimationTiming = DragimationTiming.from_animation(renamed)
+	var followed: DragimationTiming = DragimationTiming.read(renamed).value
 	assert_eq(followed.tracks[1].path, "Renamed", "the record follows the rename")
-	assert_eq(followed.passes[1].scope[1], "Renamed")
+	assert_true(followed.passes[1].timed_every_track())
 	var retyped: Animation = Fixtures.every_track_kind()
 	TimingPass.apply(retyped, TimingPass.plan(retyped, m).value)
 	var data: Dictionary = retyped.get_meta(DragimationTiming.META_KEY).duplicate(true)
 	data.tracks[1].type = Animation.TYPE_SCALE_3D
 	retyped.set_meta(DragimationTiming.META_KEY, data)
-	assert_has(TimingPass.plan(retyped, m).message, "another type")
+	assert_has(TimingPass.plan(retyped, m).message, "added or removed on track 3")
 	# A key moved by hand counts as a change too.
 	var b: Animation = Fixtures.every_track_kind()
 	TimingPass.apply(b, TimingPass.plan(b, m).value)
@@ -198,7 +206,7 @@ func test_malformed_records_are_refused() -> void:
 	TimingPass.apply(good, TimingPass.plan(good, m).value)
 	var data: Dictionary = good.get_meta(DragimationTiming.META_KEY)
 	var bad_map: Dictionary = data.duplicate(true)
-	bad_map.playback = PackedFloat64Array([0.0, 0.0])
+	bad_map.timings[0].playback = PackedFloat64Array([0.0, 0.0])
 	var nan_track: Dictionary = data.duplicate(true)
 	nan_track.tracks[1].now[0] = NAN
 	var short_track: Dictionary = data.duplicate(true)
@@ -212,7 +220,7 @@ func test_malformed_records_are_refused() -> void:
 	var cases: Dictionary = {
 		"not a dictionary": "timing",
 		"format": _with(data, "format", "other"),
-		"version": _with(data, "version", 2),
+		"version": _with(data, "version", 3),
 		"length": _with(data, "original_length", NAN),
 		"map": bad_map,
 		"tracks type": _with(data, "tracks", {}),
@@ -227,14 +235,15 @@ func test_malformed_records_are_refused() -> void:
 		var a: Animation = Fixtures.every_track_kind()
 		a.set_meta(DragimationTiming.META_KEY, cases[label])
 		var before: Array = Fixtures.dump(a)
-		var timing: DragimationTiming = DragimationTiming.from_animation(a)
-		assert_has(timing.get_error(), "not valid", label)
+		var read: DragimationOutcome = DragimationTiming.read(a)
+		assert_eq(read.error, ERR_INVALID_DATA, label)
+		assert_has(read.message, "not valid", label)
 		var refused: DragimationOutcome = TimingPass.plan(a, m)
 		assert_eq(refused.error, ERR_INVALID_DATA, label)
 		assert_has(refused.message, "not valid", label)
 		assert_eq(Fixtures.dump(a), before, label + ": nothing moved")
 		assert_ne(TimingPass.reset_all(a).error, OK, label)
-		var beat: DragimationOutcome = TimingPass.move_beat(a, 0, 0.1)
+		var beat: DragimationOutcome = BeatEdits.move_beat(a, 0, 0.1)
 		assert_eq(beat.error, ERR_INVALID_DATA, label)
 		assert_has(beat.message, "not valid", label)
 
@@ -244,7 +253,9 @@ func test_scope_keeps_other_tracks_exactly() -> void:
 	var before: Array = Fixtures.dump(a)
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 0.5, 3.0])
 	var scope: PackedInt32Array = PackedInt32Array([1, 5])
-	var planned: DragimationOutcome = TimingPass.plan(a, m, {"scope": scope, "technique": "drag"})
+	var planned: DragimationOutcome = TimingPass.plan(
+		a, m, Fixtures.options({"scope": scope, "technique": "drag"})
+	)
 	assert_eq(planned.error, OK, planned.message)
 	TimingPass.apply(a, planned.value)
 	var after: Array = Fixtures.dump(a)
@@ -253,57 +264,11 @@ func test_scope_keeps_other_tracks_exactly() -> void:
 			assert_ne(after[3 + t], before[3 + t], "track %d retimed" % t)
 		else:
 			assert_eq(after[3 + t], before[3 + t], "track %d kept key for key" % t)
-	var timing: DragimationTiming = DragimationTiming.from_animation(a)
+	var timing: DragimationTiming = DragimationTiming.read(a).value
 	assert_eq(timing.passes[0].scope, PackedStringArray(["Node3D", "Node:position:x"]))
-	assert_eq(timing.check(a), OK, timing.get_error())
+	assert_true(timing.check(a).is_ok(), timing.check(a).message)
 	var reset: DragimationOutcome = TimingPass.reset_all(a)
 	TimingPass.apply(a, reset.value)
-	assert_eq(Fixtures.dump(a), before)
-
-
-func test_beats_move_and_reset() -> void:
-	var a: Animation = _five_keys()
-	var beats: DragimationOutcome = TimingPass.beats(a)
-	assert_eq(beats.value.source, PackedFloat64Array([0.0, 0.5, 1.0, 1.5, 2.0]))
-	var moved: DragimationOutcome = TimingPass.move_beat(a, 2, 1.25)
-	assert_eq(moved.error, OK, moved.message)
-	TimingPass.apply(a, moved.value)
-	assert_eq(Fixtures.times(a, 0)[1], 0.5, "the beat before stays")
-	assert_almost_eq(Fixtures.times(a, 0)[2], 1.25, 1e-12, "the beat moved")
-	assert_eq(Fixtures.times(a, 0)[3], 1.5, "the beat after stays")
-	var timing: DragimationTiming = DragimationTiming.from_animation(a)
-	assert_eq(timing.passes[0].technique, "move beat")
-	_assert_keys_follow(a, timing)
-	var again: DragimationOutcome = TimingPass.beats(a)
-	assert_almost_eq(again.value.playback[2], 1.25, 1e-12, "beats read the kept timing")
-	var reset: DragimationOutcome = TimingPass.reset_beat(a, 2)
-	assert_eq(reset.error, OK, reset.message)
-	TimingPass.apply(a, reset.value)
-	assert_almost_eq(Fixtures.times(a, 0)[2], 1.0, 1e-12, "back between its neighbours")
-	assert_eq(DragimationTiming.from_animation(a).passes.size(), 2, "each edit is a pass")
-	var last: DragimationOutcome = TimingPass.move_beat(a, 4, 3.0)
-	assert_eq(last.error, OK, last.message)
-	TimingPass.apply(a, last.value)
-	assert_almost_eq(a.length, 3.0, 1e-6, "the last beat moves the end")
-	var whole: DragimationOutcome = TimingPass.reset_all(a)
-	TimingPass.apply(a, whole.value)
-	assert_eq(Fixtures.dump(a), Fixtures.dump(_five_keys()))
-
-
-func test_beat_edits_refuse_bad_input() -> void:
-	var a: Animation = _five_keys()
-	var before: Array = Fixtures.dump(a)
-	var cases: Array = [
-		[TimingPass.move_beat(a, 2, 0.5), "before it"],
-		[TimingPass.move_beat(a, 2, 1.6), "after it"],
-		[TimingPass.move_beat(a, 2, NAN), "finite"],
-		[TimingPass.move_beat(a, 7, 1.0), "no beat 7"],
-		[TimingPass.move_beat(a, -1, 1.0), "no beat -1"],
-		[TimingPass.reset_beat(a, 5), "no beat 5"],
-	]
-	for c: Array in cases:
-		assert_ne(c[0].error, OK, c[1])
-		assert_has(c[0].message, c[1])
 	assert_eq(Fixtures.dump(a), before)
 
 
@@ -311,7 +276,7 @@ func test_a_saved_timing_reused_on_another_clip() -> void:
 	var walk: Animation = _five_keys()
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0], [0.0, 0.3, 2.0])
 	TimingPass.apply(walk, TimingPass.plan(walk, m).value)
-	var file: Dictionary = DragimationTiming.from_animation(walk).to_time_map_file()
+	var file: Dictionary = DragimationTiming.read(walk).value.to_time_map_file()
 	var saved: DragimationTimeMap = DragimationTimeMap.new()
 	assert_eq(
 		saved.from_dictionary(JSON.parse_string(JSON.stringify(file))),
@@ -320,7 +285,9 @@ func test_a_saved_timing_reused_on_another_clip() -> void:
 	)
 	var run: Animation = _five_keys()
 	run.track_set_path(0, "Other:position")
-	var planned: DragimationOutcome = TimingPass.plan(run, saved, {"technique": "reuse"})
+	var planned: DragimationOutcome = TimingPass.plan(
+		run, saved, Fixtures.options({"technique": "reuse"})
+	)
 	assert_eq(planned.error, OK, planned.message)
 	TimingPass.apply(run, planned.value)
 	assert_eq(Fixtures.times(run, 0), Fixtures.times(walk, 0), "the family shares the timing")
@@ -338,7 +305,9 @@ func test_re_acting_a_part_replaces_only_that_range() -> void:
 	for tuple: Array in [[0.4, 10.0], [0.9, 10.8], [1.4, 11.5]]:
 		assert_eq(part.add(tuple[0], tuple[1]), OK)
 	assert_eq(part.finalize(0.0, a.length, 1.0), OK, part.get_error_message())
-	var planned: DragimationOutcome = TimingPass.plan(a, part, {"technique": "scrub"})
+	var planned: DragimationOutcome = TimingPass.plan(
+		a, part, Fixtures.options({"technique": "scrub"})
+	)
 	assert_eq(planned.error, OK, planned.message)
 	TimingPass.apply(a, planned.value)
 	var after: PackedFloat64Array = Fixtures.times(a, 0)
@@ -347,7 +316,7 @@ func test_re_acting_a_part_replaces_only_that_range() -> void:
 	assert_eq(after[2], now[2], "the range's first key stays")
 	assert_almost_eq(after[3], 1.9, 1e-12, "the range's end takes the new acting")
 	assert_almost_eq(after[4], 2.9, 1e-12, "keys after shift by the range's change (+0.5 s)")
-	_assert_keys_follow(a, DragimationTiming.from_animation(a))
+	_assert_keys_follow(a, DragimationTiming.read(a).value)
 
 
 func test_a_loop_acted_across_its_seam_keeps_its_length() -> void:
@@ -360,7 +329,9 @@ func test_a_loop_acted_across_its_seam_keeps_its_length() -> void:
 	assert_eq(acted.error, OK, acted.message)
 	var kept: DragimationOutcome = TimeMapOps.keep_length(acted.value, a.length)
 	assert_eq(kept.error, OK, kept.message)
-	var planned: DragimationOutcome = TimingPass.plan(a, kept.value, {"technique": "drag"})
+	var planned: DragimationOutcome = TimingPass.plan(
+		a, kept.value, Fixtures.options({"technique": "drag"})
+	)
 	assert_eq(planned.error, OK, planned.message)
 	TimingPass.apply(a, planned.value)
 	assert_eq(a.length, 2.0, "the loop keeps its length")
@@ -394,7 +365,7 @@ func test_random_passes_then_reset_give_back_every_key() -> void:
 				options["snap_step"] = 1.0 / 30.0
 			var state: Array = Fixtures.dump(a)
 			var planned: DragimationOutcome = TimingPass.plan(
-				a, Fixtures.time_map(source, playback), options
+				a, Fixtures.time_map(source, playback), Fixtures.options(options)
 			)
 			if planned.error != OK:
 				refused += 1
@@ -402,8 +373,8 @@ func test_random_passes_then_reset_give_back_every_key() -> void:
 				continue
 			TimingPass.apply(a, planned.value)
 			applied += 1
-			var timing: DragimationTiming = DragimationTiming.from_animation(a)
-			assert_eq(timing.check(a), OK, "trial %d: %s" % [trial, timing.get_error()])
+			var timing: DragimationTiming = DragimationTiming.read(a).value
+			assert_true(timing.check(a).is_ok(), "trial %d: %s" % [trial, timing.check(a).message])
 		if not a.has_meta(DragimationTiming.META_KEY):
 			continue
 		var moved: Array = Fixtures.dump(a)
@@ -417,14 +388,15 @@ func test_random_passes_then_reset_give_back_every_key() -> void:
 
 
 func _assert_keys_follow(a: Animation, timing: DragimationTiming) -> void:
-	var map: DragimationTimeMap = timing.get_map()
 	for t: int in a.get_track_count():
+		var map: DragimationTimeMap = timing.timing_of(t)
 		var original: PackedFloat64Array = timing.tracks[t].original
 		for k: int in original.size():
+			# The kept timing is simplified within TOLERANCE per pass.
 			assert_almost_eq(
 				a.track_get_key_time(t, k),
 				map.playback_at(original[k]),
-				1e-9,
+				4.0 * DragimationTiming.TOLERANCE,
 				"track %d key %d: playback_at(original) is its time now" % [t, k]
 			)
 

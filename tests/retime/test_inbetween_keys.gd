@@ -15,7 +15,7 @@ func test_every_frame_follows_the_performance() -> void:
 	TimingPass.apply(plain, TimingPass.plan(plain, m).value)
 	assert_gt(_worst_departure(plain, m), 1.0, "without in-betweens the ease is lost")
 	var planned: DragimationOutcome = TimingPass.plan(
-		a, m, {"inbetweens": 0.01, "inbetween_step": STEP}
+		a, m, Fixtures.options({"inbetweens": 0.01, "inbetween_step": STEP})
 	)
 	assert_eq(planned.error, OK, planned.message)
 	assert_gt(planned.value.added.size(), 0)
@@ -30,7 +30,7 @@ func test_zero_tolerance_keys_where_the_timing_bends() -> void:
 	var a: Animation = _blocking()
 	var m: DragimationTimeMap = _ease()
 	var planned: DragimationOutcome = TimingPass.plan(
-		a, m, {"inbetweens": 0.0, "inbetween_step": STEP}
+		a, m, Fixtures.options({"inbetweens": 0.0, "inbetween_step": STEP})
 	)
 	assert_eq(planned.error, OK, planned.message)
 	TimingPass.apply(a, planned.value)
@@ -47,7 +47,7 @@ func test_reset_and_undo_remove_them() -> void:
 	var a: Animation = _blocking()
 	var before: Array = Fixtures.dump(a)
 	var planned: DragimationOutcome = TimingPass.plan(
-		a, _ease(), {"inbetweens": 0.01, "inbetween_step": STEP}
+		a, _ease(), Fixtures.options({"inbetweens": 0.01, "inbetween_step": STEP})
 	)
 	TimingPass.apply(a, planned.value)
 	var with_keys: Array = Fixtures.dump(a)
@@ -55,37 +55,37 @@ func test_reset_and_undo_remove_them() -> void:
 	assert_eq(Fixtures.dump(a), before, "undo removes the in-betweens and puts the keys back")
 	TimingPass.apply(a, planned.value)
 	assert_eq(Fixtures.dump(a), with_keys, "redo")
-	var timing: DragimationTiming = DragimationTiming.from_animation(a)
-	assert_eq(timing.check(a), OK, timing.get_error())
-	assert_eq(timing.tracks[0].inbetween.count(1), planned.value.added.size())
+	var timing: DragimationTiming = DragimationTiming.read(a).value
+	assert_true(timing.check(a).is_ok(), timing.check(a).message)
+	assert_eq(timing.tracks[0].added.count(1), planned.value.added.size())
 	# A later pass moves the in-betweens like any key; a reset still removes them.
 	var later: DragimationOutcome = TimingPass.plan(a, Fixtures.time_map([0.0, 2.0], [0.0, 3.0]))
 	assert_eq(later.error, OK, later.message)
 	TimingPass.apply(a, later.value)
-	assert_eq(DragimationTiming.from_animation(a).check(a), OK)
+	assert_true(DragimationTiming.read(a).value.check(a).is_ok())
 	var reset: DragimationOutcome = TimingPass.reset_all(a)
 	assert_eq(reset.error, OK, reset.message)
 	TimingPass.apply(a, reset.value)
 	assert_eq(Fixtures.dump(a), before, "reset: the authored keys exactly, nothing added")
 	TimingPass.revert(a, reset.value)
 	assert_eq(a.track_get_key_count(0), 2 + planned.value.added.size(), "undo of the reset")
-	assert_eq(DragimationTiming.from_animation(a).check(a), OK)
+	assert_true(DragimationTiming.read(a).value.check(a).is_ok())
 
 
 func test_tracks_that_do_not_blend_get_none() -> void:
 	var a: Animation = Fixtures.every_track_kind()
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.5, 3.0], [0.0, 2.5, 3.0])
-	var planned: DragimationOutcome = TimingPass.plan(a, m, {"inbetweens": 0.0})
+	var planned: DragimationOutcome = TimingPass.plan(a, m, Fixtures.options({"inbetweens": 0.0}))
 	assert_eq(planned.error, OK, planned.message)
 	var tracks: Dictionary = {}
-	for key: Dictionary in planned.value.added:
+	for key: RefCounted in planned.value.added:
 		tracks[key.track] = true
 	# 0 discrete value, 5 bezier, 6 method, 7 audio, 8 animation, 9 no keys.
 	# The blend shape's keys (0.5, 1.5 s) lie in one straight stretch of the
 	# map: interpolation already follows it there.
 	assert_eq(tracks.keys(), [1, 2], "position (cubic) and rotation only")
 	TimingPass.apply(a, planned.value)
-	assert_eq(DragimationTiming.from_animation(a).check(a), OK)
+	assert_true(DragimationTiming.read(a).value.check(a).is_ok())
 
 
 func test_bad_options_are_refused() -> void:
@@ -94,19 +94,15 @@ func test_bad_options_are_refused() -> void:
 	for bad: Dictionary in [
 		{"inbetweens": NAN},
 		{"inbetweens": -0.1},
-		{"inbetweens": 0.1, "inbetween_step": 0.0},
+		{"inbetweens": INF},
+		{"inbetweens": 0.1, "inbetween_step": -0.1},
 		{"inbetweens": 0.1, "inbetween_step": INF},
-		{"in_betweens": 0.1},
-		{"scope": "Ball:x"},
-		{"scope": [0]},
-		{"technique": 3},
-		{"settings": []},
-		{"restart": 1},
-		{"inbetweens": "0.1"},
+		{"inbetweens": 0.1, "inbetween_step": NAN},
 		{"snap_step": NAN},
 		{"snap_step": -0.1},
+		{"snap_step": INF},
 	]:
-		var refused: DragimationOutcome = TimingPass.plan(a, _ease(), bad)
+		var refused: DragimationOutcome = TimingPass.plan(a, _ease(), Fixtures.options(bad))
 		assert_eq(refused.error, ERR_INVALID_PARAMETER, str(bad))
 		assert_false(refused.message.is_empty())
 	assert_eq(Fixtures.dump(a), before)

@@ -92,13 +92,84 @@ func test_snap_to_frames() -> void:
 	a.track_set_path(t, "N:x")
 	for i: int in 4:
 		a.track_insert_key(t, 0.25 * i, float(i))
-	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0], [0.0, 1.0])
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0], [0.0, 1.13])
 	var result: DragimationRetimePlan = DragimationRetimer.retime(a, m, a.step)
 	assert_true(result.is_ok(), result.message)
 	assert_eq(a.track_get_key_count(t), 4)
 	var times: PackedFloat64Array = Fixtures.times(a, t)
 	for k: int in 4:
 		assert_almost_eq(fmod(times[k] + 1e-9, 0.1), 0.0, 1e-6, "key %d on a frame" % k)
+	assert_almost_eq(a.length, 1.1, 1e-6, "the length snaps with its keys")
+
+
+# A key the map leaves where it is keeps its time, on the grid or not: the
+# keys before a re-acted part stay exactly, snapped or not.
+func test_snap_leaves_the_keys_the_map_leaves() -> void:
+	var a: Animation = Animation.new()
+	a.length = 1.0
+	var t: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(t, "N:x")
+	for time: float in [0.0, 0.23, 0.5, 0.77, 1.0]:
+		a.track_insert_key(t, time, time)
+	var part: DragimationTimeMap = Fixtures.time_map([0.0, 0.5, 1.0], [0.0, 0.5, 1.31])
+	var result: DragimationRetimePlan = DragimationRetimer.retime(a, part, 0.1)
+	assert_true(result.is_ok(), result.message)
+	var times: PackedFloat64Array = Fixtures.times(a, t)
+	assert_eq(times[1], 0.23, "before the acted part: exactly, off the grid")
+	assert_eq(times[2], 0.5)
+	assert_almost_eq(times[3], 0.9, 1e-9, "0.932 snapped")
+	assert_almost_eq(times[4], 1.3, 1e-9, "1.31 snapped")
+	assert_almost_eq(a.length, 1.3, 1e-6)
+	var identity: DragimationRetimePlan = DragimationRetimer.plan(
+		a, Fixtures.time_map([0.0, 1.3], [0.0, 1.3]), 0.25
+	)
+	assert_false(identity.moves(), "an identity map moves nothing, snapped or not")
+
+
+# Snapped with its keys, the length is never a reason to refuse (it was:
+# 1.0 -> 1.26 snapped the key at the end up to 1.3, not the length).
+func test_a_snapped_timing_is_never_refused_for_its_rounding() -> void:
+	for case: Array in [[1.26, 0.1, 1.3], [1.24, 0.1, 1.2], [1.26, 1.0 / 30.0, 38.0 / 30.0]]:
+		var a: Animation = Animation.new()
+		a.length = 1.0
+		var t: int = a.add_track(Animation.TYPE_VALUE)
+		a.track_set_path(t, "N:x")
+		for time: float in [0.0, 0.5, 1.0]:
+			a.track_insert_key(t, time, time)
+		var result: DragimationRetimePlan = DragimationRetimer.retime(
+			a, Fixtures.time_map([0.0, 1.0], [0.0, case[0]]), case[1]
+		)
+		assert_true(result.is_ok(), "%s snapped to %s: %s" % [case[0], case[1], result.message])
+		assert_almost_eq(a.length, case[2], 1e-6, "the length on the grid, with the last key")
+		assert_almost_eq(a.track_get_key_time(t, 2), case[2], 1e-9)
+
+
+# The tracks a scope leaves out keep every key and their playback, so the
+# clip keeps the length they need, faster or slower, and they are never a
+# reason to refuse (a scoped faster timing was refused for a key at the end).
+func test_tracks_out_of_scope_keep_their_keys_and_the_length() -> void:
+	for end: float in [0.6, 1.0, 1.7]:
+		var a: Animation = Fixtures.every_track_kind()
+		a.track_insert_key(9, 3.2, true)
+		a.track_insert_key(9, 3.200001, false)
+		var before: Array = Fixtures.dump(a)
+		var scope: PackedInt32Array = PackedInt32Array([1, 5])
+		var result: DragimationRetimePlan = DragimationRetimer.retime(
+			a, Fixtures.time_map([0.0, 3.0], [0.0, 3.0 * end]), 0.0, scope
+		)
+		assert_true(result.is_ok(), "x%s: %s" % [end, result.message])
+		assert_eq(result.tracks.size(), 2, "only the tracks in scope are planned")
+		var after: Array = Fixtures.dump(a)
+		for t: int in a.get_track_count():
+			if not t in scope:
+				assert_eq(after[3 + t], before[3 + t], "x%s: track %d kept key for key" % [end, t])
+		assert_almost_eq(a.length, maxf(3.0, 3.0 * end), 1e-6, "x%s: the length they need" % end)
+	var a: Animation = Fixtures.every_track_kind()
+	var wrong: DragimationRetimePlan = DragimationRetimer.plan(
+		a, Fixtures.time_map([0.0, 3.0], [0.0, 2.0]), 0.0, PackedInt32Array([42])
+	)
+	assert_eq(wrong.error, ERR_INVALID_PARAMETER)
+	assert_has(wrong.message, "track 42")
 
 
 func test_refuses_compressed_and_imported() -> void:
@@ -161,21 +232,24 @@ func test_empty_and_single_key_tracks() -> void:
 	assert_almost_eq(a.length, 4.0, 1e-9)
 
 
-func test_keys_squeezed_past_the_end_are_refused() -> void:
+# A key is never lost or pushed out of the clip: squeezed past the map's end,
+# the last key that was in the clip ends it.
+func test_keys_squeezed_past_the_end_end_the_clip() -> void:
 	var a: Animation = Animation.new()
 	a.length = 10.0
 	var t: int = a.add_track(Animation.TYPE_VALUE)
 	a.track_set_path(t, "N:x")
 	for i: int in 50:
 		a.track_insert_key(t, 0.2 * i, float(i))
-	var before: Array = Fixtures.dump(a)
 	# 50 keys 0.1 ms apart need 4.9 ms; the map gives the clip 1 ms.
 	var result: DragimationRetimePlan = DragimationRetimer.retime(
 		a, Fixtures.time_map([0.0, 10.0], [5.0, 5.001])
 	)
-	assert_eq(result.error, ERR_INVALID_DATA)
-	assert_has(result.message, "outside the retimed animation")
-	assert_eq(Fixtures.dump(a), before, "nothing written")
+	assert_true(result.is_ok(), result.message)
+	assert_eq(a.track_get_key_count(t), 50, "every key kept")
+	assert_almost_eq(a.track_get_key_time(t, 49), 5.0049, 1e-9)
+	assert_true(a.track_get_key_time(t, 49) <= a.length, "the clip plays its last key")
+	assert_true(a.length < 5.0050, "and ends there")
 
 
 func test_maps_godot_cannot_hold_are_refused() -> void:

@@ -10,7 +10,7 @@ func test_glob_over_paths_as_inspect_prints_them() -> void:
 	var a: Animation = Fixtures.every_track_kind()
 	assert_eq(TrackScope.matching(a, "Node3D"), PackedInt32Array([1, 2, 3]))
 	assert_eq(TrackScope.matching(a, "Node:*"), PackedInt32Array([0, 5, 9]))
-	assert_eq(TrackScope.matching(a, "*"), TrackScope.all_tracks(a))
+	assert_eq(TrackScope.matching(a, "*"), PackedInt32Array(range(a.get_track_count())))
 	assert_eq(TrackScope.matching(a, "nothing*"), PackedInt32Array())
 	assert_eq(TrackScope.matching(a, "node3d"), PackedInt32Array(), "case-sensitive, as paths are")
 
@@ -91,37 +91,3 @@ func test_feature_tracks_are_the_node_and_below() -> void:
 	assert_eq(TrackScope.for_feature(a, root, skeleton, 2), PackedInt32Array([4]))
 	assert_eq(TrackScope.for_feature(a, root, skeleton), PackedInt32Array([3, 4, 5]), "the node")
 	assert_eq(TrackScope.for_feature(a, root, null), PackedInt32Array())
-
-
-func test_restrict_refuses_what_it_cannot_keep() -> void:
-	var a: Animation = Fixtures.every_track_kind()
-	var planned: DragimationRetimePlan = DragimationRetimer.plan(
-		a, Fixtures.time_map([0.0, 3.0], [0.0, 1.5])
-	)
-	assert_true(planned.is_ok(), planned.message)
-	var empty: DragimationOutcome = TrackScope.restrict(a, planned, PackedInt32Array())
-	assert_eq(empty.error, ERR_INVALID_PARAMETER)
-	assert_has(empty.message, "no track")
-	var wrong: DragimationOutcome = TrackScope.restrict(a, planned, PackedInt32Array([42]))
-	assert_has(wrong.message, "track 42")
-	# Shrinking the clip to 1.5 s would leave track 0's key at 2.9 s past its end.
-	var left: DragimationOutcome = TrackScope.restrict(a, planned, PackedInt32Array([1]))
-	assert_eq(left.error, ERR_INVALID_DATA)
-	assert_has(left.message, "Node:modulate")
-	var longer: DragimationRetimePlan = DragimationRetimer.plan(
-		a, Fixtures.time_map([0.0, 3.0], [0.0, 4.0])
-	)
-	var kept: DragimationOutcome = TrackScope.restrict(a, longer, PackedInt32Array([1]))
-	assert_eq(kept.error, OK, kept.message)
-	# Every track stays in the plan (the retimer checks the whole clip), the
-	# ones out of scope with their keys where they are.
-	assert_eq(kept.value.tracks.size(), a.get_track_count())
-	for entry: Dictionary in kept.value.tracks:
-		if entry.track == 1:
-			assert_ne(entry.new, entry.old, "the track in scope moves")
-		else:
-			assert_eq(entry.new, entry.old, "track %d out of scope stays" % entry.track)
-			assert_false(entry.in_scope)
-	var applied: DragimationOutcome = DragimationRetimer.apply(a, kept.value)
-	assert_true(applied.is_ok(), "the narrowed plan applies: " + applied.message)
-	assert_ne(longer.tracks[0].new, longer.tracks[0].old, "the plan given is left as it was")

@@ -2,6 +2,8 @@
 extends RefCounted
 ## Builds the animated scenes the timing tests share.
 
+const PassOptions := preload("res://addons/dragimation/kept_timing/pass_options.gd")
+
 
 ## A Node2D "Ball" bouncing right under an AnimationPlayer: keys equally
 ## spaced in time (0, 0.5, ..., 2.0 s), linear interpolation.
@@ -103,6 +105,23 @@ static func dump(a: Animation) -> Array:
 			)
 		track.append(keys)
 		out.append(track)
+	return out
+
+
+## Pass options from values by name (PassOptions' properties; "inbetweens"
+## given a tolerance turns them on with it). An unknown name fails the
+## calling test loudly.
+static func options(values: Dictionary) -> PassOptions:
+	var out: PassOptions = PassOptions.new()
+	for name: String in values:
+		if name == "inbetweens":
+			out.inbetweens = true
+			out.inbetween_tolerance = values[name]
+		elif name in out:
+			out.set(name, values[name])
+		else:
+			push_error("Fixtures.options: PassOptions has no '%s'" % name)
+			assert(false, "unknown pass option " + name)
 	return out
 
 

@@ -223,7 +223,7 @@ func test_a_held_pose_is_a_key_pair_and_reverts_exactly() -> void:
 	var pose: Vector2 = animation.value_track_interpolate(0, s)
 	var span: PackedFloat64Array = HeldPoses.hold_at(map, s)
 	var planned: DragimationOutcome = TimingPass.plan(
-		animation, map, {"holds": drag.get_held_poses(), "technique": "drag"}
+		animation, map, Fixtures.options({"holds": drag.get_held_poses(), "technique": "drag"})
 	)
 	assert_eq(planned.error, OK, planned.message)
 	assert_eq(Fixtures.dump(animation), before, "planning changes nothing")
@@ -236,8 +236,7 @@ func test_a_held_pose_is_a_key_pair_and_reverts_exactly() -> void:
 			assert_eq(animation.track_get_key_value(0, k), pose, "the pose of the pause")
 	var mid: Vector2 = animation.value_track_interpolate(0, 0.5 * (span[0] + span[1]))
 	assert_almost_eq(mid, pose, 1e-3, "held through the pause")
-	var record: DragimationTiming = DragimationTiming.from_animation(animation)
-	assert_eq(record.get_error(), "")
+	assert_true(DragimationTiming.read(animation).is_ok(), "the record reads back")
 	assert_true(TimingPass.revert(animation, planned.value).is_ok())
 	assert_eq(Fixtures.dump(animation), before, "undo: exactly as before")
 	assert_true(TimingPass.apply(animation, planned.value).is_ok())
@@ -254,11 +253,11 @@ func test_a_held_pose_the_timing_does_not_hold_is_refused() -> void:
 	for holds: PackedFloat64Array in [
 		PackedFloat64Array([1.0]), PackedFloat64Array([NAN]), PackedFloat64Array([INF])
 	]:
-		var planned: DragimationOutcome = TimingPass.plan(animation, map, {"holds": holds})
+		var planned: DragimationOutcome = TimingPass.plan(
+			animation, map, Fixtures.options({"holds": holds})
+		)
 		assert_eq(planned.error, ERR_INVALID_PARAMETER)
 		assert_has(planned.message, "holds no pose")
-	var wrong: DragimationOutcome = TimingPass.plan(animation, map, {"holds": [1.0]})
-	assert_has(wrong.message, "wrong type")
 	assert_eq(Fixtures.dump(animation), before, "nothing changed")
 
 
@@ -292,7 +291,9 @@ func test_a_held_pose_keys_only_the_tracks_in_scope_and_keeps_a_key_there() -> v
 	# Held at 0.6 s (where the rotation has a key) from 0.6 s to 1 s.
 	var map: DragimationTimeMap = Fixtures.time_map([0.0, 0.6, 0.6, 1.5], [0.0, 0.6, 1.0, 1.9])
 	var planned: DragimationOutcome = TimingPass.plan(
-		animation, map, {"holds": PackedFloat64Array([0.6]), "scope": PackedInt32Array([1])}
+		animation,
+		map,
+		Fixtures.options({"holds": PackedFloat64Array([0.6]), "scope": PackedInt32Array([1])})
 	)
 	assert_eq(planned.error, OK, planned.message)
 	assert_true(TimingPass.apply(animation, planned.value).is_ok())

@@ -170,7 +170,7 @@ func test_a_sketch_pause_with_shift_held_is_a_held_pose_and_reverts_exactly() ->
 	assert_almost_eq(span[1], 0.75, 0.003, "to the departure")
 	var pose: Vector2 = animation.value_track_interpolate(0, held[0])
 	var planned: DragimationOutcome = TimingPass.plan(
-		animation, map, {"holds": held, "technique": "sketch"}
+		animation, map, Fixtures.options({"holds": held, "technique": "sketch"})
 	)
 	assert_eq(planned.error, OK, planned.message)
 	assert_true(TimingPass.apply(animation, planned.value).is_ok())

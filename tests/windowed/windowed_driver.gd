@@ -12,7 +12,7 @@ extends RefCounted
 ## to DRAGIMATION_WINDOWED_DIR.
 
 const TargetTiming := preload("res://tests/support/target_timing.gd")
-const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
+const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
 const TrackListProbe := preload("res://tests/editor/dock/track_list_probe.gd")
@@ -194,7 +194,7 @@ func _drag_a_beat(plugin: EditorPlugin, out_dir: String, animation: Animation) -
 	(dock.get_child(0) as ScrollContainer).ensure_control_visible(dock.timing)
 	for i: int in 20:
 		await tree.process_frame
-	var beats: DragimationOutcome = TimingPass.beats(animation)
+	var beats: DragimationOutcome = BeatEdits.beats(animation)
 	var beat: int = 2
 	var to: float = (beats.value.playback[beat - 1] + beats.value.playback[beat]) / 2.0
 	var window: Vector2 = Vector2(DisplayServer.window_get_position())
@@ -224,9 +224,9 @@ func _drag_a_beat(plugin: EditorPlugin, out_dir: String, animation: Animation) -
 	var history: UndoRedo = manager.get_history_undo_redo(
 		manager.get_object_history_id(plugin.tool.player)
 	)
-	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	var record: DragimationTiming = DragimationTiming.read(animation).value
 	var techniques: PackedStringArray = PackedStringArray()
-	for entry: Dictionary in record.passes:
+	for entry: RefCounted in record.passes:
 		techniques.append(entry.technique)
 	return {
 		"keys_retimed": keys,

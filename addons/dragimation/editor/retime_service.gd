@@ -17,7 +17,10 @@ const PassAction := preload("res://addons/dragimation/editor/timing_pass_action.
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const ReviewLoop := preload("res://addons/dragimation/techniques/review_loop.gd")
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
-const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
+const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
+const TimingReuse := preload("res://addons/dragimation/kept_timing/timing_reuse.gd")
+const PassOptions := preload("res://addons/dragimation/kept_timing/pass_options.gd")
+const PlannedPass := preload("res://addons/dragimation/kept_timing/planned_pass.gd")
 const TrackChoice := preload("res://addons/dragimation/editor/track_choice.gd")
 
 ## The undo manager commits go through (null: applied without an undo step).
@@ -57,11 +60,12 @@ func commit(
 	return OK
 
 
-## Moves beat index (TimingPass.beats over the scope) to playback time to.
+## Moves beat index (BeatEdits.beats over the scope) to playback time to
+## (snapped to frames when set).
 func move_beat(player: AnimationPlayer, animation_name: StringName, index: int, to: float) -> Error:
 	var found: DragimationOutcome = _edit_target(player, animation_name)
 	if found.is_ok():
-		found = TimingPass.move_beat(found.value.animation, index, to, found.value.tracks)
+		found = BeatEdits.move_beat(found.value.animation, index, to, _beat_options(found.value))
 	return _commit_planned(player, animation_name, found, "Dragimation: move beat")
 
 
@@ -69,7 +73,7 @@ func move_beat(player: AnimationPlayer, animation_name: StringName, index: int, 
 func reset_beat(player: AnimationPlayer, animation_name: StringName, index: int) -> Error:
 	var found: DragimationOutcome = _edit_target(player, animation_name)
 	if found.is_ok():
-		found = TimingPass.reset_beat(found.value.animation, index, found.value.tracks)
+		found = BeatEdits.reset_beat(found.value.animation, index, _beat_options(found.value))
 	return _commit_planned(player, animation_name, found, "Dragimation: reset beat")
 
 
@@ -86,10 +90,10 @@ func reset_all(player: AnimationPlayer, animation_name: StringName) -> Error:
 ## pass of its own. A clip of another length gets the map scaled to its
 ## length (source and playback alike), and the message says so.
 func apply_timing_to(player: AnimationPlayer, from_name: StringName, to_name: StringName) -> Error:
-	var found: DragimationOutcome = _reuse_map(player, from_name, to_name)
+	var found: DragimationOutcome = _reuse(player, from_name, to_name)
 	if not found.is_ok():
 		return _refuse(found.error, found.message)
-	var reuse: Dictionary = found.value
+	var reuse: TimingReuse = found.value
 	var settings: Dictionary = {"from": String(from_name), "scale": reuse.factor}
 	var planned: DragimationOutcome = _plan_map(
 		player, player.get_animation(to_name), reuse.map, "reuse", settings, false
@@ -97,12 +101,17 @@ func apply_timing_to(player: AnimationPlayer, from_name: StringName, to_name: St
 	var name: String = "Dragimation: apply the timing of '%s' to '%s'" % [from_name, to_name]
 	var err: Error = _commit_planned(player, to_name, planned, name)
 	if err == OK and reuse.factor != 1.0:
-		noted.emit(reuse.note)
+		noted.emit(
+			(
+				"The timing of '%s' (%.3f s) was scaled to the length of '%s' (%.3f s)."
+				% [from_name, reuse.from_length, to_name, player.get_animation(to_name).length]
+			)
+		)
 	return err
 
 
 # Plans map on animation with the options the settings give: scope, snap,
-# the loop's length kept, the acted in-betweens.
+# the loop's length kept, the acted in-betweens, held poses.
 func _plan_map(
 	player: AnimationPlayer,
 	animation: Animation,
@@ -115,27 +124,35 @@ func _plan_map(
 	var found: DragimationOutcome = choice.scope(player, animation)
 	if not found.is_ok():
 		return found
-	var recorded: Dictionary = settings.duplicate()
+	var options: PassOptions = PassOptions.new()
+	options.scope = found.value
+	options.technique = technique
+	options.restart = restart
+	options.settings = settings.duplicate()
 	for name: String in ["k", "acting_speed", "snap_to_frames", "time_tracks"]:
-		recorded[name] = Settings.value(name)
-	var options: Dictionary = {
-		"scope": found.value, "technique": technique, "restart": restart, "settings": recorded
-	}
+		options.settings[name] = Settings.value(name)
 	if bool(Settings.value("snap_to_frames")):
-		options.snap_step = animation.step
+		options.snap_step = BeatEdits.frame_of(animation)
 	if bool(Settings.value("keep_inbetweens")):
-		options.inbetweens = float(Settings.value("inbetween_tolerance_s"))
-		recorded.inbetween_tolerance_s = options.inbetweens
+		options.inbetweens = true
+		options.inbetween_tolerance = float(Settings.value("inbetween_tolerance_s"))
+		options.settings.inbetween_tolerance_s = options.inbetween_tolerance
 	if holds is PackedFloat64Array and not (holds as PackedFloat64Array).is_empty():
 		options.holds = holds
-		recorded.held_poses = (holds as PackedFloat64Array).size()
+		options.settings.held_poses = (holds as PackedFloat64Array).size()
 	if animation.loop_mode != Animation.LOOP_NONE and bool(Settings.value("keep_loop_length")):
-		var kept: DragimationOutcome = TimeMapOps.keep_length(map, animation.length)
-		if not kept.is_ok():
-			return kept
-		map = kept.value
-		recorded.keep_loop_length = true
+		options.keep_length = true
+		options.settings.keep_loop_length = true
 	return TimingPass.plan(animation, map, options)
+
+
+# The options of a beat edit: the scope, and the snap when set.
+func _beat_options(target: Dictionary) -> PassOptions:
+	var options: PassOptions = PassOptions.new()
+	options.scope = target.tracks
+	if bool(Settings.value("snap_to_frames")):
+		options.snap_step = BeatEdits.frame_of(target.animation)
+	return options
 
 
 func _commit_planned(
@@ -173,44 +190,26 @@ func _edit_target(
 	return DragimationOutcome.ok({"animation": animation, "tracks": found.value})
 
 
-# The kept timing of from_name as a map for to_name: value {"map", "factor"
-# (the scale to to_name's length), "note"}.
-func _reuse_map(
+# The kept timing of from_name as a map for to_name (a TimingReuse).
+func _reuse(
 	player: AnimationPlayer, from_name: StringName, to_name: StringName
 ) -> DragimationOutcome:
 	var found: DragimationOutcome = _edit_target(player, from_name, false)
 	if not found.is_ok():
 		return found
-	var out: Dictionary = {"factor": 1.0, "note": ""}
-	var record: DragimationTiming = DragimationTiming.from_animation(found.value.animation)
 	var target: Animation = player.get_animation(to_name) if player.has_animation(to_name) else null
-	var editable: DragimationOutcome = (
-		DragimationRetimer.check_editable(target) if target != null else DragimationOutcome.new()
-	)
 	if from_name == to_name or target == null:
-		editable.refuse(ERR_INVALID_PARAMETER, "Pick another animation of the same player.")
-	elif not record.get_error().is_empty():
-		editable.refuse(ERR_INVALID_DATA, "The kept timing cannot be read: " + record.get_error())
-	elif record.is_empty() or record.original_length <= 0.0:
-		editable.refuse(ERR_DOES_NOT_EXIST, "'%s' has no kept timing to apply yet." % from_name)
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "Pick another animation of the same player."
+		)
+	var editable: DragimationOutcome = DragimationRetimer.check_editable(target)
 	if not editable.is_ok():
 		return editable
-	out.map = record.get_map()
-	out.factor = target.length / record.original_length
-	if out.factor != 1.0:
-		var fitted: DragimationOutcome = TimeMapOps.scale_both(out.map, out.factor)
-		if not fitted.is_ok():
-			return fitted
-		out.map = fitted.value
-		out.note = (
-			"The timing of '%s' (%.3f s) was scaled to the length of '%s' (%.3f s)."
-			% [from_name, record.original_length, to_name, target.length]
-		)
-	return DragimationOutcome.ok(out)
+	return TimingReuse.of(found.value.animation, target).with_context("'%s'" % from_name)
 
 
 func _commit(
-	player: AnimationPlayer, animation: Animation, timing_pass: Dictionary, action_name: String
+	player: AnimationPlayer, animation: Animation, timing_pass: PlannedPass, action_name: String
 ) -> void:
 	if timing_pass.moves:
 		var action: RefCounted = PassAction.new(animation, timing_pass)

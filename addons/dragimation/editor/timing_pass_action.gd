@@ -5,12 +5,13 @@ extends RefCounted
 ## the record exactly.
 
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
+const PlannedPass := preload("res://addons/dragimation/kept_timing/planned_pass.gd")
 
 var _animation: Animation
-var _pass: Dictionary
+var _pass: PlannedPass
 
 
-func _init(animation: Animation, timing_pass: Dictionary) -> void:
+func _init(animation: Animation, timing_pass: PlannedPass) -> void:
 	_animation = animation
 	_pass = timing_pass
 

@@ -1,85 +1,47 @@
 class_name DragimationTiming
-extends Resource
-## The timing kept with an animation: every timing applied to it since its
-## keys were authored, composed into one time map, and those authored key
-## times, so that the whole timing can be shown, edited, reused or reset
-## exactly.
+extends "res://addons/dragimation/kept_timing/timing_data.gd"
+## The timing kept with an animation: for every track, its keys as authored
+## and the timing it plays through now (the composition of every timing
+## applied to it since), and the list of those timings, so that the timing
+## can be shown, edited, reused or reset exactly. Tracks that were timed
+## together share one composed timing; a track no timing covered has none.
 ##
 ## The record travels in the animation's metadata under [constant META_KEY]
-## as plain data (a Dictionary of strings, numbers and packed arrays, no
+## as plain data (timing_codec.gd: strings, numbers and packed arrays, no
 ## script), so it goes wherever the clip goes and a scene still loads without
-## the addon. [method from_animation] reads it, [method store_in] writes it.
-## playback_at of an original key time is that key's time now (up to frame
-## snapping and the retimer's minimum key gap). A record is bound to the keys
-## it saw: [method check] refuses an animation whose keys were added, removed
-## or moved since.
+## the addon. [method read] reads it, [method store_in] writes it. A record is
+## bound to the keys it saw: [method check] refuses an animation whose timed
+## keys were added, removed or moved since. Tracks are known by path and type
+## (track_match.gd).
 
 ## The animation metadata key that holds the record.
 const META_KEY: StringName = &"dragimation_timing"
 const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
-## The "format" entry of the stored data.
-const FORMAT: String = "dragimation-timing"
-## The stored data's version.
-const VERSION: int = 1
-## A key counts as where the record left it within this many seconds (the
-## text format stores key times in 32 bits).
-const TIME_TOLERANCE: float = 1e-6
-## The per-track entries kept bit for bit (see [method to_data]).
-const EXACT_KEYS: PackedStringArray = ["original", "in_x", "out_x"]
-
-## The animation's length before the first timing.
-@export var original_length: float = 0.0
-## One entry per track, in track order: {"path": String, "type": int
-## (Animation.TrackType), "original": PackedFloat64Array (key times before the
-## first timing), "now": PackedFloat64Array (key times after the last one)};
-## a bezier track also has "in_x" and "out_x", its handles' original times;
-## "inbetween": PackedInt32Array, 1 for each key now that a timing added (an
-## acted in-between), 0 for the authored ones.
-@export var tracks: Array[Dictionary] = []
-## The composed time map, original source time to playback time now (empty
-## while no timing was applied).
-@export var source: PackedFloat64Array = PackedFloat64Array()
-## See [member source].
-@export var playback: PackedFloat64Array = PackedFloat64Array()
-## Each applied timing, oldest first: {"technique": String, "scope":
-## PackedStringArray (the paths of the tracks it retimed), "settings":
-## Dictionary, "source", "playback": PackedFloat64Array (its own map, in the
-## clip's time as it was before it)}.
-@export var passes: Array[Dictionary] = []
-
-var _error: String = ""
+const TrackMatch := preload("res://addons/dragimation/kept_timing/track_match.gd")
+const TimingCodec := preload("res://addons/dragimation/kept_timing/timing_codec.gd")
+const KeyCopy := preload("res://addons/dragimation/retime/key_copy.gd")
+const TrackRetime := preload("res://addons/dragimation/common/track_retime.gd")
 
 
-## The timing recorded in animation, or, when it has none, an empty timing
-## whose original keys are animation's keys as they are. A record that is not
-## valid gives an empty timing whose [method get_error] says why.
-static func from_animation(animation: Animation) -> DragimationTiming:
-	var timing: DragimationTiming = DragimationTiming.new()
+## The timing recorded in animation (the outcome's value), or, when it has
+## none, an empty timing whose original keys are animation's keys as they
+## are. A record that does not pass the codec's check is refused with why.
+static func read(animation: Animation) -> DragimationOutcome:
 	if animation == null:
-		timing._error = "there is no animation"
-		return timing
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, "there is no animation")
 	if not animation.has_meta(META_KEY):
-		timing._capture(animation)
-		return timing
-	var err: Error = timing.from_data(animation.get_meta(META_KEY))
-	if err != OK:
-		var problem: String = timing._error
-		timing = DragimationTiming.new()
-		timing._error = problem
-	return timing
+		return DragimationOutcome.ok(of_keys(animation))
+	return TimingCodec.decode(animation.get_meta(META_KEY), DragimationTiming.new())
 
 
 ## An empty timing whose original keys are animation's keys as they are now,
 ## whatever its metadata holds.
-static func from_keys(animation: Animation) -> DragimationTiming:
+static func of_keys(animation: Animation) -> DragimationTiming:
 	var timing: DragimationTiming = DragimationTiming.new()
-	timing._capture(animation)
+	timing.original_length = animation.length
+	for t: int in animation.get_track_count():
+		timing.tracks.append(TimedTrack.of_track(animation, t))
 	return timing
-
-
-## Why the last read or check failed, or "".
-func get_error() -> String:
-	return _error
 
 
 ## True while no timing was applied.
@@ -102,371 +64,162 @@ static func write_data(animation: Animation, data: Variant) -> void:
 		animation.set_meta(META_KEY, data)
 
 
-## The composed timing as a finalized map; an empty timing gives the identity
-## over [0, original_length].
-func get_map() -> DragimationTimeMap:
-	var map: DragimationTimeMap = DragimationTimeMap.new()
-	var s: PackedFloat64Array = source
-	var p: PackedFloat64Array = playback
-	if is_empty():
-		s = PackedFloat64Array([0.0, original_length])
-		p = s
-	map.from_dictionary(_map_data(s, p))
-	return map
+## The record as the plain data stored in the metadata.
+func to_data() -> Dictionary:
+	return TimingCodec.encode(self)
 
 
-## The composed timing as a time-map file's data ({"format":
-## "dragimation-time-map", "version": 1, "source", "playback"}).
-func to_time_map_file() -> Dictionary:
-	var map: DragimationTimeMap = get_map()
-	return _map_data(Array(map.get_source()), Array(map.get_playback()))
+## Which entry each track of animation is (see track_match.gd).
+func match_tracks(animation: Animation) -> TrackMatch:
+	return TrackMatch.of(animation, tracks)
 
 
-## OK when animation has exactly the keys this record left (same tracks and
-## track types, same key counts, same times; a track's path may have changed,
-## as renaming a node does); otherwise ERR_INVALID_DATA and get_error() says
-## what changed.
-func check(animation: Animation) -> Error:
-	_error = ""
+## The outcome's value is the TrackMatch of animation's tracks when the
+## tracks the record knows still have exactly the keys it left (the same
+## counts and times; tracks added, removed, renamed or reordered since are
+## no change); otherwise refused (ERR_INVALID_DATA) saying what changed.
+func check(animation: Animation) -> DragimationOutcome:
 	if animation == null:
-		return _fail("there is no animation")
-	if animation.get_track_count() != tracks.size():
-		return _fail(
-			(
-				"tracks were added or removed since the timing was recorded (it knew %d, now %d)"
-				% [tracks.size(), animation.get_track_count()]
-			)
-		)
-	for t: int in tracks.size():
-		var entry: Dictionary = tracks[t]
-		var path: String = str(animation.track_get_path(t))
-		# A renamed node renames its tracks' paths: that is the same track.
-		if animation.track_get_type(t) != entry.type:
-			return _fail(
-				(
-					"track %d (%s) is of another type than the one the timing was recorded on (%s)"
-					% [t, path, entry.path]
-				)
-			)
-		var now: PackedFloat64Array = entry.now
-		if animation.track_get_key_count(t) != now.size():
-			return _fail(
-				(
-					"keys were added or removed on track %d (%s) since the timing was recorded (%d then, %d now)"
-					% [t, path, now.size(), animation.track_get_key_count(t)]
-				)
-			)
-		for k: int in now.size():
-			var time: float = animation.track_get_key_time(t, k)
-			if absf(time - now[k]) > TIME_TOLERANCE * maxf(1.0, absf(time)):
-				return _fail(
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, "there is no animation")
+	var matched: TrackMatch = match_tracks(animation)
+	var problem: String = matched.changed(animation, tracks)
+	if not problem.is_empty():
+		return DragimationOutcome.failed(ERR_INVALID_DATA, problem)
+	return DragimationOutcome.ok(matched)
+
+
+## The composed timing entry e plays through (the identity over the clip as
+## authored when no timing moved it).
+func timing_of(e: int) -> DragimationTimeMap:
+	var index: int = tracks[e].timing if e >= 0 and e < tracks.size() else -1
+	if index >= 0:
+		return timings[index]
+	return _identity()
+
+
+## The timing of entries (indices into tracks; empty: all of them): the
+## composed timing most of them play through (the first one's among equals),
+## or the identity when none was timed.
+func map_for(entries: PackedInt32Array = PackedInt32Array()) -> DragimationTimeMap:
+	var counts: Dictionary = {}
+	var first: int = -1
+	var best: int = 0
+	var chosen: PackedInt32Array = entries.duplicate()
+	if chosen.is_empty():
+		for e: int in tracks.size():
+			chosen.append(e)
+	for e: int in chosen:
+		var index: int = tracks[e].timing if e >= 0 and e < tracks.size() else -1
+		if index < 0:
+			continue
+		counts[index] = int(counts.get(index, 0)) + 1
+		if counts[index] > best:
+			best = counts[index]
+			first = index
+	return timings[first] if first >= 0 else _identity()
+
+
+## The timing of every track as a time-map file's data ({"format":
+## "dragimation-time-map", "version": 1, "source", "playback"}): see
+## [method map_for].
+func to_time_map_file() -> Dictionary:
+	var map: DragimationTimeMap = map_for()
+	return TimingCodec.map_data(Array(map.get_source()), Array(map.get_playback()))
+
+
+## This timing followed by one more, for animation whose tracks are matched
+## (from [method check]): map (finalized, in the clip's time as it plays now)
+## applied by retime_plan (a DragimationRetimer plan of animation: its tracks
+## are the ones timed), summary its entry in the list of passes, and the
+## keys added after it (in-betweens, held poses). Every track timed now plays
+## through its own timing composed with map; the others keep theirs; the
+## entries follow the tracks as they are now (renamed, reordered, added,
+## removed). The outcome's value is the DragimationTiming after it; this
+## timing is left as it was.
+func with_pass(
+	animation: Animation,
+	matched: TrackMatch,
+	retime_plan: DragimationRetimePlan,
+	map: DragimationTimeMap,
+	summary: PassRecord,
+	added: Array[KeyCopy] = []
+) -> DragimationOutcome:
+	var next: DragimationTiming = DragimationTiming.new()
+	next.original_length = original_length
+	next.passes = passes.duplicate()
+	next.passes.append(summary)
+	var retimed: Dictionary = {}
+	for entry: TrackRetime in retime_plan.tracks:
+		retimed[entry.track] = entry
+	var composed: Dictionary = {}
+	var kept: Dictionary = {}
+	for t: int in animation.get_track_count():
+		var e: int = matched.entries[t] if t < matched.entries.size() else -1
+		var track: TimedTrack = tracks[e].copy() if e >= 0 else TimedTrack.of_track(animation, t)
+		track.path = str(animation.track_get_path(t))
+		if retimed.has(t):
+			var entry: TrackRetime = retimed[t]
+			if entry.new_times.size() != track.now.size():
+				return DragimationOutcome.failed(
+					ERR_INVALID_PARAMETER,
 					(
-						"key %d of track %d (%s) moved since the timing was recorded (%s s then, %s s now)"
-						% [k, t, path, now[k], time]
+						"the retime plan gives track %d (%s) other keys than the timing knows"
+						% [t, track.path]
 					)
 				)
-	return OK
-
-
-## Takes the track paths as animation has them now (after a node was
-## renamed); call after [method check] passed.
-func follow_paths(animation: Animation) -> void:
-	for t: int in mini(tracks.size(), animation.get_track_count()):
-		tracks[t].path = str(animation.track_get_path(t))
-
-
-## This timing followed by one more: map (finalized, in the clip's time as it
-## plays now) applied by retime_plan (a DragimationRetimer plan of the same
-## animation; its tracks are the ones retimed) and the in-betweens added
-## after it (see InbetweenKeys: {"track", "time"}). The outcome's value is
-## the DragimationTiming after it; this timing is left as it was.
-func with_pass(
-	map: DragimationTimeMap,
-	retime_plan: DragimationRetimePlan,
-	technique: String,
-	settings: Dictionary = {},
-	added: Array = []
-) -> DragimationOutcome:
-	var composed: DragimationTimeMap = map
-	if not is_empty():
-		var result: DragimationOutcome = TimeMapOps.compose(get_map(), map)
-		if not result.is_ok():
-			return result
-		composed = result.value
-	var next: DragimationTiming = duplicate_timing()
-	next.source = composed.get_source()
-	next.playback = composed.get_playback()
-	var scope: PackedStringArray = PackedStringArray()
-	for entry: Dictionary in retime_plan.tracks:
-		var track: int = entry.track
-		if track < 0 or track >= next.tracks.size():
+			track.now = entry.new_times.duplicate()
+			if not composed.has(track.timing):
+				var made: DragimationOutcome = _after(track.timing, map)
+				if not made.is_ok():
+					return made
+				next.timings.append(made.value)
+				composed[track.timing] = next.timings.size() - 1
+			track.timing = composed[track.timing]
+		elif track.timing >= 0:
+			if not kept.has(track.timing):
+				next.timings.append(timings[track.timing])
+				kept[track.timing] = next.timings.size() - 1
+			track.timing = kept[track.timing]
+		next.tracks.append(track)
+	for key: KeyCopy in added:
+		if key.track < 0 or key.track >= next.tracks.size():
 			return DragimationOutcome.failed(
 				ERR_INVALID_PARAMETER,
-				"the retime plan names track %d, which the timing does not know" % track
+				"a key is added to track %d, which does not exist" % key.track
 			)
-		if not entry.get("in_scope", true):
-			continue
-		var new_times: PackedFloat64Array = entry.new
-		next.tracks[track]["now"] = new_times.duplicate()
-		scope.append(next.tracks[track].path)
-	for key: Dictionary in added:
-		var entry: Dictionary = next.tracks[key.track]
-		var now: PackedFloat64Array = entry.now
-		var mask: PackedInt32Array = entry.inbetween
-		var at: int = now.bsearch(key.time)
-		now.insert(at, key.time)
-		mask.insert(at, 1)
-		entry.now = now
-		entry.inbetween = mask
-	(
-		next
-		. passes
-		. append(
-			{
-				"technique": technique,
-				"scope": scope,
-				"settings": settings.duplicate(true),
-				"source": map.get_source(),
-				"playback": map.get_playback(),
-			}
-		)
-	)
+		var track: TimedTrack = next.tracks[key.track]
+		var at: int = track.now.bsearch(key.time)
+		track.now.insert(at, key.time)
+		track.added.insert(at, 1)
 	return DragimationOutcome.ok(next)
 
 
-## What puts every key of animation back where it was before the first
-## timing (times, bezier handles and length, exactly): the acted in-betweens
-## to remove first ("removed": {"track", "time", "value", "transition"}),
-## then a DragimationRetimer plan of the authored keys ("plan"): the
-## outcome's value is {"plan", "removed"}; refused when the keys changed.
-func reset_plan(animation: Animation) -> DragimationOutcome:
-	if check(animation) != OK:
-		return DragimationOutcome.failed(ERR_INVALID_DATA, _error)
-	var plan_tracks: Array[Dictionary] = []
-	var removed: Array[Dictionary] = []
-	for t: int in tracks.size():
-		var entry: Dictionary = tracks[t]
-		var original: PackedFloat64Array = entry.original
-		var old_times: PackedFloat64Array = PackedFloat64Array()
-		var mask: PackedInt32Array = entry.inbetween
-		for k: int in mask.size():
-			var time: float = animation.track_get_key_time(t, k)
-			if mask[k] == 0:
-				old_times.append(time)
-			else:
-				(
-					removed
-					. append(
-						{
-							"track": t,
-							"time": time,
-							"value": animation.track_get_key_value(t, k),
-							"transition": animation.track_get_key_transition(t, k),
-						}
-					)
-				)
-		var step: Dictionary = {
-			"track": t,
-			"type": animation.track_get_type(t),
-			"path": animation.track_get_path(t),
-			"old": old_times,
-			"new": original.duplicate(),
-		}
-		if entry.has("in_x"):
-			var old_keys: Array[Array] = []
-			var new_keys: Array[Array] = []
-			for k: int in original.size():
-				var data: Array = animation.track_get_key_value(t, k)
-				old_keys.append(data)
-				var back: Array = data.duplicate()
-				back[1] = entry.in_x[k]
-				back[3] = entry.out_x[k]
-				new_keys.append(back)
-			step["old_bezier"] = old_keys
-			step["new_bezier"] = new_keys
-		plan_tracks.append(step)
-	var back: DragimationRetimePlan = DragimationRetimePlan.new()
-	back.tracks = plan_tracks
-	back.old_length = animation.length
-	back.new_length = original_length
-	for step: Dictionary in plan_tracks:
-		back.key_count += (step.new as PackedFloat64Array).size()
-	return DragimationOutcome.ok({"removed": removed, "plan": back})
-
-
-## A deep copy (its own arrays and dictionaries).
+## A deep copy (its own arrays; the timings, never changed, are shared).
 func duplicate_timing() -> DragimationTiming:
 	var copy: DragimationTiming = DragimationTiming.new()
-	copy.from_data(to_data())
+	copy.original_length = original_length
+	for track: TimedTrack in tracks:
+		copy.tracks.append(track.copy())
+	copy.timings = timings.duplicate()
+	copy.passes = passes.duplicate()
 	return copy
 
 
-## The record as the plain data stored in the metadata. Times that a reset
-## must give back exactly (original key times and bezier handle times) are
-## stored as their IEEE-754 bit patterns (PackedInt64Array): Godot's text
-## resources do not read most doubles back bit for bit.
-func to_data() -> Dictionary:
-	var track_data: Array = []
-	for entry: Dictionary in tracks:
-		var stored: Dictionary = entry.duplicate(true)
-		for key: String in EXACT_KEYS:
-			if stored.has(key):
-				stored[key] = (stored[key] as PackedFloat64Array).to_byte_array().to_int64_array()
-		track_data.append(stored)
-	var pass_data: Array = []
-	for entry: Dictionary in passes:
-		pass_data.append(entry.duplicate(true))
-	return {
-		"format": FORMAT,
-		"version": VERSION,
-		"original_length": original_length,
-		"source": source.duplicate(),
-		"playback": playback.duplicate(),
-		"tracks": track_data,
-		"passes": pass_data,
-	}
+# The timing index plays through, followed by map, simplified.
+func _after(index: int, map: DragimationTimeMap) -> DragimationOutcome:
+	var exact: DragimationTimeMap = map
+	if index >= 0:
+		var result: DragimationOutcome = TimeMapOps.compose(timings[index], map)
+		if not result.is_ok():
+			return result
+		exact = result.value
+	return TimeMapOps.simplify(exact, TOLERANCE)
 
 
-## Reads data written by [method to_data]; anything else is refused
-## (ERR_INVALID_DATA, get_error() says why) and this timing is left as it was.
-func from_data(data: Variant) -> Error:
-	_error = ""
-	var problem: String = _validate(data)
-	var decoded: Array[Dictionary] = []
-	if problem.is_empty():
-		for t: int in (data.tracks as Array).size():
-			var entry: Variant = _decode_track(data.tracks[t])
-			if entry is String:
-				problem = "track %d: %s" % [t, entry]
-				break
-			decoded.append(entry)
-	if not problem.is_empty():
-		return _fail("the recorded timing is not valid: " + problem)
-	original_length = data.original_length
-	source = (data.source as PackedFloat64Array).duplicate()
-	playback = (data.playback as PackedFloat64Array).duplicate()
-	tracks = decoded
-	passes.clear()
-	for entry: Dictionary in data.passes:
-		passes.append(entry.duplicate(true))
-	return OK
-
-
-func _capture(animation: Animation) -> void:
-	original_length = animation.length
-	tracks.clear()
-	for t: int in animation.get_track_count():
-		var times: PackedFloat64Array = PackedFloat64Array()
-		for k: int in animation.track_get_key_count(t):
-			times.append(animation.track_get_key_time(t, k))
-		var entry: Dictionary = {
-			"path": str(animation.track_get_path(t)),
-			"type": animation.track_get_type(t),
-			"original": times,
-			"now": times.duplicate(),
-			"inbetween": _zeros(times.size()),
-		}
-		if animation.track_get_type(t) == Animation.TYPE_BEZIER:
-			var in_x: PackedFloat64Array = PackedFloat64Array()
-			var out_x: PackedFloat64Array = PackedFloat64Array()
-			for k: int in times.size():
-				var key: Array = animation.track_get_key_value(t, k)
-				in_x.append(key[1])
-				out_x.append(key[3])
-			entry["in_x"] = in_x
-			entry["out_x"] = out_x
-		tracks.append(entry)
-
-
-static func _validate(data: Variant) -> String:
-	if typeof(data) != TYPE_DICTIONARY:
-		return "it is not a Dictionary"
-	if data.get("format") != FORMAT:
-		return "its format is not '%s'" % FORMAT
-	if typeof(data.get("version")) != TYPE_INT or data.version != VERSION:
-		return "its version is not %d" % VERSION
-	if typeof(data.get("original_length")) != TYPE_FLOAT or not is_finite(data.original_length):
-		return "original_length is not a finite number"
-	for key: String in ["source", "playback"]:
-		if typeof(data.get(key)) != TYPE_PACKED_FLOAT64_ARRAY:
-			return "%s is not a PackedFloat64Array" % key
-	if typeof(data.get("tracks")) != TYPE_ARRAY or typeof(data.get("passes")) != TYPE_ARRAY:
-		return "tracks and passes must be Arrays"
-	var has_map: bool = not (data.source as PackedFloat64Array).is_empty()
-	if has_map != not(data.passes as Array).is_empty():
-		return "its composed map and its list of timings disagree"
-	if has_map:
-		var map: DragimationTimeMap = DragimationTimeMap.new()
-		if map.from_dictionary(_map_data(data.source, data.playback)) != OK:
-			return "its composed map: " + map.get_error_message()
-	for i: int in (data.passes as Array).size():
-		var entry: Variant = data.passes[i]
-		if (
-			typeof(entry) != TYPE_DICTIONARY
-			or typeof(entry.get("technique")) != TYPE_STRING
-			or typeof(entry.get("scope")) != TYPE_PACKED_STRING_ARRAY
-			or typeof(entry.get("settings")) != TYPE_DICTIONARY
-			or typeof(entry.get("source")) != TYPE_PACKED_FLOAT64_ARRAY
-			or typeof(entry.get("playback")) != TYPE_PACKED_FLOAT64_ARRAY
-		):
-			return "timing %d lacks technique, scope, settings, source or playback" % i
-	return ""
-
-
-# The track entry with its exact times decoded, or why it is not valid.
-static func _decode_track(entry: Variant) -> Variant:
-	if typeof(entry) != TYPE_DICTIONARY:
-		return "not a Dictionary"
-	if typeof(entry.get("path")) != TYPE_STRING or typeof(entry.get("type")) != TYPE_INT:
-		return "path or type missing"
-	var out: Dictionary = {"path": entry.path, "type": entry.type}
-	var keys: Array[String] = ["original", "now"]
-	if entry.type == Animation.TYPE_BEZIER:
-		keys.append_array(["in_x", "out_x"])
-	for key: String in keys:
-		var times: PackedFloat64Array = PackedFloat64Array()
-		if key in EXACT_KEYS:
-			if typeof(entry.get(key)) != TYPE_PACKED_INT64_ARRAY:
-				return "%s is not a PackedInt64Array (of the times' bits)" % key
-			times = (entry[key] as PackedInt64Array).to_byte_array().to_float64_array()
-		else:
-			if typeof(entry.get(key)) != TYPE_PACKED_FLOAT64_ARRAY:
-				return "%s is not a PackedFloat64Array" % key
-			times = (entry[key] as PackedFloat64Array).duplicate()
-		for value: float in times:
-			if not is_finite(value):
-				return "%s holds a number that is not finite" % key
-		out[key] = times
-	var count: int = (out.original as PackedFloat64Array).size()
-	for key: String in keys:
-		if key != "now" and (out[key] as PackedFloat64Array).size() != count:
-			return "%s has %d times, original %d" % [key, out[key].size(), count]
-	var mask: Variant = entry.get("inbetween")
-	if (
-		typeof(mask) != TYPE_PACKED_INT32_ARRAY
-		or (mask as PackedInt32Array).size() != out.now.size()
-	):
-		return "inbetween is not a PackedInt32Array as long as now"
-	if (
-		(mask as PackedInt32Array).count(0) != count
-		or (mask as PackedInt32Array).count(1) + count != out.now.size()
-	):
-		return "inbetween marks other than the keys added to the original ones"
-	out["inbetween"] = (mask as PackedInt32Array).duplicate()
-	return out
-
-
-static func _zeros(count: int) -> PackedInt32Array:
-	var out: PackedInt32Array = PackedInt32Array()
-	out.resize(count)
-	out.fill(0)
-	return out
-
-
-static func _map_data(s: Variant, p: Variant) -> Dictionary:
-	return {"format": "dragimation-time-map", "version": 1, "source": s, "playback": p}
-
-
-func _fail(message: String) -> Error:
-	_error = message
-	return ERR_INVALID_DATA
+func _identity() -> DragimationTimeMap:
+	var map: DragimationTimeMap = DragimationTimeMap.new()
+	var end: float = original_length if original_length > 0.0 else 1.0
+	map.from_dictionary(
+		TimingCodec.map_data(PackedFloat64Array([0.0, end]), PackedFloat64Array([0.0, end]))
+	)
+	return map

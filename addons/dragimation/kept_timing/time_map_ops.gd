@@ -81,9 +81,15 @@ static func _scaled(
 	return _make(source, playback, result)
 
 
-## map scaled in playback so that the clip keeps its length: playback times
-## multiplied by length / playback_at(length). Needs playback_at(0) = 0, so
-## that the loop still starts at 0.
+## map changed so that the clip keeps its length (playback_at(length) =
+## length) while what was acted comes out as acted where it can: the stretch
+## after the acted part, which the map only shifts, absorbs the change (it is
+## scaled to end at length). Where there is no such stretch (the acting
+## reached the clip's end) or the acted part alone ends at or past length,
+## the map from where the acting began (where it stops being the identity) is
+## scaled in playback to end at length instead. Either way every time before
+## the acting began keeps its playback exactly, and past length the map is
+## the identity. Needs playback_at(0) = 0, so that the loop still starts at 0.
 static func keep_length(map: DragimationTimeMap, length: float) -> DragimationOutcome:
 	var problem: String = _check_finalized(map, "the timing")
 	if not problem.is_empty():
@@ -104,11 +110,106 @@ static func keep_length(map: DragimationTimeMap, length: float) -> DragimationOu
 			)
 		)
 	var end: float = map.playback_at(length)
-	if not is_finite(end) or end <= 0.0:
+	if end == length:
+		return DragimationOutcome.ok(map)
+	var source: PackedFloat64Array = PackedFloat64Array()
+	var playback: PackedFloat64Array = PackedFloat64Array()
+	# The map within the clip, with a tuple at its end.
+	var s: PackedFloat64Array = map.get_source()
+	var p: PackedFloat64Array = map.get_playback()
+	for i: int in s.size():
+		if s[i] < length:
+			source.append(s[i])
+			playback.append(p[i])
+	source.append(length)
+	playback.append(end)
+	var n: int = source.size()
+	var shift: float = end - length
+	var tail: int = n - 1
+	while tail > 0 and _same(playback[tail - 1] - source[tail - 1], shift, playback[tail - 1]):
+		tail -= 1
+	if tail < n - 1 and playback[tail] < length:
+		# The stretch after the acted part (from tuple tail) absorbs the change.
+		source.resize(tail + 1)
+		playback.resize(tail + 1)
+		source.append(length)
+		playback.append(length)
+		return _make(source, playback, "the timing that keeps the length")
+	var start: int = 0
+	while start + 1 < n and playback[start + 1] == source[start + 1]:
+		start += 1
+	var from: float = source[start]
+	if not is_finite(end) or end <= from:
 		return DragimationOutcome.failed(
 			ERR_INVALID_DATA, "the timing gives the clip no length to scale"
 		)
-	return scale_playback(map, length / end)
+	var factor: float = (length - from) / (end - from)
+	for i: int in range(start + 1, n):
+		playback[i] = from + (playback[i] - from) * factor
+	playback[n - 1] = length
+	return _make(source, playback, "the timing that keeps the length")
+
+
+## map simplified: as few of its tuples as keep playback_at within tolerance
+## seconds of map's at every source time (both maps are linear between their
+## tuples, so checking at map's tuples bounds it everywhere). The first and
+## last tuple, a hold's first and last tuple (a hold stays a hold, exactly),
+## and every tuple where playback equals source are kept as they are. A map
+## recorded at any pointer rate so keeps only the bends its timing has.
+static func simplify(map: DragimationTimeMap, tolerance: float) -> DragimationOutcome:
+	var problem: String = _check_finalized(map, "the timing")
+	if not problem.is_empty():
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
+	if not is_finite(tolerance) or tolerance < 0.0:
+		return DragimationOutcome.failed(
+			ERR_INVALID_PARAMETER, "the simplification tolerance must be 0 or more seconds"
+		)
+	var s: PackedFloat64Array = map.get_source()
+	var p: PackedFloat64Array = map.get_playback()
+	var n: int = s.size()
+	if n <= 2:
+		return DragimationOutcome.ok(map)
+	var source: PackedFloat64Array = PackedFloat64Array([s[0]])
+	var playback: PackedFloat64Array = PackedFloat64Array([p[0]])
+	var anchor: int = 0
+	var low: float = -INF
+	var high: float = INF
+	var j: int = 1
+	while j < n:
+		var fixed: bool = j == n - 1 or s[j] == s[j - 1] or s[j] == s[j + 1] or p[j] == s[j]
+		if s[j] == s[anchor]:
+			# Within a hold: only its last tuple matters.
+			if j + 1 < n and s[j + 1] == s[j]:
+				j += 1
+				continue
+			source.append(s[j])
+			playback.append(p[j])
+			anchor = j
+			low = -INF
+			high = INF
+			j += 1
+			continue
+		var span: float = s[j] - s[anchor]
+		var slope: float = (p[j] - p[anchor]) / span
+		if (slope < low or slope > high) and j - 1 > anchor:
+			# The chord to j misses a tuple before it: end the stretch there.
+			anchor = j - 1
+			source.append(s[anchor])
+			playback.append(p[anchor])
+			low = -INF
+			high = INF
+			continue
+		if fixed:
+			source.append(s[j])
+			playback.append(p[j])
+			anchor = j
+			low = -INF
+			high = INF
+		else:
+			low = maxf(low, (p[j] - tolerance - p[anchor]) / span)
+			high = minf(high, (p[j] + tolerance - p[anchor]) / span)
+		j += 1
+	return _make(source, playback, "the simplified timing")
 
 
 ## Finalizes the tuples of a performance over a loop of length that may have
@@ -234,6 +335,12 @@ static func move_beat(
 		source.append(after)
 		playback.append(after)
 	return _make(source, playback, "the moved beat")
+
+
+# True when two shifts are one up to the rounding of times near at (a
+# performance's end shift is computed once per tuple).
+static func _same(a: float, b: float, at: float) -> bool:
+	return absf(a - b) <= 1e-12 * maxf(1.0, absf(at))
 
 
 static func _append_new(

@@ -20,14 +20,24 @@ const RELATIVE_SEPARATION: float = 1.05e-5
 const MIN_LENGTH: float = 0.001
 ## The largest finite 32-bit float: lengths and key times are stored as such.
 const FLOAT32_MAX: float = 3.4028234663852886e38
+const TrackRetime := preload("res://addons/dragimation/common/track_retime.gd")
 
 
 ## Validates and computes a retime of animation by time_map (a finalized
-## DragimationTimeMap) without touching it. snap_step > 0 snaps keys to that
-## step (see the time map's retime_keys for the policy). The plan's error is
-## OK when it can be applied; otherwise its message says why.
+## DragimationTimeMap) without touching it. snap_step > 0 snaps the keys the
+## map moves to that step (see the time map's retime_keys for the policy),
+## and the length with them. scope: the tracks retimed (indices; empty: all);
+## the others keep every key and are never a reason to refuse. The new
+## length is where the map puts the old one (snapped too), at least where the
+## last key that was inside the clip lands, and, when a track with keys is
+## left out, at least the old length (those tracks keep playing as they
+## did). The plan's error is OK when it can be applied; otherwise its message
+## says why.
 static func plan(
-	animation: Animation, time_map: DragimationTimeMap, snap_step: float = 0.0
+	animation: Animation,
+	time_map: DragimationTimeMap,
+	snap_step: float = 0.0,
+	scope: PackedInt32Array = PackedInt32Array()
 ) -> DragimationRetimePlan:
 	var result: DragimationRetimePlan = DragimationRetimePlan.new()
 	var editable: DragimationOutcome = check_editable(animation)
@@ -45,7 +55,38 @@ static func plan(
 				% animation.length
 			)
 		)
-	var new_length: float = _stored_length(time_map.playback_at(animation.length))
+	if not (is_finite(snap_step) and snap_step >= 0.0):
+		return result.refuse(
+			ERR_INVALID_PARAMETER, "The snap step must be 0 (off) or a positive number of seconds."
+		)
+	for t: int in scope:
+		if t < 0 or t >= animation.get_track_count():
+			return result.refuse(
+				ERR_INVALID_PARAMETER, "The scope names track %d, which does not exist." % t
+			)
+	var length: float = animation.length
+	var end: float = time_map.playback_at(length)
+	if snap_step > 0.0 and end != length:
+		end = maxf(snap_step, roundf(end / snap_step) * snap_step)
+	var left_out: bool = false
+	for track: int in animation.get_track_count():
+		if not scope.is_empty() and not track in scope:
+			left_out = left_out or animation.track_get_key_count(track) > 0
+			continue
+		var entry: TrackRetime = TrackRetime.new()
+		var problem: String = _plan_track(animation, time_map, snap_step, track, entry)
+		if not problem.is_empty():
+			return result.refuse(
+				ERR_INVALID_DATA,
+				"Track %d (%s) %s" % [track, animation.track_get_path(track), problem]
+			)
+		for key: int in entry.old_times.size():
+			if entry.old_times[key] >= 0.0 and entry.old_times[key] <= length:
+				end = maxf(end, entry.new_times[key])
+		result.tracks.append(entry)
+	if left_out:
+		end = maxf(end, length)
+	var new_length: float = _stored_length(end)
 	if not (is_finite(new_length) and new_length >= MIN_LENGTH and new_length <= FLOAT32_MAX):
 		return (
 			result
@@ -56,75 +97,12 @@ static func plan(
 						"The time map gives the %.3f s animation a length of %s s, which Godot cannot hold; "
 						+ "the map must cover the clip with playback times from 0 to a positive end."
 					)
-					% [animation.length, new_length]
+					% [length, new_length]
 				)
 			)
 		)
-	for track: int in animation.get_track_count():
-		var count: int = animation.track_get_key_count(track)
-		var old_times: PackedFloat64Array = PackedFloat64Array()
-		old_times.resize(count)
-		for key: int in count:
-			old_times[key] = animation.track_get_key_time(track, key)
-			# Godot treats keys this close as one when inserting: moving them
-			# could merge them, so refuse rather than lose a key.
-			if key > 0 and is_equal_approx(old_times[key - 1], old_times[key]):
-				return (
-					result
-					. refuse(
-						ERR_INVALID_DATA,
-						(
-							(
-								"Track %d (%s) has two keys too close together to move safely (at %.6f s); "
-								+ "move them apart first."
-							)
-							% [track, animation.track_get_path(track), old_times[key]]
-						)
-					)
-				)
-		var new_times: PackedFloat64Array = time_map.retime_keys(
-			old_times, MIN_SEPARATION, RELATIVE_SEPARATION, snap_step
-		)
-		if not time_map.get_error_message().is_empty():
-			return result.refuse(
-				ERR_INVALID_DATA,
-				(
-					"Track %d (%s) cannot be retimed: %s."
-					% [track, animation.track_get_path(track), time_map.get_error_message()]
-				)
-			)
-		var outside: int = _first_pushed_outside(old_times, new_times, animation.length, new_length)
-		if outside >= 0:
-			return result.refuse(
-				ERR_INVALID_DATA,
-				(
-					(
-						"Track %d (%s) would get a key at %.6f s, outside the retimed animation "
-						+ "(0 to %.6f s): the performance passes its keys too fast to keep them "
-						+ "apart, or the time map does not cover the clip. Perform it again."
-					)
-					% [track, animation.track_get_path(track), new_times[outside], new_length]
-				)
-			)
-		var entry: Dictionary = {
-			"track": track,
-			"type": animation.track_get_type(track),
-			"path": animation.track_get_path(track),
-			"old": old_times,
-			"new": new_times,
-		}
-		if animation.track_get_type(track) == Animation.TYPE_BEZIER and count > 0:
-			var handles: String = _plan_handles(animation, time_map, entry)
-			if not handles.is_empty():
-				return result.refuse(
-					ERR_INVALID_DATA,
-					(
-						"Track %d (%s) cannot be retimed: %s."
-						% [track, animation.track_get_path(track), handles]
-					)
-				)
-		result.tracks.append(entry)
-	result.old_length = animation.length
+	result.track_count = animation.get_track_count()
+	result.old_length = length
 	result.new_length = new_length
 	result.key_count = _key_count(animation)
 	return result
@@ -133,9 +111,9 @@ static func plan(
 ## Carries out a plan made by [method plan]. Refused (nothing written) when
 ## the plan was refused or the animation changed since the plan was made.
 static func apply(animation: Animation, retime_plan: DragimationRetimePlan) -> DragimationOutcome:
-	var outcome: DragimationOutcome = _check_matches(animation, retime_plan, "old")
+	var outcome: DragimationOutcome = _check_matches(animation, retime_plan, true)
 	if outcome.is_ok():
-		_set_times(animation, retime_plan, "old", "new")
+		_set_times(animation, retime_plan, false)
 		animation.length = retime_plan.new_length
 	return outcome
 
@@ -143,9 +121,9 @@ static func apply(animation: Animation, retime_plan: DragimationRetimePlan) -> D
 ## Takes back an applied plan: every key, handle and the length as they were.
 ## Refused (nothing written) when the animation is not as the plan left it.
 static func revert(animation: Animation, retime_plan: DragimationRetimePlan) -> DragimationOutcome:
-	var outcome: DragimationOutcome = _check_matches(animation, retime_plan, "new")
+	var outcome: DragimationOutcome = _check_matches(animation, retime_plan, false)
 	if outcome.is_ok():
-		_set_times(animation, retime_plan, "new", "old")
+		_set_times(animation, retime_plan, true)
 		animation.length = retime_plan.old_length
 	return outcome
 
@@ -153,9 +131,12 @@ static func revert(animation: Animation, retime_plan: DragimationRetimePlan) -> 
 ## Plans and applies in one step; on failure the animation is untouched and
 ## the plan's error and message say why.
 static func retime(
-	animation: Animation, time_map: DragimationTimeMap, snap_step: float = 0.0
+	animation: Animation,
+	time_map: DragimationTimeMap,
+	snap_step: float = 0.0,
+	scope: PackedInt32Array = PackedInt32Array()
 ) -> DragimationRetimePlan:
-	var result: DragimationRetimePlan = plan(animation, time_map, snap_step)
+	var result: DragimationRetimePlan = plan(animation, time_map, snap_step, scope)
 	if result.is_ok():
 		var applied: DragimationOutcome = apply(animation, result)
 		if not applied.is_ok():
@@ -212,11 +193,58 @@ static func imported_source(animation: Animation) -> String:
 	return file
 
 
+# Fills entry with track's retime, or says why it cannot be retimed (the
+# rest of a sentence that starts with the track's name).
+static func _plan_track(
+	animation: Animation,
+	time_map: DragimationTimeMap,
+	snap_step: float,
+	track: int,
+	entry: TrackRetime
+) -> String:
+	var count: int = animation.track_get_key_count(track)
+	var old_times: PackedFloat64Array = PackedFloat64Array()
+	old_times.resize(count)
+	for key: int in count:
+		old_times[key] = animation.track_get_key_time(track, key)
+		# Godot treats keys this close as one when inserting: moving them
+		# could merge them, so refuse rather than lose a key.
+		if key > 0 and is_equal_approx(old_times[key - 1], old_times[key]):
+			return (
+				"has two keys too close together to move safely (at %.6f s); move them apart first."
+				% old_times[key]
+			)
+	var new_times: PackedFloat64Array = time_map.retime_keys(
+		old_times, MIN_SEPARATION, RELATIVE_SEPARATION, snap_step
+	)
+	if not time_map.get_error_message().is_empty():
+		return "cannot be retimed: %s." % time_map.get_error_message()
+	for key: int in count:
+		if old_times[key] >= 0.0 and new_times[key] < 0.0:
+			return (
+				(
+					"would get a key at %.6f s, before the clip's start: the time map does not "
+					+ "cover the clip from 0. Perform it again."
+				)
+				% new_times[key]
+			)
+	entry.track = track
+	entry.type = animation.track_get_type(track)
+	entry.path = animation.track_get_path(track)
+	entry.old_times = old_times
+	entry.new_times = new_times
+	if entry.type == Animation.TYPE_BEZIER and count > 0:
+		var handles: String = _plan_handles(animation, time_map, entry)
+		if not handles.is_empty():
+			return "cannot be retimed: %s." % handles
+	return ""
+
+
 # Bezier keys are rewritten whole through track_set_key_value ([value,
 # in.x, in.y, out.x, out.y, mode]): the handle setters would re-balance the
 # other handle in balanced mode, so the result would not be exact.
 static func _plan_handles(
-	animation: Animation, time_map: DragimationTimeMap, entry: Dictionary
+	animation: Animation, time_map: DragimationTimeMap, entry: TrackRetime
 ) -> String:
 	var track: int = entry.track
 	var count: int = animation.track_get_key_count(track)
@@ -230,10 +258,14 @@ static func _plan_handles(
 		old_keys.append(data)
 		in_x[key] = data[1]
 		out_x[key] = data[3]
-	var new_in_x: PackedFloat64Array = time_map.scale_in_handles(entry.old, entry.new, in_x)
+	var new_in_x: PackedFloat64Array = time_map.scale_in_handles(
+		entry.old_times, entry.new_times, in_x
+	)
 	if not time_map.get_error_message().is_empty():
 		return time_map.get_error_message()
-	var new_out_x: PackedFloat64Array = time_map.scale_out_handles(entry.old, entry.new, out_x)
+	var new_out_x: PackedFloat64Array = time_map.scale_out_handles(
+		entry.old_times, entry.new_times, out_x
+	)
 	if not time_map.get_error_message().is_empty():
 		return time_map.get_error_message()
 	var new_keys: Array[Array] = []
@@ -242,8 +274,8 @@ static func _plan_handles(
 		data[1] = new_in_x[key]
 		data[3] = new_out_x[key]
 		new_keys.append(data)
-	entry["old_bezier"] = old_keys
-	entry["new_bezier"] = new_keys
+	entry.old_bezier = old_keys
+	entry.new_bezier = new_keys
 	return ""
 
 
@@ -252,22 +284,22 @@ static func _plan_handles(
 # last, and inserted again in order at their new times. Every insertion is an
 # append, so the cost is linear in the keys, and since new times keep the
 # order and stay apart (see MIN_SEPARATION) no key can merge with another.
+# before: from the new times back to the old ones (a revert).
 static func _set_times(
-	animation: Animation, retime_plan: DragimationRetimePlan, from: String, to: String
+	animation: Animation, retime_plan: DragimationRetimePlan, before: bool
 ) -> void:
-	for entry: Dictionary in retime_plan.tracks:
-		var track: int = entry.track
-		var src: PackedFloat64Array = entry[from]
-		var dst: PackedFloat64Array = entry[to]
-		if src == dst and not entry.has("new_bezier"):
+	for entry: TrackRetime in retime_plan.tracks:
+		if not entry.moves():
 			continue
+		var track: int = entry.track
+		var dst: PackedFloat64Array = entry.times(before)
 		var count: int = dst.size()
 		var values: Array = []
 		var transitions: PackedFloat32Array = PackedFloat32Array()
 		values.resize(count)
 		transitions.resize(count)
-		if entry.has("new_bezier"):
-			values = entry[to + "_bezier"]
+		if not entry.old_bezier.is_empty():
+			values.assign(entry.bezier(before))
 		else:
 			for key: int in count:
 				values[key] = animation.track_get_key_value(track, key)
@@ -286,11 +318,12 @@ static func _key_count(animation: Animation) -> int:
 	return total
 
 
-# The plan's fingerprint of the animation on its side (the "old" keys before
-# apply, the "new" ones before revert): tracks, key counts, key times and
-# bezier values. Anything else would move the wrong keys.
+# The plan's fingerprint of the animation on its side (the old keys before
+# apply, the new ones before revert): the track count, and each retimed
+# track's type, path, key times and bezier values. Anything else would move
+# the wrong keys.
 static func _check_matches(
-	animation: Animation, retime_plan: DragimationRetimePlan, side: String
+	animation: Animation, retime_plan: DragimationRetimePlan, before: bool
 ) -> DragimationOutcome:
 	var outcome: DragimationOutcome = DragimationOutcome.new()
 	if retime_plan == null or not retime_plan.is_ok():
@@ -301,11 +334,11 @@ static func _check_matches(
 		"The animation changed since this retime was made (%s); nothing was moved. "
 		+ "Perform it again."
 	)
-	if animation.get_track_count() != retime_plan.tracks.size():
+	if animation.get_track_count() != retime_plan.track_count:
 		return outcome.refuse(ERR_INVALID_DATA, changed % "its tracks differ")
-	for entry: Dictionary in retime_plan.tracks:
+	for entry: TrackRetime in retime_plan.tracks:
 		var track: int = entry.track
-		var times: PackedFloat64Array = entry[side]
+		var times: PackedFloat64Array = entry.times(before)
 		if (
 			animation.track_get_type(track) != entry.type
 			or animation.track_get_path(track) != entry.path
@@ -317,34 +350,16 @@ static func _check_matches(
 				return outcome.refuse(
 					ERR_INVALID_DATA, changed % ("key %d of track %d moved" % [key, track])
 				)
-		# A bezier key's value and handle mode, if the array carries it (its
-		# handles are stored as 32-bit floats: the key times stand for them).
-		if entry.has(side + "_bezier"):
-			var values: Array = entry[side + "_bezier"]
-			for key: int in values.size():
-				var now: Array = animation.track_get_key_value(track, key)
-				if now[0] != values[key][0] or now.slice(5) != values[key].slice(5):
-					return outcome.refuse(
-						ERR_INVALID_DATA, changed % ("key %d of track %d changed" % [key, track])
-					)
+		# A bezier key's value and handle mode (its handles are stored as
+		# 32-bit floats: the key times stand for them).
+		var values: Array[Array] = entry.bezier(before)
+		for key: int in values.size():
+			var now: Array = animation.track_get_key_value(track, key)
+			if now[0] != values[key][0] or now.slice(5) != values[key].slice(5):
+				return outcome.refuse(
+					ERR_INVALID_DATA, changed % ("key %d of track %d changed" % [key, track])
+				)
 	return outcome
-
-
-# The first key that was inside the clip [0, old_length] and would land
-# outside [0, new_length], or -1. A key the clip never played (past its end,
-# as some real scenes have) moves with the map and is not a reason to refuse.
-static func _first_pushed_outside(
-	old_times: PackedFloat64Array,
-	new_times: PackedFloat64Array,
-	old_length: float,
-	new_length: float
-) -> int:
-	for key: int in old_times.size():
-		if old_times[key] < 0.0 or old_times[key] > old_length:
-			continue
-		if new_times[key] < 0.0 or new_times[key] > new_length:
-			return key
-	return -1
 
 
 # The length the animation will hold: Animation stores it as a 32-bit float,

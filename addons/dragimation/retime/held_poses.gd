@@ -1,15 +1,18 @@
 extends RefCounted
-## Held poses (issue 15 item 7): a pause with Shift held during a performance
-## holds the pose of that source time for as long as the pause. The time map
-## already holds the source time there (two tuples with one source time);
-## this adds, on every track in scope that blends poses, a key pair with that
-## pose at the hold's start and end, so the track stays at the pose instead
-## of interpolating through the pause. The keys are added after the retime,
+## Held poses: a pause with Shift held during a performance holds the pose
+## of that source time for as long as the pause. The time map already holds
+## the source time there (two tuples with one source time); this adds, on
+## every track in scope that shows a pose between its keys (the blending
+## tracks and bezier tracks, whose keys get flat handles), a key pair with
+## that pose at the hold's start and end, so the whole character stays at
+## the pose instead of interpolating through the pause. The keys are added after the retime,
 ## as acted in-betweens are (inbetween_keys.gd), so the kept timing knows
 ## them: undo and Reset timing remove them.
 ## Runtime-safe: no editor API.
 
 const InbetweenKeys := preload("res://addons/dragimation/retime/inbetween_keys.gd")
+const KeyCopy := preload("res://addons/dragimation/retime/key_copy.gd")
+const TrackRetime := preload("res://addons/dragimation/common/track_retime.gd")
 ## A retimed key this near (s) a hold's end already is the pose there: no key
 ## is added on top of it (one would replace it).
 const KEY_NEAR: float = 1e-6
@@ -17,9 +20,10 @@ const KEY_NEAR: float = 1e-6
 
 ## The keys to add for the holds of map at source times sources, from
 ## animation before the retime and retime_plan (a DragimationRetimer plan of
-## map over it). The outcome's value is an Array[Dictionary] of {"track",
-## "time" (playback), "value"} in track order and, per track, time order, as
-## InbetweenKeys.plan gives; a source time where map holds nothing is refused.
+## map over it: its tracks are those in scope). The outcome's value is an
+## Array[KeyCopy] (time: playback) in track order and, per track, time order,
+## as InbetweenKeys.plan gives; a source time where map holds nothing is
+## refused.
 static func plan(
 	animation: Animation,
 	map: DragimationTimeMap,
@@ -38,23 +42,19 @@ static func plan(
 				ERR_INVALID_PARAMETER, "the timing holds no pose at source time %s" % s
 			)
 		spans.append_array([s, span[0], span[1]])
-	var added: Array[Dictionary] = []
-	for entry: Dictionary in retime_plan.tracks:
+	var added: Array[KeyCopy] = []
+	for entry: TrackRetime in retime_plan.tracks:
 		var track: int = entry.track
-		var new_times: PackedFloat64Array = entry.new
-		if (
-			not entry.get("in_scope", true)
-			or new_times.is_empty()
-			or not InbetweenKeys.blends(animation, track)
-		):
+		var new_times: PackedFloat64Array = entry.new_times
+		if new_times.is_empty() or not InbetweenKeys.holds(animation, track):
 			continue
-		var keys: Array[Dictionary] = []
+		var keys: Array[KeyCopy] = []
 		for i: int in range(0, spans.size(), 3):
 			var value: Variant = InbetweenKeys.pose(animation, track, spans[i])
 			for at: float in [spans[i + 1], spans[i + 2]]:
 				if not _has_key_near(new_times, at) and not _has(keys, at):
-					keys.append({"track": track, "time": at, "value": value})
-		keys.sort_custom(func(a: Dictionary, b: Dictionary) -> bool: return a.time < b.time)
+					keys.append(KeyCopy.new(track, at, value))
+		keys.sort_custom(func(a: KeyCopy, b: KeyCopy) -> bool: return a.time < b.time)
 		added.append_array(keys)
 	return DragimationOutcome.ok(added)
 
@@ -77,18 +77,18 @@ static func hold_at(map: DragimationTimeMap, s: float) -> PackedFloat64Array:
 
 ## Merges two key plans (each in track order, per track in time order) into
 ## one in that order; a key of extra at a time first already has is dropped.
-static func merge(first: Array[Dictionary], extra: Array[Dictionary]) -> Array[Dictionary]:
-	var out: Array[Dictionary] = first.duplicate()
-	for key: Dictionary in extra:
+static func merge(first: Array[KeyCopy], extra: Array[KeyCopy]) -> Array[KeyCopy]:
+	var out: Array[KeyCopy] = first.duplicate()
+	for key: KeyCopy in extra:
 		var clash: bool = false
-		for have: Dictionary in first:
+		for have: KeyCopy in first:
 			if have.track == key.track and absf(have.time - key.time) <= KEY_NEAR:
 				clash = true
 				break
 		if not clash:
 			out.append(key)
 	out.sort_custom(
-		func(a: Dictionary, b: Dictionary) -> bool:
+		func(a: KeyCopy, b: KeyCopy) -> bool:
 			return a.track < b.track or (a.track == b.track and a.time < b.time)
 	)
 	return out
@@ -101,8 +101,8 @@ static func _has_key_near(times: PackedFloat64Array, at: float) -> bool:
 	return false
 
 
-static func _has(keys: Array[Dictionary], at: float) -> bool:
-	for key: Dictionary in keys:
+static func _has(keys: Array[KeyCopy], at: float) -> bool:
+	for key: KeyCopy in keys:
 		if absf(key.time - at) <= KEY_NEAR:
 			return true
 	return false

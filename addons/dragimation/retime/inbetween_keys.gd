@@ -15,6 +15,8 @@ extends RefCounted
 ## key would need handles the performance does not give) get none.
 ## Runtime-safe: no editor API.
 
+const KeyCopy := preload("res://addons/dragimation/retime/key_copy.gd")
+const TrackRetime := preload("res://addons/dragimation/common/track_retime.gd")
 ## Frames closer than this fraction of a frame to a key are not candidates.
 const KEY_CLEARANCE: float = 0.25
 ## Departures below this (seconds of source time) are rounding, not acting:
@@ -31,9 +33,9 @@ const BLENDED: Array[Animation.TrackType] = [
 
 
 ## The keys to add, from animation before the retime (its poses) and
-## retime_plan (a DragimationRetimer plan of map over the same animation).
-## The outcome's value is an Array[Dictionary] of {"track": int, "time":
-## float (playback), "value"} in track order and, per track, time order.
+## retime_plan (a DragimationRetimer plan of map over the same animation:
+## its tracks are the ones in scope). The outcome's value is an
+## Array[KeyCopy] (time: playback) in track order and, per track, time order.
 static func plan(
 	animation: Animation,
 	map: DragimationTimeMap,
@@ -54,13 +56,13 @@ static func plan(
 		return DragimationOutcome.failed(
 			ERR_INVALID_PARAMETER, "the timing is not finished (the time map is not finalized)"
 		)
-	var added: Array[Dictionary] = []
-	for entry: Dictionary in retime_plan.tracks:
+	var added: Array[KeyCopy] = []
+	for entry: TrackRetime in retime_plan.tracks:
 		var track: int = entry.track
-		if not entry.get("in_scope", true) or not blends(animation, track):
+		if not blends(animation, track):
 			continue
-		var old_times: PackedFloat64Array = entry.old
-		var new_times: PackedFloat64Array = entry.new
+		var old_times: PackedFloat64Array = entry.old_times
+		var new_times: PackedFloat64Array = entry.new_times
 		for k: int in range(1, new_times.size()):
 			var found: Array[Dictionary] = []
 			_split(
@@ -72,9 +74,7 @@ static func plan(
 			)
 			found.sort_custom(func(a: Dictionary, b: Dictionary) -> bool: return a.time < b.time)
 			for key: Dictionary in found:
-				added.append(
-					{"track": track, "time": key.time, "value": pose(animation, track, key.source)}
-				)
+				added.append(KeyCopy.new(track, key.time, pose(animation, track, key.source)))
 	return DragimationOutcome.ok(added)
 
 
@@ -88,9 +88,18 @@ static func blends(animation: Animation, track: int) -> bool:
 	return kind in BLENDED
 
 
-## The pose track has at source time (before any retime).
+## True when track shows a pose between its keys that a held pose must hold:
+## the blending tracks and bezier tracks.
+static func holds(animation: Animation, track: int) -> bool:
+	return animation.track_get_type(track) == Animation.TYPE_BEZIER or blends(animation, track)
+
+
+## The pose track has at source time (before any retime); a bezier track's
+## height there.
 static func pose(animation: Animation, track: int, time: float) -> Variant:
 	match animation.track_get_type(track):
+		Animation.TYPE_BEZIER:
+			return animation.bezier_track_interpolate(track, time)
 		Animation.TYPE_POSITION_3D:
 			return animation.position_track_interpolate(track, time)
 		Animation.TYPE_ROTATION_3D:
@@ -103,18 +112,15 @@ static func pose(animation: Animation, track: int, time: float) -> Variant:
 
 
 ## Inserts the keys of a plan (after the retime).
-static func apply(animation: Animation, added: Array) -> void:
-	for key: Dictionary in added:
-		animation.track_insert_key(key.track, key.time, key.value)
+static func apply(animation: Animation, added: Array[KeyCopy]) -> void:
+	for key: KeyCopy in added:
+		key.insert_into(animation)
 
 
 ## Removes the keys apply inserted.
-static func revert(animation: Animation, added: Array) -> void:
+static func revert(animation: Animation, added: Array[KeyCopy]) -> void:
 	for i: int in range(added.size() - 1, -1, -1):
-		var key: Dictionary = added[i]
-		var index: int = animation.track_find_key(key.track, key.time, Animation.FIND_MODE_EXACT)
-		if index >= 0:
-			animation.track_remove_key(key.track, index)
+		added[i].remove_from(animation)
 
 
 # segment: [t0, s0, t1, s1]. Adds {"time", "source"} to found for the frame

@@ -2,8 +2,9 @@ extends RefCounted
 ## Which tracks of an animation a timing retimes: all of them, the feature's
 ## (the node or bone and what hangs below it), a checked list, or those whose
 ## path matches a glob. A scope is a sorted PackedInt32Array of track
-## indices; [method restrict] narrows a DragimationRetimer plan to it, so the
-## other tracks keep their keys exactly. Runtime-safe: no editor API.
+## indices, good for the plan it is made for (DragimationRetimer.plan takes
+## it, and the other tracks keep their keys exactly); the kept timing knows
+## tracks by path and type. Runtime-safe: no editor API.
 ##
 ## The checked list of a clip is remembered in its metadata (CHECKED_META,
 ## the paths as `inspect` prints them), so it travels with the clip as its
@@ -23,14 +24,6 @@ const TYPES: PackedStringArray = [
 	"audio",
 	"animation"
 ]
-
-
-## Every track of animation.
-static func all_tracks(animation: Animation) -> PackedInt32Array:
-	var out: PackedInt32Array = PackedInt32Array()
-	for t: int in animation.get_track_count():
-		out.append(t)
-	return out
 
 
 ## The tracks whose path, as `inspect` prints it ("Node:property",
@@ -73,10 +66,6 @@ static func paths(animation: Animation) -> PackedStringArray:
 	return out
 
 
-## The checked list remembered for animation: the outcome's value is
-## {"remembered" (false before the first choice), "paths" (those the clip
-## has), "dropped" (those it no longer has), each path once}; refused
-## (ERR_INVALID_DATA) when the metadata is not a list of paths, e.g. edited
 ## The kinds (TYPES) of the tracks of animation with path path, each once,
 ## in track order ("position_3d", "rotation_3d").
 static func kinds(animation: Animation, path: String) -> PackedStringArray:
@@ -89,6 +78,10 @@ static func kinds(animation: Animation, path: String) -> PackedStringArray:
 	return names
 
 
+## The checked list remembered for animation: the outcome's value is
+## {"remembered" (false before the first choice), "paths" (those the clip
+## has), "dropped" (those it no longer has), each path once}; refused
+## (ERR_INVALID_DATA) when the metadata is not a list of paths, e.g. edited
 ## by hand.
 static func checked(animation: Animation) -> DragimationOutcome:
 	var out: Dictionary = {
@@ -145,68 +138,6 @@ static func for_feature(
 		elif target == feature or feature.is_ancestor_of(target):
 			out.append(t)
 	return out
-
-
-## retime_plan (from DragimationRetimer.plan) with only the tracks in scope;
-## the others are left out, so applying it keeps their keys exactly. The
-## outcome's value is the narrowed DragimationRetimePlan; refused when scope
-## is empty, names a track the plan lacks, or a track left out has a key
-## after the retimed length.
-static func restrict(
-	animation: Animation, retime_plan: DragimationRetimePlan, scope: PackedInt32Array
-) -> DragimationOutcome:
-	if scope.is_empty():
-		return DragimationOutcome.failed(
-			ERR_INVALID_PARAMETER, "no track is in the scope, so nothing would be retimed"
-		)
-	var kept: Array[Dictionary] = []
-	var key_count: int = 0
-	for t: int in scope:
-		if t < 0 or t >= animation.get_track_count():
-			return DragimationOutcome.failed(
-				ERR_INVALID_PARAMETER, "the scope names track %d, which does not exist" % t
-			)
-	# A track out of scope stays in the plan with its keys where they are, so
-	# the retimer still checks the whole animation before it moves a key.
-	for entry: Dictionary in retime_plan.tracks:
-		var copy: Dictionary = entry.duplicate()
-		if not entry.track in scope:
-			copy["new"] = entry.old
-			copy["in_scope"] = false
-			if entry.has("old_bezier"):
-				copy["new_bezier"] = entry.old_bezier
-		kept.append(copy)
-		key_count += (entry.new as PackedFloat64Array).size()
-	var new_length: float = retime_plan.new_length
-	for t: int in animation.get_track_count():
-		if t in scope:
-			continue
-		var count: int = animation.track_get_key_count(t)
-		if count > 0 and animation.track_get_key_time(t, count - 1) > new_length:
-			return (
-				DragimationOutcome
-				. failed(
-					ERR_INVALID_DATA,
-					(
-						(
-							"track %d (%s) is not in the scope and has a key at %s s, after the retimed "
-							+ "clip's end (%s s); put it in the scope or keep the length"
-						)
-						% [
-							t,
-							animation.track_get_path(t),
-							animation.track_get_key_time(t, count - 1),
-							new_length
-						]
-					)
-				)
-			)
-	var out: DragimationRetimePlan = DragimationRetimePlan.new()
-	out.tracks = kept
-	out.old_length = retime_plan.old_length
-	out.new_length = new_length
-	out.key_count = key_count
-	return DragimationOutcome.ok(out)
 
 
 static func _bone_below(skeleton: Skeleton3D, bone: int, ancestor: int) -> bool:

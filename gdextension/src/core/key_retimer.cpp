@@ -35,8 +35,14 @@ Status retime_keys(const TimeMap &map, const std::vector<double> &times, const R
 			return Status::fail(Code::not_finite, "key " + std::to_string(i) + " would move to a time that is not a finite number");
 		}
 		if (step > 0.0) {
-			t = std::round(t / step) * step;
-			if (i > 0 && t < result[i - 1] + step) {
+			// A key the map leaves where it is stays there, on the grid or not
+			// (the keys before a re-acted part keep their times exactly); only
+			// a collision moves it.
+			const bool left_in_place = t == times[i];
+			if (!left_in_place) {
+				t = std::round(t / step) * step;
+			}
+			if (i > 0 && (left_in_place ? !(t > result[i - 1]) : t < result[i - 1] + step)) {
 				t = std::round((result[i - 1] + step) / step) * step;
 			}
 		} else if (i > 0) {

@@ -19,7 +19,8 @@ struct RetimeOptions {
 	double relative_separation = 0.0;
 	// > 0: snap each new time to a multiple of this step. Two keys that would
 	// share a frame are never merged: the later one moves to the next free
-	// frame after the earlier (and the keys after it follow if they must).
+	// frame after the earlier (and the keys after it follow if they must). A
+	// key the map leaves where it is (playback_at(t) == t) is not snapped.
 	double snap_step = 0.0;
 };
 

@@ -88,7 +88,7 @@ func test_each_performance_is_kept_and_undo_is_exact() -> void:
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 0.5, 2.0]), OK, _tool.message)
 	assert_eq(_history().get_version(), version + 1, "one undo step")
 	assert_true(animation.has_meta(META), "the timing is kept in the clip")
-	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	var record: DragimationTiming = DragimationTiming.read(animation).value
 	assert_eq(record.passes.size(), 1)
 	assert_eq(record.passes[0].technique, "drag")
 	assert_eq(record.passes[0].settings.time_tracks, 0)
@@ -96,10 +96,10 @@ func test_each_performance_is_kept_and_undo_is_exact() -> void:
 	var after_one: Array = Fixtures.dump(animation)
 	var meta_one: Variant = animation.get_meta(META).duplicate(true)
 	assert_eq(_perform([0.0, 2.0], [0.0, 1.0], _tool.techniques.scrub), OK, _tool.message)
-	record = DragimationTiming.from_animation(animation)
+	record = DragimationTiming.read(animation).value
 	assert_eq(record.passes.size(), 2, "the kept timing grows with every performance")
 	assert_eq(record.passes[1].technique, "scrub")
-	assert_almost_eq(record.get_map().playback_at(1.0), 0.25, 1e-6, "the passes compose")
+	assert_almost_eq(record.map_for().playback_at(1.0), 0.25, 1e-6, "the passes compose")
 	assert_eq(_panel.graph.beat_count(), 5)
 	assert_has(_panel.summary.text, "2 passes (drag, scrub)")
 	assert_true(_history().undo())
@@ -142,7 +142,7 @@ func test_dragging_a_beat_moves_it_as_one_undo_step() -> void:
 	assert_almost_eq(animation.track_get_key_time(BALL, 2), moved_to, 1e-4, "the key follows")
 	assert_almost_eq(animation.track_get_key_time(BALL, 1), 0.5, 1e-3, "its neighbours stay")
 	assert_almost_eq(animation.track_get_key_time(BALL, 3), 1.5, 1e-3)
-	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	var record: DragimationTiming = DragimationTiming.read(animation).value
 	assert_eq(record.passes.size(), 2)
 	assert_eq(record.passes[1].technique, "move beat")
 	var moved: Array = Fixtures.dump(animation)
@@ -236,7 +236,7 @@ func test_refusals_are_said_and_leave_the_clip_untouched() -> void:
 	# A performance then starts a new timing from the keys as they are, and says so.
 	assert_eq(_perform([0.0, 3.0], [0.0, 3.3]), OK, _tool.message)
 	assert_has(_tool.message, "dropped")
-	assert_eq(DragimationTiming.from_animation(animation).passes.size(), 1)
+	assert_eq(DragimationTiming.read(animation).value.passes.size(), 1)
 	assert_true(_history().undo())
 	assert_eq(Fixtures.dump(animation), changed)
 	assert_eq(animation.get_meta(META), meta, "undo gives the dropped timing back")
@@ -255,7 +255,7 @@ func test_the_feature_scope_keeps_other_tracks_exactly() -> void:
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 0.6, 2.4]), OK, _tool.message)
 	assert_almost_eq(animation.track_get_key_time(BALL, 2), 0.6, 1e-6, "the ball is retimed")
 	assert_eq(Fixtures.times(animation, POST), post, "the post keeps its keys")
-	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	var record: DragimationTiming = DragimationTiming.read(animation).value
 	assert_eq(record.passes[0].scope, PackedStringArray(["Ball"]))
 	assert_true(_history().undo())
 	assert_eq(Fixtures.dump(animation), before)
@@ -291,7 +291,7 @@ func test_acted_inbetweens_are_kept_and_undone() -> void:
 	var playback: Array = [0.0, 0.5, 0.9, 1.0, 2.0]
 	assert_eq(_perform(source, playback), OK, _tool.message)
 	assert_gt(animation.track_get_key_count(BALL), keys, "in-betweens were added")
-	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	var record: DragimationTiming = DragimationTiming.read(animation).value
 	assert_almost_eq(record.passes[0].settings.inbetween_tolerance_s, 0.01, 1e-9)
 	assert_true(_history().undo())
 	assert_eq(Fixtures.dump(animation), before, "undo removes them exactly")
@@ -329,12 +329,12 @@ func test_apply_this_timing_to_another_animation() -> void:
 			1e-5,
 			"key %d of slow follows the timing, scaled" % k
 		)
-	var record: DragimationTiming = DragimationTiming.from_animation(slow)
+	var record: DragimationTiming = DragimationTiming.read(slow).value
 	assert_eq(record.passes[0].technique, "reuse")
 	assert_eq(record.passes[0].settings.from, "bounce")
 	var applied: Array = Fixtures.dump(slow)
 	var applied_meta: Variant = slow.get_meta(META).duplicate(true)
-	assert_eq(DragimationTiming.from_animation(bounce).passes.size(), 1, "the source keeps its own")
+	assert_eq(DragimationTiming.read(bounce).value.passes.size(), 1, "the source keeps its own")
 	assert_true(_history().undo())
 	assert_eq(Fixtures.dump(slow), untouched)
 	assert_true(_history().redo())
@@ -364,7 +364,7 @@ func test_a_kept_timing_that_cannot_be_read_is_said_and_kept_until_replaced() ->
 		# its undo gives the unreadable data back as it was.
 		assert_eq(_perform([0.0, 2.0], [0.0, 2.5]), OK, _tool.message)
 		assert_has(_tool.message, "dropped")
-		assert_eq(DragimationTiming.from_animation(animation).passes.size(), 1)
+		assert_eq(DragimationTiming.read(animation).value.passes.size(), 1)
 		assert_true(_history().undo())
 		assert_eq(Fixtures.dump(animation), before)
 		assert_eq(animation.get_meta(META), garbage)

@@ -114,7 +114,7 @@ func test_every_retime_times_only_the_checked_tracks() -> void:
 		assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2], technique), OK, _tool.message)
 		assert_eq(_track(animation, BALL), ball, "the ball keeps every key exactly")
 		assert_almost_eq(animation.track_get_key_time(POST, 1), 2.2, 1e-6, "the post is timed")
-		var record: DragimationTiming = DragimationTiming.from_animation(animation)
+		var record: DragimationTiming = DragimationTiming.read(animation).value
 		assert_eq(record.passes[0].scope, PackedStringArray(["Post"]), "the scope is kept")
 		assert_true(_history().undo())
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
@@ -274,8 +274,8 @@ func test_a_huge_list_of_duplicate_and_removed_paths() -> void:
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 	assert_eq(_tool.message.count("Gone:position"), 1, "and once in the retime's message")
 	assert_eq(animation.track_get_key_count(BALL), 5, "no key doubled by a duplicate path")
-	var record: DragimationTiming = DragimationTiming.from_animation(animation)
-	assert_eq(record.passes[-1].scope, PackedStringArray(["Ball", "Post"]), "kept once each")
+	var record: DragimationTiming = DragimationTiming.read(animation).value
+	assert_true(record.passes[-1].timed_every_track(), "both tracks: every track, once")
 	assert_almost_eq(animation.track_get_key_time(POST, 1), 2.2, 1e-6)
 	var timed: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
 	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name), OK, _tool.message)

@@ -6,8 +6,8 @@ extends RefCounted
 ## and adding acted in-betweens (--inbetweens TOLERANCE, in seconds).
 
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
+const PassOptions := preload("res://addons/dragimation/kept_timing/pass_options.gd")
 const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
-const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
 ## The technique a command-line retime records.
 const TECHNIQUE: String = "command line"
 
@@ -18,17 +18,20 @@ const TECHNIQUE: String = "command line"
 ## the outcome's value (the identity over the clip when none was).
 static func describe(entry: Dictionary) -> DragimationOutcome:
 	var animation: Animation = entry.animation
-	var timing: DragimationTiming = DragimationTiming.from_animation(animation)
-	var problem: String = TimingPass.record_problem(timing, animation)
-	if not problem.is_empty():
-		return DragimationOutcome.failed(ERR_INVALID_DATA, "'%s': %s" % [entry.qualified, problem])
+	var read: DragimationOutcome = DragimationTiming.read(animation)
+	if read.is_ok() and not (read.value as DragimationTiming).is_empty():
+		var checked: DragimationOutcome = (read.value as DragimationTiming).check(animation)
+		if not checked.is_ok():
+			read = checked
+	if not read.is_ok():
+		return read.with_context("'%s'" % entry.qualified)
+	var timing: DragimationTiming = read.value
 	return DragimationOutcome.ok(JSON.stringify(timing.to_time_map_file(), "", true, true))
 
 
 ## Retimes animation by map as `retime` asks (args: the parsed command line)
-## and records it in the animation's timing. The outcome's value is the pass
-## (TimingPass: "plan", "moves", "note"...); on failure the animation is
-## untouched.
+## and records it in the animation's timing. The outcome's value is the
+## PlannedPass; on failure the animation is untouched.
 static func retime(
 	animation: Animation, map: DragimationTimeMap, args: Dictionary
 ) -> DragimationOutcome:
@@ -42,18 +45,12 @@ static func retime(
 				+ "(paths as `inspect` prints them)"
 			)
 			return DragimationOutcome.failed(ERR_DOES_NOT_EXIST, none % glob)
-	var restart: bool = args.has("--restart-timing")
-	if args.has("--keep-length"):
-		var kept: DragimationOutcome = TimeMapOps.keep_length(map, animation.length)
-		if not kept.is_ok():
-			return DragimationOutcome.failed(kept.error, "--keep-length: " + kept.message)
-		map = kept.value
-	var options: Dictionary = {
-		"scope": scope,
-		"technique": TECHNIQUE,
-		"restart": restart,
-		"restart_how": "give --restart-timing",
-	}
+	var options: PassOptions = PassOptions.new()
+	options.scope = scope
+	options.technique = TECHNIQUE
+	options.restart = args.has("--restart-timing")
+	options.restart_how = "give --restart-timing"
+	options.keep_length = args.has("--keep-length")
 	if args.has("--inbetweens"):
 		var text: String = args["--inbetweens"]
 		if not text.is_valid_float() or not is_finite(text.to_float()) or text.to_float() < 0.0:
@@ -64,14 +61,14 @@ static func retime(
 					% text
 				)
 			)
-		options["inbetweens"] = text.to_float()
-	var settings: Dictionary = {
+		options.inbetweens = true
+		options.inbetween_tolerance = text.to_float()
+	options.settings = {
 		"timemap": String(args.get("--timemap", "")).get_file(),
 		"tracks": args.get("--tracks", "*"),
 		"keep_length": args.has("--keep-length"),
 		"inbetweens": args.get("--inbetweens", ""),
 	}
-	options["settings"] = settings
 	var planned: DragimationOutcome = TimingPass.plan(animation, map, options)
 	if not planned.is_ok():
 		return planned

@@ -13,7 +13,8 @@ const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TimingOptions := preload("res://addons/dragimation/editor/dock/timing_options.gd")
 const TimingSummary := preload("res://addons/dragimation/editor/dock/timing_summary.gd")
 const TimingGraph := preload("res://addons/dragimation/editor/dock/timing_graph.gd")
-const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
+const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
+const BeatList := preload("res://addons/dragimation/kept_timing/beat_list.gd")
 const TrackList := preload("res://addons/dragimation/editor/dock/track_list.gd")
 
 ## The graph of the kept timing.
@@ -115,26 +116,28 @@ func refresh() -> void:
 		_apply_to.disabled = true
 		summary.text = TimingSummary.NO_ANIMATION
 		return
-	var record: DragimationTiming = DragimationTiming.from_animation(animation)
+	var read: DragimationOutcome = DragimationTiming.read(animation)
 	# A timing that cannot be shown hides the graph (not another clip's).
 	graph.visible = false
-	_reset.disabled = record.is_empty()
-	_apply_to.disabled = _apply_to.disabled or record.is_empty()
-	if not record.get_error().is_empty():
-		summary.text = TimingSummary.unreadable(record.get_error())
+	_reset.disabled = not read.is_ok() or (read.value as DragimationTiming).is_empty()
+	_apply_to.disabled = _apply_to.disabled or _reset.disabled
+	if not read.is_ok():
+		summary.text = TimingSummary.unreadable(read.message)
 		return
-	var map: DragimationTimeMap = record.get_map()
+	var record: DragimationTiming = read.value
 	# The beats are the keys of the tracks in scope: no scope, no beats to show.
 	var scoped: DragimationOutcome = _tool.service.choice.scope(_tool.player, animation)
 	if not scoped.is_ok():
 		summary.text = scoped.message
 		return
-	var found: DragimationOutcome = TimingPass.beats(animation, scoped.value)
+	var found: DragimationOutcome = BeatEdits.beats(animation, scoped.value)
 	if not found.is_ok():
 		summary.text = TimingSummary.unreadable(found.message)
 		return
+	var beats: BeatList = found.value
+	var map: DragimationTimeMap = beats.map
 	var err: Error = graph.set_timing(
-		map.get_source(), map.get_playback(), found.value.source, found.value.playback
+		map.get_source(), map.get_playback(), beats.source, beats.playback
 	)
 	if err != OK:
 		summary.text = TimingSummary.unshown(graph.error_message)

@@ -4,6 +4,7 @@ extends RefCounted
 ## timing kept, the passes of the kept one, keys changed since), why it
 ## shows nothing, and where a dragged beat would go.
 
+const PassRecord := preload("res://addons/dragimation/kept_timing/pass_record.gd")
 ## Without an animation.
 const NO_ANIMATION: String = "Pick an animation to see its timing."
 
@@ -14,17 +15,18 @@ static func describe(record: DragimationTiming, animation: Animation) -> String:
 		return (
 			"No timing kept yet: the diagonal is the clip as authored (%.2f s)." % animation.length
 		)
-	if record.check(animation) != OK:
+	var checked: DragimationOutcome = record.check(animation)
+	if not checked.is_ok():
 		return (
 			(
 				"The keys were changed since this timing (%s): beats cannot be edited; the next "
 				+ "performance starts a new timing."
 			)
-			% record.get_error()
+			% checked.message
 		)
 	var names: PackedStringArray = PackedStringArray()
-	for entry: Dictionary in record.passes:
-		names.append(String(entry.get("technique", "retime")))
+	for entry: PassRecord in record.passes:
+		names.append(String(entry.technique))
 	return (
 		"%d %s (%s); %.2f s, authored %.2f s."
 		% [
