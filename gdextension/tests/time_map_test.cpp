@@ -174,6 +174,23 @@ TEST(KeyRetimer, SnapLeavesKeysTheMapLeavesInPlace) {
 	EXPECT_NEAR(out[4], 2.0, 1e-12) << "2.04 snapped to the frame";
 }
 
+// Found by the kept timing's model-based test: a snapped key landing a
+// rounding error below a key the map leaves in place must not be kept that
+// close (Godot merges keys within 1e-5 of their time).
+TEST(KeyRetimer, SnapPushesAKeptKeyTheKeyBeforeLandsOn) {
+	const double kept = std::nextafter(7 * 0.1, 1.0);
+	TimeMap m;
+	ASSERT_TRUE(m.assign_finalized({0.0, 0.52, kept}, {0.0, 0.69, kept}).ok());
+	std::vector<double> out;
+	RetimeOptions o;
+	o.relative_separation = 1.05e-5;
+	o.snap_step = 0.1;
+	ASSERT_TRUE(retime_keys(m, {0.52, kept}, o, &out).ok());
+	ASSERT_EQ(out.size(), 2u);
+	EXPECT_NEAR(out[0], 0.7, 1e-12);
+	EXPECT_NEAR(out[1], 0.8, 1e-12) << "pushed to the next free frame";
+}
+
 TEST(KeyRetimer, RejectsBadKeys) {
 	TimeMap unfinalized;
 	std::vector<double> out{42.0};

@@ -1,12 +1,14 @@
 extends RefCounted
 ## The dock's edits of a kept timing, each a pass of its own over the tracks
 ## in scope (TimingPass.plan): the beats, moving one beat, resetting one. A
-## beat is a time at which an authored key of a track in scope sits now
-## (beat_list.gd), so a scope never shows or moves another track's keys.
+## beat is a time (from 0 on) at which an authored key of a track in scope
+## sits now (beat_list.gd), so a scope never shows or moves another track's
+## keys.
 ## Moving a beat warps playback time between its neighbouring beats, which
-## stay where they are (the last beat moves the clip's end); a beat moved to
-## or past a neighbour stops one frame (the clip's step, or 1/30 s) from it,
-## and the note says so. Runtime-safe: no editor API.
+## stay where they are (the clip's start is the first beat's neighbour; the
+## last beat moves the clip's end); a beat moved to or past a neighbour stops
+## one frame (the clip's step, or 1/30 s) from it, and the note says so.
+## Runtime-safe: no editor API.
 
 const BeatList := preload("res://addons/dragimation/kept_timing/beat_list.gd")
 const PassOptions := preload("res://addons/dragimation/kept_timing/pass_options.gd")
@@ -113,8 +115,9 @@ static func frame_of(animation: Animation) -> float:
 	return animation.step if animation.step > 0.0 else 1.0 / 30.0
 
 
+# A key before the clip's start never plays: it is no beat.
 static func _add(at: Dictionary, playback: float, source: float) -> void:
-	if not at.has(playback) or source < at[playback]:
+	if playback >= 0.0 and (not at.has(playback) or source < at[playback]):
 		at[playback] = source
 
 
@@ -136,14 +139,17 @@ static func _warp(
 		)
 	var n: int = list.size()
 	var beat: float = list.playback[index]
-	var before: float = list.playback[index - 1] if index > 0 else NAN
+	# The clip's start is the first beat's neighbour before it (a timing that
+	# moved the time before it would start the clip before 0).
+	var before: float = list.playback[index - 1] if index > 0 else (0.0 if beat > 0.0 else NAN)
 	var after: float = list.playback[index + 1] if index < n - 1 else NAN
 	var frame: float = frame_of(animation)
 	var target: float = to
 	var note: String = ""
 	if not is_nan(before) and target < minf(before + frame, beat):
 		target = minf(before + frame, beat)
-		note = "beat %d stopped a frame (%.3f s) after the beat before it" % [index + 1, frame]
+		var what: String = "the beat before it" if index > 0 else "the clip's start"
+		note = "beat %d stopped a frame (%.3f s) after %s" % [index + 1, frame, what]
 	if not is_nan(after) and target > maxf(after - frame, beat):
 		target = maxf(after - frame, beat)
 		note = "beat %d stopped a frame (%.3f s) before the beat after it" % [index + 1, frame]

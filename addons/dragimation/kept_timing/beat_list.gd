@@ -1,7 +1,7 @@
 extends RefCounted
 ## The beats of a kept timing over a scope (BeatEdits.beats): each a playback
-## time at which a key the clip was authored with sits now, on a track in
-## scope, in order and each once, with the source (authored) time it stands
+## time (from 0 on) at which a key the clip was authored with sits now, on a
+## track in scope, in order and each once, with the source (authored) time it stands
 ## for; and the timing the graph draws behind them.
 
 ## The beats' playback times, increasing.

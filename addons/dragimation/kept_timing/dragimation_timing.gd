@@ -98,25 +98,28 @@ func timing_of(e: int) -> DragimationTimeMap:
 
 
 ## The timing of entries (indices into tracks; empty: all of them): the
-## composed timing most of them play through (the first one's among equals),
-## or the identity when none was timed.
+## composed timing most of them play through (among equals, the one the
+## earliest of them plays through), or the identity when none was timed.
 func map_for(entries: PackedInt32Array = PackedInt32Array()) -> DragimationTimeMap:
-	var counts: Dictionary = {}
-	var first: int = -1
-	var best: int = 0
 	var chosen: PackedInt32Array = entries.duplicate()
 	if chosen.is_empty():
 		for e: int in tracks.size():
 			chosen.append(e)
+	var counts: Dictionary = {}
+	var order: Array[int] = []
 	for e: int in chosen:
 		var index: int = tracks[e].timing if e >= 0 and e < tracks.size() else -1
 		if index < 0:
 			continue
-		counts[index] = int(counts.get(index, 0)) + 1
-		if counts[index] > best:
-			best = counts[index]
-			first = index
-	return timings[first] if first >= 0 else _identity()
+		if not counts.has(index):
+			counts[index] = 0
+			order.append(index)
+		counts[index] += 1
+	var best: int = -1
+	for index: int in order:
+		if best < 0 or counts[index] > counts[best]:
+			best = index
+	return timings[best] if best >= 0 else _identity()
 
 
 ## The timing of every track as a time-map file's data ({"format":

@@ -39,12 +39,10 @@ static func compose(first: DragimationTimeMap, then: DragimationTimeMap) -> Drag
 			j += 1
 		if j < then_source.size() and then_source[j] == x:
 			while j < then_source.size() and then_source[j] == x:
-				source.append(s)
-				playback.append(then_playback[j])
+				_append_later(source, playback, s, then_playback[j])
 				j += 1
 		else:
-			source.append(s)
-			playback.append(then.playback_at(x))
+			_append_later(source, playback, s, then.playback_at(x))
 	return _make(source, playback, "the composed timing")
 
 
@@ -341,6 +339,18 @@ static func move_beat(
 # performance's end shift is computed once per tuple).
 static func _same(a: float, b: float, at: float) -> bool:
 	return absf(a - b) <= 1e-12 * maxf(1.0, absf(at))
+
+
+# Appends (s, p) unless p is no later than the last tuple's: a break of one
+# map a rounding error past a hold of the other lands on the hold's end.
+static func _append_later(
+	source: PackedFloat64Array, playback: PackedFloat64Array, s: float, p: float
+) -> void:
+	var n: int = source.size()
+	if n > 0 and not p > playback[n - 1]:
+		return
+	source.append(s)
+	playback.append(p)
 
 
 static func _append_new(

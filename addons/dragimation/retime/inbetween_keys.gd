@@ -79,13 +79,17 @@ static func plan(
 
 
 ## True when track interpolates between its keys, so in-betweens change it.
+## A 3D or blend shape track keyed only past the clip's end shows no pose
+## Godot can sample (it says the track is unavailable): it gets none.
 static func blends(animation: Animation, track: int) -> bool:
 	if animation.track_get_interpolation_type(track) == Animation.INTERPOLATION_NEAREST:
 		return false
 	var kind: Animation.TrackType = animation.track_get_type(track)
 	if kind == Animation.TYPE_VALUE:
 		return animation.value_track_get_update_mode(track) == Animation.UPDATE_CONTINUOUS
-	return kind in BLENDED
+	if animation.track_get_key_count(track) == 0:
+		return false
+	return kind in BLENDED and animation.track_get_key_time(track, 0) <= animation.length
 
 
 ## True when track shows a pose between its keys that a held pose must hold:

@@ -36,14 +36,21 @@ Status retime_keys(const TimeMap &map, const std::vector<double> &times, const R
 		}
 		if (step > 0.0) {
 			// A key the map leaves where it is stays there, on the grid or not
-			// (the keys before a re-acted part keep their times exactly); only
-			// a collision moves it.
+			// (the keys before a re-acted part keep their times exactly), unless
+			// the key before it lands closer than the gap keys keep (or past
+			// it): then, like a snapped key that collides, it goes to the next
+			// free frame.
 			const bool left_in_place = t == times[i];
 			if (!left_in_place) {
 				t = std::round(t / step) * step;
 			}
-			if (i > 0 && (left_in_place ? !(t > result[i - 1]) : t < result[i - 1] + step)) {
-				t = std::round((result[i - 1] + step) / step) * step;
+			if (i > 0) {
+				const double previous = result[i - 1];
+				const double gap = std::max(std::min(options.min_separation, times[i] - times[i - 1]),
+				        options.relative_separation * std::max(std::abs(previous), std::abs(t)));
+				if (left_in_place ? t - previous < gap : t < previous + step) {
+					t = std::round((previous + step) / step) * step;
+				}
 			}
 		} else if (i > 0) {
 			const double previous = result[i - 1];

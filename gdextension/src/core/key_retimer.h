@@ -20,7 +20,8 @@ struct RetimeOptions {
 	// > 0: snap each new time to a multiple of this step. Two keys that would
 	// share a frame are never merged: the later one moves to the next free
 	// frame after the earlier (and the keys after it follow if they must). A
-	// key the map leaves where it is (playback_at(t) == t) is not snapped.
+	// key the map leaves where it is (playback_at(t) == t) is not snapped,
+	// unless the key before it lands within the gap keys keep (see below).
 	double snap_step = 0.0;
 };
 
