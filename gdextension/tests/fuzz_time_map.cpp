@@ -12,6 +12,8 @@
 
 #include "core/drag_projector.h"
 #include "core/key_retimer.h"
+#include "core/map_compose.h"
+#include "core/map_simplify.h"
 #include "core/motion_path.h"
 #include "core/time_map.h"
 
@@ -76,6 +78,26 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
 		(void)map.rate_at(q);
 	}
 	if (map.finalize(r.next(), r.next(), r.next()).ok()) {
+		// The kept timing's simplification stays within its tolerance (where
+		// times are small enough for a double to resolve it) and a map
+		// composes with itself or is refused, never crashes.
+		double largest = 0.0;
+		for (std::size_t i = 0; i < map.size(); ++i) {
+			largest = std::max({largest, std::fabs(map.source()[i]), std::fabs(map.playback()[i])});
+		}
+		TimeMap simple;
+		if (simplify_map(map, 1e-4, 1e-7, &simple).ok() && largest < 1e6) {
+			for (double s : map.source()) {
+				check(std::fabs(simple.playback_at(s) - map.playback_at(s)) <= 1e-4);
+			}
+			check(simple.size() <= map.size());
+		}
+		TimeMap twice;
+		if (compose_maps(map, map, &twice).ok()) {
+			for (std::size_t i = 1; i < twice.size(); ++i) {
+				check(twice.playback()[i] > twice.playback()[i - 1]);
+			}
+		}
 		std::vector<double> keys;
 		double t = r.next();
 		for (int i = 0; i < 8 && std::isfinite(t); ++i) {

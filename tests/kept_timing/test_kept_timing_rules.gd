@@ -274,8 +274,12 @@ func test_a_kept_map_is_within_its_tolerance_at_any_rate() -> void:
 			worst = maxf(worst, absf(kept.playback_at(s) - exact.playback_at(s)))
 		assert_lt(worst, DragimationTiming.TOLERANCE + 1e-12, "%d Hz: within 0.1 ms" % rate)
 		assert_gt(worst, 0.0, "%d Hz: simplified, not copied" % rate)
-		assert_eq(kept.playback_at(_held), exact.playback_at(_held), "a hold's start kept exactly")
-		assert_eq(kept.source_at(exact.playback_at(_held) + 0.2), _held, "and the hold")
+		assert_almost_eq(
+			kept.playback_at(_held), exact.playback_at(_held), 1e-7, "a hold's start kept"
+		)
+		assert_almost_eq(
+			kept.source_at(exact.playback_at(_held) + 0.2), _held, 1e-7, "and the hold"
+		)
 		var b: Animation = _clip(5.0, [0.0, 0.3, 1.7, 2.0, 2.9, 4.4, 5.0])
 		var c: Animation = b.duplicate(true)
 		DragimationRetimer.retime(b, exact)

@@ -78,7 +78,23 @@
 			<param index="2" name="relative_separation" type="float" />
 			<param index="3" name="snap_step" type="float" />
 			<description>
-				New times for one track's keys (finite, strictly increasing). A key lands exactly where the map puts it unless that is closer to the previous key than the gap required there: [param min_separation] seconds (or the gap the keys had, if smaller) and at least [param relative_separation] times the time; only then is it pushed to the previous key plus that gap. With [param snap_step] above zero, keys snap to that step and a key that would share a frame moves to the next free one. Empty, with a message, on bad input.
+				New times for one track's keys (finite, strictly increasing). A key lands exactly where the map puts it unless that is closer to the previous key than the gap required there: [param min_separation] seconds (or the gap the keys had, if smaller) and at least [param relative_separation] times the time; only then is it pushed to the previous key plus that gap. With [param snap_step] above zero, keys snap to that step and a key that would share a frame moves to the next free one; a key the map leaves where it is stays there, unless the key before it lands within the gap required of it. Empty, with a message, on bad input.
+			</description>
+		</method>
+		<method name="compose_after">
+			<return type="int" enum="Error" />
+			<param index="0" name="first_source" type="PackedFloat64Array" />
+			<param index="1" name="first_playback" type="PackedFloat64Array" />
+			<description>
+				Replaces this finalized map, a timing applied after another (given by its finalized tuples), by the two composed: [method playback_at] of the result is this map's at the first's. A hold in either stays a hold.
+			</description>
+		</method>
+		<method name="simplify">
+			<return type="int" enum="Error" />
+			<param index="0" name="tolerance" type="float" />
+			<param index="1" name="quantum" type="float" />
+			<description>
+				Replaces this finalized map by as few of its tuples as keep [method playback_at] within [param tolerance] seconds of it at every source time (its first and last tuple, every hold's first and last, and every tuple whose playback equals its source are kept), their times rounded to multiples of [param quantum] seconds where that still keeps within [param tolerance]. What the kept timing stores.
 			</description>
 		</method>
 		<method name="scale_in_handles">

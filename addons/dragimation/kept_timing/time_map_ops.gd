@@ -8,42 +8,29 @@ extends RefCounted
 ## Results are DragimationOutcome: its value is the new finalized
 ## DragimationTimeMap when it is OK. Runtime-safe: no editor API.
 
+## The resolution (s) a simplified map's times are rounded to.
+const QUANTUM: float = 1e-7
+
 
 ## The timing of first followed by then: playback_at(s) of the result is
 ## then.playback_at(first.playback_at(s)). A hold in either map (one source
-## time over a playback stretch) stays a hold.
+## time over a playback stretch) stays a hold (DragimationTimeMap
+## compose_after).
 static func compose(first: DragimationTimeMap, then: DragimationTimeMap) -> DragimationOutcome:
 	var problem: String = _check_finalized(first, "the first timing")
 	if problem.is_empty():
 		problem = _check_finalized(then, "the timing applied after it")
 	if not problem.is_empty():
 		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
-	var first_playback: PackedFloat64Array = first.get_playback()
-	var then_source: PackedFloat64Array = then.get_source()
-	var then_playback: PackedFloat64Array = then.get_playback()
-	# Every break of the result lies at a break of one of the two maps, in the
-	# time between them (first's playback = then's source).
-	var middle: PackedFloat64Array = first_playback.duplicate()
-	middle.append_array(then_source)
-	middle.sort()
-	var source: PackedFloat64Array = PackedFloat64Array()
-	var playback: PackedFloat64Array = PackedFloat64Array()
-	var j: int = 0
-	var previous: float = NAN
-	for x: float in middle:
-		if x == previous:
-			continue
-		previous = x
-		var s: float = first.source_at(x)
-		while j < then_source.size() and then_source[j] < x:
-			j += 1
-		if j < then_source.size() and then_source[j] == x:
-			while j < then_source.size() and then_source[j] == x:
-				_append_later(source, playback, s, then_playback[j])
-				j += 1
-		else:
-			_append_later(source, playback, s, then.playback_at(x))
-	return _make(source, playback, "the composed timing")
+	var copy: DragimationOutcome = _make(then.get_source(), then.get_playback(), "the timing")
+	if not copy.is_ok():
+		return copy
+	var composed: DragimationTimeMap = copy.value
+	if composed.compose_after(first.get_source(), first.get_playback()) != OK:
+		return DragimationOutcome.failed(
+			ERR_INVALID_DATA, "the composed timing is not valid: " + composed.get_error_message()
+		)
+	return DragimationOutcome.ok(composed)
 
 
 ## map with every source and playback time multiplied by factor: a timing
@@ -149,65 +136,22 @@ static func keep_length(map: DragimationTimeMap, length: float) -> DragimationOu
 
 
 ## map simplified: as few of its tuples as keep playback_at within tolerance
-## seconds of map's at every source time (both maps are linear between their
-## tuples, so checking at map's tuples bounds it everywhere). The first and
-## last tuple, a hold's first and last tuple (a hold stays a hold, exactly),
-## and every tuple where playback equals source are kept as they are. A map
+## seconds of map's at every source time, their times rounded to QUANTUM
+## seconds (which the text format writes in a few digits) where that still
+## keeps within it (DragimationTimeMap.simplify). A hold stays a hold. A map
 ## recorded at any pointer rate so keeps only the bends its timing has.
 static func simplify(map: DragimationTimeMap, tolerance: float) -> DragimationOutcome:
 	var problem: String = _check_finalized(map, "the timing")
 	if not problem.is_empty():
 		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
-	if not is_finite(tolerance) or tolerance < 0.0:
-		return DragimationOutcome.failed(
-			ERR_INVALID_PARAMETER, "the simplification tolerance must be 0 or more seconds"
-		)
-	var s: PackedFloat64Array = map.get_source()
-	var p: PackedFloat64Array = map.get_playback()
-	var n: int = s.size()
-	if n <= 2:
-		return DragimationOutcome.ok(map)
-	var source: PackedFloat64Array = PackedFloat64Array([s[0]])
-	var playback: PackedFloat64Array = PackedFloat64Array([p[0]])
-	var anchor: int = 0
-	var low: float = -INF
-	var high: float = INF
-	var j: int = 1
-	while j < n:
-		var fixed: bool = j == n - 1 or s[j] == s[j - 1] or s[j] == s[j + 1] or p[j] == s[j]
-		if s[j] == s[anchor]:
-			# Within a hold: only its last tuple matters.
-			if j + 1 < n and s[j + 1] == s[j]:
-				j += 1
-				continue
-			source.append(s[j])
-			playback.append(p[j])
-			anchor = j
-			low = -INF
-			high = INF
-			j += 1
-			continue
-		var span: float = s[j] - s[anchor]
-		var slope: float = (p[j] - p[anchor]) / span
-		if (slope < low or slope > high) and j - 1 > anchor:
-			# The chord to j misses a tuple before it: end the stretch there.
-			anchor = j - 1
-			source.append(s[anchor])
-			playback.append(p[anchor])
-			low = -INF
-			high = INF
-			continue
-		if fixed:
-			source.append(s[j])
-			playback.append(p[j])
-			anchor = j
-			low = -INF
-			high = INF
-		else:
-			low = maxf(low, (p[j] - tolerance - p[anchor]) / span)
-			high = minf(high, (p[j] + tolerance - p[anchor]) / span)
-		j += 1
-	return _make(source, playback, "the simplified timing")
+	var copy: DragimationOutcome = _make(map.get_source(), map.get_playback(), "the timing")
+	if not copy.is_ok():
+		return copy
+	var simple: DragimationTimeMap = copy.value
+	var err: Error = simple.simplify(tolerance, QUANTUM)
+	if err != OK:
+		return DragimationOutcome.failed(err, simple.get_error_message())
+	return DragimationOutcome.ok(simple)
 
 
 ## Finalizes the tuples of a performance over a loop of length that may have
@@ -339,18 +283,6 @@ static func move_beat(
 # performance's end shift is computed once per tuple).
 static func _same(a: float, b: float, at: float) -> bool:
 	return absf(a - b) <= 1e-12 * maxf(1.0, absf(at))
-
-
-# Appends (s, p) unless p is no later than the last tuple's: a break of one
-# map a rounding error past a hold of the other lands on the hold's end.
-static func _append_later(
-	source: PackedFloat64Array, playback: PackedFloat64Array, s: float, p: float
-) -> void:
-	var n: int = source.size()
-	if n > 0 and not p > playback[n - 1]:
-		return
-	source.append(s)
-	playback.append(p)
 
 
 static func _append_new(

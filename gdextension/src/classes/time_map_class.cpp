@@ -1,6 +1,8 @@
 #include "time_map_class.h"
 
 #include "../core/key_retimer.h"
+#include "../core/map_compose.h"
+#include "../core/map_simplify.h"
 #include "time_map_reader.h"
 
 namespace dragimation {
@@ -24,6 +26,28 @@ gdx::Dictionary TimeMapClass::to_dictionary() const {
 
 std::int64_t TimeMapClass::from_dictionary(const gdx::Dictionary &d) {
 	return report(read_time_map(d, &map));
+}
+
+std::int64_t TimeMapClass::simplify(double tolerance, double quantum) {
+	TimeMap out;
+	const Status s = simplify_map(map, tolerance, quantum, &out);
+	if (s.ok()) {
+		map = std::move(out);
+	}
+	return report(s);
+}
+
+std::int64_t TimeMapClass::compose_after(const std::vector<double> &first_source, const std::vector<double> &first_playback) {
+	TimeMap first;
+	Status s = first.assign_finalized(first_source, first_playback);
+	TimeMap out;
+	if (s.ok()) {
+		s = compose_maps(first, map, &out);
+	}
+	if (s.ok()) {
+		map = std::move(out);
+	}
+	return report(s);
 }
 
 std::vector<double> TimeMapClass::retime_keys(
@@ -68,6 +92,8 @@ void TimeMapClass::bind(gdx::ClassBinder<TimeMapClass> &b) {
 	b.method<&TimeMapClass::to_dictionary>("to_dictionary");
 	b.method<&TimeMapClass::from_dictionary>("from_dictionary", {"data"});
 	b.method<&TimeMapClass::retime_keys>("retime_keys", {"times", "min_separation", "relative_separation", "snap_step"});
+	b.method<&TimeMapClass::simplify>("simplify", {"tolerance", "quantum"});
+	b.method<&TimeMapClass::compose_after>("compose_after", {"first_source", "first_playback"});
 	b.method<&TimeMapClass::scale_in_handles>("scale_in_handles", {"old_times", "new_times", "offsets"});
 	b.method<&TimeMapClass::scale_out_handles>("scale_out_handles", {"old_times", "new_times", "offsets"});
 }

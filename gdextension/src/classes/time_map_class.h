@@ -25,6 +25,8 @@ struct TimeMapClass : Reporting {
 	double playback_at(double source) const { return map.playback_at(source); }
 	gdx::Dictionary to_dictionary() const;
 	std::int64_t from_dictionary(const gdx::Dictionary &d);
+	std::int64_t simplify(double tolerance, double quantum);
+	std::int64_t compose_after(const std::vector<double> &first_source, const std::vector<double> &first_playback);
 	std::vector<double> retime_keys(const std::vector<double> &times, double min_separation, double relative_separation, double snap_step);
 	std::vector<double> scale_in_handles(
 	        const std::vector<double> &old_times, const std::vector<double> &new_times, const std::vector<double> &offsets);

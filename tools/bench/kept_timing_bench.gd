@@ -1,0 +1,287 @@
+extends SceneTree
+## The kept timing's size and the command line's time with it, run by
+## `tools/dev bench`: how much a 5 s drag at 1000 Hz adds to a scene file,
+## ten of them, one of 50,000 events, the size at 120 Hz against 1000 Hz, and
+## `retime`'s time on a scene timed once against one timed ten times. Each
+## figure is printed with its target and met or missed, and written to
+## build/bench/kept_timing.json. The command line is timed only when
+## DRAGIMATION_GODOT names the Godot to run it with (tools/dev sets it).
+
+const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
+const OUT: String = "res://build/bench/kept_timing"
+## Wall clock per pass (s) and events per second of the drags.
+const DRAG_SECONDS: float = 5.0
+const RATE: float = 1000.0
+## The hand: tremor (px, correlated over TREMOR_S seconds) and jitter (px,
+## Gaussian, per event), as the quality benchmark's human-like performer.
+const TREMOR_PX: float = 1.0
+const TREMOR_S: float = 0.05
+const JITTER_PX: float = 0.5
+
+var _rng: RandomNumberGenerator = RandomNumberGenerator.new()
+
+
+func _initialize() -> void:
+	_run.call_deferred()
+
+
+func _run() -> void:
+	_rng.seed = 5
+	DirAccess.make_dir_recursive_absolute(ProjectSettings.globalize_path(OUT))
+	var results: Dictionary = {}
+	var lines: PackedStringArray = PackedStringArray()
+	var scene: Node = _scene()
+	root.add_child(scene)
+	var empty: int = _saved_size(scene, "empty")
+	var first: DragimationTimeMap = _drag(scene, DRAG_SECONDS, RATE)
+	var raw: int = (
+		var_to_str(first.get_source()).length() + var_to_str(first.get_playback()).length()
+	)
+	_pass(scene, first)
+	var one: int = _saved_size(scene, "one_pass") - empty
+	for i: int in 9:
+		_pass(scene, _drag(scene, DRAG_SECONDS, RATE))
+	var ten: int = _saved_size(scene, "ten_passes") - empty
+	results["scene_bytes"] = empty
+	results["one_drag_bytes"] = one
+	results["one_drag_map_unsimplified_bytes"] = raw
+	results["ten_drags_bytes"] = ten
+	lines.append(_line("a 5 s drag at 1000 Hz adds", one, 8 * 1024))
+	lines.append(
+		(
+			"  (its unsimplified map alone, as the first format kept each pass: %.1f KB, %.0fx)"
+			% [raw / 1024.0, float(raw) / maxf(1.0, one)]
+		)
+	)
+	lines.append(_line("ten such drags add", ten, 40 * 1024))
+	scene.queue_free()
+	var long_scene: Node = _scene()
+	root.add_child(long_scene)
+	var long_empty: int = _saved_size(long_scene, "long_empty")
+	_pass(long_scene, _drag(long_scene, 50.0, RATE))
+	var long: int = _saved_size(long_scene, "long") - long_empty
+	results["fifty_thousand_events_bytes"] = long
+	lines.append(_line("a 50,000-event pass adds", long, 16 * 1024))
+	long_scene.queue_free()
+	var rates: Array[int] = []
+	for rate: float in [120.0, 1000.0]:
+		var rated: Node = _scene()
+		root.add_child(rated)
+		_rng.seed = 9
+		var before: int = _saved_size(rated, "rate")
+		_pass(rated, _drag(rated, DRAG_SECONDS, rate))
+		rates.append(_saved_size(rated, "rate") - before)
+		rated.queue_free()
+	var smooth: Array[int] = []
+	for rate: float in [120.0, 1000.0]:
+		var rated: Node = _scene()
+		root.add_child(rated)
+		var before: int = _saved_size(rated, "smooth")
+		_pass(rated, _drag(rated, DRAG_SECONDS, rate, false))
+		smooth.append(_saved_size(rated, "smooth") - before)
+		rated.queue_free()
+	results["smooth_hand_bytes_120_hz"] = smooth[0]
+	results["smooth_hand_bytes_1000_hz"] = smooth[1]
+	(
+		lines
+		. append(
+			(
+				"  (a smooth hand, no tremor, no jitter, no pixels: %.1f KB at 120 Hz, %.1f KB at 1000 Hz)"
+				% [smooth[0] / 1024.0, smooth[1] / 1024.0]
+			)
+		)
+	)
+	var growth: float = float(rates[1]) / float(rates[0])
+	results["bytes_120_hz"] = rates[0]
+	results["bytes_1000_hz"] = rates[1]
+	lines.append(
+		(
+			"the same drag at 1000 Hz against 120 Hz: %d / %d bytes = %.2fx (target <= 1.5x): %s"
+			% [rates[1], rates[0], growth, "met" if growth <= 1.5 else "missed"]
+		)
+	)
+	lines.append_array(_command_line(results))
+	for line: String in lines:
+		print(line)
+	var file: FileAccess = FileAccess.open("res://build/bench/kept_timing.json", FileAccess.WRITE)
+	file.store_string(JSON.stringify(results, "  ", true))
+	file.close()
+	print("wrote build/bench/kept_timing.json")
+	quit(0)
+
+
+# A ball bouncing on a 2.5 s clip, with the tracks a small character has
+# (position, rotation, scale, a bezier curve), each keyed on its beats.
+func _scene() -> Node:
+	var root_node: Node2D = Node2D.new()
+	root_node.name = "Root"
+	var ball: Node2D = Node2D.new()
+	ball.name = "Ball"
+	root_node.add_child(ball)
+	ball.owner = root_node
+	var player: AnimationPlayer = AnimationPlayer.new()
+	player.name = "Player"
+	root_node.add_child(player)
+	player.owner = root_node
+	var a: Animation = Animation.new()
+	a.length = 2.5
+	var position: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(position, "Ball:position")
+	var rotation: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(rotation, "Ball:rotation")
+	var scale: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(scale, "Ball:scale")
+	var curve: int = a.add_track(Animation.TYPE_BEZIER)
+	a.track_set_path(curve, "Ball:modulate:a")
+	for i: int in 6:
+		var t: float = 0.5 * i
+		a.track_insert_key(position, t, Vector2(100 + 100 * i, 400 - 250 * (i % 2)))
+		a.track_insert_key(rotation, t, 0.4 * i)
+		a.track_insert_key(scale, t, Vector2.ONE * (1.0 + 0.2 * (i % 2)))
+		a.bezier_track_insert_key(curve, t, float(i % 2), Vector2(-0.1, 0), Vector2(0.1, 0))
+	var library: AnimationLibrary = AnimationLibrary.new()
+	library.add_animation(&"bounce", a)
+	player.add_animation_library(&"", library)
+	return root_node
+
+
+# A drag of the ball's path lasting seconds, a mouse at rate events per
+# second: the hand eases in and out along the path with correlated tremor
+# (TREMOR_PX over TREMOR_S) and a little jitter, the pointer reports whole
+# pixels and sends nothing until it has moved one; not shaky: exactly on the
+# path at every event.
+func _drag(scene: Node, seconds: float, rate: float, shaky: bool = true) -> DragimationTimeMap:
+	var player: AnimationPlayer = scene.get_node("Player")
+	var animation: Animation = player.get_animation(&"bounce")
+	var sampled: DragimationSampledPath = DragimationPathSampler.sample(
+		player, &"bounce", scene.get_node("Ball")
+	)
+	var screen: PackedVector2Array = PackedVector2Array()
+	for p: Vector3 in sampled.points:
+		screen.append(Vector2(p.x, p.y))
+	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+	drag.setup(sampled.times, screen)
+	var length: float = animation.length
+	drag.begin(screen[0], 0.0, 0.0)
+	var events: int = int(seconds * rate)
+	var tremor: Vector2 = Vector2.ZERO
+	var keep: float = exp(-1.0 / (rate * TREMOR_S))
+	var last: Vector2 = screen[0].round()
+	for e: int in range(1, events + 1):
+		var u: float = float(e) / events
+		var s: float = length * (u - sin(TAU * u) / TAU)
+		var shake: Vector2 = Vector2(_rng.randfn(0.0, 1.0), _rng.randfn(0.0, 1.0))
+		tremor = tremor * keep + shake * TREMOR_PX * sqrt(1.0 - keep * keep)
+		var jitter: Vector2 = Vector2(_rng.randfn(0.0, JITTER_PX), _rng.randfn(0.0, JITTER_PX))
+		var at: Vector2 = _point_at(sampled.times, screen, s)
+		if shaky:
+			at = (at + tremor + jitter).round()
+		if at != last:
+			last = at
+			drag.motion(at, u * seconds)
+	var map: DragimationTimeMap = drag.finish(0.0, length)
+	if map == null:
+		push_error("the bench's drag failed: " + drag.failure().message)
+	return map
+
+
+func _point_at(times: PackedFloat64Array, points: PackedVector2Array, s: float) -> Vector2:
+	var i: int = clampi(times.bsearch(s), 1, times.size() - 1)
+	var u: float = clampf((s - times[i - 1]) / maxf(1e-9, times[i] - times[i - 1]), 0.0, 1.0)
+	return points[i - 1].lerp(points[i], u)
+
+
+func _pass(scene: Node, map: DragimationTimeMap) -> void:
+	var animation: Animation = (scene.get_node("Player") as AnimationPlayer).get_animation(
+		&"bounce"
+	)
+	var planned: DragimationOutcome = TimingPass.plan(animation, map)
+	if not planned.is_ok():
+		push_error("the bench's pass was refused: " + planned.message)
+		return
+	TimingPass.apply(animation, planned.value)
+
+
+# The scene saved as a .tscn (its bytes).
+func _saved_size(scene: Node, name: String) -> int:
+	var packed: PackedScene = PackedScene.new()
+	packed.pack(scene)
+	var path: String = "%s/%s.tscn" % [OUT, name]
+	ResourceSaver.save(packed, path)
+	return FileAccess.get_file_as_bytes(path).size()
+
+
+func _line(what: String, bytes: int, target: int) -> String:
+	return (
+		"%s %.1f KB to the scene (target <= %d KB): %s"
+		% [what, bytes / 1024.0, target / 1024, "met" if bytes <= target else "missed"]
+	)
+
+
+# `retime` on the scene timed once and the one timed ten times, best of
+# three runs each, and their ratio.
+func _command_line(results: Dictionary) -> PackedStringArray:
+	var godot: String = OS.get_environment("DRAGIMATION_GODOT")
+	if godot.is_empty():
+		return PackedStringArray(["command line: not timed (DRAGIMATION_GODOT is not set)"])
+	var map_path: String = ProjectSettings.globalize_path(OUT + "/retime_map.json")
+	var file: FileAccess = FileAccess.open(map_path, FileAccess.WRITE)
+	file.store_string(
+		JSON.stringify(
+			{
+				"format": "dragimation-time-map",
+				"version": 1,
+				"source": [0.0, 10.0],
+				"playback": [0.0, 11.0]
+			}
+		)
+	)
+	file.close()
+	var seconds: Array[float] = []
+	for name: String in ["one_pass", "ten_passes"]:
+		var best: float = INF
+		for i: int in 3:
+			var scene_path: String = ProjectSettings.globalize_path("%s/%s.tscn" % [OUT, name])
+			var out_path: String = ProjectSettings.globalize_path(
+				"%s/%s_retimed.tscn" % [OUT, name]
+			)
+			var args: PackedStringArray = [
+				"--headless",
+				"--path",
+				ProjectSettings.globalize_path("res://"),
+				"-s",
+				"res://addons/dragimation/cli/cli.gd",
+				"--",
+				"retime",
+				scene_path,
+				"--animation",
+				"bounce",
+				"--timemap",
+				map_path,
+				"--out",
+				out_path,
+				"--force",
+			]
+			var output: Array = []
+			var t0: int = Time.get_ticks_usec()
+			var code: int = OS.execute(godot, args, output, true)
+			var took: float = (Time.get_ticks_usec() - t0) / 1e6
+			if code != 0:
+				return PackedStringArray(["command line: retime failed: %s" % [output]])
+			best = minf(best, took)
+		seconds.append(best)
+	var ratio: float = seconds[1] / seconds[0]
+	results["retime_one_pass_s"] = seconds[0]
+	results["retime_ten_passes_s"] = seconds[1]
+	results["retime_ten_over_one"] = ratio
+	return PackedStringArray(
+		[
+			(
+				(
+					"retime on a scene timed ten times against once: %.2f s / %.2f s = %.2fx "
+					+ "(target <= 1.2x, the time does not grow with the passes): %s"
+				)
+				% [seconds[1], seconds[0], ratio, "met" if ratio <= 1.2 else "missed"]
+			)
+		]
+	)
