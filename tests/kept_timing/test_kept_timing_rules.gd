@@ -241,8 +241,10 @@ func test_a_format_1_record_reads_into_the_new_form() -> void:
 	var record: DragimationTiming = read.value
 	assert_true(record.check(a).is_ok(), record.check(a).message)
 	assert_eq(record.passes[0].technique, "drag")
-	assert_almost_eq(record.timing_of(0).playback_at(1.0), 0.5, 1e-12, "A's timing")
-	assert_eq(record.timing_of(1).playback_at(1.0), 1.0, "B was never timed")
+	assert_almost_eq(
+		record.map_for(PackedInt32Array([0])).playback_at(1.0), 0.5, 1e-12, "A's timing"
+	)
+	assert_eq(record.map_for(PackedInt32Array([1])).playback_at(1.0), 1.0, "B was never timed")
 	var beats: DragimationOutcome = BeatEdits.beats(a, PackedInt32Array([1]))
 	assert_eq(beats.value.playback, first, "B's beats")
 	var reset: DragimationOutcome = TimingPass.reset_all(a)

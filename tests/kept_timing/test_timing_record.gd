@@ -47,7 +47,7 @@ func test_a_pass_records_and_one_step_takes_it_back() -> void:
 	assert_eq(timing.passes.size(), 1)
 	assert_eq(timing.passes[0].technique, "drag")
 	assert_eq(timing.passes[0].settings, {"k": 0.5})
-	assert_true(timing.passes[0].timed_every_track(), "every track in scope")
+	assert_true(timing.passes[0].scope.is_empty(), "every track in scope")
 	assert_eq(timing.map_for().get_source(), m.get_source())
 	assert_true(timing.check(a).is_ok(), timing.check(a).message)
 	_assert_keys_follow(a, timing)
@@ -186,7 +186,7 @@ func test_changed_keys_are_refused_or_restart_on_request() -> void:
 	TimingPass.apply(renamed, again.value)
 	var followed: DragimationTiming = DragimationTiming.read(renamed).value
 	assert_eq(followed.tracks[1].path, "Renamed", "the record follows the rename")
-	assert_true(followed.passes[1].timed_every_track())
+	assert_true(followed.passes[1].scope.is_empty(), "every track")
 	var retyped: Animation = Fixtures.every_track_kind()
 	TimingPass.apply(retyped, TimingPass.plan(retyped, m).value)
 	var data: Dictionary = retyped.get_meta(DragimationTiming.META_KEY).duplicate(true)
@@ -389,7 +389,7 @@ func test_random_passes_then_reset_give_back_every_key() -> void:
 
 func _assert_keys_follow(a: Animation, timing: DragimationTiming) -> void:
 	for t: int in a.get_track_count():
-		var map: DragimationTimeMap = timing.timing_of(t)
+		var map: DragimationTimeMap = timing.map_for(PackedInt32Array([t]))
 		var original: PackedFloat64Array = timing.tracks[t].original
 		for k: int in original.size():
 			# The kept timing is simplified within TOLERANCE per pass.

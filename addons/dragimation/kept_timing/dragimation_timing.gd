@@ -88,15 +88,6 @@ func check(animation: Animation) -> DragimationOutcome:
 	return DragimationOutcome.ok(matched)
 
 
-## The composed timing entry e plays through (the identity over the clip as
-## authored when no timing moved it).
-func timing_of(e: int) -> DragimationTimeMap:
-	var index: int = tracks[e].timing if e >= 0 and e < tracks.size() else -1
-	if index >= 0:
-		return timings[index]
-	return _identity()
-
-
 ## The timing of entries (indices into tracks; empty: all of them): the
 ## composed timing most of them play through (among equals, the one the
 ## earliest of them plays through), or the identity when none was timed.
@@ -195,17 +186,6 @@ func with_pass(
 		track.now.insert(at, key.time)
 		track.added.insert(at, 1)
 	return DragimationOutcome.ok(next)
-
-
-## A deep copy (its own arrays; the timings, never changed, are shared).
-func duplicate_timing() -> DragimationTiming:
-	var copy: DragimationTiming = DragimationTiming.new()
-	copy.original_length = original_length
-	for track: TimedTrack in tracks:
-		copy.tracks.append(track.copy())
-	copy.timings = timings.duplicate()
-	copy.passes = passes.duplicate()
-	return copy
 
 
 # The timing index plays through, followed by map, simplified.

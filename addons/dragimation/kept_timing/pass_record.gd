@@ -11,8 +11,3 @@ var scope: PackedStringArray = PackedStringArray()
 ## The settings it was made with (plain data: names to numbers, strings,
 ## booleans).
 var settings: Dictionary = {}
-
-
-## True when it timed every track of the clip.
-func timed_every_track() -> bool:
-	return scope.is_empty()

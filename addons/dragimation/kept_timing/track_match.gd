@@ -60,11 +60,6 @@ static func of(animation: Animation, record_tracks: Array[TimedTrack]) -> TrackM
 	return out
 
 
-## The track of the animation that entry e is, or -1.
-func track_of(e: int) -> int:
-	return entries.find(e)
-
-
 ## What changed by hand on the tracks the record knows ("" when nothing):
 ## keys added, removed or moved since the record was written.
 func changed(animation: Animation, record_tracks: Array[TimedTrack]) -> String:

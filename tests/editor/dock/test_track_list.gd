@@ -275,7 +275,7 @@ func test_a_huge_list_of_duplicate_and_removed_paths() -> void:
 	assert_eq(_tool.message.count("Gone:position"), 1, "and once in the retime's message")
 	assert_eq(animation.track_get_key_count(BALL), 5, "no key doubled by a duplicate path")
 	var record: DragimationTiming = DragimationTiming.read(animation).value
-	assert_true(record.passes[-1].timed_every_track(), "both tracks: every track, once")
+	assert_true(record.passes[-1].scope.is_empty(), "both tracks: every track, once")
 	assert_almost_eq(animation.track_get_key_time(POST, 1), 2.2, 1e-6)
 	var timed: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
 	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name), OK, _tool.message)

@@ -675,7 +675,10 @@ func _compare_entry(record: DragimationTiming, e: int, want: ModelClip.ModelEntr
 	if want.history.is_empty() != (got.timing < 0):
 		return "%s: timed %s, model %d maps" % [got.path, got.timing >= 0, want.history.size()]
 	return _compare_timing(
-		record.timing_of(e), want, record.original_length, "%s's timing" % got.path
+		record.map_for(PackedInt32Array([e])),
+		want,
+		record.original_length,
+		"%s's timing" % got.path
 	)
 
 
