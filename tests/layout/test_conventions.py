@@ -42,6 +42,7 @@ BOUNDARIES = {
     "tools/bench/run_bench.gd": "a benchmark run with -s: its output is its report",
     "tools/bench/quality_bench.gd": "a benchmark run with -s: its output is its report",
     "tools/bench/projection_sweep.gd": "a benchmark run with -s: its output is its report",
+    "tools/bench/kept_timing_bench.gd": "a benchmark run with -s: its output is its report",
 }
 
 # Violations in folders that other work is changing now, each (rule, file,
@@ -51,9 +52,6 @@ ALLOWED = [
     ("out_parameter", "addons/dragimation/editor/own_resource.gd", "save_copy"),
     ("sentence", "addons/dragimation/editor/target_finder.gd", "problem"),
     ("sentence", "addons/dragimation/editor/tool_status.gd", "blocking"),
-    ("error_state", "addons/dragimation/kept_timing/dragimation_timing.gd", "get_error"),
-    ("sentence", "addons/dragimation/kept_timing/timing_pass.gd", "record_problem"),
-    ("rewrite", "addons/dragimation/kept_timing/timing_pass.gd", "reset_all"),
     ("rewrite", "addons/dragimation/techniques/drag/drag_controller.gd", "_on_press"),
     ("rewrite", "addons/dragimation/techniques/sketch/sketch_controller.gd", "apply"),
     ("rewrite", "addons/dragimation/techniques/sketch/sketch_controller.gd", "_release"),
@@ -61,7 +59,6 @@ ALLOWED = [
     ("sentence", "addons/dragimation/view/path_chart.gd", "write"),
     ("figure", "addons/dragimation/techniques/drag/dragimation_drag_performance.gd", "0.66 frames"),
     ("figure", "addons/dragimation/techniques/drag/dragimation_drag_performance.gd", "0.280 frames"),
-    ("issue_number", "addons/dragimation/retime/held_poses.gd", "issue 15"),
     ("issue_number", "tests/editor/test_editor_loop_seam.gd", "issue 15"),
     ("issue_number", "tests/techniques/test_hostile_session.gd", "issues 13"),
     ("issue_number", "tests/techniques/test_performance_clock.gd", "issue 16"),

@@ -57,3 +57,12 @@ func with_context(context: String) -> DragimationOutcome:
 	if is_ok():
 		return self
 	return DragimationOutcome.failed(error, "%s: %s" % [context, message])
+
+
+## This outcome with what can be done about it put after its message
+## ("message; remedy"), its error kept; a successful outcome is returned as
+## it is.
+func with_remedy(remedy: String) -> DragimationOutcome:
+	if is_ok():
+		return self
+	return DragimationOutcome.failed(error, "%s; %s" % [message, remedy])

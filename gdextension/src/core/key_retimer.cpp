@@ -35,9 +35,22 @@ Status retime_keys(const TimeMap &map, const std::vector<double> &times, const R
 			return Status::fail(Code::not_finite, "key " + std::to_string(i) + " would move to a time that is not a finite number");
 		}
 		if (step > 0.0) {
-			t = std::round(t / step) * step;
-			if (i > 0 && t < result[i - 1] + step) {
-				t = std::round((result[i - 1] + step) / step) * step;
+			// A key the map leaves where it is stays there, on the grid or not
+			// (the keys before a re-acted part keep their times exactly), unless
+			// the key before it lands closer than the gap keys keep (or past
+			// it): then, like a snapped key that collides, it goes to the next
+			// free frame.
+			const bool left_in_place = t == times[i];
+			if (!left_in_place) {
+				t = std::round(t / step) * step;
+			}
+			if (i > 0) {
+				const double previous = result[i - 1];
+				const double gap = std::max(std::min(options.min_separation, times[i] - times[i - 1]),
+				        options.relative_separation * std::max(std::abs(previous), std::abs(t)));
+				if (left_in_place ? t - previous < gap : t < previous + step) {
+					t = std::round((previous + step) / step) * step;
+				}
 			}
 		} else if (i > 0) {
 			const double previous = result[i - 1];
