@@ -168,6 +168,41 @@ TEST(DragProjector, RawProjectionIsNotRatchetedByJitter) {
 	EXPECT_LT(std::abs(raw_bias), 0.1 * active_bias) << "the raw projection does not: " << raw_bias;
 }
 
+// With smoothing the projector searches the smoothed points, and so does the
+// raw projection: the closest point of the window on that path, never held at
+// the active point because the unsmoothed path's point there is nearer.
+TEST(DragProjector, RawProjectionIsTheClosestPointOfTheSmoothedPath) {
+	MotionPath path;
+	ASSERT_TRUE(path.build({0.0, 1.0, 2.0}, {{0, 0, 0}, {100, 100, 0}, {200, 0, 0}}, 1.0, 8.0).ok());
+	const auto &pts = path.projection_points();
+	const auto &arcs = path.arcs();
+	const auto smoothed_at = [&](double s) {
+		const std::size_t i = path.segment_at(s);
+		return lerp(pts[i], pts[i + 1], (s - arcs[i]) / (arcs[i + 1] - arcs[i]));
+	};
+	int checked = 0;
+	for (double ahead = 120.0; ahead <= 160.0; ahead += 2.5) {
+		for (double back = 0.0; back <= 6.0; back += 1.0) {
+			DragProjector p;
+			p.set_path(&path);
+			ASSERT_TRUE(p.begin(pts[100], 1.0, 100.0).ok());
+			p.move(smoothed_at(ahead));
+			// A cursor on the sharp path a little behind the active point.
+			const Vec3 cursor = path.point_at(p.active_arc() - back);
+			const Projection r = p.move(cursor);
+			double best = HUGE_VAL;
+			for (double s = std::max(0.0, r.arc - p.hysteresis()); s <= r.arc; s += 0.02) {
+				best = std::min(best, dot(cursor - smoothed_at(s), cursor - smoothed_at(s)));
+			}
+			const Vec3 raw = smoothed_at(r.raw_arc);
+			EXPECT_LE(dot(cursor - raw, cursor - raw), best + 1e-9)
+			        << "raw arc " << r.raw_arc << " of " << r.arc << ", " << back << " back";
+			++checked;
+		}
+	}
+	EXPECT_EQ(checked, 17 * 7);
+}
+
 // A hand that turns back before the end of a path retracing itself is on the
 // way back as soon as it moves back, with the cursor's direction weighed.
 TEST(DragProjector, DirectionTakesAnEarlyTurnOnARetracingPath) {

@@ -191,8 +191,11 @@ double DragProjector::raw_arc(Vec3 p, double arc) const {
 	// A finely resampled path would make the window many segments long: an
 	// event's cost stays bounded, the window shorter there.
 	const std::size_t first = std::max(path_->segment_at(lo), last > kRawSegments ? last - kRawSegments : 0);
+	// The active point as the projector sees it: on the projection points,
+	// which with smoothing lie off the path's own points.
+	const double last_span = arcs[last + 1] - arcs[last];
+	const Vec3 at = lerp(pts[last], pts[last + 1], last_span > 0.0 ? std::clamp((arc - arcs[last]) / last_span, 0.0, 1.0) : 0.0);
 	double best_arc = arc;
-	const Vec3 at = path_->point_at(arc);
 	double best_d2 = dot(p - at, p - at);
 	for (std::size_t i = first; i <= last; ++i) {
 		const double span = arcs[i + 1] - arcs[i];
