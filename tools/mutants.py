@@ -3,16 +3,18 @@
 mutants of gdextension/src/core/*.cpp, each built into the core tests and
 run against them.
 
-    tools/dev mutants [--seed N] [--count N] [--files F ...] [--jobs N]
-                      [--timeout S] [--min-score P] [--list]
+    tools/dev mutants [--seed N] [--count N] [--files F ...] [--match TEXT]
+                      [--jobs N] [--timeout S] [--min-score P] [--list]
+                      [--every-failure]
 
 A mutant changes one operator of the code (never a comment, a string or a
 preprocessor line): a relational operator (< <= > >= == !=), an arithmetic
 one (+ - * / and their compound assignments), a logical one (&& ||), a
 number literal off by one, or the condition of an if or while negated.
-From all such mutants of the files asked for (every core .cpp by default),
---count are picked with a random generator seeded by --seed, so a seed
-names the same mutants as long as the code is the same.
+From all such mutants of the files asked for (every core .cpp by default;
+--match keeps those whose `file | original -> replacement @N | line` holds
+a text), --count are picked with a random generator seeded by --seed, so a
+seed names the same mutants as long as the code is the same.
 
 Nothing in the checkout is edited. Everything happens under build/mutants/:
 plan/ (a copy of SConstruct and gdextension/ where `scons -n tests` says how
@@ -20,7 +22,8 @@ SCons builds the core tests), base/ (a copy built by SCons once: the test
 objects every mutant links against), work-N/ (one per job: the mutated
 file compiled with the same command SCons uses, linked with the base's
 other objects). Each mutant's tests run fastest first, stopping at the
-first failure, within --timeout seconds. The results are in
+first failure (with --every-failure all of them run, and the report names
+every test that failed), within --timeout seconds. The results are in
 build/mutants/report.json (every mutant: file, line, original,
 replacement, status: killed, survived, timeout, did not compile,
 equivalent) and the last line printed:
@@ -192,11 +195,14 @@ def sites(name, text):
         s["line"] = text.count("\n", 0, s["offset"]) + 1
         s["column"] = s["offset"] - line_start + 1
         s["source_line"] = text[line_start:line_end].strip()
-    # The how-manyth such change on its line: what names a mutant in the list
+    # The how-manyth such change of that line's text in the file (a line may
+    # be written twice, in two functions): what names a mutant in the list
     # of equivalent ones, whatever line it moves to.
+    seen = {}
     for s in found:
-        s["occurrence"] = 1 + sum(1 for o in found if o["line"] == s["line"] and o["original"] == s["original"] and
-                                  o["replacement"] == s["replacement"] and o["offset"] < s["offset"])
+        same = (s["source_line"], s["original"], s["replacement"])
+        seen[same] = seen.get(same, 0) + 1
+        s["occurrence"] = seen[same]
         s["key"] = "%s | %s -> %s @%d | %s" % (name, s["original"], s["replacement"], s["occurrence"],
                                                 s["source_line"])
     return found
@@ -207,13 +213,14 @@ def core_files():
     return sorted(f for f in os.listdir(folder) if f.endswith(".cpp"))
 
 
-def pick(files, seed, count):
+def pick(files, seed, count, match=()):
     """The mutants a seed names: count of all mutants of files (all if
-    fewer), drawn by random.Random(seed), in order of file and place."""
+    fewer), drawn by random.Random(seed), in order of file and place; with
+    match, only those whose key holds one of its texts."""
     every = []
     for name in sorted(files):
         with open(os.path.join(REPO, CORE, name)) as f:
-            every.extend(sites(name, f.read()))
+            every.extend(s for s in sites(name, f.read()) if not match or any(t in s["key"] for t in match))
     rng = random.Random(seed)
     chosen = sorted(rng.sample(range(len(every)), min(count, len(every))))
     return [every[i] for i in chosen], len(every)
@@ -221,7 +228,8 @@ def pick(files, seed, count):
 
 def read_equivalent(path=EQUIVALENT):
     """{key: reason} from the hand-kept list: one mutant a line as
-    `file | original -> replacement @N | source line | reason`."""
+    `file | original -> replacement @N | source line | reason`, @N the
+    how-manyth such change of that line's text in the file."""
     listed = {}
     if not os.path.exists(path):
         return listed
@@ -330,10 +338,19 @@ def baseline(base, timeout):
     return quick, slow, seconds
 
 
+def failures(out):
+    """The tests a run's output says failed, in order, once each."""
+    names = []
+    for m in re.finditer(r"^\[  FAILED  \] ([\w/]+\.[\w/]+)", out, re.M):
+        if m.group(1) not in names:
+            names.append(m.group(1))
+    return names
+
+
 def first_failure(out):
-    m = re.search(r"^\[  FAILED  \] (\S+)", out, re.M)
-    if m:
-        return m.group(1)
+    named = failures(out)
+    if named:
+        return named[0]
     for marker in ("AddressSanitizer", "runtime error", "UndefinedBehaviorSanitizer"):
         if marker in out:
             return "crash (%s)" % marker
@@ -344,7 +361,7 @@ class Worker:
     """One job's scratch folder: a copy of the core's sources, where one
     mutated file at a time is compiled and linked with the base objects."""
 
-    def __init__(self, index, compiles, link, base, tests, timeout):
+    def __init__(self, index, compiles, link, base, tests, timeout, every_failure=False):
         self.dir = os.path.join(SCRATCH, "work-%d" % index)
         shutil.rmtree(self.dir, ignore_errors=True)
         shutil.copytree(os.path.join(base, "gdextension", "src"), os.path.join(self.dir, "gdextension", "src"))
@@ -354,6 +371,8 @@ class Worker:
         self.base = base
         self.tests = tests
         self.timeout = timeout
+        self.every_failure = every_failure
+        self.failed = []
 
     def judge(self, mutant, text):
         source = "%s/%s" % (CORE, mutant["file"])
@@ -368,6 +387,7 @@ class Worker:
                 f.write(text)
 
     def _build_and_test(self, source):
+        self.failed = []
         compile_cmd = list(self.compiles[source])
         obj = compile_cmd[compile_cmd.index("-o") + 1]
         os.makedirs(os.path.join(self.dir, os.path.dirname(obj)), exist_ok=True)
@@ -385,16 +405,20 @@ class Worker:
         code, out = run(link_cmd, self.dir)
         if code != 0:
             return "did not compile", "link: " + out.strip()[:300]
+        verdict = None
         for names in self.tests:
             if not names:
                 continue
-            code, out = run([binary, "--gtest_fail_fast", "--gtest_filter=" + ":".join(names)], self.dir,
-                            self.timeout)
+            fast = [] if self.every_failure else ["--gtest_fail_fast"]
+            code, out = run([binary] + fast + ["--gtest_filter=" + ":".join(names)], self.dir, self.timeout)
             if code is None:
                 return "timeout", "over %d s" % self.timeout
             if code != 0:
-                return "killed", first_failure(out)
-        return "survived", ""
+                self.failed += failures(out) or [first_failure(out)]
+                verdict = verdict or ("killed", first_failure(out))
+                if not self.every_failure:
+                    break
+        return verdict or ("survived", "")
 
 
 def summary(results):
@@ -429,6 +453,10 @@ def main(argv=None):
                         "unmutated run, at least 60)")
     parser.add_argument("--min-score", type=float, default=None, help="exit 1 when fewer per cent are killed")
     parser.add_argument("--list", action="store_true", help="print the mutants picked, build nothing")
+    parser.add_argument("--match", action="append", default=[], metavar="TEXT", help="only mutants whose "
+                        "`file | original -> replacement @N | line` holds TEXT (repeatable)")
+    parser.add_argument("--every-failure", action="store_true", help="run every test on each mutant (not stopping "
+                        "at the first failure) and list all that fail: which tests kill what")
     args = parser.parse_args(argv)
     if args.count < 1 or args.jobs < 1:
         parser.error("--count and --jobs must be 1 or more")
@@ -439,7 +467,9 @@ def main(argv=None):
         unknown = [f for f in files if f not in every]
         if unknown:
             parser.error("not a core .cpp file: %s (they are: %s)" % (", ".join(unknown), ", ".join(every)))
-    mutants, total = pick(files, args.seed, args.count)
+    mutants, total = pick(files, args.seed, args.count, args.match)
+    if not mutants:
+        parser.error("no mutant matches")
     equivalent = read_equivalent()
     if args.list:
         for m in mutants:
@@ -462,7 +492,7 @@ def main(argv=None):
     done = [0]
 
     def work(index):
-        worker = Worker(index, compiles, link, base, [quick, slow], timeout)
+        worker = Worker(index, compiles, link, base, [quick, slow], timeout, args.every_failure)
         while True:
             with lock:
                 if not queue:
@@ -474,6 +504,8 @@ def main(argv=None):
             r = {k: m[k] for k in ("file", "line", "column", "kind", "original", "replacement", "source_line",
                                    "key")}
             r.update(status=status, detail=detail, seconds=round(time.monotonic() - started, 1))
+            if args.every_failure:
+                r["failed_tests"] = worker.failed
             if m["key"] in equivalent:
                 r["ran"] = status
                 r["status"] = "equivalent"
@@ -482,7 +514,7 @@ def main(argv=None):
                 results[i] = r
                 done[0] += 1
                 wrong = " (LISTED AS EQUIVALENT, BUT KILLED)" if r.get("ran") in ("killed", "timeout") else ""
-                print("[%d/%d] %-15s %s:%d %s -> %s%s%s" % (
+                print("[%d/%d] %-16s %s:%d %s -> %s%s%s" % (
                     done[0], len(mutants), r["status"], r["file"], r["line"], r["original"], r["replacement"],
                     "  (" + detail + ")" if detail and status == "killed" else "", wrong), flush=True)
 

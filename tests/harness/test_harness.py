@@ -19,6 +19,7 @@ READER = os.path.join(REPO, "tools", "lib", "test_report.py")
 FIXTURES = os.path.join(REPO, "tests", "harness", "fixtures")
 sys.path.insert(0, os.path.join(REPO, "tools"))
 import test_checks  # noqa: E402  (a sibling tool, found through the path above)
+import mutants  # noqa: E402  (tools/mutants.py, found the same way)
 
 
 def read(report, code, prefix="x"):
@@ -179,6 +180,53 @@ def main():
             passed, failed, lines = gtest_report(failures)
             assert (passed, failed) == (1, 2) and len(disagrees(lines)) == 1, (failures, lines)
 
+    def mutants_only_touch_code():
+        text = "\n".join([
+            '#include <vector>  // a < b',
+            '#define HALF(x) ((x) / 2)',
+            '/* a + b, c && d,',
+            '   if (x) { 3 } */',
+            'std::vector<std::size_t> v; const auto *p = &v; int n = -1;',
+            'const char *s = "a < b + 2 || c"; char c = \'<\';',
+            'if (a < b && c != 4) { x = y * 2; } // y - 1',
+            'while (k + 1 >= n) { t -= 0.5; }',
+        ])
+        found = {(m["line"], m["original"], m["replacement"]) for m in mutants.sites("x.cpp", text)}
+        originals = sorted({(line, original) for line, original, _ in found})
+        assert originals == [
+            (5, "1"), (7, "!="), (7, "&&"), (7, "(a < b && c != 4)"), (7, "*"), (7, "2"), (7, "4"), (7, "<"),
+            (8, "(k + 1 >= n)"), (8, "+"), (8, "-="), (8, "0.5"), (8, "1"), (8, ">="),
+        ], originals
+        assert (7, "<", "<=") in found and (7, "<", ">") in found and (7, "&&", "||") in found
+        assert (7, "(a < b && c != 4)", "(!(a < b && c != 4))") in found
+        assert (8, "0.5", "1.5") in found and (8, "0.5", "-0.5") in found and (8, "1", "0") in found
+
+    def mutants_are_named_by_their_seed():
+        files = mutants.core_files()
+        assert files, "the core has .cpp files"
+        first, total = mutants.pick(files, 3, 25)
+        again, _ = mutants.pick(files, 3, 25)
+        other, _ = mutants.pick(files, 4, 25)
+        assert len(first) == 25 and total > 1000, (len(first), total)
+        assert [m["key"] for m in first] == [m["key"] for m in again], "the same seed names the same mutants"
+        assert [m["key"] for m in first] != [m["key"] for m in other], "another seed, other mutants"
+        every, _ = mutants.pick(files, 3, 10 ** 6)
+        assert len(every) == total, "asked for more than there are: all of them"
+
+    def mutants_equivalent_list_is_read_as_written():
+        listed = os.path.join(work, "equivalent.txt")
+        with open(listed, "w") as f:
+            f.write("# a comment\n\nx.cpp | < -> <= @1 | if (a < b) { | a and b are never equal here\n")
+        assert mutants.read_equivalent(listed) == {"x.cpp | < -> <= @1 | if (a < b) {": "a and b are never equal here"}
+        with open(listed, "w") as f:
+            f.write("x.cpp | < -> <= @1 | if (a < b) {\n")
+        try:
+            mutants.read_equivalent(listed)
+        except SystemExit as e:
+            assert "is not `file | original -> replacement" in str(e), e
+        else:
+            raise AssertionError("an entry without a reason is refused")
+
     for name, fn in [
         ("gtest_fail_and_param_instance_once", gtest_fail_and_param_instance_once),
         ("gdscript_failure_and_no_assertion_once", gdscript_failure_and_no_assertion_once),
@@ -187,6 +235,9 @@ def main():
         ("a_dead_or_silent_runner_fails", a_dead_or_silent_runner_fails),
         ("a_skipped_gtest_is_not_a_pass", a_skipped_gtest_is_not_a_pass),
         ("a_report_whose_totals_disagree_fails", a_report_whose_totals_disagree_fails),
+        ("mutants_only_touch_code", mutants_only_touch_code),
+        ("mutants_are_named_by_their_seed", mutants_are_named_by_their_seed),
+        ("mutants_equivalent_list_is_read_as_written", mutants_equivalent_list_is_read_as_written),
     ]:
         c.case(name, fn)
     return c.close()
