@@ -103,6 +103,32 @@ TEST(SalientPoints, CornerOfBothAxesIsOnePoint) {
 	EXPECT_EQ(salient(circle, 10.0).size(), 3u);
 }
 
+// "At least threshold away on both sides": a bump of exactly the threshold
+// counts, one a hair lower does not.
+TEST(SalientPoints, ABumpOfExactlyTheThresholdCounts) {
+	EXPECT_EQ(salient({{0, 0, 0}, {1, 10, 0}, {2, 0, 0}}, 10.0), std::vector<std::size_t>{1});
+	EXPECT_TRUE(salient({{0, 0, 0}, {1, 9.999, 0}, {2, 0, 0}}, 10.0).empty());
+}
+
+// A threshold of 0 still ignores float noise, but not a real turn however small.
+TEST(SalientPoints, AZeroThresholdIgnoresFloatNoise) {
+	std::vector<Vec3> line;
+	for (int i = 0; i <= 40; ++i) {
+		line.push_back({static_cast<double>(i), 50.0 + (i % 2 == 0 ? 1e-12 : -1e-12), 0.0});
+	}
+	EXPECT_TRUE(salient(line, 0.0).empty());
+	line[20].y += 1e-6;
+	EXPECT_EQ(salient(line, 0.0), std::vector<std::size_t>{20});
+}
+
+// A y extremum at point 2 and an x extremum at point 4, 2.2 px apart along the
+// curve: one corner, at the point between them.
+TEST(SalientPoints, ExtremaCloserThanTheThresholdMergeMidway) {
+	const std::vector<Vec3> corner{{0, 0, 0}, {50, 50, 0}, {52, 52, 0}, {53, 51.5, 0}, {54, 51, 0}, {0, 0, 0}};
+	EXPECT_EQ(salient(corner, 10.0), std::vector<std::size_t>{3});
+	EXPECT_EQ(salient(corner, 2.0), (std::vector<std::size_t>{2, 4})) << "apart at a smaller threshold";
+}
+
 TEST(SalientPoints, DegenerateInputGivesNone) {
 	EXPECT_TRUE(salient({}, 5.0).empty());
 	EXPECT_TRUE(salient({{0, 0, 0}, {1, 1, 0}}, 5.0).empty());
@@ -128,8 +154,8 @@ TEST(SketchMatch, NegativeSalientIndicesAreRefused) {
 	EXPECT_EQ(refused.code, Code::invalid_argument);
 	EXPECT_EQ(refused.message, "a salient point index is negative");
 	EXPECT_EQ(out, std::vector<std::size_t>{7}) << "nothing written on refusal";
-	ASSERT_TRUE(salient_indices({3, 4, 2147483647}, &out).ok());
-	EXPECT_EQ(out, (std::vector<std::size_t>{3, 4, 2147483647u}));
+	ASSERT_TRUE(salient_indices({0, 3, 4, 2147483647}, &out).ok()) << "0 is an index (match_sketch says it is an end)";
+	EXPECT_EQ(out, (std::vector<std::size_t>{0, 3, 4, 2147483647u}));
 }
 
 TEST(SketchMatch, CopiedShapeReproducesThePace) {
