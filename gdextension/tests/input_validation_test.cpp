@@ -209,5 +209,131 @@ TEST(InputValidation, HugeSigmaSmoothsWithinTheEnds) {
 	}
 }
 
+// Each setting's own ends are settings; a hair beyond them is refused and
+// leaves the setting as it was.
+TEST(InputValidation, ProjectorSettingsTakeTheirEndsAndRefuseBeyond) {
+	DragProjector p;
+	ASSERT_TRUE(p.set_hysteresis(5.0).ok());
+	ASSERT_TRUE(p.set_direction_weight(5.0).ok());
+	for (double bad : {-1e-9, DragProjector::kMaxLength * (1.0 + 1e-12), kNaN}) {
+		EXPECT_EQ(p.set_hysteresis(bad).code, Code::invalid_argument) << bad;
+		EXPECT_EQ(p.set_direction_weight(bad).code, Code::invalid_argument) << bad;
+	}
+	EXPECT_EQ(p.hysteresis(), 5.0);
+	EXPECT_EQ(p.direction_weight(), 5.0);
+	for (double end : {0.0, DragProjector::kMaxLength}) {
+		EXPECT_TRUE(p.set_hysteresis(end).ok()) << end;
+		EXPECT_EQ(p.hysteresis(), end);
+		EXPECT_TRUE(p.set_direction_weight(end).ok()) << end;
+		EXPECT_EQ(p.direction_weight(), end);
+	}
+	EXPECT_EQ(p.set_k(-1e-9).code, Code::invalid_argument);
+	EXPECT_EQ(p.set_k(DragProjector::kMaxK * (1.0 + 1e-12)).code, Code::invalid_argument);
+}
+
+// The smallest path there is (two samples: one straight segment) is dragged.
+TEST(InputValidation, APathOfTwoSamplesIsDragged) {
+	MotionPath path;
+	ASSERT_TRUE(path.build({0.0, 1.0}, {{0, 0, 0}, {100, 0, 0}}, 1000.0, 0.0).ok());
+	ASSERT_EQ(path.size(), 2u);
+	DragProjector p;
+	p.set_path(&path);
+	ASSERT_TRUE(p.begin({30, 2, 0}, 5.0, 30.0).ok());
+	const Projection r = p.move({60, 1, 0});
+	EXPECT_TRUE(r.moved);
+	EXPECT_NEAR(r.arc, 60.0, 1e-9);
+	EXPECT_NEAR(r.time, 0.6, 1e-12);
+}
+
+// Before a drag begins and after it ends a move changes nothing.
+TEST(InputValidation, AMoveOutsideADragMovesNothing) {
+	const auto s = testing::line(100.0, 1.0, 2);
+	MotionPath path;
+	ASSERT_TRUE(path.build(s.times, s.points, 1.0, 0.0).ok());
+	DragProjector p;
+	p.set_path(&path);
+	const Projection before = p.move({50, 0, 0});
+	EXPECT_FALSE(before.moved);
+	EXPECT_EQ(before.arc, 0.0);
+	ASSERT_TRUE(p.begin({20, 0, 0}, 5.0, 20.0).ok());
+	EXPECT_NEAR(p.move({40, 0, 0}).arc, 40.0, 1e-9);
+	p.end();
+	const Projection after = p.move({80, 0, 0});
+	EXPECT_FALSE(after.moved);
+	EXPECT_NEAR(after.arc, 40.0, 1e-9);
+	EXPECT_NEAR(after.time, 0.4, 1e-12);
+	EXPECT_NEAR(after.point.x, 40.0, 1e-9);
+	EXPECT_EQ(after.raw_arc, after.arc);
+	EXPECT_NEAR(p.active_arc(), 40.0, 1e-9);
+}
+
+TEST(InputValidation, RetimeOptionsOutsideTheirRangeAreRefused) {
+	TimeMap m;
+	ASSERT_TRUE(m.assign_finalized({0.0, 1.0}, {0.0, 2.0}).ok());
+	const auto refused = [&](RetimeOptions o) {
+		std::vector<double> out{42.0};
+		const Status s = retime_keys(m, {0.0, 0.5}, o, &out);
+		return s.code == Code::invalid_argument && out == std::vector<double>{42.0};
+	};
+	for (double bad : {0.0, -1e-9, kNaN, kInf}) {
+		RetimeOptions o;
+		o.min_separation = bad;
+		EXPECT_TRUE(refused(o)) << "min_separation " << bad;
+	}
+	for (double bad : {-1e-9, -0.5, kNaN, kInf}) {
+		RetimeOptions o;
+		o.relative_separation = bad;
+		EXPECT_TRUE(refused(o)) << "relative_separation " << bad;
+		RetimeOptions snap;
+		snap.snap_step = bad;
+		EXPECT_TRUE(refused(snap)) << "snap_step " << bad;
+	}
+	RetimeOptions zero;
+	zero.relative_separation = 0.0;
+	zero.snap_step = 0.0;
+	std::vector<double> out;
+	EXPECT_TRUE(retime_keys(m, {0.0, 0.5}, zero, &out).ok());
+}
+
+// A map handed over whole: a number that is not one in either list is refused.
+TEST(InputValidation, AFinalizedMapWithANumberThatIsNotOneIsRefused) {
+	TimeMap m;
+	ASSERT_TRUE(m.assign_finalized({0.0, 1.0}, {0.0, 2.0}).ok());
+	EXPECT_EQ(m.assign_finalized({0.0, kNaN}, {0.0, 2.0}).code, Code::not_finite);
+	EXPECT_EQ(m.assign_finalized({0.0, 1.0}, {0.0, kInf}).code, Code::not_finite);
+	EXPECT_EQ(m.assign_finalized({-kInf, 1.0}, {0.0, 2.0}).code, Code::not_finite);
+	EXPECT_EQ(m.playback(), (std::vector<double>{0.0, 2.0})) << "the map before stays";
+}
+
+TEST(InputValidation, ASavedMapWithAnyNegativePlaybackIsRefused) {
+	TimeMap m;
+	for (double p : {-0.5, -1e-9}) {
+		const Status s = m.assign_saved({0.0, 1.0}, {p, 1.0});
+		EXPECT_EQ(s.code, Code::invalid_data) << p;
+	}
+	EXPECT_TRUE(m.assign_saved({0.0, 1.0}, {0.0, 1.0}).ok());
+}
+
+// A live arc that is not a number leaves the live arcs; two events (the
+// press and one move) are fitted like any others.
+TEST(InputValidation, FitTakesTwoEventsAndRefusesLiveArcsThatAreNotNumbers) {
+	const auto s = testing::line(100.0, 1.0, 2);
+	MotionPath path;
+	ASSERT_TRUE(path.build(s.times, s.points, 1.0, 0.0).ok());
+	const std::vector<Vec3> cursors{{0, 0, 0}, {30, 1, 0}, {50, 1, 0}};
+	for (double bad : {kNaN, kInf, -kInf}) {
+		const std::vector<double> live{0.0, bad, 50.0};
+		const std::vector<double> out = fit_arcs(path, cursors, live, 96.0);
+		ASSERT_EQ(out.size(), live.size());
+		EXPECT_EQ(out[0], 0.0);
+		EXPECT_TRUE(out[1] == bad || (std::isnan(bad) && std::isnan(out[1]))) << bad;
+		EXPECT_EQ(out[2], 50.0);
+	}
+	const std::vector<double> two = fit_arcs(path, {{0, 0, 0}, {30, 1, 0}}, {0.0, 20.0}, 96.0);
+	ASSERT_EQ(two.size(), 2u);
+	EXPECT_EQ(two[0], 0.0);
+	EXPECT_NEAR(two[1], 30.0, 1e-9) << "fitted to the cursor, not the live 20";
+}
+
 } // namespace
 } // namespace dragimation
