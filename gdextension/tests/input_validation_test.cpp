@@ -10,6 +10,7 @@
 #include "core/key_retimer.h"
 #include "core/motion_path.h"
 #include "core/path_fit.h"
+#include "core/path_fit_trend.h"
 #include "core/time_map.h"
 #include "test_paths.h"
 
@@ -333,6 +334,31 @@ TEST(InputValidation, FitTakesTwoEventsAndRefusesLiveArcsThatAreNotNumbers) {
 	ASSERT_EQ(two.size(), 2u);
 	EXPECT_EQ(two[0], 0.0);
 	EXPECT_NEAR(two[1], 30.0, 1e-9) << "fitted to the cursor, not the live 20";
+}
+
+// The first value is checked like every other: named as what it is, not
+// refused later for what it leads to.
+TEST(InputValidation, TheFirstValueIsCheckedLikeTheOthers) {
+	TimeMap m;
+	ASSERT_TRUE(m.assign_finalized({0.0, 1.0}, {0.0, 2.0}).ok());
+	for (double bad : {kNaN, kInf}) {
+		std::vector<double> out;
+		const Status keys = retime_keys(m, {bad, 0.5}, {}, &out);
+		EXPECT_EQ(keys.code, Code::not_finite) << bad;
+		EXPECT_EQ(keys.message, "key 0 has a time that is not a finite number") << bad;
+		MotionPath path;
+		const Status time = path.build({bad, 1.0}, {{0, 0, 0}, {1, 0, 0}}, 1.0, 0.0);
+		EXPECT_EQ(time.code, Code::not_finite) << bad;
+		EXPECT_EQ(time.message, "sample 0 is not a finite number") << bad;
+		EXPECT_EQ(path.build({0.0, 1.0}, {{bad, 0, 0}, {1, 0, 0}}, 1.0, 0.0).code, Code::not_finite) << bad;
+		const std::vector<double> y{0.0, 0.1, 0.3, 0.2, 0.5};
+		EXPECT_EQ(trend_filter({bad, 1, 2, 3, 4}, y, 1.0), y) << bad;
+		const std::vector<double> first_bad{bad, 0.1, 0.3, 0.2, 0.5};
+		const std::vector<double> kept = trend_filter({0, 1, 2, 3, 4}, first_bad, 1.0);
+		ASSERT_EQ(kept.size(), first_bad.size());
+		EXPECT_TRUE(kept[0] == bad || (std::isnan(bad) && std::isnan(kept[0]))) << bad;
+		EXPECT_EQ(std::vector<double>(kept.begin() + 1, kept.end()), std::vector<double>(first_bad.begin() + 1, first_bad.end())) << bad;
+	}
 }
 
 } // namespace

@@ -92,5 +92,19 @@ TEST(KeyRetimerProperty, AHandleThatOverflowsIsRefused) {
 	}
 }
 
+// A map so steep near its end that its rate rounds to zero: the handles of
+// the keys without a neighbour there keep their length (rate 1), never
+// collapse to nothing.
+TEST(KeyRetimerProperty, ARateThatRoundsToZeroScalesByOne) {
+	TimeMap map;
+	ASSERT_TRUE(map.assign_finalized({0.0, 10.0}, {0.0, 5e-324}).ok());
+	ASSERT_EQ(map.rate_at(5.0), 0.0);
+	std::vector<double> in{-0.25};
+	std::vector<double> out{0.25};
+	ASSERT_TRUE(scale_handles(map, {5.0}, {5.0}, &in, &out).ok());
+	EXPECT_EQ(in[0], -0.25);
+	EXPECT_EQ(out[0], 0.25);
+}
+
 } // namespace
 } // namespace dragimation
