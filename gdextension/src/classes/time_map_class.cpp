@@ -2,6 +2,8 @@
 
 #include "../core/key_retimer.h"
 #include "../core/monotone_fit.h"
+#include "../core/map_compose.h"
+#include "../core/map_simplify.h"
 #include "time_map_reader.h"
 
 namespace dragimation {
@@ -31,6 +33,28 @@ std::vector<double> TimeMapClass::fit_non_decreasing(const std::vector<double> &
 	std::vector<double> out;
 	report(dragimation::fit_non_decreasing(values, at, &out));
 	return out;
+}
+
+std::int64_t TimeMapClass::simplify(double tolerance, double quantum) {
+	TimeMap out;
+	const Status s = simplify_map(map, tolerance, quantum, &out);
+	if (s.ok()) {
+		map = std::move(out);
+	}
+	return report(s);
+}
+
+std::int64_t TimeMapClass::compose_after(const std::vector<double> &first_source, const std::vector<double> &first_playback) {
+	TimeMap first;
+	Status s = first.assign_finalized(first_source, first_playback);
+	TimeMap out;
+	if (s.ok()) {
+		s = compose_maps(first, map, &out);
+	}
+	if (s.ok()) {
+		map = std::move(out);
+	}
+	return report(s);
 }
 
 std::vector<double> TimeMapClass::retime_keys(
@@ -76,6 +100,8 @@ void TimeMapClass::bind(gdx::ClassBinder<TimeMapClass> &b) {
 	b.method<&TimeMapClass::from_dictionary>("from_dictionary", {"data"});
 	b.method<&TimeMapClass::fit_non_decreasing>("fit_non_decreasing", {"values", "at"});
 	b.method<&TimeMapClass::retime_keys>("retime_keys", {"times", "min_separation", "relative_separation", "snap_step"});
+	b.method<&TimeMapClass::simplify>("simplify", {"tolerance", "quantum"});
+	b.method<&TimeMapClass::compose_after>("compose_after", {"first_source", "first_playback"});
 	b.method<&TimeMapClass::scale_in_handles>("scale_in_handles", {"old_times", "new_times", "offsets"});
 	b.method<&TimeMapClass::scale_out_handles>("scale_out_handles", {"old_times", "new_times", "offsets"});
 }
