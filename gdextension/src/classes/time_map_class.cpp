@@ -1,9 +1,9 @@
 #include "time_map_class.h"
 
 #include "../core/key_retimer.h"
-#include "../core/monotone_fit.h"
 #include "../core/map_compose.h"
 #include "../core/map_simplify.h"
+#include "../core/monotone_fit.h"
 #include "time_map_reader.h"
 
 namespace dragimation {

@@ -88,14 +88,14 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	drag.acting_speed = acting_speed
 	drag.loop_length = _loop_length()
 	if not drag.setup(_times, _screen):
-		refused.emit("Cannot drag this path: %s." % drag.failure().message)
+		refused.emit(drag.failure().with_context("Cannot drag this path").message)
 		return false
 	if not drag.begin(at, shown_time(), now, burst):
 		# Not near the feature (FAILED): the press belongs to the front end.
 		if drag.failure().error == FAILED:
 			said.emit(press_hint, false)
 		else:
-			refused.emit("Cannot drag this path: %s." % drag.failure().message)
+			refused.emit(drag.failure().with_context("Cannot drag this path").message)
 		return false
 	_drag = drag
 	_press = at

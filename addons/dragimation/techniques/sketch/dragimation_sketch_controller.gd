@@ -68,7 +68,7 @@ func apply() -> bool:
 	_sketch.acting_speed = acting_speed
 	var map: DragimationTimeMap = _sketch.finish(0.0, _length)
 	if map == null:
-		refused.emit("Nothing was retimed: %s" % _sketch.failure().message)
+		refused.emit(_sketch.failure().with_context("Nothing was retimed").message)
 		return false
 	_moving = Vector2i(-1, -1)
 	held_poses = _sketch.get_held_poses()
@@ -133,7 +133,7 @@ func _release() -> bool:
 		if stroke_ok:
 			_report()
 		else:
-			said.emit("Nothing to match: %s" % _sketch.failure().message, false)
+			said.emit(_sketch.failure().with_context("Nothing to match").message, false)
 		return true
 	var was_moving: bool = _moving.x >= 0
 	_moving = Vector2i(-1, -1)
@@ -168,10 +168,10 @@ func _begin_stroke(pen: Vector2, now: float, burst: int) -> bool:
 	_sketch.threshold = threshold
 	_sketch.part_reach = part_reach
 	if not _sketch.setup(_times, _screen):
-		refused.emit("Cannot sketch this path: %s" % _sketch.failure().message)
+		refused.emit(_sketch.failure().with_context("Cannot sketch this path").message)
 		return false
 	if not _sketch.begin(pen, now, burst):
-		refused.emit("Cannot start a stroke here: %s" % _sketch.failure().message)
+		refused.emit(_sketch.failure().with_context("Cannot start a stroke here").message)
 		return false
 	_start_performance(0.0, false)
 	said.emit("Drawing: release to match the stroke to the path.", false)
