@@ -52,8 +52,9 @@ func build(
 	var steady: Array[bool] = []
 	for gap: int in gaps:
 		steady.append(gap == RestsAndStalls.Gap.STEADY)
-	# Both estimates undo what a whole-pixel pointer hides (path_cusps.gd,
-	# RestsAndStalls.arrival); finer positions show the hand where it was.
+	# The cusps, the arrivals and the departures read from the pace undo what
+	# a whole-pixel pointer hides (path_cusps.gd, RestsAndStalls.arrival and
+	# set_off); finer positions show the hand where it was.
 	var whole: bool = WholePixels.are_whole(positions)
 	var crossings: PackedFloat64Array = PackedFloat64Array()
 	if whole:
@@ -62,7 +63,10 @@ func build(
 	var start: float = events.source(0)
 	# Not before the press, give or take its own estimate.
 	var earliest: float = times[0] - period
-	map.add(start, _set_off(start, at, values, 0, gaps, earliest, period))
+	var left: float = RestsAndStalls.departure(times, positions, picked[0], period, speed)
+	if whole:
+		left = _set_off(start, at, values, 0, gaps, earliest, period)
+	map.add(start, left)
 	var previous: float = start
 	# The first event since the hand last set off.
 	var moving_since: int = 0
@@ -85,7 +89,10 @@ func build(
 				held_poses.append(previous)
 			else:
 				held = still.departure_from(previous)
-			map.add(held, _set_off(held, at, values, n, gaps, before, period))
+			var resumed: float = t - 0.5 * period
+			if whole:
+				resumed = _set_off(held, at, values, n, gaps, before, period)
+			map.add(held, resumed)
 			s = maxf(s, held)
 		elif gaps[n] == RestsAndStalls.Gap.STALL and speed.y > 0.0:
 			# The pointer went on while the program did not listen (a stalled

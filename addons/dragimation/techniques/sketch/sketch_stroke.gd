@@ -6,6 +6,7 @@ extends RefCounted
 const EventLog := preload("res://addons/dragimation/techniques/event_log.gd")
 const PaceLine := preload("res://addons/dragimation/techniques/pace_line.gd")
 const RestsAndStalls := preload("res://addons/dragimation/techniques/rests_and_stalls.gd")
+const WholePixels := preload("res://addons/dragimation/techniques/whole_pixels.gd")
 ## A turn is timed from at most this many points on either side of it...
 const LEG_POINTS: int = 4
 ## ...within this many seconds of it.
@@ -69,6 +70,11 @@ func retime(log: EventLog) -> void:
 	var positions: PackedVector2Array = log.positions()
 	var speed: Vector2 = RestsAndStalls.typical_motion(at, positions, log.counted(), period)
 	var gaps: Array[int] = RestsAndStalls.gaps(at, positions, events, period, speed)
+	# Read from the pace only where the pen reports whole pixels (see
+	# acted_map.gd); finer positions show it where it was.
+	if not WholePixels.are_whole(positions):
+		times[0] = RestsAndStalls.departure(at, positions, events[1], period, speed)
+		return
 	var end: int = 2
 	while end < events.size() and gaps[end] == RestsAndStalls.Gap.STEADY:
 		end += 1
