@@ -24,6 +24,11 @@ extends RefCounted
 ## - tempo_sd: tempo drift: the performer's clock runs fast or slow by a
 ##   Gaussian factor of this sigma (3 %: a person's timing error grows with
 ##   the length of what they act, as the paper's study found).
+## - frame_s: the events are handed over as an editor hands them over, once
+##   a frame of this many seconds (each gets the "arrival" and "burst" of
+##   the frame that handled it; 0: each at its own time).
+## - stall_at_press_s: the frame that handles the press takes this long (an
+##   editor that stalls when the press arrives).
 
 const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
 
@@ -36,6 +41,13 @@ const MODELS: Dictionary = {
 	"corner_cutting": {"rate": 1000.0, "corner_px": 24.0},
 	"pen_120hz": {"rate": 120.0},
 	"mouse_pixels": {"rate": 1000.0, "pixels": true},
+	# A quick reaction: the hand sets off 0.05 s after the press, while the
+	# frame that handles the press stalls for 0.15 s.
+	"reaction_quick":
+	# A perfect hand on a 125 Hz whole-pixel mouse: where a feature starts
+	{"rate": 125.0, "pixels": true, "lag_s": 0.05, "frame_s": 1.0 / 60.0, "stall_at_press_s": 0.15},
+	# slowly (a crouch) its first pixel comes several reports after it left.
+	"slow_start": {"rate": 125.0, "pixels": true, "frame_s": 1.0 / 60.0},
 	"human":
 	{
 		"rate": 125.0,
@@ -135,4 +147,23 @@ static func perform(
 		events.append(
 			{"t": t, "source": s, "at": on_path + jitter, "jitter": jitter, "pixels": pixels}
 		)
+	var frame: float = param(model, "frame_s")
+	if frame > 0.0:
+		_hand_over(events, frame, param(model, "stall_at_press_s"))
 	return events
+
+
+# Gives each event the "arrival" and "burst" of the frame that handles it:
+# frames of frame seconds, the first after the press a third of a frame in,
+# the one that handles the press lasting stall (when longer).
+static func _hand_over(events: Array[Dictionary], frame: float, stall: float) -> void:
+	var poll: float = events[0].t + 0.37 * frame
+	var length: float = maxf(frame, stall)
+	var burst: int = 0
+	for e: Dictionary in events:
+		while e.t >= poll:
+			poll += length
+			length = frame
+			burst += 1
+		e["arrival"] = poll
+		e["burst"] = burst

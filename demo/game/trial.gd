@@ -17,7 +17,8 @@ const SKETCH_SCALE: float = 0.7
 const SKETCH_OFFSET: Vector2 = Vector2(40.0, 60.0)
 
 
-## Performs events ([{"t", "source", "at"}]) with technique on scene and
+## Performs events ([{"t", "source", "at"}, and "arrival" and "burst" where
+## they were handed over in frames]) with technique on scene and
 ## retimes its animation. options: "sigma" (Dragimation's smoothing, px),
 ## "hysteresis", "direction" and "band" (its projection, px), "trend" (its
 ## fit's trend filter, s/px; see
@@ -42,23 +43,26 @@ static func run(
 			drag.fit_trend = options.get("trend", drag.fit_trend)
 			drag.proximity_radius = 48.0
 			var at: Vector2 = _pixel(events[0], events[0].at)
-			if drag.setup(scene.times, screen) and drag.begin(at, 0.0, events[0].t):
+			if (
+				drag.setup(scene.times, screen)
+				and drag.begin(at, 0.0, _arrival(events[0]), _burst(events[0]))
+			):
 				for e: Dictionary in events.slice(1):
 					# A mouse reports nothing until it has moved a whole pixel.
 					if _pixel(e, e.at) != at:
 						at = _pixel(e, e.at)
-						drag.motion(at, e.t)
+						drag.motion(at, _arrival(e), _burst(e))
 				map = drag.finish(0.0, scene.animation.length)
 			why = drag.failure()
 		"B":
 			var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 			var ok: bool = scrub.setup(TIMELINE.x, TIMELINE.y, 0.0, scene.animation.length)
 			var x: float = _scrub_x(scrub, events[0])
-			if ok and scrub.begin(x, events[0].t):
+			if ok and scrub.begin(x, _arrival(events[0]), _burst(events[0])):
 				for e: Dictionary in events.slice(1):
 					if _scrub_x(scrub, e) != x:
 						x = _scrub_x(scrub, e)
-						scrub.motion(x, e.t)
+						scrub.motion(x, _arrival(e), _burst(e))
 				map = scrub.finish()
 			why = scrub.failure()
 		"A":
@@ -120,6 +124,17 @@ static func _scrub_x(scrub: DragimationScrubPerformance, e: Dictionary) -> float
 
 
 # Where a pointer reporting whole pixels (a mouse: the event's "pixels") shows at.
+# When event e was handled: its frame's arrival where it has one
+# (scripted_performer.gd frame_s), else its own time.
+static func _arrival(e: Dictionary) -> float:
+	return e.get("arrival", e.t)
+
+
+# The frame that handled event e (-1: its time is exact).
+static func _burst(e: Dictionary) -> int:
+	return e.get("burst", -1)
+
+
 static func _pixel(e: Dictionary, at: Vector2) -> Vector2:
 	return at.round() if e.get("pixels", false) else at
 
@@ -139,9 +154,9 @@ static func _sketch(
 			events[i], origin + drawn * SKETCH_SCALE + SKETCH_OFFSET + events[i].jitter
 		)
 		if i == 0:
-			sketch.begin(pen, events[i].t)
+			sketch.begin(pen, _arrival(events[i]), _burst(events[i]))
 		else:
-			sketch.motion(pen, events[i].t)
+			sketch.motion(pen, _arrival(events[i]), _burst(events[i]))
 	if not sketch.end_stroke():
 		return sketch
 	while not sketch.is_matched() and sketch.threshold < 60.0:

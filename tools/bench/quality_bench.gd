@@ -9,7 +9,9 @@ extends SceneTree
 ## scene and technique with 95 % intervals, as the paper's Fig. 7). Checks
 ## the targets: a perfect performer within 0.05 frames everywhere (the exit
 ## code), and reports Dragimation's: perfect <= 0.01, corner cutting <= 0.5,
-## 2 px jitter at 120 and 1000 Hz <= 0.25, mean signed within +-0.05.
+## 2 px jitter at 120 and 1000 Hz <= 0.25, mean signed within +-0.05, a quick
+## reaction over a stalled press and a slow start on a whole-pixel mouse
+## <= 0.25.
 
 const DemoScene := preload("res://demo/game/demo_scene.gd")
 const Performer := preload("res://demo/game/scripted_performer.gd")
@@ -188,6 +190,8 @@ func _dragimation_targets(results: Dictionary) -> Dictionary:
 		"signed_jitter_120hz": ["jitter_2px", "mean_signed_frames", 0.05],
 		"signed_jitter_1000hz": ["jitter_2px_1000hz", "mean_signed_frames", 0.05],
 		"signed_perfect": ["perfect", "mean_signed_frames", 0.05],
+		"reaction_quick": ["reaction_quick", "mean_frames", 0.25],
+		"slow_start": ["slow_start", "mean_frames", 0.25],
 	}
 	var out: Dictionary = {}
 	for check: String in checks:
