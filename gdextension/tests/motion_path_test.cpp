@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include "core/motion_path.h"
 #include "test_paths.h"
@@ -116,6 +117,74 @@ TEST(MotionPath, SmoothingMovesOnlyProjectionPoints) {
 	// Ends stay on the feature.
 	EXPECT_DOUBLE_EQ(smooth.projection_points().front().x, plain.points().front().x);
 	EXPECT_DOUBLE_EQ(smooth.projection_points().back().y, plain.points().back().y);
+}
+
+// segment_near finds what segment_at finds, from any hint, on a path with
+// holds (runs of equal arc lengths) and below and past its ends; point_near
+// and time_near are point_at and time_at bit for bit.
+TEST(MotionPath, SegmentNearIsSegmentAtFromAnyHint) {
+	testing::Samples s;
+	for (int i = 0; i <= 400; ++i) {
+		// Moving, standing still for a while off the spacing's grid (the held
+		// samples are kept, all at one arc length), moving on slowly.
+		const double x = i < 100 ? 2.01 * i : (i < 200 ? 201.5 : 201.5 + 0.3 * (i - 199));
+		s.times.push_back(i / 100.0);
+		s.points.push_back({x, 0.0, 0.0});
+	}
+	MotionPath path;
+	ASSERT_TRUE(path.build(s.times, s.points, 1.0, 0.0).ok());
+	const auto &arcs = path.arcs();
+	std::vector<double> queries = {-5.0, 0.0, path.length(), path.length() + 3.0, 1e300, -1e300};
+	for (std::size_t i = 0; i < arcs.size(); ++i) {
+		queries.push_back(arcs[i]);
+		if (i + 1 < arcs.size()) {
+			queries.push_back(0.5 * (arcs[i] + arcs[i + 1]));
+		}
+	}
+	bool held = false;
+	for (std::size_t i = 1; i < arcs.size(); ++i) {
+		held = held || arcs[i] == arcs[i - 1];
+	}
+	ASSERT_TRUE(held) << "no run of equal arc lengths to test on";
+	int checked = 0;
+	for (const double q : queries) {
+		for (std::size_t hint = 0; hint < arcs.size() + 2; hint += 7) {
+			ASSERT_EQ(path.segment_near(q, hint), path.segment_at(q)) << "s " << q << " hint " << hint;
+			const Vec3 a = path.point_near(q, hint);
+			const Vec3 b = path.point_at(q);
+			ASSERT_EQ(std::memcmp(&a, &b, sizeof(Vec3)), 0) << q;
+			const double ta = path.time_near(q, hint);
+			const double tb = path.time_at(q);
+			ASSERT_EQ(std::memcmp(&ta, &tb, sizeof(double)), 0) << q;
+			++checked;
+		}
+	}
+	EXPECT_GT(checked, 1000);
+	EXPECT_TRUE(std::isnan(path.time_near(std::nan(""), 3)));
+	EXPECT_TRUE(std::isnan(path.point_near(std::nan(""), 3).x));
+}
+
+// The chords are what they promise, smoothed or not: the running length of
+// the straight lines between projection points.
+TEST(MotionPath, ProjectionChordsMeasureTheProjectedPoints) {
+	const auto s = testing::bounces(3, 3.0, 40);
+	for (const double sigma : {0.0, 8.0}) {
+		MotionPath path;
+		ASSERT_TRUE(path.build(s.times, s.points, 1.0, sigma).ok());
+		const auto &chords = path.projection_chords();
+		const auto &pts = path.projection_points();
+		ASSERT_EQ(chords.size(), path.size());
+		EXPECT_EQ(chords[0], 0.0);
+		for (std::size_t i = 1; i < chords.size(); ++i) {
+			EXPECT_NEAR(chords[i] - chords[i - 1], length(pts[i] - pts[i - 1]), 1e-9) << sigma << " " << i;
+		}
+		MotionPath copy;
+		ASSERT_TRUE(path.smoothed_copy(16.0, &copy).ok());
+		const auto &copied = copy.projection_points();
+		for (std::size_t i = 1; i < copied.size(); ++i) {
+			EXPECT_NEAR(copy.projection_chords()[i] - copy.projection_chords()[i - 1], length(copied[i] - copied[i - 1]), 1e-9);
+		}
+	}
 }
 
 TEST(MotionPath, RejectsBadInput) {

@@ -92,6 +92,7 @@ Status MotionPath::build(const std::vector<double> &times, const std::vector<Vec
 	if (sigma > 0.0) {
 		smooth(sigma);
 	}
+	measure_chords();
 	return Status::success();
 }
 
@@ -109,6 +110,7 @@ Status MotionPath::smoothed_copy(double sigma, MotionPath *out) const {
 	if (sigma > 0.0) {
 		copy.smooth(sigma);
 	}
+	copy.measure_chords();
 	*out = std::move(copy);
 	return Status::success();
 }
@@ -168,6 +170,14 @@ void MotionPath::smooth(double sigma) {
 	}
 }
 
+void MotionPath::measure_chords() {
+	const std::vector<Vec3> &pts = projection_points();
+	chords_.assign(pts.size(), 0.0);
+	for (std::size_t i = 1; i < pts.size(); ++i) {
+		chords_[i] = chords_[i - 1] + dragimation::length(pts[i] - pts[i - 1]);
+	}
+}
+
 std::size_t MotionPath::segment_at(double s) const {
 	if (arcs_.size() < 2) {
 		return 0;
@@ -177,6 +187,55 @@ std::size_t MotionPath::segment_at(double s) const {
 	return std::min(i, arcs_.size() - 2);
 }
 
+std::size_t MotionPath::segment_search(double s, std::size_t hint) const {
+	const std::size_t n = arcs_.size();
+	if (n < 2 || std::isnan(s)) {
+		return segment_at(s);
+	}
+	// Bracket the first arc beyond s by doubling steps from the hint, then
+	// search the bracket: the answer is segment_at's, only found sooner.
+	const std::size_t h = std::min(hint, n - 1);
+	std::size_t from = 0;
+	std::size_t to = n;
+	if (arcs_[h] <= s) {
+		std::size_t below = h;
+		std::size_t step = 1;
+		while (step < n - below && arcs_[below + step] <= s) {
+			below += step;
+			step *= 2;
+		}
+		from = below + 1;
+		to = std::min(n, below + step);
+	} else {
+		std::size_t above = h;
+		std::size_t step = 1;
+		while (step <= above && arcs_[above - step] > s) {
+			above -= step;
+			step *= 2;
+		}
+		from = above >= step ? above - step : 0;
+		to = above;
+	}
+	auto it = std::upper_bound(arcs_.begin() + static_cast<std::ptrdiff_t>(from), arcs_.begin() + static_cast<std::ptrdiff_t>(to), s);
+	const std::size_t first_above = static_cast<std::size_t>(it - arcs_.begin());
+	const std::size_t i = first_above == 0 ? 0 : first_above - 1;
+	return std::min(i, n - 2);
+}
+
+Vec3 MotionPath::point_in(std::size_t i, double s) const {
+	const double a = arcs_[i];
+	const double b = arcs_[i + 1];
+	const double u = (b > a) ? std::clamp((s - a) / (b - a), 0.0, 1.0) : 0.0;
+	return lerp(points_[i], points_[i + 1], u);
+}
+
+double MotionPath::time_in(std::size_t i, double s) const {
+	const double a = arcs_[i];
+	const double b = arcs_[i + 1];
+	const double u = (b > a) ? std::clamp((s - a) / (b - a), 0.0, 1.0) : 0.0;
+	return times_[i] + (times_[i + 1] - times_[i]) * u;
+}
+
 Vec3 MotionPath::point_at(double s) const {
 	if (std::isnan(s)) {
 		return {s, s, s};
@@ -184,11 +243,7 @@ Vec3 MotionPath::point_at(double s) const {
 	if (arcs_.empty()) {
 		return {};
 	}
-	const std::size_t i = segment_at(s);
-	const double a = arcs_[i];
-	const double b = arcs_[i + 1];
-	const double u = (b > a) ? std::clamp((s - a) / (b - a), 0.0, 1.0) : 0.0;
-	return lerp(points_[i], points_[i + 1], u);
+	return point_in(segment_at(s), s);
 }
 
 double MotionPath::time_at(double s) const {
@@ -198,11 +253,27 @@ double MotionPath::time_at(double s) const {
 	if (arcs_.empty()) {
 		return 0.0;
 	}
-	const std::size_t i = segment_at(s);
-	const double a = arcs_[i];
-	const double b = arcs_[i + 1];
-	const double u = (b > a) ? std::clamp((s - a) / (b - a), 0.0, 1.0) : 0.0;
-	return times_[i] + (times_[i + 1] - times_[i]) * u;
+	return time_in(segment_at(s), s);
+}
+
+Vec3 MotionPath::point_near(double s, std::size_t hint) const {
+	if (std::isnan(s)) {
+		return {s, s, s};
+	}
+	if (arcs_.empty()) {
+		return {};
+	}
+	return point_in(segment_near(s, hint), s);
+}
+
+double MotionPath::time_near(double s, std::size_t hint) const {
+	if (std::isnan(s)) {
+		return s;
+	}
+	if (arcs_.empty()) {
+		return 0.0;
+	}
+	return time_in(segment_near(s, hint), s);
 }
 
 double MotionPath::arc_at_time(double t) const {
