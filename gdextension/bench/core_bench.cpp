@@ -1,7 +1,8 @@
 // Benchmarks of the C++ core alone, run by `tools/dev bench`: the projector
-// against its brute-force reference, and path smoothing at any sigma. Prints
-// a table and writes the JSON given as the first argument. Compare the
-// figures as ratios, not against fixed numbers.
+// against eq. 1's plain scan and a brute-force scan (tests/eq1_reference.h,
+// not in the library), and path smoothing at any sigma. Prints a table and
+// writes the JSON given as the first argument. The targets are ratios within
+// this run, since absolute times vary with the machine and its load.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../tests/eq1_reference.h"
 #include "core/drag_projector.h"
 #include "core/motion_path.h"
 
@@ -17,11 +19,15 @@ namespace {
 using dragimation::DragProjector;
 using dragimation::MotionPath;
 using dragimation::Vec3;
+using dragimation::testing::Eq1Reference;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kDragEvents = 300;
 constexpr double kEventAdvancePx = 3.0;
 constexpr double kK = 0.5;
+// Each drag is timed this many times, the fastest kept: the others met the
+// machine's other work.
+constexpr int kRepeats = 30;
 
 double seconds_since(Clock::time_point start) {
 	return std::chrono::duration<double>(Clock::now() - start).count();
@@ -37,27 +43,62 @@ void wave(int n, std::vector<double> *times, std::vector<Vec3> *points) {
 	}
 }
 
-// Nanoseconds per drag event, best of three drags.
-double drag_ns(const MotionPath &path, bool bruteforce) {
+// How a drag event is projected: eq. 1's plain scan, its full scan, the
+// projector's live projection (what a drag pays per event), the same with
+// the raw projection at every event, or the raw projection alone, asked for
+// each event once the drag is over.
+enum class Way { plain, brute, advance, move, raw_after };
+
+std::vector<Vec3> drag_cursors(const MotionPath &path) {
 	std::vector<Vec3> cursors;
 	const auto &pts = path.points();
 	for (int e = 0; e < kDragEvents; ++e) {
 		const std::size_t index = std::min(pts.size() - 1, static_cast<std::size_t>(std::lround((e + 1) * kEventAdvancePx)));
 		cursors.push_back({pts[index].x + 0.8, pts[index].y - 0.6, 0.0});
 	}
+	return cursors;
+}
+
+// One event of a drag, projected the given way.
+template <Way way> double project(DragProjector *projector, Eq1Reference *reference, const MotionPath &path, Vec3 c, double arc) {
+	if constexpr (way == Way::plain) {
+		return reference->move(c, true);
+	} else if constexpr (way == Way::brute) {
+		return reference->move(c, false);
+	} else if constexpr (way == Way::advance) {
+		return projector->advance(c).time;
+	} else if constexpr (way == Way::move) {
+		return projector->move(c).raw_time;
+	} else {
+		return path.time_at(projector->raw_arc(c, arc));
+	}
+}
+
+// Nanoseconds per drag event, best of kRepeats drags.
+template <Way way> double drag_ns(const MotionPath &path) {
+	const std::vector<Vec3> cursors = drag_cursors(path);
 	double best = 1e300;
 	double sink = 0.0;
-	for (int repeat = 0; repeat < 3; ++repeat) {
+	const int repeats = way == Way::brute ? 3 : kRepeats;
+	for (int repeat = 0; repeat < repeats; ++repeat) {
 		DragProjector projector;
 		projector.set_path(&path);
 		(void)projector.set_k(kK);
-		if (!projector.begin(pts.front(), 24.0, 0.0).ok()) {
+		Eq1Reference reference(&path, kK);
+		reference.begin(0.0);
+		if (!projector.begin(path.points().front(), 24.0, 0.0).ok()) {
 			std::fprintf(stderr, "core_bench: the drag did not start\n");
 			return -1.0;
 		}
+		std::vector<double> arcs(cursors.size(), 0.0);
+		if (way == Way::raw_after) {
+			for (std::size_t e = 0; e < cursors.size(); ++e) {
+				arcs[e] = projector.advance(cursors[e]).arc;
+			}
+		}
 		const Clock::time_point start = Clock::now();
-		for (const Vec3 &c : cursors) {
-			sink += bruteforce ? projector.move_bruteforce(c).time : projector.move(c).time;
+		for (std::size_t e = 0; e < cursors.size(); ++e) {
+			sink += project<way>(&projector, &reference, path, cursors[e], arcs[e]);
 		}
 		best = std::min(best, seconds_since(start) * 1e9 / kDragEvents);
 	}
@@ -67,15 +108,22 @@ double drag_ns(const MotionPath &path, bool bruteforce) {
 	return best;
 }
 
+const char *verdict(bool met) {
+	return met ? "met" : "missed";
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
 	const char *out_path = argc > 1 ? argv[1] : "build/bench/core_results.json";
 	std::string json = "{\n  \"core_projection\": [\n";
-	std::printf("core projection: ns per drag event (%d events, %.0f px apart)\n", kDragEvents, kEventAdvancePx);
-	std::printf("%10s %14s %14s\n", "samples", "cpp", "cpp brute");
+	std::printf("core projection: ns per drag event (%d events, %.0f px apart; best of %d)\n", kDragEvents, kEventAdvancePx, kRepeats);
+	std::printf("%10s %10s %10s %10s %10s %12s %12s\n", "samples", "plain", "projector", "+raw", "raw after", "brute", "proj/plain");
 	const int sizes[] = {1000, 10000, 100000, 1000000};
 	bool first = true;
+	double advance_small = 0.0;
+	double advance_large = 0.0;
+	double worst_ratio = 0.0;
 	for (int n : sizes) {
 		std::vector<double> times;
 		std::vector<Vec3> points;
@@ -85,14 +133,35 @@ int main(int argc, char **argv) {
 			std::fprintf(stderr, "core_bench: the path did not build\n");
 			return 1;
 		}
-		const double fast = drag_ns(path, false);
-		const double brute = drag_ns(path, true);
-		std::printf("%10d %14.0f %14.0f\n", n, fast, brute);
-		json += std::string(first ? "" : ",\n") + "    {\"samples\": " + std::to_string(n) +
-		        ", \"cpp_ns_per_event\": " + std::to_string(fast) + ", \"cpp_bruteforce_ns_per_event\": " + std::to_string(brute) + "}";
+		const double plain = drag_ns<Way::plain>(path);
+		const double advance = drag_ns<Way::advance>(path);
+		const double moved = drag_ns<Way::move>(path);
+		const double raw_after = drag_ns<Way::raw_after>(path);
+		// The full scan grows with the path (at 1e6 samples, minutes).
+		const double brute = n <= 100000 ? drag_ns<Way::brute>(path) : -1.0;
+		const double ratio = advance / plain;
+		worst_ratio = std::max(worst_ratio, ratio);
+		advance_small = n == sizes[0] ? advance : advance_small;
+		advance_large = advance;
+		std::printf("%10d %10.0f %10.0f %10.0f %10.0f %12.0f %12.2f\n", n, plain, advance, moved, raw_after, brute, ratio);
+		char row[320];
+		std::snprintf(row, sizeof(row),
+		        "    {\"samples\": %d, \"plain_eq1_ns_per_event\": %.1f, \"cpp_ns_per_event\": %.1f, "
+		        "\"cpp_with_raw_ns_per_event\": %.1f, \"raw_after_ns_per_event\": %.1f, \"cpp_bruteforce_ns_per_event\": %.1f}",
+		        n, plain, advance, moved, raw_after, brute);
+		json += std::string(first ? "" : ",\n") + row;
 		first = false;
 	}
-	json += "\n  ],\n  \"core_smoothing\": [\n";
+	const double flat = advance_large / advance_small;
+	std::printf(
+	        "projector / plain eq. 1 scan, worst over the sizes: %.2fx (target <= 1.5x): %s\n", worst_ratio, verdict(worst_ratio <= 1.5));
+	std::printf("projector per event, 1e6 samples / 1e3 samples: %.2fx (target <= 1.5x): %s\n", flat, verdict(flat <= 1.5));
+	char ratios[200];
+	std::snprintf(ratios, sizeof(ratios),
+	        "\n  ],\n  \"core_projection_ratios\": {\"projector_over_plain_worst\": %.3f, \"projector_1e6_over_1e3\": %.3f}", worst_ratio,
+	        flat);
+	json += ratios;
+	json += ",\n  \"core_smoothing\": [\n";
 	// 114k input samples (a long clip) resampled at 1 px.
 	std::printf("path smoothing: ms per build of a smoothed path (about 206k samples)\n");
 	std::printf("%14s %10s\n", "sigma px", "ms");

@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "core/drag_projector.h"
+#include "eq1_reference.h"
 #include "test_paths.h"
 
 namespace dragimation {
@@ -220,16 +223,149 @@ TEST(DragProjector, EventCostDoesNotGrowWithPathLength) {
 TEST(DragProjector, BruteForceAgreesOnASimplePath) {
 	const MotionPath path = build(testing::line(100.0, 1.0, 2));
 	DragProjector fast;
-	DragProjector brute;
 	fast.set_path(&path);
-	brute.set_path(&path);
 	ASSERT_TRUE(fast.begin({0, 0, 0}, 24, 0).ok());
-	ASSERT_TRUE(brute.begin({0, 0, 0}, 24, 0).ok());
 	fast.set_k(0.0);
-	brute.set_k(0.0);
+	testing::Eq1Reference brute(&path, 0.0);
+	brute.begin(0.0);
 	for (double x = 5; x <= 100; x += 5) {
-		EXPECT_NEAR(fast.move({x, 2, 0}).arc, brute.move_bruteforce({x, 2, 0}).arc, 1e-9);
+		const double arc = fast.move({x, 2, 0}).arc;
+		brute.move({x, 2, 0}, false);
+		EXPECT_NEAR(arc, brute.arc(), 1e-9);
 	}
+}
+
+// The raw projection, however long its window and however the path winds
+// back through it: the same point, bit for bit, as measuring every segment
+// of the window (each its closest point between lo and the active point)
+// and keeping the nearest, the active point on a tie, else the segment
+// first along the path.
+double window_scan(const MotionPath &path, Vec3 p, double arc, double hysteresis, std::size_t max_segments) {
+	const auto &pts = path.projection_points();
+	const auto &arcs = path.arcs();
+	const double lo = std::max(0.0, arc - hysteresis);
+	const std::size_t last = path.segment_at(arc);
+	const std::size_t first = std::max(path.segment_at(lo), last > max_segments ? last - max_segments : 0);
+	double best_arc = arc;
+	const Vec3 at = path.point_at(arc);
+	double best = dot(p - at, p - at);
+	for (std::size_t i = first; i <= last; ++i) {
+		const double span = arcs[i + 1] - arcs[i];
+		if (!(span > 0.0)) {
+			continue;
+		}
+		const Vec3 a = pts[i];
+		const Vec3 d = pts[i + 1] - a;
+		const double u_lo = std::clamp((lo - arcs[i]) / span, 0.0, 1.0);
+		const double u_hi = std::clamp((arc - arcs[i]) / span, 0.0, 1.0);
+		double u = u_lo;
+		if (dot(d, d) > 0.0) {
+			const double free = dot(d, p - a) / dot(d, d);
+			u = std::isfinite(free) ? std::clamp(free, u_lo, 1.0) : u_lo;
+		}
+		u = std::min(u, u_hi);
+		const Vec3 q = lerp(a, pts[i + 1], u);
+		if (dot(p - q, p - q) < best) {
+			best = dot(p - q, p - q);
+			best_arc = arcs[i] + span * u;
+		}
+	}
+	return best_arc;
+}
+
+TEST(DragProjector, RawProjectionIsTheWindowsClosestPointBitForBit) {
+	std::mt19937 rng(11);
+	std::uniform_real_distribution<double> unit(0.0, 1.0);
+	int checked = 0;
+	for (int trial = 0; trial < 60; ++trial) {
+		// Wandering, circling and retracing paths, with holds.
+		testing::Samples s;
+		double x = 0.0;
+		double y = 0.0;
+		double heading = 0.0;
+		for (int i = 0; i < 300; ++i) {
+			heading += trial % 3 == 0 ? 0.2 : (trial % 3 == 1 ? (unit(rng) - 0.5) : (unit(rng) < 0.05 ? 3.1 : 0.0));
+			const double step = unit(rng) < 0.1 ? 0.0 : 3.0 * unit(rng);
+			x += step * std::cos(heading);
+			y += step * std::sin(heading);
+			s.times.push_back(i / 100.0);
+			s.points.push_back({x, y, 0.0});
+		}
+		const MotionPath path = build(s, 0.25 + unit(rng));
+		const double hysteresis = trial % 2 == 0 ? 24.0 : 400.0;
+		DragProjector p;
+		p.set_path(&path);
+		p.set_hysteresis(hysteresis);
+		ASSERT_TRUE(p.begin(path.point_at(0.0), 1.0, 0.0).ok());
+		double along = 0.0;
+		for (int e = 0; e < 200; ++e) {
+			along = std::clamp(along + (unit(rng) < 0.1 ? -15.0 : 4.0) * unit(rng), 0.0, path.length());
+			const Vec3 on = path.point_at(along);
+			const Vec3 cursor{on.x + 6.0 * (unit(rng) - 0.5), on.y + 6.0 * (unit(rng) - 0.5), 0.0};
+			const Projection r = p.move(cursor);
+			// 256: the window kRawSegments caps in the header.
+			const double expected = window_scan(path, cursor, r.arc, hysteresis, 256);
+			ASSERT_EQ(std::memcmp(&r.raw_arc, &expected, sizeof(double)), 0)
+			        << "trial " << trial << " event " << e << ": " << r.raw_arc << " vs " << expected;
+			EXPECT_EQ(r.raw_time, path.time_at(expected));
+			// The same, asked for afterwards.
+			const double later = p.raw_arc(cursor, r.arc);
+			ASSERT_EQ(std::memcmp(&later, &expected, sizeof(double)), 0) << "trial " << trial << " event " << e;
+			++checked;
+		}
+	}
+	EXPECT_EQ(checked, 60 * 200);
+}
+
+// Where the path comes back over itself within the window, two points of it
+// are exactly as near the cursor: the raw projection takes the one first
+// along the path, as a scan from the window's start would.
+TEST(DragProjector, RawProjectionTieGoesToThePointFirstAlongThePath) {
+	testing::Samples s;
+	for (int i = 0; i <= 100; ++i) {
+		s.times.push_back(i / 100.0);
+		s.points.push_back({static_cast<double>(i <= 50 ? i : 100 - i), 0.0, 0.0});
+	}
+	const MotionPath path = build(s);
+	DragProjector p;
+	p.set_path(&path);
+	p.set_hysteresis(100.0);
+	ASSERT_TRUE(p.begin({0, 0, 0}, 1.0, 0.0).ok());
+	for (int arc = 1; arc <= 80; ++arc) {
+		p.move(path.point_at(arc));
+	}
+	ASSERT_NEAR(p.active_arc(), 80.0, 1e-9) << "on the way back, at x = 20";
+	const Projection r = p.move({30.0, 1.0, 0.0});
+	EXPECT_EQ(r.arc, 80.0);
+	EXPECT_EQ(r.raw_arc, 30.0) << "x = 30 on the way out, not on the way back (70)";
+}
+
+// advance is move without the raw projection: the same active point, and
+// the raw projection left at it.
+TEST(DragProjector, AdvanceIsMoveWithoutTheRawProjection) {
+	const MotionPath path = build(testing::figure_eight(200.0, 2.0, 400));
+	DragProjector moving;
+	DragProjector advancing;
+	moving.set_path(&path);
+	advancing.set_path(&path);
+	ASSERT_TRUE(moving.begin(path.point_at(0.0), 1.0, 0.0).ok());
+	ASSERT_TRUE(advancing.begin(path.point_at(0.0), 1.0, 0.0).ok());
+	std::mt19937 rng(5);
+	std::normal_distribution<double> jitter(0.0, 3.0);
+	bool raw_differed = false;
+	for (int e = 1; e <= 300; ++e) {
+		const Vec3 on = path.point_at(4.0 * e);
+		const Vec3 cursor{on.x + jitter(rng), on.y + jitter(rng), 0.0};
+		const Projection m = moving.move(cursor);
+		const Projection a = advancing.advance(cursor);
+		ASSERT_EQ(m.arc, a.arc) << e;
+		ASSERT_EQ(m.time, a.time) << e;
+		ASSERT_EQ(m.segment, a.segment) << e;
+		EXPECT_EQ(a.raw_arc, a.arc);
+		EXPECT_EQ(a.raw_time, a.time);
+		raw_differed = raw_differed || m.raw_arc != m.arc;
+	}
+	EXPECT_TRUE(raw_differed) << "the jitter never put the raw projection behind";
 }
 
 TEST(DragProjector, IgnoresNonFiniteCursor) {

@@ -14,7 +14,10 @@ const GdBruteForce := preload("res://tools/bench/gd_bruteforce.gd")
 func _initialize() -> void:
 	var results: Dictionary = {"projection": [], "retime": []}
 	print(
-		"projection: ns per drag event (%d events, %.0f px apart)" % [DRAG_EVENTS, EVENT_ADVANCE_PX]
+		(
+			"projection: ns per drag event through the binding (%d events, %.0f px apart; best of 3)"
+			% [DRAG_EVENTS, EVENT_ADVANCE_PX]
+		)
 	)
 	print("%10s %14s %14s" % ["samples", "cpp (bound)", "gdscript"])
 	for n: int in SIZES:
@@ -30,15 +33,38 @@ func _initialize() -> void:
 	var growth: float = p[p.size() - 1].cpp_ns_per_event / p[0].cpp_ns_per_event
 	var speedup: float = p[2].gdscript_ns_per_event / p[2].cpp_ns_per_event
 	results["ratios"] = {"cpp_1e6_over_1e3": growth, "gdscript_over_cpp_at_1e5": speedup}
-	print("cpp per-event cost, 1e6 samples / 1e3 samples: %.2fx (target <= 3x)" % growth)
-	print("gdscript brute force / cpp at 1e5 samples: %.0fx (target >= 100x)" % speedup)
+	print(
+		(
+			"projection per drag event through the binding, 1e5 samples: %.0f ns (target <= 300 ns): %s"
+			% [p[2].cpp_ns_per_event, _verdict(p[2].cpp_ns_per_event <= 300.0)]
+		)
+	)
+	print(
+		(
+			"per-event cost through the binding, 1e6 samples / 1e3 samples: %.2fx (target <= 1.5x): %s"
+			% [growth, _verdict(growth <= 1.5)]
+		)
+	)
+	print(
+		(
+			"gdscript brute force / cpp at 1e5 samples: %.0fx (target >= 100x): %s"
+			% [speedup, _verdict(speedup >= 100.0)]
+		)
+	)
 	print("1e5 keys retimed in %.2f ms (target <= 50 ms)" % results.retime[2].ms)
-	# The core alone (projector against its brute-force reference, smoothing
-	# at any sigma): gdextension/bench/core_bench.cpp, run by tools/dev bench.
+	# The core alone (projector against eq. 1's plain scan, smoothing at any
+	# sigma): gdextension/bench/core_bench.cpp, run by tools/dev bench.
 	var core_file: String = "res://build/bench/core_results.json"
 	if FileAccess.file_exists(core_file):
 		var core: Dictionary = JSON.parse_string(FileAccess.get_file_as_string(core_file))
 		results.merge(core)
+		var r: Dictionary = core.core_projection_ratios
+		print(
+			(
+				"core projector / eq. 1's plain scan, worst over 1e3..1e6 samples: %.2fx (target <= 1.5x): %s"
+				% [r.projector_over_plain_worst, _verdict(r.projector_over_plain_worst <= 1.5)]
+			)
+		)
 		for row: Dictionary in core.core_smoothing:
 			print(
 				(
@@ -136,7 +162,8 @@ func _projection(n: int) -> Dictionary:
 	}
 
 
-# Through the bound class, one call per event as the editor makes them.
+# Through the bound class, one call per event as a drag makes them
+# (DragimationDragPerformance.motion).
 func _time_drag(
 	projector: DragimationDragProjector, start: Vector2, cursors: PackedVector2Array
 ) -> float:
@@ -150,6 +177,10 @@ func _time_drag(
 			projector.move(cursor)
 		best = minf(best, (Time.get_ticks_usec() - t0) * 1000.0 / cursors.size())
 	return best
+
+
+func _verdict(met: bool) -> String:
+	return "met" if met else "missed"
 
 
 func _retime(keys: int) -> Dictionary:

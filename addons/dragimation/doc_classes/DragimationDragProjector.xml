@@ -16,7 +16,7 @@
 			<param index="1" name="radius" type="float" />
 			<param index="2" name="start_time" type="float" />
 			<description>
-				Starts a drag at source time [param start_time] when [param press] lies within [param radius] pixels of the path's point there: [constant OK]. [constant FAILED] when the press is not near the feature, [constant ERR_UNCONFIGURED] without a path, [constant ERR_INVALID_PARAMETER] for a press, radius or time that is not a finite number or a negative radius. Ends any drag in progress first.
+				Starts a drag at source time [param start_time] when [param press] lies within [param radius] pixels of the path's point there: [constant OK]. [constant FAILED] when the press is not near the feature, [constant ERR_UNCONFIGURED] without a path, [constant ERR_INVALID_PARAMETER] for a press, radius or time that is not a finite number or a negative radius. Ends any drag in progress first; the new drag's record ([method fit_times], [method raw_times]) starts with the press.
 			</description>
 		</method>
 		<method name="end">
@@ -45,14 +45,12 @@
 		</method>
 		<method name="fit_times" qualifiers="const">
 			<return type="PackedFloat64Array" />
-			<param index="0" name="cursors" type="PackedVector2Array" />
-			<param index="1" name="live_arcs" type="PackedFloat64Array" />
-			<param index="2" name="band" type="float" />
-			<param index="3" name="times" type="PackedFloat64Array" />
-			<param index="4" name="trend" type="float" />
+			<param index="0" name="band" type="float" />
+			<param index="1" name="times" type="PackedFloat64Array" />
+			<param index="2" name="trend" type="float" />
 			<description>
-				Fits a whole drag to the path once it is over: the non-decreasing assignment of every cursor event to a point of the path that minimises the summed squared distances, searched within [param band] pixels of arc around each event's live arc length ([param live_arcs]; the first cursor is the press, fixed there), each then refined onto the segments beside its point. Returns the source time of every event; where the hand rounds off a turn of a path whose way back runs close to its way out, the turn lands where the hand turned. Returns the live arcs' times when the input does not fit (sizes differ, a value is not finite, over 8 million cells), and an empty array when no path is set. With a fit rounding ([method set_fit_rounding]), an event whose neighbours (4 events either side) lie on average more than 2 pixels off the path on one side (a cut corner, not a shake) costs its distance to the path or to the path smoothed by the rounding at the same sample, whichever is nearer, so a hand that cuts a cusp is timed where it rounds it.
-				Then, when [param trend] is over 0 and the cursors shake (the jitter measured from their second differences is over 1 square pixel per axis: a steady hand or a mouse's whole-pixel steps are left as they are), the source times are smoothed over the events' [param times] (seconds, strictly increasing, one per cursor) by an l1 trend filter: source time against playback time becomes piecewise linear, with as few changes of pace as the jitter allows, each change costing [param trend] times the jitter's variance (as seconds of source time at the path's typical speed). Each stretch between rests (intervals over 2.5 usual ones) is filtered on its own; the press and the last event keep their times. With [param times] of another size, or not increasing, the fitted times stand unsmoothed.
+				Fits the drag recorded since [method begin] (the press and every cursor given to [method move], each with the arc length its projection reached) to the path once it is over: the non-decreasing assignment of every cursor event to a point of the path that minimises the summed squared distances, searched within [param band] pixels of arc around each event's live arc length (the press is fixed where it started), each then refined onto the segments beside its point. Returns the source time of every recorded event; where the hand rounds off a turn of a path whose way back runs close to its way out, the turn lands where the hand turned. Returns the live arcs' times when the drag does not fit (a value is not finite, over 8 million cells), and an empty array when no path is set. With a fit rounding ([method set_fit_rounding]), an event whose neighbours (4 events either side) lie on average more than 2 pixels off the path on one side (a cut corner, not a shake) costs its distance to the path or to the path smoothed by the rounding at the same sample, whichever is nearer, so a hand that cuts a cusp is timed where it rounds it.
+				Then, when [param trend] is over 0 and the cursors shake (the jitter measured from their second differences is over 1 square pixel per axis: a steady hand or a mouse's whole-pixel steps are left as they are), the source times are smoothed over the events' [param times] (seconds, strictly increasing, one per recorded event) by an l1 trend filter: source time against playback time becomes piecewise linear, with as few changes of pace as the jitter allows, each change costing [param trend] times the jitter's variance (as seconds of source time at the path's typical speed). Each stretch between rests (intervals over 2.5 usual ones) is filtered on its own; the press and the last event keep their times. With [param times] of another size, or not increasing, the fitted times stand unsmoothed.
 			</description>
 		</method>
 		<method name="get_error_message" qualifiers="const">
@@ -104,17 +102,23 @@
 			</description>
 		</method>
 		<method name="move">
-			<return type="Dictionary" />
+			<return type="float" />
 			<param index="0" name="cursor" type="Vector2" />
 			<description>
-				Projects a cursor motion. Returns [code]moved[/code], [code]arc[/code], [code]time[/code] (source time), [code]raw_time[/code] (the source time of the closest point within the hysteresis window behind the active point, see [method set_hysteresis]) and [code]point[/code].
+				Projects a cursor motion and records it for [method fit_times] and [method raw_times] (while a drag is in progress). Returns the source time the drag has reached (it only moves forward; see also [method get_active_arc]).
+			</description>
+		</method>
+		<method name="raw_times" qualifiers="const">
+			<return type="PackedFloat64Array" />
+			<description>
+				For every event recorded since [method begin], the source time of its raw projection: the closest point of the path to its cursor within the hysteresis window behind the point that event reached (see [method set_hysteresis]), which jitter does not ratchet forward; the press keeps its own. Worked out when asked, from each event's cursor and the point it reached, so a drag that does not use them does not pay for them. Empty when no path is set.
 			</description>
 		</method>
 		<method name="set_direction_weight">
 			<return type="int" enum="Error" />
 			<param index="0" name="pixels" type="float" />
 			<description>
-				Weighs the cursor's direction (over its last 12 pixels of motion) in the branch choice: a segment running against it costs as much as being [param pixels] away from it (0, the default: off). A value outside 0 to 1e6 (or not a number) is refused with [constant ERR_INVALID_PARAMETER] and the weight stays as it was.
+				Weighs the cursor's direction (over its last 12 pixels of motion) in the branch choice: a segment running against it costs as much as being [param pixels] away from it (0, the default: off). Turned on during a drag, the direction is that of the motion from then on. A value outside 0 to 1e6 (or not a number) is refused with [constant ERR_INVALID_PARAMETER] and the weight stays as it was.
 			</description>
 		</method>
 		<method name="set_fit_rounding">
@@ -128,7 +132,7 @@
 			<return type="int" enum="Error" />
 			<param index="0" name="pixels" type="float" />
 			<description>
-				How far (pixels of arc) behind the forward-only active point the raw projection ([code]raw_time[/code] of [method move]) may fall (24 by default): the Euclidean closest point within that window, which jitter does not ratchet forward. A value outside 0 to 1e6 (or not a number) is refused with [constant ERR_INVALID_PARAMETER] and the window stays as it was.
+				How far (pixels of arc) behind the forward-only active point the raw projection ([method raw_times]) may fall (24 by default): the Euclidean closest point within that window, which jitter does not ratchet forward. A value outside 0 to 1e6 (or not a number) is refused with [constant ERR_INVALID_PARAMETER] and the window stays as it was.
 			</description>
 		</method>
 		<method name="set_k">
@@ -145,7 +149,7 @@
 			<param index="2" name="spacing" type="float" />
 			<param index="3" name="sigma" type="float" />
 			<description>
-				Sets the path from the feature's screen positions and their source times. Returns [constant OK], or an error with [method get_error_message] saying why. Ends any drag in progress.
+				Sets the path from the feature's screen positions and their source times. Returns [constant OK], or an error with [method get_error_message] saying why. Ends any drag in progress and forgets the recorded one.
 			</description>
 		</method>
 	</methods>

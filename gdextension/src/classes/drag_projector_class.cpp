@@ -6,23 +6,11 @@
 
 namespace dragimation {
 
-namespace {
-
-gdx::Dictionary describe(const Projection &p) {
-	gdx::Dictionary d;
-	d.set("moved", gdx::to_variant(p.moved));
-	d.set("arc", gdx::to_variant(p.arc));
-	d.set("time", gdx::to_variant(p.time));
-	d.set("raw_time", gdx::to_variant(p.raw_time));
-	d.set("point", gdx::to_variant(to_godot2(p.point)));
-	return d;
-}
-
-} // namespace
-
 std::int64_t DragProjectorClass::set_path_2d(
         const std::vector<double> &times, const std::vector<gdx::Vector2> &points, double spacing, double sigma) {
 	projector.end();
+	cursors.clear();
+	live_arcs.clear();
 	rounded = MotionPath();
 	const std::int64_t built = report(path.build(times, from_godot(points), spacing, sigma));
 	if (built == kOk && fit_rounding > 0.0) {
@@ -40,11 +28,26 @@ std::int64_t DragProjectorClass::set_fit_rounding(double pixels) {
 }
 
 std::int64_t DragProjectorClass::begin(gdx::Vector2 press, double radius, double start_time) {
-	return report(projector.begin_at_time({press.x, press.y, 0.0}, radius, start_time));
+	const Vec3 at{press.x, press.y, 0.0};
+	const std::int64_t started = report(projector.begin_at_time(at, radius, start_time));
+	cursors.clear();
+	live_arcs.clear();
+	if (started == kOk) {
+		cursors.push_back(at);
+		live_arcs.push_back(projector.active_arc());
+	}
+	return started;
 }
 
-gdx::Dictionary DragProjectorClass::move(gdx::Vector2 cursor) {
-	return describe(projector.move({cursor.x, cursor.y, 0.0}));
+double DragProjectorClass::move(gdx::Vector2 cursor) {
+	const Vec3 at{cursor.x, cursor.y, 0.0};
+	const bool recorded = projector.active();
+	const Projection moved = projector.advance(at);
+	if (recorded) {
+		cursors.push_back(at);
+		live_arcs.push_back(moved.arc);
+	}
+	return moved.time;
 }
 
 gdx::Vector2 DragProjectorClass::get_active_point() const {
@@ -55,15 +58,25 @@ std::vector<gdx::Vector2> DragProjectorClass::get_points_2d() const {
 	return to_godot2(path.points());
 }
 
-std::vector<double> DragProjectorClass::fit_times(const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs,
-        double band, const std::vector<double> &event_times, double trend) const {
-	const std::vector<Vec3> points = from_godot(cursors);
+std::vector<double> DragProjectorClass::fit_times(double band, const std::vector<double> &event_times, double trend) const {
 	if (path.size() < 2) {
 		return {};
 	}
 	const std::vector<double> arcs =
-	        fit_arcs(path, points, live_arcs, band, rounded.size() == path.size() ? rounded.projection_points() : std::vector<Vec3>{});
-	return trend_times(path, event_times, arcs, trend, jitter_variance(points));
+	        fit_arcs(path, cursors, live_arcs, band, rounded.size() == path.size() ? rounded.projection_points() : std::vector<Vec3>{});
+	return trend_times(path, event_times, arcs, trend, jitter_variance(cursors));
+}
+
+std::vector<double> DragProjectorClass::raw_times() const {
+	std::vector<double> out;
+	if (path.size() < 2) {
+		return out;
+	}
+	out.reserve(live_arcs.size());
+	for (std::size_t i = 0; i < live_arcs.size(); ++i) {
+		out.push_back(path.time_at(i == 0 ? live_arcs[i] : projector.raw_arc(cursors[i], live_arcs[i])));
+	}
+	return out;
 }
 
 void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
@@ -86,7 +99,8 @@ void DragProjectorClass::bind(gdx::ClassBinder<DragProjectorClass> &b) {
 	b.method<&DragProjectorClass::get_direction_weight>("get_direction_weight");
 	b.method<&DragProjectorClass::set_fit_rounding>("set_fit_rounding", {"pixels"});
 	b.method<&DragProjectorClass::get_fit_rounding>("get_fit_rounding");
-	b.method<&DragProjectorClass::fit_times>("fit_times", {"cursors", "live_arcs", "band", "times", "trend"});
+	b.method<&DragProjectorClass::fit_times>("fit_times", {"band", "times", "trend"});
+	b.method<&DragProjectorClass::raw_times>("raw_times");
 }
 
 } // namespace dragimation

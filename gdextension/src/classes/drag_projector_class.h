@@ -17,6 +17,10 @@ struct DragProjectorClass : Reporting {
 	MotionPath rounded;
 	double fit_rounding = 0.0;
 	DragProjector projector;
+	// The drag since the last begin: the press and every cursor moved to, and
+	// the active arc length each left, for what is worked out at its end.
+	std::vector<Vec3> cursors;
+	std::vector<double> live_arcs;
 
 	DragProjectorClass() { projector.set_path(&path); }
 
@@ -34,18 +38,20 @@ struct DragProjectorClass : Reporting {
 	std::int64_t begin(gdx::Vector2 press, double radius, double start_time);
 	bool is_active() const { return projector.active(); }
 	void end() { projector.end(); }
-	gdx::Dictionary move(gdx::Vector2 cursor);
+	// Projects and records a cursor motion; the source time to show.
+	double move(gdx::Vector2 cursor);
 	double get_active_arc() const { return projector.active_arc(); }
 	double get_active_time() const { return path.time_at(projector.active_arc()); }
 	gdx::Vector2 get_active_point() const;
 	std::int64_t get_sample_count() const { return static_cast<std::int64_t>(path.size()); }
 	std::vector<gdx::Vector2> get_points_2d() const;
-	// The source times a whole drag reached (core/path_fit.h): cursors[0] is
-	// the press, live_arcs each event's live arc length, band the half-width;
-	// then smoothed over the events' times by the trend filter of stiffness
-	// trend (core/path_fit_trend.h; 0: off).
-	std::vector<double> fit_times(const std::vector<gdx::Vector2> &cursors, const std::vector<double> &live_arcs, double band,
-	        const std::vector<double> &event_times, double trend) const;
+	// The source times the recorded drag reached (core/path_fit.h), band the
+	// half-width around each event's live arc length; then smoothed over the
+	// events' times by the trend filter of stiffness trend
+	// (core/path_fit_trend.h; 0: off).
+	std::vector<double> fit_times(double band, const std::vector<double> &event_times, double trend) const;
+	// The source time of each recorded event's raw projection (the press: its own).
+	std::vector<double> raw_times() const;
 
 	static void bind(gdx::ClassBinder<DragProjectorClass> &b);
 };

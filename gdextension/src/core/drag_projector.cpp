@@ -9,18 +9,40 @@ namespace dragimation {
 namespace {
 
 // The u in [lo, 1] minimising |p - (a + u d)|^2 + w (c + u L)^2, a quadratic.
-double minimise_on_segment(Vec3 p, Vec3 a, Vec3 d, double lo, double w, double c, double len) {
-	const double dd = dot(d, d);
+// dd: |d|^2, dpa: d . (p - a).
+inline double solve_on_segment(double dd, double dpa, double lo, double w, double c, double len) {
 	const double denom = dd + w * len * len;
 	if (!(denom > 0.0)) {
 		return lo;
 	}
-	const double u = (dot(d, p - a) - w * len * c) / denom;
+	const double u = (dpa - w * len * c) / denom;
 	// Coordinates near the limits of double overflow to inf or NaN here.
-	return std::isfinite(u) ? std::clamp(u, lo, 1.0) : lo;
+	// (std::clamp's result by reference costs a trip through memory here.)
+	if (!std::isfinite(u) || u < lo) {
+		return lo;
+	}
+	return u > 1.0 ? 1.0 : u;
+}
+
+inline double minimise_on_segment(const Vec3 &p, const Vec3 &a, const Vec3 &d, double lo, double w, double c, double len) {
+	return solve_on_segment(dot(d, d), dot(d, p - a), lo, w, c, len);
 }
 
 } // namespace
+
+inline Vec3 DragProjector::seg_point(std::size_t seg, double u) const {
+	const auto &pts = path_->projection_points();
+	return lerp(pts[seg], pts[seg + 1], u);
+}
+
+inline double DragProjector::seg_arc(std::size_t seg, double u) const {
+	const auto &arcs = path_->arcs();
+	return arcs[seg] + (arcs[seg + 1] - arcs[seg]) * u;
+}
+
+inline double DragProjector::u_floor(std::size_t seg) const {
+	return seg == segment_ ? u_ : 0.0;
+}
 
 Status DragProjector::set_k(double k) {
 	if (!(k >= 0.0 && k <= kMaxK)) {
@@ -81,6 +103,7 @@ Status DragProjector::start(Vec3 press, double radius, double at, bool at_is_tim
 	u_ = u;
 	arc_ = s;
 	trail_ = press;
+	trailing_ = true;
 	if (length(press - seg_point(seg, u)) > radius) {
 		return Status::fail(Code::not_near, "the press was not near the feature");
 	}
@@ -88,168 +111,52 @@ Status DragProjector::start(Vec3 press, double radius, double at, bool at_is_tim
 	return Status::success();
 }
 
-Vec3 DragProjector::seg_point(std::size_t seg, double u) const {
-	const auto &pts = path_->projection_points();
-	return lerp(pts[seg], pts[seg + 1], u);
-}
-
-double DragProjector::seg_arc(std::size_t seg, double u) const {
-	const auto &arcs = path_->arcs();
-	return arcs[seg] + (arcs[seg + 1] - arcs[seg]) * u;
-}
-
-double DragProjector::u_floor(std::size_t seg) const {
-	return seg == segment_ ? u_ : 0.0;
-}
-
-Projection DragProjector::move(Vec3 p) {
-	Projection out;
-	if (!active_ || path_ == nullptr || !is_finite(p)) {
-		out.arc = arc_;
-		out.segment = segment_;
-		if (path_ != nullptr && path_->size() >= 2) {
-			out.time = path_->time_at(arc_);
-			out.point = seg_point(segment_, u_);
-		}
-		out.raw_arc = out.arc;
-		out.raw_time = out.time;
-		return out;
-	}
-	const auto &pts = path_->projection_points();
-	const std::size_t last = path_->size() - 1;
-
-	// Choose the branch: minimise eq. 1 over the path ahead.
-	const Vec3 heading = cursor_direction(p);
-	const Scan best = scan(p, true, heading);
-	std::size_t scanned = best.scanned;
-
-	// Slide to the Euclidean closest point on that branch: a descent from the
-	// chosen point that stops at the first local minimum and never goes back
-	// behind the active point.
-	std::size_t seg = best.segment;
-	double u = minimise_on_segment(p, pts[seg], pts[seg + 1] - pts[seg], u_floor(seg), 0.0, 0.0, 0.0);
-	double dist2 = dot(p - seg_point(seg, u), p - seg_point(seg, u));
-	int direction = 0;
-	for (;;) {
-		std::size_t next;
-		if (u >= 1.0 && seg + 1 < last && direction >= 0) {
-			next = seg + 1;
-		} else if (u <= u_floor(seg) && seg > segment_ && direction <= 0) {
-			next = seg - 1;
-		} else {
-			break;
-		}
-		const double nu = minimise_on_segment(p, pts[next], pts[next + 1] - pts[next], u_floor(next), 0.0, 0.0, 0.0);
-		const Vec3 q = seg_point(next, nu);
-		const double nd2 = dot(p - q, p - q);
-		if (!(nd2 < dist2)) {
-			break;
-		}
-		direction = next > seg ? 1 : -1;
-		seg = next;
-		u = nu;
-		dist2 = nd2;
-		++scanned;
-	}
-	Projection moved = finish(seg, u, scanned);
-	moved.raw_arc = raw_arc(p, moved.arc);
-	moved.raw_time = path_->time_at(moved.raw_arc);
-	return moved;
-}
-
-Projection DragProjector::move_bruteforce(Vec3 p) {
-	if (!active_ || path_ == nullptr || !is_finite(p)) {
-		return move(p);
-	}
-	const Scan best = scan(p, false, Vec3{});
-	Projection out = finish(best.segment, best.u, best.scanned);
-	out.raw_arc = out.arc;
-	out.raw_time = out.time;
-	return out;
-}
-
-// The unit direction of the cursor's last kDirectionSpan of motion (from the
-// trail it pulls along to p), or zero before it has moved that far.
-Vec3 DragProjector::cursor_direction(Vec3 p) {
-	const double d = length(p - trail_);
-	if (d > kDirectionSpan) {
-		trail_ = p - (p - trail_) * (kDirectionSpan / d);
-	}
-	if (!(direction_ > 0.0) || d < kDirectionSpan) {
-		return Vec3{};
-	}
-	return (p - trail_) * (1.0 / kDirectionSpan);
-}
-
-// The Euclidean closest point to p on the path between arc - hysteresis and
-// arc (the active point just reached).
-double DragProjector::raw_arc(Vec3 p, double arc) const {
-	const auto &pts = path_->projection_points();
-	const auto &arcs = path_->arcs();
-	const double lo = std::max(0.0, arc - hysteresis_);
-	const std::size_t last = path_->segment_at(arc);
-	// A finely resampled path would make the window many segments long: an
-	// event's cost stays bounded, the window shorter there.
-	const std::size_t first = std::max(path_->segment_at(lo), last > kRawSegments ? last - kRawSegments : 0);
-	double best_arc = arc;
-	const Vec3 at = path_->point_at(arc);
-	double best_d2 = dot(p - at, p - at);
-	for (std::size_t i = first; i <= last; ++i) {
-		const double span = arcs[i + 1] - arcs[i];
-		if (!(span > 0.0)) {
-			continue;
-		}
-		const double u_lo = std::clamp((lo - arcs[i]) / span, 0.0, 1.0);
-		const double u_hi = std::clamp((arc - arcs[i]) / span, 0.0, 1.0);
-		const Vec3 a = pts[i];
-		const Vec3 d = pts[i + 1] - a;
-		double u = minimise_on_segment(p, a, d, u_lo, 0.0, 0.0, 0.0);
-		u = std::min(u, u_hi);
-		const Vec3 q = lerp(a, pts[i + 1], u);
-		const double d2 = dot(p - q, p - q);
-		if (d2 < best_d2) {
-			best_d2 = d2;
-			best_arc = arcs[i] + span * u;
-		}
-	}
-	return best_arc;
-}
-
-// D >= k * arc distance, so with early_stop the scan ends once a segment
-// starts further than best_d / k ahead: no later one can win, and the scan's
-// length depends on the cursor, not on the path.
-DragProjector::Scan DragProjector::scan(Vec3 p, bool early_stop, Vec3 heading) const {
+// D >= k * arc distance, so the scan ends once a segment starts further than
+// best_d / k ahead: no later one can win, and the scan's length depends on
+// the cursor, not on the path.
+inline DragProjector::Scan DragProjector::scan(const Vec3 &p, const Vec3 &heading) const {
 	const auto &pts = path_->projection_points();
 	const auto &arcs = path_->arcs();
 	const std::size_t last = path_->size() - 1;
 	const double w = k_ * k_;
-	Scan best{segment_, u_, std::numeric_limits<double>::infinity(), 0};
-	for (std::size_t i = segment_; i < last; ++i) {
+	const bool directed = direction_ > 0.0;
+	Scan best{segment_, u_, std::numeric_limits<double>::infinity(), 0, 0.0, 0.0};
+	std::size_t i = segment_;
+	for (; i < last; ++i) {
 		const double c = arcs[i] - arc_; // arc distance at u = 0 (negative on the active segment)
-		if (early_stop && k_ > 0.0 && c > 0.0 && w * c * c > best.d2) {
+		if (k_ > 0.0 && c > 0.0 && w * c * c > best.d2) {
 			break;
 		}
-		++best.scanned;
 		const Vec3 a = pts[i];
+		const Vec3 d = pts[i + 1] - a;
 		const double len = arcs[i + 1] - arcs[i];
-		const double u = minimise_on_segment(p, a, pts[i + 1] - a, u_floor(i), w, c, len);
+		const double dd = dot(d, d);
+		const double dpa = dot(d, p - a);
+		const double u = solve_on_segment(dd, dpa, i == segment_ ? u_ : 0.0, w, c, len);
 		const Vec3 q = lerp(a, pts[i + 1], u);
 		const double ds = c + len * u;
 		double d2 = dot(p - q, p - q) + w * ds * ds;
-		const double seg_len = direction_ > 0.0 ? length(pts[i + 1] - a) : 0.0;
-		if (seg_len > 0.0) {
-			// 0 along the cursor's motion, the weight's square against it.
-			const double along = dot(heading, pts[i + 1] - a) / seg_len;
-			d2 += direction_ * direction_ * 0.5 * (1.0 - along) * dot(heading, heading);
+		if (directed) {
+			const double seg_len = length(d);
+			if (seg_len > 0.0) {
+				// 0 along the cursor's motion, the weight's square against it.
+				const double along = dot(heading, d) / seg_len;
+				d2 += direction_ * direction_ * 0.5 * (1.0 - along) * dot(heading, heading);
+			}
 		}
 		if (d2 < best.d2) {
-			best = {i, u, d2, best.scanned};
+			best.segment = i;
+			best.u = u;
+			best.d2 = d2;
+			best.dd = dd;
+			best.dpa = dpa;
 		}
 	}
+	best.scanned = i - segment_;
 	return best;
 }
 
-Projection DragProjector::finish(std::size_t seg, double u, std::size_t scanned) {
+inline Projection DragProjector::finish(std::size_t seg, double u, std::size_t scanned) {
 	Projection out;
 	double s = seg_arc(seg, u);
 	if (!std::isfinite(s) || s < arc_) {
@@ -263,10 +170,196 @@ Projection DragProjector::finish(std::size_t seg, double u, std::size_t scanned)
 	arc_ = s;
 	out.arc = s;
 	out.segment = seg;
-	out.time = path_->time_at(s);
-	out.point = seg_point(seg, u);
+	out.time = path_->time_near(s, seg);
+	out.raw_arc = s;
+	out.raw_time = out.time;
 	out.segments_scanned = scanned;
 	return out;
+}
+
+// The unit direction of the cursor's last kDirectionSpan of motion (from the
+// trail it pulls along to p), or zero before it has moved that far. Without a
+// direction weight nothing reads the trail, so it is not followed; a weight
+// set during a drag has it start from the cursor's next position.
+inline Vec3 DragProjector::cursor_direction(Vec3 p) {
+	if (!(direction_ > 0.0)) {
+		trailing_ = false;
+		return Vec3{};
+	}
+	if (!trailing_) {
+		trail_ = p;
+		trailing_ = true;
+	}
+	const double d = length(p - trail_);
+	if (d > kDirectionSpan) {
+		trail_ = p - (p - trail_) * (kDirectionSpan / d);
+	}
+	if (d < kDirectionSpan) {
+		return Vec3{};
+	}
+	return (p - trail_) * (1.0 / kDirectionSpan);
+}
+
+Projection DragProjector::move(Vec3 p) {
+	Projection moved = advance(p);
+	if (active_ && path_ != nullptr && is_finite(p)) {
+		const OnPath raw = raw_projection(p, moved.arc, moved.segment);
+		moved.raw_arc = raw.arc;
+		moved.raw_time = path_->time_near(raw.arc, raw.segment);
+	}
+	return moved;
+}
+
+double DragProjector::raw_arc(Vec3 p, double active_arc) const {
+	if (path_ == nullptr || path_->size() < 2 || !is_finite(p) || !std::isfinite(active_arc)) {
+		return active_arc;
+	}
+	return raw_projection(p, active_arc, path_->segment_at(active_arc)).arc;
+}
+
+Projection DragProjector::advance(Vec3 p) {
+	if (!active_ || path_ == nullptr || !is_finite(p)) {
+		Projection out;
+		out.arc = arc_;
+		out.segment = segment_;
+		if (path_ != nullptr && path_->size() >= 2) {
+			out.time = path_->time_at(arc_);
+		}
+		out.raw_arc = out.arc;
+		out.raw_time = out.time;
+		return out;
+	}
+	const auto &pts = path_->projection_points();
+	const std::size_t last = path_->size() - 1;
+
+	// Choose the branch: minimise eq. 1 over the path ahead.
+	const Vec3 heading = cursor_direction(p);
+	const Scan best = scan(p, heading);
+	std::size_t scanned = best.scanned;
+
+	// Slide to the Euclidean closest point on that branch: a descent from the
+	// chosen point that stops at the first local minimum and never goes back
+	// behind the active point.
+	std::size_t seg = best.segment;
+	// The scan measured the chosen segment (unless every D was NaN).
+	double u = best.d2 < std::numeric_limits<double>::infinity()
+	                   ? solve_on_segment(best.dd, best.dpa, u_floor(seg), 0.0, 0.0, 0.0)
+	                   : minimise_on_segment(p, pts[seg], pts[seg + 1] - pts[seg], u_floor(seg), 0.0, 0.0, 0.0);
+	// Most often the point is inside its segment and the descent ends here;
+	// its distance is only needed to compare with a neighbour's.
+	double dist2 = -1.0;
+	int direction = 0;
+	for (;;) {
+		std::size_t next;
+		if (u >= 1.0 && seg + 1 < last && direction >= 0) {
+			next = seg + 1;
+		} else if (u <= u_floor(seg) && seg > segment_ && direction <= 0) {
+			next = seg - 1;
+		} else {
+			break;
+		}
+		if (dist2 < 0.0) {
+			const Vec3 q = seg_point(seg, u);
+			dist2 = dot(p - q, p - q);
+		}
+		const double nu = minimise_on_segment(p, pts[next], pts[next + 1] - pts[next], u_floor(next), 0.0, 0.0, 0.0);
+		const Vec3 q = seg_point(next, nu);
+		const double nd2 = dot(p - q, p - q);
+		if (!(nd2 < dist2)) {
+			break;
+		}
+		direction = next > seg ? 1 : -1;
+		seg = next;
+		u = nu;
+		dist2 = nd2;
+		++scanned;
+	}
+	return finish(seg, u, scanned);
+}
+
+// The Euclidean closest point to p on the path between arc - hysteresis and
+// arc (the active point just reached, on segment segment): of the active
+// point and each segment's closest point in the window, the nearest; on a
+// tie the active point, then the segment first along the path.
+//
+// A window can be many segments long, but most of them lie too far from p to
+// hold the answer: no point of the path lies further from a point j than the
+// chord length between them, so a point j at distance d from p rules out
+// every point within d - best of chord length of it. Walking back from the
+// active point, each point that rules out its segment skips ahead by that
+// much; only the segments near p are measured, each as a full scan would.
+DragProjector::OnPath DragProjector::raw_projection(Vec3 p, double arc, std::size_t segment) const {
+	const auto &pts = path_->projection_points();
+	const auto &arcs = path_->arcs();
+	const auto &chords = path_->projection_chords();
+	const double lo = std::max(0.0, arc - hysteresis_);
+	const std::size_t last = path_->segment_near(arc, segment);
+	// A finely resampled path would make the window many segments long: an
+	// event's cost stays bounded, the window shorter there.
+	const std::size_t first = last > kRawSegments ? last - kRawSegments : 0;
+	OnPath best{arc, last};
+	const Vec3 at = path_->point_near(arc, last);
+	double best_d2 = dot(p - at, p - at);
+	bool best_is_active = true;
+	double best_distance = std::sqrt(best_d2);
+	// Distances are rounded, so a point is ruled out only by a clear margin.
+	const double slack = 1e-9 * (1.0 + std::abs(p.x) + std::abs(p.y) + std::abs(p.z) + chords[last + 1]);
+	const auto measure = [&](std::size_t i) {
+		const double span = arcs[i + 1] - arcs[i];
+		if (!(span > 0.0)) {
+			return;
+		}
+		const double u_lo = std::clamp((lo - arcs[i]) / span, 0.0, 1.0);
+		const double u_hi = std::clamp((arc - arcs[i]) / span, 0.0, 1.0);
+		const Vec3 a = pts[i];
+		const Vec3 d = pts[i + 1] - a;
+		double u = minimise_on_segment(p, a, d, u_lo, 0.0, 0.0, 0.0);
+		u = std::min(u, u_hi);
+		const Vec3 q = lerp(a, pts[i + 1], u);
+		const double d2 = dot(p - q, p - q);
+		// Walking backwards, an equal distance is a segment earlier along the path.
+		if (d2 < best_d2 || (d2 == best_d2 && !best_is_active)) {
+			best_d2 = d2;
+			best = {arcs[i] + span * u, i};
+			best_is_active = false;
+			best_distance = std::sqrt(d2);
+		}
+	};
+	measure(last);
+	// Everything from point j on is settled; segment j - 1 is in the window
+	// while it ends past lo (and is no more than kRawSegments back).
+	std::size_t j = last;
+	while (j > first && arcs[j] > lo) {
+		const double reach = length(p - pts[j]) - best_distance - slack;
+		if (!(reach >= chords[j] - chords[j - 1])) {
+			measure(j - 1);
+			--j;
+			continue;
+		}
+		// Every segment starting within reach of j is ruled out: skip to
+		// the first point that far back (doubling steps, then halving).
+		const double edge = chords[j] - reach;
+		std::size_t near = j - 1; // chords[near] >= edge
+		std::size_t step = 1;
+		while (step <= near - first && chords[near - step] >= edge) {
+			near -= step;
+			step *= 2;
+		}
+		std::size_t far = near >= first + step ? near - step : first; // chords[far] < edge, or far == first
+		while (far + 1 < near) {
+			const std::size_t mid = far + (near - far) / 2;
+			if (chords[mid] >= edge) {
+				near = mid;
+			} else {
+				far = mid;
+			}
+		}
+		if (chords[far] >= edge) {
+			near = far;
+		}
+		j = near;
+	}
+	return best;
 }
 
 } // namespace dragimation

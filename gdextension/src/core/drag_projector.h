@@ -10,10 +10,12 @@
 // Two additions for a real hand. The branch choice also weighs the cursor's
 // recent direction against each segment's (a hand turning back before the
 // end of a retracing path, or rounding a cusp, is on the branch it now moves
-// along). And each move also reports a raw projection: the Euclidean closest
-// point within a hysteresis window behind the active point, which, unlike the
-// forward-only active point, is not ratcheted forward by jitter; a
-// performance fits its time map to those.
+// along). And a raw projection: the Euclidean closest point within a
+// hysteresis window behind the active point, which, unlike the forward-only
+// active point, is not ratcheted forward by jitter; a performance without the
+// whole-drag fit builds its time map from those. It depends only on the
+// cursor and the active point it reached, so it can be found after the drag,
+// for the events that need it, instead of at every event.
 #pragma once
 
 #include <cstddef>
@@ -32,7 +34,6 @@ struct Projection {
 	double time = 0.0;
 	double raw_arc = 0.0; // the closest point within the hysteresis window
 	double raw_time = 0.0;
-	Vec3 point;
 	std::size_t segment = 0;
 	std::size_t segments_scanned = 0; // the work this event cost
 };
@@ -53,6 +54,7 @@ public:
 	// The weight of the cursor's direction in the branch choice, as a length:
 	// a segment running against the cursor's motion costs its square (0: off).
 	// A number from 0 to kMaxLength; anything else is refused and it stays.
+	// Turned on during a drag, the direction is that of the motion from then.
 	Status set_direction_weight(double w);
 	double direction_weight() const { return direction_; }
 
@@ -69,9 +71,13 @@ public:
 
 	// Moves the active point forward for a cursor at p.
 	Projection move(Vec3 p);
-	// The same query by a full forward scan of eq. 1 without the early stop
-	// or the Euclidean slide: the reference the benchmark compares against.
-	Projection move_bruteforce(Vec3 p);
+	// The same without the raw projection (raw_arc and raw_time are the
+	// active point's): what a drag needs at each event.
+	Projection advance(Vec3 p);
+	// The raw projection move reports for a cursor at p whose active point
+	// came to lie at active_arc, with the hysteresis as it is now: a drag can
+	// find it for its events later, only if it uses them.
+	double raw_arc(Vec3 p, double active_arc) const;
 
 	double active_arc() const { return arc_; }
 
@@ -81,15 +87,23 @@ private:
 		double u;
 		double d2;
 		std::size_t scanned;
+		// The chosen segment's |d|^2 and d . (p - a), for the slide.
+		double dd;
+		double dpa;
+	};
+	// A point of the path: its arc length and the segment holding it.
+	struct OnPath {
+		double arc;
+		std::size_t segment;
 	};
 	Status start(Vec3 press, double radius, double at, bool at_is_time);
-	Scan scan(Vec3 p, bool early_stop, Vec3 heading) const;
+	Scan scan(const Vec3 &p, const Vec3 &heading) const;
 	Projection finish(std::size_t seg, double u, std::size_t scanned);
 	Vec3 seg_point(std::size_t seg, double u) const;
 	double seg_arc(std::size_t seg, double u) const;
 	double u_floor(std::size_t seg) const;
 	Vec3 cursor_direction(Vec3 p);
-	double raw_arc(Vec3 p, double arc) const;
+	OnPath raw_projection(Vec3 p, double arc, std::size_t segment) const;
 
 	// The cursor's direction is that of the last kDirectionSpan of its motion.
 	static constexpr double kDirectionSpan = 12.0;
@@ -100,8 +114,10 @@ private:
 	double k_ = 0.5;
 	double hysteresis_ = 24.0;
 	double direction_ = 0.0;
-	// A point pulled behind the cursor on a string kDirectionSpan long.
+	// A point pulled behind the cursor on a string kDirectionSpan long,
+	// while the direction weight is on.
 	Vec3 trail_{};
+	bool trailing_ = false;
 	bool active_ = false;
 	double arc_ = 0.0;
 	std::size_t segment_ = 0;

@@ -59,9 +59,6 @@ var _path_times: PackedFloat64Array = PackedFloat64Array()
 var _path_points: PackedVector2Array = PackedVector2Array()
 
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
-# Every event's live arc length, for the fit at the end (the cursors are
-# the recorded positions).
-var _arcs: PackedFloat64Array = PackedFloat64Array()
 # Where the drag can end: the path's end, or on a loop, once round from the start.
 var _end_time: float = 0.0
 
@@ -135,7 +132,6 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 	_end_time = _path_times[_path_times.size() - 1]
 	if loop_length > 0.0:
 		_end_time = minf(_end_time, _source_time + loop_length)
-	_arcs = PackedFloat64Array([_projector.get_active_arc()])
 	_record_press(_source_time, playback_time, burst, press)
 	_succeed()
 	return true
@@ -147,10 +143,8 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 	if not _active:
 		return get_source_time()
-	var result: Dictionary = _projector.move(cursor)
-	_source_time = result.time
-	_record(result.get("raw_time", result.time), playback_time, burst, cursor)
-	_arcs.append(result.arc)
+	_source_time = _projector.move(cursor)
+	_record(_source_time, playback_time, burst, cursor)
 	return get_source_time()
 
 
@@ -159,12 +153,16 @@ func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 func finish(t0: float, t1: float) -> DragimationTimeMap:
 	_projector.end()
 	if _active:
-		if fit_band > 0.0:
-			var fitted: PackedFloat64Array = _projector.fit_times(
-				_positions, _arcs, fit_band, _timing.times(_timing.period()), fit_trend
-			)
-			if fitted.size() == _sources.size():
-				_sources = fitted
+		# The projector recorded the drag: the source times are the whole
+		# drag fitted to the path, or without the fit each event's raw
+		# projection, found now for all of them.
+		var sources: PackedFloat64Array = (
+			_projector.fit_times(fit_band, _timing.times(_timing.period()), fit_trend)
+			if fit_band > 0.0
+			else _projector.raw_times()
+		)
+		if sources.size() == _sources.size():
+			_sources = sources
 		_reach_end()
 		_build_map(true)
 	return _finish_map(t0, t1, "No drag was in progress.", "The drag did not move along the path.")
