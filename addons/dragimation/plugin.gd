@@ -17,6 +17,8 @@ var _button_3d: Button
 var _button_2d: Button
 var _camera: Camera3D
 var _clicks: ClickReplay = ClickReplay.new()
+# Which editor the overlay was last drawn in (what a press would land in).
+var _drawn_in_2d: bool = false
 
 
 func _enter_tree() -> void:
@@ -63,11 +65,18 @@ func _notification(what: int) -> void:
 		update_overlays()
 
 
-# The current point follows the review playback.
+# The current point follows the review playback; what a press will need is
+# made ready between presses, not in the press's frame.
 func _process(delta: float) -> void:
-	if tool != null and tool.is_reviewing():
+	if tool == null:
+		return
+	if tool.is_reviewing():
 		tool.advance_review(delta)
 		update_overlays()
+	if _drawn_in_2d:
+		tool.prepare_press(_to_screen_2d, _view_key_2d())
+	elif _camera != null:
+		tool.prepare_press(_to_screen_3d, _view_key_3d())
 
 
 func _get_plugin_name() -> String:
@@ -91,9 +100,10 @@ func _forward_3d_gui_input(viewport_camera: Camera3D, event: InputEvent) -> int:
 	var armed: bool = tool.is_dragging()
 	var used: bool = tool.gui_input(event, _to_screen_3d, _view_key_3d())
 	used = _clicks.pass_on(event, armed, used, viewport_camera.get_viewport()) or used
-	if used or tool.is_dragging():
-		update_overlays()
-	if event is InputEventMouseMotion and tool.enabled:
+	# Only when what it shows changed: a redraw is a frame of the whole
+	# editor, and one spent on a pointer hovering or pressing is one the
+	# next motions wait for.
+	if tool.redraw_needed(_view_key_3d()):
 		update_overlays()
 	return AFTER_GUI_INPUT_STOP if used else AFTER_GUI_INPUT_PASS
 
@@ -103,6 +113,7 @@ func _forward_3d_draw_over_viewport(overlay: Control) -> void:
 		return
 	if _camera == null:
 		_camera = EditorInterface.get_editor_viewport_3d(0).get_camera_3d()
+	_drawn_in_2d = false
 	tool.draw(overlay, _to_screen_3d, _view_key_3d())
 
 
@@ -113,13 +124,14 @@ func _forward_canvas_gui_input(event: InputEvent) -> bool:
 	var used: bool = tool.gui_input(event, _to_screen_2d, _view_key_2d())
 	var viewport: SubViewport = EditorInterface.get_editor_viewport_2d()
 	used = _clicks.pass_on(event, armed, used, viewport) or used
-	if used or tool.is_dragging():
+	if (used or tool.is_dragging()) and tool.redraw_needed(_view_key_2d()):
 		update_overlays()
 	return used
 
 
 func _forward_canvas_draw_over_viewport(overlay: Control) -> void:
 	if tool != null:
+		_drawn_in_2d = true
 		tool.draw(overlay, _to_screen_2d, _view_key_2d())
 
 

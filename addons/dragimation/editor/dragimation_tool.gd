@@ -26,8 +26,12 @@ const OwnResource := preload("res://addons/dragimation/editor/own_resource.gd")
 const Techniques := preload("res://addons/dragimation/editor/techniques.gd")
 const ToolStatus := preload("res://addons/dragimation/editor/tool_status.gd")
 
-## True while the toolbar toggle is on.
-var enabled: bool = false
+## True while the toolbar toggle is on (off: the path is no longer shown).
+var enabled: bool = false:
+	set(value):
+		enabled = value
+		if not enabled:
+			_path.hide_drawings()
 ## Seconds on a monotonic clock, the time every event arrives at; tests replace it.
 var clock: Callable = func() -> float: return Time.get_ticks_usec() / 1e6
 ## The frame an event is handled in: the editor handles a frame's events in
@@ -50,6 +54,14 @@ var service: RetimeService = RetimeService.new()
 var _path: FeaturePath = FeaturePath.new()
 var _status: ToolStatus = ToolStatus.new(_path)
 var _watched: Animation
+# What the overlay showed when last drawn: the view, the path's version and
+# the current point's source time.
+var _drawn: Array = []
+# The view prepare_press last saw, and what it last prepared for.
+var _settling_view: Variant = null
+var _prepared_for: Array = []
+# The dock timeline's bar as its last event gave it: [x0, x1, height].
+var _bar: Array = []
 
 
 func _init() -> void:
@@ -134,15 +146,14 @@ func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null)
 
 ## Handles an event of the dock's Scrubbing timeline, whose bar spans x0..x1.
 func timeline_input(event: InputEvent, x0: float, x1: float, height: float) -> bool:
+	_bar = [x0, x1, height]
 	if event is InputEventMouseButton and event.pressed and event.button_index == MOUSE_BUTTON_LEFT:
 		service.review.stop()
 		var missing: String = "Select an animated node and pick an animation to scrub."
 		if not _may_retime(get_animation(), missing, true):
 			return false
 		techniques.configure()
-		techniques.scrub.bar = Rect2(x0, 0.0, x1 - x0, height)
-		techniques.scrub.grab_margin = x0
-		techniques.scrub.set_path(PackedFloat64Array(), PackedVector2Array(), _length())
+		_set_scrub_bar(x0, x1, height)
 		# The path only says where the feature stands still (a scrub needs none).
 		if _path.update(player, animation_name, feature, bone).is_ok():
 			techniques.scrub.set_world_path(_path.times, _path.points)
@@ -157,20 +168,66 @@ func apply_sketch() -> bool:
 
 
 ## Draws the path overlay; the projected path, its ticks and key markers are
-## reused while view_key stays the same, so a drag event only redraws.
+## made and recorded once per path and view_key, so a drag event draws only
+## the current point.
 func draw(overlay: Control, to_screen: Callable, view_key: Variant = null) -> void:
 	if not enabled or feature == null or get_animation() == null:
+		_path.hide_drawings()
 		return
 	path()
 	if _path.points.size() < 2:
+		_path.hide_drawings()
 		return
 	var screen: PackedVector2Array = _path.screen(to_screen, view_key)
 	var step: float = get_animation().step if get_animation().step > 0.0 else 1.0 / 30.0
 	var sketch: RefCounted = techniques.sketch
-	_path.draw(overlay, step, current_time(), sketch.path_color(Settings.value("path_color")))
+	var shown: float = current_time()
+	_path.draw(overlay, step, shown, sketch.path_color(Settings.value("path_color")))
+	_drawn = [view_key, _path.version, shown]
 	if technique == Technique.SKETCH:
 		sketch.set_path(_path.times, screen, _length())
 		sketch.draw(overlay)
+
+
+## True when the overlay would show something else than it last drew: the
+## current point moved, the view (view_key) or the path changed, or a sketch
+## is drawn (its stroke follows the pointer). A front end redraws only then:
+## a redraw of the viewport is a frame of the whole editor.
+func redraw_needed(view_key: Variant = null) -> bool:
+	if not enabled:
+		return false
+	if technique == Technique.SKETCH or not _path.is_sampled():
+		return true
+	return _drawn != [view_key, _path.version, current_time()]
+
+
+## Makes ready what a press needs, so the press does not spend its frame on
+## it: the sampled path, its projection for view_key, the drag's and the
+## scrub's performances set up on them with the settings as they are, and
+## what remembering the scene's pose will read. Cheap when nothing changed;
+## waits for the view to stay the same between two calls (an orbiting view
+## changes at every frame). A front end calls it every frame while the tool
+## is on; a press that finds something changed since sets up itself.
+func prepare_press(to_screen: Callable, view_key: Variant = null) -> void:
+	var settled: bool = view_key == _settling_view
+	_settling_view = view_key
+	if not enabled or not settled or feature == null or get_animation() == null:
+		return
+	if techniques.is_busy():
+		return
+	path()
+	if _path.points.size() < 2:
+		return
+	techniques.configure()
+	var key: Array = [view_key, _path.version, _bar, techniques.settings()]
+	if key == _prepared_for and techniques.is_prepared():
+		return
+	_prepared_for = key
+	techniques.drag.set_path(_path.times, _path.screen(to_screen, view_key), _length())
+	if not _bar.is_empty():
+		_set_scrub_bar(_bar[0], _bar[1], _bar[2])
+		techniques.scrub.set_world_path(_path.times, _path.points)
+	techniques.prepare()
 
 
 ## The source time the scene shows.
@@ -218,6 +275,13 @@ func _length() -> float:
 	return get_animation().length if get_animation() != null else 0.0
 
 
+# The scrub's bar spans x0..x1 of the timeline, height high.
+func _set_scrub_bar(x0: float, x1: float, height: float) -> void:
+	techniques.scrub.bar = Rect2(x0, 0.0, x1 - x0, height)
+	techniques.scrub.grab_margin = x0
+	techniques.scrub.set_path(PackedFloat64Array(), PackedVector2Array(), _length())
+
+
 func _on_finished(map: DragimationTimeMap, controller: RefCounted) -> void:
 	var technique_name: String = "sketch" if controller == techniques.sketch else "drag"
 	if controller == techniques.scrub:
@@ -230,10 +294,12 @@ func _on_committed(animation: Animation) -> void:
 	retimed.emit(animation)
 
 
-# A performance in progress belongs to the old target.
+# A performance in progress belongs to the old target, and so does the
+# path shown.
 func _leave_target() -> void:
 	cancel()
 	service.review.stop()
+	_path.hide_drawings()
 
 
 # The controllers, the commit's scope and the path follow the new target; an

@@ -2,22 +2,32 @@
 extends RefCounted
 ## The timed feature's motion path in the editor: sampled over the animation
 ## only after the animation or the target changed, projected onto the
-## viewport only after the view changed, and what the overlay draws of it.
+## viewport only after the view changed, and what the overlay draws of it:
+## the path, its ticks and keys made and recorded once per path and view
+## (view/path_canvas_item.gd, one per overlay), the current point at every
+## redraw.
 
 const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
+const PathCanvasItem := preload("res://addons/dragimation/view/path_canvas_item.gd")
 const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
 
 ## Source times of the samples, their global positions, the keys' times.
 var times: PackedFloat64Array = PackedFloat64Array()
 var points: PackedVector3Array = PackedVector3Array()
 var key_times: PackedFloat64Array = PackedFloat64Array()
+## Counts the changes of the samples or of their projection: while it stays
+## the same, so do the path on screen and what is drawn of it.
+var version: int = 0
 
 var _dirty: bool = true
 # How the last sampling went.
 var _sampled: DragimationOutcome = DragimationOutcome.ok()
+var _world_length: float = 0.0
 var _view_key: Variant = null
 var _screen: PackedVector2Array = PackedVector2Array()
 var _drawables: Dictionary = {}
+# One kept drawing per overlay it was drawn on, by the overlay's instance id.
+var _drawings: Dictionary = {}
 
 
 ## Samples again on the next use (the animation or the target changed).
@@ -42,9 +52,11 @@ func update(
 	_dirty = false
 	_view_key = null
 	_drawables = {}
+	version += 1
 	times = PackedFloat64Array()
 	points = PackedVector3Array()
 	key_times = PackedFloat64Array()
+	_world_length = 0.0
 	_sampled = DragimationOutcome.ok()
 	if feature == null or player == null or not player.has_animation(animation_name):
 		return _sampled
@@ -57,6 +69,8 @@ func update(
 	times = sampled.times
 	points = sampled.points
 	key_times = PathOverlay.key_times(player.get_animation(animation_name))
+	for i: int in range(1, points.size()):
+		_world_length += points[i].distance_to(points[i - 1])
 	return _sampled
 
 
@@ -72,20 +86,30 @@ func screen(to_screen: Callable, view_key: Variant = null) -> PackedVector2Array
 	_screen = out
 	_view_key = view_key
 	_drawables = {}
+	version += 1
 	return out
 
 
-## Draws the last projection (ticks every frame_step, the current point at
-## source time current) in color; what it draws is made once per view.
+## Draws the last projection on overlay (ticks every frame_step, the current
+## point at source time current) in color; the path, its ticks and keys are
+## made and recorded once per projection, the current point every time.
 func draw(overlay: Control, frame_step: float, current: float, color: Color) -> void:
 	if _drawables.is_empty():
 		_drawables = PathOverlay.build(_screen, times, frame_step, key_times)
-	PathOverlay.draw(overlay, _drawables, ScreenPath.point_at(_screen, times, current), color)
+	var drawing: PathCanvasItem = _drawings.get(overlay.get_instance_id())
+	if drawing == null:
+		drawing = PathCanvasItem.new()
+		_drawings[overlay.get_instance_id()] = drawing
+	drawing.show(overlay, _drawables, version, color)
+	PathOverlay.draw_current(overlay, ScreenPath.point_at(_screen, times, current), color)
+
+
+## Hides the path on every overlay it was drawn on, until it is drawn again.
+func hide_drawings() -> void:
+	for drawing: PathCanvasItem in _drawings.values():
+		drawing.hide()
 
 
 ## The path's length in the world.
 func world_length() -> float:
-	var total: float = 0.0
-	for i: int in range(1, points.size()):
-		total += points[i].distance_to(points[i - 1])
-	return total
+	return _world_length

@@ -48,6 +48,28 @@ func configure() -> void:
 		controller.acting_speed = Settings.value("acting_speed")
 
 
+## Sets up ahead what the next press of the drag and of the scrub needs
+## (their performances on the path they were given, the scene pose's plan).
+func prepare() -> void:
+	drag.prepare()
+	scrub.prepare()
+
+
+## True while what prepare() made is there for the next press.
+func is_prepared() -> bool:
+	return drag.is_prepared() and scrub.is_prepared()
+
+
+## The settings configure() gave the controllers, as one value to compare.
+func settings() -> Array:
+	return [drag.k, drag.smoothing_sigma, drag.proximity_radius, drag.acting_speed]
+
+
+## True while a press is held or a performance runs.
+func is_busy() -> bool:
+	return drag.is_armed_or_dragging() or scrub.is_performing() or sketch.is_performing()
+
+
 ## Drops whatever is in progress; the scene goes back.
 func cancel() -> void:
 	drag.cancel()

@@ -2,16 +2,25 @@ extends RefCounted
 ## What an animation's tracks show in the scene at one moment, kept so that a
 ## cancelled or refused performance can put the scene back exactly: each
 ## track's node property, node transform or bone pose as it was.
+##
+## Finding what the tracks animate (plan) can be done ahead; reading it
+## (read) is what must happen at the moment kept.
 
 var _entries: Array = []
 
 
 ## Records what every track of animation (on player) currently shows.
 static func capture(player: AnimationPlayer, animation: Animation) -> RefCounted:
-	var pose: RefCounted = new()
+	return read(plan(player, animation))
+
+
+## What every track of animation (on player) animates, for read(): each a
+## node and what of it (a bone index, or the property's path).
+static func plan(player: AnimationPlayer, animation: Animation) -> Array:
+	var targets: Array = []
 	var root: Node = player.get_node_or_null(player.root_node) if player != null else null
 	if root == null or animation == null:
-		return pose
+		return targets
 	for track: int in animation.get_track_count():
 		var path: NodePath = animation.track_get_path(track)
 		var node: Node = root.get_node_or_null(NodePath(path.get_concatenated_names()))
@@ -22,7 +31,7 @@ static func capture(player: AnimationPlayer, animation: Animation) -> RefCounted
 		if node is Skeleton3D and not sub.is_empty() and type != Animation.TYPE_VALUE:
 			var bone: int = (node as Skeleton3D).find_bone(sub)
 			if bone >= 0:
-				pose._entries.append([node, bone, (node as Skeleton3D).get_bone_pose(bone)])
+				targets.append([node, bone])
 		elif (
 			node is Node3D
 			and (
@@ -30,9 +39,23 @@ static func capture(player: AnimationPlayer, animation: Animation) -> RefCounted
 				in [Animation.TYPE_POSITION_3D, Animation.TYPE_ROTATION_3D, Animation.TYPE_SCALE_3D]
 			)
 		):
-			pose._entries.append([node, NodePath("transform"), (node as Node3D).transform])
+			targets.append([node, NodePath("transform")])
 		elif type == Animation.TYPE_VALUE and not sub.is_empty():
-			pose._entries.append([node, NodePath(sub), node.get_indexed(NodePath(sub))])
+			targets.append([node, NodePath(sub)])
+	return targets
+
+
+## Records what the targets of a plan() show now (nodes freed since are left out).
+static func read(targets: Array) -> RefCounted:
+	var pose: RefCounted = new()
+	for target: Array in targets:
+		var node: Node = target[0] if is_instance_valid(target[0]) else null
+		if node == null:
+			continue
+		if target[1] is int:
+			pose._entries.append([node, target[1], (node as Skeleton3D).get_bone_pose(target[1])])
+		else:
+			pose._entries.append([node, target[1], node.get_indexed(target[1])])
 	return pose
 
 

@@ -34,6 +34,12 @@ var _performing: bool = false
 var _restore_assigned: StringName = &""
 var _restore_time: float = 0.0
 var _restore_pose: RefCounted
+# What remembering the scene's pose reads (ScenePose.plan), made ahead by
+# prepare_pose for the player, root node and animation in _pose_for; an
+# edit of the animation drops it.
+var _pose_plan: Array = []
+var _pose_for: Array = []
+var _pose_watch: Array[Signal] = []
 
 
 ## What the performance seeks live: player and the animation timed.
@@ -41,6 +47,27 @@ func set_target(player: AnimationPlayer, animation_name: StringName) -> void:
 	cancel()
 	_player = player
 	_animation_name = animation_name
+	_drop_pose_plan()
+
+
+## Finds ahead what the tracks of the timed animation animate, so that the
+## start of a performance only reads what they show (ScenePose).
+func prepare_pose() -> void:
+	var key: Array = _pose_key()
+	if key.is_empty() or key == _pose_for:
+		return
+	_drop_pose_plan()
+	var animation: Animation = key[2]
+	_pose_plan = ScenePose.plan(_player, animation)
+	_pose_for = key
+	# A track edited, or a node added, removed or renamed anywhere, may
+	# change what the tracks animate.
+	_pose_watch = [animation.changed]
+	if _player.is_inside_tree():
+		var tree: SceneTree = _player.get_tree()
+		_pose_watch.append_array([tree.node_added, tree.node_removed, tree.node_renamed])
+	for changed: Signal in _pose_watch:
+		changed.connect(_on_pose_changed)
 
 
 ## The feature's motion path: source times, where each sample shows on
@@ -125,7 +152,8 @@ func _start_performance(source_time: float, follows: bool = true) -> void:
 		return
 	_restore_assigned = StringName(_player.assigned_animation)
 	_restore_time = 0.0 if _restore_assigned.is_empty() else _player.current_animation_position
-	_restore_pose = ScenePose.capture(_player, _player.get_animation(_animation_name))
+	prepare_pose()
+	_restore_pose = ScenePose.read(_pose_plan)
 	_player.assigned_animation = _animation_name
 	_seek(source_time)
 
@@ -169,6 +197,33 @@ func _mark_shift(performance: RefCounted, event: InputEvent, now: float) -> void
 	if event is InputEventKey and (event as InputEventKey).keycode == KEY_SHIFT:
 		shift = event.pressed
 	performance.mark_shift(shift, now)
+
+
+## True while the plan prepare_pose() made holds (or there is nothing to plan).
+func is_pose_prepared() -> bool:
+	return _pose_for == _pose_key()
+
+
+# What a pose plan is for: the player, its root node and the timed
+# animation; empty without them.
+func _pose_key() -> Array:
+	if not is_instance_valid(_player) or not _player.has_animation(_animation_name):
+		return []
+	return [_player, _player.root_node, _player.get_animation(_animation_name)]
+
+
+func _drop_pose_plan() -> void:
+	for changed: Signal in _pose_watch:
+		if not changed.is_null() and changed.is_connected(_on_pose_changed):
+			changed.disconnect(_on_pose_changed)
+	_pose_watch = []
+	_pose_plan = []
+	_pose_for = []
+
+
+# Connected to signals with and without a node argument.
+func _on_pose_changed(_node: Node = null) -> void:
+	_drop_pose_plan()
 
 
 func _seek(source_time: float) -> void:

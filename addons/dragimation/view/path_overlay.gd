@@ -47,20 +47,32 @@ static func _decimate(screen: PackedVector2Array) -> PackedVector2Array:
 
 ## Draws what build() made, with the current point at current.
 static func draw(overlay: Control, drawables: Dictionary, current: Vector2, color: Color) -> void:
+	if record_path(overlay.get_canvas_item(), drawables, color):
+		draw_current(overlay, current, color)
+
+
+## Records the path, its ticks and its keys (what build() made) in color into
+## canvas item item, as draw() draws them; false when there is no path.
+static func record_path(item: RID, drawables: Dictionary, color: Color) -> bool:
 	var path: PackedVector2Array = drawables.get("path", PackedVector2Array())
 	if path.size() < 2:
-		return
+		return false
 	var shadow: Color = Color(0, 0, 0, 0.45)
-	overlay.draw_polyline(path, shadow, 4.0, true)
-	overlay.draw_polyline(path, color, 2.0, true)
+	RenderingServer.canvas_item_add_polyline(item, path, PackedColorArray([shadow]), 4.0, true)
+	RenderingServer.canvas_item_add_polyline(item, path, PackedColorArray([color]), 2.0, true)
 	var ticks: PackedVector2Array = drawables.ticks
 	if not ticks.is_empty():
-		overlay.draw_multiline(ticks, color, 1.5, true)
+		RenderingServer.canvas_item_add_multiline(item, ticks, PackedColorArray([color]), 1.5, true)
 	for p: Vector2 in drawables.keys:
-		overlay.draw_circle(p, KEY_RADIUS + 1.5, shadow)
-		overlay.draw_circle(p, KEY_RADIUS, Color.WHITE)
-		overlay.draw_circle(p, KEY_RADIUS - 1.5, color)
-	overlay.draw_circle(current, CURRENT_RADIUS + 1.5, shadow)
+		RenderingServer.canvas_item_add_circle(item, p, KEY_RADIUS + 1.5, shadow)
+		RenderingServer.canvas_item_add_circle(item, p, KEY_RADIUS, Color.WHITE)
+		RenderingServer.canvas_item_add_circle(item, p, KEY_RADIUS - 1.5, color)
+	return true
+
+
+## Draws the current point at current on overlay (inside its draw).
+static func draw_current(overlay: Control, current: Vector2, color: Color) -> void:
+	overlay.draw_circle(current, CURRENT_RADIUS + 1.5, Color(0, 0, 0, 0.45))
 	overlay.draw_circle(current, CURRENT_RADIUS, Color(1.0, 0.95, 0.4))
 	overlay.draw_arc(current, CURRENT_RADIUS, 0.0, TAU, 24, color, 2.0, true)
 

@@ -25,6 +25,10 @@ var press_hint: String = (
 
 var _drag: DragimationDragPerformance
 var _press: Vector2 = Vector2.ZERO
+# A performance set up ahead by prepare() for the next press, and what it
+# was set up with (_setup_key()).
+var _prepared: DragimationDragPerformance
+var _prepared_for: Array = []
 
 
 func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
@@ -62,6 +66,25 @@ func cancel() -> void:
 	super()
 
 
+## True while what prepare() set up waits for the next press (the scene
+## pose's plan too).
+func is_prepared() -> bool:
+	return not _prepared_for.is_empty() and is_pose_prepared()
+
+
+## Sets up the performance the next press needs (on the path set_path gave,
+## with the settings as they are), so that the press does not; and what
+## remembering the scene's pose reads. Cheap when nothing changed since.
+func prepare() -> void:
+	prepare_pose()
+	var key: Array = _setup_key()
+	if key == _prepared_for:
+		return
+	var drag: DragimationDragPerformance = _new_drag()
+	_prepared = drag if drag.setup(_times, _screen) else null
+	_prepared_for = key
+
+
 func _busy() -> bool:
 	return _drag != null
 
@@ -80,15 +103,14 @@ func _on_key(event: InputEventKey) -> bool:
 func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	cancel()
 	held_poses = PackedFloat64Array()
-	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
-	drag.k = k
-	drag.smoothing_sigma = smoothing_sigma
-	drag.proximity_radius = proximity_radius
-	drag.acting_speed = acting_speed
-	drag.loop_length = _loop_length()
-	if not drag.setup(_times, _screen):
-		refused.emit("Cannot drag this path: %s." % drag.failure().message)
-		return false
+	var drag: DragimationDragPerformance = _prepared if _prepared_for == _setup_key() else null
+	_prepared = null
+	_prepared_for = []
+	if drag == null:
+		drag = _new_drag()
+		if not drag.setup(_times, _screen):
+			refused.emit("Cannot drag this path: %s." % drag.failure().message)
+			return false
 	if not drag.begin(at, shown_time(), now, burst):
 		# Not near the feature (FAILED): the press belongs to the front end.
 		if drag.failure().error == FAILED:
@@ -100,6 +122,21 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	_press = at
 	said.emit("", false)
 	return true
+
+
+func _new_drag() -> DragimationDragPerformance:
+	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+	drag.k = k
+	drag.smoothing_sigma = smoothing_sigma
+	drag.proximity_radius = proximity_radius
+	drag.acting_speed = acting_speed
+	drag.loop_length = _loop_length()
+	return drag
+
+
+# What a performance is set up with: the path and the settings.
+func _setup_key() -> Array:
+	return [_times, _screen, k, smoothing_sigma, proximity_radius, acting_speed, _loop_length()]
 
 
 # Every motion goes to the performance, also those before the drag passes

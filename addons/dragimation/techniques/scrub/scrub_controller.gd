@@ -15,6 +15,10 @@ var press_hint: String = ""
 var _scrub: DragimationScrubPerformance
 var _world_times: PackedFloat64Array = PackedFloat64Array()
 var _world_points: PackedVector3Array = PackedVector3Array()
+# A performance set up ahead by prepare() for the next press, and what it
+# was set up with (_setup_key()).
+var _prepared: DragimationScrubPerformance
+var _prepared_for: Array = []
 
 
 func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
@@ -55,6 +59,24 @@ func cancel() -> void:
 	super()
 
 
+## True while what prepare() set up waits for the next press (the scene
+## pose's plan too).
+func is_prepared() -> bool:
+	return not _prepared_for.is_empty() and is_pose_prepared()
+
+
+## Sets up the performance the next press on the bar needs (the bar, the
+## world path, the settings as they are), so that the press does not; and
+## what remembering the scene's pose reads. Cheap when nothing changed since.
+func prepare() -> void:
+	prepare_pose()
+	var key: Array = _setup_key()
+	if key == _prepared_for:
+		return
+	_prepared = _new_scrub()
+	_prepared_for = key
+
+
 # Escape drops the scrub; Shift during a scrub is the scrub's (a held pose).
 func _on_key(event: InputEventKey) -> bool:
 	if not is_performing():
@@ -75,20 +97,36 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 		if not press_hint.is_empty():
 			said.emit(press_hint, false)
 		return false
-	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
-	scrub.acting_speed = acting_speed
-	scrub.loop_length = _loop_length()
-	if (
-		not scrub.setup(bar.position.x, bar.end.x, 0.0, _length)
-		or not scrub.set_still_path(_world_times, _world_points)
-		or not scrub.begin(at.x, now, burst)
-	):
+	var scrub: DragimationScrubPerformance = _prepared if _prepared_for == _setup_key() else null
+	_prepared = null
+	_prepared_for = []
+	if scrub == null:
+		scrub = _new_scrub()
+	if scrub.failure().is_ok():
+		scrub.begin(at.x, now, burst)
+	if not scrub.failure().is_ok():
 		refused.emit(scrub.failure().message)
 		return false
 	_scrub = scrub
 	_start_performance(scrub.get_source_time())
 	said.emit("", false)
 	return true
+
+
+# A scrub set up on the bar and the world path (its failure() says whether
+# that went).
+func _new_scrub() -> DragimationScrubPerformance:
+	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
+	scrub.acting_speed = acting_speed
+	scrub.loop_length = _loop_length()
+	if scrub.setup(bar.position.x, bar.end.x, 0.0, _length):
+		scrub.set_still_path(_world_times, _world_points)
+	return scrub
+
+
+# What a performance is set up with: the bar, the world path and the settings.
+func _setup_key() -> Array:
+	return [bar, _length, _world_times, _world_points, acting_speed, _loop_length()]
 
 
 func _on_release() -> bool:
