@@ -298,7 +298,10 @@ DragProjector::OnPath DragProjector::raw_projection(Vec3 p, double arc, std::siz
 	// event's cost stays bounded, the window shorter there.
 	const std::size_t first = last > kRawSegments ? last - kRawSegments : 0;
 	OnPath best{arc, last};
-	const Vec3 at = path_->point_near(arc, last);
+	// The active point as the projector sees it: on the projection points,
+	// which with smoothing lie off the path's own points.
+	const double last_span = arcs[last + 1] - arcs[last];
+	const Vec3 at = lerp(pts[last], pts[last + 1], last_span > 0.0 ? std::clamp((arc - arcs[last]) / last_span, 0.0, 1.0) : 0.0);
 	double best_d2 = dot(p - at, p - at);
 	bool best_is_active = true;
 	double best_distance = std::sqrt(best_d2);
