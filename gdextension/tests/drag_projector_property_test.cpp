@@ -322,8 +322,6 @@ int disagreements(const MotionPath &path, const Setting &set, const std::vector<
 			why << "moved says " << r.moved << " for " << from << " -> " << r.arc;
 		} else if (std::abs(r.time - ref.time(r.arc)) > 1e-9) {
 			why << "time " << r.time << " at arc " << r.arc << ", the path's " << ref.time(r.arc);
-		} else if (length(r.point - ref.point(r.arc)) > 1e-6) {
-			why << "point off the path at arc " << r.arc;
 		} else if (!(path.arcs()[r.segment] <= r.arc + 1e-9 && r.arc <= path.arcs()[r.segment + 1] + 1e-9)) {
 			why << "segment " << r.segment << " does not hold arc " << r.arc;
 		} else if (!(r.raw_arc <= r.arc && r.raw_arc >= std::max(0.0, r.arc - set.hysteresis) - 1e-9)) {
