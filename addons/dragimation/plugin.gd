@@ -8,6 +8,7 @@ const DragimationTool := preload("res://addons/dragimation/editor/dragimation_to
 const Dock := preload("res://addons/dragimation/editor/dock/dock.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const ClickReplay := preload("res://addons/dragimation/editor/click_replay.gd")
+const SaveGuard := preload("res://addons/dragimation/editor/save_guard.gd")
 const ICON: Texture2D = preload("res://addons/dragimation/icons/dragimation.svg")
 
 ## The tool the toolbar toggles drive (tests reach it through the plugin).
@@ -17,6 +18,7 @@ var _button_3d: Button
 var _button_2d: Button
 var _camera: Camera3D
 var _clicks: ClickReplay = ClickReplay.new()
+var _save_guard: SaveGuard
 
 
 func _enter_tree() -> void:
@@ -29,6 +31,7 @@ func _enter_tree() -> void:
 	tool.target_changed.connect(update_overlays)
 	tool.action_refused.connect(_on_action_refused)
 	tool.retimed.connect(_on_retimed)
+	_save_guard = SaveGuard.new(tool)
 	_dock = Dock.new(tool)
 	add_dock(_dock)
 	_button_3d = _make_toggle()
@@ -36,15 +39,20 @@ func _enter_tree() -> void:
 	add_control_to_container(CONTAINER_SPATIAL_EDITOR_MENU, _button_3d)
 	add_control_to_container(CONTAINER_CANVAS_EDITOR_MENU, _button_2d)
 	EditorInterface.get_selection().selection_changed.connect(_on_selection_changed)
+	scene_changed.connect(_on_scene_changed)
+	get_tree().process_frame.connect(_advance_review)
 
 
 func _exit_tree() -> void:
 	if tool == null:
 		return
-	tool.cancel()
+	# Off: the scene's own pose comes back, as when the toggle goes off.
+	tool.enabled = false
 	var selection: EditorSelection = EditorInterface.get_selection()
 	if selection.selection_changed.is_connected(_on_selection_changed):
 		selection.selection_changed.disconnect(_on_selection_changed)
+	scene_changed.disconnect(_on_scene_changed)
+	get_tree().process_frame.disconnect(_advance_review)
 	remove_control_from_container(CONTAINER_SPATIAL_EDITOR_MENU, _button_3d)
 	remove_control_from_container(CONTAINER_CANVAS_EDITOR_MENU, _button_2d)
 	_button_3d.queue_free()
@@ -52,6 +60,7 @@ func _exit_tree() -> void:
 	remove_dock(_dock)
 	_dock.queue_free()
 	tool = null
+	_save_guard = null
 	_camera = null
 
 
@@ -63,10 +72,19 @@ func _notification(what: int) -> void:
 		update_overlays()
 
 
-# The current point follows the review playback.
-func _process(delta: float) -> void:
+# Every save asks the plugins first: the scene's own pose is put back.
+func _apply_changes() -> void:
+	if _save_guard != null:
+		_save_guard.before_save()
+
+
+# The review moves the scene when the frame begins, before the viewports'
+# own processing, where the transform gizmo and the selection box follow
+# the selected node (later in the frame, they trail it by a frame); the
+# current point follows.
+func _advance_review() -> void:
 	if tool != null and tool.is_reviewing():
-		tool.advance_review(delta)
+		tool.advance_review(get_process_delta_time())
 		update_overlays()
 
 
@@ -157,7 +175,8 @@ func _make_toggle() -> Button:
 	var button: Button = Button.new()
 	button.text = "Dragimation"
 	button.icon = ICON
-	button.flat = true
+	# As Godot's own toolbar toggles (Select, Move...): pressed reads as on.
+	button.theme_type_variation = &"FlatButton"
 	button.toggle_mode = true
 	button.tooltip_text = "Time the selected node's animation by dragging it along its motion path."
 	var shortcut: Shortcut = Shortcut.new()
@@ -171,15 +190,22 @@ func _make_toggle() -> Button:
 	return button
 
 
+# On, the dock comes forward (it may be a tab behind others).
 func _on_toggled(on: bool) -> void:
 	if tool == null:
 		return
 	tool.enabled = on
 	for button: Button in [_button_3d, _button_2d]:
 		button.set_pressed_no_signal(on)
-	if not on:
-		tool.cancel()
+	if on:
+		_dock.make_visible()
 	_on_selection_changed()
+
+
+# Another scene's tab: the old scene gets its own pose back.
+func _on_scene_changed(_root: Node) -> void:
+	if tool != null:
+		tool.stop()
 
 
 func _on_selection_changed() -> void:

@@ -76,9 +76,13 @@ func test_drag_retimes_as_performed_and_undo_redo() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
 	_perform_target()
+	# The drag resamples the path every pixel of arc (its spacing), which
+	# cuts each corner of the bounce by up to half a pixel: a key at a corner
+	# lands up to about 2 ms off at this pace, by how the corner falls between
+	# the samples, so by the path's size on screen (the viewport's).
 	for i: int in SOURCE_KEYS.size():
 		var got: float = animation.track_get_key_time(0, i)
-		assert_almost_eq(got, TARGET_KEYS[i], 0.001, "key %d at its target time" % i)
+		assert_almost_eq(got, TARGET_KEYS[i], 0.002, "key %d at its target time" % i)
 	assert_almost_eq(animation.length, 2.2, 0.001)
 	assert_true(_tool.is_reviewing(), "the result plays for review")
 	_assert_kept(animation, "drag")
@@ -94,7 +98,7 @@ func test_drag_retimes_as_performed_and_undo_redo() -> void:
 	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
 	assert_false(animation.has_meta(DragimationTiming.META_KEY), "undo drops the kept timing")
 	assert_true(history.redo())
-	assert_almost_eq(animation.track_get_key_time(0, 1), 0.3, 0.001, "redo reapplies")
+	assert_almost_eq(animation.track_get_key_time(0, 1), 0.3, 0.002, "redo reapplies")
 	history.undo()
 
 

@@ -173,6 +173,23 @@ func test_review_loop_wraps_and_stops() -> void:
 	assert_almost_eq(_player.current_animation_position, 0.5, 1e-9, "a stopped loop seeks nothing")
 
 
+func test_review_loop_puts_the_pose_back_when_it_stops_and_around_a_save() -> void:
+	var review: RefCounted = ReviewLoop.new()
+	var put_back: Array[int] = [0]
+	review.start(_player, &"bounce", func() -> void: put_back[0] += 1)
+	review.advance(0.75)
+	review.put_back()
+	assert_eq(put_back[0], 1, "put back while it goes on")
+	assert_true(review.is_running())
+	_player.seek(0.1, true)
+	review.show_again()
+	assert_almost_eq(_player.current_animation_position, 0.75, 1e-9, "shown where it was")
+	review.stop()
+	assert_eq(put_back[0], 2, "and when it stops")
+	review.stop()
+	assert_eq(put_back[0], 2, "a loop that does not run puts nothing back")
+
+
 func test_scene_pose_restores_bone_poses() -> void:
 	var skeleton: Skeleton3D = Skeleton3D.new()
 	skeleton.name = "Skeleton"
@@ -187,7 +204,7 @@ func test_scene_pose_restores_bone_poses() -> void:
 	animation.position_track_insert_key(track, 0.0, Vector3(1, 2, 3))
 	skeleton.set_bone_pose_position(0, Vector3(4, 5, 6))
 	skeleton.set_bone_pose_rotation(0, Quaternion(Vector3.UP, 0.5))
-	var pose: RefCounted = ScenePose.capture(player, animation)
+	var pose: RefCounted = ScenePose.capture(player, [animation] as Array[Animation])
 	skeleton.set_bone_pose_position(0, Vector3.ZERO)
 	skeleton.set_bone_pose_rotation(0, Quaternion.IDENTITY)
 	pose.restore()

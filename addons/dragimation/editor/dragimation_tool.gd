@@ -26,8 +26,13 @@ const OwnResource := preload("res://addons/dragimation/editor/own_resource.gd")
 const Techniques := preload("res://addons/dragimation/editor/techniques.gd")
 const ToolStatus := preload("res://addons/dragimation/editor/tool_status.gd")
 
-## True while the toolbar toggle is on.
-var enabled: bool = false
+## True while the toolbar toggle is on; turning it off drops what is in
+## progress and ends the review loop (the scene's own pose comes back).
+var enabled: bool = false:
+	set(value):
+		enabled = value
+		if not value:
+			stop()
 ## Seconds on a monotonic clock, the time every event arrives at; tests replace it.
 var clock: Callable = func() -> float: return Time.get_ticks_usec() / 1e6
 ## The frame an event is handled in: the editor handles a frame's events in
@@ -188,6 +193,13 @@ func cancel() -> void:
 	techniques.cancel()
 
 
+## Drops what is in progress and ends the review loop: the scene shows its
+## own pose again (the tool goes off, another scene, another target).
+func stop() -> void:
+	cancel()
+	service.review.stop()
+
+
 # Whether a performance may start on the target now; says why not.
 func _can_perform(no_path: String) -> bool:
 	var animation: Animation = get_animation()
@@ -232,8 +244,7 @@ func _on_committed(animation: Animation) -> void:
 
 # A performance in progress belongs to the old target.
 func _leave_target() -> void:
-	cancel()
-	service.review.stop()
+	stop()
 
 
 # The controllers, the commit's scope and the path follow the new target; an
@@ -242,14 +253,22 @@ func _enter_target() -> void:
 	service.choice.feature = feature
 	service.choice.bone = bone
 	var animation: Animation = get_animation()
-	if _watched != null and _watched.changed.is_connected(_path.invalidate):
-		_watched.changed.disconnect(_path.invalidate)
+	if _watched != null and _watched.changed.is_connected(_on_animation_changed):
+		_watched.changed.disconnect(_on_animation_changed)
 	_watched = animation
 	if animation != null:
-		animation.changed.connect(_path.invalidate)
+		animation.changed.connect(_on_animation_changed)
 	techniques.set_target(player, animation_name)
 	_path.invalidate()
 	_update_message()
+
+
+# Undo, redo or an edit by hand changed the keys: the path is sampled again,
+# and the review of the keys as they were ends (a commit changes the keys
+# before its review starts).
+func _on_animation_changed() -> void:
+	_path.invalidate()
+	service.review.stop()
 
 
 func _update_message() -> void:

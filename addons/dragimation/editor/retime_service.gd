@@ -53,7 +53,9 @@ func commit(
 		refused.emit(planned.message)
 		return planned.error
 	_commit(player, animation, planned.value, "Dragimation: retime '%s'" % animation_name)
-	review.start(player, animation_name)
+	# The loop ends with the scene's own pose, which the performer remembers.
+	var put_back: Callable = Callable(controller, &"put_back") if controller != null else Callable()
+	review.start(player, animation_name, put_back)
 	return OK
 
 

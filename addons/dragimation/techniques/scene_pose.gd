@@ -1,38 +1,21 @@
 extends RefCounted
-## What an animation's tracks show in the scene at one moment, kept so that a
-## cancelled or refused performance can put the scene back exactly: each
-## track's node property, node transform or bone pose as it was.
+## What the tracks of some animations show in the scene at one moment, kept
+## so that a cancelled or refused performance, or the end of its review, can
+## put the scene back exactly: each track's node property, node transform or
+## bone pose as it was.
 
 var _entries: Array = []
 
 
-## Records what every track of animation (on player) currently shows.
-static func capture(player: AnimationPlayer, animation: Animation) -> RefCounted:
+## Records what every track of the animations (on player) currently shows.
+static func capture(player: AnimationPlayer, animations: Array[Animation]) -> RefCounted:
 	var pose: RefCounted = new()
 	var root: Node = player.get_node_or_null(player.root_node) if player != null else null
-	if root == null or animation == null:
+	if root == null:
 		return pose
-	for track: int in animation.get_track_count():
-		var path: NodePath = animation.track_get_path(track)
-		var node: Node = root.get_node_or_null(NodePath(path.get_concatenated_names()))
-		var sub: String = str(path.get_concatenated_subnames())
-		if node == null:
-			continue
-		var type: Animation.TrackType = animation.track_get_type(track)
-		if node is Skeleton3D and not sub.is_empty() and type != Animation.TYPE_VALUE:
-			var bone: int = (node as Skeleton3D).find_bone(sub)
-			if bone >= 0:
-				pose._entries.append([node, bone, (node as Skeleton3D).get_bone_pose(bone)])
-		elif (
-			node is Node3D
-			and (
-				type
-				in [Animation.TYPE_POSITION_3D, Animation.TYPE_ROTATION_3D, Animation.TYPE_SCALE_3D]
-			)
-		):
-			pose._entries.append([node, NodePath("transform"), (node as Node3D).transform])
-		elif type == Animation.TYPE_VALUE and not sub.is_empty():
-			pose._entries.append([node, NodePath(sub), node.get_indexed(NodePath(sub))])
+	for animation: Animation in animations:
+		if animation != null:
+			pose._add(root, animation)
 	return pose
 
 
@@ -49,3 +32,27 @@ func restore() -> void:
 			skeleton.set_bone_pose_scale(entry[1], transform.basis.get_scale())
 		else:
 			(entry[0] as Node).set_indexed(entry[1], entry[2])
+
+
+func _add(root: Node, animation: Animation) -> void:
+	for track: int in animation.get_track_count():
+		var path: NodePath = animation.track_get_path(track)
+		var node: Node = root.get_node_or_null(NodePath(path.get_concatenated_names()))
+		var sub: String = str(path.get_concatenated_subnames())
+		if node == null:
+			continue
+		var type: Animation.TrackType = animation.track_get_type(track)
+		if node is Skeleton3D and not sub.is_empty() and type != Animation.TYPE_VALUE:
+			var bone: int = (node as Skeleton3D).find_bone(sub)
+			if bone >= 0:
+				_entries.append([node, bone, (node as Skeleton3D).get_bone_pose(bone)])
+		elif (
+			node is Node3D
+			and (
+				type
+				in [Animation.TYPE_POSITION_3D, Animation.TYPE_ROTATION_3D, Animation.TYPE_SCALE_3D]
+			)
+		):
+			_entries.append([node, NodePath("transform"), (node as Node3D).transform])
+		elif type == Animation.TYPE_VALUE and not sub.is_empty():
+			_entries.append([node, NodePath(sub), node.get_indexed(NodePath(sub))])

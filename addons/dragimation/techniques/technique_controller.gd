@@ -31,6 +31,7 @@ var _times: PackedFloat64Array = PackedFloat64Array()
 var _screen: PackedVector2Array = PackedVector2Array()
 var _length: float = 0.0
 var _performing: bool = false
+var _follows: bool = false
 var _restore_assigned: StringName = &""
 var _restore_time: float = 0.0
 var _restore_pose: RefCounted
@@ -83,8 +84,18 @@ func shown_time() -> float:
 	return _player.current_animation_position
 
 
+## Shows the performance in progress in the scene again (the assigned
+## animation at its source time) after put_back() showed the scene's own
+## pose meanwhile, as a front end does around a save.
+func show_again() -> void:
+	if _performing and _follows and is_instance_valid(_player):
+		_player.assigned_animation = _animation_name
+		_seek(get_source_time())
+
+
 ## Puts the assigned animation, the playhead and the scene back as they were
-## before the last performance (a front end that refuses its map calls it).
+## before the last performance (a front end that refuses its map calls it,
+## and so does the end of the review loop of its map).
 func put_back() -> void:
 	if not is_instance_valid(_player) or _restore_pose == null:
 		return
@@ -115,19 +126,26 @@ func _busy() -> bool:
 	return _performing
 
 
-# The one place a performance starts. follows: the scene follows the
-# performance from source_time (what to restore is remembered first); a
-# sketch's stroke leaves the scene alone.
+# The one place a performance starts. What to restore is remembered first,
+# for every technique: the review of its map plays in the scene too. follows:
+# the scene follows the performance from source_time; a sketch's stroke
+# leaves the scene alone.
 func _start_performance(source_time: float, follows: bool = true) -> void:
 	_performing = true
+	_follows = follows
 	_restore_pose = null
-	if not follows or not is_instance_valid(_player):
+	if not is_instance_valid(_player):
 		return
 	_restore_assigned = StringName(_player.assigned_animation)
 	_restore_time = 0.0 if _restore_assigned.is_empty() else _player.current_animation_position
-	_restore_pose = ScenePose.capture(_player, _player.get_animation(_animation_name))
-	_player.assigned_animation = _animation_name
-	_seek(source_time)
+	# The assigned animation's tracks too: putting its playhead back seeks it.
+	var shown: Array[Animation] = [_player.get_animation(_animation_name)]
+	if _player.has_animation(_restore_assigned) and _restore_assigned != _animation_name:
+		shown.append(_player.get_animation(_restore_assigned))
+	_restore_pose = ScenePose.capture(_player, shown)
+	if follows:
+		_player.assigned_animation = _animation_name
+		_seek(source_time)
 
 
 # Ends the performance with its map (null: it gave none, because why) and
