@@ -106,10 +106,10 @@ func _forward_3d_gui_input(viewport_camera: Camera3D, event: InputEvent) -> int:
 	if _clicks.is_replaying():
 		return AFTER_GUI_INPUT_PASS
 	_camera = viewport_camera
-	var armed: bool = tool.is_dragging()
+	var armed: bool = tool.is_holding_press()
 	var used: bool = tool.gui_input(event, _to_screen_3d, _view_key_3d())
 	used = _clicks.pass_on(event, armed, used, viewport_camera.get_viewport()) or used
-	if used or tool.is_dragging():
+	if used or tool.is_holding_press():
 		update_overlays()
 	if event is InputEventMouseMotion and tool.enabled:
 		update_overlays()
@@ -127,11 +127,11 @@ func _forward_3d_draw_over_viewport(overlay: Control) -> void:
 func _forward_canvas_gui_input(event: InputEvent) -> bool:
 	if _clicks.is_replaying():
 		return false
-	var armed: bool = tool.is_dragging()
+	var armed: bool = tool.is_holding_press()
 	var used: bool = tool.gui_input(event, _to_screen_2d, _view_key_2d())
 	var viewport: SubViewport = EditorInterface.get_editor_viewport_2d()
 	used = _clicks.pass_on(event, armed, used, viewport) or used
-	if used or tool.is_dragging():
+	if used or tool.is_holding_press():
 		update_overlays()
 	return used
 
@@ -212,7 +212,11 @@ func _on_selection_changed() -> void:
 	if tool == null:
 		return
 	var nodes: Array[Node] = EditorInterface.get_selection().get_selected_nodes()
-	tool.select(EditorInterface.get_edited_scene_root(), nodes[0] if nodes.size() == 1 else null)
+	var node: Node = nodes[0] if nodes.size() == 1 else null
+	# The feature selected again (a click on nothing keeps the selection, see
+	# click_replay.gd) is no new target: what the tool said stays.
+	if node == null or node != tool.feature:
+		tool.select(EditorInterface.get_edited_scene_root(), node)
 	update_overlays()
 
 

@@ -233,9 +233,77 @@ func test_a_scene_change_mid_drag_retimes_nothing() -> void:
 		assert_eq(_key_times(now), before, "the clip the new scene shows too")
 
 
+# Decided: a press that misses the path keeps the selection. Without the
+# plugin Godot's click on nothing clears it; with the tool on, the selection
+# (and the path with it) stays, and the line says where to press.
+func test_a_click_on_nothing_keeps_the_selection() -> void:
+	var nothing: Vector2 = _nothing_on_screen()
+	await _click(nothing)
+	assert_eq(_selected(), [] as Array[Node], "without the plugin the click clears the selection")
+	await _select(_feature())
+	_plugin._on_toggled(true)
+	var version: int = _history().get_version()
+	await _click(nothing)
+	assert_eq(_selected(), [_feature()] as Array[Node], "with the tool on it stays")
+	assert_has(_tool.message, "highlighted point", "and the line says where to press")
+	assert_eq(_history().get_version(), version, "no undo step")
+	assert_false(_tool.is_holding_press())
+
+
+# A press that misses and moves is not Godot's box selection.
+func test_a_missed_drag_keeps_the_selection() -> void:
+	var nothing: Vector2 = _nothing_on_screen()
+	var across: Vector2 = nothing + Vector2(30, 30)
+	await _drag(nothing, across)
+	assert_eq(_selected(), [] as Array[Node], "without the plugin: a box selection of nothing")
+	await _select(_feature())
+	_plugin._on_toggled(true)
+	var version: int = _history().get_version()
+	var pad_at: Variant = _pad.get("position")
+	await _drag(nothing, across)
+	assert_eq(_selected(), [_feature()] as Array[Node], "with the tool on the selection stays")
+	assert_eq(_pad.get("position"), pad_at, "nothing moved")
+	assert_eq(_history().get_version(), version, "no undo step")
+
+
+# A click on another node away from the path selects it, as without the plugin.
+func test_a_click_on_another_node_selects_it() -> void:
+	var nothing: Vector2 = _nothing_on_screen()
+	var other: Node = _make_pad()
+	other.name = "Other"
+	_scene.add_child(other)
+	other.owner = _scene
+	_place(other, nothing)
+	await _frames(2)
+	await _click(nothing)
+	assert_eq(_selected(), [other] as Array[Node], "without the plugin the click selects it")
+	await _select(_feature())
+	_plugin._on_toggled(true)
+	await _click(nothing)
+	assert_eq(_selected(), [other] as Array[Node], "the same with the tool on")
+	other.free()
+
+
+# The click that ends the review loop keeps the selection too.
+func test_a_click_that_stops_the_review_keeps_the_selection() -> void:
+	_plugin._on_toggled(true)
+	await _drag_along_the_path()
+	assert_true(_tool.is_reviewing(), "the result loops")
+	await _frames(3)
+	await _click(_nothing_on_screen())
+	assert_false(_tool.is_reviewing(), "the click ends the loop")
+	assert_eq(_selected(), [_feature()] as Array[Node], "and keeps the selection")
+	assert_true(_history().undo())
+
+
 ## Hands a key to the plugin's viewport hook; true when the tool used it.
 func _send_key(_event: InputEventKey) -> bool:
 	return false
+
+
+## Puts node (made by _make_pad) where the window point at shows.
+func _place(_node: Node, _at: Vector2) -> void:
+	pass
 
 
 # The source time the feature shows when a test starts.
@@ -272,6 +340,72 @@ func _click(at: Vector2) -> void:
 	await get_tree().process_frame
 	_window().push_input(_button(at, false))
 	for i: int in 3:
+		await get_tree().process_frame
+
+
+# A window point in the viewport far (80 px) from the path and the pad, the
+# one nearest the middle (the viewport's corners hold its menus and zoom).
+func _nothing_on_screen() -> Vector2:
+	var rect: Rect2 = _viewport().get_parent().get_global_rect()
+	var drawn: PackedVector2Array = PackedVector2Array()
+	for p: Vector3 in _tool.path().points:
+		drawn.append(rect.position + _screen(p))
+	drawn.append(_feature_on_screen())
+	var best: Vector2 = Vector2.INF
+	for y: int in range(60, int(rect.size.y) - 60, 10):
+		for x: int in range(60, int(rect.size.x) - 60, 10):
+			var at: Vector2 = rect.position + Vector2(x, y)
+			var far: bool = true
+			for p: Vector2 in drawn:
+				far = far and p.distance_to(at) > 80.0
+			var nearer: bool = (
+				at.distance_to(rect.get_center()) < best.distance_to(rect.get_center())
+			)
+			if far and (best == Vector2.INF or nearer):
+				best = at
+	assert_ne(best, Vector2.INF, "an empty point in the viewport")
+	return best
+
+
+# A press, a move in ten steps and a release, through the window.
+func _drag(from: Vector2, to: Vector2) -> void:
+	_window().push_input(_button(from, true))
+	await get_tree().process_frame
+	for i: int in range(1, 11):
+		var motion: InputEventMouseMotion = InputEventMouseMotion.new()
+		motion.position = from.lerp(to, i / 10.0)
+		motion.global_position = motion.position
+		motion.button_mask = MOUSE_BUTTON_MASK_LEFT
+		_window().push_input(motion)
+		await get_tree().process_frame
+	_window().push_input(_button(to, false))
+	await _frames(3)
+
+
+# Drags the feature a quarter of its path (one retime and its review).
+func _drag_along_the_path() -> void:
+	var path: Dictionary = _tool.path()
+	var offset: Vector2 = _viewport().get_parent().get_global_rect().position
+	var start: float = _start_time()
+	_window().push_input(_button(_feature_on_screen(), true))
+	for e: int in range(1, 101):
+		_now = 100.0 + e * 0.01
+		var motion: InputEventMouseMotion = InputEventMouseMotion.new()
+		motion.position = offset + _screen(TargetTiming.world_at(path, start + e * 0.0025))
+		motion.global_position = motion.position
+		motion.button_mask = MOUSE_BUTTON_MASK_LEFT
+		_window().push_input(motion)
+	var end: Vector2 = offset + _screen(TargetTiming.world_at(path, start + 0.25))
+	_window().push_input(_button(end, false))
+	await _frames(3)
+
+
+func _selected() -> Array[Node]:
+	return EditorInterface.get_selection().get_selected_nodes()
+
+
+func _frames(count: int) -> void:
+	for i: int in count:
 		await get_tree().process_frame
 
 

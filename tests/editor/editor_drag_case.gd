@@ -195,16 +195,25 @@ func test_losing_focus_cancels_a_drag() -> void:
 	assert_eq(Fixtures.dump(animation), before, "nothing retimed")
 
 
-func test_press_away_from_feature_goes_to_editor() -> void:
+# A press away from the path is held from Godot (no box selection): a
+# click's release is given back (the plugin replays the click), a missed
+# drag's is kept too. editor_click_case.gd clicks through the window.
+func test_a_press_away_from_the_feature_is_held_and_changes_nothing() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
 	var far: Vector2 = (
 		_screen(DragimationPathSampler.feature_position(_scene.get_node(_feature_name())))
 		+ Vector2(200, 200)
 	)
-	assert_false(_press(far), "the press passes through")
-	assert_false(_tool.is_dragging())
+	assert_true(_press(far), "the press is held from Godot")
+	assert_false(_tool.is_dragging(), "no drag")
+	assert_true(_tool.is_holding_press())
 	assert_has(_tool.message, "highlighted point")
+	assert_false(_release_used(far), "a click's release goes on, to be replayed")
+	assert_false(_tool.is_holding_press())
+	assert_true(_press(far))
+	_motion(far + Vector2(60, 0))
+	assert_true(_release_used(far + Vector2(60, 0)), "a missed drag's release is held too")
 	assert_eq(Fixtures.dump(animation), before)
 
 

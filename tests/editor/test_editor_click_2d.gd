@@ -29,6 +29,12 @@ func _make_pad() -> Node:
 	return pad
 
 
+func _place(node: Node, at: Vector2) -> void:
+	var offset: Vector2 = _viewport().get_parent().get_global_rect().position
+	var to_world: Transform2D = _viewport().global_canvas_transform.affine_inverse()
+	(node as Node2D).position = to_world * (at - offset)
+
+
 func _viewport() -> SubViewport:
 	return EditorInterface.get_editor_viewport_2d()
 

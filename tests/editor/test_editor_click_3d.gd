@@ -24,6 +24,13 @@ func _make_pad() -> Node:
 	return pad
 
 
+func _place(node: Node, at: Vector2) -> void:
+	var offset: Vector2 = _viewport().get_parent().get_global_rect().position
+	var camera: Camera3D = _viewport().get_camera_3d()
+	var depth: float = camera.global_position.distance_to((_feature() as Node3D).global_position)
+	(node as Node3D).position = camera.project_position(at - offset, depth)
+
+
 func _viewport() -> SubViewport:
 	return EditorInterface.get_editor_viewport_3d(0)
 

@@ -1,12 +1,15 @@
 @tool
 extends RefCounted
-## A click on the feature, given back to Godot. The tool keeps a press on the
+## A click the tool held, given back to Godot. The tool keeps a press on the
 ## feature (else the 2D editor starts moving the node, or the 3D gizmo grabs
-## it, while the press may still become a drag), so when the release shows
+## it, while the press may still become a drag) and one that missed it (else
+## it starts a box selection, see held_press.gd), so when the release shows
 ## it was a click without a move, Godot has seen only half of it. Then the
 ## press and the release are replayed, after the event being handled, into
 ## the window the viewport is in, and the plugin lets them through untouched:
-## Godot's own click selection runs as if the plugin were not there.
+## Godot's own click selection runs as if the plugin were not there, except
+## that a click on nothing keeps the selection (Godot would clear it, and
+## the path with it, while the tool is on to time the selected node).
 
 var _press: InputEventMouseButton
 var _replaying: bool = false
@@ -52,8 +55,14 @@ func _replay(press: InputEventMouseButton, release: InputEventMouseButton, held:
 	var window: Viewport = held.get_ref() as Viewport
 	if window == null:
 		return
+	var selection: EditorSelection = EditorInterface.get_selection()
+	var selected: Array[Node] = selection.get_selected_nodes()
 	_replaying = true
 	for event: InputEventMouseButton in [press, release]:
 		event.position = event.global_position
 		window.push_input(event)
 	_replaying = false
+	if selection.get_selected_nodes().is_empty():
+		for node: Node in selected:
+			if is_instance_valid(node) and node.is_inside_tree():
+				selection.add_node(node)

@@ -25,6 +25,7 @@ const RetimeService := preload("res://addons/dragimation/editor/retime_service.g
 const OwnResource := preload("res://addons/dragimation/editor/own_resource.gd")
 const Techniques := preload("res://addons/dragimation/editor/techniques.gd")
 const ToolStatus := preload("res://addons/dragimation/editor/tool_status.gd")
+const HeldPress := preload("res://addons/dragimation/editor/held_press.gd")
 
 ## True while the toolbar toggle is on; turning it off drops what is in
 ## progress and ends the review loop (the scene's own pose comes back).
@@ -53,6 +54,7 @@ var techniques: Techniques = Techniques.new()
 var service: RetimeService = RetimeService.new()
 
 var _path: FeaturePath = FeaturePath.new()
+var _held: HeldPress = HeldPress.new()
 var _status: ToolStatus = ToolStatus.new(_path)
 var _watched: Animation
 
@@ -97,6 +99,12 @@ func is_dragging() -> bool:
 	return techniques.drag.is_armed_or_dragging()
 
 
+## True from a viewport press the tool keeps from Godot (on the feature, or
+## one that missed it, see held_press.gd) to its release.
+func is_holding_press() -> bool:
+	return is_dragging() or _held.is_held()
+
+
 ## True while the retimed animation plays for review.
 func is_reviewing() -> bool:
 	return service.review.is_running()
@@ -124,6 +132,8 @@ func path() -> Dictionary:
 func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null) -> bool:
 	if not enabled:
 		return false
+	if _held.is_held() and event is InputEventMouse:
+		return _held.follow(event)
 	var sketching: bool = technique == Technique.SKETCH
 	var controller: RefCounted = techniques.sketch if sketching else techniques.drag
 	var starts: bool = event is InputEventMouseButton and event.pressed
@@ -134,7 +144,11 @@ func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null)
 			return false
 		techniques.configure()
 		controller.set_path(_path.times, _path.screen(to_screen, view_key), _length())
-	return controller.pointer_event(event, clock.call(), burst.call())
+	var used: bool = controller.pointer_event(event, clock.call(), burst.call())
+	# A press that missed the feature keeps the selection (held_press.gd).
+	if starts and not used and not sketching:
+		return _held.hold(event)
+	return used
 
 
 ## Handles an event of the dock's Scrubbing timeline, whose bar spans x0..x1.
@@ -188,8 +202,10 @@ func current_time() -> float:
 	return techniques.drag.shown_time()
 
 
-## Drops a performance in progress and puts the scene back where it was.
+## Drops a performance in progress (and a held press) and puts the scene
+## back where it was.
 func cancel() -> void:
+	_held.drop()
 	techniques.cancel()
 
 
