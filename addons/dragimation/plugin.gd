@@ -200,6 +200,7 @@ func _on_toggled(on: bool) -> void:
 	if on:
 		_dock.make_visible()
 	_on_selection_changed()
+	_dock.refresh()
 
 
 # Another scene's tab: the old scene gets its own pose back.

@@ -52,7 +52,10 @@ func test_read_only_animation_is_explained_and_untouched() -> void:
 	press.pressed = true
 	press.position = camera.unproject_position(scene.get_node("Ball").global_position)
 	var to_screen: Callable = func(p: Vector3) -> Vector2: return camera.unproject_position(p)
+	var toasts: Array[String] = []
+	tool.action_refused.connect(func(text: String) -> void: toasts.append(text))
 	assert_false(tool.gui_input(press, to_screen), "no drag starts on a read-only animation")
+	assert_eq(toasts.size(), 1, "a refusal in the viewport is a toast, where the eye is")
 	assert_eq(Fixtures.dump(imported), before)
 	# The way out: save it to its own file, then it can be timed; one undo step.
 	assert_true(tool.needs_own_resource())

@@ -70,6 +70,11 @@ func _init() -> void:
 	service.noted.connect(_status.say.bind(false))
 
 
+## True when the last message says a problem.
+func message_is_error() -> bool:
+	return _status.is_error
+
+
 ## Chooses what a viewport press does; drops what is in progress.
 func set_technique(value: Technique) -> void:
 	cancel()
@@ -82,16 +87,15 @@ func set_technique(value: Technique) -> void:
 func make_own_resource(folder: String = "") -> String:
 	if not needs_own_resource():
 		return ""
-	var error: PackedStringArray = PackedStringArray()
-	var path: String = OwnResource.save_copy(
-		player, animation_name, folder, service.undo_redo, error
+	var saved: DragimationOutcome = OwnResource.save_copy(
+		player, animation_name, folder, service.undo_redo
 	)
-	if path.is_empty():
-		_status.refuse(error[0])
+	if not saved.is_ok():
+		_status.refuse(saved.message)
 		return ""
 	set_animation(animation_name)
-	_status.say("Saved the animation to %s; it is yours to time now." % path, false)
-	return path
+	_status.say("Saved the animation to %s; it is yours to time now." % saved.value, false)
+	return saved.value
 
 
 ## True from a press on the feature to its release.
@@ -132,6 +136,14 @@ func path() -> Dictionary:
 func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null) -> bool:
 	if not enabled:
 		return false
+	_status.in_viewport = true
+	var used: bool = _viewport_input(event, to_screen, view_key)
+	_status.in_viewport = false
+	return used
+
+
+# What gui_input does; refusals meanwhile are the viewport's (toasts).
+func _viewport_input(event: InputEvent, to_screen: Callable, view_key: Variant) -> bool:
 	if _held.is_held() and event is InputEventMouse:
 		return _held.follow(event)
 	var sketching: bool = technique == Technique.SKETCH

@@ -6,15 +6,14 @@ extends RefCounted
 
 
 ## Saves animation_name of player to a free name in folder (default: the
-## edited scene's) and swaps it into the player's library. Returns the saved
-## path, or "" with why in error[0].
+## edited scene's) and swaps it into the player's library. The outcome's
+## value is the saved path.
 static func save_copy(
 	player: AnimationPlayer,
 	animation_name: StringName,
 	folder: String,
-	undo_redo: EditorUndoRedoManager,
-	error: PackedStringArray
-) -> String:
+	undo_redo: EditorUndoRedoManager
+) -> DragimationOutcome:
 	if folder.is_empty():
 		var scene: Node = EditorInterface.get_edited_scene_root()
 		var has_file: bool = scene != null and not scene.scene_file_path.is_empty()
@@ -29,8 +28,7 @@ static func save_copy(
 	copy.resource_name = clip
 	var err: Error = ResourceSaver.save(copy, path)
 	if err != OK:
-		error.append("Could not save %s (%s)." % [path, error_string(err)])
-		return ""
+		return DragimationOutcome.failed(err, "Could not save %s (%s)." % [path, error_string(err)])
 	copy.take_over_path(path)
 	var new_library: AnimationLibrary = AnimationLibrary.new()
 	for name: StringName in old_library.get_animation_list():
@@ -47,7 +45,7 @@ static func save_copy(
 	else:
 		player.remove_animation_library(library_name)
 		player.add_animation_library(library_name, new_library)
-	return path
+	return DragimationOutcome.ok(path)
 
 
 static func _free_path(folder: String, file: String) -> String:

@@ -6,11 +6,14 @@ extends RefCounted
 ## none, and the clip's kept timing after it), snapped to frames when set,
 ## over the tracks in scope, and committed as one named undo step; a
 ## performance then starts the review loop. A refused performance puts the
-## scene back through the controller that performed it.
+## scene back through the controller that performed it. A performance's
+## commit says how it went with signals (the tool's status line); the dock's
+## edits return an outcome, whose words the dock shows beside the control.
 
 signal committed(animation: Animation)
+## A performance's map was refused; nothing changed.
 signal refused(message: String)
-## Something the user should know about a commit that went through.
+## Something the user should know about a performance's commit that went through.
 signal noted(message: String)
 
 const PassAction := preload("res://addons/dragimation/editor/timing_pass_action.gd")
@@ -52,7 +55,11 @@ func commit(
 			controller.put_back()
 		refused.emit(planned.message)
 		return planned.error
-	_commit(player, animation, planned.value, "Dragimation: retime '%s'" % animation_name)
+	var notes: String = _commit(
+		player, animation, planned.value, "Dragimation: retime '%s'" % animation_name
+	)
+	if not notes.is_empty():
+		noted.emit(notes)
 	# The loop ends with the scene's own pose, which the performer remembers.
 	var put_back: Callable = Callable(controller, &"put_back") if controller != null else Callable()
 	review.start(player, animation_name, put_back)
@@ -60,7 +67,10 @@ func commit(
 
 
 ## Moves beat index (TimingPass.beats over the scope) to playback time to.
-func move_beat(player: AnimationPlayer, animation_name: StringName, index: int, to: float) -> Error:
+## The outcome's value is what to say of it ("" or a note).
+func move_beat(
+	player: AnimationPlayer, animation_name: StringName, index: int, to: float
+) -> DragimationOutcome:
 	var found: DragimationOutcome = _edit_target(player, animation_name)
 	if found.is_ok():
 		found = TimingPass.move_beat(found.value.animation, index, to, found.value.tracks)
@@ -68,7 +78,9 @@ func move_beat(player: AnimationPlayer, animation_name: StringName, index: int, 
 
 
 ## Puts beat index back between its neighbours as authored.
-func reset_beat(player: AnimationPlayer, animation_name: StringName, index: int) -> Error:
+func reset_beat(
+	player: AnimationPlayer, animation_name: StringName, index: int
+) -> DragimationOutcome:
 	var found: DragimationOutcome = _edit_target(player, animation_name)
 	if found.is_ok():
 		found = TimingPass.reset_beat(found.value.animation, index, found.value.tracks)
@@ -77,7 +89,7 @@ func reset_beat(player: AnimationPlayer, animation_name: StringName, index: int)
 
 ## Puts every key back exactly where it was before the first timing and
 ## drops the kept timing.
-func reset_all(player: AnimationPlayer, animation_name: StringName) -> Error:
+func reset_all(player: AnimationPlayer, animation_name: StringName) -> DragimationOutcome:
 	var found: DragimationOutcome = _edit_target(player, animation_name, false)
 	if found.is_ok():
 		found = TimingPass.reset_all(found.value.animation)
@@ -86,21 +98,28 @@ func reset_all(player: AnimationPlayer, animation_name: StringName) -> Error:
 
 ## Applies the kept timing of from_name to to_name (both of player) as a
 ## pass of its own. A clip of another length gets the map scaled to its
-## length (source and playback alike), and the message says so.
-func apply_timing_to(player: AnimationPlayer, from_name: StringName, to_name: StringName) -> Error:
+## length (source and playback alike). The outcome's value says what was
+## done (and the scale).
+func apply_timing_to(
+	player: AnimationPlayer, from_name: StringName, to_name: StringName
+) -> DragimationOutcome:
 	var found: DragimationOutcome = _reuse_map(player, from_name, to_name)
 	if not found.is_ok():
-		return _refuse(found.error, found.message)
+		return found
 	var reuse: Dictionary = found.value
 	var settings: Dictionary = {"from": String(from_name), "scale": reuse.factor}
 	var planned: DragimationOutcome = _plan_map(
 		player, player.get_animation(to_name), reuse.map, "reuse", settings, false
 	)
 	var name: String = "Dragimation: apply the timing of '%s' to '%s'" % [from_name, to_name]
-	var err: Error = _commit_planned(player, to_name, planned, name)
-	if err == OK and reuse.factor != 1.0:
-		noted.emit(reuse.note)
-	return err
+	var done: DragimationOutcome = _commit_planned(player, to_name, planned, name)
+	if not done.is_ok():
+		return done
+	var said: PackedStringArray = ["Applied the timing of '%s' to '%s'." % [from_name, to_name]]
+	for note: String in [reuse.note, done.value]:
+		if not note.is_empty():
+			said.append(note)
+	return DragimationOutcome.ok(" ".join(said))
 
 
 # Plans map on animation with the options the settings give: scope, snap,
@@ -140,16 +159,18 @@ func _plan_map(
 	return TimingPass.plan(animation, map, options)
 
 
+# Commits a dock edit's plan; the outcome's value is what to say of it.
 func _commit_planned(
 	player: AnimationPlayer,
 	animation_name: StringName,
 	planned: DragimationOutcome,
 	action_name: String
-) -> Error:
+) -> DragimationOutcome:
 	if not planned.is_ok():
-		return _refuse(planned.error, planned.message)
-	_commit(player, player.get_animation(animation_name), planned.value, action_name)
-	return OK
+		choice.note = ""
+		return planned
+	var animation: Animation = player.get_animation(animation_name)
+	return DragimationOutcome.ok(_commit(player, animation, planned.value, action_name))
 
 
 # The animation an edit works on and its scope: value {"animation",
@@ -211,9 +232,10 @@ func _reuse_map(
 	return DragimationOutcome.ok(out)
 
 
+# Commits timing_pass as one undo step; returns what to say of it ("": nothing).
 func _commit(
 	player: AnimationPlayer, animation: Animation, timing_pass: Dictionary, action_name: String
-) -> void:
+) -> String:
 	if timing_pass.moves:
 		var action: RefCounted = PassAction.new(animation, timing_pass)
 		if undo_redo != null:
@@ -233,11 +255,4 @@ func _commit(
 	var note: String = timing_pass.note
 	if not note.is_empty():
 		notes.append(note[0].to_upper() + note.substr(1) + ".")
-	if not notes.is_empty():
-		noted.emit(" ".join(notes))
-
-
-func _refuse(err: Error, message: String) -> Error:
-	choice.note = ""
-	refused.emit(message)
-	return err
+	return " ".join(notes)

@@ -2,19 +2,25 @@
 extends RefCounted
 ## What the tool tells the user, and when it refuses: one status line (what
 ## blocks timing the target, or a note), refusals of something the user just
-## did (also shown as a toast), and the checks a press passes before a
-## performance starts on the target, each saying why not when it fails.
+## did, and the checks a press passes before a performance starts on the
+## target, each saying why not when it fails. A refusal of something done in
+## the viewport is also a toast, where the eye is (the viewport); one done in
+## the dock is said on the dock's line beside the control, and only there.
 
 ## The status line changed ("" clears it).
 signal said(text: String, is_error: bool)
-## Something the user just did cannot go on; the line says why.
+## Something the user just did in the viewport cannot go on (a toast); the
+## line says why too.
 signal refused(text: String)
 
 const TargetFinder := preload("res://addons/dragimation/editor/target_finder.gd")
 const FeaturePath := preload("res://addons/dragimation/editor/feature_path.gd")
 
-## The last line said.
+## The last line said, and whether it says a problem.
 var text: String = ""
+var is_error: bool = false
+## True while the tool handles a viewport event (its refusals are toasts).
+var in_viewport: bool = false
 
 var _path: FeaturePath
 
@@ -24,16 +30,18 @@ func _init(path: FeaturePath) -> void:
 	_path = path
 
 
-## Shows line on the status line (is_error: as a problem).
-func say(line: String, is_error: bool) -> void:
+## Shows line on the status line (error: as a problem).
+func say(line: String, error: bool) -> void:
 	text = line
-	said.emit(line, is_error)
+	is_error = error
+	said.emit(line, error)
 
 
 ## Refuses what the user just did and says why.
 func refuse(line: String) -> void:
 	say(line, true)
-	refused.emit(line)
+	if in_viewport:
+		refused.emit(line)
 
 
 ## What blocks timing animation (animation_name of player) on feature, or "".

@@ -9,17 +9,18 @@ extends RefCounted
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
 
-# What an empty scope says, by Settings.TimeTracks.
+# What an empty scope says, by Settings.TimeTracks, of the clip named %s
+# (the list the dock shows may be another clip's).
 const NO_TRACK: Dictionary = {
 	Settings.TimeTracks.FEATURE:
 	(
-		"The feature has no tracks of its own in this animation; time all tracks "
+		"The feature has no tracks of its own in '%s'; time all tracks "
 		+ "(Time: All tracks) or select the animated node."
 	),
 	Settings.TimeTracks.CHECKED:
 	(
-		"No track is checked, so nothing would be retimed: check the tracks to time "
-		+ "in the dock's list, or time all tracks (Time: All tracks)."
+		"No track of '%s' is checked, so nothing would be retimed: check its tracks "
+		+ "in the dock's list (pick it in Animation), or time all tracks (Time: All tracks)."
 	),
 }
 
@@ -62,7 +63,8 @@ func scope(player: AnimationPlayer, animation: Animation) -> DragimationOutcome:
 		)
 	if tracks.is_empty():
 		note = ""
-		return DragimationOutcome.failed(ERR_DOES_NOT_EXIST, NO_TRACK[mode])
+		var clip: String = String(player.find_animation(animation)) if player != null else ""
+		return DragimationOutcome.failed(ERR_DOES_NOT_EXIST, NO_TRACK[mode] % clip)
 	return DragimationOutcome.ok(tracks)
 
 

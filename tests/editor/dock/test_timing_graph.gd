@@ -5,9 +5,9 @@ extends "res://tests/runner/test_case.gd"
 ## drawing without an error.
 
 const TimingGraph := preload("res://addons/dragimation/editor/dock/timing_graph.gd")
+const Probe := preload("res://tests/editor/dock/timing_graph_probe.gd")
 
 var _moved: Array = []
-var _dragging: Array = []
 var _reset: Array = []
 
 
@@ -25,10 +25,8 @@ func _graph() -> Control:
 	)
 	assert_eq(err, OK, graph.error_message)
 	_moved = []
-	_dragging = []
 	_reset = []
 	graph.beat_moved.connect(func(i: int, p: float) -> void: _moved.append([i, p]))
-	graph.beat_dragging.connect(func(i: int, p: float) -> void: _dragging.append([i, p]))
 	graph.beat_reset.connect(func(i: int) -> void: _reset.append(i))
 	return graph
 
@@ -71,11 +69,12 @@ func test_drag_a_beat_moves_it_between_its_neighbours() -> void:
 	assert_eq(graph.beat_at(graph.to_screen(1.0, 1.5)), -1, "far from every beat")
 	_press(graph, beat, MOUSE_BUTTON_LEFT, true)
 	_move(graph, graph.to_screen(1.5, 1.0))
+	assert_eq(graph.drag_label(), "2.000 -> 1.500 s", "where it goes, written beside it")
 	_press(graph, graph.to_screen(1.5, 1.0), MOUSE_BUTTON_LEFT, false)
 	assert_eq(_moved.size(), 1, "one move on release")
 	assert_eq(_moved[0][0], 1)
 	assert_almost_eq(_moved[0][1], 1.5, 1e-5)
-	assert_eq(_dragging.size(), 1, "the drag was previewed")
+	assert_eq(graph.drag_label(), "", "nothing written once dropped")
 	# Past the next beat (2.5 s): stops short of it.
 	_press(graph, beat, MOUSE_BUTTON_LEFT, true)
 	_move(graph, graph.to_screen(9.0, 1.0))
@@ -104,13 +103,72 @@ func test_right_click_resets_a_beat() -> void:
 func test_zoom_keeps_the_point_under_the_cursor() -> void:
 	var graph: Control = _graph()
 	var at: Vector2 = graph.to_screen(1.0, 1.0)
-	var before: Rect2 = graph.get_view()
+	var before: Rect2 = Probe.view(graph)
 	graph.zoom_at(at, 2.0)
-	assert_almost_eq(graph.get_view().size.x, before.size.x / 2.0, 1e-9)
+	assert_almost_eq(Probe.view(graph).size.x, before.size.x / 2.0, 1e-9)
 	assert_almost_eq(graph.playback_at_x(at.x), 1.0, 1e-5)
 	assert_almost_eq(graph.source_at_y(at.y), 1.0, 1e-5)
+	assert_true(graph.clip_contents, "a zoomed curve draws inside the graph only")
 	graph.fit()
-	assert_eq(graph.get_view(), before, "fit shows it all again")
+	assert_eq(Probe.view(graph), before, "fit shows it all again")
+
+
+# Beats a dozen pixels apart are easy to grab: a press takes the nearest
+# within 14 px, the beat under the pointer is ringed and the pointer says it
+# moves sideways.
+func test_beats_are_easy_to_grab() -> void:
+	var graph: Control = _graph()
+	var beat: Vector2 = graph.to_screen(2.0, 1.0)
+	assert_eq(graph.beat_at(beat + Vector2(9, 9)), 1, "12.7 px off still takes it")
+	assert_eq(graph.beat_at(beat + Vector2(0, 15)), -1, "15 px off does not")
+	_move(graph, beat + Vector2(4, 0))
+	assert_eq(graph.mouse_default_cursor_shape, Control.CURSOR_HSIZE, "over a beat")
+	_move(graph, graph.to_screen(1.0, 1.8))
+	assert_eq(graph.mouse_default_cursor_shape, Control.CURSOR_ARROW, "away from every beat")
+	# Two beats 12 px apart: each is taken by a press nearer it.
+	var close: Control = TimingGraph.new()
+	close.size = Vector2(400, 300)
+	add_child_autofree(close)
+	close.set_timing(
+		PackedFloat64Array([0.0, 1.0, 2.0]),
+		PackedFloat64Array([0.0, 1.0, 2.0]),
+		PackedFloat64Array([1.0, 1.05]),
+		PackedFloat64Array([1.0, 1.05])
+	)
+	var a: Vector2 = close.to_screen(1.0, 1.0)
+	var b: Vector2 = close.to_screen(1.05, 1.05)
+	assert_lt(a.distance_to(b), 16.0, "the beats are close on screen")
+	assert_eq(close.beat_at(a.lerp(b, 0.3)), 0, "nearer the first")
+	assert_eq(close.beat_at(a.lerp(b, 0.7)), 1, "nearer the second")
+
+
+func test_the_authored_pace_is_not_written() -> void:
+	var graph: Control = _graph()
+	assert_eq(graph.span_label(0), "x0.50")
+	assert_eq(graph.span_label(1), "x2.00")
+	var even: Control = TimingGraph.new()
+	add_child_autofree(even)
+	even.set_timing(
+		PackedFloat64Array([0.0, 2.0]),
+		PackedFloat64Array([0.0, 2.0]),
+		PackedFloat64Array(),
+		PackedFloat64Array()
+	)
+	assert_eq(even.span_label(0), "", "no x1.00 over the diagonal")
+
+
+func test_clear_shows_nothing_and_the_next_timing_fits() -> void:
+	var graph: Control = _graph()
+	graph.zoom_at(graph.to_screen(1.0, 1.0), 3.0)
+	graph.clear()
+	assert_eq(graph.beat_count(), 0)
+	graph.set_timing(
+		PackedFloat64Array([0.0, 4.0]),
+		PackedFloat64Array([0.0, 4.0]),
+		PackedFloat64Array(),
+		PackedFloat64Array()
+	)
+	assert_almost_eq(Probe.view(graph).size.x, 4.0 * 1.06, 1e-6, "fitted to the new timing")
 
 
 func test_bad_timings_are_refused_and_keep_the_shown_one() -> void:

@@ -8,6 +8,8 @@ extends "res://tests/runner/test_case.gd"
 
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
+const GraphProbe := preload("res://tests/editor/dock/timing_graph_probe.gd")
+const MessageLine := preload("res://addons/dragimation/editor/dock/message_line.gd")
 const SCENE: String = "res://tests/editor/scenes/ball_3d.tscn"
 const META: StringName = &"dragimation_timing"
 ## The ball's keys: 0, 0.5, 1, 1.5, 2 (track 0); the post's: 0, 2 (track 1).
@@ -61,7 +63,7 @@ func test_no_timing_shows_the_identity_and_every_key_as_a_beat() -> void:
 	_panel.refresh()
 	assert_true(_panel.graph.visible)
 	assert_eq(_panel.graph.beat_count(), 5, "0, 0.5, 1, 1.5 and 2 s")
-	var view: Rect2 = _panel.graph.get_view()
+	var view: Rect2 = GraphProbe.view(_panel.graph)
 	assert_almost_eq(view.size.x, 2.0 * 1.06, 1e-6, "the identity over the clip, fitted")
 	assert_has(_panel.summary.text, "No timing kept yet")
 	assert_true(_panel._reset.disabled, "nothing to reset")
@@ -131,11 +133,11 @@ func test_dragging_a_beat_moves_it_as_one_undo_step() -> void:
 	var motion: InputEventMouseMotion = InputEventMouseMotion.new()
 	motion.position = to
 	graph._gui_input(motion)
-	assert_has(_panel.summary.text, "Beat 3: ", "the line says where the beat would go")
+	assert_has(graph.drag_label(), " -> 0.700 s", "the graph says where the beat would go")
 	assert_eq(_history().get_version(), version, "nothing is committed before the release")
-	var view: Rect2 = graph.get_view()
+	var view: Rect2 = GraphProbe.view(graph)
 	graph._gui_input(_button(to, MOUSE_BUTTON_LEFT, false))
-	assert_eq(graph.get_view(), view, "the zoom stays while the timing keeps its extent")
+	assert_eq(GraphProbe.view(graph), view, "the zoom stays while the timing keeps its extent")
 	assert_eq(_history().get_version(), version + 1, "one undo step")
 	assert_eq(_history().get_current_action_name(), "Dragimation: move beat")
 	var moved_to: float = graph.playback_at_x(to.x)
@@ -206,30 +208,39 @@ func test_reset_timing_puts_every_key_back_exactly() -> void:
 	assert_false(animation.has_meta(META))
 
 
+# Each refusal is said beside what it is about (a beat edit's under the
+# graph, Reset's under the panel), never as a toast: the toasts pile up over
+# the viewport, far from the dock.
 func test_refusals_are_said_and_leave_the_clip_untouched() -> void:
 	var animation: Animation = _tool.get_animation()
 	var version: int = _history().get_version()
 	var untouched: Array = Fixtures.dump(animation)
+	var toasts: Array[String] = []
+	_tool.action_refused.connect(func(text: String) -> void: toasts.append(text))
 	_panel._on_reset_pressed()
-	assert_has(_tool.message, "no recorded timing")
+	assert_has(_panel.result.text, "no recorded timing")
+	assert_eq(_panel.result.kind, MessageLine.Kind.ERROR, "in red")
 	assert_eq(Fixtures.dump(animation), untouched)
 	_perform([0.0, 2.0], [0.0, 3.0])
 	version = _history().get_version()
 	untouched = Fixtures.dump(animation)
 	var meta: Variant = animation.get_meta(META).duplicate(true)
 	_panel._on_beat_moved(99, 1.0)
-	assert_has(_tool.message, "there is no beat 99")
+	assert_has(_panel.summary.text, "there is no beat 99", "said under the graph")
 	_panel._on_beat_reset(-1)
-	assert_has(_tool.message, "there is no beat -1")
+	assert_has(_panel.summary.text, "there is no beat -1")
+	_panel.refresh()
+	assert_eq(_panel.summary.kind, MessageLine.Kind.HINT, "until the graph shows again")
 	_panel._on_beat_moved(2, NAN)
-	assert_ne(_tool.message, "", "a beat moved to NaN is refused")
+	assert_eq(_panel.summary.kind, MessageLine.Kind.ERROR, "a beat moved to NaN is refused")
 	# A key added by hand since: beat edits and reset are refused, nothing moves.
 	animation.track_insert_key(BALL, 2.9, Vector3.ONE)
 	var changed: Array = Fixtures.dump(animation)
 	_panel._on_beat_moved(1, 0.1)
-	assert_has(_tool.message, "refused")
+	assert_has(_panel.summary.text, "refused")
 	_panel._on_reset_pressed()
-	assert_has(_tool.message, "cannot reset")
+	assert_has(_panel.result.text, "cannot reset")
+	assert_eq(toasts, [] as Array[String], "no toast for the dock's refusals")
 	assert_eq(Fixtures.dump(animation), changed, "nothing moved")
 	assert_eq(animation.get_meta(META), meta, "the kept timing untouched")
 	assert_eq(_history().get_version(), version, "no undo step for a refusal")
@@ -313,15 +324,18 @@ func test_apply_this_timing_to_another_animation() -> void:
 	assert_eq(targets.get_item_text(0), "slow")
 	assert_true(_panel._apply_to.disabled, "no kept timing to apply yet")
 	_panel._on_apply_to_pressed()
-	assert_has(_tool.message, "no kept timing")
+	assert_has(_panel.result.text, "no kept timing", "said under Apply")
 	var untouched: Array = Fixtures.dump(slow)
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 0.4, 2.0]), OK, _tool.message)
 	assert_false(_panel._apply_to.disabled)
 	var version: int = _history().get_version()
+	assert_eq(_panel.result.text, "", "the refusal went with its cause (a kept timing now)")
 	targets.select(0)
 	_panel._apply_to.pressed.emit()
 	assert_eq(_history().get_version(), version + 1, "one undo step")
-	assert_has(_tool.message, "scaled to the length of 'slow'")
+	assert_has(_panel.result.text, "Applied the timing of 'bounce' to 'slow'.", "confirmed")
+	assert_has(_panel.result.text, "scaled to the length of 'slow'")
+	assert_eq(targets.get_item_text(targets.selected), "slow", "the choice stays")
 	for k: int in bounce.track_get_key_count(BALL):
 		assert_almost_eq(
 			slow.track_get_key_time(BALL, k),
@@ -353,7 +367,8 @@ func test_a_kept_timing_that_cannot_be_read_is_said_and_kept_until_replaced() ->
 		animation.set_meta(META, garbage)
 		_panel.refresh()
 		assert_has(_panel.summary.text, "cannot be read", "shown for %s" % [garbage])
-		assert_false(_panel.graph.visible, "no graph for it")
+		assert_true(_panel.graph.visible, "the graph stays where it is")
+		assert_eq(_panel.graph.beat_count(), 0, "and shows nothing of it")
 		var version: int = _history().get_version()
 		_panel._on_reset_pressed()
 		_panel._on_beat_moved(1, 0.2)
@@ -381,7 +396,8 @@ func test_undo_and_redo_refresh_the_graph() -> void:
 	_history().redo()
 	await get_tree().process_frame
 	assert_has(_panel.summary.text, "1 pass (drag)")
-	assert_almost_eq(_panel.graph.get_view().size.x, 4.0 * 1.06, 1e-6, "fitted to the new length")
+	var view: Rect2 = GraphProbe.view(_panel.graph)
+	assert_almost_eq(view.size.x, 4.0 * 1.06, 1e-6, "fitted to the new length")
 	assert_eq(animation.length, 4.0)
 
 

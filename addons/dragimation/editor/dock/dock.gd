@@ -1,35 +1,46 @@
 @tool
 extends EditorDock
 ## The Dragimation dock: which player, animation and feature (or bone) the
-## tool times, the technique, the Scrubbing timeline, and what the tool has
-## to say. It shows and asks; the tool does the work.
+## tool times, the technique, the tool's line (what to do next, or what
+## stands in the way), the Scrubbing timeline and the timing panel. It shows
+## and asks; the tool does the work.
 
 const DragimationTool := preload("res://addons/dragimation/editor/dragimation_tool.gd")
+const MessageLine := preload("res://addons/dragimation/editor/dock/message_line.gd")
 const ScrubTimeline := preload("res://addons/dragimation/editor/dock/scrub_timeline.gd")
+const SketchRow := preload("res://addons/dragimation/editor/dock/sketch_row.gd")
 const TimingPanel := preload("res://addons/dragimation/editor/dock/timing_panel.gd")
-const HELP: String = (
-	"Turn on Dragimation in the 3D or 2D toolbar, press on the highlighted point "
-	+ "and drag it along the orange path at the pace you want. Release to retime; "
-	+ "Escape cancels; Ctrl+Z undoes. Or scrub: drag along the bar above, left to right. "
-	+ "Or pick Sketch and draw the path's shape anywhere at the pace you want; fix "
-	+ "the numbered points until the path is green (drag moves, Ctrl+click adds, "
-	+ "right-click removes), then Apply or Enter."
+## What the line says when the tool has nothing to say, by state.
+const HINT_OFF: String = (
+	"Dragimation is off: turn it on in the 3D or 2D toolbar (Alt+Shift+D) to time the "
+	+ "selected node's animation."
+)
+const HINT_DRAG: String = (
+	"Press on the highlighted point and drag it along the orange path at the pace you "
+	+ "want; release to retime. Escape cancels; Ctrl+Z undoes."
+)
+const HINT_SKETCH: String = (
+	"Draw the path's shape anywhere in the viewport at the pace you want, then fix the "
+	+ "numbered points until the path is green (drag moves, Ctrl+click adds, right-click "
+	+ "removes) and Apply."
 )
 
 ## The Scrubbing timeline (it shows the tool's Scrubbing controller).
 var timeline: ScrubTimeline
 ## The kept timing's graph and its edits.
 var timing: TimingPanel
+## The tool's line, right under the technique it is mostly about.
+var line: MessageLine
+## Apply sketch and Clear.
+var sketch_row: SketchRow
 
 var _tool: DragimationTool
 var _players: OptionButton
 var _animations: OptionButton
 var _feature: Label
 var _bones: OptionButton
-var _message: Label
 var _make_own: Button
 var _technique: OptionButton
-var _apply: Button
 var _updating: bool = false
 
 
@@ -59,29 +70,11 @@ func _init(tool: DragimationTool) -> void:
 	_technique.add_item("Drag the feature (Dragimation)")
 	_technique.add_item("Sketch the path (Sketching)")
 	_technique.tooltip_text = "What a press in the viewport does."
-	var sketch_row: HBoxContainer = HBoxContainer.new()
-	_apply = Button.new()
-	_apply.text = "Apply sketch"
-	_apply.tooltip_text = "Retime by the stroke (Enter in the viewport)."
-	_apply.pressed.connect(_on_apply_pressed)
-	sketch_row.add_child(_apply)
-	var clear: Button = Button.new()
-	clear.text = "Clear"
-	clear.tooltip_text = "Drop the stroke (Escape in the viewport)."
-	clear.pressed.connect(_tool.cancel)
-	sketch_row.add_child(clear)
+	sketch_row = SketchRow.new(tool)
 	box.add_child(sketch_row)
-	var scrub_label: Label = Label.new()
-	scrub_label.text = "Scrub"
-	box.add_child(scrub_label)
-	timeline = ScrubTimeline.new(tool)
-	box.add_child(timeline)
-	timing = TimingPanel.new(tool)
-	box.add_child(timing)
-	_message = Label.new()
-	_message.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
-	_message.custom_minimum_size = Vector2(160, 0)
-	box.add_child(_message)
+	# Four lines of room: the longest refusals fit a narrow dock unmoved.
+	line = MessageLine.new(4)
+	box.add_child(line)
 	_make_own = Button.new()
 	_make_own.text = "Save to its own file and time that"
 	_make_own.tooltip_text = (
@@ -90,14 +83,18 @@ func _init(tool: DragimationTool) -> void:
 	)
 	_make_own.pressed.connect(_on_make_own_pressed)
 	box.add_child(_make_own)
-	var help: Label = Label.new()
-	help.text = HELP
-	help.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
-	help.modulate = Color(1, 1, 1, 0.6)
-	help.custom_minimum_size = Vector2(160, 0)
-	box.add_child(help)
+	var scrub_label: Label = Label.new()
+	scrub_label.text = "Scrub"
+	scrub_label.tooltip_text = "Press on the bar and drag right at the pace you want."
+	scrub_label.mouse_filter = Control.MOUSE_FILTER_PASS
+	box.add_child(scrub_label)
+	timeline = ScrubTimeline.new(tool)
+	box.add_child(timeline)
+	timing = TimingPanel.new(tool)
+	box.add_child(timing)
 	_tool.target_changed.connect(refresh)
 	_tool.message_changed.connect(_on_message)
+	_tool.retimed.connect(_on_retimed)
 	refresh()
 
 
@@ -126,10 +123,10 @@ func refresh() -> void:
 			_bones.select(_bones.item_count - 1)
 	_make_own.visible = _tool.needs_own_resource()
 	_technique.select(_tool.technique)
-	_apply.get_parent().visible = _tool.technique == _tool.Technique.SKETCH
+	sketch_row.visible = _tool.technique == _tool.Technique.SKETCH
 	timeline.queue_redraw()
 	_updating = false
-	_on_message(_tool.message, false)
+	_on_message(_tool.message, _tool.message_is_error())
 
 
 func _labelled(text: String, control: Control) -> HBoxContainer:
@@ -169,15 +166,24 @@ func _on_technique_selected(index: int) -> void:
 		_tool.set_technique(index)
 
 
-func _on_apply_pressed() -> void:
-	_tool.apply_sketch()
-
-
 func _on_make_own_pressed() -> void:
 	_tool.make_own_resource()
 	refresh()
 
 
+# An applied stroke is spent.
+func _on_retimed(_animation: Animation) -> void:
+	sketch_row.refresh()
+
+
+# The tool's line, or what to do next when it has nothing to say; the
+# sketch's buttons follow what the sketch says.
 func _on_message(text: String, is_error: bool) -> void:
-	_message.text = text
-	_message.modulate = Color(1.0, 0.55, 0.5) if is_error else Color.WHITE
+	sketch_row.refresh()
+	if not text.is_empty():
+		line.say(text, MessageLine.Kind.ERROR if is_error else MessageLine.Kind.NOTE)
+	elif not _tool.enabled:
+		line.say(HINT_OFF, MessageLine.Kind.HINT)
+	else:
+		var sketching: bool = _tool.technique == _tool.Technique.SKETCH
+		line.say(HINT_SKETCH if sketching else HINT_DRAG, MessageLine.Kind.HINT)

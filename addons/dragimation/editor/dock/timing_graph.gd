@@ -4,23 +4,26 @@ extends Control
 ## against playback time (right), with the diagonal of the authored timing
 ## for reference, a tick per key on both axes, the acted speed as the curve's
 ## colour (blue slower than authored, orange faster) with its factor written
-## on wide spans, the playhead, and zoom (wheel; double-click fits).
+## on wide spans that are not at the authored pace, the playhead, and zoom
+## (wheel; double-click fits). Whatever the zoom, it draws inside its own
+## rectangle, the curve inside the plot.
 ##
 ## A beat (a key time) is a dot on the curve: drag it along playback time to
-## move it (it stays between its neighbours), right-click it to put it back.
-## The graph only shows and asks: it emits what the user did and the owner
-## turns that into an edit (one undo step) and calls set_timing again.
-## Runtime-safe: no editor API.
+## move it (it stays between its neighbours; where it would go is written
+## beside it), right-click it to put it back. The beat under the pointer is
+## ringed and the pointer shows it moves sideways; a press takes the nearest
+## beat within PICK_RADIUS. The graph only shows and asks: it emits what the
+## user did and the owner turns that into an edit (one undo step) and calls
+## set_timing again. Runtime-safe: no editor API.
 
-## While a beat is dragged: where it would go.
-signal beat_dragging(index: int, playback: float)
 ## A beat was dropped at playback (seconds) on release.
 signal beat_moved(index: int, playback: float)
 ## The user asked to put a beat back where the authored timing had it.
 signal beat_reset(index: int)
 
-## How near (px) a press must be to a beat to take it.
-const PICK_RADIUS: float = 8.0
+## How near (px) a press must be to a beat to take it: beats a dozen pixels
+## apart are each taken by a press nearer it than the other.
+const PICK_RADIUS: float = 14.0
 ## Room (px) for the axes' ticks and labels, left and bottom.
 const AXIS_ROOM: float = 22.0
 ## A dragged beat keeps this far (s) from its neighbours, so order is kept.
@@ -28,6 +31,7 @@ const MIN_GAP: float = 1e-3
 const SLOW_COLOR: Color = Color(0.35, 0.6, 1.0)
 const EVEN_COLOR: Color = Color(0.92, 0.92, 0.92)
 const FAST_COLOR: Color = Color(1.0, 0.55, 0.15)
+const BACKGROUND: Color = Color(0.1, 0.1, 0.12)
 
 ## The playback time the playhead shows, or NAN for none.
 var playhead: float = NAN
@@ -46,6 +50,11 @@ var _w: float = 1.0
 var _h: float = 1.0
 var _drag: int = -1
 var _drag_to: float = 0.0
+var _hover: int = -1
+
+
+func _init() -> void:
+	clip_contents = true
 
 
 ## Shows a timing: the map (source non-decreasing, playback strictly
@@ -68,10 +77,22 @@ func set_timing(
 	_beat_source = beat_source.duplicate()
 	_beat_now = beat_now.duplicate()
 	_drag = -1
+	_hover = -1
 	if refit:
 		fit()
 	queue_redraw()
 	return OK
+
+
+## Shows no timing (the owner says why elsewhere); the next set_timing fits.
+func clear() -> void:
+	_source = PackedFloat64Array()
+	_playback = PackedFloat64Array()
+	_beat_source = PackedFloat64Array()
+	_beat_now = PackedFloat64Array()
+	_drag = -1
+	_hover = -1
+	queue_redraw()
 
 
 ## Number of beats shown.
@@ -94,11 +115,6 @@ func fit() -> void:
 	_w = 1.06 * extent
 	_h = 1.06 * extent
 	queue_redraw()
-
-
-## The visible range: position and size in (playback, source) seconds.
-func get_view() -> Rect2:
-	return Rect2(_x0, _y0, _w, _h)
 
 
 ## Zooms by factor (> 1 closer) about a point on screen, which stays put.
@@ -146,6 +162,21 @@ func beat_at(at: Vector2) -> int:
 	return best
 
 
+## While a beat is dragged, where it goes, as written beside it ("" when
+## none is dragged).
+func drag_label() -> String:
+	if _drag < 0:
+		return ""
+	return "%.3f -> %.3f s" % [_beat_now[_drag], _drag_to]
+
+
+## What is written under span i of the map (when it is wide enough): its
+## speed against the authored pace, "x0.50"; nothing at the authored pace.
+func span_label(i: int) -> String:
+	var speed: float = span_speed(i)
+	return "" if absf(speed - 1.0) < 0.005 else "x%.2f" % speed
+
+
 ## The acted speed of span i of the map: source seconds per playback second
 ## (1 is the authored pace, 0 a hold).
 func span_speed(i: int) -> float:
@@ -160,15 +191,21 @@ func drag_limit(index: int, playback: float) -> float:
 	return clampf(playback, low, high)
 
 
+func _notification(what: int) -> void:
+	if what == NOTIFICATION_MOUSE_EXIT:
+		_show_hover(-1)
+
+
 func _gui_input(event: InputEvent) -> void:
 	var button: InputEventMouseButton = event as InputEventMouseButton
 	if button != null:
 		_on_button(button)
 	elif event is InputEventMouseMotion and _drag >= 0:
 		_drag_to = drag_limit(_drag, playback_at_x(event.position.x))
-		beat_dragging.emit(_drag, _drag_to)
 		queue_redraw()
 		accept_event()
+	elif event is InputEventMouseMotion:
+		_show_hover(beat_at(event.position))
 
 
 func _on_button(event: InputEventMouseButton) -> void:
@@ -199,9 +236,9 @@ func _on_button(event: InputEventMouseButton) -> void:
 
 func _draw() -> void:
 	var plot: Rect2 = _plot_rect()
-	draw_rect(Rect2(Vector2.ZERO, size), Color(0.1, 0.1, 0.12))
-	draw_rect(plot, Color(0.3, 0.3, 0.33), false)
+	draw_rect(Rect2(Vector2.ZERO, size), BACKGROUND)
 	if _source.size() < 2:
+		draw_rect(plot, Color(0.3, 0.3, 0.33), false)
 		return
 	var top: float = maxf(_playback[_playback.size() - 1], _source[_source.size() - 1])
 	draw_dashed_line(to_screen(0.0, 0.0), to_screen(top, top), Color(0.5, 0.5, 0.5), 1.0, 4.0)
@@ -209,19 +246,27 @@ func _draw() -> void:
 	for i: int in _source.size() - 1:
 		var a: Vector2 = to_screen(_playback[i], _source[i])
 		var b: Vector2 = to_screen(_playback[i + 1], _source[i + 1])
-		var speed: float = span_speed(i)
-		draw_line(a, b, _speed_color(speed), 2.0, true)
-		if b.x - a.x > 56.0 and font != null:
-			draw_string(font, (a + b) * 0.5 + Vector2(4, -6), "x%.2f" % speed, 0, -1, 11)
+		draw_line(a, b, _speed_color(span_speed(i)), 2.0, true)
+		var label: String = span_label(i)
+		if b.x - a.x > 56.0 and font != null and not label.is_empty():
+			draw_string(font, (a + b) * 0.5 + Vector2(6, 14), label, 0, -1, 11)
 	for i: int in _beat_now.size():
-		var now: float = _drag_to if i == _drag else _beat_now[i]
-		var at: Vector2 = to_screen(now, _beat_source[i])
-		draw_line(Vector2(at.x, plot.end.y), Vector2(at.x, plot.end.y + 5.0), EVEN_COLOR)
-		draw_line(Vector2(plot.position.x - 5.0, at.y), Vector2(plot.position.x, at.y), EVEN_COLOR)
+		var at: Vector2 = to_screen(_drag_to if i == _drag else _beat_now[i], _beat_source[i])
+		if i == _hover and _drag < 0:
+			draw_arc(at, 7.0, 0.0, TAU, 24, Color.WHITE, 1.5, true)
 		draw_circle(at, 4.0 if i != _drag else 6.0, Color.WHITE)
 	if is_finite(playhead):
 		var x: float = to_screen(playhead, 0.0).x
 		draw_line(Vector2(x, plot.position.y), Vector2(x, plot.end.y), Color(1.0, 0.3, 0.3), 1.5)
+	_draw_margins(plot)
+	if _drag >= 0 and font != null:
+		var at: Vector2 = to_screen(_drag_to, _beat_source[_drag])
+		var text: String = drag_label()
+		var width: float = font.get_string_size(text, 0, -1, 11).x
+		# Beside the beat, inside the plot.
+		var x: float = clampf(at.x + 10.0, plot.position.x + 2.0, plot.end.x - width - 2.0)
+		var y: float = clampf(at.y - 10.0, plot.position.y + 12.0, plot.end.y - 4.0)
+		draw_string(font, Vector2(x, y), text, 0, -1, 11)
 	if font != null:
 		var end_p: float = _playback[_playback.size() - 1]
 		var end_s: float = _source[_source.size() - 1]
@@ -230,6 +275,32 @@ func _draw() -> void:
 		draw_string(font, Vector2(plot.position.x + 2.0, size.y - 4.0), "playback", 0, -1, 11)
 		draw_string(font, Vector2(2.0, to_screen(0.0, end_s).y - 4.0), "%.2f" % end_s, 0, -1, 10)
 		draw_string(font, plot.position + Vector2(4.0, 12.0), "source", 0, -1, 11)
+
+
+# What a zoom carries past the plot is covered by the margins, where the
+# axes' ticks and labels go.
+func _draw_margins(plot: Rect2) -> void:
+	draw_rect(Rect2(0.0, 0.0, plot.position.x, size.y), BACKGROUND)
+	draw_rect(Rect2(0.0, plot.end.y, size.x, size.y - plot.end.y), BACKGROUND)
+	draw_rect(Rect2(0.0, 0.0, size.x, plot.position.y), BACKGROUND)
+	draw_rect(Rect2(plot.end.x, 0.0, size.x - plot.end.x, size.y), BACKGROUND)
+	draw_rect(plot, Color(0.3, 0.3, 0.33), false)
+	for i: int in _beat_now.size():
+		var at: Vector2 = to_screen(_drag_to if i == _drag else _beat_now[i], _beat_source[i])
+		if at.x >= plot.position.x and at.x <= plot.end.x:
+			draw_line(Vector2(at.x, plot.end.y), Vector2(at.x, plot.end.y + 5.0), EVEN_COLOR)
+		if at.y >= plot.position.y and at.y <= plot.end.y:
+			draw_line(
+				Vector2(plot.position.x - 5.0, at.y), Vector2(plot.position.x, at.y), EVEN_COLOR
+			)
+
+
+func _show_hover(index: int) -> void:
+	if index == _hover:
+		return
+	_hover = index
+	mouse_default_cursor_shape = CURSOR_HSIZE if index >= 0 else CURSOR_ARROW
+	queue_redraw()
 
 
 func _plot_rect() -> Rect2:

@@ -9,6 +9,7 @@ extends VBoxContainer
 signal scope_changed
 
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
+const KEEP_LENGTH: String = "Keep the loop length"
 
 ## All tracks, the feature's, or those checked in the list (Settings.TimeTracks).
 var scope: OptionButton
@@ -30,7 +31,7 @@ func _init() -> void:
 	)
 	scope.item_selected.connect(_on_scope_selected)
 	add_child(_row("Time", scope))
-	keep_length = _check("Keep the loop length", "keep_loop_length")
+	keep_length = _check(KEEP_LENGTH, "keep_loop_length")
 	keep_length.tooltip_text = (
 		"For a looping clip: scale the acted timing " + "so the clip keeps its length."
 	)
@@ -53,13 +54,17 @@ func _init() -> void:
 	add_child(inbetween_row)
 
 
-## Shows the options as set; Keep the loop length only for a looping animation.
+## Shows the options as set. Keep the loop length is for a looping clip:
+## on one that does not loop it shows plainly off, and says why (the setting
+## stays as it was for the next looping clip).
 func refresh(animation: Animation) -> void:
 	scope.select(int(Settings.value("time_tracks")))
-	keep_length.set_pressed_no_signal(bool(Settings.value("keep_loop_length")))
+	var loops: bool = animation != null and animation.loop_mode != Animation.LOOP_NONE
+	keep_length.set_pressed_no_signal(loops and bool(Settings.value("keep_loop_length")))
+	keep_length.disabled = not loops
+	keep_length.text = KEEP_LENGTH if loops else KEEP_LENGTH + " (the clip does not loop)"
 	inbetweens.set_pressed_no_signal(bool(Settings.value("keep_inbetweens")))
 	tolerance.set_value_no_signal(float(Settings.value("inbetween_tolerance_s")))
-	keep_length.disabled = animation == null or animation.loop_mode == Animation.LOOP_NONE
 
 
 func _on_scope_selected(index: int) -> void:

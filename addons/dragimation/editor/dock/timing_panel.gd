@@ -5,8 +5,10 @@ extends VBoxContainer
 ## the scene is, and a summary line (timing_summary.gd); dragging a beat
 ## moves it, right-click resets it. Below it the options of the next timing
 ## (timing_options.gd), Reset timing, and Apply this timing to another
-## animation of the same player. It shows and asks; the tool's retime
-## service does the work, each edit one undo step.
+## animation of the same player, with a line saying how that went. It shows
+## and asks; the tool's retime service does the work, each edit one undo
+## step. The graph always shows (a timing it cannot show leaves it empty and
+## the summary says why), so nothing below it moves.
 
 const DragimationTool := preload("res://addons/dragimation/editor/dragimation_tool.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
@@ -15,15 +17,20 @@ const TimingSummary := preload("res://addons/dragimation/editor/dock/timing_summ
 const TimingGraph := preload("res://addons/dragimation/editor/dock/timing_graph.gd")
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 const TrackList := preload("res://addons/dragimation/editor/dock/track_list.gd")
+const MessageLine := preload("res://addons/dragimation/editor/dock/message_line.gd")
 
 ## The graph of the kept timing.
 var graph: TimingGraph
-## What the graph shows, in a line ("No timing kept yet", the passes...).
-var summary: Label
+## What the graph shows, in a line ("No timing kept yet", the passes...),
+## or why a beat edit was refused.
+var summary: MessageLine
 ## The options of the next timing.
 var options: TimingOptions
 ## The checked tracks' list, shown when the scope is Checked tracks.
 var tracks: TrackList
+
+## How Reset timing or Apply this timing to went.
+var result: MessageLine
 
 var _tool: DragimationTool
 var _reset: Button
@@ -48,20 +55,16 @@ func _init(tool: DragimationTool) -> void:
 		"The kept timing: source time (up) against playback time (right). Drag a beat "
 		+ "to move it, right-click to reset it; wheel zooms, double-click fits."
 	)
-	graph.beat_dragging.connect(_on_beat_dragging)
 	graph.beat_moved.connect(_on_beat_moved)
 	graph.beat_reset.connect(_on_beat_reset)
 	add_child(graph)
-	summary = Label.new()
-	summary.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
-	summary.custom_minimum_size = Vector2(160, 0)
-	summary.modulate = Color(1, 1, 1, 0.7)
+	summary = MessageLine.new(2)
 	add_child(summary)
 	options = TimingOptions.new()
-	options.scope_changed.connect(refresh)
+	options.scope_changed.connect(_on_cause_changed)
 	add_child(options)
 	tracks = TrackList.new(_tool)
-	tracks.changed.connect(refresh, CONNECT_DEFERRED)
+	tracks.changed.connect(_on_cause_changed, CONNECT_DEFERRED)
 	# Right below the Time row whose choice it belongs to.
 	options.add_child(tracks)
 	options.move_child(tracks, 1)
@@ -72,6 +75,7 @@ func _init(tool: DragimationTool) -> void:
 	add_child(_reset)
 	_targets = OptionButton.new()
 	_targets.tooltip_text = "Another animation of the same player."
+	_targets.item_selected.connect(_on_target_selected)
 	_apply_to = Button.new()
 	_apply_to.text = "Apply"
 	_apply_to.tooltip_text = (
@@ -86,7 +90,9 @@ func _init(tool: DragimationTool) -> void:
 	reuse.add_child(_targets)
 	reuse.add_child(_apply_to)
 	add_child(reuse)
-	_tool.target_changed.connect(refresh)
+	result = MessageLine.new(2)
+	add_child(result)
+	_tool.target_changed.connect(_on_cause_changed)
 	_tool.retimed.connect(_on_retimed)
 	refresh()
 
@@ -100,46 +106,46 @@ func refresh() -> void:
 	tracks.visible = options.scope.selected == Settings.TimeTracks.CHECKED
 	if tracks.visible:
 		tracks.refresh()
+	# The clip picked stays picked while the player has it.
+	var picked: String = _targets.get_item_text(_targets.selected) if _targets.selected >= 0 else ""
 	_targets.clear()
 	if _tool.player != null and animation != null:
 		for n: StringName in _tool.player.get_animation_list():
 			if n != _tool.animation_name:
 				_targets.add_item(String(n))
+				if String(n) == picked:
+					_targets.select(_targets.item_count - 1)
 	_apply_to.disabled = _targets.item_count == 0
 	if _targets.item_count == 0:
 		_targets.add_item("(no other animation)")
 	_targets.disabled = _apply_to.disabled
 	if animation == null:
-		graph.visible = false
 		_reset.disabled = true
 		_apply_to.disabled = true
-		summary.text = TimingSummary.NO_ANIMATION
+		_show_nothing(TimingSummary.NO_ANIMATION, MessageLine.Kind.HINT)
 		return
 	var record: DragimationTiming = DragimationTiming.from_animation(animation)
-	# A timing that cannot be shown hides the graph (not another clip's).
-	graph.visible = false
 	_reset.disabled = record.is_empty()
 	_apply_to.disabled = _apply_to.disabled or record.is_empty()
 	if not record.get_error().is_empty():
-		summary.text = TimingSummary.unreadable(record.get_error())
+		_show_nothing(TimingSummary.unreadable(record.get_error()), MessageLine.Kind.ERROR)
 		return
 	var map: DragimationTimeMap = record.get_map()
 	# The beats are the keys of the tracks in scope: no scope, no beats to show.
 	var scoped: DragimationOutcome = _tool.service.choice.scope(_tool.player, animation)
 	if not scoped.is_ok():
-		summary.text = scoped.message
+		_show_nothing(TimingSummary.NO_SCOPE, MessageLine.Kind.ERROR, scoped.message)
 		return
 	var found: DragimationOutcome = TimingPass.beats(animation, scoped.value)
 	if not found.is_ok():
-		summary.text = TimingSummary.unreadable(found.message)
+		_show_nothing(TimingSummary.unreadable(found.message), MessageLine.Kind.ERROR)
 		return
 	var err: Error = graph.set_timing(
 		map.get_source(), map.get_playback(), found.value.source, found.value.playback
 	)
 	if err != OK:
-		summary.text = TimingSummary.unshown(graph.error_message)
+		_show_nothing(TimingSummary.unshown(graph.error_message), MessageLine.Kind.ERROR)
 		return
-	graph.visible = true
 	# Fit again for another clip or a timing of another length (a user's
 	# zoom stays while the extent does).
 	var extent: float = maxf(map.get_source()[-1], map.get_playback()[-1])
@@ -147,7 +153,14 @@ func refresh() -> void:
 		_shown = animation
 		_extent = extent
 		graph.fit()
-	summary.text = TimingSummary.describe(record, animation)
+	summary.say(TimingSummary.describe(record, animation), MessageLine.Kind.HINT)
+
+
+# A timing that cannot be shown leaves the graph empty (not another clip's)
+# and the summary says why.
+func _show_nothing(why: String, kind: MessageLine.Kind, detail: String = "") -> void:
+	graph.clear()
+	summary.say(why, kind, detail)
 
 
 func _process(_delta: float) -> void:
@@ -184,36 +197,52 @@ func _on_animation_changed() -> void:
 
 
 func _on_retimed(_animation: Animation) -> void:
+	_on_cause_changed()
+
+
+# The clip, the scope, the checked tracks or the kept timing changed: a
+# refusal of Reset or Apply to said before may no longer hold.
+func _on_cause_changed() -> void:
+	result.say("", MessageLine.Kind.HINT)
 	refresh()
 
 
-# Says where the dragged beat would go, before the release commits it.
-func _on_beat_dragging(index: int, playback: float) -> void:
-	if index < graph.beat_count():
-		summary.text = TimingSummary.dragging(index, graph.beat_time(index), playback)
+func _on_target_selected(_index: int) -> void:
+	result.say("", MessageLine.Kind.HINT)
 
 
+# A beat edit's refusal is said under the graph, until the next change.
 func _on_beat_moved(index: int, playback: float) -> void:
 	_tool.cancel()
-	_tool.service.move_beat(_tool.player, _tool.animation_name, index, playback)
-	refresh()
+	_show_beat_edit(_tool.service.move_beat(_tool.player, _tool.animation_name, index, playback))
 
 
 func _on_beat_reset(index: int) -> void:
 	_tool.cancel()
-	_tool.service.reset_beat(_tool.player, _tool.animation_name, index)
-	refresh()
+	_show_beat_edit(_tool.service.reset_beat(_tool.player, _tool.animation_name, index))
 
 
 func _on_reset_pressed() -> void:
 	_tool.cancel()
-	_tool.service.reset_all(_tool.player, _tool.animation_name)
-	refresh()
+	_show_result(_tool.service.reset_all(_tool.player, _tool.animation_name))
 
 
 func _on_apply_to_pressed() -> void:
 	if _targets.selected >= 0:
 		_tool.cancel()
 		var other: StringName = StringName(_targets.get_item_text(_targets.selected))
-		_tool.service.apply_timing_to(_tool.player, _tool.animation_name, other)
-		refresh()
+		_show_result(_tool.service.apply_timing_to(_tool.player, _tool.animation_name, other))
+
+
+func _show_beat_edit(done: DragimationOutcome) -> void:
+	refresh()
+	if not done.is_ok():
+		summary.say(done.message, MessageLine.Kind.ERROR)
+	elif not String(done.value).is_empty():
+		summary.say(done.value, MessageLine.Kind.NOTE)
+
+
+func _show_result(done: DragimationOutcome) -> void:
+	refresh()
+	var kind: MessageLine.Kind = MessageLine.Kind.NOTE if done.is_ok() else MessageLine.Kind.ERROR
+	result.say(done.value if done.is_ok() else done.message, kind)

@@ -6,6 +6,8 @@ extends RefCounted
 
 ## Without an animation.
 const NO_ANIMATION: String = "Pick an animation to see its timing."
+## With no track to time under Time (the tooltip and the tool's line say why).
+const NO_SCOPE: String = "No track of this clip is timed under Time, so no beats show."
 
 
 ## The line for record, the kept timing of animation.
@@ -45,8 +47,3 @@ static func unreadable(error: String) -> String:
 ## A kept timing the graph refused (error: the graph's message).
 static func unshown(error: String) -> String:
 	return "The timing cannot be shown: " + error
-
-
-## Beat index (from 0) dragged from playback time from to playback time to.
-static func dragging(index: int, from: float, to: float) -> String:
-	return "Beat %d: %.3f s -> %.3f s (release to move it)" % [index + 1, from, to]

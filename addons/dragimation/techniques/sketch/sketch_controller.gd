@@ -53,6 +53,12 @@ func has_stroke() -> bool:
 	return _sketch.has_stroke()
 
 
+## True when a finished stroke waits whose salient points match the path's
+## (apply() would retime).
+func is_matched() -> bool:
+	return has_stroke() and _sketch.is_matched()
+
+
 ## True while the pen is down.
 func is_drawing() -> bool:
 	return _sketch.is_drawing()
