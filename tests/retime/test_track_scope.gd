@@ -36,20 +36,59 @@ func test_paths_and_the_remembered_checked_list() -> void:
 	var none: DragimationOutcome = TrackScope.checked(a)
 	assert_eq(none.error, OK)
 	assert_false(none.value.remembered, "nothing remembered yet")
-	for wrong: Variant in [["Node3D"], "Node3D", 7, PackedInt32Array([1])]:
+	var wrongs: Array = [
+		["Node3D"],
+		"Node3D",
+		7,
+		PackedInt32Array([1]),
+		{"Node3D": "position_3d"},
+		{"Node3D": PackedStringArray(["sideways_3d"])},
+		{"Node3D": PackedStringArray()},
+		{3: PackedStringArray(["value"])},
+	]
+	for wrong: Variant in wrongs:
 		a.set_meta(TrackScope.CHECKED_META, wrong)
 		var read: DragimationOutcome = TrackScope.checked(a)
-		assert_eq(read.error, ERR_INVALID_DATA, "not a list of paths: %s" % [wrong])
+		assert_eq(read.error, ERR_INVALID_DATA, "not a list of tracks: %s" % [wrong])
 		assert_null(read.value)
+	# A list of paths (as kept before): every track of each path.
 	a.set_meta(TrackScope.CHECKED_META, PackedStringArray(["Ghost:x", "Node3D", "Mesh:smile"]))
 	var kept: DragimationOutcome = TrackScope.checked(a)
 	assert_eq(kept.error, OK)
 	assert_true(kept.value.remembered)
-	assert_eq(kept.value.paths, PackedStringArray(["Node3D", "Mesh:smile"]))
+	assert_eq(kept.value.tracks, PackedInt32Array([1, 2, 3, 4]))
 	assert_eq(kept.value.dropped, PackedStringArray(["Ghost:x"]))
 	a.set_meta(TrackScope.CHECKED_META, PackedStringArray())
 	assert_true(TrackScope.checked(a).value.remembered, "an empty list is a choice too")
-	assert_eq(TrackScope.checked(a).value.paths, PackedStringArray())
+	assert_eq(TrackScope.checked(a).value.tracks, PackedInt32Array())
+	a.set_meta(TrackScope.CHECKED_META, {})
+	assert_true(TrackScope.checked(a).value.remembered, "of either kind")
+
+
+# Tracks checked one by one: by path and kind, so a node's position and
+# scale are apart; what the list names that the clip lacks is said once.
+func test_the_checked_list_by_path_and_kind() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	var list: Dictionary = TrackScope.checked_list(a, PackedInt32Array([1, 3, 4]))
+	assert_eq(
+		list,
+		{
+			"Node3D": PackedStringArray(["position_3d", "scale_3d"]),
+			"Mesh:smile": PackedStringArray(["blend_shape"]),
+		}
+	)
+	a.set_meta(TrackScope.CHECKED_META, list)
+	var kept: DragimationOutcome = TrackScope.checked(a)
+	assert_eq(kept.error, OK, kept.message)
+	assert_eq(kept.value.tracks, PackedInt32Array([1, 3, 4]), "not the rotation between them")
+	var named: Dictionary = {
+		"Node3D": PackedStringArray(["rotation_3d", "rotation_3d", "value"]),
+		"Ghost": PackedStringArray(["position_3d"]),
+	}
+	a.set_meta(TrackScope.CHECKED_META, named)
+	kept = TrackScope.checked(a)
+	assert_eq(kept.value.tracks, PackedInt32Array([2]), "the rotation, once")
+	assert_eq(kept.value.dropped, PackedStringArray(["Node3D (value)", "Ghost (position_3d)"]))
 
 
 func test_feature_tracks_are_the_node_and_below() -> void:

@@ -59,10 +59,7 @@ func test_a_huge_checked_list_with_duplicates_and_removed_paths() -> void:
 	assert_eq(got.error, OK, got.message)
 	if not got.is_ok():
 		return
-	var found: DragimationOutcome = TrackScope.from_paths(animation, got.value.paths)
-	assert_eq(found.error, OK, found.message)
-	assert_eq(found.value, PackedInt32Array([0]), "the one track, once; not the unchecked one")
-	assert_eq(got.value.paths, PackedStringArray(["Ball:position"]), "once")
+	assert_eq(got.value.tracks, PackedInt32Array([0]), "the one track, once; not the unchecked one")
 	assert_eq((got.value.dropped as PackedStringArray).size(), 7, "each removed path once")
 	assert_eq(
 		TrackScope.from_paths(animation, PackedStringArray(["Nope:x"])).error, ERR_DOES_NOT_EXIST

@@ -279,9 +279,11 @@ func _check_a_track(plugin: EditorPlugin, out_dir: String, animation: Animation)
 	var history: UndoRedo = manager.get_history_undo_redo(
 		manager.get_object_history_id(plugin.tool.player)
 	)
-	var kept: Variant = animation.get_meta(TrackScope.CHECKED_META, PackedStringArray())
+	var kept: Variant = animation.get_meta(TrackScope.CHECKED_META, {})
+	var paths: Array = (kept as Dictionary).keys() if kept is Dictionary else []
+	paths.sort()
 	var out: Dictionary = {
-		"checked": Array(kept as PackedStringArray) if kept is PackedStringArray else [],
+		"checked": paths,
 		"action": history.get_current_action_name(),
 	}
 	Settings.set_value("time_tracks", saved)

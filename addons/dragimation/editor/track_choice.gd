@@ -70,7 +70,7 @@ func scope(player: AnimationPlayer, animation: Animation) -> DragimationOutcome:
 
 ## The checked tracks of animation (the feature's until a list is
 ## remembered), maybe none: the outcome's value is {"tracks", "note"}, the
-## note naming the checked paths the clip no longer has (left out). Refused
+## note naming the checked tracks the clip no longer has (left out). Refused
 ## when the remembered list cannot be read.
 func checked(player: AnimationPlayer, animation: Animation) -> DragimationOutcome:
 	var kept: DragimationOutcome = TrackScope.checked(animation)
@@ -78,10 +78,7 @@ func checked(player: AnimationPlayer, animation: Animation) -> DragimationOutcom
 		return kept
 	var out: Dictionary = {"tracks": PackedInt32Array(), "note": ""}
 	if kept.value.remembered:
-		var found: DragimationOutcome = TrackScope.from_paths(animation, kept.value.paths)
-		if not found.is_ok():
-			return found
-		out.tracks = found.value
+		out.tracks = kept.value.tracks
 	else:
 		out.tracks = _feature_tracks(player, animation)
 	if not kept.value.dropped.is_empty():

@@ -6,10 +6,10 @@ extends RefCounted
 ## other tracks keep their keys exactly. Runtime-safe: no editor API.
 ##
 ## The checked list of a clip is remembered in its metadata (CHECKED_META,
-## the paths as `inspect` prints them), so it travels with the clip as its
-## kept timing does.
+## track by track: each path as `inspect` prints it with the kinds checked),
+## so it travels with the clip as its kept timing does.
 
-## The metadata key of a clip's checked list (a PackedStringArray of paths).
+## The metadata key of a clip's checked list ({path: PackedStringArray of kinds}).
 const CHECKED_META: StringName = &"dragimation_checked_tracks"
 ## The kinds of track by Animation.TrackType, as `inspect` names them.
 const TYPES: PackedStringArray = [
@@ -73,10 +73,6 @@ static func paths(animation: Animation) -> PackedStringArray:
 	return out
 
 
-## The checked list remembered for animation: the outcome's value is
-## {"remembered" (false before the first choice), "paths" (those the clip
-## has), "dropped" (those it no longer has), each path once}; refused
-## (ERR_INVALID_DATA) when the metadata is not a list of paths, e.g. edited
 ## The kinds (TYPES) of the tracks of animation with path path, each once,
 ## in track order ("position_3d", "rotation_3d").
 static func kinds(animation: Animation, path: String) -> PackedStringArray:
@@ -89,35 +85,70 @@ static func kinds(animation: Animation, path: String) -> PackedStringArray:
 	return names
 
 
-## by hand.
+## The checked list remembered for animation, track by track: the outcome's
+## value is {"remembered" (false before the first choice), "tracks" (the
+## checked tracks the clip has, sorted), "dropped" (what the list names that
+## the clip no longer has, each once: "path (kind)", or a path of an old
+## list)}. The list is a Dictionary {path: PackedStringArray of kinds}, as
+## checked_list makes it; a list of paths (as kept before tracks were
+## checked one by one) means every track of each path. Refused
+## (ERR_INVALID_DATA) when the metadata is neither, e.g. edited by hand.
 static func checked(animation: Animation) -> DragimationOutcome:
 	var out: Dictionary = {
-		"remembered": false, "paths": PackedStringArray(), "dropped": PackedStringArray()
+		"remembered": false, "tracks": PackedInt32Array(), "dropped": PackedStringArray()
 	}
 	if not animation.has_meta(CHECKED_META):
 		return DragimationOutcome.ok(out)
 	var kept: Variant = animation.get_meta(CHECKED_META)
-	if not kept is PackedStringArray:
+	var named: Dictionary = _checked_names(kept)
+	if named.is_empty() and not _is_empty_list(kept):
 		return DragimationOutcome.failed(
 			ERR_INVALID_DATA,
 			(
 				(
-					"The clip's checked tracks (metadata %s) are not a list of track paths; "
+					"The clip's checked tracks (metadata %s) are not a list of tracks; "
 					+ "check the tracks to time again."
 				)
 				% CHECKED_META
 			)
 		)
 	out.remembered = true
-	var have: PackedStringArray = paths(animation)
-	# Each path once: a list edited by hand may name one many times.
-	for path: String in kept as PackedStringArray:
-		if path in have:
-			if not path in out.paths:
-				out.paths.append(path)
-		elif not path in out.dropped:
-			out.dropped.append(path)
+	# Each track once: a list edited by hand may name one many times.
+	var found: Dictionary = {}
+	for t: int in animation.get_track_count():
+		var path: String = str(animation.track_get_path(t))
+		var kinds_checked: Variant = named.get(path)
+		if kinds_checked == null:
+			continue
+		var kind: String = TYPES[animation.track_get_type(t)]
+		if kinds_checked.is_empty() or kind in kinds_checked:
+			out.tracks.append(t)
+			found[path + " (" + kind + ")"] = true
+			found[path] = true
+	for path: String in named:
+		var kinds_checked: PackedStringArray = named[path]
+		if kinds_checked.is_empty():
+			if not found.has(path):
+				out.dropped.append(path)
+			continue
+		for kind: String in kinds_checked:
+			if not found.has(path + " (" + kind + ")"):
+				out.dropped.append(path + " (" + kind + ")")
 	return DragimationOutcome.ok(out)
+
+
+## The checked list of animation's tracks (indices) as checked() reads it
+## and the clip keeps it: {path: PackedStringArray of the kinds checked}.
+static func checked_list(animation: Animation, tracks: PackedInt32Array) -> Dictionary:
+	var out: Dictionary = {}
+	for t: int in tracks:
+		var path: String = str(animation.track_get_path(t))
+		var kind: String = TYPES[animation.track_get_type(t)]
+		var checked_kinds: PackedStringArray = out.get(path, PackedStringArray())
+		if not kind in checked_kinds:
+			checked_kinds.append(kind)
+		out[path] = checked_kinds
+	return out
 
 
 ## The feature's tracks: those animating feature or a node below it, and,
@@ -207,6 +238,41 @@ static func restrict(
 	out.new_length = new_length
 	out.key_count = key_count
 	return DragimationOutcome.ok(out)
+
+
+# What a kept list names: {path: PackedStringArray of kinds (empty: every
+# kind, as an old list of paths meant)}, each path once; {} when it is not a
+# list (or names nothing).
+static func _checked_names(kept: Variant) -> Dictionary:
+	var out: Dictionary = {}
+	if kept is PackedStringArray:
+		for path: String in kept as PackedStringArray:
+			out[path] = PackedStringArray()
+		return out
+	if not kept is Dictionary:
+		return {}
+	for path: Variant in kept:
+		var named: Variant = (kept as Dictionary)[path]
+		if not path is String or not named is PackedStringArray:
+			return {}
+		var kinds_named: PackedStringArray = PackedStringArray()
+		for kind: String in named as PackedStringArray:
+			if not kind in TYPES:
+				return {}
+			if not kind in kinds_named:
+				kinds_named.append(kind)
+		if kinds_named.is_empty():
+			return {}
+		out[path] = kinds_named
+	return out
+
+
+# An empty list is a choice too (nothing checked), of either form.
+static func _is_empty_list(kept: Variant) -> bool:
+	return (
+		(kept is PackedStringArray and (kept as PackedStringArray).is_empty())
+		or (kept is Dictionary and (kept as Dictionary).is_empty())
+	)
 
 
 static func _bone_below(skeleton: Skeleton3D, bone: int, ancestor: int) -> bool:

@@ -65,7 +65,7 @@ func test_the_list_shows_the_tracks_with_the_features_checked_first() -> void:
 	assert_eq(Probe.group_for(_list, "Ball").get_child_count(), 1, "grouped by node")
 	assert_true(Probe.item_for(_list, "Ball").is_checked(0), "the feature's track is checked")
 	assert_false(Probe.item_for(_list, "Post").is_checked(0))
-	assert_eq(_list.checked_paths(), PackedStringArray(["Ball"]))
+	assert_eq(Probe.checked_paths(_list), PackedStringArray(["Ball"]))
 	assert_eq(
 		Probe.item_for(_list, "Ball").get_text(1), "position_3d", "its kind, as inspect names it"
 	)
@@ -80,9 +80,9 @@ func test_a_change_is_remembered_in_the_clip_as_one_undo_step() -> void:
 	var version: int = _history().get_version()
 	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	assert_eq(_history().get_version(), version + 1, "one undo step")
-	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Ball", "Post"]))
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), _list_of(["Ball", "Post"]))
 	Probe.toggle(_list, Probe.group_for(_list, "Ball"))
-	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), _list_of(["Post"]))
 	_list.refresh()
 	assert_false(Probe.item_for(_list, "Ball").is_checked(0), "shown as remembered")
 	assert_true(Probe.item_for(_list, "Post").is_checked(0))
@@ -90,10 +90,10 @@ func test_a_change_is_remembered_in_the_clip_as_one_undo_step() -> void:
 	var file: String = "user://dragimation_track_list_test.tres"
 	assert_eq(ResourceSaver.save(animation, file), OK)
 	var loaded: Animation = ResourceLoader.load(file, "", ResourceLoader.CACHE_MODE_IGNORE)
-	assert_eq(loaded.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
+	assert_eq(loaded.get_meta(TrackScope.CHECKED_META), _list_of(["Post"]))
 	DirAccess.remove_absolute(ProjectSettings.globalize_path(file))
 	assert_true(_history().undo())
-	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Ball", "Post"]))
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), _list_of(["Ball", "Post"]))
 	assert_true(Probe.item_for(_list, "Ball").is_checked(0), "undo shows the list again")
 	assert_true(_history().undo())
 	assert_false(animation.has_meta(TrackScope.CHECKED_META), "undo forgets the first choice")
@@ -104,7 +104,7 @@ func test_every_retime_times_only_the_checked_tracks() -> void:
 	var before: Array = Fixtures.dump(animation)
 	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	Probe.toggle(_list, Probe.item_for(_list, "Ball"))
-	assert_eq(_list.checked_paths(), PackedStringArray(["Post"]))
+	assert_eq(Probe.checked_paths(_list), PackedStringArray(["Post"]))
 	var ball: Array = _track(animation, BALL)
 	_panel.refresh()
 	assert_eq(_panel.graph.beat_count(), 2, "the post's beats")
@@ -133,8 +133,8 @@ func test_an_empty_list_refuses_the_performance_and_changes_nothing() -> void:
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 0.6, 2.0]), OK, _tool.message)
 	var timed: Array = Fixtures.dump(animation)
 	Probe.toggle(_list, Probe.item_for(_list, "Ball"))
-	assert_eq(_list.checked_paths(), PackedStringArray())
-	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray())
+	assert_eq(Probe.checked_paths(_list), PackedStringArray())
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), {})
 	var version: int = _history().get_version()
 	var timeline: Control = _plugin._dock.timeline
 	timeline.size = Vector2(420, 44)
@@ -161,7 +161,7 @@ func test_a_checked_path_the_clip_no_longer_has_is_dropped_and_said() -> void:
 	_panel.refresh()
 	assert_true(_list.note.visible)
 	assert_has(_list.note.text, "Gone:position")
-	assert_eq(_list.checked_paths(), PackedStringArray(["Post"]), "the list shows what exists")
+	assert_eq(Probe.checked_paths(_list), PackedStringArray(["Post"]), "the list shows what exists")
 	var ball: Array = _track(animation, BALL)
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 	assert_has(_tool.message, "Gone:position", "the retime says so")
@@ -171,7 +171,7 @@ func test_a_checked_path_the_clip_no_longer_has_is_dropped_and_said() -> void:
 	Probe.toggle(_list, Probe.item_for(_list, "Ball"))
 	assert_eq(
 		animation.get_meta(TrackScope.CHECKED_META),
-		PackedStringArray(["Ball", "Post"]),
+		_list_of(["Ball", "Post"]),
 		"the next change forgets it"
 	)
 
@@ -182,12 +182,12 @@ func test_a_list_that_cannot_be_read_is_said_and_refused_until_checked_again() -
 	animation.set_meta(TrackScope.CHECKED_META, ["Post"])
 	_panel.refresh()
 	assert_true(_list.note.visible)
-	assert_has(_list.note.text, "not a list of track paths")
+	assert_has(_list.note.text, "not a list of tracks")
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), ERR_INVALID_DATA)
 	assert_has(_tool.message, "check the tracks to time again")
 	assert_eq(Fixtures.dump(animation), before, "nothing changed")
 	Probe.toggle(_list, Probe.item_for(_list, "Post"))
-	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), _list_of(["Post"]))
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 
 
@@ -220,10 +220,12 @@ func test_the_list_is_remembered_per_animation() -> void:
 	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	_tool.set_animation(&"other")
 	_panel.refresh()
-	assert_eq(_list.checked_paths(), PackedStringArray(["Ball"]), "the other clip: the feature's")
+	assert_eq(
+		Probe.checked_paths(_list), PackedStringArray(["Ball"]), "the other clip: the feature's"
+	)
 	_tool.set_animation(&"bounce")
 	_panel.refresh()
-	assert_eq(_list.checked_paths(), PackedStringArray(["Ball", "Post"]), "this clip's own")
+	assert_eq(Probe.checked_paths(_list), PackedStringArray(["Ball", "Post"]), "this clip's own")
 	library.remove_animation(&"other")
 
 
@@ -238,7 +240,7 @@ func test_garbage_metadata_checked_over_then_undone_and_redone_exactly() -> void
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), ERR_INVALID_DATA, "refused")
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "refused: nothing changed")
 	Probe.toggle(_list, Probe.item_for(_list, "Post"))
-	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Post"]))
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), _list_of(["Post"]))
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 	var timed: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
 	assert_ne(timed, before, "the post was timed")
@@ -269,7 +271,7 @@ func test_a_huge_list_of_duplicate_and_removed_paths() -> void:
 		paths.append_array(["Post", "Gone:position", "Post", "Ball"])
 	animation.set_meta(TrackScope.CHECKED_META, paths)
 	_panel.refresh()
-	assert_eq(_list.checked_paths(), PackedStringArray(["Ball", "Post"]))
+	assert_eq(Probe.checked_paths(_list), PackedStringArray(["Ball", "Post"]))
 	assert_eq(_list.note.text.count("Gone:position"), 1, "a removed path is said once")
 	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 	assert_eq(_tool.message.count("Gone:position"), 1, "and once in the retime's message")
@@ -284,6 +286,108 @@ func test_a_huge_list_of_duplicate_and_removed_paths() -> void:
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), timed, "undo the reset: the timing")
 	assert_true(_history().undo())
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "undo the retime: exactly")
+
+
+# A node's position and scale are checked apart: one row per track under
+# the node, the clip's list kept by path and kind.
+func test_tracks_are_checked_one_by_one_under_their_node() -> void:
+	var animation: Animation = _tool.get_animation()
+	var scale: int = animation.add_track(Animation.TYPE_SCALE_3D)
+	animation.track_set_path(scale, "Ball")
+	animation.scale_track_insert_key(scale, 0.0, Vector3.ONE)
+	animation.scale_track_insert_key(scale, 1.0, Vector3(1.2, 0.8, 1.0))
+	animation.scale_track_insert_key(scale, 2.0, Vector3.ONE)
+	_panel.refresh()
+	var group: TreeItem = Probe.group_for(_list, "Ball")
+	assert_eq(group.get_child_count(), 2, "the ball's position and scale, each a row")
+	var squash: TreeItem = Probe.item_for(_list, "Ball", "scale_3d")
+	assert_not_null(squash, "the scale track's row")
+	assert_true(squash.is_checked(0), "the feature's tracks, all checked first")
+	Probe.toggle(_list, squash)
+	assert_eq(
+		animation.get_meta(TrackScope.CHECKED_META),
+		{"Ball": PackedStringArray(["position_3d"])},
+		"kept by path and kind"
+	)
+	assert_true(group.is_indeterminate(0), "the node's box shows some checked")
+	var squash_keys: Array = _track(animation, scale)
+	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+	assert_almost_eq(animation.track_get_key_time(BALL, 2), 1.2, 1e-6, "the move is timed")
+	assert_eq(_track(animation, scale), squash_keys, "the squash keeps every key")
+	assert_true(_history().undo())
+	assert_true(_history().undo())
+	animation.remove_track(scale)
+
+
+# An old list (paths only, as kept before tracks were checked one by one)
+# means every track of each path.
+func test_an_old_list_of_paths_means_every_track_of_each_path() -> void:
+	var animation: Animation = _tool.get_animation()
+	var scale: int = animation.add_track(Animation.TYPE_SCALE_3D)
+	animation.track_set_path(scale, "Ball")
+	animation.scale_track_insert_key(scale, 1.0, Vector3(1.2, 0.8, 1.0))
+	animation.set_meta(TrackScope.CHECKED_META, PackedStringArray(["Ball"]))
+	_panel.refresh()
+	assert_true(Probe.item_for(_list, "Ball", "position_3d").is_checked(0))
+	assert_true(Probe.item_for(_list, "Ball", "scale_3d").is_checked(0), "every track of the path")
+	assert_false(Probe.item_for(_list, "Post").is_checked(0))
+	var scoped: DragimationOutcome = _tool.service.choice.scope(_tool.player, animation)
+	assert_eq(scoped.value, PackedInt32Array([BALL, scale]), "both in scope")
+	# The next change keeps it the new way; undo gives the old list back exactly.
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), _list_of(["Ball", "Post", "Ball:s"]))
+	assert_true(_history().undo())
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Ball"]))
+	animation.remove_track(scale)
+
+
+# Back to All tracks: the clip forgets its list, as one undo step.
+func test_all_tracks_forgets_the_clips_list_as_one_undo_step() -> void:
+	var animation: Animation = _tool.get_animation()
+	Probe.toggle(_list, Probe.item_for(_list, "Post"))
+	var kept: Variant = animation.get_meta(TrackScope.CHECKED_META)
+	var version: int = _history().get_version()
+	_panel.options.scope.select(Settings.TimeTracks.ALL)
+	_panel.options.scope.item_selected.emit(Settings.TimeTracks.ALL)
+	assert_false(animation.has_meta(TrackScope.CHECKED_META), "the clip keeps no list")
+	assert_eq(_history().get_version(), version + 1, "one undo step")
+	assert_eq(_history().get_current_action_name(), "Dragimation: time all tracks")
+	assert_true(_history().undo())
+	assert_eq(animation.get_meta(TrackScope.CHECKED_META), kept, "undo: the list back")
+	assert_eq(Settings.value("time_tracks"), Settings.TimeTracks.CHECKED, "and the choice")
+	await get_tree().process_frame
+	assert_eq(_panel.options.scope.selected, Settings.TimeTracks.CHECKED, "shown")
+	assert_true(_history().redo())
+	assert_false(animation.has_meta(TrackScope.CHECKED_META), "redo: forgotten again")
+	assert_eq(Settings.value("time_tracks"), Settings.TimeTracks.ALL)
+	# Without a list, All tracks is only the choice: no undo step.
+	version = _history().get_version()
+	_panel.options.scope.item_selected.emit(Settings.TimeTracks.CHECKED)
+	_panel.options.scope.item_selected.emit(Settings.TimeTracks.ALL)
+	assert_eq(_history().get_version(), version, "nothing of the clip changed")
+
+
+# Nothing checked: no beats, but the graph stays where it is.
+func test_unchecking_everything_keeps_the_graph() -> void:
+	Probe.toggle(_list, Probe.group_for(_list, "Ball"))
+	assert_eq(Probe.checked_paths(_list), PackedStringArray())
+	await get_tree().process_frame
+	assert_true(_panel.graph.visible, "the graph stays")
+	assert_eq(_panel.graph.beat_count(), 0, "without beats")
+	assert_has(_panel.summary.text, "no beats show")
+	assert_has(_panel.summary.tooltip_text, "No track of 'bounce' is checked", "why, in full")
+
+
+# The checked list that names paths' position tracks (and "Ball:s", the
+# ball's scale), as the list keeps it.
+func _list_of(paths: Array) -> Dictionary:
+	var out: Dictionary = {}
+	for path: String in paths:
+		if path == "Ball:s":
+			out["Ball"] = PackedStringArray(["position_3d", "scale_3d"])
+		else:
+			out[path] = PackedStringArray(["position_3d"])
+	return out
 
 
 # Every key of track t as bytes: time, value and transition.

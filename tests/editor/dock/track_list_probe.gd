@@ -4,14 +4,25 @@ extends RefCounted
 ## no such lookups.
 
 
-## The item of track path path in list, or null.
-static func item_for(list: Control, path: String) -> TreeItem:
+## The item of the track with path path (and kind, when given) in list, or null.
+static func item_for(list: Control, path: String, kind: String = "") -> TreeItem:
 	var root: TreeItem = list.tree.get_root()
 	for group: TreeItem in root.get_children() if root != null else []:
 		for item: TreeItem in group.get_children():
-			if item.get_metadata(0) == path:
+			if item.get_text(0) == path and (kind.is_empty() or item.get_text(1) == kind):
 				return item
 	return null
+
+
+## The paths of the rows checked in list, in track order, each once.
+static func checked_paths(list: Control) -> PackedStringArray:
+	var out: PackedStringArray = PackedStringArray()
+	var root: TreeItem = list.tree.get_root()
+	for group: TreeItem in root.get_children() if root != null else []:
+		for item: TreeItem in group.get_children():
+			if item.is_checked(0) and not item.get_text(0) in out:
+				out.append(item.get_text(0))
+	return out
 
 
 ## The group item of node (its path as the animation's tracks name it), or null.

@@ -5,8 +5,9 @@ extends VBoxContainer
 ## keep the acted in-betweens and their tolerance. It reads and writes the
 ## settings only; the retime service reads them at the commit.
 
-## The tracks in scope changed (the beats shown depend on them).
-signal scope_changed
+## The choice of tracks in scope changed from one Settings.TimeTracks to
+## another (the beats shown depend on it).
+signal scope_changed(from: int, to: int)
 
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const KEEP_LENGTH: String = "Keep the loop length"
@@ -68,8 +69,9 @@ func refresh(animation: Animation) -> void:
 
 
 func _on_scope_selected(index: int) -> void:
+	var before: int = int(Settings.value("time_tracks"))
 	Settings.set_value("time_tracks", index)
-	scope_changed.emit()
+	scope_changed.emit(before, index)
 
 
 func _on_tolerance_changed(value: float) -> void:

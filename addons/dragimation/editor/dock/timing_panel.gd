@@ -61,7 +61,7 @@ func _init(tool: DragimationTool) -> void:
 	summary = MessageLine.new(2)
 	add_child(summary)
 	options = TimingOptions.new()
-	options.scope_changed.connect(_on_cause_changed)
+	options.scope_changed.connect(_on_scope_changed)
 	add_child(options)
 	tracks = TrackList.new(_tool)
 	tracks.changed.connect(_on_cause_changed, CONNECT_DEFERRED)
@@ -205,6 +205,13 @@ func _on_retimed(_animation: Animation) -> void:
 func _on_cause_changed() -> void:
 	result.say("", MessageLine.Kind.HINT)
 	refresh()
+
+
+# All tracks: the clip keeps no checked list (track_list.gd forgets it).
+func _on_scope_changed(from: int, to: int) -> void:
+	if to == Settings.TimeTracks.ALL and from != to:
+		tracks.forget(from)
+	_on_cause_changed()
 
 
 func _on_target_selected(_index: int) -> void:
