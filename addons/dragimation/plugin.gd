@@ -29,6 +29,8 @@ func _enter_tree() -> void:
 	tool = DragimationTool.new()
 	tool.service.undo_redo = get_undo_redo()
 	tool.target_changed.connect(update_overlays)
+	# Undo and redo too: the 2D editor redraws its overlay only when asked.
+	tool.keys_changed.connect(update_overlays)
 	tool.action_refused.connect(_on_action_refused)
 	tool.retimed.connect(_on_retimed)
 	_save_guard = SaveGuard.new(tool)

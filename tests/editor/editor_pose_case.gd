@@ -9,6 +9,7 @@ extends "res://tests/runner/test_case.gd"
 ## nudged off it. Subclasses say which scene, feature and view.
 
 const TargetTiming := preload("res://tests/support/target_timing.gd")
+const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
 const PLUGIN_SCRIPT: String = "res://addons/dragimation/plugin.gd"
 const FOLDER: String = "res://build/test-save"
 
@@ -174,6 +175,44 @@ func test_the_loop_ends_with_the_scenes_own_pose() -> void:
 	assert_eq(EditorInterface.get_edited_scene_root(), _scene, "back on the copy")
 
 
+# After undoing a beat move the overlay is drawn again at once (the 2D
+# editor redraws it only when asked), with the clip's keys as they are.
+func test_undoing_a_beat_move_draws_the_path_again() -> void:
+	await _take()
+	var animation: Animation = _tool.get_animation()
+	var retimed: PackedFloat64Array = PathOverlay.key_times(animation)
+	var moved: DragimationOutcome = _tool.service.move_beat(
+		_tool.player, _tool.animation_name, 2, (retimed[1] + retimed[2]) / 2.0
+	)
+	assert_eq(moved.error, OK, moved.message)
+	await _frames(3)
+	assert_true(_history().undo(), "the beat move undone")
+	assert_false(_tool._path.is_sampled(), "the path is stale")
+	await _frames(3)
+	assert_true(_tool._path.is_sampled(), "the overlay was drawn again, the path sampled anew")
+	assert_eq(_tool._path.key_times, retimed, "a dot at every key as the clip has them")
+
+
+# The loop moves the scene when the frame begins: every node's processing
+# in that frame sees the new pose, the editor's viewports too (where the
+# transform gizmo and the selection box follow the selected node), so they
+# do not trail the node by a frame.
+func test_the_loop_moves_the_scene_before_the_frame_is_processed() -> void:
+	await _take()
+	var first: FrameProbe = FrameProbe.new(_feature(), -1000000)
+	var last: FrameProbe = FrameProbe.new(_feature(), 1000000)
+	add_child_autofree(first)
+	add_child_autofree(last)
+	await _frames(12)
+	assert_true(_tool.is_reviewing())
+	assert_gt(first.seen.size(), 8, "frames seen")
+	assert_eq(first.seen, last.seen, "the first and the last node to process see one pose")
+	var moving: bool = false
+	for i: int in range(1, first.seen.size()):
+		moving = moving or first.seen[i] != first.seen[i - 1]
+	assert_true(moving, "while the loop moves it")
+
+
 func test_disabling_the_plugin_ends_the_loop_with_the_scenes_own_pose() -> void:
 	# A second instance of the plugin, driven directly, then removed.
 	var second: EditorPlugin = load(PLUGIN_SCRIPT).new()
@@ -293,3 +332,18 @@ func _motion(at: Vector2) -> InputEventMouseMotion:
 	event.position = at
 	event.button_mask = MOUSE_BUTTON_MASK_LEFT
 	return event
+
+
+## Records where a node is when it processes, at a process priority.
+class FrameProbe:
+	extends Node
+	## The position seen at each frame.
+	var seen: Array = []
+	var _node: Node
+
+	func _init(node: Node, priority: int) -> void:
+		_node = node
+		process_priority = priority
+
+	func _process(_delta: float) -> void:
+		seen.append(_node.get("position"))

@@ -14,6 +14,9 @@ signal message_changed(text: String, is_error: bool)
 ## A problem with something the user just did (a press, a release).
 signal action_refused(text: String)
 signal retimed(animation: Animation)
+## The timed clip's keys changed by any way (a commit, undo, redo, an edit
+## by hand): what is drawn of its path is stale.
+signal keys_changed
 
 ## What a viewport press does: drag the feature along its path
 ## (Dragimation), or draw a stroke anywhere and match it (Sketching).
@@ -297,6 +300,7 @@ func _enter_target() -> void:
 func _on_animation_changed() -> void:
 	_path.invalidate()
 	service.review.stop()
+	keys_changed.emit()
 
 
 func _update_message() -> void:
