@@ -177,9 +177,20 @@ func _make_toggle() -> Button:
 	var button: Button = Button.new()
 	button.text = "Dragimation"
 	button.icon = ICON
-	# As Godot's own toolbar toggles (Select, Move...): pressed reads as on.
+	# As Godot's own toolbar toggles (Select, Move...), and on reads plainly
+	# on in the menu's panel too (its grey is the panel's): accent text and
+	# an accent-tinted background.
 	button.theme_type_variation = &"FlatButton"
 	button.toggle_mode = true
+	var theme: Theme = EditorInterface.get_editor_theme()
+	var accent: Color = theme.get_color(&"accent_color", &"Editor")
+	for state: StringName in [&"font_pressed_color", &"font_hover_pressed_color"]:
+		button.add_theme_color_override(state, accent)
+	var pressed: StyleBox = theme.get_stylebox(&"pressed", &"FlatButton").duplicate()
+	if pressed is StyleBoxFlat:
+		(pressed as StyleBoxFlat).bg_color = Color(accent, 0.25)
+	for state: StringName in [&"pressed", &"hover_pressed"]:
+		button.add_theme_stylebox_override(state, pressed)
 	button.tooltip_text = "Time the selected node's animation by dragging it along its motion path."
 	var shortcut: Shortcut = Shortcut.new()
 	var key: InputEventKey = InputEventKey.new()
