@@ -6,6 +6,7 @@ extends RefCounted
 ## name one file (and, after a colon, one test).
 
 const SuiteRunner := preload("res://tests/runner/suite_runner.gd")
+const DefaultSettings := preload("res://tests/support/default_settings.gd")
 
 
 ## Runs the tests with the plugin under test reachable as Engine meta.
@@ -23,9 +24,12 @@ func run(plugin: EditorPlugin) -> void:
 		var cut: int = only.rfind(".gd:")
 		target = only if cut < 0 else only.substr(0, cut + 3)
 		test_name = "" if cut < 0 else only.substr(cut + 4)
+	var settings: DefaultSettings = DefaultSettings.new()
+	settings.apply()
 	var runner: SuiteRunner = SuiteRunner.new()
 	runner.open()
 	await runner.run(EditorInterface.get_base_control(), target, test_name)
 	runner.close()
+	settings.restore()
 	Engine.remove_meta(&"dragimation_plugin")
 	tree.quit(1 if runner.failed > 0 else 0)

@@ -8,6 +8,7 @@ extends RefCounted
 ## and whether anything was retimed (result.json). Mode 2d or 3d, files in
 ## DRAGIMATION_WINDOWED_DIR.
 
+const DefaultSettings := preload("res://tests/support/default_settings.gd")
 const SCENE_2D: String = "res://tests/editor/scenes/ball_2d.tscn"
 const SCENE_3D: String = "res://tests/editor/scenes/ball_3d.tscn"
 
@@ -15,6 +16,8 @@ const SCENE_3D: String = "res://tests/editor/scenes/ball_3d.tscn"
 ## Drives the editor; quits it when the shell script says it is done.
 func run(plugin: EditorPlugin) -> void:
 	var tree: SceneTree = plugin.get_tree()
+	var settings: DefaultSettings = DefaultSettings.new()
+	settings.apply()
 	var out_dir: String = OS.get_environment("DRAGIMATION_WINDOWED_DIR")
 	var is_2d: bool = OS.get_environment("DRAGIMATION_WINDOWED_MODE") == "2d"
 	EditorInterface.get_base_control().get_window().mode = Window.MODE_MAXIMIZED
@@ -72,6 +75,7 @@ func run(plugin: EditorPlugin) -> void:
 	)
 	await _wait_for(tree, out_dir.path_join("done"))
 	pad.free()
+	settings.restore()
 	tree.quit(0)
 
 

@@ -11,6 +11,7 @@ extends RefCounted
 ## box is (tracks.json) and reports what the shell's click checked. Files go
 ## to DRAGIMATION_WINDOWED_DIR.
 
+const DefaultSettings := preload("res://tests/support/default_settings.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
@@ -26,6 +27,8 @@ const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 ## Drives the editor; quits it when the shell script says it is done.
 func run(plugin: EditorPlugin) -> void:
 	var tree: SceneTree = plugin.get_tree()
+	var settings: DefaultSettings = DefaultSettings.new()
+	settings.apply()
 	var out_dir: String = OS.get_environment("DRAGIMATION_WINDOWED_DIR")
 	var mode: String = OS.get_environment("DRAGIMATION_WINDOWED_MODE")
 	var is_2d: bool = mode in ["2d", "coin"]
@@ -178,6 +181,7 @@ func run(plugin: EditorPlugin) -> void:
 	while not FileAccess.file_exists(out_dir.path_join("done")) and waited < 240.0:
 		await tree.create_timer(0.2).timeout
 		waited += 0.2
+	settings.restore()
 	tree.quit(0)
 
 
