@@ -48,7 +48,6 @@ BOUNDARIES = {
 # function, or for a comment the words found). The lead empties this list
 # as that work lands; a fixed entry fails below until it is removed.
 ALLOWED = [
-    ("out_parameter", "addons/dragimation/editor/own_resource.gd", "save_copy"),
     ("sentence", "addons/dragimation/editor/target_finder.gd", "problem"),
     ("sentence", "addons/dragimation/editor/tool_status.gd", "blocking"),
     ("error_state", "addons/dragimation/kept_timing/dragimation_timing.gd", "get_error"),
