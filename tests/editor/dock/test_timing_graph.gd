@@ -75,13 +75,50 @@ func test_drag_a_beat_moves_it_between_its_neighbours() -> void:
 	assert_eq(_moved[0][0], 1)
 	assert_almost_eq(_moved[0][1], 1.5, 1e-5)
 	assert_eq(graph.drag_label(), "", "nothing written once dropped")
-	# Past the next beat (2.5 s): stops short of it.
+	# Past the next beat (2.5 s): stops a frame short of it.
 	_press(graph, beat, MOUSE_BUTTON_LEFT, true)
 	_move(graph, graph.to_screen(9.0, 1.0))
 	_press(graph, graph.to_screen(9.0, 1.0), MOUSE_BUTTON_LEFT, false)
-	assert_almost_eq(_moved[1][1], 2.5 - TimingGraph.MIN_GAP, 1e-9, "order is kept")
+	assert_almost_eq(_moved[1][1], 2.5 - 1.0 / 30.0, 1e-9, "order is kept, a frame apart")
 	# The first beat cannot go before 0.
 	assert_almost_eq(graph.drag_limit(0, -3.0), 0.0, 0.0)
+
+
+# A beat dragged into a neighbour stops a frame of the clip from it (not a
+# hair apart, a pop on playback), on either side.
+func test_a_beat_dragged_into_a_neighbour_stays_a_frame_from_it() -> void:
+	var graph: Control = _graph()
+	graph.min_gap = 1.0 / 24.0
+	var beat: Vector2 = graph.to_screen(2.0, 1.0)
+	_press(graph, beat, MOUSE_BUTTON_LEFT, true)
+	_move(graph, graph.to_screen(2.49, 1.0))
+	assert_eq(graph.drag_label(), "2.000 -> 2.458 s", "where it stops, written as dragged")
+	_press(graph, graph.to_screen(2.49, 1.0), MOUSE_BUTTON_LEFT, false)
+	assert_almost_eq(_moved[0][1], 2.5 - 1.0 / 24.0, 1e-9, "a frame before the next")
+	_press(graph, beat, MOUSE_BUTTON_LEFT, true)
+	_move(graph, graph.to_screen(-4.0, 1.0))
+	_press(graph, graph.to_screen(-4.0, 1.0), MOUSE_BUTTON_LEFT, false)
+	assert_almost_eq(_moved[1][1], 1.0 / 24.0, 1e-9, "a frame after the one before")
+	assert_almost_eq(graph.drag_limit(2, 1.0), 2.0 + 1.0 / 24.0, 1e-9, "the last one too")
+
+
+# Beats authored nearer than a frame: a drag may part them, never bring
+# them closer, and never swaps them.
+func test_beats_nearer_than_a_frame_only_part() -> void:
+	var graph: Control = TimingGraph.new()
+	graph.size = Vector2(400, 300)
+	add_child_autofree(graph)
+	graph.set_timing(
+		PackedFloat64Array([0.0, 2.0]),
+		PackedFloat64Array([0.0, 2.0]),
+		PackedFloat64Array([0.0, 1.0, 1.01, 2.0]),
+		PackedFloat64Array([0.0, 1.0, 1.01, 2.0])
+	)
+	assert_almost_eq(graph.drag_limit(1, 1.005), 1.0, 1e-12, "no closer to the next")
+	assert_almost_eq(graph.drag_limit(1, 0.5), 0.5, 1e-12, "away from it, freely")
+	assert_almost_eq(graph.drag_limit(2, 1.0), 1.01, 1e-12, "no closer to the one before")
+	assert_almost_eq(graph.drag_limit(2, 1.5), 1.5, 1e-12)
+	assert_almost_eq(graph.drag_limit(2, 1.99), 2.0 - 1.0 / 30.0, 1e-12, "a frame from the last")
 
 
 func test_click_without_moving_changes_nothing() -> void:

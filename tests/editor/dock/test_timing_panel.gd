@@ -157,6 +157,30 @@ func test_dragging_a_beat_moves_it_as_one_undo_step() -> void:
 	assert_eq(animation.get_meta(META), moved_meta)
 
 
+# Dragged into its neighbour, a beat lands a frame of the clip (its step)
+# from it, not a hair apart.
+func test_a_beat_dragged_into_its_neighbour_lands_a_frame_from_it() -> void:
+	var animation: Animation = _tool.get_animation()
+	var step: float = animation.step
+	animation.step = 1.0 / 24.0
+	_perform([0.0, 2.0], [0.0, 2.0 + 1e-3])
+	_panel.refresh()
+	var graph: Control = _panel.graph
+	graph.size = Vector2(240, 170)
+	graph.fit()
+	var at: Vector2 = graph.to_screen(animation.track_get_key_time(BALL, 2), 1.0)
+	var past: Vector2 = graph.to_screen(animation.track_get_key_time(BALL, 3) + 0.2, 1.0)
+	graph._gui_input(_button(at, MOUSE_BUTTON_LEFT, true))
+	var motion: InputEventMouseMotion = InputEventMouseMotion.new()
+	motion.position = past
+	graph._gui_input(motion)
+	graph._gui_input(_button(past, MOUSE_BUTTON_LEFT, false))
+	assert_eq(_history().get_current_action_name(), "Dragimation: move beat")
+	var gap: float = animation.track_get_key_time(BALL, 3) - animation.track_get_key_time(BALL, 2)
+	assert_almost_eq(gap, 1.0 / 24.0, 1e-4, "a frame of the clip apart")
+	animation.step = step
+
+
 func test_right_click_resets_a_beat_as_one_undo_step() -> void:
 	var animation: Animation = _tool.get_animation()
 	_perform([0.0, 1.0, 2.0], [0.0, 0.4, 2.0])

@@ -9,8 +9,8 @@ extends Control
 ## rectangle, the curve inside the plot.
 ##
 ## A beat (a key time) is a dot on the curve: drag it along playback time to
-## move it (it stays between its neighbours; where it would go is written
-## beside it), right-click it to put it back. The beat under the pointer is
+## move it (it stays at least a frame from its neighbours; where it would go
+## is written beside it), right-click it to put it back. The beat under the pointer is
 ## ringed and the pointer shows it moves sideways; a press takes the nearest
 ## beat within PICK_RADIUS. The graph only shows and asks: it emits what the
 ## user did and the owner turns that into an edit (one undo step) and calls
@@ -26,8 +26,8 @@ signal beat_reset(index: int)
 const PICK_RADIUS: float = 14.0
 ## Room (px) for the axes' ticks and labels, left and bottom.
 const AXIS_ROOM: float = 22.0
-## A dragged beat keeps this far (s) from its neighbours, so order is kept.
-const MIN_GAP: float = 1e-3
+## A frame (s) at 30 fps, the least gap while the owner says no other.
+const DEFAULT_FRAME: float = 1.0 / 30.0
 const SLOW_COLOR: Color = Color(0.35, 0.6, 1.0)
 const EVEN_COLOR: Color = Color(0.92, 0.92, 0.92)
 const FAST_COLOR: Color = Color(1.0, 0.55, 0.15)
@@ -37,6 +37,9 @@ const BACKGROUND: Color = Color(0.1, 0.1, 0.12)
 var playhead: float = NAN
 ## Why the last set_timing was refused ("" after one that was taken).
 var error_message: String = ""
+## How near (s) a dragged beat may come to its neighbours: a frame of the
+## clip, so two keys never land a hair apart (a pop on playback).
+var min_gap: float = DEFAULT_FRAME
 
 var _source: PackedFloat64Array = PackedFloat64Array()
 var _playback: PackedFloat64Array = PackedFloat64Array()
@@ -183,11 +186,15 @@ func span_speed(i: int) -> float:
 	return (_source[i + 1] - _source[i]) / (_playback[i + 1] - _playback[i])
 
 
-## Where a drag of beat index to playback would leave it: between its
-## neighbours (order is kept) and not before 0.
+## Where a drag of beat index to playback would leave it: at least min_gap
+## from its neighbours (order is kept) and not before 0. A beat already
+## nearer a neighbour than that may move away from it, never closer.
 func drag_limit(index: int, playback: float) -> float:
-	var low: float = _beat_now[index - 1] + MIN_GAP if index > 0 else 0.0
-	var high: float = _beat_now[index + 1] - MIN_GAP if index + 1 < _beat_now.size() else INF
+	var now: float = _beat_now[index]
+	var low: float = minf(_beat_now[index - 1] + min_gap, now) if index > 0 else 0.0
+	var high: float = INF
+	if index + 1 < _beat_now.size():
+		high = maxf(_beat_now[index + 1] - min_gap, now)
 	return clampf(playback, low, high)
 
 

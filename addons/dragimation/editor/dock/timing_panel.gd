@@ -140,6 +140,7 @@ func refresh() -> void:
 	if not found.is_ok():
 		_show_nothing(TimingSummary.unreadable(found.message), MessageLine.Kind.ERROR)
 		return
+	graph.min_gap = animation.step if animation.step > 0.0 else TimingGraph.DEFAULT_FRAME
 	var err: Error = graph.set_timing(
 		map.get_source(), map.get_playback(), found.value.source, found.value.playback
 	)
