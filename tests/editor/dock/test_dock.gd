@@ -1,13 +1,13 @@
 @tool
 extends "res://tests/runner/test_case.gd"
 ## The dock as an animator meets it, in the real (headless) editor: it comes
-## forward when the tool is turned on, its line says what to do next or what
-## stands in the way right under the technique, messages that come and go do
-## not move the controls under the pointer (the graph always shows), Keep
-## the loop length is plainly off on a clip that does not loop, and Apply
-## this timing to says what it did, keeps the clip picked, and refuses a clip
-## without tracks to time with that clip's name, the refusal going when its
-## cause does.
+## forward when the tool is turned on (whose toggle reads plainly on), its
+## line says what to do next or what stands in the way right under the
+## technique, messages that come and go do not move the controls under the
+## pointer (the graph always shows), Keep the loop length is plainly off on a
+## clip that does not loop, and Apply this timing to says what it did, keeps
+## the clip picked, and refuses a clip without tracks to time with that
+## clip's name, the refusal going when its cause does.
 
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
@@ -76,6 +76,34 @@ func test_turning_the_tool_on_brings_the_dock_forward() -> void:
 		&"FlatButton",
 		"drawn as Godot's own toolbar toggles, whose pressed state reads as on"
 	)
+
+
+# On is told from off at a glance: the label in the editor's accent (off:
+# the plain text colour) over an accent-tinted background (off: none drawn),
+# in both editors' toolbars, hovered or not.
+func test_the_toggle_reads_plainly_on_and_off() -> void:
+	var theme: Theme = EditorInterface.get_editor_theme()
+	var accent: Color = theme.get_color(&"accent_color", &"Editor")
+	for button: Button in [_plugin._button_3d, _plugin._button_2d]:
+		var off_text: Color = button.get_theme_color(&"font_color")
+		for state: StringName in [&"font_pressed_color", &"font_hover_pressed_color"]:
+			var on_text: Color = button.get_theme_color(state)
+			assert_eq(on_text, accent, "%s: the accent" % state)
+			assert_gt(
+				_apart(on_text, off_text), 0.25, "%s: %s against %s" % [state, on_text, off_text]
+			)
+		var off_box: StyleBox = button.get_theme_stylebox(&"normal")
+		var off_fill: float = (
+			(off_box as StyleBoxFlat).bg_color.a if off_box is StyleBoxFlat else 0.0
+		)
+		for state: StringName in [&"pressed", &"hover_pressed"]:
+			var on_box: StyleBoxFlat = button.get_theme_stylebox(state) as StyleBoxFlat
+			assert_not_null(on_box, "%s: a filled background" % state)
+			if on_box == null:
+				continue
+			assert_gt(on_box.bg_color.a, off_fill, "%s: more filled than off" % state)
+			var hue: Color = Color(on_box.bg_color, 1.0)
+			assert_lt(_apart(hue, accent), 0.01, "%s: tinted with the accent" % state)
 
 
 func test_the_line_says_what_to_do_next() -> void:
@@ -188,6 +216,11 @@ func test_apply_to_says_what_it_did_keeps_the_choice_and_refuses_with_the_clips_
 	assert_true(_history().undo())
 	player.get_animation_library(&"").remove_animation(&"post_only")
 	player.get_animation_library(&"").remove_animation(&"copy")
+
+
+# How far apart two colours are (RGB, 0 to about 1.7).
+func _apart(a: Color, b: Color) -> float:
+	return Vector3(a.r - b.r, a.g - b.g, a.b - b.b).length()
 
 
 # Where the controls an animator points at are, in the window.
