@@ -150,6 +150,32 @@ func test_zoom_keeps_the_point_under_the_cursor() -> void:
 	assert_eq(Probe.view(graph), before, "fit shows it all again")
 
 
+# The wheel keeps the view on the timing: out no farther than all of it, in
+# no closer than MAX_ZOOM times, and zoomed near an edge or out again the
+# view never leaves it (nothing but the timing to draw in the graph).
+func test_the_zoom_stays_on_the_timing() -> void:
+	var graph: Control = _graph()
+	var whole: Rect2 = Probe.view(graph)
+	var middle: Vector2 = graph.to_screen(1.25, 1.0)
+	_press(graph, middle, MOUSE_BUTTON_WHEEL_DOWN, true)
+	assert_eq(Probe.view(graph), whole, "no farther out than the whole timing")
+	for i: int in 40:
+		_press(graph, middle, MOUSE_BUTTON_WHEEL_UP, true)
+	var closest: float = whole.size.x / TimingGraph.MAX_ZOOM
+	assert_almost_eq(Probe.view(graph).size.x, closest, 1e-6, "no closer than MAX_ZOOM")
+	assert_almost_eq(Probe.view(graph).size.y, closest, 1e-6)
+	graph.fit()
+	var corner: Vector2 = graph.to_screen(2.5, 2.0)
+	for i: int in 4:
+		_press(graph, corner, MOUSE_BUTTON_WHEEL_UP, true)
+	var edge: Vector2 = graph.to_screen(0.0, 0.0)
+	for i: int in 12:
+		_press(graph, edge, MOUSE_BUTTON_WHEEL_DOWN, true)
+		var view: Rect2 = Probe.view(graph)
+		assert_true(whole.grow(1e-6).encloses(view), "step %d: %s inside %s" % [i, view, whole])
+	assert_eq(Probe.view(graph), whole, "out again: the whole timing")
+
+
 # Beats a dozen pixels apart are easy to grab: a press takes the nearest
 # within 14 px, the beat under the pointer is ringed and the pointer says it
 # moves sideways.

@@ -6,7 +6,8 @@ extends Control
 ## colour (blue slower than authored, orange faster) with its factor written
 ## on wide spans that are not at the authored pace, the playhead, and zoom
 ## (wheel; double-click fits). Whatever the zoom, it draws inside its own
-## rectangle, the curve inside the plot.
+## rectangle, the curve inside the plot, and the view stays on the timing:
+## no farther out than the whole of it, no closer than MAX_ZOOM times.
 ##
 ## A beat (a key time) is a dot on the curve: drag it along playback time to
 ## move it (it stays at least a frame from its neighbours; where it would go
@@ -24,6 +25,8 @@ signal beat_reset(index: int)
 ## How near (px) a press must be to a beat to take it: beats a dozen pixels
 ## apart are each taken by a press nearer it than the other.
 const PICK_RADIUS: float = 14.0
+## How many times closer than the whole timing the wheel may zoom.
+const MAX_ZOOM: float = 64.0
 ## Room (px) for the axes' ticks and labels, left and bottom.
 const AXIS_ROOM: float = 22.0
 ## A frame (s) at 30 fps, the least gap while the owner says no other.
@@ -110,9 +113,7 @@ func beat_time(index: int) -> float:
 
 ## Shows the whole timing, diagonal included.
 func fit() -> void:
-	var top_p: float = _playback[_playback.size() - 1] if not _playback.is_empty() else 1.0
-	var top_s: float = _source[_source.size() - 1] if not _source.is_empty() else 1.0
-	var extent: float = maxf(maxf(top_p, top_s), 1e-3)
+	var extent: float = _extent()
 	_x0 = -0.03 * extent
 	_y0 = -0.03 * extent
 	_w = 1.06 * extent
@@ -120,16 +121,22 @@ func fit() -> void:
 	queue_redraw()
 
 
-## Zooms by factor (> 1 closer) about a point on screen, which stays put.
+## Zooms by factor (> 1 closer) about a point on screen, which stays put
+## unless the view would leave the whole timing (it is then kept inside) or
+## go past MAX_ZOOM or the whole (it stops there).
 func zoom_at(at: Vector2, factor: float) -> void:
 	if not (factor > 0.0 and is_finite(factor)):
 		return
+	var whole: float = 1.06 * _extent()
+	var start: float = -0.03 * _extent()
 	var ax: float = playback_at_x(at.x)
 	var ay: float = source_at_y(at.y)
-	_x0 = ax - (ax - _x0) / factor
-	_y0 = ay - (ay - _y0) / factor
-	_w /= factor
-	_h /= factor
+	var w: float = clampf(_w / factor, whole / MAX_ZOOM, whole)
+	var h: float = clampf(_h / factor, whole / MAX_ZOOM, whole)
+	_x0 = clampf(ax - (ax - _x0) * w / _w, start, start + whole - w)
+	_y0 = clampf(ay - (ay - _y0) * h / _h, start, start + whole - h)
+	_w = w
+	_h = h
 	queue_redraw()
 
 
@@ -308,6 +315,14 @@ func _show_hover(index: int) -> void:
 	_hover = index
 	mouse_default_cursor_shape = CURSOR_HSIZE if index >= 0 else CURSOR_ARROW
 	queue_redraw()
+
+
+# How far (s) the timing reaches, playback or source; the fitted view shows
+# it with a margin of 3 % on each side.
+func _extent() -> float:
+	var top_p: float = _playback[_playback.size() - 1] if not _playback.is_empty() else 1.0
+	var top_s: float = _source[_source.size() - 1] if not _source.is_empty() else 1.0
+	return maxf(maxf(top_p, top_s), 1e-3)
 
 
 func _plot_rect() -> Rect2:
