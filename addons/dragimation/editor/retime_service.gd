@@ -216,6 +216,9 @@ func _reuse_map(
 		editable.refuse(ERR_INVALID_DATA, "The kept timing cannot be read: " + record.get_error())
 	elif record.is_empty() or record.original_length <= 0.0:
 		editable.refuse(ERR_DOES_NOT_EXIST, "'%s' has no kept timing to apply yet." % from_name)
+	elif target.get_track_count() == 0:
+		# Before the scope: its words would ask to check tracks there are none of.
+		editable.refuse(ERR_DOES_NOT_EXIST, "'%s' has no tracks to retime." % to_name)
 	if not editable.is_ok():
 		return editable
 	out.map = record.get_map()

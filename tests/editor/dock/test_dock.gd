@@ -218,6 +218,31 @@ func test_apply_to_says_what_it_did_keeps_the_choice_and_refuses_with_the_clips_
 	player.get_animation_library(&"").remove_animation(&"copy")
 
 
+# A clip with no tracks at all has nothing to check nor time: said so, by
+# whatever Time is set to, and nothing changes.
+func test_apply_to_a_clip_without_tracks_says_it_has_none() -> void:
+	var player: AnimationPlayer = _tool.player
+	var empty: Animation = Animation.new()
+	empty.length = 1.0
+	player.get_animation_library(&"").add_animation(&"empty", empty)
+	_tool.set_animation(&"bounce")
+	_perform([0.0, 1.0, 2.0], [0.0, 0.4, 2.0])
+	var version: int = _history().get_version()
+	for scope: int in [
+		Settings.TimeTracks.ALL, Settings.TimeTracks.FEATURE, Settings.TimeTracks.CHECKED
+	]:
+		Settings.set_value("time_tracks", scope)
+		_panel.refresh()
+		_pick(_panel._targets, "empty")
+		_panel._on_apply_to_pressed()
+		assert_eq(_panel.result.text, "'empty' has no tracks to retime.", "Time: %d" % scope)
+		assert_eq(_panel.result.kind, MessageLine.Kind.ERROR)
+		assert_eq(_history().get_version(), version, "nothing changed")
+		assert_eq(empty.get_track_count(), 0)
+		assert_false(empty.has_meta(&"dragimation_timing"))
+	player.get_animation_library(&"").remove_animation(&"empty")
+
+
 # How far apart two colours are (RGB, 0 to about 1.7).
 func _apart(a: Color, b: Color) -> float:
 	return Vector3(a.r - b.r, a.g - b.g, a.b - b.b).length()
