@@ -67,8 +67,10 @@ func test_turning_the_tool_on_brings_the_dock_forward() -> void:
 	tabs.current_tab = other
 	await _frames(2)
 	assert_false(_dock.is_visible_in_tree(), "behind another dock")
-	_plugin._on_toggled(true)
+	# Pressed as the animator presses it (the toggle's own signal).
+	_plugin._button_2d.button_pressed = true
 	await _frames(2)
+	assert_true(_tool.enabled, "the tool is on")
 	assert_true(_dock.is_visible_in_tree(), "turning the tool on brings it forward")
 	assert_true(_plugin._button_3d.button_pressed and _plugin._button_2d.button_pressed)
 	assert_eq(
