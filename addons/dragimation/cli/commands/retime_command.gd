@@ -16,7 +16,7 @@ const RunFiles := preload("res://addons/dragimation/cli/safety/run_files.gd")
 const WriteTarget := preload("res://addons/dragimation/cli/safety/write_target.gd")
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
-const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
+const PassOptions := preload("res://addons/dragimation/kept_timing/pass_options.gd")
 ## The technique a command-line retime records.
 const TECHNIQUE: String = "command line"
 ## What --out may be for each kind of input: the words for it, the extensions.
@@ -98,8 +98,7 @@ static func _retime_entry(
 
 
 # Retimes animation by map as args ask and records it in the animation's
-# timing. The outcome's value is the pass (TimingPass: "plan", "moves",
-# "note"...); on failure the animation is untouched.
+# timing. The outcome's value is the PlannedPass; on failure the animation is untouched.
 static func _retime_and_record(
 	animation: Animation, map: DragimationTimeMap, args: CliArguments
 ) -> DragimationOutcome:
@@ -113,27 +112,21 @@ static func _retime_and_record(
 				+ "(paths as `inspect` prints them)"
 			)
 			return DragimationOutcome.failed(ERR_DOES_NOT_EXIST, none % glob)
-	var restart: bool = args.restart_timing
-	if args.keep_length:
-		var kept: DragimationOutcome = TimeMapOps.keep_length(map, animation.length)
-		if not kept.is_ok():
-			return kept.with_context("--keep-length")
-		map = kept.value
-	var options: Dictionary = {
-		"scope": scope,
-		"technique": TECHNIQUE,
-		"restart": restart,
-		"restart_how": "give --restart-timing",
-	}
+	var options: PassOptions = PassOptions.new()
+	options.scope = scope
+	options.technique = TECHNIQUE
+	options.restart = args.restart_timing
+	options.restart_how = "give --restart-timing"
+	options.keep_length = args.keep_length
 	if args.has("--inbetweens"):
-		options["inbetweens"] = args.inbetweens
-	var settings: Dictionary = {
+		options.inbetweens = true
+		options.inbetween_tolerance = args.inbetweens
+	options.settings = {
 		"timemap": args.timemap.get_file(),
 		"tracks": args.tracks if args.has("--tracks") else "*",
 		"keep_length": args.keep_length,
 		"inbetweens": args.given("--inbetweens"),
 	}
-	options["settings"] = settings
 	var planned: DragimationOutcome = TimingPass.plan(animation, map, options)
 	if not planned.is_ok():
 		return planned

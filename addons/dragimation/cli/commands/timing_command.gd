@@ -6,7 +6,6 @@ extends RefCounted
 
 const CliArguments := preload("res://addons/dragimation/cli/cli_arguments.gd")
 const SceneAnimations := preload("res://addons/dragimation/cli/files/scene_animations.gd")
-const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 
 
 ## The outcome's value is the JSON text to print.
@@ -26,10 +25,12 @@ static func run(args: CliArguments) -> DragimationOutcome:
 ## JSON text as the outcome's value.
 static func describe(entry: Dictionary) -> DragimationOutcome:
 	var animation: Animation = entry.animation
-	var timing: DragimationTiming = DragimationTiming.from_animation(animation)
-	var problem: String = TimingPass.record_problem(timing, animation)
-	if not problem.is_empty():
-		return DragimationOutcome.failed(ERR_INVALID_DATA, problem).with_context(
-			"'%s'" % entry.qualified
-		)
+	var read: DragimationOutcome = DragimationTiming.read(animation)
+	if read.is_ok() and not (read.value as DragimationTiming).is_empty():
+		var checked: DragimationOutcome = (read.value as DragimationTiming).check(animation)
+		if not checked.is_ok():
+			read = checked
+	if not read.is_ok():
+		return read.with_context("'%s'" % entry.qualified)
+	var timing: DragimationTiming = read.value
 	return DragimationOutcome.ok(JSON.stringify(timing.to_time_map_file(), "", true, true))

@@ -194,11 +194,16 @@ func span_speed(i: int) -> float:
 
 
 ## Where a drag of beat index to playback would leave it: at least min_gap
-## from its neighbours (order is kept) and not before 0. A beat already
-## nearer a neighbour than that may move away from it, never closer.
+## from its neighbours (order is kept; the clip's start is the first beat's
+## neighbour, unless that beat is at the start). A beat already nearer a
+## neighbour than that may move away from it, never closer.
 func drag_limit(index: int, playback: float) -> float:
 	var now: float = _beat_now[index]
-	var low: float = minf(_beat_now[index - 1] + min_gap, now) if index > 0 else 0.0
+	var low: float = 0.0
+	if index > 0:
+		low = minf(_beat_now[index - 1] + min_gap, now)
+	elif now > 0.0:
+		low = minf(min_gap, now)
 	var high: float = INF
 	if index + 1 < _beat_now.size():
 		high = maxf(_beat_now[index + 1] - min_gap, now)

@@ -15,7 +15,8 @@ const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TimingOptions := preload("res://addons/dragimation/editor/dock/timing_options.gd")
 const TimingSummary := preload("res://addons/dragimation/editor/dock/timing_summary.gd")
 const TimingGraph := preload("res://addons/dragimation/editor/dock/timing_graph.gd")
-const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
+const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
+const BeatList := preload("res://addons/dragimation/kept_timing/beat_list.gd")
 const TrackList := preload("res://addons/dragimation/editor/dock/track_list.gd")
 const MessageLine := preload("res://addons/dragimation/editor/dock/message_line.gd")
 
@@ -124,25 +125,28 @@ func refresh() -> void:
 		_apply_to.disabled = true
 		_show_nothing(TimingSummary.NO_ANIMATION, MessageLine.Kind.HINT)
 		return
-	var record: DragimationTiming = DragimationTiming.from_animation(animation)
-	_reset.disabled = record.is_empty()
-	_apply_to.disabled = _apply_to.disabled or record.is_empty()
-	if not record.get_error().is_empty():
-		_show_nothing(TimingSummary.unreadable(record.get_error()), MessageLine.Kind.ERROR)
+	var read: DragimationOutcome = DragimationTiming.read(animation)
+	_reset.disabled = not read.is_ok() or (read.value as DragimationTiming).is_empty()
+	_apply_to.disabled = _apply_to.disabled or _reset.disabled
+	if not read.is_ok():
+		_show_nothing(TimingSummary.unreadable(read.message), MessageLine.Kind.ERROR)
 		return
-	var map: DragimationTimeMap = record.get_map()
+	var record: DragimationTiming = read.value
 	# The beats are the keys of the tracks in scope: no scope, no beats to show.
 	var scoped: DragimationOutcome = _tool.service.choice.scope(_tool.player, animation)
 	if not scoped.is_ok():
 		_show_nothing(TimingSummary.NO_SCOPE, MessageLine.Kind.ERROR, scoped.message)
 		return
-	var found: DragimationOutcome = TimingPass.beats(animation, scoped.value)
+	var found: DragimationOutcome = BeatEdits.beats(animation, scoped.value)
 	if not found.is_ok():
 		_show_nothing(TimingSummary.unreadable(found.message), MessageLine.Kind.ERROR)
 		return
-	graph.min_gap = animation.step if animation.step > 0.0 else TimingGraph.DEFAULT_FRAME
+	var beats: BeatList = found.value
+	var map: DragimationTimeMap = beats.map
+	# The same frame a beat edit keeps: what the drag shows is what it gets.
+	graph.min_gap = BeatEdits.frame_of(animation)
 	var err: Error = graph.set_timing(
-		map.get_source(), map.get_playback(), found.value.source, found.value.playback
+		map.get_source(), map.get_playback(), beats.source, beats.playback
 	)
 	if err != OK:
 		_show_nothing(TimingSummary.unshown(graph.error_message), MessageLine.Kind.ERROR)
