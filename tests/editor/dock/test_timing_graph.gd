@@ -121,6 +121,29 @@ func test_beats_nearer_than_a_frame_only_part() -> void:
 	assert_almost_eq(graph.drag_limit(2, 1.99), 2.0 - 1.0 / 30.0, 1e-12, "a frame from the last")
 
 
+# The clip's start is the first beat's neighbour (as the beat edit has it),
+# unless that beat is at the start.
+func test_the_first_beat_stays_a_frame_after_the_start() -> void:
+	var graph: Control = TimingGraph.new()
+	graph.size = Vector2(400, 300)
+	add_child_autofree(graph)
+	graph.set_timing(
+		PackedFloat64Array([0.0, 2.0]),
+		PackedFloat64Array([0.0, 2.0]),
+		PackedFloat64Array([0.5, 2.0]),
+		PackedFloat64Array([0.5, 2.0])
+	)
+	assert_almost_eq(graph.drag_limit(0, -1.0), 1.0 / 30.0, 1e-12, "a frame after the start")
+	assert_almost_eq(graph.drag_limit(0, 0.2), 0.2, 1e-12)
+	graph.set_timing(
+		PackedFloat64Array([0.0, 2.0]),
+		PackedFloat64Array([0.0, 2.0]),
+		PackedFloat64Array([0.01, 2.0]),
+		PackedFloat64Array([0.01, 2.0])
+	)
+	assert_almost_eq(graph.drag_limit(0, 0.0), 0.01, 1e-12, "nearer than a frame: no closer")
+
+
 func test_click_without_moving_changes_nothing() -> void:
 	var graph: Control = _graph()
 	var beat: Vector2 = graph.to_screen(2.0, 1.0)
