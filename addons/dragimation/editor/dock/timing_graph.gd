@@ -11,11 +11,11 @@ extends Control
 ##
 ## A beat (a key time) is a dot on the curve: drag it along playback time to
 ## move it (it stays at least a frame from its neighbours; where it would go
-## is written beside it), right-click it to put it back. The beat under the pointer is
-## ringed and the pointer shows it moves sideways; a press takes the nearest
-## beat within PICK_RADIUS. The graph only shows and asks: it emits what the
-## user did and the owner turns that into an edit (one undo step) and calls
-## set_timing again. Runtime-safe: no editor API.
+## is written beside it), right-click it to put it back. The beat under the
+## pointer is ringed and the pointer shows it moves sideways; a press takes
+## the nearest beat within PICK_RADIUS. The graph only shows and asks: it
+## emits what the user did and the owner turns that into an edit (one undo
+## step) and calls set_timing again. Runtime-safe: no editor API.
 
 ## A beat was dropped at playback (seconds) on release.
 signal beat_moved(index: int, playback: float)
