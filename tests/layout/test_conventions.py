@@ -49,7 +49,6 @@ BOUNDARIES = {
 # function, or for a comment the words found). The lead empties this list
 # as that work lands; a fixed entry fails below until it is removed.
 ALLOWED = [
-    ("out_parameter", "addons/dragimation/editor/own_resource.gd", "save_copy"),
     ("sentence", "addons/dragimation/editor/target_finder.gd", "problem"),
     ("sentence", "addons/dragimation/editor/tool_status.gd", "blocking"),
     ("rewrite", "addons/dragimation/techniques/drag/drag_controller.gd", "_on_press"),

@@ -14,6 +14,9 @@ signal message_changed(text: String, is_error: bool)
 ## A problem with something the user just did (a press, a release).
 signal action_refused(text: String)
 signal retimed(animation: Animation)
+## The timed clip's keys changed by any way (a commit, undo, redo, an edit
+## by hand): what is drawn of its path is stale.
+signal keys_changed
 
 ## What a viewport press does: drag the feature along its path
 ## (Dragimation), or draw a stroke anywhere and match it (Sketching).
@@ -25,12 +28,16 @@ const RetimeService := preload("res://addons/dragimation/editor/retime_service.g
 const OwnResource := preload("res://addons/dragimation/editor/own_resource.gd")
 const Techniques := preload("res://addons/dragimation/editor/techniques.gd")
 const ToolStatus := preload("res://addons/dragimation/editor/tool_status.gd")
+const HeldPress := preload("res://addons/dragimation/editor/held_press.gd")
 
-## True while the toolbar toggle is on (off: the path is no longer shown).
+## True while the toolbar toggle is on; turning it off drops what is in
+## progress, ends the review loop (the scene's own pose comes back) and no
+## longer shows the path.
 var enabled: bool = false:
 	set(value):
 		enabled = value
-		if not enabled:
+		if not value:
+			stop()
 			_path.hide_drawings()
 ## Seconds on a monotonic clock, the time every event arrives at; tests replace it.
 var clock: Callable = func() -> float: return Time.get_ticks_usec() / 1e6
@@ -52,6 +59,7 @@ var techniques: Techniques = Techniques.new()
 var service: RetimeService = RetimeService.new()
 
 var _path: FeaturePath = FeaturePath.new()
+var _held: HeldPress = HeldPress.new()
 var _status: ToolStatus = ToolStatus.new(_path)
 var _watched: Animation
 # What the overlay showed when last drawn: the view, the path's version and
@@ -75,6 +83,11 @@ func _init() -> void:
 	service.noted.connect(_status.say.bind(false))
 
 
+## True when the last message says a problem.
+func message_is_error() -> bool:
+	return _status.is_error
+
+
 ## Chooses what a viewport press does; drops what is in progress.
 func set_technique(value: Technique) -> void:
 	cancel()
@@ -87,21 +100,26 @@ func set_technique(value: Technique) -> void:
 func make_own_resource(folder: String = "") -> String:
 	if not needs_own_resource():
 		return ""
-	var error: PackedStringArray = PackedStringArray()
-	var path: String = OwnResource.save_copy(
-		player, animation_name, folder, service.undo_redo, error
+	var saved: DragimationOutcome = OwnResource.save_copy(
+		player, animation_name, folder, service.undo_redo
 	)
-	if path.is_empty():
-		_status.refuse(error[0])
+	if not saved.is_ok():
+		_status.refuse(saved.message)
 		return ""
 	set_animation(animation_name)
-	_status.say("Saved the animation to %s; it is yours to time now." % path, false)
-	return path
+	_status.say("Saved the animation to %s; it is yours to time now." % saved.value, false)
+	return saved.value
 
 
 ## True from a press on the feature to its release.
 func is_dragging() -> bool:
 	return techniques.drag.is_armed_or_dragging()
+
+
+## True from a viewport press the tool keeps from Godot (on the feature, or
+## one that missed it, see held_press.gd) to its release.
+func is_holding_press() -> bool:
+	return is_dragging() or _held.is_held()
 
 
 ## True while the retimed animation plays for review.
@@ -131,6 +149,16 @@ func path() -> Dictionary:
 func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null) -> bool:
 	if not enabled:
 		return false
+	_status.in_viewport = true
+	var used: bool = _viewport_input(event, to_screen, view_key)
+	_status.in_viewport = false
+	return used
+
+
+# What gui_input does; refusals meanwhile are the viewport's (toasts).
+func _viewport_input(event: InputEvent, to_screen: Callable, view_key: Variant) -> bool:
+	if _held.is_held() and event is InputEventMouse:
+		return _held.follow(event)
 	var sketching: bool = technique == Technique.SKETCH
 	var controller: RefCounted = techniques.sketch if sketching else techniques.drag
 	var starts: bool = event is InputEventMouseButton and event.pressed
@@ -141,7 +169,11 @@ func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null)
 			return false
 		techniques.configure()
 		controller.set_path(_path.times, _path.screen(to_screen, view_key), _length())
-	return controller.pointer_event(event, clock.call(), burst.call())
+	var used: bool = controller.pointer_event(event, clock.call(), burst.call())
+	# A press that missed the feature keeps the selection (held_press.gd).
+	if starts and not used and not sketching:
+		return _held.hold(event)
+	return used
 
 
 ## Handles an event of the dock's Scrubbing timeline, whose bar spans x0..x1.
@@ -240,9 +272,18 @@ func current_time() -> float:
 	return techniques.drag.shown_time()
 
 
-## Drops a performance in progress and puts the scene back where it was.
+## Drops a performance in progress (and a held press) and puts the scene
+## back where it was.
 func cancel() -> void:
+	_held.drop()
 	techniques.cancel()
+
+
+## Drops what is in progress and ends the review loop: the scene shows its
+## own pose again (the tool goes off, another scene, another target).
+func stop() -> void:
+	cancel()
+	service.review.stop()
 
 
 # Whether a performance may start on the target now; says why not.
@@ -297,8 +338,7 @@ func _on_committed(animation: Animation) -> void:
 # A performance in progress belongs to the old target, and so does the
 # path shown.
 func _leave_target() -> void:
-	cancel()
-	service.review.stop()
+	stop()
 	_path.hide_drawings()
 
 
@@ -308,14 +348,23 @@ func _enter_target() -> void:
 	service.choice.feature = feature
 	service.choice.bone = bone
 	var animation: Animation = get_animation()
-	if _watched != null and _watched.changed.is_connected(_path.invalidate):
-		_watched.changed.disconnect(_path.invalidate)
+	if _watched != null and _watched.changed.is_connected(_on_animation_changed):
+		_watched.changed.disconnect(_on_animation_changed)
 	_watched = animation
 	if animation != null:
-		animation.changed.connect(_path.invalidate)
+		animation.changed.connect(_on_animation_changed)
 	techniques.set_target(player, animation_name)
 	_path.invalidate()
 	_update_message()
+
+
+# Undo, redo or an edit by hand changed the keys: the path is sampled again,
+# and the review of the keys as they were ends (a commit changes the keys
+# before its review starts).
+func _on_animation_changed() -> void:
+	_path.invalidate()
+	service.review.stop()
+	keys_changed.emit()
 
 
 func _update_message() -> void:

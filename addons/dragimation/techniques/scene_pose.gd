@@ -1,7 +1,8 @@
 extends RefCounted
-## What an animation's tracks show in the scene at one moment, kept so that a
-## cancelled or refused performance can put the scene back exactly: each
-## track's node property, node transform or bone pose as it was.
+## What the tracks of some animations show in the scene at one moment, kept
+## so that a cancelled or refused performance, or the end of its review, can
+## put the scene back exactly: each track's node property, node transform or
+## bone pose as it was.
 ##
 ## Finding what the tracks animate (plan) can be done ahead; reading it
 ## (read) is what must happen at the moment kept.
@@ -9,39 +10,21 @@ extends RefCounted
 var _entries: Array = []
 
 
-## Records what every track of animation (on player) currently shows.
-static func capture(player: AnimationPlayer, animation: Animation) -> RefCounted:
-	return read(plan(player, animation))
+## Records what every track of the animations (on player) currently shows.
+static func capture(player: AnimationPlayer, animations: Array[Animation]) -> RefCounted:
+	return read(plan(player, animations))
 
 
-## What every track of animation (on player) animates, for read(): each a
-## node and what of it (a bone index, or the property's path).
-static func plan(player: AnimationPlayer, animation: Animation) -> Array:
+## What every track of the animations (on player) animates, for read(): each
+## a node and what of it (a bone index, or the property's path).
+static func plan(player: AnimationPlayer, animations: Array[Animation]) -> Array:
 	var targets: Array = []
 	var root: Node = player.get_node_or_null(player.root_node) if player != null else null
-	if root == null or animation == null:
+	if root == null:
 		return targets
-	for track: int in animation.get_track_count():
-		var path: NodePath = animation.track_get_path(track)
-		var node: Node = root.get_node_or_null(NodePath(path.get_concatenated_names()))
-		var sub: String = str(path.get_concatenated_subnames())
-		if node == null:
-			continue
-		var type: Animation.TrackType = animation.track_get_type(track)
-		if node is Skeleton3D and not sub.is_empty() and type != Animation.TYPE_VALUE:
-			var bone: int = (node as Skeleton3D).find_bone(sub)
-			if bone >= 0:
-				targets.append([node, bone])
-		elif (
-			node is Node3D
-			and (
-				type
-				in [Animation.TYPE_POSITION_3D, Animation.TYPE_ROTATION_3D, Animation.TYPE_SCALE_3D]
-			)
-		):
-			targets.append([node, NodePath("transform")])
-		elif type == Animation.TYPE_VALUE and not sub.is_empty():
-			targets.append([node, NodePath(sub)])
+	for animation: Animation in animations:
+		if animation != null:
+			_plan_tracks(root, animation, targets)
 	return targets
 
 
@@ -72,3 +55,27 @@ func restore() -> void:
 			skeleton.set_bone_pose_scale(entry[1], transform.basis.get_scale())
 		else:
 			(entry[0] as Node).set_indexed(entry[1], entry[2])
+
+
+static func _plan_tracks(root: Node, animation: Animation, targets: Array) -> void:
+	for track: int in animation.get_track_count():
+		var path: NodePath = animation.track_get_path(track)
+		var node: Node = root.get_node_or_null(NodePath(path.get_concatenated_names()))
+		var sub: String = str(path.get_concatenated_subnames())
+		if node == null:
+			continue
+		var type: Animation.TrackType = animation.track_get_type(track)
+		if node is Skeleton3D and not sub.is_empty() and type != Animation.TYPE_VALUE:
+			var bone: int = (node as Skeleton3D).find_bone(sub)
+			if bone >= 0:
+				targets.append([node, bone])
+		elif (
+			node is Node3D
+			and (
+				type
+				in [Animation.TYPE_POSITION_3D, Animation.TYPE_ROTATION_3D, Animation.TYPE_SCALE_3D]
+			)
+		):
+			targets.append([node, NodePath("transform")])
+		elif type == Animation.TYPE_VALUE and not sub.is_empty():
+			targets.append([node, NodePath(sub)])
