@@ -263,7 +263,6 @@ TEST(InputValidation, AMoveOutsideADragMovesNothing) {
 	EXPECT_FALSE(after.moved);
 	EXPECT_NEAR(after.arc, 40.0, 1e-9);
 	EXPECT_NEAR(after.time, 0.4, 1e-12);
-	EXPECT_NEAR(after.point.x, 40.0, 1e-9);
 	EXPECT_EQ(after.raw_arc, after.arc);
 	EXPECT_NEAR(p.active_arc(), 40.0, 1e-9);
 }

@@ -77,9 +77,13 @@ func test_drag_retimes_as_performed_and_undo_redo() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
 	_perform_target()
+	# The drag resamples the path every pixel of arc (its spacing), which
+	# cuts each corner of the bounce by up to half a pixel: a key at a corner
+	# lands up to about 2 ms off at this pace, by how the corner falls between
+	# the samples, so by the path's size on screen (the viewport's).
 	for i: int in SOURCE_KEYS.size():
 		var got: float = animation.track_get_key_time(0, i)
-		assert_almost_eq(got, TARGET_KEYS[i], 0.001, "key %d at its target time" % i)
+		assert_almost_eq(got, TARGET_KEYS[i], 0.002, "key %d at its target time" % i)
 	assert_almost_eq(animation.length, 2.2, 0.001)
 	assert_true(_tool.is_reviewing(), "the result plays for review")
 	_assert_kept(animation, "drag")
@@ -95,7 +99,7 @@ func test_drag_retimes_as_performed_and_undo_redo() -> void:
 	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
 	assert_false(animation.has_meta(DragimationTiming.META_KEY), "undo drops the kept timing")
 	assert_true(history.redo())
-	assert_almost_eq(animation.track_get_key_time(0, 1), 0.3, 0.001, "redo reapplies")
+	assert_almost_eq(animation.track_get_key_time(0, 1), 0.3, 0.002, "redo reapplies")
 	history.undo()
 
 
@@ -192,16 +196,25 @@ func test_losing_focus_cancels_a_drag() -> void:
 	assert_eq(Fixtures.dump(animation), before, "nothing retimed")
 
 
-func test_press_away_from_feature_goes_to_editor() -> void:
+# A press away from the path is held from Godot (no box selection): a
+# click's release is given back (the plugin replays the click), a missed
+# drag's is kept too. editor_click_case.gd clicks through the window.
+func test_a_press_away_from_the_feature_is_held_and_changes_nothing() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
 	var far: Vector2 = (
 		_screen(DragimationPathSampler.feature_position(_scene.get_node(_feature_name())))
 		+ Vector2(200, 200)
 	)
-	assert_false(_press(far), "the press passes through")
-	assert_false(_tool.is_dragging())
+	assert_true(_press(far), "the press is held from Godot")
+	assert_false(_tool.is_dragging(), "no drag")
+	assert_true(_tool.is_holding_press())
 	assert_has(_tool.message, "highlighted point")
+	assert_false(_release_used(far), "a click's release goes on, to be replayed")
+	assert_false(_tool.is_holding_press())
+	assert_true(_press(far))
+	_motion(far + Vector2(60, 0))
+	assert_true(_release_used(far + Vector2(60, 0)), "a missed drag's release is held too")
 	assert_eq(Fixtures.dump(animation), before)
 
 
@@ -416,7 +429,7 @@ func _scrub_pause_with_shift() -> void:
 	assert_eq(_pair_near(animation, 0.25, 0.75).size(), 2, "at the pause's start and end")
 	assert_eq(_history().get_version(), version + 1, "one undo step")
 	_assert_kept(animation, "scrub")
-	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name), OK, _tool.message)
+	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name).message, "", "done")
 	assert_eq(Fixtures.dump(animation), before, "Reset timing removes the pair")
 	assert_true(_history().undo(), "the reset is undone")
 	assert_eq(animation.track_get_key_count(0), keys + 2)
@@ -505,15 +518,19 @@ func test_sketch_applies_when_green_and_undoes() -> void:
 	var before: Array = Fixtures.dump(animation)
 	var sketch: RefCounted = _sketch_mode()
 	assert_eq(_tool.technique, _tool.Technique.SKETCH)
+	var row: HBoxContainer = _plugin._dock.sketch_row
+	assert_true(row.apply.disabled and row.clear.disabled, "nothing to apply or clear yet")
 	_sketch_stroke(0.0)
 	assert_true(sketch.has_stroke(), _tool.message)
 	assert_has(_tool.message, "Matched")
+	assert_false(row.apply.disabled or row.clear.disabled, "a matched stroke to apply or clear")
 	assert_eq(sketch.path_color(Color.BLACK), SketchDrawing.MATCHED, "the path shows green")
 	assert_eq(Fixtures.dump(animation), before, "nothing changes before Apply")
 	assert_true(_key(KEY_ENTER), "Enter applies")
 	for i: int in SOURCE_KEYS.size():
 		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
 	assert_false(sketch.has_stroke(), "the stroke is spent")
+	assert_true(row.apply.disabled and row.clear.disabled, "nothing left to apply or clear")
 	_assert_kept(animation, "sketch")
 	assert_true(_history().undo(), "one undo step")
 	assert_eq(Fixtures.dump(animation), before, "undo restores the exact original")
@@ -574,6 +591,9 @@ func test_sketch_wiggle_is_red_then_fixed_by_hand() -> void:
 	var wiggle: Vector2 = _sketch_stroke(40.0)
 	assert_eq(sketch.path_color(Color.BLACK), SketchDrawing.UNMATCHED, "an extra wiggle shows red")
 	assert_has(_tool.message, "remove 2 from the stroke")
+	var row: HBoxContainer = _plugin._dock.sketch_row
+	assert_true(row.apply.disabled, "Apply waits for a match")
+	assert_false(row.clear.disabled, "the stroke can be cleared")
 	_key(KEY_ENTER)
 	assert_true(sketch.has_stroke(), "Enter is refused; the stroke stays to be fixed")
 	assert_has(_tool.message, "salient points")
@@ -582,7 +602,8 @@ func test_sketch_wiggle_is_red_then_fixed_by_hand() -> void:
 		var nearest: Vector2 = _nearest_salient(SketchProbe.performance(sketch), wiggle)
 		assert_true(_click(nearest, MOUSE_BUTTON_RIGHT), "right-click removes a point")
 	assert_eq(sketch.path_color(Color.BLACK), SketchDrawing.MATCHED, "green after the fix")
-	_plugin._dock._on_apply_pressed()
+	assert_false(row.apply.disabled, "Apply once green")
+	row.apply.pressed.emit()
 	for i: int in SOURCE_KEYS.size():
 		assert_almost_eq(animation.track_get_key_time(0, i), TARGET_KEYS[i], 0.001, "key %d" % i)
 	_history().undo()

@@ -9,17 +9,18 @@ extends RefCounted
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
 
-# What an empty scope says, by Settings.TimeTracks.
+# What an empty scope says, by Settings.TimeTracks, of the clip named %s
+# (the list the dock shows may be another clip's).
 const NO_TRACK: Dictionary = {
 	Settings.TimeTracks.FEATURE:
 	(
-		"The feature has no tracks of its own in this animation; time all tracks "
+		"The feature has no tracks of its own in '%s'; time all tracks "
 		+ "(Time: All tracks) or select the animated node."
 	),
 	Settings.TimeTracks.CHECKED:
 	(
-		"No track is checked, so nothing would be retimed: check the tracks to time "
-		+ "in the dock's list, or time all tracks (Time: All tracks)."
+		"No track of '%s' is checked, so nothing would be retimed: check its tracks "
+		+ "in the dock's list (pick it in Animation), or time all tracks (Time: All tracks)."
 	),
 }
 
@@ -62,13 +63,14 @@ func scope(player: AnimationPlayer, animation: Animation) -> DragimationOutcome:
 		)
 	if tracks.is_empty():
 		note = ""
-		return DragimationOutcome.failed(ERR_DOES_NOT_EXIST, NO_TRACK[mode])
+		var clip: String = String(player.find_animation(animation)) if player != null else ""
+		return DragimationOutcome.failed(ERR_DOES_NOT_EXIST, NO_TRACK[mode] % clip)
 	return DragimationOutcome.ok(tracks)
 
 
 ## The checked tracks of animation (the feature's until a list is
 ## remembered), maybe none: the outcome's value is {"tracks", "note"}, the
-## note naming the checked paths the clip no longer has (left out). Refused
+## note naming the checked tracks the clip no longer has (left out). Refused
 ## when the remembered list cannot be read.
 func checked(player: AnimationPlayer, animation: Animation) -> DragimationOutcome:
 	var kept: DragimationOutcome = TrackScope.checked(animation)
@@ -76,10 +78,7 @@ func checked(player: AnimationPlayer, animation: Animation) -> DragimationOutcom
 		return kept
 	var out: Dictionary = {"tracks": PackedInt32Array(), "note": ""}
 	if kept.value.remembered:
-		var found: DragimationOutcome = TrackScope.from_paths(animation, kept.value.paths)
-		if not found.is_ok():
-			return found
-		out.tracks = found.value
+		out.tracks = kept.value.tracks
 	else:
 		out.tracks = _feature_tracks(player, animation)
 	if not kept.value.dropped.is_empty():

@@ -32,9 +32,16 @@ var _times: PackedFloat64Array = PackedFloat64Array()
 var _screen: PackedVector2Array = PackedVector2Array()
 var _length: float = 0.0
 var _performing: bool = false
+var _follows: bool = false
 var _restore_assigned: StringName = &""
 var _restore_time: float = 0.0
 var _restore_pose: RefCounted
+# What remembering the scene's pose reads (ScenePose.plan), made ahead by
+# prepare_pose for the player, root node and animation in _pose_for; an
+# edit of the animation drops it.
+var _pose_plan: Array = []
+var _pose_for: Array = []
+var _pose_watch: Array[Signal] = []
 
 
 ## What the performance seeks live: player and the animation timed.
@@ -42,6 +49,27 @@ func set_target(player: AnimationPlayer, animation_name: StringName) -> void:
 	cancel()
 	_player = player
 	_animation_name = animation_name
+	_drop_pose_plan()
+
+
+## Finds ahead what the tracks of the timed animation animate, so that the
+## start of a performance only reads what they show (ScenePose).
+func prepare_pose() -> void:
+	var key: Array = _pose_key()
+	if key.is_empty() or key == _pose_for:
+		return
+	_drop_pose_plan()
+	var animation: Animation = key[2]
+	_pose_plan = ScenePose.plan(_player, [animation] as Array[Animation])
+	_pose_for = key
+	# A track edited, or a node added, removed or renamed anywhere, may
+	# change what the tracks animate.
+	_pose_watch = [animation.changed]
+	if _player.is_inside_tree():
+		var tree: SceneTree = _player.get_tree()
+		_pose_watch.append_array([tree.node_added, tree.node_removed, tree.node_renamed])
+	for changed: Signal in _pose_watch:
+		changed.connect(_on_pose_changed)
 
 
 ## The feature's motion path: source times, where each sample shows on
@@ -84,8 +112,18 @@ func shown_time() -> float:
 	return _player.current_animation_position
 
 
+## Shows the performance in progress in the scene again (the assigned
+## animation at its source time) after put_back() showed the scene's own
+## pose meanwhile, as a front end does around a save.
+func show_again() -> void:
+	if _performing and _follows and is_instance_valid(_player):
+		_player.assigned_animation = _animation_name
+		_seek(get_source_time())
+
+
 ## Puts the assigned animation, the playhead and the scene back as they were
-## before the last performance (a front end that refuses its map calls it).
+## before the last performance (a front end that refuses its map calls it,
+## and so does the end of the review loop of its map).
 func put_back() -> void:
 	if not is_instance_valid(_player) or _restore_pose == null:
 		return
@@ -116,19 +154,28 @@ func _busy() -> bool:
 	return _performing
 
 
-# The one place a performance starts. follows: the scene follows the
-# performance from source_time (what to restore is remembered first); a
-# sketch's stroke leaves the scene alone.
+# The one place a performance starts. What to restore is remembered first,
+# for every technique: the review of its map plays in the scene too. follows:
+# the scene follows the performance from source_time; a sketch's stroke
+# leaves the scene alone.
 func _start_performance(source_time: float, follows: bool = true) -> void:
 	_performing = true
+	_follows = follows
 	_restore_pose = null
-	if not follows or not is_instance_valid(_player):
+	if not is_instance_valid(_player):
 		return
 	_restore_assigned = StringName(_player.assigned_animation)
 	_restore_time = 0.0 if _restore_assigned.is_empty() else _player.current_animation_position
-	_restore_pose = ScenePose.capture(_player, _player.get_animation(_animation_name))
-	_player.assigned_animation = _animation_name
-	_seek(source_time)
+	prepare_pose()
+	var targets: Array = _pose_plan
+	# The assigned animation's tracks too: putting its playhead back seeks it.
+	if _player.has_animation(_restore_assigned) and _restore_assigned != _animation_name:
+		var assigned: Array[Animation] = [_player.get_animation(_restore_assigned)]
+		targets = _pose_plan + ScenePose.plan(_player, assigned)
+	_restore_pose = ScenePose.read(targets)
+	if follows:
+		_player.assigned_animation = _animation_name
+		_seek(source_time)
 
 
 # Ends the performance with its map (null: it gave none, because why) and
@@ -170,6 +217,33 @@ func _mark_shift(performance: DragimationPerformance, event: InputEvent, now: fl
 	if event is InputEventKey and (event as InputEventKey).keycode == KEY_SHIFT:
 		shift = event.pressed
 	performance.mark_shift(shift, now)
+
+
+## True while the plan prepare_pose() made holds (or there is nothing to plan).
+func is_pose_prepared() -> bool:
+	return _pose_for == _pose_key()
+
+
+# What a pose plan is for: the player, its root node and the timed
+# animation; empty without them.
+func _pose_key() -> Array:
+	if not is_instance_valid(_player) or not _player.has_animation(_animation_name):
+		return []
+	return [_player, _player.root_node, _player.get_animation(_animation_name)]
+
+
+func _drop_pose_plan() -> void:
+	for changed: Signal in _pose_watch:
+		if not changed.is_null() and changed.is_connected(_on_pose_changed):
+			changed.disconnect(_on_pose_changed)
+	_pose_watch = []
+	_pose_plan = []
+	_pose_for = []
+
+
+# Connected to signals with and without a node argument.
+func _on_pose_changed(_node: Node = null) -> void:
+	_drop_pose_plan()
 
 
 func _seek(source_time: float) -> void:

@@ -16,7 +16,6 @@ extends DragimationPerformance
 
 const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
 const PathCusps := preload("res://addons/dragimation/techniques/path_cusps.gd")
-const WholePixels := preload("res://addons/dragimation/techniques/whole_pixels.gd")
 ## How near (px) the path's end a drag's last event must be, along the path
 ## and on screen, for the drag to have reached the end (a shaking hand
 ## cannot pass the end, so it stops a little short of it on average).
@@ -61,9 +60,6 @@ var _path_times: PackedFloat64Array = PackedFloat64Array()
 var _path_points: PackedVector2Array = PackedVector2Array()
 
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
-# Every event's live arc length, for the fit at the end (the cursors are
-# the recorded positions).
-var _arcs: PackedFloat64Array = PackedFloat64Array()
 # Where the drag can end: the path's end, or on a loop, once round from the start.
 var _end_time: float = 0.0
 var _still: StillStretches = StillStretches.new()
@@ -137,7 +133,6 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 	_end_time = _path_times[_path_times.size() - 1]
 	if loop_length > 0.0:
 		_end_time = minf(_end_time, from + loop_length)
-	_arcs = PackedFloat64Array([_projector.get_active_arc()])
 	_start_recording(from, playback_time, burst, press)
 	_succeed()
 	return true
@@ -149,10 +144,9 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 	if not is_active():
 		return get_source_time()
-	var result: Dictionary = _projector.move(cursor)
-	_show(result.time)
-	_record(result.get("raw_time", result.time), playback_time, burst, cursor)
-	_arcs.append(result.arc)
+	var at: float = _projector.move(cursor)
+	_show(at)
+	_record(at, playback_time, burst, cursor)
 	return get_source_time()
 
 
@@ -163,18 +157,18 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 	var map: DragimationTimeMap = DragimationTimeMap.new()
 	if is_active():
 		var events: EventLog = _recorded()
-		if fit_band > 0.0:
-			var times: PackedFloat64Array = events.times()
-			var hand: PackedVector2Array = WholePixels.hand_positions(
-				events.positions(), times, events.first_counted(), events.period()
-			)
-			var fitted: PackedFloat64Array = _projector.fit_times(
-				hand, _arcs, fit_band, times, fit_trend
-			)
-			# The projector fits nothing it cannot (see fit_times): the live
-			# projections stand.
-			if fitted.size() == events.size():
-				events.set_sources(fitted)
+		# The projector recorded the drag: the source times are the whole
+		# drag fitted to the path, or without the fit each event's raw
+		# projection, found now for all of them.
+		var sources: PackedFloat64Array = (
+			_projector.fit_times(fit_band, events.times(), fit_trend)
+			if fit_band > 0.0
+			else _projector.raw_times()
+		)
+		# The projector fits nothing it cannot (see fit_times): the live
+		# projections stand.
+		if sources.size() == events.size():
+			events.set_sources(sources)
 		_reach_end()
 		map = _acted_map(true, _still, _cusps).map
 	return _finish_map(
