@@ -51,7 +51,12 @@ func _initialize() -> void:
 			% [speedup, _verdict(speedup >= 100.0)]
 		)
 	)
-	print("1e5 keys retimed in %.2f ms (target <= 50 ms)" % results.retime[2].ms)
+	print(
+		(
+			"1e5 keys retimed in %.2f ms (target <= 10 ms): %s"
+			% [results.retime[2].ms, _verdict(results.retime[2].ms <= 10.0)]
+		)
+	)
 	# The core alone (projector against eq. 1's plain scan, smoothing at any
 	# sigma): gdextension/bench/core_bench.cpp, run by tools/dev bench.
 	var core_file: String = "res://build/bench/core_results.json"
@@ -80,18 +85,40 @@ func _initialize() -> void:
 		print(
 			(
 				(
-					"editor drag event on %d samples: %.3f ms input + %.3f ms draw = %.3f ms"
-					+ " (worst %.3f; target <= 4 ms)"
+					"editor drag event on %d samples: %.3f ms input + %.3f ms draw = %.3f ms mean,"
+					+ " median %.3f, p99 %.3f, worst %.3f (target: worst <= 1 ms): %s"
 				)
 				% [
 					e.samples,
 					e.input_ms_per_event,
 					e.draw_ms_per_event,
 					e.total_ms_per_event,
-					e.worst_total_ms
+					e.median_total_ms,
+					e.p99_total_ms,
+					e.worst_total_ms,
+					_verdict(e.worst_total_ms <= 1.0)
 				]
 			)
 		)
+		if editor.has("editor_press"):
+			var pr: Dictionary = editor.editor_press
+			print(
+				(
+					(
+						"editor frame handling the press on %d samples: %.3f ms (target <= 4 ms): %s;"
+						+ " unprepared %.3f ms; made ready between presses in %.3f ms"
+						+ " (%.3f ms a frame when nothing changed)"
+					)
+					% [
+						pr.samples,
+						pr.press_frame_ms,
+						_verdict(pr.press_frame_ms <= 4.0),
+						pr.unprepared_press_frame_ms,
+						pr.prepare_ms,
+						pr.prepare_unchanged_ms
+					]
+				)
+			)
 		if editor.has("editor_drag_release"):
 			var r: Dictionary = editor.editor_drag_release
 			print(
@@ -111,8 +138,18 @@ func _initialize() -> void:
 		for row: Dictionary in assets.real_assets:
 			print(
 				(
-					"Fox %s: %d path samples in %.2f ms (240/s), %d keys retimed in %.2f ms"
-					% [row.clip, row.path_samples, row.path_sampling_ms, row["keys"], row.retime_ms]
+					(
+						"Fox %s: %d path samples in %.2f ms (240/s), %d keys retimed in %.2f ms"
+						+ " (target <= 0.2 ms): %s"
+					)
+					% [
+						row.clip,
+						row.path_samples,
+						row.path_sampling_ms,
+						row["keys"],
+						row.retime_ms,
+						_verdict(row.retime_ms <= 0.2)
+					]
 				)
 			)
 	DirAccess.make_dir_recursive_absolute(ProjectSettings.globalize_path("res://build/bench"))
