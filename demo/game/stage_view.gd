@@ -13,10 +13,8 @@ signal said(text: String)
 const Trial := preload("res://demo/game/trial.gd")
 const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
 const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
-const DragController := preload("res://addons/dragimation/techniques/drag/drag_controller.gd")
-const ScrubController := preload("res://addons/dragimation/techniques/scrub/scrub_controller.gd")
-const SketchController := preload("res://addons/dragimation/techniques/sketch/sketch_controller.gd")
 const ReviewLoop := preload("res://addons/dragimation/techniques/review_loop.gd")
+const InputAccumulation := preload("res://addons/dragimation/techniques/input_accumulation.gd")
 const PATH_COLOR := Color(1.0, 0.55, 0.1)
 const BAR_MARGIN: float = 40.0
 
@@ -31,9 +29,10 @@ var _screen: PackedVector2Array = PackedVector2Array()
 var _drawables: Dictionary = {}
 var _result: DragimationOutcome = null
 var _review: ReviewLoop = ReviewLoop.new()
-var _drag: DragController = DragController.new()
-var _scrub: ScrubController = ScrubController.new()
-var _sketch: SketchController = SketchController.new()
+var _drag: DragimationDragController = DragimationDragController.new()
+var _scrub: DragimationScrubController = DragimationScrubController.new()
+var _sketch: DragimationSketchController = DragimationSketchController.new()
+var _holding_input: bool = false
 
 
 func _init(interactive: bool) -> void:
@@ -136,6 +135,20 @@ func bar_point(u: float) -> Vector2:
 	)
 
 
+# Input accumulation is off while the pointer is over an interactive stage:
+# the frame that handles a press may hold the first motions too, which
+# Godot would otherwise merge into one before the press reached the trial.
+func _notification(what: int) -> void:
+	var over: bool = what == NOTIFICATION_MOUSE_ENTER and _interactive
+	var leaves: bool = what in [NOTIFICATION_MOUSE_EXIT, NOTIFICATION_PREDELETE]
+	if over and not _holding_input:
+		_holding_input = true
+		InputAccumulation.hold()
+	elif leaves and _holding_input:
+		_holding_input = false
+		InputAccumulation.release()
+
+
 func _process(delta: float) -> void:
 	_review.advance(delta)
 	_overlay.queue_redraw()
@@ -146,7 +159,7 @@ func _process(delta: float) -> void:
 func _gui_input(event: InputEvent) -> void:
 	if not _interactive or _scene == null:
 		return
-	var controller: RefCounted = _controller()
+	var controller: DragimationTechniqueController = _controller()
 	var press: bool = event is InputEventMouseButton and event.pressed
 	if press and event.button_index == MOUSE_BUTTON_LEFT and not _sketch.has_stroke():
 		reset()
@@ -156,7 +169,7 @@ func _gui_input(event: InputEvent) -> void:
 	controller.pointer_event(event, Time.get_ticks_usec() / 1e6, Engine.get_process_frames())
 
 
-func _controller() -> RefCounted:
+func _controller() -> DragimationTechniqueController:
 	match technique:
 		"A":
 			return _sketch

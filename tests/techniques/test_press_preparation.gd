@@ -7,8 +7,6 @@ extends "res://tests/runner/test_case.gd"
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const PreparedProbe := preload("res://tests/techniques/prepared_probe.gd")
-const DragController := preload("res://addons/dragimation/techniques/drag/drag_controller.gd")
-const ScrubController := preload("res://addons/dragimation/techniques/scrub/scrub_controller.gd")
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
 const BAR: Rect2 = Rect2(20, 0, 260, 20)
@@ -149,7 +147,7 @@ func _assert_marker_put_back(drag: RefCounted, marker: Node2D) -> void:
 
 
 func _drag() -> RefCounted:
-	var drag: RefCounted = DragController.new()
+	var drag: RefCounted = DragimationDragController.new()
 	drag.set_target(_player, &"bounce")
 	var screen: PackedVector2Array = PackedVector2Array()
 	for p: Vector3 in _path.points:
@@ -160,7 +158,7 @@ func _drag() -> RefCounted:
 
 
 func _scrub() -> RefCounted:
-	var scrub: RefCounted = ScrubController.new()
+	var scrub: RefCounted = DragimationScrubController.new()
 	scrub.set_target(_player, &"bounce")
 	scrub.bar = BAR
 	scrub.set_path(PackedFloat64Array(), PackedVector2Array(), 2.0)

@@ -1,5 +1,5 @@
 class_name DragimationDragPerformance
-extends "res://addons/dragimation/techniques/performance.gd"
+extends DragimationPerformance
 ## One Dragimation performance: the press, the drag along the feature's
 ## screen-space motion path, and the time map it records (paper 4.3).
 ##
@@ -15,6 +15,7 @@ extends "res://addons/dragimation/techniques/performance.gd"
 ## [/codeblock]
 
 const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
+const PathCusps := preload("res://addons/dragimation/techniques/path_cusps.gd")
 ## How near (px) the path's end a drag's last event must be, along the path
 ## and on screen, for the drag to have reached the end (a shaking hand
 ## cannot pass the end, so it stops a little short of it on average).
@@ -61,6 +62,8 @@ var _path_points: PackedVector2Array = PackedVector2Array()
 var _projector: DragimationDragProjector = DragimationDragProjector.new()
 # Where the drag can end: the path's end, or on a loop, once round from the start.
 var _end_time: float = 0.0
+var _still: StillStretches = StillStretches.new()
+var _cusps: PackedFloat64Array = PackedFloat64Array()
 
 
 ## Sets the path: source times and where the feature is on screen at each.
@@ -68,8 +71,7 @@ var _end_time: float = 0.0
 ## is gone round once more past its end, so a drag may cross the seam.
 ## Returns false (see [method failure]) on a path that cannot be dragged.
 func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool:
-	_active = false
-	_release_input()
+	_stop()
 	if loop_length > 0.0:
 		var unrolled: Array = LoopSeam.unroll(times, screen_points, loop_length)
 		if unrolled.is_empty():
@@ -88,7 +90,8 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 		return false
 	_path_times = times
 	_path_points = screen_points
-	_still = _find_still(times, screen_points, STILL_PIXELS, STILL_REACH)
+	_still.find(times, screen_points, StillStretches.STILL_PIXELS, StillStretches.STILL_REACH)
+	_cusps = PathCusps.find(times, screen_points)
 	_succeed()
 	return true
 
@@ -100,8 +103,7 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 ## can be acted again. playback_time is the wall clock in seconds; burst the
 ## frame the event arrived in (-1: its time is exact).
 func begin(press: Vector2, source_time: float, playback_time: float, burst: int = -1) -> bool:
-	_active = false
-	_time_map.clear()
+	_stop()
 	var err: Error = _projector.set_k(k)
 	if err == OK:
 		err = _projector.set_hysteresis(hysteresis)
@@ -124,15 +126,14 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 		# projector's resampled path may lie a sample's width off it.
 		radius += 2.0 * spacing
 	err = _projector.begin(press, radius, start)
-	_active = err == OK
-	if not _active:
+	if err != OK:
 		_fail(err, _projector.get_error_message())
 		return false
-	_source_time = _projector.get_active_time()
+	var from: float = _projector.get_active_time()
 	_end_time = _path_times[_path_times.size() - 1]
 	if loop_length > 0.0:
-		_end_time = minf(_end_time, _source_time + loop_length)
-	_record_press(_source_time, playback_time, burst, press)
+		_end_time = minf(_end_time, from + loop_length)
+	_start_recording(from, playback_time, burst, press)
 	_succeed()
 	return true
 
@@ -141,10 +142,11 @@ func begin(press: Vector2, source_time: float, playback_time: float, burst: int 
 ## (it only moves forward, on a loop on through the seam from the start; the
 ## map is fitted to every event at the end).
 func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
-	if not _active:
+	if not is_active():
 		return get_source_time()
-	_source_time = _projector.move(cursor)
-	_record(_source_time, playback_time, burst, cursor)
+	var at: float = _projector.move(cursor)
+	_show(at)
+	_record(at, playback_time, burst, cursor)
 	return get_source_time()
 
 
@@ -152,28 +154,32 @@ func motion(cursor: Vector2, playback_time: float, burst: int = -1) -> float:
 ## (see [method failure]) when nothing usable was performed.
 func finish(t0: float, t1: float) -> DragimationTimeMap:
 	_projector.end()
-	if _active:
+	var map: DragimationTimeMap = DragimationTimeMap.new()
+	if is_active():
+		var events: EventLog = _recorded()
 		# The projector recorded the drag: the source times are the whole
 		# drag fitted to the path, or without the fit each event's raw
 		# projection, found now for all of them.
 		var sources: PackedFloat64Array = (
-			_projector.fit_times(fit_band, _timing.times(_timing.period()), fit_trend)
+			_projector.fit_times(fit_band, events.times(), fit_trend)
 			if fit_band > 0.0
 			else _projector.raw_times()
 		)
-		if sources.size() == _sources.size():
-			_sources = sources
+		# The projector fits nothing it cannot (see fit_times): the live
+		# projections stand.
+		if sources.size() == events.size():
+			events.set_sources(sources)
 		_reach_end()
-		_build_map(true)
-	return _finish_map(t0, t1, "No drag was in progress.", "The drag did not move along the path.")
+		map = _acted_map(true, _still, _cusps).map
+	return _finish_map(
+		map, t0, t1, "No drag was in progress.", "The drag did not move along the path."
+	)
 
 
 ## Drops the drag; nothing is recorded.
 func cancel() -> void:
-	_active = false
-	_release_input()
+	_stop()
 	_projector.end()
-	_time_map.clear()
 
 
 ## The point on the screen path the drag has reached.
@@ -233,21 +239,23 @@ static func _nearer_in_time(a: float, b: float, source_time: float) -> float:
 # within END_REACH px of the end, along the path and on screen, reached it.
 # On a loop the end is once round from the start.
 func _reach_end() -> void:
-	var last: int = _sources.size() - 1
-	while last > 0 and not _counts[last]:
+	var events: EventLog = _recorded()
+	var last: int = events.size() - 1
+	while last > 0 and not events.counts(last):
 		last -= 1
 	if last <= 0 or _path_times.size() < 2:
 		return
 	var n: int = _path_times.size()
 	var end_time: float = _end_time
-	if not (_sources[last] < end_time):
+	var reached: float = events.source(last)
+	if not (reached < end_time):
 		return
 	var end_point: Vector2 = _path_points[n - 1]
 	if end_time < _path_times[n - 1]:
 		end_point = ScreenPath.point_at(_path_points, _path_times, end_time)
 	var along: float = 0.0
-	var at: Vector2 = ScreenPath.point_at(_path_points, _path_times, _sources[last])
-	for i: int in range(_path_times.bsearch(_sources[last], false), n):
+	var at: Vector2 = ScreenPath.point_at(_path_points, _path_times, reached)
+	for i: int in range(_path_times.bsearch(reached, false), n):
 		if _path_times[i] > end_time:
 			along += at.distance_to(end_point)
 			break
@@ -255,5 +263,5 @@ func _reach_end() -> void:
 		at = _path_points[i]
 		if along > END_REACH:
 			return
-	if along <= END_REACH and _positions[last].distance_to(end_point) <= END_REACH:
-		_sources[last] = end_time
+	if along <= END_REACH and events.positions()[last].distance_to(end_point) <= END_REACH:
+		events.set_source(last, end_time)
