@@ -76,9 +76,9 @@ static func _chart(scene: RefCounted, screen: PackedVector2Array, path: String) 
 	var flat: PackedVector3Array = PackedVector3Array()
 	for p: Vector2 in screen:
 		flat.append(Vector3(p.x, p.y, 0.0))
-	var problem: String = PathChart.write(path, scene.times, flat, 1.0 / scene.fps)
-	if not problem.is_empty():
-		push_error(problem)
+	var written: DragimationOutcome = PathChart.write(path, scene.times, flat, 1.0 / scene.fps)
+	if not written.is_ok():
+		push_error(written.message)
 	return path
 
 

@@ -1,8 +1,8 @@
 @tool
 extends "res://tests/runner/test_case.gd"
-## Acting across a loop's seam in the real (headless) editor (issue 15, item
-## 6): the dock's scrub bar on the 2D ball's clip made to loop; the pointer
-## going on right past the bar's end goes on from the clip's start.
+## Acting across a loop's seam in the real (headless) editor: the dock's
+## scrub bar on the 2D ball's clip made to loop; the pointer going on right
+## past the bar's end goes on from the clip's start.
 
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")

@@ -45,22 +45,10 @@ BOUNDARIES = {
     "tools/bench/kept_timing_bench.gd": "a benchmark run with -s: its output is its report",
 }
 
-# Violations in folders that other work is changing now, each (rule, file,
-# function, or for a comment the words found). The lead empties this list
-# as that work lands; a fixed entry fails below until it is removed.
-ALLOWED = [
-    ("sentence", "addons/dragimation/editor/target_finder.gd", "problem"),
-    ("sentence", "addons/dragimation/editor/tool_status.gd", "blocking"),
-    ("sentence", "addons/dragimation/view/path_chart.gd", "write"),
-    ("figure", "addons/dragimation/techniques/drag/dragimation_drag_performance.gd", "0.66 frames"),
-    ("figure", "addons/dragimation/techniques/drag/dragimation_drag_performance.gd", "0.280 frames"),
-    ("issue_number", "tests/editor/test_editor_loop_seam.gd", "issue 15"),
-    ("issue_number", "tests/techniques/test_hostile_session.gd", "issues 13"),
-    ("issue_number", "tests/techniques/test_scrub_sketch_holds.gd", "issue 15"),
-    ("issue_number", "tests/techniques/sketch/test_sketch_part.gd", "issue 15"),
-    ("issue_number", "tests/techniques/test_react_and_holds.gd", "issue 15"),
-    ("issue_number", "tests/techniques/test_loop_seam.gd", "issue 15"),
-]
+# Violations let stand for a while, each (rule, file, function, or for a
+# comment the words found): none now. An entry whose violation is gone
+# fails below until it is removed, so the list only shrinks.
+ALLOWED = []
 
 
 def walk(roots, endings):

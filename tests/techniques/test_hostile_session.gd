@@ -1,5 +1,6 @@
 extends "res://tests/runner/test_case.gd"
-## This session's features used as a hostile user would (issues 13 and 15):
+## Checked tracks, loop seams, sketches of parts and Shift pauses used as a
+## hostile user would:
 ## checked-track metadata that is garbage, huge, duplicated or stale; loop
 ## seams with no length, NaN and a pointer that leaves the bar; a sketch of
 ## one point, from the path's end, over a part with no salient point; Shift

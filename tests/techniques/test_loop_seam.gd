@@ -1,5 +1,5 @@
 extends "res://tests/runner/test_case.gd"
-## Acting across a looping clip's seam (issue 15, item 6): a walk cycle's
+## Acting across a looping clip's seam: a walk cycle's
 ## foot path, closed, acted by scripted pointers through the drag and scrub
 ## controllers from mid-way over the seam; every key retimed once, in order,
 ## within a quarter frame of the scripted pace; a clip that does not loop

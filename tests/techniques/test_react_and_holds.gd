@@ -1,7 +1,7 @@
 extends "res://tests/runner/test_case.gd"
 ## Re-acting a part of a timing (a drag pressed anywhere on the path, a scrub
 ## pressed anywhere on the bar), rests where the motion stands still, and
-## held poses (a pause with Shift held) (issue 15, items 4 and 7): scripted
+## held poses (a pause with Shift held): scripted
 ## performers, the recorded map and the retimed keys.
 
 const Fixtures := preload("res://tests/support/fixtures.gd")

@@ -1,5 +1,5 @@
 extends "res://tests/runner/test_case.gd"
-## Rests and held poses for a scrub and a sketch (issue 15 item 7), by the
+## Rests and held poses for a scrub and a sketch, by the
 ## same rule as the drag (test_react_and_holds.gd): a rest where the motion
 ## stands still gives that stretch the time rested; a pause with Shift held
 ## mid-motion holds the pose there (a key pair), undone and reset exactly.

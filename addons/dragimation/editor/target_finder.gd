@@ -69,30 +69,37 @@ static func animated_bones(
 	return bones
 
 
-## What keeps feature from being timed with animation (animation_name of
-## player), or "" when nothing does; moves: whether its path has a length.
-static func problem(
+## Ok when feature can be timed with animation (animation_name of player);
+## else refused saying what keeps it from it. moves: whether its path has a
+## length.
+static func check(
 	feature: Node,
 	player: AnimationPlayer,
 	animation: Animation,
 	animation_name: StringName,
 	moves: bool
-) -> String:
+) -> DragimationOutcome:
 	if feature == null:
-		return "Select a Node2D or Node3D to time its motion."
+		return _blocked("Select a Node2D or Node3D to time its motion.")
 	if player == null:
-		return "No AnimationPlayer in this scene animates %s." % feature.name
+		return _blocked("No AnimationPlayer in this scene animates %s." % feature.name)
 	if animation == null:
-		return "Pick an animation to time."
+		return _blocked("Pick an animation to time.")
 	var editable: DragimationOutcome = DragimationRetimer.check_editable(animation)
 	if not editable.is_ok():
-		return editable.message
+		return editable
 	if not moves:
-		return (
-			"%s does not move in '%s': there is no path to drag along."
-			% [feature.name, animation_name]
+		return _blocked(
+			(
+				"%s does not move in '%s': there is no path to drag along."
+				% [feature.name, animation_name]
+			)
 		)
-	return ""
+	return DragimationOutcome.ok()
+
+
+static func _blocked(why: String) -> DragimationOutcome:
+	return DragimationOutcome.failed(ERR_UNCONFIGURED, why)
 
 
 # 2: a track targets the feature itself; 1: an ancestor; 0: neither.

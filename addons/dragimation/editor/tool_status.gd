@@ -44,14 +44,15 @@ func refuse(line: String) -> void:
 		refused.emit(line)
 
 
-## What blocks timing animation (animation_name of player) on feature, or "".
-## A path not sampled yet is taken to move.
-func blocking(
+# Ok when nothing blocks timing animation (animation_name of player) on
+# feature; else refused saying what does. A path not sampled yet is taken to
+# move.
+func _blocking(
 	feature: Node, player: AnimationPlayer, animation: Animation, animation_name: StringName
-) -> String:
+) -> DragimationOutcome:
 	var moves: bool = not _path.is_sampled() or _path.points.size() < 2
 	moves = moves or _path.world_length() > 1e-6
-	return TargetFinder.problem(feature, player, animation, animation_name, moves)
+	return TargetFinder.check(feature, player, animation, animation_name, moves)
 
 
 ## Says what blocks timing the target, or clears the line; without a feature
@@ -59,8 +60,8 @@ func blocking(
 func show_blocking(
 	feature: Node, player: AnimationPlayer, animation: Animation, animation_name: StringName
 ) -> void:
-	var problem: String = blocking(feature, player, animation, animation_name)
-	say(problem, not problem.is_empty() and feature != null)
+	var blocked: DragimationOutcome = _blocking(feature, player, animation, animation_name)
+	say(blocked.message, not blocked.is_ok() and feature != null)
 
 
 ## Whether animation exists and may be retimed; refuses why not (missing:
@@ -86,8 +87,11 @@ func may_perform(
 	animation_name: StringName,
 	no_path: String
 ) -> bool:
-	var problem: String = blocking(feature, player, animation, animation_name)
-	if _path.points.size() < 2 or not problem.is_empty():
-		say(problem if not problem.is_empty() else no_path, true)
+	var blocked: DragimationOutcome = _blocking(feature, player, animation, animation_name)
+	if not blocked.is_ok():
+		say(blocked.message, true)
+		return false
+	if _path.points.size() < 2:
+		say(no_path, true)
 		return false
 	return true

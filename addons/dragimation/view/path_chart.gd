@@ -8,12 +8,14 @@ const MARGIN: float = 40.0
 const PATH_COLOR: Color = Color(1.0, 0.55, 0.1)
 
 
-## Writes the chart to path; returns "" or what went wrong.
+## Writes the chart to path as a PNG; refused with the write's error.
 static func write(
 	path: String, times: PackedFloat64Array, points: PackedVector3Array, frame_step: float
-) -> String:
+) -> DragimationOutcome:
 	var err: Error = draw(times, points, frame_step).save_png(path)
-	return "" if err == OK else "could not write %s (%s)" % [path, error_string(err)]
+	if err != OK:
+		return DragimationOutcome.failed(err, "could not write %s (%s)" % [path, error_string(err)])
+	return DragimationOutcome.ok()
 
 
 ## Draws the chart (the command line writes it with safe_write.gd).

@@ -1,5 +1,5 @@
 extends "res://tests/runner/test_case.gd"
-## Re-acting part of a path with a sketch (issue 15, item 4): a stroke drawn
+## Re-acting part of a path with a sketch: a stroke drawn
 ## over the path from and to points away from its ends times only that part
 ## (keys before it exactly, keys after it shifted by its change); where the
 ## path passes the stroke's start twice, the pass whose salient points fit;

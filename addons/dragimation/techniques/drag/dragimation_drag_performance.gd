@@ -31,8 +31,7 @@ var proximity_radius: float = 24.0
 var spacing: float = 1.0
 ## How far (pixels of arc) the recorded timing may fall behind the point
 ## shown, so a shaky hand is not ratcheted forward (0: forward only). 24 is
-## what the quality benchmark picked (12 left head_turn's 1000 Hz jitter at
-## 0.66 frames, 24 and 40 at 0.26).
+## what the quality benchmark picked (docs/PRECISION.md).
 var hysteresis: float = 24.0
 ## How much the cursor's direction weighs in choosing the branch, in pixels:
 ## a segment running against the motion costs as much as being this far off
@@ -51,8 +50,7 @@ var fit_rounding: float = 16.0
 ## hand's jitter (the trend filter of core/path_fit_trend.h, weighed by the
 ## jitter measured in the drag itself, so a steady hand, and a mouse's
 ## whole-pixel steps, are left as they are; 0: off). 2 is what the quality
-## benchmark picked (`fit_trend_sweep` in quality.json: 2 px jitter at 120 Hz
-## on head_turn 0.280 frames off, 0.243 at 2; 1 and 4 did less well).
+## benchmark picked (docs/PRECISION.md).
 var fit_trend: float = 2.0
 
 # The path as set up (unsmoothed), for where a press starts.
