@@ -5,7 +5,7 @@
 # platformer's level/ and player/ moved to the paths its scenes name. Sets WINDOWED_PROJECT. Needs GODOT and REPO.
 windowed_asset_project() {
 	WINDOWED_PROJECT=$(mktemp -d)
-	python3 "$REPO/tools/asset_project.py" "$WINDOWED_PROJECT" --with tests/windowed --with tests/support/target_timing.gd \
+	python3 "$REPO/tools/asset_project.py" "$WINDOWED_PROJECT" --with tests/windowed --with tests/support/target_timing.gd --with tests/support/default_settings.gd \
 		--with tests/editor/dock/track_list_probe.gd --with tests/runner/editor_plugin >/dev/null
 	printf '\n[editor_plugins]\n\nenabled=PackedStringArray("res://addons/dragimation/plugin.cfg", "res://tests/runner/editor_plugin/plugin.cfg")\n' \
 		>>"$WINDOWED_PROJECT/project.godot"
