@@ -63,16 +63,25 @@ double rounded(double x, double per_second) {
 	return std::round(x * per_second) / per_second;
 }
 
-// True when a and b are within tolerance at every tuple of either.
-bool within(const TimeMap &a, const TimeMap &b, double tolerance) {
+// The indices of b's tuples beside every source time (a tuple of a or of b)
+// where a and b are more than tolerance apart; empty when none is.
+std::vector<std::size_t> apart(const TimeMap &a, const TimeMap &b, double tolerance) {
+	std::vector<std::size_t> out;
+	const std::vector<double> &bs = b.source();
 	for (const TimeMap *m : {&a, &b}) {
 		for (double x : m->source()) {
 			if (!(std::fabs(a.playback_at(x) - b.playback_at(x)) <= tolerance)) {
-				return false;
+				const auto first = std::lower_bound(bs.begin(), bs.end(), x);
+				const auto last = std::upper_bound(bs.begin(), bs.end(), x);
+				const std::size_t from = static_cast<std::size_t>(first - bs.begin());
+				const std::size_t to = static_cast<std::size_t>(last - bs.begin());
+				for (std::size_t k = from == 0 ? 0 : from - 1; k <= to && k < bs.size(); ++k) {
+					out.push_back(k);
+				}
 			}
 		}
 	}
-	return true;
+	return out;
 }
 
 } // namespace
@@ -100,34 +109,86 @@ Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMa
 		return status;
 	}
 	if (quantum > 0.0) {
+		// Every tuple rounded to quantum (a hold's source time excepted);
+		// where that takes the result out of tolerance (or out of order),
+		// the source times beside it are rounded a hundred times finer,
+		// then ten thousand times, then those tuples are kept exact, until
+		// none is out (at worst every tuple is exact: chosen).
+		constexpr int kExact = 3;
 		const double per_second = std::round(1.0 / quantum);
 		const std::size_t n = fs.size();
-		std::vector<double> rs(fs);
+		std::vector<int> level(n, 0);
+		std::vector<double> rs(n);
 		std::vector<double> rp(n);
-		for (std::size_t i = 0; i < n; ++i) {
+		auto place = [&](std::size_t i) {
+			if (level[i] >= kExact) {
+				rs[i] = fs[i];
+				rp[i] = fp[i];
+				return;
+			}
+			// A hold's source time stays exact: moved, its jump would be
+			// a whole hold away at the source times between.
+			const bool hold = (i > 0 && fs[i - 1] == fs[i]) || (i + 1 < n && fs[i + 1] == fs[i]);
+			const double per = per_second * std::pow(100.0, level[i]);
+			rs[i] = hold ? fs[i] : rounded(fs[i], per);
 			rp[i] = rounded(fp[i], per_second);
-			// Rounding a source time moves playback by the slope beside it.
-			double steepest = 0.0;
-			for (std::size_t k : {i - 1, i + 1}) {
-				if (k < n && k != i) {
-					const double ds = std::fabs(fs[k] - fs[i]);
-					steepest = std::max(steepest, ds == 0.0 ? kInf : std::fabs(fp[k] - fp[i]) / ds);
+		};
+		for (std::size_t i = 0; i < n; ++i) {
+			place(i);
+		}
+		auto finer = [&](std::size_t i) {
+			// A hold's tuples stay alike, so a hold stays one.
+			std::size_t from = i;
+			while (from > 0 && fs[from - 1] == fs[i]) {
+				--from;
+			}
+			for (std::size_t k = from; k < n && fs[k] == fs[i]; ++k) {
+				level[k] = std::min(kExact, level[k] + 1);
+				place(k);
+			}
+		};
+		for (std::size_t round = 0; round <= 4 * n; ++round) {
+			bool ordered = true;
+			for (std::size_t i = 1; i < n; ++i) {
+				const bool hold = fs[i] == fs[i - 1];
+				if ((hold ? rs[i] != rs[i - 1] : !(rs[i] > rs[i - 1])) || !(rp[i] > rp[i - 1])) {
+					if (level[i] < kExact || level[i - 1] < kExact) {
+						finer(i);
+						if (fs[i] != fs[i - 1]) {
+							finer(i - 1);
+						}
+						ordered = false;
+					}
 				}
 			}
-			if (steepest * quantum <= tolerance * 0.05) {
-				rs[i] = rounded(fs[i], per_second);
+			if (!ordered) {
+				continue;
 			}
-		}
-		// A hold's tuples round alike, so a hold stays one.
-		for (std::size_t i = 1; i < n; ++i) {
-			if (fs[i] == fs[i - 1]) {
-				rs[i] = rs[i - 1];
+			TimeMap shorter;
+			if (!shorter.assign_finalized(rs, rp).ok()) {
+				break;
 			}
-		}
-		TimeMap shorter;
-		if (shorter.assign_finalized(rs, rp).ok() && within(shorter, map, tolerance)) {
-			*out = std::move(shorter);
-			return Status::success();
+			std::vector<std::size_t> out_of_tolerance = apart(map, shorter, tolerance);
+			// One step finer for each hold (or tuple) beside a miss.
+			for (std::size_t &k : out_of_tolerance) {
+				while (k > 0 && fs[k - 1] == fs[k]) {
+					--k;
+				}
+			}
+			std::sort(out_of_tolerance.begin(), out_of_tolerance.end());
+			out_of_tolerance.erase(std::unique(out_of_tolerance.begin(), out_of_tolerance.end()), out_of_tolerance.end());
+			if (out_of_tolerance.empty()) {
+				*out = std::move(shorter);
+				return Status::success();
+			}
+			bool changed = false;
+			for (std::size_t k : out_of_tolerance) {
+				changed = changed || level[k] < kExact;
+				finer(k);
+			}
+			if (!changed) {
+				break;
+			}
 		}
 	}
 	*out = std::move(chosen);

@@ -12,9 +12,11 @@ namespace dragimation {
 // needed) whose playback_at is within 0.9 tolerance of map's at every source
 // time (both maps are linear between their tuples, so the error is checked
 // at map's tuples); then each tuple's times rounded to multiples of quantum
-// (playback always; source where the slope beside it keeps the change far
-// inside the tolerance), kept only if the result is still within tolerance
-// at every tuple of both maps. map must be finalized; out may be map.
+// (a hold's source time excepted: a hold moved is out of tolerance at every
+// source time it passes), except beside a source time where that would take
+// the result out of tolerance of map (checked at every tuple of both maps):
+// their source times are rounded a hundred times finer, then ten thousand
+// times, then those tuples are kept exact. map must be finalized; out may be map.
 Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMap *out);
 
 } // namespace dragimation
