@@ -206,7 +206,10 @@ func test_malformed_records_are_refused() -> void:
 	TimingPass.apply(good, TimingPass.plan(good, m).value)
 	var data: Dictionary = good.get_meta(DragimationTiming.META_KEY)
 	var bad_map: Dictionary = data.duplicate(true)
-	bad_map.timings[0].playback = PackedFloat64Array([0.0, 0.0])
+	bad_map.version = 2
+	bad_map.timings[0] = {
+		"source": PackedFloat64Array([0.0, 3.0]), "playback": PackedFloat64Array([0.0, 0.0])
+	}
 	var nan_track: Dictionary = data.duplicate(true)
 	nan_track.tracks[1].now[0] = NAN
 	var short_track: Dictionary = data.duplicate(true)
@@ -220,7 +223,7 @@ func test_malformed_records_are_refused() -> void:
 	var cases: Dictionary = {
 		"not a dictionary": "timing",
 		"format": _with(data, "format", "other"),
-		"version": _with(data, "version", 3),
+		"version": _with(data, "version", 4),
 		"length": _with(data, "original_length", NAN),
 		"map": bad_map,
 		"tracks type": _with(data, "tracks", {}),
@@ -385,6 +388,125 @@ func test_random_passes_then_reset_give_back_every_key() -> void:
 		TimingPass.revert(a, reset.value)
 		assert_eq(Fixtures.dump(a), moved, "trial %d: and its undo the timed keys" % trial)
 	assert_gt(applied, 40, "most passes applied (%d refused)" % refused)
+
+
+func test_a_packed_timing_reads_back_exactly_within_the_tolerance() -> void:
+	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+	rng.seed = 77
+	var source: Array = [0.0]
+	var playback: Array = [0.0]
+	for i: int in 3000:
+		var hold: bool = rng.randf() < 0.05
+		source.append(source[-1] + (0.0 if hold else rng.randf_range(1e-6, 1e-3)))
+		playback.append(playback[-1] + rng.randf_range(1e-4, 2e-3))
+	source[-1] = 3.0
+	var m: DragimationTimeMap = Fixtures.time_map(source, playback)
+	var a: Animation = Fixtures.every_track_kind()
+	var planned: DragimationOutcome = TimingPass.plan(a, m)
+	assert_eq(planned.error, OK, planned.message)
+	TimingPass.apply(a, planned.value)
+	var kept: DragimationTimeMap = DragimationTiming.read(a).value.map_for()
+	var data: Dictionary = a.get_meta(DragimationTiming.META_KEY)
+	assert_eq(data.version, 3)
+	assert_eq(typeof(data.timings[0].data), TYPE_STRING, "a timing is packed")
+	assert_eq(ResourceSaver.save(a, SAVED), OK)
+	var back: Animation = ResourceLoader.load(SAVED, "", ResourceLoader.CACHE_MODE_IGNORE)
+	var read: DragimationOutcome = DragimationTiming.read(back)
+	assert_true(read.is_ok(), read.message)
+	var again: DragimationTimeMap = read.value.map_for()
+	assert_eq(again.get_source(), kept.get_source(), "every source time bit for bit")
+	assert_eq(again.get_playback(), kept.get_playback(), "every playback time bit for bit")
+	var worst: float = 0.0
+	for x: float in PackedFloat64Array(source) + again.get_source():
+		worst = maxf(worst, absf(again.playback_at(x) - m.playback_at(x)))
+	assert_true(
+		worst <= DragimationTiming.TOLERANCE, "within the tolerance of the unsimplified map"
+	)
+	assert_lt(data.timings[0].data.length(), 3000 * 8, "packed smaller than its times as text")
+
+
+func test_a_damaged_packed_timing_is_refused_and_changes_nothing() -> void:
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0, 3.0], [0.0, 0.4, 2.4, 2.9])
+	var good: Animation = Fixtures.every_track_kind()
+	TimingPass.apply(good, TimingPass.plan(good, m).value)
+	var data: Dictionary = good.get_meta(DragimationTiming.META_KEY)
+	var entry: Dictionary = data.timings[0]
+	var text: String = entry.data
+	var cases: Dictionary = {
+		"cut short": {"data": text.left(text.length() - 4)},
+		"garbled": {"data": text.left(2) + ("A" if text[2] != "A" else "B") + text.substr(3)},
+		"count too high": {"count": entry.count + 1},
+		"count too low": {"count": entry.count - 1},
+		"bytes not a number": {"bytes": "12"},
+		"no check": {"check": null},
+		"not base64": _checked({"data": "!!!!"}),
+		"source decreasing": _packed([0.0, 2.0, 1.0, 3.0], [0.0, 1.0, 2.0, 3.0]),
+		"playback not increasing": _packed([0.0, 1.0, 2.0, 3.0], [0.0, 1.0, 1.0, 3.0]),
+		"not finite": _packed([0.0, INF], [0.0, 1.0]),
+		"bytes after the last tuple": _packed([0.0, 3.0], [0.0, 2.0], PackedByteArray([0])),
+		"a raw code with bits": _packed([0.0, 3.0], [0.0, 2.0], PackedByteArray(), 11),
+	}
+	for label: String in cases:
+		var bad: Dictionary = data.duplicate(true)
+		bad.timings[0].merge(cases[label], true)
+		var a: Animation = Fixtures.every_track_kind()
+		TimingPass.apply(a, TimingPass.plan(a, m).value)
+		a.set_meta(DragimationTiming.META_KEY, bad)
+		var before: Array = Fixtures.dump(a)
+		var read: DragimationOutcome = DragimationTiming.read(a)
+		assert_eq(read.error, ERR_INVALID_DATA, label)
+		assert_has(read.message, "timing map 0", label)
+		assert_eq(TimingPass.plan(a, m).error, ERR_INVALID_DATA, label)
+		assert_ne(TimingPass.reset_all(a).error, OK, label)
+		assert_eq(Fixtures.dump(a), before, label + ": nothing moved")
+		assert_eq(a.get_meta(DragimationTiming.META_KEY), bad, label + ": the record as it was")
+
+
+func test_records_of_format_two_are_still_read() -> void:
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0])
+	var a: Animation = Fixtures.every_track_kind()
+	var authored: Array = Fixtures.dump(a)
+	TimingPass.apply(a, TimingPass.plan(a, m).value)
+	var kept: DragimationTimeMap = DragimationTiming.read(a).value.map_for()
+	var data: Dictionary = (a.get_meta(DragimationTiming.META_KEY) as Dictionary).duplicate(true)
+	data.version = 2
+	data.timings = [{"source": kept.get_source(), "playback": kept.get_playback()}]
+	a.set_meta(DragimationTiming.META_KEY, data)
+	var read: DragimationOutcome = DragimationTiming.read(a)
+	assert_true(read.is_ok(), read.message)
+	assert_eq(read.value.map_for().get_playback(), kept.get_playback())
+	assert_true(read.value.check(a).is_ok(), read.value.check(a).message)
+	var reset: DragimationOutcome = TimingPass.reset_all(a)
+	assert_eq(reset.error, OK, reset.message)
+	TimingPass.apply(a, reset.value)
+	assert_eq(Fixtures.dump(a), authored, "reset from format 2")
+
+
+# A packed timing entry of source and playback, written here as the format
+# says (independently of the codec): every time raw (code 3 and its 8
+# bytes), then extra; raw_code replaces the raw code.
+func _packed(
+	source: Array, playback: Array, extra: PackedByteArray = PackedByteArray(), raw_code: int = 3
+) -> Dictionary:
+	var stream: PackedByteArray = PackedByteArray()
+	for t: float in source + playback:
+		stream.append(raw_code)
+		var raw: PackedByteArray = PackedByteArray()
+		raw.resize(8)
+		raw.encode_double(0, t)
+		stream.append_array(raw)
+	stream.append_array(extra)
+	var entry: Dictionary = {
+		"count": source.size(),
+		"bytes": stream.size(),
+		"data": Marshalls.raw_to_base64(stream.compress(FileAccess.COMPRESSION_DEFLATE)),
+	}
+	return _checked(entry)
+
+
+func _checked(entry: Dictionary) -> Dictionary:
+	entry["check"] = (entry.data as String).sha256_text().left(16)
+	return entry
 
 
 func _assert_keys_follow(a: Animation, timing: DragimationTiming) -> void:

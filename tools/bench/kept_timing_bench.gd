@@ -2,7 +2,10 @@ extends SceneTree
 ## The kept timing's size and the command line's time with it, run by
 ## `tools/dev bench`: how much a 5 s drag at 1000 Hz adds to a scene file,
 ## ten of them, one of 50,000 events, the size at 120 Hz against 1000 Hz, and
-## `retime`'s time on a scene timed once against one timed ten times. Each
+## `retime`'s time on a scene timed once against one timed ten times, and
+## `retime` on a one-hour clip (ten tracks keyed every second) with a 240 Hz
+## map of 864,000 tuples that no simplification can shorten (its playback
+## steps vary by half their size at random), twice in place. Each
 ## figure is printed with its target and met or missed, and written to
 ## build/bench/kept_timing.json. The command line is timed only when
 ## DRAGIMATION_GODOT names the Godot to run it with (tools/dev sets it).
@@ -17,6 +20,11 @@ const RATE: float = 1000.0
 const TREMOR_PX: float = 1.0
 const TREMOR_S: float = 0.05
 const JITTER_PX: float = 0.5
+## The one-hour clip: its length (s), tracks, and its map's rate (tuples a
+## second).
+const HOUR_SECONDS: int = 3600
+const HOUR_TRACKS: int = 10
+const HOUR_RATE: int = 240
 
 var _rng: RandomNumberGenerator = RandomNumberGenerator.new()
 
@@ -101,6 +109,7 @@ func _run() -> void:
 		)
 	)
 	lines.append_array(_command_line(results))
+	lines.append_array(_one_hour(results))
 	for line: String in lines:
 		print(line)
 	var file: FileAccess = FileAccess.open("res://build/bench/kept_timing.json", FileAccess.WRITE)
@@ -285,3 +294,131 @@ func _command_line(results: Dictionary) -> PackedStringArray:
 			)
 		]
 	)
+
+
+# `retime` on a one-hour clip with a 240 Hz map, twice in place, each timed
+# and its peak memory taken (by /usr/bin/time), against 3 s and 300 MB.
+func _one_hour(results: Dictionary) -> PackedStringArray:
+	var godot: String = OS.get_environment("DRAGIMATION_GODOT")
+	if godot.is_empty() or not FileAccess.file_exists("/usr/bin/time"):
+		return PackedStringArray(
+			["one-hour clip: not timed (no DRAGIMATION_GODOT or /usr/bin/time)"]
+		)
+	var scene_path: String = ProjectSettings.globalize_path(OUT + "/hour.tscn")
+	var map_path: String = ProjectSettings.globalize_path(OUT + "/hour_map.json")
+	for old: String in DirAccess.get_files_at(OUT):
+		if old.begins_with("hour"):
+			DirAccess.remove_absolute(ProjectSettings.globalize_path(OUT + "/" + old))
+	var hour: Node = _hour_scene()
+	var packed: PackedScene = PackedScene.new()
+	packed.pack(hour)
+	ResourceSaver.save(packed, scene_path)
+	hour.free()
+	var n: int = HOUR_SECONDS * HOUR_RATE + 1
+	var source: PackedFloat64Array = PackedFloat64Array()
+	var playback: PackedFloat64Array = PackedFloat64Array()
+	source.resize(n)
+	playback.resize(n)
+	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+	rng.seed = 3
+	for i: int in n:
+		source[i] = float(i) / HOUR_RATE
+		if i > 0:
+			playback[i] = playback[i - 1] + 1.1 / HOUR_RATE * rng.randf_range(0.5, 1.5)
+	var file: FileAccess = FileAccess.open(map_path, FileAccess.WRITE)
+	file.store_string(
+		JSON.stringify(
+			{
+				"format": "dragimation-time-map",
+				"version": 1,
+				"source": Array(source),
+				"playback": Array(playback)
+			},
+			"",
+			false,
+			true
+		)
+	)
+	file.close()
+	var lines: PackedStringArray = PackedStringArray()
+	for pass_name: String in ["first", "second"]:
+		var args: PackedStringArray = [
+			"-f",
+			"%e %M",
+			godot,
+			"--headless",
+			"--path",
+			ProjectSettings.globalize_path("res://"),
+			"-s",
+			"res://addons/dragimation/cli/cli.gd",
+			"--",
+			"retime",
+			scene_path,
+			"--animation",
+			"hour",
+			"--timemap",
+			map_path,
+		]
+		var output: Array = []
+		var code: int = OS.execute("/usr/bin/time", args, output, true)
+		var last: PackedStringArray = (
+			(str(output[0]) if output.size() > 0 else "").strip_edges().split("\n")
+		)
+		var figures: PackedStringArray = last[last.size() - 1].split(" ")
+		if code != 0 or figures.size() != 2:
+			return PackedStringArray(["one-hour clip: retime failed: %s" % [output]])
+		var seconds: float = figures[0].to_float()
+		var megabytes: float = figures[1].to_float() / 1024.0
+		results["hour_%s_pass_s" % pass_name] = seconds
+		results["hour_%s_pass_mb" % pass_name] = megabytes
+		results["hour_%s_pass_scene_bytes" % pass_name] = (
+			FileAccess.get_file_as_bytes(scene_path).size()
+		)
+		var met: bool = seconds <= 3.0 and megabytes <= 300.0
+		lines.append(
+			(
+				(
+					"a one-hour clip with a 240 Hz map, the %s pass: %.1f s and %.0f MB, "
+					+ "the scene %.1f MB (target <= 3 s and <= 300 MB): %s"
+				)
+				% [
+					pass_name,
+					seconds,
+					megabytes,
+					results["hour_%s_pass_scene_bytes" % pass_name] / 1048576.0,
+					"met" if met else "missed"
+				]
+			)
+		)
+	return lines
+
+
+# A one-hour clip of HOUR_TRACKS value tracks keyed every second.
+func _hour_scene() -> Node:
+	var root_node: Node2D = Node2D.new()
+	root_node.name = "Root"
+	var player: AnimationPlayer = AnimationPlayer.new()
+	player.name = "Player"
+	root_node.add_child(player)
+	player.owner = root_node
+	var a: Animation = Animation.new()
+	a.length = HOUR_SECONDS
+	var times: PackedFloat32Array = PackedFloat32Array()
+	var transitions: PackedFloat32Array = PackedFloat32Array()
+	for k: int in HOUR_SECONDS + 1:
+		times.append(k)
+		transitions.append(1.0)
+	for t: int in HOUR_TRACKS:
+		var track: int = a.add_track(Animation.TYPE_VALUE)
+		a.track_set_path(track, NodePath("Root:position:x" if t == 0 else "Root:meta_%d" % t))
+		var values: Array = []
+		for k: int in HOUR_SECONDS + 1:
+			values.append(float((k * (t + 1)) % 7))
+		a.set(
+			"tracks/%d/keys" % track,
+			{"times": times, "transitions": transitions, "values": values, "update": 0}
+		)
+	var library: AnimationLibrary = AnimationLibrary.new()
+	library.add_animation(&"hour", a)
+	player.add_animation_library(&"", library)
+	return root_node

@@ -3,16 +3,25 @@ extends RefCounted
 ## back, with a strict check of that data: a record edited by hand or damaged
 ## is refused with what is wrong, never half read.
 ##
-## Format 2 (written): {"format": "dragimation-timing", "version": 2,
+## Format 3 (written): {"format": "dragimation-timing", "version": 3,
 ## "original_length", "tracks": [{"path", "type", "original", "now",
 ## "added", "timing"} (+ "in_x", "out_x" on a bezier track)], "timings":
-## [{"source", "playback"}], "passes": [{"technique", "scope",
+## [{"count", "bytes", "check", "data"}], "passes": [{"technique", "scope",
 ## "settings"}]}. Times a reset must give back exactly (original key times,
 ## bezier handle times) are stored as their IEEE-754 bit patterns
 ## (PackedInt64Array): Godot's text resources do not read most doubles back
-## bit for bit. Format 1 (every pass's own map, one composed map for all
-## tracks) is still read: each track's timing is rebuilt from the passes
-## whose scope named it.
+## bit for bit. A timing is packed, exactly (every time read back bit for
+## bit): its count of tuples; then its source times and its playback times,
+## each as a varint of (zigzag difference from the time before, in the units
+## of its grid) * 4 + its grid (0, 1, 2: multiples of 1e-7, 1e-9, 1e-11 s,
+## as the simplified map rounds them), 7 for the time before repeated (a
+## hold's), or 3 followed by the time's 8 bytes;
+## that stream ("bytes" long) deflated, in base64 ("data"), with the first
+## 16 hex digits of the SHA-256 of "data" ("check"). Format 2 (each timing
+## as {"source", "playback"}, PackedFloat64Arrays) and format 1 (every
+## pass's own map, one composed map for all tracks) are still read: in
+## format 1 each track's timing is rebuilt from the passes whose scope named
+## it.
 
 const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
 const TimingData := preload("res://addons/dragimation/kept_timing/timing_data.gd")
@@ -21,9 +30,16 @@ const PassRecord := preload("res://addons/dragimation/kept_timing/pass_record.gd
 ## The "format" entry of the stored data.
 const FORMAT: String = "dragimation-timing"
 ## The version written.
-const VERSION: int = 2
+const VERSION: int = 3
 ## The largest finite 32-bit float: lengths and key times are stored as such.
 const FLOAT32_MAX: float = 3.4028234663852886e38
+## A packed time's grids, in steps per second (the last code is a raw time).
+const GRIDS: PackedFloat64Array = [1e7, 1e9, 1e11]
+const RAW: int = 3
+const REPEAT: int = 7
+## The most bytes one packed time takes (a varint of up to 9 bytes, or the
+## raw code and 8 bytes).
+const MOST_BYTES: int = 9
 ## What every refusal starts with.
 const NOT_VALID: String = "the recorded timing is not valid"
 
@@ -46,7 +62,7 @@ static func encode(record: TimingData) -> Dictionary:
 		track_data.append(entry)
 	var timing_data: Array = []
 	for map: DragimationTimeMap in record.timings:
-		timing_data.append({"source": map.get_source(), "playback": map.get_playback()})
+		timing_data.append(_pack(map))
 	var pass_data: Array = []
 	for entry: PassRecord in record.passes:
 		(
@@ -97,8 +113,8 @@ static func _check_head(data: Variant) -> String:
 		return "it is not a Dictionary"
 	if data.get("format") != FORMAT:
 		return "its format is not '%s'" % FORMAT
-	if typeof(data.get("version")) != TYPE_INT or not data.version in [1, VERSION]:
-		return "its version is not 1 or %d" % VERSION
+	if typeof(data.get("version")) != TYPE_INT or not data.version in [1, 2, VERSION]:
+		return "its version is not 1, 2 or %d" % VERSION
 	var length: Variant = data.get("original_length")
 	if (
 		typeof(length) != TYPE_FLOAT
@@ -139,7 +155,11 @@ static func _read_v2(data: Dictionary, record: TimingData) -> String:
 		var entry: Variant = data.timings[i]
 		if typeof(entry) != TYPE_DICTIONARY:
 			return "timing map %d is not a Dictionary" % i
-		var read: Variant = _map(entry.get("source"), entry.get("playback"))
+		var read: Variant = (
+			_unpack(entry)
+			if data.version == VERSION
+			else _map(entry.get("source"), entry.get("playback"))
+		)
 		if read is String:
 			return "timing map %d: %s" % [i, read]
 		record.timings.append(read)
@@ -279,6 +299,127 @@ static func _not_times(times: PackedFloat64Array, ordered: bool) -> String:
 		if ordered and i > 0 and not times[i] > times[i - 1]:
 			return "is not strictly increasing (at %d: %s after %s)" % [i, times[i], times[i - 1]]
 	return ""
+
+
+# map packed (format 3's timing entry).
+static func _pack(map: DragimationTimeMap) -> Dictionary:
+	var stream: PackedByteArray = PackedByteArray()
+	for times: PackedFloat64Array in [map.get_source(), map.get_playback()]:
+		var previous: float = 0.0
+		for i: int in times.size():
+			var t: float = times[i]
+			var code: int = REPEAT if i > 0 and t == previous else RAW
+			var delta: int = 0
+			for grid: int in GRIDS.size() if code == RAW else 0:
+				var per: float = GRIDS[grid]
+				if absf(t) < 1e6 and round(t * per) / per == t:
+					code = grid
+					delta = int(round(t * per)) - _base(previous, per)
+					break
+			if code == REPEAT:
+				stream.append(REPEAT)
+			elif code == RAW:
+				stream.append(RAW)
+				var raw: PackedByteArray = PackedByteArray()
+				raw.resize(8)
+				raw.encode_double(0, t)
+				stream.append_array(raw)
+			else:
+				_append_varint(stream, (((delta << 1) ^ (delta >> 63)) << 2) | code)
+			previous = t
+	var data: String = Marshalls.raw_to_base64(stream.compress(FileAccess.COMPRESSION_DEFLATE))
+	return {
+		"count": map.size(),
+		"bytes": stream.size(),
+		"check": data.sha256_text().left(16),
+		"data": data,
+	}
+
+
+# The finalized map a packed timing entry holds, or why it is not one.
+static func _unpack(entry: Dictionary) -> Variant:
+	var count: Variant = entry.get("count")
+	var size: Variant = entry.get("bytes")
+	var data: Variant = entry.get("data")
+	if typeof(count) != TYPE_INT or typeof(size) != TYPE_INT or typeof(data) != TYPE_STRING:
+		return "count and bytes must be integers and data a String"
+	if entry.get("check") != (data as String).sha256_text().left(16):
+		return "its data does not match its check (damaged or cut short)"
+	if count < 1 or size < 2 * count or size > 2 * count * MOST_BYTES:
+		return "%d bytes cannot hold %d tuples" % [size, count]
+	if (data as String).length() % 4 != 0 or _base64_letters().search(data) == null:
+		return "data is not base64"
+	var packed: PackedByteArray = Marshalls.base64_to_raw(data)
+	if packed.is_empty() or Marshalls.raw_to_base64(packed) != data:
+		return "data is not base64"
+	var stream: PackedByteArray = packed.decompress(size, FileAccess.COMPRESSION_DEFLATE)
+	if stream.size() != size:
+		return "data does not inflate to %d bytes" % size
+	var at: Array[int] = [0]
+	var arrays: Array[PackedFloat64Array] = []
+	for half: int in 2:
+		var times: PackedFloat64Array = PackedFloat64Array()
+		times.resize(count)
+		var previous: float = 0.0
+		for i: int in count:
+			var u: int = _read_varint(stream, at)
+			if u < 0:
+				return "its stream ends or breaks at byte %d" % at[0]
+			var t: float = 0.0
+			if u == RAW:
+				if at[0] + 8 > size:
+					return "its stream ends at byte %d" % at[0]
+				t = stream.decode_double(at[0])
+				at[0] += 8
+			elif u == REPEAT and i > 0:
+				t = previous
+			elif (u & 3) == RAW:
+				return "a raw time has bits after its code at byte %d" % at[0]
+			else:
+				var per: float = GRIDS[u & 3]
+				var zigzag: int = u >> 2
+				var delta: int = (zigzag >> 1) ^ -(zigzag & 1)
+				t = float(_base(previous, per) + delta) / per
+			if not is_finite(t):
+				return "it holds a time that is not finite"
+			times[i] = t
+			previous = t
+		arrays.append(times)
+	if at[0] != size:
+		return "its stream has %d bytes after its last tuple" % (size - at[0])
+	return _map(arrays[0], arrays[1])
+
+
+static func _base64_letters() -> RegEx:
+	return RegEx.create_from_string("^[A-Za-z0-9+/]*={0,2}$")
+
+
+# What a time on grid per is packed as a difference from: previous in that
+# grid's steps (0 past a million seconds, where a time is packed raw).
+static func _base(previous: float, per: float) -> int:
+	return int(round(previous * per)) if absf(previous) < 1e6 else 0
+
+
+static func _append_varint(stream: PackedByteArray, value: int) -> void:
+	while value >= 128:
+		stream.append((value & 127) | 128)
+		value >>= 7
+	stream.append(value)
+
+
+# The varint at at[0] in stream (at[0] moved past it), or -1 when the stream
+# ends inside it or it is longer than a packed time's.
+static func _read_varint(stream: PackedByteArray, at: Array[int]) -> int:
+	var value: int = 0
+	for k: int in MOST_BYTES:
+		if at[0] >= stream.size():
+			return -1
+		var b: int = stream[at[0]]
+		at[0] += 1
+		value |= (b & 127) << (7 * k)
+		if b < 128:
+			return value if value >= 0 else -1
+	return -1
 
 
 static func _bits(times: PackedFloat64Array) -> PackedInt64Array:
