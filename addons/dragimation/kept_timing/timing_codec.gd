@@ -33,10 +33,6 @@ const FORMAT: String = "dragimation-timing"
 const VERSION: int = 3
 ## The largest finite 32-bit float: lengths and key times are stored as such.
 const FLOAT32_MAX: float = 3.4028234663852886e38
-## A packed time's grids, in steps per second (the last code is a raw time).
-const GRIDS: PackedFloat64Array = [1e7, 1e9, 1e11]
-const RAW: int = 3
-const REPEAT: int = 7
 ## The most bytes one packed time takes (a varint of up to 9 bytes, or the
 ## raw code and 8 bytes).
 const MOST_BYTES: int = 9
@@ -301,32 +297,10 @@ static func _not_times(times: PackedFloat64Array, ordered: bool) -> String:
 	return ""
 
 
-# map packed (format 3's timing entry).
+# map packed (format 3's timing entry; DragimationTimeMap.pack writes the
+# stream).
 static func _pack(map: DragimationTimeMap) -> Dictionary:
-	var stream: PackedByteArray = PackedByteArray()
-	for times: PackedFloat64Array in [map.get_source(), map.get_playback()]:
-		var previous: float = 0.0
-		for i: int in times.size():
-			var t: float = times[i]
-			var code: int = REPEAT if i > 0 and t == previous else RAW
-			var delta: int = 0
-			for grid: int in GRIDS.size() if code == RAW else 0:
-				var per: float = GRIDS[grid]
-				if absf(t) < 1e6 and round(t * per) / per == t:
-					code = grid
-					delta = int(round(t * per)) - _base(previous, per)
-					break
-			if code == REPEAT:
-				stream.append(REPEAT)
-			elif code == RAW:
-				stream.append(RAW)
-				var raw: PackedByteArray = PackedByteArray()
-				raw.resize(8)
-				raw.encode_double(0, t)
-				stream.append_array(raw)
-			else:
-				_append_varint(stream, (((delta << 1) ^ (delta >> 63)) << 2) | code)
-			previous = t
+	var stream: PackedByteArray = Marshalls.base64_to_raw(map.pack())
 	var data: String = Marshalls.raw_to_base64(stream.compress(FileAccess.COMPRESSION_DEFLATE))
 	return {
 		"count": map.size(),
@@ -355,71 +329,14 @@ static func _unpack(entry: Dictionary) -> Variant:
 	var stream: PackedByteArray = packed.decompress(size, FileAccess.COMPRESSION_DEFLATE)
 	if stream.size() != size:
 		return "data does not inflate to %d bytes" % size
-	var at: Array[int] = [0]
-	var arrays: Array[PackedFloat64Array] = []
-	for half: int in 2:
-		var times: PackedFloat64Array = PackedFloat64Array()
-		times.resize(count)
-		var previous: float = 0.0
-		for i: int in count:
-			var u: int = _read_varint(stream, at)
-			if u < 0:
-				return "its stream ends or breaks at byte %d" % at[0]
-			var t: float = 0.0
-			if u == RAW:
-				if at[0] + 8 > size:
-					return "its stream ends at byte %d" % at[0]
-				t = stream.decode_double(at[0])
-				at[0] += 8
-			elif u == REPEAT and i > 0:
-				t = previous
-			elif (u & 3) == RAW:
-				return "a raw time has bits after its code at byte %d" % at[0]
-			else:
-				var per: float = GRIDS[u & 3]
-				var zigzag: int = u >> 2
-				var delta: int = (zigzag >> 1) ^ -(zigzag & 1)
-				t = float(_base(previous, per) + delta) / per
-			if not is_finite(t):
-				return "it holds a time that is not finite"
-			times[i] = t
-			previous = t
-		arrays.append(times)
-	if at[0] != size:
-		return "its stream has %d bytes after its last tuple" % (size - at[0])
-	return _map(arrays[0], arrays[1])
+	var map: DragimationTimeMap = DragimationTimeMap.new()
+	if map.unpack(Marshalls.raw_to_base64(stream), count) != OK:
+		return map.get_error_message()
+	return _map(map.get_source(), map.get_playback())
 
 
 static func _base64_letters() -> RegEx:
 	return RegEx.create_from_string("^[A-Za-z0-9+/]*={0,2}$")
-
-
-# What a time on grid per is packed as a difference from: previous in that
-# grid's steps (0 past a million seconds, where a time is packed raw).
-static func _base(previous: float, per: float) -> int:
-	return int(round(previous * per)) if absf(previous) < 1e6 else 0
-
-
-static func _append_varint(stream: PackedByteArray, value: int) -> void:
-	while value >= 128:
-		stream.append((value & 127) | 128)
-		value >>= 7
-	stream.append(value)
-
-
-# The varint at at[0] in stream (at[0] moved past it), or -1 when the stream
-# ends inside it or it is longer than a packed time's.
-static func _read_varint(stream: PackedByteArray, at: Array[int]) -> int:
-	var value: int = 0
-	for k: int in MOST_BYTES:
-		if at[0] >= stream.size():
-			return -1
-		var b: int = stream[at[0]]
-		at[0] += 1
-		value |= (b & 127) << (7 * k)
-		if b < 128:
-			return value if value >= 0 else -1
-	return -1
 
 
 static func _bits(times: PackedFloat64Array) -> PackedInt64Array:

@@ -2,6 +2,7 @@
 
 #include "../core/key_retimer.h"
 #include "../core/map_compose.h"
+#include "../core/map_pack.h"
 #include "../core/map_simplify.h"
 #include "time_map_reader.h"
 
@@ -31,6 +32,24 @@ std::int64_t TimeMapClass::from_dictionary(const gdx::Dictionary &d) {
 std::int64_t TimeMapClass::simplify(double tolerance, double quantum) {
 	TimeMap out;
 	const Status s = simplify_map(map, tolerance, quantum, &out);
+	if (s.ok()) {
+		map = std::move(out);
+	}
+	return report(s);
+}
+
+std::string TimeMapClass::pack() const {
+	return to_base64(pack_map(map));
+}
+
+std::int64_t TimeMapClass::unpack(const std::string &base64, std::int64_t count) {
+	std::string stream;
+	if (!from_base64(base64, &stream)) {
+		return report(Status::fail(Code::invalid_data, "the packed timing is not base64"));
+	}
+	TimeMap out;
+	const Status s = count < 1 ? Status::fail(Code::invalid_data, "the packed timing holds no tuple")
+	                           : unpack_map(stream, static_cast<std::size_t>(count), &out);
 	if (s.ok()) {
 		map = std::move(out);
 	}
@@ -93,6 +112,8 @@ void TimeMapClass::bind(gdx::ClassBinder<TimeMapClass> &b) {
 	b.method<&TimeMapClass::from_dictionary>("from_dictionary", {"data"});
 	b.method<&TimeMapClass::retime_keys>("retime_keys", {"times", "min_separation", "relative_separation", "snap_step"});
 	b.method<&TimeMapClass::simplify>("simplify", {"tolerance", "quantum"});
+	b.method<&TimeMapClass::pack>("pack");
+	b.method<&TimeMapClass::unpack>("unpack", {"base64", "count"});
 	b.method<&TimeMapClass::compose_after>("compose_after", {"first_source", "first_playback"});
 	b.method<&TimeMapClass::scale_in_handles>("scale_in_handles", {"old_times", "new_times", "offsets"});
 	b.method<&TimeMapClass::scale_out_handles>("scale_out_handles", {"old_times", "new_times", "offsets"});

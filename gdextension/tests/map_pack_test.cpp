@@ -1,0 +1,103 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/map_pack.h"
+#include "core/map_simplify.h"
+#include "core/time_map.h"
+
+using namespace dragimation;
+
+namespace {
+
+// A finalized map of n random steps, one in ten a hold, simplified (so its
+// times are on the grids where they can be) when simplified is true.
+TimeMap random_map(unsigned seed, int n, bool simplified) {
+	std::mt19937 rng(seed);
+	std::uniform_real_distribution<double> step(1e-6, 2e-3);
+	std::uniform_int_distribution<int> hold(0, 9);
+	std::vector<double> s{0.0};
+	std::vector<double> p{0.0};
+	for (int i = 0; i < n; ++i) {
+		s.push_back(hold(rng) == 0 ? s.back() : s.back() + step(rng));
+		p.push_back(p.back() + step(rng));
+	}
+	TimeMap m;
+	EXPECT_TRUE(m.assign_finalized(s, p).ok());
+	if (simplified) {
+		TimeMap out;
+		EXPECT_TRUE(simplify_map(m, 1e-4, 1e-7, &out).ok());
+		return out;
+	}
+	return m;
+}
+
+bool same_bits(const std::vector<double> &a, const std::vector<double> &b) {
+	return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+} // namespace
+
+TEST(MapPack, ReadsEveryTimeBackBitForBit) {
+	for (unsigned seed = 1; seed <= 20; ++seed) {
+		for (bool simplified : {false, true}) {
+			const TimeMap m = random_map(seed, 500, simplified);
+			const std::string stream = pack_map(m);
+			TimeMap back;
+			ASSERT_TRUE(unpack_map(stream, m.size(), &back).ok()) << seed;
+			EXPECT_TRUE(same_bits(back.source(), m.source())) << seed;
+			EXPECT_TRUE(same_bits(back.playback(), m.playback())) << seed;
+			std::string text;
+			ASSERT_TRUE(from_base64(to_base64(stream), &text));
+			EXPECT_EQ(text, stream) << "base64 round trip";
+		}
+	}
+}
+
+TEST(MapPack, TimesOnTheGridTakeFewBytes) {
+	const TimeMap m = random_map(3, 2000, true);
+	const std::string stream = pack_map(m);
+	EXPECT_LT(stream.size(), m.size() * 2 * 4) << "a few bytes a time, not 8";
+}
+
+TEST(MapPack, RefusesADamagedStreamAndLeavesTheMap) {
+	const TimeMap m = random_map(5, 100, true);
+	const std::string stream = pack_map(m);
+	TimeMap kept;
+	ASSERT_TRUE(kept.assign_finalized({0.0, 1.0}, {0.0, 2.0}).ok());
+	const std::string cases[] = {
+	        stream.substr(0, stream.size() - 1),
+	        stream + std::string(1, '\0'),
+	        std::string(1, '\x0b') + stream.substr(1),
+	        std::string(stream.size(), '\xff'),
+	};
+	for (const std::string &bad : cases) {
+		TimeMap out = kept;
+		const Status s = unpack_map(bad, m.size(), &out);
+		EXPECT_EQ(s.code, Code::invalid_data);
+		EXPECT_EQ(out.source(), kept.source());
+	}
+	TimeMap out = kept;
+	EXPECT_EQ(unpack_map(stream, m.size() + 1, &out).code, Code::invalid_data) << "a count too high";
+	EXPECT_EQ(unpack_map(stream, m.size() - 1, &out).code, Code::invalid_data) << "a count too low";
+	EXPECT_EQ(unpack_map(stream, 0, &out).code, Code::invalid_data);
+	// Playback that does not increase is no finalized map.
+	TimeMap flat;
+	std::string raw;
+	for (double t : {0.0, 1.0, 0.0, 0.0}) {
+		raw.push_back('\x03');
+		char bytes[8];
+		std::memcpy(bytes, &t, 8);
+		raw.append(bytes, 8);
+	}
+	EXPECT_EQ(unpack_map(raw, 2, &flat).code, Code::invalid_data);
+	std::string text;
+	for (const char *not_base64 : {"abc", "ab!d", "a===", "AB=C", "AB=="}) {
+		EXPECT_FALSE(from_base64(not_base64, &text)) << not_base64;
+	}
+	EXPECT_TRUE(from_base64("AA==", &text));
+}
