@@ -376,3 +376,37 @@ func _clip(seconds: float, rate: float) -> Animation:
 		"tracks/0/keys", {"times": times, "transitions": transitions, "values": values, "update": 0}
 	)
 	return a
+
+
+func test_length_and_start_come_from_the_keys_inside_the_clip() -> void:
+	# Keys before the clip's start, inside it and past its end: the new length
+	# holds the last key that was inside (as a scan of every key finds it),
+	# whatever the keys outside do.
+	var a: Animation = Animation.new()
+	a.length = 2.0
+	var t: int = a.add_track(Animation.TYPE_VALUE)
+	a.track_set_path(t, "N:x")
+	for at: float in [-0.5, -0.1, 0.0, 0.7, 1.3, 2.0, 2.4, 3.0]:
+		a.track_insert_key(t, at, at)
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0], [0.0, 0.4, 3.1])
+	var result: DragimationRetimePlan = DragimationRetimer.plan(a, m)
+	assert_true(result.is_ok(), result.message)
+	var entry: RefCounted = result.tracks[0]
+	var end: float = m.playback_at(a.length)
+	for k: int in entry.old_times.size():
+		if entry.old_times[k] >= 0.0 and entry.old_times[k] <= a.length:
+			end = maxf(end, entry.new_times[k])
+	assert_eq(result.new_length, DragimationRetimer._stored_length(end), "the scan's length")
+	# The keys before 0 stay before it and are no reason to refuse.
+	assert_true(entry.new_times[0] < 0.0 and entry.new_times[1] < 0.0)
+	# No key inside the clip: the length is where the map puts the old one.
+	var outside: Animation = Animation.new()
+	outside.length = 1.0
+	var u: int = outside.add_track(Animation.TYPE_VALUE)
+	outside.track_set_path(u, "N:x")
+	outside.track_insert_key(u, 1.5, 1.0)
+	var plain: DragimationRetimePlan = DragimationRetimer.plan(
+		outside, Fixtures.time_map([0.0, 1.0], [0.0, 0.5])
+	)
+	assert_true(plain.is_ok(), plain.message)
+	assert_eq(plain.new_length, DragimationRetimer._stored_length(0.5))

@@ -80,9 +80,7 @@ static func plan(
 				ERR_INVALID_DATA,
 				"Track %d (%s) %s" % [track, animation.track_get_path(track), problem]
 			)
-		for key: int in entry.old_times.size():
-			if entry.old_times[key] >= 0.0 and entry.old_times[key] <= length:
-				end = maxf(end, entry.new_times[key])
+		end = maxf(end, _last_inside(entry.old_times, entry.new_times, length))
 		result.tracks.append(entry)
 	if left_out:
 		end = maxf(end, length)
@@ -219,15 +217,17 @@ static func _plan_track(
 	)
 	if not time_map.get_error_message().is_empty():
 		return "cannot be retimed: %s." % time_map.get_error_message()
-	for key: int in count:
-		if old_times[key] >= 0.0 and new_times[key] < 0.0:
-			return (
-				(
-					"would get a key at %.6f s, before the clip's start: the time map does not "
-					+ "cover the clip from 0. Perform it again."
-				)
-				% new_times[key]
+	# New times keep the keys' order, so the first key at or after the clip's
+	# start lands earliest of those that must not go before it.
+	var first: int = old_times.bsearch(0.0, true)
+	if first < count and new_times[first] < 0.0:
+		return (
+			(
+				"would get a key at %.6f s, before the clip's start: the time map does not "
+				+ "cover the clip from 0. Perform it again."
 			)
+			% new_times[first]
+		)
 	entry.track = track
 	entry.type = animation.track_get_type(track)
 	entry.path = animation.track_get_path(track)
@@ -309,6 +309,17 @@ static func _set_times(
 			animation.track_remove_key(track, count - 1 - i)
 		for key: int in count:
 			animation.track_insert_key(track, dst[key], values[key], transitions[key])
+
+
+# Where the last key inside the clip (0 to length) lands, or -INF when no
+# key is inside: new times keep the keys' order, so it is the latest of them.
+static func _last_inside(
+	old_times: PackedFloat64Array, new_times: PackedFloat64Array, length: float
+) -> float:
+	var last: int = old_times.bsearch(length, false) - 1
+	if last < 0 or old_times[last] < 0.0:
+		return -INF
+	return new_times[last]
 
 
 static func _key_count(animation: Animation) -> int:
