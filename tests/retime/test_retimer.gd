@@ -410,3 +410,61 @@ func test_length_and_start_come_from_the_keys_inside_the_clip() -> void:
 	)
 	assert_true(plain.is_ok(), plain.message)
 	assert_eq(plain.new_length, DragimationRetimer._stored_length(0.5))
+
+
+func test_each_track_kind_saves_as_the_key_by_key_rebuild_does() -> void:
+	# The retimer reads some kinds' keys whole; the saved resource must be the
+	# one a rebuild reading every key by itself gives, byte for byte, for each
+	# track kind alone, and applying then reverting must save the original.
+	var source: Animation = Fixtures.every_track_kind()
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0, 3.0], [0.0, 0.4, 2.4, 2.9])
+	var original: PackedByteArray = _saved(source, "original")
+	for t: int in source.get_track_count():
+		var kind: String = "track %d (type %d)" % [t, source.track_get_type(t)]
+		var fast: Animation = source.duplicate()
+		var slow: Animation = source.duplicate()
+		var scope: PackedInt32Array = PackedInt32Array([t])
+		var plan: DragimationRetimePlan = DragimationRetimer.plan(fast, m, 0.0, scope)
+		assert_true(plan.is_ok(), plan.message)
+		assert_true(DragimationRetimer.apply(fast, plan).is_ok(), kind)
+		_rebuild_key_by_key(slow, DragimationRetimer.plan(slow, m, 0.0, scope))
+		assert_eq(_saved(fast, "fast"), _saved(slow, "slow"), kind + " saves the same bytes")
+		assert_eq(Fixtures.dump(fast), Fixtures.dump(slow), kind + " holds the same keys")
+		assert_true(DragimationRetimer.revert(fast, plan).is_ok(), kind)
+		assert_eq(_saved(fast, "reverted"), original, kind + " reverts to the original bytes")
+		if source.track_get_key_count(t) == 0:
+			continue
+		# A refused revert (the plan no longer matches) writes nothing.
+		var before: PackedByteArray = _saved(fast, "before")
+		assert_false(DragimationRetimer.revert(fast, plan).is_ok(), kind + " refused")
+		assert_eq(_saved(fast, "after"), before, kind + ": a refusal changes nothing")
+
+
+# The retime as one call per key would do it: every value and transition read
+# by itself, the keys removed from the last and inserted again.
+func _rebuild_key_by_key(a: Animation, plan: DragimationRetimePlan) -> void:
+	for entry: RefCounted in plan.tracks:
+		var values: Array = []
+		var transitions: Array = []
+		for k: int in entry.new_times.size():
+			values.append(
+				(
+					entry.new_bezier[k]
+					if not entry.new_bezier.is_empty()
+					else a.track_get_key_value(entry.track, k)
+				)
+			)
+			transitions.append(a.track_get_key_transition(entry.track, k))
+		for k: int in range(entry.new_times.size() - 1, -1, -1):
+			a.track_remove_key(entry.track, k)
+		for k: int in entry.new_times.size():
+			a.track_insert_key(entry.track, entry.new_times[k], values[k], transitions[k])
+	a.length = plan.new_length
+
+
+func _saved(a: Animation, name: String) -> PackedByteArray:
+	var path: String = "user://test_retimer_%s.tres" % name
+	assert_eq(ResourceSaver.save(a, path), OK, "saved")
+	var bytes: PackedByteArray = FileAccess.get_file_as_bytes(path)
+	DirAccess.remove_absolute(ProjectSettings.globalize_path(path))
+	return bytes

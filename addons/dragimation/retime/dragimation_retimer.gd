@@ -20,6 +20,9 @@ const RELATIVE_SEPARATION: float = 1.05e-5
 const MIN_LENGTH: float = 0.001
 ## The largest finite 32-bit float: lengths and key times are stored as such.
 const FLOAT32_MAX: float = 3.4028234663852886e38
+## The track kinds whose keys' values and transitions Animation gives whole
+## in its "tracks/N/keys" property (the others are read key by key).
+const WHOLE_READ: Array[int] = [Animation.TYPE_VALUE, Animation.TYPE_METHOD]
 const TrackRetime := preload("res://addons/dragimation/common/track_retime.gd")
 
 
@@ -280,8 +283,9 @@ static func _plan_handles(
 
 
 # Each track is rebuilt: its keys are read whole (value and transition; a
-# bezier key's value carries its handles and handle mode), removed from the
-# last, and inserted again in order at their new times. Every insertion is an
+# bezier key's value carries its handles and handle mode; a value or method
+# track's all in one call), removed from the last, and inserted again in
+# order at their new times. Every insertion is an
 # append, so the cost is linear in the keys, and since new times keep the
 # order and stay apart (see MIN_SEPARATION) no key can merge with another.
 # before: from the new times back to the old ones (a revert).
@@ -296,15 +300,22 @@ static func _set_times(
 		var count: int = dst.size()
 		var values: Array = []
 		var transitions: PackedFloat32Array = PackedFloat32Array()
-		values.resize(count)
-		transitions.resize(count)
-		if not entry.old_bezier.is_empty():
-			values.assign(entry.bezier(before))
+		if entry.type in WHOLE_READ:
+			# One call for the track's values and transitions, as exact as one
+			# call per key (only its times are 32-bit, and they are not used).
+			var keys: Dictionary = animation.get("tracks/%d/keys" % track)
+			values = keys.values
+			transitions = keys.transitions
 		else:
+			values.resize(count)
+			transitions.resize(count)
+			if not entry.old_bezier.is_empty():
+				values.assign(entry.bezier(before))
+			else:
+				for key: int in count:
+					values[key] = animation.track_get_key_value(track, key)
 			for key: int in count:
-				values[key] = animation.track_get_key_value(track, key)
-		for key: int in count:
-			transitions[key] = animation.track_get_key_transition(track, key)
+				transitions[key] = animation.track_get_key_transition(track, key)
 		for i: int in count:
 			animation.track_remove_key(track, count - 1 - i)
 		for key: int in count:
