@@ -122,6 +122,31 @@ TEST(MotionPathProperty, EverySampleLiesOnTheInputAtATimeTheFeatureWasThere) {
 
 // Several input samples within one spacing are kept; a lone one is not (the
 // spacing's own point already lies there on the straight line).
+// A resampled point at the end of an input segment is interpolated there,
+// and t0 + (t1 - t0) can round above t1: a time the feature never had, past
+// the animation's end at the path's end, and where the feature then jumps
+// (the next segment in no time) one the next point's time would go back from.
+TEST(MotionPathProperty, TimesNeverGoBackWhereInterpolationRoundsUp) {
+	std::mt19937 rng(11);
+	std::uniform_real_distribution<double> early(0.0, 1.0);
+	std::uniform_real_distribution<double> late(1.0, 10.0);
+	int rounded_up = 0;
+	for (int trial = 0; trial < 2000; ++trial) {
+		const double a = early(rng);
+		const double b = late(rng);
+		rounded_up += a + (b - a) > b ? 1 : 0;
+		MotionPath path;
+		ASSERT_TRUE(path.build({a, b, b}, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, 1.0, 0.0).ok());
+		const auto &times = path.times();
+		for (std::size_t j = 1; j < times.size(); ++j) {
+			ASSERT_GE(times[j], times[j - 1]) << "times " << a << ", " << b << ", sample " << j;
+		}
+		EXPECT_EQ(times.back(), b) << "the end time is the feature's";
+		EXPECT_EQ(path.time_at(path.length()), b);
+	}
+	EXPECT_GT(rounded_up, 10) << "the rounding was met";
+}
+
 TEST(MotionPathProperty, SamplesAreKeptWhereSeveralFallInOneSpacing) {
 	MotionPath path;
 	const std::vector<double> times{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6};

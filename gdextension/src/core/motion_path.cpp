@@ -81,7 +81,10 @@ Status MotionPath::build(const std::vector<double> &times, const std::vector<Vec
 		const double b = cumulative[seg + 1];
 		const double u = (b > a) ? std::clamp((s - a) / (b - a), 0.0, 1.0) : 0.0;
 		arcs_.push_back(s);
-		times_.push_back(times[seg] + (times[seg + 1] - times[seg]) * u);
+		// t0 + (t1 - t0) can round above t1: a time the feature never had.
+		const double t0 = times[seg];
+		const double t1 = times[seg + 1];
+		times_.push_back(std::min(t0 + (t1 - t0) * u, t1));
 		points_.push_back(lerp(points[seg], points[seg + 1], u));
 		previous_s = s;
 	}
@@ -233,7 +236,8 @@ double MotionPath::time_in(std::size_t i, double s) const {
 	const double a = arcs_[i];
 	const double b = arcs_[i + 1];
 	const double u = (b > a) ? std::clamp((s - a) / (b - a), 0.0, 1.0) : 0.0;
-	return times_[i] + (times_[i + 1] - times_[i]) * u;
+	const double t1 = times_[i + 1];
+	return std::min(times_[i] + (t1 - times_[i]) * u, t1);
 }
 
 Vec3 MotionPath::point_at(double s) const {
