@@ -237,6 +237,39 @@ TEST(DragProjector, DirectionTakesAnEarlyTurnOnARetracingPath) {
 	}
 }
 
+// A direction weight turned on during a drag weighs the motion from then
+// only: the drag goes on as one begun where the cursor next is, with the
+// weight on. Turned on at the turn, it takes the way back sooner than a
+// weight on all along, whose direction must first come round from the way out.
+TEST(DragProjector, ADirectionWeightTurnedOnDuringADragWeighsTheMotionFromThen) {
+	testing::Samples s;
+	for (int i = 0; i <= 200; ++i) {
+		const double x = i <= 100 ? i : 200 - i;
+		s.times.push_back(i / 100.0);
+		s.points.push_back({x, 0.0, 0.0});
+	}
+	const MotionPath path = build(s);
+	DragProjector turned_on;
+	turned_on.set_path(&path);
+	ASSERT_TRUE(turned_on.begin({0, 0, 0}, 24.0, 0.0).ok());
+	for (int x = 1; x <= 80; ++x) {
+		turned_on.move({static_cast<double>(x), 0.0, 0.0});
+	}
+	ASSERT_TRUE(turned_on.set_direction_weight(40.0).ok());
+	DragProjector begun;
+	begun.set_path(&path);
+	ASSERT_TRUE(begun.set_direction_weight(40.0).ok());
+	ASSERT_TRUE(begun.begin({79, 0, 0}, 24.0, turned_on.active_arc()).ok());
+	for (int x = 79; x >= 50; --x) {
+		const double got = turned_on.move({static_cast<double>(x), 0.0, 0.0}).arc;
+		const double want = begun.move({static_cast<double>(x), 0.0, 0.0}).arc;
+		ASSERT_NEAR(got, want, 1e-9) << "cursor at x = " << x;
+		if (x == 60) {
+			EXPECT_GT(got, 120.0) << "on the way back by x = 60";
+		}
+	}
+}
+
 TEST(DragProjector, EventCostDoesNotGrowWithPathLength) {
 	std::size_t scanned_short = 0;
 	std::size_t scanned_long = 0;
@@ -271,10 +304,10 @@ TEST(DragProjector, BruteForceAgreesOnASimplePath) {
 }
 
 // The raw projection, however long its window and however the path winds
-// back through it: the same point, bit for bit, as measuring every segment
-// of the window (each its closest point between lo and the active point)
-// and keeping the nearest, the active point on a tie, else the segment
-// first along the path.
+// back through it, and however far off the origin it lies: the same point,
+// bit for bit, as measuring every segment of the window (each its closest
+// point between lo and the active point) and keeping the nearest, the active
+// point on a tie, else the segment first along the path.
 double window_scan(const MotionPath &path, Vec3 p, double arc, double hysteresis, std::size_t max_segments) {
 	const auto &pts = path.projection_points();
 	const auto &arcs = path.arcs();
@@ -318,13 +351,15 @@ TEST(DragProjector, RawProjectionIsTheWindowsClosestPointBitForBit) {
 		double x = 0.0;
 		double y = 0.0;
 		double heading = 0.0;
+		// A plane far along z: the distances are those of the plane at 0.
+		const double z = trial % 4 == 3 ? 1e10 : 0.0;
 		for (int i = 0; i < 300; ++i) {
 			heading += trial % 3 == 0 ? 0.2 : (trial % 3 == 1 ? (unit(rng) - 0.5) : (unit(rng) < 0.05 ? 3.1 : 0.0));
 			const double step = unit(rng) < 0.1 ? 0.0 : 3.0 * unit(rng);
 			x += step * std::cos(heading);
 			y += step * std::sin(heading);
 			s.times.push_back(i / 100.0);
-			s.points.push_back({x, y, 0.0});
+			s.points.push_back({x, y, z});
 		}
 		const MotionPath path = build(s, 0.25 + unit(rng));
 		const double hysteresis = trial % 2 == 0 ? 24.0 : 400.0;
@@ -336,7 +371,7 @@ TEST(DragProjector, RawProjectionIsTheWindowsClosestPointBitForBit) {
 		for (int e = 0; e < 200; ++e) {
 			along = std::clamp(along + (unit(rng) < 0.1 ? -15.0 : 4.0) * unit(rng), 0.0, path.length());
 			const Vec3 on = path.point_at(along);
-			const Vec3 cursor{on.x + 6.0 * (unit(rng) - 0.5), on.y + 6.0 * (unit(rng) - 0.5), 0.0};
+			const Vec3 cursor{on.x + 6.0 * (unit(rng) - 0.5), on.y + 6.0 * (unit(rng) - 0.5), z};
 			const Projection r = p.move(cursor);
 			// 256: the window kRawSegments caps in the header.
 			const double expected = window_scan(path, cursor, r.arc, hysteresis, 256);

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <vector>
 
 #include "core/drag_projector.h"
 #include "core/key_retimer.h"
@@ -52,6 +55,10 @@ TEST(InputValidation, ActingSpeedOutsideItsRangeIsRefused) {
 	ASSERT_TRUE(m.add(0.0, 0.0).ok());
 	ASSERT_TRUE(m.add(1.0, 1.0).ok());
 	EXPECT_TRUE(m.finalize(0.0, 1.0, 100.0).ok());
+	TimeMap slowest;
+	ASSERT_TRUE(slowest.add(0.0, 0.0).ok());
+	ASSERT_TRUE(slowest.add(1.0, 1.0).ok());
+	EXPECT_TRUE(slowest.finalize(0.0, 1.0, TimeMap::kMinActingSpeed).ok()) << "0.01 is in the range";
 }
 
 TEST(InputValidation, OverflowingPlaybackIsRefused) {
@@ -137,6 +144,8 @@ TEST(InputValidation, ASavedMapIsRefusedAsBadDataAndLeavesTheMap) {
 		EXPECT_EQ(m.playback(), (std::vector<double>{0.0, 2.0})) << "a refused file keeps the old map";
 	}
 	EXPECT_TRUE(m.assign_saved({0.0, 3.4e38}, {0.0, 3.4e38}).ok()) << "room in a float is enough";
+	EXPECT_TRUE(m.assign_saved({-static_cast<double>(FLT_MAX), 0.0}, {0.0, static_cast<double>(FLT_MAX)}).ok())
+	        << "the largest float is a float";
 }
 
 TEST(InputValidation, FitRoundingIsALengthUpTo1e6) {
@@ -265,6 +274,62 @@ TEST(InputValidation, AMoveOutsideADragMovesNothing) {
 	EXPECT_NEAR(after.time, 0.4, 1e-12);
 	EXPECT_EQ(after.raw_arc, after.arc);
 	EXPECT_NEAR(p.active_arc(), 40.0, 1e-9);
+}
+
+// The smallest path too: the time reported is the active arc's.
+TEST(InputValidation, AMoveOutsideADragOnAPathOfTwoSamplesKeepsItsTime) {
+	MotionPath path;
+	ASSERT_TRUE(path.build({0.0, 1.0}, {{0, 0, 0}, {100, 0, 0}}, 1000.0, 0.0).ok());
+	ASSERT_EQ(path.size(), 2u);
+	DragProjector p;
+	p.set_path(&path);
+	ASSERT_TRUE(p.begin({30, 0, 0}, 5.0, 30.0).ok());
+	EXPECT_NEAR(p.move({40, 0, 0}).time, 0.4, 1e-12);
+	p.end();
+	const Projection after = p.move({80, 0, 0});
+	EXPECT_FALSE(after.moved);
+	EXPECT_NEAR(after.arc, 40.0, 1e-9);
+	EXPECT_NEAR(after.time, 0.4, 1e-12);
+	EXPECT_EQ(after.raw_time, after.time);
+}
+
+// A cursor that is not a finite point leaves no trace in the drag, not even in
+// the direction a weight turned on during the drag starts from: what follows
+// goes as it would have without it. The path is a square wave the cursor
+// crosses along y = 0, which only the branch choice follows (the slide alone
+// stops at the foot of each rise).
+TEST(InputValidation, ACursorThatIsNotFiniteLeavesNoTrace) {
+	std::vector<double> times;
+	std::vector<Vec3> points;
+	const Vec3 corners[] = {
+	        {0, 0, 0}, {10, 0, 0}, {10, 30, 0}, {20, 30, 0}, {20, 0, 0}, {30, 0, 0}, {30, 30, 0}, {40, 30, 0}, {40, 0, 0}, {50, 0, 0}};
+	for (std::size_t i = 0; i < std::size(corners); ++i) {
+		times.push_back(static_cast<double>(i));
+		points.push_back(corners[i]);
+	}
+	MotionPath path;
+	ASSERT_TRUE(path.build(times, points, 1.0, 0.0).ok());
+	for (const Vec3 bad : {Vec3{kNaN, 0, 0}, Vec3{0, kInf, 0}}) {
+		DragProjector clean;
+		DragProjector hit;
+		for (DragProjector *p : {&clean, &hit}) {
+			p->set_path(&path);
+			ASSERT_TRUE(p->set_k(0.1).ok());
+			ASSERT_TRUE(p->begin({0, 0, 0}, 1.0, 0.0).ok());
+			p->move({2, 0, 0});
+			ASSERT_TRUE(p->set_direction_weight(1.0).ok());
+		}
+		const Projection refused = hit.move(bad);
+		EXPECT_FALSE(refused.moved);
+		EXPECT_EQ(refused.arc, clean.active_arc());
+		for (int x = 3; x <= 50; ++x) {
+			const Projection want = clean.move({static_cast<double>(x), 0, 0});
+			const Projection got = hit.move({static_cast<double>(x), 0, 0});
+			ASSERT_EQ(got.arc, want.arc) << "cursor at x = " << x << " after a cursor at " << bad.x << ", " << bad.y;
+			ASSERT_EQ(got.time, want.time);
+		}
+		EXPECT_NEAR(clean.active_arc(), path.length(), 1e-9) << "the drag crossed every rise";
+	}
 }
 
 TEST(InputValidation, RetimeOptionsOutsideTheirRangeAreRefused) {

@@ -72,6 +72,26 @@ TEST(KeyRetimerIdentity, KeysCloserThanTheMinimumKeepTheirGap) {
 	EXPECT_TRUE(bit_identical(out, keys));
 }
 
+// Keys exactly the wanted gap apart are not closer than it: an identity
+// leaves them bit for bit, also where the key before plus their difference
+// rounds to another double than the key.
+TEST(KeyRetimerIdentity, KeysExactlyTheGapApartStayBitForBit) {
+	std::mt19937 rng(7);
+	std::uniform_real_distribution<double> early(0.0, 0.5);
+	std::uniform_real_distribution<double> late(1.0, 2.0);
+	int rounded = 0;
+	for (int trial = 0; trial < 2000; ++trial) {
+		const std::vector<double> keys{early(rng), late(rng)};
+		RetimeOptions options;
+		options.min_separation = keys[1] - keys[0];
+		rounded += keys[0] + options.min_separation != keys[1] ? 1 : 0;
+		std::vector<double> out;
+		ASSERT_TRUE(retime_keys(identity(2.0), keys, options, &out).ok());
+		ASSERT_TRUE(bit_identical(out, keys)) << "keys " << keys[0] << ", " << keys[1];
+	}
+	EXPECT_GT(rounded, 20) << "the case that rounds was tried";
+}
+
 // Property: random clips up to an hour at up to 240 Hz, with random start
 // offsets and rates, are left bit for bit by an identity map (made by
 // finalize and read from a file alike).

@@ -68,6 +68,18 @@ TEST(MotionPath, SmoothedCopyRefusesABadSigmaOrNoPath) {
 	}
 }
 
+// However much shorter than the spacing, a path keeps its two ends.
+TEST(MotionPath, APathShorterThanItsSpacingHasItsTwoEnds) {
+	for (const double length : {1e-10, 0.5, 1.0}) {
+		MotionPath path;
+		ASSERT_TRUE(path.build({0.0, 2.0}, {{0, 0, 0}, {length, 0, 0}}, 1.0, 0.0).ok()) << length;
+		ASSERT_EQ(path.size(), 2u) << length;
+		EXPECT_EQ(path.arcs()[0], 0.0);
+		EXPECT_EQ(path.length(), length);
+		EXPECT_EQ(path.end_time(), 2.0);
+	}
+}
+
 TEST(MotionPath, SpacingIsSpatialNotTemporal) {
 	// The feature moves 90 px in the first second and 10 px in the next.
 	MotionPath path;

@@ -82,12 +82,42 @@ TEST(PathFit, BadInputLeavesTheLiveArcs) {
 	EXPECT_EQ(fit_arcs(path, cursors, {0.0}, 96.0), std::vector<double>{0.0});
 	EXPECT_EQ(fit_arcs(path, {{0, 0, 0}, {NAN, 0, 0}}, live, 96.0), live);
 	EXPECT_EQ(fit_arcs(path, cursors, live, -1.0), live);
+	EXPECT_TRUE(fit_arcs(path, {}, {}, 96.0).empty());
+	const MotionPath none;
+	EXPECT_EQ(fit_arcs(none, cursors, live, 96.0), live) << "no path to fit to";
 	// Too many cells: the live arcs stand.
 	std::vector<Vec3> many(kMaxFitCells / 10, Vec3{1.0, 0.0, 0.0});
 	std::vector<double> many_live(many.size(), 1.0);
 	many[0] = {0, 0, 0};
 	many_live[0] = 0.0;
 	EXPECT_EQ(fit_arcs(path, many, many_live, 96.0), many_live);
+}
+
+// An event nearest the path's first sample is refined onto the first segment
+// like any other onto the segments beside its sample.
+TEST(PathFit, EventsNearTheStartAreRefinedOntoTheFirstSegment) {
+	MotionPath path;
+	ASSERT_TRUE(path.build({0.0, 1.0}, {{0, 0, 0}, {100, 0, 0}}, 10.0, 0.0).ok());
+	const std::vector<Vec3> cursors{{0, 0, 0}, {2, 1, 0}, {3, -1, 0}, {4, 0, 0}};
+	const std::vector<double> out = fit_arcs(path, cursors, {0.0, 2.0, 3.0, 4.0}, 24.0);
+	ASSERT_EQ(out.size(), 4u);
+	EXPECT_NEAR(out[1], 2.0, 1e-9);
+	EXPECT_NEAR(out[2], 3.0, 1e-9);
+	EXPECT_NEAR(out[3], 4.0, 1e-9);
+}
+
+// A live arc past the path's end (or before its start) by more than the band
+// has no sample in its band: it is fitted to the end it lies beyond.
+TEST(PathFit, ALiveArcBeyondTheEndsIsFittedToTheEnd) {
+	const MotionPath path = hairpin();
+	const std::vector<Vec3> cursors{{0, 0, 0}, {50, 0, 0}, {0, 4, 0}};
+	const std::vector<double> out = fit_arcs(path, cursors, {0.0, 50.0, path.length() + 100.0}, 24.0);
+	ASSERT_EQ(out.size(), 3u);
+	EXPECT_NEAR(out[1], 50.0, 1e-9);
+	EXPECT_NEAR(out[2], path.length(), 1e-9);
+	const std::vector<double> before = fit_arcs(path, {{0, 0, 0}, {0, 0, 0}}, {0.0, -100.0}, 24.0);
+	ASSERT_EQ(before.size(), 2u);
+	EXPECT_NEAR(before[1], 0.0, 1e-9);
 }
 
 // Down to a sharp tip at (100, 100) and up again, one sample a pixel of arc.

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <random>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "core/path_fit_trend.h"
@@ -312,7 +313,8 @@ TEST(PathFitTrendProperty, JitterVarianceIsTheMedianSecondDifference) {
 
 // Where the path's speed changes from one sample to the next, the speed that
 // scales lambda is the one over kSpeedSamples (3) samples either side of each
-// event's sample, the median over the events (the press left out).
+// event's sample (as many as there are near the path's ends), the median
+// over the events (the press left out).
 TEST(PathFitTrendProperty, LambdaScalesWithThePathsSpeedAroundTheEvents) {
 	std::vector<double> times{0.0};
 	std::vector<Vec3> points{{0.0, 0.0, 0.0}};
@@ -326,12 +328,15 @@ TEST(PathFitTrendProperty, LambdaScalesWithThePathsSpeedAroundTheEvents) {
 	ASSERT_EQ(path.size(), 121u);
 	std::mt19937 rng(2);
 	std::normal_distribution<double> shake(0.0, 1.5);
-	for (const double last : {50.0, 115.0}) {
+	// The last stretch lies within the first kSpeedSamples samples.
+	const std::pair<double, double> stretches[] = {{5.0, 50.0}, {5.0, 115.0}, {0.2, 2.8}};
+	for (const auto &[first, last] : stretches) {
 		std::vector<double> event_times;
 		std::vector<double> arcs;
+		const double shake_scale = last < 5.0 ? 0.1 : 1.0;
 		for (int e = 0; e <= 30; ++e) {
 			event_times.push_back(e / 120.0);
-			arcs.push_back(std::clamp(5.0 + (last - 5.0) * e / 30.0 + (e > 0 ? shake(rng) : 0.0), 0.0, path.length()));
+			arcs.push_back(std::clamp(first + (last - first) * e / 30.0 + (e > 0 ? shake_scale * shake(rng) : 0.0), 0.0, path.length()));
 		}
 		std::vector<double> speeds;
 		for (std::size_t e = 1; e < arcs.size(); ++e) {
@@ -353,7 +358,10 @@ TEST(PathFitTrendProperty, LambdaScalesWithThePathsSpeedAroundTheEvents) {
 		for (std::size_t k = 0; k < x.size(); ++k) {
 			want[k + 1] = std::clamp(x[k], path.start_time(), path.end_time());
 		}
-		const std::vector<double> out = trend_times(path, event_times, arcs, 2.0, 4.0);
+		// Copies with no room beyond their events: a read past them is caught.
+		const std::vector<double> exact_times(event_times.begin(), event_times.end());
+		const std::vector<double> exact_arcs(arcs.begin(), arcs.end());
+		const std::vector<double> out = trend_times(path, exact_times, exact_arcs, 2.0, 4.0);
 		ASSERT_EQ(out.size(), want.size());
 		for (std::size_t i = 0; i < out.size(); ++i) {
 			EXPECT_NEAR(out[i], want[i], 1e-12) << "events up to arc " << last << ", event " << i << ", speed " << speed;

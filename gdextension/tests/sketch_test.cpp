@@ -227,6 +227,9 @@ TEST(SketchMatch, RejectsBadSalientPoints) {
 	TimedCurve back = stroke;
 	back.times[3] = -1.0;
 	EXPECT_EQ(match_sketch(curve_of(path), {}, back, {}, &out).code, Code::unsorted);
+	TimedCurve second_back = stroke;
+	second_back.times[1] = second_back.times[0] - 0.01;
+	EXPECT_EQ(match_sketch(curve_of(path), {}, second_back, {}, &out).code, Code::unsorted) << "the second time is checked too";
 	TimedCurve nan = stroke;
 	nan.points[2].x = std::nan("");
 	EXPECT_EQ(match_sketch(curve_of(path), {}, nan, {}, &out).code, Code::not_finite);
