@@ -76,6 +76,17 @@ TEST(MapSimplify, KeepsTheEndsHoldsAndTheIdentityExactly) {
 	EXPECT_LE(worst_error(simple, m), 1e-3);
 }
 
+// A tuple exactly where the line through its neighbours passes is not
+// needed, even at a tolerance of 0: a straight map keeps its two ends.
+TEST(MapSimplify, AStraightMapKeepsItsEndsAtAToleranceOfZero) {
+	TimeMap m;
+	ASSERT_TRUE(m.assign_finalized({1.0, 2.0, 3.0, 4.0, 5.0}, {2.0, 4.0, 6.0, 8.0, 10.0}).ok());
+	TimeMap simple;
+	ASSERT_TRUE(simplify_map(m, 0.0, 0.0, &simple).ok());
+	EXPECT_EQ(simple.source(), (std::vector<double>{1.0, 5.0}));
+	EXPECT_EQ(simple.playback(), (std::vector<double>{2.0, 10.0}));
+}
+
 TEST(MapSimplify, RoundsToTheResolutionOnlyWhereThatStaysWithin) {
 	const TimeMap exact = acted(1000.0, 1e-5, 4);
 	TimeMap simple;
