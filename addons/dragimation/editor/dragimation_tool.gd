@@ -3,7 +3,7 @@ extends "res://addons/dragimation/editor/timing_target.gd"
 ## The Dragimation tool in the editor. On top of the target
 ## (timing_target.gd: the feature or bone, the player, the animation) it keeps
 ## the feature's motion path and routes the viewport's and the timeline's
-## events to a technique controller (techniques/*/*_controller.gd), each with the
+## events to a technique controller (techniques/*/dragimation_*_controller.gd), each with the
 ## time it arrived; every controller's time map goes through the one retime
 ## service, and what the tool says and refuses is tool_status.gd's. The
 ## plugin forwards input and drawing with a function that maps a global
@@ -28,13 +28,21 @@ const RetimeService := preload("res://addons/dragimation/editor/retime_service.g
 const OwnResource := preload("res://addons/dragimation/editor/own_resource.gd")
 const Techniques := preload("res://addons/dragimation/editor/techniques.gd")
 const ToolStatus := preload("res://addons/dragimation/editor/tool_status.gd")
+const InputAccumulation := preload("res://addons/dragimation/techniques/input_accumulation.gd")
 const HeldPress := preload("res://addons/dragimation/editor/held_press.gd")
 
 ## True while the toolbar toggle is on; turning it off drops what is in
 ## progress, ends the review loop (the scene's own pose comes back) and no
-## longer shows the path.
+## longer shows the path. While it is on, input accumulation is off
+## (input_accumulation.gd): the frame that handles a press may hold the first
+## motions too, and with accumulation on Godot would merge them into one
+## before the press reached the tool.
 var enabled: bool = false:
 	set(value):
+		if value and not enabled:
+			InputAccumulation.hold()
+		elif enabled and not value:
+			InputAccumulation.release()
 		enabled = value
 		if not value:
 			stop()
@@ -81,6 +89,12 @@ func _init() -> void:
 	service.refused.connect(_status.refuse)
 	service.committed.connect(_on_committed)
 	service.noted.connect(_status.say.bind(false))
+
+
+func _notification(what: int) -> void:
+	# A tool dropped while enabled still gives the setting back.
+	if what == NOTIFICATION_PREDELETE and enabled:
+		InputAccumulation.release()
 
 
 ## True when the last message says a problem.
@@ -157,6 +171,9 @@ func gui_input(event: InputEvent, to_screen: Callable, view_key: Variant = null)
 
 # What gui_input does; refusals meanwhile are the viewport's (toasts).
 func _viewport_input(event: InputEvent, to_screen: Callable, view_key: Variant) -> bool:
+	# When the event arrived: before whatever a press then sets up.
+	var now: float = clock.call()
+	var frame: int = burst.call()
 	if _held.is_held() and event is InputEventMouse:
 		return _held.follow(event)
 	var sketching: bool = technique == Technique.SKETCH
@@ -169,7 +186,7 @@ func _viewport_input(event: InputEvent, to_screen: Callable, view_key: Variant) 
 			return false
 		techniques.configure()
 		controller.set_path(_path.times, _path.screen(to_screen, view_key), _length())
-	var used: bool = controller.pointer_event(event, clock.call(), burst.call())
+	var used: bool = controller.pointer_event(event, now, frame)
 	# A press that missed the feature keeps the selection (held_press.gd).
 	if starts and not used and not sketching:
 		return _held.hold(event)
@@ -178,6 +195,8 @@ func _viewport_input(event: InputEvent, to_screen: Callable, view_key: Variant) 
 
 ## Handles an event of the dock's Scrubbing timeline, whose bar spans x0..x1.
 func timeline_input(event: InputEvent, x0: float, x1: float, height: float) -> bool:
+	var now: float = clock.call()
+	var frame: int = burst.call()
 	_bar = [x0, x1, height]
 	if event is InputEventMouseButton and event.pressed and event.button_index == MOUSE_BUTTON_LEFT:
 		service.review.stop()
@@ -191,7 +210,7 @@ func timeline_input(event: InputEvent, x0: float, x1: float, height: float) -> b
 			techniques.scrub.set_world_path(_path.times, _path.points)
 		else:
 			techniques.scrub.set_world_path(PackedFloat64Array(), PackedVector3Array())
-	return techniques.scrub.pointer_event(event, clock.call(), burst.call())
+	return techniques.scrub.pointer_event(event, now, frame)
 
 
 ## Retimes by the waiting sketch (the dock's Apply).
@@ -323,7 +342,7 @@ func _set_scrub_bar(x0: float, x1: float, height: float) -> void:
 	techniques.scrub.set_path(PackedFloat64Array(), PackedVector2Array(), _length())
 
 
-func _on_finished(map: DragimationTimeMap, controller: RefCounted) -> void:
+func _on_finished(map: DragimationTimeMap, controller: DragimationTechniqueController) -> void:
 	var technique_name: String = "sketch" if controller == techniques.sketch else "drag"
 	if controller == techniques.scrub:
 		technique_name = "scrub"

@@ -9,8 +9,6 @@ extends RefCounted
 ## selection. After a move the release is dropped too: a missed drag does
 ## nothing.
 
-const DragController := preload("res://addons/dragimation/techniques/drag/drag_controller.gd")
-
 var _held: bool = false
 var _at: Vector2 = Vector2.ZERO
 var _moved: bool = false
@@ -35,7 +33,9 @@ func hold(press: InputEventMouseButton) -> bool:
 ## plugin to replay the click. Other events are not the held press's.
 func follow(event: InputEvent) -> bool:
 	if event is InputEventMouseMotion:
-		_moved = _moved or _at.distance_to(event.position) > DragController.START_DISTANCE
+		_moved = (
+			_moved or _at.distance_to(event.position) > DragimationDragController.START_DISTANCE
+		)
 		return true
 	var button: InputEventMouseButton = event as InputEventMouseButton
 	if button == null or button.button_index != MOUSE_BUTTON_LEFT or button.pressed:

@@ -1,4 +1,5 @@
-extends "res://addons/dragimation/techniques/technique_controller.gd"
+class_name DragimationSketchController
+extends DragimationTechniqueController
 ## Sketching's gestures (Terra & Metoyer, paper 4.1): a left press anywhere
 ## starts a stroke, drawn at the pace wanted; on release the salient points
 ## of the stroke and the path are matched, and can be fixed by hand before
@@ -64,11 +65,6 @@ func is_drawing() -> bool:
 	return _sketch.is_drawing()
 
 
-## The performance (its curves and salient points).
-func get_sketch() -> DragimationSketchPerformance:
-	return _sketch
-
-
 ## Retimes by the waiting stroke: finished(map), or refused(message) when
 ## there is none or its salient points do not match (the stroke stays).
 func apply() -> bool:
@@ -78,7 +74,7 @@ func apply() -> bool:
 	_sketch.acting_speed = acting_speed
 	var map: DragimationTimeMap = _sketch.finish(0.0, _length)
 	if map == null:
-		refused.emit("Nothing was retimed: %s" % _sketch.failure().message)
+		refused.emit(_sketch.failure().with_context("Nothing was retimed").message)
 		return false
 	_moving = Vector2i(-1, -1)
 	held_poses = _sketch.get_held_poses()
@@ -143,7 +139,7 @@ func _release() -> bool:
 		if stroke_ok:
 			_report()
 		else:
-			said.emit("Nothing to match: %s" % _sketch.failure().message, false)
+			said.emit(_sketch.failure().with_context("Nothing to match").message, false)
 		return true
 	var was_moving: bool = _moving.x >= 0
 	_moving = Vector2i(-1, -1)
@@ -178,10 +174,10 @@ func _begin_stroke(pen: Vector2, now: float, burst: int) -> bool:
 	_sketch.threshold = threshold
 	_sketch.part_reach = part_reach
 	if not _sketch.setup(_times, _screen):
-		refused.emit("Cannot sketch this path: %s" % _sketch.failure().message)
+		refused.emit(_sketch.failure().with_context("Cannot sketch this path").message)
 		return false
 	if not _sketch.begin(pen, now, burst):
-		refused.emit("Cannot start a stroke here: %s" % _sketch.failure().message)
+		refused.emit(_sketch.failure().with_context("Cannot start a stroke here").message)
 		return false
 	_start_performance(0.0, false)
 	said.emit("Drawing: release to match the stroke to the path.", false)

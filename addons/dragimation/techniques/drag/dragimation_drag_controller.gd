@@ -1,4 +1,5 @@
-extends "res://addons/dragimation/techniques/technique_controller.gd"
+class_name DragimationDragController
+extends DragimationTechniqueController
 ## Dragimation's gestures (paper 4.3), a small state machine as in Godot's
 ## animation track editor: a left press near the feature, or near any point
 ## of its path (to act that part again), arms; a move past
@@ -109,14 +110,14 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	if drag == null:
 		drag = _new_drag()
 		if not drag.setup(_times, _screen):
-			refused.emit("Cannot drag this path: %s." % drag.failure().message)
+			refused.emit(drag.failure().with_context("Cannot drag this path").message)
 			return false
 	if not drag.begin(at, shown_time(), now, burst):
 		# Not near the feature (FAILED): the press belongs to the front end.
 		if drag.failure().error == FAILED:
 			said.emit(press_hint, false)
 		else:
-			refused.emit("Cannot drag this path: %s." % drag.failure().message)
+			refused.emit(drag.failure().with_context("Cannot drag this path").message)
 		return false
 	_drag = drag
 	_press = at
