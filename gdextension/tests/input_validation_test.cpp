@@ -61,6 +61,16 @@ TEST(InputValidation, ActingSpeedOutsideItsRangeIsRefused) {
 	EXPECT_TRUE(slowest.finalize(0.0, 1.0, TimeMap::kMinActingSpeed).ok()) << "0.01 is in the range";
 }
 
+// The first two playback times are checked like the others: scaled by the
+// acting speed, 1e-14 s apart round to one time at 1000 s.
+TEST(InputValidation, TheFirstTwoPlaybackTimesMustStayApartOnceScaled) {
+	TimeMap m;
+	ASSERT_TRUE(m.add(1000.0, 5.0).ok());
+	ASSERT_TRUE(m.add(1000.0, 5.0 + 1e-14).ok());
+	EXPECT_EQ(m.finalize(1000.0, 1000.0, TimeMap::kMinActingSpeed).code, Code::not_monotonic);
+	EXPECT_FALSE(m.finalized());
+}
+
 TEST(InputValidation, OverflowingPlaybackIsRefused) {
 	TimeMap m;
 	ASSERT_TRUE(m.add(0.0, -1e307).ok());

@@ -80,6 +80,25 @@ TEST(MotionPath, APathShorterThanItsSpacingHasItsTwoEnds) {
 	}
 }
 
+// Input samples that fall inside the first spacing are kept like those of
+// any other: a slow start keeps its timing.
+TEST(MotionPath, SamplesInsideTheFirstSpacingAreKept) {
+	MotionPath path;
+	ASSERT_TRUE(path.build({0.0, 1.0, 1.1, 1.2, 4.0}, {{0, 0, 0}, {0.1, 0, 0}, {0.2, 0, 0}, {0.3, 0, 0}, {5, 0, 0}}, 1.0, 0.0).ok());
+	EXPECT_EQ(path.arcs()[1], 0.1);
+	EXPECT_EQ(path.time_at(0.1), 1.0);
+}
+
+// Smoothed, the ends keep their place bit for bit (a -0.0 too).
+TEST(MotionPath, SmoothedEndsAreThePathsOwnBitForBit) {
+	MotionPath path;
+	ASSERT_TRUE(path.build({0.0, 1.0, 2.0}, {{-0.0, 0, 0}, {-20, 10, 0}, {-40, 0, 0}}, 1.0, 4.0).ok());
+	const Vec3 first = path.projection_points().front();
+	const Vec3 own = path.points().front();
+	EXPECT_EQ(std::memcmp(&first, &own, sizeof(Vec3)), 0);
+	EXPECT_TRUE(std::signbit(own.x)) << "the start is at -0.0";
+}
+
 TEST(MotionPath, SpacingIsSpatialNotTemporal) {
 	// The feature moves 90 px in the first second and 10 px in the next.
 	MotionPath path;

@@ -106,6 +106,17 @@ TEST(PathFit, EventsNearTheStartAreRefinedOntoTheFirstSegment) {
 	EXPECT_NEAR(out[3], 4.0, 1e-9);
 }
 
+// The band bounds the assignment: an event whose band holds only the first
+// sample is fitted beside it, however near the cursor is to the next one.
+TEST(PathFit, AnEventIsAssignedWithinItsBand) {
+	MotionPath path;
+	ASSERT_TRUE(path.build({0.0, 1.0}, {{0, 0, 0}, {100, 0, 0}}, 10.0, 0.0).ok());
+	const std::vector<double> out = fit_arcs(path, {{0, 0, 0}, {15, 0, 0}}, {0.0, 0.5}, 1.0);
+	ASSERT_EQ(out.size(), 2u);
+	EXPECT_NEAR(out[1], 10.0, 1e-9) << "the first segment's end, the sample beyond the band not taken";
+	EXPECT_NEAR(fit_arcs(path, {{0, 0, 0}, {15, 0, 0}}, {0.0, 0.5}, 10.0)[1], 15.0, 1e-9) << "a wider band takes it";
+}
+
 // A live arc past the path's end (or before its start) by more than the band
 // has no sample in its band: it is fitted to the end it lies beyond.
 TEST(PathFit, ALiveArcBeyondTheEndsIsFittedToTheEnd) {
