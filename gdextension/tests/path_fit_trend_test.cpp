@@ -92,7 +92,7 @@ TEST(PathFitTrend, BadInputLeavesTheValuesAsTheyWere) {
 	const std::vector<double> y{0.0, 0.1, 0.3, 0.2, 0.5};
 	EXPECT_EQ(trend_filter({0, 1, 2, 3, 4}, y, 0.0), y);
 	// Unchanged is bit for bit: a -0.0 stays one.
-	EXPECT_TRUE(std::signbit(trend_filter({0, 1, 2, 3, 4}, {-0.0, 0.1, 0.3, 0.2, 0.5}, 0.0)[0]));
+	EXPECT_TRUE(std::signbit(trend_filter({0, 1, 2, 3, 4}, {-0.0, 0.3, 0.1, 0.2, 0.5}, 0.0)[0]));
 	EXPECT_EQ(trend_filter({0, 1, 2, 3, 4}, y, NAN), y);
 	EXPECT_EQ(trend_filter({0, 1, 2, 3}, y, 1.0), y);
 	EXPECT_EQ(trend_filter({0, 1, 1, 3, 4}, y, 1.0), y);
