@@ -14,7 +14,6 @@ extends DragimationPerformance
 ## it to when it left it (instead of holding where the playhead rested while
 ## what else moves stops).
 
-const WholePixels := preload("res://addons/dragimation/techniques/whole_pixels.gd")
 ## How near (as a part of the path's extent) a sample of the world path must
 ## stay to stand still: two keys at one pose give one position.
 const STILL_PART: float = 1e-4
@@ -121,16 +120,6 @@ func motion(x: float, playback_time: float, burst: int = -1) -> float:
 func finish() -> DragimationTimeMap:
 	var map: DragimationTimeMap = DragimationTimeMap.new()
 	if is_active():
-		# Each event's source time where the hand was, not the whole pixel
-		# the pointer reported (whole_pixels.gd).
-		var events: EventLog = _recorded()
-		var hand: PackedVector2Array = WholePixels.hand_positions(
-			events.positions(), events.times(), events.first_counted(), events.period()
-		)
-		var sources: PackedFloat64Array = events.sources()
-		for i: int in range(events.first_counted(), events.size()):
-			sources[i] = _acted_time(hand[i].x)
-		events.set_sources(sources)
 		var acted: ActedMap = _acted_map(true, _no_still)
 		map = acted.map
 		for k: int in _still.count():
