@@ -62,7 +62,7 @@ for r, pause in zip(rows, pauses):
     # The pointer follows the target's pace exactly, 10 ms a step as planned
     # in whole pixels, after the pause after the press: the game must time
     # it where the plan put it.
-    print("game trial scored: %s %s trial %s, pause %s s: %.2f frames off the target" % (r["scene"], r["technique"], r["trial"], pause, err))
+    print("game trial scored: %s %s trial %s, pause %s s: %.2f frames off the target (the quarter frame: %s)" % (r["scene"], r["technique"], r["trial"], pause, err, "met" if err <= 0.25 else "missed"))
     if not err <= target:
         failed.append("pause %s s: %.2f frames off (target %.2f)" % (pause, err, target))
 assert not failed, "; ".join(failed)

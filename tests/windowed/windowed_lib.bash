@@ -157,7 +157,7 @@ for n, pause in enumerate(pauses, start=1):
         error = sum(abs(a - t) for a, t in zip(after, keys)) / len(after) * 30.0
         worst = max(abs(a - t) for a, t in zip(after, keys)) * 30.0
         planned = sum(abs(a - t) for a, t in zip(after, r["target_keys"])) / len(after) * 30.0
-        print("pause %s s: %.2f frames off the target timing (30 fps; worst key %.2f; %.2f off the plan's times)" % (pause, error, worst, planned))
+        print("pause %s s: %.2f frames off the target timing (30 fps; worst key %.2f; %.2f off the plan's times; the quarter frame: %s)" % (pause, error, worst, planned, "met" if error <= 0.25 else "missed"))
         if not error <= target:
             failed.append("pause %s s: %.2f frames off (target %.2f)" % (pause, error, target))
 r = final
