@@ -11,7 +11,9 @@ import os
 vars = Variables()
 vars.Add(EnumVariable("target", "build target", "template_debug", ("template_debug", "template_release")))
 vars.Add(EnumVariable("platform", "target platform", "linux", ("linux", "windows")))
-vars.Add(BoolVariable("werror", "treat warnings as errors", os.environ.get("CI", "") == "true"))
+# Warnings are errors everywhere, so a warning fails here as it fails in CI;
+# werror=0 lets a developer build through one while working on it.
+vars.Add(BoolVariable("werror", "treat warnings as errors", True))
 env = Environment(variables=vars, ENV=os.environ)
 # Build state lives with the build, not in the source tree.
 SConsignFile("build/sconsign")

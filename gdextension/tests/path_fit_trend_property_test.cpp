@@ -298,7 +298,7 @@ TEST(PathFitTrendProperty, JitterVarianceIsTheMedianSecondDifference) {
 		const std::size_t n = 3 + 2 * static_cast<std::size_t>(trial % 4);
 		std::vector<Vec3> cursors;
 		for (std::size_t i = 0; i < n; ++i) {
-			cursors.push_back({10.0 * i + unit(rng), unit(rng), 0.0});
+			cursors.push_back({10.0 * static_cast<double>(i) + unit(rng), unit(rng), 0.0});
 		}
 		std::vector<double> squares;
 		for (std::size_t i = 1; i + 1 < n; ++i) {
