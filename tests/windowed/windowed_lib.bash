@@ -123,7 +123,7 @@ plan = json.load(open(os.path.join(work, "plan.json")))
 def pointer_targets(keys, n):
     """When the pointer showed each key's source time, seconds after it set
     off: the plan's point showing it, at the time that move was sent."""
-    log = json.load(open(shots + ("_moves.json" if n == 1 else "_%d_moves.json" % n)))
+    log = moves_log(n)
     start = log["press"] + log["pause"]
     sent = [0.0] + [m[3] - start for m in log["moves"]]
     sources = plan["sources"]
@@ -134,6 +134,32 @@ def pointer_targets(keys, n):
         u = (k - sources[i - 1]) / span if span > 0 else 1.0
         out.append(sent[i - 1] + u * (sent[i] - sent[i - 1]))
     return out
+
+
+def moves_log(n):
+    return json.load(open(shots + ("_moves.json" if n == 1 else "_%d_moves.json" % n)))
+
+
+def show_frames(r, n, keys, after):
+    """What a take that missed the quarter frame leaves to read: each key's
+    error, and the editor frames around the worst key (when each burst was
+    handled, seconds after the pointer set off, its events, and how many
+    moves had been sent by then)."""
+    log = moves_log(n)
+    start = log["press"] + log["pause"]
+    sent = [m[3] - start for m in log["moves"]]
+    print("    keys (pointer's clock -> retimed, frames off): %s" % ", ".join(
+        "%.3f -> %.3f (%+.2f)" % (t, a, (a - t) * 30.0) for t, a in zip(keys, after)))
+    frames = []
+    for _, frame, wall in r.get("arrivals", []):
+        if frames and frames[-1][0] == frame:
+            frames[-1][2] += 1
+        else:
+            frames.append([frame, wall - start, 1])
+    worst = max(range(len(keys)), key=lambda i: abs(after[i] - keys[i]))
+    near = [f for f in frames if abs(f[1] - keys[worst]) <= 0.4 or f[1] <= 0.1]
+    print("    frames (id, handled at, events, moves sent by then): %s" % "; ".join(
+        "%d %+.3f %d %d" % (f[0], f[1], f[2], bisect.bisect_right(sent, f[1])) for f in near[:24]))
 
 
 failed = []
@@ -158,6 +184,8 @@ for n, pause in enumerate(pauses, start=1):
         worst = max(abs(a - t) for a, t in zip(after, keys)) * 30.0
         planned = sum(abs(a - t) for a, t in zip(after, r["target_keys"])) / len(after) * 30.0
         print("pause %s s: %.2f frames off the target timing (30 fps; worst key %.2f; %.2f off the plan's times; the quarter frame: %s)" % (pause, error, worst, planned, "met" if error <= 0.25 else "missed"))
+        if not error <= 0.25:
+            show_frames(r, n, keys, after)
         if not error <= target:
             failed.append("pause %s s: %.2f frames off (target %.2f)" % (pause, error, target))
 r = final
