@@ -31,6 +31,9 @@ tests_step() {
 		tests_count 1 0
 	else
 		echo "FAIL $label (exit status $?; log: $log)"
+		# A compiler's or SCons's complaint may lie anywhere in a parallel
+		# build's log: those lines first, then the end of the log.
+		grep -E '(error|warning):|^scons: \*\*\*|Error [0-9]+' "$log" | head -n 20 | sed 's/^/    ! /' || true
 		sed 's/^/    /' "$log" | tail -n 40
 		tests_count 0 1
 	fi
