@@ -308,3 +308,37 @@ func test_the_trend_filter_times_a_shaky_hand_closer() -> void:
 		errors.append(total)
 	assert_lt(errors[1], 0.8 * errors[0], "filtered %.3f vs %.3f frames" % [errors[1], errors[0]])
 	assert_lt(errors[1], 0.25, "filtered %.3f frames" % errors[1])
+
+
+func test_a_slow_hand_after_a_stall_keeps_the_pace_the_bursts_after_it_show() -> void:
+	# The press stalls its frame for 0.4 s while a slow hand sets off (a
+	# pixel every 2.1 reports), at 144 fps after it: each later event comes
+	# on its own after frames with none, and the time since the burst before
+	# is the hand's. The stalled burst's events take that pace, not a report
+	# period or a frame each: the time from its first event to its last
+	# within a quarter frame of the truth, at every frame phase.
+	const PointerModel := preload("res://tests/support/pointer_model.gd")
+	for phase: int in 5:
+		var model: PointerModel = PointerModel.new()
+		model.fps = 144.0
+		model.stall_at_press = 0.4
+		model.frame_phase = phase / 5.0
+		var hand: Callable = func(t: float) -> Vector2: return Vector2(100.0 + 60.0 * t, 50.0)
+		var events: Array[Dictionary] = model.deliver(hand, 1.2)
+		var timing: EventTiming = EventTiming.new()
+		var stalled: PackedInt32Array = PackedInt32Array()
+		for e: Dictionary in events:
+			var i: int = timing.add(10.0 + e.arrival, e.burst, e.at, e.kind == "motion")
+			if e.kind == "motion" and e.arrival > 0.3 and e.arrival < 0.41:
+				stalled.append(i)
+		var got: PackedFloat64Array = timing.times(timing.period())
+		assert_true(
+			stalled.size() >= 10,
+			"phase %d: %d events in the stalled frame" % [phase, stalled.size()]
+		)
+		var first: int = stalled[0]
+		var last: int = stalled[-1]
+		var truth: float = events[last].t - events[first].t
+		assert_almost_eq(
+			got[last] - got[first], truth, TOLERANCE, "phase %d: the stalled burst's span" % phase
+		)

@@ -44,6 +44,9 @@ const MIN_GRID_EVENTS: int = 6
 const GRID_SEARCH: float = 0.03
 ## ...and taken from the windows where they pin it within this part of it.
 const GRID_PIN: float = 0.02
+## A burst where a slow hand starts or stops takes its pace from this much
+## of the motion next to it.
+const PACE_SPAN: float = 0.4
 ## Steps of this many pixels on average come from a hand that moves a pixel
 ## or more every report, so no report was skipped.
 const FAST_STEP: float = 1.3
@@ -187,11 +190,15 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 		var span: float = p
 		if fills[j] != Fill.SPREAD:
 			var step: int = -1 if fills[j] == Fill.START else 1
-			var k: int = j + step
-			while k >= 0 and k < count and is_nan(slow[k]):
-				k += step
-			if k >= 0 and k < count:
-				span = slow[k]
+			var paced: float = _slow_pace(starts, j, step, p)
+			if not is_nan(paced):
+				span = paced
+			else:
+				var k: int = j + step
+				while k >= 0 and k < count and is_nan(slow[k]):
+					k += step
+				if k >= 0 and k < count:
+					span = slow[k]
 		var spans: PackedFloat64Array = _spans(
 			first, n, p, window if fills[j] == Fill.SPREAD else 0.0, span
 		)
@@ -206,6 +213,44 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 			earliest[first + i] = _arrivals[starts[j - 1]] if j > 0 else -INF
 			latest[first + i] = arrived
 	return [earliest, latest]
+
+
+# How long a slow event takes next to burst j (starts: _burst_starts()), on
+# its side step (-1: before it, 1: after it), at report period p: the time
+# between the arrivals of the bursts there over the slow events they brought,
+# over PACE_SPAN of motion or up to a rest, a fast event or a press. A slow
+# hand crosses a pixel every few reports, so a burst with one or two of its
+# events often comes after frames with none: the time since the burst before
+# is then the hand's own. NAN where no such burst is there.
+func _slow_pace(starts: PackedInt32Array, j: int, step: int, p: float) -> float:
+	var count: int = starts.size() - 1
+	var spent: float = 0.0
+	var events: int = 0
+	# The bursts whose time since the burst before counts: after j, from j + 1
+	# on; before it, from j - 1 back to the second burst.
+	var k: int = j + 1 if step > 0 else j - 1
+	while k >= 1 and k < count and spent < PACE_SPAN:
+		var first: int = starts[k]
+		var n: int = starts[k + 1] - first
+		if _bursts[first] < 0 or not _all_slow(first, n) or not _motions[starts[k - 1]]:
+			break
+		var gap: float = _arrivals[first] - _arrivals[starts[k - 1]]
+		if not (gap > 0.0) or gap > REST_REPORTS * p * n:
+			break
+		spent += gap
+		events += n
+		k += step
+	if events == 0 or spent < PACE_SPAN / 2.0:
+		return NAN
+	return maxf(p, spent / events)
+
+
+# True when every one of the n events from first is a motion of a slow hand.
+func _all_slow(first: int, n: int) -> bool:
+	for i: int in range(first, first + n):
+		if not _motions[i] or _fast_here(i):
+			return false
+	return true
 
 
 # How long a slow event takes in the burst (first, n events) spread over
