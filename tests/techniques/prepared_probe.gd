@@ -1,5 +1,5 @@
 extends RefCounted
-## Test-only look into a drag or scrub controller: the performance its
+## Test-only look into a technique controller: the performance its
 ## prepare() set up for the next press (null when there is none).
 
 

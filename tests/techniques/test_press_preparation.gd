@@ -2,7 +2,8 @@ extends "res://tests/runner/test_case.gd"
 ## What the drag and the scrub set up ahead of a press (prepare): a press
 ## with it prepared performs exactly as one that sets up itself, uses what
 ## was prepared only while the path and the settings are those it was made
-## with, and the scene pose's plan follows an edited animation.
+## with, and the scene pose's plan follows an edited animation (the one
+## thing the sketch prepares).
 
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
@@ -95,6 +96,19 @@ func test_a_prepared_scrub_press_retimes_as_one_that_sets_up_itself() -> void:
 	assert_true(c != null, "scrubbed on the moved bar")
 	if c != null:
 		_assert_target_timing(c)
+
+
+# A stroke sets itself up at its press: what the sketch prepares ahead is
+# the scene pose's plan alone, prepared until an edit drops it.
+func test_a_sketch_prepares_the_pose_plan_only() -> void:
+	var sketch: DragimationSketchController = DragimationSketchController.new()
+	sketch.set_target(_player, &"bounce")
+	assert_false(sketch.is_prepared(), "nothing planned before prepare()")
+	sketch.prepare()
+	assert_true(sketch.is_prepared(), "the pose's plan waits for the next press")
+	assert_true(PreparedProbe.prepared(sketch) == null, "no performance set up ahead")
+	_add_marker_track()
+	assert_false(sketch.is_prepared(), "the edit dropped the plan")
 
 
 # A track added after the plan was made is remembered and put back too.

@@ -42,6 +42,10 @@ var _restore_pose: RefCounted
 var _pose_plan: Array = []
 var _pose_for: Array = []
 var _pose_watch: Array[Signal] = []
+# A performance set up ahead by prepare() for the next press, and what it
+# was set up with (_setup_key()).
+var _prepared: DragimationPerformance
+var _prepared_for: Array = []
 
 
 ## What the performance seeks live: player and the animation timed.
@@ -70,6 +74,27 @@ func prepare_pose() -> void:
 		_pose_watch.append_array([tree.node_added, tree.node_removed, tree.node_renamed])
 	for changed: Signal in _pose_watch:
 		changed.connect(_on_pose_changed)
+
+
+## True while what prepare() set up waits for the next press (the scene
+## pose's plan too). A technique whose press sets nothing up ahead
+## (_setup_key() empty, as the sketch's) waits for the pose's plan only.
+func is_prepared() -> bool:
+	if _setup_key().is_empty():
+		return is_pose_prepared()
+	return not _prepared_for.is_empty() and is_pose_prepared()
+
+
+## Sets up the performance the next press needs (what _setup_key() names,
+## as it is now), so that the press does not; and what remembering the
+## scene's pose reads. Cheap when nothing changed since.
+func prepare() -> void:
+	prepare_pose()
+	var key: Array = _setup_key()
+	if key == _prepared_for:
+		return
+	_prepared = _prepared_performance()
+	_prepared_for = key
 
 
 ## The feature's motion path: source times, where each sample shows on
@@ -205,6 +230,27 @@ func _loop_length() -> float:
 		return 0.0
 	var animation: Animation = _player.get_animation(_animation_name)
 	return _length if animation.loop_mode == Animation.LOOP_LINEAR and _length > 0.0 else 0.0
+
+
+# What a performance is set up with, the same while prepare()'s still fits
+# the next press; empty: the press sets nothing up ahead.
+func _setup_key() -> Array:
+	return []
+
+
+# The performance prepare() sets up for the next press (null: none that
+# the press could take; it sets up its own and says what went wrong).
+func _prepared_performance() -> DragimationPerformance:
+	return null
+
+
+# What prepare() set up, while it was set up as the press needs it now
+# (null otherwise); either way the next press needs a new one.
+func _take_prepared() -> DragimationPerformance:
+	var prepared: DragimationPerformance = _prepared if _prepared_for == _setup_key() else null
+	_prepared = null
+	_prepared_for = []
+	return prepared
 
 
 # Shift held through a pause makes it a held pose: tells performance (any

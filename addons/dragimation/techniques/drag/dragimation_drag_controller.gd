@@ -26,10 +26,6 @@ var press_hint: String = (
 
 var _drag: DragimationDragPerformance
 var _press: Vector2 = Vector2.ZERO
-# A performance set up ahead by prepare() for the next press, and what it
-# was set up with (_setup_key()).
-var _prepared: DragimationDragPerformance
-var _prepared_for: Array = []
 
 
 func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
@@ -67,25 +63,6 @@ func cancel() -> void:
 	super()
 
 
-## True while what prepare() set up waits for the next press (the scene
-## pose's plan too).
-func is_prepared() -> bool:
-	return not _prepared_for.is_empty() and is_pose_prepared()
-
-
-## Sets up the performance the next press needs (on the path set_path gave,
-## with the settings as they are), so that the press does not; and what
-## remembering the scene's pose reads. Cheap when nothing changed since.
-func prepare() -> void:
-	prepare_pose()
-	var key: Array = _setup_key()
-	if key == _prepared_for:
-		return
-	var drag: DragimationDragPerformance = _new_drag()
-	_prepared = drag if drag.setup(_times, _screen) else null
-	_prepared_for = key
-
-
 func _busy() -> bool:
 	return _drag != null
 
@@ -104,9 +81,7 @@ func _on_key(event: InputEventKey) -> bool:
 func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	cancel()
 	held_poses = PackedFloat64Array()
-	var drag: DragimationDragPerformance = _prepared if _prepared_for == _setup_key() else null
-	_prepared = null
-	_prepared_for = []
+	var drag: DragimationDragPerformance = _take_prepared() as DragimationDragPerformance
 	if drag == null:
 		drag = _new_drag()
 		if not drag.setup(_times, _screen):
@@ -138,6 +113,13 @@ func _new_drag() -> DragimationDragPerformance:
 # What a performance is set up with: the path and the settings.
 func _setup_key() -> Array:
 	return [_times, _screen, k, smoothing_sigma, proximity_radius, acting_speed, _loop_length()]
+
+
+# A drag on the path set_path gave, with the settings as they are (null when
+# the path cannot be dragged: the press says why).
+func _prepared_performance() -> DragimationPerformance:
+	var drag: DragimationDragPerformance = _new_drag()
+	return drag if drag.setup(_times, _screen) else null
 
 
 # Every motion goes to the performance, also those before the drag passes

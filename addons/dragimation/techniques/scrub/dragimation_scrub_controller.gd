@@ -16,10 +16,6 @@ var press_hint: String = ""
 var _scrub: DragimationScrubPerformance
 var _world_times: PackedFloat64Array = PackedFloat64Array()
 var _world_points: PackedVector3Array = PackedVector3Array()
-# A performance set up ahead by prepare() for the next press, and what it
-# was set up with (_setup_key()).
-var _prepared: DragimationScrubPerformance
-var _prepared_for: Array = []
 
 
 func pointer_event(event: InputEvent, now: float, burst: int = -1) -> bool:
@@ -60,24 +56,6 @@ func cancel() -> void:
 	super()
 
 
-## True while what prepare() set up waits for the next press (the scene
-## pose's plan too).
-func is_prepared() -> bool:
-	return not _prepared_for.is_empty() and is_pose_prepared()
-
-
-## Sets up the performance the next press on the bar needs (the bar, the
-## world path, the settings as they are), so that the press does not; and
-## what remembering the scene's pose reads. Cheap when nothing changed since.
-func prepare() -> void:
-	prepare_pose()
-	var key: Array = _setup_key()
-	if key == _prepared_for:
-		return
-	_prepared = _new_scrub()
-	_prepared_for = key
-
-
 # Escape drops the scrub; Shift during a scrub is the scrub's (a held pose).
 func _on_key(event: InputEventKey) -> bool:
 	if not is_performing():
@@ -98,9 +76,7 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 		if not press_hint.is_empty():
 			said.emit(press_hint, false)
 		return false
-	var scrub: DragimationScrubPerformance = _prepared if _prepared_for == _setup_key() else null
-	_prepared = null
-	_prepared_for = []
+	var scrub: DragimationScrubPerformance = _take_prepared() as DragimationScrubPerformance
 	if scrub == null:
 		scrub = _new_scrub()
 	if scrub.failure().is_ok():
@@ -128,6 +104,12 @@ func _new_scrub() -> DragimationScrubPerformance:
 # What a performance is set up with: the bar, the world path and the settings.
 func _setup_key() -> Array:
 	return [bar, _length, _world_times, _world_points, acting_speed, _loop_length()]
+
+
+# The scrub the next press on the bar takes (its failure() says whether
+# setting it up went).
+func _prepared_performance() -> DragimationPerformance:
+	return _new_scrub()
 
 
 func _on_release() -> bool:
