@@ -41,15 +41,12 @@ func _run() -> void:
 	var scene: Node = _scene()
 	root.add_child(scene)
 	var empty: int = _saved_size(scene, "empty")
-	var first: DragimationTimeMap = _drag(scene, DRAG_SECONDS, RATE)
+	var maps: Array[DragimationTimeMap] = []
+	var one: int = _bytes_added(scene, empty, "one_pass", 1, RATE, DRAG_SECONDS, true, maps)
 	var raw: int = (
-		var_to_str(first.get_source()).length() + var_to_str(first.get_playback()).length()
+		var_to_str(maps[0].get_source()).length() + var_to_str(maps[0].get_playback()).length()
 	)
-	_pass(scene, first)
-	var one: int = _saved_size(scene, "one_pass") - empty
-	for i: int in 9:
-		_pass(scene, _drag(scene, DRAG_SECONDS, RATE))
-	var ten: int = _saved_size(scene, "ten_passes") - empty
+	var ten: int = _bytes_added(scene, empty, "ten_passes", 9, RATE)
 	results["scene_bytes"] = empty
 	results["one_drag_bytes"] = one
 	results["one_drag_map_unsimplified_bytes"] = raw
@@ -63,31 +60,16 @@ func _run() -> void:
 	)
 	lines.append(_line("ten such drags add", ten, 40 * 1024))
 	scene.queue_free()
-	var long_scene: Node = _scene()
-	root.add_child(long_scene)
-	var long_empty: int = _saved_size(long_scene, "long_empty")
-	_pass(long_scene, _drag(long_scene, 50.0, RATE))
-	var long: int = _saved_size(long_scene, "long") - long_empty
+	var long: int = _bytes_added_to_new("long_empty", "long", RATE, 50.0)
 	results["fifty_thousand_events_bytes"] = long
 	lines.append(_line("a 50,000-event pass adds", long, 16 * 1024))
-	long_scene.queue_free()
 	var rates: Array[int] = []
 	for rate: float in [120.0, 1000.0]:
-		var rated: Node = _scene()
-		root.add_child(rated)
 		_rng.seed = 9
-		var before: int = _saved_size(rated, "rate")
-		_pass(rated, _drag(rated, DRAG_SECONDS, rate))
-		rates.append(_saved_size(rated, "rate") - before)
-		rated.queue_free()
+		rates.append(_bytes_added_to_new("rate", "rate", rate))
 	var smooth: Array[int] = []
 	for rate: float in [120.0, 1000.0]:
-		var rated: Node = _scene()
-		root.add_child(rated)
-		var before: int = _saved_size(rated, "smooth")
-		_pass(rated, _drag(rated, DRAG_SECONDS, rate, false))
-		smooth.append(_saved_size(rated, "smooth") - before)
-		rated.queue_free()
+		smooth.append(_bytes_added_to_new("smooth", "smooth", rate, DRAG_SECONDS, false))
 	results["smooth_hand_bytes_120_hz"] = smooth[0]
 	results["smooth_hand_bytes_1000_hz"] = smooth[1]
 	(
@@ -211,12 +193,51 @@ func _pass(scene: Node, map: DragimationTimeMap) -> void:
 	TimingPass.apply(animation, planned.value)
 
 
-# The scene saved as a .tscn (its bytes).
-func _saved_size(scene: Node, name: String) -> int:
+# What passes more drags of seconds at rate (shaky: see _drag) add to
+# scene: its bytes saved as name after them less empty, its bytes before any
+# pass. The maps passed are appended to maps.
+func _bytes_added(
+	scene: Node,
+	empty: int,
+	name: String,
+	passes: int,
+	rate: float,
+	seconds: float = DRAG_SECONDS,
+	shaky: bool = true,
+	maps: Array[DragimationTimeMap] = []
+) -> int:
+	for i: int in passes:
+		var map: DragimationTimeMap = _drag(scene, seconds, rate, shaky)
+		maps.append(map)
+		_pass(scene, map)
+	return _saved_size(scene, name) - empty
+
+
+# What one drag of seconds at rate adds to a new scene, saved as empty_name
+# before it and as name after it.
+func _bytes_added_to_new(
+	empty_name: String, name: String, rate: float, seconds: float = DRAG_SECONDS, shaky: bool = true
+) -> int:
+	var scene: Node = _scene()
+	root.add_child(scene)
+	var added: int = _bytes_added(
+		scene, _saved_size(scene, empty_name), name, 1, rate, seconds, shaky
+	)
+	scene.queue_free()
+	return added
+
+
+# The scene saved as a .tscn at path.
+func _save(scene: Node, path: String) -> void:
 	var packed: PackedScene = PackedScene.new()
 	packed.pack(scene)
-	var path: String = "%s/%s.tscn" % [OUT, name]
 	ResourceSaver.save(packed, path)
+
+
+# The scene saved as a .tscn (its bytes).
+func _saved_size(scene: Node, name: String) -> int:
+	var path: String = "%s/%s.tscn" % [OUT, name]
+	_save(scene, path)
 	return FileAccess.get_file_as_bytes(path).size()
 
 
@@ -224,6 +245,27 @@ func _line(what: String, bytes: int, target: int) -> String:
 	return (
 		"%s %.1f KB to the scene (target <= %d KB): %s"
 		% [what, bytes / 1024.0, target / 1024, "met" if bytes <= target else "missed"]
+	)
+
+
+# What runs `retime` (with this project's Godot) on animation of the scene
+# at scene_path with the map at map_path.
+func _retime_args(scene_path: String, animation: String, map_path: String) -> PackedStringArray:
+	return PackedStringArray(
+		[
+			"--headless",
+			"--path",
+			ProjectSettings.globalize_path("res://"),
+			"-s",
+			"res://addons/dragimation/cli/cli.gd",
+			"--",
+			"retime",
+			scene_path,
+			"--animation",
+			animation,
+			"--timemap",
+			map_path,
+		]
 	)
 
 
@@ -254,23 +296,10 @@ func _command_line(results: Dictionary) -> PackedStringArray:
 			var out_path: String = ProjectSettings.globalize_path(
 				"%s/%s_retimed.tscn" % [OUT, name]
 			)
-			var args: PackedStringArray = [
-				"--headless",
-				"--path",
-				ProjectSettings.globalize_path("res://"),
-				"-s",
-				"res://addons/dragimation/cli/cli.gd",
-				"--",
-				"retime",
-				scene_path,
-				"--animation",
-				"bounce",
-				"--timemap",
-				map_path,
-				"--out",
-				out_path,
-				"--force",
-			]
+			var args: PackedStringArray = (
+				_retime_args(scene_path, "bounce", map_path)
+				+ PackedStringArray(["--out", out_path, "--force"])
+			)
 			var output: Array = []
 			var t0: int = Time.get_ticks_usec()
 			var code: int = OS.execute(godot, args, output, true)
@@ -310,9 +339,7 @@ func _one_hour(results: Dictionary) -> PackedStringArray:
 		if old.begins_with("hour"):
 			DirAccess.remove_absolute(ProjectSettings.globalize_path(OUT + "/" + old))
 	var hour: Node = _hour_scene()
-	var packed: PackedScene = PackedScene.new()
-	packed.pack(hour)
-	ResourceSaver.save(packed, scene_path)
+	_save(hour, scene_path)
 	hour.free()
 	var n: int = HOUR_SECONDS * HOUR_RATE + 1
 	var source: PackedFloat64Array = PackedFloat64Array()
@@ -342,23 +369,9 @@ func _one_hour(results: Dictionary) -> PackedStringArray:
 	file.close()
 	var lines: PackedStringArray = PackedStringArray()
 	for pass_name: String in ["first", "second"]:
-		var args: PackedStringArray = [
-			"-f",
-			"%e %M",
-			godot,
-			"--headless",
-			"--path",
-			ProjectSettings.globalize_path("res://"),
-			"-s",
-			"res://addons/dragimation/cli/cli.gd",
-			"--",
-			"retime",
-			scene_path,
-			"--animation",
-			"hour",
-			"--timemap",
-			map_path,
-		]
+		var args: PackedStringArray = (
+			PackedStringArray(["-f", "%e %M", godot]) + _retime_args(scene_path, "hour", map_path)
+		)
 		var output: Array = []
 		var code: int = OS.execute("/usr/bin/time", args, output, true)
 		var last: PackedStringArray = (
