@@ -9,52 +9,31 @@ extends "res://tests/runner/test_case.gd"
 ## the clip picked, and refuses a clip without tracks to time with that
 ## clip's name, the refusal going when its cause does.
 
-const Fixtures := preload("res://tests/support/fixtures.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const MessageLine := preload("res://addons/dragimation/editor/dock/message_line.gd")
-const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
-const SCENE: String = "res://tests/editor/scenes/ball_3d.tscn"
+const DockFixture := preload("res://tests/support/dock_fixture.gd")
 const OPTIONS: PackedStringArray = ["time_tracks", "keep_loop_length"]
 
+var _fixture: DockFixture
 var _plugin: EditorPlugin
 var _tool: RefCounted
 var _dock: Control
 var _panel: VBoxContainer
-var _scene: Node
-var _saved: Dictionary = {}
-var _start_version: int = 0
 
 
+# The tool stays off: the tests turn it on as the animator does.
 func before_each() -> void:
-	_plugin = Engine.get_meta(&"dragimation_plugin")
-	_tool = _plugin.tool
+	_fixture = DockFixture.new()
+	_fixture.keep_settings(OPTIONS)
+	await _fixture.open(get_tree(), false)
+	_plugin = _fixture.plugin
+	_tool = _fixture.tool
 	_dock = _plugin._dock
-	_panel = _dock.timing
-	for name: String in OPTIONS:
-		_saved[name] = Settings.value(name)
-		Settings.set_value(name, Settings.DEFINITIONS[name][0])
-	EditorInterface.open_scene_from_path(SCENE)
-	EditorInterface.reload_scene_from_path(SCENE)
-	await _frames(3)
-	_scene = EditorInterface.get_edited_scene_root()
-	var selection: EditorSelection = EditorInterface.get_selection()
-	selection.clear()
-	selection.add_node(_scene.get_node("Ball"))
-	await get_tree().process_frame
-	_plugin._on_selection_changed()
-	_start_version = _history().get_version()
+	_panel = _fixture.panel
 
 
-# The reloaded scene shares the cached clip: leave it as the scene has it.
 func after_each() -> void:
-	while _history().get_version() > _start_version and _history().undo():
-		pass
-	var animation: Animation = _tool.get_animation()
-	if animation != null and animation.has_meta(TrackScope.CHECKED_META):
-		animation.remove_meta(TrackScope.CHECKED_META)
-	_plugin._on_toggled(false)
-	for name: String in OPTIONS:
-		Settings.set_value(name, _saved[name])
+	_fixture.close(true)
 
 
 func test_turning_the_tool_on_brings_the_dock_forward() -> void:
@@ -128,13 +107,13 @@ func test_the_controls_stay_put() -> void:
 	await _frames(3)
 	var first: Dictionary = _where()
 	var animation: Animation = _tool.get_animation()
-	_perform([0.0, 1.0, 2.0], [0.0, 0.4, 2.6])
+	_fixture.perform([0.0, 1.0, 2.0], [0.0, 0.4, 2.6])
 	await _frames(3)
 	assert_eq(_where(), first, "after a timing (the summary says its passes)")
 	# A long refusal on the tool's line (the scrub bar pressed with nothing
 	# to time) and an empty graph (Time: the feature's, which Post lacks).
 	Settings.set_value("time_tracks", Settings.TimeTracks.FEATURE)
-	_tool.service.choice.feature = _scene.get_node("Loose")
+	_tool.service.choice.feature = _fixture.scene.get_node("Loose")
 	_panel.refresh()
 	var press: InputEventMouseButton = InputEventMouseButton.new()
 	press.button_index = MOUSE_BUTTON_LEFT
@@ -192,17 +171,17 @@ func test_apply_to_says_what_it_did_keeps_the_choice_and_refuses_with_the_clips_
 	player.get_animation_library(&"").add_animation(&"post_only", post_only)
 	player.get_animation_library(&"").add_animation(&"copy", copy)
 	_tool.set_animation(&"bounce")
-	_perform([0.0, 1.0, 2.0], [0.0, 0.4, 2.0])
+	_fixture.perform([0.0, 1.0, 2.0], [0.0, 0.4, 2.0])
 	var targets: OptionButton = _panel._targets
 	_pick(targets, "post_only")
 	Settings.set_value("time_tracks", Settings.TimeTracks.CHECKED)
 	_panel.options.refresh(bounce)
 	_panel.refresh()
-	var version: int = _history().get_version()
+	var version: int = _fixture.history().get_version()
 	_panel._on_apply_to_pressed()
 	assert_has(_panel.result.text, "No track of 'post_only' is checked", "the clip refused, named")
 	assert_eq(_panel.result.kind, MessageLine.Kind.ERROR)
-	assert_eq(_history().get_version(), version, "nothing changed")
+	assert_eq(_fixture.history().get_version(), version, "nothing changed")
 	# Its cause goes (all tracks are timed): so does the refusal.
 	_panel.options.scope.select(Settings.TimeTracks.ALL)
 	_panel.options.scope.item_selected.emit(Settings.TimeTracks.ALL)
@@ -210,12 +189,12 @@ func test_apply_to_says_what_it_did_keeps_the_choice_and_refuses_with_the_clips_
 	assert_eq(targets.get_item_text(targets.selected), "post_only", "the clip picked stays")
 	_pick(targets, "copy")
 	_panel._on_apply_to_pressed()
-	assert_eq(_history().get_version(), version + 1, "one undo step")
+	assert_eq(_fixture.history().get_version(), version + 1, "one undo step")
 	assert_eq(_panel.result.text, "Applied the timing of 'bounce' to 'copy'.", "confirmed")
 	assert_eq(_panel.result.kind, MessageLine.Kind.NOTE)
 	assert_eq(targets.get_item_text(targets.selected), "copy", "still picked, not the first")
 	assert_almost_eq(copy.track_get_key_time(0, 2), 0.4, 1e-5, "copy got the timing")
-	assert_true(_history().undo())
+	assert_true(_fixture.history().undo())
 	player.get_animation_library(&"").remove_animation(&"post_only")
 	player.get_animation_library(&"").remove_animation(&"copy")
 
@@ -228,8 +207,8 @@ func test_apply_to_a_clip_without_tracks_says_it_has_none() -> void:
 	empty.length = 1.0
 	player.get_animation_library(&"").add_animation(&"empty", empty)
 	_tool.set_animation(&"bounce")
-	_perform([0.0, 1.0, 2.0], [0.0, 0.4, 2.0])
-	var version: int = _history().get_version()
+	_fixture.perform([0.0, 1.0, 2.0], [0.0, 0.4, 2.0])
+	var version: int = _fixture.history().get_version()
 	for scope: int in [
 		Settings.TimeTracks.ALL, Settings.TimeTracks.FEATURE, Settings.TimeTracks.CHECKED
 	]:
@@ -239,7 +218,7 @@ func test_apply_to_a_clip_without_tracks_says_it_has_none() -> void:
 		_panel._on_apply_to_pressed()
 		assert_eq(_panel.result.text, "'empty' has no tracks to retime.", "Time: %d" % scope)
 		assert_eq(_panel.result.kind, MessageLine.Kind.ERROR)
-		assert_eq(_history().get_version(), version, "nothing changed")
+		assert_eq(_fixture.history().get_version(), version, "nothing changed")
 		assert_eq(empty.get_track_count(), 0)
 		assert_false(empty.has_meta(&"dragimation_timing"))
 	player.get_animation_library(&"").remove_animation(&"empty")
@@ -268,12 +247,6 @@ func _pick(targets: OptionButton, name: String) -> void:
 			targets.item_selected.emit(i)
 
 
-func _perform(source: Array, playback: Array) -> Error:
-	var map: DragimationTimeMap = Fixtures.time_map(source, playback)
-	var drag: RefCounted = _tool.techniques.drag
-	return _tool.service.commit(_tool.player, _tool.animation_name, map, drag, "drag")
-
-
 func _button(at: Vector2, pressed: bool) -> InputEventMouseButton:
 	var event: InputEventMouseButton = InputEventMouseButton.new()
 	event.button_index = MOUSE_BUTTON_LEFT
@@ -285,8 +258,3 @@ func _button(at: Vector2, pressed: bool) -> InputEventMouseButton:
 func _frames(count: int) -> void:
 	for i: int in count:
 		await get_tree().process_frame
-
-
-func _history() -> UndoRedo:
-	var manager: EditorUndoRedoManager = _plugin.get_undo_redo()
-	return manager.get_history_undo_redo(manager.get_object_history_id(_tool.player))

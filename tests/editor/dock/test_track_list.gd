@@ -10,51 +10,31 @@ const Fixtures := preload("res://tests/support/fixtures.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
 const Probe := preload("res://tests/editor/dock/track_list_probe.gd")
-const SCENE: String = "res://tests/editor/scenes/ball_3d.tscn"
+const DockFixture := preload("res://tests/support/dock_fixture.gd")
 ## The ball's keys: 0, 0.5, 1, 1.5, 2 (track 0); the post's: 0, 2 (track 1).
 const BALL: int = 0
 const POST: int = 1
 
-var _plugin: EditorPlugin
+var _fixture: DockFixture
 var _tool: RefCounted
 var _panel: VBoxContainer
 var _list: VBoxContainer
-var _scene: Node
-var _saved: Variant
-var _start_version: int = 0
 
 
+# Every test starts on Checked tracks, picked as the animator picks it.
 func before_each() -> void:
-	_plugin = Engine.get_meta(&"dragimation_plugin")
-	_tool = _plugin.tool
-	_panel = _plugin._dock.timing
+	_fixture = DockFixture.new()
+	_fixture.keep_settings(["time_tracks"], false)
+	await _fixture.open(get_tree(), true)
+	_tool = _fixture.tool
+	_panel = _fixture.panel
 	_list = _panel.tracks
-	_saved = Settings.value("time_tracks")
-	EditorInterface.open_scene_from_path(SCENE)
-	EditorInterface.reload_scene_from_path(SCENE)
-	for i: int in 3:
-		await get_tree().process_frame
-	_scene = EditorInterface.get_edited_scene_root()
-	_plugin._on_toggled(true)
-	var selection: EditorSelection = EditorInterface.get_selection()
-	selection.clear()
-	selection.add_node(_scene.get_node("Ball"))
-	await get_tree().process_frame
-	_plugin._on_selection_changed()
-	_start_version = _history().get_version()
 	_panel.options.scope.select(Settings.TimeTracks.CHECKED)
 	_panel.options.scope.item_selected.emit(Settings.TimeTracks.CHECKED)
 
 
-# The reloaded scene shares the cached clip: leave it as the scene has it.
 func after_each() -> void:
-	while _history().get_version() > _start_version and _history().undo():
-		pass
-	var animation: Animation = _tool.get_animation()
-	if animation != null and animation.has_meta(TrackScope.CHECKED_META):
-		animation.remove_meta(TrackScope.CHECKED_META)
-	_plugin._on_toggled(false)
-	Settings.set_value("time_tracks", _saved)
+	_fixture.close(true)
 
 
 func test_the_list_shows_the_tracks_with_the_features_checked_first() -> void:
@@ -77,9 +57,9 @@ func test_the_list_shows_the_tracks_with_the_features_checked_first() -> void:
 
 func test_a_change_is_remembered_in_the_clip_as_one_undo_step() -> void:
 	var animation: Animation = _tool.get_animation()
-	var version: int = _history().get_version()
+	var version: int = _fixture.history().get_version()
 	Probe.toggle(_list, Probe.item_for(_list, "Post"))
-	assert_eq(_history().get_version(), version + 1, "one undo step")
+	assert_eq(_fixture.history().get_version(), version + 1, "one undo step")
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), _list_of(["Ball", "Post"]))
 	Probe.toggle(_list, Probe.group_for(_list, "Ball"))
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), _list_of(["Post"]))
@@ -92,10 +72,10 @@ func test_a_change_is_remembered_in_the_clip_as_one_undo_step() -> void:
 	var loaded: Animation = ResourceLoader.load(file, "", ResourceLoader.CACHE_MODE_IGNORE)
 	assert_eq(loaded.get_meta(TrackScope.CHECKED_META), _list_of(["Post"]))
 	DirAccess.remove_absolute(ProjectSettings.globalize_path(file))
-	assert_true(_history().undo())
+	assert_true(_fixture.history().undo())
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), _list_of(["Ball", "Post"]))
 	assert_true(Probe.item_for(_list, "Ball").is_checked(0), "undo shows the list again")
-	assert_true(_history().undo())
+	assert_true(_fixture.history().undo())
 	assert_false(animation.has_meta(TrackScope.CHECKED_META), "undo forgets the first choice")
 
 
@@ -111,13 +91,13 @@ func test_every_retime_times_only_the_checked_tracks() -> void:
 	for technique: RefCounted in [
 		_tool.techniques.drag, _tool.techniques.scrub, _tool.techniques.sketch
 	]:
-		assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2], technique), OK, _tool.message)
+		assert_eq(_fixture.perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2], technique), OK, _tool.message)
 		assert_eq(_track(animation, BALL), ball, "the ball keeps every key exactly")
 		assert_almost_eq(animation.track_get_key_time(POST, 1), 2.2, 1e-6, "the post is timed")
 		var record: DragimationTiming = DragimationTiming.read(animation).value
 		assert_eq(record.passes[0].scope, PackedStringArray(["Post"]), "the scope is kept")
-		assert_true(_history().undo())
-	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+		assert_true(_fixture.history().undo())
+	assert_eq(_fixture.perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 	assert_eq(_tool.service.move_beat(_tool.player, _tool.animation_name, 1, 3.0).error, OK)
 	assert_almost_eq(animation.track_get_key_time(POST, 1), 3.0, 1e-6, "a beat of the post")
 	assert_eq(_track(animation, BALL), ball, "a beat edit keeps the ball too")
@@ -130,13 +110,13 @@ func test_every_retime_times_only_the_checked_tracks() -> void:
 func test_an_empty_list_refuses_the_performance_and_changes_nothing() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)
-	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 0.6, 2.0]), OK, _tool.message)
+	assert_eq(_fixture.perform([0.0, 1.0, 2.0], [0.0, 0.6, 2.0]), OK, _tool.message)
 	var timed: Array = Fixtures.dump(animation)
 	Probe.toggle(_list, Probe.item_for(_list, "Ball"))
 	assert_eq(Probe.checked_paths(_list), PackedStringArray())
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), {})
-	var version: int = _history().get_version()
-	var timeline: Control = _plugin._dock.timeline
+	var version: int = _fixture.history().get_version()
+	var timeline: Control = _fixture.plugin._dock.timeline
 	timeline.size = Vector2(420, 44)
 	var press: InputEventMouseButton = InputEventMouseButton.new()
 	press.button_index = MOUSE_BUTTON_LEFT
@@ -145,10 +125,10 @@ func test_an_empty_list_refuses_the_performance_and_changes_nothing() -> void:
 	timeline._gui_input(press)
 	assert_false(_tool.techniques.scrub.is_performing(), "no scrub starts")
 	assert_has(_tool.message, "No track of 'bounce' is checked", "said at the press, before acting")
-	assert_eq(_perform([0.0, 2.0], [0.0, 3.0]), ERR_DOES_NOT_EXIST)
+	assert_eq(_fixture.perform([0.0, 2.0], [0.0, 3.0]), ERR_DOES_NOT_EXIST)
 	assert_has(_tool.message, "No track of 'bounce' is checked")
 	assert_eq(Fixtures.dump(animation), timed, "nothing changed")
-	assert_eq(_history().get_version(), version, "no undo step")
+	assert_eq(_fixture.history().get_version(), version, "no undo step")
 	assert_ne(_tool.service.move_beat(_tool.player, _tool.animation_name, 1, 0.8).error, OK)
 	assert_eq(Fixtures.dump(animation), timed, "a beat edit is refused too")
 	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name).message, "", "done")
@@ -163,7 +143,7 @@ func test_a_checked_path_the_clip_no_longer_has_is_dropped_and_said() -> void:
 	assert_has(_list.note.text, "Gone:position")
 	assert_eq(Probe.checked_paths(_list), PackedStringArray(["Post"]), "the list shows what exists")
 	var ball: Array = _track(animation, BALL)
-	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+	assert_eq(_fixture.perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 	assert_has(_tool.message, "Gone:position", "the retime says so")
 	assert_has(_tool.message, "left out")
 	assert_eq(_track(animation, BALL), ball, "the ball keeps every key")
@@ -183,12 +163,12 @@ func test_a_list_that_cannot_be_read_is_said_and_refused_until_checked_again() -
 	_panel.refresh()
 	assert_true(_list.note.visible)
 	assert_has(_list.note.text, "not a list of tracks")
-	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), ERR_INVALID_DATA)
+	assert_eq(_fixture.perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), ERR_INVALID_DATA)
 	assert_has(_tool.message, "check the tracks to time again")
 	assert_eq(Fixtures.dump(animation), before, "nothing changed")
 	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), _list_of(["Post"]))
-	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+	assert_eq(_fixture.perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 
 
 func test_a_clip_that_cannot_be_retimed_keeps_no_list() -> void:
@@ -198,12 +178,12 @@ func test_a_clip_that_cannot_be_retimed_keeps_no_list() -> void:
 	assert_eq(library.add_animation(&"packed", packed), OK)
 	_tool.set_animation(&"packed")
 	_panel.refresh()
-	var version: int = _history().get_version()
+	var version: int = _fixture.history().get_version()
 	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	for i: int in 2:
 		await get_tree().process_frame
 	assert_false(packed.has_meta(TrackScope.CHECKED_META), "nothing remembered")
-	assert_eq(_history().get_version(), version, "no undo step")
+	assert_eq(_fixture.history().get_version(), version, "no undo step")
 	assert_false(Probe.item_for(_list, "Post").is_checked(0), "the box goes back")
 	assert_true(_list.note.visible)
 	assert_has(_list.note.text, "compressed")
@@ -237,26 +217,26 @@ func test_garbage_metadata_checked_over_then_undone_and_redone_exactly() -> void
 	var before: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
 	animation.set_meta(TrackScope.CHECKED_META, 5)
 	_panel.refresh()
-	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), ERR_INVALID_DATA, "refused")
+	assert_eq(_fixture.perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), ERR_INVALID_DATA, "refused")
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "refused: nothing changed")
 	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), _list_of(["Post"]))
-	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+	assert_eq(_fixture.perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 	var timed: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
 	assert_ne(timed, before, "the post was timed")
-	assert_true(_history().undo())
+	assert_true(_fixture.history().undo())
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "undo: every key exactly")
-	assert_true(_history().undo())
+	assert_true(_fixture.history().undo())
 	assert_eq(typeof(animation.get_meta(TrackScope.CHECKED_META)), TYPE_INT, "the garbage back")
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), 5)
-	assert_true(_history().redo())
-	assert_true(_history().redo())
+	assert_true(_fixture.history().redo())
+	assert_true(_fixture.history().redo())
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), timed, "redo: the same keys")
 	# The list turned to garbage again after the timing: Reset still works.
 	animation.set_meta(TrackScope.CHECKED_META, {"Post": 1})
 	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name).message, "", "done")
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "Reset timing: exactly")
-	assert_true(_history().undo())
+	assert_true(_fixture.history().undo())
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), timed, "undo the reset: the timing")
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), {"Post": 1}, "the list untouched")
 
@@ -273,7 +253,7 @@ func test_a_huge_list_of_duplicate_and_removed_paths() -> void:
 	_panel.refresh()
 	assert_eq(Probe.checked_paths(_list), PackedStringArray(["Ball", "Post"]))
 	assert_eq(_list.note.text.count("Gone:position"), 1, "a removed path is said once")
-	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+	assert_eq(_fixture.perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 	assert_eq(_tool.message.count("Gone:position"), 1, "and once in the retime's message")
 	assert_eq(animation.track_get_key_count(BALL), 5, "no key doubled by a duplicate path")
 	var record: DragimationTiming = DragimationTiming.read(animation).value
@@ -282,9 +262,9 @@ func test_a_huge_list_of_duplicate_and_removed_paths() -> void:
 	var timed: PackedByteArray = var_to_bytes(Fixtures.dump(animation))
 	assert_eq(_tool.service.reset_all(_tool.player, _tool.animation_name).message, "", "done")
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "Reset timing: exactly")
-	assert_true(_history().undo())
+	assert_true(_fixture.history().undo())
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), timed, "undo the reset: the timing")
-	assert_true(_history().undo())
+	assert_true(_fixture.history().undo())
 	assert_eq(var_to_bytes(Fixtures.dump(animation)), before, "undo the retime: exactly")
 
 
@@ -311,11 +291,11 @@ func test_tracks_are_checked_one_by_one_under_their_node() -> void:
 	)
 	assert_true(group.is_indeterminate(0), "the node's box shows some checked")
 	var squash_keys: Array = _track(animation, scale)
-	assert_eq(_perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
+	assert_eq(_fixture.perform([0.0, 1.0, 2.0], [0.0, 1.2, 2.2]), OK, _tool.message)
 	assert_almost_eq(animation.track_get_key_time(BALL, 2), 1.2, 1e-6, "the move is timed")
 	assert_eq(_track(animation, scale), squash_keys, "the squash keeps every key")
-	assert_true(_history().undo())
-	assert_true(_history().undo())
+	assert_true(_fixture.history().undo())
+	assert_true(_fixture.history().undo())
 	animation.remove_track(scale)
 
 
@@ -336,7 +316,7 @@ func test_an_old_list_of_paths_means_every_track_of_each_path() -> void:
 	# The next change keeps it the new way; undo gives the old list back exactly.
 	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), _list_of(["Ball", "Post", "Ball:s"]))
-	assert_true(_history().undo())
+	assert_true(_fixture.history().undo())
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), PackedStringArray(["Ball"]))
 	animation.remove_track(scale)
 
@@ -346,25 +326,25 @@ func test_all_tracks_forgets_the_clips_list_as_one_undo_step() -> void:
 	var animation: Animation = _tool.get_animation()
 	Probe.toggle(_list, Probe.item_for(_list, "Post"))
 	var kept: Variant = animation.get_meta(TrackScope.CHECKED_META)
-	var version: int = _history().get_version()
+	var version: int = _fixture.history().get_version()
 	_panel.options.scope.select(Settings.TimeTracks.ALL)
 	_panel.options.scope.item_selected.emit(Settings.TimeTracks.ALL)
 	assert_false(animation.has_meta(TrackScope.CHECKED_META), "the clip keeps no list")
-	assert_eq(_history().get_version(), version + 1, "one undo step")
-	assert_eq(_history().get_current_action_name(), "Dragimation: time all tracks")
-	assert_true(_history().undo())
+	assert_eq(_fixture.history().get_version(), version + 1, "one undo step")
+	assert_eq(_fixture.history().get_current_action_name(), "Dragimation: time all tracks")
+	assert_true(_fixture.history().undo())
 	assert_eq(animation.get_meta(TrackScope.CHECKED_META), kept, "undo: the list back")
 	assert_eq(Settings.value("time_tracks"), Settings.TimeTracks.CHECKED, "and the choice")
 	await get_tree().process_frame
 	assert_eq(_panel.options.scope.selected, Settings.TimeTracks.CHECKED, "shown")
-	assert_true(_history().redo())
+	assert_true(_fixture.history().redo())
 	assert_false(animation.has_meta(TrackScope.CHECKED_META), "redo: forgotten again")
 	assert_eq(Settings.value("time_tracks"), Settings.TimeTracks.ALL)
 	# Without a list, All tracks is only the choice: no undo step.
-	version = _history().get_version()
+	version = _fixture.history().get_version()
 	_panel.options.scope.item_selected.emit(Settings.TimeTracks.CHECKED)
 	_panel.options.scope.item_selected.emit(Settings.TimeTracks.ALL)
-	assert_eq(_history().get_version(), version, "nothing of the clip changed")
+	assert_eq(_fixture.history().get_version(), version, "nothing of the clip changed")
 
 
 # Nothing checked: no beats, but the graph stays where it is.
@@ -401,19 +381,3 @@ func _track(animation: Animation, t: int) -> Array:
 		]
 		out.append(var_to_bytes(key))
 	return out
-
-
-func _perform(source: Array, playback: Array, controller: RefCounted = null) -> Error:
-	var by: RefCounted = controller if controller != null else _tool.techniques.drag
-	var technique: String = "drag"
-	if by == _tool.techniques.scrub:
-		technique = "scrub"
-	elif by == _tool.techniques.sketch:
-		technique = "sketch"
-	var map: DragimationTimeMap = Fixtures.time_map(source, playback)
-	return _tool.service.commit(_tool.player, _tool.animation_name, map, by, technique)
-
-
-func _history() -> UndoRedo:
-	var manager: EditorUndoRedoManager = _plugin.get_undo_redo()
-	return manager.get_history_undo_redo(manager.get_object_history_id(_tool.player))
