@@ -3,8 +3,10 @@ extends "res://tests/runner/test_case.gd"
 ## whole-pixel positions, its events delivered the way X11 and Godot deliver
 ## them (tests/support/pointer_model.gd) at editor frame rates of 5 to 144
 ## fps, with stalls of 50 to 400 ms at the press or mid-way and pauses of 0
-## to 0.6 s after the press, through each technique's controller: every key
-## lands within a quarter of a 30 fps frame of the pointer's own clock.
+## to 0.6 s after the press, through the drag's and the sketch's
+## controllers: every key lands within a quarter of a 30 fps frame of the
+## pointer's own clock. (The scrub does not hold it yet on a 260 px bar:
+## docs/PRECISION.md.)
 
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const PointerModel := preload("res://tests/support/pointer_model.gd")
@@ -41,6 +43,10 @@ func before_each() -> void:
 
 func test_a_drag_keeps_every_key_at_any_stall_pause_and_frame_rate() -> void:
 	_check_all("drag")
+
+
+func test_a_sketch_keeps_every_key_at_any_stall_pause_and_frame_rate() -> void:
+	_check_all("sketch")
 
 
 # Every case of the matrix for technique; each one that misses says which.

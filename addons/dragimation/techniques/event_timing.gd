@@ -44,8 +44,8 @@ const MIN_GRID_EVENTS: int = 6
 const GRID_SEARCH: float = 0.03
 ## ...and taken from the windows where they pin it within this part of it.
 const GRID_PIN: float = 0.02
-## A burst where a slow hand starts or stops takes its pace from this much
-## of the motion next to it.
+## A burst where the hand starts or stops takes its pace from this much of
+## the motion next to it.
 const PACE_SPAN: float = 0.4
 ## Steps of this many pixels on average come from a hand that moves a pixel
 ## or more every report, so no report was skipped.
@@ -137,10 +137,6 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 	var frame: float = _frame(starts)
 	var fills: Array[Fill] = []
 	var windows: PackedFloat64Array = PackedFloat64Array()
-	# How long a slow event takes in each burst spread over its window (NAN
-	# where none is): a burst where the hand starts or stops takes the pace
-	# of the slow hand next to it.
-	var slow: PackedFloat64Array = PackedFloat64Array()
 	for j: int in count:
 		var first: int = starts[j]
 		var n: int = starts[j + 1] - first
@@ -171,7 +167,6 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 				fill = Fill.END
 		fills.append(fill)
 		windows.append(window)
-		slow.append(_slow_span(first, n, p, window) if fill == Fill.SPREAD else NAN)
 	# Each event's window: after this, not after that (its burst's arrival).
 	var earliest: PackedFloat64Array = PackedFloat64Array()
 	var latest: PackedFloat64Array = PackedFloat64Array()
@@ -189,16 +184,9 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 		var window: float = windows[j]
 		var span: float = p
 		if fills[j] != Fill.SPREAD:
-			var step: int = -1 if fills[j] == Fill.START else 1
-			var paced: float = _slow_pace(starts, j, step, p)
+			var paced: float = _pace_beside(starts, j, -1 if fills[j] == Fill.START else 1, p)
 			if not is_nan(paced):
 				span = paced
-			else:
-				var k: int = j + step
-				while k >= 0 and k < count and is_nan(slow[k]):
-					k += step
-				if k >= 0 and k < count:
-					span = slow[k]
 		var spans: PackedFloat64Array = _spans(
 			first, n, p, window if fills[j] == Fill.SPREAD else 0.0, span
 		)
@@ -215,14 +203,15 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 	return [earliest, latest]
 
 
-# How long a slow event takes next to burst j (starts: _burst_starts()), on
-# its side step (-1: before it, 1: after it), at report period p: the time
-# between the arrivals of the bursts there over the slow events they brought,
-# over PACE_SPAN of motion or up to a rest, a fast event or a press. A slow
-# hand crosses a pixel every few reports, so a burst with one or two of its
-# events often comes after frames with none: the time since the burst before
-# is then the hand's own. NAN where no such burst is there.
-func _slow_pace(starts: PackedInt32Array, j: int, step: int, p: float) -> float:
+# How long an event takes next to burst j (starts: _burst_starts()), on its
+# side step (-1: before it, 1: after it), at report period p: the time
+# between the arrivals of the bursts there over the events they brought,
+# over PACE_SPAN of motion or up to a rest or a press. A slow hand crosses a
+# pixel every few reports, so a burst with one or two of its events often
+# comes after frames with none: the time since the burst before is then the
+# hand's own; a fast one brings an event a report. At least p; NAN where no
+# such burst is there.
+func _pace_beside(starts: PackedInt32Array, j: int, step: int, p: float) -> float:
 	var count: int = starts.size() - 1
 	var spent: float = 0.0
 	var events: int = 0
@@ -232,7 +221,7 @@ func _slow_pace(starts: PackedInt32Array, j: int, step: int, p: float) -> float:
 	while k >= 1 and k < count and spent < PACE_SPAN:
 		var first: int = starts[k]
 		var n: int = starts[k + 1] - first
-		if _bursts[first] < 0 or not _all_slow(first, n) or not _motions[starts[k - 1]]:
+		if _bursts[first] < 0 or _motions_in(first, n) != n or not _motions[starts[k - 1]]:
 			break
 		var gap: float = _arrivals[first] - _arrivals[starts[k - 1]]
 		if not (gap > 0.0) or gap > REST_REPORTS * p * n:
@@ -240,29 +229,9 @@ func _slow_pace(starts: PackedInt32Array, j: int, step: int, p: float) -> float:
 		spent += gap
 		events += n
 		k += step
-	if events == 0 or spent < PACE_SPAN / 2.0:
+	if events == 0:
 		return NAN
 	return maxf(p, spent / events)
-
-
-# True when every one of the n events from first is a motion of a slow hand.
-func _all_slow(first: int, n: int) -> bool:
-	for i: int in range(first, first + n):
-		if not _motions[i] or _fast_here(i):
-			return false
-	return true
-
-
-# How long a slow event takes in the burst (first, n events) spread over
-# window, or NAN where it has none (or its events fill the window).
-func _slow_span(first: int, n: int, p: float, window: float) -> float:
-	var slow: int = 0
-	for i: int in n:
-		if _motions[first + i] and not _fast_here(first + i):
-			slow += 1
-	if slow == 0 or n * p >= window:
-		return NAN
-	return (window - (n - slow) * p) / slow
 
 
 # The pointer reports on a steady clock, so its events lie on a grid of
