@@ -342,3 +342,27 @@ func test_a_slow_hand_after_a_stall_keeps_the_pace_the_bursts_after_it_show() ->
 		assert_almost_eq(
 			got[last] - got[first], truth, TOLERANCE, "phase %d: the stalled burst's span" % phase
 		)
+
+
+func test_events_handed_over_a_frame_late_are_timed_where_they_happened() -> void:
+	# A fast hand (an event every 10 ms report) at 10 fps on a busy machine:
+	# one 0.385 s frame hands over only the first 20 of its 38 events, the
+	# next 0.175 s frame the other 18 with its own 18. Each event lies where
+	# it happened, within a quarter frame, not squeezed into the frame that
+	# brought it.
+	var timing: EventTiming = EventTiming.new()
+	var truth: PackedFloat64Array = PackedFloat64Array()
+	var arrivals: PackedFloat64Array = PackedFloat64Array([0.1, 0.2, 0.3, 0.685, 0.86, 0.96, 1.06])
+	var counts: PackedInt32Array = PackedInt32Array([10, 10, 10, 20, 36, 10, 10])
+	var t: float = 0.005
+	for frame: int in arrivals.size():
+		for i: int in counts[frame]:
+			timing.add(5.0 + arrivals[frame], frame, Vector2(100.0 + 3.0 * truth.size(), 50.0))
+			truth.append(t)
+			t += 0.01
+	var got: PackedFloat64Array = timing.times(timing.period())
+	var worst: float = 0.0
+	for i: int in truth.size():
+		worst = maxf(worst, absf(got[i] - 5.0 - truth[i]))
+	assert_eq(truth.size(), 106)
+	assert_true(worst <= TOLERANCE, "%.1f ms off at worst" % (worst * 1000.0))

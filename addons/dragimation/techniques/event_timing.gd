@@ -47,6 +47,9 @@ const GRID_PIN: float = 0.02
 ## A burst where the hand starts or stops takes its pace from this much of
 ## the motion next to it.
 const PACE_SPAN: float = 0.4
+## A burst whose events a report apart take this much more than its window
+## brought some of them late.
+const LATE_FULL: float = 1.1
 ## Steps of this many pixels on average come from a hand that moves a pixel
 ## or more every report, so no report was skipped.
 const FAST_STEP: float = 1.3
@@ -167,12 +170,14 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 				fill = Fill.END
 		fills.append(fill)
 		windows.append(window)
+	var ends: PackedInt32Array = _late_groups(starts, windows, fills, p)
 	# Each event's window: after this, not after that (its burst's arrival).
 	var earliest: PackedFloat64Array = PackedFloat64Array()
 	var latest: PackedFloat64Array = PackedFloat64Array()
 	earliest.resize(out.size())
 	latest.resize(out.size())
-	for j: int in count:
+	var j: int = 0
+	while j < count:
 		var first: int = starts[j]
 		var n: int = starts[j + 1] - first
 		var arrived: float = _arrivals[first]
@@ -180,8 +185,13 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 			out[first] = arrived
 			earliest[first] = arrived
 			latest[first] = arrived
+			j += 1
 			continue
 		var window: float = windows[j]
+		if ends[j] > j:
+			_place_group(out, earliest, latest, starts, windows, j, ends[j], p)
+			j = ends[j] + 1
+			continue
 		var span: float = p
 		if fills[j] != Fill.SPREAD:
 			var paced: float = _pace_beside(starts, j, -1 if fills[j] == Fill.START else 1, p)
@@ -200,7 +210,93 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 			at += spans[i]
 			earliest[first + i] = _arrivals[starts[j - 1]] if j > 0 else -INF
 			latest[first + i] = arrived
+		j += 1
 	return [earliest, latest]
+
+
+# Bursts that brought events late: a busy machine can hand an event over a
+# frame or more after it happened, so a frame may bring fewer events than
+# the hand made in it and the next one more than can have happened in its
+# own window (n events a report apart take (n - 1) report periods). Such an
+# overfull burst and the ones before it that came short, back to where they
+# hold their events together, are one stretch of motion spread over their
+# windows together. Returns, for each burst that starts such a group, the
+# group's last burst (each other burst: itself).
+func _late_groups(
+	starts: PackedInt32Array, windows: PackedFloat64Array, fills: Array[Fill], p: float
+) -> PackedInt32Array:
+	var count: int = starts.size() - 1
+	var ends: PackedInt32Array = PackedInt32Array()
+	ends.resize(count)
+	for j: int in count:
+		ends[j] = j
+	for j: int in range(1, count):
+		var first: int = starts[j]
+		var n: int = starts[j + 1] - first
+		if not _joins(starts, fills, j) or not ((n - 1) * p > LATE_FULL * windows[j]):
+			continue
+		# Back over the bursts before while the group holds more events than
+		# its windows can.
+		var g: int = j
+		var events: int = n
+		var spent: float = windows[j]
+		while g > 0 and (events - 1) * p > LATE_FULL * spent and _joins(starts, fills, g - 1):
+			if not _joins(starts, fills, g) or ends[g - 1] != g - 1:
+				break
+			g -= 1
+			events += starts[g + 1] - starts[g]
+			spent += windows[g]
+		if g < j and not ((events - 1) * p > LATE_FULL * spent):
+			ends[g] = j
+			for k: int in range(g + 1, j + 1):
+				ends[k] = -1
+	return ends
+
+
+# True when burst j can be one stretch of motion with the burst before it:
+# all its events and the one before it are motions, in the frame right after
+# it, spread over its window.
+func _joins(starts: PackedInt32Array, fills: Array[Fill], j: int) -> bool:
+	if j < 1:
+		return false
+	var first: int = starts[j]
+	var n: int = starts[j + 1] - first
+	return (
+		fills[j] == Fill.SPREAD
+		and _bursts[first] >= 0
+		and _bursts[first] == _bursts[starts[j - 1]] + 1
+		and _motions_in(first, n) == n
+		and _motions[first - 1]
+	)
+
+
+# Places the events of bursts g to last (one group of _late_groups) over
+# their windows together, each event's window from before the first burst's
+# to its own burst's arrival.
+func _place_group(
+	out: PackedFloat64Array,
+	earliest: PackedFloat64Array,
+	latest: PackedFloat64Array,
+	starts: PackedInt32Array,
+	windows: PackedFloat64Array,
+	g: int,
+	last: int,
+	p: float
+) -> void:
+	var first: int = starts[g]
+	var n: int = starts[last + 1] - first
+	var window: float = 0.0
+	for k: int in range(g, last + 1):
+		window += windows[k]
+	var spans: PackedFloat64Array = _spans(first, n, p, window, p)
+	var at: float = _arrivals[starts[last]] - window
+	var after: float = _arrivals[starts[g - 1]] if g > 0 else -INF
+	for k: int in range(g, last + 1):
+		for i: int in range(starts[k], starts[k + 1]):
+			out[i] = at + spans[i - first] / 2.0
+			at += spans[i - first]
+			earliest[i] = after
+			latest[i] = _arrivals[starts[k]]
 
 
 # How long an event takes next to burst j (starts: _burst_starts()), on its
