@@ -86,7 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
 			largest = std::max({largest, std::fabs(map.source()[i]), std::fabs(map.playback()[i])});
 		}
 		TimeMap simple;
-		if (simplify_map(map, 1e-4, 1e-7, &simple).ok() && largest < 1e6) {
+		if (simplify_map(map, 1e-4, 1e-5, &simple).ok() && largest < 1e6) {
 			for (double s : map.source()) {
 				check(std::fabs(simple.playback_at(s) - map.playback_at(s)) <= 1e-4);
 			}

@@ -14,9 +14,14 @@ using namespace dragimation;
 
 namespace {
 
+// The kept timing's grid (1e-5 s) and format 3's (1e-7 s), in steps a second.
+constexpr double kKept = 1e5;
+constexpr double kFormat3 = 1e7;
+
 // A finalized map of n random steps, one in ten a hold, simplified (so its
-// times are on the grids where they can be) when simplified is true.
-TimeMap random_map(unsigned seed, int n, bool simplified) {
+// times are on the grids of steps a second where they can be) when
+// simplified is true.
+TimeMap random_map(unsigned seed, int n, bool simplified, double steps = kKept) {
 	std::mt19937 rng(seed);
 	std::uniform_real_distribution<double> step(1e-6, 2e-3);
 	std::uniform_int_distribution<int> hold(0, 9);
@@ -30,7 +35,7 @@ TimeMap random_map(unsigned seed, int n, bool simplified) {
 	EXPECT_TRUE(m.assign_finalized(s, p).ok());
 	if (simplified) {
 		TimeMap out;
-		EXPECT_TRUE(simplify_map(m, 1e-4, 1e-7, &out).ok());
+		EXPECT_TRUE(simplify_map(m, 1e-4, 1.0 / steps, &out).ok());
 		return out;
 	}
 	return m;
@@ -45,10 +50,18 @@ bool same_bits(const std::vector<double> &a, const std::vector<double> &b) {
 TEST(MapPack, ReadsEveryTimeBackBitForBit) {
 	for (unsigned seed = 1; seed <= 20; ++seed) {
 		for (bool simplified : {false, true}) {
+			for (double steps : {kKept, kFormat3}) {
+				const TimeMap m = random_map(seed, 500, simplified, steps);
+				const std::string stream = pack_map(m, steps);
+				TimeMap back;
+				ASSERT_TRUE(unpack_map(stream, m.size(), steps, &back).ok()) << seed;
+				EXPECT_TRUE(same_bits(back.source(), m.source())) << seed;
+				EXPECT_TRUE(same_bits(back.playback(), m.playback())) << seed;
+			}
 			const TimeMap m = random_map(seed, 500, simplified);
-			const std::string stream = pack_map(m);
+			const std::string stream = pack_map(m, kKept);
 			TimeMap back;
-			ASSERT_TRUE(unpack_map(stream, m.size(), &back).ok()) << seed;
+			ASSERT_TRUE(unpack_map(pack_map(m, kFormat3), m.size(), kFormat3, &back).ok()) << seed;
 			EXPECT_TRUE(same_bits(back.source(), m.source())) << seed;
 			EXPECT_TRUE(same_bits(back.playback(), m.playback())) << seed;
 			std::string text;
@@ -60,13 +73,15 @@ TEST(MapPack, ReadsEveryTimeBackBitForBit) {
 
 TEST(MapPack, TimesOnTheGridTakeFewBytes) {
 	const TimeMap m = random_map(3, 2000, true);
-	const std::string stream = pack_map(m);
+	const std::string stream = pack_map(m, kKept);
 	EXPECT_LT(stream.size(), m.size() * 2 * 4) << "a few bytes a time, not 8";
+	// The same times on format 3's finer grid take more.
+	EXPECT_LT(stream.size(), pack_map(m, kFormat3).size());
 }
 
 TEST(MapPack, RefusesADamagedStreamAndLeavesTheMap) {
 	const TimeMap m = random_map(5, 100, true);
-	const std::string stream = pack_map(m);
+	const std::string stream = pack_map(m, kKept);
 	TimeMap kept;
 	ASSERT_TRUE(kept.assign_finalized({0.0, 1.0}, {0.0, 2.0}).ok());
 	const std::string cases[] = {
@@ -77,14 +92,14 @@ TEST(MapPack, RefusesADamagedStreamAndLeavesTheMap) {
 	};
 	for (const std::string &bad : cases) {
 		TimeMap out = kept;
-		const Status s = unpack_map(bad, m.size(), &out);
+		const Status s = unpack_map(bad, m.size(), kKept, &out);
 		EXPECT_EQ(s.code, Code::invalid_data);
 		EXPECT_EQ(out.source(), kept.source());
 	}
 	TimeMap out = kept;
-	EXPECT_EQ(unpack_map(stream, m.size() + 1, &out).code, Code::invalid_data) << "a count too high";
-	EXPECT_EQ(unpack_map(stream, m.size() - 1, &out).code, Code::invalid_data) << "a count too low";
-	EXPECT_EQ(unpack_map(stream, 0, &out).code, Code::invalid_data);
+	EXPECT_EQ(unpack_map(stream, m.size() + 1, kKept, &out).code, Code::invalid_data) << "a count too high";
+	EXPECT_EQ(unpack_map(stream, m.size() - 1, kKept, &out).code, Code::invalid_data) << "a count too low";
+	EXPECT_EQ(unpack_map(stream, 0, kKept, &out).code, Code::invalid_data);
 	// Playback that does not increase is no finalized map.
 	TimeMap flat;
 	std::string raw;
@@ -94,7 +109,7 @@ TEST(MapPack, RefusesADamagedStreamAndLeavesTheMap) {
 		std::memcpy(bytes, &t, 8);
 		raw.append(bytes, 8);
 	}
-	EXPECT_EQ(unpack_map(raw, 2, &flat).code, Code::invalid_data);
+	EXPECT_EQ(unpack_map(raw, 2, kKept, &flat).code, Code::invalid_data);
 	std::string text;
 	for (const char *not_base64 : {"abc", "ab!d", "a===", "AB=C", "AB=="}) {
 		EXPECT_FALSE(from_base64(not_base64, &text)) << not_base64;

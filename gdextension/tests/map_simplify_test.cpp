@@ -92,10 +92,18 @@ TEST(MapSimplify, RoundsToTheResolutionOnlyWhereThatStaysWithin) {
 	TimeMap simple;
 	ASSERT_TRUE(simplify_map(exact, 1e-4, 1e-7, &simple).ok());
 	int rounded = 0;
-	for (double p : simple.playback()) {
-		rounded += std::fabs(p * 1e7 - std::round(p * 1e7)) < 1e-3 ? 1 : 0;
+	int holds = 0;
+	const std::vector<double> &ss = simple.source();
+	for (std::size_t i = 0; i < simple.size(); ++i) {
+		const bool hold = (i > 0 && ss[i - 1] == ss[i]) || (i + 1 < ss.size() && ss[i + 1] == ss[i]);
+		// A hold's playback a hundred times finer.
+		const double per = hold ? 1e9 : 1e7;
+		const double p = simple.playback()[i];
+		rounded += std::fabs(p * per - std::round(p * per)) < 1e-3 ? 1 : 0;
+		holds += hold ? 1 : 0;
 	}
-	EXPECT_EQ(rounded, static_cast<int>(simple.size())) << "every playback time on 0.1 us";
+	EXPECT_GT(holds, 0) << "the map has holds";
+	EXPECT_EQ(rounded, static_cast<int>(simple.size())) << "every playback time on 0.1 us, a hold's on 1 ns";
 	EXPECT_LE(worst_error(simple, exact), 1e-4);
 	// A slope so steep that rounding a source time would move playback past
 	// the tolerance: that source time is not rounded.

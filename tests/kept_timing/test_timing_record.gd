@@ -223,7 +223,7 @@ func test_malformed_records_are_refused() -> void:
 	var cases: Dictionary = {
 		"not a dictionary": "timing",
 		"format": _with(data, "format", "other"),
-		"version": _with(data, "version", 4),
+		"version": _with(data, "version", 5),
 		"length": _with(data, "original_length", NAN),
 		"map": bad_map,
 		"tracks type": _with(data, "tracks", {}),
@@ -407,7 +407,7 @@ func test_a_packed_timing_reads_back_exactly_within_the_tolerance() -> void:
 	TimingPass.apply(a, planned.value)
 	var kept: DragimationTimeMap = DragimationTiming.read(a).value.map_for()
 	var data: Dictionary = a.get_meta(DragimationTiming.META_KEY)
-	assert_eq(data.version, 3)
+	assert_eq(data.version, 4)
 	assert_eq(typeof(data.timings[0].data), TYPE_STRING, "a timing is packed")
 	assert_eq(ResourceSaver.save(a, SAVED), OK)
 	var back: Animation = ResourceLoader.load(SAVED, "", ResourceLoader.CACHE_MODE_IGNORE)
@@ -480,6 +480,37 @@ func test_records_of_format_two_are_still_read() -> void:
 	assert_eq(reset.error, OK, reset.message)
 	TimingPass.apply(a, reset.value)
 	assert_eq(Fixtures.dump(a), authored, "reset from format 2")
+
+
+func test_records_of_format_three_are_still_read() -> void:
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 1.0, 3.0], [0.0, 2.0, 2.5, 3.0])
+	var a: Animation = Fixtures.every_track_kind()
+	var authored: Array = Fixtures.dump(a)
+	TimingPass.apply(a, TimingPass.plan(a, m).value)
+	var kept: DragimationTimeMap = DragimationTiming.read(a).value.map_for()
+	var data: Dictionary = (a.get_meta(DragimationTiming.META_KEY) as Dictionary).duplicate(true)
+	# Format 3 packed its times on grids of 1e-7, 1e-9 and 1e-11 s.
+	var stream: PackedByteArray = Marshalls.base64_to_raw(kept.pack(1e-7))
+	assert_ne(stream, Marshalls.base64_to_raw(kept.pack(1e-5)), "the grids tell the formats apart")
+	data.version = 3
+	data.timings = [
+		_checked(
+			{
+				"count": kept.size(),
+				"bytes": stream.size(),
+				"data": Marshalls.raw_to_base64(stream.compress(FileAccess.COMPRESSION_DEFLATE)),
+			}
+		)
+	]
+	a.set_meta(DragimationTiming.META_KEY, data)
+	var read: DragimationOutcome = DragimationTiming.read(a)
+	assert_true(read.is_ok(), read.message)
+	assert_eq(read.value.map_for().get_source(), kept.get_source())
+	assert_eq(read.value.map_for().get_playback(), kept.get_playback())
+	var reset: DragimationOutcome = TimingPass.reset_all(a)
+	assert_eq(reset.error, OK, reset.message)
+	TimingPass.apply(a, reset.value)
+	assert_eq(Fixtures.dump(a), authored, "reset from format 3")
 
 
 # A packed timing entry of source and playback, written here as the format

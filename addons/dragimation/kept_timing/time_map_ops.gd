@@ -9,7 +9,7 @@ extends RefCounted
 ## DragimationTimeMap when it is OK. Runtime-safe: no editor API.
 
 ## The resolution (s) a simplified map's times are rounded to.
-const QUANTUM: float = 1e-7
+const QUANTUM: float = 1e-5
 
 
 ## The timing of first followed by then: playback_at(s) of the result is

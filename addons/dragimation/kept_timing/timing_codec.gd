@@ -3,7 +3,7 @@ extends RefCounted
 ## back, with a strict check of that data: a record edited by hand or damaged
 ## is refused with what is wrong, never half read.
 ##
-## Format 3 (written): {"format": "dragimation-timing", "version": 3,
+## Format 4 (written): {"format": "dragimation-timing", "version": 4,
 ## "original_length", "tracks": [{"path", "type", "original", "now",
 ## "added", "timing"} (+ "in_x", "out_x" on a bezier track)], "timings":
 ## [{"count", "bytes", "check", "data"}], "passes": [{"technique", "scope",
@@ -13,11 +13,12 @@ extends RefCounted
 ## bit for bit. A timing is packed, exactly (every time read back bit for
 ## bit): its count of tuples; then its source times and its playback times,
 ## each as a varint of (zigzag difference from the time before, in the units
-## of its grid) * 4 + its grid (0, 1, 2: multiples of 1e-7, 1e-9, 1e-11 s,
+## of its grid) * 4 + its grid (0, 1, 2: multiples of 1e-5, 1e-7, 1e-9 s,
 ## as the simplified map rounds them), 7 for the time before repeated (a
 ## hold's), or 3 followed by the time's 8 bytes;
 ## that stream ("bytes" long) deflated, in base64 ("data"), with the first
-## 16 hex digits of the SHA-256 of "data" ("check"). Format 2 (each timing
+## 16 hex digits of the SHA-256 of "data" ("check"). Format 3 (the same with
+## grids of 1e-7, 1e-9, 1e-11 s), format 2 (each timing
 ## as {"source", "playback"}, PackedFloat64Arrays) and format 1 (every
 ## pass's own map, one composed map for all tracks) are still read: in
 ## format 1 each track's timing is rebuilt from the passes whose scope named
@@ -30,7 +31,10 @@ const PassRecord := preload("res://addons/dragimation/kept_timing/pass_record.gd
 ## The "format" entry of the stored data.
 const FORMAT: String = "dragimation-timing"
 ## The version written.
-const VERSION: int = 3
+const VERSION: int = 4
+## The coarsest grid (s) of format 3's packed timings (format 4's is
+## TimeMapOps.QUANTUM, what the simplified map is rounded to).
+const FORMAT_3_GRID: float = 1e-7
 ## The largest finite 32-bit float: lengths and key times are stored as such.
 const FLOAT32_MAX: float = 3.4028234663852886e38
 ## The most bytes one packed time takes (a varint of up to 9 bytes, or the
@@ -40,7 +44,7 @@ const MOST_BYTES: int = 9
 const NOT_VALID: String = "the recorded timing is not valid"
 
 
-## record as plain data (format 2).
+## record as plain data (format VERSION).
 static func encode(record: TimingData) -> Dictionary:
 	var track_data: Array = []
 	for track: TimedTrack in record.tracks:
@@ -81,7 +85,7 @@ static func encode(record: TimingData) -> Dictionary:
 	}
 
 
-## The record data holds (format 2, or 1 read into the new form), read into
+## The record data holds (format 4, or 3, 2 or 1 read into its form), read into
 ## record (an empty one): the outcome's value is record; anything that does
 ## not pass the check is refused (ERR_INVALID_DATA) saying what is wrong.
 static func decode(data: Variant, record: TimingData) -> DragimationOutcome:
@@ -109,8 +113,8 @@ static func _check_head(data: Variant) -> String:
 		return "it is not a Dictionary"
 	if data.get("format") != FORMAT:
 		return "its format is not '%s'" % FORMAT
-	if typeof(data.get("version")) != TYPE_INT or not data.version in [1, 2, VERSION]:
-		return "its version is not 1, 2 or %d" % VERSION
+	if typeof(data.get("version")) != TYPE_INT or not data.version in [1, 2, 3, VERSION]:
+		return "its version is not 1, 2, 3 or %d" % VERSION
 	var length: Variant = data.get("original_length")
 	if (
 		typeof(length) != TYPE_FLOAT
@@ -152,8 +156,8 @@ static func _read_v2(data: Dictionary, record: TimingData) -> String:
 		if typeof(entry) != TYPE_DICTIONARY:
 			return "timing map %d is not a Dictionary" % i
 		var read: Variant = (
-			_unpack(entry)
-			if data.version == VERSION
+			_unpack(entry, FORMAT_3_GRID if data.version == 3 else TimeMapOps.QUANTUM)
+			if data.version >= 3
 			else _map(entry.get("source"), entry.get("playback"))
 		)
 		if read is String:
@@ -297,10 +301,10 @@ static func _not_times(times: PackedFloat64Array, ordered: bool) -> String:
 	return ""
 
 
-# map packed (format 3's timing entry; DragimationTimeMap.pack writes the
+# map packed (format 4's timing entry; DragimationTimeMap.pack writes the
 # stream).
 static func _pack(map: DragimationTimeMap) -> Dictionary:
-	var stream: PackedByteArray = Marshalls.base64_to_raw(map.pack())
+	var stream: PackedByteArray = Marshalls.base64_to_raw(map.pack(TimeMapOps.QUANTUM))
 	var data: String = Marshalls.raw_to_base64(stream.compress(FileAccess.COMPRESSION_DEFLATE))
 	return {
 		"count": map.size(),
@@ -310,8 +314,9 @@ static func _pack(map: DragimationTimeMap) -> Dictionary:
 	}
 
 
-# The finalized map a packed timing entry holds, or why it is not one.
-static func _unpack(entry: Dictionary) -> Variant:
+# The finalized map a packed timing entry holds (its grids from grid, in
+# seconds, on), or why it is not one.
+static func _unpack(entry: Dictionary, grid: float) -> Variant:
 	var count: Variant = entry.get("count")
 	var size: Variant = entry.get("bytes")
 	var data: Variant = entry.get("data")
@@ -330,7 +335,7 @@ static func _unpack(entry: Dictionary) -> Variant:
 	if stream.size() != size:
 		return "data does not inflate to %d bytes" % size
 	var map: DragimationTimeMap = DragimationTimeMap.new()
-	if map.unpack(Marshalls.raw_to_base64(stream), count) != OK:
+	if map.unpack(Marshalls.raw_to_base64(stream), count, grid) != OK:
 		return map.get_error_message()
 	return _map(map.get_source(), map.get_playback())
 

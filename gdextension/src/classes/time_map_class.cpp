@@ -1,5 +1,7 @@
 #include "time_map_class.h"
 
+#include <cmath>
+
 #include "../core/key_retimer.h"
 #include "../core/map_compose.h"
 #include "../core/map_pack.h"
@@ -45,18 +47,38 @@ std::int64_t TimeMapClass::simplify(double tolerance, double quantum) {
 	return report(s);
 }
 
-std::string TimeMapClass::pack() const {
-	return to_base64(pack_map(map));
+namespace {
+
+// A packed timing's coarsest grid (seconds) in steps a second, or 0 when it
+// is no positive number of seconds.
+double steps_of(double quantum) {
+	return quantum > 0.0 && std::isfinite(quantum) ? std::round(1.0 / quantum) : 0.0;
 }
 
-std::int64_t TimeMapClass::unpack(const std::string &base64, std::int64_t count) {
+} // namespace
+
+std::string TimeMapClass::pack(double quantum) {
+	const double steps = steps_of(quantum);
+	if (!(steps >= 1.0)) {
+		report(Status::fail(Code::invalid_argument, "the packed timing's grid must be a positive number of seconds, at most 1"));
+		return std::string();
+	}
+	report(Status::success());
+	return to_base64(pack_map(map, steps));
+}
+
+std::int64_t TimeMapClass::unpack(const std::string &base64, std::int64_t count, double quantum) {
+	const double steps = steps_of(quantum);
+	if (!(steps >= 1.0)) {
+		return report(Status::fail(Code::invalid_argument, "the packed timing's grid must be a positive number of seconds, at most 1"));
+	}
 	std::string stream;
 	if (!from_base64(base64, &stream)) {
 		return report(Status::fail(Code::invalid_data, "the packed timing is not base64"));
 	}
 	TimeMap out;
 	const Status s = count < 1 ? Status::fail(Code::invalid_data, "the packed timing holds no tuple")
-	                           : unpack_map(stream, static_cast<std::size_t>(count), &out);
+	                           : unpack_map(stream, static_cast<std::size_t>(count), steps, &out);
 	if (s.ok()) {
 		map = std::move(out);
 	}
@@ -120,8 +142,8 @@ void TimeMapClass::bind(gdx::ClassBinder<TimeMapClass> &b) {
 	b.method<&TimeMapClass::fit_non_decreasing>("fit_non_decreasing", {"values", "at"});
 	b.method<&TimeMapClass::retime_keys>("retime_keys", {"times", "min_separation", "relative_separation", "snap_step"});
 	b.method<&TimeMapClass::simplify>("simplify", {"tolerance", "quantum"});
-	b.method<&TimeMapClass::pack>("pack");
-	b.method<&TimeMapClass::unpack>("unpack", {"base64", "count"});
+	b.method<&TimeMapClass::pack>("pack", {"quantum"});
+	b.method<&TimeMapClass::unpack>("unpack", {"base64", "count", "quantum"});
 	b.method<&TimeMapClass::compose_after>("compose_after", {"first_source", "first_playback"});
 	b.method<&TimeMapClass::scale_in_handles>("scale_in_handles", {"old_times", "new_times", "offsets"});
 	b.method<&TimeMapClass::scale_out_handles>("scale_out_handles", {"old_times", "new_times", "offsets"});

@@ -9,7 +9,8 @@ namespace dragimation {
 
 namespace {
 
-constexpr double kGrids[3] = {1e7, 1e9, 1e11};
+// Each grid is this many times finer than the one before.
+constexpr double kFiner = 100.0;
 constexpr std::uint64_t kRaw = 3;
 constexpr std::uint64_t kRepeat = 7;
 constexpr int kMostVarintBytes = 9;
@@ -44,7 +45,8 @@ bool read_varint(const std::string &in, std::size_t *at, std::uint64_t *value) {
 	return false;
 }
 
-void pack_times(const std::vector<double> &times, std::string *out) {
+void pack_times(const std::vector<double> &times, double coarsest, std::string *out) {
+	const double grids[3] = {coarsest, coarsest * kFiner, coarsest * kFiner * kFiner};
 	double previous = 0.0;
 	for (std::size_t i = 0; i < times.size(); ++i) {
 		const double t = times[i];
@@ -54,7 +56,7 @@ void pack_times(const std::vector<double> &times, std::string *out) {
 		}
 		bool packed = false;
 		for (std::uint64_t grid = 0; grid < 3 && !packed; ++grid) {
-			const double per = kGrids[grid];
+			const double per = grids[grid];
 			if (std::fabs(t) < kLargestGridded && std::round(t * per) / per == t && !(t == 0.0 && std::signbit(t))) {
 				const std::int64_t delta = static_cast<std::int64_t>(std::round(t * per)) - base_of(previous, per);
 				const std::uint64_t zigzag = (static_cast<std::uint64_t>(delta) << 1) ^ static_cast<std::uint64_t>(delta >> 63);
@@ -80,14 +82,15 @@ Status refused(const std::string &why) {
 
 } // namespace
 
-std::string pack_map(const TimeMap &map) {
+std::string pack_map(const TimeMap &map, double coarsest) {
 	std::string out;
-	pack_times(map.source(), &out);
-	pack_times(map.playback(), &out);
+	pack_times(map.source(), coarsest, &out);
+	pack_times(map.playback(), coarsest, &out);
 	return out;
 }
 
-Status unpack_map(const std::string &stream, std::size_t count, TimeMap *out) {
+Status unpack_map(const std::string &stream, std::size_t count, double coarsest, TimeMap *out) {
+	const double grids[3] = {coarsest, coarsest * kFiner, coarsest * kFiner * kFiner};
 	if (count == 0 || count > stream.size() / 2) {
 		return refused("cannot hold " + std::to_string(count) + " tuples in " + std::to_string(stream.size()) + " bytes");
 	}
@@ -117,7 +120,7 @@ Status unpack_map(const std::string &stream, std::size_t count, TimeMap *out) {
 			} else if ((u & 3) == kRaw) {
 				return refused("holds code " + std::to_string(u) + " at byte " + std::to_string(at));
 			} else {
-				const double per = kGrids[u & 3];
+				const double per = grids[u & 3];
 				const std::uint64_t zigzag = u >> 2;
 				const std::int64_t delta = static_cast<std::int64_t>(zigzag >> 1) ^ -static_cast<std::int64_t>(zigzag & 1);
 				t = static_cast<double>(base_of(previous, per) + delta) / per;

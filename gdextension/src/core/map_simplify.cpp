@@ -11,56 +11,166 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// x to a multiple of quantum (per_second: steps a second, 0: x as it is),
+// as the double nearest to it (so the text format writes it in its few
+// digits).
+double rounded(double x, double per_second) {
+	return per_second > 0.0 ? std::round(x * per_second) / per_second : x;
+}
+
+// The slopes from (from_s, from_p) that pass within tolerance of (s, p),
+// narrowed into [*low, *high] (none left: *low > *high).
+void narrow(double from_s, double from_p, double s, double p, double tolerance, double *low, double *high) {
+	const double d = s - from_s;
+	if (d == 0.0) {
+		if (!(std::fabs(p - from_p) <= tolerance)) {
+			*low = kInf;
+			*high = -kInf;
+		}
+		return;
+	}
+	const double a = (p - tolerance - from_p) / d;
+	const double b = (p + tolerance - from_p) / d;
+	*low = std::max(*low, std::min(a, b));
+	*high = std::min(*high, std::max(a, b));
+}
+
+// Rounded a hundred times finer at each level past the first; at kExact a
+// tuple's times are its own. A hold's playback times are rounded kFiner
+// times finer than the others: a key at a hold plays when the performance
+// arrived there, and the hold itself is kept exact in source.
+constexpr int kExact = 3;
+constexpr double kFiner = 100.0;
+
+// The tuples the greedy pass keeps: the map's own times, and the level each
+// is rounded at.
+struct Kept {
+	std::vector<double> source;
+	std::vector<double> playback;
+	std::vector<int> level;
+};
+
 // The greedy pass: from each kept tuple, the longest chord whose slope keeps
 // every tuple it skips within tolerance (a cone of slopes narrowed by each).
-void fewest(const std::vector<double> &s, const std::vector<double> &p, double tolerance, std::vector<double> *out_s,
-        std::vector<double> *out_p) {
+// The chords run between the kept tuples as they will be rounded (to
+// per_second steps, 0: not at all; a hold's source time excepted; finer
+// where the tuple rounded would leave the tolerance or the order), so the
+// rounding is part of each chord's error rather than added to it: a chord at
+// the edge of the tolerance left no room for a coarse resolution.
+Kept fewest(const TimeMap &map, double tolerance, double per_second) {
+	const std::vector<double> &s = map.source();
+	const std::vector<double> &p = map.playback();
 	const std::size_t n = s.size();
-	out_s->assign(1, s[0]);
-	out_p->assign(1, p[0]);
+	auto in_hold = [&](std::size_t i) { return (i > 0 && s[i - 1] == s[i]) || (i + 1 < n && s[i + 1] == s[i]); };
+	// Tuple i at level: where it goes.
+	auto place = [&](std::size_t i, int level, double *to_s, double *to_p) {
+		if (level >= kExact || !(per_second > 0.0)) {
+			*to_s = s[i];
+			*to_p = p[i];
+			return;
+		}
+		const double per = per_second * std::pow(kFiner, level);
+		const bool hold = in_hold(i);
+		*to_s = hold ? s[i] : rounded(s[i], per);
+		*to_p = rounded(p[i], hold ? per_second * kFiner : per_second);
+	};
+	Kept kept;
+	double from_s = 0.0;
+	double from_p = 0.0;
+	// The coarsest level at which tuple i lies within tolerance of the map
+	// and after the tuple kept last (first: there is none). A hold's tuples
+	// keep their source time, and the map there plays the hold's start.
+	auto level_of = [&](std::size_t i, bool first, double *to_s, double *to_p) {
+		int level = 0;
+		for (; level < kExact; ++level) {
+			place(i, level, to_s, to_p);
+			const bool hold = in_hold(i);
+			const bool after = first || ((hold && s[i] == s[i - 1]) ? *to_s == from_s : *to_s > from_s);
+			if (after && (first || *to_p > from_p) && (hold || std::fabs(map.playback_at(*to_s) - *to_p) <= tolerance)) {
+				return level;
+			}
+		}
+		place(i, kExact, to_s, to_p);
+		return level;
+	};
 	std::size_t anchor = 0;
 	double low = -kInf;
 	double high = kInf;
-	auto keep = [&](std::size_t i) {
-		out_s->push_back(s[i]);
-		out_p->push_back(p[i]);
+	// The same cone between the tuples as they are: a tuple the check
+	// below has to make finer (or exact) still keeps its chords within.
+	double exact_low = -kInf;
+	double exact_high = kInf;
+	auto keep = [&](std::size_t i, int level, double at_s, double at_p) {
+		kept.source.push_back(s[i]);
+		kept.playback.push_back(p[i]);
+		kept.level.push_back(level);
 		anchor = i;
+		from_s = at_s;
+		from_p = at_p;
 		low = -kInf;
 		high = kInf;
+		exact_low = -kInf;
+		exact_high = kInf;
+		// Rounded back, the tuple as it was lies on the chord from it.
+		if (s[i] > from_s) {
+			narrow(from_s, from_p, s[i], p[i], tolerance, &low, &high);
+		}
 	};
+	{
+		double at_s = 0.0;
+		double at_p = 0.0;
+		const int level = level_of(0, true, &at_s, &at_p);
+		keep(0, level, at_s, at_p);
+	}
+	// The candidate last seen that fits, as it would be kept.
+	int fit_level = kExact;
+	double fit_s = 0.0;
+	double fit_p = 0.0;
 	std::size_t j = 1;
 	while (j < n) {
+		double to_s = 0.0;
+		double to_p = 0.0;
 		if (s[j] == s[anchor]) {
 			// Within a hold only its last tuple matters.
 			if (j + 1 < n && s[j + 1] == s[j]) {
 				++j;
 				continue;
 			}
-			keep(j);
+			const int level = level_of(j, false, &to_s, &to_p);
+			keep(j, level, to_s, to_p);
 			++j;
 			continue;
 		}
 		const bool fixed = j == n - 1 || s[j] == s[j - 1] || s[j] == s[j + 1] || p[j] == s[j];
-		const double span = s[j] - s[anchor];
-		const double slope = (p[j] - p[anchor]) / span;
-		if ((slope < low || slope > high) && j - 1 > anchor) {
-			keep(j - 1);
+		const int level = level_of(j, false, &to_s, &to_p);
+		bool fits = to_s > from_s;
+		if (fits) {
+			const double slope = (to_p - from_p) / (to_s - from_s);
+			// Rounded on, the tuple as it was lies on the chord to it.
+			double own_low = low;
+			double own_high = high;
+			if (s[j] < to_s) {
+				narrow(from_s, from_p, s[j], p[j], tolerance, &own_low, &own_high);
+			}
+			const double exact_slope = (p[j] - p[anchor]) / (s[j] - s[anchor]);
+			fits = slope >= own_low && slope <= own_high && exact_slope >= exact_low && exact_slope <= exact_high;
+		}
+		if (!fits && j - 1 > anchor) {
+			keep(j - 1, fit_level, fit_s, fit_p);
 			continue;
 		}
-		if (fixed) {
-			keep(j);
+		if (fixed || !fits) {
+			keep(j, level, to_s, to_p);
 		} else {
-			low = std::max(low, (p[j] - tolerance - p[anchor]) / span);
-			high = std::min(high, (p[j] + tolerance - p[anchor]) / span);
+			narrow(from_s, from_p, s[j], p[j], tolerance, &low, &high);
+			narrow(s[anchor], p[anchor], s[j], p[j], tolerance, &exact_low, &exact_high);
+			fit_level = level;
+			fit_s = to_s;
+			fit_p = to_p;
 		}
 		++j;
 	}
-}
-
-// x to a multiple of quantum, as the double nearest to it (so the text
-// format writes it in its few digits).
-double rounded(double x, double per_second) {
-	return std::round(x * per_second) / per_second;
+	return kept;
 }
 
 // The indices of b's tuples beside every source time (a tuple of a or of b)
@@ -93,31 +203,28 @@ Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMa
 	if (!(tolerance >= 0.0) || !std::isfinite(tolerance) || !(quantum >= 0.0) || !std::isfinite(quantum)) {
 		return Status::fail(Code::invalid_argument, "the tolerance and the resolution must be 0 or more seconds");
 	}
-	const std::vector<double> &s = map.source();
-	const std::vector<double> &p = map.playback();
-	if (s.size() <= 2) {
+	if (map.size() <= 2) {
 		TimeMap copy = map;
 		*out = std::move(copy);
 		return Status::success();
 	}
-	std::vector<double> fs;
-	std::vector<double> fp;
-	fewest(s, p, tolerance * 0.9, &fs, &fp);
+	const double per_second = quantum > 0.0 ? std::round(1.0 / quantum) : 0.0;
+	const Kept picked = fewest(map, tolerance * 0.9, per_second);
+	const std::vector<double> &fs = picked.source;
+	const std::vector<double> &fp = picked.playback;
 	TimeMap chosen;
 	Status status = chosen.assign_finalized(fs, fp);
 	if (!status.ok()) {
 		return status;
 	}
 	if (quantum > 0.0) {
-		// Every tuple rounded to quantum (a hold's source time excepted);
-		// where that takes the result out of tolerance (or out of order),
-		// the source times beside it are rounded a hundred times finer,
-		// then ten thousand times, then those tuples are kept exact, until
-		// none is out (at worst every tuple is exact: chosen).
-		constexpr int kExact = 3;
-		const double per_second = std::round(1.0 / quantum);
+		// Every tuple rounded as the greedy pass placed it; where that
+		// still takes the result out of tolerance (or out of order), the
+		// times beside it are rounded a hundred times finer, then ten
+		// thousand times, then those tuples are kept exact, until none is
+		// out.
 		const std::size_t n = fs.size();
-		std::vector<int> level(n, 0);
+		std::vector<int> level = picked.level;
 		std::vector<double> rs(n);
 		std::vector<double> rp(n);
 		auto place = [&](std::size_t i) {
@@ -129,9 +236,9 @@ Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMa
 			// A hold's source time stays exact: moved, its jump would be
 			// a whole hold away at the source times between.
 			const bool hold = (i > 0 && fs[i - 1] == fs[i]) || (i + 1 < n && fs[i + 1] == fs[i]);
-			const double per = per_second * std::pow(100.0, level[i]);
+			const double per = per_second * std::pow(kFiner, level[i]);
 			rs[i] = hold ? fs[i] : rounded(fs[i], per);
-			rp[i] = rounded(fp[i], per_second);
+			rp[i] = rounded(fp[i], hold ? per_second * kFiner : per_second);
 		};
 		for (std::size_t i = 0; i < n; ++i) {
 			place(i);
@@ -189,6 +296,12 @@ Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMa
 			if (!changed) {
 				break;
 			}
+		}
+		// Not rounded at all: the chords between the exact tuples.
+		const Kept exact = fewest(map, tolerance * 0.9, 0.0);
+		status = chosen.assign_finalized(exact.source, exact.playback);
+		if (!status.ok()) {
+			return status;
 		}
 	}
 	*out = std::move(chosen);

@@ -11,12 +11,15 @@ namespace dragimation {
 // and last, every tuple whose playback equals its source, and the bends
 // needed) whose playback_at is within 0.9 tolerance of map's at every source
 // time (both maps are linear between their tuples, so the error is checked
-// at map's tuples); then each tuple's times rounded to multiples of quantum
-// (a hold's source time excepted: a hold moved is out of tolerance at every
-// source time it passes), except beside a source time where that would take
-// the result out of tolerance of map (checked at every tuple of both maps):
-// their source times are rounded a hundred times finer, then ten thousand
-// times, then those tuples are kept exact. map must be finalized; out may be map.
+// at map's tuples), the chords chosen between the tuples as they are
+// rounded: each tuple's times to multiples of quantum (a hold's source time
+// excepted: a hold moved is out of tolerance at every source time it
+// passes; its playback times a hundred times finer), its source time a
+// hundred times finer, then ten thousand times, then not at all where
+// coarser would put it out of tolerance of map or out of order; every result
+// checked against map at every tuple of both, and rounded finer beside a
+// miss (at worst the chords between exact tuples). map must be finalized;
+// out may be map.
 Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMap *out);
 
 } // namespace dragimation
