@@ -12,6 +12,12 @@ const PaceLine := preload("res://addons/dragimation/techniques/pace_line.gd")
 const REST_PERIODS: float = 2.5
 ## ...and more than this many times the intervals around it...
 const REST_RATIO: float = 3.0
+## ...and, for a rest, longer than this (s): a whole-pixel pointer at a high
+## event rate sends nothing for a few of its periods while a slow hand
+## crosses one pixel, which is no rest (the hand moved through the pixel); at
+## 120 Hz and below REST_PERIODS is this long already, so the rests found do
+## not depend on the event rate.
+const REST_SECONDS: float = 0.02
 ## ...unless the pointer moved more than this many usual steps across it.
 const STALL_STEPS: float = 4.0
 ## The hand's pace after it set off is read from at most this many events...
@@ -49,7 +55,8 @@ static func typical_motion(
 ## STEADY): a rest when long and the pointer hardly moved across it, a
 ## stalled frame when long and it went on. Long: more than REST_PERIODS
 ## event periods, and more than REST_RATIO times the intervals around it,
-## for a slow hand steps a pixel every few reports without resting.
+## for a slow hand steps a pixel every few reports without resting; and a
+## rest lasts more than REST_SECONDS.
 ## speed: typical_motion's.
 static func gaps(
 	times: PackedFloat64Array,
@@ -64,7 +71,7 @@ static func gaps(
 		if gap <= REST_PERIODS * period or gap <= REST_RATIO * _around(times, picked, n):
 			out.append(Gap.STEADY)
 		elif positions[picked[n]].distance_to(positions[picked[n - 1]]) <= STALL_STEPS * speed.x:
-			out.append(Gap.REST)
+			out.append(Gap.REST if gap > REST_SECONDS else Gap.STEADY)
 		else:
 			out.append(Gap.STALL)
 	return out
