@@ -267,3 +267,30 @@ func test_input_accumulation_comes_back_after_every_ending() -> void:
 	drag.pointer_event(_button(_at(0.0), false), 6.1, 42)
 	assert_false(Input.use_accumulated_input, "a user's own setting (off) is kept")
 	Input.use_accumulated_input = saved
+
+
+# A player with no clip assigned (a scene as saved) gets the timed clip
+# assigned by the drag, and a player cannot be unassigned: putting the scene
+# back leaves that clip at its start, so the next press starts from where a
+# freshly opened scene would, not from where the drag (or its review) was.
+func test_put_back_leaves_a_clip_assigned_by_the_take_at_its_start() -> void:
+	var root: Node = add_child_autofree(Fixtures.bouncing_ball_2d())
+	var player: AnimationPlayer = root.get_node("Player")
+	var ball: Node2D = root.get_node("Ball")
+	assert_eq(str(player.assigned_animation), "", "nothing assigned yet")
+	var own: Vector2 = ball.position
+	var drag: RefCounted = DragimationDragController.new()
+	drag.set_target(player, &"bounce")
+	var screen: PackedVector2Array = PackedVector2Array()
+	for p: Vector3 in _path.points:
+		screen.append(Vector2(p.x, p.y))
+	drag.set_path(_path.times, screen, 2.0)
+	assert_true(drag.pointer_event(_button(_at(0.0), true), 10.0), "a press on the ball")
+	for e: int in range(1, 101):
+		drag.pointer_event(_motion(_at(e * 0.01)), 10.0 + e * 0.01)
+	drag.pointer_event(_button(_at(1.0), false), 11.1)
+	assert_eq(player.assigned_animation, &"bounce", "the drag assigned the clip")
+	drag.put_back()
+	assert_eq(ball.position, own, "the scene's own pose")
+	assert_almost_eq(player.current_animation_position, 0.0, 1e-9, "the clip at its start")
+	assert_almost_eq(drag.shown_time(), 0.0, 1e-9, "where the next press starts")

@@ -163,6 +163,23 @@ func run(plugin: EditorPlugin) -> void:
 	var result: Dictionary = {}
 	for n: int in range(1, maxi(1, performances) + 1):
 		var arrivals: Array = []
+		var shown_at_start: float = tool.techniques.drag.shown_time()
+		# The acted map as the performance gave it, for a take that misses to
+		# show where it parted from the pointer (thinned to about 80 tuples).
+		var acted: Array = []
+		var keep_map: Callable = func(map: DragimationTimeMap) -> void:
+			var source: PackedFloat64Array = map.get_source()
+			var playback: PackedFloat64Array = map.get_playback()
+			var every: int = maxi(1, source.size() / 80)
+			for i: int in mini(8, source.size()):
+				acted.append([source[i], playback[i]])
+			for i: int in range(8, source.size(), every):
+				acted.append([source[i], playback[i]])
+			acted.append([source[-1], playback[-1]])
+		for controller: Variant in [
+			tool.techniques.drag, tool.techniques.scrub, tool.techniques.sketch
+		]:
+			(controller.finished as Signal).connect(keep_map)
 		tool.clock = func() -> float:
 			var t: float = Time.get_ticks_usec() / 1e6
 			arrivals.append([t, Engine.get_process_frames(), Time.get_unix_time_from_system()])
@@ -188,7 +205,13 @@ func run(plugin: EditorPlugin) -> void:
 				else ""
 			),
 			"arrivals": arrivals,
+			"acted": acted,
+			"shown_at_start": shown_at_start,
 		}
+		for controller: Variant in [
+			tool.techniques.drag, tool.techniques.scrub, tool.techniques.sketch
+		]:
+			(controller.finished as Signal).disconnect(keep_map)
 		_write(out_dir.path_join("result_%d.json" % n), result)
 		if n < performances:
 			await _undo_retime(plugin, animation, before)
@@ -201,6 +224,7 @@ func run(plugin: EditorPlugin) -> void:
 	result.graph = graph_step
 	result.keys_after = _times(animation)
 	result.erase("arrivals")
+	result.erase("acted")
 	_write(out_dir.path_join("result.json"), result)
 	while not FileAccess.file_exists(out_dir.path_join("done")) and waited < 240.0:
 		await tree.create_timer(0.2).timeout

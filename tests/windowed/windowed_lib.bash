@@ -158,6 +158,21 @@ def show_frames(r, n, keys, after):
             frames.append([frame, wall - start, 1])
     worst = max(range(len(keys)), key=lambda i: abs(after[i] - keys[i]))
     near = [f for f in frames if abs(f[1] - keys[worst]) <= 0.4 or f[1] <= 0.1]
+    if r.get("shown_at_start", 0.0):
+        print("    the take started from source %.3f s, where the clip's playhead was" % r["shown_at_start"])
+    acted = r.get("acted", [])
+    if acted:
+        # Where the acted map put a few source times against when the pointer
+        # showed them (both seconds after the map's and the pointer's start).
+        sources = [acted[0][0] + (acted[-1][0] - acted[0][0]) * k / 8.0 for k in range(9)]
+        shown = pointer_targets(sources, n)
+        def played(s):
+            i = min(max(bisect.bisect_left([a[0] for a in acted], s), 1), len(acted) - 1)
+            (s0, p0), (s1, p1) = acted[i - 1], acted[i]
+            return p0 + (p1 - p0) * ((s - s0) / (s1 - s0) if s1 > s0 else 1.0)
+        print("    acted map (source: pointer -> map, frames off): %s" % ", ".join(
+            "%.3f: %.3f -> %.3f (%+.2f)" % (s, t, played(s) - played(sources[0]), (played(s) - played(sources[0]) - t) * 30.0)
+            for s, t in zip(sources, shown)))
     print("    frames (id, handled at, events, moves sent by then): %s" % "; ".join(
         "%d %+.3f %d %d" % (f[0], f[1], f[2], bisect.bisect_right(sent, f[1])) for f in near[:24]))
 

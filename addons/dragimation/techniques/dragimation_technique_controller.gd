@@ -152,11 +152,15 @@ func show_again() -> void:
 func put_back() -> void:
 	if not is_instance_valid(_player) or _restore_pose == null:
 		return
-	# An animation that was never assigned cannot be unassigned; the pose
-	# below still puts the scene back.
+	# An animation that was never assigned cannot be unassigned: the clip the
+	# performance assigned stays, at its start (as in a scene just opened),
+	# so the next press does not start where this one or its review was. The
+	# pose below puts the scene back either way.
 	if not _restore_assigned.is_empty() and _player.has_animation(_restore_assigned):
 		_player.assigned_animation = _restore_assigned
 		_player.seek(_restore_time, true)
+	elif _restore_assigned.is_empty() and not StringName(_player.assigned_animation).is_empty():
+		_player.seek(0.0, true)
 	_restore_pose.restore()
 
 
