@@ -209,8 +209,10 @@ func test_scene_pose_restores_bone_poses() -> void:
 	assert_true(skeleton.get_bone_pose_rotation(0).is_equal_approx(Quaternion(Vector3.UP, 0.5)))
 
 
-func _controller(controller: RefCounted) -> RefCounted:
-	controller.set_target(_player, &"bounce")
+# controller set up on the ball's path, timing player's clip (null: the
+# fixture's).
+func _controller(controller: RefCounted, player: AnimationPlayer = null) -> RefCounted:
+	controller.set_target(player if player != null else _player, &"bounce")
 	var screen: PackedVector2Array = PackedVector2Array()
 	for p: Vector3 in _path.points:
 		screen.append(Vector2(p.x, p.y))
@@ -279,12 +281,7 @@ func test_put_back_leaves_a_clip_assigned_by_the_take_at_its_start() -> void:
 	var ball: Node2D = root.get_node("Ball")
 	assert_eq(str(player.assigned_animation), "", "nothing assigned yet")
 	var own: Vector2 = ball.position
-	var drag: RefCounted = DragimationDragController.new()
-	drag.set_target(player, &"bounce")
-	var screen: PackedVector2Array = PackedVector2Array()
-	for p: Vector3 in _path.points:
-		screen.append(Vector2(p.x, p.y))
-	drag.set_path(_path.times, screen, 2.0)
+	var drag: RefCounted = _controller(DragimationDragController.new(), player)
 	assert_true(drag.pointer_event(_button(_at(0.0), true), 10.0), "a press on the ball")
 	for e: int in range(1, 101):
 		drag.pointer_event(_motion(_at(e * 0.01)), 10.0 + e * 0.01)
