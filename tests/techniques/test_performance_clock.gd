@@ -336,6 +336,8 @@ func test_a_slow_hand_after_a_stall_keeps_the_pace_the_bursts_after_it_show() ->
 			stalled.size() >= 10,
 			"phase %d: %d events in the stalled frame" % [phase, stalled.size()]
 		)
+		if stalled.size() < 10:
+			return
 		var first: int = stalled[0]
 		var last: int = stalled[-1]
 		var truth: float = events[last].t - events[first].t
@@ -366,3 +368,27 @@ func test_events_handed_over_a_frame_late_are_timed_where_they_happened() -> voi
 		worst = maxf(worst, absf(got[i] - 5.0 - truth[i]))
 	assert_eq(truth.size(), 106)
 	assert_true(worst <= TOLERANCE, "%.1f ms off at worst" % (worst * 1000.0))
+
+
+func test_a_frame_the_hand_rested_in_is_not_spread_over() -> void:
+	# A fast hand moves for 0.08 s of a 0.385 s frame and rests the rest of
+	# it; the frame hands over only 3 of its 8 events, the next 0.1 s frame
+	# the other 5 with the 10 the hand made after the rest. The next frame is
+	# overfull, but the two frames' events cannot fill both windows, so they
+	# are no stretch of steady motion: the next frame's events stay in its
+	# own window, not spread back over the rest.
+	var timing: EventTiming = EventTiming.new()
+	var arrivals: PackedFloat64Array = PackedFloat64Array([0.1, 0.2, 0.3, 0.685, 0.785, 0.885])
+	var counts: PackedInt32Array = PackedInt32Array([10, 10, 10, 3, 15, 10])
+	var x: float = 100.0
+	for frame: int in arrivals.size():
+		for i: int in counts[frame]:
+			timing.add(5.0 + arrivals[frame], frame, Vector2(x, 50.0))
+			x += 3.0
+	var got: PackedFloat64Array = timing.times(timing.period())
+	assert_eq(got.size(), 58)
+	# Events 33 to 47 came in the frame handed over at 0.785 s (each may be
+	# put up to EventTiming.LATENCY before it, on the report grid).
+	var window_start: float = 0.685 - EventTiming.LATENCY
+	assert_true(got[33] - 5.0 >= window_start, "its first event at %.3f s" % (got[33] - 5.0))
+	assert_true(got[47] - 5.0 <= 0.785 + 1e-9, "its last event at %.3f s" % (got[47] - 5.0))

@@ -218,10 +218,14 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 # frame or more after it happened, so a frame may bring fewer events than
 # the hand made in it and the next one more than can have happened in its
 # own window (n events a report apart take (n - 1) report periods). Such an
-# overfull burst and the ones before it that came short, back to where they
-# hold their events together, are one stretch of motion spread over their
-# windows together. Returns, for each burst that starts such a group, the
-# group's last burst (each other burst: itself).
+# overfull burst and the bursts of motion before it, back (over up to
+# PACE_SPAN of their windows) to where their windows hold their events,
+# are one stretch of motion spread over their windows together, provided
+# the events fill those windows (a hand that rested in them is left as it
+# was). A burst that also brings the release is not grouped: the late
+# delivery of a drag's last frame stays as it came. Returns, for each burst
+# that starts such a group, the group's last burst (each other burst:
+# itself; -1 inside a group).
 func _late_groups(
 	starts: PackedInt32Array, windows: PackedFloat64Array, fills: Array[Fill], p: float
 ) -> PackedInt32Array:
@@ -235,18 +239,21 @@ func _late_groups(
 		var n: int = starts[j + 1] - first
 		if not _joins(starts, fills, j) or not ((n - 1) * p > LATE_FULL * windows[j]):
 			continue
-		# Back over the bursts before while the group holds more events than
-		# its windows can.
 		var g: int = j
 		var events: int = n
 		var spent: float = windows[j]
-		while g > 0 and (events - 1) * p > LATE_FULL * spent and _joins(starts, fills, g - 1):
-			if not _joins(starts, fills, g) or ends[g - 1] != g - 1:
-				break
+		while (
+			g > 0
+			and (events - 1) * p > LATE_FULL * spent
+			and spent - windows[j] < PACE_SPAN
+			and _joins(starts, fills, g - 1)
+			and ends[g - 1] == g - 1
+		):
 			g -= 1
 			events += starts[g + 1] - starts[g]
 			spent += windows[g]
-		if g < j and not ((events - 1) * p > LATE_FULL * spent):
+		var holds: bool = not ((events - 1) * p > LATE_FULL * spent)
+		if g < j and holds and events * p * LATE_FULL >= spent:
 			ends[g] = j
 			for k: int in range(g + 1, j + 1):
 				ends[k] = -1
@@ -317,7 +324,7 @@ func _pace_beside(starts: PackedInt32Array, j: int, step: int, p: float) -> floa
 	while k >= 1 and k < count and spent < PACE_SPAN:
 		var first: int = starts[k]
 		var n: int = starts[k + 1] - first
-		if _bursts[first] < 0 or _motions_in(first, n) != n or not _motions[starts[k - 1]]:
+		if _bursts[first] < 0 or _motions_in(first, n) != n or not _motions[first - 1]:
 			break
 		var gap: float = _arrivals[first] - _arrivals[starts[k - 1]]
 		if not (gap > 0.0) or gap > REST_REPORTS * p * n:
