@@ -152,14 +152,15 @@ func show_again() -> void:
 func put_back() -> void:
 	if not is_instance_valid(_player) or _restore_pose == null:
 		return
-	# An animation that was never assigned cannot be unassigned: the clip the
-	# performance assigned stays, at its start (as in a scene just opened),
-	# so the next press does not start where this one or its review was. The
-	# pose below puts the scene back either way.
+	# An animation that was never assigned cannot be unassigned: the timed
+	# clip the performance assigned stays, at its start (as in a scene just
+	# opened), so the next press does not start where this one or its review
+	# was; only its tracks are posed by that seek, and the pose below puts
+	# them back. Another clip assigned since is left alone.
 	if not _restore_assigned.is_empty() and _player.has_animation(_restore_assigned):
 		_player.assigned_animation = _restore_assigned
 		_player.seek(_restore_time, true)
-	elif _restore_assigned.is_empty() and not StringName(_player.assigned_animation).is_empty():
+	elif _restore_assigned.is_empty() and StringName(_player.assigned_animation) == _animation_name:
 		_player.seek(0.0, true)
 	_restore_pose.restore()
 
