@@ -163,6 +163,7 @@ func run(plugin: EditorPlugin) -> void:
 	var result: Dictionary = {}
 	for n: int in range(1, maxi(1, performances) + 1):
 		var arrivals: Array = []
+		# Where the clip's playhead is (every technique reads it alike).
 		var shown_at_start: float = tool.techniques.drag.shown_time()
 		# The acted map as the performance gave it, for a take that misses to
 		# show where it parted from the pointer (thinned to about 80 tuples).

@@ -157,7 +157,11 @@ def show_frames(r, n, keys, after):
         else:
             frames.append([frame, wall - start, 1])
     worst = max(range(len(keys)), key=lambda i: abs(after[i] - keys[i]))
-    near = [f for f in frames if abs(f[1] - keys[worst]) <= 0.4 or f[1] <= 0.1]
+    # The frames from the press to the first motion, then a dozen either side
+    # of the one that handled the worst key's moment.
+    at = min(range(len(frames)), key=lambda i: abs(frames[i][1] - keys[worst])) if frames else 0
+    early = [f for f in frames[:at] if f[1] <= 0.1][:8]
+    near = early + [f for f in frames[max(0, at - 12):at + 12] if f not in early]
     if r.get("shown_at_start", 0.0):
         print("    the take started from source %.3f s, where the clip's playhead was" % r["shown_at_start"])
     acted = r.get("acted", [])
@@ -174,7 +178,7 @@ def show_frames(r, n, keys, after):
             "%.3f: %.3f -> %.3f (%+.2f)" % (s, t, played(s) - played(sources[0]), (played(s) - played(sources[0]) - t) * 30.0)
             for s, t in zip(sources, shown)))
     print("    frames (id, handled at, events, moves sent by then): %s" % "; ".join(
-        "%d %+.3f %d %d" % (f[0], f[1], f[2], bisect.bisect_right(sent, f[1])) for f in near[:24]))
+        "%d %+.3f %d %d" % (f[0], f[1], f[2], bisect.bisect_right(sent, f[1])) for f in near))
 
 
 failed = []
