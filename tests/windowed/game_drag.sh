@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Windowed check: a technique C trial in the demo game (see game_trial.bash).
 # Performed as planned in whole pixels, the drag of the tutorial jump's slow
-# crouch lands 0.20-0.31 frame off in the first trial and 0.29-0.65 in the
-# second on a quiet machine (three runs; before the second trial's take
+# crouch lands 0.20-0.35 frame off in the first trial and 0.29-0.65 in the
+# second on a quiet machine (four runs; before the second trial's take
 # started where the review left the playhead, 0.6-1.1; docs/PRECISION.md):
 # within a frame in those runs but not by much, so this check guards at two.
 set -euo pipefail
