@@ -32,7 +32,7 @@ var _review: ReviewLoop = ReviewLoop.new()
 var _drag: DragimationDragController = DragimationDragController.new()
 var _scrub: DragimationScrubController = DragimationScrubController.new()
 var _sketch: DragimationSketchController = DragimationSketchController.new()
-var _holding_input: bool = false
+var _input: InputAccumulation = InputAccumulation.new()
 
 
 func _init(interactive: bool) -> void:
@@ -139,14 +139,10 @@ func bar_point(u: float) -> Vector2:
 # the frame that handles a press may hold the first motions too, which
 # Godot would otherwise merge into one before the press reached the trial.
 func _notification(what: int) -> void:
-	var over: bool = what == NOTIFICATION_MOUSE_ENTER and _interactive
-	var leaves: bool = what in [NOTIFICATION_MOUSE_EXIT, NOTIFICATION_PREDELETE]
-	if over and not _holding_input:
-		_holding_input = true
-		InputAccumulation.hold()
-	elif leaves and _holding_input:
-		_holding_input = false
-		InputAccumulation.release()
+	if what == NOTIFICATION_MOUSE_ENTER and _interactive:
+		_input.set_held(true)
+	elif what in [NOTIFICATION_MOUSE_EXIT, NOTIFICATION_PREDELETE]:
+		_input.set_held(false)
 
 
 func _process(delta: float) -> void:

@@ -39,10 +39,7 @@ const HeldPress := preload("res://addons/dragimation/editor/held_press.gd")
 ## before the press reached the tool.
 var enabled: bool = false:
 	set(value):
-		if value and not enabled:
-			InputAccumulation.hold()
-		elif enabled and not value:
-			InputAccumulation.release()
+		_input.set_held(value)
 		enabled = value
 		if not value:
 			stop()
@@ -68,6 +65,9 @@ var service: RetimeService = RetimeService.new()
 
 var _path: FeaturePath = FeaturePath.new()
 var _held: HeldPress = HeldPress.new()
+# Input accumulation held off while the tool is on (given back when it is
+# turned off, or dropped while on).
+var _input: InputAccumulation = InputAccumulation.new()
 var _status: ToolStatus = ToolStatus.new(_path)
 var _watched: Animation
 # What the overlay showed when last drawn: the view, the path's version and
@@ -89,12 +89,6 @@ func _init() -> void:
 	service.refused.connect(_status.refuse)
 	service.committed.connect(_on_committed)
 	service.noted.connect(_status.say.bind(false))
-
-
-func _notification(what: int) -> void:
-	# A tool dropped while enabled still gives the setting back.
-	if what == NOTIFICATION_PREDELETE and enabled:
-		InputAccumulation.release()
 
 
 ## True when the last message says a problem.

@@ -33,14 +33,9 @@ var _shift: ShiftSpans = ShiftSpans.new()
 var _held_poses: PackedFloat64Array = PackedFloat64Array()
 var _shown: float = 0.0
 var _active: bool = false
-var _holding_input: bool = false
-
-
-func _notification(what: int) -> void:
-	# A performance dropped while it ran still gives the setting back.
-	if what == NOTIFICATION_PREDELETE and _holding_input:
-		_holding_input = false
-		InputAccumulation.release()
+# Input accumulation held off while the performance runs (given back when
+# it ends, or when it is dropped while it runs).
+var _input: InputAccumulation = InputAccumulation.new()
 
 
 ## True while the performance is in progress.
@@ -108,7 +103,7 @@ func _start_recording(source: float, arrival: float, burst: int, at: Vector2) ->
 	_held_poses = PackedFloat64Array()
 	_shown = source
 	_active = true
-	_hold_input()
+	_input.set_held(true)
 
 
 # Records one event, the pointer at screen position at; events before the
@@ -125,7 +120,7 @@ func _show(source: float) -> void:
 # Ends the performance without a map (dropped, or its stroke waits).
 func _stop() -> void:
 	_active = false
-	_release_input()
+	_input.set_held(false)
 
 
 # The performance is in progress again after a finish that failed (a
@@ -190,15 +185,3 @@ func _finish_loop(map: DragimationTimeMap, t0: float, t1: float) -> DragimationT
 		return null
 	_succeed()
 	return result.value
-
-
-func _hold_input() -> void:
-	if not _holding_input:
-		_holding_input = true
-		InputAccumulation.hold()
-
-
-func _release_input() -> void:
-	if _holding_input:
-		_holding_input = false
-		InputAccumulation.release()

@@ -12,7 +12,7 @@ const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
 const InputAccumulation := preload("res://addons/dragimation/techniques/input_accumulation.gd")
 
 var _tool: DragimationTool
-var _holding_input: bool = false
+var _input: InputAccumulation = InputAccumulation.new()
 
 
 func _init(tool: DragimationTool) -> void:
@@ -31,14 +31,10 @@ func bar_ends() -> Vector2:
 # that handles a press may hold the first motions too, which Godot would
 # otherwise merge into one before the press reached the scrub.
 func _notification(what: int) -> void:
-	var over: bool = what == NOTIFICATION_MOUSE_ENTER
-	var leaves: bool = what in [NOTIFICATION_MOUSE_EXIT, NOTIFICATION_PREDELETE]
-	if over and not _holding_input:
-		_holding_input = true
-		InputAccumulation.hold()
-	elif leaves and _holding_input:
-		_holding_input = false
-		InputAccumulation.release()
+	if what == NOTIFICATION_MOUSE_ENTER:
+		_input.set_held(true)
+	elif what in [NOTIFICATION_MOUSE_EXIT, NOTIFICATION_PREDELETE]:
+		_input.set_held(false)
 
 
 func _process(_delta: float) -> void:

@@ -121,7 +121,7 @@ func end_stroke() -> bool:
 		_fail(ERR_UNCONFIGURED, "No stroke was being drawn.")
 		return false
 	_drawing = false
-	_release_input()
+	_input.set_held(false)
 	_stroke.retime(_recorded())
 	if _stroke.size() < 2 or _stroke.times[-1] <= _stroke.times[0]:
 		cancel()
