@@ -6,6 +6,7 @@ extends "res://tests/runner/test_case.gd"
 
 const EventTiming := preload("res://addons/dragimation/techniques/event_timing.gd")
 const InputAccumulation := preload("res://addons/dragimation/techniques/input_accumulation.gd")
+const PointerModel := preload("res://tests/support/pointer_model.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
@@ -317,7 +318,6 @@ func test_a_slow_hand_after_a_stall_keeps_the_pace_the_bursts_after_it_show() ->
 	# is the hand's. The stalled burst's events take that pace, not a report
 	# period or a frame each: the time from its first event to its last
 	# within a quarter frame of the truth, at every frame phase.
-	const PointerModel := preload("res://tests/support/pointer_model.gd")
 	for phase: int in 5:
 		var model: PointerModel = PointerModel.new()
 		model.fps = 144.0
@@ -392,3 +392,33 @@ func test_a_frame_the_hand_rested_in_is_not_spread_over() -> void:
 	var window_start: float = 0.685 - EventTiming.LATENCY
 	assert_true(got[33] - 5.0 >= window_start, "its first event at %.3f s" % (got[33] - 5.0))
 	assert_true(got[47] - 5.0 <= 0.785 + 1e-9, "its last event at %.3f s" % (got[47] - 5.0))
+
+
+func test_a_hand_slowing_and_speeding_up_keeps_the_report_clock() -> void:
+	# A hand on a whole-pixel 125 Hz mouse at 144 fps, fast (1.7 px a
+	# report) then slow (0.65 px: it skips reports) and fast and slow again,
+	# as on a short timeline: each event comes on its own, within a frame
+	# after it happened, so its report is known. The fast stretches are a
+	# second apart, and the slow step into the second one skipped a report:
+	# every event stays on its own report, within a quarter of one, at every
+	# frame phase.
+	var worst: float = 0.0
+	var count: int = 0
+	for phase: int in 5:
+		var model: PointerModel = PointerModel.new()
+		model.fps = 144.0
+		model.frame_phase = phase / 5.0
+		var hand: Callable = func(t: float) -> Vector2:
+			var s: float = TargetTiming.source_at(t, TARGET_KEYS, SOURCE_KEYS)
+			return Vector2(10.0 + 130.0 * s, 10.0)
+		var events: Array[Dictionary] = model.deliver(hand, TARGET_KEYS[-1] + 0.08)
+		var timing: EventTiming = EventTiming.new()
+		for e: Dictionary in events:
+			timing.add(10.0 + e.arrival, e.burst, e.at, e.kind == "motion")
+		var got: PackedFloat64Array = timing.times(timing.period())
+		for i: int in events.size():
+			if events[i].kind == "motion":
+				worst = maxf(worst, absf(got[i] - 10.0 - events[i].t))
+				count += 1
+	assert_true(count > 800, "%d motions" % count)
+	assert_true(worst <= 0.25 / 125.0, "%.2f ms off at worst" % (worst * 1000.0))

@@ -29,6 +29,8 @@ extends RefCounted
 # at its end.
 enum Fill { SPREAD, START, END }
 
+const PaceLine := preload("res://addons/dragimation/techniques/pace_line.gd")
+
 ## The period assumed when the motion shows none: a 125 Hz mouse.
 const DEFAULT_PERIOD: float = 1.0 / 125.0
 ## The frame assumed when the bursts show none.
@@ -346,9 +348,10 @@ func _pace_beside(starts: PackedInt32Array, j: int, step: int, p: float) -> floa
 # of fast events: the one in the middle of those that do puts the run's
 # events on it. The clock ticks on through rests and slow stretches (which
 # skip reports): every other event goes to the report nearest where it was
-# placed, in its window, on the grid found over the longest run. Where no
-# grid passes (the clock was not steady), each half of the run is tried on
-# its own, and events that fit no grid stay where they were placed.
+# placed, in its window, on the clock through every run's grid
+# (_joint_grid). Where no grid passes (the clock was not steady), each half
+# of the run is tried on its own, and events that fit no grid stay where
+# they were placed.
 func _on_report_clock(
 	times: PackedFloat64Array, earliest: PackedFloat64Array, latest: PackedFloat64Array, p: float
 ) -> void:
@@ -360,12 +363,9 @@ func _on_report_clock(
 		_fit_run(times, earliest, latest, p, run, grids)
 	if grids.is_empty():
 		return
-	var best: PackedFloat64Array = grids[0]
-	for grid: PackedFloat64Array in grids:
-		if grid[2] > best[2]:
-			best = grid
-	var start: float = best[0]
-	var q: float = best[1]
+	var clock: PackedFloat64Array = _joint_grid(grids)
+	var start: float = clock[0]
+	var q: float = clock[1]
 	for k: int in n:
 		# An event with its own exact time is where it happened already.
 		if not _motions[k] or times[k] != placed[k] or _bursts[k] < 0:
@@ -379,9 +379,47 @@ func _on_report_clock(
 			times[k] = t
 
 
+# The report clock through the grids of every run (each [first report,
+# period, events]): one run pins the period to a part of a frame over its
+# length, which a second away adds up to several milliseconds; runs far
+# apart pin it far closer. So the line through the reports of every run,
+# each run's first report the whole number of periods from the longest
+# run's that is nearest, where that line keeps each run's reports within a
+# quarter period of its own grid; otherwise the longest run's grid.
+# Returns [a report's time, the period].
+static func _joint_grid(grids: Array[PackedFloat64Array]) -> PackedFloat64Array:
+	var best: PackedFloat64Array = grids[0]
+	for grid: PackedFloat64Array in grids:
+		if grid[2] > best[2]:
+			best = grid
+	var fallback: PackedFloat64Array = PackedFloat64Array([best[0], best[1]])
+	var offsets: PackedFloat64Array = PackedFloat64Array()
+	var ticks: PackedFloat64Array = PackedFloat64Array()
+	var at: PackedFloat64Array = PackedFloat64Array()
+	for grid: PackedFloat64Array in grids:
+		var offset: float = roundf((grid[0] - best[0]) / best[1])
+		offsets.append(offset)
+		for i: int in int(grid[2]):
+			ticks.append(offset + i)
+			at.append(grid[0] + grid[1] * i)
+	var line: PackedFloat64Array = PaceLine.fit(at, ticks, 0, ticks.size())
+	if is_nan(line[0]) or absf(line[1] - best[1]) > GRID_SEARCH * best[1]:
+		return fallback
+	for g: int in grids.size():
+		var grid: PackedFloat64Array = grids[g]
+		for i: float in [0.0, grid[2] - 1.0]:
+			var own: float = grid[0] + grid[1] * i
+			if absf(line[0] + line[1] * (offsets[g] + i) - own) > 0.25 * best[1]:
+				return fallback
+	return PackedFloat64Array([line[0], line[1]])
+
+
 # The runs of fast motion (first, end): events one report apart, no rest
 # between (placed: where they were placed at period p); each starts with
-# the event before its first fast one, which stepped into its first report.
+# the event before its first fast one, which stepped into its first report,
+# unless that step (or the last one) was a pixel or less: a slow hand
+# speeding up (or slowing down) skipped a report there, however fast the
+# hand around.
 func _fast_runs(placed: PackedFloat64Array, p: float) -> Array[Vector2i]:
 	var out: Array[Vector2i] = []
 	var n: int = placed.size()
@@ -397,9 +435,20 @@ func _fast_runs(placed: PackedFloat64Array, p: float) -> Array[Vector2i]:
 		var end: int = i + 1
 		while end < n and fast[end] and placed[end] - placed[end - 1] <= REST_REPORTS * p:
 			end += 1
-		out.append(Vector2i(i - 1, end))
+		var first: int = i - 1
+		while first + 1 < end and _step(first + 1) <= 1.0:
+			first += 1
+		var last: int = end
+		while last - 1 > first and _step(last - 1) <= 1.0:
+			last -= 1
+		out.append(Vector2i(first, last))
 		i = end
 	return out
+
+
+# How far the pointer went from the event before i to event i, in pixels.
+func _step(i: int) -> float:
+	return _positions[i].distance_to(_positions[i - 1])
 
 
 # True when the hand was fast around event i: the events near it stepped
