@@ -422,3 +422,45 @@ func test_a_hand_slowing_and_speeding_up_keeps_the_report_clock() -> void:
 				count += 1
 	assert_true(count > 800, "%d motions" % count)
 	assert_true(worst <= 0.25 / 125.0, "%.2f ms off at worst" % (worst * 1000.0))
+
+
+func test_a_slow_hand_setting_off_in_a_stalled_press_takes_the_pace_after_it() -> void:
+	# The hand sets off 0.05 s after the press, slowly (a pixel every 2.8
+	# reports), while the frame that handles the press stalls for 0.15 s;
+	# at 60 fps after it a pixel comes every frame or two, so a burst of one
+	# event often follows an empty frame. That gap is the hand's own (give
+	# or take a frame), not a rest: the stalled burst's events take the pace
+	# of the bursts after it, not a report period each. The time from its
+	# first event to its last within a quarter frame of the truth, at every
+	# frame phase.
+	for phase: int in 5:
+		var model: PointerModel = PointerModel.new()
+		model.fps = 60.0
+		model.stall_at_press = 0.15
+		model.frame_phase = phase / 5.0
+		var hand: Callable = func(t: float) -> Vector2:
+			return Vector2(100.0 + 45.0 * maxf(0.0, t - 0.05), 50.0)
+		var events: Array[Dictionary] = model.deliver(hand, 1.0)
+		var timing: EventTiming = EventTiming.new()
+		var stalled: PackedInt32Array = PackedInt32Array()
+		var handed: int = -1
+		for e: Dictionary in events:
+			var i: int = timing.add(10.0 + e.arrival, e.burst, e.at, e.kind == "motion")
+			if e.kind == "motion" and (stalled.is_empty() or e.burst == handed):
+				handed = e.burst
+				stalled.append(i)
+		var got: PackedFloat64Array = timing.times(timing.period())
+		assert_true(
+			stalled.size() >= 3,
+			"phase %d: %d events in the stalled frame" % [phase, stalled.size()]
+		)
+		if stalled.size() < 3:
+			return
+		var first: int = stalled[0]
+		var last: int = stalled[-1]
+		assert_almost_eq(
+			got[last] - got[first],
+			events[last].t - events[first].t,
+			TOLERANCE,
+			"phase %d: the stalled burst's span" % phase
+		)

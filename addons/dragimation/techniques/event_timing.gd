@@ -196,7 +196,9 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 			continue
 		var span: float = p
 		if fills[j] != Fill.SPREAD:
-			var paced: float = _pace_beside(starts, j, -1 if fills[j] == Fill.START else 1, p)
+			var paced: float = _pace_beside(
+				starts, j, -1 if fills[j] == Fill.START else 1, p, frame
+			)
 			if not is_nan(paced):
 				span = paced
 		var spans: PackedFloat64Array = _spans(
@@ -314,9 +316,10 @@ func _place_group(
 # over PACE_SPAN of motion or up to a rest or a press. A slow hand crosses a
 # pixel every few reports, so a burst with one or two of its events often
 # comes after frames with none: the time since the burst before is then the
-# hand's own; a fast one brings an event a report. At least p; NAN where no
-# such burst is there.
-func _pace_beside(starts: PackedInt32Array, j: int, step: int, p: float) -> float:
+# hand's own, give or take a frame (frame: the editor's), so a rest is a gap
+# of more than REST_REPORTS reports an event beyond that frame; a fast hand
+# brings an event a report. At least p; NAN where no such burst is there.
+func _pace_beside(starts: PackedInt32Array, j: int, step: int, p: float, frame: float) -> float:
 	var count: int = starts.size() - 1
 	var spent: float = 0.0
 	var events: int = 0
@@ -329,7 +332,7 @@ func _pace_beside(starts: PackedInt32Array, j: int, step: int, p: float) -> floa
 		if _bursts[first] < 0 or _motions_in(first, n) != n or not _motions[first - 1]:
 			break
 		var gap: float = _arrivals[first] - _arrivals[starts[k - 1]]
-		if not (gap > 0.0) or gap > REST_REPORTS * p * n:
+		if not (gap > 0.0) or gap > REST_REPORTS * p * n + frame:
 			break
 		spent += gap
 		events += n
