@@ -44,8 +44,14 @@ const MODELS: Dictionary = {
 	# A quick reaction: the hand sets off 0.05 s after the press, while the
 	# frame that handles the press stalls for 0.15 s.
 	"reaction_quick":
+	{
+		"rate": 125.0,
+		"pixels": true,
+		"lag_s": 0.05,
+		"frame_s": 1.0 / 60.0,
+		"stall_at_press_s": 0.15,
+	},
 	# A perfect hand on a 125 Hz whole-pixel mouse: where a feature starts
-	{"rate": 125.0, "pixels": true, "lag_s": 0.05, "frame_s": 1.0 / 60.0, "stall_at_press_s": 0.15},
 	# slowly (a crouch) its first pixel comes several reports after it left.
 	"slow_start": {"rate": 125.0, "pixels": true, "frame_s": 1.0 / 60.0},
 	"human":
