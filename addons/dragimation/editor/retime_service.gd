@@ -115,6 +115,8 @@ func apply_timing_to(
 		player, player.get_animation(to_name), reuse.map, "reuse", settings, false
 	)
 	var name: String = "Dragimation: apply the timing of '%s' to '%s'" % [from_name, to_name]
+	# The length the timing was scaled to: the clip's before the timing changes it.
+	var to_length: float = player.get_animation(to_name).length
 	var done: DragimationOutcome = _commit_planned(player, to_name, planned, name)
 	if not done.is_ok():
 		return done
@@ -123,7 +125,7 @@ func apply_timing_to(
 		said.append(
 			(
 				"The timing of '%s' (%.3f s) was scaled to the length of '%s' (%.3f s)."
-				% [from_name, reuse.from_length, to_name, player.get_animation(to_name).length]
+				% [from_name, reuse.from_length, to_name, to_length]
 			)
 		)
 	if not String(done.value).is_empty():

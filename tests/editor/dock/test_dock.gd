@@ -199,6 +199,36 @@ func test_apply_to_says_what_it_did_keeps_the_choice_and_refuses_with_the_clips_
 	player.get_animation_library(&"").remove_animation(&"copy")
 
 
+# Scrolled down to Apply as an animator does, the confirmation shows whole,
+# however many lines it takes (the dock scrolls to it when it outgrows its room).
+func test_apply_to_shows_the_whole_confirmation() -> void:
+	var player: AnimationPlayer = _tool.player
+	var slow: Animation = _tool.get_animation().duplicate(true)
+	slow.length = 3.0
+	player.get_animation_library(&"").add_animation(&"a_much_slower_bounce_of_the_ball", slow)
+	_tool.set_animation(&"bounce")
+	_fixture.perform([0.0, 1.0, 2.0], [0.0, 0.7, 2.3])
+	var scroll: ScrollContainer = _dock.get_child(0) as ScrollContainer
+	_plugin._on_toggled(true)
+	await _frames(3)
+	scroll.scroll_vertical = int(scroll.get_v_scroll_bar().max_value)
+	await _frames(3)
+	assert_true(
+		scroll.get_global_rect().encloses(_panel._apply_to.get_global_rect()), "Apply shows"
+	)
+	_pick(_panel._targets, "a_much_slower_bounce_of_the_ball")
+	_panel._on_apply_to_pressed()
+	await _frames(4)
+	assert_has(_panel.result.text, "was scaled to the length of")
+	assert_gt(_panel.result.get_line_count(), 2, "more lines than the room kept")
+	assert_true(
+		scroll.get_global_rect().encloses(_panel.result.get_global_rect()),
+		"%s shows %s" % [scroll.get_global_rect(), _panel.result.get_global_rect()]
+	)
+	assert_true(_fixture.history().undo())
+	player.get_animation_library(&"").remove_animation(&"a_much_slower_bounce_of_the_ball")
+
+
 # A clip with no tracks at all has nothing to check nor time: said so, by
 # whatever Time is set to, and nothing changes.
 func test_apply_to_a_clip_without_tracks_says_it_has_none() -> void:

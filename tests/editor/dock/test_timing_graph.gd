@@ -102,6 +102,69 @@ func test_a_beat_dragged_into_a_neighbour_stays_a_frame_from_it() -> void:
 	assert_almost_eq(graph.drag_limit(2, 1.0), 2.0 + 1.0 / 24.0, 1e-9, "the last one too")
 
 
+# While a beat is dragged the curve follows it: the spans to its neighbours
+# stretch as the drop will stretch them, the neighbours and what lies beyond
+# them stay; dropped, the timing as kept.
+func test_the_curve_follows_a_dragged_beat() -> void:
+	var graph: Control = TimingGraph.new()
+	graph.size = Vector2(400, 300)
+	add_child_autofree(graph)
+	graph.set_timing(
+		PackedFloat64Array([0.0, 1.0, 2.0, 3.0]),
+		PackedFloat64Array([0.0, 1.0, 2.0, 3.0]),
+		PackedFloat64Array([0.0, 1.0, 2.0, 3.0]),
+		PackedFloat64Array([0.0, 1.0, 2.0, 3.0])
+	)
+	_press(graph, graph.to_screen(1.0, 1.0), MOUSE_BUTTON_LEFT, true)
+	_move(graph, graph.to_screen(1.5, 1.0))
+	assert_almost_eq(graph.shown_playback(1.0), 1.5, 1e-5, "the beat where it is dragged")
+	assert_almost_eq(graph.shown_playback(0.5), 0.75, 1e-5, "the span before it stretches")
+	assert_almost_eq(graph.shown_playback(1.5), 1.75, 1e-5, "the span after it shrinks")
+	assert_eq(graph.shown_playback(0.0), 0.0, "the beat before stays")
+	assert_eq(graph.shown_playback(2.0), 2.0, "the beat after stays")
+	assert_eq(graph.shown_playback(2.5), 2.5, "beyond it nothing moves")
+	var curve: Array = graph.drawn_curve()
+	assert_eq(curve[1], PackedFloat64Array([0.0, 1.0, 2.0, 3.0]), "through every tuple")
+	assert_almost_eq(curve[0][1], 1.5, 1e-5, "and through the beat where it is dragged")
+	# The last beat has no neighbour after it: the clip's end goes with it.
+	_press(graph, graph.to_screen(1.5, 1.0), MOUSE_BUTTON_LEFT, false)
+	assert_eq(graph.shown_playback(1.0), 1.0, "dropped: the timing as kept")
+	_press(graph, graph.to_screen(3.0, 3.0), MOUSE_BUTTON_LEFT, true)
+	_move(graph, graph.to_screen(3.5, 3.0))
+	assert_almost_eq(graph.shown_playback(3.0), 3.5, 1e-5)
+	assert_almost_eq(graph.shown_playback(2.5), 2.75, 1e-5)
+	_press(graph, graph.to_screen(3.5, 3.0), MOUSE_BUTTON_LEFT, false)
+
+
+# A beat between two tuples of the map (a map simplified to fewer tuples
+# than keys): dragging its neighbour bends the curve at the beat, which the
+# drop keeps where it is, so the curve still passes through it.
+func test_a_beat_inside_a_span_stays_on_the_curve_while_its_neighbour_is_dragged() -> void:
+	var graph: Control = TimingGraph.new()
+	graph.size = Vector2(400, 300)
+	add_child_autofree(graph)
+	graph.set_timing(
+		PackedFloat64Array([0.0, 1.0, 2.0]),
+		PackedFloat64Array([0.0, 0.7, 2.3]),
+		PackedFloat64Array([0.0, 0.5, 1.0, 2.0]),
+		PackedFloat64Array([0.0, 0.35, 0.7, 2.3])
+	)
+	_press(graph, graph.to_screen(0.7, 1.0), MOUSE_BUTTON_LEFT, true)
+	_move(graph, graph.to_screen(0.5, 1.0))
+	var curve: Array = graph.drawn_curve()
+	var playback: PackedFloat64Array = curve[0]
+	var source: PackedFloat64Array = curve[1]
+	var found: int = -1
+	for i: int in playback.size():
+		if absf(playback[i] - 0.35) < 1e-9:
+			found = i
+	assert_ne(found, -1, "a vertex where the neighbour is: %s" % playback)
+	if found >= 0:
+		assert_almost_eq(source[found], 0.5, 1e-9, "at the neighbour's source time")
+	_press(graph, graph.to_screen(0.5, 1.0), MOUSE_BUTTON_LEFT, false)
+	assert_eq(graph.drawn_curve()[0], PackedFloat64Array([0.0, 0.7, 2.3]), "dropped: as kept")
+
+
 # Beats authored nearer than a frame: a drag may part them, never bring
 # them closer, and never swaps them.
 func test_beats_nearer_than_a_frame_only_part() -> void:

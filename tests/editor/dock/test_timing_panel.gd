@@ -363,6 +363,30 @@ func test_apply_this_timing_to_another_animation() -> void:
 	player.get_animation_library(&"").remove_animation(&"slow")
 
 
+# The timing is scaled to the other clip's length as it was, and the line
+# says that length, not the one the timing then gives the clip.
+func test_apply_to_says_the_length_it_scaled_the_timing_to() -> void:
+	var player: AnimationPlayer = _tool.player
+	var bounce: Animation = _tool.get_animation()
+	var slow: Animation = bounce.duplicate(true)
+	slow.length = 3.0
+	player.get_animation_library(&"").add_animation(&"slow", slow)
+	_tool.set_animation(&"bounce")
+	assert_eq(_fixture.perform([0.0, 1.0, 2.0], [0.0, 0.7, 2.3]), OK, _tool.message)
+	_panel._targets.select(0)
+	_panel._apply_to.pressed.emit()
+	assert_eq(
+		_panel.result.text,
+		(
+			"Applied the timing of 'bounce' to 'slow'. The timing of 'bounce' (2.000 s) was "
+			+ "scaled to the length of 'slow' (3.000 s)."
+		)
+	)
+	assert_almost_eq(slow.length, 3.45, 1e-5, "the timing then made it longer")
+	assert_true(_fixture.history().undo())
+	player.get_animation_library(&"").remove_animation(&"slow")
+
+
 func test_a_kept_timing_that_cannot_be_read_is_said_and_kept_until_replaced() -> void:
 	var animation: Animation = _tool.get_animation()
 	var before: Array = Fixtures.dump(animation)

@@ -3,7 +3,8 @@ extends Label
 ## A line of the dock that says something beside what it is about: what to
 ## do next (dim), a note, or a refusal (red). It wraps, and keeps room for
 ## its lines whether it says anything or not, so a message that comes or
-## goes does not move the controls under the pointer; a longer one grows it.
+## goes does not move the controls under the pointer; a longer one grows it,
+## and bring_into_view scrolls the dock to show the whole of it.
 
 ## What a line says, by how it shows.
 enum Kind { HINT, NOTE, ERROR }
@@ -42,3 +43,17 @@ func say(line: String, how: Kind, detail: String = "") -> void:
 	kind = how
 	modulate = COLORS[how]
 	tooltip_text = detail if not detail.is_empty() else line
+
+
+## Once the line has its size (a frame on), scrolls the nearest
+## ScrollContainer above it as little as shows the whole line: a message
+## longer than the room kept grows below what the dock shows.
+func bring_into_view() -> void:
+	if not is_inside_tree():
+		return
+	await get_tree().process_frame
+	var parent: Node = get_parent() if is_inside_tree() else null
+	while parent != null and not parent is ScrollContainer:
+		parent = parent.get_parent()
+	if parent != null:
+		(parent as ScrollContainer).ensure_control_visible(self)

@@ -183,14 +183,57 @@ func drag_label() -> String:
 ## What is written under span i of the map (when it is wide enough): its
 ## speed against the authored pace, "x0.50"; nothing at the authored pace.
 func span_label(i: int) -> String:
-	var speed: float = span_speed(i)
-	return "" if absf(speed - 1.0) < 0.005 else "x%.2f" % speed
+	return _speed_label(span_speed(i))
 
 
 ## The acted speed of span i of the map: source seconds per playback second
 ## (1 is the authored pace, 0 a hold).
 func span_speed(i: int) -> float:
 	return (_source[i + 1] - _source[i]) / (_playback[i + 1] - _playback[i])
+
+
+## Where playback time playback is drawn now: itself, but while a beat is
+## dragged the spans to its neighbouring beats stretch as the drop will
+## stretch them (beat_edits.gd: the neighbours stay, the clip's start is the
+## first beat's neighbour, past the last beat everything shifts with it), so
+## the curve follows the beat under the pointer.
+func shown_playback(playback: float) -> float:
+	if _drag < 0:
+		return playback
+	var knots: PackedFloat64Array = _drag_knots()
+	var beat: float = knots[1]
+	# The neighbour on playback's side of the beat (NAN: none, all that side shifts).
+	var side: float = knots[0] if playback <= beat else knots[2]
+	if is_nan(side):
+		return playback + _drag_to - beat
+	# At or beyond the neighbour nothing moves.
+	if (playback - side) * (beat - side) <= 0.0:
+		return playback
+	return side + (playback - side) * (_drag_to - side) / (beat - side)
+
+
+## The curve as drawn, [playback, source]: the map's tuples at
+## shown_playback, and while a beat is dragged a vertex more wherever the
+## beat or a neighbour it stretches to sits inside a span of the map (the
+## stretch bends the span there).
+func drawn_curve() -> Array[PackedFloat64Array]:
+	var knots: PackedFloat64Array = PackedFloat64Array()
+	if _drag >= 0:
+		for k: float in _drag_knots():
+			if not is_nan(k):
+				knots.append(k)
+	var playback: PackedFloat64Array = PackedFloat64Array()
+	var source: PackedFloat64Array = PackedFloat64Array()
+	for i: int in _source.size():
+		if i > 0:
+			for k: float in knots:
+				if k > _playback[i - 1] and k < _playback[i]:
+					var u: float = (k - _playback[i - 1]) / (_playback[i] - _playback[i - 1])
+					playback.append(shown_playback(k))
+					source.append(lerpf(_source[i - 1], _source[i], u))
+		playback.append(shown_playback(_playback[i]))
+		source.append(_source[i])
+	return [playback, source]
 
 
 ## Where a drag of beat index to playback would leave it: at least min_gap
@@ -262,11 +305,15 @@ func _draw() -> void:
 	var top: float = maxf(_playback[_playback.size() - 1], _source[_source.size() - 1])
 	draw_dashed_line(to_screen(0.0, 0.0), to_screen(top, top), Color(0.5, 0.5, 0.5), 1.0, 4.0)
 	var font: Font = get_theme_default_font()
-	for i: int in _source.size() - 1:
-		var a: Vector2 = to_screen(_playback[i], _source[i])
-		var b: Vector2 = to_screen(_playback[i + 1], _source[i + 1])
-		draw_line(a, b, _speed_color(span_speed(i)), 2.0, true)
-		var label: String = span_label(i)
+	var curve: Array[PackedFloat64Array] = drawn_curve()
+	var p: PackedFloat64Array = curve[0]
+	var q: PackedFloat64Array = curve[1]
+	for i: int in p.size() - 1:
+		var a: Vector2 = to_screen(p[i], q[i])
+		var b: Vector2 = to_screen(p[i + 1], q[i + 1])
+		var speed: float = (q[i + 1] - q[i]) / (p[i + 1] - p[i])
+		draw_line(a, b, _speed_color(speed), 2.0, true)
+		var label: String = _speed_label(speed)
 		if b.x - a.x > 56.0 and font != null and not label.is_empty():
 			draw_string(font, (a + b) * 0.5 + Vector2(6, 14), label, 0, -1, 11)
 	for i: int in _beat_now.size():
@@ -287,7 +334,7 @@ func _draw() -> void:
 		var y: float = clampf(at.y - 10.0, plot.position.y + 12.0, plot.end.y - 4.0)
 		draw_string(font, Vector2(x, y), text, 0, -1, 11)
 	if font != null:
-		var end_p: float = _playback[_playback.size() - 1]
+		var end_p: float = shown_playback(_playback[_playback.size() - 1])
 		var end_s: float = _source[_source.size() - 1]
 		var x_end: float = to_screen(end_p, 0.0).x
 		draw_string(font, Vector2(x_end - 16.0, size.y - 4.0), "%.2f s" % end_p, 0, -1, 10)
@@ -334,6 +381,22 @@ func _plot_rect() -> Rect2:
 	var room: Vector2 = Vector2(AXIS_ROOM, AXIS_ROOM)
 	var inner: Vector2 = (size - room - Vector2(6.0, 6.0)).max(Vector2(1.0, 1.0))
 	return Rect2(Vector2(AXIS_ROOM, 6.0), inner)
+
+
+# The dragged beat's neighbour before it (the clip's start for the first
+# beat, NAN for a first beat at the start), its playback time, and its
+# neighbour after it (NAN for the last beat), in seconds (a Vector3's 32
+# bits would move the knees off the map's tuples).
+func _drag_knots() -> PackedFloat64Array:
+	var beat: float = _beat_now[_drag]
+	var before: float = _beat_now[_drag - 1] if _drag > 0 else (0.0 if beat > 0.0 else NAN)
+	var after: float = _beat_now[_drag + 1] if _drag + 1 < _beat_now.size() else NAN
+	return PackedFloat64Array([before, beat, after])
+
+
+# "x0.50" for a span acted at half the authored pace; nothing at that pace.
+static func _speed_label(speed: float) -> String:
+	return "" if absf(speed - 1.0) < 0.005 else "x%.2f" % speed
 
 
 static func _speed_color(speed: float) -> Color:

@@ -258,3 +258,5 @@ func _show_result(done: DragimationOutcome) -> void:
 	refresh()
 	var kind: MessageLine.Kind = MessageLine.Kind.NOTE if done.is_ok() else MessageLine.Kind.ERROR
 	result.say(done.value if done.is_ok() else done.message, kind)
+	# The line is the dock's last: a long one would run past its bottom.
+	result.bring_into_view()
