@@ -8,8 +8,9 @@ extends RefCounted
 ## is a 3D drag, then the dock's timing graph: it writes where a beat is and
 ## where to drag it (graph.json), waits for the shell's drag and reports the
 ## beat edit; then shows Time: Checked tracks, writes where the Post track's
-## box is (tracks.json) and reports what the shell's click checked. Files go
-## to DRAGIMATION_WINDOWED_DIR.
+## box is (tracks.json) and reports what the shell's click checked. Mode lag
+## is the 2D drag with the plugin timed apart from the renderer
+## (lag_probe.gd, written to lag.json). Files go to DRAGIMATION_WINDOWED_DIR.
 
 const DefaultSettings := preload("res://tests/support/default_settings.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
@@ -17,6 +18,7 @@ const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
 const TrackScope := preload("res://addons/dragimation/retime/track_scope.gd")
 const TrackListProbe := preload("res://tests/editor/dock/track_list_probe.gd")
+const LagProbe := preload("res://tests/windowed/lag_probe.gd")
 const SCENE_3D: String = "res://tests/editor/scenes/ball_3d.tscn"
 const SCENE_2D: String = "res://tests/editor/scenes/ball_2d.tscn"
 ## Source time the performer should show at each tenth of a second of a 2.2 s drag.
@@ -31,7 +33,7 @@ func run(plugin: EditorPlugin) -> void:
 	settings.apply()
 	var out_dir: String = OS.get_environment("DRAGIMATION_WINDOWED_DIR")
 	var mode: String = OS.get_environment("DRAGIMATION_WINDOWED_MODE")
-	var is_2d: bool = mode in ["2d", "coin"]
+	var is_2d: bool = mode in ["2d", "coin", "lag"]
 	var is_scrub: bool = mode == "scrub"
 	var is_sketch: bool = mode == "sketch"
 	var is_asset: bool = mode in ["coin", "fox"]
@@ -150,6 +152,7 @@ func run(plugin: EditorPlugin) -> void:
 		out_dir.path_join("plan.json"),
 		{"points": plan, "sources": sources, "keys_before": before, "debug": debug}
 	)
+	var probe: RefCounted = LagProbe.install(plugin, origin) if mode == "lag" else null
 	plugin.update_overlays()
 	var matched_message: String = ""
 	# The shell performs the plan once per pause; each retime is undone
@@ -226,6 +229,8 @@ func run(plugin: EditorPlugin) -> void:
 	result.keys_after = _times(animation)
 	result.erase("arrivals")
 	result.erase("acted")
+	if probe != null:
+		probe.write(out_dir.path_join("lag.json"))
 	_write(out_dir.path_join("result.json"), result)
 	while not FileAccess.file_exists(out_dir.path_join("done")) and waited < 240.0:
 		await tree.create_timer(0.2).timeout
@@ -374,7 +379,7 @@ func _feature(scene: Node, mode: String) -> Node:
 			return scene.get_node("Sprite2D")
 		"fox":
 			return scene.find_children("*", "Skeleton3D", true, false)[0]
-		"2d":
+		"2d", "lag":
 			return scene.get_node("Coin")
 	return scene.get_node("Ball")
 

@@ -26,7 +26,7 @@ set_view() {
 		DISPLAY="$display" xdotool key f
 		sleep 0.5
 		DISPLAY="$display" xdotool click --repeat 14 --delay 60 4
-	elif [ "$mode" != "2d" ]; then
+	elif [ "$mode" != "2d" ] && [ "$mode" != "lag" ]; then
 		DISPLAY="$display" xdotool key KP_1
 		sleep 0.5
 		# Zoom out until the 6 m wide path spans most of the viewport.
@@ -109,6 +109,7 @@ windowed_drag() {
 		return 1
 	fi
 	cp "$work/result.json" "$out/${mode}_result.json"
+	[ -f "$work/lag.json" ] && cp "$work/lag.json" "$out/${mode}_lag.json"
 	cp "$work/plan.json" "$out/${mode}_plan.json"
 	for f in "$work"/result_*.json; do
 		cp "$f" "$out/${mode}_$(basename "$f")"
