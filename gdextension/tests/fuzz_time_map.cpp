@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "core/drag_projector.h"
 #include "core/key_retimer.h"
+#include "core/map_code.h"
 #include "core/map_compose.h"
 #include "core/map_simplify.h"
 #include "core/motion_path.h"
@@ -58,6 +60,14 @@ void check_at(bool ok, const char *what, int line) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
 	using namespace dragimation;
+	{
+		// Any bytes as a coded timing: read or refused, never a crash, and
+		// what is read is a finalized map.
+		TimeMap any;
+		if (decode_map(std::string(reinterpret_cast<const char *>(data), size), 1 + size % 16, 1e5, &any).ok()) {
+			check(any.finalized() && any.size() == 1 + size % 16);
+		}
+	}
 	Reader r{data, size};
 	TimeMap map;
 	const int tuples = count(r.next(), 32);
@@ -92,6 +102,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
 			}
 			check(simple.size() <= map.size());
 		}
+		// Coded and decoded, every time comes back bit for bit.
+		TimeMap back;
+		check(decode_map(code_map(map, 1e5), map.size(), 1e5, &back).ok());
+		check(back.size() == map.size());
+		check(std::memcmp(back.source().data(), map.source().data(), map.size() * sizeof(double)) == 0);
+		check(std::memcmp(back.playback().data(), map.playback().data(), map.size() * sizeof(double)) == 0);
 		TimeMap twice;
 		if (compose_maps(map, map, &twice).ok()) {
 			for (std::size_t i = 1; i < twice.size(); ++i) {

@@ -223,7 +223,7 @@ func test_malformed_records_are_refused() -> void:
 	var cases: Dictionary = {
 		"not a dictionary": "timing",
 		"format": _with(data, "format", "other"),
-		"version": _with(data, "version", 5),
+		"version": _with(data, "version", 6),
 		"length": _with(data, "original_length", NAN),
 		"map": bad_map,
 		"tracks type": _with(data, "tracks", {}),
@@ -407,7 +407,7 @@ func test_a_packed_timing_reads_back_exactly_within_the_tolerance() -> void:
 	TimingPass.apply(a, planned.value)
 	var kept: DragimationTimeMap = DragimationTiming.read(a).value.map_for()
 	var data: Dictionary = a.get_meta(DragimationTiming.META_KEY)
-	assert_eq(data.version, 4)
+	assert_eq(data.version, 5)
 	assert_eq(typeof(data.timings[0].data), TYPE_STRING, "a timing is packed")
 	assert_eq(ResourceSaver.save(a, SAVED), OK)
 	var back: Animation = ResourceLoader.load(SAVED, "", ResourceLoader.CACHE_MODE_IGNORE)
@@ -432,6 +432,36 @@ func test_a_damaged_packed_timing_is_refused_and_changes_nothing() -> void:
 	var data: Dictionary = good.get_meta(DragimationTiming.META_KEY)
 	var entry: Dictionary = data.timings[0]
 	var text: String = entry.data
+	var stream: PackedByteArray = Marshalls.base64_to_raw(text)
+	var longer: PackedByteArray = stream.duplicate()
+	longer.append(0)
+	var first: PackedByteArray = stream.duplicate()
+	first[0] = 1
+	var cases: Dictionary = {
+		"cut short": _checked({"data": text.left(text.length() - 4)}),
+		"garbled": {"data": text.left(2) + ("A" if text[2] != "A" else "B") + text.substr(3)},
+		"count too high": {"count": entry.count + 1},
+		"count too low": {"count": entry.count - 1},
+		"count not a number": {"count": "4"},
+		"no check": {"check": null},
+		"not base64": _checked({"data": "!!!!"}),
+		"bytes after the last tuple": _checked({"data": Marshalls.raw_to_base64(longer)}),
+		"not started as a coded timing": _checked({"data": Marshalls.raw_to_base64(first)}),
+		"more tuples than its bytes hold": {"count": 1000000},
+	}
+	_assert_refused(data, m, cases)
+
+
+func test_a_damaged_packed_timing_of_format_four_is_refused_and_changes_nothing() -> void:
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 2.0, 3.0], [0.0, 0.4, 2.4, 2.9])
+	var good: Animation = Fixtures.every_track_kind()
+	TimingPass.apply(good, TimingPass.plan(good, m).value)
+	var kept: DragimationTimeMap = DragimationTiming.read(good).value.map_for()
+	var data: Dictionary = (good.get_meta(DragimationTiming.META_KEY) as Dictionary).duplicate(true)
+	data.version = 4
+	data.timings = [_format_four(kept)]
+	var entry: Dictionary = data.timings[0]
+	var text: String = entry.data
 	var cases: Dictionary = {
 		"cut short": {"data": text.left(text.length() - 4)},
 		"garbled": {"data": text.left(2) + ("A" if text[2] != "A" else "B") + text.substr(3)},
@@ -446,20 +476,27 @@ func test_a_damaged_packed_timing_is_refused_and_changes_nothing() -> void:
 		"bytes after the last tuple": _packed([0.0, 3.0], [0.0, 2.0], PackedByteArray([0])),
 		"a raw code with bits": _packed([0.0, 3.0], [0.0, 2.0], PackedByteArray(), 11),
 	}
-	for label: String in cases:
-		var bad: Dictionary = data.duplicate(true)
-		bad.timings[0].merge(cases[label], true)
-		var a: Animation = Fixtures.every_track_kind()
-		TimingPass.apply(a, TimingPass.plan(a, m).value)
-		a.set_meta(DragimationTiming.META_KEY, bad)
-		var before: Array = Fixtures.dump(a)
-		var read: DragimationOutcome = DragimationTiming.read(a)
-		assert_eq(read.error, ERR_INVALID_DATA, label)
-		assert_has(read.message, "timing map 0", label)
-		assert_eq(TimingPass.plan(a, m).error, ERR_INVALID_DATA, label)
-		assert_ne(TimingPass.reset_all(a).error, OK, label)
-		assert_eq(Fixtures.dump(a), before, label + ": nothing moved")
-		assert_eq(a.get_meta(DragimationTiming.META_KEY), bad, label + ": the record as it was")
+	_assert_refused(data, m, cases)
+
+
+func test_records_of_format_four_are_still_read() -> void:
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 1.0, 3.0], [0.0, 2.0, 2.5, 3.0])
+	var a: Animation = Fixtures.every_track_kind()
+	var authored: Array = Fixtures.dump(a)
+	TimingPass.apply(a, TimingPass.plan(a, m).value)
+	var kept: DragimationTimeMap = DragimationTiming.read(a).value.map_for()
+	var data: Dictionary = (a.get_meta(DragimationTiming.META_KEY) as Dictionary).duplicate(true)
+	data.version = 4
+	data.timings = [_format_four(kept)]
+	a.set_meta(DragimationTiming.META_KEY, data)
+	var read: DragimationOutcome = DragimationTiming.read(a)
+	assert_true(read.is_ok(), read.message)
+	assert_eq(read.value.map_for().get_source(), kept.get_source())
+	assert_eq(read.value.map_for().get_playback(), kept.get_playback())
+	var reset: DragimationOutcome = TimingPass.reset_all(a)
+	assert_eq(reset.error, OK, reset.message)
+	TimingPass.apply(a, reset.value)
+	assert_eq(Fixtures.dump(a), authored, "reset from format 4")
 
 
 func test_records_of_format_two_are_still_read() -> void:
@@ -513,8 +550,39 @@ func test_records_of_format_three_are_still_read() -> void:
 	assert_eq(Fixtures.dump(a), authored, "reset from format 3")
 
 
+# Each case merged into timing 0 of data is refused when read, planned over
+# or reset, and changes nothing.
+func _assert_refused(data: Dictionary, m: DragimationTimeMap, cases: Dictionary) -> void:
+	for label: String in cases:
+		var bad: Dictionary = data.duplicate(true)
+		bad.timings[0].merge(cases[label], true)
+		var a: Animation = Fixtures.every_track_kind()
+		TimingPass.apply(a, TimingPass.plan(a, m).value)
+		a.set_meta(DragimationTiming.META_KEY, bad)
+		var before: Array = Fixtures.dump(a)
+		var read: DragimationOutcome = DragimationTiming.read(a)
+		assert_eq(read.error, ERR_INVALID_DATA, label)
+		assert_has(read.message, "timing map 0", label)
+		assert_eq(TimingPass.plan(a, m).error, ERR_INVALID_DATA, label)
+		assert_ne(TimingPass.reset_all(a).error, OK, label)
+		assert_eq(Fixtures.dump(a), before, label + ": nothing moved")
+		assert_eq(a.get_meta(DragimationTiming.META_KEY), bad, label + ": the record as it was")
+
+
+# map's timing entry as format 4 wrote it (its varint stream, deflated).
+func _format_four(map: DragimationTimeMap) -> Dictionary:
+	var stream: PackedByteArray = Marshalls.base64_to_raw(map.pack(1e-5))
+	return _checked(
+		{
+			"count": map.size(),
+			"bytes": stream.size(),
+			"data": Marshalls.raw_to_base64(stream.compress(FileAccess.COMPRESSION_DEFLATE)),
+		}
+	)
+
+
 # A packed timing entry of source and playback, written here as the format
-# says (independently of the codec): every time raw (code 3 and its 8
+# 4 says (independently of the codec): every time raw (code 3 and its 8
 # bytes), then extra; raw_code replaces the raw code.
 func _packed(
 	source: Array, playback: Array, extra: PackedByteArray = PackedByteArray(), raw_code: int = 3

@@ -121,6 +121,22 @@
 				Replaces this map by the finalized map of [param count] tuples that [param base64] (from [method pack] with the same [param quantum]) holds. Refused with ERR_INVALID_DATA and a message, the map unchanged, when it is not base64, ends early, has bytes left over, holds an unknown code, a time that is not finite, or times that are not a finalized map; with ERR_INVALID_PARAMETER when [param quantum] is not a positive number of seconds up to 1.
 			</description>
 		</method>
+		<method name="pack_coded">
+			<return type="String" />
+			<param index="0" name="quantum" type="float" />
+			<description>
+				This finalized map coded exactly and compactly, in base64: its source times, then its playback times, arithmetic coded with adaptive probabilities; each time as its kind (on a grid of [param quantum] seconds or one of the four each ten times finer, the time before repeated, or raw) in the context of the kind before it, then on a grid the zigzag difference in its steps from the time before, raw the zigzag difference of its IEEE-754 bits from the time before's. [method unpack_coded] with the same [param quantum] reads every time back bit for bit. What the kept timing stores (format 5). Empty, with a message, when [param quantum] is not a positive number of seconds up to 1.
+			</description>
+		</method>
+		<method name="unpack_coded">
+			<return type="int" enum="Error" />
+			<param index="0" name="base64" type="String" />
+			<param index="1" name="count" type="int" />
+			<param index="2" name="quantum" type="float" />
+			<description>
+				Replaces this map by the finalized map of [param count] tuples that [param base64] (from [method pack_coded] with the same [param quantum]) holds. Refused with ERR_INVALID_DATA and a message, the map unchanged, when it is not base64, is too short for [param count] tuples, does not start as a coded timing does, ends early, has bytes left over, holds an unknown kind or length, a time that is not finite, or times that are not a finalized map; with ERR_INVALID_PARAMETER when [param quantum] is not a positive number of seconds up to 1.
+			</description>
+		</method>
 		<method name="scale_in_handles">
 			<return type="PackedFloat64Array" />
 			<param index="0" name="old_times" type="PackedFloat64Array" />

@@ -3,26 +3,28 @@ extends RefCounted
 ## back, with a strict check of that data: a record edited by hand or damaged
 ## is refused with what is wrong, never half read.
 ##
-## Format 4 (written): {"format": "dragimation-timing", "version": 4,
+## Format 5 (written): {"format": "dragimation-timing", "version": 5,
 ## "original_length", "tracks": [{"path", "type", "original", "now",
 ## "added", "timing"} (+ "in_x", "out_x" on a bezier track)], "timings":
-## [{"count", "bytes", "check", "data"}], "passes": [{"technique", "scope",
+## [{"count", "check", "data"}], "passes": [{"technique", "scope",
 ## "settings"}]}. Times a reset must give back exactly (original key times,
 ## bezier handle times) are stored as their IEEE-754 bit patterns
 ## (PackedInt64Array): Godot's text resources do not read most doubles back
-## bit for bit. A timing is packed, exactly (every time read back bit for
-## bit): its count of tuples; then its source times and its playback times,
-## each as a varint of (zigzag difference from the time before, in the units
-## of its grid) * 4 + its grid (0, 1, 2: multiples of 1e-5, 1e-7, 1e-9 s,
-## as the simplified map rounds them), 7 for the time before repeated (a
-## hold's), or 3 followed by the time's 8 bytes;
-## that stream ("bytes" long) deflated, in base64 ("data"), with the first
-## 16 hex digits of the SHA-256 of "data" ("check"). Format 3 (the same with
-## grids of 1e-7, 1e-9, 1e-11 s), format 2 (each timing
-## as {"source", "playback"}, PackedFloat64Arrays) and format 1 (every
-## pass's own map, one composed map for all tracks) are still read: in
-## format 1 each track's timing is rebuilt from the passes whose scope named
-## it.
+## bit for bit. A timing is coded exactly (every time read back bit for
+## bit) by DragimationTimeMap.pack_coded: its source times, then its
+## playback times, arithmetic coded with adaptive probabilities (each time's
+## kind: on the grid of TimeMapOps.QUANTUM or one of four each ten times
+## finer, repeated, or raw; then its difference from the time before); in
+## base64 ("data"), with its count of tuples and the first 16 hex digits of
+## the SHA-256 of "data" ("check"). Format 4 (the same entries with "bytes":
+## each time as a varint of (zigzag difference from the time before, in the
+## units of its grid) * 4 + its grid (0, 1, 2: multiples of 1e-5, 1e-7,
+## 1e-9 s), 7 for the time before repeated, or 3 followed by the time's 8
+## bytes; that stream "bytes" long, deflated), format 3 (format 4 with
+## grids of 1e-7, 1e-9, 1e-11 s), format 2 (each timing as {"source",
+## "playback"}, PackedFloat64Arrays) and format 1 (every pass's own map, one
+## composed map for all tracks) are still read: in format 1 each track's
+## timing is rebuilt from the passes whose scope named it.
 
 const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
 const TimingData := preload("res://addons/dragimation/kept_timing/timing_data.gd")
@@ -31,8 +33,8 @@ const PassRecord := preload("res://addons/dragimation/kept_timing/pass_record.gd
 ## The "format" entry of the stored data.
 const FORMAT: String = "dragimation-timing"
 ## The version written.
-const VERSION: int = 4
-## The coarsest grid (s) of format 3's packed timings (format 4's is
+const VERSION: int = 5
+## The coarsest grid (s) of format 3's packed timings (format 4's and 5's is
 ## TimeMapOps.QUANTUM, what the simplified map is rounded to).
 const FORMAT_3_GRID: float = 1e-7
 ## The largest finite 32-bit float: lengths and key times are stored as such.
@@ -85,7 +87,7 @@ static func encode(record: TimingData) -> Dictionary:
 	}
 
 
-## The record data holds (format 4, or 3, 2 or 1 read into its form), read into
+## The record data holds (format 5, or 4, 3, 2 or 1 read into its form), read into
 ## record (an empty one): the outcome's value is record; anything that does
 ## not pass the check is refused (ERR_INVALID_DATA) saying what is wrong.
 static func decode(data: Variant, record: TimingData) -> DragimationOutcome:
@@ -113,8 +115,8 @@ static func _check_head(data: Variant) -> String:
 		return "it is not a Dictionary"
 	if data.get("format") != FORMAT:
 		return "its format is not '%s'" % FORMAT
-	if typeof(data.get("version")) != TYPE_INT or not data.version in [1, 2, 3, VERSION]:
-		return "its version is not 1, 2, 3 or %d" % VERSION
+	if typeof(data.get("version")) != TYPE_INT or not data.version in [1, 2, 3, 4, VERSION]:
+		return "its version is not 1, 2, 3, 4 or %d" % VERSION
 	var length: Variant = data.get("original_length")
 	if (
 		typeof(length) != TYPE_FLOAT
@@ -155,11 +157,13 @@ static func _read_v2(data: Dictionary, record: TimingData) -> String:
 		var entry: Variant = data.timings[i]
 		if typeof(entry) != TYPE_DICTIONARY:
 			return "timing map %d is not a Dictionary" % i
-		var read: Variant = (
-			_unpack(entry, FORMAT_3_GRID if data.version == 3 else TimeMapOps.QUANTUM)
-			if data.version >= 3
-			else _map(entry.get("source"), entry.get("playback"))
-		)
+		var read: Variant
+		if data.version == VERSION:
+			read = _decode(entry)
+		elif data.version >= 3:
+			read = _unpack(entry, FORMAT_3_GRID if data.version == 3 else TimeMapOps.QUANTUM)
+		else:
+			read = _map(entry.get("source"), entry.get("playback"))
 		if read is String:
 			return "timing map %d: %s" % [i, read]
 		record.timings.append(read)
@@ -301,21 +305,32 @@ static func _not_times(times: PackedFloat64Array, ordered: bool) -> String:
 	return ""
 
 
-# map packed (format 4's timing entry; DragimationTimeMap.pack writes the
-# stream).
+# map coded (format 5's timing entry; DragimationTimeMap.pack_coded writes
+# the stream).
 static func _pack(map: DragimationTimeMap) -> Dictionary:
-	var stream: PackedByteArray = Marshalls.base64_to_raw(map.pack(TimeMapOps.QUANTUM))
-	var data: String = Marshalls.raw_to_base64(stream.compress(FileAccess.COMPRESSION_DEFLATE))
-	return {
-		"count": map.size(),
-		"bytes": stream.size(),
-		"check": data.sha256_text().left(16),
-		"data": data,
-	}
+	var data: String = map.pack_coded(TimeMapOps.QUANTUM)
+	return {"count": map.size(), "check": data.sha256_text().left(16), "data": data}
 
 
-# The finalized map a packed timing entry holds (its grids from grid, in
-# seconds, on), or why it is not one.
+# The finalized map a coded timing entry (format 5) holds, or why it is not
+# one.
+static func _decode(entry: Dictionary) -> Variant:
+	var count: Variant = entry.get("count")
+	var data: Variant = entry.get("data")
+	if typeof(count) != TYPE_INT or typeof(data) != TYPE_STRING:
+		return "count must be an integer and data a String"
+	if entry.get("check") != (data as String).sha256_text().left(16):
+		return "its data does not match its check (damaged or cut short)"
+	if (data as String).length() % 4 != 0 or _base64_letters().search(data) == null:
+		return "data is not base64"
+	var map: DragimationTimeMap = DragimationTimeMap.new()
+	if map.unpack_coded(data, count, TimeMapOps.QUANTUM) != OK:
+		return map.get_error_message()
+	return _map(map.get_source(), map.get_playback())
+
+
+# The finalized map a packed timing entry of format 4 or 3 holds (its grids
+# from grid, in seconds, on), or why it is not one.
 static func _unpack(entry: Dictionary, grid: float) -> Variant:
 	var count: Variant = entry.get("count")
 	var size: Variant = entry.get("bytes")

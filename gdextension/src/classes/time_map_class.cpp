@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "../core/key_retimer.h"
+#include "../core/map_code.h"
 #include "../core/map_compose.h"
 #include "../core/map_pack.h"
 #include "../core/map_simplify.h"
@@ -85,6 +86,34 @@ std::int64_t TimeMapClass::unpack(const std::string &base64, std::int64_t count,
 	return report(s);
 }
 
+std::string TimeMapClass::pack_coded(double quantum) {
+	const double steps = steps_of(quantum);
+	if (!(steps >= 1.0)) {
+		report(Status::fail(Code::invalid_argument, "the coded timing's grid must be a positive number of seconds, at most 1"));
+		return std::string();
+	}
+	report(Status::success());
+	return to_base64(code_map(map, steps));
+}
+
+std::int64_t TimeMapClass::unpack_coded(const std::string &base64, std::int64_t count, double quantum) {
+	const double steps = steps_of(quantum);
+	if (!(steps >= 1.0)) {
+		return report(Status::fail(Code::invalid_argument, "the coded timing's grid must be a positive number of seconds, at most 1"));
+	}
+	std::string stream;
+	if (!from_base64(base64, &stream)) {
+		return report(Status::fail(Code::invalid_data, "the coded timing is not base64"));
+	}
+	TimeMap out;
+	const Status s = count < 1 ? Status::fail(Code::invalid_data, "the coded timing holds no tuple")
+	                           : decode_map(stream, static_cast<std::size_t>(count), steps, &out);
+	if (s.ok()) {
+		map = std::move(out);
+	}
+	return report(s);
+}
+
 std::int64_t TimeMapClass::compose_after(const std::vector<double> &first_source, const std::vector<double> &first_playback) {
 	TimeMap first;
 	Status s = first.assign_finalized(first_source, first_playback);
@@ -144,6 +173,8 @@ void TimeMapClass::bind(gdx::ClassBinder<TimeMapClass> &b) {
 	b.method<&TimeMapClass::simplify>("simplify", {"tolerance", "quantum"});
 	b.method<&TimeMapClass::pack>("pack", {"quantum"});
 	b.method<&TimeMapClass::unpack>("unpack", {"base64", "count", "quantum"});
+	b.method<&TimeMapClass::pack_coded>("pack_coded", {"quantum"});
+	b.method<&TimeMapClass::unpack_coded>("unpack_coded", {"base64", "count", "quantum"});
 	b.method<&TimeMapClass::compose_after>("compose_after", {"first_source", "first_playback"});
 	b.method<&TimeMapClass::scale_in_handles>("scale_in_handles", {"old_times", "new_times", "offsets"});
 	b.method<&TimeMapClass::scale_out_handles>("scale_out_handles", {"old_times", "new_times", "offsets"});

@@ -29,6 +29,8 @@ struct TimeMapClass : Reporting {
 	std::int64_t simplify(double tolerance, double quantum);
 	std::string pack(double quantum);
 	std::int64_t unpack(const std::string &base64, std::int64_t count, double quantum);
+	std::string pack_coded(double quantum);
+	std::int64_t unpack_coded(const std::string &base64, std::int64_t count, double quantum);
 	std::int64_t compose_after(const std::vector<double> &first_source, const std::vector<double> &first_playback);
 	std::vector<double> retime_keys(const std::vector<double> &times, double min_separation, double relative_separation, double snap_step);
 	std::vector<double> scale_in_handles(
