@@ -9,9 +9,12 @@ extends RefCounted
 
 # A quoted string (escapes included) or a section header at a line start:
 # strings go first so a "[" inside a multi-line string is never a header.
-const _HEADERS: String = r'(?m)"(?:[^"\\]|\\.)*"|^\['
+# The quantifiers are possessive: a string never needs to give characters
+# back, and backtracking frames kept for each character of a long one (the
+# kept timing's coded maps are megabytes) took half a gigabyte.
+const _HEADERS: String = r'(?m)"(?:[^"\\]++|\\.)*+"|^\['
 # A property "name = " at a line start, strings skipped the same way.
-const _PROPERTIES: String = r'(?m)"(?:[^"\\]|\\.)*"|^([A-Za-z0-9_/]+) = '
+const _PROPERTIES: String = r'(?m)"(?:[^"\\]++|\\.)*+"|^([A-Za-z0-9_/]+) = '
 const _HEADER_ID: String = r'\bid="([^"]*)"'
 const _HEADER_TYPE: String = r'\btype="([^"]*)"'
 # What the number edit answers when a track's key count changed: the track is
