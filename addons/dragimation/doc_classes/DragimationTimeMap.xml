@@ -102,14 +102,14 @@
 			<param index="0" name="tolerance" type="float" />
 			<param index="1" name="quantum" type="float" />
 			<description>
-				Replaces this finalized map by as few of its tuples as keep [method playback_at] within [param tolerance] seconds of it at every source time (its first and last tuple, every hold's first and last, and every tuple whose playback equals its source are kept), their times rounded to multiples of [param quantum] seconds (a hold's source time excepted, and its playback times a hundred times finer; beside a steep stretch where that would leave [param tolerance], the source times a hundred, then ten thousand times finer, then not at all), the tuples chosen as they are rounded, every result checked against this map. What the kept timing stores.
+				Replaces this finalized map by as few of its tuples as keep [method playback_at] within [param tolerance] seconds of it at every source time (its first and last tuple, every hold's first and last, and every tuple whose playback equals its source are kept), their times rounded to multiples of [param quantum] seconds (a hold's source time excepted, and its playback times a hundred times finer; beside a steep stretch where that would leave [param tolerance], the source times ten times finer, again and again to ten thousand times, then not at all), the tuples chosen as they are rounded, every result checked against this map. What the kept timing stores.
 			</description>
 		</method>
 		<method name="pack">
 			<return type="String" />
 			<param index="0" name="quantum" type="float" />
 			<description>
-				This finalized map packed exactly, in base64: its source times, then its playback times, each as a varint of (zigzag difference from the time before, in steps of its grid) * 4 + its grid (0, 1, 2: multiples of [param quantum] seconds, of a hundredth of it, of a ten thousandth), 7 for the time before repeated, or 3 followed by the time's 8 bytes. [method unpack] with the same [param quantum] reads every time back bit for bit. What the kept timing stores, deflated (with the [param quantum] its maps are simplified to). Empty, with a message, when [param quantum] is not a positive number of seconds up to 1.
+				This finalized map packed exactly, in base64: its source times, then its playback times, each as a varint of (zigzag difference from the time before, in steps of its grid) * 4 + its grid (0, 1, 2: multiples of [param quantum] seconds, of a hundredth of it, of a ten thousandth), 7 for the time before repeated, or 3 followed by the time's 8 bytes. [method unpack] with the same [param quantum] reads every time back bit for bit. What format 4 of the kept timing stored, deflated (with the [param quantum] its maps are simplified to). Empty, with a message, when [param quantum] is not a positive number of seconds up to 1.
 			</description>
 		</method>
 		<method name="unpack">

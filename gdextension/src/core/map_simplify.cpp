@@ -35,12 +35,15 @@ void narrow(double from_s, double from_p, double s, double p, double tolerance, 
 	*high = std::min(*high, std::max(a, b));
 }
 
-// Rounded a hundred times finer at each level past the first; at kExact a
-// tuple's times are its own. A hold's playback times are rounded kFiner
-// times finer than the others: a key at a hold plays when the performance
-// arrived there, and the hold itself is kept exact in source.
-constexpr int kExact = 3;
-constexpr double kFiner = 100.0;
+// Rounded ten times finer at each level past the first, so a time takes no
+// more digits than the tolerance asks of it (a time a step finer costs the
+// coded timing over three bits); at kExact a tuple's times are its own. A
+// hold's playback times are rounded kHoldFiner times finer than the others:
+// a key at a hold plays when the performance arrived there, and the hold
+// itself is kept exact in source.
+constexpr int kExact = 5;
+constexpr double kFiner = 10.0;
+constexpr double kHoldFiner = 100.0;
 
 // The tuples the greedy pass keeps: the map's own times, and the level each
 // is rounded at.
@@ -72,7 +75,7 @@ Kept fewest(const TimeMap &map, double tolerance, double per_second) {
 		const double per = per_second * std::pow(kFiner, level);
 		const bool hold = in_hold(i);
 		*to_s = hold ? s[i] : rounded(s[i], per);
-		*to_p = rounded(p[i], hold ? per_second * kFiner : per_second);
+		*to_p = rounded(p[i], hold ? per_second * kHoldFiner : per_second);
 	};
 	Kept kept;
 	double from_s = 0.0;
@@ -220,9 +223,9 @@ Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMa
 	if (quantum > 0.0) {
 		// Every tuple rounded as the greedy pass placed it; where that
 		// still takes the result out of tolerance (or out of order), the
-		// times beside it are rounded a hundred times finer, then ten
-		// thousand times, then those tuples are kept exact, until none is
-		// out.
+		// times beside it are rounded ten times finer, again and again to
+		// ten thousand times, then those tuples are kept exact, until none
+		// is out.
 		const std::size_t n = fs.size();
 		std::vector<int> level = picked.level;
 		std::vector<double> rs(n);
@@ -238,7 +241,7 @@ Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMa
 			const bool hold = (i > 0 && fs[i - 1] == fs[i]) || (i + 1 < n && fs[i + 1] == fs[i]);
 			const double per = per_second * std::pow(kFiner, level[i]);
 			rs[i] = hold ? fs[i] : rounded(fs[i], per);
-			rp[i] = rounded(fp[i], hold ? per_second * kFiner : per_second);
+			rp[i] = rounded(fp[i], hold ? per_second * kHoldFiner : per_second);
 		};
 		for (std::size_t i = 0; i < n; ++i) {
 			place(i);

@@ -14,8 +14,8 @@ namespace dragimation {
 // at map's tuples), the chords chosen between the tuples as they are
 // rounded: each tuple's times to multiples of quantum (a hold's source time
 // excepted: a hold moved is out of tolerance at every source time it
-// passes; its playback times a hundred times finer), its source time a
-// hundred times finer, then ten thousand times, then not at all where
+// passes; its playback times a hundred times finer), its source time ten
+// times finer, again and again to ten thousand times, then not at all where
 // coarser would put it out of tolerance of map or out of order; every result
 // checked against map at every tuple of both, and rounded finer beside a
 // miss (at worst the chords between exact tuples). map must be finalized;
