@@ -10,6 +10,7 @@ const CliArguments := preload("res://addons/dragimation/cli/cli_arguments.gd")
 const SceneAnimations := preload("res://addons/dragimation/cli/files/scene_animations.gd")
 const ResourceText := preload("res://addons/dragimation/cli/files/resource_text.gd")
 const RetimeWriter := preload("res://addons/dragimation/cli/files/retime_writer.gd")
+const TimeMapFile := preload("res://addons/dragimation/cli/files/time_map_file.gd")
 const FileNames := preload("res://addons/dragimation/cli/file_names.gd")
 const FileLock := preload("res://addons/dragimation/cli/safety/file_lock.gd")
 const RunFiles := preload("res://addons/dragimation/cli/safety/run_files.gd")
@@ -34,7 +35,7 @@ static func run(args: CliArguments) -> DragimationOutcome:
 	var target: DragimationOutcome = _target(args)
 	if not target.is_ok():
 		return target
-	var read: DragimationOutcome = _read_map(args.timemap)
+	var read: DragimationOutcome = TimeMapFile.read(args.timemap)
 	if not read.is_ok():
 		return read
 	var map: DragimationTimeMap = read.value
@@ -224,32 +225,3 @@ static func _may_retime(
 			% [args.timemap, source[0], entry.qualified, args.file, animation.length]
 		)
 	)
-
-
-# The time map file at path: the outcome's value is the map.
-static func _read_map(path: String) -> DragimationOutcome:
-	if not FileAccess.file_exists(path):
-		return DragimationOutcome.failed(
-			ERR_FILE_NOT_FOUND, "time map file %s does not exist" % path
-		)
-	var json: JSON = JSON.new()
-	var parsed: Error = json.parse(FileAccess.get_file_as_string(path))
-	if parsed != OK:
-		return DragimationOutcome.failed(
-			parsed,
-			(
-				"time map %s is not valid JSON (line %d: %s)"
-				% [path, json.get_error_line(), json.get_error_message()]
-			)
-		)
-	if typeof(json.data) != TYPE_DICTIONARY:
-		return DragimationOutcome.failed(
-			ERR_INVALID_DATA, "time map %s is not a JSON object" % path
-		)
-	var map: DragimationTimeMap = DragimationTimeMap.new()
-	var err: Error = map.from_dictionary(json.data)
-	if err != OK:
-		return DragimationOutcome.failed(err, map.get_error_message()).with_context(
-			"time map %s" % path
-		)
-	return DragimationOutcome.ok(map)
