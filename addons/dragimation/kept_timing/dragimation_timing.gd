@@ -190,13 +190,18 @@ func with_pass(
 
 # The timing index plays through, followed by map, simplified.
 func _after(index: int, map: DragimationTimeMap) -> DragimationOutcome:
-	var exact: DragimationTimeMap = map
-	if index >= 0:
-		var result: DragimationOutcome = TimeMapOps.compose(timings[index], map)
-		if not result.is_ok():
-			return result
-		exact = result.value
-	return TimeMapOps.simplify(exact, TOLERANCE)
+	if index < 0:
+		return TimeMapOps.simplify(map, TOLERANCE)
+	var result: DragimationOutcome = TimeMapOps.compose(timings[index], map)
+	if not result.is_ok():
+		return result
+	# The composition is this function's own: simplified in place, not
+	# copied first (a copy of a million tuples is tens of megabytes).
+	var exact: DragimationTimeMap = result.value
+	var err: Error = exact.simplify(TOLERANCE, TimeMapOps.QUANTUM)
+	if err != OK:
+		return DragimationOutcome.failed(err, exact.get_error_message())
+	return DragimationOutcome.ok(exact)
 
 
 func _identity() -> DragimationTimeMap:

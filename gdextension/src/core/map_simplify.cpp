@@ -215,11 +215,6 @@ Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMa
 	const Kept picked = fewest(map, tolerance * 0.9, per_second);
 	const std::vector<double> &fs = picked.source;
 	const std::vector<double> &fp = picked.playback;
-	TimeMap chosen;
-	Status status = chosen.assign_finalized(fs, fp);
-	if (!status.ok()) {
-		return status;
-	}
 	if (quantum > 0.0) {
 		// Every tuple rounded as the greedy pass placed it; where that
 		// still takes the result out of tolerance (or out of order), the
@@ -302,10 +297,20 @@ Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMa
 		}
 		// Not rounded at all: the chords between the exact tuples.
 		const Kept exact = fewest(map, tolerance * 0.9, 0.0);
-		status = chosen.assign_finalized(exact.source, exact.playback);
+		TimeMap chosen;
+		const Status status = chosen.assign_finalized(exact.source, exact.playback);
 		if (!status.ok()) {
 			return status;
 		}
+		*out = std::move(chosen);
+		return Status::success();
+	}
+	// Made only here, not beside the rounded copies above: a map of a
+	// million tuples is 16 MB a copy.
+	TimeMap chosen;
+	const Status status = chosen.assign_finalized(fs, fp);
+	if (!status.ok()) {
+		return status;
 	}
 	*out = std::move(chosen);
 	return Status::success();
