@@ -196,7 +196,8 @@ func _after(index: int, map: DragimationTimeMap) -> DragimationOutcome:
 	if not result.is_ok():
 		return result
 	# The composition is this function's own: simplified in place, not
-	# copied first (a copy of a million tuples is tens of megabytes).
+	# copied first (with long maps the copies are what a pass's memory is
+	# made of).
 	var exact: DragimationTimeMap = result.value
 	var err: Error = exact.simplify(TOLERANCE, TimeMapOps.QUANTUM)
 	if err != OK:

@@ -45,8 +45,8 @@ Status compose_maps(const TimeMap &first, const TimeMap &then, TimeMap *out) {
 			append(s, then.playback_at(x));
 		}
 	}
-	// The merged times go before the map copies the result: with maps of a
-	// million tuples each copy is tens of megabytes.
+	// The merged times go before the map copies the result: with long maps
+	// the copies are what a pass's memory is made of.
 	std::vector<double>().swap(middle);
 	TimeMap composed;
 	// The kept timing stores the result: it must be what a saved map may be.

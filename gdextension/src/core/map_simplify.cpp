@@ -305,8 +305,8 @@ Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMa
 		*out = std::move(chosen);
 		return Status::success();
 	}
-	// Made only here, not beside the rounded copies above: a map of a
-	// million tuples is 16 MB a copy.
+	// Made only here, not beside the rounded copies above: a long map's
+	// copies are what a pass's memory is made of.
 	TimeMap chosen;
 	const Status status = chosen.assign_finalized(fs, fp);
 	if (!status.ok()) {

@@ -10,8 +10,8 @@ extends RefCounted
 # A quoted string (escapes included) or a section header at a line start:
 # strings go first so a "[" inside a multi-line string is never a header.
 # The quantifiers are possessive: a string never needs to give characters
-# back, and backtracking frames kept for each character of a long one (the
-# kept timing's coded maps are megabytes) took half a gigabyte.
+# back, and the matcher otherwise keeps a backtracking frame for each
+# character of one (the kept timing's coded maps can be megabytes long).
 const _HEADERS: String = r'(?m)"(?:[^"\\]++|\\.)*+"|^\['
 # A property "name = " at a line start, strings skipped the same way.
 const _PROPERTIES: String = r'(?m)"(?:[^"\\]++|\\.)*+"|^([A-Za-z0-9_/]+) = '

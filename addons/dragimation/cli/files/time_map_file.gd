@@ -2,10 +2,9 @@ extends RefCounted
 ## Reads a time map file ({"format": "dragimation-time-map", "version": 1,
 ## "source": [...], "playback": [...]}) into a DragimationTimeMap. A file
 ## whose two lists are plain JSON numbers is read without holding the whole
-## file as text or its numbers as Variants (a one-hour map at 240 Hz is a
-## 29 MB file, which JSON.parse holds as 116 MB of text beside 40 MB of
-## Arrays): JSON reads the lists a piece at a time, and the rest of the file
-## with the lists left empty. Any other file goes through JSON.parse whole,
+## file as text (four bytes a character) beside all its numbers as Variants:
+## JSON reads the lists a piece at a time, and the rest of the file with the
+## lists left empty. Any other file goes through JSON.parse whole,
 ## so what is read, what is refused and how is the same either way.
 
 ## The list keys read a piece at a time.
