@@ -86,8 +86,8 @@ func _run() -> void:
 	results["bytes_1000_hz"] = rates[1]
 	lines.append(
 		(
-			"the same drag at 1000 Hz against 120 Hz: %d / %d bytes = %.2fx (target <= 1.5x): %s"
-			% [rates[1], rates[0], growth, "met" if growth <= 1.5 else "missed"]
+			"the same drag at 1000 Hz against 120 Hz: %d / %d bytes = %.2fx (target <= 1.2x): %s"
+			% [rates[1], rates[0], growth, "met" if growth <= 1.2 else "missed"]
 		)
 	)
 	lines.append_array(_command_line(results))
