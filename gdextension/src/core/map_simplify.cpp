@@ -35,12 +35,15 @@ void narrow(double from_s, double from_p, double s, double p, double tolerance, 
 	*high = std::min(*high, std::max(a, b));
 }
 
-// Rounded a hundred times finer at each level past the first; at kExact a
-// tuple's times are its own. A hold's playback times are rounded kFiner
-// times finer than the others: a key at a hold plays when the performance
-// arrived there, and the hold itself is kept exact in source.
-constexpr int kExact = 3;
-constexpr double kFiner = 100.0;
+// Rounded ten times finer at each level past the first, so a time takes no
+// more digits than the tolerance asks of it (a time a step finer costs the
+// coded timing over three bits); at kExact a tuple's times are its own. A
+// hold's playback times are rounded kHoldFiner times finer than the others:
+// a key at a hold plays when the performance arrived there, and the hold
+// itself is kept exact in source.
+constexpr int kExact = 5;
+constexpr double kFiner = 10.0;
+constexpr double kHoldFiner = 100.0;
 
 // The tuples the greedy pass keeps: the map's own times, and the level each
 // is rounded at.
@@ -72,7 +75,7 @@ Kept fewest(const TimeMap &map, double tolerance, double per_second) {
 		const double per = per_second * std::pow(kFiner, level);
 		const bool hold = in_hold(i);
 		*to_s = hold ? s[i] : rounded(s[i], per);
-		*to_p = rounded(p[i], hold ? per_second * kFiner : per_second);
+		*to_p = rounded(p[i], hold ? per_second * kHoldFiner : per_second);
 	};
 	Kept kept;
 	double from_s = 0.0;
@@ -212,17 +215,12 @@ Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMa
 	const Kept picked = fewest(map, tolerance * 0.9, per_second);
 	const std::vector<double> &fs = picked.source;
 	const std::vector<double> &fp = picked.playback;
-	TimeMap chosen;
-	Status status = chosen.assign_finalized(fs, fp);
-	if (!status.ok()) {
-		return status;
-	}
 	if (quantum > 0.0) {
 		// Every tuple rounded as the greedy pass placed it; where that
 		// still takes the result out of tolerance (or out of order), the
-		// times beside it are rounded a hundred times finer, then ten
-		// thousand times, then those tuples are kept exact, until none is
-		// out.
+		// times beside it are rounded ten times finer, again and again to
+		// ten thousand times, then those tuples are kept exact, until none
+		// is out.
 		const std::size_t n = fs.size();
 		std::vector<int> level = picked.level;
 		std::vector<double> rs(n);
@@ -238,7 +236,7 @@ Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMa
 			const bool hold = (i > 0 && fs[i - 1] == fs[i]) || (i + 1 < n && fs[i + 1] == fs[i]);
 			const double per = per_second * std::pow(kFiner, level[i]);
 			rs[i] = hold ? fs[i] : rounded(fs[i], per);
-			rp[i] = rounded(fp[i], hold ? per_second * kFiner : per_second);
+			rp[i] = rounded(fp[i], hold ? per_second * kHoldFiner : per_second);
 		};
 		for (std::size_t i = 0; i < n; ++i) {
 			place(i);
@@ -299,10 +297,20 @@ Status simplify_map(const TimeMap &map, double tolerance, double quantum, TimeMa
 		}
 		// Not rounded at all: the chords between the exact tuples.
 		const Kept exact = fewest(map, tolerance * 0.9, 0.0);
-		status = chosen.assign_finalized(exact.source, exact.playback);
+		TimeMap chosen;
+		const Status status = chosen.assign_finalized(exact.source, exact.playback);
 		if (!status.ok()) {
 			return status;
 		}
+		*out = std::move(chosen);
+		return Status::success();
+	}
+	// Made only here, not beside the rounded copies above: a long map's
+	// copies are what a pass's memory is made of.
+	TimeMap chosen;
+	const Status status = chosen.assign_finalized(fs, fp);
+	if (!status.ok()) {
+		return status;
 	}
 	*out = std::move(chosen);
 	return Status::success();
