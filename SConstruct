@@ -29,6 +29,48 @@ header = env.Command(
 env.Precious(header)
 env.NoClean(header)
 
+# The engine methods the binding calls (gdextension/src/binding/engine.h),
+# by class and name; their hashes come from the extension_api.json the same
+# Godot dumps, so nothing of the engine's API is vendored.
+ENGINE_METHODS = [
+    ("Animation", "get_track_count"),
+    ("Animation", "track_get_key_count"),
+    ("Animation", "track_get_key_time"),
+    ("Animation", "track_get_key_transition"),
+    ("Animation", "track_get_key_value"),
+    ("Animation", "track_insert_key"),
+    ("Animation", "track_remove_key"),
+]
+api_json = env.Command(
+    gen_dir + "/extension_api.json",
+    [],
+    "cd %s && %s --headless --dump-extension-api >/dev/null 2>&1" % (gen_dir, godot),
+)
+env.Precious(api_json)
+env.NoClean(api_json)
+
+
+def engine_method_hashes(target, source, env):
+    import json
+
+    with open(str(source[0])) as f:
+        classes = {c["name"]: c for c in json.load(f)["classes"]}
+    with open(str(target[0]), "w") as out:
+        out.write("// Generated from extension_api.json by SConstruct.\n")
+        out.write("#pragma once\n#include <cstdint>\nnamespace gdx {\n")
+        for cls, method in ENGINE_METHODS:
+            found = [m for m in classes[cls].get("methods", []) if m["name"] == method]
+            if not found:
+                raise RuntimeError("extension_api.json has no %s.%s" % (cls, method))
+            out.write("inline constexpr std::int64_t kHash_%s_%s = %d;\n" % (cls, method, found[0]["hash"]))
+        out.write("}  // namespace gdx\n")
+
+
+env["ENGINE_METHODS"] = ENGINE_METHODS
+engine_header = env.Command(
+    gen_dir + "/engine_methods.gen.h", api_json, env.Action(engine_method_hashes, varlist=["ENGINE_METHODS"])
+)
+
 warnings = ["-Wall", "-Wextra", "-Wpedantic", "-Wshadow", "-Wconversion", "-Wno-sign-conversion"]
 if env["werror"]:
     warnings.append("-Werror")
@@ -77,7 +119,7 @@ lib_build = "build/obj/%s.%s/" % (env["platform"], env["target"])
 lib_objs = []
 for src in core_sources + Glob("gdextension/src/binding/*.cpp", strings=True) + Glob("gdextension/src/classes/*.cpp", strings=True):
     obj = lib_env.SharedObject(lib_build + src.replace("/", "_").replace(".cpp", ""), src)
-    lib_env.Depends(obj, [header, doc_header])
+    lib_env.Depends(obj, [header, doc_header, engine_header])
     lib_objs.append(obj)
 library = lib_env.SharedLibrary(
     "addons/dragimation/bin/libdragimation.%s.%s.x86_64%s"
@@ -100,7 +142,7 @@ if env["platform"] == "linux":
         if not src.endswith("/entry.cpp")
     ]
     for obj in smoke_objs:
-        smoke_env.Depends(obj, header)
+        smoke_env.Depends(obj, [header, engine_header])
     smoke = smoke_env.SharedLibrary(
         "tests/binding/smoke/bin/libdragimation_smoke.linux.x86_64.so", smoke_objs, SHLIBPREFIX="", SHLIBSUFFIX=".so"
     )

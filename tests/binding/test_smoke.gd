@@ -45,6 +45,10 @@ func test_wrong_argument_type_is_an_error() -> void:
 	_run(&"wrong_argument_type_is_an_error")
 
 
+func test_objects() -> void:
+	_run(&"objects")
+
+
 func test_instances_are_independent() -> void:
 	_run(&"instances_are_independent")
 

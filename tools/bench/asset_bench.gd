@@ -1,13 +1,15 @@
 extends SceneTree
 ## Real-asset benchmarks, run by `tools/dev bench` in a throwaway project that
 ## imported ../shared/data (tools/asset_project.py): path sampling of a Fox
-## bone over each clip at 240 samples per second, and retiming each clip.
+## bone over each clip at 240 samples per second, and retiming each clip
+## (and, for the ratio, the GDScript path on another copy of it).
 ## Writes the JSON file named by DRAGIMATION_BENCH_OUT.
 
 const FOX: String = "res://data/gltf/Fox/Fox.glb"
 const BONE: String = "b_Head_05"
 const RATE: float = 240.0
 const REPEATS: int = 3
+const GdRetimer := preload("res://tools/bench/gd_retimer.gd")
 
 
 func _initialize() -> void:
@@ -33,25 +35,32 @@ func _run() -> void:
 			sample_ms = minf(sample_ms, (Time.get_ticks_usec() - t0) / 1000.0)
 			samples = sampled.times.size()
 		var retime_ms: float = INF
+		var gdscript_ms: float = INF
 		var keys: int = 0
+		var map: DragimationTimeMap = DragimationTimeMap.new()
+		(
+			map
+			. from_dictionary(
+				{
+					"format": "dragimation-time-map",
+					"version": 1,
+					"source": [0.0, animation.length * 0.5, animation.length],
+					"playback": [0.0, animation.length * 0.8, animation.length * 1.3],
+				}
+			)
+		)
 		for r: int in REPEATS:
 			var copy: Animation = animation.duplicate(true)
-			var map: DragimationTimeMap = DragimationTimeMap.new()
-			(
-				map
-				. from_dictionary(
-					{
-						"format": "dragimation-time-map",
-						"version": 1,
-						"source": [0.0, copy.length * 0.5, copy.length],
-						"playback": [0.0, copy.length * 0.8, copy.length * 1.3],
-					}
-				)
-			)
 			var t0: int = Time.get_ticks_usec()
 			var result: DragimationRetimePlan = DragimationRetimer.retime(copy, map)
 			retime_ms = minf(retime_ms, (Time.get_ticks_usec() - t0) / 1000.0)
 			keys = result.key_count if result.is_ok() else -1
+			var baseline: Animation = animation.duplicate(true)
+			t0 = Time.get_ticks_usec()
+			var done: bool = GdRetimer.retime(baseline, map)
+			gdscript_ms = minf(gdscript_ms, (Time.get_ticks_usec() - t0) / 1000.0)
+			if not done:
+				keys = -1
 		(
 			rows
 			. append(
@@ -63,13 +72,17 @@ func _run() -> void:
 					"path_sampling_ms": sample_ms,
 					"keys": keys,
 					"retime_ms": retime_ms,
+					"gdscript_retime_ms": gdscript_ms,
 				}
 			)
 		)
 		print(
 			(
-				"Fox %-7s %5.2f s: %4d path samples in %7.2f ms; %5d keys retimed in %6.2f ms"
-				% [clip, animation.length, samples, sample_ms, keys, retime_ms]
+				(
+					"Fox %-7s %5.2f s: %4d path samples in %7.2f ms; %5d keys retimed in %6.3f ms"
+					+ " (the GDScript path %6.3f ms)"
+				)
+				% [clip, animation.length, samples, sample_ms, keys, retime_ms, gdscript_ms]
 			)
 		)
 	root.queue_free()

@@ -8,7 +8,10 @@ const KEY_COUNTS: Array[int] = [1000, 10000, 100000]
 const DRAG_EVENTS: int = 300
 const EVENT_ADVANCE_PX: float = 3.0
 const K: float = 0.5
+## Retimes of each size timed (each on a fresh animation; the best is kept).
+const RETIME_REPEATS: int = 5
 const GdBruteForce := preload("res://tools/bench/gd_bruteforce.gd")
+const GdRetimer := preload("res://tools/bench/gd_retimer.gd")
 
 
 func _initialize() -> void:
@@ -24,11 +27,22 @@ func _initialize() -> void:
 		var row: Dictionary = _projection(n)
 		results.projection.append(row)
 		print("%10d %14.0f %14.0f" % [n, row.cpp_ns_per_event, row.gdscript_ns_per_event])
-	print("retime: ms per retime of an Animation (100 tracks)")
+	print(
+		(
+			"retime: ms per retime of an Animation (100 tracks; best of %d), and the GDScript path"
+			% RETIME_REPEATS
+		)
+	)
+	print("%10s %14s %14s %10s" % ["keys", "retimer", "gdscript", "ratio"])
 	for keys: int in KEY_COUNTS:
 		var row: Dictionary = _retime(keys)
 		results.retime.append(row)
-		print("%10d keys %10.2f ms" % [keys, row.ms])
+		print(
+			(
+				"%10d %11.2f ms %11.2f ms %9.1fx"
+				% [keys, row.ms, row.gdscript_ms, row.gdscript_ms / row.ms]
+			)
+		)
 	var p: Array = results.projection
 	var growth: float = p[p.size() - 1].cpp_ns_per_event / p[0].cpp_ns_per_event
 	var speedup: float = p[2].gdscript_ns_per_event / p[2].cpp_ns_per_event
@@ -51,10 +65,14 @@ func _initialize() -> void:
 			% [speedup, _verdict(speedup >= 100.0)]
 		)
 	)
+	var r5: Dictionary = results.retime[2]
 	print(
 		(
-			"1e5 keys retimed in %.2f ms (target <= 10 ms): %s"
-			% [results.retime[2].ms, _verdict(results.retime[2].ms <= 10.0)]
+			(
+				"1e5 keys (100 tracks) retimed in %.2f ms (target <= 10 ms): %s;"
+				+ " the GDScript path %.2f ms, %.1fx"
+			)
+			% [r5.ms, _verdict(r5.ms <= 10.0), r5.gdscript_ms, r5.gdscript_ms / r5.ms]
 		)
 	)
 	# The core alone (projector against eq. 1's plain scan, smoothing at any
@@ -139,8 +157,8 @@ func _initialize() -> void:
 			print(
 				(
 					(
-						"Fox %s: %d path samples in %.2f ms (240/s), %d keys retimed in %.2f ms"
-						+ " (target <= 0.2 ms): %s"
+						"Fox %s: %d path samples in %.2f ms (240/s), %d keys retimed in %.3f ms"
+						+ " (target <= 0.2 ms): %s; the GDScript path %.3f ms, %.1fx"
 					)
 					% [
 						row.clip,
@@ -148,7 +166,9 @@ func _initialize() -> void:
 						row.path_sampling_ms,
 						row["keys"],
 						row.retime_ms,
-						_verdict(row.retime_ms <= 0.2)
+						_verdict(row.retime_ms <= 0.2),
+						row.get("gdscript_retime_ms", NAN),
+						row.get("gdscript_retime_ms", NAN) / row.retime_ms
 					]
 				)
 			)
@@ -220,9 +240,39 @@ func _verdict(met: bool) -> String:
 	return "met" if met else "missed"
 
 
+# The retimer and the GDScript path on fresh copies of the same animation.
 func _retime(keys: int) -> Dictionary:
-	var animation: Animation = Animation.new()
 	var length: float = 60.0
+	var map: DragimationTimeMap = DragimationTimeMap.new()
+	var p: float = 0.0
+	for i: int in 200:
+		map.add(length * i / 200.0, p)
+		p += 0.3 + 0.2 * sin(i * 0.1) * sin(i * 0.1)
+	map.finalize(0.0, length, 1.0)
+	var best: float = INF
+	var gd_best: float = INF
+	for repeat: int in RETIME_REPEATS:
+		var animation: Animation = _keyed(keys, length)
+		var t0: int = Time.get_ticks_usec()
+		var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
+		best = minf(best, (Time.get_ticks_usec() - t0) / 1000.0)
+		if not result.is_ok():
+			push_error(result.message)
+			return {"keys": keys, "ms": NAN, "gdscript_ms": NAN}
+		var baseline: Animation = _keyed(keys, length)
+		t0 = Time.get_ticks_usec()
+		if not GdRetimer.retime(baseline, map):
+			push_error("the GDScript path refused the benchmark's clip")
+		gd_best = minf(gd_best, (Time.get_ticks_usec() - t0) / 1000.0)
+		for track: int in animation.get_track_count():
+			if animation.track_get_key_time(track, 1) != baseline.track_get_key_time(track, 1):
+				push_error("the retimer and the GDScript path disagree on track %d" % track)
+	return {"keys": keys, "ms": best, "gdscript_ms": gd_best}
+
+
+# keys value keys over 100 tracks, evenly spread over length seconds.
+func _keyed(keys: int, length: float) -> Animation:
+	var animation: Animation = Animation.new()
 	animation.length = length
 	var per_track: int = keys / 100
 	for t: int in 100:
@@ -230,15 +280,4 @@ func _retime(keys: int) -> Dictionary:
 		animation.track_set_path(track, "Node%d:position:x" % t)
 		for k: int in per_track:
 			animation.track_insert_key(track, length * (k + 0.5) / per_track, float(k))
-	var map: DragimationTimeMap = DragimationTimeMap.new()
-	var p: float = 0.0
-	for i: int in 200:
-		map.add(length * i / 200.0, p)
-		p += 0.3 + 0.2 * sin(i * 0.1) * sin(i * 0.1)
-	map.finalize(0.0, length, 1.0)
-	var t0: int = Time.get_ticks_usec()
-	var result: DragimationRetimePlan = DragimationRetimer.retime(animation, map)
-	var ms: float = (Time.get_ticks_usec() - t0) / 1000.0
-	if not result.is_ok():
-		push_error(result.message)
-	return {"keys": keys, "ms": ms}
+	return animation

@@ -20,9 +20,6 @@ const RELATIVE_SEPARATION: float = 1.05e-5
 const MIN_LENGTH: float = 0.001
 ## The largest finite 32-bit float: lengths and key times are stored as such.
 const FLOAT32_MAX: float = 3.4028234663852886e38
-## The track kinds whose keys' values and transitions Animation gives whole
-## in its "tracks/N/keys" property (the others are read key by key).
-const WHOLE_READ: Array[int] = [Animation.TYPE_VALUE, Animation.TYPE_METHOD]
 const TrackRetime := preload("res://addons/dragimation/common/track_retime.gd")
 
 
@@ -72,12 +69,13 @@ static func plan(
 	if snap_step > 0.0 and end != length:
 		end = maxf(snap_step, roundf(end / snap_step) * snap_step)
 	var left_out: bool = false
+	var keys: DragimationTrackKeys = DragimationTrackKeys.new()
 	for track: int in animation.get_track_count():
 		if not scope.is_empty() and not track in scope:
 			left_out = left_out or animation.track_get_key_count(track) > 0
 			continue
 		var entry: TrackRetime = TrackRetime.new()
-		var problem: String = _plan_track(animation, time_map, snap_step, track, entry)
+		var problem: String = _plan_track(animation, time_map, snap_step, track, entry, keys)
 		if not problem.is_empty():
 			return result.refuse(
 				ERR_INVALID_DATA,
@@ -112,20 +110,20 @@ static func plan(
 ## Carries out a plan made by [method plan]. Refused (nothing written) when
 ## the plan was refused or the animation changed since the plan was made.
 static func apply(animation: Animation, retime_plan: DragimationRetimePlan) -> DragimationOutcome:
-	var outcome: DragimationOutcome = _check_matches(animation, retime_plan, true)
+	var keys: DragimationTrackKeys = DragimationTrackKeys.new()
+	var outcome: DragimationOutcome = _check_matches(animation, retime_plan, true, keys)
 	if outcome.is_ok():
-		_set_times(animation, retime_plan, false)
-		animation.length = retime_plan.new_length
+		outcome = _set_times(animation, retime_plan, false, keys)
 	return outcome
 
 
 ## Takes back an applied plan: every key, handle and the length as they were.
 ## Refused (nothing written) when the animation is not as the plan left it.
 static func revert(animation: Animation, retime_plan: DragimationRetimePlan) -> DragimationOutcome:
-	var outcome: DragimationOutcome = _check_matches(animation, retime_plan, false)
+	var keys: DragimationTrackKeys = DragimationTrackKeys.new()
+	var outcome: DragimationOutcome = _check_matches(animation, retime_plan, false, keys)
 	if outcome.is_ok():
-		_set_times(animation, retime_plan, true)
-		animation.length = retime_plan.old_length
+		outcome = _set_times(animation, retime_plan, true, keys)
 	return outcome
 
 
@@ -139,7 +137,11 @@ static func retime(
 ) -> DragimationRetimePlan:
 	var result: DragimationRetimePlan = plan(animation, time_map, snap_step, scope)
 	if result.is_ok():
-		var applied: DragimationOutcome = apply(animation, result)
+		# Made from this animation a moment ago, with nothing run in between:
+		# the fingerprint would read back the very keys the plan just read.
+		var applied: DragimationOutcome = _set_times(
+			animation, result, false, DragimationTrackKeys.new()
+		)
 		if not applied.is_ok():
 			result.refuse(applied.error, applied.message)
 	return result
@@ -201,20 +203,19 @@ static func _plan_track(
 	time_map: DragimationTimeMap,
 	snap_step: float,
 	track: int,
-	entry: TrackRetime
+	entry: TrackRetime,
+	keys: DragimationTrackKeys
 ) -> String:
-	var count: int = animation.track_get_key_count(track)
-	var old_times: PackedFloat64Array = PackedFloat64Array()
-	old_times.resize(count)
-	for key: int in count:
-		old_times[key] = animation.track_get_key_time(track, key)
-		# Godot treats keys this close as one when inserting: moving them
-		# could merge them, so refuse rather than lose a key.
-		if key > 0 and is_equal_approx(old_times[key - 1], old_times[key]):
-			return (
-				"has two keys too close together to move safely (at %.6f s); move them apart first."
-				% old_times[key]
-			)
+	var old_times: PackedFloat64Array = keys.get_times(animation, track)
+	var count: int = old_times.size()
+	# Godot treats keys this close as one when inserting: moving them could
+	# merge them, so refuse rather than lose a key.
+	var close: int = keys.first_close_key(old_times)
+	if close > 0:
+		return (
+			"has two keys too close together to move safely (at %.6f s); move them apart first."
+			% old_times[close]
+		)
 	var new_times: PackedFloat64Array = time_map.retime_keys(
 		old_times, MIN_SEPARATION, RELATIVE_SEPARATION, snap_step
 	)
@@ -282,44 +283,39 @@ static func _plan_handles(
 	return ""
 
 
-# Each track is rebuilt: its keys are read whole (value and transition; a
-# bezier key's value carries its handles and handle mode; a value or method
-# track's all in one call), removed from the last, and inserted again in
-# order at their new times. Every insertion is an
-# append, so the cost is linear in the keys, and since new times keep the
-# order and stay apart (see MIN_SEPARATION) no key can merge with another.
-# before: from the new times back to the old ones (a revert).
+# Each moving track is rebuilt in one native call: its keys are read whole
+# (value and transition; a bezier key's value, given by the plan, carries its
+# handles and handle mode), removed from the last, and inserted again in order
+# at their new times. Every insertion is an append, so the cost is linear in
+# the keys, and since new times keep the order and stay apart (see
+# MIN_SEPARATION) no key can merge with another. Animation emits "changed" at
+# every key inserted or removed, most of what each costs, so its signals are
+# held until the whole animation (and its length) is written and "changed" is
+# emitted once. before: from the new times back to the old ones (a revert).
 static func _set_times(
-	animation: Animation, retime_plan: DragimationRetimePlan, before: bool
-) -> void:
+	animation: Animation,
+	retime_plan: DragimationRetimePlan,
+	before: bool,
+	keys: DragimationTrackKeys
+) -> DragimationOutcome:
+	var outcome: DragimationOutcome = DragimationOutcome.new()
+	var blocked: bool = animation.is_blocking_signals()
+	animation.set_block_signals(true)
 	for entry: TrackRetime in retime_plan.tracks:
 		if not entry.moves():
 			continue
-		var track: int = entry.track
-		var dst: PackedFloat64Array = entry.times(before)
-		var count: int = dst.size()
-		var values: Array = []
-		var transitions: PackedFloat32Array = PackedFloat32Array()
-		if entry.type in WHOLE_READ:
-			# One call for the track's values and transitions, as exact as one
-			# call per key (only its times are 32-bit, and they are not used).
-			var keys: Dictionary = animation.get("tracks/%d/keys" % track)
-			values = keys.values
-			transitions = keys.transitions
-		else:
-			values.resize(count)
-			transitions.resize(count)
-			if not entry.old_bezier.is_empty():
-				values.assign(entry.bezier(before))
-			else:
-				for key: int in count:
-					values[key] = animation.track_get_key_value(track, key)
-			for key: int in count:
-				transitions[key] = animation.track_get_key_transition(track, key)
-		for i: int in count:
-			animation.track_remove_key(track, count - 1 - i)
-		for key: int in count:
-			animation.track_insert_key(track, dst[key], values[key], transitions[key])
+		var error: Error = (
+			keys.rebuild(animation, entry.track, entry.times(before), entry.bezier(before)) as Error
+		)
+		if error != OK and outcome.is_ok():
+			outcome = DragimationOutcome.failed(error, keys.get_error_message()).with_context(
+				"track %d of the animation" % entry.track
+			)
+	animation.length = retime_plan.old_length if before else retime_plan.new_length
+	animation.set_block_signals(blocked)
+	if not blocked:
+		animation.emit_changed()
+	return outcome
 
 
 # Where the last key inside the clip (0 to length) lands, or -INF when no
@@ -345,7 +341,10 @@ static func _key_count(animation: Animation) -> int:
 # track's type, path, key times and bezier values. Anything else would move
 # the wrong keys.
 static func _check_matches(
-	animation: Animation, retime_plan: DragimationRetimePlan, before: bool
+	animation: Animation,
+	retime_plan: DragimationRetimePlan,
+	before: bool,
+	keys: DragimationTrackKeys
 ) -> DragimationOutcome:
 	var outcome: DragimationOutcome = DragimationOutcome.new()
 	if retime_plan == null or not retime_plan.is_ok():
@@ -367,11 +366,11 @@ static func _check_matches(
 			or animation.track_get_key_count(track) != times.size()
 		):
 			return outcome.refuse(ERR_INVALID_DATA, changed % ("track %d differs" % track))
-		for key: int in times.size():
-			if animation.track_get_key_time(track, key) != times[key]:
-				return outcome.refuse(
-					ERR_INVALID_DATA, changed % ("key %d of track %d moved" % [key, track])
-				)
+		var moved: int = keys.first_moved_key(animation, track, times)
+		if moved >= 0:
+			return outcome.refuse(
+				ERR_INVALID_DATA, changed % ("key %d of track %d moved" % [moved, track])
+			)
 		# A bezier key's value and handle mode (its handles are stored as
 		# 32-bit floats: the key times stand for them).
 		var values: Array[Array] = entry.bezier(before)

@@ -40,6 +40,10 @@ namespace gdx {
 	X(dictionary_operator_index, GDExtensionInterfaceDictionaryOperatorIndex)                                                              \
 	X(dictionary_operator_index_const, GDExtensionInterfaceDictionaryOperatorIndexConst)                                                   \
 	X(object_set_instance, GDExtensionInterfaceObjectSetInstance)                                                                          \
+	X(object_cast_to, GDExtensionInterfaceObjectCastTo)                                                                                    \
+	X(object_method_bind_ptrcall, GDExtensionInterfaceObjectMethodBindPtrcall)                                                             \
+	X(classdb_get_class_tag, GDExtensionInterfaceClassdbGetClassTag)                                                                       \
+	X(classdb_get_method_bind, GDExtensionInterfaceClassdbGetMethodBind)                                                                   \
 	X(classdb_construct_object2, GDExtensionInterfaceClassdbConstructObject2)                                                              \
 	X(classdb_register_extension_class4, GDExtensionInterfaceClassdbRegisterExtensionClass4)                                               \
 	X(classdb_register_extension_class_method, GDExtensionInterfaceClassdbRegisterExtensionClassMethod)                                    \

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "builtins.h"
+#include "engine.h"
 
 namespace gdx {
 
@@ -67,6 +68,16 @@ template <> struct Arg<std::vector<float>> : PackedArg<PackedFloat32Array> {};
 template <> struct Arg<std::vector<std::int32_t>> : PackedArg<PackedInt32Array> {};
 template <> struct Arg<std::vector<Vector2>> : PackedArg<PackedVector2Array> {};
 template <> struct Arg<std::vector<Vector3>> : PackedArg<PackedVector3Array> {};
+
+// An engine object, by its pointer (ptrcall passes a pointer to it); the
+// method checks its class (is_a) before calling anything on it.
+template <> struct Arg<Object> {
+	using Native = GDExtensionObjectPtr;
+	static constexpr GDExtensionVariantType type = GDEXTENSION_VARIANT_TYPE_OBJECT;
+	static constexpr GDExtensionClassMethodArgumentMetadata metadata = GDEXTENSION_METHOD_ARGUMENT_METADATA_NONE;
+	static Object from_native(const GDExtensionObjectPtr &n) { return Object{n}; }
+	static void to_native(GDExtensionObjectPtr *n, const Object &v) { *n = v.ptr; }
+};
 
 // Copied in and out like a plain value (their copies share the engine's data).
 template <> struct Arg<Dictionary> : PodArg<Dictionary, Dictionary, GDEXTENSION_VARIANT_TYPE_DICTIONARY> {};

@@ -87,6 +87,11 @@ gdx::Dictionary SmokeClass::describe(const gdx::Dictionary &input) {
 	return out;
 }
 
+bool SmokeClass::is_a_class(const gdx::Object &object, const std::string &class_name) {
+	++calls;
+	return gdx::is_a(object, class_name.c_str());
+}
+
 std::int64_t SmokeClass::get_calls() const {
 	return calls;
 }
@@ -103,6 +108,7 @@ void SmokeClass::bind(gdx::ClassBinder<SmokeClass> &b) {
 	b.method<&SmokeClass::swapped>("swapped", {"values"});
 	b.method<&SmokeClass::lifted>("lifted", {"values", "dz"});
 	b.method<&SmokeClass::describe>("describe", {"input"});
+	b.method<&SmokeClass::is_a_class>("is_a_class", {"object", "class_name"});
 	b.method<&SmokeClass::get_calls>("get_calls");
 }
 

@@ -24,6 +24,7 @@ struct SmokeClass : gdx::Instance {
 	std::vector<gdx::Vector2> swapped(const std::vector<gdx::Vector2> &values);
 	std::vector<gdx::Vector3> lifted(const std::vector<gdx::Vector3> &values, double dz);
 	gdx::Dictionary describe(const gdx::Dictionary &input);
+	bool is_a_class(const gdx::Object &object, const std::string &class_name);
 	std::int64_t get_calls() const;
 
 	static void bind(gdx::ClassBinder<SmokeClass> &b);

@@ -83,6 +83,22 @@ static func wrong_argument_type_is_an_error(t: Object) -> void:
 	t.assert_eq(smoke.get_calls(), 0, "the method was not run")
 
 
+## Objects cross by their pointer, both ways, and their class is checked
+static func objects(t: Object) -> void:
+	var smoke: DragimationSmoke = DragimationSmoke.new()
+	var animation: Animation = Animation.new()
+	t.assert_true(smoke.is_a_class(animation, "Animation"))
+	t.assert_true(smoke.is_a_class(animation, "Resource"), "a base class")
+	t.assert_false(smoke.is_a_class(animation, "Node"))
+	t.assert_false(smoke.is_a_class(null, "Object"), "null is no object")
+	var dynamic: Variant = smoke
+	t.assert_true(dynamic.call("is_a_class", animation, "RefCounted"))
+	t.assert_false(dynamic.call("is_a_class", null, "Animation"))
+	t.expect_engine_errors(1)
+	t.assert_null(dynamic.callv("is_a_class", [7, "Animation"]), "an int is no object")
+	t.assert_eq(smoke.get_calls(), 6)
+
+
 ## Instances are independent
 static func instances_are_independent(t: Object) -> void:
 	var a: DragimationSmoke = DragimationSmoke.new()
