@@ -5,7 +5,8 @@ extends SceneTree
 ## `retime`'s time on a scene timed once against one timed ten times, and
 ## `retime` on a one-hour clip (ten tracks keyed every second) with a 240 Hz
 ## map of 864,000 tuples that no simplification can shorten (its playback
-## steps vary by half their size at random), twice in place. Each
+## steps vary by half their size at random), twice in place, and `retime` on
+## a minute of 1000 value tracks of 1000 keys each (1e6 keys). Each
 ## figure is printed with its target and met or missed, and written to
 ## build/bench/kept_timing.json. The command line is timed only when
 ## DRAGIMATION_GODOT names the Godot to run it with (tools/dev sets it).
@@ -25,6 +26,10 @@ const JITTER_PX: float = 0.5
 const HOUR_SECONDS: int = 3600
 const HOUR_TRACKS: int = 10
 const HOUR_RATE: int = 240
+## The clip of a million keys: its length (s), tracks and keys per track.
+const MILLION_SECONDS: int = 60
+const MILLION_TRACKS: int = 1000
+const MILLION_KEYS_PER_TRACK: int = 1000
 
 var _rng: RandomNumberGenerator = RandomNumberGenerator.new()
 
@@ -92,6 +97,7 @@ func _run() -> void:
 	)
 	lines.append_array(_command_line(results))
 	lines.append_array(_one_hour(results))
+	lines.append_array(_million_keys(results))
 	for line: String in lines:
 		print(line)
 	var file: FileAccess = FileAccess.open("res://build/bench/kept_timing.json", FileAccess.WRITE)
@@ -404,6 +410,93 @@ func _one_hour(results: Dictionary) -> PackedStringArray:
 			)
 		)
 	return lines
+
+
+# `retime` on the clip of a million keys with a map of 200 tuples whose pace
+# varies, timed with its peak memory (by /usr/bin/time), against 2 s and
+# 150 MB.
+func _million_keys(results: Dictionary) -> PackedStringArray:
+	var godot: String = OS.get_environment("DRAGIMATION_GODOT")
+	if godot.is_empty() or not FileAccess.file_exists("/usr/bin/time"):
+		return PackedStringArray(
+			["a million keys: not timed (no DRAGIMATION_GODOT or /usr/bin/time)"]
+		)
+	var scene_path: String = ProjectSettings.globalize_path(OUT + "/million.tscn")
+	var map_path: String = ProjectSettings.globalize_path(OUT + "/million_map.json")
+	var out_path: String = ProjectSettings.globalize_path(OUT + "/million_retimed.tscn")
+	var scene: Node = _million_scene()
+	_save(scene, scene_path)
+	scene.free()
+	var source: Array = []
+	var playback: Array = []
+	var p: float = 0.0
+	for i: int in 201:
+		source.append(MILLION_SECONDS * i / 200.0)
+		playback.append(p)
+		p += 0.3 + 0.2 * sin(i * 0.1) * sin(i * 0.1)
+	var file: FileAccess = FileAccess.open(map_path, FileAccess.WRITE)
+	file.store_string(
+		JSON.stringify(
+			{"format": "dragimation-time-map", "version": 1, "source": source, "playback": playback}
+		)
+	)
+	file.close()
+	var args: PackedStringArray = (
+		PackedStringArray(["-f", "%e %M", godot])
+		+ _retime_args(scene_path, "million", map_path)
+		+ PackedStringArray(["--out", out_path, "--force"])
+	)
+	var output: Array = []
+	var code: int = OS.execute("/usr/bin/time", args, output, true)
+	var last: PackedStringArray = (str(output[0]) if output.size() > 0 else "").strip_edges().split(
+		"\n"
+	)
+	var figures: PackedStringArray = last[last.size() - 1].split(" ")
+	if code != 0 or figures.size() != 2:
+		return PackedStringArray(["a million keys: retime failed: %s" % [output]])
+	var seconds: float = figures[0].to_float()
+	var megabytes: float = figures[1].to_float() / 1024.0
+	results["million_keys_s"] = seconds
+	results["million_keys_mb"] = megabytes
+	return PackedStringArray(
+		[
+			(
+				"retime on 1e6 keys over 1000 tracks: %.2f s and %.0f MB (target <= 2 s and <= 150 MB): %s"
+				% [seconds, megabytes, "met" if seconds <= 2.0 and megabytes <= 150.0 else "missed"]
+			)
+		]
+	)
+
+
+# MILLION_TRACKS value tracks of MILLION_KEYS_PER_TRACK keys over
+# MILLION_SECONDS.
+func _million_scene() -> Node:
+	var root_node: Node2D = Node2D.new()
+	root_node.name = "Root"
+	var player: AnimationPlayer = AnimationPlayer.new()
+	player.name = "Player"
+	root_node.add_child(player)
+	player.owner = root_node
+	var a: Animation = Animation.new()
+	a.length = MILLION_SECONDS
+	var times: PackedFloat32Array = PackedFloat32Array()
+	var transitions: PackedFloat32Array = PackedFloat32Array()
+	var values: Array = []
+	for k: int in MILLION_KEYS_PER_TRACK:
+		times.append(MILLION_SECONDS * (k + 0.5) / MILLION_KEYS_PER_TRACK)
+		transitions.append(1.0)
+		values.append(float(k % 7))
+	for t: int in MILLION_TRACKS:
+		var track: int = a.add_track(Animation.TYPE_VALUE)
+		a.track_set_path(track, NodePath("Root:meta_%d" % t))
+		a.set(
+			"tracks/%d/keys" % track,
+			{"times": times, "transitions": transitions, "values": values, "update": 0}
+		)
+	var library: AnimationLibrary = AnimationLibrary.new()
+	library.add_animation(&"million", a)
+	player.add_animation_library(&"", library)
+	return root_node
 
 
 # A one-hour clip of HOUR_TRACKS value tracks keyed every second.
