@@ -33,7 +33,14 @@ env.NoClean(header)
 # by class and name; their hashes come from the extension_api.json the same
 # Godot dumps, so nothing of the engine's API is vendored.
 ENGINE_METHODS = [
+    ("Object", "get"),
     ("Animation", "get_track_count"),
+    ("Animation", "track_get_type"),
+    ("Animation", "track_set_key_transition"),
+    ("Animation", "position_track_insert_key"),
+    ("Animation", "rotation_track_insert_key"),
+    ("Animation", "scale_track_insert_key"),
+    ("Animation", "blend_shape_track_insert_key"),
     ("Animation", "track_get_key_count"),
     ("Animation", "track_get_key_time"),
     ("Animation", "track_get_key_transition"),

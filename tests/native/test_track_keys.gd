@@ -51,6 +51,10 @@ func test_moved_keys_are_found() -> void:
 
 func test_rebuild_moves_every_kind_and_keeps_the_rest() -> void:
 	var a: Animation = Fixtures.every_track_kind()
+	# Transitions other than the default on the 3D kinds (read whole, with
+	# their own insert) as on the value track.
+	for track_key: Vector2i in [Vector2i(1, 2), Vector2i(2, 1), Vector2i(3, 0), Vector2i(4, 0)]:
+		a.track_set_key_transition(track_key.x, track_key.y, 0.25 * (track_key.x + 1))
 	var b: Animation = a.duplicate()
 	var keys: DragimationTrackKeys = DragimationTrackKeys.new()
 	for t: int in a.get_track_count():

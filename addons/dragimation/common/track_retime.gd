@@ -8,14 +8,16 @@ extends RefCounted
 var track: int = -1
 ## Its type (Animation.TrackType) and path then.
 var type: int = Animation.TYPE_VALUE
-var path: NodePath = NodePath()
+# The members start empty without an initializer: a plan makes one entry per
+# track, and each initializer is a step of its own in every new().
+var path: NodePath
 ## Key times before and after, one per key.
-var old_times: PackedFloat64Array = PackedFloat64Array()
-var new_times: PackedFloat64Array = PackedFloat64Array()
+var old_times: PackedFloat64Array
+var new_times: PackedFloat64Array
 ## A bezier track's key values ([value, in x, in y, out x, out y, mode]) before
 ## and after; empty for other tracks.
-var old_bezier: Array[Array] = []
-var new_bezier: Array[Array] = []
+var old_bezier: Array[Array]
+var new_bezier: Array[Array]
 
 
 ## True when the retime moves a key or a handle of the track.

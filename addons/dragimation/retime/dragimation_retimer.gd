@@ -81,7 +81,12 @@ static func plan(
 				ERR_INVALID_DATA,
 				"Track %d (%s) %s" % [track, animation.track_get_path(track), problem]
 			)
-		end = maxf(end, _last_inside(entry.old_times, entry.new_times, length))
+		# New times keep the keys' order, so the last key inside the clip (0 to
+		# length) lands latest of those inside.
+		var old_times: PackedFloat64Array = entry.old_times
+		var last: int = old_times.bsearch(length, false) - 1
+		if last >= 0 and old_times[last] >= 0.0:
+			end = maxf(end, entry.new_times[last])
 		result.tracks.append(entry)
 	if left_out:
 		end = maxf(end, length)
@@ -302,11 +307,13 @@ static func _set_times(
 	var blocked: bool = animation.is_blocking_signals()
 	animation.set_block_signals(true)
 	for entry: TrackRetime in retime_plan.tracks:
-		if not entry.moves():
+		# The entry's members straight (what moves(), times() and bezier() give):
+		# this loop runs once per track of the clip.
+		if entry.old_times == entry.new_times and entry.old_bezier == entry.new_bezier:
 			continue
-		var error: Error = (
-			keys.rebuild(animation, entry.track, entry.times(before), entry.bezier(before)) as Error
-		)
+		var times: PackedFloat64Array = entry.old_times if before else entry.new_times
+		var values: Array[Array] = entry.old_bezier if before else entry.new_bezier
+		var error: Error = keys.rebuild(animation, entry.track, times, values) as Error
 		if error != OK and outcome.is_ok():
 			outcome = DragimationOutcome.failed(error, keys.get_error_message()).with_context(
 				"track %d of the animation" % entry.track
@@ -316,17 +323,6 @@ static func _set_times(
 	if not blocked:
 		animation.emit_changed()
 	return outcome
-
-
-# Where the last key inside the clip (0 to length) lands, or -INF when no
-# key is inside: new times keep the keys' order, so it is the latest of them.
-static func _last_inside(
-	old_times: PackedFloat64Array, new_times: PackedFloat64Array, length: float
-) -> float:
-	var last: int = old_times.bsearch(length, false) - 1
-	if last < 0 or old_times[last] < 0.0:
-		return -INF
-	return new_times[last]
 
 
 static func _key_count(animation: Animation) -> int:
