@@ -1,21 +1,50 @@
 # Builds the Dragimation GDExtension, its core tests and its fuzz targets.
 #   scons                       the library for target=template_debug
 #   scons target=template_release
+#   scons platform=P arch=A toolchain=zig   a library for another platform
+#                               (linux/windows x86_64/arm64, macos universal)
 #   scons tests                 the GoogleTest binary for the core (ASan/UBSan)
+#   scons platform=P arch=A toolchain=zig tests digest
+#                               the core tests and the digest program for P.A,
+#                               in build/cross/P.A/ (run under qemu or Wine)
+#   scons digest                the digest program for this machine
 #   scons fuzz                  libFuzzer targets (clang)
 #   scons bench                 the core benchmark (optimised, no sanitizers)
 #   scons smoke                 the binding's test library (tests/binding/smoke/bin)
-# GODOT (environment) names the Godot whose gdextension_interface.h is dumped.
+# GODOT (environment) names the Godot whose gdextension_interface.h is dumped;
+# ZIG the zig binary toolchain=zig compiles with; LIPO the llvm-lipo that
+# joins the macOS slices; LLVM_STRIP the llvm-strip for zig's Linux libraries.
 import os
+
+import toolchains
 
 vars = Variables()
 vars.Add(EnumVariable("target", "build target", "template_debug", ("template_debug", "template_release")))
-vars.Add(EnumVariable("platform", "target platform", "linux", ("linux", "windows")))
+vars.Add(EnumVariable("platform", "target platform", "linux", ("linux", "windows", "macos")))
+vars.Add(EnumVariable("arch", "target architecture", "x86_64", ("x86_64", "arm64", "universal")))
+vars.Add(EnumVariable("toolchain", "compilers (see site_scons/toolchains.py)", "host", ("host", "zig")))
+vars.Add(PathVariable("bin", "where the library goes", "addons/dragimation/bin", PathVariable.PathAccept))
 vars.Add(BoolVariable("werror", "treat warnings as errors", os.environ.get("CI", "") == "true"))
 env = Environment(variables=vars, ENV=os.environ)
 # Build state lives with the build, not in the source tree.
 SConsignFile("build/sconsign")
 Help(vars.GenerateHelpText(env))
+platform = env["platform"]
+arch = env["arch"]
+if (platform == "macos") != (arch == "universal"):
+    print("dragimation: macos is built as one universal library (arch=universal), and only macos is")
+    Exit(2)
+# The slices a library is made of: one, or macOS's two joined by lipo.
+slices = ["x86_64", "arm64"] if arch == "universal" else [arch]
+try:
+    for a in slices:
+        toolchains.configure(env.Clone(), platform, a, env["toolchain"], os.environ.get("ZIG", ""))
+except toolchains.ToolchainError as e:
+    print("dragimation: %s" % e)
+    Exit(2)
+# The host's own tests, fuzz targets and benchmark are built only for the
+# host; another platform's build asks for its library or its core tests.
+native = platform == "linux" and arch == "x86_64" and env["toolchain"] == "host"
 
 gen_dir = "build/gen"
 godot = os.environ.get("GODOT", "godot")
@@ -53,44 +82,88 @@ doc_header = env.Command(
 )
 
 # The extension: no exceptions and no RTTI across the C boundary.
-lib_env = env.Clone()
-if env["platform"] == "windows":
-    # Cross-compiled with Debian's MinGW-w64; the C++ runtime is linked in so
-    # the DLL needs nothing a Windows machine lacks.
-    lib_env.Replace(CXX="x86_64-w64-mingw32-g++", CC="x86_64-w64-mingw32-gcc", SHLINK="x86_64-w64-mingw32-g++")
-    lib_env.Replace(SHLIBSUFFIX=".dll")
-lib_env.Append(CPPPATH=[gen_dir])
-lib_env.Append(CXXFLAGS=["-fno-exceptions", "-fno-rtti", "-fvisibility=hidden"])
-if env["platform"] == "linux":
-    lib_env.Append(CXXFLAGS=["-fPIC"])
-if env["target"] == "template_release":
-    lib_env.Append(CXXFLAGS=["-O2"], CPPDEFINES=["NDEBUG"])
-else:
-    lib_env.Append(CXXFLAGS=["-O2", "-g"])
-if env["platform"] == "windows":
-    lib_env.Append(LINKFLAGS=["-static", "-static-libstdc++", "-static-libgcc", "-Wl,--no-undefined"])
-else:
-    lib_env.Append(LINKFLAGS=["-static-libstdc++", "-static-libgcc", "-Wl,--no-undefined"])
-lib_build = "build/obj/%s.%s/" % (env["platform"], env["target"])
-lib_objs = []
-for src in core_sources + Glob("gdextension/src/binding/*.cpp", strings=True) + Glob("gdextension/src/classes/*.cpp", strings=True):
-    obj = lib_env.SharedObject(lib_build + src.replace("/", "_").replace(".cpp", ""), src)
-    lib_env.Depends(obj, [header, doc_header])
-    lib_objs.append(obj)
-library = lib_env.SharedLibrary(
-    "addons/dragimation/bin/libdragimation.%s.%s.x86_64%s"
-    % (env["platform"], env["target"], ".dll" if env["platform"] == "windows" else ".so"),
-    lib_objs,
-    SHLIBPREFIX="",
-    SHLIBSUFFIX=".dll" if env["platform"] == "windows" else ".so",
+def library_env(slice_arch):
+    e = env.Clone()
+    toolchains.configure(e, platform, slice_arch, e["toolchain"], os.environ.get("ZIG", ""))
+    e.Append(CPPPATH=[gen_dir])
+    e.Append(CXXFLAGS=["-fno-exceptions", "-fno-rtti", "-fvisibility=hidden"])
+    if platform != "windows":
+        e.Append(CXXFLAGS=["-fPIC"])
+    if e["target"] == "template_release":
+        e.Append(CXXFLAGS=["-O2"], CPPDEFINES=["NDEBUG"])
+    else:
+        e.Append(CXXFLAGS=["-O2", "-g"])
+    if e["toolchain"] == "host":
+        # The C++ runtime is linked in, so the library needs nothing a
+        # machine without a compiler lacks.
+        e.Append(LINKFLAGS=["-static-libstdc++", "-static-libgcc", "-Wl,--no-undefined"])
+        if platform == "windows":
+            e.Append(LINKFLAGS=["-static"])
+    elif platform == "macos":
+        # zig's own linker, through build-lib: given entitlements it signs
+        # every slice ad hoc (Apple Silicon runs no unsigned code; zig c++
+        # signs only arm64). An empty set of entitlements asks for nothing.
+        e["SHLINKCOM"] = (
+            '"$ZIG" build-lib -dynamic -target $ZIG_TARGET -O ReleaseFast -lc++ --entitlements $ENTITLEMENTS '
+            "-install_name @rpath/$INSTALL_NAME -femit-bin=$TARGET $SOURCES"
+        )
+    else:
+        e.Append(LINKFLAGS=["-Wl,--no-undefined"])
+    return e
+
+
+entitlements = env.Textfile(
+    gen_dir + "/no_entitlements.plist",
+    [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        '<!DOCTYPE plist PUBLIC "-//Apple//DTD PLIST 1.0//EN" "http://www.apple.com/DTDs/PropertyList-1.0.dtd">',
+        '<plist version="1.0">',
+        "<dict/>",
+        "</plist>",
+    ],
 )
+lib_sources = core_sources + Glob("gdextension/src/binding/*.cpp", strings=True) + Glob("gdextension/src/classes/*.cpp", strings=True)
+if env["toolchain"] == "zig" and platform == "linux":
+    # What GCC's crtbeginS.o does for every library and zig's linker does not.
+    lib_sources.append("gdextension/src/toolchain/zig_unload.cpp")
+suffix = toolchains.SUFFIXES[platform]
+lib_name = "%s/libdragimation.%s.%s.%s%s" % (env["bin"], platform, env["target"], arch, suffix)
+slice_libs = []
+for slice_arch in slices:
+    lib_env = library_env(slice_arch)
+    if env["toolchain"] == "host":
+        lib_build = "build/obj/%s.%s/" % (platform, env["target"])
+    else:
+        lib_build = "build/obj/%s.%s.%s.zig/" % (platform, slice_arch, env["target"])
+    lib_objs = []
+    for src in lib_sources:
+        obj = lib_env.SharedObject(lib_build + src.replace("/", "_").replace(".cpp", ""), src)
+        lib_env.Depends(obj, [header, doc_header])
+        lib_objs.append(obj)
+    out = lib_name if len(slices) == 1 else "%s%s%s" % (lib_build, "libdragimation", suffix)
+    shlib = lib_env.SharedLibrary(
+        out, lib_objs, SHLIBPREFIX="", SHLIBSUFFIX=suffix, ENTITLEMENTS=entitlements[0], INSTALL_NAME=os.path.basename(lib_name)
+    )
+    if platform == "macos":
+        lib_env.Depends(shlib, entitlements)
+    if env["toolchain"] == "zig" and platform == "linux" and env["target"] == "template_release":
+        # zig links in its libc++ with debug information, ten times the
+        # library's size; stripping afterwards keeps zig's cached libc++
+        # the one the core tests link too (zig's -s would build another).
+        lib_env.AddPostAction(shlib, '"%s" --strip-all $TARGET' % os.environ.get("LLVM_STRIP", "llvm-strip-14"))
+    slice_libs.append(shlib)
+if len(slices) == 1:
+    library = slice_libs[0]
+else:
+    lipo = os.environ.get("LIPO", "llvm-lipo-14")
+    library = env.Command(lib_name, slice_libs, '"%s" -create $SOURCES -output $TARGET' % lipo)
 Default(library)
 Alias("library", library)
 
 # The binding's test library: the binding with DragimationSmoke and its own
 # entry point instead of the product's classes. Linux only; never packaged.
-if env["platform"] == "linux":
-    smoke_env = lib_env.Clone()
+if native:
+    smoke_env = library_env("x86_64")
     smoke_env.Append(CPPPATH=["gdextension/src"])
     smoke_objs = [
         smoke_env.SharedObject("build/obj/smoke/" + src.replace("/", "_").replace(".cpp", ""), src)
@@ -106,39 +179,88 @@ if env["platform"] == "linux":
 else:
     Alias("smoke", [])
 
-# Core tests: the core alone, with sanitizers, against Debian's GoogleTest.
-test_env = env.Clone()
-test_env.Append(CPPPATH=["gdextension/src"])
-# Undefined behaviour must abort, or a failing test would print and go on.
-san = ["-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-fno-sanitize-recover=all"]
-test_env.Append(CXXFLAGS=["-O1", "-g"] + san, LINKFLAGS=san, LIBS=["gtest", "gtest_main", "pthread"])
-test_objs = [
-    test_env.Object("build/obj/tests/" + src.replace("/", "_").replace(".cpp", ""), src)
-    for src in core_sources + Glob("gdextension/tests/*_test.cpp", strings=True)
-]
-tests = test_env.Program("build/tests/core_tests", test_objs)
-Alias("tests", tests)
+# The digest program (gdextension/tests/digest): the core's outputs on fixed
+# inputs, to compare bit for bit across platforms.
+digest_sources = core_sources + ["gdextension/tests/digest/core_digest.cpp"]
 
-# Fuzz targets: clang's libFuzzer with the same sanitizers.
-fuzz_env = env.Clone(CXX="clang++")
-fuzz_env.Append(CPPPATH=["gdextension/src"])
-fsan = ["-fsanitize=fuzzer,address,undefined", "-fno-omit-frame-pointer", "-fno-sanitize-recover=all"]
-fuzz_env.Append(CXXFLAGS=["-O1", "-g"] + fsan, LINKFLAGS=fsan)
-fuzzers = []
-for src in Glob("gdextension/tests/fuzz_*.cpp", strings=True):
-    name = os.path.splitext(os.path.basename(src))[0]
-    objs = [fuzz_env.Object("build/obj/fuzz/%s_%s" % (name, c.replace("/", "_").replace(".cpp", "")), c) for c in core_sources]
-    objs.append(fuzz_env.Object("build/obj/fuzz/" + name, src))
-    fuzzers.append(fuzz_env.Program("build/fuzz/" + name, objs))
-Alias("fuzz", fuzzers)
+if native:
+    # Core tests: the core alone, with sanitizers, against Debian's GoogleTest.
+    test_env = env.Clone()
+    test_env.Append(CPPPATH=["gdextension/src"])
+    # Undefined behaviour must abort, or a failing test would print and go on.
+    san = ["-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-fno-sanitize-recover=all"]
+    test_env.Append(CXXFLAGS=["-O1", "-g"] + san, LINKFLAGS=san, LIBS=["gtest", "gtest_main", "pthread"])
+    test_objs = [
+        test_env.Object("build/obj/tests/" + src.replace("/", "_").replace(".cpp", ""), src)
+        for src in core_sources + Glob("gdextension/tests/*_test.cpp", strings=True)
+    ]
+    tests = test_env.Program("build/tests/core_tests", test_objs)
+    Alias("tests", tests)
+    digest_env = env.Clone()
+    digest_env.Append(CPPPATH=["gdextension/src"], CXXFLAGS=["-O2"])
+    digest = digest_env.Program(
+        "build/tests/core_digest",
+        [digest_env.Object("build/obj/digest/" + src.replace("/", "_").replace(".cpp", ""), src) for src in digest_sources],
+    )
+    Alias("digest", digest)
+else:
+    # Another platform's core tests and digest program, built as its library
+    # is (same compiler, optimisation and floating-point flags), against
+    # GoogleTest compiled from Debian's source package for that platform.
+    if len(slices) == 1:
+        cross_env = env.Clone()
+        toolchains.configure(cross_env, platform, arch, env["toolchain"], os.environ.get("ZIG", ""))
+        gtest_root = os.environ.get("GTEST_SOURCE", "/usr/src/googletest/googletest")
+        cross_env.Append(CPPPATH=["gdextension/src", gtest_root + "/include", gtest_root], CXXFLAGS=["-O2"])
+        if platform == "windows":
+            # The tests use POSIX's M_PI, which Windows' math.h defines only
+            # when asked.
+            cross_env.Append(CPPDEFINES=["_USE_MATH_DEFINES"])
+        if env["toolchain"] == "host":
+            cross_env.Append(LINKFLAGS=["-static"])
+        cross_build = "build/obj/cross/%s.%s.%s/" % (platform, arch, env["toolchain"])
+        cross_dir = "build/cross/%s.%s/" % (platform, arch)
+        exe = toolchains.PROGRAM_SUFFIXES[platform]
 
-# The core benchmark: what only a benchmark needs (the brute-force projector,
-# huge smoothing) stays out of the shipping library's bound classes.
-bench_env = env.Clone()
-bench_env.Append(CPPPATH=["gdextension/src"], CXXFLAGS=["-O2"], CPPDEFINES=["NDEBUG"])
-bench_objs = [
-    bench_env.Object("build/obj/bench/" + src.replace("/", "_").replace(".cpp", ""), src)
-    for src in core_sources + Glob("gdextension/bench/*.cpp", strings=True)
-]
-bench = bench_env.Program("build/bench/core_bench", bench_objs)
-Alias("bench", bench)
+        def cross_objects(sources):
+            return [cross_env.Object(cross_build + os.path.splitext(src)[0].replace("/", "_"), src) for src in sources]
+
+        gtest_objs = cross_objects([gtest_root + "/src/gtest-all.cc", gtest_root + "/src/gtest_main.cc"])
+        cross_tests = cross_env.Program(
+            cross_dir + "core_tests" + exe,
+            cross_objects(core_sources + Glob("gdextension/tests/*_test.cpp", strings=True)) + gtest_objs,
+        )
+        cross_digest = cross_env.Program(cross_dir + "core_digest" + exe, cross_objects(digest_sources))
+        Alias("tests", cross_tests)
+        Alias("digest", cross_digest)
+    else:
+        Alias("tests", [])
+        Alias("digest", [])
+
+if native:
+    # Fuzz targets: clang's libFuzzer with the same sanitizers.
+    fuzz_env = env.Clone(CXX="clang++")
+    fuzz_env.Append(CPPPATH=["gdextension/src"])
+    fsan = ["-fsanitize=fuzzer,address,undefined", "-fno-omit-frame-pointer", "-fno-sanitize-recover=all"]
+    fuzz_env.Append(CXXFLAGS=["-O1", "-g"] + fsan, LINKFLAGS=fsan)
+    fuzzers = []
+    for src in Glob("gdextension/tests/fuzz_*.cpp", strings=True):
+        name = os.path.splitext(os.path.basename(src))[0]
+        objs = [fuzz_env.Object("build/obj/fuzz/%s_%s" % (name, c.replace("/", "_").replace(".cpp", "")), c) for c in core_sources]
+        objs.append(fuzz_env.Object("build/obj/fuzz/" + name, src))
+        fuzzers.append(fuzz_env.Program("build/fuzz/" + name, objs))
+    Alias("fuzz", fuzzers)
+
+    # The core benchmark: what only a benchmark needs (the brute-force projector,
+    # huge smoothing) stays out of the shipping library's bound classes.
+    bench_env = env.Clone()
+    bench_env.Append(CPPPATH=["gdextension/src"], CXXFLAGS=["-O2"], CPPDEFINES=["NDEBUG"])
+    bench_objs = [
+        bench_env.Object("build/obj/bench/" + src.replace("/", "_").replace(".cpp", ""), src)
+        for src in core_sources + Glob("gdextension/bench/*.cpp", strings=True)
+    ]
+    bench = bench_env.Program("build/bench/core_bench", bench_objs)
+    Alias("bench", bench)
+else:
+    Alias("fuzz", [])
+    Alias("bench", [])

@@ -58,16 +58,38 @@ tests_report_path() {
 	echo "$path"
 }
 
-tests_gtest() {
-	local bin="$1" log="$TESTS_LOG_DIR/core_tests.log" report rc=0
-	report=$(tests_report_path core_tests xml)
-	if [ ! -x "$bin" ]; then
-		echo "FAIL core::<not built> ($bin)"
+tests_gtest() { tests_gtest_under core core_tests "$1"; }
+
+# A GoogleTest binary run by a command (an emulator, or nothing): prefix,
+# report name, binary, command... Its report path is relative, which a
+# Windows program under Wine reads as a path on the drive of its working
+# directory, this one.
+tests_gtest_under() {
+	local prefix="$1" name="$2" bin="$3" log report rc=0
+	shift 3
+	log="$TESTS_LOG_DIR/$name.log"
+	report=$(tests_report_path "$name" xml)
+	if [ ! -f "$bin" ]; then
+		echo "FAIL $prefix::<not built> ($bin)"
 		tests_count 0 1
 		return
 	fi
-	"$bin" --gtest_output="xml:$report" >"$log" 2>&1 || rc=$?
-	tests_report core "$report" "$rc" "$log"
+	"$@" "$bin" --gtest_output="xml:$report" >"$log" 2>&1 || rc=$?
+	tests_report "$prefix" "$report" "$rc" "$log"
+}
+
+# A step that cannot run on this machine: said, and counted neither way.
+tests_skip() {
+	echo "SKIP $1 ($2; not counted)"
+}
+
+# The core's digest (gdextension/tests/digest) on another platform against
+# this machine's, bit for bit: prefix, report name, this machine's digest
+# program, the other's, command that runs the other...
+tests_digests() {
+	local prefix="$1" name="$2" here="$3" there="$4"
+	shift 4
+	tests_reported "$prefix" "$name" python3 tests/platforms/compare_digests.py "$here" -- "$@" "$there"
 }
 
 # A fixed seed and run count keep the test run repeatable; `tools/dev fuzz`
