@@ -12,6 +12,7 @@ signal said(text: String)
 
 const Trial := preload("res://demo/game/trial.gd")
 const PathOverlay := preload("res://addons/dragimation/view/path_overlay.gd")
+const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
 const DragController := preload("res://addons/dragimation/techniques/drag/drag_controller.gd")
 const ScrubController := preload("res://addons/dragimation/techniques/scrub/scrub_controller.gd")
 const SketchController := preload("res://addons/dragimation/techniques/sketch/sketch_controller.gd")
@@ -85,7 +86,7 @@ func show_result(result: DragimationOutcome) -> void:
 	if result.is_ok():
 		_review.start(_scene.player, &"act")
 	else:
-		said.emit("Nothing was timed: %s" % result.message)
+		said.emit(result.with_context("Nothing was timed").message)
 
 
 ## Back to the equally spaced keys, nothing playing.
@@ -95,7 +96,9 @@ func reset() -> void:
 	_scrub.cancel()
 	_sketch.cancel()
 	if _scene != null and _result != null:
-		Trial.revert(_scene, _result)
+		var reverted: DragimationOutcome = Trial.revert(_scene, _result)
+		if not reverted.is_ok():
+			said.emit(reverted.with_context("The keys could not be put back").message)
 		_result = null
 		# The keys are back, so the path's timing is the one sampled before.
 		_refresh_path()
@@ -121,7 +124,7 @@ func get_scene() -> RefCounted:
 func feature_on_screen(t: float) -> Vector2:
 	if _scene == null or _screen.is_empty():
 		return Vector2.ZERO
-	return get_global_rect().position + PathOverlay.point_at(_screen, _scene.times, t)
+	return get_global_rect().position + ScreenPath.point_at(_screen, _scene.times, t)
 
 
 ## The point of the scrub bar at fraction u of its length (window coordinates).
@@ -166,7 +169,7 @@ func _finish(map: DragimationTimeMap) -> void:
 	var result: DragimationOutcome = Trial.apply(_scene, map)
 	if not result.is_ok():
 		_controller().put_back()
-		said.emit("Nothing was timed: %s" % result.message)
+		said.emit(result.with_context("Nothing was timed").message)
 		return
 	show_result(result)
 	trial_finished.emit(result.value)
@@ -199,7 +202,7 @@ func _refresh_path() -> void:
 		return
 	var sampled: DragimationOutcome = _scene.sample()
 	if not sampled.is_ok():
-		said.emit("The path cannot be shown: %s" % sampled.message)
+		said.emit(sampled.with_context("The path cannot be shown").message)
 	_screen = _scene.screen_path()
 	_drawables = PathOverlay.build(
 		_screen, _scene.times, 1.0 / _scene.fps, PathOverlay.key_times(_scene.animation)
@@ -217,7 +220,7 @@ func _draw_overlay() -> void:
 	if _scene == null or _drawables.is_empty() or not _interactive:
 		return
 	var color: Color = _sketch.path_color(PATH_COLOR)
-	var current: Vector2 = PathOverlay.point_at(_screen, _scene.times, _current_time())
+	var current: Vector2 = ScreenPath.point_at(_screen, _scene.times, _current_time())
 	PathOverlay.draw(_overlay, _drawables, current, color)
 	if technique == "A":
 		_sketch.draw(_overlay)

@@ -8,44 +8,29 @@ extends RefCounted
 ## Results are DragimationOutcome: its value is the new finalized
 ## DragimationTimeMap when it is OK. Runtime-safe: no editor API.
 
+## The resolution (s) a simplified map's times are rounded to.
+const QUANTUM: float = 1e-7
+
 
 ## The timing of first followed by then: playback_at(s) of the result is
 ## then.playback_at(first.playback_at(s)). A hold in either map (one source
-## time over a playback stretch) stays a hold.
+## time over a playback stretch) stays a hold (DragimationTimeMap
+## compose_after).
 static func compose(first: DragimationTimeMap, then: DragimationTimeMap) -> DragimationOutcome:
 	var problem: String = _check_finalized(first, "the first timing")
 	if problem.is_empty():
 		problem = _check_finalized(then, "the timing applied after it")
 	if not problem.is_empty():
 		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
-	var first_playback: PackedFloat64Array = first.get_playback()
-	var then_source: PackedFloat64Array = then.get_source()
-	var then_playback: PackedFloat64Array = then.get_playback()
-	# Every break of the result lies at a break of one of the two maps, in the
-	# time between them (first's playback = then's source).
-	var middle: PackedFloat64Array = first_playback.duplicate()
-	middle.append_array(then_source)
-	middle.sort()
-	var source: PackedFloat64Array = PackedFloat64Array()
-	var playback: PackedFloat64Array = PackedFloat64Array()
-	var j: int = 0
-	var previous: float = NAN
-	for x: float in middle:
-		if x == previous:
-			continue
-		previous = x
-		var s: float = first.source_at(x)
-		while j < then_source.size() and then_source[j] < x:
-			j += 1
-		if j < then_source.size() and then_source[j] == x:
-			while j < then_source.size() and then_source[j] == x:
-				source.append(s)
-				playback.append(then_playback[j])
-				j += 1
-		else:
-			source.append(s)
-			playback.append(then.playback_at(x))
-	return _make(source, playback, "the composed timing")
+	var copy: DragimationOutcome = _make(then.get_source(), then.get_playback(), "the timing")
+	if not copy.is_ok():
+		return copy
+	var composed: DragimationTimeMap = copy.value
+	if composed.compose_after(first.get_source(), first.get_playback()) != OK:
+		return DragimationOutcome.failed(
+			ERR_INVALID_DATA, "the composed timing is not valid: " + composed.get_error_message()
+		)
+	return DragimationOutcome.ok(composed)
 
 
 ## map with every source and playback time multiplied by factor: a timing
@@ -81,9 +66,15 @@ static func _scaled(
 	return _make(source, playback, result)
 
 
-## map scaled in playback so that the clip keeps its length: playback times
-## multiplied by length / playback_at(length). Needs playback_at(0) = 0, so
-## that the loop still starts at 0.
+## map changed so that the clip keeps its length (playback_at(length) =
+## length) while what was acted comes out as acted where it can: the stretch
+## after the acted part, which the map only shifts, absorbs the change (it is
+## scaled to end at length). Where there is no such stretch (the acting
+## reached the clip's end) or the acted part alone ends at or past length,
+## the map from where the acting began (where it stops being the identity) is
+## scaled in playback to end at length instead. Either way every time before
+## the acting began keeps its playback exactly, and past length the map is
+## the identity. Needs playback_at(0) = 0, so that the loop still starts at 0.
 static func keep_length(map: DragimationTimeMap, length: float) -> DragimationOutcome:
 	var problem: String = _check_finalized(map, "the timing")
 	if not problem.is_empty():
@@ -104,11 +95,63 @@ static func keep_length(map: DragimationTimeMap, length: float) -> DragimationOu
 			)
 		)
 	var end: float = map.playback_at(length)
-	if not is_finite(end) or end <= 0.0:
+	if end == length:
+		return DragimationOutcome.ok(map)
+	var source: PackedFloat64Array = PackedFloat64Array()
+	var playback: PackedFloat64Array = PackedFloat64Array()
+	# The map within the clip, with a tuple at its end.
+	var s: PackedFloat64Array = map.get_source()
+	var p: PackedFloat64Array = map.get_playback()
+	for i: int in s.size():
+		if s[i] < length:
+			source.append(s[i])
+			playback.append(p[i])
+	source.append(length)
+	playback.append(end)
+	var n: int = source.size()
+	var shift: float = end - length
+	var tail: int = n - 1
+	while tail > 0 and _same(playback[tail - 1] - source[tail - 1], shift, playback[tail - 1]):
+		tail -= 1
+	if tail < n - 1 and playback[tail] < length:
+		# The stretch after the acted part (from tuple tail) absorbs the change.
+		source.resize(tail + 1)
+		playback.resize(tail + 1)
+		source.append(length)
+		playback.append(length)
+		return _make(source, playback, "the timing that keeps the length")
+	var start: int = 0
+	while start + 1 < n and playback[start + 1] == source[start + 1]:
+		start += 1
+	var from: float = source[start]
+	if not is_finite(end) or end <= from:
 		return DragimationOutcome.failed(
 			ERR_INVALID_DATA, "the timing gives the clip no length to scale"
 		)
-	return scale_playback(map, length / end)
+	var factor: float = (length - from) / (end - from)
+	for i: int in range(start + 1, n):
+		playback[i] = from + (playback[i] - from) * factor
+	playback[n - 1] = length
+	return _make(source, playback, "the timing that keeps the length")
+
+
+## map simplified: as few of its tuples as keep playback_at within tolerance
+## seconds of map's at every source time, their times rounded to QUANTUM
+## seconds (which the text format writes in a few digits) where that still
+## keeps within it (DragimationTimeMap.simplify). A hold stays a hold. A map
+## recorded at any pointer rate so keeps only the bends its timing has.
+static func simplify(map: DragimationTimeMap, tolerance: float) -> DragimationOutcome:
+	var problem: String = _check_finalized(map, "the timing")
+	if not problem.is_empty():
+		return DragimationOutcome.failed(ERR_INVALID_PARAMETER, problem)
+	var copy: DragimationOutcome = _make(map.get_source(), map.get_playback(), "the timing")
+	if not copy.is_ok():
+		return copy
+	var simple: DragimationTimeMap = copy.value
+	var err: Error = simple.simplify(tolerance, QUANTUM)
+	if err != OK:
+		return DragimationOutcome.failed(err, simple.get_error_message())
+	return DragimationOutcome.ok(simple)
 
 
 ## Finalizes the tuples of a performance over a loop of length that may have
@@ -234,6 +277,12 @@ static func move_beat(
 		source.append(after)
 		playback.append(after)
 	return _make(source, playback, "the moved beat")
+
+
+# True when two shifts are one up to the rounding of times near at (a
+# performance's end shift is computed once per tuple).
+static func _same(a: float, b: float, at: float) -> bool:
+	return absf(a - b) <= 1e-12 * maxf(1.0, absf(at))
 
 
 static func _append_new(
