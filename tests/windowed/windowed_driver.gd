@@ -11,6 +11,7 @@ extends RefCounted
 ## box is (tracks.json) and reports what the shell's click checked. Files go
 ## to DRAGIMATION_WINDOWED_DIR.
 
+const DefaultSettings := preload("res://tests/support/default_settings.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
@@ -26,6 +27,8 @@ const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 ## Drives the editor; quits it when the shell script says it is done.
 func run(plugin: EditorPlugin) -> void:
 	var tree: SceneTree = plugin.get_tree()
+	var settings: DefaultSettings = DefaultSettings.new()
+	settings.apply()
 	var out_dir: String = OS.get_environment("DRAGIMATION_WINDOWED_DIR")
 	var mode: String = OS.get_environment("DRAGIMATION_WINDOWED_MODE")
 	var is_2d: bool = mode in ["2d", "coin"]
@@ -178,6 +181,7 @@ func run(plugin: EditorPlugin) -> void:
 	while not FileAccess.file_exists(out_dir.path_join("done")) and waited < 240.0:
 		await tree.create_timer(0.2).timeout
 		waited += 0.2
+	settings.restore()
 	tree.quit(0)
 
 
@@ -279,9 +283,11 @@ func _check_a_track(plugin: EditorPlugin, out_dir: String, animation: Animation)
 	var history: UndoRedo = manager.get_history_undo_redo(
 		manager.get_object_history_id(plugin.tool.player)
 	)
-	var kept: Variant = animation.get_meta(TrackScope.CHECKED_META, PackedStringArray())
+	var kept: Variant = animation.get_meta(TrackScope.CHECKED_META, {})
+	var paths: Array = (kept as Dictionary).keys() if kept is Dictionary else []
+	paths.sort()
 	var out: Dictionary = {
-		"checked": Array(kept as PackedStringArray) if kept is PackedStringArray else [],
+		"checked": paths,
 		"action": history.get_current_action_name(),
 	}
 	Settings.set_value("time_tracks", saved)
