@@ -194,7 +194,7 @@ void drags() {
 		moves.add(p.arc);
 		moves.add(p.time);
 		moves.add(p.raw_arc);
-		moves.add(p.point);
+		moves.add(static_cast<double>(p.segment));
 	}
 	moves.print("drag.projections");
 	const std::vector<double> fitted = fit_arcs(path, cursors, live, 96.0);
