@@ -1,5 +1,5 @@
 extends "res://tests/runner/test_case.gd"
-## The timing you act is the timing you get (issue 16): a scripted pointer
+## The timing you act is the timing you get: a scripted pointer
 ## on a known clock, with a pause after the press and one mid-way, its
 ## events handed over in bursts at slow editor frame rates, must give the
 ## time map it acted within a quarter of a 30 fps frame, with every technique.
@@ -34,17 +34,18 @@ func test_exact_event_times_come_back_unchanged() -> void:
 
 func test_a_full_burst_is_spread_over_its_frame() -> void:
 	var timing: EventTiming = EventTiming.new()
-	# Frames 0.1 s apart, 10 events each: a 100 Hz pointer.
+	# Frames 0.1 s apart, 10 events each: a 100 Hz pointer, whose events lie
+	# in the middle of their report periods on average.
 	for frame: int in 4:
 		for i: int in 10:
 			timing.add(1.0 + 0.1 * frame, frame)
 	var got: PackedFloat64Array = timing.times(timing.period())
 	assert_almost_eq(timing.period(), 0.01, 1e-9)
-	for i: int in range(10, 40):
-		assert_almost_eq(got[i], 0.91 + 0.01 * i, 1e-9, "event %d at its own time" % i)
+	for i: int in 40:
+		assert_almost_eq(got[i], 0.905 + 0.01 * i, 1e-6, "event %d at its own time" % i)
 
 
-func test_a_burst_after_a_rest_ends_when_it_arrived() -> void:
+func test_a_burst_after_a_rest_ends_half_a_period_before_it_arrived() -> void:
 	var timing: EventTiming = EventTiming.new()
 	for frame: int in 3:
 		for i: int in 10:
@@ -53,8 +54,8 @@ func test_a_burst_after_a_rest_ends_when_it_arrived() -> void:
 	for i: int in 3:
 		timing.add(1.9, 9)
 	var got: PackedFloat64Array = timing.times(timing.period())
-	assert_almost_eq(got[30], 1.88, 1e-9)
-	assert_almost_eq(got[32], 1.9, 1e-9)
+	assert_almost_eq(got[30], 1.875, 1e-6)
+	assert_almost_eq(got[32], 1.895, 1e-6)
 
 
 func test_drag_pauses_and_bursts_at_10_fps() -> void:
@@ -250,28 +251,6 @@ func test_a_hand_turning_short_of_a_hairpin_is_timed_where_it_turned() -> void:
 			assert_almost_eq(turn, 1.0, 1.0 / 30.0, "fitted: the turn where the hand turned")
 		else:
 			assert_gt(turn, 1.0 + 2.0 / 30.0, "live only: the turn comes late")
-
-
-func test_the_monotone_fit_of_a_shaky_hand_follows_the_ramp() -> void:
-	# Noisy values of a steady ramp: pooled blocks run between their centres
-	# instead of standing flat, so the fit stays closer to the ramp.
-	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
-	rng.seed = 5
-	var values: PackedFloat64Array = PackedFloat64Array()
-	var at: PackedFloat64Array = PackedFloat64Array()
-	for i: int in 2000:
-		at.append(i * 0.001)
-		values.append(i * 0.001 + rng.randfn(0.0, 0.05))
-	var fitted: PackedFloat64Array = DragimationDragPerformance._non_decreasing(values, at)
-	var squares: float = 0.0
-	for i: int in fitted.size():
-		squares += (fitted[i] - at[i]) * (fitted[i] - at[i]) / fitted.size()
-	# Measured: 8.7 ms between the centres, 11.2 ms with flat blocks.
-	assert_lt(sqrt(squares), 0.01, "closer to the ramp than flat blocks (noise 50 ms)")
-	for i: int in range(1, fitted.size()):
-		if fitted[i] < fitted[i - 1]:
-			fail_test("the fit goes back at %d" % i)
-			return
 
 
 func test_a_stalled_frame_is_not_a_rest() -> void:

@@ -3,6 +3,7 @@
 #include "../core/key_retimer.h"
 #include "../core/map_compose.h"
 #include "../core/map_simplify.h"
+#include "../core/monotone_fit.h"
 #include "time_map_reader.h"
 
 namespace dragimation {
@@ -26,6 +27,12 @@ gdx::Dictionary TimeMapClass::to_dictionary() const {
 
 std::int64_t TimeMapClass::from_dictionary(const gdx::Dictionary &d) {
 	return report(read_time_map(d, &map));
+}
+
+std::vector<double> TimeMapClass::fit_non_decreasing(const std::vector<double> &values, const std::vector<double> &at) {
+	std::vector<double> out;
+	report(dragimation::fit_non_decreasing(values, at, &out));
+	return out;
 }
 
 std::int64_t TimeMapClass::simplify(double tolerance, double quantum) {
@@ -91,6 +98,7 @@ void TimeMapClass::bind(gdx::ClassBinder<TimeMapClass> &b) {
 	b.method<&TimeMapClass::playback_at>("playback_at", {"source"});
 	b.method<&TimeMapClass::to_dictionary>("to_dictionary");
 	b.method<&TimeMapClass::from_dictionary>("from_dictionary", {"data"});
+	b.method<&TimeMapClass::fit_non_decreasing>("fit_non_decreasing", {"values", "at"});
 	b.method<&TimeMapClass::retime_keys>("retime_keys", {"times", "min_separation", "relative_separation", "snap_step"});
 	b.method<&TimeMapClass::simplify>("simplify", {"tolerance", "quantum"});
 	b.method<&TimeMapClass::compose_after>("compose_after", {"first_source", "first_playback"});
