@@ -11,12 +11,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/drag_projector.h"
+#include "portable_random.h"
 
 namespace dragimation {
 namespace {
@@ -27,6 +27,9 @@ constexpr double kSpan = 12.0;
 // Where two branches' eq. 1 differ by less than this (relative), either is
 // the right answer.
 constexpr double kTie = 1e-9;
+// The header's kLevel: a segment of the projection points no longer than
+// this is level ground to the slide.
+constexpr double kLevel = 1e-9;
 
 // The minimum of a function convex on [lo, hi], by golden-section search.
 template <class F> double golden_min(F f, double lo, double hi) {
@@ -120,8 +123,18 @@ public:
 	std::vector<double> answers(Vec3 p, double from, Vec3 heading) const {
 		const auto &arcs = path_.arcs();
 		const auto &pts = path_.projection_points();
-		std::vector<std::pair<double, double>> minima; // (D, arc), one per segment
+		struct Minimum {
+			double d;
+			double arc;
+			bool edge;
+		};
+		std::vector<Minimum> minima; // one per segment
 		double lowest = HUGE_VAL;
+		// An active point on a vertex lies on the segment ending there as much
+		// as on the one starting there, and the direction term, one a segment,
+		// differs between them: the branch with that segment and the one
+		// without are both right.
+		double lowest_ahead = HUGE_VAL;
 		for (std::size_t i = 0; i + 1 < arcs.size(); ++i) {
 			const double lo = std::max(arcs[i], from);
 			const double hi = arcs[i + 1];
@@ -141,46 +154,86 @@ public:
 				return dot(p - q, p - q) + k_ * k_ * (s - from) * (s - from) + penalty;
 			};
 			const double s = golden_min(eq1, lo, hi);
-			minima.push_back({eq1(s), s});
-			lowest = std::min(lowest, minima.back().first);
+			minima.push_back({eq1(s), s, !(hi > lo)});
+			lowest = std::min(lowest, minima.back().d);
+			if (!minima.back().edge) {
+				lowest_ahead = std::min(lowest_ahead, minima.back().d);
+			}
 		}
 		std::vector<double> out;
 		for (const auto &m : minima) {
-			if (m.first <= lowest + kTie * (1.0 + lowest)) {
-				out.push_back(descend(p, m.second, from));
+			if (m.d <= lowest + kTie * (1.0 + lowest) || (!m.edge && m.d <= lowest_ahead + kTie * (1.0 + lowest_ahead))) {
+				out.push_back(descend(p, m.arc, from));
 			}
 		}
 		return out;
 	}
 
-	// Walks downhill in Euclidean distance from s on a fine grid, not behind
-	// from nor past the end, then finds the bottom of the last step.
+	// Walks downhill in Euclidean distance from s, forward first, never
+	// behind from nor past the end. Along one segment the squared distance
+	// is a quadratic in arc length, so the walk either crosses a segment to
+	// its far end or stops at its lowest point inside it (a fixed grid would
+	// step over a dip narrower than its step, and the walk with it). A
+	// segment of no length (kLevel) on the projection points is level
+	// ground: the walk crosses it while the path beyond goes further down.
 	double descend(Vec3 p, double s, double from) const {
-		const double end = path_.length();
-		const double step = 1e-3;
+		const auto &arcs = path_.arcs();
+		const auto &pts = path_.projection_points();
+		const std::size_t segments = arcs.size() - 1;
+		double best = s;
 		double f = dist2(p, s);
-		int direction = 0;
-		if (s + step <= end && dist2(p, s + step) < f) {
-			direction = 1;
-		} else if (s - step >= from && dist2(p, s - step) < f) {
-			direction = -1;
-		}
-		if (direction == 0) {
-			return golden_min([&](double x) { return dist2(p, x); }, std::max(from, s - step), std::min(end, s + step));
-		}
-		for (;;) {
-			const double next = s + direction * step;
-			if (next > end || next < from) {
+		for (const int direction : {1, -1}) {
+			double at = s;
+			bool moved = false;
+			for (;;) {
+				// The segment the walk goes along from at, and its far end.
+				std::size_t i = 0;
+				bool found = false;
+				for (std::size_t j = 0; j < segments; ++j) {
+					const bool holds = direction > 0 ? arcs[j] <= at && at < arcs[j + 1] : arcs[j] < at && at <= arcs[j + 1];
+					if (holds) {
+						i = j;
+						found = true;
+						break;
+					}
+				}
+				if (!found) {
+					break;
+				}
+				const double far = direction > 0 ? arcs[i + 1] : std::max(arcs[i], from);
+				if (direction < 0 && !(far < at)) {
+					break;
+				}
+				const Vec3 d = pts[i + 1] - pts[i];
+				if (dot(d, d) <= kLevel * kLevel) {
+					at = far;
+					continue;
+				}
+				const auto g = [&](double x) { return dist2(p, x); };
+				const double m = direction > 0 ? golden_min(g, at, far) : golden_min(g, far, at);
+				const double fm = dist2(p, m);
+				// A lowest point this close to the end is one golden-section
+				// search cannot tell from the end (the distance is flat at its
+				// minimum): the walk tries the next segment from there.
+				const bool at_end = std::abs(m - far) < 1e-9 * (1.0 + far);
+				// Lower by more than rounding, or the walk has not moved.
+				if (fm < f - 1e-13 * (1.0 + f)) {
+					best = m;
+					f = fm;
+					moved = true;
+				} else if (!at_end) {
+					break;
+				}
+				if (!at_end) {
+					break;
+				}
+				at = far;
+			}
+			if (moved) {
 				break;
 			}
-			const double fn = dist2(p, next);
-			if (!(fn < f)) {
-				break;
-			}
-			s = next;
-			f = fn;
 		}
-		return golden_min([&](double x) { return dist2(p, x); }, std::max(from, s - step), std::min(end, s + step));
+		return best;
 	}
 
 	// Whether a and b are the same answer: the same arc, or the two ends of a
@@ -224,19 +277,16 @@ private:
 
 // A random closed-ish curve of a few harmonics: it loops, folds and crosses
 // itself; its pace eases in and out.
-MotionPath random_path(std::mt19937 &rng, double spacing, double sigma) {
-	std::uniform_real_distribution<double> amp(20.0, 90.0);
-	std::uniform_real_distribution<double> phase(0.0, 6.283185307179586);
-	std::uniform_int_distribution<int> freq(1, 3);
+MotionPath random_path(testing::PortableRandom &rng, double spacing, double sigma) {
 	double ax[3], ay[3], px[3], py[3];
 	int fx[3], fy[3];
 	for (int h = 0; h < 3; ++h) {
-		ax[h] = amp(rng) / (h + 1);
-		ay[h] = amp(rng) / (h + 1);
-		px[h] = phase(rng);
-		py[h] = phase(rng);
-		fx[h] = freq(rng);
-		fy[h] = freq(rng);
+		ax[h] = rng.uniform(20.0, 90.0) / (h + 1);
+		ay[h] = rng.uniform(20.0, 90.0) / (h + 1);
+		px[h] = rng.uniform(0.0, 6.283185307179586);
+		py[h] = rng.uniform(0.0, 6.283185307179586);
+		fx[h] = rng.integer(1, 3);
+		fy[h] = rng.integer(1, 3);
 	}
 	std::vector<double> times;
 	std::vector<Vec3> points;
@@ -259,24 +309,22 @@ MotionPath random_path(std::mt19937 &rng, double spacing, double sigma) {
 
 // A hand acting along the path: its own pace, shaking, pausing, sometimes
 // turning back a little, now and then jumping across to another branch.
-std::vector<Vec3> random_hand(std::mt19937 &rng, const Reference &ref, double length, double start, double shake, int events) {
-	std::uniform_real_distribution<double> unit(0.0, 1.0);
-	std::normal_distribution<double> noise(0.0, shake);
+std::vector<Vec3> random_hand(testing::PortableRandom &rng, const Reference &ref, double length, double start, double shake, int events) {
 	std::vector<Vec3> cursors;
 	double s = start;
 	for (int e = 0; e < events; ++e) {
-		const double roll = unit(rng);
+		const double roll = rng.unit();
 		if (roll < 0.1) {
-			s -= 4.0 * unit(rng); // back a little
+			s -= 4.0 * rng.unit(); // back a little
 		} else if (roll > 0.2) {
-			s += 7.0 * unit(rng);
+			s += 7.0 * rng.unit();
 		}
 		s = std::clamp(s, 0.0, length);
 		Vec3 c = ref.point(s);
-		c.x += noise(rng);
-		c.y += noise(rng);
-		if (unit(rng) < 0.03) {
-			c = ref.point(length * unit(rng)); // a jump anywhere
+		c.x += rng.normal(shake);
+		c.y += rng.normal(shake);
+		if (rng.unit() < 0.03) {
+			c = ref.point(length * rng.unit()); // a jump anywhere
 		}
 		cursors.push_back(c);
 	}
@@ -345,8 +393,7 @@ int disagreements(const MotionPath &path, const Setting &set, const std::vector<
 }
 
 TEST(DragProjectorProperty, AgreesWithABruteForceScanOnRandomPathsAndHands) {
-	std::mt19937 rng(2012);
-	std::uniform_real_distribution<double> unit(0.0, 1.0);
+	testing::PortableRandom rng(2012);
 	const Setting settings[] = {
 	        {0.5, 24.0, 0.0, 0.0},  // the defaults
 	        {0.0, 24.0, 0.0, 0.0},  // Euclidean only: a full scan
@@ -359,10 +406,10 @@ TEST(DragProjectorProperty, AgreesWithABruteForceScanOnRandomPathsAndHands) {
 	for (const Setting &set : settings) {
 		for (int trial = 0; trial < 3; ++trial) {
 			// Segments shorter than a pixel in one drag of three.
-			const MotionPath path = random_path(rng, trial == 2 ? 0.6 + 0.3 * unit(rng) : 1.5 + 2.0 * unit(rng), set.sigma);
+			const MotionPath path = random_path(rng, trial == 2 ? 0.6 + 0.3 * rng.unit() : 1.5 + 2.0 * rng.unit(), set.sigma);
 			const Reference ref(path, set.k, set.weight);
-			const double start = trial == 0 ? 0.0 : path.length() * 0.5 * unit(rng);
-			const std::vector<Vec3> cursors = random_hand(rng, ref, path.length(), start, 3.0 * unit(rng), 70);
+			const double start = trial == 0 ? 0.0 : path.length() * 0.5 * rng.unit();
+			const std::vector<Vec3> cursors = random_hand(rng, ref, path.length(), start, 3.0 * rng.unit(), 70);
 			std::string first;
 			const int bad = disagreements(path, set, cursors, start, &first);
 			EXPECT_EQ(bad, 0) << "k " << set.k << ", hysteresis " << set.hysteresis << ", direction " << set.weight << ", sigma "

@@ -245,34 +245,59 @@ Projection DragProjector::advance(Vec3 p) {
 	double u = best.d2 < std::numeric_limits<double>::infinity()
 	                   ? solve_on_segment(best.dd, best.dpa, u_floor(seg), 0.0, 0.0, 0.0)
 	                   : minimise_on_segment(p, pts[seg], pts[seg + 1] - pts[seg], u_floor(seg), 0.0, 0.0, 0.0);
+	// A segment of no length on the projection points (a repeated sample, or
+	// two smoothed onto one) is level ground, not a minimum: its distance
+	// compares with its neighbours' by rounding alone. The descent crosses
+	// it and goes on if the path beyond leads further down, and stays where
+	// it was if not.
+	const auto flat = [&](std::size_t i) {
+		const Vec3 d = pts[i + 1] - pts[i];
+		return dot(d, d) <= kLevel * kLevel;
+	};
 	// Most often the point is inside its segment and the descent ends here;
 	// its distance is only needed to compare with a neighbour's.
 	double dist2 = -1.0;
-	int direction = 0;
-	for (;;) {
-		std::size_t next;
-		if (u >= 1.0 && seg + 1 < last && direction >= 0) {
-			next = seg + 1;
-		} else if (u <= u_floor(seg) && seg > segment_ && direction <= 0) {
-			next = seg - 1;
-		} else {
+	bool moved = false;
+	for (const int direction : {1, -1}) {
+		// The walker crosses flat stretches ahead of where the descent stands.
+		std::size_t at = seg;
+		double at_u = u;
+		std::size_t crossed = 0;
+		for (;;) {
+			std::size_t next;
+			if (direction > 0 && (at_u >= 1.0 || flat(at)) && at + 1 < last) {
+				next = at + 1;
+			} else if (direction < 0 && (at_u <= u_floor(at) || flat(at)) && at > segment_) {
+				next = at - 1;
+			} else {
+				break;
+			}
+			if (flat(next)) {
+				at = next;
+				at_u = direction > 0 ? 1.0 : u_floor(next);
+				++crossed;
+				continue;
+			}
+			if (dist2 < 0.0) {
+				const Vec3 q = seg_point(seg, u);
+				dist2 = dot(p - q, p - q);
+			}
+			const double nu = minimise_on_segment(p, pts[next], pts[next + 1] - pts[next], u_floor(next), 0.0, 0.0, 0.0);
+			const Vec3 q = seg_point(next, nu);
+			const double nd2 = dot(p - q, p - q);
+			if (!(nd2 < dist2)) {
+				break;
+			}
+			seg = at = next;
+			u = at_u = nu;
+			dist2 = nd2;
+			moved = true;
+			scanned += crossed + 1;
+			crossed = 0;
+		}
+		if (moved) {
 			break;
 		}
-		if (dist2 < 0.0) {
-			const Vec3 q = seg_point(seg, u);
-			dist2 = dot(p - q, p - q);
-		}
-		const double nu = minimise_on_segment(p, pts[next], pts[next + 1] - pts[next], u_floor(next), 0.0, 0.0, 0.0);
-		const Vec3 q = seg_point(next, nu);
-		const double nd2 = dot(p - q, p - q);
-		if (!(nd2 < dist2)) {
-			break;
-		}
-		direction = next > seg ? 1 : -1;
-		seg = next;
-		u = nu;
-		dist2 = nd2;
-		++scanned;
 	}
 	return finish(seg, u, scanned);
 }

@@ -5,7 +5,9 @@
 // folds. Minimising D itself also pulls the answer behind the cursor by
 // k^2/(1+k^2) of each event's advance, so a perfect performer would lag.
 // We therefore use D only to choose the branch, then slide to the Euclidean
-// closest point on that branch, never behind the active point.
+// closest point on that branch, never behind the active point: downhill in
+// Euclidean distance to the first local minimum, across any segment of no
+// length (kLevel) on the way.
 //
 // Two additions for a real hand. The branch choice also weighs the cursor's
 // recent direction against each segment's (a hand turning back before the
@@ -107,6 +109,9 @@ private:
 
 	// The cursor's direction is that of the last kDirectionSpan of its motion.
 	static constexpr double kDirectionSpan = 12.0;
+	// A segment of the projection points no longer than this is level
+	// ground to the slide towards the Euclidean closest point.
+	static constexpr double kLevel = 1e-9;
 	// At most this many segments of the hysteresis window are searched.
 	static constexpr std::size_t kRawSegments = 256;
 
