@@ -24,7 +24,9 @@ vars.Add(EnumVariable("platform", "target platform", "linux", ("linux", "windows
 vars.Add(EnumVariable("arch", "target architecture", "x86_64", ("x86_64", "arm64", "universal")))
 vars.Add(EnumVariable("toolchain", "compilers (see site_scons/toolchains.py)", "host", ("host", "zig")))
 vars.Add(PathVariable("bin", "where the library goes", "addons/dragimation/bin", PathVariable.PathAccept))
-vars.Add(BoolVariable("werror", "treat warnings as errors", os.environ.get("CI", "") == "true"))
+# Warnings are errors everywhere, so a warning fails here as it fails in CI;
+# werror=0 lets a developer build through one while working on it.
+vars.Add(BoolVariable("werror", "treat warnings as errors", True))
 env = Environment(variables=vars, ENV=os.environ)
 # Build state lives with the build, not in the source tree.
 SConsignFile("build/sconsign")

@@ -6,6 +6,7 @@ extends "res://tests/runner/test_case.gd"
 
 const EventTiming := preload("res://addons/dragimation/techniques/event_timing.gd")
 const InputAccumulation := preload("res://addons/dragimation/techniques/input_accumulation.gd")
+const PointerModel := preload("res://tests/support/pointer_model.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
@@ -308,3 +309,116 @@ func test_the_trend_filter_times_a_shaky_hand_closer() -> void:
 		errors.append(total)
 	assert_lt(errors[1], 0.8 * errors[0], "filtered %.3f vs %.3f frames" % [errors[1], errors[0]])
 	assert_lt(errors[1], 0.25, "filtered %.3f frames" % errors[1])
+
+
+func test_a_slow_hand_after_a_stall_keeps_the_pace_the_bursts_after_it_show() -> void:
+	# The press stalls its frame for 0.4 s while a slow hand sets off (a
+	# pixel every 2.1 reports), at 144 fps after it: each later event comes
+	# on its own after frames with none, and the time since the burst before
+	# is the hand's. The stalled burst's events take that pace, not a report
+	# period or a frame each: the time from its first event to its last
+	# within a quarter frame of the truth, at every frame phase.
+	for phase: int in 5:
+		var model: PointerModel = PointerModel.new()
+		model.fps = 144.0
+		model.stall_at_press = 0.4
+		model.frame_phase = phase / 5.0
+		var hand: Callable = func(t: float) -> Vector2: return Vector2(100.0 + 60.0 * t, 50.0)
+		var events: Array[Dictionary] = model.deliver(hand, 1.2)
+		var timing: EventTiming = EventTiming.new()
+		var stalled: PackedInt32Array = PackedInt32Array()
+		for e: Dictionary in events:
+			var i: int = timing.add(10.0 + e.arrival, e.burst, e.at, e.kind == "motion")
+			if e.kind == "motion" and e.arrival > 0.3 and e.arrival < 0.41:
+				stalled.append(i)
+		var got: PackedFloat64Array = timing.times(timing.period())
+		assert_true(
+			stalled.size() >= 10,
+			"phase %d: %d events in the stalled frame" % [phase, stalled.size()]
+		)
+		if stalled.size() < 10:
+			return
+		var first: int = stalled[0]
+		var last: int = stalled[-1]
+		var truth: float = events[last].t - events[first].t
+		assert_almost_eq(
+			got[last] - got[first], truth, TOLERANCE, "phase %d: the stalled burst's span" % phase
+		)
+
+
+func test_events_handed_over_a_frame_late_are_timed_where_they_happened() -> void:
+	# A fast hand (an event every 10 ms report) at 10 fps on a busy machine:
+	# one 0.385 s frame hands over only the first 20 of its 38 events, the
+	# next 0.175 s frame the other 18 with its own 18. Each event lies where
+	# it happened, within a quarter frame, not squeezed into the frame that
+	# brought it.
+	var timing: EventTiming = EventTiming.new()
+	var truth: PackedFloat64Array = PackedFloat64Array()
+	var arrivals: PackedFloat64Array = PackedFloat64Array([0.1, 0.2, 0.3, 0.685, 0.86, 0.96, 1.06])
+	var counts: PackedInt32Array = PackedInt32Array([10, 10, 10, 20, 36, 10, 10])
+	var t: float = 0.005
+	for frame: int in arrivals.size():
+		for i: int in counts[frame]:
+			timing.add(5.0 + arrivals[frame], frame, Vector2(100.0 + 3.0 * truth.size(), 50.0))
+			truth.append(t)
+			t += 0.01
+	var got: PackedFloat64Array = timing.times(timing.period())
+	var worst: float = 0.0
+	for i: int in truth.size():
+		worst = maxf(worst, absf(got[i] - 5.0 - truth[i]))
+	assert_eq(truth.size(), 106)
+	assert_true(worst <= TOLERANCE, "%.1f ms off at worst" % (worst * 1000.0))
+
+
+func test_a_frame_the_hand_rested_in_is_not_spread_over() -> void:
+	# A fast hand moves for 0.08 s of a 0.385 s frame and rests the rest of
+	# it; the frame hands over only 3 of its 8 events, the next 0.1 s frame
+	# the other 5 with the 10 the hand made after the rest. The next frame is
+	# overfull, but the two frames' events cannot fill both windows, so they
+	# are no stretch of steady motion: the next frame's events stay in its
+	# own window, not spread back over the rest.
+	var timing: EventTiming = EventTiming.new()
+	var arrivals: PackedFloat64Array = PackedFloat64Array([0.1, 0.2, 0.3, 0.685, 0.785, 0.885])
+	var counts: PackedInt32Array = PackedInt32Array([10, 10, 10, 3, 15, 10])
+	var x: float = 100.0
+	for frame: int in arrivals.size():
+		for i: int in counts[frame]:
+			timing.add(5.0 + arrivals[frame], frame, Vector2(x, 50.0))
+			x += 3.0
+	var got: PackedFloat64Array = timing.times(timing.period())
+	assert_eq(got.size(), 58)
+	# Events 33 to 47 came in the frame handed over at 0.785 s (each may be
+	# put up to EventTiming.LATENCY before it, on the report grid).
+	var window_start: float = 0.685 - EventTiming.LATENCY
+	assert_true(got[33] - 5.0 >= window_start, "its first event at %.3f s" % (got[33] - 5.0))
+	assert_true(got[47] - 5.0 <= 0.785 + 1e-9, "its last event at %.3f s" % (got[47] - 5.0))
+
+
+func test_a_hand_slowing_and_speeding_up_keeps_the_report_clock() -> void:
+	# A hand on a whole-pixel 125 Hz mouse at 144 fps, fast (1.7 px a
+	# report) then slow (0.65 px: it skips reports) and fast and slow again,
+	# as on a short timeline: each event comes on its own, within a frame
+	# after it happened, so its report is known. The fast stretches are a
+	# second apart, and the slow step into the second one skipped a report:
+	# every event stays on its own report, within a quarter of one, at every
+	# frame phase.
+	var worst: float = 0.0
+	var count: int = 0
+	for phase: int in 5:
+		var model: PointerModel = PointerModel.new()
+		model.fps = 144.0
+		model.frame_phase = phase / 5.0
+		var hand: Callable = func(t: float) -> Vector2:
+			var s: float = TargetTiming.source_at(t, TARGET_KEYS, SOURCE_KEYS)
+			return Vector2(10.0 + 130.0 * s, 10.0)
+		var events: Array[Dictionary] = model.deliver(hand, TARGET_KEYS[-1] + 0.08)
+		var timing: EventTiming = EventTiming.new()
+		for e: Dictionary in events:
+			timing.add(10.0 + e.arrival, e.burst, e.at, e.kind == "motion")
+		var got: PackedFloat64Array = timing.times(timing.period())
+		for i: int in events.size():
+			if events[i].kind == "motion":
+				worst = maxf(worst, absf(got[i] - 10.0 - events[i].t))
+				count += 1
+	assert_true(count > 800, "%d motions" % count)
+	assert_true(worst <= 0.25 / 125.0, "%.2f ms off at worst" % (worst * 1000.0))

@@ -209,8 +209,10 @@ func test_scene_pose_restores_bone_poses() -> void:
 	assert_true(skeleton.get_bone_pose_rotation(0).is_equal_approx(Quaternion(Vector3.UP, 0.5)))
 
 
-func _controller(controller: RefCounted) -> RefCounted:
-	controller.set_target(_player, &"bounce")
+# controller set up on the ball's path, timing player's clip (null: the
+# fixture's).
+func _controller(controller: RefCounted, player: AnimationPlayer = null) -> RefCounted:
+	controller.set_target(player if player != null else _player, &"bounce")
 	var screen: PackedVector2Array = PackedVector2Array()
 	for p: Vector3 in _path.points:
 		screen.append(Vector2(p.x, p.y))
@@ -267,3 +269,25 @@ func test_input_accumulation_comes_back_after_every_ending() -> void:
 	drag.pointer_event(_button(_at(0.0), false), 6.1, 42)
 	assert_false(Input.use_accumulated_input, "a user's own setting (off) is kept")
 	Input.use_accumulated_input = saved
+
+
+# A player with no clip assigned (a scene as saved) gets the timed clip
+# assigned by the drag, and a player cannot be unassigned: putting the scene
+# back leaves that clip at its start, so the next press starts from where a
+# freshly opened scene would, not from where the drag (or its review) was.
+func test_put_back_leaves_a_clip_assigned_by_the_take_at_its_start() -> void:
+	var root: Node = add_child_autofree(Fixtures.bouncing_ball_2d())
+	var player: AnimationPlayer = root.get_node("Player")
+	var ball: Node2D = root.get_node("Ball")
+	assert_eq(str(player.assigned_animation), "", "nothing assigned yet")
+	var own: Vector2 = ball.position
+	var drag: RefCounted = _controller(DragimationDragController.new(), player)
+	assert_true(drag.pointer_event(_button(_at(0.0), true), 10.0), "a press on the ball")
+	for e: int in range(1, 101):
+		drag.pointer_event(_motion(_at(e * 0.01)), 10.0 + e * 0.01)
+	drag.pointer_event(_button(_at(1.0), false), 11.1)
+	assert_eq(player.assigned_animation, &"bounce", "the drag assigned the clip")
+	drag.put_back()
+	assert_eq(ball.position, own, "the scene's own pose")
+	assert_almost_eq(player.current_animation_position, 0.0, 1e-9, "the clip at its start")
+	assert_almost_eq(drag.shown_time(), 0.0, 1e-9, "where the next press starts")

@@ -2,7 +2,10 @@ extends SceneTree
 ## The kept timing's size and the command line's time with it, run by
 ## `tools/dev bench`: how much a 5 s drag at 1000 Hz adds to a scene file,
 ## ten of them, one of 50,000 events, the size at 120 Hz against 1000 Hz, and
-## `retime`'s time on a scene timed once against one timed ten times. Each
+## `retime`'s time on a scene timed once against one timed ten times, and
+## `retime` on a one-hour clip (ten tracks keyed every second) with a 240 Hz
+## map of 864,000 tuples that no simplification can shorten (its playback
+## steps vary by half their size at random), twice in place. Each
 ## figure is printed with its target and met or missed, and written to
 ## build/bench/kept_timing.json. The command line is timed only when
 ## DRAGIMATION_GODOT names the Godot to run it with (tools/dev sets it).
@@ -17,6 +20,11 @@ const RATE: float = 1000.0
 const TREMOR_PX: float = 1.0
 const TREMOR_S: float = 0.05
 const JITTER_PX: float = 0.5
+## The one-hour clip: its length (s), tracks, and its map's rate (tuples a
+## second).
+const HOUR_SECONDS: int = 3600
+const HOUR_TRACKS: int = 10
+const HOUR_RATE: int = 240
 
 var _rng: RandomNumberGenerator = RandomNumberGenerator.new()
 
@@ -33,15 +41,12 @@ func _run() -> void:
 	var scene: Node = _scene()
 	root.add_child(scene)
 	var empty: int = _saved_size(scene, "empty")
-	var first: DragimationTimeMap = _drag(scene, DRAG_SECONDS, RATE)
+	var maps: Array[DragimationTimeMap] = []
+	var one: int = _bytes_added(scene, empty, "one_pass", 1, RATE, DRAG_SECONDS, true, maps)
 	var raw: int = (
-		var_to_str(first.get_source()).length() + var_to_str(first.get_playback()).length()
+		var_to_str(maps[0].get_source()).length() + var_to_str(maps[0].get_playback()).length()
 	)
-	_pass(scene, first)
-	var one: int = _saved_size(scene, "one_pass") - empty
-	for i: int in 9:
-		_pass(scene, _drag(scene, DRAG_SECONDS, RATE))
-	var ten: int = _saved_size(scene, "ten_passes") - empty
+	var ten: int = _bytes_added(scene, empty, "ten_passes", 9, RATE)
 	results["scene_bytes"] = empty
 	results["one_drag_bytes"] = one
 	results["one_drag_map_unsimplified_bytes"] = raw
@@ -55,31 +60,16 @@ func _run() -> void:
 	)
 	lines.append(_line("ten such drags add", ten, 40 * 1024))
 	scene.queue_free()
-	var long_scene: Node = _scene()
-	root.add_child(long_scene)
-	var long_empty: int = _saved_size(long_scene, "long_empty")
-	_pass(long_scene, _drag(long_scene, 50.0, RATE))
-	var long: int = _saved_size(long_scene, "long") - long_empty
+	var long: int = _bytes_added_to_new("long_empty", "long", RATE, 50.0)
 	results["fifty_thousand_events_bytes"] = long
 	lines.append(_line("a 50,000-event pass adds", long, 16 * 1024))
-	long_scene.queue_free()
 	var rates: Array[int] = []
 	for rate: float in [120.0, 1000.0]:
-		var rated: Node = _scene()
-		root.add_child(rated)
 		_rng.seed = 9
-		var before: int = _saved_size(rated, "rate")
-		_pass(rated, _drag(rated, DRAG_SECONDS, rate))
-		rates.append(_saved_size(rated, "rate") - before)
-		rated.queue_free()
+		rates.append(_bytes_added_to_new("rate", "rate", rate))
 	var smooth: Array[int] = []
 	for rate: float in [120.0, 1000.0]:
-		var rated: Node = _scene()
-		root.add_child(rated)
-		var before: int = _saved_size(rated, "smooth")
-		_pass(rated, _drag(rated, DRAG_SECONDS, rate, false))
-		smooth.append(_saved_size(rated, "smooth") - before)
-		rated.queue_free()
+		smooth.append(_bytes_added_to_new("smooth", "smooth", rate, DRAG_SECONDS, false))
 	results["smooth_hand_bytes_120_hz"] = smooth[0]
 	results["smooth_hand_bytes_1000_hz"] = smooth[1]
 	(
@@ -101,6 +91,7 @@ func _run() -> void:
 		)
 	)
 	lines.append_array(_command_line(results))
+	lines.append_array(_one_hour(results))
 	for line: String in lines:
 		print(line)
 	var file: FileAccess = FileAccess.open("res://build/bench/kept_timing.json", FileAccess.WRITE)
@@ -202,12 +193,51 @@ func _pass(scene: Node, map: DragimationTimeMap) -> void:
 	TimingPass.apply(animation, planned.value)
 
 
-# The scene saved as a .tscn (its bytes).
-func _saved_size(scene: Node, name: String) -> int:
+# What passes more drags of seconds at rate (shaky: see _drag) add to
+# scene: its bytes saved as name after them less empty, its bytes before any
+# pass. The maps passed are appended to maps.
+func _bytes_added(
+	scene: Node,
+	empty: int,
+	name: String,
+	passes: int,
+	rate: float,
+	seconds: float = DRAG_SECONDS,
+	shaky: bool = true,
+	maps: Array[DragimationTimeMap] = []
+) -> int:
+	for i: int in passes:
+		var map: DragimationTimeMap = _drag(scene, seconds, rate, shaky)
+		maps.append(map)
+		_pass(scene, map)
+	return _saved_size(scene, name) - empty
+
+
+# What one drag of seconds at rate adds to a new scene, saved as empty_name
+# before it and as name after it.
+func _bytes_added_to_new(
+	empty_name: String, name: String, rate: float, seconds: float = DRAG_SECONDS, shaky: bool = true
+) -> int:
+	var scene: Node = _scene()
+	root.add_child(scene)
+	var added: int = _bytes_added(
+		scene, _saved_size(scene, empty_name), name, 1, rate, seconds, shaky
+	)
+	scene.queue_free()
+	return added
+
+
+# The scene saved as a .tscn at path.
+func _save(scene: Node, path: String) -> void:
 	var packed: PackedScene = PackedScene.new()
 	packed.pack(scene)
-	var path: String = "%s/%s.tscn" % [OUT, name]
 	ResourceSaver.save(packed, path)
+
+
+# The scene saved as a .tscn (its bytes).
+func _saved_size(scene: Node, name: String) -> int:
+	var path: String = "%s/%s.tscn" % [OUT, name]
+	_save(scene, path)
 	return FileAccess.get_file_as_bytes(path).size()
 
 
@@ -215,6 +245,27 @@ func _line(what: String, bytes: int, target: int) -> String:
 	return (
 		"%s %.1f KB to the scene (target <= %d KB): %s"
 		% [what, bytes / 1024.0, target / 1024, "met" if bytes <= target else "missed"]
+	)
+
+
+# What runs `retime` (with this project's Godot) on animation of the scene
+# at scene_path with the map at map_path.
+func _retime_args(scene_path: String, animation: String, map_path: String) -> PackedStringArray:
+	return PackedStringArray(
+		[
+			"--headless",
+			"--path",
+			ProjectSettings.globalize_path("res://"),
+			"-s",
+			"res://addons/dragimation/cli/cli.gd",
+			"--",
+			"retime",
+			scene_path,
+			"--animation",
+			animation,
+			"--timemap",
+			map_path,
+		]
 	)
 
 
@@ -245,23 +296,10 @@ func _command_line(results: Dictionary) -> PackedStringArray:
 			var out_path: String = ProjectSettings.globalize_path(
 				"%s/%s_retimed.tscn" % [OUT, name]
 			)
-			var args: PackedStringArray = [
-				"--headless",
-				"--path",
-				ProjectSettings.globalize_path("res://"),
-				"-s",
-				"res://addons/dragimation/cli/cli.gd",
-				"--",
-				"retime",
-				scene_path,
-				"--animation",
-				"bounce",
-				"--timemap",
-				map_path,
-				"--out",
-				out_path,
-				"--force",
-			]
+			var args: PackedStringArray = (
+				_retime_args(scene_path, "bounce", map_path)
+				+ PackedStringArray(["--out", out_path, "--force"])
+			)
 			var output: Array = []
 			var t0: int = Time.get_ticks_usec()
 			var code: int = OS.execute(godot, args, output, true)
@@ -285,3 +323,115 @@ func _command_line(results: Dictionary) -> PackedStringArray:
 			)
 		]
 	)
+
+
+# `retime` on a one-hour clip with a 240 Hz map, twice in place, each timed
+# and its peak memory taken (by /usr/bin/time), against 3 s and 300 MB.
+func _one_hour(results: Dictionary) -> PackedStringArray:
+	var godot: String = OS.get_environment("DRAGIMATION_GODOT")
+	if godot.is_empty() or not FileAccess.file_exists("/usr/bin/time"):
+		return PackedStringArray(
+			["one-hour clip: not timed (no DRAGIMATION_GODOT or /usr/bin/time)"]
+		)
+	var scene_path: String = ProjectSettings.globalize_path(OUT + "/hour.tscn")
+	var map_path: String = ProjectSettings.globalize_path(OUT + "/hour_map.json")
+	for old: String in DirAccess.get_files_at(OUT):
+		if old.begins_with("hour"):
+			DirAccess.remove_absolute(ProjectSettings.globalize_path(OUT + "/" + old))
+	var hour: Node = _hour_scene()
+	_save(hour, scene_path)
+	hour.free()
+	var n: int = HOUR_SECONDS * HOUR_RATE + 1
+	var source: PackedFloat64Array = PackedFloat64Array()
+	var playback: PackedFloat64Array = PackedFloat64Array()
+	source.resize(n)
+	playback.resize(n)
+	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+	rng.seed = 3
+	for i: int in n:
+		source[i] = float(i) / HOUR_RATE
+		if i > 0:
+			playback[i] = playback[i - 1] + 1.1 / HOUR_RATE * rng.randf_range(0.5, 1.5)
+	var file: FileAccess = FileAccess.open(map_path, FileAccess.WRITE)
+	file.store_string(
+		JSON.stringify(
+			{
+				"format": "dragimation-time-map",
+				"version": 1,
+				"source": Array(source),
+				"playback": Array(playback)
+			},
+			"",
+			false,
+			true
+		)
+	)
+	file.close()
+	var lines: PackedStringArray = PackedStringArray()
+	for pass_name: String in ["first", "second"]:
+		var args: PackedStringArray = (
+			PackedStringArray(["-f", "%e %M", godot]) + _retime_args(scene_path, "hour", map_path)
+		)
+		var output: Array = []
+		var code: int = OS.execute("/usr/bin/time", args, output, true)
+		var last: PackedStringArray = (
+			(str(output[0]) if output.size() > 0 else "").strip_edges().split("\n")
+		)
+		var figures: PackedStringArray = last[last.size() - 1].split(" ")
+		if code != 0 or figures.size() != 2:
+			return PackedStringArray(["one-hour clip: retime failed: %s" % [output]])
+		var seconds: float = figures[0].to_float()
+		var megabytes: float = figures[1].to_float() / 1024.0
+		results["hour_%s_pass_s" % pass_name] = seconds
+		results["hour_%s_pass_mb" % pass_name] = megabytes
+		results["hour_%s_pass_scene_bytes" % pass_name] = (
+			FileAccess.get_file_as_bytes(scene_path).size()
+		)
+		var met: bool = seconds <= 3.0 and megabytes <= 300.0
+		lines.append(
+			(
+				(
+					"a one-hour clip with a 240 Hz map, the %s pass: %.1f s and %.0f MB, "
+					+ "the scene %.1f MB (target <= 3 s and <= 300 MB): %s"
+				)
+				% [
+					pass_name,
+					seconds,
+					megabytes,
+					results["hour_%s_pass_scene_bytes" % pass_name] / 1048576.0,
+					"met" if met else "missed"
+				]
+			)
+		)
+	return lines
+
+
+# A one-hour clip of HOUR_TRACKS value tracks keyed every second.
+func _hour_scene() -> Node:
+	var root_node: Node2D = Node2D.new()
+	root_node.name = "Root"
+	var player: AnimationPlayer = AnimationPlayer.new()
+	player.name = "Player"
+	root_node.add_child(player)
+	player.owner = root_node
+	var a: Animation = Animation.new()
+	a.length = HOUR_SECONDS
+	var times: PackedFloat32Array = PackedFloat32Array()
+	var transitions: PackedFloat32Array = PackedFloat32Array()
+	for k: int in HOUR_SECONDS + 1:
+		times.append(k)
+		transitions.append(1.0)
+	for t: int in HOUR_TRACKS:
+		var track: int = a.add_track(Animation.TYPE_VALUE)
+		a.track_set_path(track, NodePath("Root:position:x" if t == 0 else "Root:meta_%d" % t))
+		var values: Array = []
+		for k: int in HOUR_SECONDS + 1:
+			values.append(float((k * (t + 1)) % 7))
+		a.set(
+			"tracks/%d/keys" % track,
+			{"times": times, "transitions": transitions, "values": values, "update": 0}
+		)
+	var library: AnimationLibrary = AnimationLibrary.new()
+	library.add_animation(&"hour", a)
+	player.add_animation_library(&"", library)
+	return root_node

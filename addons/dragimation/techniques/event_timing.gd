@@ -29,6 +29,8 @@ extends RefCounted
 # at its end.
 enum Fill { SPREAD, START, END }
 
+const PaceLine := preload("res://addons/dragimation/techniques/pace_line.gd")
+
 ## The period assumed when the motion shows none: a 125 Hz mouse.
 const DEFAULT_PERIOD: float = 1.0 / 125.0
 ## The frame assumed when the bursts show none.
@@ -44,6 +46,12 @@ const MIN_GRID_EVENTS: int = 6
 const GRID_SEARCH: float = 0.03
 ## ...and taken from the windows where they pin it within this part of it.
 const GRID_PIN: float = 0.02
+## A burst where the hand starts or stops takes its pace from this much of
+## the motion next to it.
+const PACE_SPAN: float = 0.4
+## A burst whose events a report apart take this much more than its window
+## brought some of them late.
+const LATE_FULL: float = 1.1
 ## Steps of this many pixels on average come from a hand that moves a pixel
 ## or more every report, so no report was skipped.
 const FAST_STEP: float = 1.3
@@ -134,10 +142,6 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 	var frame: float = _frame(starts)
 	var fills: Array[Fill] = []
 	var windows: PackedFloat64Array = PackedFloat64Array()
-	# How long a slow event takes in each burst spread over its window (NAN
-	# where none is): a burst where the hand starts or stops takes the pace
-	# of the slow hand next to it.
-	var slow: PackedFloat64Array = PackedFloat64Array()
 	for j: int in count:
 		var first: int = starts[j]
 		var n: int = starts[j + 1] - first
@@ -168,13 +172,14 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 				fill = Fill.END
 		fills.append(fill)
 		windows.append(window)
-		slow.append(_slow_span(first, n, p, window) if fill == Fill.SPREAD else NAN)
+	var ends: PackedInt32Array = _late_groups(starts, windows, fills, p)
 	# Each event's window: after this, not after that (its burst's arrival).
 	var earliest: PackedFloat64Array = PackedFloat64Array()
 	var latest: PackedFloat64Array = PackedFloat64Array()
 	earliest.resize(out.size())
 	latest.resize(out.size())
-	for j: int in count:
+	var j: int = 0
+	while j < count:
 		var first: int = starts[j]
 		var n: int = starts[j + 1] - first
 		var arrived: float = _arrivals[first]
@@ -182,16 +187,18 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 			out[first] = arrived
 			earliest[first] = arrived
 			latest[first] = arrived
+			j += 1
 			continue
 		var window: float = windows[j]
+		if ends[j] > j:
+			_place_group(out, earliest, latest, starts, windows, j, ends[j], p)
+			j = ends[j] + 1
+			continue
 		var span: float = p
 		if fills[j] != Fill.SPREAD:
-			var step: int = -1 if fills[j] == Fill.START else 1
-			var k: int = j + step
-			while k >= 0 and k < count and is_nan(slow[k]):
-				k += step
-			if k >= 0 and k < count:
-				span = slow[k]
+			var paced: float = _pace_beside(starts, j, -1 if fills[j] == Fill.START else 1, p)
+			if not is_nan(paced):
+				span = paced
 		var spans: PackedFloat64Array = _spans(
 			first, n, p, window if fills[j] == Fill.SPREAD else 0.0, span
 		)
@@ -205,19 +212,131 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 			at += spans[i]
 			earliest[first + i] = _arrivals[starts[j - 1]] if j > 0 else -INF
 			latest[first + i] = arrived
+		j += 1
 	return [earliest, latest]
 
 
-# How long a slow event takes in the burst (first, n events) spread over
-# window, or NAN where it has none (or its events fill the window).
-func _slow_span(first: int, n: int, p: float, window: float) -> float:
-	var slow: int = 0
-	for i: int in n:
-		if _motions[first + i] and not _fast_here(first + i):
-			slow += 1
-	if slow == 0 or n * p >= window:
+# Bursts that brought events late: a busy machine can hand an event over a
+# frame or more after it happened, so a frame may bring fewer events than
+# the hand made in it and the next one more than can have happened in its
+# own window (n events a report apart take (n - 1) report periods). Such an
+# overfull burst and the bursts of motion before it, back (over up to
+# PACE_SPAN of their windows) to where their windows hold their events,
+# are one stretch of motion spread over their windows together, provided
+# the events fill those windows (a hand that rested in them is left as it
+# was). A burst that also brings the release is not grouped: the late
+# delivery of a drag's last frame stays as it came. Returns, for each burst
+# that starts such a group, the group's last burst (each other burst:
+# itself; -1 inside a group).
+func _late_groups(
+	starts: PackedInt32Array, windows: PackedFloat64Array, fills: Array[Fill], p: float
+) -> PackedInt32Array:
+	var count: int = starts.size() - 1
+	var ends: PackedInt32Array = PackedInt32Array()
+	ends.resize(count)
+	for j: int in count:
+		ends[j] = j
+	for j: int in range(1, count):
+		var first: int = starts[j]
+		var n: int = starts[j + 1] - first
+		if not _joins(starts, fills, j) or not ((n - 1) * p > LATE_FULL * windows[j]):
+			continue
+		var g: int = j
+		var events: int = n
+		var spent: float = windows[j]
+		while (
+			g > 0
+			and (events - 1) * p > LATE_FULL * spent
+			and spent - windows[j] < PACE_SPAN
+			and _joins(starts, fills, g - 1)
+			and ends[g - 1] == g - 1
+		):
+			g -= 1
+			events += starts[g + 1] - starts[g]
+			spent += windows[g]
+		var holds: bool = not ((events - 1) * p > LATE_FULL * spent)
+		if g < j and holds and events * p * LATE_FULL >= spent:
+			ends[g] = j
+			for k: int in range(g + 1, j + 1):
+				ends[k] = -1
+	return ends
+
+
+# True when burst j can be one stretch of motion with the burst before it:
+# all its events and the one before it are motions, in the frame right after
+# it, spread over its window.
+func _joins(starts: PackedInt32Array, fills: Array[Fill], j: int) -> bool:
+	if j < 1:
+		return false
+	var first: int = starts[j]
+	var n: int = starts[j + 1] - first
+	return (
+		fills[j] == Fill.SPREAD
+		and _bursts[first] >= 0
+		and _bursts[first] == _bursts[starts[j - 1]] + 1
+		and _motions_in(first, n) == n
+		and _motions[first - 1]
+	)
+
+
+# Places the events of bursts g to last (one group of _late_groups) over
+# their windows together, each event's window from before the first burst's
+# to its own burst's arrival.
+func _place_group(
+	out: PackedFloat64Array,
+	earliest: PackedFloat64Array,
+	latest: PackedFloat64Array,
+	starts: PackedInt32Array,
+	windows: PackedFloat64Array,
+	g: int,
+	last: int,
+	p: float
+) -> void:
+	var first: int = starts[g]
+	var n: int = starts[last + 1] - first
+	var window: float = 0.0
+	for k: int in range(g, last + 1):
+		window += windows[k]
+	var spans: PackedFloat64Array = _spans(first, n, p, window, p)
+	var at: float = _arrivals[starts[last]] - window
+	var after: float = _arrivals[starts[g - 1]] if g > 0 else -INF
+	for k: int in range(g, last + 1):
+		for i: int in range(starts[k], starts[k + 1]):
+			out[i] = at + spans[i - first] / 2.0
+			at += spans[i - first]
+			earliest[i] = after
+			latest[i] = _arrivals[starts[k]]
+
+
+# How long an event takes next to burst j (starts: _burst_starts()), on its
+# side step (-1: before it, 1: after it), at report period p: the time
+# between the arrivals of the bursts there over the events they brought,
+# over PACE_SPAN of motion or up to a rest or a press. A slow hand crosses a
+# pixel every few reports, so a burst with one or two of its events often
+# comes after frames with none: the time since the burst before is then the
+# hand's own; a fast one brings an event a report. At least p; NAN where no
+# such burst is there.
+func _pace_beside(starts: PackedInt32Array, j: int, step: int, p: float) -> float:
+	var count: int = starts.size() - 1
+	var spent: float = 0.0
+	var events: int = 0
+	# The bursts whose time since the burst before counts: after j, from j + 1
+	# on; before it, from j - 1 back to the second burst.
+	var k: int = j + 1 if step > 0 else j - 1
+	while k >= 1 and k < count and spent < PACE_SPAN:
+		var first: int = starts[k]
+		var n: int = starts[k + 1] - first
+		if _bursts[first] < 0 or _motions_in(first, n) != n or not _motions[first - 1]:
+			break
+		var gap: float = _arrivals[first] - _arrivals[starts[k - 1]]
+		if not (gap > 0.0) or gap > REST_REPORTS * p * n:
+			break
+		spent += gap
+		events += n
+		k += step
+	if events == 0:
 		return NAN
-	return (window - (n - slow) * p) / slow
+	return maxf(p, spent / events)
 
 
 # The pointer reports on a steady clock, so its events lie on a grid of
@@ -229,9 +348,10 @@ func _slow_span(first: int, n: int, p: float, window: float) -> float:
 # of fast events: the one in the middle of those that do puts the run's
 # events on it. The clock ticks on through rests and slow stretches (which
 # skip reports): every other event goes to the report nearest where it was
-# placed, in its window, on the grid found over the longest run. Where no
-# grid passes (the clock was not steady), each half of the run is tried on
-# its own, and events that fit no grid stay where they were placed.
+# placed, in its window, on the clock through every run's grid
+# (_joint_grid). Where no grid passes (the clock was not steady), each half
+# of the run is tried on its own, and events that fit no grid stay where
+# they were placed.
 func _on_report_clock(
 	times: PackedFloat64Array, earliest: PackedFloat64Array, latest: PackedFloat64Array, p: float
 ) -> void:
@@ -243,12 +363,9 @@ func _on_report_clock(
 		_fit_run(times, earliest, latest, p, run, grids)
 	if grids.is_empty():
 		return
-	var best: PackedFloat64Array = grids[0]
-	for grid: PackedFloat64Array in grids:
-		if grid[2] > best[2]:
-			best = grid
-	var start: float = best[0]
-	var q: float = best[1]
+	var clock: PackedFloat64Array = _joint_grid(grids)
+	var start: float = clock[0]
+	var q: float = clock[1]
 	for k: int in n:
 		# An event with its own exact time is where it happened already.
 		if not _motions[k] or times[k] != placed[k] or _bursts[k] < 0:
@@ -262,9 +379,47 @@ func _on_report_clock(
 			times[k] = t
 
 
+# The report clock through the grids of every run (each [first report,
+# period, events]): one run pins the period to a part of a frame over its
+# length, which a second away adds up to several milliseconds; runs far
+# apart pin it far closer. So the line through the reports of every run,
+# each run's first report the whole number of periods from the longest
+# run's that is nearest, where that line keeps each run's reports within a
+# quarter period of its own grid; otherwise the longest run's grid.
+# Returns [a report's time, the period].
+static func _joint_grid(grids: Array[PackedFloat64Array]) -> PackedFloat64Array:
+	var best: PackedFloat64Array = grids[0]
+	for grid: PackedFloat64Array in grids:
+		if grid[2] > best[2]:
+			best = grid
+	var fallback: PackedFloat64Array = PackedFloat64Array([best[0], best[1]])
+	var offsets: PackedFloat64Array = PackedFloat64Array()
+	var ticks: PackedFloat64Array = PackedFloat64Array()
+	var at: PackedFloat64Array = PackedFloat64Array()
+	for grid: PackedFloat64Array in grids:
+		var offset: float = roundf((grid[0] - best[0]) / best[1])
+		offsets.append(offset)
+		for i: int in int(grid[2]):
+			ticks.append(offset + i)
+			at.append(grid[0] + grid[1] * i)
+	var line: PackedFloat64Array = PaceLine.fit(at, ticks, 0, ticks.size())
+	if is_nan(line[0]) or absf(line[1] - best[1]) > GRID_SEARCH * best[1]:
+		return fallback
+	for g: int in grids.size():
+		var grid: PackedFloat64Array = grids[g]
+		for i: float in [0.0, grid[2] - 1.0]:
+			var own: float = grid[0] + grid[1] * i
+			if absf(line[0] + line[1] * (offsets[g] + i) - own) > 0.25 * best[1]:
+				return fallback
+	return PackedFloat64Array([line[0], line[1]])
+
+
 # The runs of fast motion (first, end): events one report apart, no rest
 # between (placed: where they were placed at period p); each starts with
-# the event before its first fast one, which stepped into its first report.
+# the event before its first fast one, which stepped into its first report,
+# unless that step (or the last one) was a pixel or less: a slow hand
+# speeding up (or slowing down) skipped a report there, however fast the
+# hand around.
 func _fast_runs(placed: PackedFloat64Array, p: float) -> Array[Vector2i]:
 	var out: Array[Vector2i] = []
 	var n: int = placed.size()
@@ -280,9 +435,20 @@ func _fast_runs(placed: PackedFloat64Array, p: float) -> Array[Vector2i]:
 		var end: int = i + 1
 		while end < n and fast[end] and placed[end] - placed[end - 1] <= REST_REPORTS * p:
 			end += 1
-		out.append(Vector2i(i - 1, end))
+		var first: int = i - 1
+		while first + 1 < end and _step(first + 1) <= 1.0:
+			first += 1
+		var last: int = end
+		while last - 1 > first and _step(last - 1) <= 1.0:
+			last -= 1
+		out.append(Vector2i(first, last))
 		i = end
 	return out
+
+
+# How far the pointer went from the event before i to event i, in pixels.
+func _step(i: int) -> float:
+	return _positions[i].distance_to(_positions[i - 1])
 
 
 # True when the hand was fast around event i: the events near it stepped
