@@ -227,7 +227,14 @@ else:
         def cross_objects(sources):
             return [cross_env.Object(cross_build + os.path.splitext(src)[0].replace("/", "_"), src) for src in sources]
 
-        gtest_objs = cross_objects([gtest_root + "/src/gtest-all.cc", gtest_root + "/src/gtest_main.cc"])
+        # GoogleTest is what runs the tests, not what they test: unoptimised,
+        # it compiles in half the time.
+        gtest_env = cross_env.Clone()
+        gtest_env["CXXFLAGS"] = [f for f in gtest_env["CXXFLAGS"] if f != "-O2"] + ["-O0"]
+        gtest_objs = [
+            gtest_env.Object(cross_build + os.path.splitext(src)[0].replace("/", "_"), src)
+            for src in [gtest_root + "/src/gtest-all.cc", gtest_root + "/src/gtest_main.cc"]
+        ]
         cross_tests = cross_env.Program(
             cross_dir + "core_tests" + exe,
             cross_objects(core_sources + Glob("gdextension/tests/*_test.cpp", strings=True)) + gtest_objs,
