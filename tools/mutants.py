@@ -17,7 +17,7 @@ a text), --count are picked with a random generator seeded by --seed, so a
 seed names the same mutants as long as the code is the same.
 
 Nothing in the checkout is edited. Everything happens under build/mutants/:
-plan/ (a copy of SConstruct and gdextension/ where `scons -n tests` says how
+plan/ (a copy of SConstruct, site_scons/ and gdextension/ where `scons -n tests` says how
 SCons builds the core tests), base/ (a copy built by SCons once: the test
 objects every mutant links against), work-N/ (one per job: the mutated
 file compiled with the same command SCons uses, linked with the base's
@@ -285,6 +285,7 @@ def sync_tree(src, dst):
 def copy_sources(dst):
     sync_tree(os.path.join(REPO, "gdextension"), os.path.join(dst, "gdextension"))
     shutil.copy2(os.path.join(REPO, "SConstruct"), os.path.join(dst, "SConstruct"))
+    sync_tree(os.path.join(REPO, "site_scons"), os.path.join(dst, "site_scons"))
 
 
 def build_plan(jobs):
