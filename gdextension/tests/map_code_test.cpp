@@ -11,46 +11,23 @@
 #include "core/map_pack.h"
 #include "core/map_simplify.h"
 #include "core/time_map.h"
+#include "random_maps.h"
 
 using namespace dragimation;
+using dragimation::testing::random_map;
+using dragimation::testing::same_bits;
 
 namespace {
 
 // The kept timing's grid (1e-5 s), in steps a second.
 constexpr double kKept = 1e5;
 
-// A finalized map of n random steps of up to most seconds, one in ten a
-// hold, simplified to the kept grid when simplified is true.
-TimeMap random_map(unsigned seed, int n, bool simplified, double most = 2e-3) {
-	std::mt19937 rng(seed);
-	std::uniform_real_distribution<double> step(1e-6, most);
-	std::uniform_int_distribution<int> hold(0, 9);
-	std::vector<double> s{0.0};
-	std::vector<double> p{0.0};
-	for (int i = 0; i < n; ++i) {
-		s.push_back(hold(rng) == 0 ? s.back() : s.back() + step(rng));
-		p.push_back(p.back() + step(rng));
-	}
-	TimeMap m;
-	EXPECT_TRUE(m.assign_finalized(s, p).ok());
-	if (simplified) {
-		TimeMap out;
-		EXPECT_TRUE(simplify_map(m, 1e-4, 1.0 / kKept, &out).ok());
-		return out;
-	}
-	return m;
-}
-
-bool same_bits(const std::vector<double> &a, const std::vector<double> &b) {
-	return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-
 } // namespace
 
 TEST(MapCode, ReadsEveryTimeBackBitForBit) {
 	for (unsigned seed = 1; seed <= 30; ++seed) {
 		for (bool simplified : {false, true}) {
-			const TimeMap m = random_map(seed, 50 * static_cast<int>(seed), simplified);
+			const TimeMap m = random_map(seed, 50 * static_cast<int>(seed), simplified, kKept);
 			const std::string stream = code_map(m, kKept);
 			TimeMap back;
 			const Status s = decode_map(stream, m.size(), kKept, &back);
@@ -79,14 +56,14 @@ TEST(MapCode, ReadsBackTimesOfEveryKind) {
 TEST(MapCode, SmallerThanTheDeflatableStreamOfFormatFour) {
 	// The varint stream of format 4 is what was deflated; the coded stream
 	// must be well under that stream, a few bits a time.
-	const TimeMap m = random_map(3, 4000, true);
+	const TimeMap m = random_map(3, 4000, true, kKept);
 	const std::string coded = code_map(m, kKept);
 	EXPECT_LT(coded.size(), pack_map(m, kKept).size() * 3 / 4);
 	EXPECT_LT(coded.size(), m.size() * 2 * 2) << "under two bytes a time";
 }
 
 TEST(MapCode, RefusesADamagedStreamAndLeavesTheMap) {
-	const TimeMap m = random_map(5, 300, true);
+	const TimeMap m = random_map(5, 300, true, kKept);
 	const std::string stream = code_map(m, kKept);
 	TimeMap kept;
 	ASSERT_TRUE(kept.assign_finalized({0.0, 1.0}, {0.0, 2.0}).ok());

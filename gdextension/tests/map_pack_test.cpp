@@ -9,41 +9,17 @@
 #include "core/map_pack.h"
 #include "core/map_simplify.h"
 #include "core/time_map.h"
+#include "random_maps.h"
 
 using namespace dragimation;
+using dragimation::testing::random_map;
+using dragimation::testing::same_bits;
 
 namespace {
 
 // The kept timing's grid (1e-5 s) and format 3's (1e-7 s), in steps a second.
 constexpr double kKept = 1e5;
 constexpr double kFormat3 = 1e7;
-
-// A finalized map of n random steps, one in ten a hold, simplified (so its
-// times are on the grids of steps a second where they can be) when
-// simplified is true.
-TimeMap random_map(unsigned seed, int n, bool simplified, double steps = kKept) {
-	std::mt19937 rng(seed);
-	std::uniform_real_distribution<double> step(1e-6, 2e-3);
-	std::uniform_int_distribution<int> hold(0, 9);
-	std::vector<double> s{0.0};
-	std::vector<double> p{0.0};
-	for (int i = 0; i < n; ++i) {
-		s.push_back(hold(rng) == 0 ? s.back() : s.back() + step(rng));
-		p.push_back(p.back() + step(rng));
-	}
-	TimeMap m;
-	EXPECT_TRUE(m.assign_finalized(s, p).ok());
-	if (simplified) {
-		TimeMap out;
-		EXPECT_TRUE(simplify_map(m, 1e-4, 1.0 / steps, &out).ok());
-		return out;
-	}
-	return m;
-}
-
-bool same_bits(const std::vector<double> &a, const std::vector<double> &b) {
-	return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
 
 } // namespace
 
@@ -58,7 +34,7 @@ TEST(MapPack, ReadsEveryTimeBackBitForBit) {
 				EXPECT_TRUE(same_bits(back.source(), m.source())) << seed;
 				EXPECT_TRUE(same_bits(back.playback(), m.playback())) << seed;
 			}
-			const TimeMap m = random_map(seed, 500, simplified);
+			const TimeMap m = random_map(seed, 500, simplified, kKept);
 			const std::string stream = pack_map(m, kKept);
 			TimeMap back;
 			ASSERT_TRUE(unpack_map(pack_map(m, kFormat3), m.size(), kFormat3, &back).ok()) << seed;
@@ -72,7 +48,7 @@ TEST(MapPack, ReadsEveryTimeBackBitForBit) {
 }
 
 TEST(MapPack, TimesOnTheGridTakeFewBytes) {
-	const TimeMap m = random_map(3, 2000, true);
+	const TimeMap m = random_map(3, 2000, true, kKept);
 	const std::string stream = pack_map(m, kKept);
 	EXPECT_LT(stream.size(), m.size() * 2 * 4) << "a few bytes a time, not 8";
 	// The same times on format 3's finer grid take more.
@@ -80,7 +56,7 @@ TEST(MapPack, TimesOnTheGridTakeFewBytes) {
 }
 
 TEST(MapPack, RefusesADamagedStreamAndLeavesTheMap) {
-	const TimeMap m = random_map(5, 100, true);
+	const TimeMap m = random_map(5, 100, true, kKept);
 	const std::string stream = pack_map(m, kKept);
 	TimeMap kept;
 	ASSERT_TRUE(kept.assign_finalized({0.0, 1.0}, {0.0, 2.0}).ok());
