@@ -191,6 +191,26 @@ TEST(KeyRetimer, SnapPushesAKeptKeyTheKeyBeforeLandsOn) {
 	EXPECT_NEAR(out[1], 0.8, 1e-12) << "pushed to the next free frame";
 }
 
+// Found by a reader of the change: with a fine snap step late in a long
+// clip a frame is shorter than the gap Godot keeps between two keys there
+// (1e-5 of the time), so two keys a frame apart would be merged into one.
+TEST(KeyRetimer, SnapKeepsKeysTheGapGodotNeedsApartWhereFramesAreShorter) {
+	TimeMap m;
+	ASSERT_TRUE(m.assign_finalized({0.0, 500.0}, {0.0, 250.0}).ok());
+	std::vector<double> out;
+	RetimeOptions o;
+	o.relative_separation = 1.05e-5;
+	o.snap_step = 0.001;
+	// 400 s and 400.0005 s both land near 200 s, a frame or less apart.
+	ASSERT_TRUE(retime_keys(m, {100.0, 400.0, 400.0005, 400.001}, o, &out).ok());
+	ASSERT_EQ(out.size(), 4u);
+	EXPECT_NEAR(out[1], 200.0, 1e-9);
+	for (std::size_t i = 1; i < out.size(); ++i) {
+		EXPECT_GE(out[i] - out[i - 1], 1.05e-5 * out[i] - 1e-12) << "key " << i;
+		EXPECT_NEAR(std::round(out[i] / 0.001) * 0.001, out[i], 1e-9) << "key " << i << " on the grid";
+	}
+}
+
 TEST(KeyRetimer, RejectsBadKeys) {
 	TimeMap unfinalized;
 	std::vector<double> out{42.0};

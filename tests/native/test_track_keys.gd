@@ -116,12 +116,14 @@ func test_refusals_write_nothing() -> void:
 	assert_eq(keys.get_error_message(), "", "the next call clears the message")
 
 
-func test_a_merge_is_reported() -> void:
+func test_times_godot_would_merge_are_refused_and_the_track_is_left_as_it_was() -> void:
 	var a: Animation = Fixtures.every_track_kind()
+	var before: PackedFloat64Array = Fixtures.times(a, 0)
 	var keys: DragimationTrackKeys = DragimationTrackKeys.new()
 	var times: PackedFloat64Array = PackedFloat64Array([0.0, 1.0, 1.0 + 1e-7])
-	assert_eq(keys.rebuild(a, 0, times, []), ERR_INVALID_DATA)
-	assert_has(keys.get_error_message(), "key 2")
+	assert_eq(keys.rebuild(a, 0, times, []), ERR_INVALID_PARAMETER)
+	assert_has(keys.get_error_message(), "keys 1 and 2")
+	assert_eq(Fixtures.times(a, 0), before, "no key removed, none merged")
 
 
 func test_dynamic_calls_convert_and_check_their_arguments() -> void:

@@ -226,6 +226,12 @@ static func _plan_track(
 	)
 	if not time_map.get_error_message().is_empty():
 		return "cannot be retimed: %s." % time_map.get_error_message()
+	close = keys.first_close_key(new_times)
+	if close > 0:
+		return (
+			"would get two keys too close for Godot to keep apart (at %.6f s); nothing was moved."
+			% new_times[close]
+		)
 	# New times keep the keys' order, so the first key at or after the clip's
 	# start lands earliest of those that must not go before it.
 	var first: int = old_times.bsearch(0.0, true)

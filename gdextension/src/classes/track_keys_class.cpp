@@ -205,6 +205,13 @@ std::int64_t TrackKeysClass::rebuild(
 		return report(Status::fail(Code::invalid_argument,
 		        "the track has " + std::to_string(count) + " keys and " + std::to_string(given) + " values were given"));
 	}
+	// Godot would take such a key for the one before it while inserting,
+	// after every key was removed: refuse before anything is written.
+	const std::int64_t close = first_close_key(times);
+	if (close > 0) {
+		return report(Status::fail(Code::invalid_argument,
+		        "keys " + std::to_string(close - 1) + " and " + std::to_string(close) + " would be too close for Godot to keep apart"));
+	}
 	const AnimationMethods &m = methods();
 	const std::int64_t type = call_int(m.track_type, animation, track);
 	const std::size_t stride = floats_per_key(type);

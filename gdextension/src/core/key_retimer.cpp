@@ -39,17 +39,19 @@ Status retime_keys(const TimeMap &map, const std::vector<double> &times, const R
 			// (the keys before a re-acted part keep their times exactly), unless
 			// the key before it lands closer than the gap keys keep (or past
 			// it): then, like a snapped key that collides, it goes to the next
-			// free frame.
+			// free frame. Where frames are shorter than the gap Godot needs
+			// between two keys at that time (a fine step late in a long clip),
+			// the next free frame is the first that far from the key before.
 			const bool left_in_place = t == times[i];
 			if (!left_in_place) {
 				t = std::round(t / step) * step;
 			}
 			if (i > 0) {
 				const double previous = result[i - 1];
-				const double gap = std::max(std::min(options.min_separation, times[i] - times[i - 1]),
-				        options.relative_separation * std::max(std::abs(previous), std::abs(t)));
-				if (left_in_place ? t - previous < gap : t < previous + step) {
-					t = std::round((previous + step) / step) * step;
+				const double host = options.relative_separation * std::max(std::abs(previous), std::abs(t));
+				const double gap = std::max(std::min(options.min_separation, times[i] - times[i - 1]), host);
+				if (left_in_place ? t - previous < gap : t < previous + std::max(step, host)) {
+					t = host > step ? std::ceil((previous + host) / step) * step : std::round((previous + step) / step) * step;
 				}
 			}
 		} else if (i > 0) {
