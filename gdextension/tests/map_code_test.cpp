@@ -91,6 +91,19 @@ TEST(MapCode, RefusesADamagedStreamAndLeavesTheMap) {
 	EXPECT_EQ(out.source(), kept.source());
 }
 
+// Found by a reader of the change: a stream of zero bytes codes each time
+// in a twentieth of a bit, so a hostile count took a gigabyte to refuse.
+TEST(MapCode, RefusesAHostileCountWithoutDecodingItAll) {
+	TimeMap kept;
+	ASSERT_TRUE(kept.assign_finalized({0.0, 1.0}, {0.0, 2.0}).ok());
+	const std::string zeros(10000, '\0');
+	TimeMap out = kept;
+	EXPECT_EQ(decode_map(zeros, 128 * zeros.size() - 1, kKept, &out).code, Code::invalid_data);
+	EXPECT_EQ(decode_map(std::string(200000, '\0'), (std::size_t{1} << 24) + 1, kKept, &out).code, Code::invalid_data)
+	        << "more tuples than a kept timing holds";
+	EXPECT_EQ(out.source(), kept.source());
+}
+
 TEST(MapCode, RefusesTimesThatAreNoFinalizedMap) {
 	const double inf = std::numeric_limits<double>::infinity();
 	const std::vector<std::vector<double>> cases[] = {

@@ -1,5 +1,6 @@
 #include "map_code.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -36,6 +37,13 @@ constexpr int kNumberKinds = kCodedGrids + 1;
 // dozen decisions of at least -log2(1 - 15/4096) bits each: a stream of b
 // bytes holds fewer than 128 b tuples.
 constexpr std::size_t kMostTuplesPerByte = 128;
+// A kept timing is simplified, so no more than this many tuples (a pointer
+// at 1000 Hz for four and a half hours): a hostile count with a stream of
+// repeated bytes, which codes a time in a twentieth of a bit, is refused
+// before it takes gigabytes.
+constexpr std::size_t kMostTuples = std::size_t{1} << 24;
+// What a decode sets aside at first; more as the tuples come.
+constexpr std::size_t kFirstReserve = std::size_t{1} << 16;
 // The coder writes its first byte 0, and flushes five bytes.
 constexpr int kFlushBytes = 5;
 
@@ -286,7 +294,8 @@ std::string code_map(const TimeMap &map, double coarsest) {
 }
 
 Status decode_map(const std::string &stream, std::size_t count, double coarsest, TimeMap *out) {
-	if (count == 0 || stream.size() < static_cast<std::size_t>(kFlushBytes) || count > kMostTuplesPerByte * stream.size()) {
+	if (count == 0 || count > kMostTuples || stream.size() < static_cast<std::size_t>(kFlushBytes) ||
+	        count > kMostTuplesPerByte * stream.size()) {
 		return refused("cannot hold " + std::to_string(count) + " tuples in " + std::to_string(stream.size()) + " bytes");
 	}
 	double grids[kCodedGrids];
@@ -299,7 +308,7 @@ Status decode_map(const std::string &stream, std::size_t count, double coarsest,
 	std::vector<double> halves[2];
 	for (int half = 0; half < 2; ++half) {
 		std::vector<double> &times = halves[half];
-		times.reserve(count);
+		times.reserve(std::min(count, kFirstReserve));
 		double previous = 0.0;
 		int kind_before = kStart;
 		for (std::size_t i = 0; i < count; ++i) {
@@ -326,6 +335,11 @@ Status decode_map(const std::string &stream, std::size_t count, double coarsest,
 			}
 			if (!std::isfinite(t)) {
 				return refused("holds a time that is not finite");
+			}
+			// A finalized map's playback only goes forward: refused at once,
+			// not after the whole stream.
+			if (half == 1 && i > 0 && !(t > previous)) {
+				return refused("holds a playback time not after the one before it at time " + std::to_string(i));
 			}
 			times.push_back(t);
 			previous = t;
