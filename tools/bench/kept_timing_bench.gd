@@ -358,36 +358,14 @@ func _one_hour(results: Dictionary) -> PackedStringArray:
 		source[i] = float(i) / HOUR_RATE
 		if i > 0:
 			playback[i] = playback[i - 1] + 1.1 / HOUR_RATE * rng.randf_range(0.5, 1.5)
-	var file: FileAccess = FileAccess.open(map_path, FileAccess.WRITE)
-	file.store_string(
-		JSON.stringify(
-			{
-				"format": "dragimation-time-map",
-				"version": 1,
-				"source": Array(source),
-				"playback": Array(playback)
-			},
-			"",
-			false,
-			true
-		)
-	)
-	file.close()
+	_write_map(map_path, Array(source), Array(playback))
 	var lines: PackedStringArray = PackedStringArray()
 	for pass_name: String in ["first", "second"]:
-		var args: PackedStringArray = (
-			PackedStringArray(["-f", "%e %M", godot]) + _retime_args(scene_path, "hour", map_path)
-		)
-		var output: Array = []
-		var code: int = OS.execute("/usr/bin/time", args, output, true)
-		var last: PackedStringArray = (
-			(str(output[0]) if output.size() > 0 else "").strip_edges().split("\n")
-		)
-		var figures: PackedStringArray = last[last.size() - 1].split(" ")
-		if code != 0 or figures.size() != 2:
-			return PackedStringArray(["one-hour clip: retime failed: %s" % [output]])
-		var seconds: float = figures[0].to_float()
-		var megabytes: float = figures[1].to_float() / 1024.0
+		var run: Dictionary = _timed(godot, _retime_args(scene_path, "hour", map_path))
+		if run.has("failed"):
+			return PackedStringArray(["one-hour clip: retime failed: %s" % [run.failed]])
+		var seconds: float = run.seconds
+		var megabytes: float = run.megabytes
 		results["hour_%s_pass_s" % pass_name] = seconds
 		results["hour_%s_pass_mb" % pass_name] = megabytes
 		results["hour_%s_pass_scene_bytes" % pass_name] = (
@@ -434,28 +412,18 @@ func _million_keys(results: Dictionary) -> PackedStringArray:
 		source.append(MILLION_SECONDS * i / 200.0)
 		playback.append(p)
 		p += 0.3 + 0.2 * sin(i * 0.1) * sin(i * 0.1)
-	var file: FileAccess = FileAccess.open(map_path, FileAccess.WRITE)
-	file.store_string(
-		JSON.stringify(
-			{"format": "dragimation-time-map", "version": 1, "source": source, "playback": playback}
+	_write_map(map_path, source, playback)
+	var run: Dictionary = _timed(
+		godot,
+		(
+			_retime_args(scene_path, "million", map_path)
+			+ PackedStringArray(["--out", out_path, "--force"])
 		)
 	)
-	file.close()
-	var args: PackedStringArray = (
-		PackedStringArray(["-f", "%e %M", godot])
-		+ _retime_args(scene_path, "million", map_path)
-		+ PackedStringArray(["--out", out_path, "--force"])
-	)
-	var output: Array = []
-	var code: int = OS.execute("/usr/bin/time", args, output, true)
-	var last: PackedStringArray = (str(output[0]) if output.size() > 0 else "").strip_edges().split(
-		"\n"
-	)
-	var figures: PackedStringArray = last[last.size() - 1].split(" ")
-	if code != 0 or figures.size() != 2:
-		return PackedStringArray(["a million keys: retime failed: %s" % [output]])
-	var seconds: float = figures[0].to_float()
-	var megabytes: float = figures[1].to_float() / 1024.0
+	if run.has("failed"):
+		return PackedStringArray(["a million keys: retime failed: %s" % [run.failed]])
+	var seconds: float = run.seconds
+	var megabytes: float = run.megabytes
 	results["million_keys_s"] = seconds
 	results["million_keys_mb"] = megabytes
 	return PackedStringArray(
@@ -471,12 +439,6 @@ func _million_keys(results: Dictionary) -> PackedStringArray:
 # MILLION_TRACKS value tracks of MILLION_KEYS_PER_TRACK keys over
 # MILLION_SECONDS.
 func _million_scene() -> Node:
-	var root_node: Node2D = Node2D.new()
-	root_node.name = "Root"
-	var player: AnimationPlayer = AnimationPlayer.new()
-	player.name = "Player"
-	root_node.add_child(player)
-	player.owner = root_node
 	var a: Animation = Animation.new()
 	a.length = MILLION_SECONDS
 	var times: PackedFloat32Array = PackedFloat32Array()
@@ -493,20 +455,11 @@ func _million_scene() -> Node:
 			"tracks/%d/keys" % track,
 			{"times": times, "transitions": transitions, "values": values, "update": 0}
 		)
-	var library: AnimationLibrary = AnimationLibrary.new()
-	library.add_animation(&"million", a)
-	player.add_animation_library(&"", library)
-	return root_node
+	return _clip_scene(a, &"million")
 
 
 # A one-hour clip of HOUR_TRACKS value tracks keyed every second.
 func _hour_scene() -> Node:
-	var root_node: Node2D = Node2D.new()
-	root_node.name = "Root"
-	var player: AnimationPlayer = AnimationPlayer.new()
-	player.name = "Player"
-	root_node.add_child(player)
-	player.owner = root_node
 	var a: Animation = Animation.new()
 	a.length = HOUR_SECONDS
 	var times: PackedFloat32Array = PackedFloat32Array()
@@ -524,7 +477,53 @@ func _hour_scene() -> Node:
 			"tracks/%d/keys" % track,
 			{"times": times, "transitions": transitions, "values": values, "update": 0}
 		)
+	return _clip_scene(a, &"hour")
+
+
+# A scene of a Root with a Player whose library holds animation a as name.
+func _clip_scene(a: Animation, name: StringName) -> Node:
+	var root_node: Node2D = Node2D.new()
+	root_node.name = "Root"
+	var player: AnimationPlayer = AnimationPlayer.new()
+	player.name = "Player"
+	root_node.add_child(player)
+	player.owner = root_node
 	var library: AnimationLibrary = AnimationLibrary.new()
-	library.add_animation(&"hour", a)
+	library.add_animation(name, a)
 	player.add_animation_library(&"", library)
 	return root_node
+
+
+# A time map file for the command line (every number at full precision).
+func _write_map(path: String, source: Array, playback: Array) -> void:
+	var file: FileAccess = FileAccess.open(path, FileAccess.WRITE)
+	file.store_string(
+		JSON.stringify(
+			{
+				"format": "dragimation-time-map",
+				"version": 1,
+				"source": source,
+				"playback": playback
+			},
+			"",
+			false,
+			true
+		)
+	)
+	file.close()
+
+
+# Runs godot with args under /usr/bin/time: {"seconds", "megabytes" (peak
+# resident)}, or {"failed": its output} when it fails.
+func _timed(godot: String, args: PackedStringArray) -> Dictionary:
+	var output: Array = []
+	var code: int = OS.execute(
+		"/usr/bin/time", PackedStringArray(["-f", "%e %M", godot]) + args, output, true
+	)
+	var last: PackedStringArray = (str(output[0]) if output.size() > 0 else "").strip_edges().split(
+		"\n"
+	)
+	var figures: PackedStringArray = last[last.size() - 1].split(" ")
+	if code != 0 or figures.size() != 2:
+		return {"failed": output}
+	return {"seconds": figures[0].to_float(), "megabytes": figures[1].to_float() / 1024.0}
