@@ -481,73 +481,74 @@ func test_a_damaged_packed_timing_of_format_four_is_refused_and_changes_nothing(
 
 func test_records_of_format_four_are_still_read() -> void:
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 1.0, 3.0], [0.0, 2.0, 2.5, 3.0])
-	var a: Animation = Fixtures.every_track_kind()
-	var authored: Array = Fixtures.dump(a)
-	TimingPass.apply(a, TimingPass.plan(a, m).value)
-	var kept: DragimationTimeMap = DragimationTiming.read(a).value.map_for()
-	var data: Dictionary = (a.get_meta(DragimationTiming.META_KEY) as Dictionary).duplicate(true)
-	data.version = 4
-	data.timings = [_format_four(kept)]
-	a.set_meta(DragimationTiming.META_KEY, data)
-	var read: DragimationOutcome = DragimationTiming.read(a)
-	assert_true(read.is_ok(), read.message)
-	assert_eq(read.value.map_for().get_source(), kept.get_source())
-	assert_eq(read.value.map_for().get_playback(), kept.get_playback())
-	var reset: DragimationOutcome = TimingPass.reset_all(a)
-	assert_eq(reset.error, OK, reset.message)
-	TimingPass.apply(a, reset.value)
-	assert_eq(Fixtures.dump(a), authored, "reset from format 4")
+	_assert_read_in_format(
+		m, 4, func(kept: DragimationTimeMap) -> Dictionary: return _format_four(kept)
+	)
 
 
 func test_records_of_format_two_are_still_read() -> void:
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 3.0])
-	var a: Animation = Fixtures.every_track_kind()
-	var authored: Array = Fixtures.dump(a)
-	TimingPass.apply(a, TimingPass.plan(a, m).value)
-	var kept: DragimationTimeMap = DragimationTiming.read(a).value.map_for()
-	var data: Dictionary = (a.get_meta(DragimationTiming.META_KEY) as Dictionary).duplicate(true)
-	data.version = 2
-	data.timings = [{"source": kept.get_source(), "playback": kept.get_playback()}]
-	a.set_meta(DragimationTiming.META_KEY, data)
-	var read: DragimationOutcome = DragimationTiming.read(a)
-	assert_true(read.is_ok(), read.message)
-	assert_eq(read.value.map_for().get_playback(), kept.get_playback())
-	assert_true(read.value.check(a).is_ok(), read.value.check(a).message)
-	var reset: DragimationOutcome = TimingPass.reset_all(a)
-	assert_eq(reset.error, OK, reset.message)
-	TimingPass.apply(a, reset.value)
-	assert_eq(Fixtures.dump(a), authored, "reset from format 2")
+	_assert_read_in_format(
+		m,
+		2,
+		func(kept: DragimationTimeMap) -> Dictionary:
+			return {"source": kept.get_source(), "playback": kept.get_playback()}
+	)
 
 
 func test_records_of_format_three_are_still_read() -> void:
 	var m: DragimationTimeMap = Fixtures.time_map([0.0, 1.0, 1.0, 3.0], [0.0, 2.0, 2.5, 3.0])
+	# Format 3 packed its times on grids of 1e-7, 1e-9 and 1e-11 s.
+	var kept_now: DragimationTimeMap = _kept_after(Fixtures.every_track_kind(), m)
+	assert_ne(
+		Marshalls.base64_to_raw(kept_now.pack(1e-7)),
+		Marshalls.base64_to_raw(kept_now.pack(1e-5)),
+		"the grids tell the formats apart"
+	)
+	_assert_read_in_format(
+		m,
+		3,
+		func(kept: DragimationTimeMap) -> Dictionary:
+			var stream: PackedByteArray = Marshalls.base64_to_raw(kept.pack(1e-7))
+			return _checked(
+				{
+					"count": kept.size(),
+					"bytes": stream.size(),
+					"data":
+					Marshalls.raw_to_base64(stream.compress(FileAccess.COMPRESSION_DEFLATE)),
+				}
+			)
+	)
+
+
+# The timing a pass of m leaves in a (applied to it).
+func _kept_after(a: Animation, m: DragimationTimeMap) -> DragimationTimeMap:
+	TimingPass.apply(a, TimingPass.plan(a, m).value)
+	return DragimationTiming.read(a).value.map_for()
+
+
+# A pass of m over a clip, its record written again as format version with
+# the timing that timing_of(kept map) gives: it reads back as the same map,
+# checks against the keys, and Reset puts every key back as authored.
+func _assert_read_in_format(m: DragimationTimeMap, version: int, timing_of: Callable) -> void:
 	var a: Animation = Fixtures.every_track_kind()
 	var authored: Array = Fixtures.dump(a)
-	TimingPass.apply(a, TimingPass.plan(a, m).value)
-	var kept: DragimationTimeMap = DragimationTiming.read(a).value.map_for()
+	var kept: DragimationTimeMap = _kept_after(a, m)
 	var data: Dictionary = (a.get_meta(DragimationTiming.META_KEY) as Dictionary).duplicate(true)
-	# Format 3 packed its times on grids of 1e-7, 1e-9 and 1e-11 s.
-	var stream: PackedByteArray = Marshalls.base64_to_raw(kept.pack(1e-7))
-	assert_ne(stream, Marshalls.base64_to_raw(kept.pack(1e-5)), "the grids tell the formats apart")
-	data.version = 3
-	data.timings = [
-		_checked(
-			{
-				"count": kept.size(),
-				"bytes": stream.size(),
-				"data": Marshalls.raw_to_base64(stream.compress(FileAccess.COMPRESSION_DEFLATE)),
-			}
-		)
-	]
+	data.version = version
+	data.timings = [timing_of.call(kept)]
 	a.set_meta(DragimationTiming.META_KEY, data)
 	var read: DragimationOutcome = DragimationTiming.read(a)
-	assert_true(read.is_ok(), read.message)
-	assert_eq(read.value.map_for().get_source(), kept.get_source())
-	assert_eq(read.value.map_for().get_playback(), kept.get_playback())
+	assert_true(read.is_ok(), "format %d: %s" % [version, read.message])
+	if not read.is_ok():
+		return
+	assert_eq(read.value.map_for().get_source(), kept.get_source(), "format %d" % version)
+	assert_eq(read.value.map_for().get_playback(), kept.get_playback(), "format %d" % version)
+	assert_true(read.value.check(a).is_ok(), read.value.check(a).message)
 	var reset: DragimationOutcome = TimingPass.reset_all(a)
 	assert_eq(reset.error, OK, reset.message)
 	TimingPass.apply(a, reset.value)
-	assert_eq(Fixtures.dump(a), authored, "reset from format 3")
+	assert_eq(Fixtures.dump(a), authored, "reset from format %d" % version)
 
 
 # Each case merged into timing 0 of data is refused when read, planned over
