@@ -9,6 +9,7 @@ extends RefCounted
 ## DRAGIMATION_WINDOWED_DIR.
 
 const DefaultSettings := preload("res://tests/support/default_settings.gd")
+const DriverFiles := preload("res://tests/windowed/driver_files.gd")
 const SCENE_2D: String = "res://tests/editor/scenes/ball_2d.tscn"
 const SCENE_3D: String = "res://tests/editor/scenes/ball_3d.tscn"
 
@@ -42,7 +43,7 @@ func run(plugin: EditorPlugin) -> void:
 	for i: int in 30:
 		await tree.process_frame
 	var animation: Animation = plugin.tool.get_animation()
-	var keys: Array = _times(animation)
+	var keys: PackedFloat64Array = DriverFiles.first_track_times(animation)
 	var viewport: SubViewport = (
 		EditorInterface.get_editor_viewport_2d()
 		if is_2d
@@ -57,21 +58,24 @@ func run(plugin: EditorPlugin) -> void:
 		+ (viewport.get_parent() as Control).get_global_rect().position
 		+ local
 	)
-	_write(out_dir.path_join("at.json"), {"x": at.x, "y": at.y})
+	DriverFiles.write_json(out_dir.path_join("at.json"), {"x": at.x, "y": at.y})
 	await _wait_for(tree, out_dir.path_join("clicked"))
 	for i: int in 10:
 		await tree.process_frame
 	var names: Array = []
 	for node: Node in selection.get_selected_nodes():
 		names.append(String(node.name))
-	_write(
-		out_dir.path_join("result.json"),
-		{
-			"selected": names,
-			"armed": plugin.tool.is_dragging(),
-			"retimed": _times(animation) != keys,
-			"message": plugin.tool.message,
-		}
+	(
+		DriverFiles
+		. write_json(
+			out_dir.path_join("result.json"),
+			{
+				"selected": names,
+				"armed": plugin.tool.is_dragging(),
+				"retimed": DriverFiles.first_track_times(animation) != keys,
+				"message": plugin.tool.message,
+			}
+		)
 	)
 	await _wait_for(tree, out_dir.path_join("done"))
 	pad.free()
@@ -102,20 +106,4 @@ func _pad(is_2d: bool, feature: Node) -> Node:
 
 
 func _wait_for(tree: SceneTree, path: String) -> void:
-	var waited: float = 0.0
-	while not FileAccess.file_exists(path) and waited < 120.0:
-		await tree.create_timer(0.2).timeout
-		waited += 0.2
-
-
-func _times(animation: Animation) -> Array:
-	var out: Array = []
-	for k: int in animation.track_get_key_count(0):
-		out.append(animation.track_get_key_time(0, k))
-	return out
-
-
-func _write(path: String, data: Dictionary) -> void:
-	var file: FileAccess = FileAccess.open(path, FileAccess.WRITE)
-	file.store_string(JSON.stringify(data))
-	file.close()
+	await DriverFiles.wait_for(tree, path, 120.0, 0.2)

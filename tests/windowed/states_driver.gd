@@ -14,6 +14,7 @@ extends RefCounted
 ## DRAGIMATION_WINDOWED_DIR.
 
 const DefaultSettings := preload("res://tests/support/default_settings.gd")
+const DriverFiles := preload("res://tests/windowed/driver_files.gd")
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const TrackListProbe := preload("res://tests/editor/dock/track_list_probe.gd")
 const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
@@ -224,7 +225,7 @@ func _apply_to() -> Dictionary:
 	(_plugin._dock.get_child(0) as ScrollContainer).ensure_control_visible(panel.result)
 	await _frames(20)
 	var slow: Animation = library.get_animation(&"bounce_slow")
-	var keys: Array = _times(slow)
+	var keys: PackedFloat64Array = DriverFiles.first_track_times(slow)
 	var button: Vector2 = _screen_rect(panel._apply_to).get_center()
 	var label: Control = panel._apply_to.get_parent().get_parent().get_child(
 		panel._apply_to.get_parent().get_index() - 1
@@ -243,7 +244,7 @@ func _apply_to() -> Dictionary:
 		"is_note": panel.result.kind == panel.result.Kind.NOTE,
 		"picked": targets.get_item_text(targets.selected),
 		"keys_before": keys,
-		"keys_after": _times(slow),
+		"keys_after": DriverFiles.first_track_times(slow),
 	}
 
 
@@ -296,10 +297,7 @@ func _shoot(name: String, crop: Rect2, actions: Array) -> void:
 
 
 func _wait_for(file: String) -> void:
-	var waited: float = 0.0
-	while not FileAccess.file_exists(_out.path_join(file)) and waited < _patience:
-		await _tree.create_timer(0.1).timeout
-		waited += 0.1
+	await DriverFiles.wait_for(_tree, _out.path_join(file), _patience, 0.1)
 
 
 # A copy of animation whose keys and length are factor times later.
@@ -335,14 +333,5 @@ func _viewport_origin() -> Vector2:
 	return _screen_rect(viewport.get_parent() as Control).position
 
 
-func _times(animation: Animation) -> Array:
-	var out: Array = []
-	for k: int in animation.track_get_key_count(0):
-		out.append(animation.track_get_key_time(0, k))
-	return out
-
-
 func _write(file: String, data: Dictionary) -> void:
-	var f: FileAccess = FileAccess.open(_out.path_join(file), FileAccess.WRITE)
-	f.store_string(JSON.stringify(data))
-	f.close()
+	DriverFiles.write_json(_out.path_join(file), data)

@@ -13,6 +13,7 @@ extends RefCounted
 ## (lag_probe.gd, written to lag.json). Files go to DRAGIMATION_WINDOWED_DIR.
 
 const DefaultSettings := preload("res://tests/support/default_settings.gd")
+const DriverFiles := preload("res://tests/windowed/driver_files.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
 const Settings := preload("res://addons/dragimation/editor/settings.gd")
@@ -82,7 +83,7 @@ func run(plugin: EditorPlugin) -> void:
 			await tree.process_frame
 	if is_sketch:
 		plugin._dock._on_technique_selected(1)
-	_write(
+	DriverFiles.write_json(
 		out_dir.path_join("ready.json"),
 		{"x": rect.position.x, "y": rect.position.y, "w": rect.size.x, "h": rect.size.y}
 	)
@@ -110,7 +111,7 @@ func run(plugin: EditorPlugin) -> void:
 		for i: int in 10:
 			await tree.process_frame
 	var animation: Animation = tool.get_animation()
-	var before: PackedFloat64Array = _times(animation)
+	var before: PackedFloat64Array = DriverFiles.first_track_times(animation)
 	var to_screen: Callable = plugin._to_screen_2d if is_2d else plugin._to_screen_3d
 	if not is_2d:
 		plugin._camera = EditorInterface.get_editor_viewport_3d(0).get_camera_3d()
@@ -148,7 +149,7 @@ func run(plugin: EditorPlugin) -> void:
 		"viewport": str(EditorInterface.get_editor_viewport_3d(0).size),
 		"feature": str(feature.get("global_position")),
 	}
-	_write(
+	DriverFiles.write_json(
 		out_dir.path_join("plan.json"),
 		{"points": plan, "sources": sources, "keys_before": before, "debug": debug}
 	)
@@ -188,7 +189,7 @@ func run(plugin: EditorPlugin) -> void:
 			var t: float = Time.get_ticks_usec() / 1e6
 			arrivals.append([t, Engine.get_process_frames(), Time.get_unix_time_from_system()])
 			return t
-		while _times(animation) == before and waited < 120.0:
+		while DriverFiles.first_track_times(animation) == before and waited < 120.0:
 			await tree.create_timer(0.2).timeout
 			waited += 0.2
 			if is_sketch and tool.techniques.sketch.has_stroke():
@@ -196,7 +197,7 @@ func run(plugin: EditorPlugin) -> void:
 		result = {
 			"keys_before": before,
 			"target_keys": targets,
-			"keys_after": _times(animation),
+			"keys_after": DriverFiles.first_track_times(animation),
 			"message": tool.message,
 			"matched_message": matched_message,
 			"imported_message": imported_message,
@@ -216,22 +217,22 @@ func run(plugin: EditorPlugin) -> void:
 			tool.techniques.drag, tool.techniques.scrub, tool.techniques.sketch
 		]:
 			(controller.finished as Signal).disconnect(keep_map)
-		_write(out_dir.path_join("result_%d.json" % n), result)
+		DriverFiles.write_json(out_dir.path_join("result_%d.json" % n), result)
 		if n < performances:
 			await _undo_retime(plugin, animation, before)
-			_write(out_dir.path_join("ready_%d" % (n + 1)), {})
+			DriverFiles.write_json(out_dir.path_join("ready_%d" % (n + 1)), {})
 	tool.clock = func() -> float: return Time.get_ticks_usec() / 1e6
 	var graph_step: Dictionary = {}
 	if mode == "graph":
 		graph_step = await _drag_a_beat(plugin, out_dir, animation)
 		graph_step.tracks = await _check_a_track(plugin, out_dir, animation)
 	result.graph = graph_step
-	result.keys_after = _times(animation)
+	result.keys_after = DriverFiles.first_track_times(animation)
 	result.erase("arrivals")
 	result.erase("acted")
 	if probe != null:
 		probe.write(out_dir.path_join("lag.json"))
-	_write(out_dir.path_join("result.json"), result)
+	DriverFiles.write_json(out_dir.path_join("result.json"), result)
 	while not FileAccess.file_exists(out_dir.path_join("done")) and waited < 240.0:
 		await tree.create_timer(0.2).timeout
 		waited += 0.2
@@ -249,7 +250,7 @@ func _undo_retime(plugin: EditorPlugin, animation: Animation, before: PackedFloa
 	history.undo()
 	for i: int in 30:
 		await plugin.get_tree().process_frame
-		if _times(animation) == before:
+		if DriverFiles.first_track_times(animation) == before:
 			break
 
 
@@ -286,16 +287,19 @@ func _drag_a_beat(plugin: EditorPlugin, out_dir: String, animation: Animation) -
 	var target: Vector2 = at + graph.to_screen(to, beats.value.source[beat])
 	target = Vector2(roundf(target.x), roundf(target.y))
 	var rect: Rect2 = dock.get_global_rect()
-	var keys: PackedFloat64Array = _times(animation)
-	_write(
-		out_dir.path_join("graph.json"),
-		{
-			"from": [roundi(from.x), roundi(from.y)],
-			"to": [target.x, target.y],
-			"dock":
-			[rect.position.x + window.x, rect.position.y + window.y, rect.size.x, rect.size.y],
-			"beats": beats.value.source.size(),
-		}
+	var keys: PackedFloat64Array = DriverFiles.first_track_times(animation)
+	(
+		DriverFiles
+		. write_json(
+			out_dir.path_join("graph.json"),
+			{
+				"from": [roundi(from.x), roundi(from.y)],
+				"to": [target.x, target.y],
+				"dock":
+				[rect.position.x + window.x, rect.position.y + window.y, rect.size.x, rect.size.y],
+				"beats": beats.value.source.size(),
+			}
+		)
 	)
 	var waited: float = 0.0
 	while not FileAccess.file_exists(out_dir.path_join("graph_dragged")) and waited < 60.0:
@@ -313,7 +317,7 @@ func _drag_a_beat(plugin: EditorPlugin, out_dir: String, animation: Animation) -
 		techniques.append(entry.technique)
 	return {
 		"keys_retimed": keys,
-		"keys_edited": _times(animation),
+		"keys_edited": DriverFiles.first_track_times(animation),
 		"beat": beat,
 		"moved_to": graph.playback_at_x(target.x - at.x),
 		"action": history.get_current_action_name(),
@@ -344,13 +348,16 @@ func _check_a_track(plugin: EditorPlugin, out_dir: String, animation: Animation)
 	var window: Vector2 = Vector2(DisplayServer.window_get_position())
 	var at: Vector2 = window + list.get_global_rect().position + row.get_center()
 	var rect: Rect2 = dock.get_global_rect()
-	_write(
-		out_dir.path_join("tracks.json"),
-		{
-			"post": [roundi(at.x), roundi(at.y)],
-			"dock":
-			[rect.position.x + window.x, rect.position.y + window.y, rect.size.x, rect.size.y],
-		}
+	(
+		DriverFiles
+		. write_json(
+			out_dir.path_join("tracks.json"),
+			{
+				"post": [roundi(at.x), roundi(at.y)],
+				"dock":
+				[rect.position.x + window.x, rect.position.y + window.y, rect.size.x, rect.size.y],
+			}
+		)
 	)
 	var waited: float = 0.0
 	while not FileAccess.file_exists(out_dir.path_join("tracks_clicked")) and waited < 60.0:
@@ -430,7 +437,9 @@ func _pick_bone_by_hand(plugin: EditorPlugin, out_dir: String) -> void:
 	var at: Vector2 = (
 		Vector2(DisplayServer.window_get_position()) + dock._bones.get_global_rect().get_center()
 	)
-	_write(out_dir.path_join("bone_picker.json"), {"x": at.x, "y": at.y, "down": wanted})
+	DriverFiles.write_json(
+		out_dir.path_join("bone_picker.json"), {"x": at.x, "y": at.y, "down": wanted}
+	)
 	var waited: float = 0.0
 	while not FileAccess.file_exists(out_dir.path_join("bone_picked")) and waited < 60.0:
 		await plugin.get_tree().create_timer(0.2).timeout
@@ -457,16 +466,3 @@ func _viewport_size(is_2d: bool) -> Vector2:
 		else EditorInterface.get_editor_viewport_3d(0)
 	)
 	return (viewport.get_parent() as Control).get_global_rect().size
-
-
-func _times(animation: Animation) -> PackedFloat64Array:
-	var out: PackedFloat64Array = PackedFloat64Array()
-	for k: int in animation.track_get_key_count(0):
-		out.append(animation.track_get_key_time(0, k))
-	return out
-
-
-func _write(path: String, data: Dictionary) -> void:
-	var file: FileAccess = FileAccess.open(path, FileAccess.WRITE)
-	file.store_string(JSON.stringify(data))
-	file.close()
