@@ -9,6 +9,7 @@ const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.g
 const TimingCodec := preload("res://addons/dragimation/kept_timing/timing_codec.gd")
 const InbetweenKeys := preload("res://addons/dragimation/retime/inbetween_keys.gd")
 const HeldPoses := preload("res://addons/dragimation/retime/held_poses.gd")
+const RecordFormats := preload("res://tests/support/record_formats.gd")
 
 var _held: float = NAN
 
@@ -181,7 +182,9 @@ func test_a_hand_edited_record_is_refused() -> void:
 	for label: String in cases:
 		var a: Animation = _clip(2.0, [0.0, 1.0, 2.0])
 		TimingPass.apply(a, TimingPass.plan(a, Fixtures.time_map([0.0, 2.0], [0.0, 3.0])).value)
-		var edited: Dictionary = data.duplicate(true)
+		# Format 5 holds the arrays in each track's entry, where a hand edits
+		# them; format 6's key sets go through the same checks once decoded.
+		var edited: Dictionary = RecordFormats.as_format_five(data)
 		var what: Array = cases[label]
 		if what[0] in ["original_length", "passes"]:
 			edited[what[0]] = what[1]

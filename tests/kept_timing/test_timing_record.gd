@@ -7,6 +7,7 @@ const Fixtures := preload("res://tests/support/fixtures.gd")
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
 const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
+const RecordFormats := preload("res://tests/support/record_formats.gd")
 const SAVED: String = "user://dragimation_test_timing.tres"
 
 
@@ -205,25 +206,28 @@ func test_malformed_records_are_refused() -> void:
 	var good: Animation = Fixtures.every_track_kind()
 	TimingPass.apply(good, TimingPass.plan(good, m).value)
 	var data: Dictionary = good.get_meta(DragimationTiming.META_KEY)
-	var bad_map: Dictionary = data.duplicate(true)
+	# The track arrays' own checks, on the format that stored them in each
+	# track's entry (format 6 decodes its key sets into the same checks).
+	var five: Dictionary = RecordFormats.as_format_five(data)
+	var bad_map: Dictionary = five.duplicate(true)
 	bad_map.version = 2
 	bad_map.timings[0] = {
 		"source": PackedFloat64Array([0.0, 3.0]), "playback": PackedFloat64Array([0.0, 0.0])
 	}
-	var nan_track: Dictionary = data.duplicate(true)
+	var nan_track: Dictionary = five.duplicate(true)
 	nan_track.tracks[1].now[0] = NAN
-	var short_track: Dictionary = data.duplicate(true)
+	var short_track: Dictionary = five.duplicate(true)
 	short_track.tracks[1].original = PackedInt64Array([0])
-	var nan_bits: Dictionary = data.duplicate(true)
+	var nan_bits: Dictionary = five.duplicate(true)
 	nan_bits.tracks[5].in_x = PackedFloat64Array([NAN, 0.0, 0.0]).to_byte_array().to_int64_array()
-	var float_times: Dictionary = data.duplicate(true)
+	var float_times: Dictionary = five.duplicate(true)
 	float_times.tracks[1].original = PackedFloat64Array(Fixtures.times(good, 1))
 	var no_passes: Dictionary = data.duplicate(true)
 	no_passes.passes = []
 	var cases: Dictionary = {
 		"not a dictionary": "timing",
 		"format": _with(data, "format", "other"),
-		"version": _with(data, "version", 6),
+		"version": _with(data, "version", 7),
 		"length": _with(data, "original_length", NAN),
 		"map": bad_map,
 		"tracks type": _with(data, "tracks", {}),
@@ -407,7 +411,7 @@ func test_a_packed_timing_reads_back_exactly_within_the_tolerance() -> void:
 	TimingPass.apply(a, planned.value)
 	var kept: DragimationTimeMap = DragimationTiming.read(a).value.map_for()
 	var data: Dictionary = a.get_meta(DragimationTiming.META_KEY)
-	assert_eq(data.version, 5)
+	assert_eq(data.version, 6)
 	assert_eq(typeof(data.timings[0].data), TYPE_STRING, "a timing is packed")
 	assert_eq(ResourceSaver.save(a, SAVED), OK)
 	var back: Animation = ResourceLoader.load(SAVED, "", ResourceLoader.CACHE_MODE_IGNORE)
@@ -534,7 +538,7 @@ func _assert_read_in_format(m: DragimationTimeMap, version: int, timing_of: Call
 	var a: Animation = Fixtures.every_track_kind()
 	var authored: Array = Fixtures.dump(a)
 	var kept: DragimationTimeMap = _kept_after(a, m)
-	var data: Dictionary = (a.get_meta(DragimationTiming.META_KEY) as Dictionary).duplicate(true)
+	var data: Dictionary = RecordFormats.as_format_five(a.get_meta(DragimationTiming.META_KEY))
 	data.version = version
 	data.timings = [timing_of.call(kept)]
 	a.set_meta(DragimationTiming.META_KEY, data)

@@ -3,20 +3,25 @@ extends RefCounted
 ## back, with a strict check of that data: a record edited by hand or damaged
 ## is refused with what is wrong, never half read.
 ##
-## Format 5 (written): {"format": "dragimation-timing", "version": 5,
-## "original_length", "tracks": [{"path", "type", "original", "now",
-## "added", "timing"} (+ "in_x", "out_x" on a bezier track)], "timings":
-## [{"count", "check", "data"}], "passes": [{"technique", "scope",
-## "settings"}]}. Times a reset must give back exactly (original key times,
-## bezier handle times) are stored as their IEEE-754 bit patterns
-## (PackedInt64Array): Godot's text resources do not read most doubles back
-## bit for bit. A timing is coded exactly (every time read back bit for
+## Format 6 (written): {"format": "dragimation-timing", "version": 6,
+## "original_length", "tracks": [{"path", "type", "keys", "timing"}],
+## "key_sets": [{"count", "bytes", "check", "data"}], "timings": [{"count",
+## "check", "data"}], "passes": [{"technique", "scope", "settings"}]}. A
+## track's "keys" names the entry of "key_sets" that holds its original key
+## times, its key times now, its added keys and a bezier track's handle
+## times, coded exactly by key_set_code.gd (tracks keyed alike share one).
+## A timing is coded exactly (every time read back bit for
 ## bit) by DragimationTimeMap.pack_coded: its source times, then its
 ## playback times, arithmetic coded with adaptive probabilities (each time's
 ## kind: on the grid of TimeMapOps.QUANTUM or one of four each ten times
 ## finer, repeated, or raw; then its difference from the time before); in
 ## base64 ("data"), with its count of tuples and the first 16 hex digits of
-## the SHA-256 of "data" ("check"). Format 4 (the same entries with "bytes":
+## the SHA-256 of "data" ("check"). Format 5 (the same timings; each
+## track's entry {"path", "type", "original", "now", "added", "timing"} (+
+## "in_x", "out_x" on a bezier track) holding its arrays itself, the times a
+## reset must give back exactly as their IEEE-754 bits, PackedInt64Array:
+## Godot's text resources do not read most doubles back bit for bit), format
+## 4 (format 5 with its timings' entries with "bytes":
 ## each time as a varint of (zigzag difference from the time before, in the
 ## units of its grid) * 4 + its grid (0, 1, 2: multiples of 1e-5, 1e-7,
 ## 1e-9 s), 7 for the time before repeated, or 3 followed by the time's 8
@@ -30,10 +35,11 @@ const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.g
 const TimingData := preload("res://addons/dragimation/kept_timing/timing_data.gd")
 const TimedTrack := preload("res://addons/dragimation/kept_timing/timed_track.gd")
 const PassRecord := preload("res://addons/dragimation/kept_timing/pass_record.gd")
+const KeySetCode := preload("res://addons/dragimation/kept_timing/key_set_code.gd")
 ## The "format" entry of the stored data.
 const FORMAT: String = "dragimation-timing"
 ## The version written.
-const VERSION: int = 5
+const VERSION: int = 6
 ## The coarsest grid (s) of format 3's packed timings (format 4's and 5's is
 ## TimeMapOps.QUANTUM, what the simplified map is rounded to).
 const FORMAT_3_GRID: float = 1e-7
@@ -49,19 +55,20 @@ const NOT_VALID: String = "the recorded timing is not valid"
 ## record as plain data (format VERSION).
 static func encode(record: TimingData) -> Dictionary:
 	var track_data: Array = []
+	var key_sets: Array = []
+	var set_of: Dictionary = {}
 	for track: TimedTrack in record.tracks:
-		var entry: Dictionary = {
-			"path": track.path,
-			"type": track.type,
-			"original": _bits(track.original),
-			"now": track.now.duplicate(),
-			"added": track.added.duplicate(),
-			"timing": track.timing,
-		}
-		if track.type == Animation.TYPE_BEZIER:
-			entry["in_x"] = _bits(track.in_x)
-			entry["out_x"] = _bits(track.out_x)
-		track_data.append(entry)
+		# Tracks keyed at the same times (most rigs key every bone on the
+		# same frames) share one coded entry: found by the arrays themselves
+		# before any is coded.
+		var arrays: Array = [track.original, track.now, track.added, track.in_x, track.out_x]
+		arrays.append(track.type == Animation.TYPE_BEZIER)
+		if not set_of.has(arrays):
+			set_of[arrays] = key_sets.size()
+			key_sets.append(KeySetCode.encode(track))
+		track_data.append(
+			{"path": track.path, "type": track.type, "keys": set_of[arrays], "timing": track.timing}
+		)
 	var timing_data: Array = []
 	for map: DragimationTimeMap in record.timings:
 		timing_data.append(_pack(map))
@@ -82,6 +89,7 @@ static func encode(record: TimingData) -> Dictionary:
 		"version": VERSION,
 		"original_length": record.original_length,
 		"tracks": track_data,
+		"key_sets": key_sets,
 		"timings": timing_data,
 		"passes": pass_data,
 	}
@@ -115,8 +123,8 @@ static func _check_head(data: Variant) -> String:
 		return "it is not a Dictionary"
 	if data.get("format") != FORMAT:
 		return "its format is not '%s'" % FORMAT
-	if typeof(data.get("version")) != TYPE_INT or not data.version in [1, 2, 3, 4, VERSION]:
-		return "its version is not 1, 2, 3, 4 or %d" % VERSION
+	if typeof(data.get("version")) != TYPE_INT or not data.version in [1, 2, 3, 4, 5, VERSION]:
+		return "its version is not 1, 2, 3, 4, 5 or %d" % VERSION
 	var length: Variant = data.get("original_length")
 	if (
 		typeof(length) != TYPE_FLOAT
@@ -158,7 +166,7 @@ static func _read_v2(data: Dictionary, record: TimingData) -> String:
 		if typeof(entry) != TYPE_DICTIONARY:
 			return "timing map %d is not a Dictionary" % i
 		var read: Variant
-		if data.version == VERSION:
+		if data.version >= 5:
 			read = _decode(entry)
 		elif data.version >= 3:
 			read = _unpack(entry, FORMAT_3_GRID if data.version == 3 else TimeMapOps.QUANTUM)
@@ -167,11 +175,54 @@ static func _read_v2(data: Dictionary, record: TimingData) -> String:
 		if read is String:
 			return "timing map %d: %s" % [i, read]
 		record.timings.append(read)
+	if data.version == VERSION:
+		return _read_key_sets(data, record)
 	for t: int in (data.tracks as Array).size():
 		var read: Variant = _track(data.tracks[t], "added", record.timings.size())
 		if read is String:
 			return "track %d: %s" % [t, read]
 		record.tracks.append(read)
+	return ""
+
+
+# Format 6's tracks: each key set decoded and checked once, each track's
+# entry naming one.
+static func _read_key_sets(data: Dictionary, record: TimingData) -> String:
+	if typeof(data.get("key_sets")) != TYPE_ARRAY:
+		return "key_sets must be an Array"
+	var sets: Array[TimedTrack] = []
+	for i: int in (data.key_sets as Array).size():
+		var arrays: Variant = KeySetCode.decode(data.key_sets[i])
+		if arrays is String:
+			return "key set %d: %s" % [i, arrays]
+		var keys: TimedTrack = TimedTrack.new()
+		keys.type = Animation.TYPE_BEZIER if arrays.handles else Animation.TYPE_VALUE
+		var wrong: String = _read_keys(arrays, keys, "added")
+		if not wrong.is_empty():
+			return "key set %d: %s" % [i, wrong]
+		sets.append(keys)
+	for t: int in (data.tracks as Array).size():
+		var entry: Variant = data.tracks[t]
+		var out: Variant = _track_head(entry)
+		if out is String:
+			return "track %d: %s" % [t, out]
+		var k: Variant = entry.get("keys")
+		if typeof(k) != TYPE_INT or k < 0 or k >= sets.size():
+			return "track %d: keys is not the index of one of its %d key sets" % [t, sets.size()]
+		var keys: TimedTrack = sets[k]
+		if (keys.type == Animation.TYPE_BEZIER) != (out.type == Animation.TYPE_BEZIER):
+			return "track %d: its key set's handle times do not fit its type" % t
+		# The arrays are shared until one is changed (Godot copies them on
+		# write).
+		out.original = keys.original
+		out.in_x = keys.in_x
+		out.out_x = keys.out_x
+		out.now = keys.now
+		out.added = keys.added
+		var wrong: String = _read_timing(entry, out, record.timings.size())
+		if not wrong.is_empty():
+			return "track %d: %s" % [t, wrong]
+		record.tracks.append(out)
 	return ""
 
 
@@ -242,6 +293,17 @@ static func _map(source: Variant, playback: Variant) -> Variant:
 # or "inbetween" in format 1; timings: how many timings an entry may name,
 # -1 in format 1, whose entries name none), or why it is not valid.
 static func _track(entry: Variant, mask_key: String, timings: int) -> Variant:
+	var out: Variant = _track_head(entry)
+	if out is String:
+		return out
+	var wrong: String = _read_keys(entry, out, mask_key)
+	if wrong.is_empty() and timings >= 0:
+		wrong = _read_timing(entry, out, timings)
+	return out if wrong.is_empty() else wrong
+
+
+# A track with the path and type of entry, or why entry has none.
+static func _track_head(entry: Variant) -> Variant:
 	if typeof(entry) != TYPE_DICTIONARY:
 		return "not a Dictionary"
 	if typeof(entry.get("path")) != TYPE_STRING or typeof(entry.get("type")) != TYPE_INT:
@@ -251,6 +313,12 @@ static func _track(entry: Variant, mask_key: String, timings: int) -> Variant:
 	var out: TimedTrack = TimedTrack.new()
 	out.path = entry.path
 	out.type = entry.type
+	return out
+
+
+# Reads the key arrays of entry (format 5's form) into out (whose type says
+# whether handle times are in it), or says why they are not valid.
+static func _read_keys(entry: Dictionary, out: TimedTrack, mask_key: String) -> String:
 	var bits: Array[String] = ["original"]
 	if out.type == Animation.TYPE_BEZIER:
 		bits.append_array(["in_x", "out_x"])
@@ -286,11 +354,16 @@ static func _track(entry: Variant, mask_key: String, timings: int) -> Variant:
 	):
 		return "%s marks other than the keys added to the original ones" % mask_key
 	out.added = (mask as PackedInt32Array).duplicate()
-	if timings >= 0:
-		if typeof(entry.get("timing")) != TYPE_INT or entry.timing < -1 or entry.timing >= timings:
-			return "timing is not -1 or the index of one of its %d timings" % timings
-		out.timing = entry.timing
-	return out
+	return ""
+
+
+# Reads which timing entry plays through into out, or says why it is not
+# -1 or the index of one of timings.
+static func _read_timing(entry: Dictionary, out: TimedTrack, timings: int) -> String:
+	if typeof(entry.get("timing")) != TYPE_INT or entry.timing < -1 or entry.timing >= timings:
+		return "timing is not -1 or the index of one of its %d timings" % timings
+	out.timing = entry.timing
+	return ""
 
 
 # Why times (key times when ordered, else handle offsets) are not valid, or
@@ -357,7 +430,3 @@ static func _unpack(entry: Dictionary, grid: float) -> Variant:
 
 static func _base64_letters() -> RegEx:
 	return RegEx.create_from_string("^[A-Za-z0-9+/]*={0,2}$")
-
-
-static func _bits(times: PackedFloat64Array) -> PackedInt64Array:
-	return times.to_byte_array().to_int64_array()
