@@ -84,6 +84,27 @@ func test_only_the_named_section_changes() -> void:
 	assert_gt(changed, 3, "the retime changed lines")
 
 
+func test_strings_that_look_like_sections_or_properties_stay_strings() -> void:
+	var a: Animation = Fixtures.every_track_kind()
+	# Multi-line strings, as the saver writes them, whose lines look like a
+	# property and a section header, with escaped quotes and backslashes:
+	# the resource's name comes before its length and tracks, metadata after.
+	var name: String = 'one "quoted\\" line\nlength = 9.0\n[sub_resource id="x"]\\'
+	a.resource_name = name
+	a.set_meta(&"after", 'tracks/0/keys = "\n[ext_resource]')
+	var text: String = _saved(a, "strings.tres")
+	assert_has(text, "\nlength = 9.0\n[sub_resource", "the string's lines are in the file as such")
+	var loaded: Animation = _load_text(text, "strings_loaded.tres")
+	DragimationRetimer.retime(loaded, Fixtures.time_map([0.0, 3.0], [0.0, 1.5]))
+	var edited: DragimationOutcome = ResourceText.retime_section(text, "", loaded)
+	assert_true(edited.is_ok(), edited.message)
+	assert_eq(edited.value, _saved(loaded, "strings_after.tres"), "what the saver writes")
+	var back: Animation = _load_text(edited.value, "strings_back.tres")
+	assert_eq(back.resource_name, name, "the string kept")
+	assert_eq(back.length, 1.5, "the real length line edited, not the string's")
+	assert_true(AnimationCompare.compare(loaded, back).is_ok())
+
+
 func test_crlf_text_keeps_its_line_ends() -> void:
 	var text: String = _saved(Fixtures.every_track_kind(), "before.tres").replace("\n", "\r\n")
 	var loaded: Animation = _load_text(text, "crlf.tres")

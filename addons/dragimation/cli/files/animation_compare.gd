@@ -29,6 +29,12 @@ static func _difference(a: Animation, b: Animation) -> String:
 		var count: int = a.track_get_key_count(t)
 		if count != b.track_get_key_count(t):
 			return "%s has %d keys, expected %d" % [where, b.track_get_key_count(t), count]
+		# The keys as plain data hold times as 32-bit floats, as the files do:
+		# when they are equal the keys are (key by key only where they are
+		# not, to say the first difference or to allow what _same allows).
+		var keys: String = "tracks/%d/keys" % t
+		if a.get(keys) == b.get(keys):
+			continue
 		for k: int in count:
 			if _f32(a.track_get_key_time(t, k)) != _f32(b.track_get_key_time(t, k)):
 				return (

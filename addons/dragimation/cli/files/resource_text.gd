@@ -7,14 +7,11 @@ extends RefCounted
 ## file stays. Functions return a DragimationOutcome whose value is the
 ## edited text.
 
-# A quoted string (escapes included) or a section header at a line start:
-# strings go first so a "[" inside a multi-line string is never a header.
-# The quantifiers are possessive: a string never needs to give characters
-# back, and the matcher otherwise keeps a backtracking frame for each
-# character of one (the kept timing's coded maps can be megabytes long).
-const _HEADERS: String = r'(?m)"(?:[^"\\]++|\\.)*+"|^\['
-# A property "name = " at a line start, strings skipped the same way.
-const _PROPERTIES: String = r'(?m)"(?:[^"\\]++|\\.)*+"|^([A-Za-z0-9_/]+) = '
+# A property "name = " at the start of its line (lines inside a quoted
+# string are never looked at: _line_starts skips strings, escapes included,
+# so a "[" or "name = " inside a multi-line string is neither).
+const _PROPERTY_NAME: String = r"^([A-Za-z0-9_/]+) = "
+const _NAME_LETTERS: String = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_/"
 const _HEADER_ID: String = r'\bid="([^"]*)"'
 const _HEADER_TYPE: String = r'\btype="([^"]*)"'
 # What the number edit answers when a track's key count changed: the track is
@@ -68,13 +65,12 @@ static func section_of(animation: Animation, path: String) -> Variant:
 
 # Value {"start", "body", "end"}: where the section is.
 static func _find_section(text: String, section_id: String) -> DragimationOutcome:
-	var headers: RegEx = RegEx.create_from_string(_HEADERS)
 	var id_re: RegEx = RegEx.create_from_string(_HEADER_ID)
 	var type_re: RegEx = RegEx.create_from_string(_HEADER_TYPE)
 	var starts: Array[int] = []
-	for m: RegExMatch in headers.search_all(text):
-		if m.get_string() == "[":
-			starts.append(m.get_start())
+	for at: int in _line_starts(text, 0, text.length()):
+		if at < text.length() and text[at] == "[":
+			starts.append(at)
 	for i: int in starts.size():
 		var line_end: int = text.find("\n", starts[i])
 		if line_end < 0:
@@ -103,16 +99,68 @@ static func _find_section(text: String, section_id: String) -> DragimationOutcom
 
 # Property name -> Vector2i(value start, value end) in the section.
 static func _properties(text: String, section: Dictionary) -> Dictionary:
-	var re: RegEx = RegEx.create_from_string(_PROPERTIES)
-	var found: Array[RegExMatch] = []
-	for m: RegExMatch in re.search_all(text, section.body, section.end):
-		if not m.get_string(1).is_empty():
-			found.append(m)
+	var names: RegEx = RegEx.create_from_string(_PROPERTY_NAME)
+	# [line start, name, value start] of each property in order.
+	var found: Array[Array] = []
+	var lines: PackedInt64Array = _line_starts(text, section.body, section.end)
+	for i: int in lines.size():
+		var at: int = lines[i]
+		var line_end: int = lines[i + 1] - 1 if i + 1 < lines.size() else section.end
+		# A property's line starts with its name; most lines of a section
+		# are inside a value and start otherwise.
+		if at >= line_end or not _NAME_LETTERS.contains(text[at]):
+			continue
+		var m: RegExMatch = names.search(text.substr(at, line_end - at))
+		if m != null:
+			found.append([at, m.get_string(1), at + m.get_end()])
 	var out: Dictionary = {}
 	for i: int in found.size():
-		var stop: int = found[i + 1].get_start() if i + 1 < found.size() else section.end
-		out[found[i].get_string(1)] = Vector2i(found[i].get_end(), _trim_end(text, stop))
+		var stop: int = found[i + 1][0] if i + 1 < found.size() else section.end
+		out[found[i][1]] = Vector2i(found[i][2], _trim_end(text, stop))
 	return out
+
+
+# Where the lines between from and to start that are not inside a quoted
+# string: from itself when it starts a line, and each place after a newline.
+# Found with find() rather than one regular expression over the whole text
+# (that took 50 ns a character, most of a retime of a long clip).
+static func _line_starts(text: String, from: int, to: int) -> PackedInt64Array:
+	var out: PackedInt64Array = PackedInt64Array()
+	if from == 0 or (from <= text.length() and text[from - 1] == "\n"):
+		out.append(from)
+	var at: int = from
+	var quote: int = -2
+	var newline: int = -2
+	while at < to:
+		if quote != -1 and quote < at:
+			quote = text.find('"', at)
+		if newline != -1 and newline < at:
+			newline = text.find("\n", at)
+		if newline == -1 or newline >= to:
+			break
+		if quote == -1 or newline < quote:
+			if newline + 1 < to:
+				out.append(newline + 1)
+			at = newline + 1
+			continue
+		at = _string_end(text, quote) + 1
+		if at == 0:
+			break
+	return out
+
+
+# Where the string opened by the quote at open is closed (a quote after an
+# even number of backslashes), or -1 when it is not.
+static func _string_end(text: String, open: int) -> int:
+	var close: int = text.find('"', open + 1)
+	while close != -1:
+		var slashes: int = 0
+		while text[close - 1 - slashes] == "\\":
+			slashes += 1
+		if slashes % 2 == 0:
+			return close
+		close = text.find('"', close + 1)
+	return -1
 
 
 static func _trim_end(text: String, stop: int) -> int:
@@ -144,26 +192,47 @@ static func _edit_key_numbers(
 ) -> String:
 	var old: String = text.substr(span.x, span.y - span.x)
 	if keys is PackedFloat32Array:
-		var m: RegExMatch = RegEx.create_from_string(r"^PackedFloat32Array\(([^)]*)\)$").search(old)
-		if m == null:
+		var numbers: Vector2i = _entry_numbers(old, "")
+		if numbers.x < 0:
 			return "not a PackedFloat32Array"
-		return _edit_floats(span.x + m.get_start(1), m.get_string(1), keys, edits)
+		return _edit_floats(
+			span.x + numbers.x, old.substr(numbers.x, numbers.y - numbers.x), keys, edits
+		)
 	if not keys is Dictionary:
 		return "keys of an unknown kind"
 	for entry: Variant in keys:
 		var value: Variant = keys[entry]
 		if not value is PackedFloat32Array:
 			continue
-		var pattern: String = '(?m)^"%s": PackedFloat32Array\\(([^)]*)\\)' % entry
-		var m: RegExMatch = RegEx.create_from_string(pattern).search(old)
-		if m == null:
+		var numbers: Vector2i = _entry_numbers(old, entry)
+		if numbers.x < 0:
 			return 'no "%s" entry' % entry
-		var problem: String = _edit_floats(span.x + m.get_start(1), m.get_string(1), value, edits)
+		var problem: String = _edit_floats(
+			span.x + numbers.x, old.substr(numbers.x, numbers.y - numbers.x), value, edits
+		)
 		if problem == _COUNT_CHANGED:
 			return problem
 		if not problem.is_empty():
 			return '"%s": %s' % [entry, problem]
 	return ""
+
+
+# Where the numbers of the "name": PackedFloat32Array(...) entry at a line
+# start of a track's keys text are (name "": the text is that array alone),
+# as Vector2i(start, end), or (-1, -1).
+static func _entry_numbers(keys_text: String, name: String) -> Vector2i:
+	var prefix: String = ('"%s": ' % name if not name.is_empty() else "") + "PackedFloat32Array("
+	var at: int = 0
+	if not keys_text.begins_with(prefix):
+		at = -1 if name.is_empty() else keys_text.find("\n" + prefix)
+		if at < 0:
+			return Vector2i(-1, -1)
+		at += 1
+	var start: int = at + prefix.length()
+	var close: int = keys_text.find(")", start)
+	if close < 0 or (name.is_empty() and close != keys_text.length() - 1):
+		return Vector2i(-1, -1)
+	return Vector2i(start, close)
 
 
 # Replaces only the tokens of "a, b, c" whose float32 value is not in values.
@@ -173,10 +242,17 @@ static func _edit_floats(
 	var tokens: PackedStringArray = inner.split(",") if not inner.strip_edges().is_empty() else []
 	if tokens.size() != values.size():
 		return _COUNT_CHANGED
+	# Godot's own parser reads the numbers as its loader does, in one call (a
+	# clip of a million keys has a million of them); token by token only
+	# where it does not read them as that many floats.
+	var parsed: Variant = str_to_var("PackedFloat32Array(%s)" % inner)
 	var old: PackedFloat32Array = PackedFloat32Array()
-	old.resize(tokens.size())
-	for i: int in tokens.size():
-		old[i] = tokens[i].to_float()
+	if parsed is PackedFloat32Array and (parsed as PackedFloat32Array).size() == tokens.size():
+		old = parsed
+	else:
+		old.resize(tokens.size())
+		for i: int in tokens.size():
+			old[i] = tokens[i].to_float()
 	if old == values:
 		return ""
 	var fresh: String = var_to_str(values)

@@ -55,6 +55,11 @@ static func write(
 				"cannot find the animation's text in %s (nothing was changed)" % file
 			)
 		var data: PackedByteArray = (edited.value as String).to_utf8_buffer()
+		# The texts take four bytes a character: let them go before the
+		# check loads the file written a second time.
+		text = ""
+		edited = null
+		input = PackedByteArray()
 		if in_place and data == original:
 			return DragimationOutcome.ok({"unchanged": true, "backup": ""})
 		return _written(AtomicReplace.write_file(target, data, original, in_place, check))
