@@ -373,6 +373,25 @@ def main():
             assert code == 1 and len(err) == 1 and "not valid" in err[0], err
         assert test_cli.tree_hashes(project) == before
 
+    def text_beyond_ascii_edited_as_ascii_is():
+        # The edit works on the file's bytes when each character is one byte
+        # and on its text otherwise: both must write the same edit.
+        name = "K\u00f6rper \u2713"
+        plain = fresh("plain_names.tscn")
+        wide = os.path.join(project, "wide_names.tscn")
+        with open(wide, "w", encoding="utf-8") as f:
+            f.write(FAMILY.replace("Body", name))
+        m = test_cli.write_map(project, "wide.json", [0.0, 0.7, 2.0], [0.0, 1.1, 2.6])
+        for scene in (plain, wide):
+            retime(scene, "walk", m)
+            retime(scene, "run", m)
+        with open(plain, encoding="utf-8") as f:
+            plain_text = f.read()
+        with open(wide, encoding="utf-8") as f:
+            wide_text = f.read()
+        assert name in wide_text and "metadata/dragimation_timing" in wide_text, "retimed, names kept"
+        assert wide_text.replace(name, "Body") == plain_text, "the same edit whatever the characters"
+
     for name, fn in [
         ("no_timing_is_the_identity", no_timing_is_the_identity),
         ("retimes_compose_into_the_timing", retimes_compose_into_the_timing),
@@ -387,6 +406,7 @@ def main():
         ("hand_broken_record_refused", hand_broken_record_refused),
         ("inbetweens", inbetweens),
         ("real_asset_scoped_and_kept", real_asset_scoped_and_kept),
+        ("text_beyond_ascii_edited_as_ascii_is", text_beyond_ascii_edited_as_ascii_is),
     ]:
         c.case(name, fn)
     shutil.rmtree(project, ignore_errors=True)

@@ -25,6 +25,17 @@ const _COUNT_CHANGED: String = "the key count changed"
 static func retime_section(
 	text: String, section_id: String, animation: Animation
 ) -> DragimationOutcome:
+	var found: DragimationOutcome = section_edits(text, section_id, animation)
+	if not found.is_ok():
+		return found
+	return DragimationOutcome.ok(apply_edits(text, found.value))
+
+
+## retime_section() as its edits, each [start, end, new text] (character
+## positions in text), in order and not overlapping.
+static func section_edits(
+	text: String, section_id: String, animation: Animation
+) -> DragimationOutcome:
 	var found: DragimationOutcome = _find_section(text, section_id)
 	if not found.is_ok():
 		return found
@@ -49,7 +60,23 @@ static func retime_section(
 			_edit_property(
 				text, section, values, "metadata/%s" % meta, animation.get_meta(meta), edits
 			)
-	return DragimationOutcome.ok(_apply(text, edits))
+	edits.sort_custom(func(a: Array, b: Array) -> bool: return a[0] < b[0])
+	return DragimationOutcome.ok(edits)
+
+
+## The bytes of a text file whose every character is one byte (ASCII, as
+## Godot writes a scene without names outside it) with edits
+## (section_edits() of its text) made: the bytes assembled directly, without
+## the text's four bytes a character twice over.
+static func apply_to_bytes(bytes: PackedByteArray, edits: Array[Array]) -> PackedByteArray:
+	var out: PackedByteArray = PackedByteArray()
+	var at: int = 0
+	for edit: Array in edits:
+		out.append_array(bytes.slice(at, edit[0]))
+		out.append_array((edit[2] as String).to_utf8_buffer())
+		at = edit[1]
+	out.append_array(bytes.slice(at))
+	return out
 
 
 ## The section id of animation inside the file at path ("" when animation is
@@ -304,10 +331,10 @@ static func _edit_property(
 		edits.append([at, at, "\n%s = %s" % [name, written]])
 
 
-static func _apply(text: String, edits: Array[Array]) -> String:
+## text with edits (section_edits() of it) made.
+static func apply_edits(text: String, edits: Array[Array]) -> String:
 	if edits.is_empty():
 		return text
-	edits.sort_custom(func(a: Array, b: Array) -> bool: return a[0] < b[0])
 	var parts: PackedStringArray = []
 	var at: int = 0
 	for edit: Array in edits:

@@ -49,16 +49,23 @@ static func write(
 				ERR_FILE_UNRECOGNIZED,
 				"%s is not UTF-8 text as Godot writes it; save it again in Godot's editor" % file
 			)
-		var edited: DragimationOutcome = ResourceText.retime_section(text, section, animation)
+		var edited: DragimationOutcome = ResourceText.section_edits(text, section, animation)
 		if not edited.is_ok():
 			return edited.with_context(
 				"cannot find the animation's text in %s (nothing was changed)" % file
 			)
-		var data: PackedByteArray = (edited.value as String).to_utf8_buffer()
-		# The texts take four bytes a character: let them go before the
-		# check loads the file written a second time.
+		# A text takes four bytes a character: where each character is a
+		# byte the edits are made to the bytes, and the text let go before
+		# the check loads the file written a second time.
+		var ascii: bool = text.length() == input.size()
+		var data: PackedByteArray = (
+			PackedByteArray()
+			if ascii
+			else ResourceText.apply_edits(text, edited.value).to_utf8_buffer()
+		)
 		text = ""
-		edited = null
+		if ascii:
+			data = ResourceText.apply_to_bytes(input, edited.value)
 		input = PackedByteArray()
 		if in_place and data == original:
 			return DragimationOutcome.ok({"unchanged": true, "backup": ""})
