@@ -52,9 +52,10 @@ def pick(libraries, has_feature):
 BUILDS = ["editor", "editor_run", "template_debug", "template_release"]
 
 
-def running_features(os_tag, arch, build):
-    """OS::has_feature of a Godot of `build` (one of BUILDS) on os_tag/arch."""
-    tags = {os_tag, arch, "pc", "64" if arch in ("x86_64", "arm64") else "32", "single", "threads"}
+def running_features(os_tag, arch, build, precision="single"):
+    """OS::has_feature of a Godot of `build` (one of BUILDS) on os_tag/arch,
+    built for `precision` ("single" or "double") floats."""
+    tags = {os_tag, arch, "pc", "64" if arch in ("x86_64", "arm64") else "32", precision, "threads"}
     tags.add("x86" if arch.startswith("x86") else "arm")
     if os_tag == "linux":
         tags.add("linuxbsd")

@@ -138,6 +138,12 @@ def main():
                         problems.append("%s.%s %s would load %s" % (os_tag, arch, build, got))
                 elif got != want or not chosen[1].startswith("res://" + BIN):
                     problems.append("%s.%s %s loads %s, not %s" % (os_tag, arch, build, chosen and chosen[1], want))
+                # A double-precision Godot reads vectors as doubles: it must
+                # find no library rather than one built for floats.
+                double = resolution.pick(
+                    libraries, resolution.running_features(os_tag, arch, build, "double").__contains__)
+                if double is not None:
+                    problems.append("a double-precision %s.%s %s would load %s" % (os_tag, arch, build, double[1]))
         assert not problems, "\n".join(problems)
 
     def every_export_takes_its_library():
@@ -169,7 +175,9 @@ def main():
             f.write('config_version=5\n\n[application]\n\nconfig/name="Probe"\n')
         keys = [k for k, _ in shipped_gdextension()] + [
             "linux", "linux.x86_64", "x86_64.debug.linux", "linux.release.x86_64", "linux.editor.x86_64.debug",
-            "debug.x86_64.editor.linux", "linux.template.x86_64.debug", "macos.universal.debug.editor.pc"]
+            "debug.x86_64.editor.linux", "linux.template.x86_64.debug", "macos.universal.debug.editor.pc",
+            "linux.editor.x86_64.debug.double", "linux.debug.x86_64.editor.pc.double",
+            "linux.editor.x86_64.debug.single"]
         with open(os.path.join(probe, "probe.gdextension"), "w") as f:
             f.write('[configuration]\n\nentry_symbol = "probe_init"\ncompatibility_minimum = "4.6"\n\n[libraries]\n\n')
             for i, key in enumerate(keys):
