@@ -422,16 +422,49 @@ func _million_keys(results: Dictionary) -> PackedStringArray:
 	)
 	if run.has("failed"):
 		return PackedStringArray(["a million keys: retime failed: %s" % [run.failed]])
+	# The floor: Godot opening the same scene and saving it, nothing else.
+	var floor_run: Dictionary = _timed(
+		godot,
+		PackedStringArray(
+			[
+				"--headless",
+				"--path",
+				ProjectSettings.globalize_path("res://"),
+				"-s",
+				"res://tools/bench/load_and_save.gd",
+				"--",
+				scene_path,
+				ProjectSettings.globalize_path(OUT + "/million_resaved.tscn"),
+			]
+		)
+	)
+	if floor_run.has("failed"):
+		return PackedStringArray(["a million keys: Godot's load and save failed"])
 	var seconds: float = run.seconds
 	var megabytes: float = run.megabytes
 	results["million_keys_s"] = seconds
 	results["million_keys_mb"] = megabytes
+	results["million_load_save_s"] = floor_run.seconds
+	results["million_load_save_mb"] = floor_run.megabytes
 	return PackedStringArray(
 		[
 			(
 				"retime on 1e6 keys over 1000 tracks: %.2f s and %.0f MB (target <= 2 s and <= 150 MB): %s"
 				% [seconds, megabytes, "met" if seconds <= 2.0 and megabytes <= 150.0 else "missed"]
-			)
+			),
+			(
+				(
+					"  Godot alone opening that scene and saving it: %.2f s and %.0f MB"
+					+ " (the retime %.1fx its time, %.1fx its memory; the retime also loads"
+					+ " what it wrote, to check it)"
+				)
+				% [
+					floor_run.seconds,
+					floor_run.megabytes,
+					seconds / floor_run.seconds,
+					megabytes / floor_run.megabytes
+				]
+			),
 		]
 	)
 

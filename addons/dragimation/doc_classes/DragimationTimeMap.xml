@@ -125,7 +125,7 @@
 			<return type="String" />
 			<param index="0" name="quantum" type="float" />
 			<description>
-				This finalized map coded exactly and compactly, in base64: its source times, then its playback times, arithmetic coded with adaptive probabilities; each time as its kind (on a grid of [param quantum] seconds or one of the four each ten times finer, the time before repeated, or raw) in the context of the kind before it, then on a grid the zigzag difference in its steps from the time before, raw the zigzag difference of its IEEE-754 bits from the time before's. [method unpack_coded] with the same [param quantum] reads every time back bit for bit. What the kept timing stores (format 5). Empty, with a message, when [param quantum] is not a positive number of seconds up to 1.
+				This finalized map coded exactly and compactly, in base64: its source times, then its playback times, arithmetic coded with adaptive probabilities; each time as its kind (on a grid of [param quantum] seconds or one of the four each ten times finer, the time before repeated, or raw) in the context of the kind before it, then on a grid the zigzag difference in its steps from the time before, raw the zigzag difference of its IEEE-754 bits from the time before's. [method unpack_coded] with the same [param quantum] reads every time back bit for bit. What the kept timing stores (formats 5 and 6). Empty, with a message, when [param quantum] is not a positive number of seconds up to 1.
 			</description>
 		</method>
 		<method name="unpack_coded">

@@ -95,7 +95,7 @@ static func encode(record: TimingData) -> Dictionary:
 	}
 
 
-## The record data holds (format 5, or 4, 3, 2 or 1 read into its form), read into
+## The record data holds (format 6, or 5, 4, 3, 2 or 1 read into its form), read into
 ## record (an empty one): the outcome's value is record; anything that does
 ## not pass the check is refused (ERR_INVALID_DATA) saying what is wrong.
 static func decode(data: Variant, record: TimingData) -> DragimationOutcome:
@@ -378,14 +378,14 @@ static func _not_times(times: PackedFloat64Array, ordered: bool) -> String:
 	return ""
 
 
-# map coded (format 5's timing entry; DragimationTimeMap.pack_coded writes
+# map coded (the timing entry of formats 5 and 6; DragimationTimeMap.pack_coded writes
 # the stream).
 static func _pack(map: DragimationTimeMap) -> Dictionary:
 	var data: String = map.pack_coded(TimeMapOps.QUANTUM)
 	return {"count": map.size(), "check": data.sha256_text().left(16), "data": data}
 
 
-# The finalized map a coded timing entry (format 5) holds, or why it is not
+# The finalized map a coded timing entry (formats 5 and 6) holds, or why it is not
 # one.
 static func _decode(entry: Dictionary) -> Variant:
 	var count: Variant = entry.get("count")
