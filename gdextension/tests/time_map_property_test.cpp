@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -148,6 +149,51 @@ TEST(TimeMapProperty, LookupsAgreeWithAScanOfEveryStretch) {
 	}
 	EXPECT_GT(holds, 200);
 	EXPECT_GT(diagonal, 100);
+}
+
+// playback_at and source_at from a cursor are the plain lookups bit for
+// bit, whatever order the times come in: rising (a sweep, what the cursor
+// is for), falling, at random, repeated, in holds, outside the map, NaN.
+TEST(TimeMapProperty, LookupsFromACursorAreTheLookups) {
+	std::mt19937 rng(21);
+	std::uniform_real_distribution<double> unit(0.0, 1.0);
+	for (int trial = 0; trial < 400; ++trial) {
+		const Tuples t = random_tuples(rng);
+		TimeMap m;
+		ASSERT_TRUE(m.assign_finalized(t.source, t.playback).ok()) << "trial " << trial;
+		const double lo = std::min(t.source.front(), t.playback.front()) - 1.0;
+		const double hi = std::max(t.source.back(), t.playback.back()) + 1.0;
+		std::vector<double> probes(t.source);
+		probes.insert(probes.end(), t.playback.begin(), t.playback.end());
+		for (int i = 0; i < 40; ++i) {
+			probes.push_back(lo + (hi - lo) * unit(rng));
+		}
+		probes.push_back(NAN);
+		for (int order = 0; order < 3; ++order) {
+			if (order == 0) {
+				std::sort(probes.begin(), probes.end(), [](double a, double b) { return !std::isnan(a) && (std::isnan(b) || a < b); });
+			} else if (order == 1) {
+				std::reverse(probes.begin(), probes.end());
+			} else {
+				std::shuffle(probes.begin(), probes.end(), rng);
+			}
+			std::size_t cursor = static_cast<std::size_t>(unit(rng) * 20.0);
+			std::size_t forward = static_cast<std::size_t>(unit(rng) * 20.0);
+			for (const double x : probes) {
+				for (int way = 0; way < 2; ++way) {
+					const double plain = way == 0 ? m.playback_at(x) : m.source_at(x);
+					const double swept = way == 0 ? m.playback_at(x, &cursor) : m.source_at(x, &forward);
+					if (std::isnan(plain)) {
+						EXPECT_TRUE(std::isnan(swept)) << "trial " << trial;
+					} else {
+						EXPECT_EQ(std::memcmp(&plain, &swept, sizeof(double)), 0)
+						        << "trial " << trial << " order " << order << (way == 0 ? " playback_at " : " source_at ") << x << ": "
+						        << plain << " against " << swept;
+					}
+				}
+			}
+		}
+	}
 }
 
 // finalize by its header: playback moved to start at the first tuple's source

@@ -29,8 +29,10 @@ Status retime_keys(const TimeMap &map, const std::vector<double> &times, const R
 	}
 	std::vector<double> result(times.size());
 	const double step = options.snap_step;
+	// The keys rise, so their lookups sweep up the map.
+	std::size_t cursor = 0;
 	for (std::size_t i = 0; i < times.size(); ++i) {
-		double t = map.playback_at(times[i]);
+		double t = map.playback_at(times[i], &cursor);
 		if (!std::isfinite(t)) {
 			return Status::fail(Code::not_finite, "key " + std::to_string(i) + " would move to a time that is not a finite number");
 		}

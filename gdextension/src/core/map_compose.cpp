@@ -27,12 +27,15 @@ Status compose_maps(const TimeMap &first, const TimeMap &then, TimeMap *out) {
 		playback.push_back(p);
 	};
 	std::size_t j = 0;
+	// Both lookups sweep up their maps as x rises.
+	std::size_t cursor = 0;
+	std::size_t forward = 0;
 	for (std::size_t i = 0; i < middle.size(); ++i) {
 		const double x = middle[i];
 		if (i > 0 && x == middle[i - 1]) {
 			continue;
 		}
-		const double s = first.source_at(x);
+		const double s = first.source_at(x, &forward);
 		while (j < then_source.size() && then_source[j] < x) {
 			++j;
 		}
@@ -42,7 +45,7 @@ Status compose_maps(const TimeMap &first, const TimeMap &then, TimeMap *out) {
 				++j;
 			}
 		} else {
-			append(s, then.playback_at(x));
+			append(s, then.playback_at(x, &cursor));
 		}
 	}
 	// The merged times go before the map copies the result: with long maps

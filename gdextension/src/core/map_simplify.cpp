@@ -80,6 +80,7 @@ Kept fewest(const TimeMap &map, double tolerance, double per_second) {
 	Kept kept;
 	double from_s = 0.0;
 	double from_p = 0.0;
+	std::size_t cursor = 0;
 	// The coarsest level at which tuple i lies within tolerance of the map
 	// and after the tuple kept last (first: there is none). A hold's tuples
 	// keep their source time, and the map there plays the hold's start.
@@ -89,7 +90,7 @@ Kept fewest(const TimeMap &map, double tolerance, double per_second) {
 			place(i, level, to_s, to_p);
 			const bool hold = in_hold(i);
 			const bool after = first || ((hold && s[i] == s[i - 1]) ? *to_s == from_s : *to_s > from_s);
-			if (after && (first || *to_p > from_p) && (hold || std::fabs(map.playback_at(*to_s) - *to_p) <= tolerance)) {
+			if (after && (first || *to_p > from_p) && (hold || std::fabs(map.playback_at(*to_s, &cursor) - *to_p) <= tolerance)) {
 				return level;
 			}
 		}
@@ -182,8 +183,10 @@ std::vector<std::size_t> apart(const TimeMap &a, const TimeMap &b, double tolera
 	std::vector<std::size_t> out;
 	const std::vector<double> &bs = b.source();
 	for (const TimeMap *m : {&a, &b}) {
+		std::size_t in_a = 0;
+		std::size_t in_b = 0;
 		for (double x : m->source()) {
-			if (!(std::fabs(a.playback_at(x) - b.playback_at(x)) <= tolerance)) {
+			if (!(std::fabs(a.playback_at(x, &in_a) - b.playback_at(x, &in_b)) <= tolerance)) {
 				const auto first = std::lower_bound(bs.begin(), bs.end(), x);
 				const auto last = std::upper_bound(bs.begin(), bs.end(), x);
 				const std::size_t from = static_cast<std::size_t>(first - bs.begin());

@@ -161,7 +161,31 @@ double TimeMap::source_at(double p) const {
 		return source_.back() == playback_.back() ? p : source_.back() + (p - playback_.back());
 	}
 	auto it = std::upper_bound(playback_.begin(), playback_.end(), p);
-	const std::size_t j = static_cast<std::size_t>(it - playback_.begin());
+	return source_before(p, static_cast<std::size_t>(it - playback_.begin()));
+}
+
+double TimeMap::source_at(double p, std::size_t *cursor) const {
+	if (std::isnan(p) || source_.empty() || p <= playback_.front() || p >= playback_.back()) {
+		return source_at(p);
+	}
+	std::size_t j = *cursor < playback_.size() ? *cursor : 0;
+	if (j > 0 && !(playback_[j - 1] <= p)) {
+		// p went back: every tuple before j must be at or before it.
+		j = 0;
+	}
+	constexpr int kSteps = 8;
+	for (int step = 0; step < kSteps && playback_[j] <= p; ++step) {
+		++j;
+	}
+	if (playback_[j] <= p) {
+		j = static_cast<std::size_t>(
+		        std::upper_bound(playback_.begin() + static_cast<std::ptrdiff_t>(j), playback_.end(), p) - playback_.begin());
+	}
+	*cursor = j;
+	return source_before(p, j);
+}
+
+double TimeMap::source_before(double p, std::size_t j) const {
 	if (playback_[j - 1] == p) {
 		return source_[j - 1];
 	}
@@ -188,7 +212,33 @@ double TimeMap::playback_at(double s) const {
 	// First tuple whose source reaches s: during a hold the key plays when the
 	// performance arrived, not when it left.
 	auto it = std::lower_bound(source_.begin(), source_.end(), s);
-	const std::size_t j = static_cast<std::size_t>(it - source_.begin());
+	return playback_before(s, static_cast<std::size_t>(it - source_.begin()));
+}
+
+double TimeMap::playback_at(double s, std::size_t *cursor) const {
+	if (std::isnan(s) || source_.empty() || s < source_.front() || s > source_.back()) {
+		return playback_at(s);
+	}
+	std::size_t j = *cursor < source_.size() ? *cursor : 0;
+	if (j > 0 && !(source_[j - 1] < s)) {
+		// s went back: every tuple before j must lie before it.
+		j = 0;
+	}
+	// A few steps, then a search of what is left: j ends as lower_bound
+	// from the start would, as every tuple before it lies before s.
+	constexpr int kSteps = 8;
+	for (int step = 0; step < kSteps && source_[j] < s; ++step) {
+		++j;
+	}
+	if (source_[j] < s) {
+		j = static_cast<std::size_t>(
+		        std::lower_bound(source_.begin() + static_cast<std::ptrdiff_t>(j), source_.end(), s) - source_.begin());
+	}
+	*cursor = j;
+	return playback_before(s, j);
+}
+
+double TimeMap::playback_before(double s, std::size_t j) const {
 	if (source_[j] == s || j == 0) {
 		return playback_[j];
 	}

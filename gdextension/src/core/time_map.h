@@ -45,14 +45,28 @@ public:
 	// playback) it is p bit for bit; at a tuple's playback time, that tuple's
 	// source time. NaN in gives NaN out, here and in playback_at and rate_at.
 	double source_at(double playback) const;
+	// source_at(playback), bit for bit, found from *cursor on, as
+	// playback_at(source, cursor) is.
+	double source_at(double playback, std::size_t *cursor) const;
 	// The first playback time at which the performance reached source time s:
 	// the inverse that retiming uses. Outside the map both extend with slope 1.
 	double playback_at(double source) const;
+	// playback_at(source), bit for bit, found from *cursor on (the index it
+	// found last; 0 to start): a sweep of rising source times costs a step
+	// or two a call, where each search of a long map misses the cache.
+	double playback_at(double source, std::size_t *cursor) const;
 	// How many playback seconds one source second takes around source time
 	// s: the slope of the map's stretch there (1 outside the map).
 	double rate_at(double source) const;
 
 private:
+	// playback_at between tuple j - 1 and j, j the first whose source time
+	// reaches s (s within the map).
+	double playback_before(double s, std::size_t j) const;
+	// source_at between tuple j - 1 and j, j the first whose playback time
+	// is past p (p within the map).
+	double source_before(double p, std::size_t j) const;
+
 	std::vector<double> source_;
 	std::vector<double> playback_;
 	bool finalized_ = false;
