@@ -47,6 +47,12 @@ func build(
 		at.append(times[i])
 	if monotone:
 		values = map.fit_non_decreasing(values, at)
+	var loose: Array[bool] = []
+	var all_loose: Array[bool] = events.loose()
+	var where: PackedVector2Array = PackedVector2Array()
+	for i: int in picked:
+		loose.append(all_loose[i])
+		where.append(positions[i])
 	var speed: Vector2 = RestsAndStalls.typical_motion(times, positions, picked, period)
 	var gaps: Array[int] = RestsAndStalls.gaps(times, positions, picked, period, speed)
 	var steady: Array[bool] = []
@@ -61,11 +67,11 @@ func build(
 		crossings = PathCusps.time_crossings(cusps, at, values, steady)
 	var next_crossing: int = 0
 	var start: float = events.source(0)
-	# Not before the press, give or take its own estimate.
-	var earliest: float = times[0] - period
+	# Not before the press.
+	var earliest: float = times[0]
 	var left: float = RestsAndStalls.departure(times, positions, picked[0], period, speed)
 	if whole:
-		left = _set_off(start, at, values, 0, gaps, earliest, period)
+		left = _set_off(start, at, values, 0, gaps, earliest, period, loose)
 	map.add(start, left)
 	var previous: float = start
 	# The first event since the hand last set off.
@@ -78,7 +84,11 @@ func build(
 			moving_since = n
 		var stops: bool = n + 1 == picked.size() or gaps[n + 1] == RestsAndStalls.Gap.REST
 		if stops and n > moving_since and whole:
-			t = RestsAndStalls.arrival(at, values, moving_since, n)
+			# At the release nothing follows that the hand must arrive before.
+			if n + 1 == picked.size():
+				t = RestsAndStalls.arrival(at, values, moving_since, n, period, where)
+			else:
+				t = RestsAndStalls.arrival(at, values, moving_since, n)
 		if n + 1 < picked.size() and gaps[n + 1] == RestsAndStalls.Gap.REST:
 			if not shift.during(t, times[picked[n + 1]]):
 				s = still.arrival_at(s, previous)
@@ -91,7 +101,7 @@ func build(
 				held = still.departure_from(previous)
 			var resumed: float = t - 0.5 * period
 			if whole:
-				resumed = _set_off(held, at, values, n, gaps, before, period)
+				resumed = _set_off(held, at, values, n, gaps, before, period, loose)
 			map.add(held, resumed)
 			s = maxf(s, held)
 		elif gaps[n] == RestsAndStalls.Gap.STALL and speed.y > 0.0:
@@ -112,7 +122,8 @@ func build(
 
 
 # When the hand set off from held before event first (of at, values), read
-# from the events up to the next rest or stall (gaps).
+# from the events up to the next rest or stall (gaps); loose: which of them
+# are timed only loosely.
 static func _set_off(
 	held: float,
 	at: PackedFloat64Array,
@@ -120,9 +131,10 @@ static func _set_off(
 	first: int,
 	gaps: Array[int],
 	earliest: float,
-	period: float
+	period: float,
+	loose: Array[bool]
 ) -> float:
 	var end: int = first + 1
 	while end < gaps.size() and gaps[end] == RestsAndStalls.Gap.STEADY:
 		end += 1
-	return RestsAndStalls.set_off(held, at, values, first, end, earliest, period)
+	return RestsAndStalls.set_off(held, at, values, first, end, earliest, period, loose)

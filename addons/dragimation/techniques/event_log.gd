@@ -93,6 +93,11 @@ func period() -> float:
 	return _timing.period()
 
 
+## Which events' times are known only loosely (event_timing.gd).
+func loose() -> Array[bool]:
+	return _timing.loose(_timing.period())
+
+
 ## Each event's estimated time at the pointer's event period.
 func times() -> PackedFloat64Array:
 	return _timing.times(_timing.period())

@@ -55,6 +55,10 @@ const LATE_FULL: float = 1.1
 ## Steps of this many pixels on average come from a hand that moves a pixel
 ## or more every report, so no report was skipped.
 const FAST_STEP: float = 1.3
+## A burst whose window is more than this many frames came after a stalled
+## frame: where in it a slow hand's events happened the motion beside them
+## tells only loosely.
+const LOOSE_FRAMES: float = 2.0
 
 var _arrivals: PackedFloat64Array = PackedFloat64Array()
 var _bursts: PackedInt64Array = PackedInt64Array()
@@ -134,8 +138,34 @@ func times(event_period: float) -> PackedFloat64Array:
 	return out
 
 
+## Which events' times are known only loosely: a slow hand's events (steps
+## of less than FAST_STEP px) in a burst that came after a stalled frame
+## (its window more than LOOSE_FRAMES frames). Such a burst is placed at the
+## pace of the motion beside it, which a hand that sets off slowly had not
+## reached yet. event_period: [method period] of these events.
+func loose(event_period: float) -> Array[bool]:
+	var out: Array[bool] = []
+	if _arrivals.is_empty():
+		return out
+	var placed: PackedFloat64Array = PackedFloat64Array()
+	placed.resize(_arrivals.size())
+	var windows: PackedFloat64Array = _place_bursts(placed, event_period)[2]
+	var frame: float = _frame(_burst_starts())
+	for i: int in _arrivals.size():
+		out.append(
+			(
+				_bursts[i] >= 0
+				and _motions[i]
+				and windows[i] > LOOSE_FRAMES * frame
+				and not _fast_here(i)
+			)
+		)
+	return out
+
+
 # Places every event (into out) burst by burst at report period p. Returns
-# each event's window: after the first array's time, by the second's.
+# each event's window: after the first array's time, by the second's; and
+# the third, how long its burst's window was.
 func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Array]:
 	var starts: PackedInt32Array = _burst_starts()
 	var count: int = starts.size() - 1
@@ -176,8 +206,13 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 	# Each event's window: after this, not after that (its burst's arrival).
 	var earliest: PackedFloat64Array = PackedFloat64Array()
 	var latest: PackedFloat64Array = PackedFloat64Array()
+	var lengths: PackedFloat64Array = PackedFloat64Array()
 	earliest.resize(out.size())
 	latest.resize(out.size())
+	lengths.resize(out.size())
+	for k: int in count:
+		for i: int in range(starts[k], starts[k + 1]):
+			lengths[i] = windows[k]
 	var j: int = 0
 	while j < count:
 		var first: int = starts[j]
@@ -215,7 +250,7 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 			earliest[first + i] = _arrivals[starts[j - 1]] if j > 0 else -INF
 			latest[first + i] = arrived
 		j += 1
-	return [earliest, latest]
+	return [earliest, latest, lengths]
 
 
 # Bursts that brought events late: a busy machine can hand an event over a

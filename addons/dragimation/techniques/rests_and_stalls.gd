@@ -24,6 +24,10 @@ const STALL_STEPS: float = 4.0
 const DEPARTURE_EVENTS: int = 6
 ## ...within this many seconds of the first.
 const DEPARTURE_SPAN: float = 0.15
+## Past events timed only loosely (after a stalled frame) the pace is read
+## from every event over this many times the stretch back to the earliest
+## departure, so it is extrapolated over no more than half its own length.
+const PAST_LOOSE: float = 2.0
 
 
 ## The pointer's usual motion between events (times, positions; picked: the
@@ -119,8 +123,12 @@ static func departure(
 ## the feature starts slowly the first whole pixel comes several reports
 ## after the hand set off, so the time is extrapolated back along the first
 ## events' (source, time): the pace the hand acts is steady over a few
-## events (the path's own ease is in its source times). Not before
-## earliest; before the first event.
+## events (the path's own ease is in its source times). Events whose times
+## are known only loosely (loose, by index of at: a slow hand's events after
+## a stalled frame) are left out where events after them are known; the
+## line is then read over longer (PAST_LOOSE), each event timed where the
+## hand was at its pixel (see [method arrival]). Not before earliest;
+## before the first event.
 static func set_off(
 	held: float,
 	at: PackedFloat64Array,
@@ -128,14 +136,28 @@ static func set_off(
 	first: int,
 	end: int,
 	earliest: float,
-	period: float
+	period: float,
+	loose: Array[bool] = []
 ) -> float:
 	var t0: float = at[first]
 	var latest: float = t0 - 0.25 * period
-	var last: int = mini(end, first + DEPARTURE_EVENTS)
-	while last > first + 1 and at[last - 1] - t0 > DEPARTURE_SPAN:
+	var from: int = first
+	while from + 2 < end and from < loose.size() and loose[from]:
+		from += 1
+	var span: float = DEPARTURE_SPAN
+	var count: int = DEPARTURE_EVENTS
+	if from > first:
+		span = maxf(span, PAST_LOOSE * (at[from] - earliest))
+		count = end
+	var last: int = mini(end, from + count)
+	while last > from + 1 and at[last - 1] - at[from] > span:
 		last -= 1
-	var line: PackedFloat64Array = PaceLine.fit(at, values, first, last)
+	var passed: PackedFloat64Array = at.slice(from, last)
+	if from > first:
+		for k: int in range(from, last):
+			if k + 1 < end:
+				passed[k - from] += maxf(0.0, at[k + 1] - at[k] - period) / 2.0
+	var line: PackedFloat64Array = PaceLine.fit(passed, values.slice(from, last), 0, last - from)
 	if is_finite(line[0]):
 		var d: float = line[0] + line[1] * held
 		if is_finite(d):
@@ -147,14 +169,45 @@ static func set_off(
 ## where a rest or the release follows it: the pointer reports the arrival
 ## at its first report after it, up to a report late, so the time is read
 ## from the pace of the events before it (from first on, since the last
-## rest) where there are enough; not before the event before.
+## rest) where there are enough; not before the event before, nor after
+## event last. With period (the pointer's report period) and positions
+## (where each event was), at the release: a whole pixel shows the hand
+## once it has entered it, about half a report before its event, and it
+## left about half a report before the next event, so each event is timed
+## half way between (where the hand was at the pixel's middle); a hand that
+## moved steadily into its last pixel (each of the events read at a pixel
+## none of the others is at, where a shaking hand goes back to pixels it
+## was on) went on at that pace after its last event, so its arrival is
+## read from that pace beyond it too.
 static func arrival(
-	at: PackedFloat64Array, values: PackedFloat64Array, first: int, last: int
+	at: PackedFloat64Array,
+	values: PackedFloat64Array,
+	first: int,
+	last: int,
+	period: float = 0.0,
+	positions: PackedVector2Array = PackedVector2Array()
 ) -> float:
 	var from: int = maxi(first, last - DEPARTURE_EVENTS)
 	while from < last - 1 and at[last - 1] - at[from] > DEPARTURE_SPAN:
 		from += 1
-	var line: PackedFloat64Array = PaceLine.fit(at, values, from, last)
+	var steady: bool = period > 0.0 and last - from >= 2 and _visits_once(positions, from, last)
+	var passed: PackedFloat64Array = at.slice(from, last)
+	if steady:
+		for k: int in range(from, last):
+			passed[k - from] += maxf(0.0, at[k + 1] - at[k] - period) / 2.0
+	var line: PackedFloat64Array = PaceLine.fit(passed, values.slice(from, last), 0, last - from)
 	if last < 1 or not is_finite(line[0]):
 		return at[last]
-	return clampf(line[0] + line[1] * values[last], at[last - 1], at[last])
+	return clampf(line[0] + line[1] * values[last], at[last - 1], INF if steady else at[last])
+
+
+# True when the events from to last (included; positions: where each was)
+# are each at a pixel none of the others is at.
+static func _visits_once(positions: PackedVector2Array, from: int, last: int) -> bool:
+	if last >= positions.size():
+		return false
+	for i: int in range(from, last + 1):
+		for k: int in range(i + 1, last + 1):
+			if positions[i] == positions[k]:
+				return false
+	return true
