@@ -17,6 +17,7 @@ extends RefCounted
 ## now; "check" the first 16 hex digits of the SHA-256 of "data".
 
 const TimedTrack := preload("res://addons/dragimation/kept_timing/timed_track.gd")
+const DeflatedEntry := preload("res://addons/dragimation/kept_timing/deflated_entry.gd")
 ## The flags word.
 const HANDLES: int = 1
 const NOW_ORIGINAL: int = 2
@@ -29,8 +30,6 @@ const MOST_KEYS: int = 1 << 26
 ## The words before the arrays: the two counts and the flags.
 const HEAD_WORDS: int = 3
 const INT64_MAX: int = 9223372036854775807
-## The most deflate can inflate a byte to.
-const DEFLATE_MOST: int = 1032
 
 
 ## The entry of track's key times (its path, type and timing are not in it).
@@ -127,17 +126,14 @@ static func decode(entry: Variant) -> Variant:
 # The words of entry's stream, checked against its own "bytes" and "check",
 # or why they are not.
 static func _words(entry: Variant) -> Variant:
-	if typeof(entry) != TYPE_DICTIONARY:
-		return "not a Dictionary"
-	var count: Variant = entry.get("count")
-	var size: Variant = entry.get("bytes")
-	var data: Variant = entry.get("data")
-	if typeof(count) != TYPE_INT or typeof(size) != TYPE_INT or typeof(data) != TYPE_STRING:
-		return "count and bytes must be integers and data a String"
-	if entry.get("check") != (data as String).sha256_text().left(16):
-		return "its data does not match its check (damaged or cut short)"
-	# The most words counts can need: the head, four modes, original and
-	# handles 3 words a key, now and the added indices 2 words a key at most.
+	var stream: Variant = DeflatedEntry.inflate(entry, _fits)
+	return stream if stream is String else (stream as PackedByteArray).to_int64_array()
+
+
+# Why a stream of size bytes cannot hold count keys' times ("" when it can):
+# at most the head, four modes, 3 words a key for the original times and
+# handles, 2 for the times now and the added indices.
+static func _fits(count: int, size: int) -> String:
 	if (
 		count < 0
 		or count > MOST_KEYS
@@ -146,17 +142,7 @@ static func _words(entry: Variant) -> Variant:
 		or size > 8 * (HEAD_WORDS + 4 + 4 * count)
 	):
 		return "%d bytes are not a stream of %d keys' times" % [size, count]
-	var packed: PackedByteArray = Marshalls.base64_to_raw(data)
-	if packed.is_empty() or Marshalls.raw_to_base64(packed) != data:
-		return "data is not base64"
-	# Deflate inflates at most 1032 times: a larger size is damage, refused
-	# before a buffer that large is taken for it.
-	if size > DEFLATE_MOST * packed.size():
-		return "data cannot inflate to %d bytes" % size
-	var stream: PackedByteArray = packed.decompress(size, FileAccess.COMPRESSION_DEFLATE)
-	if stream.size() != size:
-		return "data does not inflate to %d bytes" % size
-	return stream.to_int64_array()
+	return ""
 
 
 # The bits of times, by the mode that keeps every difference in range.

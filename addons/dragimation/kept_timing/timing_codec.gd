@@ -36,6 +36,7 @@ const TimingData := preload("res://addons/dragimation/kept_timing/timing_data.gd
 const TimedTrack := preload("res://addons/dragimation/kept_timing/timed_track.gd")
 const PassRecord := preload("res://addons/dragimation/kept_timing/pass_record.gd")
 const KeySetCode := preload("res://addons/dragimation/kept_timing/key_set_code.gd")
+const DeflatedEntry := preload("res://addons/dragimation/kept_timing/deflated_entry.gd")
 ## The "format" entry of the stored data.
 const FORMAT: String = "dragimation-timing"
 ## The version written.
@@ -394,7 +395,7 @@ static func _decode(entry: Dictionary) -> Variant:
 		return "count must be an integer and data a String"
 	if entry.get("check") != (data as String).sha256_text().left(16):
 		return "its data does not match its check (damaged or cut short)"
-	if (data as String).length() % 4 != 0 or _base64_letters().search(data) == null:
+	if not DeflatedEntry.is_base64(data):
 		return "data is not base64"
 	var map: DragimationTimeMap = DragimationTimeMap.new()
 	if map.unpack_coded(data, count, TimeMapOps.QUANTUM) != OK:
@@ -405,28 +406,17 @@ static func _decode(entry: Dictionary) -> Variant:
 # The finalized map a packed timing entry of format 4 or 3 holds (its grids
 # from grid, in seconds, on), or why it is not one.
 static func _unpack(entry: Dictionary, grid: float) -> Variant:
-	var count: Variant = entry.get("count")
-	var size: Variant = entry.get("bytes")
-	var data: Variant = entry.get("data")
-	if typeof(count) != TYPE_INT or typeof(size) != TYPE_INT or typeof(data) != TYPE_STRING:
-		return "count and bytes must be integers and data a String"
-	if entry.get("check") != (data as String).sha256_text().left(16):
-		return "its data does not match its check (damaged or cut short)"
-	if count < 1 or size < 2 * count or size > 2 * count * MOST_BYTES:
-		return "%d bytes cannot hold %d tuples" % [size, count]
-	if (data as String).length() % 4 != 0 or _base64_letters().search(data) == null:
-		return "data is not base64"
-	var packed: PackedByteArray = Marshalls.base64_to_raw(data)
-	if packed.is_empty() or Marshalls.raw_to_base64(packed) != data:
-		return "data is not base64"
-	var stream: PackedByteArray = packed.decompress(size, FileAccess.COMPRESSION_DEFLATE)
-	if stream.size() != size:
-		return "data does not inflate to %d bytes" % size
+	var stream: Variant = DeflatedEntry.inflate(entry, _fits_tuples)
+	if stream is String:
+		return stream
 	var map: DragimationTimeMap = DragimationTimeMap.new()
-	if map.unpack(Marshalls.raw_to_base64(stream), count, grid) != OK:
+	if map.unpack(Marshalls.raw_to_base64(stream), entry.count, grid) != OK:
 		return map.get_error_message()
 	return _map(map.get_source(), map.get_playback())
 
 
-static func _base64_letters() -> RegEx:
-	return RegEx.create_from_string("^[A-Za-z0-9+/]*={0,2}$")
+# Why size bytes cannot hold count packed tuples ("" when they can).
+static func _fits_tuples(count: int, size: int) -> String:
+	if count < 1 or size < 2 * count or size > 2 * count * MOST_BYTES:
+		return "%d bytes cannot hold %d tuples" % [size, count]
+	return ""

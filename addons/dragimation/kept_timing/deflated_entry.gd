@@ -1,0 +1,48 @@
+extends RefCounted
+## A deflated entry of the kept timing's record, {"count", "bytes", "check",
+## "data"} ("data": a stream deflated, in base64; "bytes": the stream's
+## length; "check": the first 16 hex digits of the SHA-256 of "data"), read
+## back with the checks of its own, before anything is made of it: formats 3
+## and 4 store timings so, format 6 its key sets.
+
+## The most deflate inflates a byte to: a larger "bytes" is damage, refused
+## before a buffer that large is taken for it.
+const DEFLATE_MOST: int = 1032
+
+
+## The stream entry holds, or why it does not hold one. fits(count, bytes)
+## says why the entry's count and length do not go together ("" when they
+## do).
+static func inflate(entry: Variant, fits: Callable) -> Variant:
+	if typeof(entry) != TYPE_DICTIONARY:
+		return "not a Dictionary"
+	var count: Variant = entry.get("count")
+	var size: Variant = entry.get("bytes")
+	var data: Variant = entry.get("data")
+	if typeof(count) != TYPE_INT or typeof(size) != TYPE_INT or typeof(data) != TYPE_STRING:
+		return "count and bytes must be integers and data a String"
+	if entry.get("check") != (data as String).sha256_text().left(16):
+		return "its data does not match its check (damaged or cut short)"
+	var wrong: String = fits.call(count, size)
+	if not wrong.is_empty():
+		return wrong
+	if not is_base64(data):
+		return "data is not base64"
+	var packed: PackedByteArray = Marshalls.base64_to_raw(data)
+	if packed.is_empty() or Marshalls.raw_to_base64(packed) != data:
+		return "data is not base64"
+	if size > DEFLATE_MOST * packed.size():
+		return "data cannot inflate to %d bytes" % size
+	var stream: PackedByteArray = packed.decompress(size, FileAccess.COMPRESSION_DEFLATE)
+	if stream.size() != size:
+		return "data does not inflate to %d bytes" % size
+	return stream
+
+
+## True when text is base64 as Marshalls writes it (checked before it is
+## decoded: Godot complains aloud of text that is not).
+static func is_base64(text: String) -> bool:
+	return (
+		text.length() % 4 == 0
+		and RegEx.create_from_string("^[A-Za-z0-9+/]*={0,2}$").search(text) != null
+	)
