@@ -11,6 +11,22 @@ const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
 const PassOptions := preload("res://addons/dragimation/kept_timing/pass_options.gd")
 
 
+func test_a_check_or_format_that_is_not_text_is_refused() -> void:
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 3.0], [0.0, 2.0])
+	var cases: Dictionary = {
+		"a key set's check a number": func(d: Dictionary) -> void: d.key_sets[0].check = 5,
+		"a key set's check an Array": func(d: Dictionary) -> void: d.key_sets[1].check = [1],
+		"a timing's check a number": func(d: Dictionary) -> void: d.timings[0].check = 7,
+		"the format a number": func(d: Dictionary) -> void: d.format = 6,
+	}
+	for label: String in cases:
+		var a: Animation = _timed(m)
+		var bad: Dictionary = (a.get_meta(DragimationTiming.META_KEY) as Dictionary).duplicate(true)
+		(cases[label] as Callable).call(bad)
+		a.set_meta(DragimationTiming.META_KEY, bad)
+		_assert_refused_everywhere(a, m, label)
+
+
 func test_one_of_tracks_sharing_a_key_set_edited_by_hand_is_named() -> void:
 	var a: Animation = _alike(3, 6)
 	TimingPass.apply(a, TimingPass.plan(a, Fixtures.time_map([0.0, 3.0], [0.0, 4.0])).value)
