@@ -134,7 +134,8 @@ static func _words(entry: Variant) -> Variant:
 	var data: Variant = entry.get("data")
 	if typeof(count) != TYPE_INT or typeof(size) != TYPE_INT or typeof(data) != TYPE_STRING:
 		return "count and bytes must be integers and data a String"
-	if entry.get("check") != (data as String).sha256_text().left(16):
+	var check: Variant = entry.get("check")
+	if typeof(check) != TYPE_STRING or check != (data as String).sha256_text().left(16):
 		return "its data does not match its check (damaged or cut short)"
 	# The most words counts can need: the head, four modes, original and
 	# handles 3 words a key, now and the added indices 2 words a key at most.

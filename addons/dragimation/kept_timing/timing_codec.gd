@@ -121,7 +121,7 @@ static func map_data(source: Variant, playback: Variant) -> Dictionary:
 static func _check_head(data: Variant) -> String:
 	if typeof(data) != TYPE_DICTIONARY:
 		return "it is not a Dictionary"
-	if data.get("format") != FORMAT:
+	if not _is_text(data.get("format"), FORMAT):
 		return "its format is not '%s'" % FORMAT
 	if typeof(data.get("version")) != TYPE_INT or not data.version in [1, 2, 3, 4, 5, VERSION]:
 		return "its version is not 1, 2, 3, 4, 5 or %d" % VERSION
@@ -392,7 +392,7 @@ static func _decode(entry: Dictionary) -> Variant:
 	var data: Variant = entry.get("data")
 	if typeof(count) != TYPE_INT or typeof(data) != TYPE_STRING:
 		return "count must be an integer and data a String"
-	if entry.get("check") != (data as String).sha256_text().left(16):
+	if not _is_text(entry.get("check"), (data as String).sha256_text().left(16)):
 		return "its data does not match its check (damaged or cut short)"
 	if (data as String).length() % 4 != 0 or _base64_letters().search(data) == null:
 		return "data is not base64"
@@ -410,7 +410,7 @@ static func _unpack(entry: Dictionary, grid: float) -> Variant:
 	var data: Variant = entry.get("data")
 	if typeof(count) != TYPE_INT or typeof(size) != TYPE_INT or typeof(data) != TYPE_STRING:
 		return "count and bytes must be integers and data a String"
-	if entry.get("check") != (data as String).sha256_text().left(16):
+	if not _is_text(entry.get("check"), (data as String).sha256_text().left(16)):
 		return "its data does not match its check (damaged or cut short)"
 	if count < 1 or size < 2 * count or size > 2 * count * MOST_BYTES:
 		return "%d bytes cannot hold %d tuples" % [size, count]
@@ -426,6 +426,12 @@ static func _unpack(entry: Dictionary, grid: float) -> Variant:
 	if map.unpack(Marshalls.raw_to_base64(stream), count, grid) != OK:
 		return map.get_error_message()
 	return _map(map.get_source(), map.get_playback())
+
+
+# Whether value is the String text: a value of another type (a record
+# edited by hand) is not, where != between the two would be a script error.
+static func _is_text(value: Variant, text: String) -> bool:
+	return typeof(value) == TYPE_STRING and value == text
 
 
 static func _base64_letters() -> RegEx:
