@@ -27,6 +27,18 @@ func test_a_check_or_format_that_is_not_text_is_refused() -> void:
 		_assert_refused_everywhere(a, m, label)
 
 
+func test_a_key_set_whose_bytes_are_too_few_is_refused_without_an_engine_error() -> void:
+	# "bytes" is outside the check (it covers "data" only): one number edited
+	# by hand must get the codec's message, not zlib's complaint.
+	var m: DragimationTimeMap = Fixtures.time_map([0.0, 3.0], [0.0, 2.0])
+	for fewer: int in [8, 16]:
+		var a: Animation = _timed(m)
+		var bad: Dictionary = (a.get_meta(DragimationTiming.META_KEY) as Dictionary).duplicate(true)
+		bad.key_sets[0].bytes -= fewer
+		a.set_meta(DragimationTiming.META_KEY, bad)
+		_assert_refused_everywhere(a, m, "bytes %d too few" % fewer)
+
+
 func test_one_of_tracks_sharing_a_key_set_edited_by_hand_is_named() -> void:
 	var a: Animation = _alike(3, 6)
 	TimingPass.apply(a, TimingPass.plan(a, Fixtures.time_map([0.0, 3.0], [0.0, 4.0])).value)
