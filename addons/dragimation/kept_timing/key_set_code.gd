@@ -154,7 +154,11 @@ static func _words(entry: Variant) -> Variant:
 	# before a buffer that large is taken for it.
 	if size > DEFLATE_MOST * packed.size():
 		return "data cannot inflate to %d bytes" % size
-	var stream: PackedByteArray = packed.decompress(size, FileAccess.COMPRESSION_DEFLATE)
+	# "bytes" is outside the check: inflated into room for the most its count
+	# can need, a stream longer than "bytes" says is refused here, where a
+	# buffer of "bytes" would be zlib's engine error.
+	var room: int = mini(8 * (HEAD_WORDS + 4 + 4 * count), DEFLATE_MOST * packed.size())
+	var stream: PackedByteArray = packed.decompress(room, FileAccess.COMPRESSION_DEFLATE)
 	if stream.size() != size:
 		return "data does not inflate to %d bytes" % size
 	return stream.to_int64_array()
