@@ -62,6 +62,31 @@ func test_a_changed_file_gets_the_edit_of_its_plain_twin() -> void:
 			_assert_bytes_edit_is_text_edit(text, loaded, what)
 
 
+func test_crlf_file_with_a_kept_timing_keeps_its_line_ends() -> void:
+	# The kept timing's metadata line is added by the first retime and its
+	# keys written whole when their count changes: in a file of CRLF lines
+	# neither may bring bare LFs into it.
+	var text: String = _saved(_clip(), "plain.tres").replace("\n", "\r\n")
+	var loaded: Animation = _load_text(text, "crlf.tres")
+	_retime(loaded, true)
+	var last: int = loaded.get_track_count() - 1
+	loaded.track_insert_key(last, 0.1, 0.5)
+	var edited: DragimationOutcome = ResourceText.retime_section(text, "", loaded)
+	assert_true(edited.is_ok(), edited.message)
+	if not edited.is_ok():
+		return
+	var out: String = edited.value
+	assert_eq(out.count("\n"), out.count("\r\n"), "no bare LF in a CRLF file")
+	var back: Animation = _load_text(out, "crlf_back.tres")
+	var same: DragimationOutcome = AnimationCompare.compare(loaded, back)
+	assert_true(same.is_ok(), "loads as retimed: %s" % same.message)
+	assert_eq(
+		back.get_meta(DragimationTiming.META_KEY),
+		loaded.get_meta(DragimationTiming.META_KEY),
+		"the record as written"
+	)
+
+
 func test_an_unclosed_string_before_the_section_is_refused() -> void:
 	# A quote never closed (a file cut or edited by hand) hides every header
 	# after it: the edit is refused, never made somewhere else.
