@@ -60,6 +60,12 @@ static func section_edits(
 			_edit_property(
 				text, section, values, "metadata/%s" % meta, animation.get_meta(meta), edits
 			)
+	# What is written new (a length or metadata line, keys written whole)
+	# ends its lines as the section's header line does.
+	var body: int = section.body
+	if body >= 2 and text[body - 1] == "\n" and text[body - 2] == "\r":
+		for edit: Array in edits:
+			edit[2] = _crlf_lines(edit[2])
 	edits.sort_custom(func(a: Array, b: Array) -> bool: return a[0] < b[0])
 	return DragimationOutcome.ok(edits)
 
@@ -188,6 +194,31 @@ static func _string_end(text: String, open: int) -> int:
 			return close
 		close = text.find('"', close + 1)
 	return -1
+
+
+# written with each line end outside its strings a CRLF (the line ends
+# inside a string are its characters, kept).
+static func _crlf_lines(written: String) -> String:
+	var parts: PackedStringArray = []
+	var at: int = 0
+	var scan: int = 0
+	while true:
+		var newline: int = written.find("\n", scan)
+		if newline == -1:
+			break
+		var quote: int = written.find('"', scan)
+		if quote != -1 and quote < newline:
+			scan = _string_end(written, quote) + 1
+			if scan == 0:
+				break
+			continue
+		if newline == 0 or written[newline - 1] != "\r":
+			parts.append(written.substr(at, newline - at))
+			parts.append("\r\n")
+			at = newline + 1
+		scan = newline + 1
+	parts.append(written.substr(at))
+	return "".join(parts)
 
 
 static func _trim_end(text: String, stop: int) -> int:
