@@ -392,6 +392,43 @@ def main():
         assert name in wide_text and "metadata/dragimation_timing" in wide_text, "retimed, names kept"
         assert wide_text.replace(name, "Body") == plain_text, "the same edit whatever the characters"
 
+    def scene_text_changed_by_hand_gets_the_plain_edit():
+        # What the tool does not own stays byte for byte: a scene changed by
+        # hand (CRLF lines, no last newline, a section before the clips whose
+        # string has lines like a header and a length, text beyond ASCII
+        # after them) gets the edit of the plain scene, changed the same way.
+        note = ('[sub_resource type="Resource" id="Note_1"]\n'
+                'metadata/note = "x \\"q\\"\n[sub_resource type=\\"Animation\\"]\nlength = 9.0\n\\\\"\n\n')
+        changes = {
+            "crlf": lambda t: t.replace("\n", "\r\n"),
+            "no_last_newline": lambda t: t.rstrip("\n"),
+            "note_before": lambda t: t.replace("[sub_resource", note + "[sub_resource", 1),
+            "beyond_ascii_after": lambda t: t.replace(
+                '[node name="Walker" type="Node2D"]\n',
+                '[node name="Walker" type="Node2D"]\neditor_description = "K\u00f6rper \u2603 [x]"\n'),
+        }
+        m = test_cli.write_map(project, "by_hand.json", [0.0, 0.7, 2.0], [0.0, 1.1, 2.6])
+        plain = fresh("by_hand_plain.tscn")
+        retime(plain, "walk", m)
+        with open(plain, "rb") as f:
+            expected = f.read().decode("utf-8")
+        for label, change in changes.items():
+            scene = os.path.join(project, "by_hand_%s.tscn" % label)
+            with open(scene, "wb") as f:
+                f.write(change(FAMILY).encode("utf-8"))
+            retime(scene, "walk", m)
+            with open(scene, "rb") as f:
+                got = f.read()
+            assert got == change(expected).encode("utf-8"), "%s: the plain scene's edit" % label
+        bom = os.path.join(project, "by_hand_bom.tscn")
+        with open(bom, "wb") as f:
+            f.write(b"\xef\xbb\xbf" + FAMILY.encode("utf-8"))
+        before = test_cli.tree_hashes(project)
+        code, _, err = c.cli("retime", bom, "--animation", "walk", "--timemap", m)
+        # Godot's own loader stops at the BOM, before the tool's check of the text.
+        assert code == 1 and len(err) == 1 and "by_hand_bom.tscn could not be loaded" in err[0], err
+        assert test_cli.tree_hashes(project) == before, "a refused scene and the project stay"
+
     for name, fn in [
         ("no_timing_is_the_identity", no_timing_is_the_identity),
         ("retimes_compose_into_the_timing", retimes_compose_into_the_timing),
@@ -407,6 +444,7 @@ def main():
         ("inbetweens", inbetweens),
         ("real_asset_scoped_and_kept", real_asset_scoped_and_kept),
         ("text_beyond_ascii_edited_as_ascii_is", text_beyond_ascii_edited_as_ascii_is),
+        ("scene_text_changed_by_hand_gets_the_plain_edit", scene_text_changed_by_hand_gets_the_plain_edit),
     ]:
         c.case(name, fn)
     shutil.rmtree(project, ignore_errors=True)
