@@ -95,7 +95,7 @@ static func encode(record: TimingData) -> Dictionary:
 	}
 
 
-## The record data holds (format 5, or 4, 3, 2 or 1 read into its form), read into
+## The record data holds (format 6, or 5, 4, 3, 2 or 1 read into its form), read into
 ## record (an empty one): the outcome's value is record; anything that does
 ## not pass the check is refused (ERR_INVALID_DATA) saying what is wrong.
 static func decode(data: Variant, record: TimingData) -> DragimationOutcome:
@@ -212,8 +212,10 @@ static func _read_key_sets(data: Dictionary, record: TimingData) -> String:
 		var keys: TimedTrack = sets[k]
 		if (keys.type == Animation.TYPE_BEZIER) != (out.type == Animation.TYPE_BEZIER):
 			return "track %d: its key set's handle times do not fit its type" % t
-		# The arrays are shared until one is changed (Godot copies them on
-		# write).
+		# The arrays are shared, not copied: a packed array held by two
+		# objects is one array (a write through one is seen by the other),
+		# so nothing changes a read track's arrays in place (with_pass
+		# changes a copy of each track).
 		out.original = keys.original
 		out.in_x = keys.in_x
 		out.out_x = keys.out_x
