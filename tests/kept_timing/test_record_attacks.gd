@@ -88,6 +88,54 @@ func test_a_scoped_beat_on_a_shared_key_set_and_its_undo_are_exact() -> void:
 	assert_eq(_bits_of(a), _bits_of(_alike(3, 6)), "Reset gives the authored keys bit for bit")
 
 
+func test_keys_added_to_one_track_of_a_shared_key_set_leave_the_others() -> void:
+	var a: Animation = _alike(3, 6)
+	TimingPass.apply(a, TimingPass.plan(a, Fixtures.time_map([0.0, 3.0], [0.0, 3.3])).value)
+	var before: Array = _bits_of(a)
+	# Held at source 1.2 s from playback 1.2 to 1.7 s, on track 1 and the
+	# bezier track only, with acted in-betweens.
+	var hold: DragimationTimeMap = Fixtures.time_map([0.0, 1.2, 1.2, 3.3], [0.0, 1.2, 1.7, 3.8])
+	var planned: DragimationOutcome = (
+		TimingPass
+		. plan(
+			a,
+			hold,
+			(
+				Fixtures
+				. options(
+					{
+						"scope": PackedInt32Array([1, 3]),
+						"holds": PackedFloat64Array([1.2]),
+						"inbetweens": 0.0,
+					}
+				)
+			)
+		)
+	)
+	assert_eq(planned.error, OK, planned.message)
+	if planned.error != OK:
+		return
+	TimingPass.apply(a, planned.value)
+	assert_gt(a.track_get_key_count(1), 6, "the held track got keys")
+	var after: Array = _bits_of(a)
+	assert_eq(after[0], before[0], "track 0 keeps every key's bits")
+	assert_eq(after[2], before[2], "track 2 keeps every key's bits")
+	# The record through the text a scene stores it as, then read back.
+	var stored: Variant = str_to_var(var_to_str(a.get_meta(DragimationTiming.META_KEY)))
+	a.set_meta(DragimationTiming.META_KEY, stored)
+	var read: DragimationOutcome = DragimationTiming.read(a)
+	assert_eq(read.error, OK, read.message)
+	var checked: DragimationOutcome = (read.value as DragimationTiming).check(a)
+	assert_true(checked.is_ok(), "the record matches the keys: %s" % checked.message)
+	var data: Dictionary = a.get_meta(DragimationTiming.META_KEY)
+	assert_eq(data.tracks[0].keys, data.tracks[2].keys, "tracks 0 and 2 still share a key set")
+	assert_ne(data.tracks[1].keys, data.tracks[0].keys, "track 1 has its own")
+	var reset: DragimationOutcome = TimingPass.reset_all(a)
+	assert_eq(reset.error, OK, reset.message)
+	TimingPass.apply(a, reset.value)
+	assert_eq(_bits_of(a), _bits_of(_alike(3, 6)), "Reset removes the added keys, bit for bit")
+
+
 func test_reset_is_exact_at_odd_times_and_handles() -> void:
 	var a: Animation = Animation.new()
 	a.length = 2.0
