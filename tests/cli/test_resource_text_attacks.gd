@@ -87,6 +87,39 @@ func test_crlf_file_with_a_kept_timing_keeps_its_line_ends() -> void:
 	)
 
 
+func test_metadata_around_the_kept_timing_stays_through_two_retimes() -> void:
+	# Metadata of the user's before and after the kept timing's line, one a
+	# multi-line string whose lines look like that line and a header: the
+	# first retime adds the record, the second replaces it, the rest stays.
+	var a: Animation = _clip()
+	var trap: String = 'x\nmetadata/dragimation_timing = {\n[resource]\n"q\\'
+	a.set_meta(&"aa_note", "before")
+	a.set_meta(&"zz_note", trap)
+	var text: String = _saved(a, "notes.tres")
+	var loaded: Animation = _load_text(text, "notes_loaded.tres")
+	for round: int in 2:
+		_retime(loaded, true)
+		var edited: DragimationOutcome = ResourceText.retime_section(text, "", loaded)
+		assert_true(edited.is_ok(), edited.message)
+		if not edited.is_ok():
+			return
+		text = edited.value
+		assert_eq(
+			text.count("\nmetadata/dragimation_timing = "), 2, "the record's line and the string's"
+		)
+		assert_true(text.contains(var_to_str(trap)), "the user's string as it was")
+		var back: Animation = _load_text(text, "notes_back.tres")
+		assert_eq(back.get_meta(&"zz_note"), trap, "round %d: the note after it" % round)
+		assert_eq(back.get_meta(&"aa_note"), "before", "round %d: the note before it" % round)
+		assert_eq(
+			back.get_meta(DragimationTiming.META_KEY),
+			loaded.get_meta(DragimationTiming.META_KEY),
+			"round %d: the record as the retime made it" % round
+		)
+		var same: DragimationOutcome = AnimationCompare.compare(loaded, back)
+		assert_true(same.is_ok(), "round %d: %s" % [round, same.message])
+
+
 func test_an_unclosed_string_before_the_section_is_refused() -> void:
 	# A quote never closed (a file cut or edited by hand) hides every header
 	# after it: the edit is refused, never made somewhere else.
