@@ -22,6 +22,7 @@ const HOSTILE: String = (
 	+ '[sub_resource type="Resource" id="Empty_1"]\n\n'
 )
 const VARIANTS: Array[String] = [
+	"a comment line with a quote before it",
 	"no last newline",
 	"sections before it",
 	"text beyond ASCII before it",
@@ -167,6 +168,9 @@ func test_compare_is_never_looser_than_key_by_key() -> void:
 # text changed as the variant label changes it.
 func _variant(label: String, text: String) -> String:
 	match label:
+		"a comment line with a quote before it":
+			# Godot's loader skips a ";" comment to its line's end.
+			return text.replace("[resource]\n", '; the "walk, by hand\n\n[resource]\n')
 		"no last newline":
 			return text.trim_suffix("\n")
 		"sections before it":
