@@ -155,8 +155,10 @@ static func _properties(text: String, section: Dictionary) -> Dictionary:
 
 # Where the lines between from and to start that are not inside a quoted
 # string: from itself when it starts a line, and each place after a newline.
-# Found with find() rather than one regular expression over the whole text
-# (that took 50 ns a character, most of a retime of a long clip).
+# A ";" outside a string starts a comment to the line's end, as Godot's
+# loader reads it (a quote in it opens no string). Found with find() rather
+# than one regular expression over the whole text (that took 50 ns a
+# character, most of a retime of a long clip).
 static func _line_starts(text: String, from: int, to: int) -> PackedInt64Array:
 	var out: PackedInt64Array = PackedInt64Array()
 	if from == 0 or (from <= text.length() and text[from - 1] == "\n"):
@@ -164,13 +166,19 @@ static func _line_starts(text: String, from: int, to: int) -> PackedInt64Array:
 	var at: int = from
 	var quote: int = -2
 	var newline: int = -2
+	var comment: int = -2
 	while at < to:
 		if quote != -1 and quote < at:
 			quote = text.find('"', at)
 		if newline != -1 and newline < at:
 			newline = text.find("\n", at)
+		if comment != -1 and comment < at:
+			comment = text.find(";", at)
 		if newline == -1 or newline >= to:
 			break
+		if comment != -1 and comment < newline and (quote == -1 or comment < quote):
+			at = newline
+			continue
 		if quote == -1 or newline < quote:
 			if newline + 1 < to:
 				out.append(newline + 1)
