@@ -24,6 +24,7 @@ const HOSTILE: String = (
 const VARIANTS: Array[String] = [
 	"a comment line with a quote before it",
 	"no last newline",
+	"spaces around = as a hand may write them",
 	"sections before it",
 	"text beyond ASCII before it",
 	"text beyond ASCII in it"
@@ -167,21 +168,27 @@ func test_compare_is_never_looser_than_key_by_key() -> void:
 
 # text changed as the variant label changes it.
 func _variant(label: String, text: String) -> String:
+	var out: String = text
 	match label:
 		"a comment line with a quote before it":
 			# Godot's loader skips a ";" comment to its line's end.
-			return text.replace("[resource]\n", '; the "walk, by hand\n\n[resource]\n')
+			out = text.replace("[resource]\n", '; the "walk, by hand\n\n[resource]\n')
 		"no last newline":
-			return text.trim_suffix("\n")
+			out = text.trim_suffix("\n")
+		"spaces around = as a hand may write them":
+			# Godot's loader reads "name=value" and "name =\tvalue" alike.
+			out = text.replace("\nlength = ", "\nlength=").replace(
+				"\ntracks/1/keys = ", "\ntracks/1/keys =\t"
+			)
 		"sections before it":
-			return text.replace("[resource]\n", HOSTILE + "[resource]\n")
+			out = text.replace("[resource]\n", HOSTILE + "[resource]\n")
 		"text beyond ASCII before it":
-			return text.replace(
+			out = text.replace(
 				"[resource]\n", HOSTILE.replace("word", "wörd 漢字 😀") + "[resource]\n"
 			)
 		"text beyond ASCII in it":
-			return text.replace('resource_name = "clip"', 'resource_name = "clïp ☃ \\"[x]\\""')
-	return text
+			out = text.replace('resource_name = "clip"', 'resource_name = "clïp ☃ \\"[x]\\""')
+	return out
 
 
 # The edit made to the file's bytes, where each character is one, is the
