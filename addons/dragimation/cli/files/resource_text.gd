@@ -7,10 +7,11 @@ extends RefCounted
 ## file stays. Functions return a DragimationOutcome whose value is the
 ## edited text.
 
-# A property "name = " at the start of its line (lines inside a quoted
-# string are never looked at: _line_starts skips strings, escapes included,
-# so a "[" or "name = " inside a multi-line string is neither).
-const _PROPERTY_NAME: String = r"^([A-Za-z0-9_/]+) = "
+# A property "name = " at the start of its line, spaces and tabs around the
+# "=" as Godot's loader allows them (lines inside a quoted string are never
+# looked at: _line_starts skips strings, escapes included, so a "[" or
+# "name = " inside a multi-line string is neither).
+const _PROPERTY_NAME: String = "^([A-Za-z0-9_/]+)[ \t]*=[ \t]*"
 const _NAME_LETTERS: String = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_/"
 const _HEADER_ID: String = r'\bid="([^"]*)"'
 const _HEADER_TYPE: String = r'\btype="([^"]*)"'
