@@ -10,10 +10,10 @@ extends RefCounted
 const DEFLATE_MOST: int = 1032
 
 
-## The stream entry holds, or why it does not hold one. fits(count, bytes)
-## says why the entry's count and length do not go together ("" when they
-## do).
-static func inflate(entry: Variant, fits: Callable) -> Variant:
+## The stream entry holds, or why it does not hold one. room(count, bytes)
+## gives the most bytes a stream of count can take, or says (a String) why
+## the entry's count and length do not go together.
+static func inflate(entry: Variant, room: Callable) -> Variant:
 	if typeof(entry) != TYPE_DICTIONARY:
 		return "not a Dictionary"
 	var count: Variant = entry.get("count")
@@ -21,11 +21,14 @@ static func inflate(entry: Variant, fits: Callable) -> Variant:
 	var data: Variant = entry.get("data")
 	if typeof(count) != TYPE_INT or typeof(size) != TYPE_INT or typeof(data) != TYPE_STRING:
 		return "count and bytes must be integers and data a String"
-	if entry.get("check") != (data as String).sha256_text().left(16):
+	# A check of another type (a record edited by hand) is no match; != on
+	# the two would be a script error, and the read would go on.
+	var check: Variant = entry.get("check")
+	if typeof(check) != TYPE_STRING or check != (data as String).sha256_text().left(16):
 		return "its data does not match its check (damaged or cut short)"
-	var wrong: String = fits.call(count, size)
-	if not wrong.is_empty():
-		return wrong
+	var most: Variant = room.call(count, size)
+	if most is String:
+		return most
 	if not is_base64(data):
 		return "data is not base64"
 	var packed: PackedByteArray = Marshalls.base64_to_raw(data)
@@ -33,7 +36,12 @@ static func inflate(entry: Variant, fits: Callable) -> Variant:
 		return "data is not base64"
 	if size > DEFLATE_MOST * packed.size():
 		return "data cannot inflate to %d bytes" % size
-	var stream: PackedByteArray = packed.decompress(size, FileAccess.COMPRESSION_DEFLATE)
+	# "bytes" is outside the check: inflated into room for the most the
+	# count can take, a stream longer than "bytes" says is refused here,
+	# where a buffer of "bytes" would be zlib's engine error.
+	var stream: PackedByteArray = packed.decompress(
+		mini(most, DEFLATE_MOST * packed.size()), FileAccess.COMPRESSION_DEFLATE
+	)
 	if stream.size() != size:
 		return "data does not inflate to %d bytes" % size
 	return stream

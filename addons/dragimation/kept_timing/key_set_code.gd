@@ -126,23 +126,18 @@ static func decode(entry: Variant) -> Variant:
 # The words of entry's stream, checked against its own "bytes" and "check",
 # or why they are not.
 static func _words(entry: Variant) -> Variant:
-	var stream: Variant = DeflatedEntry.inflate(entry, _fits)
+	var stream: Variant = DeflatedEntry.inflate(entry, _room)
 	return stream if stream is String else (stream as PackedByteArray).to_int64_array()
 
 
-# Why a stream of size bytes cannot hold count keys' times ("" when it can):
-# at most the head, four modes, 3 words a key for the original times and
-# handles, 2 for the times now and the added indices.
-static func _fits(count: int, size: int) -> String:
-	if (
-		count < 0
-		or count > MOST_KEYS
-		or size < HEAD_WORDS * 8
-		or size % 8 != 0
-		or size > 8 * (HEAD_WORDS + 4 + 4 * count)
-	):
+# The most bytes a stream of count keys' times takes (the head, four modes,
+# 3 words a key for the original times and handles, 2 for the times now and
+# the added indices), or why size bytes cannot be one.
+static func _room(count: int, size: int) -> Variant:
+	var most: int = 8 * (HEAD_WORDS + 4 + 4 * count)
+	if count < 0 or count > MOST_KEYS or size < HEAD_WORDS * 8 or size % 8 != 0 or size > most:
 		return "%d bytes are not a stream of %d keys' times" % [size, count]
-	return ""
+	return most
 
 
 # The bits of times, by the mode that keeps every difference in range.

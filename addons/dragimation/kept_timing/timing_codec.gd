@@ -122,7 +122,7 @@ static func map_data(source: Variant, playback: Variant) -> Dictionary:
 static func _check_head(data: Variant) -> String:
 	if typeof(data) != TYPE_DICTIONARY:
 		return "it is not a Dictionary"
-	if data.get("format") != FORMAT:
+	if not _is_text(data.get("format"), FORMAT):
 		return "its format is not '%s'" % FORMAT
 	if typeof(data.get("version")) != TYPE_INT or not data.version in [1, 2, 3, 4, 5, VERSION]:
 		return "its version is not 1, 2, 3, 4, 5 or %d" % VERSION
@@ -213,8 +213,10 @@ static func _read_key_sets(data: Dictionary, record: TimingData) -> String:
 		var keys: TimedTrack = sets[k]
 		if (keys.type == Animation.TYPE_BEZIER) != (out.type == Animation.TYPE_BEZIER):
 			return "track %d: its key set's handle times do not fit its type" % t
-		# The arrays are shared until one is changed (Godot copies them on
-		# write).
+		# The arrays are shared, not copied: a packed array held by two
+		# objects is one array (a write through one is seen by the other),
+		# so nothing changes a read track's arrays in place (with_pass
+		# changes a copy of each track).
 		out.original = keys.original
 		out.in_x = keys.in_x
 		out.out_x = keys.out_x
@@ -393,7 +395,7 @@ static func _decode(entry: Dictionary) -> Variant:
 	var data: Variant = entry.get("data")
 	if typeof(count) != TYPE_INT or typeof(data) != TYPE_STRING:
 		return "count must be an integer and data a String"
-	if entry.get("check") != (data as String).sha256_text().left(16):
+	if not _is_text(entry.get("check"), (data as String).sha256_text().left(16)):
 		return "its data does not match its check (damaged or cut short)"
 	if not DeflatedEntry.is_base64(data):
 		return "data is not base64"
@@ -406,7 +408,7 @@ static func _decode(entry: Dictionary) -> Variant:
 # The finalized map a packed timing entry of format 4 or 3 holds (its grids
 # from grid, in seconds, on), or why it is not one.
 static func _unpack(entry: Dictionary, grid: float) -> Variant:
-	var stream: Variant = DeflatedEntry.inflate(entry, _fits_tuples)
+	var stream: Variant = DeflatedEntry.inflate(entry, _room_for_tuples)
 	if stream is String:
 		return stream
 	var map: DragimationTimeMap = DragimationTimeMap.new()
@@ -415,8 +417,16 @@ static func _unpack(entry: Dictionary, grid: float) -> Variant:
 	return _map(map.get_source(), map.get_playback())
 
 
-# Why size bytes cannot hold count packed tuples ("" when they can).
-static func _fits_tuples(count: int, size: int) -> String:
-	if count < 1 or size < 2 * count or size > 2 * count * MOST_BYTES:
+# The most bytes count packed tuples take, or why size bytes cannot hold
+# them.
+static func _room_for_tuples(count: int, size: int) -> Variant:
+	var most: int = 2 * count * MOST_BYTES
+	if count < 1 or size < 2 * count or size > most:
 		return "%d bytes cannot hold %d tuples" % [size, count]
-	return ""
+	return most
+
+
+# Whether value is the String text: a value of another type (a record
+# edited by hand) is not, where != between the two would be a script error.
+static func _is_text(value: Variant, text: String) -> bool:
+	return typeof(value) == TYPE_STRING and value == text

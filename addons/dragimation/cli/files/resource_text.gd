@@ -7,10 +7,11 @@ extends RefCounted
 ## file stays. Functions return a DragimationOutcome whose value is the
 ## edited text.
 
-# A property "name = " at the start of its line (lines inside a quoted
-# string are never looked at: _line_starts skips strings, escapes included,
-# so a "[" or "name = " inside a multi-line string is neither).
-const _PROPERTY_NAME: String = r"^([A-Za-z0-9_/]+) = "
+# A property "name = " at the start of its line, spaces and tabs around the
+# "=" as Godot's loader allows them (lines inside a quoted string are never
+# looked at: _line_starts skips strings, escapes included, so a "[" or
+# "name = " inside a multi-line string is neither).
+const _PROPERTY_NAME: String = "^([A-Za-z0-9_/]+)[ \t]*=[ \t]*"
 const _NAME_LETTERS: String = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_/"
 const _HEADER_ID: String = r'\bid="([^"]*)"'
 const _HEADER_TYPE: String = r'\btype="([^"]*)"'
@@ -60,6 +61,12 @@ static func section_edits(
 			_edit_property(
 				text, section, values, "metadata/%s" % meta, animation.get_meta(meta), edits
 			)
+	# What is written new (a length or metadata line, keys written whole)
+	# ends its lines as the section's header line does.
+	var body: int = section.body
+	if body >= 2 and text[body - 1] == "\n" and text[body - 2] == "\r":
+		for edit: Array in edits:
+			edit[2] = _crlf_lines(edit[2])
 	edits.sort_custom(func(a: Array, b: Array) -> bool: return a[0] < b[0])
 	return DragimationOutcome.ok(edits)
 
@@ -149,8 +156,10 @@ static func _properties(text: String, section: Dictionary) -> Dictionary:
 
 # Where the lines between from and to start that are not inside a quoted
 # string: from itself when it starts a line, and each place after a newline.
-# Found with find() rather than one regular expression over the whole text
-# (that took 50 ns a character, most of a retime of a long clip).
+# A ";" outside a string starts a comment to the line's end, as Godot's
+# loader reads it (a quote in it opens no string). Found with find() rather
+# than one regular expression over the whole text (that took 50 ns a
+# character, most of a retime of a long clip).
 static func _line_starts(text: String, from: int, to: int) -> PackedInt64Array:
 	var out: PackedInt64Array = PackedInt64Array()
 	if from == 0 or (from <= text.length() and text[from - 1] == "\n"):
@@ -158,13 +167,19 @@ static func _line_starts(text: String, from: int, to: int) -> PackedInt64Array:
 	var at: int = from
 	var quote: int = -2
 	var newline: int = -2
+	var comment: int = -2
 	while at < to:
 		if quote != -1 and quote < at:
 			quote = text.find('"', at)
 		if newline != -1 and newline < at:
 			newline = text.find("\n", at)
+		if comment != -1 and comment < at:
+			comment = text.find(";", at)
 		if newline == -1 or newline >= to:
 			break
+		if comment != -1 and comment < newline and (quote == -1 or comment < quote):
+			at = newline
+			continue
 		if quote == -1 or newline < quote:
 			if newline + 1 < to:
 				out.append(newline + 1)
@@ -188,6 +203,31 @@ static func _string_end(text: String, open: int) -> int:
 			return close
 		close = text.find('"', close + 1)
 	return -1
+
+
+# written with each line end outside its strings a CRLF (the line ends
+# inside a string are its characters, kept).
+static func _crlf_lines(written: String) -> String:
+	var parts: PackedStringArray = []
+	var at: int = 0
+	var scan: int = 0
+	while true:
+		var newline: int = written.find("\n", scan)
+		if newline == -1:
+			break
+		var quote: int = written.find('"', scan)
+		if quote != -1 and quote < newline:
+			scan = _string_end(written, quote) + 1
+			if scan == 0:
+				break
+			continue
+		if newline == 0 or written[newline - 1] != "\r":
+			parts.append(written.substr(at, newline - at))
+			parts.append("\r\n")
+			at = newline + 1
+		scan = newline + 1
+	parts.append(written.substr(at))
+	return "".join(parts)
 
 
 static func _trim_end(text: String, stop: int) -> int:
