@@ -3,6 +3,7 @@ extends "res://tests/runner/test_case.gd"
 ## track kind: what it writes is what Godot's own saver writes, and nothing
 ## else of the file changes.
 
+const TextFiles := preload("res://tests/support/text_files.gd")
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const ResourceText := preload("res://addons/dragimation/cli/files/resource_text.gd")
 const AnimationCompare := preload("res://addons/dragimation/cli/files/animation_compare.gd")
@@ -176,22 +177,14 @@ func test_a_section_of_another_type_is_refused() -> void:
 
 
 func _saved(a: Animation, name: String) -> String:
-	var path: String = FOLDER.path_join(name)
-	assert_eq(ResourceSaver.save(a, path), OK, "saved %s" % name)
-	return FileAccess.get_file_as_string(path)
+	var text: String = TextFiles.saved(a, FOLDER.path_join(name))
+	assert_false(text.is_empty(), "saved %s" % name)
+	return text
 
 
 func _load_text(text: String, name: String) -> Animation:
-	var path: String = FOLDER.path_join(name)
-	var f: FileAccess = FileAccess.open(path, FileAccess.WRITE)
-	f.store_string(text)
-	f.close()
-	return ResourceLoader.load(path, "", ResourceLoader.CACHE_MODE_IGNORE)
+	return TextFiles.loaded(text, FOLDER.path_join(name))
 
 
 func _load_library(text: String) -> AnimationLibrary:
-	var path: String = FOLDER.path_join("library_back.tres")
-	var f: FileAccess = FileAccess.open(path, FileAccess.WRITE)
-	f.store_string(text)
-	f.close()
-	return ResourceLoader.load(path, "", ResourceLoader.CACHE_MODE_IGNORE)
+	return TextFiles.loaded(text, FOLDER.path_join("library_back.tres"))

@@ -6,6 +6,7 @@ extends "res://tests/runner/test_case.gd"
 ## edit its plain twin gets, changed the same way; the edit made to the
 ## bytes is the edit made to the text; what is written loads as retimed.
 
+const TextFiles := preload("res://tests/support/text_files.gd")
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 const ResourceText := preload("res://addons/dragimation/cli/files/resource_text.gd")
@@ -228,14 +229,10 @@ func _retime(loaded: Animation, timed: bool) -> void:
 
 
 func _saved(a: Animation, name: String) -> String:
-	var path: String = FOLDER.path_join(name)
-	assert_eq(ResourceSaver.save(a, path), OK, "saved %s" % name)
-	return FileAccess.get_file_as_string(path)
+	var text: String = TextFiles.saved(a, FOLDER.path_join(name))
+	assert_false(text.is_empty(), "saved %s" % name)
+	return text
 
 
 func _load_text(text: String, name: String) -> Animation:
-	var path: String = FOLDER.path_join(name)
-	var f: FileAccess = FileAccess.open(path, FileAccess.WRITE)
-	f.store_string(text)
-	f.close()
-	return ResourceLoader.load(path, "", ResourceLoader.CACHE_MODE_IGNORE)
+	return TextFiles.loaded(text, FOLDER.path_join(name))

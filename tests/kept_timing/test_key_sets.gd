@@ -6,6 +6,7 @@ extends "res://tests/runner/test_case.gd"
 
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const RecordFormats := preload("res://tests/support/record_formats.gd")
+const RefusedRecord := preload("res://tests/support/refused_record.gd")
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 const TimedTrack := preload("res://addons/dragimation/kept_timing/timed_track.gd")
 const KeySetCode := preload("res://addons/dragimation/kept_timing/key_set_code.gd")
@@ -168,8 +169,8 @@ func test_a_damaged_key_set_is_refused_and_changes_nothing() -> void:
 			bad.key_sets[set_index] = entry
 		if label == "cut short":
 			# zlib's own complaint at a stream cut short, once for each of
-			# the read, the plan and the reset.
-			expect_engine_errors(3)
+			# the read, the plan, the reset and the two beat edits.
+			expect_engine_errors(5)
 		_assert_refused(bad, m, label, what[2])
 	var index: Dictionary = data.duplicate(true)
 	index.tracks[0].keys = data.key_sets.size()
@@ -182,21 +183,13 @@ func test_a_damaged_key_set_is_refused_and_changes_nothing() -> void:
 	_assert_refused(no_sets, m, "key sets not an Array", "key_sets must be an Array")
 
 
-# bad stored in a clip timed by m is refused when read, planned over, reset
-# or its beats moved, saying wanted, and changes neither keys nor record.
+# bad stored in a clip timed by m is refused everywhere, saying wanted, and
+# changes neither keys nor record.
 func _assert_refused(bad: Dictionary, m: DragimationTimeMap, label: String, wanted: String) -> void:
 	var a: Animation = Fixtures.every_track_kind()
 	TimingPass.apply(a, TimingPass.plan(a, m).value)
 	a.set_meta(DragimationTiming.META_KEY, bad)
-	var before: Array = Fixtures.dump(a)
-	var read: DragimationOutcome = DragimationTiming.read(a)
-	assert_eq(read.error, ERR_INVALID_DATA, label)
-	assert_has(read.message, "not valid", label)
-	assert_has(read.message, wanted, label)
-	assert_eq(TimingPass.plan(a, m).error, ERR_INVALID_DATA, label)
-	assert_ne(TimingPass.reset_all(a).error, OK, label)
-	assert_eq(Fixtures.dump(a), before, label + ": nothing moved")
-	assert_eq(a.get_meta(DragimationTiming.META_KEY), bad, label + ": the record as it was")
+	RefusedRecord.assert_refused(self, a, m, label, wanted)
 
 
 # A clip of length 4 with alike value tracks keyed count times, one value

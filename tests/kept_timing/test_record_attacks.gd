@@ -6,6 +6,7 @@ extends "res://tests/runner/test_case.gd"
 
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const RecordFormats := preload("res://tests/support/record_formats.gd")
+const RefusedRecord := preload("res://tests/support/refused_record.gd")
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
 const PassOptions := preload("res://addons/dragimation/kept_timing/pass_options.gd")
@@ -173,20 +174,9 @@ func test_reset_is_exact_at_odd_times_and_handles() -> void:
 		assert_eq(Fixtures.dump(a), dump, "values and the length as authored (%s)" % scope)
 
 
-# a refused when read, planned over, reset, its beats moved or reset, with
-# nothing changed and no engine error.
+# a refused everywhere, with nothing changed and no engine error.
 func _assert_refused_everywhere(a: Animation, m: DragimationTimeMap, label: String) -> void:
-	var before: Array = Fixtures.dump(a)
-	var record: Variant = (a.get_meta(DragimationTiming.META_KEY) as Dictionary).duplicate(true)
-	var read: DragimationOutcome = DragimationTiming.read(a)
-	assert_eq(read.error, ERR_INVALID_DATA, label + ": read")
-	assert_has(read.message, "not valid", label)
-	assert_eq(TimingPass.plan(a, m).error, ERR_INVALID_DATA, label + ": plan")
-	assert_ne(TimingPass.reset_all(a).error, OK, label + ": Reset")
-	assert_ne(BeatEdits.move_beat(a, 1, 0.4).error, OK, label + ": move a beat")
-	assert_ne(BeatEdits.reset_beat(a, 1).error, OK, label + ": reset a beat")
-	assert_eq(Fixtures.dump(a), before, label + ": nothing moved")
-	assert_eq(a.get_meta(DragimationTiming.META_KEY), record, label + ": the record as it was")
+	RefusedRecord.assert_refused(self, a, m, label)
 
 
 func _timed(m: DragimationTimeMap) -> Animation:

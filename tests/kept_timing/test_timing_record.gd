@@ -8,6 +8,7 @@ const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd
 const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
 const BeatEdits := preload("res://addons/dragimation/kept_timing/beat_edits.gd")
 const RecordFormats := preload("res://tests/support/record_formats.gd")
+const RefusedRecord := preload("res://tests/support/refused_record.gd")
 const SAVED: String = "user://dragimation_test_timing.tres"
 
 
@@ -555,8 +556,8 @@ func _assert_read_in_format(m: DragimationTimeMap, version: int, timing_of: Call
 	assert_eq(Fixtures.dump(a), authored, "reset from format %d" % version)
 
 
-# Each case merged into timing 0 of data is refused when read, planned over
-# or reset, and changes nothing.
+# Each case merged into timing 0 of data is refused everywhere, naming
+# timing map 0, and changes nothing.
 func _assert_refused(data: Dictionary, m: DragimationTimeMap, cases: Dictionary) -> void:
 	for label: String in cases:
 		var bad: Dictionary = data.duplicate(true)
@@ -564,14 +565,7 @@ func _assert_refused(data: Dictionary, m: DragimationTimeMap, cases: Dictionary)
 		var a: Animation = Fixtures.every_track_kind()
 		TimingPass.apply(a, TimingPass.plan(a, m).value)
 		a.set_meta(DragimationTiming.META_KEY, bad)
-		var before: Array = Fixtures.dump(a)
-		var read: DragimationOutcome = DragimationTiming.read(a)
-		assert_eq(read.error, ERR_INVALID_DATA, label)
-		assert_has(read.message, "timing map 0", label)
-		assert_eq(TimingPass.plan(a, m).error, ERR_INVALID_DATA, label)
-		assert_ne(TimingPass.reset_all(a).error, OK, label)
-		assert_eq(Fixtures.dump(a), before, label + ": nothing moved")
-		assert_eq(a.get_meta(DragimationTiming.META_KEY), bad, label + ": the record as it was")
+		RefusedRecord.assert_refused(self, a, m, label, "timing map 0")
 
 
 # map's timing entry as format 4 wrote it (its varint stream, deflated).
