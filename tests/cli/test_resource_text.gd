@@ -6,6 +6,7 @@ extends "res://tests/runner/test_case.gd"
 const TextFiles := preload("res://tests/support/text_files.gd")
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const ResourceText := preload("res://addons/dragimation/cli/files/resource_text.gd")
+const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 const AnimationCompare := preload("res://addons/dragimation/cli/files/animation_compare.gd")
 const FOLDER: String = "user://test_resource_text"
 
@@ -145,8 +146,8 @@ func test_timing_metadata_adds_then_replaces_one_line() -> void:
 	assert_eq((twice.value as String).count("metadata/dragimation_timing = "), 1)
 	var back: Animation = _load_text(twice.value, "meta.tres")
 	assert_eq(back.get_meta("dragimation_timing"), {"keys": [3.0]})
-	var same: DragimationOutcome = AnimationCompare.compare(_load_text(text, "plain.tres"), back)
-	assert_true(same.is_ok(), "keys untouched: %s" % same.message)
+	var same: DragimationOutcome = AnimationCompare.compare(loaded, back)
+	assert_true(same.is_ok(), "keys untouched, the record as written: %s" % same.message)
 	var missing: DragimationOutcome = ResourceText.retime_section(text, "Nope", loaded)
 	assert_eq(missing.error, ERR_PARSE_ERROR)
 	assert_has(missing.message, "Nope")
@@ -161,6 +162,34 @@ func test_a_difference_is_refused_with_where_it_is() -> void:
 	assert_eq(compared.error, ERR_INVALID_DATA)
 	assert_has(compared.message, "track 1")
 	assert_true(AnimationCompare.compare(got, got).is_ok(), "an animation is the same as itself")
+
+
+func test_the_kept_timing_is_compared_too() -> void:
+	# Loaded first, as the command line has it: its audio stream then comes
+	# from a file, as the one loaded back does.
+	var a: Animation = _load_text(_saved(Fixtures.every_track_kind(), "src.tres"), "src_back.tres")
+	var planned: DragimationOutcome = TimingPass.plan(
+		a, Fixtures.time_map([0.0, 1.0, 3.0], [0.0, 2.0, 2.5])
+	)
+	assert_eq(planned.error, OK, planned.message)
+	TimingPass.apply(a, planned.value)
+	var back: Animation = _load_text(_saved(a, "kept.tres"), "kept_back.tres")
+	var same: DragimationOutcome = AnimationCompare.compare(a, back)
+	assert_true(same.is_ok(), "the record loads back as written: %s" % same.message)
+	var edited: Animation = back.duplicate(true)
+	var record: Dictionary = (edited.get_meta(DragimationTiming.META_KEY) as Dictionary).duplicate(
+		true
+	)
+	record.passes[0].technique = "something else"
+	edited.set_meta(DragimationTiming.META_KEY, record)
+	var changed: DragimationOutcome = AnimationCompare.compare(a, edited)
+	assert_eq(changed.error, ERR_INVALID_DATA, "a record other than the one written")
+	assert_has(changed.message, "dragimation_timing")
+	edited.remove_meta(DragimationTiming.META_KEY)
+	assert_has(AnimationCompare.compare(a, edited).message, "missing", "a record lost")
+	assert_has(AnimationCompare.compare(edited, a).message, "not expected", "a record gained")
+	a.set_meta(&"someone_elses", 1)
+	assert_true(AnimationCompare.compare(a, back).is_ok(), "only the add-on's metadata counts")
 
 
 func test_a_section_of_another_type_is_refused() -> void:

@@ -4,7 +4,8 @@ extends RefCounted
 
 
 ## Ok when got matches expected track for track and key for key (times,
-## values, transitions, Bezier handles) and in length; else refused
+## values, transitions, Bezier handles), in length and in the add-on's
+## metadata (names beginning with "dragimation_"); else refused
 ## (ERR_INVALID_DATA) with the first difference. Key times and float values
 ## are compared as the 32-bit floats that the file formats store them in.
 static func compare(expected: Animation, got: Animation) -> DragimationOutcome:
@@ -22,6 +23,13 @@ static func _difference(a: Animation, b: Animation) -> String:
 		return "length %s, expected %s" % [b.length, a.length]
 	if a.get_track_count() != b.get_track_count():
 		return "%d tracks, expected %d" % [b.get_track_count(), a.get_track_count()]
+	# The add-on's own metadata (the kept timing, the checked tracks) is
+	# written with the keys and must load back as written too.
+	for meta: StringName in _own_meta(a, b):
+		if a.has_meta(meta) != b.has_meta(meta):
+			return "its %s is %s" % [meta, "missing" if a.has_meta(meta) else "not expected"]
+		if not _same(a.get_meta(meta), b.get_meta(meta)):
+			return "its %s is not what was written" % meta
 	for t: int in a.get_track_count():
 		var where: String = "track %d (%s)" % [t, a.track_get_path(t)]
 		if a.track_get_type(t) != b.track_get_type(t) or a.track_get_path(t) != b.track_get_path(t):
@@ -46,6 +54,15 @@ static func _difference(a: Animation, b: Animation) -> String:
 			if not _same(a.track_get_key_value(t, k), b.track_get_key_value(t, k)):
 				return "%s key %d has another value" % [where, k]
 	return ""
+
+
+# The names of a's and b's metadata that belong to the add-on.
+static func _own_meta(a: Animation, b: Animation) -> Array[StringName]:
+	var out: Array[StringName] = []
+	for meta: StringName in a.get_meta_list() + b.get_meta_list():
+		if String(meta).begins_with("dragimation_") and not out.has(meta):
+			out.append(meta)
+	return out
 
 
 # Values loaded twice hold different objects for one resource: compare those
