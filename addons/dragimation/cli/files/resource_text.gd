@@ -206,26 +206,18 @@ static func _string_end(text: String, open: int) -> int:
 
 
 # written with each line end outside its strings a CRLF (the line ends
-# inside a string are its characters, kept).
+# inside a string are its characters, kept): found by the scan that finds a
+# section's lines.
 static func _crlf_lines(written: String) -> String:
 	var parts: PackedStringArray = []
 	var at: int = 0
-	var scan: int = 0
-	while true:
-		var newline: int = written.find("\n", scan)
-		if newline == -1:
-			break
-		var quote: int = written.find('"', scan)
-		if quote != -1 and quote < newline:
-			scan = _string_end(written, quote) + 1
-			if scan == 0:
-				break
+	# To one past the end, so a line end at the very end is found too.
+	for start: int in _line_starts(written, 0, written.length() + 1):
+		if start == 0 or (start >= 2 and written[start - 2] == "\r"):
 			continue
-		if newline == 0 or written[newline - 1] != "\r":
-			parts.append(written.substr(at, newline - at))
-			parts.append("\r\n")
-			at = newline + 1
-		scan = newline + 1
+		parts.append(written.substr(at, start - 1 - at))
+		parts.append("\r\n")
+		at = start
 	parts.append(written.substr(at))
 	return "".join(parts)
 
