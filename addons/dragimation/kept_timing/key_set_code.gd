@@ -57,7 +57,7 @@ static func encode(track: TimedTrack) -> Dictionary:
 	return {
 		"count": track.now.size(),
 		"bytes": stream.size(),
-		"check": data.sha256_text().left(16),
+		"check": DeflatedEntry.check_of(data),
 		"data": data,
 	}
 
@@ -83,9 +83,12 @@ static func decode(entry: Variant) -> Variant:
 	var handles: bool = flags & HANDLES != 0
 	if same and count != original_count:
 		return "its keys now are said to be the original ones, but there are more"
-	var arrays: int = 1 + (0 if same else 1) + (2 if handles else 0)
-	var wanted: int = HEAD_WORDS + arrays + original_count * (arrays - (0 if same else 1))
-	wanted += (0 if same else count) + count - original_count
+	# Each array is its mode and its times: the original times, the times
+	# now unless they are those, the added keys' indices, the handle times.
+	var wanted: int = HEAD_WORDS + 1 + original_count
+	wanted += 0 if same else 1 + count
+	wanted += count - original_count
+	wanted += 2 * (1 + original_count) if handles else 0
 	if w.size() != wanted:
 		return "it holds %d words, its counts need %d" % [w.size(), wanted]
 	var at: int = HEAD_WORDS
@@ -113,8 +116,8 @@ static func decode(entry: Variant) -> Variant:
 		mask[k] = 1
 	out["added"] = mask
 	at += count - original_count
-	for key: String in ["in_x", "out_x"]:
-		if handles:
+	if handles:
+		for key: String in ["in_x", "out_x"]:
 			read = _times(w, at, original_count)
 			if read is String:
 				return "%s: %s" % [key, read]

@@ -385,7 +385,7 @@ static func _not_times(times: PackedFloat64Array, ordered: bool) -> String:
 # the stream).
 static func _pack(map: DragimationTimeMap) -> Dictionary:
 	var data: String = map.pack_coded(TimeMapOps.QUANTUM)
-	return {"count": map.size(), "check": data.sha256_text().left(16), "data": data}
+	return {"count": map.size(), "check": DeflatedEntry.check_of(data), "data": data}
 
 
 # The finalized map a coded timing entry (formats 5 and 6) holds, or why it is not
@@ -395,8 +395,8 @@ static func _decode(entry: Dictionary) -> Variant:
 	var data: Variant = entry.get("data")
 	if typeof(count) != TYPE_INT or typeof(data) != TYPE_STRING:
 		return "count must be an integer and data a String"
-	if not _is_text(entry.get("check"), (data as String).sha256_text().left(16)):
-		return "its data does not match its check (damaged or cut short)"
+	if not DeflatedEntry.checks(entry, data):
+		return DeflatedEntry.NOT_CHECKED
 	if not DeflatedEntry.is_base64(data):
 		return "data is not base64"
 	var map: DragimationTimeMap = DragimationTimeMap.new()
