@@ -8,6 +8,7 @@ extends RefCounted
 
 const EventLog := preload("res://addons/dragimation/techniques/event_log.gd")
 const PathCusps := preload("res://addons/dragimation/techniques/path_cusps.gd")
+const PointerNoise := preload("res://addons/dragimation/techniques/pointer_noise.gd")
 const RestsAndStalls := preload("res://addons/dragimation/techniques/rests_and_stalls.gd")
 const ShiftSpans := preload("res://addons/dragimation/techniques/shift_spans.gd")
 const StillStretches := preload("res://addons/dragimation/techniques/still_stretches.gd")
@@ -17,6 +18,9 @@ const WholePixels := preload("res://addons/dragimation/techniques/whole_pixels.g
 var map: DragimationTimeMap = DragimationTimeMap.new()
 ## The source times at which the map holds a pose for a pause with Shift held.
 var held_poses: PackedFloat64Array = PackedFloat64Array()
+## How far the events' sources strayed from the fit (root mean square, s of
+## source; 0 without the fit): the pointer's noise (pointer_noise.gd).
+var noise: float = 0.0
 
 
 ## Builds the map of events. monotone: fit the sources with the closest
@@ -45,8 +49,11 @@ func build(
 	var at: PackedFloat64Array = PackedFloat64Array()
 	for i: int in picked:
 		at.append(times[i])
+	noise = 0.0
 	if monotone:
-		values = map.fit_non_decreasing(values, at)
+		var fitted: PackedFloat64Array = map.fit_non_decreasing(values, at)
+		noise = PointerNoise.spread(values, fitted)
+		values = fitted
 	var loose: Array[bool] = []
 	var all_loose: Array[bool] = events.loose()
 	var where: PackedVector2Array = PackedVector2Array()

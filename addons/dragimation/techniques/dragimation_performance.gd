@@ -14,6 +14,7 @@ const ActedMap := preload("res://addons/dragimation/techniques/acted_map.gd")
 const EventLog := preload("res://addons/dragimation/techniques/event_log.gd")
 const InputAccumulation := preload("res://addons/dragimation/techniques/input_accumulation.gd")
 const LoopSeam := preload("res://addons/dragimation/techniques/loop_seam.gd")
+const PointerNoise := preload("res://addons/dragimation/techniques/pointer_noise.gd")
 const ShiftSpans := preload("res://addons/dragimation/techniques/shift_spans.gd")
 const StillStretches := preload("res://addons/dragimation/techniques/still_stretches.gd")
 
@@ -31,6 +32,8 @@ var _events: EventLog = EventLog.new()
 var _shift: ShiftSpans = ShiftSpans.new()
 # The source times the last map holds for a pause with Shift held.
 var _held_poses: PackedFloat64Array = PackedFloat64Array()
+# How far the last acted map's events strayed from its fit (ActedMap.noise).
+var _noise: float = 0.0
 var _shown: float = 0.0
 var _active: bool = false
 # Input accumulation held off while the performance runs (given back when
@@ -101,6 +104,7 @@ func _start_recording(source: float, arrival: float, burst: int, at: Vector2) ->
 	_events.start(source, arrival, burst, at)
 	_shift.clear()
 	_held_poses = PackedFloat64Array()
+	_noise = 0.0
 	_shown = source
 	_active = true
 	_input.set_held(true)
@@ -137,6 +141,7 @@ func _acted_map(
 	var acted: ActedMap = ActedMap.new()
 	acted.build(_events, _shift, still, monotone, cusps)
 	_held_poses = acted.held_poses
+	_noise = acted.noise
 	return acted
 
 
@@ -159,13 +164,25 @@ func _finish_map(
 		_fail(ERR_INVALID_DATA, still)
 		return null
 	if loop_length > 0.0:
-		return _finish_loop(map, t0, t1)
+		return _known(_finish_loop(map, t0, t1))
 	var finalized: Error = map.finalize(t0, t1, acting_speed)
 	if finalized != OK:
 		_fail(finalized, map.get_error_message())
 		return null
 	_succeed()
-	return map
+	return _known(map)
+
+
+# map (null after a failure) kept within what the pointer's noise lets it be
+# known by (pointer_noise.gd).
+func _known(map: DragimationTimeMap) -> DragimationTimeMap:
+	if map == null:
+		return map
+	var kept: DragimationOutcome = PointerNoise.keep_known(map, _noise)
+	if not kept.is_ok():
+		_fail(kept.error, kept.message)
+		return null
+	return kept.value
 
 
 # The map of a performance on a loop, which may have crossed its seam: the

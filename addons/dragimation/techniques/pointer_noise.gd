@@ -1,0 +1,65 @@
+extends RefCounted
+## How finely an acted map is known, and the map kept within it: the events'
+## sources stray from the timing fitted through them by the pointer's noise
+## (its jitter, its whole pixels, a hand's tremor), so a bend of the map
+## finer than that noise is the pointer's, not the animator's. Keeping such
+## bends grows the kept timing with the pointer's rate and times no key
+## better; a pointer that moves exactly keeps its map as it is.
+
+const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
+## The most a map kept within the noise moves a key by (s of playback): a
+## thirtieth of a frame at 30 fps, finer than any timing an animator sees.
+const MOST: float = 0.001
+## The share of the noise (in playback) a map is kept within: half, so the
+## map stays well inside the spread of the events it was acted with.
+const SHARE: float = 0.5
+
+
+## How far values strayed from fitted (root mean square; 0 when they are the
+## same or empty).
+static func spread(values: PackedFloat64Array, fitted: PackedFloat64Array) -> float:
+	if values.is_empty():
+		return 0.0
+	var sum: float = 0.0
+	for i: int in values.size():
+		sum += (values[i] - fitted[i]) * (values[i] - fitted[i])
+	return sqrt(sum / values.size())
+
+
+## The playback tolerance (s) map (finalized) is known within when its
+## events' sources strayed by noise (s of source, spread()): SHARE of that
+## noise in playback at the map's mean pace, at most MOST.
+static func tolerance(map: DragimationTimeMap, noise: float) -> float:
+	var source: PackedFloat64Array = map.get_source()
+	var playback: PackedFloat64Array = map.get_playback()
+	if source.size() < 2 or not source[-1] > source[0] or not noise > 0.0:
+		return 0.0
+	var pace: float = (playback[-1] - playback[0]) / (source[-1] - source[0])
+	return minf(MOST, SHARE * noise * pace)
+
+
+## map (finalized) kept within tolerance(map, noise) of itself (its fewest
+## tuples that stay within it, TimeMapOps.simplify), its first and last
+## tuples exactly as they were (the clip's ends); map itself when there is
+## no noise. The outcome's value is the map.
+static func keep_known(map: DragimationTimeMap, noise: float) -> DragimationOutcome:
+	var within: float = tolerance(map, noise)
+	if within <= 0.0:
+		return DragimationOutcome.ok(map)
+	var kept: DragimationOutcome = TimeMapOps.simplify(map, within)
+	if not kept.is_ok():
+		return kept
+	var simple: DragimationTimeMap = kept.value
+	var source: PackedFloat64Array = simple.get_source()
+	var playback: PackedFloat64Array = simple.get_playback()
+	source[0] = map.get_source()[0]
+	playback[0] = map.get_playback()[0]
+	source[-1] = map.get_source()[-1]
+	playback[-1] = map.get_playback()[-1]
+	var exact: DragimationTimeMap = DragimationTimeMap.new()
+	var err: Error = exact.from_dictionary(
+		{"format": "dragimation-time-map", "version": 1, "source": source, "playback": playback}
+	)
+	if err != OK:
+		return DragimationOutcome.failed(err, exact.get_error_message())
+	return DragimationOutcome.ok(exact)
