@@ -137,3 +137,20 @@ func test_dynamic_calls_convert_and_check_their_arguments() -> void:
 	assert_has(keys.call("get_error_message"), "no Animation")
 	expect_engine_errors(1)
 	assert_null(keys.callv("get_times", [3, 0]), "an int is no object: the call is refused")
+
+
+func test_a_freed_object_is_refused_as_no_animation() -> void:
+	# A node or plain object freed while a script still holds it: typed and
+	# dynamic calls alike see no Animation, and nothing reads the freed one.
+	var keys: DragimationTrackKeys = DragimationTrackKeys.new()
+	var dynamic: Variant = keys
+	for freed: Object in [Node.new(), Object.new()]:
+		freed.free()
+		assert_eq(keys.get_times(freed, 0), PackedFloat64Array(), "typed: no times")
+		assert_has(keys.get_error_message(), "no Animation")
+		assert_eq(dynamic.call("get_times", freed, 0), PackedFloat64Array(), "dynamic: no times")
+		assert_has(keys.get_error_message(), "no Animation")
+		assert_eq(keys.first_moved_key(freed, 0, PackedFloat64Array([0.0])), 0, "typed")
+		assert_has(keys.get_error_message(), "no Animation")
+		assert_eq(keys.rebuild(freed, 0, PackedFloat64Array([0.0]), []), ERR_INVALID_PARAMETER)
+		assert_has(keys.get_error_message(), "no Animation")
