@@ -44,6 +44,7 @@ BOUNDARIES = {
     "tools/bench/projection_sweep.gd": "a benchmark run with -s: its output is its report",
     "tools/bench/kept_timing_bench.gd": "a benchmark run with -s: its output is its report",
     "tools/bench/load_and_save.gd": "the benchmark's floor, run with -s: its one stderr line on a failure",
+    "tools/bench/replay_bench.gd": "a benchmark run with -s: its output is its report",
 }
 
 # Violations let stand for a while, each (rule, file, function, or for a
