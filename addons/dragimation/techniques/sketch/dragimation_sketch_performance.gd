@@ -244,13 +244,15 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 	for n: int in part_salient.size():
 		part_salient[n] -= samples.x
 	var part_times: PackedFloat64Array = _path_times.slice(samples.x, samples.y + 1)
+	var part_points: PackedVector2Array = _path_points.slice(samples.x, samples.y + 1)
+	# Where along the path the match puts each point of the stroke: the
+	# stroke's ends are read from that pace (whole pixels hide them).
+	var sources: PackedFloat64Array = _matcher.match(
+		_stroke.times, _stroke.hand, stroke_salient, part_times, part_points, part_salient
+	)
+	_stroke.time_ends(sources)
 	var playback: PackedFloat64Array = _matcher.match(
-		part_times,
-		_path_points.slice(samples.x, samples.y + 1),
-		part_salient,
-		_stroke.times,
-		_stroke.points,
-		stroke_salient
+		part_times, part_points, part_salient, _stroke.times, _stroke.hand, stroke_salient
 	)
 	if playback.is_empty():
 		_fail(ERR_INVALID_DATA, _matcher.get_error_message())

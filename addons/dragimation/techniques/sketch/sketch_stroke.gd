@@ -18,6 +18,27 @@ var points: PackedVector2Array = PackedVector2Array()
 var times: PackedFloat64Array = PackedFloat64Array()
 ## The event each point came from: its index in the performance's event log.
 var events: PackedInt32Array = PackedInt32Array()
+## Where the hand was at each point (after [method retime]): on a pointer
+## that reports whole pixels, not at the pixel's middle but where the times
+## of its crossings into pixels put it; else [member points]. The match
+## measures the stroke along it: the pixel staircase is longer than the
+## hand's way, more so on a slant.
+var hand: PackedVector2Array = PackedVector2Array()
+
+# What retime() found for time_ends(): the pen reports whole pixels, its
+# report period, the earliest it can have left, its last point's event time,
+# the last event's (the release), whether the hand shook as it set off, how
+# far along the stroke each point is, where the steady motion after the
+# press ends and where the last one begins.
+var _whole: bool = false
+var _period: float = 0.0
+var _earliest: float = 0.0
+var _last_event: float = 0.0
+var _released: float = 0.0
+var _shook: bool = false
+var _along: PackedFloat64Array = PackedFloat64Array()
+var _steady_end: int = 2
+var _since: int = 1
 
 
 ## Starts the stroke at pen, at time (the press: event 0).
@@ -25,6 +46,7 @@ func start(pen: Vector2, time: float) -> void:
 	points = PackedVector2Array([pen])
 	times = PackedFloat64Array([time])
 	events = PackedInt32Array([0])
+	hand = points.duplicate()
 
 
 ## Adds the pen at pen at time, from event number event; false (nothing
@@ -44,6 +66,7 @@ func clear() -> void:
 	points = PackedVector2Array()
 	times = PackedFloat64Array()
 	events = PackedInt32Array()
+	hand = PackedVector2Array()
 
 
 ## How many points the stroke has.
@@ -55,36 +78,142 @@ func size() -> int:
 ## pen left its first point when it first moved (a pause after the press
 ## costs nothing), read from the pace of its first points along the stroke
 ## (rests_and_stalls.gd), and arrived at its last one, where a pause (or the
-## release) follows, at the pace of the points before it.
+## release) follows, at the pace of the points before it. On a whole-pixel
+## pointer [member hand] is where the times of its crossings into pixels put
+## the hand, and [method time_ends] reads both ends again once the match says
+## where along the path each point is.
 func retime(log: EventLog) -> void:
+	_whole = false
+	hand = points.duplicate()
 	if events.size() < 2:
 		return
-	var period: float = log.period()
+	_period = log.period()
 	var at: PackedFloat64Array = log.times()
 	for n: int in range(1, events.size()):
 		times[n] = at[events[n]]
-	# How far along the stroke each point is: its pace is the pen's.
-	var along: PackedFloat64Array = PackedFloat64Array([0.0])
-	for n: int in range(1, points.size()):
-		along.append(along[n - 1] + points[n].distance_to(points[n - 1]))
 	var positions: PackedVector2Array = log.positions()
-	var speed: Vector2 = RestsAndStalls.typical_motion(at, positions, log.counted(), period)
-	var gaps: Array[int] = RestsAndStalls.gaps(at, positions, events, period, speed)
+	var speed: Vector2 = RestsAndStalls.typical_motion(at, positions, log.counted(), _period)
+	var gaps: Array[int] = RestsAndStalls.gaps(at, positions, events, _period, speed)
 	# Read from the pace only where the pen reports whole pixels (see
 	# acted_map.gd); finer positions show it where it was.
 	if not WholePixels.are_whole(positions):
-		times[0] = RestsAndStalls.departure(at, positions, events[1], period, speed)
+		times[0] = RestsAndStalls.departure(at, positions, events[1], _period, speed)
 		return
-	var end: int = 2
-	while end < events.size() and gaps[end] == RestsAndStalls.Gap.STEADY:
-		end += 1
-	var departed: float = RestsAndStalls.set_off(0.0, times, along, 1, end, at[0] - period, period)
+	_whole = true
+	_earliest = at[0] - _period
+	_last_event = times[-1]
+	_released = at[-1]
+	_steady_end = 2
+	while _steady_end < events.size() and gaps[_steady_end] == RestsAndStalls.Gap.STEADY:
+		_steady_end += 1
 	var last: int = times.size() - 1
-	var since: int = last
-	while since > 1 and gaps[since] == RestsAndStalls.Gap.STEADY:
-		since -= 1
-	times[last] = RestsAndStalls.arrival(times, along, since, last)
+	_since = last
+	while _since > 1 and gaps[_since] == RestsAndStalls.Gap.STEADY:
+		_since -= 1
+	for axis: int in 2:
+		_cross(axis)
+	_shook = _shaken()
+	# How far along the stroke each point is: its pace is the pen's.
+	var along: PackedFloat64Array = PackedFloat64Array([0.0])
+	for n: int in range(1, hand.size()):
+		along.append(along[n - 1] + hand[n].distance_to(hand[n - 1]))
+	_along = along
+	_time_ends(along)
+
+
+## Reads again when the pen left its first point and arrived at its last one
+## on a whole-pixel pointer (nothing otherwise), from the pace in source
+## (one source time per point: where along the path the match puts it)
+## instead of along the stroke: where the feature starts or ends slowly (a
+## crouch, an ease into the last key) the pen eases as the path does, its
+## first whole pixel is crossed well after it left and its last well before
+## it arrived, and the path's own ease is in its source times, as for the
+## drag. A hand that shook as it set off (it went back to a pixel it was at)
+## shows no pace there to read back along; its departure stays read along
+## the stroke.
+func time_ends(source: PackedFloat64Array) -> void:
+	if _whole and source.size() == times.size():
+		_time_ends(source)
+
+
+# The departure from the first point, read back along the pace of the
+# points after it (values: how far along each is), and the arrival at the
+# last one: the hand is anywhere in its last pixel (its middle, as hand
+# has it), got there some time after it crossed into it, at the pace of the
+# points before, and not after the release.
+func _time_ends(values: PackedFloat64Array) -> void:
+	var last: int = times.size() - 1
+	times[last] = _last_event
+	var leaving: PackedFloat64Array = _along if _shook else values
+	var departed: float = RestsAndStalls.set_off(
+		leaving[0], times, leaving, 1, _steady_end, _earliest, _period
+	)
+	if last >= 2:
+		var from: int = maxi(_since, last - RestsAndStalls.DEPARTURE_EVENTS)
+		while from < last - 1 and times[last - 1] - times[from] > RestsAndStalls.DEPARTURE_SPAN:
+			from += 1
+		var line: PackedFloat64Array = PaceLine.fit(times, values, from, last)
+		var arrived: float = line[0] + line[1] * values[last]
+		# Events after the last point (the pointer reported it again) end
+		# where the hand was still; without them, a hand that moved steadily
+		# into its last pixel went on at that pace (as for the drag), one
+		# that shook there arrived by its last event.
+		var latest: float = _released
+		if _released <= _last_event:
+			latest = INF if _visits_once(from, last) else _last_event
+		if is_finite(arrived):
+			times[last] = clampf(arrived, maxf(times[last - 1], _last_event - _period), latest)
 	times[0] = departed
+
+
+# True when the hand shook as it set off: one of the first points the
+# departure is read from is at a pixel it was at before.
+func _shaken() -> bool:
+	var last: int = mini(_steady_end, RestsAndStalls.DEPARTURE_EVENTS + 1)
+	for n: int in range(1, mini(last, points.size())):
+		for j: int in n:
+			if points[j] == points[n]:
+				return true
+	return false
+
+
+# True when the points from to last (included) are each at a pixel none of
+# the others is at.
+func _visits_once(from: int, last: int) -> bool:
+	for i: int in range(from, last + 1):
+		for k: int in range(i + 1, last + 1):
+			if points[i] == points[k]:
+				return false
+	return true
+
+
+# Where the hand was along axis (0 x, 1 y) at each point: a whole-pixel
+# pointer reports a pixel once the hand is in it, at its first report after
+# the hand crossed its edge; a hand that crosses a pixel in a report or less
+# is anywhere in it (its middle, as reported), but a slower one has only
+# just crossed the edge (its step a report's way past it). Between its
+# crossings along axis the hand moved at a steady pace; the first and last
+# point are where the hand is anywhere in its pixel (its middle).
+func _cross(axis: int) -> void:
+	var last: int = points.size() - 1
+	var known: PackedInt32Array = PackedInt32Array([0])
+	var crossed: float = times[0]
+	for n: int in range(1, last):
+		var step: float = points[n][axis] - points[n - 1][axis]
+		if step == 0.0:
+			continue
+		var way: float = absf(step) / maxf(times[n] - crossed, _period) * _period
+		hand[n][axis] = points[n][axis] - signf(step) * (0.5 - minf(0.5, way / 2.0))
+		crossed = times[n]
+		known.append(n)
+	known.append(last)
+	for k: int in range(1, known.size()):
+		var a: int = known[k - 1]
+		var b: int = known[k]
+		var span: float = times[b] - times[a]
+		for n: int in range(a + 1, b):
+			var u: float = (times[n] - times[a]) / span if span > 0.0 else 0.0
+			hand[n][axis] = lerpf(hand[a][axis], hand[b][axis], u)
 
 
 ## The salient points found (indices into points), each moved to the middle
