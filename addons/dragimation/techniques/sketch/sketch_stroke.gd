@@ -37,6 +37,9 @@ var _last_event: float = 0.0
 var _released: float = 0.0
 var _shook: bool = false
 var _along: PackedFloat64Array = PackedFloat64Array()
+var _raw: PackedFloat64Array = PackedFloat64Array()
+var _hand: PackedVector2Array = PackedVector2Array()
+var _gaps: Array[int] = []
 var _steady_end: int = 2
 var _since: int = 1
 
@@ -100,7 +103,8 @@ func retime(log: EventLog) -> void:
 		times[0] = RestsAndStalls.departure(at, positions, events[1], _period, speed)
 		return
 	_whole = true
-	_earliest = at[0] - _period
+	# Not before the press, as for the drag.
+	_earliest = at[0]
 	_last_event = times[-1]
 	_released = at[-1]
 	_steady_end = 2
@@ -113,6 +117,9 @@ func retime(log: EventLog) -> void:
 	for axis: int in 2:
 		_cross(axis)
 	_shook = _shaken()
+	_raw = times.duplicate()
+	_hand = hand.duplicate()
+	_gaps = gaps
 	# How far along the stroke each point is: its pace is the pen's.
 	var along: PackedFloat64Array = PackedFloat64Array([0.0])
 	for n: int in range(1, hand.size()):
@@ -220,10 +227,18 @@ func _cross(axis: int) -> void:
 ## in time of the whole-pixel run it ends: the pen reports whole pixels, so
 ## around an extremum it runs along one row (or column) for a while, and the
 ## extremum found is one end of that run, up to half the run early or late.
-## Each stays between its neighbours.
+## Each stays between its neighbours. On a pointer that reports whole pixels
+## the run is the one along the axis the point turns in, the hand was in it
+## from its first report until the report after its last, and the point
+## nearest that middle is timed at it, where the hand was then.
 func centred(found: PackedInt32Array) -> PackedInt32Array:
 	var out: PackedInt32Array = found.duplicate()
 	var last: int = points.size() - 1
+	if _whole:
+		# Found again (another threshold): each point as reported first.
+		for n: int in range(1, last):
+			times[n] = _raw[n]
+			hand[n] = _hand[n]
 	for n: int in out.size():
 		var k: int = out[n]
 		var best: Vector2i = Vector2i(k, k)
@@ -236,7 +251,15 @@ func centred(found: PackedInt32Array) -> PackedInt32Array:
 				hi += 1
 			if hi - lo > best.y - best.x:
 				best = Vector2i(lo, hi)
+		var turn: Vector2i = _turn(k)
+		if _whole and turn.x >= 0:
+			best = _run(k, turn.x)
 		var middle: float = (times[best.x] + times[best.y]) / 2.0
+		var moving: bool = _whole and best.y < last and not _rests_in(best.x + 1, best.y + 1)
+		if moving:
+			# The hand left the row when the point after the run was reported,
+			# as it entered it when the run's first point was.
+			middle = (_raw[best.x] + _raw[best.y + 1]) / 2.0
 		var at: int = best.x
 		for i: int in range(best.x, best.y + 1):
 			if absf(times[i] - middle) < absf(times[at] - middle):
@@ -244,7 +267,39 @@ func centred(found: PackedInt32Array) -> PackedInt32Array:
 		var floor_index: int = (out[n - 1] + 1) if n > 0 else 1
 		var ceiling: int = (found[n + 1] - 1) if n + 1 < out.size() else last - 1
 		out[n] = clampi(at, floor_index, maxi(floor_index, ceiling))
+		if moving and out[n] == at and at > 0:
+			_place(at, clampf(middle, times[at - 1], times[at + 1]))
 	return out
+
+
+# True when the hand rested before one of points from to to (included): a
+# turn it rests at is timed at its arrival there, the rest after it.
+func _rests_in(from: int, to: int) -> bool:
+	for n: int in range(from, to + 1):
+		if _gaps[n] == RestsAndStalls.Gap.REST:
+			return true
+	return false
+
+
+# The run of points on point k's row (axis 1) or column (axis 0): its first
+# and last index.
+func _run(k: int, axis: int) -> Vector2i:
+	var lo: int = k
+	var hi: int = k
+	while lo > 0 and points[lo - 1][axis] == points[k][axis]:
+		lo -= 1
+	while hi < points.size() - 1 and points[hi + 1][axis] == points[k][axis]:
+		hi += 1
+	return Vector2i(lo, hi)
+
+
+# Times point at at t (between its neighbours' reports) with the hand where
+# it was then, on its way between them.
+func _place(at: int, t: float) -> void:
+	var span: float = _raw[at + 1] - _raw[at - 1]
+	var u: float = (t - _raw[at - 1]) / span if span > 0.0 else 0.5
+	hand[at] = _hand[at - 1].lerp(_hand[at + 1], u)
+	times[at] = t
 
 
 ## Times each salient point (indices into points, as centred() gives them)
