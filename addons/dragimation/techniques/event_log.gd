@@ -14,6 +14,12 @@ var _positions: PackedVector2Array = PackedVector2Array()
 var _moving: bool = false
 
 
+## Whether the pointer moves along a straight bar whose source is linear in x
+## (a scrub's timeline; event_timing.gd along_bar). Kept across start().
+func set_along_bar(along: bool) -> void:
+	_timing.along_bar = along
+
+
 ## Forgets every event and starts with the press: the source it showed, when
 ## it arrived, in which frame burst (-1: its time is exact) and where.
 func start(source: float, arrival: float, burst: int, at: Vector2) -> void:

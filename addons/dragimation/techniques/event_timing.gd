@@ -60,6 +60,12 @@ const FAST_STEP: float = 1.3
 ## tells only loosely.
 const LOOSE_FRAMES: float = 2.0
 
+## The pointer moves along a straight bar whose source is linear in x (a
+## scrub's timeline): each event's time is the time of the source it shows,
+## with no fit to a path between, so a burst's events are kept within the
+## burst's window (see [method _place_bursts]).
+var along_bar: bool = false
+
 var _arrivals: PackedFloat64Array = PackedFloat64Array()
 var _bursts: PackedInt64Array = PackedInt64Array()
 var _positions: PackedVector2Array = PackedVector2Array()
@@ -239,8 +245,21 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 		var spans: PackedFloat64Array = _spans(
 			first, n, p, window if fills[j] == Fill.SPREAD else 0.0, span
 		)
+		var fill: Fill = fills[j]
+		# Where the motion starts or stops in this burst its events take the
+		# pace of the motion beside it, but a slow hand's events come one,
+		# two or three reports apart, so a frame can bring more of them than
+		# that pace fits in its window. They happened in it: spread over it,
+		# none is timed after its frame handed it over. On a bar an event's
+		# time is its source's time as it is; the drag's events are fitted
+		# to its path after, and its timing after a stalled frame was
+		# measured with them as they were, so there they are left as they
+		# were for now.
+		if along_bar and fill != Fill.SPREAD and _total(spans) > window:
+			spans = _spans(first, n, p, window, span)
+			fill = Fill.SPREAD
 		var at: float = arrived - window
-		if fills[j] == Fill.END:
+		if fill == Fill.END:
 			at = arrived
 			for k: int in n:
 				at -= spans[k]
@@ -747,6 +766,14 @@ func _fast(first: int, n: int) -> bool:
 		if not _fast_here(i):
 			return false
 	return true
+
+
+# The sum of values.
+static func _total(values: PackedFloat64Array) -> float:
+	var sum: float = 0.0
+	for v: float in values:
+		sum += v
+	return sum
 
 
 # How many of the n events from first are motions.

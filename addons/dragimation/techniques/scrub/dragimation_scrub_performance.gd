@@ -98,6 +98,7 @@ func begin(x: float, playback_time: float, burst: int = -1) -> bool:
 		return false
 	_playhead = time_at(x)
 	_start_recording(_playhead, playback_time, burst, Vector2(x, 0.0))
+	_recorded().set_along_bar(true)
 	_succeed()
 	return true
 

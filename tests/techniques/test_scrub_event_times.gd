@@ -1,0 +1,99 @@
+extends "res://tests/runner/test_case.gd"
+## A scrub's events are timed within the frames that handed them over: a
+## 125 Hz whole-pixel mouse on a 260 px timeline bar of a 2 s clip, its
+## events delivered as X11 and Godot deliver them
+## (tests/support/pointer_model.gd) at 5 to 144 editor frames per second,
+## with stalls of 50 to 400 ms at the press or mid-way and pauses of 0 to
+## 0.6 s after the press, the hand acting a timing whose pace changes at
+## every key. An event happened before the frame that handed it over
+## began dispatching, and after the frame before it took its events.
+
+const EventTiming := preload("res://addons/dragimation/techniques/event_timing.gd")
+const PointerModel := preload("res://tests/support/pointer_model.gd")
+const TargetTiming := preload("res://tests/support/target_timing.gd")
+const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
+const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
+const PAUSES: Array[float] = [0.0, 0.02, 0.05, 0.1, 0.3, 0.6]
+const FPS: Array[float] = [5.0, 10.0, 30.0, 144.0]
+const STALLS: Array[float] = [0.05, 0.15, 0.4]
+const BAR: Rect2 = Rect2(10, 0, 260, 20)
+## The hand rests this long at the end before letting go.
+const END_REST: float = 0.08
+
+
+func test_a_scrub_times_every_event_within_the_frames_that_handed_it_over() -> void:
+	var cases: int = 0
+	var missed: PackedStringArray = PackedStringArray()
+	for fps: float in FPS:
+		for pause: float in PAUSES:
+			for stall: Vector2 in _stalls():
+				var model: PointerModel = PointerModel.new()
+				model.fps = fps
+				model.stall_at_press = stall.x
+				model.stall_mid = stall.y
+				model.stall_at = pause + 1.0
+				var outside: String = _outside_window(model, pause)
+				cases += 1
+				if not outside.is_empty():
+					missed.append(
+						(
+							"%d fps, pause %.2f s, stall %.2f s at the press, %.2f s mid-way: %s"
+							% [fps, pause, stall.x, stall.y, outside]
+						)
+					)
+	assert_eq(cases, FPS.size() * PAUSES.size() * (1 + 2 * STALLS.size()))
+	assert_true(
+		missed.is_empty(),
+		(
+			"%d of %d cases time an event outside its window: %s"
+			% [missed.size(), cases, "; ".join(missed)]
+		)
+	)
+
+
+# No stall, then each stall at the press, then each mid-way.
+func _stalls() -> Array[Vector2]:
+	var out: Array[Vector2] = [Vector2.ZERO]
+	for s: float in STALLS:
+		out.append(Vector2(s, 0.0))
+	for s: float in STALLS:
+		out.append(Vector2(0.0, s))
+	return out
+
+
+# The first event of one scrub (the pointer delivered by model, the hand
+# setting off pause s after the press) that the scrub times after its frame
+# handed it over or before the frame before took its events, with how far;
+# "" when there is none.
+func _outside_window(model: PointerModel, pause: float) -> String:
+	var hand: Callable = func(t: float) -> Vector2:
+		var s: float = TargetTiming.source_at(maxf(0.0, t - pause), TARGET_KEYS, SOURCE_KEYS)
+		return Vector2(lerpf(BAR.position.x, BAR.end.x, s / SOURCE_KEYS[-1]), BAR.get_center().y)
+	var events: Array[Dictionary] = model.deliver(hand, pause + TARGET_KEYS[-1] + END_REST)
+	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
+	assert_true(scrub.setup(BAR.position.x, BAR.end.x, 0.0, SOURCE_KEYS[-1]))
+	var now: float = 40.0
+	# The release ends the scrub; it records the press and the motions.
+	var recorded: Array[Dictionary] = []
+	for e: Dictionary in events:
+		if e.kind == "press":
+			scrub.begin(e.at.x, now + e.arrival, e.burst)
+		elif e.kind == "motion":
+			scrub.motion(e.at.x, now + e.arrival, e.burst)
+		else:
+			continue
+		recorded.append(e)
+	var times: PackedFloat64Array = scrub._recorded().times()
+	# When the frame that handed each event over took its events, and when
+	# the frame before it did.
+	var taken: float = -INF
+	var before: float = -INF
+	for i: int in recorded.size():
+		if i == 0 or recorded[i].burst != recorded[i - 1].burst:
+			before = taken
+			taken = now + recorded[i].arrival
+		if times[i] > taken + 1e-9:
+			return "event %d %.1f ms after its frame" % [i, (times[i] - taken) * 1000.0]
+		if times[i] < before - EventTiming.LATENCY:
+			return "event %d %.1f ms before the frame before" % [i, (before - times[i]) * 1000.0]
+	return ""
