@@ -6,7 +6,9 @@ extends "res://tests/runner/test_case.gd"
 ## with stalls of 50 to 400 ms at the press or mid-way and pauses of 0 to
 ## 0.6 s after the press, the hand acting a timing whose pace changes at
 ## every key. An event happened before the frame that handed it over
-## began dispatching, and after the frame before it took its events.
+## began dispatching, and after the frame before it took its events; the
+## mouse's report period is read from the motion to a tenth of a percent on
+## average.
 
 const EventTiming := preload("res://addons/dragimation/techniques/event_timing.gd")
 const PointerModel := preload("res://tests/support/pointer_model.gd")
@@ -51,6 +53,28 @@ func test_a_scrub_times_every_event_within_the_frames_that_handed_it_over() -> v
 	)
 
 
+func test_the_report_period_is_read_closely_over_the_matrix() -> void:
+	var off: float = 0.0
+	var cases: int = 0
+	for fps: float in FPS:
+		for pause: float in PAUSES:
+			for stall: Vector2 in _stalls():
+				var model: PointerModel = PointerModel.new()
+				model.fps = fps
+				model.stall_at_press = stall.x
+				model.stall_mid = stall.y
+				model.stall_at = pause + 1.0
+				var timing: EventTiming = EventTiming.new()
+				for e: Dictionary in _delivered(model, pause):
+					if e.kind != "release":
+						timing.add(e.arrival, e.burst, e.at, e.kind == "motion")
+				off += absf(timing.period() * model.report_rate - 1.0)
+				cases += 1
+	# Over the performance's 290 or so reports a tenth of a percent puts
+	# the last a quarter report off the clock.
+	assert_lt(off / cases, 0.001, "mean part the period is off")
+
+
 # No stall, then each stall at the press, then each mid-way.
 func _stalls() -> Array[Vector2]:
 	var out: Array[Vector2] = [Vector2.ZERO]
@@ -66,10 +90,7 @@ func _stalls() -> Array[Vector2]:
 # handed it over or before the frame before took its events, with how far;
 # "" when there is none.
 func _outside_window(model: PointerModel, pause: float) -> String:
-	var hand: Callable = func(t: float) -> Vector2:
-		var s: float = TargetTiming.source_at(maxf(0.0, t - pause), TARGET_KEYS, SOURCE_KEYS)
-		return Vector2(lerpf(BAR.position.x, BAR.end.x, s / SOURCE_KEYS[-1]), BAR.get_center().y)
-	var events: Array[Dictionary] = model.deliver(hand, pause + TARGET_KEYS[-1] + END_REST)
+	var events: Array[Dictionary] = _delivered(model, pause)
 	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 	assert_true(scrub.setup(BAR.position.x, BAR.end.x, 0.0, SOURCE_KEYS[-1]))
 	var now: float = 40.0
@@ -97,3 +118,12 @@ func _outside_window(model: PointerModel, pause: float) -> String:
 		if times[i] < before - EventTiming.LATENCY:
 			return "event %d %.1f ms before the frame before" % [i, (before - times[i]) * 1000.0]
 	return ""
+
+
+# The events of the hand that sets off pause s after the press, as model
+# delivers them.
+func _delivered(model: PointerModel, pause: float) -> Array[Dictionary]:
+	var hand: Callable = func(t: float) -> Vector2:
+		var s: float = TargetTiming.source_at(maxf(0.0, t - pause), TARGET_KEYS, SOURCE_KEYS)
+		return Vector2(lerpf(BAR.position.x, BAR.end.x, s / SOURCE_KEYS[-1]), BAR.get_center().y)
+	return model.deliver(hand, pause + TARGET_KEYS[-1] + END_REST)

@@ -102,8 +102,9 @@ func size() -> int:
 
 ## The pointer's report period, in seconds, measured from the motion:
 ## where a fast hand moves (steps of FAST_STEP px on average, so no report was
-## skipped) the time the bursts cover over their events; without such
-## motion, over all of it.
+## skipped) the time the bursts cover over their events, then the period
+## whose report grid leaves the runs of such events the most room in their
+## bursts' windows; without such motion, over all of it.
 func period() -> float:
 	var rough: float = _period(_burst_starts())
 	if _arrivals.is_empty():
@@ -117,15 +118,32 @@ func period() -> float:
 	var highest: float = 1.6 * rough
 	var slowest: float = lowest
 	var fastest: float = highest
+	var pinning: Array[Vector2i] = []
 	for run: Vector2i in _fast_runs(out, rough):
 		var widest: float = _widest(bounds[0], bounds[1], run, lowest, highest, 0.0)
 		if not (_room(bounds[0], bounds[1], run, widest, 0.0)[0] > 0.0):
 			continue
+		pinning.append(run)
 		slowest = maxf(slowest, _edge(bounds[0], bounds[1], run, widest, lowest, 0.0))
 		fastest = minf(fastest, _edge(bounds[0], bounds[1], run, widest, highest, 0.0))
-	if slowest <= fastest and slowest > lowest and fastest < highest:
-		return (slowest + fastest) / 2.0
-	return rough
+	if not (slowest <= fastest and slowest > lowest and fastest < highest):
+		return rough
+	# The periods that pass are not spread evenly about the true one (their
+	# grids stop passing where one touches a window's edge, nearer on one
+	# side), so their middle can be a percent off, which over a clip of a few
+	# hundred reports puts the clock a report or more astray; the grid that
+	# leaves every run the most room in its windows lies nearest the true one.
+	# The least room of the runs is concave in the period, as each is.
+	var a: float = slowest
+	var b: float = fastest
+	for step: int in 40:
+		var u: float = lerpf(a, b, 1.0 / 3.0)
+		var v: float = lerpf(a, b, 2.0 / 3.0)
+		if _least_room(bounds, pinning, u) < _least_room(bounds, pinning, v):
+			a = u
+		else:
+			b = v
+	return (a + b) / 2.0
 
 
 ## Each event's estimated time, in order and strictly increasing.
@@ -766,6 +784,15 @@ func _fast(first: int, n: int) -> bool:
 		if not _fast_here(i):
 			return false
 	return true
+
+
+# The least room a grid of period q leaves any of runs in its windows
+# (bounds: _place_bursts' earliest and latest).
+func _least_room(bounds: Array[PackedFloat64Array], runs: Array[Vector2i], q: float) -> float:
+	var least: float = INF
+	for run: Vector2i in runs:
+		least = minf(least, _room(bounds[0], bounds[1], run, q, 0.0)[0])
+	return least
 
 
 # The sum of values.
