@@ -60,6 +60,12 @@ const FAST_STEP: float = 1.3
 ## tells only loosely.
 const LOOSE_FRAMES: float = 2.0
 
+## The pointer moves along a straight bar whose source is linear in x (a
+## scrub's timeline): each event's time is the time of the source it shows,
+## with no fit to a path between, so a burst's events are kept within the
+## burst's window (see [method _place_bursts]).
+var along_bar: bool = false
+
 var _arrivals: PackedFloat64Array = PackedFloat64Array()
 var _bursts: PackedInt64Array = PackedInt64Array()
 var _positions: PackedVector2Array = PackedVector2Array()
@@ -96,8 +102,9 @@ func size() -> int:
 
 ## The pointer's report period, in seconds, measured from the motion:
 ## where a fast hand moves (steps of FAST_STEP px on average, so no report was
-## skipped) the time the bursts cover over their events; without such
-## motion, over all of it.
+## skipped) the time the bursts cover over their events, then the period
+## whose report grid leaves the runs of such events the most room in their
+## bursts' windows; without such motion, over all of it.
 func period() -> float:
 	var rough: float = _period(_burst_starts())
 	if _arrivals.is_empty():
@@ -111,15 +118,32 @@ func period() -> float:
 	var highest: float = 1.6 * rough
 	var slowest: float = lowest
 	var fastest: float = highest
+	var pinning: Array[Vector2i] = []
 	for run: Vector2i in _fast_runs(out, rough):
 		var widest: float = _widest(bounds[0], bounds[1], run, lowest, highest, 0.0)
 		if not (_room(bounds[0], bounds[1], run, widest, 0.0)[0] > 0.0):
 			continue
+		pinning.append(run)
 		slowest = maxf(slowest, _edge(bounds[0], bounds[1], run, widest, lowest, 0.0))
 		fastest = minf(fastest, _edge(bounds[0], bounds[1], run, widest, highest, 0.0))
-	if slowest <= fastest and slowest > lowest and fastest < highest:
-		return (slowest + fastest) / 2.0
-	return rough
+	if not (slowest <= fastest and slowest > lowest and fastest < highest):
+		return rough
+	# The periods that pass are not spread evenly about the true one (their
+	# grids stop passing where one touches a window's edge, nearer on one
+	# side), so their middle can be a percent off, which over a clip of a few
+	# hundred reports puts the clock a report or more astray; the grid that
+	# leaves every run the most room in its windows lies nearest the true one.
+	# The least room of the runs is concave in the period, as each is.
+	var a: float = slowest
+	var b: float = fastest
+	for step: int in 40:
+		var u: float = lerpf(a, b, 1.0 / 3.0)
+		var v: float = lerpf(a, b, 2.0 / 3.0)
+		if _least_room(bounds, pinning, u) < _least_room(bounds, pinning, v):
+			a = u
+		else:
+			b = v
+	return (a + b) / 2.0
 
 
 ## Each event's estimated time, in order and strictly increasing.
@@ -239,8 +263,21 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 		var spans: PackedFloat64Array = _spans(
 			first, n, p, window if fills[j] == Fill.SPREAD else 0.0, span
 		)
+		var fill: Fill = fills[j]
+		# Where the motion starts or stops in this burst its events take the
+		# pace of the motion beside it, but a slow hand's events come one,
+		# two or three reports apart, so a frame can bring more of them than
+		# that pace fits in its window. They happened in it: spread over it,
+		# none is timed after its frame handed it over. On a bar an event's
+		# time is its source's time as it is; the drag's events are fitted
+		# to its path after, and its timing after a stalled frame was
+		# measured with them as they were, so there they are left as they
+		# were for now.
+		if along_bar and fill != Fill.SPREAD and _total(spans) > window:
+			spans = _spans(first, n, p, window, span)
+			fill = Fill.SPREAD
 		var at: float = arrived - window
-		if fills[j] == Fill.END:
+		if fill == Fill.END:
 			at = arrived
 			for k: int in n:
 				at -= spans[k]
@@ -747,6 +784,23 @@ func _fast(first: int, n: int) -> bool:
 		if not _fast_here(i):
 			return false
 	return true
+
+
+# The least room a grid of period q leaves any of runs in its windows
+# (bounds: _place_bursts' earliest and latest).
+func _least_room(bounds: Array[PackedFloat64Array], runs: Array[Vector2i], q: float) -> float:
+	var least: float = INF
+	for run: Vector2i in runs:
+		least = minf(least, _room(bounds[0], bounds[1], run, q, 0.0)[0])
+	return least
+
+
+# The sum of values.
+static func _total(values: PackedFloat64Array) -> float:
+	var sum: float = 0.0
+	for v: float in values:
+		sum += v
+	return sum
 
 
 # How many of the n events from first are motions.
