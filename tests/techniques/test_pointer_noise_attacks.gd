@@ -89,6 +89,62 @@ func test_ends_off_every_grid_with_a_fine_tolerance() -> void:
 			)
 
 
+# A map whose ends are off the record's grid, simplified within a fine
+# tolerance: the ends put back exactly must leave it within that tolerance.
+func test_a_map_with_its_ends_put_back_stays_within_its_tolerance() -> void:
+	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+	rng.seed = 3
+	var bad: int = 0
+	var failed: int = 0
+	var used: int = 0
+	for trial: int in 300:
+		var n: int = rng.randi_range(3, 60)
+		var source: PackedFloat64Array = PackedFloat64Array()
+		var playback: PackedFloat64Array = PackedFloat64Array()
+		var s0: float = rng.randf() * 0.01
+		var step: float = rng.randf_range(2e-6, 3e-4)
+		var pace: float = rng.randf_range(0.25, 4.0)
+		for i: int in n:
+			source.append(s0 + step * i + rng.randf() * step * 0.5)
+			playback.append(pace * source[i] + rng.randf_range(-1e-5, 1e-5))
+		for i: int in range(1, n):
+			if not playback[i] > playback[i - 1]:
+				playback[i] = playback[i - 1] + 1e-7
+		var map: DragimationTimeMap = DragimationTimeMap.new()
+		if (
+			map.from_dictionary(
+				{
+					"format": "dragimation-time-map",
+					"version": 1,
+					"source": source,
+					"playback": playback
+				}
+			)
+			!= OK
+		):
+			continue
+		used += 1
+		var noise: float = rng.randf_range(1e-6, 5e-5)
+		var within: float = PointerNoise.tolerance(map, noise)
+		var kept: DragimationOutcome = PointerNoise.keep_known(map, noise)
+		if not kept.is_ok():
+			failed += 1
+			if failed < 4:
+				print("  FAILED ", kept.message, " ", source, " ", playback, " noise ", noise)
+			continue
+		var simple: DragimationTimeMap = kept.value
+		var worst: float = 0.0
+		for x: float in source + simple.get_source():
+			worst = maxf(worst, absf(simple.playback_at(x) - map.playback_at(x)))
+		if worst > within + 1e-12:
+			bad += 1
+			if bad < 4:
+				print("  OUT ", worst, " > ", within, " ", source, " ", playback)
+	assert_gt(used, 250, "maps made of 300")
+	assert_eq(failed, 0, "keep_known failed")
+	assert_eq(bad, 0, "out of tolerance")
+
+
 func test_acted_inbetweens_stay_within_their_tolerance() -> void:
 	for options: Dictionary in [
 		{"jitter": 2.0, "ease": true},
