@@ -60,6 +60,37 @@ static func keep_known(map: DragimationTimeMap, noise: float) -> DragimationOutc
 	var err: Error = exact.from_dictionary(
 		{"format": "dragimation-time-map", "version": 1, "source": source, "playback": playback}
 	)
+	if err == OK and _ends_within(exact, map, within):
+		return DragimationOutcome.ok(exact)
+	# The ends put back bent a chord beside them out of the tolerance (or out
+	# of order): the map's own tuples, none rounded, keep within it.
+	var own: DragimationTimeMap = DragimationTimeMap.new()
+	err = own.from_dictionary(map.to_dictionary())
+	if err == OK:
+		err = own.simplify(within, 0.0)
 	if err != OK:
-		return DragimationOutcome.failed(err, exact.get_error_message())
-	return DragimationOutcome.ok(exact)
+		return DragimationOutcome.failed(err, own.get_error_message())
+	return DragimationOutcome.ok(own)
+
+
+# Whether simple stays within tolerance of map over its first and last chords
+# (the ones its ends, put back, moved), at every tuple of either there (a
+# hold plays its start in both).
+static func _ends_within(
+	simple: DragimationTimeMap, map: DragimationTimeMap, within: float
+) -> bool:
+	var kept: PackedFloat64Array = simple.get_source()
+	var source: PackedFloat64Array = map.get_source()
+	var at: PackedFloat64Array = PackedFloat64Array([kept[0], kept[1], kept[-2], kept[-1]])
+	var i: int = 0
+	while i < source.size() and source[i] <= kept[1]:
+		at.append(source[i])
+		i += 1
+	var j: int = source.size() - 1
+	while j >= i and source[j] >= kept[-2]:
+		at.append(source[j])
+		j -= 1
+	for x: float in at:
+		if not absf(simple.playback_at(x) - map.playback_at(x)) <= within:
+			return false
+	return true
