@@ -271,6 +271,13 @@ func test_a_noisy_scrub_stays_within_its_tolerance() -> void:
 	)
 
 
+# A pause with Shift held in a scrub by a hand that jitters (2 px) before
+# it rests: the held pose the scrub reports must be a hold of its map, as
+# acted and as kept (TimingPass refuses a held pose its map does not hold).
+func test_a_jittering_scrubs_held_pose_is_a_hold_of_its_map() -> void:
+	_check_scrub({"jitter": 2.0, "rest": Vector2(0.8, 1.2), "shift": true, "quiet": true})
+
+
 func test_an_exact_pointer_keeps_its_map_tuple_for_tuple() -> void:
 	for options: Dictionary in [
 		{"jitter": 0.0},
