@@ -285,6 +285,10 @@ func test_an_exact_pointer_keeps_its_map_tuple_for_tuple() -> void:
 		{"jitter": 0.0, "curve": true, "subpixel": true},
 		{"jitter": 0.0, "rest": Vector2(0.8, 1.2)},
 		{"jitter": 0.0, "ease": true},
+		{"jitter": 0.0, "vee": true},
+		{"jitter": 0.0, "vee": true, "subpixel": true},
+		{"jitter": 0.0, "vee": true, "ease": true, "subpixel": true},
+		{"jitter": 0.0, "loop": true, "subpixel": true},
 	]:
 		var pair: Array = _check_drag(options)
 		if pair.is_empty():
@@ -433,6 +437,9 @@ static func _at(u: float, options: Dictionary) -> Vector2:
 	if options.get("loop", false):
 		var turn: float = TAU * u
 		return Vector2(300.0 - 200.0 * cos(turn), 300.0 - 200.0 * sin(turn))
+	if options.get("vee", false):
+		# Down to a sharp turn and back up, as a bouncing ball's path.
+		return Vector2(100.0 + 400.0 * u, 400.0 - 300.0 * absf(2.0 * u - 1.0))
 	if options.get("curve", false):
 		var a: float = PI * u
 		return Vector2(300.0 - 200.0 * cos(a), 300.0 - 200.0 * sin(a))
