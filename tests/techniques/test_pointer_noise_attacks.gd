@@ -216,6 +216,36 @@ func test_going_back_and_on_again() -> void:
 	_check_drag({"jitter": 0.0, "back": true})
 
 
+# The noise is the pointer's: a hand that goes back along the path once, on
+# purpose (re-acting a part within one drag), has the same pointer, so its
+# map must be kept within about the same tolerance, not the 1 ms cap its
+# going back reads as (the fit flattens it, and the flattened part counts
+# as spread).
+func test_going_back_once_is_not_read_as_the_pointers_noise() -> void:
+	for jitter: float in [0.0, 2.0]:
+		var forward: Array = _tolerances({"jitter": jitter})
+		var back: Array = _tolerances({"jitter": jitter, "back": true})
+		if forward.is_empty() or back.is_empty():
+			continue
+		assert_true(
+			back[0] <= 2.0 * forward[0],
+			(
+				"jitter %s px: tolerance going back %s s against %s s going on"
+				% [jitter, back[0], forward[0]]
+			)
+		)
+
+
+# [the tolerance the drag options describe is kept within], or [].
+func _tolerances(options: Dictionary) -> Array:
+	var reference: AsActedDrag = AsActedDrag.new()
+	var acted: DragimationTimeMap = _drag_with(reference, options)
+	assert_not_null(acted, "%s: %s" % [options, reference.failure().message])
+	if acted == null:
+		return []
+	return [PointerNoise.tolerance(acted, reference.noise())]
+
+
 func test_a_drag_round_a_loop_across_its_seam() -> void:
 	_check_drag({"jitter": 2.0, "loop": true})
 	_check_drag({"jitter": 2.0, "loop": true, "rest": Vector2(0.8, 1.2), "quiet": true})
