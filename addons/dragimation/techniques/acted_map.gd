@@ -123,9 +123,11 @@ func build(
 			if cusp > previous and crossed > before and crossed < t:
 				map.add(cusp, crossed)
 			next_crossing += 2
-		# Two events with one time carry no timing; the map keeps the first.
-		map.add(s, t)
-		previous = s
+		# Two events with one time carry no timing; the map keeps the first,
+		# and what follows goes on from it (a rest holds a source time the
+		# map has, an arrival timed at the event before it not).
+		if map.add(s, t) == OK:
+			previous = s
 
 
 # When the hand set off from held before event first (of at, values), read
