@@ -16,9 +16,9 @@ func test_a_noisy_pointer_keeps_only_the_bends_its_noise_knows() -> void:
 	assert_not_null(exact, "the exact drag finishes")
 	if noisy == null or exact == null:
 		return
-	# A map that kept a bend for every event of the 2000 would be the
-	# pointer's noise at its rate.
-	assert_lt(noisy.size(), int(SECONDS * RATE) / 4, "tuples of 2000 events")
+	# A map that kept a bend for most events of the 2000 (three in four, as
+	# fitted) would be the pointer's noise at its rate.
+	assert_lt(noisy.size(), int(SECONDS * RATE) / 3, "tuples of 2000 events")
 	# Along a straight path at a steady pace the timing stays the hand's.
 	for s: float in [0.25, 0.5, 1.0, 1.5, 1.75]:
 		assert_almost_eq(noisy.playback_at(s), exact.playback_at(s), 0.01, "at %s s" % s)
@@ -75,12 +75,24 @@ func test_an_exact_pointer_keeps_its_map_as_acted() -> void:
 	assert_true(kept.value == map, "the same map, every tuple")
 	var values: PackedFloat64Array = PackedFloat64Array([0.0, 0.2, 0.1])
 	assert_eq(PointerNoise.spread(values, values), 0.0, "no spread from itself")
+	# Fewer than a run: the root mean square of them all.
 	assert_almost_eq(
 		PointerNoise.spread(values, PackedFloat64Array([0.0, 0.15, 0.15])),
 		sqrt(2.0 * 0.05 * 0.05 / 3.0),
 		1e-12,
 		"root mean square"
 	)
+	# Three runs, each 1 ms off but one far off (a hand that went back): the
+	# median run.
+	var strayed: PackedFloat64Array = PackedFloat64Array()
+	var fit: PackedFloat64Array = PackedFloat64Array()
+	for i: int in 3 * PointerNoise.BLOCK:
+		fit.append(0.01 * i)
+		var off: float = 0.001 if i % 2 == 0 else -0.001
+		if i >= PointerNoise.BLOCK and i < 2 * PointerNoise.BLOCK:
+			off = 0.2
+		strayed.append(0.01 * i + off)
+	assert_almost_eq(PointerNoise.spread(strayed, fit), 0.001, 1e-12, "a run far off moves none")
 	assert_eq(PointerNoise.spread(PackedFloat64Array(), PackedFloat64Array()), 0.0, "none")
 
 

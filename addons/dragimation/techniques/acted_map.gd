@@ -81,6 +81,8 @@ func build(
 		left = _set_off(start, at, values, 0, gaps, earliest, period, loose)
 	map.add(start, left)
 	var previous: float = start
+	# When the map's last tuple plays: the arrival at a rest that follows.
+	var arrived: float = left
 	# The first event since the hand last set off.
 	var moving_since: int = 0
 	for n: int in picked.size():
@@ -109,25 +111,39 @@ func build(
 			var resumed: float = t - 0.5 * period
 			if whole:
 				resumed = _set_off(held, at, values, n, gaps, before, period, loose)
-			map.add(held, resumed)
+			if resumed <= arrived:
+				# A set-off read no later than the arrival is the pace after the
+				# rest misread (too steep or too shaky to read back): the hand
+				# set off as the pointer shows, half a report before it.
+				resumed = t - 0.5 * period
+			if map.add(held, resumed) == OK:
+				arrived = resumed
 			s = maxf(s, held)
 		elif gaps[n] == RestsAndStalls.Gap.STALL and speed.y > 0.0:
 			# The pointer went on while the program did not listen (a stalled
 			# frame): it set off as long before as the way it went takes at
 			# its usual speed.
 			var moved: float = positions[picked[n]].distance_to(positions[picked[n - 1]])
-			map.add(previous, maxf(before, t - moved / speed.y))
+			var went: float = maxf(before, t - moved / speed.y)
+			if map.add(previous, went) == OK:
+				arrived = went
 		while next_crossing < crossings.size() and crossings[next_crossing] <= s:
 			var cusp: float = crossings[next_crossing]
 			var crossed: float = crossings[next_crossing + 1]
-			if cusp > previous and crossed > before and crossed < t:
-				map.add(cusp, crossed)
+			if (
+				cusp > previous
+				and crossed > before
+				and crossed < t
+				and map.add(cusp, crossed) == OK
+			):
+				arrived = crossed
 			next_crossing += 2
 		# Two events with one time carry no timing; the map keeps the first,
 		# and what follows goes on from it (a rest holds a source time the
 		# map has, an arrival timed at the event before it not).
 		if map.add(s, t) == OK:
 			previous = s
+			arrived = t
 
 
 # When the hand set off from held before event first (of at, values), read

@@ -13,17 +13,30 @@ const MOST: float = 0.001
 ## The share of the noise (in playback) a map is kept within: half, so the
 ## map stays well inside the spread of the events it was acted with.
 const SHARE: float = 0.5
+## The events a run of spread() holds: enough to show the noise, few
+## enough that going back once leaves most runs as they were.
+const BLOCK: int = 32
 
 
-## How far values strayed from fitted (root mean square; 0 when they are the
-## same or empty).
+## How far values strayed from fitted: the root mean square over each run
+## of BLOCK events, the median of those (0 when they are the same or
+## empty). The median, because a hand that goes back along the path on
+## purpose strays from the fit over the stretch it went back, which is the
+## animator's doing, not the pointer's noise; noise is in every run.
 static func spread(values: PackedFloat64Array, fitted: PackedFloat64Array) -> float:
 	if values.is_empty():
 		return 0.0
-	var sum: float = 0.0
-	for i: int in values.size():
-		sum += (values[i] - fitted[i]) * (values[i] - fitted[i])
-	return sqrt(sum / values.size())
+	var runs: PackedFloat64Array = PackedFloat64Array()
+	var count: int = maxi(1, values.size() / BLOCK)
+	for r: int in count:
+		var from: int = r * values.size() / count
+		var to: int = (r + 1) * values.size() / count
+		var sum: float = 0.0
+		for i: int in range(from, to):
+			sum += (values[i] - fitted[i]) * (values[i] - fitted[i])
+		runs.append(sqrt(sum / (to - from)))
+	runs.sort()
+	return runs[runs.size() / 2]
 
 
 ## The playback tolerance (s) map (finalized) is known within when its
