@@ -11,20 +11,16 @@ extends "res://tests/runner/test_case.gd"
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const PointerModel := preload("res://tests/support/pointer_model.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
-const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
-const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
+const StallMatrix := preload("res://tests/support/stall_matrix.gd")
+const SOURCE_KEYS: Array[float] = StallMatrix.SOURCE_KEYS
+const TARGET_KEYS: Array[float] = StallMatrix.TARGET_KEYS
 const FRAME: float = 1.0 / 30.0
 const TOLERANCE_FRAMES: float = 0.25
-const PAUSES: Array[float] = [0.0, 0.02, 0.05, 0.1, 0.3, 0.6]
-const FPS: Array[float] = [5.0, 10.0, 30.0, 144.0]
-const STALLS: Array[float] = [0.05, 0.15, 0.4]
 ## Where the scrub's bar is, in the controller's coordinates.
 const BAR: Rect2 = Rect2(10, 0, 260, 20)
 ## A sketch is drawn beside the path at this scale.
 const SKETCH_SCALE: float = 0.7
 const SKETCH_OFFSET: Vector2 = Vector2(60, 120)
-## The hand rests this long at the end before letting go.
-const END_REST: float = 0.08
 
 var _root: Node
 var _player: AnimationPlayer
@@ -54,25 +50,13 @@ func _check_all(technique: String) -> void:
 	var worst: float = 0.0
 	var cases: int = 0
 	var missed: PackedStringArray = PackedStringArray()
-	for fps: float in FPS:
-		for pause: float in PAUSES:
-			for stall: Vector2 in _stalls():
-				var model: PointerModel = PointerModel.new()
-				model.fps = fps
-				model.stall_at_press = stall.x
-				model.stall_mid = stall.y
-				model.stall_at = pause + 1.0
-				var error: float = _worst_key_error(technique, model, pause)
-				cases += 1
-				worst = maxf(worst, error)
-				if not (error <= TOLERANCE_FRAMES):
-					missed.append(
-						(
-							"%d fps, pause %.2f s, stall %.2f s at the press, %.2f s mid-way: %.2f"
-							% [fps, pause, stall.x, stall.y, error]
-						)
-					)
-	assert_eq(cases, FPS.size() * PAUSES.size() * (1 + 2 * STALLS.size()))
+	for case: Dictionary in StallMatrix.cases():
+		var error: float = _worst_key_error(technique, case.model, case.pause)
+		cases += 1
+		worst = maxf(worst, error)
+		if not (error <= TOLERANCE_FRAMES):
+			missed.append("%s: %.2f" % [case.name, error])
+	assert_eq(cases, StallMatrix.count())
 	assert_true(
 		missed.is_empty(),
 		(
@@ -83,16 +67,6 @@ func _check_all(technique: String) -> void:
 	print("  %s: worst key %.3f frames over %d cases" % [technique, worst, cases])
 
 
-# No stall, then each stall at the press, then each mid-way.
-func _stalls() -> Array[Vector2]:
-	var out: Array[Vector2] = [Vector2.ZERO]
-	for s: float in STALLS:
-		out.append(Vector2(s, 0.0))
-	for s: float in STALLS:
-		out.append(Vector2(0.0, s))
-	return out
-
-
 # The worst key's error, in 30 fps frames, of one performance of the target
 # timing with technique, the pointer delivered by model, pause s after the
 # press (INF when the performance gave no map).
@@ -101,7 +75,7 @@ func _worst_key_error(technique: String, model: PointerModel, pause: float) -> f
 	var hand: Callable = func(t: float) -> Vector2:
 		var s: float = TargetTiming.source_at(maxf(0.0, t - pause), TARGET_KEYS, SOURCE_KEYS)
 		return _input_at(technique, s)
-	var events: Array[Dictionary] = model.deliver(hand, pause + TARGET_KEYS[-1] + END_REST)
+	var events: Array[Dictionary] = model.deliver(hand, StallMatrix.acting(pause))
 	var now: float = 40.0
 	_maps.clear()
 	for e: Dictionary in events:

@@ -13,37 +13,21 @@ extends "res://tests/runner/test_case.gd"
 const EventTiming := preload("res://addons/dragimation/techniques/event_timing.gd")
 const PointerModel := preload("res://tests/support/pointer_model.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
-const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
-const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
-const PAUSES: Array[float] = [0.0, 0.02, 0.05, 0.1, 0.3, 0.6]
-const FPS: Array[float] = [5.0, 10.0, 30.0, 144.0]
-const STALLS: Array[float] = [0.05, 0.15, 0.4]
+const StallMatrix := preload("res://tests/support/stall_matrix.gd")
+const SOURCE_KEYS: Array[float] = StallMatrix.SOURCE_KEYS
+const TARGET_KEYS: Array[float] = StallMatrix.TARGET_KEYS
 const BAR: Rect2 = Rect2(10, 0, 260, 20)
-## The hand rests this long at the end before letting go.
-const END_REST: float = 0.08
 
 
 func test_a_scrub_times_every_event_within_the_frames_that_handed_it_over() -> void:
 	var cases: int = 0
 	var missed: PackedStringArray = PackedStringArray()
-	for fps: float in FPS:
-		for pause: float in PAUSES:
-			for stall: Vector2 in _stalls():
-				var model: PointerModel = PointerModel.new()
-				model.fps = fps
-				model.stall_at_press = stall.x
-				model.stall_mid = stall.y
-				model.stall_at = pause + 1.0
-				var outside: String = _outside_window(model, pause)
-				cases += 1
-				if not outside.is_empty():
-					missed.append(
-						(
-							"%d fps, pause %.2f s, stall %.2f s at the press, %.2f s mid-way: %s"
-							% [fps, pause, stall.x, stall.y, outside]
-						)
-					)
-	assert_eq(cases, FPS.size() * PAUSES.size() * (1 + 2 * STALLS.size()))
+	for case: Dictionary in StallMatrix.cases():
+		var outside: String = _outside_window(case.model, case.pause)
+		cases += 1
+		if not outside.is_empty():
+			missed.append("%s: %s" % [case.name, outside])
+	assert_eq(cases, StallMatrix.count())
 	assert_true(
 		missed.is_empty(),
 		(
@@ -56,33 +40,16 @@ func test_a_scrub_times_every_event_within_the_frames_that_handed_it_over() -> v
 func test_the_report_period_is_read_closely_over_the_matrix() -> void:
 	var off: float = 0.0
 	var cases: int = 0
-	for fps: float in FPS:
-		for pause: float in PAUSES:
-			for stall: Vector2 in _stalls():
-				var model: PointerModel = PointerModel.new()
-				model.fps = fps
-				model.stall_at_press = stall.x
-				model.stall_mid = stall.y
-				model.stall_at = pause + 1.0
-				var timing: EventTiming = EventTiming.new()
-				for e: Dictionary in _delivered(model, pause):
-					if e.kind != "release":
-						timing.add(e.arrival, e.burst, e.at, e.kind == "motion")
-				off += absf(timing.period() * model.report_rate - 1.0)
-				cases += 1
+	for case: Dictionary in StallMatrix.cases():
+		var timing: EventTiming = EventTiming.new()
+		for e: Dictionary in _delivered(case.model, case.pause):
+			if e.kind != "release":
+				timing.add(e.arrival, e.burst, e.at, e.kind == "motion")
+		off += absf(timing.period() * case.model.report_rate - 1.0)
+		cases += 1
 	# Over the performance's 290 or so reports a tenth of a percent puts
 	# the last a quarter report off the clock.
 	assert_lt(off / cases, 0.001, "mean part the period is off")
-
-
-# No stall, then each stall at the press, then each mid-way.
-func _stalls() -> Array[Vector2]:
-	var out: Array[Vector2] = [Vector2.ZERO]
-	for s: float in STALLS:
-		out.append(Vector2(s, 0.0))
-	for s: float in STALLS:
-		out.append(Vector2(0.0, s))
-	return out
 
 
 # The first event of one scrub (the pointer delivered by model, the hand
@@ -126,4 +93,4 @@ func _delivered(model: PointerModel, pause: float) -> Array[Dictionary]:
 	var hand: Callable = func(t: float) -> Vector2:
 		var s: float = TargetTiming.source_at(maxf(0.0, t - pause), TARGET_KEYS, SOURCE_KEYS)
 		return Vector2(lerpf(BAR.position.x, BAR.end.x, s / SOURCE_KEYS[-1]), BAR.get_center().y)
-	return model.deliver(hand, pause + TARGET_KEYS[-1] + END_REST)
+	return model.deliver(hand, StallMatrix.acting(pause))
