@@ -12,12 +12,19 @@ var _sources: PackedFloat64Array = PackedFloat64Array()
 var _counts: Array[bool] = []
 var _positions: PackedVector2Array = PackedVector2Array()
 var _moving: bool = false
+# What the events' timing gives, worked out once for the events as they are
+# (a finish asks for the period and the times several times over; each is
+# a pass over every burst): NAN and empty until asked, forgotten when an
+# event comes.
+var _period: float = NAN
+var _times: PackedFloat64Array = PackedFloat64Array()
 
 
 ## Whether the pointer moves along a straight bar whose source is linear in x
 ## (a scrub's timeline; event_timing.gd along_bar). Kept across start().
 func set_along_bar(along: bool) -> void:
 	_timing.along_bar = along
+	_forget_timing()
 
 
 ## Forgets every event and starts with the press: the source it showed, when
@@ -35,6 +42,7 @@ func start(source: float, arrival: float, burst: int, at: Vector2) -> void:
 ## Records one event after the press, the pointer at screen position at.
 func add(source: float, arrival: float, burst: int, at: Vector2) -> void:
 	_timing.add(arrival, burst, at, not _positions.is_empty())
+	_forget_timing()
 	_moving = _moving or (not _positions.is_empty() and at != _positions[0])
 	_sources.append(source)
 	_counts.append(_moving)
@@ -96,14 +104,24 @@ func first_counted() -> int:
 
 ## The pointer's event period, in seconds (event_timing.gd).
 func period() -> float:
-	return _timing.period()
+	if is_nan(_period):
+		_period = _timing.period()
+	return _period
 
 
 ## Which events' times are known only loosely (event_timing.gd).
 func loose() -> Array[bool]:
-	return _timing.loose(_timing.period())
+	return _timing.loose(period())
 
 
 ## Each event's estimated time at the pointer's event period.
 func times() -> PackedFloat64Array:
-	return _timing.times(_timing.period())
+	if _times.size() != _sources.size():
+		_times = _timing.times(period())
+	return _times
+
+
+# The events changed: their timing is worked out again when asked.
+func _forget_timing() -> void:
+	_period = NAN
+	_times = PackedFloat64Array()
