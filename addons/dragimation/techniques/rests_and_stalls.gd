@@ -152,11 +152,9 @@ static func set_off(
 	var last: int = mini(end, from + count)
 	while last > from + 1 and at[last - 1] - at[from] > span:
 		last -= 1
-	var passed: PackedFloat64Array = at.slice(from, last)
-	if from > first:
-		for k: int in range(from, last):
-			if k + 1 < end:
-				passed[k - from] += maxf(0.0, at[k + 1] - at[k] - period) / 2.0
+	var passed: PackedFloat64Array = (
+		_at_pixel_middles(at, from, last, end, period) if from > first else at.slice(from, last)
+	)
 	var line: PackedFloat64Array = PaceLine.fit(passed, values.slice(from, last), 0, last - from)
 	if is_finite(line[0]):
 		var d: float = line[0] + line[1] * held
@@ -187,27 +185,51 @@ static func arrival(
 	period: float = 0.0,
 	positions: PackedVector2Array = PackedVector2Array()
 ) -> float:
-	var from: int = maxi(first, last - DEPARTURE_EVENTS)
-	while from < last - 1 and at[last - 1] - at[from] > DEPARTURE_SPAN:
-		from += 1
-	var steady: bool = period > 0.0 and last - from >= 2 and _visits_once(positions, from, last)
-	var passed: PackedFloat64Array = at.slice(from, last)
-	if steady:
-		for k: int in range(from, last):
-			passed[k - from] += maxf(0.0, at[k + 1] - at[k] - period) / 2.0
+	var from: int = pace_from(at, first, last)
+	var steady: bool = (
+		period > 0.0
+		and last - from >= 2
+		and last < positions.size()
+		and visits_once(positions, from, last)
+	)
+	var passed: PackedFloat64Array = (
+		_at_pixel_middles(at, from, last, last + 1, period) if steady else at.slice(from, last)
+	)
 	var line: PackedFloat64Array = PaceLine.fit(passed, values.slice(from, last), 0, last - from)
 	if last < 1 or not is_finite(line[0]):
 		return at[last]
 	return clampf(line[0] + line[1] * values[last], at[last - 1], INF if steady else at[last])
 
 
-# True when the events from to last (included; positions: where each was)
-# are each at a pixel none of the others is at.
-static func _visits_once(positions: PackedVector2Array, from: int, last: int) -> bool:
-	if last >= positions.size():
-		return false
+## The first of the events before last (of at, from first on) whose pace an
+## arrival at last is read from: up to DEPARTURE_EVENTS of them within
+## DEPARTURE_SPAN of the one before last.
+static func pace_from(at: PackedFloat64Array, first: int, last: int) -> int:
+	var from: int = maxi(first, last - DEPARTURE_EVENTS)
+	while from < last - 1 and at[last - 1] - at[from] > DEPARTURE_SPAN:
+		from += 1
+	return from
+
+
+## True when the points from to last (included) are each at a pixel none of
+## the others is at (a shaking hand goes back to pixels it was on).
+static func visits_once(positions: PackedVector2Array, from: int, last: int) -> bool:
 	for i: int in range(from, last + 1):
 		for k: int in range(i + 1, last + 1):
 			if positions[i] == positions[k]:
 				return false
 	return true
+
+
+# The times of events from to before to (of at), each moved to where the
+# hand was at its pixel's middle: half way between when it entered the
+# pixel (its event, up to a report late) and when it left it (the next
+# event, before stop, a report earlier than that).
+static func _at_pixel_middles(
+	at: PackedFloat64Array, from: int, to: int, stop: int, period: float
+) -> PackedFloat64Array:
+	var passed: PackedFloat64Array = at.slice(from, to)
+	for k: int in range(from, to):
+		if k + 1 < stop:
+			passed[k - from] += maxf(0.0, at[k + 1] - at[k] - period) / 2.0
+	return passed

@@ -156,9 +156,7 @@ func _time_ends(values: PackedFloat64Array) -> void:
 		leaving[0], times, leaving, 1, _steady_end, _earliest, _period
 	)
 	if last >= 2:
-		var from: int = maxi(_since, last - RestsAndStalls.DEPARTURE_EVENTS)
-		while from < last - 1 and times[last - 1] - times[from] > RestsAndStalls.DEPARTURE_SPAN:
-			from += 1
+		var from: int = RestsAndStalls.pace_from(times, _since, last)
 		var line: PackedFloat64Array = PaceLine.fit(times, values, from, last)
 		var arrived: float = line[0] + line[1] * values[last]
 		# Events after the last point (the pointer reported it again) end
@@ -167,7 +165,7 @@ func _time_ends(values: PackedFloat64Array) -> void:
 		# that shook there arrived by its last event.
 		var latest: float = _released
 		if _released <= _last_event:
-			latest = INF if _visits_once(from, last) else _last_event
+			latest = INF if RestsAndStalls.visits_once(points, from, last) else _last_event
 		if is_finite(arrived):
 			times[last] = clampf(arrived, maxf(times[last - 1], _last_event - _period), latest)
 	times[0] = departed
@@ -177,21 +175,7 @@ func _time_ends(values: PackedFloat64Array) -> void:
 # departure is read from is at a pixel it was at before.
 func _shaken() -> bool:
 	var last: int = mini(_steady_end, RestsAndStalls.DEPARTURE_EVENTS + 1)
-	for n: int in range(1, mini(last, points.size())):
-		for j: int in n:
-			if points[j] == points[n]:
-				return true
-	return false
-
-
-# True when the points from to last (included) are each at a pixel none of
-# the others is at.
-func _visits_once(from: int, last: int) -> bool:
-	for i: int in range(from, last + 1):
-		for k: int in range(i + 1, last + 1):
-			if points[i] == points[k]:
-				return false
-	return true
+	return not RestsAndStalls.visits_once(points, 0, mini(last, points.size()) - 1)
 
 
 # Where the hand was along axis (0 x, 1 y) at each point: a whole-pixel
