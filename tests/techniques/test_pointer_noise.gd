@@ -4,6 +4,7 @@ extends "res://tests/runner/test_case.gd"
 ## lets it know, within half of it and never more than a millisecond; an
 ## exact pointer's map is kept as acted; the clip's ends stay exact.
 
+const Fixtures := preload("res://tests/support/fixtures.gd")
 const PointerNoise := preload("res://addons/dragimation/techniques/pointer_noise.gd")
 const RATE: float = 1000.0
 const SECONDS: float = 2.0
@@ -122,9 +123,6 @@ func _dragged(jitter: float, seed: int) -> DragimationTimeMap:
 
 
 func _map(source: PackedFloat64Array, playback: PackedFloat64Array) -> DragimationTimeMap:
-	var map: DragimationTimeMap = DragimationTimeMap.new()
-	var err: Error = map.from_dictionary(
-		{"format": "dragimation-time-map", "version": 1, "source": source, "playback": playback}
-	)
-	assert_eq(err, OK, map.get_error_message())
+	var map: DragimationTimeMap = Fixtures.time_map(Array(source), Array(playback))
+	assert_eq(map.size(), source.size(), map.get_error_message())
 	return map

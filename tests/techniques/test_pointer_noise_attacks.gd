@@ -110,18 +110,8 @@ func test_a_map_with_its_ends_put_back_stays_within_its_tolerance() -> void:
 		for i: int in range(1, n):
 			if not playback[i] > playback[i - 1]:
 				playback[i] = playback[i - 1] + 1e-7
-		var map: DragimationTimeMap = DragimationTimeMap.new()
-		if (
-			map.from_dictionary(
-				{
-					"format": "dragimation-time-map",
-					"version": 1,
-					"source": source,
-					"playback": playback
-				}
-			)
-			!= OK
-		):
+		var map: DragimationTimeMap = Fixtures.time_map(Array(source), Array(playback))
+		if map.size() != source.size():
 			continue
 		used += 1
 		var noise: float = rng.randf_range(1e-6, 5e-5)

@@ -18,8 +18,9 @@ const WholePixels := preload("res://addons/dragimation/techniques/whole_pixels.g
 var map: DragimationTimeMap = DragimationTimeMap.new()
 ## The source times at which the map holds a pose for a pause with Shift held.
 var held_poses: PackedFloat64Array = PackedFloat64Array()
-## How far the events' sources strayed from the fit (root mean square, s of
-## source; 0 without the fit): the pointer's noise (pointer_noise.gd).
+## How far the events' sources strayed from the fit (s of source,
+## PointerNoise.spread; 0 without the fit): the pointer's noise
+## (pointer_noise.gd).
 var noise: float = 0.0
 
 

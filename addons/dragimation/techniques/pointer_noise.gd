@@ -7,6 +7,7 @@ extends RefCounted
 ## better; a pointer that moves exactly keeps its map as it is.
 
 const TimeMapOps := preload("res://addons/dragimation/kept_timing/time_map_ops.gd")
+const TimingCodec := preload("res://addons/dragimation/kept_timing/timing_codec.gd")
 ## The most a map kept within the noise moves a key by (s of playback): a
 ## thirtieth of a frame at 30 fps, finer than any timing an animator sees.
 const MOST: float = 0.001
@@ -65,14 +66,14 @@ static func keep_known(map: DragimationTimeMap, noise: float) -> DragimationOutc
 	var simple: DragimationTimeMap = kept.value
 	var source: PackedFloat64Array = simple.get_source()
 	var playback: PackedFloat64Array = simple.get_playback()
-	source[0] = map.get_source()[0]
-	playback[0] = map.get_playback()[0]
-	source[-1] = map.get_source()[-1]
-	playback[-1] = map.get_playback()[-1]
+	var acted_source: PackedFloat64Array = map.get_source()
+	var acted_playback: PackedFloat64Array = map.get_playback()
+	source[0] = acted_source[0]
+	playback[0] = acted_playback[0]
+	source[-1] = acted_source[-1]
+	playback[-1] = acted_playback[-1]
 	var exact: DragimationTimeMap = DragimationTimeMap.new()
-	var err: Error = exact.from_dictionary(
-		{"format": "dragimation-time-map", "version": 1, "source": source, "playback": playback}
-	)
+	var err: Error = exact.from_dictionary(TimingCodec.map_data(source, playback))
 	if err == OK and _ends_within(exact, map, within):
 		return DragimationOutcome.ok(exact)
 	# The ends put back bent a chord beside them out of the tolerance (or out
