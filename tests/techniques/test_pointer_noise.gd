@@ -2,7 +2,9 @@ extends "res://tests/runner/test_case.gd"
 ## An acted map is kept within what the pointer's noise lets it be known by
 ## (pointer_noise.gd): a noisy pointer's map keeps only the bends that noise
 ## lets it know, within half of it and never more than a millisecond; an
-## exact pointer's map is kept as acted; the clip's ends stay exact.
+## exact pointer's map is kept as acted; the clip's ends stay exact; a hand's
+## map is of about one size through a mouse at any rate (acted_map.gd reads
+## a noisy pointer at the hand's rate).
 
 const Fixtures := preload("res://tests/support/fixtures.gd")
 const PointerNoise := preload("res://addons/dragimation/techniques/pointer_noise.gd")
@@ -23,6 +25,30 @@ func test_a_noisy_pointer_keeps_only_the_bends_its_noise_knows() -> void:
 	# Along a straight path at a steady pace the timing stays the hand's.
 	for s: float in [0.25, 0.5, 1.0, 1.5, 1.75]:
 		assert_almost_eq(noisy.playback_at(s), exact.playback_at(s), 0.01, "at %s s" % s)
+
+
+# The same hand (easing in and out along the path, a tremor of 1 px
+# correlated over 50 ms, 0.5 px of jitter, whole pixels) acted with a mouse
+# at 1000 and at 120 Hz: the map knows the hand's timing, not the pointer's
+# rate, so the faster mouse's map is not much longer; and it keeps the timing.
+func test_the_same_hand_at_1000_and_120_hz_gives_maps_of_about_one_size() -> void:
+	for seed: int in [3, 4, 5]:
+		var fast: DragimationTimeMap = _by_hand(1000.0, seed)
+		var slow: DragimationTimeMap = _by_hand(120.0, seed)
+		assert_not_null(fast, "the 1000 Hz drag finishes")
+		assert_not_null(slow, "the 120 Hz drag finishes")
+		if fast == null or slow == null:
+			return
+		assert_true(
+			fast.size() <= 1.2 * slow.size(),
+			"seed %d: %d tuples at 1000 Hz, %d at 120 Hz" % [seed, fast.size(), slow.size()]
+		)
+		# Where the hand was along the path when: within a 30 fps frame.
+		for u: float in [0.1, 0.25, 0.5, 0.75, 0.9]:
+			var s: float = SECONDS * (u - sin(TAU * u) / TAU)
+			assert_almost_eq(
+				fast.playback_at(s), SECONDS * u, 1.0 / 30.0, "seed %d at %s" % [seed, u]
+			)
 
 
 func test_a_map_is_kept_within_its_tolerance_with_its_ends_exact() -> void:
@@ -119,6 +145,38 @@ func _dragged(jitter: float, seed: int) -> DragimationTimeMap:
 		if at != last:
 			last = at
 			drag.motion(at, e / RATE)
+	return drag.finish(0.0, SECONDS)
+
+
+# A hand easing in and out along a straight 400 px path over SECONDS, with
+# a tremor of 1 px correlated over 50 ms and 0.5 px of jitter, through a
+# mouse at rate events a second that reports whole pixels and nothing until
+# it moved one (seed: the hand's noise).
+func _by_hand(rate: float, seed: int) -> DragimationTimeMap:
+	var times: PackedFloat64Array = PackedFloat64Array()
+	var points: PackedVector2Array = PackedVector2Array()
+	for i: int in 401:
+		times.append(SECONDS * i / 400.0)
+		points.append(Vector2(100.0 + i, 200.0))
+	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+	assert_true(drag.setup(times, points), "the path is set up")
+	drag.begin(points[0], 0.0, 0.0)
+	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
+	rng.seed = seed
+	var keep: float = exp(-1.0 / (rate * 0.05))
+	var tremor: Vector2 = Vector2.ZERO
+	var last: Vector2 = points[0]
+	var events: int = int(SECONDS * rate)
+	for e: int in range(1, events + 1):
+		var u: float = float(e) / events
+		var along: float = u - sin(TAU * u) / TAU
+		var shake: Vector2 = Vector2(rng.randfn(0.0, 1.0), rng.randfn(0.0, 1.0))
+		tremor = tremor * keep + shake * sqrt(1.0 - keep * keep)
+		var jitter: Vector2 = Vector2(rng.randfn(0.0, 0.5), rng.randfn(0.0, 0.5))
+		var at: Vector2 = (Vector2(100.0 + 400.0 * along, 200.0) + tremor + jitter).round()
+		if at != last:
+			last = at
+			drag.motion(at, u * SECONDS)
 	return drag.finish(0.0, SECONDS)
 
 

@@ -4,7 +4,9 @@ extends RefCounted
 ## events) becomes a hold, the stretch before it ending at the arrival and the
 ## motion after it starting at the departure (at a still stretch of the path,
 ## the stretch gets the time rested); a rest with Shift held is a held pose;
-## across a stalled frame the pointer went on at its usual speed.
+## across a stalled frame the pointer went on at its usual speed. A noisy
+## pointer's events are read at the hand's rate (HAND_PERIOD), not the
+## pointer's, its rests, set-offs, arrivals, stalls and cusps as they are.
 
 const EventLog := preload("res://addons/dragimation/techniques/event_log.gd")
 const PathCusps := preload("res://addons/dragimation/techniques/path_cusps.gd")
@@ -13,6 +15,11 @@ const RestsAndStalls := preload("res://addons/dragimation/techniques/rests_and_s
 const ShiftSpans := preload("res://addons/dragimation/techniques/shift_spans.gd")
 const StillStretches := preload("res://addons/dragimation/techniques/still_stretches.gd")
 const WholePixels := preload("res://addons/dragimation/techniques/whole_pixels.gd")
+
+## The wall time (s) over which a hand's timing is one sample: it does not
+## change within a few milliseconds, so the events a noisy pointer sends
+## within it are one reading of the hand, whatever the pointer's rate.
+const HAND_PERIOD: float = 1.0 / 120.0
 
 ## The map (empty when nothing after the press counts).
 var map: DragimationTimeMap = DragimationTimeMap.new()
@@ -80,7 +87,12 @@ func build(
 	var left: float = RestsAndStalls.departure(times, positions, picked[0], period, speed)
 	if whole:
 		left = _set_off(start, at, values, 0, gaps, earliest, period, loose)
-	map.add(start, left)
+	# Which of the map's tuples are the performance's structure (its start,
+	# holds, set-offs, arrivals, stalls and cusps), kept when the others
+	# are read at the hand's rate.
+	var fixed: Array[bool] = []
+	if map.add(start, left) == OK:
+		fixed.append(true)
 	var previous: float = start
 	# When the map's last tuple plays: the arrival at a rest that follows.
 	var arrived: float = left
@@ -118,6 +130,10 @@ func build(
 				# set off as the pointer shows, half a report before it.
 				resumed = t - 0.5 * period
 			if map.add(held, resumed) == OK:
+				# Both ends of the hold: the tuple it holds from may be an
+				# event's that did not stop (its own add was refused).
+				_fix_last(fixed)
+				fixed.append(true)
 				arrived = resumed
 			s = maxf(s, held)
 		elif gaps[n] == RestsAndStalls.Gap.STALL and speed.y > 0.0:
@@ -127,6 +143,8 @@ func build(
 			var moved: float = positions[picked[n]].distance_to(positions[picked[n - 1]])
 			var went: float = maxf(before, t - moved / speed.y)
 			if map.add(previous, went) == OK:
+				_fix_last(fixed)
+				fixed.append(true)
 				arrived = went
 		while next_crossing < crossings.size() and crossings[next_crossing] <= s:
 			var cusp: float = crossings[next_crossing]
@@ -137,14 +155,18 @@ func build(
 				and crossed < t
 				and map.add(cusp, crossed) == OK
 			):
+				fixed.append(true)
 				arrived = crossed
 			next_crossing += 2
 		# Two events with one time carry no timing; the map keeps the first,
 		# and what follows goes on from it (a rest holds a source time the
 		# map has, an arrival timed at the event before it not).
 		if map.add(s, t) == OK:
+			fixed.append(stops)
 			previous = s
 			arrived = t
+	if noise > 0.0:
+		map = _at_hand_rate(map, fixed)
 
 
 # When the hand set off from held before event first (of at, values), read
@@ -164,3 +186,44 @@ static func _set_off(
 	while end < gaps.size() and gaps[end] == RestsAndStalls.Gap.STEADY:
 		end += 1
 	return RestsAndStalls.set_off(held, at, values, first, end, earliest, period, loose)
+
+
+# The tuple added last (if any) is fixed: the start of what was added after it.
+static func _fix_last(fixed: Array[bool]) -> void:
+	if not fixed.is_empty():
+		fixed[-1] = true
+
+
+# map (not finalized) read at the hand's rate: each run of its tuples that
+# are not fixed and fall in one HAND_PERIOD of wall time (playback) becomes
+# one tuple, their mean source and mean time; the fixed ones stay as they
+# are. A mean lies between the run's first and last tuples (kept there
+# against rounding, taken from the first so a clock far from zero keeps its
+# digits), so the map stays in order and every hold stays where it was.
+static func _at_hand_rate(map: DragimationTimeMap, fixed: Array[bool]) -> DragimationTimeMap:
+	var source: PackedFloat64Array = map.get_source()
+	var playback: PackedFloat64Array = map.get_playback()
+	var out: DragimationTimeMap = DragimationTimeMap.new()
+	var i: int = 0
+	while i < source.size():
+		var first: int = i
+		i += 1
+		if not fixed[first]:
+			var bin: float = floorf((playback[first] - playback[0]) / HAND_PERIOD)
+			while (
+				i < source.size()
+				and not fixed[i]
+				and floorf((playback[i] - playback[0]) / HAND_PERIOD) == bin
+			):
+				i += 1
+		var s: float = 0.0
+		var t: float = 0.0
+		for k: int in range(first, i):
+			s += source[k] - source[first]
+			t += playback[k] - playback[first]
+		var count: int = i - first
+		out.add(
+			clampf(source[first] + s / count, source[first], source[i - 1]),
+			clampf(playback[first] + t / count, playback[first], playback[i - 1])
+		)
+	return out
