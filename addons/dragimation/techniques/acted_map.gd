@@ -79,7 +79,8 @@ func build(
 	var earliest: float = times[0]
 	var left: float = RestsAndStalls.departure(times, positions, picked[0], period, speed)
 	if whole:
-		left = _set_off(start, at, values, 0, gaps, earliest, period, loose)
+		var moving: float = RestsAndStalls.moving_since(times, picked[0], period)
+		left = _set_off(start, at, values, 0, gaps, earliest, period, loose, moving)
 	map.add(start, left)
 	var previous: float = start
 	# When the map's last tuple plays: the arrival at a rest that follows.
@@ -149,7 +150,8 @@ func build(
 
 # When the hand set off from held before event first (of at, values), read
 # from the events up to the next rest or stall (gaps); loose: which of them
-# are timed only loosely.
+# are timed only loosely; moving: when the reports showed it moving before
+# event first (RestsAndStalls.moving_since; NAN: they do not).
 static func _set_off(
 	held: float,
 	at: PackedFloat64Array,
@@ -158,9 +160,10 @@ static func _set_off(
 	gaps: Array[int],
 	earliest: float,
 	period: float,
-	loose: Array[bool]
+	loose: Array[bool],
+	moving: float = NAN
 ) -> float:
 	var end: int = first + 1
 	while end < gaps.size() and gaps[end] == RestsAndStalls.Gap.STEADY:
 		end += 1
-	return RestsAndStalls.set_off(held, at, values, first, end, earliest, period, loose)
+	return RestsAndStalls.set_off(held, at, values, first, end, earliest, period, loose, moving)

@@ -20,6 +20,9 @@ const REST_RATIO: float = 3.0
 const REST_SECONDS: float = 0.02
 ## ...unless the pointer moved more than this many usual steps across it.
 const STALL_STEPS: float = 4.0
+## Events no more than this many event periods apart are reports one after
+## the other (the event clock places each within half a report).
+const REPORT_GAP: float = 1.5
 ## The hand's pace after it set off is read from at most this many events...
 const DEPARTURE_EVENTS: int = 6
 ## ...within this many seconds of the first.
@@ -117,6 +120,22 @@ static func departure(
 	return times[first] - 0.5 * period
 
 
+## The first of the reports that show the hand moving off the press point
+## before event first (the first one away from it; those between are at
+## it): a resting mouse reports nothing and a moving one every report, also
+## within a pixel (Godot on X11 hands over each), so where those events
+## come a report apart up to first, the hand set off between the poll
+## before the first of them and it. NAN where none comes right before first
+## (a pointer that reports only a new pixel).
+static func moving_since(times: PackedFloat64Array, first: int, period: float) -> float:
+	var k: int = first - 1
+	if k < 1 or times[first] - times[k] > REPORT_GAP * period:
+		return NAN
+	while k > 1 and times[k] - times[k - 1] <= REPORT_GAP * period:
+		k -= 1
+	return times[k]
+
+
 ## When the hand set off from source held (at the press, or after a rest),
 ## read from the events after it (at: their times, values: their source
 ## times, from index first up to before end, the next rest or stall). Where
@@ -128,7 +147,11 @@ static func departure(
 ## a stalled frame) are left out where events after them are known; the
 ## line is then read over longer (PAST_LOOSE), each event timed where the
 ## hand was at its pixel (see [method arrival]). Not before earliest;
-## before the first event.
+## before the first event. moving: the first report that showed the hand
+## moving before the first event ([method moving_since]; NAN: none), which
+## puts the set-off within the report before it: the pace of the first
+## whole pixels reads it back no further, and where they show no pace, half
+## a report before it.
 static func set_off(
 	held: float,
 	at: PackedFloat64Array,
@@ -137,10 +160,17 @@ static func set_off(
 	end: int,
 	earliest: float,
 	period: float,
-	loose: Array[bool] = []
+	loose: Array[bool] = [],
+	moving: float = NAN
 ) -> float:
 	var t0: float = at[first]
 	var latest: float = t0 - 0.25 * period
+	var lowest: float = minf(earliest, latest)
+	var unread: float = t0 - 0.5 * period
+	if is_finite(moving):
+		latest = minf(latest, moving)
+		lowest = minf(maxf(lowest, moving - period), latest)
+		unread = moving - 0.5 * period
 	var from: int = first
 	while from + 2 < end and from < loose.size() and loose[from]:
 		from += 1
@@ -159,8 +189,8 @@ static func set_off(
 	if is_finite(line[0]):
 		var d: float = line[0] + line[1] * held
 		if is_finite(d):
-			return clampf(d, minf(earliest, latest), latest)
-	return clampf(t0 - 0.5 * period, minf(earliest, latest), latest)
+			return clampf(d, lowest, latest)
+	return clampf(unread, lowest, latest)
 
 
 ## When the hand arrived at the source time of event last (of at, values),
