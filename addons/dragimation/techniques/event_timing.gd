@@ -18,7 +18,11 @@ extends RefCounted
 ##   events start the window; if the motion starts here (after the press, a
 ##   rest or a stalled frame) they end it, the last about half a spacing
 ##   before the burst arrived; moving through (a slow hand: fewer events
-##   than reports), they are spread.
+##   than reports), they are spread;
+## - a burst of more motions than its window holds a report apart began
+##   before the window (the frame before read its events a while before it
+##   handled them): they go a report apart up to its arrival, and the burst
+##   before ends a report before them.
 ##
 ## A frame handed over with no event is not seen, but the frame numbers
 ## show it: a burst after empty frames happened in its last frame. Without
@@ -237,6 +241,10 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 	for k: int in count:
 		for i: int in range(starts[k], starts[k + 1]):
 			lengths[i] = windows[k]
+	# The bursts whose events a report apart need more than their windows.
+	var overfull: Array[bool] = []
+	overfull.resize(count)
+	overfull.fill(false)
 	var j: int = 0
 	while j < count:
 		var first: int = starts[j]
@@ -276,6 +284,20 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 		if along_bar and fill != Fill.SPREAD and _total(spans) > window:
 			spans = _spans(first, n, p, window, span)
 			fill = Fill.SPREAD
+		# A pointer reports no faster than its period, so motions that need
+		# more than their window a report apart cannot be squeezed into it:
+		# the frame before took its events earlier than it handled them, and
+		# the first of these came before that. They go a report apart, the
+		# last half a report before they were handed over.
+		if (
+			not along_bar
+			and fill == Fill.SPREAD
+			and _motions_in(first, n) == n
+			and (n - 1) * p > window
+		):
+			spans.fill(p)
+			fill = Fill.END
+			overfull[j] = true
 		var at: float = arrived - window
 		if fill == Fill.END:
 			at = arrived
@@ -287,7 +309,27 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 			earliest[first + i] = _arrivals[starts[j - 1]] if j > 0 else -INF
 			latest[first + i] = arrived
 		j += 1
+	_before_overfull(out, starts, overfull, p)
 	return [earliest, latest, lengths]
+
+
+# The events of the burst before each overfull one (overfull: by burst, see
+# _place_bursts) were read before its first event came, so where they were
+# placed later than a report before it (a frame that takes long to handle
+# its events after reading them, as the one with the press does) they move
+# back to end a report before it. A button event last is no report, so it
+# may come closer.
+func _before_overfull(
+	out: PackedFloat64Array, starts: PackedInt32Array, overfull: Array[bool], p: float
+) -> void:
+	for b: int in range(overfull.size() - 1, 0, -1):
+		var last: int = starts[b] - 1
+		var room: float = out[starts[b]] - p
+		if not overfull[b] or not _motions[last] or out[last] <= room:
+			continue
+		var back: float = out[last] - room
+		for i: int in range(starts[b - 1], starts[b]):
+			out[i] -= back
 
 
 # Bursts that brought events late: a busy machine can hand an event over a

@@ -39,6 +39,16 @@ func test_a_slow_start_sets_off_with_the_reports_at_the_press_pixel() -> void:
 		assert_lt(_mean(errors), QUARTER_FRAME, "after a %s s pause, mean key error" % pause)
 
 
+func test_a_quick_reaction_in_the_press_frame_is_timed_where_it_happened() -> void:
+	# The press frame reads the first motions well before it handles them,
+	# so the next frame brings more motions than its own window holds a
+	# report apart: the press frame's events came before them.
+	for pause: float in [0.02, 0.05]:
+		var errors: PackedFloat64Array = _dragged(pause)
+		assert_false(errors.is_empty(), "the drag gave a map after a %s s pause" % pause)
+		assert_lt(_mean(errors), QUARTER_FRAME, "after a %s s pause, mean key error" % pause)
+
+
 # Each key's signed error in frames of the drag whose hand set off pause s
 # after the press and went on at the target timing (empty: no map); exact:
 # each event handed over on its own when it was made, otherwise by the
