@@ -86,7 +86,8 @@ func build(
 	var earliest: float = times[0]
 	var left: float = RestsAndStalls.departure(times, positions, picked[0], period, speed)
 	if whole:
-		left = _set_off(start, at, values, 0, gaps, earliest, period, loose)
+		var moving: float = RestsAndStalls.moving_since(times, picked[0], period)
+		left = _set_off(start, at, values, 0, gaps, earliest, period, loose, moving)
 	# Which of the map's tuples are the performance's structure (its start,
 	# holds, set-offs, arrivals, stalls and cusps), kept when the others
 	# are read at the hand's rate.
@@ -171,7 +172,8 @@ func build(
 
 # When the hand set off from held before event first (of at, values), read
 # from the events up to the next rest or stall (gaps); loose: which of them
-# are timed only loosely.
+# are timed only loosely; moving: when the reports showed it moving before
+# event first (RestsAndStalls.moving_since; NAN: they do not).
 static func _set_off(
 	held: float,
 	at: PackedFloat64Array,
@@ -180,12 +182,13 @@ static func _set_off(
 	gaps: Array[int],
 	earliest: float,
 	period: float,
-	loose: Array[bool]
+	loose: Array[bool],
+	moving: float = NAN
 ) -> float:
 	var end: int = first + 1
 	while end < gaps.size() and gaps[end] == RestsAndStalls.Gap.STEADY:
 		end += 1
-	return RestsAndStalls.set_off(held, at, values, first, end, earliest, period, loose)
+	return RestsAndStalls.set_off(held, at, values, first, end, earliest, period, loose, moving)
 
 
 # The tuple added last (if any) is fixed: the start of what was added after it.
