@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Windowed check: a technique C trial in the demo game (see game_trial.bash).
 # Performed as planned in whole pixels, the drag of the tutorial jump's slow
-# crouch lands 0.20-0.35 frame off in the first trial and 0.29-0.65 in the
-# second on a quiet machine (four runs; before the second trial's take
-# started where the review left the playhead, 0.6-1.1; docs/PRECISION.md):
-# within a frame in those runs but not by much, so this check guards at two.
+# crouch lands 0.11-0.23 frame off in the first trial (a 0.05 s pause) and
+# 0.07-0.13 in the second (0.3 s) on a quiet machine (three runs, since the
+# departure is bounded by the reports at the press pixel; 0.23-0.53 before,
+# docs/PRECISION.md): the quarter frame is printed, and like the other drags
+# this check guards at one frame, above what a loaded machine adds.
 set -euo pipefail
-export WINDOWED_TARGET=2.0
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 # shellcheck source=tests/windowed/game_trial.bash
 source "$REPO/tests/windowed/game_trial.bash" C
