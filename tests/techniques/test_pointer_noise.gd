@@ -127,17 +127,10 @@ func test_an_exact_pointer_keeps_its_map_as_acted() -> void:
 # pace, RATE events a second, each off by up to jitter px and rounded to
 # whole pixels when jitter is not 0 (seed: its noise).
 func _dragged(jitter: float, seed: int) -> DragimationTimeMap:
-	var times: PackedFloat64Array = PackedFloat64Array()
-	var points: PackedVector2Array = PackedVector2Array()
-	for i: int in 401:
-		times.append(SECONDS * i / 400.0)
-		points.append(Vector2(100.0 + i, 200.0))
-	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
-	assert_true(drag.setup(times, points), "the path is set up")
-	drag.begin(points[0], 0.0, 0.0)
+	var drag: DragimationDragPerformance = _straight_drag()
 	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
 	rng.seed = seed
-	var last: Vector2 = points[0]
+	var last: Vector2 = Vector2(100.0, 200.0)
 	for e: int in range(1, int(SECONDS * RATE) + 1):
 		var at: Vector2 = Vector2(100.0 + 400.0 * e / (SECONDS * RATE), 200.0)
 		if jitter > 0.0:
@@ -153,19 +146,12 @@ func _dragged(jitter: float, seed: int) -> DragimationTimeMap:
 # mouse at rate events a second that reports whole pixels and nothing until
 # it moved one (seed: the hand's noise).
 func _by_hand(rate: float, seed: int) -> DragimationTimeMap:
-	var times: PackedFloat64Array = PackedFloat64Array()
-	var points: PackedVector2Array = PackedVector2Array()
-	for i: int in 401:
-		times.append(SECONDS * i / 400.0)
-		points.append(Vector2(100.0 + i, 200.0))
-	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
-	assert_true(drag.setup(times, points), "the path is set up")
-	drag.begin(points[0], 0.0, 0.0)
+	var drag: DragimationDragPerformance = _straight_drag()
 	var rng: RandomNumberGenerator = RandomNumberGenerator.new()
 	rng.seed = seed
 	var keep: float = exp(-1.0 / (rate * 0.05))
 	var tremor: Vector2 = Vector2.ZERO
-	var last: Vector2 = points[0]
+	var last: Vector2 = Vector2(100.0, 200.0)
 	var events: int = int(SECONDS * rate)
 	for e: int in range(1, events + 1):
 		var u: float = float(e) / events
@@ -178,6 +164,20 @@ func _by_hand(rate: float, seed: int) -> DragimationTimeMap:
 			last = at
 			drag.motion(at, u * SECONDS)
 	return drag.finish(0.0, SECONDS)
+
+
+# A drag begun at the start of a straight 400 px path from (100, 200) to
+# the right over SECONDS of source.
+func _straight_drag() -> DragimationDragPerformance:
+	var times: PackedFloat64Array = PackedFloat64Array()
+	var points: PackedVector2Array = PackedVector2Array()
+	for i: int in 401:
+		times.append(SECONDS * i / 400.0)
+		points.append(Vector2(100.0 + i, 200.0))
+	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+	assert_true(drag.setup(times, points), "the path is set up")
+	drag.begin(points[0], 0.0, 0.0)
+	return drag
 
 
 func _map(source: PackedFloat64Array, playback: PackedFloat64Array) -> DragimationTimeMap:
