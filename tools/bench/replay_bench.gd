@@ -1,17 +1,17 @@
 extends SceneTree
-## Benchmark: drag trials recorded in the demo game's real window (Xvfb,
-## software rendering, about 5-10 frames a second; the pointer moved by
-## XTest at 10 ms a step in whole pixels, tests/windowed/game_drag.sh),
-## replayed event for event through the drag's performance: each event as
-## the game handled it (when, in which frame, where), the keys against the
-## target timing the pointer followed. What the windowed check measures,
-## without the window, so a change to the event timing can be weighed on
-## the real game's input in seconds.
+## Benchmark: drag and sketch trials recorded in the demo game's real window
+## (Xvfb, software rendering, about 3-10 frames a second; the pointer moved
+## by XTest at 10 ms a step in whole pixels, tests/windowed/game_drag.sh and
+## game_sketch.sh), replayed event for event through the drag's and the
+## sketch's performance: each event as the game handled it (when, in which
+## frame, where), the keys against the target timing the pointer followed.
+## What the windowed checks measure, without the window, so a change to the
+## event timing can be weighed on the real game's input in seconds.
 ##
 ## Usage: godot --headless --path . -s res://tools/bench/replay_bench.gd
-## (writes build/bench/replay.json).
+## (writes build/bench/replay.json: one entry per technique).
 
-const DATA: String = "res://tools/bench/data/game_drag"
+const DATA: String = "res://tools/bench/data"
 ## The mean key error the windowed checks aim for, in frames.
 const TARGET_FRAMES: float = 0.25
 ## The game's drag (demo/game/stage_view.gd).
@@ -19,17 +19,39 @@ const PROXIMITY_PX: float = 32.0
 
 
 func _initialize() -> void:
-	var path: Dictionary = _json(DATA.path_join("path.json"))
+	var report: Dictionary = {}
+	for technique: String in ["drag", "sketch"]:
+		report[technique] = _replay_all(technique)
+	DirAccess.make_dir_recursive_absolute(ProjectSettings.globalize_path("res://build/bench"))
+	var file: FileAccess = FileAccess.open("res://build/bench/replay.json", FileAccess.WRITE)
+	file.store_string(JSON.stringify(report, "\t"))
+	file.close()
+	# A take that gave no timing is a trial the game could not score.
+	quit(1 if report.drag.no_timing + report.sketch.no_timing > 0 else 0)
+
+
+# Replays every take of technique's folder (game_<technique>): each take's
+# key errors, their means and how many takes gave no timing.
+func _replay_all(technique: String) -> Dictionary:
+	var folder: String = DATA.path_join("game_" + technique)
+	var path: Dictionary = _json(folder.path_join("path.json"))
 	var rows: Array = []
 	var worst: float = 0.0
 	var sum: float = 0.0
-	for name: String in _trials():
-		var trial: Dictionary = _json(DATA.path_join(name))
-		var errors: PackedFloat64Array = _replayed(path, trial)
-		if errors.is_empty():
-			push_error("%s: the replayed drag gave no timing" % name)
-			quit(1)
-			return
+	var failed: int = 0
+	for name: String in _trials(folder):
+		var trial: Dictionary = _json(folder.path_join(name))
+		var map: DragimationTimeMap = (
+			_dragged(path, trial) if technique == "drag" else _sketched(path, trial)
+		)
+		if map == null:
+			print("%s %s, pause %.2f s: gave no timing" % [technique, name, trial.pause])
+			rows.append({"trial": name, "pause_s": trial.pause, "mean_frames": null})
+			failed += 1
+			continue
+		var errors: PackedFloat64Array = PackedFloat64Array()
+		for k: int in path.source_keys.size():
+			errors.append((map.playback_at(path.source_keys[k]) - path.target[k]) * path.fps)
 		var mean: float = 0.0
 		for e: float in errors:
 			mean += absf(e) / errors.size()
@@ -41,65 +63,76 @@ func _initialize() -> void:
 			shown.append("%+.2f" % e)
 		print(
 			(
-				"%s, pause %.2f s: mean %.3f frames (keys %s)"
-				% [name, trial.pause, mean, " ".join(shown)]
+				"%s %s, pause %.2f s: mean %.3f frames (keys %s)"
+				% [technique, name, trial.pause, mean, " ".join(shown)]
 			)
 		)
-	var overall: float = sum / rows.size()
+	var overall: float = sum / maxi(1, rows.size() - failed)
 	print(
 		(
-			"the game's drag trials replayed (%d): mean %.3f frames, worst %.3f (target %.2f): %s"
+			"the game's %s trials replayed (%d): mean %.3f frames, worst %.3f%s (target %.2f): %s"
 			% [
+				technique,
 				rows.size(),
 				overall,
 				worst,
+				", %d gave no timing" % failed if failed > 0 else "",
 				TARGET_FRAMES,
-				"met" if worst <= TARGET_FRAMES else "missed"
+				"met" if worst <= TARGET_FRAMES and failed == 0 else "missed"
 			]
 		)
 	)
-	DirAccess.make_dir_recursive_absolute(ProjectSettings.globalize_path("res://build/bench"))
-	var file: FileAccess = FileAccess.open("res://build/bench/replay.json", FileAccess.WRITE)
-	file.store_string(
-		JSON.stringify({"trials": rows, "mean_frames": overall, "worst_frames": worst}, "\t")
-	)
-	file.close()
-	quit(0)
+	return {"trials": rows, "mean_frames": overall, "worst_frames": worst, "no_timing": failed}
 
 
-func _trials() -> PackedStringArray:
+func _trials(folder: String) -> PackedStringArray:
 	var names: PackedStringArray = PackedStringArray()
-	for file: String in DirAccess.get_files_at(DATA):
+	for file: String in DirAccess.get_files_at(folder):
 		if file.begins_with("trial_") and file.ends_with(".json"):
 			names.append(file)
 	names.sort()
 	return names
 
 
-# Each key's error against the target, in frames (signed; empty when the
-# drag gave no map).
-func _replayed(path: Dictionary, trial: Dictionary) -> PackedFloat64Array:
-	var points: PackedVector2Array = PackedVector2Array()
-	for p: Array in path.points:
-		points.append(Vector2(p[0], p[1]))
+# The drag's map from a take (null when it gave none): the press, every
+# motion between it and the release, as the game passed them.
+func _dragged(path: Dictionary, trial: Dictionary) -> DragimationTimeMap:
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 	drag.proximity_radius = PROXIMITY_PX
 	var events: Array = trial.events
 	var press: Array = events[0]
-	if not drag.setup(PackedFloat64Array(path.times), points):
-		return PackedFloat64Array()
+	if not drag.setup(PackedFloat64Array(path.times), _points(path)):
+		return null
 	if not drag.begin(Vector2(press[3], press[4]), 0.0, press[1], int(press[2])):
-		return PackedFloat64Array()
-	# Every motion between the press and the release, as the game passed it.
+		return null
 	for e: Array in events.slice(1, events.size() - 1):
 		drag.motion(Vector2(e[3], e[4]), e[1], int(e[2]))
-	var map: DragimationTimeMap = drag.finish(0.0, path.length)
-	var out: PackedFloat64Array = PackedFloat64Array()
-	if map == null:
-		return out
-	for k: int in path.source_keys.size():
-		out.append((map.playback_at(path.source_keys[k]) - path.target[k]) * path.fps)
-	return out
+	return drag.finish(0.0, path.length)
+
+
+# The sketch's map from a take (null when it gave none or did not match):
+# the stroke from the press to the release, as the game's sketch
+# controller passes it, applied as Enter applies it.
+func _sketched(path: Dictionary, trial: Dictionary) -> DragimationTimeMap:
+	var sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
+	var events: Array = trial.events
+	var press: Array = events[0]
+	if not sketch.setup(PackedFloat64Array(path.times), _points(path)):
+		return null
+	if not sketch.begin(Vector2(press[3], press[4]), press[1], int(press[2])):
+		return null
+	for e: Array in events.slice(1, events.size() - 1):
+		sketch.motion(Vector2(e[3], e[4]), e[1], int(e[2]))
+	if not sketch.end_stroke() or not sketch.is_matched():
+		return null
+	return sketch.finish(0.0, path.length)
+
+
+func _points(path: Dictionary) -> PackedVector2Array:
+	var points: PackedVector2Array = PackedVector2Array()
+	for p: Array in path.points:
+		points.append(Vector2(p[0], p[1]))
+	return points
 
 
 func _json(file: String) -> Dictionary:
