@@ -59,6 +59,8 @@ const LATE_FULL: float = 1.1
 ## Steps of this many pixels on average come from a hand that moves a pixel
 ## or more every report, so no report was skipped.
 const FAST_STEP: float = 1.3
+## Two report times closer than this part of a period are one report.
+const SAME_REPORT: float = 1e-6
 ## A burst whose window is more than this many frames came after a stalled
 ## frame: where in it a slow hand's events happened the motion beside them
 ## tells only loosely.
@@ -488,8 +490,12 @@ func _on_report_clock(
 		if not _motions[k] or times[k] != placed[k] or _bursts[k] < 0:
 			continue
 		var t: float = start + q * roundf((placed[k] - start) / q)
-		if k > 0 and t <= times[k - 1]:
-			t += q * ceilf((times[k - 1] - t) / q + 1e-6)
+		# Two events are never one report. The report before may have been
+		# reached by another sum (a run's own grid, or a step from the one
+		# before it) and lie a rounding error either side of this one: the
+		# same report still, so this event goes on the next.
+		if k > 0 and t <= times[k - 1] + SAME_REPORT * q:
+			t += q * ceilf((times[k - 1] - t) / q + SAME_REPORT)
 		while t > latest[k] and t - q > earliest[k] - LATENCY:
 			t -= q
 		if t > earliest[k] - LATENCY and t <= latest[k] and (k == 0 or t > times[k - 1]):

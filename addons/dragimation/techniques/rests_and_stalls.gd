@@ -23,6 +23,9 @@ const STALL_STEPS: float = 4.0
 ## Events no more than this many event periods apart are reports one after
 ## the other (the event clock places each within half a report).
 const REPORT_GAP: float = 1.5
+## Times closer than this (seconds) are one time: sums that reach one
+## time differently differ by a rounding error.
+const SAME_TIME: float = 1e-9
 ## The hand's pace after it set off is read from at most this many events...
 const DEPARTURE_EVENTS: int = 6
 ## ...within this many seconds of the first.
@@ -75,7 +78,11 @@ static func gaps(
 	var out: Array[int] = [Gap.STEADY]
 	for n: int in range(1, picked.size()):
 		var gap: float = times[picked[n]] - times[picked[n - 1]]
-		if gap <= REST_PERIODS * period or gap <= REST_RATIO * _around(times, picked, n):
+		# Reports on one clock make a gap exactly REST_RATIO times those
+		# around it (three reports among single ones): not more, whichever
+		# way the two sums round.
+		var around: float = REST_RATIO * _around(times, picked, n) + SAME_TIME
+		if gap <= REST_PERIODS * period or gap <= around:
 			out.append(Gap.STEADY)
 		elif positions[picked[n]].distance_to(positions[picked[n - 1]]) <= STALL_STEPS * speed.x:
 			out.append(Gap.REST if gap > REST_SECONDS else Gap.STEADY)

@@ -244,9 +244,12 @@ func centred(found: PackedInt32Array) -> PackedInt32Array:
 			# The hand left the row when the point after the run was reported,
 			# as it entered it when the run's first point was.
 			middle = (_raw[best.x] + _raw[best.y + 1]) / 2.0
+		# Reports a period apart put the middle of a run of an even number of
+		# them halfway between two: the earlier is taken, whichever way the
+		# two differences round.
 		var at: int = best.x
 		for i: int in range(best.x, best.y + 1):
-			if absf(times[i] - middle) < absf(times[at] - middle):
+			if absf(times[i] - middle) < absf(times[at] - middle) - RestsAndStalls.SAME_TIME:
 				at = i
 		var floor_index: int = (out[n - 1] + 1) if n > 0 else 1
 		var ceiling: int = (found[n + 1] - 1) if n + 1 < out.size() else last - 1
