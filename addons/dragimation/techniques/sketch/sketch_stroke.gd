@@ -36,6 +36,9 @@ var _earliest: float = 0.0
 var _last_event: float = 0.0
 var _released: float = 0.0
 var _shook: bool = false
+# The first of the reports at the first point that showed the hand moving
+# (RestsAndStalls.moving_since; NAN: none did).
+var _moving: float = NAN
 var _along: PackedFloat64Array = PackedFloat64Array()
 var _raw: PackedFloat64Array = PackedFloat64Array()
 var _hand: PackedVector2Array = PackedVector2Array()
@@ -105,6 +108,10 @@ func retime(log: EventLog) -> void:
 	_whole = true
 	# Not before the press, as for the drag.
 	_earliest = at[0]
+	# As for the drag: a moving mouse reports every report, also within the
+	# pixel it was pressed at, so the events there a report apart up to
+	# the first pixel away show when the hand set off.
+	_moving = RestsAndStalls.moving_since(at, events[1], _period)
 	_last_event = times[-1]
 	_released = at[-1]
 	_steady_end = 2
@@ -153,7 +160,7 @@ func _time_ends(values: PackedFloat64Array) -> void:
 	times[last] = _last_event
 	var leaving: PackedFloat64Array = _along if _shook else values
 	var departed: float = RestsAndStalls.set_off(
-		leaving[0], times, leaving, 1, _steady_end, _earliest, _period
+		leaving[0], times, leaving, 1, _steady_end, _earliest, _period, [], _moving
 	)
 	if last >= 2:
 		var from: int = RestsAndStalls.pace_from(times, _since, last)

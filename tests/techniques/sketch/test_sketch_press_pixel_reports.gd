@@ -1,0 +1,77 @@
+extends "res://tests/runner/test_case.gd"
+## A sketch's slow start on a 100 Hz whole-pixel mouse that, as X11 hands it
+## over, reports every period while the hand moves, also within the pixel it
+## was pressed at, and nothing while it rests: the hand set off a report
+## before the first of those reports, as the drag reads it. The feature
+## starts slowly (a crouch), so the first whole pixel away from the press
+## comes several reports after the hand set off.
+
+const TargetTiming := preload("res://tests/support/target_timing.gd")
+const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
+const TARGET_KEYS: Array[float] = [0.0, 0.75, 1.2, 1.65, 2.3]
+const FPS: float = 30.0
+const QUARTER_FRAME: float = 0.25
+## The mouse's report period.
+const REPORT: float = 0.01
+## Where the feature starts, and how far it goes along x over the clip.
+const START: Vector2 = Vector2(350.3, 389.0)
+const LENGTH: float = 356.0
+## Where the stroke is drawn: smaller than the path, beside it.
+const SCALE: float = 0.7
+const OFFSET: Vector2 = Vector2(40.0, 60.0)
+
+
+func test_a_slow_start_sets_off_with_the_reports_at_the_press_pixel() -> void:
+	for pause: float in [0.05, 0.3, 0.6]:
+		var errors: PackedFloat64Array = _sketched(pause)
+		assert_false(errors.is_empty(), "the sketch gave a map after a %s s pause" % pause)
+		assert_lt(_mean(errors), QUARTER_FRAME, "after a %s s pause, mean key error" % pause)
+
+
+# Each key's signed error in frames of the sketch whose hand set off pause s
+# after the press and drew the path's shape at the target timing, each
+# report an event at its own time (empty: no map).
+func _sketched(pause: float) -> PackedFloat64Array:
+	var times: PackedFloat64Array = PackedFloat64Array()
+	var points: PackedVector2Array = PackedVector2Array()
+	for i: int in 961:
+		var s: float = 2.0 * i / 960.0
+		times.append(s)
+		points.append(_at(s))
+	var sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
+	var out: PackedFloat64Array = PackedFloat64Array()
+	if not sketch.setup(times, points):
+		return out
+	if not sketch.begin(_pen(0.0).round(), 0.0):
+		return out
+	for k: int in range(1, roundi(TARGET_KEYS[-1] / REPORT) + 1):
+		var acted: float = k * REPORT
+		var s: float = TargetTiming.source_at(acted, TARGET_KEYS, SOURCE_KEYS)
+		sketch.motion(_pen(s).round(), pause + acted)
+	if not sketch.end_stroke() or not sketch.is_matched():
+		return out
+	var map: DragimationTimeMap = sketch.finish(0.0, SOURCE_KEYS[-1])
+	if map == null:
+		return out
+	for k: int in SOURCE_KEYS.size():
+		out.append((map.playback_at(SOURCE_KEYS[k]) - TARGET_KEYS[k]) * FPS)
+	return out
+
+
+# Where the feature is at source time s: it eases out of the start and into
+# the end along x (smoothstep over the clip).
+func _at(s: float) -> Vector2:
+	var u: float = clampf(s / SOURCE_KEYS[-1], 0.0, 1.0)
+	return START + Vector2(LENGTH * u * u * (3.0 - 2.0 * u), 0.0)
+
+
+# Where the pen is when the feature it copies is at source time s.
+func _pen(s: float) -> Vector2:
+	return START + (_at(s) - START) * SCALE + OFFSET
+
+
+func _mean(errors: PackedFloat64Array) -> float:
+	var sum: float = 0.0
+	for e: float in errors:
+		sum += absf(e) / errors.size()
+	return sum
