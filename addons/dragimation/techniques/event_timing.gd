@@ -290,12 +290,17 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 		# more than their window a report apart cannot be squeezed into it:
 		# the frame before took its events earlier than it handled them, and
 		# the first of these came before that. They go a report apart, the
-		# last half a report before they were handed over.
+		# last half a report before they were handed over. The frame that
+		# handles the press is known to take its events a while before it
+		# handles them, so the first motions after it began before its
+		# window already where they need more than it in the middle of their
+		# reports (n of them), as spread they would come closer than a
+		# report.
 		if (
 			not along_bar
 			and fill == Fill.SPREAD
 			and _motions_in(first, n) == n
-			and (n - 1) * p > window
+			and ((n - 1) * p > window or (n * p > window and _after_press(starts, j)))
 		):
 			spans.fill(p)
 			fill = Fill.END
@@ -332,6 +337,17 @@ func _before_overfull(
 		var back: float = out[last] - room
 		for i: int in range(starts[b - 1], starts[b]):
 			out[i] -= back
+
+
+# True when burst j is the first motion after the press, in the frame right
+# after the press's.
+func _after_press(starts: PackedInt32Array, j: int) -> bool:
+	return (
+		j > 0
+		and _bursts[starts[j - 1]] >= 0
+		and _bursts[starts[j]] == _bursts[starts[j - 1]] + 1
+		and not _motions[starts[j] - 1]
+	)
 
 
 # Bursts that brought events late: a busy machine can hand an event over a

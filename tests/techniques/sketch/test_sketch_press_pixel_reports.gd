@@ -4,7 +4,10 @@ extends "res://tests/runner/test_case.gd"
 ## was pressed at, and nothing while it rests: the hand set off a report
 ## before the first of those reports, as the drag reads it. The feature
 ## starts slowly (a crouch), so the first whole pixel away from the press
-## comes several reports after the hand set off.
+## comes several reports after the hand set off. In a game that draws at 5
+## frames a second, as the demo game does under software rendering, each
+## frame hands over every event since the one before, and the frame that
+## handles the press reads its events a while before it gets to them.
 
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
@@ -19,6 +22,14 @@ const LENGTH: float = 356.0
 ## Where the stroke is drawn: smaller than the path, beside it.
 const SCALE: float = 0.7
 const OFFSET: Vector2 = Vector2(40.0, 60.0)
+## The game's frame.
+const FRAME: float = 0.2
+## How long after the press the frame that handles it reads its events...
+const PRESS_READ: float = 0.045
+## ...and how long after that it handles them; other frames handle theirs
+## at once.
+const PRESS_HANDLED: float = 0.012
+const HANDLED: float = 0.003
 
 
 func test_a_slow_start_sets_off_with_the_reports_at_the_press_pixel() -> void:
@@ -28,10 +39,22 @@ func test_a_slow_start_sets_off_with_the_reports_at_the_press_pixel() -> void:
 		assert_lt(_mean(errors), QUARTER_FRAME, "after a %s s pause, mean key error" % pause)
 
 
+func test_a_reaction_inside_the_press_frame_is_timed_where_it_happened() -> void:
+	# The hand sets off after the press frame read its events and before it
+	# handled them: the next frame brings a frame's worth of motions, a
+	# report apart, in a window shorter than they need in the middle of
+	# their reports.
+	for pause: float in [0.036, 0.04, 0.044]:
+		var errors: PackedFloat64Array = _sketched(pause, true)
+		assert_false(errors.is_empty(), "the sketch gave a map after a %s s pause" % pause)
+		assert_lt(_mean(errors), QUARTER_FRAME, "after a %s s pause, mean key error" % pause)
+
+
 # Each key's signed error in frames of the sketch whose hand set off pause s
 # after the press and drew the path's shape at the target timing, each
-# report an event at its own time (empty: no map).
-func _sketched(pause: float) -> PackedFloat64Array:
+# report an event at its own time, or handed over in the game's frames
+# (framed; empty: no map).
+func _sketched(pause: float, framed: bool = false) -> PackedFloat64Array:
 	var times: PackedFloat64Array = PackedFloat64Array()
 	var points: PackedVector2Array = PackedVector2Array()
 	for i: int in 961:
@@ -42,12 +65,28 @@ func _sketched(pause: float) -> PackedFloat64Array:
 	var out: PackedFloat64Array = PackedFloat64Array()
 	if not sketch.setup(times, points):
 		return out
-	if not sketch.begin(_pen(0.0).round(), 0.0):
-		return out
+	var made: PackedFloat64Array = PackedFloat64Array([0.0])
+	var where: PackedVector2Array = PackedVector2Array([_pen(0.0).round()])
 	for k: int in range(1, roundi(TARGET_KEYS[-1] / REPORT) + 1):
 		var acted: float = k * REPORT
-		var s: float = TargetTiming.source_at(acted, TARGET_KEYS, SOURCE_KEYS)
-		sketch.motion(_pen(s).round(), pause + acted)
+		made.append(pause + acted)
+		where.append(_pen(TargetTiming.source_at(acted, TARGET_KEYS, SOURCE_KEYS)).round())
+	# Each event is read by the first frame after it was made.
+	var frame: int = 0
+	var read: float = PRESS_READ
+	var handled: PackedFloat64Array = PackedFloat64Array()
+	var frames: PackedInt32Array = PackedInt32Array()
+	for i: int in made.size():
+		while made[i] > read:
+			frame += 1
+			read += FRAME
+		var late: float = PRESS_HANDLED if frame == 0 else HANDLED
+		handled.append(read + late + 1e-5 * i if framed else made[i])
+		frames.append(frame if framed else -1)
+	if not sketch.begin(where[0], handled[0], frames[0]):
+		return out
+	for i: int in range(1, made.size()):
+		sketch.motion(where[i], handled[i], frames[i])
 	if not sketch.end_stroke() or not sketch.is_matched():
 		return out
 	var map: DragimationTimeMap = sketch.finish(0.0, SOURCE_KEYS[-1])
