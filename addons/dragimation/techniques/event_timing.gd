@@ -59,6 +59,8 @@ const LATE_FULL: float = 1.1
 ## Steps of this many pixels on average come from a hand that moves a pixel
 ## or more every report, so no report was skipped.
 const FAST_STEP: float = 1.3
+## Two report times closer than this part of a period are one report.
+const SAME_REPORT: float = 1e-6
 ## A burst whose window is more than this many frames came after a stalled
 ## frame: where in it a slow hand's events happened the motion beside them
 ## tells only loosely.
@@ -288,12 +290,17 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 		# more than their window a report apart cannot be squeezed into it:
 		# the frame before took its events earlier than it handled them, and
 		# the first of these came before that. They go a report apart, the
-		# last half a report before they were handed over.
+		# last half a report before they were handed over. The frame that
+		# handles the press is known to take its events a while before it
+		# handles them, so the first motions after it began before its
+		# window already where they need more than it in the middle of their
+		# reports (n of them), as spread they would come closer than a
+		# report.
 		if (
 			not along_bar
 			and fill == Fill.SPREAD
 			and _motions_in(first, n) == n
-			and (n - 1) * p > window
+			and ((n - 1) * p > window or (n * p > window and _after_press(starts, j)))
 		):
 			spans.fill(p)
 			fill = Fill.END
@@ -330,6 +337,17 @@ func _before_overfull(
 		var back: float = out[last] - room
 		for i: int in range(starts[b - 1], starts[b]):
 			out[i] -= back
+
+
+# True when burst j is the first motion after the press, in the frame right
+# after the press's.
+func _after_press(starts: PackedInt32Array, j: int) -> bool:
+	return (
+		j > 0
+		and _bursts[starts[j - 1]] >= 0
+		and _bursts[starts[j]] == _bursts[starts[j - 1]] + 1
+		and not _motions[starts[j] - 1]
+	)
 
 
 # Bursts that brought events late: a busy machine can hand an event over a
@@ -488,8 +506,12 @@ func _on_report_clock(
 		if not _motions[k] or times[k] != placed[k] or _bursts[k] < 0:
 			continue
 		var t: float = start + q * roundf((placed[k] - start) / q)
-		if k > 0 and t <= times[k - 1]:
-			t += q * ceilf((times[k - 1] - t) / q + 1e-6)
+		# Two events are never one report. The report before may have been
+		# reached by another sum (a run's own grid, or a step from the one
+		# before it) and lie a rounding error either side of this one: the
+		# same report still, so this event goes on the next.
+		if k > 0 and t <= times[k - 1] + SAME_REPORT * q:
+			t += q * ceilf((times[k - 1] - t) / q + SAME_REPORT)
 		while t > latest[k] and t - q > earliest[k] - LATENCY:
 			t -= q
 		if t > earliest[k] - LATENCY and t <= latest[k] and (k == 0 or t > times[k - 1]):
