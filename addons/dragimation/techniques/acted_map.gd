@@ -165,6 +165,9 @@ func build(
 			fixed.append(stops)
 			previous = s
 			arrived = t
+	# The release is the map's last tuple, whichever add made it: its own
+	# event's may have been refused (timed no later than the one before).
+	_fix_last(fixed)
 	if noise > 0.0:
 		map = _at_hand_rate(map, fixed)
 
