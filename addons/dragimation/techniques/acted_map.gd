@@ -6,7 +6,8 @@ extends RefCounted
 ## the stretch gets the time rested); a rest with Shift held is a held pose;
 ## across a stalled frame the pointer went on at its usual speed. A noisy
 ## pointer's events are read at the hand's rate (HAND_PERIOD), not the
-## pointer's, its rests, set-offs, arrivals, stalls and cusps as they are.
+## pointer's, its rests, set-offs, arrivals, stalls, cusps, a loop's seam
+## and its release as they are.
 
 const EventLog := preload("res://addons/dragimation/techniques/event_log.gd")
 const PathCusps := preload("res://addons/dragimation/techniques/path_cusps.gd")
@@ -25,6 +26,9 @@ const HAND_PERIOD: float = 1.0 / 120.0
 var map: DragimationTimeMap = DragimationTimeMap.new()
 ## The source times at which the map holds a pose for a pause with Shift held.
 var held_poses: PackedFloat64Array = PackedFloat64Array()
+## Where a looping clip's seam is among the events' sources (they run on
+## past it, loop_seam.gd): the clip's length; 0 when it does not loop.
+var seam: float = 0.0
 ## How far the events' sources strayed from the fit (s of source,
 ## PointerNoise.spread; 0 without the fit): the pointer's noise
 ## (pointer_noise.gd).
@@ -168,6 +172,8 @@ func build(
 	# The release is the map's last tuple, whichever add made it: its own
 	# event's may have been refused (timed no later than the one before).
 	_fix_last(fixed)
+	if seam > 0.0:
+		_fix_seam(map.get_source(), fixed, seam)
 	if noise > 0.0:
 		map = _at_hand_rate(map, fixed)
 
@@ -195,6 +201,16 @@ static func _set_off(
 static func _fix_last(fixed: Array[bool]) -> void:
 	if not fixed.is_empty():
 		fixed[-1] = true
+
+
+# The tuples either side of where source passes seam are fixed: the wrapped
+# map plays from when the hand crossed it, timed between those two.
+static func _fix_seam(source: PackedFloat64Array, fixed: Array[bool], seam: float) -> void:
+	for i: int in range(1, source.size()):
+		if source[i - 1] <= seam and source[i] > seam:
+			fixed[i - 1] = true
+			fixed[i] = true
+			return
 
 
 # map (not finalized) read at the hand's rate: each run of its tuples that

@@ -139,6 +139,7 @@ func _acted_map(
 	monotone: bool, still: StillStretches, cusps: PackedFloat64Array = PackedFloat64Array()
 ) -> ActedMap:
 	var acted: ActedMap = ActedMap.new()
+	acted.seam = loop_length
 	acted.build(_events, _shift, still, monotone, cusps)
 	_held_poses = acted.held_poses
 	_noise = acted.noise
