@@ -23,6 +23,39 @@ class AsSent:
 		return map
 
 
+## An acted map read at the hand's rate that checks the reading: one mark
+## (fixed or not) for every tuple of the map, and every fixed tuple in the
+## map read, exactly. Faults collects what broke either.
+class Checked:
+	extends ActedMap
+
+	## What broke since it was last cleared.
+	static var faults: PackedStringArray = PackedStringArray()
+
+	static func _at_hand_rate(map: DragimationTimeMap, fixed: Array[bool]) -> DragimationTimeMap:
+		if fixed.size() != map.size():
+			faults.append("%d marks for %d tuples" % [fixed.size(), map.size()])
+			return map
+		var out: DragimationTimeMap = ActedMap._at_hand_rate(map, fixed)
+		var source: PackedFloat64Array = map.get_source()
+		var playback: PackedFloat64Array = map.get_playback()
+		var read_source: PackedFloat64Array = out.get_source()
+		var read_playback: PackedFloat64Array = out.get_playback()
+		var j: int = 0
+		for i: int in source.size():
+			if not fixed[i]:
+				continue
+			while j < read_playback.size() and read_playback[j] < playback[i]:
+				j += 1
+			if (
+				j == read_playback.size()
+				or read_playback[j] != playback[i]
+				or read_source[j] != source[i]
+			):
+				faults.append("fixed tuple %d (%s, %s) not read" % [i, source[i], playback[i]])
+		return out
+
+
 ## A drag whose map is read as sent and not kept within the noise.
 class SentDrag:
 	extends DragimationDragPerformance
@@ -44,9 +77,20 @@ class SentDrag:
 		return map
 
 
-## A drag whose map is read at the hand's rate and not kept within the noise.
+## A drag whose map is read at the hand's rate (and checked) and not kept
+## within the noise.
 class ReadDrag:
 	extends DragimationDragPerformance
+
+	func _acted_map(
+		monotone: bool, still: StillStretches, cusps: PackedFloat64Array = PackedFloat64Array()
+	) -> ActedMap:
+		var acted: Checked = Checked.new()
+		acted.seam = loop_length
+		acted.build(_recorded(), _shift_spans(), still, monotone, cusps)
+		_keep_held_poses(acted.held_poses)
+		_noise = acted.noise
+		return acted
 
 	func _known(map: DragimationTimeMap) -> DragimationTimeMap:
 		return map
@@ -73,9 +117,20 @@ class SentScrub:
 		return map
 
 
-## A scrub whose map is read at the hand's rate and not kept within the noise.
+## A scrub whose map is read at the hand's rate (and checked) and not kept
+## within the noise.
 class ReadScrub:
 	extends DragimationScrubPerformance
+
+	func _acted_map(
+		monotone: bool, still: StillStretches, cusps: PackedFloat64Array = PackedFloat64Array()
+	) -> ActedMap:
+		var acted: Checked = Checked.new()
+		acted.seam = loop_length
+		acted.build(_recorded(), _shift_spans(), still, monotone, cusps)
+		_keep_held_poses(acted.held_poses)
+		_noise = acted.noise
+		return acted
 
 	func _known(map: DragimationTimeMap) -> DragimationTimeMap:
 		return map
@@ -98,6 +153,30 @@ func test_a_noisy_drag_at_many_rates() -> void:
 	for rate: float in [120.0, 240.0, 1000.0, 8000.0]:
 		_check({"jitter": 2.0, "rate": rate})
 		_check({"jitter": 0.5, "rate": rate, "ease": true})
+
+
+# The same hand through a pointer at 120 Hz to 8000 Hz, on the path and on
+# the timeline: the map the plugin keeps is of about one size (the 1.2x of
+# docs/KEPT_TIMING.md). A jitter that never steps the sources back (a drag's
+# at 1000 Hz; a scrub's of 0.5 px at 240 Hz) reads as no noise, and its map
+# is kept event for event, growing with the rate.
+func test_a_jitter_read_as_no_noise_keeps_a_map_of_about_one_size_at_any_rate() -> void:
+	for scrub: bool in [false, true]:
+		for jitter: float in [0.5, 2.0]:
+			var sizes: Dictionary = {}
+			for rate: float in [120.0, 240.0, 1000.0, 8000.0]:
+				var three: Array = _check({"scrub": scrub, "jitter": jitter, "rate": rate})
+				if not three.is_empty():
+					sizes[rate] = [three[0].size(), three[4]]
+			print("  scrub %s, jitter %s: [kept tuples, noise] by rate %s" % [scrub, jitter, sizes])
+			for rate: float in sizes:
+				assert_true(
+					sizes[rate][0] <= 1.2 * sizes.get(120.0, [0])[0],
+					(
+						"scrub %s, jitter %s px at %s Hz: %d tuples kept, %d at 120 Hz"
+						% [scrub, jitter, rate, sizes[rate][0], sizes.get(120.0, [0])[0]]
+					)
+				)
 
 
 func test_two_events_at_one_time_at_the_release() -> void:
@@ -228,6 +307,10 @@ func test_re_acting_a_part_and_stops() -> void:
 func test_a_bouncing_path_with_a_cusp() -> void:
 	_check({"jitter": 2.0, "vee": true})
 	_check({"jitter": 0.5, "vee": true, "rate": 8000.0})
+	# Noisy, and the cusp crossed is timed (a tuple of its own).
+	_check({"jitter": 1.0, "vee": true})
+	_check({"jitter": 1.0, "vee": true, "ease": true})
+	_check({"jitter": 0.5, "vee": true, "rate": 4000.0})
 
 
 func test_a_noisy_scrub_with_shift_pauses() -> void:
@@ -263,6 +346,7 @@ func _check(options: Dictionary) -> Array:
 	)
 	var reader: DragimationPerformance = ReadScrub.new() if scrub else ReadDrag.new()
 	var sender: DragimationPerformance = SentScrub.new() if scrub else SentDrag.new()
+	Checked.faults = PackedStringArray()
 	var maps: Array[DragimationTimeMap] = []
 	for performance: DragimationPerformance in [plugin, reader, sender]:
 		maps.append(_act(performance, options))
@@ -276,6 +360,7 @@ func _check(options: Dictionary) -> Array:
 		)
 	if maps.has(null):
 		return []
+	assert_eq(Checked.faults, PackedStringArray(), "read at the hand's rate: %s" % options)
 	var kept: DragimationTimeMap = maps[0]
 	var read: DragimationTimeMap = maps[1]
 	var sent: DragimationTimeMap = maps[2]
