@@ -65,6 +65,15 @@ func build(
 	if monotone:
 		var fitted: PackedFloat64Array = map.fit_non_decreasing(values, at)
 		noise = PointerNoise.spread(values, fitted)
+		if events.was_fitted():
+			# A fit of the whole performance made the sources: what the
+			# events showed strays from it by the pointer's noise, however
+			# non-decreasing the fit already was.
+			var shown: PackedFloat64Array = events.shown()
+			var strayed: PackedFloat64Array = PackedFloat64Array()
+			for i: int in picked:
+				strayed.append(shown[i])
+			noise = maxf(noise, PointerNoise.jitter(strayed, fitted))
 		values = fitted
 	var loose: Array[bool] = []
 	var all_loose: Array[bool] = events.loose()

@@ -9,6 +9,8 @@ const EventTiming := preload("res://addons/dragimation/techniques/event_timing.g
 
 var _timing: EventTiming = EventTiming.new()
 var _sources: PackedFloat64Array = PackedFloat64Array()
+# The source each event showed before a fit replaced it (empty: none did).
+var _shown: PackedFloat64Array = PackedFloat64Array()
 var _counts: Array[bool] = []
 var _positions: PackedVector2Array = PackedVector2Array()
 var _moving: bool = false
@@ -32,6 +34,7 @@ func set_along_bar(along: bool) -> void:
 func start(source: float, arrival: float, burst: int, at: Vector2) -> void:
 	_timing.clear()
 	_sources = PackedFloat64Array()
+	_shown = PackedFloat64Array()
 	_counts = []
 	_positions = PackedVector2Array()
 	_moving = false
@@ -65,9 +68,26 @@ func source(i: int) -> float:
 
 
 ## Replaces every event's source time (values: one per event), as a fit of
-## the whole performance gives them.
-func set_sources(values: PackedFloat64Array) -> void:
+## the whole performance gives them; shown: what each event showed itself,
+## unfitted (one per event; empty: values are what the events showed).
+func set_sources(
+	values: PackedFloat64Array, shown: PackedFloat64Array = PackedFloat64Array()
+) -> void:
+	_shown = shown if shown.size() == values.size() else PackedFloat64Array()
 	_sources = values
+
+
+## Whether a fit of the whole performance made the events' sources
+## (set_sources with what they showed).
+func was_fitted() -> bool:
+	return not _shown.is_empty() and _shown.size() == _sources.size()
+
+
+## The source time each event showed itself, before a fit of the whole
+## performance (set_sources) replaced it: how far the fit is from these is
+## the pointer's noise.
+func shown() -> PackedFloat64Array:
+	return _shown if _shown.size() == _sources.size() else _sources
 
 
 ## Replaces event i's source time.

@@ -14,6 +14,11 @@ const MOST: float = 0.001
 ## The share of the noise (in playback) a map is kept within: half, so the
 ## map stays well inside the spread of the events it was acted with.
 const SHARE: float = 0.5
+## The least noise (s of source) jitter() reads as the pointer's: a fit
+## that strays from what the events showed by less, from one event to the
+## next, does so by its own rounding (its band, the path's samples, a hand
+## that cuts the path's corners), finer than any key could show (MOST).
+const LEAST: float = MOST
 ## The events a run of spread() holds: enough to show the noise, few
 ## enough that going back once leaves most runs as they were.
 const BLOCK: int = 32
@@ -38,6 +43,28 @@ static func spread(values: PackedFloat64Array, fitted: PackedFloat64Array) -> fl
 		runs.append(sqrt(sum / (to - from)))
 	runs.sort()
 	return runs[runs.size() / 2]
+
+
+## How far shown (what each event showed) strayed from fitted (a fit of
+## the whole performance made of them) from one event to the next: the
+## root mean square of the change of shown minus fitted from each event to
+## the next, over each run of BLOCK events, divided by the square root of
+## two (a jitter of its own at each event changes by that much more), the
+## median of those runs (0 when they are the same, fewer than two or the
+## median is below LEAST). From
+## one event to the next, because a hand that strays from the fit on
+## purpose (going back along the path, cutting a corner) strays smoothly,
+## which a pointer's noise does not.
+static func jitter(shown: PackedFloat64Array, fitted: PackedFloat64Array) -> float:
+	if shown.size() < 2:
+		return 0.0
+	var steps: PackedFloat64Array = PackedFloat64Array()
+	var zero: PackedFloat64Array = PackedFloat64Array()
+	for i: int in range(1, shown.size()):
+		steps.append(((shown[i] - fitted[i]) - (shown[i - 1] - fitted[i - 1])) / sqrt(2.0))
+		zero.append(0.0)
+	var strayed: float = spread(steps, zero)
+	return strayed if strayed >= LEAST else 0.0
 
 
 ## The playback tolerance (s) map (finalized) is known within when its

@@ -18,8 +18,11 @@ constexpr double kRhoPerLambda = 30.0;
 // The path's speed at an event is measured over this many samples either side.
 constexpr std::size_t kSpeedSamples = 3;
 // An interval between events longer than this many usual ones is a rest
-// (performance.gd's REST_PERIODS).
+// (rests_and_stalls.gd's REST_PERIODS), if it is also longer than
+// kRestSeconds (its REST_SECONDS): a fast pointer that sends nothing while
+// the hand crosses a pixel has not rested.
 constexpr double kRestGaps = 2.5;
+constexpr double kRestSeconds = 0.02;
 
 // The pentadiagonal matrix I + rho D^T D (D's rows a, b, c), factored once
 // (Cholesky, band 2).
@@ -145,7 +148,7 @@ std::vector<double> trend_filter(const std::vector<double> &t, const std::vector
 	std::vector<double> z(m - 2, 0.0);
 	std::vector<double> u(m - 2, 0.0);
 	std::vector<double> rhs(m);
-	const double limit = kTolerance * std::sqrt(static_cast<double>(m));
+	const double limit = kTolerance * std::sqrt(static_cast<double>(m)) * std::min(1.0, typical * 120.0);
 	for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
 		rhs = y;
 		for (std::size_t k = 0; k + 2 < m; ++k) {
@@ -224,7 +227,7 @@ std::vector<double> trend_times(const MotionPath &path, const std::vector<double
 	// last event keep their times.
 	std::size_t begin = 1;
 	for (std::size_t i = 2; i <= n; ++i) {
-		if (i < n && !(event_times[i] - event_times[i - 1] > kRestGaps * usual)) {
+		if (i < n && !(event_times[i] - event_times[i - 1] > std::max(kRestGaps * usual, kRestSeconds))) {
 			continue;
 		}
 		const std::size_t end = i == n ? n - 1 : i;

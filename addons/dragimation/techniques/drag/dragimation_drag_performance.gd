@@ -166,7 +166,9 @@ func finish(t0: float, t1: float) -> DragimationTimeMap:
 		# The projector fits nothing it cannot (see fit_times): the live
 		# projections stand.
 		if sources.size() == events.size():
-			events.set_sources(sources)
+			# What the fit made of the events is measured against what each
+			# showed: the pointer's noise (ActedMap.noise).
+			events.set_sources(sources, _projector.raw_times() if fit_band > 0.0 else sources)
 		_reach_end()
 		map = _acted_map(true, _still, _cusps).map
 	return _finish_map(
