@@ -1,0 +1,113 @@
+extends "res://tests/runner/test_case.gd"
+## The ties between reports (EventTiming.SAME_REPORT, RestsAndStalls.SAME_TIME)
+## hold at a clock far from zero: the demo game's recorded drag and sketch
+## takes (tools/bench/data), replayed with the clock reading 40 to 10^6 s
+## at the press (an editor open for days), give the keys they give at 0.
+
+const DATA: String = "res://tools/bench/data"
+## Where the game's clock may read at the press, in seconds.
+const READINGS: Array[float] = [40.0, 1e4, 1e5, 1e6]
+## Keys this close (frames) are the same key: at 10^6 s a time carries
+## about 1e-10 s of rounding, the stroke's single-precision points their own.
+const SAME_FRAMES: float = 1e-3
+const PROXIMITY_PX: float = 32.0
+
+
+func test_the_drag_times_the_same_with_the_clock_far_from_zero() -> void:
+	_check("game_drag", false)
+
+
+func test_the_sketch_times_the_same_with_the_clock_far_from_zero() -> void:
+	_check("game_sketch", true)
+
+
+func _check(folder: String, sketched: bool) -> void:
+	var dir: String = DATA.path_join(folder)
+	var path: Dictionary = _json(dir.path_join("path.json"))
+	var takes: int = 0
+	for file: String in DirAccess.get_files_at(dir):
+		if not (file.begins_with("trial_") and file.ends_with(".json")):
+			continue
+		takes += 1
+		var trial: Dictionary = _json(dir.path_join(file))
+		var first: PackedFloat64Array = _keys(path, trial, 0.0, sketched)
+		assert_false(first.is_empty(), "%s %s gave a map with the clock at 0" % [folder, file])
+		for reading: float in READINGS:
+			var keys: PackedFloat64Array = _keys(path, trial, reading, sketched)
+			assert_eq(keys.size(), first.size(), "%s %s at %s s" % [folder, file, reading])
+			for k: int in mini(keys.size(), first.size()):
+				assert_almost_eq(
+					keys[k],
+					first[k],
+					SAME_FRAMES,
+					"%s %s key %d at %s s" % [folder, file, k, reading]
+				)
+	assert_gt(takes, 5, "the recorded takes were read")
+
+
+# Each key's signed error in frames of the take replayed with reading added
+# to every time (empty: no map).
+func _keys(
+	path: Dictionary, trial: Dictionary, reading: float, sketched: bool
+) -> PackedFloat64Array:
+	var points: PackedVector2Array = PackedVector2Array()
+	for p: Array in path.points:
+		points.append(Vector2(p[0], p[1]))
+	var times: PackedFloat64Array = PackedFloat64Array(path.times)
+	var map: DragimationTimeMap = (
+		_sketched(times, points, trial.events, reading, path.length)
+		if sketched
+		else _dragged(times, points, trial.events, reading, path.length)
+	)
+	var out: PackedFloat64Array = PackedFloat64Array()
+	if map == null:
+		return out
+	for k: int in path.source_keys.size():
+		out.append((map.playback_at(path.source_keys[k]) - path.target[k]) * path.fps)
+	return out
+
+
+# The sketch's map of the take's events (null: none).
+func _sketched(
+	times: PackedFloat64Array,
+	points: PackedVector2Array,
+	events: Array,
+	reading: float,
+	length: float
+) -> DragimationTimeMap:
+	var sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
+	var press: Array = events[0]
+	if not sketch.setup(times, points):
+		return null
+	if not sketch.begin(Vector2(press[3], press[4]), press[1] + reading, int(press[2])):
+		return null
+	for e: Array in events.slice(1, events.size() - 1):
+		sketch.motion(Vector2(e[3], e[4]), e[1] + reading, int(e[2]))
+	if not sketch.end_stroke() or not sketch.is_matched():
+		return null
+	return sketch.finish(0.0, length)
+
+
+# The drag's map of the take's events (null: none).
+func _dragged(
+	times: PackedFloat64Array,
+	points: PackedVector2Array,
+	events: Array,
+	reading: float,
+	length: float
+) -> DragimationTimeMap:
+	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+	drag.proximity_radius = PROXIMITY_PX
+	var press: Array = events[0]
+	if not drag.setup(times, points):
+		return null
+	if not drag.begin(Vector2(press[3], press[4]), 0.0, press[1] + reading, int(press[2])):
+		return null
+	for e: Array in events.slice(1, events.size() - 1):
+		drag.motion(Vector2(e[3], e[4]), e[1] + reading, int(e[2]))
+	return drag.finish(0.0, length)
+
+
+func _json(file: String) -> Dictionary:
+	var parsed: Variant = JSON.parse_string(FileAccess.get_file_as_string(file))
+	return parsed if parsed is Dictionary else {}
