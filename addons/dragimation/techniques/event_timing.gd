@@ -512,9 +512,11 @@ func _on_report_clock(
 		# same report still, so this event goes on the next.
 		if k > 0 and t <= times[k - 1] + SAME_REPORT * q:
 			t += q * ceilf((times[k - 1] - t) / q + SAME_REPORT)
+		# Stepped back into its window it may land on that report again.
 		while t > latest[k] and t - q > earliest[k] - LATENCY:
 			t -= q
-		if t > earliest[k] - LATENCY and t <= latest[k] and (k == 0 or t > times[k - 1]):
+		var after: bool = k == 0 or t > times[k - 1] + SAME_REPORT * q
+		if t > earliest[k] - LATENCY and t <= latest[k] and after:
 			times[k] = t
 
 
