@@ -243,10 +243,10 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 	for k: int in count:
 		for i: int in range(starts[k], starts[k + 1]):
 			lengths[i] = windows[k]
-	# The bursts whose events a report apart need more than their windows.
-	var overfull: Array[bool] = []
+	# By burst, how many times its window its events a report apart need
+	# where that is more than the window (0: it holds them).
+	var overfull: PackedFloat64Array = PackedFloat64Array()
 	overfull.resize(count)
-	overfull.fill(false)
 	var j: int = 0
 	while j < count:
 		var first: int = starts[j]
@@ -304,7 +304,7 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 		):
 			spans.fill(p)
 			fill = Fill.END
-			overfull[j] = true
+			overfull[j] = maxf(n - 1, n if _after_press(starts, j) else 0) * p / window
 		var at: float = arrived - window
 		if fill == Fill.END:
 			at = arrived
@@ -325,14 +325,23 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 # placed later than a report before it (a frame that takes long to handle
 # its events after reading them, as the one with the press does) they move
 # back to end a report before it. A button event last is no report, so it
-# may come closer.
+# may come closer. Motions that need more than LATE_FULL times their window
+# (more than a period read a little off can make of it) reach back past the
+# frame before, so each burst before them that now ends too late moves back
+# too, to end before the one after it, a report before where it ends in a
+# motion: the events stay in the order they came, a report apart.
 func _before_overfull(
-	out: PackedFloat64Array, starts: PackedInt32Array, overfull: Array[bool], p: float
+	out: PackedFloat64Array, starts: PackedInt32Array, overfull: PackedFloat64Array, p: float
 ) -> void:
+	var reaching: bool = false
 	for b: int in range(overfull.size() - 1, 0, -1):
+		var pushed: bool = overfull[b] > 0.0 or reaching
+		reaching = reaching or overfull[b] > LATE_FULL
 		var last: int = starts[b] - 1
-		var room: float = out[starts[b]] - p
-		if not overfull[b] or not _motions[last] or out[last] <= room:
+		var room: float = out[starts[b]] - (p if _motions[last] else SAME_REPORT * p)
+		var moves: bool = _motions[last] or reaching
+		if not pushed or not moves or out[last] <= room:
+			reaching = false
 			continue
 		var back: float = out[last] - room
 		for i: int in range(starts[b - 1], starts[b]):
