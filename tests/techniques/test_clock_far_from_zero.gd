@@ -111,3 +111,61 @@ func _dragged(
 func _json(file: String) -> Dictionary:
 	var parsed: Variant = JSON.parse_string(FileAccess.get_file_as_string(file))
 	return parsed if parsed is Dictionary else {}
+
+
+func test_a_drag_and_a_sketch_at_1000_and_60_hz_time_the_same_far_from_zero() -> void:
+	# A whole-pixel pointer easing along x, handed over by 60 fps frames
+	# (the press frame late): the clock at 1e6 s gives the keys of 0 s.
+	var times: PackedFloat64Array = PackedFloat64Array()
+	var points: PackedVector2Array = PackedVector2Array()
+	for i: int in 201:
+		times.append(i / 200.0)
+		points.append(_eased(i / 200.0))
+	for rate: float in [1000.0, 125.0, 60.0]:
+		for sketched: bool in [false, true]:
+			var first: PackedFloat64Array = _synthetic(times, points, rate, 0.0, sketched)
+			var what: String = "%s at %s Hz" % ["sketch" if sketched else "drag", rate]
+			assert_false(first.is_empty(), what + ": a map with the clock at 0")
+			for reading: float in [1e5, 1e6]:
+				var keys: PackedFloat64Array = _synthetic(times, points, rate, reading, sketched)
+				assert_eq(keys.size(), first.size(), "%s at %s s" % [what, reading])
+				for k: int in mini(keys.size(), first.size()):
+					assert_almost_eq(
+						keys[k], first[k], SAME_FRAMES, "%s key %d at %s s" % [what, k, reading]
+					)
+
+
+# The playback of source keys 0, 0.25 .. 1 of a drag or sketch along the
+# eased path at report rate rate, the clock reading reading at the press,
+# the hand setting off 0.1 s after it and taking 1.5 s (empty: no map).
+func _synthetic(
+	times: PackedFloat64Array,
+	points: PackedVector2Array,
+	rate: float,
+	reading: float,
+	sketched: bool
+) -> PackedFloat64Array:
+	var events: Array = [[1, 0.0, 0, points[0].x, points[0].y]]
+	var frame: float = 1.0 / 60.0
+	for k: int in range(1, roundi(1.5 * rate) + 1):
+		var made: float = 0.1 + k / rate
+		var at: Vector2 = _eased(minf(k / (1.5 * rate), 1.0)).round()
+		var id: int = ceili(made / frame + 0.3)
+		events.append([0, id * frame + 0.002, id, at.x, at.y])
+	events.append([1, events[-1][1], events[-1][2], events[-1][3], events[-1][4]])
+	var map: DragimationTimeMap = (
+		_sketched(times, points, events, reading, 1.0)
+		if sketched
+		else _dragged(times, points, events, reading, 1.0)
+	)
+	var out: PackedFloat64Array = PackedFloat64Array()
+	if map == null:
+		return out
+	for k: int in 5:
+		out.append(map.playback_at(k / 4.0) * 30.0)
+	return out
+
+
+# Where the eased feature is at source s (0..1): smoothstep along x.
+func _eased(s: float) -> Vector2:
+	return Vector2(100.0 + 300.0 * s * s * (3.0 - 2.0 * s), 200.0)
