@@ -22,7 +22,9 @@ extends RefCounted
 ## - a burst of more motions than its window holds a report apart began
 ##   before the window (the frame before read its events a while before it
 ##   handled them): they go a report apart up to its arrival, and the burst
-##   before ends a report before them.
+##   before ends a report before them (and each burst before that one, where
+##   they need more than LATE_FULL times their window, so the events stay
+##   in order).
 ##
 ## A frame handed over with no event is not seen, but the frame numbers
 ## show it: a burst after empty frames happened in its last frame. Without
