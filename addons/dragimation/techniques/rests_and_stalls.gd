@@ -23,6 +23,14 @@ const STALL_STEPS: float = 4.0
 ## Events no more than this many event periods apart are reports one after
 ## the other (the event clock places each within half a report).
 const REPORT_GAP: float = 1.5
+## The longest a hand setting off from rest is taken to stay in its press
+## pixel (s): reports there for longer are a resting hand's tremor on a
+## mouse that reports within a pixel, which tells nothing of when it set
+## off. Losing a rest to them costs its whole length; a slow start that
+## lingers longer loses only the bound its reports would give (a hand's
+## slow starts stay in their pixel for less; a shorter rest is not told
+## from one).
+const MOST_IN_PRESS_PIXEL: float = 0.2
 ## Times closer than this (seconds) are one time: sums that reach one
 ## time differently differ by a rounding error.
 const SAME_TIME: float = 1e-9
@@ -140,6 +148,8 @@ static func moving_since(times: PackedFloat64Array, first: int, period: float) -
 		return NAN
 	while k > 1 and times[k] - times[k - 1] <= REPORT_GAP * period:
 		k -= 1
+	if times[first] - times[k] > MOST_IN_PRESS_PIXEL:
+		return NAN
 	return times[k]
 
 

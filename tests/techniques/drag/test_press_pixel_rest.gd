@@ -3,18 +3,23 @@ extends "res://tests/runner/test_case.gd"
 ## within the press pixel every period while it rests (a high-resolution
 ## mouse under a hand's tremor: Godot on X11 hands over a motion for every
 ## report, also within a pixel), then sets off slowly as in
-## test_slow_frame_press.gd. RestsAndStalls.moving_since reads reports a
-## period apart at the press pixel as the hand moving, so the departure goes
-## to the first of them, at the press, and the rest is lost. After rests of
-## 0.3 and 0.6 s, longer than any slow start takes to leave its pixel, the
-## departure should still be where the hand set off. (A 0.05 s rest is left
-## out: within a pixel it cannot be told from a slow start.)
+## test_slow_frame_press.gd. Reports at the press pixel a period apart read
+## as the hand moving (RestsAndStalls.moving_since) put the departure at the
+## first of them, at the press, and lost the rest (keys 7-14 frames off).
+## Within a pixel a rest cannot be told from a slow start, so reports there
+## for longer than a start takes to leave its pixel tell nothing of the
+## departure, which is read back from the pace of the first pixels away
+## (not within the quarter frame the reports give a slow start after a
+## silent rest: docs/PRECISION.md).
 
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const TARGET_KEYS: Array[float] = [0.0, 0.75, 1.2, 1.65, 2.3]
 const FPS: float = 30.0
-const QUARTER_FRAME: float = 0.25
+## The most a kept rest's keys are off (frames): a rest lost puts them its
+## whole length off (9 and 18 frames here); kept, the departure is read back
+## from the pace of the first pixels away, within a frame and a half.
+const KEPT: float = 1.5
 ## The mouse's report period.
 const REPORT: float = 0.01
 ## The game's frame.
@@ -30,20 +35,20 @@ const START: Vector2 = Vector2(350.3, 389.0)
 const LENGTH: float = 356.0
 
 
-func test_a_rest_reported_within_the_press_pixel_stays_a_rest() -> void:
+func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
 	for pause: float in [0.3, 0.6]:
 		for exact: bool in [true, false]:
 			var errors: PackedFloat64Array = _dragged(pause, exact)
 			var what: String = "after a %s s rest (%s)" % [pause, "exact" if exact else "frames"]
 			assert_false(errors.is_empty(), what + ": a map")
-			assert_lt(_mean(errors), QUARTER_FRAME, what + ": mean key error")
+			assert_lt(_mean(errors), KEPT, what + ": mean key error")
 
 
 # Each key's signed error in frames of the drag whose hand rested pause s
 # after the press, reporting, and went on at the target timing (empty: no
 # map); exact: each event handed over on its own when it was made,
 # otherwise by the game's frames.
-func _dragged(pause: float, exact: bool = false) -> PackedFloat64Array:
+func _dragged(pause: float, exact: bool) -> PackedFloat64Array:
 	var times: PackedFloat64Array = PackedFloat64Array()
 	var points: PackedVector2Array = PackedVector2Array()
 	for i: int in 961:

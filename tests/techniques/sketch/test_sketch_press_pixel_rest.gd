@@ -2,15 +2,18 @@ extends "res://tests/runner/test_case.gd"
 ## The sketch's side of test_press_pixel_rest.gd: the pen rests 0.3 / 0.6 s
 ## after the press while the mouse reports within the press pixel every
 ## period (a high-resolution mouse under a held hand's tremor), then the
-## stroke sets off slowly as in test_sketch_press_pixel_reports.gd. The
-## departure read from the reports at the press pixel
-## (RestsAndStalls.moving_since) should still be where the hand set off.
+## stroke sets off slowly as in test_sketch_press_pixel_reports.gd. Those
+## reports lost the rest when read as the hand moving
+## (RestsAndStalls.moving_since); the keys must come out as from a mouse
+## that reports only a new pixel.
 
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const TARGET_KEYS: Array[float] = [0.0, 0.75, 1.2, 1.65, 2.3]
 const FPS: float = 30.0
-const QUARTER_FRAME: float = 0.25
+## How much worse (frames) than a mouse that shows nothing within a pixel
+## the reports of a resting hand may make the keys: none beyond rounding.
+const SAME_ERROR: float = 0.02
 ## The mouse's report period.
 const REPORT: float = 0.01
 ## Where the feature starts, and how far it goes along x over the clip.
@@ -29,20 +32,26 @@ const PRESS_HANDLED: float = 0.012
 const HANDLED: float = 0.003
 
 
-func test_a_rest_reported_within_the_press_pixel_stays_a_rest() -> void:
+func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
 	for pause: float in [0.3, 0.6]:
 		for framed: bool in [false, true]:
-			var errors: PackedFloat64Array = _sketched(pause, framed)
+			var errors: PackedFloat64Array = _sketched(pause, framed, true)
+			var unseen: PackedFloat64Array = _sketched(pause, framed, false)
 			var what: String = "after a %s s rest (%s)" % [pause, "frames" if framed else "exact"]
-			assert_false(errors.is_empty(), what + ": a map")
-			assert_lt(_mean(errors), QUARTER_FRAME, what + ": mean key error")
+			assert_false(errors.is_empty() or unseen.is_empty(), what + ": a map")
+			assert_lt(
+				_mean(errors),
+				_mean(unseen) + SAME_ERROR,
+				what + ": mean key error against a mouse that reports only a new pixel"
+			)
 
 
 # Each key's signed error in frames of the sketch whose hand rested pause s
 # after the press, reporting, and drew the path's shape at the target timing, each
 # report an event at its own time, or handed over in the game's frames
-# (framed; empty: no map).
-func _sketched(pause: float, framed: bool = false) -> PackedFloat64Array:
+# (framed; empty: no map); within: the mouse reports every period, also
+# within a pixel, otherwise only a new pixel.
+func _sketched(pause: float, framed: bool, within: bool) -> PackedFloat64Array:
 	var times: PackedFloat64Array = PackedFloat64Array()
 	var points: PackedVector2Array = PackedVector2Array()
 	for i: int in 961:
@@ -55,14 +64,17 @@ func _sketched(pause: float, framed: bool = false) -> PackedFloat64Array:
 		return out
 	var made: PackedFloat64Array = PackedFloat64Array([0.0])
 	var where: PackedVector2Array = PackedVector2Array([_pen(0.0).round()])
-	# The rest: a report every period at the press pixel.
-	for r: int in range(1, roundi(pause / REPORT) + 1):
+	# The rest: a report every period at the press pixel (none from a
+	# mouse that reports only a new pixel).
+	for r: int in range(1, roundi(pause / REPORT) + 1 if within else 1):
 		made.append(r * REPORT)
 		where.append(_pen(0.0).round())
 	for k: int in range(1, roundi(TARGET_KEYS[-1] / REPORT) + 1):
 		var acted: float = k * REPORT
-		made.append(pause + acted)
-		where.append(_pen(TargetTiming.source_at(acted, TARGET_KEYS, SOURCE_KEYS)).round())
+		var at: Vector2 = _pen(TargetTiming.source_at(acted, TARGET_KEYS, SOURCE_KEYS)).round()
+		if within or at != where[-1]:
+			made.append(pause + acted)
+			where.append(at)
 	# Each event is read by the first frame after it was made.
 	var frame: int = 0
 	var read: float = PRESS_READ
