@@ -22,7 +22,9 @@ extends RefCounted
 ## - a burst of more motions than its window holds a report apart began
 ##   before the window (the frame before read its events a while before it
 ##   handled them): they go a report apart up to its arrival, and the burst
-##   before ends a report before them.
+##   before ends a report before them (and each burst before that one, where
+##   they need more than LATE_FULL times their window, so the events stay
+##   in order).
 ##
 ## A frame handed over with no event is not seen, but the frame numbers
 ## show it: a burst after empty frames happened in its last frame. Without
@@ -243,10 +245,10 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 	for k: int in count:
 		for i: int in range(starts[k], starts[k + 1]):
 			lengths[i] = windows[k]
-	# The bursts whose events a report apart need more than their windows.
-	var overfull: Array[bool] = []
+	# By burst, how many times its window its events a report apart need
+	# where that is more than the window (0: it holds them).
+	var overfull: PackedFloat64Array = PackedFloat64Array()
 	overfull.resize(count)
-	overfull.fill(false)
 	var j: int = 0
 	while j < count:
 		var first: int = starts[j]
@@ -304,7 +306,7 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 		):
 			spans.fill(p)
 			fill = Fill.END
-			overfull[j] = true
+			overfull[j] = maxf(n - 1, n if _after_press(starts, j) else 0) * p / window
 		var at: float = arrived - window
 		if fill == Fill.END:
 			at = arrived
@@ -325,14 +327,23 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 # placed later than a report before it (a frame that takes long to handle
 # its events after reading them, as the one with the press does) they move
 # back to end a report before it. A button event last is no report, so it
-# may come closer.
+# may come closer. Motions that need more than LATE_FULL times their window
+# (more than a period read a little off can make of it) reach back past the
+# frame before, so each burst before them that now ends too late moves back
+# too, to end before the one after it, a report before where it ends in a
+# motion: the events stay in the order they came, a report apart.
 func _before_overfull(
-	out: PackedFloat64Array, starts: PackedInt32Array, overfull: Array[bool], p: float
+	out: PackedFloat64Array, starts: PackedInt32Array, overfull: PackedFloat64Array, p: float
 ) -> void:
+	var reaching: bool = false
 	for b: int in range(overfull.size() - 1, 0, -1):
+		var pushed: bool = overfull[b] > 0.0 or reaching
+		reaching = reaching or overfull[b] > LATE_FULL
 		var last: int = starts[b] - 1
-		var room: float = out[starts[b]] - p
-		if not overfull[b] or not _motions[last] or out[last] <= room:
+		var room: float = out[starts[b]] - (p if _motions[last] else SAME_REPORT * p)
+		var moves: bool = _motions[last] or reaching
+		if not pushed or not moves or out[last] <= room:
+			reaching = false
 			continue
 		var back: float = out[last] - room
 		for i: int in range(starts[b - 1], starts[b]):
@@ -512,9 +523,11 @@ func _on_report_clock(
 		# same report still, so this event goes on the next.
 		if k > 0 and t <= times[k - 1] + SAME_REPORT * q:
 			t += q * ceilf((times[k - 1] - t) / q + SAME_REPORT)
+		# Stepped back into its window it may land on that report again.
 		while t > latest[k] and t - q > earliest[k] - LATENCY:
 			t -= q
-		if t > earliest[k] - LATENCY and t <= latest[k] and (k == 0 or t > times[k - 1]):
+		var after: bool = k == 0 or t > times[k - 1] + SAME_REPORT * q
+		if t > earliest[k] - LATENCY and t <= latest[k] and after:
 			times[k] = t
 
 
