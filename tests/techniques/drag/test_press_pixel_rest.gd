@@ -12,16 +12,11 @@ extends "res://tests/runner/test_case.gd"
 ## (not within the quarter frame the reports give a slow start after a
 ## silent rest: docs/PRECISION.md).
 
-const TargetTiming := preload("res://tests/support/target_timing.gd")
-const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
-const TARGET_KEYS: Array[float] = [0.0, 0.75, 1.2, 1.65, 2.3]
-const FPS: float = 30.0
+const PressReports := preload("res://tests/support/press_reports.gd")
 ## The most a kept rest's keys are off (frames): a rest lost puts them its
 ## whole length off (9 and 18 frames here); kept, the departure is read back
 ## from the pace of the first pixels away, within a frame and a half.
 const KEPT: float = 1.5
-## The mouse's report period.
-const REPORT: float = 0.01
 ## The game's frame.
 const FRAME: float = 0.11
 ## How long after the press the frame that handles it reads its events...
@@ -29,10 +24,6 @@ const PRESS_READ: float = 0.075
 ## ...and how long after that it handles them; other frames handle theirs
 ## at once.
 const PRESS_HANDLED: float = 0.02
-const HANDLED: float = 0.003
-## Where the feature starts, and how far it goes along x over the clip.
-const START: Vector2 = Vector2(350.3, 389.0)
-const LENGTH: float = 356.0
 
 
 func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
@@ -41,7 +32,7 @@ func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
 			var errors: PackedFloat64Array = _dragged(pause, exact)
 			var what: String = "after a %s s rest (%s)" % [pause, "exact" if exact else "frames"]
 			assert_false(errors.is_empty(), what + ": a map")
-			assert_lt(_mean(errors), KEPT, what + ": mean key error")
+			assert_lt(PressReports.mean(errors), KEPT, what + ": mean key error")
 
 
 # Each key's signed error in frames of the drag whose hand rested pause s
@@ -49,61 +40,21 @@ func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
 # map); exact: each event handed over on its own when it was made,
 # otherwise by the game's frames.
 func _dragged(pause: float, exact: bool) -> PackedFloat64Array:
-	var times: PackedFloat64Array = PackedFloat64Array()
-	var points: PackedVector2Array = PackedVector2Array()
-	for i: int in 961:
-		var s: float = 2.0 * i / 960.0
-		times.append(s)
-		points.append(_at(s))
+	var path: Array = PressReports.path()
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
 	drag.proximity_radius = 32.0
-	if not drag.setup(times, points):
+	if not drag.setup(path[0], path[1]):
 		return PackedFloat64Array()
-	# The press at 0, then a report every period from the set-off on, the
-	# last where the hand arrives at the end.
+	# The press at 0, the rest (a report every period at the press pixel),
+	# then a report every period from the set-off on, the last where the
+	# hand arrives at the end.
 	var made: PackedFloat64Array = PackedFloat64Array([0.0])
-	var where: PackedVector2Array = PackedVector2Array([START.round()])
-	# The rest: a report every period at the press pixel.
-	for r: int in range(1, roundi(pause / REPORT) + 1):
-		made.append(r * REPORT)
-		where.append(START.round())
-	for k: int in range(1, roundi(TARGET_KEYS[-1] / REPORT) + 1):
-		var acted: float = k * REPORT
-		made.append(pause + acted)
-		where.append(_at(TargetTiming.source_at(acted, TARGET_KEYS, SOURCE_KEYS)).round())
-	# Each event is read by the first frame after it was made.
-	var frame: int = 0
-	var read: float = PRESS_READ
-	var handled: Array = [[], []]
-	for i: int in made.size():
-		while made[i] > read:
-			frame += 1
-			read += FRAME
-		var late: float = PRESS_HANDLED if frame == 0 else HANDLED
-		handled[0].append(made[i] if exact else read + late + 1e-5 * i)
-		handled[1].append(-1 if exact else frame)
+	var where: PackedVector2Array = PackedVector2Array([PressReports.START.round()])
+	PressReports.add_rest(made, where, pause, PressReports.START.round())
+	PressReports.add_acting(made, where, pause, PressReports.at)
+	var handled: Array = PressReports.handed_over(made, not exact, FRAME, PRESS_READ, PRESS_HANDLED)
 	if not drag.begin(where[0], 0.0, handled[0][0], handled[1][0]):
 		return PackedFloat64Array()
 	for i: int in range(1, made.size()):
 		drag.motion(where[i], handled[0][i], handled[1][i])
-	var map: DragimationTimeMap = drag.finish(0.0, SOURCE_KEYS[-1])
-	var out: PackedFloat64Array = PackedFloat64Array()
-	if map == null:
-		return out
-	for k: int in SOURCE_KEYS.size():
-		out.append((map.playback_at(SOURCE_KEYS[k]) - TARGET_KEYS[k]) * FPS)
-	return out
-
-
-# Where the feature is at source time s: it eases out of the start and into
-# the end along x (smoothstep over the clip).
-func _at(s: float) -> Vector2:
-	var u: float = clampf(s / SOURCE_KEYS[-1], 0.0, 1.0)
-	return START + Vector2(LENGTH * u * u * (3.0 - 2.0 * u), 0.0)
-
-
-func _mean(errors: PackedFloat64Array) -> float:
-	var sum: float = 0.0
-	for e: float in errors:
-		sum += absf(e) / errors.size()
-	return sum
+	return PressReports.key_errors(drag.finish(0.0, PressReports.SOURCE_KEYS[-1]))

@@ -7,18 +7,10 @@ extends "res://tests/runner/test_case.gd"
 ## (RestsAndStalls.moving_since); the keys must come out as from a mouse
 ## that reports only a new pixel.
 
-const TargetTiming := preload("res://tests/support/target_timing.gd")
-const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
-const TARGET_KEYS: Array[float] = [0.0, 0.75, 1.2, 1.65, 2.3]
-const FPS: float = 30.0
+const PressReports := preload("res://tests/support/press_reports.gd")
 ## How much worse (frames) than a mouse that shows nothing within a pixel
 ## the reports of a resting hand may make the keys: none beyond rounding.
 const SAME_ERROR: float = 0.02
-## The mouse's report period.
-const REPORT: float = 0.01
-## Where the feature starts, and how far it goes along x over the clip.
-const START: Vector2 = Vector2(350.3, 389.0)
-const LENGTH: float = 356.0
 ## Where the stroke is drawn: smaller than the path, beside it.
 const SCALE: float = 0.7
 const OFFSET: Vector2 = Vector2(40.0, 60.0)
@@ -29,7 +21,6 @@ const PRESS_READ: float = 0.045
 ## ...and how long after that it handles them; other frames handle theirs
 ## at once.
 const PRESS_HANDLED: float = 0.012
-const HANDLED: float = 0.003
 
 
 func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
@@ -40,8 +31,8 @@ func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
 			var what: String = "after a %s s rest (%s)" % [pause, "frames" if framed else "exact"]
 			assert_false(errors.is_empty() or unseen.is_empty(), what + ": a map")
 			assert_lt(
-				_mean(errors),
-				_mean(unseen) + SAME_ERROR,
+				PressReports.mean(errors),
+				PressReports.mean(unseen) + SAME_ERROR,
 				what + ": mean key error against a mouse that reports only a new pixel"
 			)
 
@@ -52,69 +43,29 @@ func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
 # (framed; empty: no map); within: the mouse reports every period, also
 # within a pixel, otherwise only a new pixel.
 func _sketched(pause: float, framed: bool, within: bool) -> PackedFloat64Array:
-	var times: PackedFloat64Array = PackedFloat64Array()
-	var points: PackedVector2Array = PackedVector2Array()
-	for i: int in 961:
-		var s: float = 2.0 * i / 960.0
-		times.append(s)
-		points.append(_at(s))
+	var path: Array = PressReports.path()
 	var sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
 	var out: PackedFloat64Array = PackedFloat64Array()
-	if not sketch.setup(times, points):
+	if not sketch.setup(path[0], path[1]):
 		return out
 	var made: PackedFloat64Array = PackedFloat64Array([0.0])
 	var where: PackedVector2Array = PackedVector2Array([_pen(0.0).round()])
 	# The rest: a report every period at the press pixel (none from a
 	# mouse that reports only a new pixel).
-	for r: int in range(1, roundi(pause / REPORT) + 1 if within else 1):
-		made.append(r * REPORT)
-		where.append(_pen(0.0).round())
-	for k: int in range(1, roundi(TARGET_KEYS[-1] / REPORT) + 1):
-		var acted: float = k * REPORT
-		var at: Vector2 = _pen(TargetTiming.source_at(acted, TARGET_KEYS, SOURCE_KEYS)).round()
-		if within or at != where[-1]:
-			made.append(pause + acted)
-			where.append(at)
-	# Each event is read by the first frame after it was made.
-	var frame: int = 0
-	var read: float = PRESS_READ
-	var handled: PackedFloat64Array = PackedFloat64Array()
-	var frames: PackedInt32Array = PackedInt32Array()
-	for i: int in made.size():
-		while made[i] > read:
-			frame += 1
-			read += FRAME
-		var late: float = PRESS_HANDLED if frame == 0 else HANDLED
-		handled.append(read + late + 1e-5 * i if framed else made[i])
-		frames.append(frame if framed else -1)
-	if not sketch.begin(where[0], handled[0], frames[0]):
+	if within:
+		PressReports.add_rest(made, where, pause, _pen(0.0).round())
+	PressReports.add_acting(made, where, pause, _pen, within)
+	var handled: Array = PressReports.handed_over(made, framed, FRAME, PRESS_READ, PRESS_HANDLED)
+	if not sketch.begin(where[0], handled[0][0], handled[1][0]):
 		return out
 	for i: int in range(1, made.size()):
-		sketch.motion(where[i], handled[i], frames[i])
+		sketch.motion(where[i], handled[0][i], handled[1][i])
 	if not sketch.end_stroke() or not sketch.is_matched():
 		return out
-	var map: DragimationTimeMap = sketch.finish(0.0, SOURCE_KEYS[-1])
-	if map == null:
-		return out
-	for k: int in SOURCE_KEYS.size():
-		out.append((map.playback_at(SOURCE_KEYS[k]) - TARGET_KEYS[k]) * FPS)
-	return out
-
-
-# Where the feature is at source time s: it eases out of the start and into
-# the end along x (smoothstep over the clip).
-func _at(s: float) -> Vector2:
-	var u: float = clampf(s / SOURCE_KEYS[-1], 0.0, 1.0)
-	return START + Vector2(LENGTH * u * u * (3.0 - 2.0 * u), 0.0)
+	return PressReports.key_errors(sketch.finish(0.0, PressReports.SOURCE_KEYS[-1]))
 
 
 # Where the pen is when the feature it copies is at source time s.
 func _pen(s: float) -> Vector2:
-	return START + (_at(s) - START) * SCALE + OFFSET
-
-
-func _mean(errors: PackedFloat64Array) -> float:
-	var sum: float = 0.0
-	for e: float in errors:
-		sum += absf(e) / errors.size()
-	return sum
+	var start: Vector2 = PressReports.START
+	return start + (PressReports.at(s) - start) * SCALE + OFFSET

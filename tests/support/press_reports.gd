@@ -1,0 +1,111 @@
+@tool
+extends RefCounted
+## What the press-pixel tests share: a clip whose feature eases along x, the
+## reports a whole-pixel mouse makes while the hand acts out a target timing
+## after a pause, and a game that hands every event over by the first of its
+## frames after it was made, the press frame late.
+
+const TargetTiming := preload("res://tests/support/target_timing.gd")
+## The clip's keys, and when the acted timing puts them.
+const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
+const TARGET_KEYS: Array[float] = [0.0, 0.75, 1.2, 1.65, 2.3]
+const FPS: float = 30.0
+## The mouse's report period.
+const REPORT: float = 0.01
+## Where the feature starts, and how far it goes along x over the clip.
+const START: Vector2 = Vector2(350.3, 389.0)
+const LENGTH: float = 356.0
+## How long after it reads its events a frame other than the press frame
+## handles them.
+const HANDLED: float = 0.003
+
+
+## Where the feature is at source time s: it eases out of the start and into
+## the end along x (smoothstep over the clip).
+static func at(s: float) -> Vector2:
+	var u: float = clampf(s / SOURCE_KEYS[-1], 0.0, 1.0)
+	return START + Vector2(LENGTH * u * u * (3.0 - 2.0 * u), 0.0)
+
+
+## The clip's path sampled 961 times: [times, points].
+static func path() -> Array:
+	var times: PackedFloat64Array = PackedFloat64Array()
+	var points: PackedVector2Array = PackedVector2Array()
+	for i: int in 961:
+		var s: float = 2.0 * i / 960.0
+		times.append(s)
+		points.append(at(s))
+	return [times, points]
+
+
+## Appends to made and where a report every period at pixel from the press
+## to pause s after it (a resting hand's tremor).
+static func add_rest(
+	made: PackedFloat64Array, where: PackedVector2Array, pause: float, pixel: Vector2
+) -> void:
+	for r: int in range(1, roundi(pause / REPORT) + 1):
+		made.append(r * REPORT)
+		where.append(pixel)
+
+
+## Appends to made and where a report every period of the hand that set off
+## pause s after the press and goes on at the target timing, the last where it
+## arrives at the end; place gives the pixel for a source time (a Vector2,
+## rounded here). Unless within, a report at the last one's pixel is not made
+## (a mouse that reports only a new pixel).
+static func add_acting(
+	made: PackedFloat64Array,
+	where: PackedVector2Array,
+	pause: float,
+	place: Callable,
+	within: bool = true
+) -> void:
+	for k: int in range(1, roundi(TARGET_KEYS[-1] / REPORT) + 1):
+		var acted: float = k * REPORT
+		var pixel: Vector2 = place.call(TargetTiming.source_at(acted, TARGET_KEYS, SOURCE_KEYS))
+		pixel = pixel.round()
+		if within or pixel != where[-1]:
+			made.append(pause + acted)
+			where.append(pixel)
+
+
+## When each event made at made is handled, and by which frame:
+## [PackedFloat64Array, PackedInt32Array]. Framed, each is read by the first
+## frame after it was made (frames frame s apart, the press frame reading at
+## press_read and handling press_handled s later, the others HANDLED later,
+## each event 10 us after the one before); otherwise each at its own time,
+## frame -1.
+static func handed_over(
+	made: PackedFloat64Array, framed: bool, frame: float, press_read: float, press_handled: float
+) -> Array:
+	var handled: PackedFloat64Array = PackedFloat64Array()
+	var frames: PackedInt32Array = PackedInt32Array()
+	var index: int = 0
+	var read: float = press_read
+	for i: int in made.size():
+		while made[i] > read:
+			index += 1
+			read += frame
+		var late: float = press_handled if index == 0 else HANDLED
+		handled.append(read + late + 1e-5 * i if framed else made[i])
+		frames.append(index if framed else -1)
+	return [handled, frames]
+
+
+## Each key's signed error in frames of map against the target timing (empty
+## when there is no map).
+static func key_errors(map: DragimationTimeMap) -> PackedFloat64Array:
+	var out: PackedFloat64Array = PackedFloat64Array()
+	if map == null:
+		return out
+	for k: int in SOURCE_KEYS.size():
+		out.append((map.playback_at(SOURCE_KEYS[k]) - TARGET_KEYS[k]) * FPS)
+	return out
+
+
+## The mean of the errors' magnitudes.
+static func mean(errors: PackedFloat64Array) -> float:
+	var sum: float = 0.0
+	for e: float in errors:
+		sum += absf(e) / errors.size()
+	return sum
