@@ -10,6 +10,7 @@ extends "res://tests/runner/test_case.gd"
 const ActedMap := preload("res://addons/dragimation/techniques/acted_map.gd")
 const HeldPoses := preload("res://addons/dragimation/retime/held_poses.gd")
 const PointerNoise := preload("res://addons/dragimation/techniques/pointer_noise.gd")
+const HandMotion := preload("res://tests/support/hand_motion.gd")
 const SECONDS: float = 2.0
 ## The shortest rest (RestsAndStalls.REST_SECONDS).
 const REST: float = 0.02
@@ -465,7 +466,7 @@ func _from_truth(maps: Array[DragimationTimeMap], options: Dictionary) -> Vector
 		var hi: float = SECONDS
 		for i: int in 60:
 			var mid: float = 0.5 * (lo + hi)
-			if SECONDS * _progress(mid, options) < s:
+			if SECONDS * HandMotion.progress(mid, options, SECONDS) < s:
 				lo = mid
 			else:
 				hi = mid
@@ -485,44 +486,6 @@ func _from_truth(maps: Array[DragimationTimeMap], options: Dictionary) -> Vector
 	return out
 
 
-# Where the hand is (0..1 of the way) at wall time w.
-static func _progress(w: float, options: Dictionary) -> float:
-	var u: float = w / SECONDS
-	if options.has("rest"):
-		var rest: Vector2 = options.rest
-		var moving: float = SECONDS - (rest.y - rest.x)
-		if w < rest.x:
-			u = w / moving
-		elif w < rest.y:
-			u = rest.x / moving
-		else:
-			u = (w - (rest.y - rest.x)) / moving
-	if options.get("ease", false):
-		u = u * u * (3.0 - 2.0 * u)
-	if options.get("back", false):
-		if u < 0.4:
-			u = 1.5 * u
-		elif u < 0.6:
-			u = 0.6 - 1.5 * (u - 0.4)
-		else:
-			u = 0.3 + 0.7 * (u - 0.6) / 0.4
-	if options.has("stops"):
-		var stops: int = options.stops
-		var part: float = floorf(u * stops)
-		var within: float = u * stops - part
-		u = (part + minf(1.0, 2.0 * within)) / stops
-	return clampf(u, 0.0, 1.0)
-
-
-static func _at(u: float, options: Dictionary) -> Vector2:
-	if options.get("loop", false):
-		var turn: float = TAU * u
-		return Vector2(300.0 - 200.0 * cos(turn), 300.0 - 200.0 * sin(turn))
-	if options.get("vee", false):
-		return Vector2(100.0 + 400.0 * u, 400.0 - 300.0 * absf(2.0 * u - 1.0))
-	return Vector2(100.0 + 400.0 * u, 200.0)
-
-
 # The path's keys: 401 along the way, or (still) holding their pose for a
 # while at a quarter, a half and three quarters of the way.
 static func _path(options: Dictionary) -> Array:
@@ -535,7 +498,7 @@ static func _path(options: Dictionary) -> Array:
 				if u > mark and u < mark + 0.05:
 					u = mark
 		times.append(SECONDS * i / 400.0)
-		points.append(_at(u, options))
+		points.append(HandMotion.at(u, options))
 	return [times, points]
 
 
@@ -546,7 +509,7 @@ func _act(performance: DragimationPerformance, options: Dictionary) -> Dragimati
 	var base: float = options.get("base", 0.0)
 	var scrub: bool = options.get("scrub", false)
 	performance.acting_speed = options.get("speed", 1.0)
-	var start: Vector2 = _at(0.5 if looped else 0.0, options)
+	var start: Vector2 = HandMotion.at(0.5 if looped else 0.0, options)
 	if scrub:
 		var scrubbing: DragimationScrubPerformance = performance
 		if not scrubbing.setup(100.0, 500.0, 0.0, SECONDS) or not scrubbing.begin(100.0, base):
@@ -578,8 +541,8 @@ func _act(performance: DragimationPerformance, options: Dictionary) -> Dragimati
 			continue
 		if w > stall.x and w < stall.y:
 			continue
-		var u: float = _progress(w, options)
-		var at: Vector2 = _at(0.5 + 0.95 * u if looped else u, options)
+		var u: float = HandMotion.progress(w, options, SECONDS)
+		var at: Vector2 = HandMotion.at(0.5 + 0.95 * u if looped else u, options)
 		if jitter > 0.0:
 			at += Vector2(rng.randf_range(-jitter, jitter), rng.randf_range(-jitter, jitter))
 		if not options.get("subpixel", false):

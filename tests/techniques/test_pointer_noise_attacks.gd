@@ -10,6 +10,7 @@ const Fixtures := preload("res://tests/support/fixtures.gd")
 const TimingPass := preload("res://addons/dragimation/kept_timing/timing_pass.gd")
 const HeldPoses := preload("res://addons/dragimation/retime/held_poses.gd")
 const PointerNoise := preload("res://addons/dragimation/techniques/pointer_noise.gd")
+const HandMotion := preload("res://tests/support/hand_motion.gd")
 const RATE: float = 1000.0
 const SECONDS: float = 2.0
 
@@ -422,50 +423,6 @@ static func _holds(map: DragimationTimeMap) -> PackedFloat64Array:
 	return out
 
 
-# Where the hand is (0..1 of the way) at wall time w of the drag.
-static func _progress(w: float, options: Dictionary) -> float:
-	var span: float = SECONDS
-	var u: float = w / span
-	if options.has("rest"):
-		var rest: Vector2 = options.rest
-		var moving: float = span - (rest.y - rest.x)
-		if w < rest.x:
-			u = w / moving
-		elif w < rest.y:
-			u = rest.x / moving
-		else:
-			u = (w - (rest.y - rest.x)) / moving
-	if options.get("ease", false):
-		u = u * u * (3.0 - 2.0 * u)
-	if options.get("back", false):
-		# On to 0.6, back to 0.3, on to the end.
-		if u < 0.4:
-			u = 1.5 * u
-		elif u < 0.6:
-			u = 0.6 - 1.5 * (u - 0.4)
-		else:
-			u = 0.3 + 0.7 * (u - 0.6) / 0.4
-	if options.has("stops"):
-		var stops: int = options.stops
-		var part: float = floorf(u * stops)
-		var within: float = u * stops - part
-		u = (part + minf(1.0, 2.0 * within)) / stops
-	return clampf(u, 0.0, 1.0)
-
-
-static func _at(u: float, options: Dictionary) -> Vector2:
-	if options.get("loop", false):
-		var turn: float = TAU * u
-		return Vector2(300.0 - 200.0 * cos(turn), 300.0 - 200.0 * sin(turn))
-	if options.get("vee", false):
-		# Down to a sharp turn and back up, as a bouncing ball's path.
-		return Vector2(100.0 + 400.0 * u, 400.0 - 300.0 * absf(2.0 * u - 1.0))
-	if options.get("curve", false):
-		var a: float = PI * u
-		return Vector2(300.0 - 200.0 * cos(a), 300.0 - 200.0 * sin(a))
-	return Vector2(100.0 + 400.0 * u, 200.0)
-
-
 func _drag_with(drag: DragimationDragPerformance, options: Dictionary) -> DragimationTimeMap:
 	var times: PackedFloat64Array = PackedFloat64Array()
 	var points: PackedVector2Array = PackedVector2Array()
@@ -473,7 +430,7 @@ func _drag_with(drag: DragimationDragPerformance, options: Dictionary) -> Dragim
 	var t1: float = options.get("t1", SECONDS)
 	for i: int in 401:
 		times.append(t0 + (t1 - t0) * i / 400.0)
-		points.append(_at(i / 400.0, options))
+		points.append(HandMotion.at(i / 400.0, options))
 	drag.acting_speed = options.get("speed", 1.0)
 	var looped: bool = options.get("loop", false)
 	if looped:
@@ -484,7 +441,7 @@ func _drag_with(drag: DragimationDragPerformance, options: Dictionary) -> Dragim
 	rng.seed = 5
 	var jitter: float = options.get("jitter", 0.0)
 	var exact: bool = jitter == 0.0 and options.get("subpixel", false)
-	var start: Vector2 = _at(0.5 if looped else 0.0, options)
+	var start: Vector2 = HandMotion.at(0.5 if looped else 0.0, options)
 	var base: float = options.get("base", 0.0)
 	var events: int = options.get("events", int(SECONDS * RATE))
 	if not drag.begin(start, t0 + (0.5 * (t1 - t0) if looped else 0.0), base):
@@ -500,8 +457,8 @@ func _drag_with(drag: DragimationDragPerformance, options: Dictionary) -> Dragim
 			drag.mark_shift(true, w)
 		if options.get("shift", false) and is_equal_approx(w, rest.y - 0.05):
 			drag.mark_shift(false, w)
-		var u: float = _progress(w, options)
-		var at: Vector2 = _at(0.5 + 0.95 * u if looped else u, options)
+		var u: float = HandMotion.progress(w, options, SECONDS)
+		var at: Vector2 = HandMotion.at(0.5 + 0.95 * u if looped else u, options)
 		if options.get("quiet", false) and w > rest.x and w < rest.y:
 			continue
 		if jitter > 0.0:
@@ -530,7 +487,7 @@ func _scrub_with(scrub: DragimationScrubPerformance, options: Dictionary) -> Dra
 			scrub.mark_shift(true, w)
 		if options.get("shift", false) and is_equal_approx(w, rest.y - 0.05):
 			scrub.mark_shift(false, w)
-		var x: float = 100.0 + 400.0 * _progress(w, options)
+		var x: float = 100.0 + 400.0 * HandMotion.progress(w, options, SECONDS)
 		if options.get("quiet", false) and w > rest.x and w < rest.y:
 			continue
 		if jitter > 0.0:
