@@ -57,9 +57,37 @@ class Checked:
 		return out
 
 
-## A drag whose map is read as sent and not kept within the noise.
-class SentDrag:
+## How BareDrag and BareScrub build their maps.
+class BareMap:
+	extends RefCounted
+
+	## The acted map of performance built as the plugin builds it from what
+	## _acted_map was given ([monotone, still, cusps]), read at the hand's
+	## rate and checked (reading, across the loop's seam) or as sent, its
+	## held poses and noise kept.
+	static func of(performance: DragimationPerformance, reading: bool, given: Array) -> ActedMap:
+		var acted: ActedMap = AsSent.new()
+		if reading:
+			acted = Checked.new()
+			acted.seam = performance.loop_length
+		acted.build(
+			performance._recorded(), performance._shift_spans(), given[1], given[0], given[2]
+		)
+		performance._keep_held_poses(acted.held_poses)
+		performance._noise = acted.noise
+		return acted
+
+
+## A drag whose map is read as sent (AsSent) or, reading, at the hand's rate
+## and checked (Checked), and not kept within the noise.
+class BareDrag:
 	extends DragimationDragPerformance
+
+	## Whether the map is read at the hand's rate.
+	var reading: bool = false
+
+	func _init(read: bool) -> void:
+		reading = read
 
 	## The noise the last map's events showed (ActedMap.noise).
 	func noise() -> float:
@@ -68,38 +96,21 @@ class SentDrag:
 	func _acted_map(
 		monotone: bool, still: StillStretches, cusps: PackedFloat64Array = PackedFloat64Array()
 	) -> ActedMap:
-		var acted: AsSent = AsSent.new()
-		acted.build(_recorded(), _shift_spans(), still, monotone, cusps)
-		_keep_held_poses(acted.held_poses)
-		_noise = acted.noise
-		return acted
+		return BareMap.of(self, reading, [monotone, still, cusps])
 
 	func _known(map: DragimationTimeMap) -> DragimationTimeMap:
 		return map
 
 
-## A drag whose map is read at the hand's rate (and checked) and not kept
-## within the noise.
-class ReadDrag:
-	extends DragimationDragPerformance
-
-	func _acted_map(
-		monotone: bool, still: StillStretches, cusps: PackedFloat64Array = PackedFloat64Array()
-	) -> ActedMap:
-		var acted: Checked = Checked.new()
-		acted.seam = loop_length
-		acted.build(_recorded(), _shift_spans(), still, monotone, cusps)
-		_keep_held_poses(acted.held_poses)
-		_noise = acted.noise
-		return acted
-
-	func _known(map: DragimationTimeMap) -> DragimationTimeMap:
-		return map
-
-
-## A scrub whose map is read as sent and not kept within the noise.
-class SentScrub:
+## The scrub's side of BareDrag.
+class BareScrub:
 	extends DragimationScrubPerformance
+
+	## Whether the map is read at the hand's rate.
+	var reading: bool = false
+
+	func _init(read: bool) -> void:
+		reading = read
 
 	## The noise the last map's events showed (ActedMap.noise).
 	func noise() -> float:
@@ -108,30 +119,7 @@ class SentScrub:
 	func _acted_map(
 		monotone: bool, still: StillStretches, cusps: PackedFloat64Array = PackedFloat64Array()
 	) -> ActedMap:
-		var acted: AsSent = AsSent.new()
-		acted.build(_recorded(), _shift_spans(), still, monotone, cusps)
-		_keep_held_poses(acted.held_poses)
-		_noise = acted.noise
-		return acted
-
-	func _known(map: DragimationTimeMap) -> DragimationTimeMap:
-		return map
-
-
-## A scrub whose map is read at the hand's rate (and checked) and not kept
-## within the noise.
-class ReadScrub:
-	extends DragimationScrubPerformance
-
-	func _acted_map(
-		monotone: bool, still: StillStretches, cusps: PackedFloat64Array = PackedFloat64Array()
-	) -> ActedMap:
-		var acted: Checked = Checked.new()
-		acted.seam = loop_length
-		acted.build(_recorded(), _shift_spans(), still, monotone, cusps)
-		_keep_held_poses(acted.held_poses)
-		_noise = acted.noise
-		return acted
+		return BareMap.of(self, reading, [monotone, still, cusps])
 
 	func _known(map: DragimationTimeMap) -> DragimationTimeMap:
 		return map
@@ -352,8 +340,8 @@ func _check(options: Dictionary) -> Array:
 	var plugin: DragimationPerformance = (
 		DragimationScrubPerformance.new() if scrub else DragimationDragPerformance.new()
 	)
-	var reader: DragimationPerformance = ReadScrub.new() if scrub else ReadDrag.new()
-	var sender: DragimationPerformance = SentScrub.new() if scrub else SentDrag.new()
+	var reader: DragimationPerformance = BareScrub.new(true) if scrub else BareDrag.new(true)
+	var sender: DragimationPerformance = BareScrub.new(false) if scrub else BareDrag.new(false)
 	Checked.faults = PackedStringArray()
 	var maps: Array[DragimationTimeMap] = []
 	for performance: DragimationPerformance in [plugin, reader, sender]:
