@@ -15,6 +15,16 @@ const REPORT: float = 0.01
 ## Where the feature starts, and how far it goes along x over the clip.
 const START: Vector2 = Vector2(350.3, 389.0)
 const LENGTH: float = 356.0
+## Where a stroke is drawn: smaller than the path, beside it.
+const SCALE: float = 0.7
+const OFFSET: Vector2 = Vector2(40.0, 60.0)
+## The game a drag is acted in, at 9 frames a second as the demo game draws
+## under software rendering: [its frame, how long after the press the frame
+## that handles it reads its events (between two reports: the game's clock
+## is not the mouse's), and how long after that it handles them].
+const DRAG_GAME: Array[float] = [0.11, 0.075, 0.02]
+## The game a sketch is acted in, at 5 frames a second (as DRAG_GAME).
+const SKETCH_GAME: Array[float] = [0.2, 0.045, 0.012]
 ## How long after it reads its events a frame other than the press frame
 ## handles them.
 const HANDLED: float = 0.003
@@ -25,6 +35,11 @@ const HANDLED: float = 0.003
 static func at(s: float) -> Vector2:
 	var u: float = clampf(s / SOURCE_KEYS[-1], 0.0, 1.0)
 	return START + Vector2(LENGTH * u * u * (3.0 - 2.0 * u), 0.0)
+
+
+## Where the pen is when the feature it copies is at source time s.
+static func pen(s: float) -> Vector2:
+	return START + (at(s) - START) * SCALE + OFFSET
 
 
 ## The clip's path sampled 961 times: [times, points].
@@ -71,13 +86,14 @@ static func add_acting(
 
 ## When each event made at made is handled, and by which frame:
 ## [PackedFloat64Array, PackedInt32Array]. Framed, each is read by the first
-## frame after it was made (frames frame s apart, the press frame reading at
-## press_read and handling press_handled s later, the others HANDLED later,
-## each event 10 us after the one before); otherwise each at its own time,
-## frame -1.
-static func handed_over(
-	made: PackedFloat64Array, framed: bool, frame: float, press_read: float, press_handled: float
-) -> Array:
+## of game's frames after it was made (game as DRAG_GAME: the frames a frame
+## apart, the press frame reading and handling late, the others HANDLED
+## after they read, each event 10 us after the one before); otherwise each
+## at its own time, frame -1.
+static func handed_over(made: PackedFloat64Array, framed: bool, game: Array[float]) -> Array:
+	var frame: float = game[0]
+	var press_read: float = game[1]
+	var press_handled: float = game[2]
 	var handled: PackedFloat64Array = PackedFloat64Array()
 	var frames: PackedInt32Array = PackedInt32Array()
 	var index: int = 0

@@ -17,13 +17,6 @@ const PressReports := preload("res://tests/support/press_reports.gd")
 ## whole length off (9 and 18 frames here); kept, the departure is read back
 ## from the pace of the first pixels away, within a frame and a half.
 const KEPT: float = 1.5
-## The game's frame.
-const FRAME: float = 0.11
-## How long after the press the frame that handles it reads its events...
-const PRESS_READ: float = 0.075
-## ...and how long after that it handles them; other frames handle theirs
-## at once.
-const PRESS_HANDLED: float = 0.02
 
 
 func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
@@ -52,7 +45,7 @@ func _dragged(pause: float, exact: bool) -> PackedFloat64Array:
 	var where: PackedVector2Array = PackedVector2Array([PressReports.START.round()])
 	PressReports.add_rest(made, where, pause, PressReports.START.round())
 	PressReports.add_acting(made, where, pause, PressReports.at)
-	var handled: Array = PressReports.handed_over(made, not exact, FRAME, PRESS_READ, PRESS_HANDLED)
+	var handled: Array = PressReports.handed_over(made, not exact, PressReports.DRAG_GAME)
 	if not drag.begin(where[0], 0.0, handled[0][0], handled[1][0]):
 		return PackedFloat64Array()
 	for i: int in range(1, made.size()):

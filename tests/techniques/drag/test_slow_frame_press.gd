@@ -10,14 +10,6 @@ extends "res://tests/runner/test_case.gd"
 
 const PressReports := preload("res://tests/support/press_reports.gd")
 const QUARTER_FRAME: float = 0.25
-## The game's frame.
-const FRAME: float = 0.11
-## How long after the press the frame that handles it reads its events
-## (between two reports: the game's clock is not the mouse's)...
-const PRESS_READ: float = 0.075
-## ...and how long after that it handles them; other frames handle theirs
-## at once.
-const PRESS_HANDLED: float = 0.02
 
 
 func test_a_slow_start_sets_off_with_the_reports_at_the_press_pixel() -> void:
@@ -59,7 +51,7 @@ func _dragged(pause: float, exact: bool = false) -> PackedFloat64Array:
 	var made: PackedFloat64Array = PackedFloat64Array([0.0])
 	var where: PackedVector2Array = PackedVector2Array([PressReports.START.round()])
 	PressReports.add_acting(made, where, pause, PressReports.at)
-	var handled: Array = PressReports.handed_over(made, not exact, FRAME, PRESS_READ, PRESS_HANDLED)
+	var handled: Array = PressReports.handed_over(made, not exact, PressReports.DRAG_GAME)
 	if not drag.begin(where[0], 0.0, handled[0][0], handled[1][0]):
 		return PackedFloat64Array()
 	for i: int in range(1, made.size()):

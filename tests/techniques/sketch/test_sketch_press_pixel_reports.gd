@@ -11,16 +11,6 @@ extends "res://tests/runner/test_case.gd"
 
 const PressReports := preload("res://tests/support/press_reports.gd")
 const QUARTER_FRAME: float = 0.25
-## Where the stroke is drawn: smaller than the path, beside it.
-const SCALE: float = 0.7
-const OFFSET: Vector2 = Vector2(40.0, 60.0)
-## The game's frame.
-const FRAME: float = 0.2
-## How long after the press the frame that handles it reads its events...
-const PRESS_READ: float = 0.045
-## ...and how long after that it handles them; other frames handle theirs
-## at once.
-const PRESS_HANDLED: float = 0.012
 
 
 func test_a_slow_start_sets_off_with_the_reports_at_the_press_pixel() -> void:
@@ -56,9 +46,9 @@ func _sketched(pause: float, framed: bool = false) -> PackedFloat64Array:
 	if not sketch.setup(path[0], path[1]):
 		return out
 	var made: PackedFloat64Array = PackedFloat64Array([0.0])
-	var where: PackedVector2Array = PackedVector2Array([_pen(0.0).round()])
-	PressReports.add_acting(made, where, pause, _pen)
-	var handled: Array = PressReports.handed_over(made, framed, FRAME, PRESS_READ, PRESS_HANDLED)
+	var where: PackedVector2Array = PackedVector2Array([PressReports.pen(0.0).round()])
+	PressReports.add_acting(made, where, pause, PressReports.pen)
+	var handled: Array = PressReports.handed_over(made, framed, PressReports.SKETCH_GAME)
 	if not sketch.begin(where[0], handled[0][0], handled[1][0]):
 		return out
 	for i: int in range(1, made.size()):
@@ -66,9 +56,3 @@ func _sketched(pause: float, framed: bool = false) -> PackedFloat64Array:
 	if not sketch.end_stroke() or not sketch.is_matched():
 		return out
 	return PressReports.key_errors(sketch.finish(0.0, PressReports.SOURCE_KEYS[-1]))
-
-
-# Where the pen is when the feature it copies is at source time s.
-func _pen(s: float) -> Vector2:
-	var start: Vector2 = PressReports.START
-	return start + (PressReports.at(s) - start) * SCALE + OFFSET

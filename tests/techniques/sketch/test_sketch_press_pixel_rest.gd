@@ -11,16 +11,6 @@ const PressReports := preload("res://tests/support/press_reports.gd")
 ## How much worse (frames) than a mouse that shows nothing within a pixel
 ## the reports of a resting hand may make the keys: none beyond rounding.
 const SAME_ERROR: float = 0.02
-## Where the stroke is drawn: smaller than the path, beside it.
-const SCALE: float = 0.7
-const OFFSET: Vector2 = Vector2(40.0, 60.0)
-## The game's frame.
-const FRAME: float = 0.2
-## How long after the press the frame that handles it reads its events...
-const PRESS_READ: float = 0.045
-## ...and how long after that it handles them; other frames handle theirs
-## at once.
-const PRESS_HANDLED: float = 0.012
 
 
 func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
@@ -49,13 +39,13 @@ func _sketched(pause: float, framed: bool, within: bool) -> PackedFloat64Array:
 	if not sketch.setup(path[0], path[1]):
 		return out
 	var made: PackedFloat64Array = PackedFloat64Array([0.0])
-	var where: PackedVector2Array = PackedVector2Array([_pen(0.0).round()])
+	var where: PackedVector2Array = PackedVector2Array([PressReports.pen(0.0).round()])
 	# The rest: a report every period at the press pixel (none from a
 	# mouse that reports only a new pixel).
 	if within:
-		PressReports.add_rest(made, where, pause, _pen(0.0).round())
-	PressReports.add_acting(made, where, pause, _pen, within)
-	var handled: Array = PressReports.handed_over(made, framed, FRAME, PRESS_READ, PRESS_HANDLED)
+		PressReports.add_rest(made, where, pause, PressReports.pen(0.0).round())
+	PressReports.add_acting(made, where, pause, PressReports.pen, within)
+	var handled: Array = PressReports.handed_over(made, framed, PressReports.SKETCH_GAME)
 	if not sketch.begin(where[0], handled[0][0], handled[1][0]):
 		return out
 	for i: int in range(1, made.size()):
@@ -63,9 +53,3 @@ func _sketched(pause: float, framed: bool, within: bool) -> PackedFloat64Array:
 	if not sketch.end_stroke() or not sketch.is_matched():
 		return out
 	return PressReports.key_errors(sketch.finish(0.0, PressReports.SOURCE_KEYS[-1]))
-
-
-# Where the pen is when the feature it copies is at source time s.
-func _pen(s: float) -> Vector2:
-	var start: Vector2 = PressReports.START
-	return start + (PressReports.at(s) - start) * SCALE + OFFSET
