@@ -108,6 +108,37 @@ static func handed_over(made: PackedFloat64Array, framed: bool, game: Array[floa
 	return [handled, frames]
 
 
+## Each key's signed error in frames of a drag along the path whose events
+## are at where, handed over as handed_over gives (empty: no map).
+static func dragged(where: PackedVector2Array, handled: Array) -> PackedFloat64Array:
+	var along: Array = path()
+	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+	drag.proximity_radius = 32.0
+	if not drag.setup(along[0], along[1]):
+		return PackedFloat64Array()
+	if not drag.begin(where[0], 0.0, handled[0][0], handled[1][0]):
+		return PackedFloat64Array()
+	for i: int in range(1, where.size()):
+		drag.motion(where[i], handled[0][i], handled[1][i])
+	return key_errors(drag.finish(0.0, SOURCE_KEYS[-1]))
+
+
+## Each key's signed error in frames of a sketch of the path's shape whose
+## events are at where, handed over as handed_over gives (empty: no map).
+static func sketched(where: PackedVector2Array, handled: Array) -> PackedFloat64Array:
+	var along: Array = path()
+	var sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
+	if not sketch.setup(along[0], along[1]):
+		return PackedFloat64Array()
+	if not sketch.begin(where[0], handled[0][0], handled[1][0]):
+		return PackedFloat64Array()
+	for i: int in range(1, where.size()):
+		sketch.motion(where[i], handled[0][i], handled[1][i])
+	if not sketch.end_stroke() or not sketch.is_matched():
+		return PackedFloat64Array()
+	return key_errors(sketch.finish(0.0, SOURCE_KEYS[-1]))
+
+
 ## Each key's signed error in frames of map against the target timing (empty
 ## when there is no map).
 static func key_errors(map: DragimationTimeMap) -> PackedFloat64Array:

@@ -41,19 +41,11 @@ func test_a_quick_reaction_in_the_press_frame_is_timed_where_it_happened() -> vo
 # each event handed over on its own when it was made, otherwise by the
 # game's frames.
 func _dragged(pause: float, exact: bool = false) -> PackedFloat64Array:
-	var path: Array = PressReports.path()
-	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
-	drag.proximity_radius = 32.0
-	if not drag.setup(path[0], path[1]):
-		return PackedFloat64Array()
 	# The press at 0, then a report every period from the set-off on, the
 	# last where the hand arrives at the end.
 	var made: PackedFloat64Array = PackedFloat64Array([0.0])
 	var where: PackedVector2Array = PackedVector2Array([PressReports.START.round()])
 	PressReports.add_acting(made, where, pause, PressReports.at)
-	var handled: Array = PressReports.handed_over(made, not exact, PressReports.DRAG_GAME)
-	if not drag.begin(where[0], 0.0, handled[0][0], handled[1][0]):
-		return PackedFloat64Array()
-	for i: int in range(1, made.size()):
-		drag.motion(where[i], handled[0][i], handled[1][i])
-	return PressReports.key_errors(drag.finish(0.0, PressReports.SOURCE_KEYS[-1]))
+	return PressReports.dragged(
+		where, PressReports.handed_over(made, not exact, PressReports.DRAG_GAME)
+	)

@@ -33,11 +33,6 @@ func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
 # (framed; empty: no map); within: the mouse reports every period, also
 # within a pixel, otherwise only a new pixel.
 func _sketched(pause: float, framed: bool, within: bool) -> PackedFloat64Array:
-	var path: Array = PressReports.path()
-	var sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
-	var out: PackedFloat64Array = PackedFloat64Array()
-	if not sketch.setup(path[0], path[1]):
-		return out
 	var made: PackedFloat64Array = PackedFloat64Array([0.0])
 	var where: PackedVector2Array = PackedVector2Array([PressReports.pen(0.0).round()])
 	# The rest: a report every period at the press pixel (none from a
@@ -45,11 +40,6 @@ func _sketched(pause: float, framed: bool, within: bool) -> PackedFloat64Array:
 	if within:
 		PressReports.add_rest(made, where, pause, PressReports.pen(0.0).round())
 	PressReports.add_acting(made, where, pause, PressReports.pen, within)
-	var handled: Array = PressReports.handed_over(made, framed, PressReports.SKETCH_GAME)
-	if not sketch.begin(where[0], handled[0][0], handled[1][0]):
-		return out
-	for i: int in range(1, made.size()):
-		sketch.motion(where[i], handled[0][i], handled[1][i])
-	if not sketch.end_stroke() or not sketch.is_matched():
-		return out
-	return PressReports.key_errors(sketch.finish(0.0, PressReports.SOURCE_KEYS[-1]))
+	return PressReports.sketched(
+		where, PressReports.handed_over(made, framed, PressReports.SKETCH_GAME)
+	)
