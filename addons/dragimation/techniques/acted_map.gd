@@ -65,11 +65,11 @@ func build(
 	if monotone:
 		var fitted: PackedFloat64Array = map.fit_non_decreasing(values, at)
 		noise = PointerNoise.spread(values, fitted)
-		if events.was_fitted():
-			# A fit of the whole performance made the sources: what the
-			# events showed strays from it by the pointer's noise, however
-			# non-decreasing the fit already was.
-			var shown: PackedFloat64Array = events.shown()
+		# Where a fit of the whole performance made the sources, what the
+		# events showed strays from it by the pointer's noise, however
+		# non-decreasing the fit already was.
+		var shown: PackedFloat64Array = events.shown()
+		if not shown.is_empty():
 			var strayed: PackedFloat64Array = PackedFloat64Array()
 			for i: int in picked:
 				strayed.append(shown[i])

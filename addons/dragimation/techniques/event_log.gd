@@ -69,7 +69,7 @@ func source(i: int) -> float:
 
 ## Replaces every event's source time (values: one per event), as a fit of
 ## the whole performance gives them; shown: what each event showed itself,
-## unfitted (one per event; empty: values are what the events showed).
+## unfitted (one per event; empty: no fit, shown() is then empty).
 func set_sources(
 	values: PackedFloat64Array, shown: PackedFloat64Array = PackedFloat64Array()
 ) -> void:
@@ -77,17 +77,11 @@ func set_sources(
 	_sources = values
 
 
-## Whether a fit of the whole performance made the events' sources
-## (set_sources with what they showed).
-func was_fitted() -> bool:
-	return not _shown.is_empty() and _shown.size() == _sources.size()
-
-
 ## The source time each event showed itself, before a fit of the whole
 ## performance (set_sources) replaced it: how far the fit is from these is
-## the pointer's noise.
+## the pointer's noise. Empty when no fit replaced them.
 func shown() -> PackedFloat64Array:
-	return _shown if _shown.size() == _sources.size() else _sources
+	return _shown if _shown.size() == _sources.size() else PackedFloat64Array()
 
 
 ## Replaces event i's source time.

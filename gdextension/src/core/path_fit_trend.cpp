@@ -23,6 +23,11 @@ constexpr std::size_t kSpeedSamples = 3;
 // the hand crosses a pixel has not rested.
 constexpr double kRestGaps = 2.5;
 constexpr double kRestSeconds = 0.02;
+// Events a second at which the hand's timing is read (acted_map.gd's
+// HAND_PERIOD): the stopping limit sums over the events, so a pointer faster
+// than this would stop the filter before it has filtered; the limit shrinks
+// with the events' spacing below it.
+constexpr double kHandRate = 120.0;
 
 // The pentadiagonal matrix I + rho D^T D (D's rows a, b, c), factored once
 // (Cholesky, band 2).
@@ -148,7 +153,7 @@ std::vector<double> trend_filter(const std::vector<double> &t, const std::vector
 	std::vector<double> z(m - 2, 0.0);
 	std::vector<double> u(m - 2, 0.0);
 	std::vector<double> rhs(m);
-	const double limit = kTolerance * std::sqrt(static_cast<double>(m)) * std::min(1.0, typical * 120.0);
+	const double limit = kTolerance * std::sqrt(static_cast<double>(m)) * std::min(1.0, typical * kHandRate);
 	for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
 		rhs = y;
 		for (std::size_t k = 0; k + 2 < m; ++k) {
