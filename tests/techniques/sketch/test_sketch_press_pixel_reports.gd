@@ -35,6 +35,24 @@ func test_a_reaction_inside_the_press_frame_is_timed_where_it_happened() -> void
 		)
 
 
+func test_an_eased_end_arrives_by_the_last_report() -> void:
+	# The path eases into its end, so the hand crosses its last whole pixel
+	# well before it arrives; on a mouse that reports within a pixel while
+	# the hand moves, and nothing once it stops, the arrival is by the last
+	# report, not read on past it from the pace.
+	for framed: bool in [false, true]:
+		for pause: float in [0.05, 0.3]:
+			var errors: PackedFloat64Array = _sketched(pause, framed)
+			assert_false(errors.is_empty(), "the sketch gave a map after a %s s pause" % pause)
+			if errors.is_empty():
+				continue
+			assert_lt(
+				absf(errors[-1]),
+				QUARTER_FRAME,
+				"after a %s s pause (framed: %s), the last key's error" % [pause, framed]
+			)
+
+
 # Each key's signed error in frames of the sketch whose hand set off pause s
 # after the press and drew the path's shape at the target timing, each
 # report an event at its own time, or handed over in the game's frames

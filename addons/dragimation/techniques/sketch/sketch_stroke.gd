@@ -35,6 +35,8 @@ var _period: float = 0.0
 var _earliest: float = 0.0
 var _last_event: float = 0.0
 var _released: float = 0.0
+# Where each event of the log was (also the reports that repeat a point).
+var _positions: PackedVector2Array = PackedVector2Array()
 var _shook: bool = false
 # The first of the reports at the first point that showed the hand moving
 # (RestsAndStalls.moving_since; NAN: none did).
@@ -114,6 +116,7 @@ func retime(log: EventLog) -> void:
 	_moving = RestsAndStalls.moving_since(at, events[1], _period)
 	_last_event = times[-1]
 	_released = at[-1]
+	_positions = positions
 	_steady_end = 2
 	while _steady_end < events.size() and gaps[_steady_end] == RestsAndStalls.Gap.STEADY:
 		_steady_end += 1
@@ -169,10 +172,13 @@ func _time_ends(values: PackedFloat64Array) -> void:
 		# Events after the last point (the pointer reported it again) end
 		# where the hand was still; without them, a hand that moved steadily
 		# into its last pixel went on at that pace (as for the drag), one
-		# that shook there arrived by its last event.
+		# that shook there, or whose pointer reported it again within a
+		# pixel on the way (a moving mouse that reports every report, and
+		# nothing once the hand stops), arrived by its last event.
 		var latest: float = _released
 		if _released <= _last_event:
-			latest = INF if RestsAndStalls.visits_once(points, from, last) else _last_event
+			var steady: bool = RestsAndStalls.visits_once(_positions, events[from], events[last])
+			latest = INF if steady else _last_event
 		if is_finite(arrived):
 			times[last] = clampf(arrived, maxf(times[last - 1], _last_event - _period), latest)
 	times[0] = departed
