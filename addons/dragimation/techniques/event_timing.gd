@@ -36,6 +36,7 @@ extends RefCounted
 enum Fill { SPREAD, START, END }
 
 const PaceLine := preload("res://addons/dragimation/techniques/pace_line.gd")
+const SteadyCrossings := preload("res://addons/dragimation/techniques/steady_crossings.gd")
 
 ## The period assumed when the motion shows none: a 125 Hz mouse.
 const DEFAULT_PERIOD: float = 1.0 / 125.0
@@ -71,7 +72,9 @@ const LOOSE_FRAMES: float = 2.0
 ## The pointer moves along a straight bar whose source is linear in x (a
 ## scrub's timeline): each event's time is the time of the source it shows,
 ## with no fit to a path between, so a burst's events are kept within the
-## burst's window (see [method _place_bursts]).
+## burst's window (see [method _place_bursts]), and a slow hand's events, a
+## pixel on each, go to the reports a steady pace through their windows
+## shows (steady_crossings.gd).
 var along_bar: bool = false
 
 var _arrivals: PackedFloat64Array = PackedFloat64Array()
@@ -512,6 +515,10 @@ func _on_report_clock(
 	var clock: PackedFloat64Array = _joint_grid(grids)
 	var start: float = clock[0]
 	var q: float = clock[1]
+	# A run's grid put these events where they are.
+	var gridded: Array[bool] = []
+	for k: int in n:
+		gridded.append(times[k] != placed[k])
 	for k: int in n:
 		# An event with its own exact time is where it happened already.
 		if not _motions[k] or times[k] != placed[k] or _bursts[k] < 0:
@@ -529,6 +536,77 @@ func _on_report_clock(
 		var after: bool = k == 0 or t > times[k - 1] + SAME_REPORT * q
 		if t > earliest[k] - LATENCY and t <= latest[k] and after:
 			times[k] = t
+	if along_bar:
+		_on_steady_crossings(times, gridded, earliest, latest, start, q)
+
+
+# On a bar the events of a slow hand go to the reports the runs of them
+# show together (steady_crossings.gd): each run of motions one pixel on from
+# the one before, in frames no longer than LOOSE_FRAMES (a stalled frame's
+# window says little of where in it they lie), none put on a run's grid
+# (gridded). times: where the report clock (a report at start, every q) put
+# each event; earliest, latest: each one's window.
+func _on_steady_crossings(
+	times: PackedFloat64Array,
+	gridded: Array[bool],
+	earliest: PackedFloat64Array,
+	latest: PackedFloat64Array,
+	start: float,
+	q: float
+) -> void:
+	var n: int = times.size()
+	var frame: float = _frame(_burst_starts())
+	var k: int = 1
+	while k < n:
+		var first: int = k
+		while (
+			k < n
+			and _motions[k]
+			and _bursts[k] >= 0
+			and not gridded[k]
+			and latest[k] - earliest[k] <= LOOSE_FRAMES * frame
+			and _positions[k].x - _positions[k - 1].x == 1.0
+		):
+			k += 1
+		if k - first >= SteadyCrossings.MIN_EVENTS:
+			_place_steady_run(times, earliest, latest, start, q, first, k)
+		k = maxi(k, first + 1)
+
+
+# Puts the events first..end (exclusive), a run of one-pixel steps, on the
+# reports their crossings show (see _on_steady_crossings), each within its
+# window; one that would come no later than the one before it, or no
+# earlier than the one after, stays where it was.
+func _place_steady_run(
+	times: PackedFloat64Array,
+	earliest: PackedFloat64Array,
+	latest: PackedFloat64Array,
+	start: float,
+	q: float,
+	first: int,
+	end: int
+) -> void:
+	var xs: PackedFloat64Array = PackedFloat64Array()
+	for i: int in range(first, end):
+		xs.append(_positions[i].x)
+	var placed: PackedFloat64Array = SteadyCrossings.report_times(
+		xs, earliest.slice(first, end), latest.slice(first, end), start, q
+	)
+	var was: PackedFloat64Array = times.slice(first, end)
+	for i: int in range(first, end):
+		var t: float = placed[i - first]
+		if is_finite(t) and t >= earliest[i] and t <= latest[i]:
+			times[i] = t
+	# Back where it was while it breaks the order.
+	var moved: bool = true
+	while moved:
+		moved = false
+		for i: int in range(first, end):
+			var late: bool = i > 0 and times[i] <= times[i - 1] + SAME_REPORT * q
+			var early: bool = i + 1 < times.size() and times[i + 1] <= times[i] + SAME_REPORT * q
+			if (late or early) and times[i] != was[i - first]:
+				times[i] = was[i - first]
+				moved = true
 
 
 # The report clock through the grids of every run (each [first report,
