@@ -20,7 +20,7 @@ const FRAME: float = 1.0 / 30.0
 const TOLERANCE_FRAMES: float = 0.25
 # Bounds below what the events timed one by one gave (each spread over its
 # window and put on the nearest report): docs/PRECISION.md.
-const MOST_MISSES: int = 24
+const MOST_MISSES: int = 20
 const SLOW_RMS_S: float = 0.0032
 
 var _slow_sq: float = 0.0

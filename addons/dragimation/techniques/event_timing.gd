@@ -542,10 +542,13 @@ func _on_report_clock(
 
 # On a bar the events of a slow hand go to the reports the runs of them
 # show together (steady_crossings.gd): each run of motions one pixel on from
-# the one before, in frames no longer than LOOSE_FRAMES (a stalled frame's
-# window says little of where in it they lie), none put on a run's grid
-# (gridded). times: where the report clock (a report at start, every q) put
-# each event; earliest, latest: each one's window.
+# the one before, none put on a run's grid (gridded). A window after frames
+# with no event is only a loose bound (the events came in its last frame,
+# whose start only the usual frame's length tells), so where it is longer
+# than LOOSE_FRAMES its events stay as they were placed; a stalled frame's
+# window is known, and the line through the events beside it places them.
+# times: where the report clock (a report at start, every q) put each
+# event; earliest, latest: each one's window.
 func _on_steady_crossings(
 	times: PackedFloat64Array,
 	gridded: Array[bool],
@@ -555,7 +558,15 @@ func _on_steady_crossings(
 	q: float
 ) -> void:
 	var n: int = times.size()
-	var frame: float = _frame(_burst_starts())
+	var starts: PackedInt32Array = _burst_starts()
+	var frame: float = _frame(starts)
+	# Whether each event's window is known: its frame came right after the
+	# frame of the burst before, or the window is short anyway.
+	var known: Array[bool] = []
+	for j: int in starts.size() - 1:
+		var follows: bool = j > 0 and _bursts[starts[j]] == _bursts[starts[j - 1]] + 1
+		for i: int in range(starts[j], starts[j + 1]):
+			known.append(follows or latest[i] - earliest[i] <= LOOSE_FRAMES * frame)
 	var k: int = 1
 	while k < n:
 		var first: int = k
@@ -564,49 +575,16 @@ func _on_steady_crossings(
 			and _motions[k]
 			and _bursts[k] >= 0
 			and not gridded[k]
-			and latest[k] - earliest[k] <= LOOSE_FRAMES * frame
+			and known[k]
 			and _positions[k].x - _positions[k - 1].x == 1.0
 		):
 			k += 1
 		if k - first >= SteadyCrossings.MIN_EVENTS:
-			_place_steady_run(times, earliest, latest, start, q, first, k)
+			var xs: PackedFloat64Array = PackedFloat64Array()
+			for i: int in range(first, k):
+				xs.append(_positions[i].x)
+			SteadyCrossings.place_run(times, xs, earliest, latest, first, start, q)
 		k = maxi(k, first + 1)
-
-
-# Puts the events first..end (exclusive), a run of one-pixel steps, on the
-# reports their crossings show (see _on_steady_crossings), each within its
-# window; one that would come no later than the one before it, or no
-# earlier than the one after, stays where it was.
-func _place_steady_run(
-	times: PackedFloat64Array,
-	earliest: PackedFloat64Array,
-	latest: PackedFloat64Array,
-	start: float,
-	q: float,
-	first: int,
-	end: int
-) -> void:
-	var xs: PackedFloat64Array = PackedFloat64Array()
-	for i: int in range(first, end):
-		xs.append(_positions[i].x)
-	var placed: PackedFloat64Array = SteadyCrossings.report_times(
-		xs, earliest.slice(first, end), latest.slice(first, end), start, q
-	)
-	var was: PackedFloat64Array = times.slice(first, end)
-	for i: int in range(first, end):
-		var t: float = placed[i - first]
-		if is_finite(t) and t >= earliest[i] and t <= latest[i]:
-			times[i] = t
-	# Back where it was while it breaks the order.
-	var moved: bool = true
-	while moved:
-		moved = false
-		for i: int in range(first, end):
-			var late: bool = i > 0 and times[i] <= times[i - 1] + SAME_REPORT * q
-			var early: bool = i + 1 < times.size() and times[i + 1] <= times[i] + SAME_REPORT * q
-			if (late or early) and times[i] != was[i - first]:
-				times[i] = was[i - first]
-				moved = true
 
 
 # The report clock through the grids of every run (each [first report,

@@ -26,7 +26,8 @@ const SAME: float = 1e-6
 ## each, in order) on the report clock (a report at start, every q): the
 ## report every steady line through the run's windows puts it at; where the
 ## lines put it at one of two reports, the mean over them (a time between
-## the two); NAN where they leave it wider, or its window holds no report.
+## the two); NAN where they leave it wider, or its window holds no report
+## or is open at one end.
 ## xs: each event's pixel; earliest, latest: its window (it happened after
 ## the first, by the second).
 static func report_times(
@@ -49,7 +50,8 @@ static func report_times(
 	for i: int in n:
 		var first: float = ceilf((earliest[i] - start) / q - SAME)
 		var last: float = floorf((latest[i] - start) / q + SAME)
-		if first <= last:
+		# A window open at one end bounds no line.
+		if first <= last and is_finite(first) and is_finite(last):
 			at.append(xs[i])
 			low.append(start + q * (first - 1.0))
 			high.append(start + q * last)
@@ -66,6 +68,40 @@ static func report_times(
 		if absf(ahead[i] - back[i]) <= q:
 			out[index[i]] = (ahead[i] + back[i]) / 2.0
 	return out
+
+
+## Puts the run of events from first (xs: each one's pixel, one on from
+## the one before; times, earliest, latest: every event's time and window)
+## at report_times' times where they lie in their windows. One that would
+## then come no later than the event before it, or no earlier than the one
+## after, stays where it was.
+static func place_run(
+	times: PackedFloat64Array,
+	xs: PackedFloat64Array,
+	earliest: PackedFloat64Array,
+	latest: PackedFloat64Array,
+	first: int,
+	start: float,
+	q: float
+) -> void:
+	var end: int = first + xs.size()
+	var placed: PackedFloat64Array = report_times(
+		xs, earliest.slice(first, end), latest.slice(first, end), start, q
+	)
+	var was: PackedFloat64Array = times.slice(first, end)
+	for i: int in range(first, end):
+		var t: float = placed[i - first]
+		if is_finite(t) and t >= earliest[i] and t <= latest[i]:
+			times[i] = t
+	var moved: bool = true
+	while moved:
+		moved = false
+		for i: int in range(first, end):
+			var late: bool = i > 0 and times[i] <= times[i - 1] + SAME * q
+			var early: bool = i + 1 < times.size() and times[i + 1] <= times[i] + SAME * q
+			if (late or early) and times[i] != was[i - first]:
+				times[i] = was[i - first]
+				moved = true
 
 
 # Each event's time (_place) in the longest stretches with a steady line,
