@@ -36,6 +36,7 @@ extends RefCounted
 enum Fill { SPREAD, START, END }
 
 const PaceLine := preload("res://addons/dragimation/techniques/pace_line.gd")
+const SteadyCrossings := preload("res://addons/dragimation/techniques/steady_crossings.gd")
 
 ## The period assumed when the motion shows none: a 125 Hz mouse.
 const DEFAULT_PERIOD: float = 1.0 / 125.0
@@ -71,7 +72,9 @@ const LOOSE_FRAMES: float = 2.0
 ## The pointer moves along a straight bar whose source is linear in x (a
 ## scrub's timeline): each event's time is the time of the source it shows,
 ## with no fit to a path between, so a burst's events are kept within the
-## burst's window (see [method _place_bursts]).
+## burst's window (see [method _place_bursts]), and a slow hand's events, a
+## pixel on each, go to the reports a steady pace through their windows
+## shows (steady_crossings.gd).
 var along_bar: bool = false
 
 var _arrivals: PackedFloat64Array = PackedFloat64Array()
@@ -512,6 +515,10 @@ func _on_report_clock(
 	var clock: PackedFloat64Array = _joint_grid(grids)
 	var start: float = clock[0]
 	var q: float = clock[1]
+	# A run's grid put these events where they are.
+	var gridded: Array[bool] = []
+	for k: int in n:
+		gridded.append(times[k] != placed[k])
 	for k: int in n:
 		# An event with its own exact time is where it happened already.
 		if not _motions[k] or times[k] != placed[k] or _bursts[k] < 0:
@@ -529,6 +536,55 @@ func _on_report_clock(
 		var after: bool = k == 0 or t > times[k - 1] + SAME_REPORT * q
 		if t > earliest[k] - LATENCY and t <= latest[k] and after:
 			times[k] = t
+	if along_bar:
+		_on_steady_crossings(times, gridded, earliest, latest, start, q)
+
+
+# On a bar the events of a slow hand go to the reports the runs of them
+# show together (steady_crossings.gd): each run of motions one pixel on from
+# the one before, none put on a run's grid (gridded). A window after frames
+# with no event is only a loose bound (the events came in its last frame,
+# whose start only the usual frame's length tells), so where it is longer
+# than LOOSE_FRAMES its events stay as they were placed; a stalled frame's
+# window is known, and the line through the events beside it places them.
+# times: where the report clock (a report at start, every q) put each
+# event; earliest, latest: each one's window.
+func _on_steady_crossings(
+	times: PackedFloat64Array,
+	gridded: Array[bool],
+	earliest: PackedFloat64Array,
+	latest: PackedFloat64Array,
+	start: float,
+	q: float
+) -> void:
+	var n: int = times.size()
+	var starts: PackedInt32Array = _burst_starts()
+	var frame: float = _frame(starts)
+	# Whether each event's window is known: its frame came right after the
+	# frame of the burst before, or the window is short anyway.
+	var known: Array[bool] = []
+	for j: int in starts.size() - 1:
+		var follows: bool = j > 0 and _bursts[starts[j]] == _bursts[starts[j - 1]] + 1
+		for i: int in range(starts[j], starts[j + 1]):
+			known.append(follows or latest[i] - earliest[i] <= LOOSE_FRAMES * frame)
+	var k: int = 1
+	while k < n:
+		var first: int = k
+		while (
+			k < n
+			and _motions[k]
+			and _bursts[k] >= 0
+			and not gridded[k]
+			and known[k]
+			and _positions[k].x - _positions[k - 1].x == 1.0
+		):
+			k += 1
+		if k - first >= SteadyCrossings.MIN_EVENTS:
+			var xs: PackedFloat64Array = PackedFloat64Array()
+			for i: int in range(first, k):
+				xs.append(_positions[i].x)
+			SteadyCrossings.place_run(times, xs, earliest, latest, first, start, q)
+		k = maxi(k, first + 1)
 
 
 # The report clock through the grids of every run (each [first report,
