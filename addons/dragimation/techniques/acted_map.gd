@@ -11,6 +11,7 @@ extends RefCounted
 
 const EventLog := preload("res://addons/dragimation/techniques/event_log.gd")
 const PathCusps := preload("res://addons/dragimation/techniques/path_cusps.gd")
+const PixelEdges := preload("res://addons/dragimation/techniques/pixel_edges.gd")
 const PointerNoise := preload("res://addons/dragimation/techniques/pointer_noise.gd")
 const RestsAndStalls := preload("res://addons/dragimation/techniques/rests_and_stalls.gd")
 const ShiftSpans := preload("res://addons/dragimation/techniques/shift_spans.gd")
@@ -33,6 +34,11 @@ var seam: float = 0.0
 ## PointerNoise.spread; 0 without the fit): the pointer's noise
 ## (pointer_noise.gd).
 var noise: float = 0.0
+## Where the path the pointer follows crosses the pixels' edges (a drag's;
+## null: none, as along a scrub's bar, where the source is linear in x): on
+## a whole-pixel pointer the hand's set-offs are read from where it was when
+## it crossed them.
+var edges: PixelEdges = null
 
 
 ## Builds the map of events. monotone: fit the sources with the closest
@@ -94,13 +100,28 @@ func build(
 	if whole:
 		crossings = PathCusps.time_crossings(cusps, at, values, steady)
 	var next_crossing: int = 0
+	var hand: Array[PackedFloat64Array] = []
+	if whole and edges != null:
+		# Where the hand sets off: at the first event and after each rest.
+		var starts: PackedInt32Array = PackedInt32Array([0])
+		for n: int in range(1, gaps.size()):
+			if gaps[n] == RestsAndStalls.Gap.REST:
+				starts.append(n)
+		hand = edges.hand_at(times, positions, picked, values, starts, period)
 	var start: float = events.source(0)
 	# Not before the press.
 	var earliest: float = times[0]
 	var left: float = RestsAndStalls.departure(times, positions, picked[0], period, speed)
 	if whole:
 		var moving: float = RestsAndStalls.moving_since(times, picked[0], period)
-		left = _set_off(start, at, values, 0, gaps, earliest, period, loose, moving)
+		# Reports at the press pixel that show the hand moving bound its
+		# set-off to the report before the first of them; where the hand
+		# was at its pixels' edges is known no closer than a report either,
+		# so that bound stands as the events' own pace reads it.
+		var leaving: Array[PackedFloat64Array] = []
+		if is_nan(moving):
+			leaving = hand
+		left = _set_off(start, at, values, 0, gaps, earliest, period, loose, moving, leaving)
 	# Which of the map's tuples are the performance's structure (its start,
 	# holds, set-offs, arrivals, stalls and cusps), kept when the others
 	# are read at the hand's rate.
@@ -137,7 +158,7 @@ func build(
 				held = still.departure_from(previous)
 			var resumed: float = t - 0.5 * period
 			if whole:
-				resumed = _set_off(held, at, values, n, gaps, before, period, loose)
+				resumed = _set_off(held, at, values, n, gaps, before, period, loose, NAN, hand)
 			if resumed <= arrived:
 				# A set-off read no later than the arrival is the pace after the
 				# rest misread (too steep or too shaky to read back): the hand
@@ -191,7 +212,9 @@ func build(
 # When the hand set off from held before event first (of at, values), read
 # from the events up to the next rest or stall (gaps); loose: which of them
 # are timed only loosely; moving: when the reports showed it moving before
-# event first (RestsAndStalls.moving_since; NAN: they do not).
+# event first (RestsAndStalls.moving_since; NAN: they do not); hand: where
+# the hand was at each event (pixel_edges.gd; empty: where at and values put
+# it).
 static func _set_off(
 	held: float,
 	at: PackedFloat64Array,
@@ -201,12 +224,15 @@ static func _set_off(
 	earliest: float,
 	period: float,
 	loose: Array[bool],
-	moving: float = NAN
+	moving: float = NAN,
+	hand: Array[PackedFloat64Array] = []
 ) -> float:
 	var end: int = first + 1
 	while end < gaps.size() and gaps[end] == RestsAndStalls.Gap.STEADY:
 		end += 1
-	return RestsAndStalls.set_off(held, at, values, first, end, earliest, period, loose, moving)
+	return RestsAndStalls.set_off(
+		held, at, values, first, end, earliest, period, loose, moving, hand
+	)
 
 
 # The tuple added last (if any) is fixed: the start of what was added after it.

@@ -36,6 +36,9 @@ var _held_poses: PackedFloat64Array = PackedFloat64Array()
 var _noise: float = 0.0
 var _shown: float = 0.0
 var _active: bool = false
+# Where the path the pointer follows crosses the pixels' edges
+# (ActedMap.edges; null: it follows none, as a scrub's bar).
+var _edges: ActedMap.PixelEdges = null
 # Input accumulation held off while the performance runs (given back when
 # it ends, or when it is dropped while it runs).
 var _input: InputAccumulation = InputAccumulation.new()
@@ -140,6 +143,7 @@ func _acted_map(
 ) -> ActedMap:
 	var acted: ActedMap = ActedMap.new()
 	acted.seam = loop_length
+	acted.edges = _edges
 	acted.build(_events, _shift, still, monotone, cusps)
 	_held_poses = acted.held_poses
 	_noise = acted.noise

@@ -7,6 +7,7 @@ extends RefCounted
 enum Gap { STEADY, REST, STALL }
 
 const PaceLine := preload("res://addons/dragimation/techniques/pace_line.gd")
+const PixelEdges := preload("res://addons/dragimation/techniques/pixel_edges.gd")
 
 ## An interval between two events longer than this many event periods holds a rest.
 const REST_PERIODS: float = 2.5
@@ -168,7 +169,15 @@ static func moving_since(times: PackedFloat64Array, first: int, period: float) -
 ## moving before the first event ([method moving_since]; NAN: none), which
 ## puts the set-off within the report before it: the pace of the first
 ## whole pixels reads it back no further, and where they show no pace, half
-## a report before it.
+## a report before it. hand: where the hand was at each event ([times,
+## sources] by index of at, NAN where an event shows nothing, as
+## pixel_edges.gd reads them; empty: not known). Where none of the events
+## is left out as loose, the line runs through where the hand was
+## (PixelEdges.leaving) instead, and where that shows no pace, half a report
+## before the first event; unless those events read at their own times and
+## sources (each at its pixel's middle, ahead of where a slow hand was, so
+## read back early) reach back to earliest: then nothing shows that the
+## hand waited after it, and the set-off is read as without.
 static func set_off(
 	held: float,
 	at: PackedFloat64Array,
@@ -178,7 +187,8 @@ static func set_off(
 	earliest: float,
 	period: float,
 	loose: Array[bool] = [],
-	moving: float = NAN
+	moving: float = NAN,
+	hand: Array[PackedFloat64Array] = []
 ) -> float:
 	var t0: float = at[first]
 	var latest: float = t0 - 0.25 * period
@@ -203,6 +213,12 @@ static func set_off(
 		_at_pixel_middles(at, from, last, end, period) if from > first else at.slice(from, last)
 	)
 	var line: PackedFloat64Array = PaceLine.fit(passed, values.slice(from, last), 0, last - from)
+	if from == first and hand.size() == 2:
+		var shown: Array[PackedFloat64Array] = PixelEdges.leaving(hand, at, values, first, end)
+		var early: PackedFloat64Array = PaceLine.fit(shown[2], shown[3], 0, shown[2].size())
+		var waited: bool = not (is_finite(early[0]) and early[0] + early[1] * held <= earliest)
+		if waited:
+			line = PaceLine.fit(shown[0], shown[1], 0, shown[0].size())
 	if is_finite(line[0]):
 		var d: float = line[0] + line[1] * held
 		if is_finite(d):

@@ -16,6 +16,7 @@ extends DragimationPerformance
 
 const ScreenPath := preload("res://addons/dragimation/path/screen_path.gd")
 const PathCusps := preload("res://addons/dragimation/techniques/path_cusps.gd")
+const PixelEdges := preload("res://addons/dragimation/techniques/pixel_edges.gd")
 ## How near (px) the path's end a drag's last event must be, along the path
 ## and on screen, for the drag to have reached the end (a shaking hand
 ## cannot pass the end, so it stops a little short of it on average).
@@ -90,6 +91,8 @@ func setup(times: PackedFloat64Array, screen_points: PackedVector2Array) -> bool
 	_path_points = screen_points
 	_still.find(times, screen_points, StillStretches.STILL_PIXELS, StillStretches.STILL_REACH)
 	_cusps = PathCusps.find(times, screen_points)
+	_edges = PixelEdges.new()
+	_edges.setup(times, screen_points)
 	_succeed()
 	return true
 

@@ -1,0 +1,29 @@
+extends "res://tests/runner/test_case.gd"
+## A drag whose feature eases out of rest (press_reports.gd's smoothstep),
+## acted at a steady pace in source time after a pause, on a mouse that
+## sends an event only when the pixel changes. Each event came at the first
+## report after the hand crossed into its pixel, at the pixel's edge; its
+## source is where the path passes the pixel's middle, which on an ease out
+## of rest the hand reaches a long time later, so the set-off read back
+## through the events' times and sources came early and every key a frame
+## late (+1.05 to +1.18 frames at each pause). Read back through where the
+## hand was at the pixels' edges (pixel_edges.gd), it comes where the hand
+## left.
+
+const PressReports := preload("res://tests/support/press_reports.gd")
+## The most a key may be off (frames).
+const WITHIN: float = 0.25
+
+
+func test_an_eased_set_off_is_timed_where_the_hand_left() -> void:
+	for pause: float in [0.05, 0.3, 0.6]:
+		var made: PackedFloat64Array = PackedFloat64Array([0.0])
+		var where: PackedVector2Array = PackedVector2Array([PressReports.at(0.0).round()])
+		PressReports.add_acting(made, where, pause, PressReports.at, false)
+		var errors: PackedFloat64Array = PressReports.dragged(
+			where, PressReports.handed_over(made, false, PressReports.DRAG_GAME)
+		)
+		var what: String = "after a %s s pause" % pause
+		assert_eq(errors.size(), PressReports.SOURCE_KEYS.size(), what + ": a map")
+		for k: int in errors.size():
+			assert_lt(absf(errors[k]), WITHIN, what + ": key %d" % k)
