@@ -123,6 +123,12 @@ func period() -> float:
 	return _period
 
 
+## True when the pointer reports every report of a moving hand, also within
+## a pixel (event_timing.gd).
+func each_report() -> bool:
+	return _timing.each_report()
+
+
 ## Which events' times are known only loosely (event_timing.gd).
 func loose() -> Array[bool]:
 	return _timing.loose(period())

@@ -9,7 +9,8 @@ extends RefCounted
 ##
 ## - the pointer reports at most once a report period, which the motion
 ##   shows where the hand is fast (it moves a pixel or more every report, so
-##   every report is an event);
+##   every report is an event), or wherever it moves on a pointer that
+##   reports every report, also within a pixel ([method each_report]);
 ## - a burst whose events fill its window at their spacing is spread over
 ##   it;
 ## - a burst that cannot have filled its window (a burst of n events filled
@@ -110,9 +111,10 @@ func size() -> int:
 
 ## The pointer's report period, in seconds, measured from the motion:
 ## where a fast hand moves (steps of FAST_STEP px on average, so no report was
-## skipped) the time the bursts cover over their events, then the period
-## whose report grid leaves the runs of such events the most room in their
-## bursts' windows; without such motion, over all of it.
+## skipped; all of the motion on a pointer that reports every report) the
+## time the bursts cover over their events, then the period whose report
+## grid leaves the runs of such events the most room in their bursts'
+## windows; without such motion, over all of it.
 func period() -> float:
 	var rough: float = _period(_burst_starts())
 	if _arrivals.is_empty():
@@ -127,13 +129,23 @@ func period() -> float:
 	var slowest: float = lowest
 	var fastest: float = highest
 	var pinning: Array[Vector2i] = []
+	# Each run's windows as they pin it: with the least delay that lets a
+	# grid pass (the frame before may have read its events a few
+	# milliseconds before it handled them, as _fit_grid allows for).
+	var afters: Array[PackedFloat64Array] = []
+	var lates: PackedFloat64Array = PackedFloat64Array()
 	for run: Vector2i in _fast_runs(out, rough):
-		var widest: float = _widest(bounds[0], bounds[1], run, lowest, highest, 0.0)
-		if not (_room(bounds[0], bounds[1], run, widest, 0.0)[0] > 0.0):
+		var pinned: Array = _pinned(bounds[0], bounds[1], run, lowest, highest)
+		var after: PackedFloat64Array = pinned[0]
+		var late: float = pinned[1]
+		if is_nan(late):
 			continue
+		var widest: float = _widest(after, bounds[1], run, lowest, highest, late)
 		pinning.append(run)
-		slowest = maxf(slowest, _edge(bounds[0], bounds[1], run, widest, lowest, 0.0))
-		fastest = minf(fastest, _edge(bounds[0], bounds[1], run, widest, highest, 0.0))
+		afters.append(after)
+		lates.append(late)
+		slowest = maxf(slowest, _edge(after, bounds[1], run, widest, lowest, late))
+		fastest = minf(fastest, _edge(after, bounds[1], run, widest, highest, late))
 	if not (slowest <= fastest and slowest > lowest and fastest < highest):
 		return rough
 	# The periods that pass are not spread evenly about the true one (their
@@ -147,7 +159,8 @@ func period() -> float:
 	for step: int in 40:
 		var u: float = lerpf(a, b, 1.0 / 3.0)
 		var v: float = lerpf(a, b, 2.0 / 3.0)
-		if _least_room(bounds, pinning, u) < _least_room(bounds, pinning, v):
+		var at_u: float = _least_room(afters, bounds[1], pinning, lates, u)
+		if at_u < _least_room(afters, bounds[1], pinning, lates, v):
 			a = u
 		else:
 			b = v
@@ -571,14 +584,16 @@ static func _joint_grid(grids: Array[PackedFloat64Array]) -> PackedFloat64Array:
 # the event before its first fast one, which stepped into its first report,
 # unless that step (or the last one) was a pixel or less: a slow hand
 # speeding up (or slowing down) skipped a report there, however fast the
-# hand around.
+# hand around. On a pointer that reports every report (each_report) no
+# report is skipped: every motion, slow or fast, is in a run.
 func _fast_runs(placed: PackedFloat64Array, p: float) -> Array[Vector2i]:
 	var out: Array[Vector2i] = []
 	var n: int = placed.size()
 	var fast: Array[bool] = []
+	var each: bool = each_report()
 	for i: int in n:
 		var moving: bool = _motions[i] and i > 0 and _motions[i - 1]
-		fast.append(moving and _fast_here(i) and _bursts[i] >= 0)
+		fast.append(moving and (each or _fast_here(i)) and _bursts[i] >= 0)
 	var i: int = 0
 	while i < n:
 		if not fast[i]:
@@ -588,14 +603,28 @@ func _fast_runs(placed: PackedFloat64Array, p: float) -> Array[Vector2i]:
 		while end < n and fast[end] and placed[end] - placed[end - 1] <= REST_REPORTS * p:
 			end += 1
 		var first: int = i - 1
-		while first + 1 < end and _step(first + 1) <= 1.0:
+		while not each and first + 1 < end and _step(first + 1) <= 1.0:
 			first += 1
 		var last: int = end
-		while last - 1 > first and _step(last - 1) <= 1.0:
+		while not each and last - 1 > first and _step(last - 1) <= 1.0:
 			last -= 1
 		out.append(Vector2i(first, last))
 		i = end
 	return out
+
+
+## True when the pointer shows that it reports every report of a moving
+## hand, also within a pixel: a motion at the pixel of the motion before it
+## (Godot on X11 hands over each such report). A pointer that reports only a
+## new pixel skips reports where the hand is slow; this one does not, so its
+## slow events are reports one after the other as its fast ones are (the
+## count of them between frames pins its period over the whole motion), and
+## where it sends none the hand did not move.
+func each_report() -> bool:
+	for i: int in range(2, _positions.size()):
+		if _motions[i] and _motions[i - 1] and _positions[i] == _positions[i - 1]:
+			return true
+	return false
 
 
 # How far the pointer went from the event before i to event i, in pixels.
@@ -653,31 +682,23 @@ func _fit_grid(
 ) -> PackedFloat64Array:
 	var lowest: float = (1.0 - GRID_SEARCH) * p
 	var highest: float = (1.0 + GRID_SEARCH) * p
-	var late: float = 0.0
-	var widest: float = _widest(earliest, latest, run, lowest, highest, late)
-	if not (_room(earliest, latest, run, widest, late)[0] > 0.0):
-		if not (_room_at(earliest, latest, run, lowest, highest, LATENCY) > 0.0):
-			return PackedFloat64Array([NAN, NAN, 0.0])
-		var enough: float = LATENCY
-		for step: int in 20:
-			var middle: float = (late + enough) / 2.0
-			if _room_at(earliest, latest, run, lowest, highest, middle) > 0.0:
-				enough = middle
-			else:
-				late = middle
-		late = enough
-		widest = _widest(earliest, latest, run, lowest, highest, late)
+	var pinned: Array = _pinned(earliest, latest, run, lowest, highest)
+	var after: PackedFloat64Array = pinned[0]
+	var late: float = pinned[1]
+	if is_nan(late):
+		return PackedFloat64Array([NAN, NAN, 0.0])
+	var widest: float = _widest(after, latest, run, lowest, highest, late)
 	# The periods whose grids pass: where the windows pin them down, the
 	# middle of them; otherwise the measured period, or the nearest that
 	# passes.
-	var slowest: float = _edge(earliest, latest, run, widest, lowest, late)
-	var fastest: float = _edge(earliest, latest, run, widest, highest, late)
+	var slowest: float = _edge(after, latest, run, widest, lowest, late)
+	var fastest: float = _edge(after, latest, run, widest, highest, late)
 	var q: float = p
 	if fastest - slowest <= GRID_PIN * p:
 		q = (slowest + fastest) / 2.0
 	elif p < slowest or p > fastest:
 		q = slowest if absf(slowest - p) < absf(fastest - p) else fastest
-	var room: PackedFloat64Array = _room(earliest, latest, run, q, late)
+	var room: PackedFloat64Array = _room(after, latest, run, q, late)
 	if not (room[0] > 0.0):
 		return PackedFloat64Array([NAN, NAN, 0.0])
 	if room[0] > p + late:
@@ -685,6 +706,58 @@ func _fit_grid(
 	for k: int in range(run.x, run.y):
 		times[k] = room[1] + q * (k - run.x)
 	return PackedFloat64Array([room[1], q, run.y - run.x])
+
+
+# [when each event came after, the least delay that lets a grid of a period
+# in lowest..highest pass] for the events of run (NAN delay: none passes):
+# each event after earliest, but where the burst after the press's needs a
+# longer delay than the rest, its events after up to LATENCY before the press
+# frame handed its events over (the frame that handles the press reads its
+# events a while before it gets to them), so that burst does not hold every
+# other window of the run to its delay.
+func _pinned(
+	earliest: PackedFloat64Array,
+	latest: PackedFloat64Array,
+	run: Vector2i,
+	lowest: float,
+	highest: float
+) -> Array:
+	var late: float = _least_late(earliest, latest, run, lowest, highest)
+	var starts: PackedInt32Array = _burst_starts()
+	if late == 0.0 or _bursts[0] < 0 or starts.size() < 3:
+		return [earliest, late]
+	var eased: PackedFloat64Array = earliest.duplicate()
+	for i: int in range(maxi(starts[1], run.x), mini(starts[2], run.y)):
+		eased[i] -= LATENCY
+	var eased_late: float = _least_late(eased, latest, run, lowest, highest)
+	if is_nan(eased_late) or (not is_nan(late) and eased_late >= late):
+		return [earliest, late]
+	return [eased, eased_late]
+
+
+# The least delay (0 up to LATENCY) by which the events of run may have come
+# late that lets a grid of a period in lowest..highest pass through all
+# their windows; NAN when none does.
+func _least_late(
+	earliest: PackedFloat64Array,
+	latest: PackedFloat64Array,
+	run: Vector2i,
+	lowest: float,
+	highest: float
+) -> float:
+	if _room_at(earliest, latest, run, lowest, highest, 0.0) > 0.0:
+		return 0.0
+	if not (_room_at(earliest, latest, run, lowest, highest, LATENCY) > 0.0):
+		return NAN
+	var late: float = 0.0
+	var enough: float = LATENCY
+	for step: int in 20:
+		var middle: float = (late + enough) / 2.0
+		if _room_at(earliest, latest, run, lowest, highest, middle) > 0.0:
+			enough = middle
+		else:
+			late = middle
+	return enough
 
 
 # The most room a grid of a period in lowest..highest leaves the events of
@@ -818,7 +891,8 @@ func _moved() -> bool:
 
 
 # [time, events] the bursts of motion cover (each from the burst
-# before, which also moved; only_fast: only bursts of fast steps), leaving
+# before, which also moved; only_fast: only bursts of fast steps, unless
+# the pointer reports every report, which skips none where slow), leaving
 # out intervals over three times the usual time per event (rests) and the
 # last burst before each (where the hand stopped, part of the way).
 func _covered(starts: PackedInt32Array, only_fast: bool) -> PackedFloat64Array:
@@ -834,6 +908,7 @@ func _covered(starts: PackedInt32Array, only_fast: bool) -> PackedFloat64Array:
 			per[j] = gap / n
 	var usual: float = _median(_finite(per), DEFAULT_PERIOD)
 	var covered: PackedFloat64Array = PackedFloat64Array([0.0, 0.0])
+	only_fast = only_fast and not each_report()
 	for j: int in range(1, count - 1):
 		var first: int = starts[j]
 		var n: int = starts[j + 1] - first
@@ -863,12 +938,19 @@ func _fast(first: int, n: int) -> bool:
 	return true
 
 
-# The least room a grid of period q leaves any of runs in its windows
-# (bounds: _place_bursts' earliest and latest).
-func _least_room(bounds: Array[PackedFloat64Array], runs: Array[Vector2i], q: float) -> float:
+# The least room a grid of period q leaves any of runs in its windows (by
+# run, when its events came after (_pinned) and how late they may be;
+# latest: _place_bursts').
+func _least_room(
+	afters: Array[PackedFloat64Array],
+	latest: PackedFloat64Array,
+	runs: Array[Vector2i],
+	lates: PackedFloat64Array,
+	q: float
+) -> float:
 	var least: float = INF
-	for run: Vector2i in runs:
-		least = minf(least, _room(bounds[0], bounds[1], run, q, 0.0)[0])
+	for r: int in runs.size():
+		least = minf(least, _room(afters[r], latest, runs[r], q, lates[r])[0])
 	return least
 
 

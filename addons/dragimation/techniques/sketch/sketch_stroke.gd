@@ -27,14 +27,16 @@ var hand: PackedVector2Array = PackedVector2Array()
 
 # What retime() found for time_ends(): the pen reports whole pixels, its
 # report period, the earliest it can have left, its last point's event time,
-# the last event's (the release), whether the hand shook as it set off, how
-# far along the stroke each point is, where the steady motion after the
-# press ends and where the last one begins.
+# the last event's (the release), whether the pointer reports every report
+# of a moving hand, whether the hand shook as it set off, how far along the
+# stroke each point is, where the steady motion after the press ends and
+# where the last one begins.
 var _whole: bool = false
 var _period: float = 0.0
 var _earliest: float = 0.0
 var _last_event: float = 0.0
 var _released: float = 0.0
+var _each_report: bool = false
 var _shook: bool = false
 # The first of the reports at the first point that showed the hand moving
 # (RestsAndStalls.moving_since; NAN: none did).
@@ -114,6 +116,7 @@ func retime(log: EventLog) -> void:
 	_moving = RestsAndStalls.moving_since(at, events[1], _period)
 	_last_event = times[-1]
 	_released = at[-1]
+	_each_report = log.each_report()
 	_steady_end = 2
 	while _steady_end < events.size() and gaps[_steady_end] == RestsAndStalls.Gap.STEADY:
 		_steady_end += 1
@@ -154,7 +157,8 @@ func time_ends(source: PackedFloat64Array) -> void:
 # points after it (values: how far along each is), and the arrival at the
 # last one: the hand is anywhere in its last pixel (its middle, as hand
 # has it), got there some time after it crossed into it, at the pace of the
-# points before, and not after the release.
+# points before, and not after the release (on a pointer that reports every
+# report, not after the report after the last event).
 func _time_ends(values: PackedFloat64Array) -> void:
 	var last: int = times.size() - 1
 	times[last] = _last_event
@@ -173,6 +177,10 @@ func _time_ends(values: PackedFloat64Array) -> void:
 		var latest: float = _released
 		if _released <= _last_event:
 			latest = INF if RestsAndStalls.visits_once(points, from, last) else _last_event
+			# A pointer that reports every report of a moving hand sent none
+			# after it: the hand stopped before its next report.
+			if _each_report:
+				latest = minf(latest, _last_event + _period)
 		if is_finite(arrived):
 			times[last] = clampf(arrived, maxf(times[last - 1], _last_event - _period), latest)
 	times[0] = departed

@@ -1,0 +1,68 @@
+extends "res://tests/runner/test_case.gd"
+## A pointer that reports every report of a moving hand, also within a pixel
+## (Godot on X11 hands over each of a mouse's reports), is read at its own
+## report period over the whole motion: the demo game's drag and sketch takes
+## recorded in its real window (tools/bench/data; the XTest driver moved the
+## mouse every 10 ms, each move handed over as an event, dozens of them a
+## frame) bring every report, slow or fast, so the count of them between the
+## frames' arrivals pins the period, which the stretches of fast motion alone
+## left a percent or more astray, the events a report or more from when they
+## were made by the end of the stroke.
+
+const EventTiming := preload("res://addons/dragimation/techniques/event_timing.gd")
+const DATA: String = "res://tools/bench/data"
+## The driver's report period, s.
+const DRIVER_PERIOD: float = 0.01
+## How far from the driver's period the period read may be: a report or
+## two's worth over a take's 230 reports (the frames' arrivals give the count
+## to within a report at either end, more where a frame read its events
+## well before it handled them).
+const PERIOD_PART: float = 0.01
+
+
+func test_the_sketch_takes_are_read_at_the_drivers_period() -> void:
+	_check("game_sketch")
+
+
+func test_the_drag_takes_are_read_at_the_drivers_period() -> void:
+	_check("game_drag")
+
+
+func _check(folder: String) -> void:
+	var dir: String = DATA.path_join(folder)
+	var takes: int = 0
+	for file: String in DirAccess.get_files_at(dir):
+		if not (file.begins_with("trial_") and file.ends_with(".json")):
+			continue
+		takes += 1
+		var trial: Dictionary = _json(dir.path_join(file))
+		var events: Array = trial.events
+		var sent: Array = trial.sent
+		var timing: EventTiming = EventTiming.new()
+		# The press, then every motion as the game handled it (the release
+		# last is left out, as the performances are given it).
+		for i: int in events.size() - 1:
+			var e: Array = events[i]
+			timing.add(e[1], int(e[2]), Vector2(e[3], e[4]), i > 0)
+		var period: float = timing.period()
+		assert_almost_eq(
+			period,
+			DRIVER_PERIOD,
+			PERIOD_PART * DRIVER_PERIOD,
+			"%s %s: the period read" % [folder, file]
+		)
+		var times: PackedFloat64Array = timing.times(period)
+		# Each motion is a move the driver sent, in order.
+		assert_eq(events.size() - 2, sent.size(), "%s %s: a motion per move sent" % [folder, file])
+		var worst: float = 0.0
+		for i: int in range(1, mini(events.size() - 1, sent.size() + 1)):
+			worst = maxf(worst, absf(times[i] - float(sent[i - 1])))
+		assert_lt(
+			worst, DRIVER_PERIOD, "%s %s: the farthest event from its move (s)" % [folder, file]
+		)
+	assert_gt(takes, 5, "the recorded takes were read")
+
+
+func _json(file: String) -> Dictionary:
+	var parsed: Variant = JSON.parse_string(FileAccess.get_file_as_string(file))
+	return parsed if parsed is Dictionary else {}
