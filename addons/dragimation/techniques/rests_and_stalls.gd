@@ -168,7 +168,9 @@ static func moving_since(times: PackedFloat64Array, first: int, period: float) -
 ## moving before the first event ([method moving_since]; NAN: none), which
 ## puts the set-off within the report before it: the pace of the first
 ## whole pixels reads it back no further, and where they show no pace, half
-## a report before it.
+## a report before it. paced: false where the pace of the first whole
+## pixels cannot tell where within that report the hand set off (the set-off
+## is then half a report before moving).
 static func set_off(
 	held: float,
 	at: PackedFloat64Array,
@@ -178,7 +180,8 @@ static func set_off(
 	earliest: float,
 	period: float,
 	loose: Array[bool] = [],
-	moving: float = NAN
+	moving: float = NAN,
+	paced: bool = true
 ) -> float:
 	var t0: float = at[first]
 	var latest: float = t0 - 0.25 * period
@@ -188,6 +191,8 @@ static func set_off(
 		latest = minf(latest, moving)
 		lowest = minf(maxf(lowest, moving - period), latest)
 		unread = moving - 0.5 * period
+		if not paced:
+			return clampf(unread, lowest, latest)
 	var from: int = first
 	while from + 2 < end and from < loose.size() and loose[from]:
 		from += 1

@@ -154,17 +154,25 @@ func time_ends(source: PackedFloat64Array) -> void:
 
 
 # The departure from the first point, read back along the pace of the
-# points after it (values: how far along each is), and the arrival at the
-# last one: the hand is anywhere in its last pixel (its middle, as hand
-# has it), got there some time after it crossed into it, at the pace of the
-# points before, and not after the release (on a pointer that reports every
-# report, not after the report after the last event).
+# points after it (values: how far along each is) where the pointer did not
+# report from inside the press pixel, and the arrival at the last one: the
+# hand is anywhere in its last pixel (its middle, as hand has it), got there
+# some time after it crossed into it, at the pace of the points before, and
+# not after the release (on a pointer that reports every report, not after
+# the report after the last event).
 func _time_ends(values: PackedFloat64Array) -> void:
 	var last: int = times.size() - 1
 	times[last] = _last_event
 	var leaving: PackedFloat64Array = _along if _shook else values
+	# Where in its pixel the hand was pressed is unknown (anywhere in it),
+	# and the pace is read from where it crossed into the next ones, so it
+	# places the set-off only to within the time the hand took to leave the
+	# press pixel. Where the pointer reported from inside that pixel
+	# (moving), that took more than a report: more than the report before
+	# moving that those reports leave the set-off in, so it is placed in the
+	# middle of that report.
 	var departed: float = RestsAndStalls.set_off(
-		leaving[0], times, leaving, 1, _steady_end, _earliest, _period, [], _moving
+		leaving[0], times, leaving, 1, _steady_end, _earliest, _period, [], _moving, false
 	)
 	if last >= 2:
 		var from: int = RestsAndStalls.pace_from(times, _since, last)
