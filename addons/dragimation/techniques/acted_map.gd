@@ -231,7 +231,7 @@ static func _set_off(
 	while end < gaps.size() and gaps[end] == RestsAndStalls.Gap.STEADY:
 		end += 1
 	return RestsAndStalls.set_off(
-		held, at, values, first, end, earliest, period, loose, moving, hand
+		held, at, values, first, end, earliest, period, loose, moving, true, hand
 	)
 
 

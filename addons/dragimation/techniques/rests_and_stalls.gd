@@ -169,9 +169,11 @@ static func moving_since(times: PackedFloat64Array, first: int, period: float) -
 ## moving before the first event ([method moving_since]; NAN: none), which
 ## puts the set-off within the report before it: the pace of the first
 ## whole pixels reads it back no further, and where they show no pace, half
-## a report before it. hand: where the hand was at each event ([times,
-## sources] by index of at, NAN where an event shows nothing, as
-## pixel_edges.gd reads them; empty: not known). Where none of the events
+## a report before it. paced: false where the pace of the first whole
+## pixels cannot tell where within that report the hand set off (the set-off
+## is then half a report before moving). hand: where the hand was at each
+## event ([times, sources] by index of at, NAN where an event shows
+## nothing, as pixel_edges.gd reads them; empty: not known). Where none of the events
 ## is left out as loose, the line runs through where the hand was
 ## (PixelEdges.leaving) instead, and where that shows no pace, half a report
 ## before the first event; unless those events read at their own times and
@@ -188,6 +190,7 @@ static func set_off(
 	period: float,
 	loose: Array[bool] = [],
 	moving: float = NAN,
+	paced: bool = true,
 	hand: Array[PackedFloat64Array] = []
 ) -> float:
 	var t0: float = at[first]
@@ -198,6 +201,8 @@ static func set_off(
 		latest = minf(latest, moving)
 		lowest = minf(maxf(lowest, moving - period), latest)
 		unread = moving - 0.5 * period
+		if not paced:
+			return clampf(unread, lowest, latest)
 	var from: int = first
 	while from + 2 < end and from < loose.size() and loose[from]:
 		from += 1

@@ -27,9 +27,10 @@ var hand: PackedVector2Array = PackedVector2Array()
 
 # What retime() found for time_ends(): the pen reports whole pixels, its
 # report period, the earliest it can have left, its last point's event time,
-# the last event's (the release), whether the hand shook as it set off, how
-# far along the stroke each point is, where the steady motion after the
-# press ends and where the last one begins.
+# the last event's (the release), whether the pointer reports every report
+# of a moving hand, whether the hand shook as it set off, how far along the
+# stroke each point is, where the steady motion after the press ends and
+# where the last one begins.
 var _whole: bool = false
 var _period: float = 0.0
 var _earliest: float = 0.0
@@ -37,6 +38,7 @@ var _last_event: float = 0.0
 var _released: float = 0.0
 # Where each event of the log was (also the reports that repeat a point).
 var _positions: PackedVector2Array = PackedVector2Array()
+var _each_report: bool = false
 var _shook: bool = false
 # The first of the reports at the first point that showed the hand moving
 # (RestsAndStalls.moving_since; NAN: none did).
@@ -117,6 +119,7 @@ func retime(log: EventLog) -> void:
 	_last_event = times[-1]
 	_released = at[-1]
 	_positions = positions
+	_each_report = log.each_report()
 	_steady_end = 2
 	while _steady_end < events.size() and gaps[_steady_end] == RestsAndStalls.Gap.STEADY:
 		_steady_end += 1
@@ -154,16 +157,25 @@ func time_ends(source: PackedFloat64Array) -> void:
 
 
 # The departure from the first point, read back along the pace of the
-# points after it (values: how far along each is), and the arrival at the
-# last one: the hand is anywhere in its last pixel (its middle, as hand
-# has it), got there some time after it crossed into it, at the pace of the
-# points before, and not after the release.
+# points after it (values: how far along each is) where the pointer did not
+# report from inside the press pixel, and the arrival at the last one: the
+# hand is anywhere in its last pixel (its middle, as hand has it), got there
+# some time after it crossed into it, at the pace of the points before, and
+# not after the release (on a pointer that reports every report, not after
+# the report after the last event).
 func _time_ends(values: PackedFloat64Array) -> void:
 	var last: int = times.size() - 1
 	times[last] = _last_event
 	var leaving: PackedFloat64Array = _along if _shook else values
+	# Where in its pixel the hand was pressed is unknown (anywhere in it),
+	# and the pace is read from where it crossed into the next ones, so it
+	# places the set-off only to within the time the hand took to leave the
+	# press pixel. Where the pointer reported from inside that pixel
+	# (moving), that took more than a report: more than the report before
+	# moving that those reports leave the set-off in, so it is placed in the
+	# middle of that report.
 	var departed: float = RestsAndStalls.set_off(
-		leaving[0], times, leaving, 1, _steady_end, _earliest, _period, [], _moving
+		leaving[0], times, leaving, 1, _steady_end, _earliest, _period, [], _moving, false
 	)
 	if last >= 2:
 		var from: int = RestsAndStalls.pace_from(times, _since, last)
@@ -179,6 +191,10 @@ func _time_ends(values: PackedFloat64Array) -> void:
 		if _released <= _last_event:
 			var steady: bool = RestsAndStalls.visits_once(_positions, events[from], events[last])
 			latest = INF if steady else _last_event
+			# A pointer that reports every report of a moving hand sent none
+			# after it: the hand stopped before its next report.
+			if _each_report:
+				latest = minf(latest, _last_event + _period)
 		if is_finite(arrived):
 			times[last] = clampf(arrived, maxf(times[last - 1], _last_event - _period), latest)
 	times[0] = departed
