@@ -37,6 +37,7 @@ extends RefCounted
 enum Fill { SPREAD, START, END }
 
 const PaceLine := preload("res://addons/dragimation/techniques/pace_line.gd")
+const ReportGrid := preload("res://addons/dragimation/techniques/report_grid.gd")
 const SteadyCrossings := preload("res://addons/dragimation/techniques/steady_crossings.gd")
 
 ## The period assumed when the motion shows none: a 125 Hz mouse.
@@ -143,12 +144,12 @@ func period() -> float:
 		var late: float = pinned[1]
 		if is_nan(late):
 			continue
-		var widest: float = _widest(after, bounds[1], run, lowest, highest, late)
+		var widest: float = ReportGrid.widest(after, bounds[1], run, lowest, highest, late)
 		pinning.append(run)
 		afters.append(after)
 		lates.append(late)
-		slowest = maxf(slowest, _edge(after, bounds[1], run, widest, lowest, late))
-		fastest = minf(fastest, _edge(after, bounds[1], run, widest, highest, late))
+		slowest = maxf(slowest, ReportGrid.edge(after, bounds[1], run, widest, lowest, late))
+		fastest = minf(fastest, ReportGrid.edge(after, bounds[1], run, widest, highest, late))
 	if not (slowest <= fastest and slowest > lowest and fastest < highest):
 		return rough
 	# The periods that pass are not spread evenly about the true one (their
@@ -743,18 +744,18 @@ func _fit_grid(
 	var late: float = pinned[1]
 	if is_nan(late):
 		return PackedFloat64Array([NAN, NAN, 0.0])
-	var widest: float = _widest(after, latest, run, lowest, highest, late)
+	var widest: float = ReportGrid.widest(after, latest, run, lowest, highest, late)
 	# The periods whose grids pass: where the windows pin them down, the
 	# middle of them; otherwise the measured period, or the nearest that
 	# passes.
-	var slowest: float = _edge(after, latest, run, widest, lowest, late)
-	var fastest: float = _edge(after, latest, run, widest, highest, late)
+	var slowest: float = ReportGrid.edge(after, latest, run, widest, lowest, late)
+	var fastest: float = ReportGrid.edge(after, latest, run, widest, highest, late)
 	var q: float = p
 	if fastest - slowest <= GRID_PIN * p:
 		q = (slowest + fastest) / 2.0
 	elif p < slowest or p > fastest:
 		q = slowest if absf(slowest - p) < absf(fastest - p) else fastest
-	var room: PackedFloat64Array = _room(after, latest, run, q, late)
+	var room: PackedFloat64Array = ReportGrid.room(after, latest, run, q, late)
 	if not (room[0] > 0.0):
 		return PackedFloat64Array([NAN, NAN, 0.0])
 	if room[0] > p + late:
@@ -778,115 +779,17 @@ func _pinned(
 	lowest: float,
 	highest: float
 ) -> Array:
-	var late: float = _least_late(earliest, latest, run, lowest, highest)
+	var late: float = ReportGrid.least_late(earliest, latest, run, lowest, highest, LATENCY)
 	var starts: PackedInt32Array = _burst_starts()
 	if late == 0.0 or _bursts[0] < 0 or starts.size() < 3:
 		return [earliest, late]
 	var eased: PackedFloat64Array = earliest.duplicate()
 	for i: int in range(maxi(starts[1], run.x), mini(starts[2], run.y)):
 		eased[i] -= LATENCY
-	var eased_late: float = _least_late(eased, latest, run, lowest, highest)
+	var eased_late: float = ReportGrid.least_late(eased, latest, run, lowest, highest, LATENCY)
 	if is_nan(eased_late) or (not is_nan(late) and eased_late >= late):
 		return [earliest, late]
 	return [eased, eased_late]
-
-
-# The least delay (0 up to LATENCY) by which the events of run may have come
-# late that lets a grid of a period in lowest..highest pass through all
-# their windows; NAN when none does.
-func _least_late(
-	earliest: PackedFloat64Array,
-	latest: PackedFloat64Array,
-	run: Vector2i,
-	lowest: float,
-	highest: float
-) -> float:
-	if _room_at(earliest, latest, run, lowest, highest, 0.0) > 0.0:
-		return 0.0
-	if not (_room_at(earliest, latest, run, lowest, highest, LATENCY) > 0.0):
-		return NAN
-	var late: float = 0.0
-	var enough: float = LATENCY
-	for step: int in 20:
-		var middle: float = (late + enough) / 2.0
-		if _room_at(earliest, latest, run, lowest, highest, middle) > 0.0:
-			enough = middle
-		else:
-			late = middle
-	return enough
-
-
-# The most room a grid of a period in lowest..highest leaves the events of
-# run (events late by up to late allowed).
-func _room_at(
-	earliest: PackedFloat64Array,
-	latest: PackedFloat64Array,
-	run: Vector2i,
-	lowest: float,
-	highest: float,
-	late: float
-) -> float:
-	var widest: float = _widest(earliest, latest, run, lowest, highest, late)
-	return _room(earliest, latest, run, widest, late)[0]
-
-
-# The period in lowest..highest whose grid leaves the events of run the most
-# room in their windows (events late by up to late allowed): the room is
-# concave in the period.
-func _widest(
-	earliest: PackedFloat64Array,
-	latest: PackedFloat64Array,
-	run: Vector2i,
-	lowest: float,
-	highest: float,
-	late: float
-) -> float:
-	var a: float = lowest
-	var b: float = highest
-	for step: int in 40:
-		var u: float = lerpf(a, b, 1.0 / 3.0)
-		var v: float = lerpf(a, b, 2.0 / 3.0)
-		if _room(earliest, latest, run, u, late)[0] < _room(earliest, latest, run, v, late)[0]:
-			a = u
-		else:
-			b = v
-	return (a + b) / 2.0
-
-
-# The period between inside (whose grid passes through every window of the
-# events of run) and outside where the grids stop passing (or outside).
-func _edge(
-	earliest: PackedFloat64Array,
-	latest: PackedFloat64Array,
-	run: Vector2i,
-	inside: float,
-	outside: float,
-	late: float
-) -> float:
-	if _room(earliest, latest, run, outside, late)[0] > 0.0:
-		return outside
-	for step: int in 30:
-		var middle: float = (inside + outside) / 2.0
-		if _room(earliest, latest, run, middle, late)[0] > 0.0:
-			inside = middle
-		else:
-			outside = middle
-	return inside
-
-
-# [room, start] for the grid of period q over the events of run, one
-# report apart (each may be late by up to late): how much later than the
-# latest start any event's window allows the earliest end allows (negative:
-# no grid of that period passes), and the start in the middle of the room.
-func _room(
-	earliest: PackedFloat64Array, latest: PackedFloat64Array, run: Vector2i, q: float, late: float
-) -> PackedFloat64Array:
-	var after: float = -INF
-	var before: float = INF
-	for k: int in range(run.x, run.y):
-		after = maxf(after, earliest[k] - late - q * (k - run.x))
-		before = minf(before, latest[k] - q * (k - run.x))
-	return PackedFloat64Array([before - after, (before + after) / 2.0])
 
 
 # How long each of the n events from first took (the time since the event
@@ -1006,7 +909,7 @@ func _least_room(
 ) -> float:
 	var least: float = INF
 	for r: int in runs.size():
-		least = minf(least, _room(afters[r], latest, runs[r], q, lates[r])[0])
+		least = minf(least, ReportGrid.room(afters[r], latest, runs[r], q, lates[r])[0])
 	return least
 
 
