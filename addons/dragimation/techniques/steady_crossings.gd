@@ -179,7 +179,13 @@ static func _passes(
 	forward: bool
 ) -> bool:
 	var j: int = edge if forward else edge - count
-	return not _lines(at, low, high, j, j + count).is_empty()
+	var room: Array[PackedFloat64Array] = _room_by_pace(at, low, high, j, j + count)
+	if room.is_empty():
+		return false
+	for k: int in room[0].size():
+		if room[2][k] - room[1][k] > 0.0:
+			return true
+	return false
 
 
 # The lines through the boxes of j..end (exclusive): a crossing at pixel x
@@ -187,27 +193,25 @@ static func _passes(
 # d from below (after: the highest of low - d u, u = x - at[j]) and above
 # (before: the lowest of high - d u), both piecewise linear in d; the lines
 # are the polygon between them. Returns its corners, [d, after, before] by
-# d (empty: no line passes).
+# d (empty: no line passes); where one passes, hulls gets the two bounds'
+# hulls (_hull's: after's, then before's).
 static func _lines(
-	at: PackedFloat64Array, low: PackedFloat64Array, high: PackedFloat64Array, j: int, end: int
+	at: PackedFloat64Array,
+	low: PackedFloat64Array,
+	high: PackedFloat64Array,
+	j: int,
+	end: int,
+	hulls: Array = []
 ) -> Array[PackedFloat64Array]:
 	var corners: Array[PackedFloat64Array] = []
-	var span: float = at[end - 1] - at[j]
-	if end - j < 2 or not (span > 0.0):
+	var room: Array[PackedFloat64Array] = _room_by_pace(at, low, high, j, end)
+	if room.is_empty():
 		return corners
-	# No pace is slower than crossing the span between its boxes' extremes.
-	var slowest: float = (high[end - 1] - low[j]) / span
-	if not (slowest > 0.0):
-		return corners
-	var after: Array[PackedFloat64Array] = _hull(at, low, j, end, 1.0)
-	var before: Array[PackedFloat64Array] = _hull(at, high, j, end, -1.0)
-	var ds: PackedFloat64Array = PackedFloat64Array([0.0, slowest])
-	for d: float in after[2] + before[2]:
-		if d > 0.0 and d < slowest:
-			ds.append(d)
-	ds.sort()
-	var lows: PackedFloat64Array = _hull_at(after, ds, 1.0)
-	var highs: PackedFloat64Array = _hull_at(before, ds, -1.0)
+	var ds: PackedFloat64Array = room[0]
+	var lows: PackedFloat64Array = room[1]
+	var highs: PackedFloat64Array = room[2]
+	var after: Array[PackedFloat64Array] = [room[3], room[4], room[5]]
+	var before: Array[PackedFloat64Array] = [room[6], room[7], room[8]]
 	# The room (highs - lows) is concave in d: it is positive on one
 	# interval, whose ends lie between a corner with room and one without.
 	var from: int = -1
@@ -232,7 +236,39 @@ static func _lines(
 	highs = _hull_at(before, paces, -1.0)
 	for k: int in paces.size():
 		corners.append(PackedFloat64Array([paces[k], lows[k], highs[k]]))
+	hulls.append(after)
+	hulls.append(before)
 	return corners
+
+
+# The bounds the boxes of j..end (exclusive) put on a (see _lines) at each
+# pace where either bound bends, from 0 to the slowest a line can have:
+# [the paces, after at each, before at each, then after's hull and
+# before's (_hull's three arrays each)]; empty where no pace is possible.
+static func _room_by_pace(
+	at: PackedFloat64Array, low: PackedFloat64Array, high: PackedFloat64Array, j: int, end: int
+) -> Array[PackedFloat64Array]:
+	var out: Array[PackedFloat64Array] = []
+	var span: float = at[end - 1] - at[j]
+	if end - j < 2 or not (span > 0.0):
+		return out
+	# No pace is slower than crossing the span between its boxes' extremes.
+	var slowest: float = (high[end - 1] - low[j]) / span
+	if not (slowest > 0.0):
+		return out
+	var after: Array[PackedFloat64Array] = _hull(at, low, j, end, 1.0)
+	var before: Array[PackedFloat64Array] = _hull(at, high, j, end, -1.0)
+	var ds: PackedFloat64Array = PackedFloat64Array([0.0, slowest])
+	for d: float in after[2] + before[2]:
+		if d > 0.0 and d < slowest:
+			ds.append(d)
+	ds.sort()
+	out.append(ds)
+	out.append(_hull_at(after, ds, 1.0))
+	out.append(_hull_at(before, ds, -1.0))
+	out.append_array(after)
+	out.append_array(before)
+	return out
 
 
 # The bound the boxes' edges put on a at each pace (edge: low with side 1,
@@ -282,24 +318,6 @@ static func _hull_at(
 	return out
 
 
-# (after, before): the bounds the boxes of j..end put on a at pace d.
-static func _bounds(
-	at: PackedFloat64Array,
-	low: PackedFloat64Array,
-	high: PackedFloat64Array,
-	j: int,
-	end: int,
-	d: float
-) -> Vector2:
-	var after: float = -INF
-	var before: float = INF
-	for i: int in range(j, end):
-		var u: float = at[i] - at[j]
-		after = maxf(after, low[i] - d * u)
-		before = minf(before, high[i] - d * u)
-	return Vector2(after, before)
-
-
 # The times of the events j..end (exclusive) through whose boxes a steady
 # line passes: each the report after its crossing where every line puts the
 # crossing before one report; the mean report over the lines where they
@@ -313,7 +331,8 @@ static func _place(
 	start: float,
 	q: float
 ) -> PackedFloat64Array:
-	var corners: Array[PackedFloat64Array] = _lines(at, low, high, j, end)
+	var hulls: Array = []
+	var corners: Array[PackedFloat64Array] = _lines(at, low, high, j, end, hulls)
 	var out: PackedFloat64Array = PackedFloat64Array()
 	out.resize(end - j)
 	out.fill(NAN)
@@ -342,16 +361,21 @@ static func _place(
 	sums.resize(undecided.size())
 	sums.fill(0.0)
 	var weight: float = 0.0
+	var samples: PackedFloat64Array = PackedFloat64Array()
 	for s: int in PACE_SAMPLES + 1:
-		var d: float = lerpf(lowest, highest, float(s) / PACE_SAMPLES)
-		var bounds: Vector2 = _bounds(at, low, high, j, end, d)
-		var room: float = bounds.y - bounds.x
+		samples.append(lerpf(lowest, highest, float(s) / PACE_SAMPLES))
+	# The hulls give the bounds at a pace without a look at every box.
+	var afters: PackedFloat64Array = _hull_at(hulls[0], samples, 1.0)
+	var befores: PackedFloat64Array = _hull_at(hulls[1], samples, -1.0)
+	for s: int in samples.size():
+		var d: float = samples[s]
+		var room: float = befores[s] - afters[s]
 		if not (room > 0.0):
 			continue
 		weight += room
 		for k: int in undecided.size():
 			var u: float = at[undecided[k]] - at[j]
-			sums[k] += room * _mean_report(bounds.x + d * u, bounds.y + d * u, start, q)
+			sums[k] += room * _mean_report(afters[s] + d * u, befores[s] + d * u, start, q)
 	if not (weight > 0.0):
 		return out
 	for k: int in undecided.size():
