@@ -19,8 +19,11 @@ const BAR: Rect2 = Rect2(10, 0, 260, 20)
 const FRAME: float = 1.0 / 30.0
 const TOLERANCE_FRAMES: float = 0.25
 # Bounds below what the events timed one by one gave (each spread over its
-# window and put on the nearest report): docs/PRECISION.md.
-const MOST_MISSES: int = 20
+# window and put on the nearest report): docs/PRECISION.md. The worst key
+# is a quick reaction in a stalled frame at the press, whose first slow
+# events come a report apart (SteadyCrossings.before_placed).
+const MOST_MISSES: int = 16
+const WORST_FRAMES: float = 0.45
 const SLOW_RMS_S: float = 0.0032
 
 var _slow_sq: float = 0.0
@@ -52,6 +55,7 @@ func test_a_scrub_times_slow_events_closer_and_misses_fewer_keys() -> void:
 		MOST_MISSES + 1,
 		"%d cases miss (frames off, worst key): %s" % [missed.size(), "; ".join(missed)]
 	)
+	assert_lt(worst, WORST_FRAMES, "the worst key of every case (frames)")
 	assert_lt(rms, SLOW_RMS_S, "slow events' error against the pointer's clock (rms, s)")
 
 

@@ -542,7 +542,10 @@ func _on_report_clock(
 
 # On a bar the events of a slow hand go to the reports the runs of them
 # show together (steady_crossings.gd): each run of motions one pixel on from
-# the one before, none put on a run's grid (gridded). A window after frames
+# the one before, none put on a run's grid (gridded). Where the first event
+# the lines place is in the frame where the motion starts (right after the
+# press), the events of that frame before it end no later than it allows
+# (SteadyCrossings.before_placed). A window after frames
 # with no event is only a loose bound (the events came in its last frame,
 # whose start only the usual frame's length tells), so where it is longer
 # than LOOSE_FRAMES its events stay as they were placed; a stalled frame's
@@ -583,8 +586,28 @@ func _on_steady_crossings(
 			var xs: PackedFloat64Array = PackedFloat64Array()
 			for i: int in range(first, k):
 				xs.append(_positions[i].x)
+			var was: PackedFloat64Array = times.slice(first, k)
 			SteadyCrossings.place_run(times, xs, earliest, latest, first, start, q)
+			var placed: int = first
+			while placed < k and times[placed] == was[placed - first]:
+				placed += 1
+			if placed < k:
+				_before_first_placed(times, gridded, placed, q)
 		k = maxi(k, first + 1)
+
+
+# Where event placed (the first a run's steady lines placed) came in the
+# frame where the motion starts (the event before that frame's first is no
+# motion: the press), that frame's events before it go as late as it
+# allows (SteadyCrossings.before_placed), unless a grid placed any of them.
+func _before_first_placed(
+	times: PackedFloat64Array, gridded: Array[bool], placed: int, q: float
+) -> void:
+	var set_off: int = placed
+	while set_off > 0 and _bursts[set_off - 1] == _bursts[placed]:
+		set_off -= 1
+	if set_off > 0 and not _motions[set_off - 1] and not gridded.slice(set_off, placed).has(true):
+		SteadyCrossings.before_placed(times, set_off, placed, q)
 
 
 # The report clock through the grids of every run (each [first report,

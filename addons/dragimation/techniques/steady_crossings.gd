@@ -104,6 +104,25 @@ static func place_run(
 				moved = true
 
 
+## Moves the events from first up to before placed (the first of a run
+## that report_times placed; all of one frame, in which the motion starts)
+## later together, as far as keeps each at least a report per event before
+## placed (times: every event's time; q: the report period). Those events
+## end their frame as late as it allows, at the pace of the motion after
+## them, but a hand that sets off fast and slows in that frame had not yet
+## reached that pace: its first slow events still came a report apart, so
+## the pace put them, and the fast ones before them, early; the lines place
+## the later of them from the frames after. Where the pace already puts
+## them that late or later, they stay.
+static func before_placed(times: PackedFloat64Array, first: int, placed: int, q: float) -> void:
+	var shift: float = INF
+	for i: int in range(first, placed):
+		shift = minf(shift, times[placed] - (placed - i) * q - times[i])
+	if shift > 0.0 and is_finite(shift):
+		for i: int in range(first, placed):
+			times[i] += shift
+
+
 # Each event's time (_place) in the longest stretches with a steady line,
 # taken from the first event on (forward) or from the last one back; NAN
 # where no such stretch of MIN_EVENTS holds it.
