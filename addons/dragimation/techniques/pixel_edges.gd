@@ -62,20 +62,22 @@ func hand_at(
 	sources.fill(NAN)
 	for start: int in starts:
 		for n: int in range(maxi(start, 0), mini(start + HAND_EVENTS, picked.size())):
-			var read: Vector2 = _where(times, positions, picked[n], values[n], period)
-			at[n] = read.x
-			sources[n] = read.y
+			var read: PackedFloat64Array = _where(times, positions, picked[n], values[n], period)
+			at[n] = read[0]
+			sources[n] = read[1]
 	return [at, sources]
 
 
-# Vector2(time, source) where the hand was at event i (of times,
-# positions), whose source time is value, as [method hand_at] reads it.
+# [time, source] where the hand was at event i (of times, positions),
+# whose source time is value, as [method hand_at] reads it (doubles: the
+# time is the clock's, which a Vector2's single precision rounds by a
+# millisecond at 10^4 s).
 func _where(
 	times: PackedFloat64Array, positions: PackedVector2Array, i: int, value: float, period: float
-) -> Vector2:
+) -> PackedFloat64Array:
 	var step: Vector2 = positions[i] - positions[i - 1] if i > 0 else Vector2.ZERO
 	if absf(step.x) > 1.0 or absf(step.y) > 1.0:
-		return Vector2(times[i], value)
+		return PackedFloat64Array([times[i], value])
 	var crossed: float = 0.0
 	var count: int = 0
 	for axis: int in 2:
@@ -87,8 +89,8 @@ func _where(
 			crossed += s
 			count += 1
 	if count == 0:
-		return Vector2(NAN, NAN)
-	return Vector2(times[i] - 0.5 * period, crossed / count)
+		return PackedFloat64Array([NAN, NAN])
+	return PackedFloat64Array([times[i] - 0.5 * period, crossed / count])
 
 
 # The source time nearest near where the path crosses edge along axis (0 x,
