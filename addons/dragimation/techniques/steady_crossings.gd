@@ -282,7 +282,8 @@ static func _hull_at(
 	return out
 
 
-# (after, before): the bounds the boxes of j..end put on a at pace d.
+# [after, before]: the bounds the boxes of j..end put on a at pace d
+# (doubles: they are the clock's times, which a Vector2 would round).
 static func _bounds(
 	at: PackedFloat64Array,
 	low: PackedFloat64Array,
@@ -290,14 +291,14 @@ static func _bounds(
 	j: int,
 	end: int,
 	d: float
-) -> Vector2:
+) -> PackedFloat64Array:
 	var after: float = -INF
 	var before: float = INF
 	for i: int in range(j, end):
 		var u: float = at[i] - at[j]
 		after = maxf(after, low[i] - d * u)
 		before = minf(before, high[i] - d * u)
-	return Vector2(after, before)
+	return PackedFloat64Array([after, before])
 
 
 # The times of the events j..end (exclusive) through whose boxes a steady
@@ -344,14 +345,14 @@ static func _place(
 	var weight: float = 0.0
 	for s: int in PACE_SAMPLES + 1:
 		var d: float = lerpf(lowest, highest, float(s) / PACE_SAMPLES)
-		var bounds: Vector2 = _bounds(at, low, high, j, end, d)
-		var room: float = bounds.y - bounds.x
+		var bounds: PackedFloat64Array = _bounds(at, low, high, j, end, d)
+		var room: float = bounds[1] - bounds[0]
 		if not (room > 0.0):
 			continue
 		weight += room
 		for k: int in undecided.size():
 			var u: float = at[undecided[k]] - at[j]
-			sums[k] += room * _mean_report(bounds.x + d * u, bounds.y + d * u, start, q)
+			sums[k] += room * _mean_report(bounds[0] + d * u, bounds[1] + d * u, start, q)
 	if not (weight > 0.0):
 		return out
 	for k: int in undecided.size():
