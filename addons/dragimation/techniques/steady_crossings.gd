@@ -65,7 +65,9 @@ static func report_times(
 	var ahead: PackedFloat64Array = _placed_by_stretches(at, low, high, start, q, true)
 	var back: PackedFloat64Array = _placed_by_stretches(at, low, high, start, q, false)
 	for i: int in at.size():
-		if absf(ahead[i] - back[i]) <= q:
+		# Both are reports (or between two): a report apart is met however
+		# the clock's reading rounds them.
+		if absf(ahead[i] - back[i]) <= q * (1.0 + SAME):
 			out[index[i]] = (ahead[i] + back[i]) / 2.0
 	return out
 
