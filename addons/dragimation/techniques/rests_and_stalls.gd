@@ -154,6 +154,23 @@ static func moving_since(times: PackedFloat64Array, first: int, period: float) -
 	return times[k]
 
 
+## The last of the events after event last (each at its pixel: the pointer
+## reported it again) where they show the hand still moving there: a moving
+## mouse reports every report, also within a pixel, and nothing once the
+## hand stops, so where those events come a report apart from event last to
+## the final one, over no more than MOST_IN_PRESS_PIXEL, the hand moved
+## within the report before the final one. NAN where none follows, or they
+## do not come so.
+static func moving_until(times: PackedFloat64Array, last: int, period: float) -> float:
+	var end: int = times.size() - 1
+	if last < 0 or end <= last or not (times[end] - times[last] <= MOST_IN_PRESS_PIXEL):
+		return NAN
+	for k: int in range(last + 1, end + 1):
+		if not (times[k] - times[k - 1] <= REPORT_GAP * period):
+			return NAN
+	return times[end]
+
+
 ## When the hand set off from source held (at the press, or after a rest),
 ## read from the events after it (at: their times, values: their source
 ## times, from index first up to before end, the next rest or stall). Where

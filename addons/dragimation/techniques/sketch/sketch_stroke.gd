@@ -41,6 +41,9 @@ var _shook: bool = false
 # The first of the reports at the first point that showed the hand moving
 # (RestsAndStalls.moving_since; NAN: none did).
 var _moving: float = NAN
+# The last of the reports after the last point that showed the hand still
+# moving there (RestsAndStalls.moving_until; NAN: none did).
+var _still_moving: float = NAN
 var _along: PackedFloat64Array = PackedFloat64Array()
 var _raw: PackedFloat64Array = PackedFloat64Array()
 var _hand: PackedVector2Array = PackedVector2Array()
@@ -114,6 +117,7 @@ func retime(log: EventLog) -> void:
 	# pixel it was pressed at, so the events there a report apart up to
 	# the first pixel away show when the hand set off.
 	_moving = RestsAndStalls.moving_since(at, events[1], _period)
+	_still_moving = RestsAndStalls.moving_until(at, events[-1], _period)
 	_last_event = times[-1]
 	_released = at[-1]
 	_positions = positions
@@ -179,8 +183,15 @@ func _time_ends(values: PackedFloat64Array) -> void:
 		if _released <= _last_event:
 			var steady: bool = RestsAndStalls.visits_once(_positions, events[from], events[last])
 			latest = INF if steady else _last_event
+		# Reports at the last point a report apart up to the last one show
+		# the hand moving within its pixel until the report before that one
+		# (half way through it, as where a set-off shows no pace), however
+		# early the pace of an ease into it reads.
+		var lowest: float = maxf(times[last - 1], _last_event - _period)
+		if is_finite(_still_moving):
+			lowest = clampf(_still_moving - 0.5 * _period, lowest, latest)
 		if is_finite(arrived):
-			times[last] = clampf(arrived, maxf(times[last - 1], _last_event - _period), latest)
+			times[last] = clampf(arrived, lowest, latest)
 	times[0] = departed
 
 
