@@ -35,6 +35,39 @@ func test_an_eased_set_off_keeps_its_keys_with_the_clock_far_from_zero() -> void
 				assert_almost_eq(got[k], at_zero[k], SAME_FRAMES, what + ": key %d" % k)
 
 
+func test_an_eased_set_off_is_timed_where_the_hand_left_on_any_heading() -> void:
+	# test_eased_set_off.gd's drag turned to run vertically (either way),
+	# diagonally, at 0.3 rad and backwards along x: a slanted path steps on
+	# x and y in turn, a vertical one on y only, each crossing read on its
+	# own axis. The keys the set-off times (all but the last, the arrival)
+	# are within a quarter frame on every heading.
+	for angle: float in [PI / 2.0, -PI / 2.0, PI / 4.0, 0.3, PI]:
+		var place: Callable = func(s: float) -> Vector2: return _turned(s, angle)
+		var times: PackedFloat64Array = PackedFloat64Array()
+		var points: PackedVector2Array = PackedVector2Array()
+		for i: int in 961:
+			times.append(2.0 * i / 960.0)
+			points.append(_turned(times[i], angle))
+		for pause: float in [0.05, 0.3, 0.6]:
+			var made: PackedFloat64Array = PackedFloat64Array([0.0])
+			var where: PackedVector2Array = PackedVector2Array([_turned(0.0, angle).round()])
+			PressReports.add_acting(made, where, pause, place, false)
+			var handled: Array = PressReports.handed_over(made, false, PressReports.DRAG_GAME)
+			var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+			drag.proximity_radius = 32.0
+			assert_true(drag.setup(times, points), "set up")
+			assert_true(drag.begin(where[0], 0.0, handled[0][0], handled[1][0]), "began")
+			for i: int in range(1, where.size()):
+				drag.motion(where[i], handled[0][i], handled[1][i])
+			var errors: PackedFloat64Array = PressReports.key_errors(
+				drag.finish(0.0, PressReports.SOURCE_KEYS[-1])
+			)
+			var what: String = "heading %.2f rad, a %s s pause" % [angle, pause]
+			assert_eq(errors.size(), PressReports.SOURCE_KEYS.size(), what + ": a map")
+			for k: int in mini(errors.size(), PressReports.SOURCE_KEYS.size() - 1):
+				assert_lt(absf(errors[k]), 0.25, what + ": key %d" % k)
+
+
 func test_hand_at_keeps_times_in_doubles_on_odd_paths_near_the_event() -> void:
 	# Events one pixel apart along x, then along y, then on both, then two
 	# apart, at 100 Hz from 0.3 s on; a source time each.
@@ -164,6 +197,12 @@ func _keys(where: PackedVector2Array, handled: Array, reading: float) -> PackedF
 		var key: float = map.playback_at(PressReports.SOURCE_KEYS[k])
 		out.append((key - PressReports.TARGET_KEYS[k]) * PressReports.FPS)
 	return out
+
+
+# Where press_reports.gd's feature is at source time s with its way turned
+# by angle about its start.
+static func _turned(s: float, angle: float) -> Vector2:
+	return PressReports.START + (PressReports.at(s) - PressReports.START).rotated(angle)
 
 
 # A path through points, one source second end to end: [times, points].
