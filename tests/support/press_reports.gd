@@ -63,20 +63,21 @@ static func add_rest(
 		where.append(pixel)
 
 
-## Appends to made and where a report every period of the hand that set off
-## pause s after the press and goes on at the target timing, the last where it
-## arrives at the end; place gives the pixel for a source time (a Vector2,
-## rounded here). Unless within, a report at the last one's pixel is not made
-## (a mouse that reports only a new pixel).
+## Appends to made and where a report every period (REPORT unless given) of
+## the hand that set off pause s after the press and goes on at the target
+## timing, up to where it arrives at the end; place gives the pixel for a
+## source time (a Vector2, rounded here). Unless within, a report at the last
+## one's pixel is not made (a mouse that reports only a new pixel).
 static func add_acting(
 	made: PackedFloat64Array,
 	where: PackedVector2Array,
 	pause: float,
 	place: Callable,
-	within: bool = true
+	within: bool = true,
+	period: float = REPORT
 ) -> void:
-	for k: int in range(1, roundi(TARGET_KEYS[-1] / REPORT) + 1):
-		var acted: float = k * REPORT
+	for k: int in range(1, floori(TARGET_KEYS[-1] / period + 1e-9) + 1):
+		var acted: float = k * period
 		var pixel: Vector2 = place.call(TargetTiming.source_at(acted, TARGET_KEYS, SOURCE_KEYS))
 		pixel = pixel.round()
 		if within or pixel != where[-1]:

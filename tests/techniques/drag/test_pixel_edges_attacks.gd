@@ -68,6 +68,25 @@ func test_an_eased_set_off_is_timed_where_the_hand_left_on_any_heading() -> void
 				assert_lt(absf(errors[k]), 0.25, what + ": key %d" % k)
 
 
+func test_an_eased_set_off_is_timed_where_the_hand_left_at_every_rate() -> void:
+	# test_eased_set_off.gd's drag on a mouse reporting at 60, 125 and
+	# 1000 Hz: the keys the set-off times (all but the last, the arrival:
+	# -0.39 frames at 60 Hz) within a quarter frame (+1.03..+1.48 before
+	# the pixel edges).
+	for period: float in [1.0 / 60.0, 0.008, 0.001]:
+		for pause: float in [0.05, 0.3, 0.6]:
+			var made: PackedFloat64Array = PackedFloat64Array([0.0])
+			var where: PackedVector2Array = PackedVector2Array([PressReports.at(0.0).round()])
+			PressReports.add_acting(made, where, pause, PressReports.at, false, period)
+			var errors: PackedFloat64Array = PressReports.dragged(
+				where, PressReports.handed_over(made, false, PressReports.DRAG_GAME)
+			)
+			var what: String = "%.4f s reports, a %s s pause" % [period, pause]
+			assert_eq(errors.size(), PressReports.SOURCE_KEYS.size(), what + ": a map")
+			for k: int in mini(errors.size(), PressReports.SOURCE_KEYS.size() - 1):
+				assert_lt(absf(errors[k]), 0.25, what + ": key %d" % k)
+
+
 func test_hand_at_keeps_times_in_doubles_on_odd_paths_near_the_event() -> void:
 	# Events one pixel apart along x, then along y, then on both, then two
 	# apart, at 100 Hz from 0.3 s on; a source time each.

@@ -8,7 +8,6 @@ extends "res://tests/runner/test_case.gd"
 ## reporting every report, within a pixel too) that must still finish.
 
 const PressReports := preload("res://tests/support/press_reports.gd")
-const TargetTiming := preload("res://tests/support/target_timing.gd")
 const QUARTER_FRAME: float = 0.25
 ## Where the game's clock may read at the press, in seconds.
 const READINGS: Array[float] = [40.0, 1e4, 1e6]
@@ -53,7 +52,7 @@ func test_an_eased_end_reported_again_within_its_pixel_arrives_by_the_last_repor
 		for pause: float in [0.05, 0.3]:
 			var made: PackedFloat64Array = PackedFloat64Array([0.0])
 			var where: PackedVector2Array = PackedVector2Array([PressReports.pen(0.0).round()])
-			_add_acting_every(made, where, pause, period)
+			PressReports.add_acting(made, where, pause, PressReports.pen, true, period)
 			var errors: PackedFloat64Array = PressReports.sketched(
 				where, PressReports.handed_over(made, false, PressReports.SKETCH_GAME)
 			)
@@ -84,17 +83,3 @@ func test_a_slow_sketch_of_100000_events_finishes() -> void:
 	print("  a slow sketch of %d events ended and finished in %.3f s" % [made.size(), took])
 	assert_not_null(map, "a map")
 	assert_lt(took, LONG_FINISH_S, "end and finish (s)")
-
-
-# As PressReports.add_acting (every report an event, within a pixel too),
-# with a report every period instead of PressReports.REPORT.
-func _add_acting_every(
-	made: PackedFloat64Array, where: PackedVector2Array, pause: float, period: float
-) -> void:
-	for k: int in range(1, floori(PressReports.TARGET_KEYS[-1] / period + 1e-9) + 1):
-		var acted: float = k * period
-		var s: float = TargetTiming.source_at(
-			acted, PressReports.TARGET_KEYS, PressReports.SOURCE_KEYS
-		)
-		made.append(pause + acted)
-		where.append(PressReports.pen(s).round())
