@@ -486,7 +486,9 @@ func _pace_beside(starts: PackedInt32Array, j: int, step: int, p: float, frame: 
 	# The bursts whose time since the burst before counts: after j, from j + 1
 	# on; before it, from j - 1 back to the second burst.
 	var k: int = j + 1 if step > 0 else j - 1
-	while k >= 1 and k < count and spent < PACE_SPAN:
+	# Frames a whole number of times into PACE_SPAN reach it exactly: a sum
+	# of their arrivals' differences within SAME_REPORT of it is that time.
+	while k >= 1 and k < count and spent < PACE_SPAN - SAME_REPORT * p:
 		var first: int = starts[k]
 		var n: int = starts[k + 1] - first
 		if _bursts[first] < 0 or _motions_in(first, n) != n or not _motions[first - 1]:
