@@ -155,7 +155,7 @@ func test_the_set_off_with_the_hand_lies_between_the_press_and_the_first_event()
 					hand_s.append(0.01 * (k + 1) * (pace if k > 0 else 1.0))
 				var hand: Array[PackedFloat64Array] = [hand_t, hand_s]
 				var left: float = RestsAndStalls.set_off(
-					0.0, at, values, 0, at.size(), reading, p, [], NAN, hand
+					0.0, at, values, 0, at.size(), reading, p, [], NAN, true, hand
 				)
 				var what: String = "reading %s pause %s pace %s" % [reading, pause, pace]
 				assert_true(is_finite(left), what + ": a number")

@@ -58,8 +58,14 @@ func test_an_eased_end_reported_again_within_its_pixel_arrives_by_the_last_repor
 			)
 			var what: String = "%.4f s reports, a %s s pause" % [period, pause]
 			assert_eq(errors.size(), PressReports.SOURCE_KEYS.size(), what + ": a map")
+			# Every key is measured from the set-off, which the reports at the
+			# press pixel leave within a report and the sketch puts in its
+			# middle (this hand set off at the start of it): half a report.
+			var set_off: float = 0.5 * period * PressReports.FPS
 			if errors.size() == PressReports.SOURCE_KEYS.size():
-				assert_lt(absf(errors[-1]), QUARTER_FRAME, what + ": the last key's error")
+				assert_lt(
+					absf(errors[-1]), QUARTER_FRAME + set_off, what + ": the last key's error"
+				)
 
 
 func test_a_slow_sketch_of_100000_events_finishes() -> void:
