@@ -2,11 +2,14 @@ extends SceneTree
 ## Benchmark: drag and sketch trials recorded in the demo game's real window
 ## (Xvfb, software rendering, about 3-10 frames a second; the pointer moved
 ## by XTest at 10 ms a step in whole pixels, tests/windowed/game_drag.sh and
-## game_sketch.sh), replayed event for event through the drag's and the
-## sketch's performance: each event as the game handled it (when, in which
-## frame, where), the keys against the target timing the pointer followed.
-## What the windowed checks measure, without the window, so a change to the
-## event timing can be weighed on the real game's input in seconds.
+## game_sketch.sh), and scrubs of the dock's timeline recorded in the real
+## editor beside bursts of load (tests/windowed/scrub_3d.sh, the editor
+## drawing at 1.5-3.3 frames a second), replayed event for event through the
+## drag's, the sketch's and the scrub's performance: each event as the game
+## or the timeline handled it (when, in which frame, where), the keys
+## against the target timing the pointer followed. What the windowed checks
+## measure, without the window, so a change to the event timing can be
+## weighed on the real input in seconds.
 ##
 ## Usage: godot --headless --path . -s res://tools/bench/replay_bench.gd
 ## (writes build/bench/replay.json: one entry per technique).
@@ -20,20 +23,27 @@ const PROXIMITY_PX: float = 32.0
 
 func _initialize() -> void:
 	var report: Dictionary = {}
-	for technique: String in ["drag", "sketch"]:
+	for technique: String in ["drag", "sketch", "scrub"]:
 		report[technique] = _replay_all(technique)
 	DirAccess.make_dir_recursive_absolute(ProjectSettings.globalize_path("res://build/bench"))
 	var file: FileAccess = FileAccess.open("res://build/bench/replay.json", FileAccess.WRITE)
 	file.store_string(JSON.stringify(report, "\t"))
 	file.close()
 	# A take that gave no timing is a trial the game could not score.
-	quit(1 if report.drag.no_timing + report.sketch.no_timing > 0 else 0)
+	var failed: int = 0
+	for technique: String in report:
+		failed += report[technique].no_timing
+	quit(1 if failed > 0 else 0)
 
 
-# Replays every take of technique's folder (game_<technique>): each take's
-# key errors, their means and how many takes gave no timing.
+# Replays every take of technique's folder (game_<technique>, the scrub's
+# editor_scrub): each take's key errors, their means and how many takes gave
+# no timing. A take that carries its own target (when the pointer showed each
+# key, as the window read it) is held to it, else to the path's.
 func _replay_all(technique: String) -> Dictionary:
-	var folder: String = DATA.path_join("game_" + technique)
+	var folder: String = DATA.path_join(
+		"editor_scrub" if technique == "scrub" else "game_" + technique
+	)
 	var path: Dictionary = _json(folder.path_join("path.json"))
 	var rows: Array = []
 	var worst: float = 0.0
@@ -41,37 +51,52 @@ func _replay_all(technique: String) -> Dictionary:
 	var failed: int = 0
 	for name: String in _trials(folder):
 		var trial: Dictionary = _json(folder.path_join(name))
-		var map: DragimationTimeMap = (
-			_dragged(path, trial) if technique == "drag" else _sketched(path, trial)
-		)
+		var map: DragimationTimeMap = null
+		if technique == "drag":
+			map = _dragged(path, trial)
+		elif technique == "sketch":
+			map = _sketched(path, trial)
+		else:
+			map = _scrubbed(path, trial)
 		if map == null:
 			print("%s %s, pause %.2f s: gave no timing" % [technique, name, trial.pause])
 			rows.append({"trial": name, "pause_s": trial.pause, "mean_frames": null})
 			failed += 1
 			continue
+		var target: Array = trial.get("target", path.get("target", []))
 		var errors: PackedFloat64Array = PackedFloat64Array()
 		for k: int in path.source_keys.size():
-			errors.append((map.playback_at(path.source_keys[k]) - path.target[k]) * path.fps)
+			errors.append((map.playback_at(path.source_keys[k]) - target[k]) * path.fps)
 		var mean: float = 0.0
 		for e: float in errors:
 			mean += absf(e) / errors.size()
 		worst = maxf(worst, mean)
 		sum += mean
-		rows.append({"trial": name, "pause_s": trial.pause, "mean_frames": mean, "keys": errors})
+		var row: Dictionary = {
+			"trial": name, "pause_s": trial.pause, "mean_frames": mean, "keys": errors
+		}
 		var shown: PackedStringArray = PackedStringArray()
 		for e: float in errors:
 			shown.append("%+.2f" % e)
+		# A take recorded with the window's own score says how near the
+		# replay comes to what the window measured.
+		var window: String = ""
+		if trial.has("window_frames"):
+			row.window_frames = trial.window_frames
+			window = "; the window %.3f" % trial.window_frames
+		rows.append(row)
 		print(
 			(
-				"%s %s, pause %.2f s: mean %.3f frames (keys %s)"
-				% [technique, name, trial.pause, mean, " ".join(shown)]
+				"%s %s, pause %.2f s: mean %.3f frames (keys %s%s)"
+				% [technique, name, trial.pause, mean, " ".join(shown), window]
 			)
 		)
 	var overall: float = sum / maxi(1, rows.size() - failed)
 	print(
 		(
-			"the game's %s trials replayed (%d): mean %.3f frames, worst %.3f%s (target %.2f): %s"
+			"the %s %s trials replayed (%d): mean %.3f frames, worst %.3f%s (target %.2f): %s"
 			% [
+				"editor's" if technique == "scrub" else "game's",
 				technique,
 				rows.size(),
 				overall,
@@ -126,6 +151,29 @@ func _sketched(path: Dictionary, trial: Dictionary) -> DragimationTimeMap:
 	if not sketch.end_stroke() or not sketch.is_matched():
 		return null
 	return sketch.finish(0.0, path.length)
+
+
+# The scrub's map from a take (null when it gave none): the timeline and the
+# world path set up as the dock's scrub controller sets them at the press,
+# then the press, every motion up to the release, as the timeline passed them.
+func _scrubbed(path: Dictionary, trial: Dictionary) -> DragimationTimeMap:
+	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
+	scrub.acting_speed = path.acting_speed
+	scrub.loop_length = path.loop_length
+	if not scrub.setup(path.x0, path.x1, path.t0, path.t1):
+		return null
+	var world: PackedVector3Array = PackedVector3Array()
+	for p: Array in path.world_points:
+		world.append(Vector3(p[0], p[1], p[2]))
+	if not scrub.set_still_path(PackedFloat64Array(path.world_times), world):
+		return null
+	var events: Array = trial.events
+	var press: Array = events[0]
+	if not scrub.begin(press[3], press[1], int(press[2])):
+		return null
+	for e: Array in events.slice(1, events.size() - 1):
+		scrub.motion(e[3], e[1], int(e[2]))
+	return scrub.finish()
 
 
 func _points(path: Dictionary) -> PackedVector2Array:
