@@ -7,6 +7,7 @@ extends RefCounted
 ## before it lets go.
 
 const PointerModel := preload("res://tests/support/pointer_model.gd")
+const TargetTiming := preload("res://tests/support/target_timing.gd")
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
 const TARGET_KEYS: Array[float] = [0.0, 0.3, 1.1, 1.4, 2.2]
 const PAUSES: Array[float] = [0.0, 0.02, 0.05, 0.1, 0.3, 0.6]
@@ -14,6 +15,10 @@ const FPS: Array[float] = [5.0, 10.0, 30.0, 144.0]
 const STALLS: Array[float] = [0.05, 0.15, 0.4]
 ## The hand rests this long at the end before letting go.
 const END_REST: float = 0.08
+## The scrub's timeline bar: 260 px for the 2 s clip.
+const BAR: Rect2 = Rect2(10, 0, 260, 20)
+## Where the scrub's clock reads at the press (s): not zero, as an editor's.
+const SCRUB_CLOCK: float = 40.0
 
 
 ## Every case: {"model" (a PointerModel at the case's frame rate and
@@ -55,3 +60,30 @@ static func _stalls() -> Array[Vector2]:
 	for s: float in STALLS:
 		out.append(Vector2(0.0, s))
 	return out
+
+
+## The events model delivers of a hand that scrubs BAR at the target
+## timing, setting off pause s after the press.
+static func scrub_events(model: PointerModel, pause: float) -> Array[Dictionary]:
+	var hand: Callable = func(t: float) -> Vector2:
+		var s: float = TargetTiming.source_at(maxf(0.0, t - pause), TARGET_KEYS, SOURCE_KEYS)
+		return Vector2(lerpf(BAR.position.x, BAR.end.x, s / SOURCE_KEYS[-1]), BAR.get_center().y)
+	return model.deliver(hand, acting(pause))
+
+
+## Gives scrub (set up on BAR) the press and motions of events, each at
+## SCRUB_CLOCK plus its arrival; returns the events given, in order (the
+## release ends the scrub: the caller finishes it).
+static func scrubbed(
+	scrub: DragimationScrubPerformance, events: Array[Dictionary]
+) -> Array[Dictionary]:
+	var given: Array[Dictionary] = []
+	for e: Dictionary in events:
+		if e.kind == "press":
+			scrub.begin(e.at.x, SCRUB_CLOCK + e.arrival, e.burst)
+		elif e.kind == "motion":
+			scrub.motion(e.at.x, SCRUB_CLOCK + e.arrival, e.burst)
+		else:
+			continue
+		given.append(e)
+	return given

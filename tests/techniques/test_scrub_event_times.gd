@@ -12,11 +12,10 @@ extends "res://tests/runner/test_case.gd"
 
 const EventTiming := preload("res://addons/dragimation/techniques/event_timing.gd")
 const PointerModel := preload("res://tests/support/pointer_model.gd")
-const TargetTiming := preload("res://tests/support/target_timing.gd")
 const StallMatrix := preload("res://tests/support/stall_matrix.gd")
 const SOURCE_KEYS: Array[float] = StallMatrix.SOURCE_KEYS
 const TARGET_KEYS: Array[float] = StallMatrix.TARGET_KEYS
-const BAR: Rect2 = Rect2(10, 0, 260, 20)
+const BAR: Rect2 = StallMatrix.BAR
 
 
 func test_a_scrub_times_every_event_within_the_frames_that_handed_it_over() -> void:
@@ -42,7 +41,7 @@ func test_the_report_period_is_read_closely_over_the_matrix() -> void:
 	var cases: int = 0
 	for case: Dictionary in StallMatrix.cases():
 		var timing: EventTiming = EventTiming.new()
-		for e: Dictionary in _delivered(case.model, case.pause):
+		for e: Dictionary in StallMatrix.scrub_events(case.model, case.pause):
 			if e.kind != "release":
 				timing.add(e.arrival, e.burst, e.at, e.kind == "motion")
 		off += absf(timing.period() * case.model.report_rate - 1.0)
@@ -57,20 +56,12 @@ func test_the_report_period_is_read_closely_over_the_matrix() -> void:
 # handed it over or before the frame before took its events, with how far;
 # "" when there is none.
 func _outside_window(model: PointerModel, pause: float) -> String:
-	var events: Array[Dictionary] = _delivered(model, pause)
+	var events: Array[Dictionary] = StallMatrix.scrub_events(model, pause)
 	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 	assert_true(scrub.setup(BAR.position.x, BAR.end.x, 0.0, SOURCE_KEYS[-1]))
-	var now: float = 40.0
+	var now: float = StallMatrix.SCRUB_CLOCK
 	# The release ends the scrub; it records the press and the motions.
-	var recorded: Array[Dictionary] = []
-	for e: Dictionary in events:
-		if e.kind == "press":
-			scrub.begin(e.at.x, now + e.arrival, e.burst)
-		elif e.kind == "motion":
-			scrub.motion(e.at.x, now + e.arrival, e.burst)
-		else:
-			continue
-		recorded.append(e)
+	var recorded: Array[Dictionary] = StallMatrix.scrubbed(scrub, events)
 	var times: PackedFloat64Array = scrub._recorded().times()
 	# When the frame that handed each event over took its events, and when
 	# the frame before it did.
@@ -85,12 +76,3 @@ func _outside_window(model: PointerModel, pause: float) -> String:
 		if times[i] < before - EventTiming.LATENCY:
 			return "event %d %.1f ms before the frame before" % [i, (before - times[i]) * 1000.0]
 	return ""
-
-
-# The events of the hand that sets off pause s after the press, as model
-# delivers them.
-func _delivered(model: PointerModel, pause: float) -> Array[Dictionary]:
-	var hand: Callable = func(t: float) -> Vector2:
-		var s: float = TargetTiming.source_at(maxf(0.0, t - pause), TARGET_KEYS, SOURCE_KEYS)
-		return Vector2(lerpf(BAR.position.x, BAR.end.x, s / SOURCE_KEYS[-1]), BAR.get_center().y)
-	return model.deliver(hand, StallMatrix.acting(pause))

@@ -11,11 +11,10 @@ extends "res://tests/runner/test_case.gd"
 ## yet every case: docs/PRECISION.md.)
 
 const PointerModel := preload("res://tests/support/pointer_model.gd")
-const TargetTiming := preload("res://tests/support/target_timing.gd")
 const StallMatrix := preload("res://tests/support/stall_matrix.gd")
 const SOURCE_KEYS: Array[float] = StallMatrix.SOURCE_KEYS
 const TARGET_KEYS: Array[float] = StallMatrix.TARGET_KEYS
-const BAR: Rect2 = Rect2(10, 0, 260, 20)
+const BAR: Rect2 = StallMatrix.BAR
 const FRAME: float = 1.0 / 30.0
 const TOLERANCE_FRAMES: float = 0.25
 # Bounds below what the events timed one by one gave (each spread over its
@@ -64,22 +63,11 @@ func test_a_scrub_times_slow_events_closer_and_misses_fewer_keys() -> void:
 # each one-pixel event's error against when the pointer sent it to the
 # slow events' sums.
 func _worst_key_error(model: PointerModel, pause: float) -> float:
-	var hand: Callable = func(t: float) -> Vector2:
-		var s: float = TargetTiming.source_at(maxf(0.0, t - pause), TARGET_KEYS, SOURCE_KEYS)
-		return Vector2(lerpf(BAR.position.x, BAR.end.x, s / SOURCE_KEYS[-1]), BAR.get_center().y)
-	var events: Array[Dictionary] = model.deliver(hand, StallMatrix.acting(pause))
+	var events: Array[Dictionary] = StallMatrix.scrub_events(model, pause)
 	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 	assert_true(scrub.setup(BAR.position.x, BAR.end.x, 0.0, SOURCE_KEYS[-1]))
-	var now: float = 40.0
-	var recorded: Array[Dictionary] = []
-	for e: Dictionary in events:
-		if e.kind == "press":
-			scrub.begin(e.at.x, now + e.arrival, e.burst)
-		elif e.kind == "motion":
-			scrub.motion(e.at.x, now + e.arrival, e.burst)
-		else:
-			continue
-		recorded.append(e)
+	var now: float = StallMatrix.SCRUB_CLOCK
+	var recorded: Array[Dictionary] = StallMatrix.scrubbed(scrub, events)
 	var times: PackedFloat64Array = scrub._recorded().times()
 	for i: int in range(1, recorded.size()):
 		if absf(recorded[i].at.x - recorded[i - 1].at.x) <= 1.0:
