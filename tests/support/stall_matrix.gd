@@ -72,17 +72,18 @@ static func scrub_events(model: PointerModel, pause: float) -> Array[Dictionary]
 
 
 ## Gives scrub (set up on BAR) the press and motions of events, each at
-## SCRUB_CLOCK plus its arrival; returns the events given, in order (the
-## release ends the scrub: the caller finishes it).
+## clock (the reading at the model's zero) plus its arrival; returns the
+## events given, in order (the release ends the scrub: the caller finishes
+## it).
 static func scrubbed(
-	scrub: DragimationScrubPerformance, events: Array[Dictionary]
+	scrub: DragimationScrubPerformance, events: Array[Dictionary], clock: float = SCRUB_CLOCK
 ) -> Array[Dictionary]:
 	var given: Array[Dictionary] = []
 	for e: Dictionary in events:
 		if e.kind == "press":
-			scrub.begin(e.at.x, SCRUB_CLOCK + e.arrival, e.burst)
+			scrub.begin(e.at.x, clock + e.arrival, e.burst)
 		elif e.kind == "motion":
-			scrub.motion(e.at.x, SCRUB_CLOCK + e.arrival, e.burst)
+			scrub.motion(e.at.x, clock + e.arrival, e.burst)
 		else:
 			continue
 		given.append(e)

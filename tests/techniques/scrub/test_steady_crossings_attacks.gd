@@ -11,6 +11,7 @@ extends "res://tests/runner/test_case.gd"
 
 const SteadyCrossings := preload("res://addons/dragimation/techniques/steady_crossings.gd")
 const PointerModel := preload("res://tests/support/pointer_model.gd")
+const StallMatrix := preload("res://tests/support/stall_matrix.gd")
 const REPORT: float = 0.008
 ## How long a slow scrub of 100,000 events may take to finish (s): as the
 ## drag's (test_pixel_edges_attacks.gd); a cost that grew with the square
@@ -176,11 +177,7 @@ func test_a_slow_scrub_of_100000_events_finishes() -> void:
 	assert_gt(events.size(), 99000, "events made")
 	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
 	assert_true(scrub.setup(10.0, 100010.0, 0.0, 100.0))
-	for e: Dictionary in events:
-		if e.kind == "press":
-			scrub.begin(e.at.x, e.arrival, e.burst)
-		elif e.kind == "motion":
-			scrub.motion(e.at.x, e.arrival, e.burst)
+	StallMatrix.scrubbed(scrub, events, 0.0)
 	var began: int = Time.get_ticks_usec()
 	var map: DragimationTimeMap = scrub.finish()
 	var took: float = (Time.get_ticks_usec() - began) / 1e6
@@ -209,13 +206,7 @@ func _scrub(events: Array[Dictionary], base: float, bar: Rect2, what: String) ->
 	assert_true(scrub.setup(bar.position.x, bar.end.x, 0.0, 2.0), what + ": set up")
 	var arrivals: PackedFloat64Array = PackedFloat64Array()
 	var bursts: PackedInt32Array = PackedInt32Array()
-	for e: Dictionary in events:
-		if e.kind == "press":
-			scrub.begin(e.at.x, base + e.arrival, e.burst)
-		elif e.kind == "motion":
-			scrub.motion(e.at.x, base + e.arrival, e.burst)
-		else:
-			continue
+	for e: Dictionary in StallMatrix.scrubbed(scrub, events, base):
 		arrivals.append(base + e.arrival)
 		bursts.append(e.burst)
 	var times: PackedFloat64Array = scrub._recorded().times()
