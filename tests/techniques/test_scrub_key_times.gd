@@ -20,9 +20,11 @@ const TOLERANCE_FRAMES: float = 0.25
 # Bounds below what the events timed one by one gave (each spread over its
 # window and put on the nearest report): docs/PRECISION.md. The worst key
 # is a quick reaction in a stalled frame at the press, whose first slow
-# events come a report apart (SteadyCrossings.before_placed).
-const MOST_MISSES: int = 16
-const WORST_FRAMES: float = 0.45
+# events come a report apart (SteadyCrossings.before_placed); the frame's
+# fast run ends a report per event before the first event the lines place
+# (SteadyCrossings.before_latest).
+const MOST_MISSES: int = 15
+const WORST_FRAMES: float = 0.42
 const SLOW_RMS_S: float = 0.0032
 
 var _slow_sq: float = 0.0

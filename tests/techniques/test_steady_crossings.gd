@@ -61,3 +61,37 @@ func _check(phase: float, d1: float, d2: float) -> void:
 		else:
 			assert_lt(absf(got[i] - truth[i]), PERIOD, "event %d (phase %.4f)" % [i, phase])
 	assert_gt(pinned, got.size() / 2, "events pinned (phase %.4f, %.4f s a pixel)" % [phase, d2])
+
+
+# A fast hand at 1.7 px a report for 20 reports: the events after it that
+# keep that pace are counted, one where the hand slowed is not.
+func test_the_events_that_keep_a_fast_pace_are_told_from_slow_ones() -> void:
+	for phase: float in [0.0, 0.2, 0.45]:
+		var fast: PackedFloat64Array = PackedFloat64Array()
+		for j: int in 20:
+			fast.append(roundf(10.0 + phase + 1.7 * j))
+		var going_on: PackedFloat64Array = PackedFloat64Array()
+		for j: int in range(20, 25):
+			going_on.append(roundf(10.0 + phase + 1.7 * j))
+		assert_eq(SteadyCrossings.keeping_pace(fast, going_on), 5, "phase %.2f" % phase)
+		# The next report a pixel on from the last fast one where the fast
+		# pace would have put it two or more on: the hand slowed.
+		var at_fast: float = roundf(10.0 + phase + 1.7 * 20)
+		if at_fast - fast[-1] >= 2.0:
+			var slowed: PackedFloat64Array = PackedFloat64Array([fast[-1] + 1.0, fast[-1] + 2.0])
+			assert_eq(SteadyCrossings.keeping_pace(fast, slowed), 0, "phase %.2f" % phase)
+	var few: PackedFloat64Array = PackedFloat64Array([1, 3, 5])
+	assert_eq(SteadyCrossings.keeping_pace(few, PackedFloat64Array([7])), 0, "too few fast events")
+
+
+# Events that come later than a report each before the latest report the
+# lines allow the one after them move earlier together; earlier ones stay.
+func test_events_before_a_placed_one_end_a_report_each_before_its_latest() -> void:
+	var late: PackedFloat64Array = PackedFloat64Array([0.010, 0.018, 0.026, 0.0205])
+	SteadyCrossings.before_latest(late, 0, 3, 0.0205, 0.0, PERIOD)
+	for i: int in 3:
+		assert_almost_eq(late[i], 0.008 * i, 1e-12, "event %d moved earlier" % i)
+	assert_almost_eq(late[3], 0.0205, 1e-12, "the placed event stays")
+	var early: PackedFloat64Array = PackedFloat64Array([0.0, 0.004, 0.012, 0.024])
+	SteadyCrossings.before_latest(early, 0, 3, 0.024, 0.0, PERIOD)
+	assert_eq(early, PackedFloat64Array([0.0, 0.004, 0.012, 0.024]), "events early enough stay")

@@ -36,7 +36,7 @@ extends RefCounted
 # at its end.
 enum Fill { SPREAD, START, END }
 
-const PaceLine := preload("res://addons/dragimation/techniques/pace_line.gd")
+const ReportClock := preload("res://addons/dragimation/techniques/report_clock.gd")
 const ReportGrid := preload("res://addons/dragimation/techniques/report_grid.gd")
 const SteadyCrossings := preload("res://addons/dragimation/techniques/steady_crossings.gd")
 
@@ -58,6 +58,8 @@ const GRID_PIN: float = 0.02
 ## A burst where the hand starts or stops takes its pace from this much of
 ## the motion next to it.
 const PACE_SPAN: float = 0.4
+## The fast pace a slow run's first events may keep is read from this many events at most.
+const PACE_EVENTS: int = 64
 ## A burst whose events a report apart take this much more than its window
 ## brought some of them late.
 const LATE_FULL: float = 1.1
@@ -514,7 +516,7 @@ func _pace_beside(starts: PackedInt32Array, j: int, step: int, p: float, frame: 
 # events on it. The clock ticks on through rests and slow stretches (which
 # skip reports): every other event goes to the report nearest where it was
 # placed, in its window, on the clock through every run's grid
-# (_joint_grid). Where no grid passes (the clock was not steady), each half
+# (ReportClock.joint). Where no grid passes (the clock was not steady), each half
 # of the run is tried on its own, and events that fit no grid stay where
 # they were placed.
 func _on_report_clock(
@@ -528,7 +530,7 @@ func _on_report_clock(
 		_fit_run(times, earliest, latest, p, run, grids)
 	if grids.is_empty():
 		return
-	var clock: PackedFloat64Array = _joint_grid(grids)
+	var clock: PackedFloat64Array = ReportClock.joint(grids, GRID_SEARCH)
 	var start: float = clock[0]
 	var q: float = clock[1]
 	# A run's grid put these events where they are.
@@ -598,10 +600,14 @@ func _on_steady_crossings(
 			and _positions[k].x - _positions[k - 1].x == 1.0
 		):
 			k += 1
+		var set_off: int = _set_off_start(first)
+		if set_off >= 0 and first - set_off >= MIN_GRID_EVENTS and k - first >= 2:
+			var fast: PackedFloat64Array = _xs(maxi(set_off, first - PACE_EVENTS), first)
+			first += SteadyCrossings.keeping_pace(fast, _xs(first, k))
 		if k - first >= SteadyCrossings.MIN_EVENTS:
-			var xs: PackedFloat64Array = PackedFloat64Array()
-			for i: int in range(first, k):
-				xs.append(_positions[i].x)
+			var xs: PackedFloat64Array = _xs(first, k)
+			if set_off >= 0 and not gridded.slice(set_off, first).has(true):
+				_before_lines(times, xs, earliest, latest, set_off, first, start, q)
 			var was: PackedFloat64Array = times.slice(first, k)
 			SteadyCrossings.place_run(times, xs, earliest, latest, first, start, q)
 			var placed: int = first
@@ -613,52 +619,61 @@ func _on_steady_crossings(
 
 
 # Where event placed (the first a run's steady lines placed) came in the
-# frame where the motion starts (the event before that frame's first is no
-# motion: the press), that frame's events before it go as late as it
-# allows (SteadyCrossings.before_placed), unless a grid placed any of them.
+# frame where the motion starts, that frame's events before it go as late
+# as it allows (SteadyCrossings.before_placed), unless a grid placed any of
+# them.
 func _before_first_placed(
 	times: PackedFloat64Array, gridded: Array[bool], placed: int, q: float
 ) -> void:
-	var set_off: int = placed
-	while set_off > 0 and _bursts[set_off - 1] == _bursts[placed]:
-		set_off -= 1
-	if set_off > 0 and not _motions[set_off - 1] and not gridded.slice(set_off, placed).has(true):
+	var set_off: int = _set_off_start(placed)
+	if set_off >= 0 and not gridded.slice(set_off, placed).has(true):
 		SteadyCrossings.before_placed(times, set_off, placed, q)
 
 
-# The report clock through the grids of every run (each [first report,
-# period, events]): one run pins the period to a part of a frame over its
-# length, which a second away adds up to several milliseconds; runs far
-# apart pin it far closer. So the line through the reports of every run,
-# each run's first report the whole number of periods from the longest
-# run's that is nearest, where that line keeps each run's reports within a
-# quarter period of its own grid; otherwise the longest run's grid.
-# Returns [a report's time, the period].
-static func _joint_grid(grids: Array[PackedFloat64Array]) -> PackedFloat64Array:
-	var best: PackedFloat64Array = grids[0]
-	for grid: PackedFloat64Array in grids:
-		if grid[2] > best[2]:
-			best = grid
-	var fallback: PackedFloat64Array = PackedFloat64Array([best[0], best[1]])
-	var offsets: PackedFloat64Array = PackedFloat64Array()
-	var ticks: PackedFloat64Array = PackedFloat64Array()
-	var at: PackedFloat64Array = PackedFloat64Array()
-	for grid: PackedFloat64Array in grids:
-		var offset: float = roundf((grid[0] - best[0]) / best[1])
-		offsets.append(offset)
-		for i: int in int(grid[2]):
-			ticks.append(offset + i)
-			at.append(grid[0] + grid[1] * i)
-	var line: PackedFloat64Array = PaceLine.fit(at, ticks, 0, ticks.size())
-	if is_nan(line[0]) or absf(line[1] - best[1]) > GRID_SEARCH * best[1]:
-		return fallback
-	for g: int in grids.size():
-		var grid: PackedFloat64Array = grids[g]
-		for i: float in [0.0, grid[2] - 1.0]:
-			var own: float = grid[0] + grid[1] * i
-			if absf(line[0] + line[1] * (offsets[g] + i) - own) > 0.25 * best[1]:
-				return fallback
-	return PackedFloat64Array([line[0], line[1]])
+# Where the first event the lines place of the run from first (xs: its
+# pixels) lies in the frame where the motion starts (from set_off), that
+# frame's events before it, placed at the pace of the motion after them,
+# may come later than the pointer allows before it (and place_run would
+# leave it): they end a report per event before the latest report the
+# lines allow it (SteadyCrossings.before_latest).
+func _before_lines(
+	times: PackedFloat64Array,
+	xs: PackedFloat64Array,
+	earliest: PackedFloat64Array,
+	latest: PackedFloat64Array,
+	set_off: int,
+	first: int,
+	start: float,
+	q: float
+) -> void:
+	var end: int = first + xs.size()
+	var at: PackedFloat64Array = SteadyCrossings.report_times(
+		xs, earliest.slice(first, end), latest.slice(first, end), start, q
+	)
+	for i: int in range(first, end):
+		var t: float = at[i - first]
+		if _bursts[i] != _bursts[set_off]:
+			return
+		if is_finite(t) and t >= earliest[i] and t <= latest[i]:
+			SteadyCrossings.before_latest(times, set_off, i, t, start, q)
+			return
+
+
+# The first event of event i's frame where the motion starts in that frame
+# (the event before it is no motion: the press); -1 otherwise.
+func _set_off_start(i: int) -> int:
+	var out: int = i
+	while out > 0 and _bursts[out - 1] == _bursts[i]:
+		out -= 1
+	return out if out > 0 and not _motions[out - 1] else -1
+
+
+# The pixels (x) of the events from first to before end.
+func _xs(first: int, end: int) -> PackedFloat64Array:
+	var out: PackedFloat64Array = PackedFloat64Array()
+	for i: int in range(first, end):
+		out.append(_positions[i].x)
+	return out
 
 
 # The runs of fast motion (first, end): events one report apart, no rest

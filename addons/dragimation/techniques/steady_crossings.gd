@@ -125,6 +125,47 @@ static func before_placed(times: PackedFloat64Array, first: int, placed: int, q:
 			times[i] += shift
 
 
+## How many of a run's first events keep the pace of the fast events before
+## it: a fast hand moves a pixel or more every report, so each of its events
+## is the report after the one before, and where its pace is steady a line
+## in pixels per report passes through every one of them (each within half
+## a pixel of its pixel). fast: their pixels, in order (a report apart);
+## run: the run's pixels. Counts the run's events from its first, each the
+## report after the one before, that such a line still passes through; 0
+## where no line passes through the fast ones, or fewer than MIN_EVENTS of
+## them give one.
+static func keeping_pace(fast: PackedFloat64Array, run: PackedFloat64Array) -> int:
+	var reports: PackedFloat64Array = PackedFloat64Array()
+	var low: PackedFloat64Array = PackedFloat64Array()
+	var high: PackedFloat64Array = PackedFloat64Array()
+	for x: float in fast + run:
+		reports.append(reports.size())
+		low.append(x - 0.5)
+		high.append(x + 0.5)
+	var count: int = fast.size()
+	if count < MIN_EVENTS or not _passes(reports, low, high, 0, count, true):
+		return 0
+	while count < reports.size() and _passes(reports, low, high, 0, count + 1, true):
+		count += 1
+	return count - fast.size()
+
+
+## Moves the events from first up to before placed (times: every event's;
+## all of one frame, in which the motion starts) earlier together where
+## they come later than a report per event before the latest report that
+## report_times allows placed (at: its time there, a report or a mean
+## between two): the pointer reports no faster than that.
+static func before_latest(
+	times: PackedFloat64Array, first: int, placed: int, at: float, start: float, q: float
+) -> void:
+	var latest: float = start + q * ceilf((at - start) / q - SAME)
+	var shift: float = 0.0
+	for i: int in range(first, placed):
+		shift = minf(shift, latest - (placed - i) * q - times[i])
+	for i: int in range(first, placed):
+		times[i] += shift
+
+
 # Each event's time (_place) in the longest stretches with a steady line,
 # taken from the first event on (forward) or from the last one back; NAN
 # where no such stretch of MIN_EVENTS holds it.
