@@ -55,7 +55,10 @@ func _init(interactive: bool) -> void:
 	_drag.press_hint = "Press on the yellow point (the feature) to drag it."
 	_scrub.press_hint = "Press on the bar at the bottom and drag it to the right."
 	_scrub.grab_margin = 12.0
-	for controller: RefCounted in [_drag, _scrub, _sketch]:
+	# One mouse plays every trial of the session, with any technique.
+	var clock: DragimationPointerClock = DragimationPointerClock.new()
+	for controller: DragimationTechniqueController in [_drag, _scrub, _sketch]:
+		controller.pointer_clock = clock
 		controller.finished.connect(_finish)
 		controller.said.connect(_on_said)
 		controller.refused.connect(said.emit)

@@ -9,7 +9,11 @@ extends SceneTree
 ## or the timeline handled it (when, in which frame, where), the keys
 ## against the target timing the pointer followed. What the windowed checks
 ## measure, without the window, so a change to the event timing can be
-## weighed on the real input in seconds.
+## weighed on the real input in seconds. Each folder's takes were recorded
+## one after the other with one mouse, so they are replayed twice: each on
+## its own, and in their order through one pointer clock
+## (dragimation_pointer_clock.gd), each reading the period within what the
+## takes before it showed.
 ##
 ## Usage: godot --headless --path . -s res://tools/bench/replay_bench.gd
 ## (writes build/bench/replay.json: one entry per technique).
@@ -49,15 +53,15 @@ func _replay_all(technique: String) -> Dictionary:
 	var worst: float = 0.0
 	var sum: float = 0.0
 	var failed: int = 0
+	var clock: DragimationPointerClock = DragimationPointerClock.new()
+	var carried_sum: float = 0.0
+	var carried_worst: float = 0.0
 	for name: String in _trials(folder):
 		var trial: Dictionary = _json(folder.path_join(name))
-		var map: DragimationTimeMap = null
-		if technique == "drag":
-			map = _dragged(path, trial)
-		elif technique == "sketch":
-			map = _sketched(path, trial)
-		else:
-			map = _scrubbed(path, trial)
+		var map: DragimationTimeMap = _replayed(technique, path, trial, null)
+		var carried: float = _mean_error(path, trial, _replayed(technique, path, trial, clock))
+		carried_sum += carried
+		carried_worst = maxf(carried_worst, carried)
 		if map == null:
 			print("%s %s, pause %.2f s: gave no timing" % [technique, name, trial.pause])
 			rows.append({"trial": name, "pause_s": trial.pause, "mean_frames": null})
@@ -73,7 +77,11 @@ func _replay_all(technique: String) -> Dictionary:
 		worst = maxf(worst, mean)
 		sum += mean
 		var row: Dictionary = {
-			"trial": name, "pause_s": trial.pause, "mean_frames": mean, "keys": errors
+			"trial": name,
+			"pause_s": trial.pause,
+			"mean_frames": mean,
+			"keys": errors,
+			"carried_mean_frames": carried
 		}
 		var shown: PackedStringArray = PackedStringArray()
 		for e: float in errors:
@@ -87,8 +95,8 @@ func _replay_all(technique: String) -> Dictionary:
 		rows.append(row)
 		print(
 			(
-				"%s %s, pause %.2f s: mean %.3f frames (keys %s%s)"
-				% [technique, name, trial.pause, mean, " ".join(shown), window]
+				"%s %s, pause %.2f s: mean %.3f frames (keys %s%s); with the takes before %.3f"
+				% [technique, name, trial.pause, mean, " ".join(shown), window, carried]
 			)
 		)
 	var overall: float = sum / maxi(1, rows.size() - failed)
@@ -107,7 +115,49 @@ func _replay_all(technique: String) -> Dictionary:
 			]
 		)
 	)
-	return {"trials": rows, "mean_frames": overall, "worst_frames": worst, "no_timing": failed}
+	var carried_mean: float = carried_sum / maxi(1, rows.size())
+	print(
+		(
+			"  through one pointer clock in their order: mean %.3f frames, worst %.3f: %s"
+			% [
+				carried_mean,
+				carried_worst,
+				"met" if carried_worst <= TARGET_FRAMES else "missed",
+			]
+		)
+	)
+	return {
+		"trials": rows,
+		"mean_frames": overall,
+		"worst_frames": worst,
+		"no_timing": failed,
+		"carried_mean_frames": carried_mean,
+		"carried_worst_frames": carried_worst
+	}
+
+
+# The map technique's performance gives from a take (null when it gave
+# none), handed clock (null: none, the take on its own).
+func _replayed(
+	technique: String, path: Dictionary, trial: Dictionary, clock: DragimationPointerClock
+) -> DragimationTimeMap:
+	if technique == "drag":
+		return _dragged(path, trial, clock)
+	if technique == "sketch":
+		return _sketched(path, trial, clock)
+	return _scrubbed(path, trial, clock)
+
+
+# The mean key error of map against the take's target, in frames (INF when
+# the take gave no map).
+func _mean_error(path: Dictionary, trial: Dictionary, map: DragimationTimeMap) -> float:
+	if map == null:
+		return INF
+	var target: Array = trial.get("target", path.get("target", []))
+	var mean: float = 0.0
+	for k: int in path.source_keys.size():
+		mean += absf((map.playback_at(path.source_keys[k]) - target[k]) * path.fps)
+	return mean / path.source_keys.size()
 
 
 func _trials(folder: String) -> PackedStringArray:
@@ -121,8 +171,11 @@ func _trials(folder: String) -> PackedStringArray:
 
 # The drag's map from a take (null when it gave none): the press, every
 # motion between it and the release, as the game passed them.
-func _dragged(path: Dictionary, trial: Dictionary) -> DragimationTimeMap:
+func _dragged(
+	path: Dictionary, trial: Dictionary, clock: DragimationPointerClock
+) -> DragimationTimeMap:
 	var drag: DragimationDragPerformance = DragimationDragPerformance.new()
+	drag.pointer_clock = clock
 	drag.proximity_radius = PROXIMITY_PX
 	var events: Array = trial.events
 	var press: Array = events[0]
@@ -138,8 +191,11 @@ func _dragged(path: Dictionary, trial: Dictionary) -> DragimationTimeMap:
 # The sketch's map from a take (null when it gave none or did not match):
 # the stroke from the press to the release, as the game's sketch
 # controller passes it, applied as Enter applies it.
-func _sketched(path: Dictionary, trial: Dictionary) -> DragimationTimeMap:
+func _sketched(
+	path: Dictionary, trial: Dictionary, clock: DragimationPointerClock
+) -> DragimationTimeMap:
 	var sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
+	sketch.pointer_clock = clock
 	var events: Array = trial.events
 	var press: Array = events[0]
 	if not sketch.setup(PackedFloat64Array(path.times), _points(path)):
@@ -156,8 +212,11 @@ func _sketched(path: Dictionary, trial: Dictionary) -> DragimationTimeMap:
 # The scrub's map from a take (null when it gave none): the timeline and the
 # world path set up as the dock's scrub controller sets them at the press,
 # then the press, every motion up to the release, as the timeline passed them.
-func _scrubbed(path: Dictionary, trial: Dictionary) -> DragimationTimeMap:
+func _scrubbed(
+	path: Dictionary, trial: Dictionary, clock: DragimationPointerClock
+) -> DragimationTimeMap:
 	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
+	scrub.pointer_clock = clock
 	scrub.acting_speed = path.acting_speed
 	scrub.loop_length = path.loop_length
 	if not scrub.setup(path.x0, path.x1, path.t0, path.t1):

@@ -20,7 +20,11 @@ var sketch: DragimationSketchController = DragimationSketchController.new()
 
 
 func _init() -> void:
+	# One mouse acts all three in an editor session: what one technique's
+	# performances show of its report period times the others' too.
+	var clock: DragimationPointerClock = DragimationPointerClock.new()
 	for controller: DragimationTechniqueController in [drag, scrub, sketch]:
+		controller.pointer_clock = clock
 		controller.said.connect(said.emit)
 		controller.refused.connect(refused.emit)
 	drag.finished.connect(_on_drag_finished)

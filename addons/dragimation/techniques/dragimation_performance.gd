@@ -25,6 +25,12 @@ var acting_speed: float = 1.0
 ## 0 when the clip does not loop (the performance stops at its end). Set it
 ## before setup().
 var loop_length: float = 0.0
+## What earlier performances with this pointer showed of its report period
+## (dragimation_pointer_clock.gd; null: this performance reads it from its
+## own events alone). Read at the press; this performance's events are added
+## to it when it ends, whether it gave a map or was dropped: the mouse
+## reported as it did either way.
+var pointer_clock: DragimationPointerClock = null
 
 # Why the last call failed (OK when it did not).
 var _failure: DragimationOutcome = DragimationOutcome.new()
@@ -104,6 +110,7 @@ func _shift_spans() -> ShiftSpans:
 # Starts recording at the press: the source shown, when, in which burst and
 # where on screen. The performance is in progress from here.
 func _start_recording(source: float, arrival: float, burst: int, at: Vector2) -> void:
+	_events.set_pointer_clock(pointer_clock)
 	_events.start(source, arrival, burst, at)
 	_shift.clear()
 	_held_poses = PackedFloat64Array()
@@ -126,6 +133,8 @@ func _show(source: float) -> void:
 
 # Ends the performance without a map (dropped, or its stroke waits).
 func _stop() -> void:
+	if _active:
+		_events.remember()
 	_active = false
 	_input.set_held(false)
 

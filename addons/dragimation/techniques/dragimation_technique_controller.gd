@@ -25,6 +25,10 @@ var acting_speed: float = 1.0
 ## asked to key (a pause with Shift held); the front end commits them with
 ## the map (TimingPass option "holds").
 var held_poses: PackedFloat64Array = PackedFloat64Array()
+## What this controller's performances showed of the pointer's report period,
+## handed to each one (dragimation_pointer_clock.gd): a front end gives its
+## controllers one between them, as one mouse acts them all.
+var pointer_clock: DragimationPointerClock = DragimationPointerClock.new()
 
 var _player: AnimationPlayer
 var _animation_name: StringName = &""

@@ -8,6 +8,9 @@ extends RefCounted
 const EventTiming := preload("res://addons/dragimation/techniques/event_timing.gd")
 
 var _timing: EventTiming = EventTiming.new()
+# What earlier performances with this pointer showed of its report period
+# (null: nothing carried from one performance to the next).
+var _clock: DragimationPointerClock = null
 var _sources: PackedFloat64Array = PackedFloat64Array()
 # The source each event showed before a fit replaced it (empty: none did).
 var _shown: PackedFloat64Array = PackedFloat64Array()
@@ -29,10 +32,30 @@ func set_along_bar(along: bool) -> void:
 	_forget_timing()
 
 
+## Hands over what earlier performances with this pointer showed of its
+## report period (null: none); the next start() reads it, and
+## [method remember] adds these events to it. Kept across start().
+func set_pointer_clock(clock: DragimationPointerClock) -> void:
+	_clock = clock
+
+
+## Adds what these events show of the pointer's report period to the clock
+## set_pointer_clock handed over (nothing without one).
+func remember() -> void:
+	if _clock != null:
+		# The period read is its own reading where what was carried did not
+		# apply, and within what it allows where it did: either way it tells
+		# the clock whether this was its pointer.
+		_clock.remember(_timing.period_bounds(), period())
+
+
 ## Forgets every event and starts with the press: the source it showed, when
 ## it arrived, in which frame burst (-1: its time is exact) and where.
 func start(source: float, arrival: float, burst: int, at: Vector2) -> void:
 	_timing.clear()
+	# What the pointer showed before this performance; this one's own events
+	# are added when it ends.
+	_timing.carried = _clock.bounds() if _clock != null else PackedFloat64Array()
 	_sources = PackedFloat64Array()
 	_shown = PackedFloat64Array()
 	_counts = []

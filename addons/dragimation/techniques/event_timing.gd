@@ -49,6 +49,10 @@ const REST_REPORTS: float = 3.5
 ## How long an event may take to reach Godot after it happened, at most: a
 ## busy machine may hand it over a frame late (never early).
 const LATENCY: float = 0.02
+## How late an event may come after the frame before read its events under
+## bursts of load (that frame may have read them well before it handled
+## them): what one performance hands on to the next allows it (period_bounds).
+const CARRIED_LATENCY: float = 0.05
 ## The report grid is found over runs of motion of at least this many events...
 const MIN_GRID_EVENTS: int = 6
 ## ...its period within this part of the measured one...
@@ -78,15 +82,24 @@ const LOOSE_FRAMES: float = 2.0
 ## pixel on each, go to the reports a steady pace through their windows
 ## shows (steady_crossings.gd).
 var along_bar: bool = false
+## The report periods earlier performances with this pointer allowed
+## (DragimationPointerClock.bounds(); empty: none): the period and the
+## report clock are read within DragimationPointerClock.within them. Kept
+## across clear().
+var carried: PackedFloat64Array = PackedFloat64Array()
 
 var _arrivals: PackedFloat64Array = PackedFloat64Array()
 var _bursts: PackedInt64Array = PackedInt64Array()
 var _positions: PackedVector2Array = PackedVector2Array()
 var _motions: Array[bool] = []
+# Where times() looks for report grids' periods: what the last period() read
+# its period within (DragimationPointerClock.within; empty: anywhere).
+var _within: PackedFloat64Array = PackedFloat64Array()
 
 
 ## Forgets every event.
 func clear() -> void:
+	_within = PackedFloat64Array()
 	_arrivals = PackedFloat64Array()
 	_bursts = PackedInt64Array()
 	_positions = PackedVector2Array()
@@ -105,6 +118,7 @@ func add(arrival: float, burst: int = -1, at: Vector2 = Vector2.ZERO, moves: boo
 	_bursts.append(burst)
 	_positions.append(at)
 	_motions.append(moves)
+	_within = PackedFloat64Array()
 	return last + 1
 
 
@@ -118,8 +132,49 @@ func size() -> int:
 ## skipped; all of the motion on a pointer that reports every report) the
 ## time the bursts cover over their events, then the period whose report
 ## grid leaves the runs of such events the most room in their bursts'
-## windows; without such motion, over all of it.
+## windows; without such motion, over all of it. Within what [member
+## carried] and this performance both allow, where they overlap.
 func period() -> float:
+	var own: float = own_period()
+	_within = (
+		DragimationPointerClock.within(carried, period_bounds(), own)
+		if carried.size() == 2
+		else carried
+	)
+	return clampf(own, _within[0], _within[1]) if _within.size() == 2 else own
+
+
+## The report periods (s, [slowest, fastest]) whose grids pass through the
+## windows of every run of fast events, each up to CARRIED_LATENCY late (the
+## burst after the press's LATENCY more): they hold the pointer's period on a
+## loaded machine, the least delay [method period] reads at does not. Empty
+## when no run pins the period.
+func period_bounds() -> PackedFloat64Array:
+	var rough: float = _period(_burst_starts())
+	var placed: PackedFloat64Array = PackedFloat64Array()
+	placed.resize(_arrivals.size())
+	var bounds: Array[PackedFloat64Array] = _place_bursts(placed, rough)
+	var runs: Array[Vector2i] = []
+	var afters: Array[PackedFloat64Array] = []
+	var lates: PackedFloat64Array = PackedFloat64Array()
+	for run: Vector2i in _fast_runs(placed, rough):
+		if run.y - run.x >= MIN_GRID_EVENTS:
+			runs.append(run)
+			afters.append(ReportGrid.eased(bounds[0], run, _press_next(), LATENCY))
+			lates.append(CARRIED_LATENCY)
+	var p: PackedFloat64Array = ReportGrid.passing(
+		afters, bounds[1], runs, lates, 0.6 * rough, 1.6 * rough
+	)
+	# Each run's edges are where its grids stop passing, if any does.
+	var middle: float = (p[0] + p[1]) / 2.0
+	if runs.is_empty() or not (ReportGrid.least_room(afters, bounds[1], runs, lates, middle) > 0.0):
+		return PackedFloat64Array()
+	return p
+
+
+## The report period these events alone show, nothing [member carried]
+## (as [method period] reads it otherwise).
+func own_period() -> float:
 	var rough: float = _period(_burst_starts())
 	if _arrivals.is_empty():
 		return rough
@@ -130,8 +185,6 @@ func period() -> float:
 	var bounds: Array[PackedFloat64Array] = _place_bursts(out, rough)
 	var lowest: float = 0.6 * rough
 	var highest: float = 1.6 * rough
-	var slowest: float = lowest
-	var fastest: float = highest
 	var pinning: Array[Vector2i] = []
 	# Each run's windows as they pin it: with the least delay that lets a
 	# grid pass (the frame before may have read its events a few
@@ -139,41 +192,25 @@ func period() -> float:
 	var afters: Array[PackedFloat64Array] = []
 	var lates: PackedFloat64Array = PackedFloat64Array()
 	for run: Vector2i in _fast_runs(out, rough):
-		var pinned: Array = _pinned(bounds[0], bounds[1], run, lowest, highest)
-		var after: PackedFloat64Array = pinned[0]
-		var late: float = pinned[1]
-		if is_nan(late):
-			continue
-		var widest: float = ReportGrid.widest(after, bounds[1], run, lowest, highest, late)
-		pinning.append(run)
-		afters.append(after)
-		lates.append(late)
-		slowest = maxf(slowest, ReportGrid.edge(after, bounds[1], run, widest, lowest, late))
-		fastest = minf(fastest, ReportGrid.edge(after, bounds[1], run, widest, highest, late))
-	if not (slowest <= fastest and slowest > lowest and fastest < highest):
+		var pinned: Array = ReportGrid.pinned(
+			bounds[0], bounds[1], run, lowest, highest, LATENCY, _press_next(), LATENCY
+		)
+		if not is_nan(pinned[1]):
+			pinning.append(run)
+			afters.append(pinned[0])
+			lates.append(pinned[1])
+	var passing: PackedFloat64Array = ReportGrid.passing(
+		afters, bounds[1], pinning, lates, lowest, highest
+	)
+	if not (passing[0] <= passing[1] and passing[0] > lowest and passing[1] < highest):
 		return rough
-	# The periods that pass are not spread evenly about the true one (their
-	# grids stop passing where one touches a window's edge, nearer on one
-	# side), so their middle can be a percent off, which over a clip of a few
-	# hundred reports puts the clock a report or more astray; the grid that
-	# leaves every run the most room in its windows lies nearest the true one.
-	# The least room of the runs is concave in the period, as each is.
-	var a: float = slowest
-	var b: float = fastest
-	for step: int in 40:
-		var u: float = lerpf(a, b, 1.0 / 3.0)
-		var v: float = lerpf(a, b, 2.0 / 3.0)
-		var at_u: float = _least_room(afters, bounds[1], pinning, lates, u)
-		if at_u < _least_room(afters, bounds[1], pinning, lates, v):
-			a = u
-		else:
-			b = v
-	return (a + b) / 2.0
+	return ReportGrid.most_room(afters, bounds[1], pinning, lates, passing[0], passing[1])
 
 
 ## Each event's estimated time, in order and strictly increasing.
 ## event_period: [method period] of these events (the caller needs it too,
-## so it is estimated once).
+## so it is estimated once; its report grids are looked for within what it
+## read the period within).
 func times(event_period: float) -> PackedFloat64Array:
 	var out: PackedFloat64Array = PackedFloat64Array()
 	out.resize(_arrivals.size())
@@ -764,7 +801,16 @@ func _fit_grid(
 ) -> PackedFloat64Array:
 	var lowest: float = (1.0 - GRID_SEARCH) * p
 	var highest: float = (1.0 + GRID_SEARCH) * p
-	var pinned: Array = _pinned(earliest, latest, run, lowest, highest)
+	var latency: float = LATENCY
+	# At the least delay a few loaded frames allow, a grid's period can come
+	# out a few percent short: within what earlier performances allow, not.
+	if _within.size() == 2 and _within[0] <= highest and _within[1] >= lowest:
+		lowest = maxf(lowest, _within[0])
+		highest = minf(highest, _within[1])
+		latency = CARRIED_LATENCY
+	var pinned: Array = ReportGrid.pinned(
+		earliest, latest, run, lowest, highest, latency, _press_next(), LATENCY
+	)
 	var after: PackedFloat64Array = pinned[0]
 	var late: float = pinned[1]
 	if is_nan(late):
@@ -790,31 +836,14 @@ func _fit_grid(
 	return PackedFloat64Array([room[1], q, run.y - run.x])
 
 
-# [when each event came after, the least delay that lets a grid of a period
-# in lowest..highest pass] for the events of run (NAN delay: none passes):
-# each event after earliest, but where the burst after the press's needs a
-# longer delay than the rest, its events after up to LATENCY before the press
-# frame handed its events over (the frame that handles the press reads its
-# events a while before it gets to them), so that burst does not hold every
-# other window of the run to its delay.
-func _pinned(
-	earliest: PackedFloat64Array,
-	latest: PackedFloat64Array,
-	run: Vector2i,
-	lowest: float,
-	highest: float
-) -> Array:
-	var late: float = ReportGrid.least_late(earliest, latest, run, lowest, highest, LATENCY)
+# The burst after the press's (its events [first, end); none without burst
+# ids): the frame that handles the press reads its events a while before it
+# gets to them (ReportGrid.pinned).
+func _press_next() -> Vector2i:
 	var starts: PackedInt32Array = _burst_starts()
-	if late == 0.0 or _bursts[0] < 0 or starts.size() < 3:
-		return [earliest, late]
-	var eased: PackedFloat64Array = earliest.duplicate()
-	for i: int in range(maxi(starts[1], run.x), mini(starts[2], run.y)):
-		eased[i] -= LATENCY
-	var eased_late: float = ReportGrid.least_late(eased, latest, run, lowest, highest, LATENCY)
-	if is_nan(eased_late) or (not is_nan(late) and eased_late >= late):
-		return [earliest, late]
-	return [eased, eased_late]
+	if _bursts[0] < 0 or starts.size() < 3:
+		return Vector2i.ZERO
+	return Vector2i(starts[1], starts[2])
 
 
 # How long each of the n events from first took (the time since the event
@@ -920,22 +949,6 @@ func _fast(first: int, n: int) -> bool:
 		if not _fast_here(i):
 			return false
 	return true
-
-
-# The least room a grid of period q leaves any of runs in its windows (by
-# run, when its events came after (_pinned) and how late they may be;
-# latest: _place_bursts').
-func _least_room(
-	afters: Array[PackedFloat64Array],
-	latest: PackedFloat64Array,
-	runs: Array[Vector2i],
-	lates: PackedFloat64Array,
-	q: float
-) -> float:
-	var least: float = INF
-	for r: int in runs.size():
-		least = minf(least, ReportGrid.room(afters[r], latest, runs[r], q, lates[r])[0])
-	return least
 
 
 # The sum of values.

@@ -105,3 +105,106 @@ static func room(
 		after = maxf(after, earliest[k] - late - q * (k - run.x))
 		before = minf(before, latest[k] - q * (k - run.x))
 	return PackedFloat64Array([before - after, (before + after) / 2.0])
+
+
+## The periods in lowest..highest whose grids pass through the windows of
+## every one of runs (by run: when its events came after, afters, and how
+## late they may be, lates; latest: by when each happened): [slowest,
+## fastest], slowest above fastest where none passes them all.
+static func passing(
+	afters: Array[PackedFloat64Array],
+	latest: PackedFloat64Array,
+	runs: Array[Vector2i],
+	lates: PackedFloat64Array,
+	lowest: float,
+	highest: float
+) -> PackedFloat64Array:
+	var slowest: float = lowest
+	var fastest: float = highest
+	for r: int in runs.size():
+		var after: PackedFloat64Array = afters[r]
+		var widest: float = widest(after, latest, runs[r], lowest, highest, lates[r])
+		slowest = maxf(slowest, edge(after, latest, runs[r], widest, lowest, lates[r]))
+		fastest = minf(fastest, edge(after, latest, runs[r], widest, highest, lates[r]))
+	return PackedFloat64Array([slowest, fastest])
+
+
+## The period in slowest..fastest (as [method passing] gives them for runs)
+## whose grid leaves every run the most room in its windows. The periods
+## that pass are not spread evenly about the true one (their grids stop
+## passing where one touches a window's edge, nearer on one side), so their
+## middle can be a percent off, which over a clip of a few hundred reports
+## puts the clock a report or more astray; the grid that leaves every run the
+## most room lies nearest the true one. The least room of the runs is
+## concave in the period, as each is.
+static func most_room(
+	afters: Array[PackedFloat64Array],
+	latest: PackedFloat64Array,
+	runs: Array[Vector2i],
+	lates: PackedFloat64Array,
+	slowest: float,
+	fastest: float
+) -> float:
+	var a: float = slowest
+	var b: float = fastest
+	for step: int in 40:
+		var u: float = lerpf(a, b, 1.0 / 3.0)
+		var v: float = lerpf(a, b, 2.0 / 3.0)
+		if least_room(afters, latest, runs, lates, u) < least_room(afters, latest, runs, lates, v):
+			a = u
+		else:
+			b = v
+	return (a + b) / 2.0
+
+
+## The least room a grid of period q leaves any of runs in its windows (by
+## run: when its events came after and how late they may be; latest: by
+## when).
+static func least_room(
+	afters: Array[PackedFloat64Array],
+	latest: PackedFloat64Array,
+	runs: Array[Vector2i],
+	lates: PackedFloat64Array,
+	q: float
+) -> float:
+	var least: float = INF
+	for r: int in runs.size():
+		least = minf(least, room(afters[r], latest, runs[r], q, lates[r])[0])
+	return least
+
+
+## [when each event of run came after, the least delay (up to latency) that
+## lets a grid of a period in lowest..highest pass] (NAN delay: none
+## passes): each event after earliest, but where the events of burst (first,
+## end: one burst's, which the frame before read a while before it handled
+## them) need a longer delay than the rest, they come after up to by more
+## before it, so that burst does not hold every other window of the run to
+## its delay.
+static func pinned(
+	earliest: PackedFloat64Array,
+	latest: PackedFloat64Array,
+	run: Vector2i,
+	lowest: float,
+	highest: float,
+	latency: float,
+	burst: Vector2i,
+	by: float
+) -> Array:
+	var late: float = least_late(earliest, latest, run, lowest, highest, latency)
+	if late == 0.0 or burst.y <= burst.x:
+		return [earliest, late]
+	var after: PackedFloat64Array = eased(earliest, run, burst, by)
+	var eased_late: float = least_late(after, latest, run, lowest, highest, latency)
+	if is_nan(eased_late) or (not is_nan(late) and eased_late >= late):
+		return [earliest, late]
+	return [after, eased_late]
+
+
+## earliest with those of the events of run in burst (first, end) by earlier.
+static func eased(
+	earliest: PackedFloat64Array, run: Vector2i, burst: Vector2i, by: float
+) -> PackedFloat64Array:
+	var out: PackedFloat64Array = earliest.duplicate()
+	for i: int in range(maxi(burst.x, run.x), mini(burst.y, run.y)):
+		out[i] -= by
+	return out

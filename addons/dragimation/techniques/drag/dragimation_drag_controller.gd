@@ -87,6 +87,7 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 		if not drag.setup(_times, _screen):
 			refused.emit(drag.failure().with_context("Cannot drag this path").message)
 			return false
+	drag.pointer_clock = pointer_clock
 	if not drag.begin(at, shown_time(), now, burst):
 		# Not near the feature (FAILED): the press belongs to the front end.
 		if drag.failure().error == FAILED:

@@ -79,6 +79,7 @@ func _on_press(at: Vector2, now: float, burst: int) -> bool:
 	var scrub: DragimationScrubPerformance = _take_prepared() as DragimationScrubPerformance
 	if scrub == null:
 		scrub = _new_scrub()
+	scrub.pointer_clock = pointer_clock
 	if scrub.failure().is_ok():
 		scrub.begin(at.x, now, burst)
 	if not scrub.failure().is_ok():

@@ -176,6 +176,7 @@ func _begin_stroke(pen: Vector2, now: float, burst: int) -> bool:
 	if not _sketch.setup(_times, _screen):
 		refused.emit(_sketch.failure().with_context("Cannot sketch this path").message)
 		return false
+	_sketch.pointer_clock = pointer_clock
 	if not _sketch.begin(pen, now, burst):
 		refused.emit(_sketch.failure().with_context("Cannot start a stroke here").message)
 		return false
