@@ -36,6 +36,7 @@ extends RefCounted
 # at its end.
 enum Fill { SPREAD, START, END }
 
+const Measurements := preload("res://addons/dragimation/techniques/measurements.gd")
 const ReportClock := preload("res://addons/dragimation/techniques/report_clock.gd")
 const ReportGrid := preload("res://addons/dragimation/techniques/report_grid.gd")
 const SteadyCrossings := preload("res://addons/dragimation/techniques/steady_crossings.gd")
@@ -341,7 +342,7 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 		# to its path after, and its timing after a stalled frame was
 		# measured with them as they were, so there they are left as they
 		# were for now.
-		if along_bar and fill != Fill.SPREAD and _total(spans) > window:
+		if along_bar and fill != Fill.SPREAD and Measurements.total(spans) > window:
 			spans = _spans(first, n, p, window, span)
 			fill = Fill.SPREAD
 		# A pointer reports no faster than its period, so motions that need
@@ -934,7 +935,7 @@ func _covered(starts: PackedInt32Array, only_fast: bool) -> PackedFloat64Array:
 		var gap: float = _arrivals[first] - _arrivals[starts[j - 1]]
 		if _motions[first - 1] and _motions_in(first, n) == n and gap > 0.0:
 			per[j] = gap / n
-	var usual: float = _median(_finite(per), DEFAULT_PERIOD)
+	var usual: float = Measurements.median(Measurements.finite(per), DEFAULT_PERIOD)
 	var covered: PackedFloat64Array = PackedFloat64Array([0.0, 0.0])
 	only_fast = only_fast and not each_report()
 	for j: int in range(1, count - 1):
@@ -949,29 +950,12 @@ func _covered(starts: PackedInt32Array, only_fast: bool) -> PackedFloat64Array:
 	return covered
 
 
-# The finite ones of values.
-static func _finite(values: PackedFloat64Array) -> PackedFloat64Array:
-	var out: PackedFloat64Array = PackedFloat64Array()
-	for v: float in values:
-		if is_finite(v):
-			out.append(v)
-	return out
-
-
 # True when the hand was fast at every event of the burst (first, n events).
 func _fast(first: int, n: int) -> bool:
 	for i: int in range(first, first + n):
 		if not _fast_here(i):
 			return false
 	return true
-
-
-# The sum of values.
-static func _total(values: PackedFloat64Array) -> float:
-	var sum: float = 0.0
-	for v: float in values:
-		sum += v
-	return sum
 
 
 # How many of the n events from first are motions.
@@ -1000,12 +984,4 @@ func _frame(starts: PackedInt32Array) -> float:
 		var frames: int = _bursts[starts[j]] - _bursts[starts[j - 1]]
 		if _bursts[starts[j - 1]] >= 0 and frames > 0:
 			per.append((_arrivals[starts[j]] - _arrivals[starts[j - 1]]) / frames)
-	return _median(per, DEFAULT_FRAME)
-
-
-func _median(values: PackedFloat64Array, fallback: float) -> float:
-	if values.is_empty():
-		return fallback
-	var sorted: PackedFloat64Array = values.duplicate()
-	sorted.sort()
-	return sorted[sorted.size() / 2]
+	return Measurements.median(per, DEFAULT_FRAME)
