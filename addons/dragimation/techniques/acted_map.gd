@@ -101,6 +101,10 @@ func build(
 		crossings = PathCusps.time_crossings(cusps, at, values, steady)
 	var next_crossing: int = 0
 	var hand: Array[PackedFloat64Array] = []
+	# The window each event's burst came in (EventLog.burst_windows), by
+	# index of picked: a slow hand's first events after a slow frame show
+	# only that.
+	var windows: Array[PackedFloat64Array] = []
 	if whole and edges != null:
 		# Where the hand sets off: at the first event and after each rest.
 		var starts: PackedInt32Array = PackedInt32Array([0])
@@ -108,6 +112,11 @@ func build(
 			if gaps[n] == RestsAndStalls.Gap.REST:
 				starts.append(n)
 		hand = edges.hand_at(times, positions, picked, values, starts, period)
+		var all_windows: Array[PackedFloat64Array] = events.burst_windows()
+		windows = [PackedFloat64Array(), PackedFloat64Array(), PackedFloat64Array()]
+		for i: int in picked:
+			for w: int in windows.size():
+				windows[w].append(all_windows[w][i])
 	var start: float = events.source(0)
 	# Not before the press.
 	var earliest: float = times[0]
@@ -121,7 +130,9 @@ func build(
 		var leaving: Array[PackedFloat64Array] = []
 		if is_nan(moving):
 			leaving = hand
-		left = _set_off(start, at, values, 0, gaps, earliest, period, loose, moving, leaving)
+		left = _set_off(
+			start, at, values, 0, gaps, earliest, period, loose, moving, leaving, windows
+		)
 	# Which of the map's tuples are the performance's structure (its start,
 	# holds, set-offs, arrivals, stalls and cusps), kept when the others
 	# are read at the hand's rate.
@@ -158,7 +169,9 @@ func build(
 				held = still.departure_from(previous)
 			var resumed: float = t - 0.5 * period
 			if whole:
-				resumed = _set_off(held, at, values, n, gaps, before, period, loose, NAN, hand)
+				resumed = _set_off(
+					held, at, values, n, gaps, before, period, loose, NAN, hand, windows
+				)
 			if resumed <= arrived:
 				# A set-off read no later than the arrival is the pace after the
 				# rest misread (too steep or too shaky to read back): the hand
@@ -214,7 +227,8 @@ func build(
 # are timed only loosely; moving: when the reports showed it moving before
 # event first (RestsAndStalls.moving_since; NAN: they do not); hand: where
 # the hand was at each event (pixel_edges.gd; empty: where at and values put
-# it).
+# it); windows: the window each one's burst came in (EventLog.burst_windows,
+# by index of at; empty: not known).
 static func _set_off(
 	held: float,
 	at: PackedFloat64Array,
@@ -225,13 +239,14 @@ static func _set_off(
 	period: float,
 	loose: Array[bool],
 	moving: float = NAN,
-	hand: Array[PackedFloat64Array] = []
+	hand: Array[PackedFloat64Array] = [],
+	windows: Array[PackedFloat64Array] = []
 ) -> float:
 	var end: int = first + 1
 	while end < gaps.size() and gaps[end] == RestsAndStalls.Gap.STEADY:
 		end += 1
 	return RestsAndStalls.set_off(
-		held, at, values, first, end, earliest, period, loose, moving, true, hand
+		held, at, values, first, end, earliest, period, loose, moving, true, hand, windows
 	)
 
 

@@ -134,6 +134,35 @@ func loose() -> Array[bool]:
 	return _timing.loose(period())
 
 
+## The window each event's burst happened in, as far as the frames show
+## (event_timing.gd windows): [after, by, spacing] by event: after the
+## burst before's arrival (after frames with no event, a frame before its
+## own), by its own, and that window over its events (at least the period:
+## a slow hand's events are placed over it to about that). NAN (spacing the
+## period) for events with their own exact times (no window).
+func burst_windows() -> Array[PackedFloat64Array]:
+	var p: float = period()
+	var bounds: Array[PackedFloat64Array] = _timing.windows(p)
+	var after: PackedFloat64Array = PackedFloat64Array()
+	var by: PackedFloat64Array = PackedFloat64Array()
+	var spacing: PackedFloat64Array = PackedFloat64Array()
+	var first: int = 0
+	for i: int in bounds[1].size():
+		if i > 0 and bounds[1][i] != bounds[1][i - 1]:
+			first = i
+		var timed: bool = bounds[0][i] < bounds[1][i]
+		after.append(bounds[1][i] - bounds[2][i] if timed else NAN)
+		by.append(bounds[1][i] if timed else NAN)
+		spacing.append(p)
+		if timed:
+			# The events of one burst share its arrival.
+			var n: int = first
+			while n < bounds[1].size() and bounds[1][n] == bounds[1][first]:
+				n += 1
+			spacing[i] = maxf(p, bounds[2][i] / (n - first))
+	return [after, by, spacing]
+
+
 ## Each event's estimated time at the pointer's event period.
 func times() -> PackedFloat64Array:
 	if _times.size() != _sources.size():

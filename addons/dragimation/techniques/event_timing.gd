@@ -212,6 +212,14 @@ func loose(event_period: float) -> Array[bool]:
 	return out
 
 
+## Each event's window as its burst places it (see _place_bursts): [after
+## this, by that (its burst's arrival), how long its burst's window was].
+func windows(event_period: float) -> Array[PackedFloat64Array]:
+	var placed: PackedFloat64Array = PackedFloat64Array()
+	placed.resize(_arrivals.size())
+	return _place_bursts(placed, event_period)
+
+
 # Places every event (into out) burst by burst at report period p. Returns
 # each event's window: after the first array's time, by the second's; and
 # the third, how long its burst's window was.

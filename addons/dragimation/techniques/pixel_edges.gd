@@ -24,6 +24,13 @@ const HAND_EVENTS: int = 12
 ## RestsAndStalls.set_off reads its events through, which averages their
 ## timing over a longer way while the pace the hand acts stays steady.
 const HAND_SPAN: float = 0.3
+## Where the first events after a set-off show only the frame they came in
+## (RestsAndStalls.set_off), the pace is read through at most this many of
+## the events after them...
+const PACE_EVENTS: int = 20
+## ...within this many seconds of the first: the line is extrapolated back
+## over a slow frame, which its slope decides, so it is read over longer.
+const PACE_SPAN: float = 0.5
 
 var _times: PackedFloat64Array = PackedFloat64Array()
 var _points: PackedVector2Array = PackedVector2Array()
@@ -37,7 +44,7 @@ func setup(times: PackedFloat64Array, points: PackedVector2Array) -> void:
 
 ## For each of the events picked (indices into times and positions, whose
 ## source times are values, one per picked event): [times, sources] where
-## the hand was, for the HAND_EVENTS from each of starts on (by index of
+## the hand was, for the HAND_EVENTS + PACE_EVENTS from each of starts on (by index of
 ## picked: where the hand set off; NAN elsewhere). An event a step of one
 ## pixel on an axis from the report before it crossed that pixel's edge
 ## within that report: half a report (period) before its own time, at the
@@ -61,7 +68,7 @@ func hand_at(
 	at.fill(NAN)
 	sources.fill(NAN)
 	for start: int in starts:
-		for n: int in range(maxi(start, 0), mini(start + HAND_EVENTS, picked.size())):
+		for n: int in range(maxi(start, 0), mini(start + HAND_EVENTS + PACE_EVENTS, picked.size())):
 			var read: PackedFloat64Array = _where(times, positions, picked[n], values[n], period)
 			at[n] = read[0]
 			sources[n] = read[1]
@@ -120,21 +127,30 @@ func _crossing(axis: int, edge: float, direction: float, near: float) -> float:
 ## Where the hand was at events first up to before end (hand, as [method
 ## hand_at] gives it, by index of at and values: the events' times and
 ## sources), the pace a set-off is read back along: [times, sources] of up
-## to HAND_EVENTS of them within HAND_SPAN of the first, those that show
+## to events of them within span seconds of the first, those that show
 ## where the hand was, then [times, sources] of the same events as they
-## came (each at its own time and its pixel's middle).
+## came (each at its own time and its pixel's middle), then their spacing
+## (how closely each one's time is known, by index as at; empty when
+## spacing is).
 static func leaving(
 	hand: Array[PackedFloat64Array],
 	at: PackedFloat64Array,
 	values: PackedFloat64Array,
 	first: int,
-	end: int
+	end: int,
+	events: int = HAND_EVENTS,
+	span: float = HAND_SPAN,
+	spacing: PackedFloat64Array = PackedFloat64Array()
 ) -> Array[PackedFloat64Array]:
-	var last: int = mini(mini(end, hand[0].size()), first + HAND_EVENTS)
-	while last > first + 1 and at[last - 1] - at[first] > HAND_SPAN:
+	var last: int = mini(mini(end, hand[0].size()), first + events)
+	while last > first + 1 and at[last - 1] - at[first] > span:
 		last -= 1
 	var out: Array[PackedFloat64Array] = [
-		PackedFloat64Array(), PackedFloat64Array(), PackedFloat64Array(), PackedFloat64Array()
+		PackedFloat64Array(),
+		PackedFloat64Array(),
+		PackedFloat64Array(),
+		PackedFloat64Array(),
+		PackedFloat64Array()
 	]
 	for k: int in range(first, last):
 		if is_finite(hand[0][k]) and is_finite(hand[1][k]):
@@ -142,4 +158,6 @@ static func leaving(
 			out[1].append(hand[1][k])
 			out[2].append(at[k])
 			out[3].append(values[k])
+			if k < spacing.size():
+				out[4].append(spacing[k])
 	return out

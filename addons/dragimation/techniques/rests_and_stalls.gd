@@ -43,6 +43,10 @@ const DEPARTURE_SPAN: float = 0.15
 ## from every event over this many times the stretch back to the earliest
 ## departure, so it is extrapolated over no more than half its own length.
 const PAST_LOOSE: float = 2.0
+## Where the events of the burst the hand set off in show only that they
+## came in its window, the set-off is read from at least this many events
+## after them.
+const MIN_KNOWN: int = 3
 
 
 ## The pointer's usual motion between events (times, positions; picked: the
@@ -176,26 +180,30 @@ static func moving_until(times: PackedFloat64Array, last: int, period: float) ->
 ## times, from index first up to before end, the next rest or stall). Where
 ## the feature starts slowly the first whole pixel comes several reports
 ## after the hand set off, so the time is extrapolated back along the first
-## events' (source, time): the pace the hand acts is steady over a few
-## events (the path's own ease is in its source times). Events whose times
-## are known only loosely (loose, by index of at: a slow hand's events after
-## a stalled frame) are left out where events after them are known; the
-## line is then read over longer (PAST_LOOSE), each event timed where the
-## hand was at its pixel (see [method arrival]). Not before earliest;
-## before the first event. moving: the first report that showed the hand
-## moving before the first event ([method moving_since]; NAN: none), which
-## puts the set-off within the report before it: the pace of the first
-## whole pixels reads it back no further, and where they show no pace, half
-## a report before it. paced: false where the pace of the first whole
-## pixels cannot tell where within that report the hand set off (the set-off
-## is then half a report before moving). hand: where the hand was at each
-## event ([times, sources] by index of at, NAN where an event shows
-## nothing, as pixel_edges.gd reads them; empty: not known). Where none of the events
-## is left out as loose, the line runs through where the hand was
-## (PixelEdges.leaving) instead, and where that shows no pace, half a report
-## before the first event; unless those events read at their own times and
-## sources (each at its pixel's middle, ahead of where a slow hand was, so
-## read back early) reach back to earliest: then nothing shows that the
+## events' (source, time): the pace the hand acts is steady over a few events
+## (the path's own ease is in its source times). Events whose times are known
+## only loosely (loose, by index of at: a slow hand's events after a stalled
+## frame) are left out where events after them are known; the line is then
+## read over longer (PAST_LOOSE), each event timed where the hand was at its
+## pixel (see [method arrival]). Not before earliest; before the first event.
+## moving: the first report that showed the hand moving before the first
+## event ([method moving_since]; NAN: none), which puts the set-off within
+## the report before it: the pace of the first whole pixels reads it back no
+## further, and where they show no pace, half a report before it. paced:
+## false where the pace of the first whole pixels cannot tell where within
+## that report the hand set off (the set-off is then half a report before
+## moving). hand: where the hand was at each event ([times, sources] by index
+## of at, NAN where an event shows nothing, as pixel_edges.gd reads them;
+## empty: not known). Where none of the events is left out as loose, the line
+## runs through where the hand was (PixelEdges.leaving) instead, and where
+## that shows no pace, half a report before the first event; where those
+## first events came in a slow frame that shows only that they came in it
+## (windows: the window each event's burst came in, by index of at, as
+## EventLog.burst_windows gives them; empty: not known), the pace is read
+## from the events after them and the set-off from the room the frames'
+## windows leave at that pace; unless those events read at their own times
+## and sources (each at its pixel's middle, ahead of where a slow hand was,
+## so read back early) reach back to earliest: then nothing shows that the
 ## hand waited after it, and the set-off is read as without.
 static func set_off(
 	held: float,
@@ -208,7 +216,8 @@ static func set_off(
 	loose: Array[bool] = [],
 	moving: float = NAN,
 	paced: bool = true,
-	hand: Array[PackedFloat64Array] = []
+	hand: Array[PackedFloat64Array] = [],
+	windows: Array[PackedFloat64Array] = []
 ) -> float:
 	var t0: float = at[first]
 	var latest: float = t0 - 0.25 * period
@@ -241,11 +250,121 @@ static func set_off(
 		var waited: bool = not (is_finite(early[0]) and early[0] + early[1] * held <= earliest)
 		if waited:
 			line = PaceLine.fit(shown[0], shown[1], 0, shown[0].size())
+			var framed: PackedFloat64Array = _framed_set_off(
+				held, at, values, first, end, period, hand, windows
+			)
+			if is_finite(framed[0]):
+				line = framed
 	if is_finite(line[0]):
 		var d: float = line[0] + line[1] * held
 		if is_finite(d):
 			return clampf(d, lowest, latest)
 	return clampf(unread, lowest, latest)
+
+
+# The pace line [a, b] (time = a + b * source) a set-off is read from where
+# the hand set off in a burst (from event first on, of at, values) of one
+# event, or of events further apart than a report (a slow hand in a slow
+# frame): placed in its window at the pace of the motion after them, which
+# the hand had not reached yet, they show only that they happened in it. The
+# pace (b) is then read, each event weighted by how closely its burst pins
+# it, through where the hand was at the events after that burst, over
+# PixelEdges.PACE_SPAN; and when the hand set off (a), from the frames: where
+# the hand was at each event within PixelEdges.HAND_SPAN of the first (that
+# burst's too) lies within its window (after the window's start less a
+# report: it crossed into its pixel within the report before its event; by
+# its burst's arrival), so at that pace the set-off lies in the room every
+# window leaves, taken in its middle; where they leave none, the pace line as
+# read. [NAN, NAN] where the first burst's events show their own times (a
+# report apart, or events with their own exact times), or too few events
+# follow it. hand: as pixel_edges.gd reads it, windows: as
+# EventLog.burst_windows gives them, both by index of at.
+static func _framed_set_off(
+	held: float,
+	at: PackedFloat64Array,
+	values: PackedFloat64Array,
+	first: int,
+	end: int,
+	period: float,
+	hand: Array[PackedFloat64Array],
+	windows: Array[PackedFloat64Array]
+) -> PackedFloat64Array:
+	var none: PackedFloat64Array = PackedFloat64Array([NAN, NAN])
+	var lone: int = _in_first_window(windows, first, end)
+	if lone == 0 or (lone > 1 and _reports_apart(at, first, first + lone, period)):
+		return none
+	var known: Array[PackedFloat64Array] = PixelEdges.leaving(
+		hand,
+		at,
+		values,
+		first + lone,
+		end,
+		PixelEdges.PACE_EVENTS,
+		PixelEdges.PACE_SPAN,
+		windows[2]
+	)
+	if known[0].size() < MIN_KNOWN:
+		return none
+	var pace: PackedFloat64Array = PaceLine.fit_weighted(known[0], known[1], known[4])
+	if not is_finite(pace[0]):
+		return none
+	var room: PackedFloat64Array = _room(pace[1], held, at, first, end, period, hand, windows)
+	if not (room[0] <= room[1]):
+		return pace
+	return PackedFloat64Array([(room[0] + room[1]) / 2.0 - pace[1] * held, pace[1]])
+
+
+# [earliest, latest] a hand that set off from held and went on at pace (s
+# of time per s of source) can have set off, where the hand was at each
+# event within PixelEdges.HAND_SPAN of event first (hand, by index of at)
+# in its burst's window (windows, as EventLog.burst_windows gives them):
+# after the window's start less a report (it crossed into its pixel within
+# the report before its event), by its burst's arrival.
+static func _room(
+	pace: float,
+	held: float,
+	at: PackedFloat64Array,
+	first: int,
+	end: int,
+	period: float,
+	hand: Array[PackedFloat64Array],
+	windows: Array[PackedFloat64Array]
+) -> PackedFloat64Array:
+	var lo: float = -INF
+	var hi: float = INF
+	for k: int in range(first, mini(end, hand[1].size())):
+		if at[k] - at[first] > PixelEdges.HAND_SPAN:
+			break
+		if is_finite(hand[1][k]) and is_finite(windows[1][k]):
+			var shown: float = pace * (hand[1][k] - held)
+			# A step of several pixels is where the hand was at its event.
+			var crossed: float = 0.0 if hand[0][k] == at[k] else period
+			lo = maxf(lo, windows[0][k] - crossed - shown)
+			hi = minf(hi, windows[1][k] - shown)
+	return PackedFloat64Array([lo, hi])
+
+
+# How many events from first (of at, before end) came in the burst of
+# event first (windows: as EventLog.burst_windows gives them, by index
+# of at; one burst's events share their window): 0 where first has its own
+# exact time.
+static func _in_first_window(windows: Array[PackedFloat64Array], first: int, end: int) -> int:
+	if windows.size() != 3 or first >= windows[1].size() or not is_finite(windows[1][first]):
+		return 0
+	var k: int = first + 1
+	while k < mini(end, windows[1].size()) and windows[1][k] == windows[1][first]:
+		k += 1
+	return k - first
+
+
+# True when events from to before to (of at) came a report apart (within
+# REPORT_GAP periods): a hand that crossed a pixel every report, whose
+# burst places them where they happened.
+static func _reports_apart(at: PackedFloat64Array, from: int, to: int, period: float) -> bool:
+	for k: int in range(from + 1, to):
+		if at[k] - at[k - 1] > REPORT_GAP * period:
+			return false
+	return true
 
 
 ## When the hand arrived at the source time of event last (of at, values),

@@ -8,7 +8,11 @@ extends "res://tests/runner/test_case.gd"
 ## through the events' times and sources came early and every key a frame
 ## late (+1.05 to +1.18 frames at each pause). Read back through where the
 ## hand was at the pixels' edges (pixel_edges.gd), it comes where the hand
-## left.
+## left. In the game's 9 fps frames (PressReports.DRAG_GAME) the first
+## events after the pause show only the frame they came in, and were placed
+## at the end of it at the pace of the motion after them: the set-off was
+## read 0.7-1.4 frames late. It is read from the events after them, with
+## the frames bounding it.
 
 const PressReports := preload("res://tests/support/press_reports.gd")
 ## The most a key may be off (frames).
@@ -26,4 +30,20 @@ func test_an_eased_set_off_is_timed_where_the_hand_left() -> void:
 		var what: String = "after a %s s pause" % pause
 		assert_eq(errors.size(), PressReports.SOURCE_KEYS.size(), what + ": a map")
 		for k: int in errors.size():
+			assert_lt(absf(errors[k]), WITHIN, what + ": key %d" % k)
+
+
+func test_an_eased_set_off_in_slow_frames_is_read_from_the_frames() -> void:
+	for pause: float in [0.05, 0.3, 0.6]:
+		var made: PackedFloat64Array = PackedFloat64Array([0.0])
+		var where: PackedVector2Array = PackedVector2Array([PressReports.at(0.0).round()])
+		PressReports.add_acting(made, where, pause, PressReports.at, false)
+		var errors: PackedFloat64Array = PressReports.dragged(
+			where, PressReports.handed_over(made, true, PressReports.DRAG_GAME)
+		)
+		var what: String = "framed, after a %s s pause" % pause
+		assert_eq(errors.size(), PressReports.SOURCE_KEYS.size(), what + ": a map")
+		# The keys the set-off times; the last is the arrival at the
+		# release, read from the frames before it (RestsAndStalls.arrival).
+		for k: int in range(1, errors.size() - 1):
 			assert_lt(absf(errors[k]), WITHIN, what + ": key %d" % k)
