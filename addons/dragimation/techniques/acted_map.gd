@@ -133,6 +133,19 @@ func build(
 		left = _set_off(
 			start, at, values, 0, gaps, earliest, period, loose, moving, leaving, windows
 		)
+		if is_finite(moving) and not hand.is_empty():
+			# Within its pixel a short rest's tremor looks like a slow start;
+			# where the first pixels away read back to a set-off a rest's
+			# length after the first of those reports, and further than the
+			# first one's frame leaves it open, the hand rested there.
+			var open: float = RestsAndStalls.REST_SECONDS
+			if is_finite(windows[1][0]):
+				open = maxf(open, windows[1][0] - windows[0][0])
+			var unbound: float = _set_off(
+				start, at, values, 0, gaps, earliest, period, loose, NAN, hand, windows
+			)
+			if unbound > moving + open:
+				left = unbound
 	# Which of the map's tuples are the performance's structure (its start,
 	# holds, set-offs, arrivals, stalls and cusps), kept when the others
 	# are read at the hand's rate.

@@ -17,6 +17,7 @@ const PressReports := preload("res://tests/support/press_reports.gd")
 ## whole length off (9 and 18 frames here); kept, the departure is read back
 ## from the pace of the first pixels away, within a frame and a half.
 const KEPT: float = 1.5
+const QUARTER_FRAME: float = 0.25
 
 
 func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
@@ -26,6 +27,19 @@ func test_a_rest_reported_within_the_press_pixel_is_not_lost() -> void:
 			var what: String = "after a %s s rest (%s)" % [pause, "exact" if exact else "frames"]
 			assert_false(errors.is_empty(), what + ": a map")
 			assert_lt(PressReports.mean(errors), KEPT, what + ": mean key error")
+
+
+func test_a_short_rest_reported_within_the_press_pixel_is_not_lost() -> void:
+	# Reports at the press pixel for no longer than a slow start stays in
+	# it: the first pixels away read back to a set-off a rest's length after
+	# the first of them (in slow frames, further than the first frame leaves
+	# open), so the hand rested there. Lost, the keys were the rest's whole
+	# length off (1.3 to 4.4 frames).
+	for rest: Array in [[0.05, true], [0.1, true], [0.15, true], [0.1, false], [0.15, false]]:
+		var errors: PackedFloat64Array = _dragged(rest[0], rest[1])
+		var what: String = "after a %s s rest (%s)" % [rest[0], "exact" if rest[1] else "frames"]
+		assert_false(errors.is_empty(), what + ": a map")
+		assert_lt(PressReports.mean(errors), QUARTER_FRAME, what + ": mean key error")
 
 
 # Each key's signed error in frames of the drag whose hand rested pause s
