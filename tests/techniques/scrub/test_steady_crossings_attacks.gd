@@ -229,3 +229,71 @@ func _scrub(events: Array[Dictionary], base: float, bar: Rect2, what: String) ->
 		assert_false(scrub.failure().message.is_empty(), what + ": no map, and a reason")
 		return [times, PackedFloat64Array()]
 	return [times, map.get_playback()]
+
+
+# SteadyCrossings.keeping_pace at the ends: no events, too few fast ones,
+# no run, a pixel that is not a number or not finite, a hand going back.
+# It counts at most the run's events, and none where no line in pixels per
+# report passes through the fast ones.
+func test_keeping_pace_at_the_ends_counts_no_more_than_the_run() -> void:
+	var cases: Dictionary = {
+		"none": [[], [], 0],
+		"no run": [[1, 3, 5, 7, 9], [], 0],
+		"three fast": [[1, 3, 5], [7, 9], 0],
+		"not steady": [[1, 3, 9, 10, 20], [21, 22], 0],
+		"going back": [[9, 7, 5, 3, 1], [-1, -3], 0],
+		"not finite": [[1, 3, 5, 7, INF], [11, 13], 0],
+	}
+	for name: String in cases:
+		var fast: PackedFloat64Array = PackedFloat64Array(cases[name][0])
+		var run: PackedFloat64Array = PackedFloat64Array(cases[name][1])
+		assert_eq(SteadyCrossings.keeping_pace(fast, run), cases[name][2], name)
+	# A steady fast pace the whole run keeps: every event counted, no more.
+	var steady: PackedFloat64Array = PackedFloat64Array([1, 3, 5, 7, 9, 11])
+	assert_eq(SteadyCrossings.keeping_pace(steady, PackedFloat64Array([13, 15, 17])), 3, "all")
+	var with_nan: int = SteadyCrossings.keeping_pace(
+		PackedFloat64Array([1, 3, NAN, 7, 9]), PackedFloat64Array([11, 13])
+	)
+	assert_true(with_nan >= 0 and with_nan <= 2, "a pixel not a number: within the run")
+
+
+# SteadyCrossings.before_latest with no events before the placed one (or
+# placed before first), and with the clock read at 10^6 s: the same moves
+# as at 0, to a part of a microsecond.
+func test_before_latest_moves_the_same_with_the_clock_far_from_zero() -> void:
+	var none: PackedFloat64Array = PackedFloat64Array([0.010, 0.018, 0.026, 0.0205])
+	SteadyCrossings.before_latest(none, 3, 3, 0.0205, 0.0, REPORT)
+	SteadyCrossings.before_latest(none, 3, 1, 0.0205, 0.0, REPORT)
+	assert_eq(none, PackedFloat64Array([0.010, 0.018, 0.026, 0.0205]), "nothing to move")
+	for at: float in [0.0205, 0.024]:
+		var near: PackedFloat64Array = PackedFloat64Array([0.010, 0.018, 0.026, at])
+		SteadyCrossings.before_latest(near, 0, 3, at, 0.0, REPORT)
+		for reading: float in [40.0, 1e6]:
+			var far: PackedFloat64Array = PackedFloat64Array()
+			for t: float in [0.010, 0.018, 0.026, at]:
+				far.append(reading + t)
+			SteadyCrossings.before_latest(far, 0, 3, reading + at, reading, REPORT)
+			for i: int in 4:
+				assert_almost_eq(
+					far[i] - reading,
+					near[i],
+					1e-7,
+					"at %s, clock %s s, event %d" % [at, reading, i]
+				)
+
+
+# Every case of the stall matrix with a stall at the press (where
+# keeping_pace and before_latest act), the clock read at 40 s and at 10^6
+# s: the times stay numbers, in order, each within its frame's window and
+# after the press, and there is a map.
+func test_a_scrub_stalled_at_the_press_is_in_order_within_its_windows() -> void:
+	var acted: int = 0
+	for case: Dictionary in StallMatrix.cases():
+		if case.model.stall_at_press <= 0.0:
+			continue
+		acted += 1
+		var events: Array[Dictionary] = StallMatrix.scrub_events(case.model, case.pause)
+		for reading: float in [StallMatrix.SCRUB_CLOCK, 1e6]:
+			var got: Array = _scrub(events, reading, StallMatrix.BAR, case.name)
+			assert_gt(got[1].size(), 1, case.name + ": a map at %s s" % reading)
+	assert_eq(acted, StallMatrix.FPS.size() * StallMatrix.PAUSES.size() * StallMatrix.STALLS.size())
