@@ -297,3 +297,24 @@ func test_a_scrub_stalled_at_the_press_is_in_order_within_its_windows() -> void:
 			var got: Array = _scrub(events, reading, StallMatrix.BAR, case.name)
 			assert_gt(got[1].size(), 1, case.name + ": a map at %s s" % reading)
 	assert_eq(acted, StallMatrix.FPS.size() * StallMatrix.PAUSES.size() * StallMatrix.STALLS.size())
+
+
+# A defect (as before 611dbe0, which did not change it): over the stall
+# matrix the map changes with the clock's reading, 40 s against 10^6 s, in
+# 108 of the 168 cases (15 of the 24 with no stall), by up to 20 ms. In the
+# one case traced (10 fps, no pause, a 0.05 s stall at the press) period()
+# reads 0.008 s at 40 s and 0.008000000002 at 10^6 s, and EventTiming.times
+# at a period 2e-12 s either side of 0.008 puts one event a whole report
+# (8 ms) elsewhere, on a bar or not.
+func test_the_map_of_a_scrub_changes_with_the_clock_reading() -> void:
+	var changed: PackedStringArray = PackedStringArray()
+	for case: Dictionary in StallMatrix.cases():
+		var events: Array[Dictionary] = StallMatrix.scrub_events(case.model, case.pause)
+		var near: Array = _scrub(events, StallMatrix.SCRUB_CLOCK, StallMatrix.BAR, case.name)
+		var far: Array = _scrub(events, 1e6, StallMatrix.BAR, case.name + ", at 10^6 s")
+		var worst: float = 0.0 if near[1].size() == far[1].size() else INF
+		for i: int in mini(near[1].size(), far[1].size()):
+			worst = maxf(worst, absf((far[1][i] - far[1][0]) - (near[1][i] - near[1][0])))
+		if not (worst <= 1e-6):
+			changed.append("%s: %.4f s" % [case.name, worst])
+	assert_eq(changed.size(), 0, "maps that change at 10^6 s: " + "; ".join(changed))
