@@ -318,3 +318,25 @@ func test_the_map_of_a_scrub_changes_with_the_clock_reading() -> void:
 		if not (worst <= 1e-6):
 			changed.append("%s: %.4f s" % [case.name, worst])
 	assert_eq(changed.size(), 0, "maps that change at 10^6 s: " + "; ".join(changed))
+
+
+# A defect of SteadyCrossings.before_latest: where its bound is not a
+# number (a period of 0, not a number or infinite, the placed event's time
+# not a number, or -INF) it writes NAN or -INF into every event before the
+# placed one; before_placed leaves them as they were. (Its caller passes a
+# finite time and the report clock's period, so no scrub found reaches it.)
+func test_before_latest_with_no_bound_leaves_the_events_as_they_were() -> void:
+	var given: PackedFloat64Array = PackedFloat64Array([0.010, 0.018, 0.026, 0.0205])
+	# [the placed event's time, the period]
+	var cases: Array[PackedFloat64Array] = [
+		PackedFloat64Array([0.0205, 0.0]),
+		PackedFloat64Array([0.0205, NAN]),
+		PackedFloat64Array([0.0205, INF]),
+		PackedFloat64Array([NAN, REPORT]),
+		PackedFloat64Array([-INF, REPORT]),
+		PackedFloat64Array([INF, REPORT]),
+	]
+	for c: PackedFloat64Array in cases:
+		var times: PackedFloat64Array = given.duplicate()
+		SteadyCrossings.before_latest(times, 0, 3, c[0], 0.0, c[1])
+		assert_eq(times, given, "placed at %s, period %s" % [c[0], c[1]])
