@@ -154,16 +154,20 @@ static func keeping_pace(fast: PackedFloat64Array, run: PackedFloat64Array) -> i
 ## all of one frame, in which the motion starts) earlier together where
 ## they come later than a report per event before the latest report that
 ## report_times allows placed (at: its time there, a report or a mean
-## between two): the pointer reports no faster than that.
+## between two): the pointer reports no faster than that. Where that bound
+## is not a number (no period, no time), they stay.
 static func before_latest(
 	times: PackedFloat64Array, first: int, placed: int, at: float, start: float, q: float
 ) -> void:
 	var latest: float = start + q * ceilf((at - start) / q - SAME)
+	if not (q > 0.0 and is_finite(q) and is_finite(latest)):
+		return
 	var shift: float = 0.0
 	for i: int in range(first, placed):
 		shift = minf(shift, latest - (placed - i) * q - times[i])
-	for i: int in range(first, placed):
-		times[i] += shift
+	if shift < 0.0 and is_finite(shift):
+		for i: int in range(first, placed):
+			times[i] += shift
 
 
 # Each event's time (_place) in the longest stretches with a steady line,
