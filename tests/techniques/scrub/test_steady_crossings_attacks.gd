@@ -340,3 +340,33 @@ func test_before_latest_with_no_bound_leaves_the_events_as_they_were() -> void:
 		var times: PackedFloat64Array = given.duplicate()
 		SteadyCrossings.before_latest(times, 0, 3, c[0], 0.0, c[1])
 		assert_eq(times, given, "placed at %s, period %s" % [c[0], c[1]])
+
+
+# A defect older than 611dbe0 (the same before and after it), in
+# EventTiming.period(): a 1000 Hz pointer at 30 fps whose hand moves 3 px a
+# report for 30 ms and then 0.25 px a report reads 3.85 ms a report, and a
+# 60 Hz one at 30 fps, a hand at 0.3 px a report with a 1.6 px jerk at
+# 0.06 s and 2 px a report from 1.2 s to 1.4 s, 19.4 ms (16.7): placed at
+# that period, some events come before the frame before their own handed
+# over (_scrub's check).
+func test_a_misread_period_puts_events_before_their_frames_window() -> void:
+	var fast_start: Callable = func(t: float) -> Vector2:
+		return Vector2(10.0 + 3000.0 * minf(t, 0.03) + 250.0 * maxf(0.0, t - 0.03), 10.0)
+	var jerk: Callable = func(t: float) -> Vector2:
+		var x: float = 18.0 * t + (1.6 if t > 0.06 else 0.0) + 120.0 * clampf(t - 1.2, 0.0, 0.2)
+		return Vector2(10.0 + x, 10.0)
+	# [report rate, stall at the press, the hand, how long it acts]
+	var cases: Array = [[1000.0, 0.0, fast_start, 1.5], [60.0, 0.15, jerk, 2.0]]
+	for c: Array in cases:
+		var model: PointerModel = PointerModel.new()
+		model.report_rate = c[0]
+		model.fps = 30.0
+		model.stall_at_press = c[1]
+		var events: Array[Dictionary] = model.deliver(c[2], c[3])
+		var what: String = "%d Hz" % c[0]
+		_scrub(events, 0.0, Rect2(10, 0, 100000, 20), what)
+		var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
+		assert_true(scrub.setup(10.0, 100010.0, 0.0, 2.0))
+		StallMatrix.scrubbed(scrub, events, 0.0)
+		var period: float = scrub._recorded().period()
+		assert_almost_eq(period, 1.0 / c[0], 0.03 / c[0], what + ": the period read")
