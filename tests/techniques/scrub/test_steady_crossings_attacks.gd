@@ -370,3 +370,35 @@ func test_a_misread_period_puts_events_before_their_frames_window() -> void:
 		StallMatrix.scrubbed(scrub, events, 0.0)
 		var period: float = scrub._recorded().period()
 		assert_almost_eq(period, 1.0 / c[0], 0.03 / c[0], what + ": the period read")
+
+
+# A defect of SteadyCrossings.keeping_pace (611dbe0): a run's pixels are
+# one on from the one before, so where a line of about a pixel a report
+# passes through the events before it (a slow hand's in the stalled frame
+# at the press, one step of 2 px among them) it passes through the whole
+# run, and keeping_pace tries one event more at a time, each try over
+# every event so far: a slow hand at 0.5 px a report (125 Hz, 30 fps, a
+# 0.15 s stall at the press, a 1.6 px jerk at 0.1 s) counted 617, 1242
+# and 2492 events, finishing 659, 1284 and 2534 events in 0.24, 0.85 and
+# 2.27 s (100,000 would take about an hour). Allowed here: the 100,000-
+# event slow scrub's time for as many events.
+func test_a_slow_run_after_a_jerk_in_the_stalled_frame_finishes() -> void:
+	var model: PointerModel = PointerModel.new()
+	model.fps = 30.0
+	model.stall_at_press = 0.15
+	var acting: float = 160.0
+	# A fast stretch at the end gives the report clock.
+	var hand: Callable = func(t: float) -> Vector2:
+		var x: float = 62.5 * t + (1.6 if t > 0.1 else 0.0)
+		return Vector2(10.0 + x + 300.0 * clampf(t - acting, 0.0, 0.2), 10.0)
+	var events: Array[Dictionary] = model.deliver(hand, acting + 0.3)
+	assert_gt(events.size(), 9900, "events made")
+	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
+	assert_true(scrub.setup(10.0, 100010.0, 0.0, 100.0))
+	StallMatrix.scrubbed(scrub, events, 0.0)
+	var began: int = Time.get_ticks_usec()
+	var map: DragimationTimeMap = scrub.finish()
+	var took: float = (Time.get_ticks_usec() - began) / 1e6
+	print("  a slow run of %d events after a jerk finished in %.3f s" % [events.size(), took])
+	assert_not_null(map, "a map")
+	assert_lt(took, LONG_FINISH_S * events.size() / 100000.0, "finish (s)")
