@@ -142,12 +142,28 @@ static func keeping_pace(fast: PackedFloat64Array, run: PackedFloat64Array) -> i
 		reports.append(reports.size())
 		low.append(x - 0.5)
 		high.append(x + 0.5)
-	var count: int = fast.size()
-	if count < MIN_EVENTS or not _passes(reports, low, high, 0, count, true):
+	var good: int = fast.size()
+	if good < MIN_EVENTS or not _passes(reports, low, high, 0, good, true):
 		return 0
-	while count < reports.size() and _passes(reports, low, high, 0, count + 1, true):
-		count += 1
-	return count - fast.size()
+	# A run's pixels are one on from the one before, so such a line may pass
+	# through all of it: doubling, then halving, as _longest (adding an event
+	# only takes lines away), not one event more at a time.
+	var bad: int = reports.size() + 1
+	var step: int = 1
+	while good < reports.size():
+		var next: int = mini(reports.size(), good + step)
+		if not _passes(reports, low, high, 0, next, true):
+			bad = next
+			break
+		good = next
+		step *= 2
+	while bad - good > 1:
+		var middle: int = (good + bad) / 2
+		if _passes(reports, low, high, 0, middle, true):
+			good = middle
+		else:
+			bad = middle
+	return good - fast.size()
 
 
 ## Moves the events from first up to before placed (times: every event's;
