@@ -8,6 +8,11 @@ extends "res://tests/runner/test_case.gd"
 ## many, on a bar of 1 px or 100,000 px. The times stay numbers, in order,
 ## each within its frame's window and after the press; the map does not
 ## change with the clock's reading; a slow scrub of 100,000 events finishes.
+## Then the stalled frame at the press (keeping_pace, before_latest): their
+## ends, the stall matrix's cases with a stall there at 40 s and 10^6 s, a
+## slow run after a jerk in that frame; and the defects found on the way,
+## each a test named for it (two not yet fixed: a map that changes with the
+## clock's reading, a misread period).
 
 const SteadyCrossings := preload("res://addons/dragimation/techniques/steady_crossings.gd")
 const PointerModel := preload("res://tests/support/pointer_model.gd")
