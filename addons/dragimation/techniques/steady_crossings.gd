@@ -142,28 +142,48 @@ static func keeping_pace(fast: PackedFloat64Array, run: PackedFloat64Array) -> i
 		reports.append(reports.size())
 		low.append(x - 0.5)
 		high.append(x + 0.5)
-	var count: int = fast.size()
-	if count < MIN_EVENTS or not _passes(reports, low, high, 0, count, true):
+	var good: int = fast.size()
+	if good < MIN_EVENTS or not _passes(reports, low, high, 0, good, true):
 		return 0
-	while count < reports.size() and _passes(reports, low, high, 0, count + 1, true):
-		count += 1
-	return count - fast.size()
+	# A run's pixels are one on from the one before, so such a line may pass
+	# through all of it: doubling, then halving, as _longest (adding an event
+	# only takes lines away), not one event more at a time.
+	var bad: int = reports.size() + 1
+	var step: int = 1
+	while good < reports.size():
+		var next: int = mini(reports.size(), good + step)
+		if not _passes(reports, low, high, 0, next, true):
+			bad = next
+			break
+		good = next
+		step *= 2
+	while bad - good > 1:
+		var middle: int = (good + bad) / 2
+		if _passes(reports, low, high, 0, middle, true):
+			good = middle
+		else:
+			bad = middle
+	return good - fast.size()
 
 
 ## Moves the events from first up to before placed (times: every event's;
 ## all of one frame, in which the motion starts) earlier together where
 ## they come later than a report per event before the latest report that
 ## report_times allows placed (at: its time there, a report or a mean
-## between two): the pointer reports no faster than that.
+## between two): the pointer reports no faster than that. Where that bound
+## is not a number (no period, no time), they stay.
 static func before_latest(
 	times: PackedFloat64Array, first: int, placed: int, at: float, start: float, q: float
 ) -> void:
 	var latest: float = start + q * ceilf((at - start) / q - SAME)
+	if not (q > 0.0 and is_finite(q) and is_finite(latest)):
+		return
 	var shift: float = 0.0
 	for i: int in range(first, placed):
 		shift = minf(shift, latest - (placed - i) * q - times[i])
-	for i: int in range(first, placed):
-		times[i] += shift
+	if shift < 0.0 and is_finite(shift):
+		for i: int in range(first, placed):
+			times[i] += shift
 
 
 # Each event's time (_place) in the longest stretches with a steady line,

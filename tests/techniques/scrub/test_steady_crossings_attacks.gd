@@ -8,6 +8,11 @@ extends "res://tests/runner/test_case.gd"
 ## many, on a bar of 1 px or 100,000 px. The times stay numbers, in order,
 ## each within its frame's window and after the press; the map does not
 ## change with the clock's reading; a slow scrub of 100,000 events finishes.
+## Then the stalled frame at the press (keeping_pace, before_latest): their
+## ends, the stall matrix's cases with a stall there at 40 s and 10^6 s, a
+## slow run after a jerk in that frame; and the defects found on the way,
+## each a test named for it (two not yet fixed: a map that changes with the
+## clock's reading, a misread period).
 
 const SteadyCrossings := preload("res://addons/dragimation/techniques/steady_crossings.gd")
 const PointerModel := preload("res://tests/support/pointer_model.gd")
@@ -229,3 +234,176 @@ func _scrub(events: Array[Dictionary], base: float, bar: Rect2, what: String) ->
 		assert_false(scrub.failure().message.is_empty(), what + ": no map, and a reason")
 		return [times, PackedFloat64Array()]
 	return [times, map.get_playback()]
+
+
+# SteadyCrossings.keeping_pace at the ends: no events, too few fast ones,
+# no run, a pixel that is not a number or not finite, a hand going back.
+# It counts at most the run's events, and none where no line in pixels per
+# report passes through the fast ones.
+func test_keeping_pace_at_the_ends_counts_no_more_than_the_run() -> void:
+	var cases: Dictionary = {
+		"none": [[], [], 0],
+		"no run": [[1, 3, 5, 7, 9], [], 0],
+		"three fast": [[1, 3, 5], [7, 9], 0],
+		"not steady": [[1, 3, 9, 10, 20], [21, 22], 0],
+		"going back": [[9, 7, 5, 3, 1], [-1, -3], 0],
+		"not finite": [[1, 3, 5, 7, INF], [11, 13], 0],
+	}
+	for name: String in cases:
+		var fast: PackedFloat64Array = PackedFloat64Array(cases[name][0])
+		var run: PackedFloat64Array = PackedFloat64Array(cases[name][1])
+		assert_eq(SteadyCrossings.keeping_pace(fast, run), cases[name][2], name)
+	# A steady fast pace the whole run keeps: every event counted, no more.
+	var steady: PackedFloat64Array = PackedFloat64Array([1, 3, 5, 7, 9, 11])
+	assert_eq(SteadyCrossings.keeping_pace(steady, PackedFloat64Array([13, 15, 17])), 3, "all")
+	var with_nan: int = SteadyCrossings.keeping_pace(
+		PackedFloat64Array([1, 3, NAN, 7, 9]), PackedFloat64Array([11, 13])
+	)
+	assert_true(with_nan >= 0 and with_nan <= 2, "a pixel not a number: within the run")
+
+
+# SteadyCrossings.before_latest with no events before the placed one (or
+# placed before first), and with the clock read at 10^6 s: the same moves
+# as at 0, to a part of a microsecond.
+func test_before_latest_moves_the_same_with_the_clock_far_from_zero() -> void:
+	var none: PackedFloat64Array = PackedFloat64Array([0.010, 0.018, 0.026, 0.0205])
+	SteadyCrossings.before_latest(none, 3, 3, 0.0205, 0.0, REPORT)
+	SteadyCrossings.before_latest(none, 3, 1, 0.0205, 0.0, REPORT)
+	assert_eq(none, PackedFloat64Array([0.010, 0.018, 0.026, 0.0205]), "nothing to move")
+	for at: float in [0.0205, 0.024]:
+		var near: PackedFloat64Array = PackedFloat64Array([0.010, 0.018, 0.026, at])
+		SteadyCrossings.before_latest(near, 0, 3, at, 0.0, REPORT)
+		for reading: float in [40.0, 1e6]:
+			var far: PackedFloat64Array = PackedFloat64Array()
+			for t: float in [0.010, 0.018, 0.026, at]:
+				far.append(reading + t)
+			SteadyCrossings.before_latest(far, 0, 3, reading + at, reading, REPORT)
+			for i: int in 4:
+				assert_almost_eq(
+					far[i] - reading,
+					near[i],
+					1e-7,
+					"at %s, clock %s s, event %d" % [at, reading, i]
+				)
+
+
+# Every case of the stall matrix with a stall at the press (where
+# keeping_pace and before_latest act), the clock read at 40 s and at 10^6
+# s: the times stay numbers, in order, each within its frame's window and
+# after the press, and there is a map.
+func test_a_scrub_stalled_at_the_press_is_in_order_within_its_windows() -> void:
+	var acted: int = 0
+	for case: Dictionary in StallMatrix.cases():
+		if case.model.stall_at_press <= 0.0:
+			continue
+		acted += 1
+		var events: Array[Dictionary] = StallMatrix.scrub_events(case.model, case.pause)
+		for reading: float in [StallMatrix.SCRUB_CLOCK, 1e6]:
+			var got: Array = _scrub(events, reading, StallMatrix.BAR, case.name)
+			assert_gt(got[1].size(), 1, case.name + ": a map at %s s" % reading)
+	assert_eq(acted, StallMatrix.FPS.size() * StallMatrix.PAUSES.size() * StallMatrix.STALLS.size())
+
+
+# A defect (as before 611dbe0, which did not change it): over the stall
+# matrix the map changes with the clock's reading, 40 s against 10^6 s, in
+# 108 of the 168 cases (15 of the 24 with no stall), by up to 20 ms. In the
+# one case traced (10 fps, no pause, a 0.05 s stall at the press) period()
+# reads 0.008 s at 40 s and 0.008000000002 at 10^6 s, and EventTiming.times
+# at a period 2e-12 s either side of 0.008 puts one event a whole report
+# (8 ms) elsewhere, on a bar or not.
+func test_the_map_of_a_scrub_changes_with_the_clock_reading() -> void:
+	var changed: PackedStringArray = PackedStringArray()
+	for case: Dictionary in StallMatrix.cases():
+		var events: Array[Dictionary] = StallMatrix.scrub_events(case.model, case.pause)
+		var near: Array = _scrub(events, StallMatrix.SCRUB_CLOCK, StallMatrix.BAR, case.name)
+		var far: Array = _scrub(events, 1e6, StallMatrix.BAR, case.name + ", at 10^6 s")
+		var worst: float = 0.0 if near[1].size() == far[1].size() else INF
+		for i: int in mini(near[1].size(), far[1].size()):
+			worst = maxf(worst, absf((far[1][i] - far[1][0]) - (near[1][i] - near[1][0])))
+		if not (worst <= 1e-6):
+			changed.append("%s: %.4f s" % [case.name, worst])
+	assert_eq(changed.size(), 0, "maps that change at 10^6 s: " + "; ".join(changed))
+
+
+# A defect of SteadyCrossings.before_latest: where its bound is not a
+# number (a period of 0, not a number or infinite, the placed event's time
+# not a number, or -INF) it writes NAN or -INF into every event before the
+# placed one; before_placed leaves them as they were. (Its caller passes a
+# finite time and the report clock's period, so no scrub found reaches it.)
+func test_before_latest_with_no_bound_leaves_the_events_as_they_were() -> void:
+	var given: PackedFloat64Array = PackedFloat64Array([0.010, 0.018, 0.026, 0.0205])
+	# [the placed event's time, the period]
+	var cases: Array[PackedFloat64Array] = [
+		PackedFloat64Array([0.0205, 0.0]),
+		PackedFloat64Array([0.0205, NAN]),
+		PackedFloat64Array([0.0205, INF]),
+		PackedFloat64Array([NAN, REPORT]),
+		PackedFloat64Array([-INF, REPORT]),
+		PackedFloat64Array([INF, REPORT]),
+	]
+	for c: PackedFloat64Array in cases:
+		var times: PackedFloat64Array = given.duplicate()
+		SteadyCrossings.before_latest(times, 0, 3, c[0], 0.0, c[1])
+		assert_eq(times, given, "placed at %s, period %s" % [c[0], c[1]])
+
+
+# A defect older than 611dbe0 (the same before and after it), in
+# EventTiming.period(): a 1000 Hz pointer at 30 fps whose hand moves 3 px a
+# report for 30 ms and then 0.25 px a report reads 3.85 ms a report, and a
+# 60 Hz one at 30 fps, a hand at 0.3 px a report with a 1.6 px jerk at
+# 0.06 s and 2 px a report from 1.2 s to 1.4 s, 19.4 ms (16.7): placed at
+# that period, some events come before the frame before their own handed
+# over (_scrub's check).
+func test_a_misread_period_puts_events_before_their_frames_window() -> void:
+	var fast_start: Callable = func(t: float) -> Vector2:
+		return Vector2(10.0 + 3000.0 * minf(t, 0.03) + 250.0 * maxf(0.0, t - 0.03), 10.0)
+	var jerk: Callable = func(t: float) -> Vector2:
+		var x: float = 18.0 * t + (1.6 if t > 0.06 else 0.0) + 120.0 * clampf(t - 1.2, 0.0, 0.2)
+		return Vector2(10.0 + x, 10.0)
+	# [report rate, stall at the press, the hand, how long it acts]
+	var cases: Array = [[1000.0, 0.0, fast_start, 1.5], [60.0, 0.15, jerk, 2.0]]
+	for c: Array in cases:
+		var model: PointerModel = PointerModel.new()
+		model.report_rate = c[0]
+		model.fps = 30.0
+		model.stall_at_press = c[1]
+		var events: Array[Dictionary] = model.deliver(c[2], c[3])
+		var what: String = "%d Hz" % c[0]
+		_scrub(events, 0.0, Rect2(10, 0, 100000, 20), what)
+		var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
+		assert_true(scrub.setup(10.0, 100010.0, 0.0, 2.0))
+		StallMatrix.scrubbed(scrub, events, 0.0)
+		var period: float = scrub._recorded().period()
+		assert_almost_eq(period, 1.0 / c[0], 0.03 / c[0], what + ": the period read")
+
+
+# A defect of SteadyCrossings.keeping_pace (611dbe0): a run's pixels are
+# one on from the one before, so where a line of about a pixel a report
+# passes through the events before it (a slow hand's in the stalled frame
+# at the press, one step of 2 px among them) it passes through the whole
+# run, and keeping_pace tries one event more at a time, each try over
+# every event so far: a slow hand at 0.5 px a report (125 Hz, 30 fps, a
+# 0.15 s stall at the press, a 1.6 px jerk at 0.1 s) counted 617, 1242
+# and 2492 events, finishing 659, 1284 and 2534 events in 0.24, 0.85 and
+# 2.27 s (100,000 would take about an hour). Allowed here: the 100,000-
+# event slow scrub's time for as many events.
+func test_a_slow_run_after_a_jerk_in_the_stalled_frame_finishes() -> void:
+	var model: PointerModel = PointerModel.new()
+	model.fps = 30.0
+	model.stall_at_press = 0.15
+	var acting: float = 160.0
+	# A fast stretch at the end gives the report clock.
+	var hand: Callable = func(t: float) -> Vector2:
+		var x: float = 62.5 * t + (1.6 if t > 0.1 else 0.0)
+		return Vector2(10.0 + x + 300.0 * clampf(t - acting, 0.0, 0.2), 10.0)
+	var events: Array[Dictionary] = model.deliver(hand, acting + 0.3)
+	assert_gt(events.size(), 9900, "events made")
+	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
+	assert_true(scrub.setup(10.0, 100010.0, 0.0, 100.0))
+	StallMatrix.scrubbed(scrub, events, 0.0)
+	var began: int = Time.get_ticks_usec()
+	var map: DragimationTimeMap = scrub.finish()
+	var took: float = (Time.get_ticks_usec() - began) / 1e6
+	print("  a slow run of %d events after a jerk finished in %.3f s" % [events.size(), took])
+	assert_not_null(map, "a map")
+	assert_lt(took, LONG_FINISH_S * events.size() / 100000.0, "finish (s)")
