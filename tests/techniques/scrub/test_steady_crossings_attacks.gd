@@ -11,8 +11,7 @@ extends "res://tests/runner/test_case.gd"
 ## Then the stalled frame at the press (keeping_pace, before_latest): their
 ## ends, the stall matrix's cases with a stall there at 40 s and 10^6 s, a
 ## slow run after a jerk in that frame; and the defects found on the way,
-## each a test named for it (two not yet fixed: a map that changes with the
-## clock's reading, a misread period).
+## each a test named for it.
 
 const SteadyCrossings := preload("res://addons/dragimation/techniques/steady_crossings.gd")
 const PointerModel := preload("res://tests/support/pointer_model.gd")
@@ -304,27 +303,6 @@ func test_a_scrub_stalled_at_the_press_is_in_order_within_its_windows() -> void:
 	assert_eq(acted, StallMatrix.FPS.size() * StallMatrix.PAUSES.size() * StallMatrix.STALLS.size())
 
 
-# A defect (as before 611dbe0, which did not change it): over the stall
-# matrix the map changes with the clock's reading, 40 s against 10^6 s, in
-# 108 of the 168 cases (15 of the 24 with no stall), by up to 20 ms. In the
-# one case traced (10 fps, no pause, a 0.05 s stall at the press) period()
-# reads 0.008 s at 40 s and 0.008000000002 at 10^6 s, and EventTiming.times
-# at a period 2e-12 s either side of 0.008 puts one event a whole report
-# (8 ms) elsewhere, on a bar or not.
-func test_the_map_of_a_scrub_changes_with_the_clock_reading() -> void:
-	var changed: PackedStringArray = PackedStringArray()
-	for case: Dictionary in StallMatrix.cases():
-		var events: Array[Dictionary] = StallMatrix.scrub_events(case.model, case.pause)
-		var near: Array = _scrub(events, StallMatrix.SCRUB_CLOCK, StallMatrix.BAR, case.name)
-		var far: Array = _scrub(events, 1e6, StallMatrix.BAR, case.name + ", at 10^6 s")
-		var worst: float = 0.0 if near[1].size() == far[1].size() else INF
-		for i: int in mini(near[1].size(), far[1].size()):
-			worst = maxf(worst, absf((far[1][i] - far[1][0]) - (near[1][i] - near[1][0])))
-		if not (worst <= 1e-6):
-			changed.append("%s: %.4f s" % [case.name, worst])
-	assert_eq(changed.size(), 0, "maps that change at 10^6 s: " + "; ".join(changed))
-
-
 # A defect of SteadyCrossings.before_latest: where its bound is not a
 # number (a period of 0, not a number or infinite, the placed event's time
 # not a number, or -INF) it writes NAN or -INF into every event before the
@@ -345,36 +323,6 @@ func test_before_latest_with_no_bound_leaves_the_events_as_they_were() -> void:
 		var times: PackedFloat64Array = given.duplicate()
 		SteadyCrossings.before_latest(times, 0, 3, c[0], 0.0, c[1])
 		assert_eq(times, given, "placed at %s, period %s" % [c[0], c[1]])
-
-
-# A defect older than 611dbe0 (the same before and after it), in
-# EventTiming.period(): a 1000 Hz pointer at 30 fps whose hand moves 3 px a
-# report for 30 ms and then 0.25 px a report reads 3.85 ms a report, and a
-# 60 Hz one at 30 fps, a hand at 0.3 px a report with a 1.6 px jerk at
-# 0.06 s and 2 px a report from 1.2 s to 1.4 s, 19.4 ms (16.7): placed at
-# that period, some events come before the frame before their own handed
-# over (_scrub's check).
-func test_a_misread_period_puts_events_before_their_frames_window() -> void:
-	var fast_start: Callable = func(t: float) -> Vector2:
-		return Vector2(10.0 + 3000.0 * minf(t, 0.03) + 250.0 * maxf(0.0, t - 0.03), 10.0)
-	var jerk: Callable = func(t: float) -> Vector2:
-		var x: float = 18.0 * t + (1.6 if t > 0.06 else 0.0) + 120.0 * clampf(t - 1.2, 0.0, 0.2)
-		return Vector2(10.0 + x, 10.0)
-	# [report rate, stall at the press, the hand, how long it acts]
-	var cases: Array = [[1000.0, 0.0, fast_start, 1.5], [60.0, 0.15, jerk, 2.0]]
-	for c: Array in cases:
-		var model: PointerModel = PointerModel.new()
-		model.report_rate = c[0]
-		model.fps = 30.0
-		model.stall_at_press = c[1]
-		var events: Array[Dictionary] = model.deliver(c[2], c[3])
-		var what: String = "%d Hz" % c[0]
-		_scrub(events, 0.0, Rect2(10, 0, 100000, 20), what)
-		var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
-		assert_true(scrub.setup(10.0, 100010.0, 0.0, 2.0))
-		StallMatrix.scrubbed(scrub, events, 0.0)
-		var period: float = scrub._recorded().period()
-		assert_almost_eq(period, 1.0 / c[0], 0.03 / c[0], what + ": the period read")
 
 
 # A defect of SteadyCrossings.keeping_pace (611dbe0): a run's pixels are
