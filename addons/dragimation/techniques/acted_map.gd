@@ -117,6 +117,10 @@ func build(
 		for i: int in picked:
 			for w: int in windows.size():
 				windows[w].append(all_windows[w][i])
+	# Where the hand was at the events before the release.
+	var arriving: Array[PackedFloat64Array] = []
+	if whole and edges != null:
+		arriving = edges.hand_before(times, positions, picked, values, picked.size() - 1, period)
 	var start: float = events.source(0)
 	# Not before the press.
 	var earliest: float = times[0]
@@ -167,7 +171,9 @@ func build(
 		if stops and n > moving_since and whole:
 			# At the release nothing follows that the hand must arrive before.
 			if n + 1 == picked.size():
-				t = RestsAndStalls.arrival(at, values, moving_since, n, period, where)
+				t = RestsAndStalls.arrival(
+					at, values, moving_since, n, period, where, arriving, windows
+				)
 			else:
 				t = RestsAndStalls.arrival(at, values, moving_since, n)
 		if n + 1 < picked.size() and gaps[n + 1] == RestsAndStalls.Gap.REST:

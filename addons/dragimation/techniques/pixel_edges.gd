@@ -75,6 +75,31 @@ func hand_at(
 	return [at, sources]
 
 
+## As [method hand_at], for the events up to last (by index of picked:
+## where the hand arrived) within PACE_SPAN of it, NAN elsewhere.
+func hand_before(
+	times: PackedFloat64Array,
+	positions: PackedVector2Array,
+	picked: PackedInt32Array,
+	values: PackedFloat64Array,
+	last: int,
+	period: float
+) -> Array[PackedFloat64Array]:
+	var at: PackedFloat64Array = PackedFloat64Array()
+	var sources: PackedFloat64Array = PackedFloat64Array()
+	at.resize(picked.size())
+	sources.resize(picked.size())
+	at.fill(NAN)
+	sources.fill(NAN)
+	var n: int = last
+	while n >= 0 and times[picked[last]] - times[picked[n]] <= PACE_SPAN:
+		var read: PackedFloat64Array = _where(times, positions, picked[n], values[n], period)
+		at[n] = read[0]
+		sources[n] = read[1]
+		n -= 1
+	return [at, sources]
+
+
 # [time, source] where the hand was at event i (of times, positions),
 # whose source time is value, as [method hand_at] reads it (doubles: the
 # time is the clock's, which a Vector2's single precision rounds by a

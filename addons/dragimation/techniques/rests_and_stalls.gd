@@ -47,6 +47,11 @@ const PAST_LOOSE: float = 2.0
 ## came in its window, the set-off is read from at least this many events
 ## after them.
 const MIN_KNOWN: int = 3
+## An arrival read from the frames is read over the paces within this
+## fraction of the one fitted either way...
+const PACE_RANGE: float = 0.5
+## ...in this many steps each way.
+const PACE_STEPS: int = 50
 
 
 ## The pointer's usual motion between events (times, positions; picked: the
@@ -380,15 +385,26 @@ static func _reports_apart(at: PackedFloat64Array, from: int, to: int, period: f
 ## moved steadily into its last pixel (each of the events read at a pixel
 ## none of the others is at, where a shaking hand goes back to pixels it
 ## was on) went on at that pace after its last event, so its arrival is
-## read from that pace beyond it too.
+## read from that pace beyond it too. hand: where the hand was at each of
+## the events before it ([times, sources] by index of at, as
+## PixelEdges.hand_before reads them; empty: not known), windows: the
+## window each one's burst came in (EventLog.burst_windows, by index of at):
+## where the last events came in a slow frame that shows only that they came
+## in it, the arrival is read from the room the frames' windows leave.
 static func arrival(
 	at: PackedFloat64Array,
 	values: PackedFloat64Array,
 	first: int,
 	last: int,
 	period: float = 0.0,
-	positions: PackedVector2Array = PackedVector2Array()
+	positions: PackedVector2Array = PackedVector2Array(),
+	hand: Array[PackedFloat64Array] = [],
+	windows: Array[PackedFloat64Array] = []
 ) -> float:
+	if not hand.is_empty() and last >= 1:
+		var framed: float = _framed_arrival(at, values, first, last, period, hand, windows)
+		if is_finite(framed):
+			return maxf(framed, at[last - 1])
 	var from: int = pace_from(at, first, last)
 	var steady: bool = (
 		period > 0.0
@@ -403,6 +419,131 @@ static func arrival(
 	if last < 1 or not is_finite(line[0]):
 		return at[last]
 	return clampf(line[0] + line[1] * values[last], at[last - 1], INF if steady else at[last])
+
+
+# When the hand arrived at the source time of event last (of at, values,
+# from first on) where the burst it came in (windows, as
+# EventLog.burst_windows gives them, by index of at) was one event, or
+# events the hand went through further apart than a report, in a window
+# of more than a report an event (a slow hand easing into rest in a slow
+# frame): placed in their windows at the pace of the motion before
+# them, which the hand was leaving, they show only that they came in them,
+# and a pace read through where they were placed decides how far beyond
+# them the arrival is read. Where the hand was at each event (hand, as
+# PixelEdges.hand_before reads it, by index of at) within
+# PixelEdges.PACE_SPAN of the last lies in its burst's window, so a hand
+# going on at a steady pace arrived in the room every window leaves at that
+# pace; the paces within PACE_RANGE of the one fitted through where the
+# hand was at the events before that burst (each weighted by how closely
+# its burst pins it) each leave their own, and the arrival is their middle,
+# each weighted by its room's length. Where no pace leaves any, the pace
+# line as fitted. NAN where that burst's events show their own times (a
+# short window, or pixels' middles a report apart at the fitted pace), the
+# last event shows nothing of where the hand was, or too few events come
+# before that burst.
+static func _framed_arrival(
+	at: PackedFloat64Array,
+	values: PackedFloat64Array,
+	first: int,
+	last: int,
+	period: float,
+	hand: Array[PackedFloat64Array],
+	windows: Array[PackedFloat64Array]
+) -> float:
+	var lone: int = _in_last_window(windows, first, last)
+	# A window no longer than a report or so a burst's event shows its own
+	# time well enough.
+	if lone == 0 or windows[2][last] <= REPORT_GAP * period:
+		return NAN
+	# The arrival is read on from where the hand was at the last event; one
+	# that shows nothing of that (a step the path does not cross near it)
+	# leaves the frames nothing to read it beyond.
+	if last >= hand[1].size() or not is_finite(hand[1][last]):
+		return NAN
+	var end: int = last + 1 - lone
+	var from: int = end
+	while (
+		from > first
+		and end - from < PixelEdges.PACE_EVENTS
+		and at[end - 1] - at[from - 1] <= PixelEdges.PACE_SPAN
+	):
+		from -= 1
+	var known: Array[PackedFloat64Array] = PixelEdges.leaving(
+		hand, at, values, from, end, end - from, INF, windows[2]
+	)
+	if known[0].size() < MIN_KNOWN:
+		return NAN
+	var pace: PackedFloat64Array = PaceLine.fit_weighted(known[0], known[1], known[4])
+	if not is_finite(pace[0]):
+		return NAN
+	# A burst whose pixels' middles the hand passed a report apart at that
+	# pace came where they happened (its window held a rest after them).
+	if lone > 1 and pace[1] * (values[last] - values[end]) <= REPORT_GAP * period * (lone - 1):
+		return NAN
+	# The frames bound the pace too: a fitted pace steeper or shallower
+	# than the hand's, through events placed within their windows, would
+	# read the arrival off by as much over the way still to go.
+	var weight: float = 0.0
+	var sum: float = 0.0
+	for step: int in range(-PACE_STEPS, PACE_STEPS + 1):
+		var room: PackedFloat64Array = _arrival_room(
+			pace[1] * (1.0 + PACE_RANGE * step / PACE_STEPS),
+			at,
+			values,
+			first,
+			last,
+			period,
+			hand,
+			windows
+		)
+		if room[0] <= room[1]:
+			weight += room[1] - room[0]
+			sum += (room[1] - room[0]) * (room[0] + room[1]) / 2.0
+	if weight > 0.0:
+		return sum / weight
+	return pace[0] + pace[1] * values[last]
+
+
+# [earliest, latest] a hand going at pace (s of time per s of source) can
+# have arrived at the source time of event last (of at, values), where the
+# hand was at each event within PixelEdges.PACE_SPAN of last (hand, by index
+# of at) in its burst's window (windows, as EventLog.burst_windows gives
+# them): after the window's start less a report (it crossed into its pixel
+# within the report before its event), by its burst's arrival.
+static func _arrival_room(
+	pace: float,
+	at: PackedFloat64Array,
+	values: PackedFloat64Array,
+	first: int,
+	last: int,
+	period: float,
+	hand: Array[PackedFloat64Array],
+	windows: Array[PackedFloat64Array]
+) -> PackedFloat64Array:
+	var lo: float = -INF
+	var hi: float = INF
+	for k: int in range(last, first - 1, -1):
+		if at[last] - at[k] > PixelEdges.PACE_SPAN or k >= hand[1].size():
+			break
+		if is_finite(hand[1][k]) and is_finite(windows[1][k]):
+			var still_to_go: float = pace * (values[last] - hand[1][k])
+			# A step of several pixels is where the hand was at its event.
+			var crossed: float = 0.0 if hand[0][k] == at[k] else period
+			lo = maxf(lo, windows[0][k] - crossed + still_to_go)
+			hi = minf(hi, windows[1][k] + still_to_go)
+	return PackedFloat64Array([lo, hi])
+
+
+# How many events up to last (of at, from first on) came in the burst of
+# event last (windows: as EventLog.burst_windows gives them); 0 where last
+# has its own exact time.
+static func _in_last_window(windows: Array[PackedFloat64Array], first: int, last: int) -> int:
+	if windows.size() != 3 or last >= windows[1].size() or not is_finite(windows[1][last]):
+		return 0
+	var k: int = last - 1
+	while k >= first and windows[1][k] == windows[1][last]:
+		k -= 1
+	return last - k
 
 
 ## The first of the events before last (of at, from first on) whose pace an

@@ -12,7 +12,11 @@ extends "res://tests/runner/test_case.gd"
 ## events after the pause show only the frame they came in, and were placed
 ## at the end of it at the pace of the motion after them: the set-off was
 ## read 0.7-1.4 frames late. It is read from the events after them, with
-## the frames bounding it.
+## the frames bounding it. The feature eases into rest at the end as well:
+## the last events before the release show only the frame they came in,
+## and the arrival read beyond them at the pace their placement showed
+## came 0.4-0.7 frames off (the last key). It is read from the room the
+## frames leave at the paces they allow.
 
 const PressReports := preload("res://tests/support/press_reports.gd")
 ## The most a key may be off (frames).
@@ -43,7 +47,7 @@ func test_an_eased_set_off_in_slow_frames_is_read_from_the_frames() -> void:
 		)
 		var what: String = "framed, after a %s s pause" % pause
 		assert_eq(errors.size(), PressReports.SOURCE_KEYS.size(), what + ": a map")
-		# The keys the set-off times; the last is the arrival at the
-		# release, read from the frames before it (RestsAndStalls.arrival).
-		for k: int in range(1, errors.size() - 1):
+		# The last key is the arrival at the release, where the feature eases
+		# into rest: read from the frames before it too.
+		for k: int in range(1, errors.size()):
 			assert_lt(absf(errors[k]), WITHIN, what + ": key %d" % k)
