@@ -40,6 +40,7 @@ const Measurements := preload("res://addons/dragimation/techniques/measurements.
 const ReportClock := preload("res://addons/dragimation/techniques/report_clock.gd")
 const ReportGrid := preload("res://addons/dragimation/techniques/report_grid.gd")
 const SteadyCrossings := preload("res://addons/dragimation/techniques/steady_crossings.gd")
+const WithinWindows := preload("res://addons/dragimation/techniques/within_windows.gd")
 
 ## The period assumed when the motion shows none: a 125 Hz mouse.
 const DEFAULT_PERIOD: float = 1.0 / 125.0
@@ -210,7 +211,8 @@ func own_period() -> float:
 	return ReportGrid.most_room(afters, bounds[1], pinning, lates, passing[0], passing[1])
 
 
-## Each event's estimated time, in order and strictly increasing.
+## Each event's estimated time, in order and strictly increasing; on a bar
+## each in its burst's window (within_windows.gd).
 ## event_period: [method period] of these events (the caller needs it too,
 ## so it is estimated once; its report grids are looked for within what it
 ## read the period within).
@@ -224,6 +226,8 @@ func times(event_period: float) -> PackedFloat64Array:
 	# Keep the order the events came in, each after the one before it.
 	for i: int in range(1, out.size()):
 		out[i] = maxf(out[i], out[i - 1] + 1e-6)
+	if along_bar:
+		WithinWindows.keep(out, _arrivals, _bursts, _burst_starts(), event_period)
 	return out
 
 
