@@ -200,7 +200,7 @@ func own_period() -> float:
 			bounds[0], bounds[1], run, lowest, highest, LATENCY, _press_next(), LATENCY
 		)
 		if not is_nan(pinned[1]):
-			pinning.append(run)
+			pinning.append(pinned[2])
 			afters.append(pinned[0])
 			lates.append(pinned[1])
 	var passing: PackedFloat64Array = ReportGrid.passing(
@@ -841,6 +841,7 @@ func _fit_grid(
 	)
 	var after: PackedFloat64Array = pinned[0]
 	var late: float = pinned[1]
+	run = pinned[2]
 	if is_nan(late):
 		return PackedFloat64Array([NAN, NAN, 0.0])
 	var widest: float = ReportGrid.widest(after, latest, run, lowest, highest, late)

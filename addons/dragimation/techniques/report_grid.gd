@@ -174,12 +174,16 @@ static func least_room(
 
 
 ## [when each event of run came after, the least delay (up to latency) that
-## lets a grid of a period in lowest..highest pass] (NAN delay: none
-## passes): each event after earliest, but where the events of burst (first,
-## end: one burst's, which the frame before read a while before it handled
-## them) need a longer delay than the rest, they come after up to by more
-## before it, so that burst does not hold every other window of the run to
-## its delay.
+## lets a grid of a period in lowest..highest pass, the run that delay is
+## for] (NAN delay: none passes): each event after earliest, but where the
+## events of burst (first, end: one burst's, which the frame before read a
+## while before it handled them) need a longer delay than the rest, they
+## come after up to by more before it, so that burst does not hold every
+## other window of the run to its delay. A run starts with the event before
+## its first fast one, taken to be a report before it; a hand that sped up
+## across that step took longer (a step of two pixels can span three
+## reports), so where the run needs a delay and passes without one once that
+## event is left out, it is left out (its window says it came earlier).
 static func pinned(
 	earliest: PackedFloat64Array,
 	latest: PackedFloat64Array,
@@ -191,13 +195,17 @@ static func pinned(
 	by: float
 ) -> Array:
 	var late: float = least_late(earliest, latest, run, lowest, highest, latency)
+	if not (late == 0.0) and run.y - run.x > 2:
+		var rest: Vector2i = Vector2i(run.x + 1, run.y)
+		if least_late(earliest, latest, rest, lowest, highest, latency) == 0.0:
+			return [earliest, 0.0, rest]
 	if late == 0.0 or burst.y <= burst.x:
-		return [earliest, late]
+		return [earliest, late, run]
 	var after: PackedFloat64Array = eased(earliest, run, burst, by)
 	var eased_late: float = least_late(after, latest, run, lowest, highest, latency)
 	if is_nan(eased_late) or (not is_nan(late) and eased_late >= late):
-		return [earliest, late]
-	return [after, eased_late]
+		return [earliest, late, run]
+	return [after, eased_late, run]
 
 
 ## earliest with those of the events of run in burst (first, end) by earlier.
