@@ -61,12 +61,8 @@ func hand_at(
 	starts: PackedInt32Array,
 	period: float
 ) -> Array[PackedFloat64Array]:
-	var at: PackedFloat64Array = PackedFloat64Array()
-	var sources: PackedFloat64Array = PackedFloat64Array()
-	at.resize(picked.size())
-	sources.resize(picked.size())
-	at.fill(NAN)
-	sources.fill(NAN)
+	var at: PackedFloat64Array = _unknown(picked.size())
+	var sources: PackedFloat64Array = _unknown(picked.size())
 	for start: int in starts:
 		for n: int in range(maxi(start, 0), mini(start + HAND_EVENTS + PACE_EVENTS, picked.size())):
 			var read: PackedFloat64Array = _where(times, positions, picked[n], values[n], period)
@@ -85,12 +81,8 @@ func hand_before(
 	last: int,
 	period: float
 ) -> Array[PackedFloat64Array]:
-	var at: PackedFloat64Array = PackedFloat64Array()
-	var sources: PackedFloat64Array = PackedFloat64Array()
-	at.resize(picked.size())
-	sources.resize(picked.size())
-	at.fill(NAN)
-	sources.fill(NAN)
+	var at: PackedFloat64Array = _unknown(picked.size())
+	var sources: PackedFloat64Array = _unknown(picked.size())
 	var n: int = last
 	while n >= 0 and times[picked[last]] - times[picked[n]] <= PACE_SPAN:
 		var read: PackedFloat64Array = _where(times, positions, picked[n], values[n], period)
@@ -185,4 +177,12 @@ static func leaving(
 			out[3].append(values[k])
 			if k < spacing.size():
 				out[4].append(spacing[k])
+	return out
+
+
+# n values not known yet (NAN).
+static func _unknown(n: int) -> PackedFloat64Array:
+	var out: PackedFloat64Array = PackedFloat64Array()
+	out.resize(n)
+	out.fill(NAN)
 	return out

@@ -146,24 +146,8 @@ static func keeping_pace(fast: PackedFloat64Array, run: PackedFloat64Array) -> i
 	if good < MIN_EVENTS or not _passes(reports, low, high, 0, good, true):
 		return 0
 	# A run's pixels are one on from the one before, so such a line may pass
-	# through all of it: doubling, then halving, as _longest (adding an event
-	# only takes lines away), not one event more at a time.
-	var bad: int = reports.size() + 1
-	var step: int = 1
-	while good < reports.size():
-		var next: int = mini(reports.size(), good + step)
-		if not _passes(reports, low, high, 0, next, true):
-			bad = next
-			break
-		good = next
-		step *= 2
-	while bad - good > 1:
-		var middle: int = (good + bad) / 2
-		if _passes(reports, low, high, 0, middle, true):
-			good = middle
-		else:
-			bad = middle
-	return good - fast.size()
+	# through all of it: not one event more at a time (_most_passing).
+	return _most_passing(reports, low, high, 0, true, good, reports.size()) - fast.size()
 
 
 ## Moves the events from first up to before placed (times: every event's;
@@ -229,9 +213,22 @@ static func _longest(
 ) -> int:
 	var room: int = at.size() - edge if forward else edge
 	var sign: int = 1 if forward else -1
-	# How many events the stretch holds: doubling, then halving (adding a
-	# box only takes lines away).
-	var good: int = 1
+	return edge + sign * _most_passing(at, low, high, edge, forward, 1, room)
+
+
+# The most events, from good (through whose boxes a steady line passes) up
+# to room, from edge on (forward) or before it whose boxes a steady line
+# passes through: doubling, then halving, as adding a box only takes lines
+# away, so a long stretch costs a few tries, not one for every event.
+static func _most_passing(
+	at: PackedFloat64Array,
+	low: PackedFloat64Array,
+	high: PackedFloat64Array,
+	edge: int,
+	forward: bool,
+	good: int,
+	room: int
+) -> int:
 	var bad: int = room + 1
 	var step: int = 1
 	while good < room:
@@ -247,7 +244,7 @@ static func _longest(
 			good = middle
 		else:
 			bad = middle
-	return edge + sign * good
+	return good
 
 
 # True when a steady line passes through the boxes of the count events
