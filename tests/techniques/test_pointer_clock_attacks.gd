@@ -11,9 +11,11 @@ extends "res://tests/runner/test_case.gd"
 ## starts again from it; the same events remembered again change nothing.
 ## The takes are those recorded with one mouse in the real editor and the
 ## demo game (tools/bench/data), the other pointers the pointer model's
-## (tests/support/pointer_model.gd). Not held here: a pointer 2.5-4 % off the
-## one remembered reads its period at the memory's edge (SAME_POINTER is
-## measured from that edge), take after take.
+## (tests/support/pointer_model.gd). A pointer 3-4 % off the one remembered
+## reads its period at the memory's edge (SAME_POINTER is measured from that
+## edge, and a misread stroke strays as far): its first two takes are timed
+## there, but the memory starts again from it once it pulled two in a row
+## the same way, where it kept them there for good.
 
 ## How one performance of a session is acted.
 enum Act { PLAIN, SLOWER, FASTER, HUGE_CLOCK, CANCELLED, PRESS_ONLY, NAN_PRESS, RETRIED }
@@ -30,6 +32,8 @@ const MARGIN_FRAMES: float = 0.05
 ## How many performances one session acts.
 const SESSION: int = 300
 
+# How much slower a SLOWER act's pointer reports than the recorded mouse.
+var _slower: float = 1.01
 var _paths: Dictionary = {}
 # [folder, trial] of every recorded take.
 var _takes: Array = []
@@ -170,7 +174,7 @@ func _acted(take: Array, act: int, clock: DragimationPointerClock) -> float:
 	var path: Dictionary = _paths[folder]
 	var scale: float = 1.0
 	if act == Act.SLOWER:
-		scale = 1.01
+		scale = _slower
 	elif act == Act.FASTER:
 		scale = 0.99
 	var shift: float = 1e6 if act == Act.HUGE_CLOCK else 0.0
@@ -304,3 +308,52 @@ func _json(folder: String, file: String) -> Dictionary:
 	var text: String = FileAccess.get_file_as_string(DATA.path_join(folder).path_join(file))
 	var parsed: Variant = JSON.parse_string(text)
 	return parsed if parsed is Dictionary else {}
+
+
+func test_a_pointer_four_percent_slower_is_timed_as_on_its_own_from_its_third_take() -> void:
+	var clock: DragimationPointerClock = DragimationPointerClock.new()
+	for take: Array in _takes:
+		_acted(take, Act.PLAIN, clock)
+	# Another pointer, 4 % slower than the recorded mouse (96 Hz against
+	# 100), acts the sketch takes: its own reading lies within SAME_POINTER
+	# of the memory's edge, so the first takes are read at that edge; the
+	# memory must not keep them there.
+	_slower = 1.04
+	var n: int = 0
+	for take: Array in _takes:
+		if take[0] != "game_sketch":
+			continue
+		var with: float = _acted(take, Act.SLOWER, clock)
+		var own: float = _acted(take, Act.SLOWER, null)
+		n += 1
+		if n >= 3:
+			assert_lt(
+				with,
+				own + MARGIN_FRAMES,
+				"%s, the pointer's take %d: as on its own (frames)" % [take[2], n]
+			)
+	assert_eq(n, 8)
+
+
+func test_the_memory_starts_again_when_it_pulls_two_readings_the_same_way() -> void:
+	var mouse: PackedFloat64Array = PackedFloat64Array([0.0098, 0.0102])
+	var clock: DragimationPointerClock = DragimationPointerClock.new()
+	clock.remember(mouse, 0.01)
+	# Read 2 % above the memory's longest period, then 2.4 % below its
+	# shortest: misread strokes, either way; the memory keeps narrowing.
+	clock.remember(PackedFloat64Array([0.0099, 0.0106]), 0.0104)
+	assert_eq(clock.bounds(), PackedFloat64Array([0.0099, 0.0102]))
+	clock.remember(PackedFloat64Array([0.0094, 0.0101]), 0.00966)
+	assert_eq(clock.bounds(), PackedFloat64Array([0.0099, 0.0101]))
+	# Above it twice in a row: another pointer, remembered from its own.
+	clock.remember(PackedFloat64Array([0.0100, 0.0107]), 0.0103)
+	assert_eq(clock.bounds(), PackedFloat64Array([0.0100, 0.0101]))
+	clock.remember(PackedFloat64Array([0.0099, 0.0108]), 0.0104)
+	assert_eq(clock.bounds(), PackedFloat64Array([0.0099, 0.0108]))
+	# Then read within it: kept where they overlap, as before.
+	clock.remember(PackedFloat64Array([0.0101, 0.0110]), 0.0104)
+	assert_eq(clock.bounds(), PackedFloat64Array([0.0101, 0.0108]))
+	clock.forget()
+	clock.remember(mouse, 0.01)
+	clock.remember(PackedFloat64Array([0.0099, 0.0106]), 0.0104)
+	assert_eq(clock.bounds(), PackedFloat64Array([0.0099, 0.0102]), "forget() forgets the pull")

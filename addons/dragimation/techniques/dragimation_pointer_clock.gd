@@ -22,6 +22,10 @@ const SAME_POINTER: float = 0.03
 
 var _slowest: float = NAN
 var _fastest: float = NAN
+# Which way what was carried pulled the last performance remembered from its
+# own reading: -1 down to the memory's longest period, +1 up to its
+# shortest, 0 not at all.
+var _pulled: int = 0
 
 
 ## The periods (seconds) every performance remembered since the pointer last
@@ -67,12 +71,23 @@ static func within(
 ## Adds what one performance's events allow (own: [slowest, fastest]; empty:
 ## nothing, the memory stays as it is; period: the period its events alone
 ## read). Where that shows another pointer ([method within] is empty) the
-## memory starts again from own.
+## memory starts again from own. So it does where the memory pulled this
+## performance's reading to one of its edges as it pulled the last one's:
+## a misread stroke strays either way, a pointer a few percent off the one
+## remembered (within SAME_POINTER of the memory's edge) strays the same
+## way take after take, and would be read at that edge for good.
 func remember(own: PackedFloat64Array, period: float) -> void:
 	if own.size() != 2 or not (own[0] <= own[1]) or not is_finite(own[0] + own[1]):
 		return
 	var both: PackedFloat64Array = within(bounds(), own, period)
-	var kept: PackedFloat64Array = both if both.size() == 2 else own
+	var pulled: int = 0
+	if both.size() == 2:
+		pulled = int(signf(clampf(period, both[0], both[1]) - period))
+	var kept: PackedFloat64Array = both
+	if both.size() != 2 or (pulled != 0 and pulled == _pulled):
+		kept = own
+		pulled = 0
+	_pulled = pulled
 	_slowest = kept[0]
 	_fastest = kept[1]
 
@@ -81,3 +96,4 @@ func remember(own: PackedFloat64Array, period: float) -> void:
 func forget() -> void:
 	_slowest = NAN
 	_fastest = NAN
+	_pulled = 0

@@ -11,6 +11,8 @@ var _timing: EventTiming = EventTiming.new()
 # What earlier performances with this pointer showed of its report period
 # (null: nothing carried from one performance to the next).
 var _clock: DragimationPointerClock = null
+# Whether these events were added to the clock (remember).
+var _remembered: bool = false
 var _sources: PackedFloat64Array = PackedFloat64Array()
 # The source each event showed before a fit replaced it (empty: none did).
 var _shown: PackedFloat64Array = PackedFloat64Array()
@@ -40,13 +42,16 @@ func set_pointer_clock(clock: DragimationPointerClock) -> void:
 
 
 ## Adds what these events show of the pointer's report period to the clock
-## set_pointer_clock handed over (nothing without one).
+## set_pointer_clock handed over (nothing without one), once between two
+## start()s: a sketch whose apply failed ends again when it is retried, with
+## the same events, and the clock counts each performance once.
 func remember() -> void:
-	if _clock != null:
-		# The period read is its own reading where what was carried did not
-		# apply, and within what it allows where it did: either way it tells
-		# the clock whether this was its pointer.
-		_clock.remember(_timing.period_bounds(), period())
+	if _clock != null and not _remembered:
+		_remembered = true
+		# Its own reading, not the one within what was carried: the clock
+		# tells from it whether this was its pointer, and which way what it
+		# carried pulled it.
+		_clock.remember(_timing.period_bounds(), _timing.own_period())
 
 
 ## Forgets every event and starts with the press: the source it showed, when
@@ -56,6 +61,7 @@ func start(source: float, arrival: float, burst: int, at: Vector2) -> void:
 	# What the pointer showed before this performance; this one's own events
 	# are added when it ends.
 	_timing.carried = _clock.bounds() if _clock != null else PackedFloat64Array()
+	_remembered = false
 	_sources = PackedFloat64Array()
 	_shown = PackedFloat64Array()
 	_counts = []
