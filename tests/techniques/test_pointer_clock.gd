@@ -10,6 +10,7 @@ extends "res://tests/runner/test_case.gd"
 
 const EventTiming := preload("res://addons/dragimation/techniques/event_timing.gd")
 const PointerModel := preload("res://tests/support/pointer_model.gd")
+const RecordedScrubTakes := preload("res://tests/support/recorded_scrub_takes.gd")
 const StallMatrix := preload("res://tests/support/stall_matrix.gd")
 const DATA: String = "res://tools/bench/data"
 ## The driver's report period, s.
@@ -115,15 +116,10 @@ func test_the_memory_keeps_what_every_performance_allows() -> void:
 # The mean key error, in frames, of a take scrubbed along path as the dock's
 # timeline passed it, through clock (null: none).
 func _scrub_error(path: Dictionary, trial: Dictionary, clock: DragimationPointerClock) -> float:
-	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
-	scrub.pointer_clock = clock
-	scrub.acting_speed = path.acting_speed
-	scrub.loop_length = path.loop_length
-	assert_true(scrub.setup(path.x0, path.x1, path.t0, path.t1))
-	var world: PackedVector3Array = PackedVector3Array()
-	for p: Array in path.world_points:
-		world.append(Vector3(p[0], p[1], p[2]))
-	assert_true(scrub.set_still_path(PackedFloat64Array(path.world_times), world))
+	var scrub: DragimationScrubPerformance = RecordedScrubTakes.set_up(path, clock)
+	assert_not_null(scrub, "the take's scrub set up")
+	if scrub == null:
+		return INF
 	var events: Array = trial.events
 	var press: Array = events[0]
 	assert_true(scrub.begin(press[3], press[1], int(press[2])))

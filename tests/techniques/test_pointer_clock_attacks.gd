@@ -21,6 +21,7 @@ extends "res://tests/runner/test_case.gd"
 enum Act { PLAIN, SLOWER, FASTER, HUGE_CLOCK, CANCELLED, PRESS_ONLY, NAN_PRESS, RETRIED }
 
 const PointerModel := preload("res://tests/support/pointer_model.gd")
+const RecordedScrubTakes := preload("res://tests/support/recorded_scrub_takes.gd")
 const PressReports := preload("res://tests/support/press_reports.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const DATA: String = "res://tools/bench/data"
@@ -212,15 +213,10 @@ func _acted(take: Array, act: int, clock: DragimationPointerClock) -> float:
 func _scrubbed(
 	path: Dictionary, events: Array, clock: DragimationPointerClock, act: int
 ) -> DragimationTimeMap:
-	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
-	scrub.pointer_clock = clock
-	scrub.acting_speed = path.acting_speed
-	scrub.loop_length = path.loop_length
-	assert_true(scrub.setup(path.x0, path.x1, path.t0, path.t1))
-	var world: PackedVector3Array = PackedVector3Array()
-	for p: Array in path.world_points:
-		world.append(Vector3(p[0], p[1], p[2]))
-	assert_true(scrub.set_still_path(PackedFloat64Array(path.world_times), world))
+	var scrub: DragimationScrubPerformance = RecordedScrubTakes.set_up(path, clock)
+	assert_not_null(scrub, "the take's scrub set up")
+	if scrub == null:
+		return null
 	scrub.begin(events[0][3], events[0][1], int(events[0][2]))
 	for e: Array in events.slice(1):
 		scrub.motion(e[3], e[1], int(e[2]))
