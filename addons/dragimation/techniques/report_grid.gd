@@ -59,16 +59,8 @@ static func widest(
 	highest: float,
 	late: float
 ) -> float:
-	var a: float = lowest
-	var b: float = highest
-	for step: int in 40:
-		var u: float = lerpf(a, b, 1.0 / 3.0)
-		var v: float = lerpf(a, b, 2.0 / 3.0)
-		if room(earliest, latest, run, u, late)[0] < room(earliest, latest, run, v, late)[0]:
-			a = u
-		else:
-			b = v
-	return (a + b) / 2.0
+	var room_at: Callable = func(q: float) -> float: return room(earliest, latest, run, q, late)[0]
+	return _peak(room_at, lowest, highest)
 
 
 ## The period between inside (whose grid passes through every window of the
@@ -145,16 +137,9 @@ static func most_room(
 	slowest: float,
 	fastest: float
 ) -> float:
-	var a: float = slowest
-	var b: float = fastest
-	for step: int in 40:
-		var u: float = lerpf(a, b, 1.0 / 3.0)
-		var v: float = lerpf(a, b, 2.0 / 3.0)
-		if least_room(afters, latest, runs, lates, u) < least_room(afters, latest, runs, lates, v):
-			a = u
-		else:
-			b = v
-	return (a + b) / 2.0
+	var room_at: Callable = func(q: float) -> float:
+		return least_room(afters, latest, runs, lates, q)
+	return _peak(room_at, slowest, fastest)
 
 
 ## The least room a grid of period q leaves any of runs in its windows (by
@@ -216,3 +201,17 @@ static func eased(
 	for i: int in range(maxi(burst.x, run.x), mini(burst.y, run.y)):
 		out[i] -= by
 	return out
+
+
+# Where in a..b the concave room_at (a period -> the room its grid leaves)
+# peaks: thirds taken off the side that leaves less, 40 times over (a part
+# in 10^7 of the span).
+static func _peak(room_at: Callable, a: float, b: float) -> float:
+	for step: int in 40:
+		var u: float = lerpf(a, b, 1.0 / 3.0)
+		var v: float = lerpf(a, b, 2.0 / 3.0)
+		if room_at.call(u) < room_at.call(v):
+			a = u
+		else:
+			b = v
+	return (a + b) / 2.0
