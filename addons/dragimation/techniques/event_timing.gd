@@ -37,9 +37,9 @@ extends RefCounted
 enum Fill { SPREAD, START, END }
 
 const Measurements := preload("res://addons/dragimation/techniques/measurements.gd")
+const BarCrossings := preload("res://addons/dragimation/techniques/bar_crossings.gd")
 const ReportClock := preload("res://addons/dragimation/techniques/report_clock.gd")
 const ReportGrid := preload("res://addons/dragimation/techniques/report_grid.gd")
-const SteadyCrossings := preload("res://addons/dragimation/techniques/steady_crossings.gd")
 const WithinWindows := preload("res://addons/dragimation/techniques/within_windows.gd")
 
 ## The period assumed when the motion shows none: a 125 Hz mouse.
@@ -64,8 +64,6 @@ const GRID_PIN: float = 0.02
 ## A burst where the hand starts or stops takes its pace from this much of
 ## the motion next to it.
 const PACE_SPAN: float = 0.4
-## The fast pace a slow run's first events may keep is read from this many events at most.
-const PACE_EVENTS: int = 64
 ## A burst whose events a report apart take this much more than its window
 ## brought some of them late.
 const LATE_FULL: float = 1.1
@@ -84,7 +82,7 @@ const LOOSE_FRAMES: float = 2.0
 ## with no fit to a path between, so a burst's events are kept within the
 ## burst's window (see [method _place_bursts]), and a slow hand's events, a
 ## pixel on each, go to the reports a steady pace through their windows
-## shows (steady_crossings.gd).
+## shows (bar_crossings.gd).
 var along_bar: bool = false
 ## The report periods earlier performances with this pointer allowed
 ## (DragimationPointerClock.bounds(); empty: none): the period and the
@@ -99,11 +97,20 @@ var _motions: Array[bool] = []
 # Where times() looks for report grids' periods: what the last period() read
 # its period within (DragimationPointerClock.within; empty: anywhere).
 var _within: PackedFloat64Array = PackedFloat64Array()
+# What the events gave since the last add(), each asked more than once by a
+# finish and again when the performance is remembered (each a pass over
+# every burst): the placement at each period asked ([times, after, by,
+# window] by period), own_period (NAN: not read) and period_bounds (null:
+# not read).
+var _placements: Dictionary = {}
+var _own: float = NAN
+var _bounds_read: Variant = null
 
 
 ## Forgets every event.
 func clear() -> void:
 	_within = PackedFloat64Array()
+	_forget()
 	_arrivals = PackedFloat64Array()
 	_bursts = PackedInt64Array()
 	_positions = PackedVector2Array()
@@ -123,6 +130,7 @@ func add(arrival: float, burst: int = -1, at: Vector2 = Vector2.ZERO, moves: boo
 	_positions.append(at)
 	_motions.append(moves)
 	_within = PackedFloat64Array()
+	_forget()
 	return last + 1
 
 
@@ -154,10 +162,15 @@ func period() -> float:
 ## loaded machine, the least delay [method period] reads at does not. Empty
 ## when no run pins the period.
 func period_bounds() -> PackedFloat64Array:
+	if _bounds_read == null:
+		_bounds_read = _read_bounds()
+	return _bounds_read
+
+
+func _read_bounds() -> PackedFloat64Array:
 	var rough: float = _period(_burst_starts())
-	var placed: PackedFloat64Array = PackedFloat64Array()
-	placed.resize(_arrivals.size())
-	var bounds: Array[PackedFloat64Array] = _place_bursts(placed, rough)
+	var bounds: Array[PackedFloat64Array] = _placement(rough)
+	var placed: PackedFloat64Array = bounds.pop_front()
 	var runs: Array[Vector2i] = []
 	var afters: Array[PackedFloat64Array] = []
 	var lates: PackedFloat64Array = PackedFloat64Array()
@@ -179,14 +192,19 @@ func period_bounds() -> PackedFloat64Array:
 ## The report period these events alone show, nothing [member carried]
 ## (as [method period] reads it otherwise).
 func own_period() -> float:
+	if is_nan(_own):
+		_own = _read_own_period()
+	return _own
+
+
+func _read_own_period() -> float:
 	var rough: float = _period(_burst_starts())
 	if _arrivals.is_empty():
 		return rough
 	# The windows of runs of fast events pin the period down closer: only
 	# the periods whose grids pass through all of them remain.
-	var out: PackedFloat64Array = PackedFloat64Array()
-	out.resize(_arrivals.size())
-	var bounds: Array[PackedFloat64Array] = _place_bursts(out, rough)
+	var bounds: Array[PackedFloat64Array] = _placement(rough)
+	var out: PackedFloat64Array = bounds.pop_front()
 	var lowest: float = 0.6 * rough
 	var highest: float = 1.6 * rough
 	var pinning: Array[Vector2i] = []
@@ -217,11 +235,10 @@ func own_period() -> float:
 ## so it is estimated once; its report grids are looked for within what it
 ## read the period within).
 func times(event_period: float) -> PackedFloat64Array:
-	var out: PackedFloat64Array = PackedFloat64Array()
-	out.resize(_arrivals.size())
 	if _arrivals.is_empty():
-		return out
-	var bounds: Array[PackedFloat64Array] = _place_bursts(out, event_period)
+		return PackedFloat64Array()
+	var bounds: Array[PackedFloat64Array] = _placement(event_period)
+	var out: PackedFloat64Array = bounds.pop_front()
 	_on_report_clock(out, bounds[0], bounds[1], event_period)
 	# Keep the order the events came in, each after the one before it.
 	for i: int in range(1, out.size()):
@@ -240,9 +257,7 @@ func loose(event_period: float) -> Array[bool]:
 	var out: Array[bool] = []
 	if _arrivals.is_empty():
 		return out
-	var placed: PackedFloat64Array = PackedFloat64Array()
-	placed.resize(_arrivals.size())
-	var windows: PackedFloat64Array = _place_bursts(placed, event_period)[2]
+	var windows: PackedFloat64Array = _placement(event_period)[3]
 	var frame: float = _frame(_burst_starts())
 	for i: int in _arrivals.size():
 		out.append(
@@ -259,9 +274,28 @@ func loose(event_period: float) -> Array[bool]:
 ## Each event's window as its burst places it (see _place_bursts): [after
 ## this, by that (its burst's arrival), how long its burst's window was].
 func windows(event_period: float) -> Array[PackedFloat64Array]:
-	var placed: PackedFloat64Array = PackedFloat64Array()
-	placed.resize(_arrivals.size())
-	return _place_bursts(placed, event_period)
+	return _placement(event_period).slice(1)
+
+
+# The events' times as _place_bursts places them at period p, then its
+# windows: [times, after, by, window], each a copy the caller may change.
+func _placement(p: float) -> Array[PackedFloat64Array]:
+	if not _placements.has(p):
+		var placed: PackedFloat64Array = PackedFloat64Array()
+		placed.resize(_arrivals.size())
+		var bounds: Array[PackedFloat64Array] = _place_bursts(placed, p)
+		_placements[p] = [placed, bounds[0], bounds[1], bounds[2]]
+	var out: Array[PackedFloat64Array] = []
+	for values: PackedFloat64Array in _placements[p]:
+		out.append(values.duplicate())
+	return out
+
+
+# The events changed: what was read from them is read again when asked.
+func _forget() -> void:
+	_placements = {}
+	_own = NAN
+	_bounds_read = null
 
 
 # Places every event (into out) burst by burst at report period p. Returns
@@ -605,125 +639,12 @@ func _on_report_clock(
 		if t > earliest[k] - LATENCY and t <= latest[k] and after:
 			times[k] = t
 	if along_bar:
-		_on_steady_crossings(times, gridded, earliest, latest, start, q)
-
-
-# On a bar the events of a slow hand go to the reports the runs of them
-# show together (steady_crossings.gd): each run of motions one pixel on from
-# the one before, none put on a run's grid (gridded). Where the first event
-# the lines place is in the frame where the motion starts (right after the
-# press), the events of that frame before it end no later than it allows
-# (SteadyCrossings.before_placed). A window after frames
-# with no event is only a loose bound (the events came in its last frame,
-# whose start only the usual frame's length tells), so where it is longer
-# than LOOSE_FRAMES its events stay as they were placed; a stalled frame's
-# window is known, and the line through the events beside it places them.
-# times: where the report clock (a report at start, every q) put each
-# event; earliest, latest: each one's window.
-func _on_steady_crossings(
-	times: PackedFloat64Array,
-	gridded: Array[bool],
-	earliest: PackedFloat64Array,
-	latest: PackedFloat64Array,
-	start: float,
-	q: float
-) -> void:
-	var n: int = times.size()
-	var starts: PackedInt32Array = _burst_starts()
-	var frame: float = _frame(starts)
-	# Whether each event's window is known: its frame came right after the
-	# frame of the burst before, or the window is short anyway.
-	var known: Array[bool] = []
-	for j: int in starts.size() - 1:
-		var follows: bool = j > 0 and _bursts[starts[j]] == _bursts[starts[j - 1]] + 1
-		for i: int in range(starts[j], starts[j + 1]):
-			known.append(follows or latest[i] - earliest[i] <= LOOSE_FRAMES * frame)
-	var k: int = 1
-	while k < n:
-		var first: int = k
-		while (
-			k < n
-			and _motions[k]
-			and _bursts[k] >= 0
-			and not gridded[k]
-			and known[k]
-			and _positions[k].x - _positions[k - 1].x == 1.0
-		):
-			k += 1
-		var set_off: int = _set_off_start(first)
-		if set_off >= 0 and first - set_off >= MIN_GRID_EVENTS and k - first >= 2:
-			var fast: PackedFloat64Array = _xs(maxi(set_off, first - PACE_EVENTS), first)
-			first += SteadyCrossings.keeping_pace(fast, _xs(first, k))
-		if k - first >= SteadyCrossings.MIN_EVENTS:
-			var xs: PackedFloat64Array = _xs(first, k)
-			if set_off >= 0 and not gridded.slice(set_off, first).has(true):
-				_before_lines(times, xs, earliest, latest, set_off, first, start, q)
-			var was: PackedFloat64Array = times.slice(first, k)
-			SteadyCrossings.place_run(times, xs, earliest, latest, first, start, q)
-			var placed: int = first
-			while placed < k and times[placed] == was[placed - first]:
-				placed += 1
-			if placed < k:
-				_before_first_placed(times, gridded, placed, q)
-		k = maxi(k, first + 1)
-
-
-# Where event placed (the first a run's steady lines placed) came in the
-# frame where the motion starts, that frame's events before it go as late
-# as it allows (SteadyCrossings.before_placed), unless a grid placed any of
-# them.
-func _before_first_placed(
-	times: PackedFloat64Array, gridded: Array[bool], placed: int, q: float
-) -> void:
-	var set_off: int = _set_off_start(placed)
-	if set_off >= 0 and not gridded.slice(set_off, placed).has(true):
-		SteadyCrossings.before_placed(times, set_off, placed, q)
-
-
-# Where the first event the lines place of the run from first (xs: its
-# pixels) lies in the frame where the motion starts (from set_off), that
-# frame's events before it, placed at the pace of the motion after them,
-# may come later than the pointer allows before it (and place_run would
-# leave it): they end a report per event before the latest report the
-# lines allow it (SteadyCrossings.before_latest).
-func _before_lines(
-	times: PackedFloat64Array,
-	xs: PackedFloat64Array,
-	earliest: PackedFloat64Array,
-	latest: PackedFloat64Array,
-	set_off: int,
-	first: int,
-	start: float,
-	q: float
-) -> void:
-	var end: int = first + xs.size()
-	var at: PackedFloat64Array = SteadyCrossings.report_times(
-		xs, earliest.slice(first, end), latest.slice(first, end), start, q
-	)
-	for i: int in range(first, end):
-		var t: float = at[i - first]
-		if _bursts[i] != _bursts[set_off]:
-			return
-		if is_finite(t) and t >= earliest[i] and t <= latest[i]:
-			SteadyCrossings.before_latest(times, set_off, i, t, start, q)
-			return
-
-
-# The first event of event i's frame where the motion starts in that frame
-# (the event before it is no motion: the press); -1 otherwise.
-func _set_off_start(i: int) -> int:
-	var out: int = i
-	while out > 0 and _bursts[out - 1] == _bursts[i]:
-		out -= 1
-	return out if out > 0 and not _motions[out - 1] else -1
-
-
-# The pixels (x) of the events from first to before end.
-func _xs(first: int, end: int) -> PackedFloat64Array:
-	var out: PackedFloat64Array = PackedFloat64Array()
-	for i: int in range(first, end):
-		out.append(_positions[i].x)
-	return out
+		var starts: PackedInt32Array = _burst_starts()
+		var frame: float = _frame(starts)
+		var crossings: BarCrossings = BarCrossings.new(
+			_bursts, _motions, _positions, starts, LOOSE_FRAMES * frame, MIN_GRID_EVENTS
+		)
+		crossings.place(times, gridded, earliest, latest, start, q)
 
 
 # The runs of fast motion (first, end): events one report apart, no rest

@@ -1,6 +1,6 @@
 extends "res://tests/runner/test_case.gd"
 ## Attacks on the scrub's slow runs placed jointly (steady_crossings.gd,
-## EventTiming._on_steady_crossings): the ends of report_times and place_run
+## BarCrossings.place in bar_crossings.gd): the ends of report_times and place_run
 ## (no events, too few, windows open, empty or reversed, a period of 0 or
 ## not a number, events at one pixel), and whole scrubs of a slow hand
 ## through the pointer model (pointer_model.gd) at 60, 125 and 1000 Hz, with
