@@ -82,8 +82,11 @@ const LOOSE_FRAMES: float = 2.0
 ## with no fit to a path between, so a burst's events are kept within the
 ## burst's window (see [method _place_bursts]), and a slow hand's events, a
 ## pixel on each, go to the reports a steady pace through their windows
-## shows (bar_crossings.gd).
-var along_bar: bool = false
+## shows (bar_crossings.gd). The bursts are placed again once it changes.
+var along_bar: bool = false:
+	set(value):
+		along_bar = value
+		_forget()
 ## The report periods earlier performances with this pointer allowed
 ## (DragimationPointerClock.bounds(); empty: none): the period and the
 ## report clock are read within DragimationPointerClock.within them. Kept
