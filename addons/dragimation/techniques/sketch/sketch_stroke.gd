@@ -43,6 +43,10 @@ var _shook: bool = false
 # The first of the reports at the first point that showed the hand moving
 # (RestsAndStalls.moving_since; NAN: none did).
 var _moving: float = NAN
+# True when the first event after the press was already away from its pixel
+# on a pointer that reports every report (_moving_since): the hand set off
+# in the report before it, at the edge it crossed.
+var _left_at_once: bool = false
 # The last of the reports after the last point that showed the hand still
 # moving there (RestsAndStalls.moving_until; NAN: none did).
 var _still_moving: float = NAN
@@ -117,13 +121,14 @@ func retime(log: EventLog) -> void:
 	_earliest = at[0]
 	# As for the drag: a moving mouse reports every report, also within the
 	# pixel it was pressed at, so the events there a report apart up to
-	# the first pixel away show when the hand set off.
-	_moving = RestsAndStalls.moving_since(at, events[1], _period)
+	# the first pixel away show when the hand set off; and where there are
+	# none, it set off within the report before the first pixel away.
+	_each_report = log.each_report()
+	_moving = _moving_since(at)
 	_still_moving = RestsAndStalls.moving_until(at, events[-1], _period)
 	_last_event = times[-1]
 	_released = at[-1]
 	_positions = positions
-	_each_report = log.each_report()
 	_steady_end = 2
 	while _steady_end < events.size() and gaps[_steady_end] == RestsAndStalls.Gap.STEADY:
 		_steady_end += 1
@@ -131,8 +136,15 @@ func retime(log: EventLog) -> void:
 	_since = last
 	while _since > 1 and gaps[_since] == RestsAndStalls.Gap.STEADY:
 		_since -= 1
+	# Where the reports pin when the hand set off, they also show where in
+	# its pixel it was pressed: back along the pace of its first crossings.
+	var departed: float = NAN
+	if is_finite(_moving):
+		departed = RestsAndStalls.set_off(
+			times[0], times, times, 1, _steady_end, _earliest, _period, [], _moving, false
+		)
 	for axis: int in 2:
-		_cross(axis)
+		_cross(axis, departed)
 	_shook = _shaken()
 	_raw = times.duplicate()
 	_hand = hand.duplicate()
@@ -211,6 +223,25 @@ func _time_ends(values: PackedFloat64Array) -> void:
 	times[0] = departed
 
 
+# The first report that showed the hand moving off its press pixel (at: the
+# log's times; NAN: none shows it): the reports there a report apart up to
+# the first point away (RestsAndStalls.moving_since); and where the first
+# event after the press is already away from it, more than a report after
+# the press, on a pointer that reports every report of a moving hand, that
+# event: the hand did not move before the report before it, however early
+# the pace of the first pixels reads back (measured from the press pixel's
+# middle, it is off by where in that pixel the pen was).
+func _moving_since(at: PackedFloat64Array) -> float:
+	var moving: float = RestsAndStalls.moving_since(at, events[1], _period)
+	_left_at_once = (
+		is_nan(moving)
+		and _each_report
+		and events[1] == 1
+		and at[1] - at[0] > RestsAndStalls.REPORT_GAP * _period
+	)
+	return at[1] if _left_at_once else moving
+
+
 # True when the hand shook as it set off: one of the first points the
 # departure is read from is at a pixel it was at before.
 func _shaken() -> bool:
@@ -224,8 +255,10 @@ func _shaken() -> bool:
 # is anywhere in it (its middle, as reported), but a slower one has only
 # just crossed the edge (its step a report's way past it). Between its
 # crossings along axis the hand moved at a steady pace; the first and last
-# point are where the hand is anywhere in its pixel (its middle).
-func _cross(axis: int) -> void:
+# point are where the hand is anywhere in its pixel (its middle), unless
+# departed (NAN: not known) pins when the hand left the first one: it was
+# then where _pressed_at puts it.
+func _cross(axis: int, departed: float) -> void:
 	var last: int = points.size() - 1
 	var known: PackedInt32Array = PackedInt32Array([0])
 	var crossed: float = times[0]
@@ -238,13 +271,46 @@ func _cross(axis: int) -> void:
 		crossed = times[n]
 		known.append(n)
 	known.append(last)
+	var start: float = times[0]
+	if is_finite(departed):
+		start = departed
+		hand[0][axis] = _pressed_at(axis, known, departed)
 	for k: int in range(1, known.size()):
 		var a: int = known[k - 1]
 		var b: int = known[k]
-		var span: float = times[b] - times[a]
+		var from: float = start if a == 0 else times[a]
+		var span: float = times[b] - from
 		for n: int in range(a + 1, b):
-			var u: float = (times[n] - times[a]) / span if span > 0.0 else 0.0
+			var u: float = (times[n] - from) / span if span > 0.0 else 0.0
 			hand[n][axis] = lerpf(hand[a][axis], hand[b][axis], u)
+
+
+# Where along axis the hand was in its press pixel when it set off at
+# departed (known: the points where it crossed into a pixel along axis,
+# between the first and the last): it crossed into each pixel at its edge
+# within the report before the event that showed it, at a steady pace
+# between its first two crossings, so it was as far before the first as
+# that pace takes back to departed; with one crossing, at the edge where it
+# crossed at once. Inside the pixel; its middle where nothing shows more.
+func _pressed_at(axis: int, known: PackedInt32Array, departed: float) -> float:
+	var middle: float = points[0][axis]
+	if known.size() < 3:
+		return middle
+	var first: int = known[1]
+	var edge: float = _edge(first, axis)
+	var at: float = edge if first == 1 and _left_at_once else middle
+	if known.size() > 3:
+		var next: int = known[2]
+		var way: float = _edge(next, axis) - edge
+		var span: float = times[next] - times[first]
+		if span > 0.0 and signf(way) == signf(points[first][axis] - middle):
+			at = edge - way / span * (times[first] - 0.5 * _period - departed)
+	return clampf(at, middle - 0.5, middle + 0.5)
+
+
+# The edge of its pixel point n crossed into along axis from point n - 1's.
+func _edge(n: int, axis: int) -> float:
+	return points[n][axis] - signf(points[n][axis] - points[n - 1][axis]) * 0.5
 
 
 ## The salient points found (indices into points), each moved to the middle
