@@ -8,9 +8,10 @@ extends "res://tests/runner/test_case.gd"
 ## pixels' pace reads the set-off back by what the pen takes to cross the
 ## part of that pixel it never crossed. The reports say when it set off
 ## (none came before that first one), and where in its pixel it was pressed
-## (the pace of its first crossings back to then). The keys the start and
-## the way along the stroke time are checked; the last is the arrival, read
-## from the reports at the end (test_sketch_every_report_end.gd).
+## (the pace of its first crossings back to then). Each case's mean key is
+## checked, and its last, the arrival: a pen that steps across and down
+## within two reports and goes on in its last pixel leaves its last point no
+## pace, and the reports after it still bound when it arrived.
 
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
@@ -49,9 +50,12 @@ func test_a_quick_reaction_is_timed_wherever_in_its_pixel_the_pen_was_pressed() 
 				if errors.is_empty():
 					continue
 				var mean: float = 0.0
-				for k: int in errors.size() - 1:
-					mean += absf(errors[k]) / (errors.size() - 1)
-				assert_lt(mean, QUARTER_FRAME, "%s: mean error of %s but the last" % [case, errors])
+				for e: float in errors:
+					mean += absf(e) / errors.size()
+				assert_lt(mean, QUARTER_FRAME, "%s: mean error of %s" % [case, errors])
+				assert_lt(
+					absf(errors[-1]), QUARTER_FRAME, "%s: the last key of %s" % [case, errors]
+				)
 
 
 # Where the feature is at source time s.

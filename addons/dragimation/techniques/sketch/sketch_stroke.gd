@@ -218,8 +218,9 @@ func _time_ends(values: PackedFloat64Array) -> void:
 		var lowest: float = maxf(times[last - 1], _last_event - _period)
 		if is_finite(_still_moving):
 			lowest = clampf(_still_moving - 0.5 * _period, lowest, latest)
-		if is_finite(arrived):
-			times[last] = clampf(arrived, lowest, latest)
+		# With no pace to read (a rest before the last point leaves it one
+		# point), the last event still lies within what the reports allow.
+		times[last] = clampf(arrived if is_finite(arrived) else _last_event, lowest, latest)
 	times[0] = departed
 
 
