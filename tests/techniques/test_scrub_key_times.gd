@@ -26,6 +26,10 @@ const TOLERANCE_FRAMES: float = 0.25
 const MOST_MISSES: int = 15
 const WORST_FRAMES: float = 0.42
 const SLOW_RMS_S: float = 0.0032
+# The fast events of a frame stalled mid-way for 0.15 or 0.4 s (3.57 ms off
+# before that frame's fast run ended as late as the first event the lines
+# place after it allows; BarCrossings._before_placed_in_stall).
+const STALLED_FAST_RMS_S: float = 0.003
 
 var _slow_sq: float = 0.0
 var _slow_count: int = 0
@@ -58,6 +62,36 @@ func test_a_scrub_times_slow_events_closer_and_misses_fewer_keys() -> void:
 	)
 	assert_lt(worst, WORST_FRAMES, "the worst key of every case (frames)")
 	assert_lt(rms, SLOW_RMS_S, "slow events' error against the pointer's clock (rms, s)")
+
+
+func test_a_frame_stalled_mid_way_keeps_its_fast_run_on_the_reports() -> void:
+	var sq: float = 0.0
+	var count: int = 0
+	for case: Dictionary in StallMatrix.cases():
+		if not (case.model.stall_mid > 0.1):
+			continue
+		var events: Array[Dictionary] = StallMatrix.scrub_events(case.model, case.pause)
+		var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
+		assert_true(scrub.setup(BAR.position.x, BAR.end.x, 0.0, SOURCE_KEYS[-1]))
+		var recorded: Array[Dictionary] = StallMatrix.scrubbed(scrub, events)
+		var times: PackedFloat64Array = scrub._recorded().times()
+		# The stalled frame: the longest window between two bursts.
+		var longest: float = 0.0
+		var stalled: int = -1
+		for i: int in range(2, recorded.size()):
+			var window: float = recorded[i].arrival - recorded[i - 1].arrival
+			if recorded[i].burst != recorded[i - 1].burst and window > longest:
+				longest = window
+				stalled = recorded[i].burst
+		for i: int in range(1, recorded.size()):
+			if recorded[i].burst == stalled and absf(recorded[i].at.x - recorded[i - 1].at.x) > 1.0:
+				var off: float = times[i] - StallMatrix.SCRUB_CLOCK - recorded[i].t
+				sq += off * off
+				count += 1
+	assert_gt(count, 0, "the stalled frames brought fast events")
+	var rms: float = sqrt(sq / count) if count > 0 else INF
+	print("  a stalled frame's fast events %.2f ms off (rms, %d events)" % [rms * 1000.0, count])
+	assert_lt(rms, STALLED_FAST_RMS_S, "fast events in a frame stalled mid-way (rms, s)")
 
 
 # The worst key's error, in 30 fps frames, of one scrub (the pointer

@@ -70,6 +70,10 @@ func place(
 		var follows: bool = j > 0 and _bursts[starts[j]] == _bursts[starts[j - 1]] + 1
 		for i: int in range(starts[j], starts[j + 1]):
 			known.append(follows or latest[i] - earliest[i] <= _loose_window)
+	# Which events the lines of a run before placed.
+	var lined: Array[bool] = []
+	lined.resize(n)
+	lined.fill(false)
 	var k: int = 1
 	while k < n:
 		var first: int = k
@@ -97,6 +101,9 @@ func place(
 				placed += 1
 			if placed < k:
 				_before_first_placed(times, gridded, placed, q)
+				_before_placed_in_stall(times, gridded, earliest, latest, lined, placed, q)
+			for i: int in range(first, k):
+				lined[i] = lined[i] or times[i] != was[i - first]
 		k = maxi(k, first + 1)
 
 
@@ -110,6 +117,41 @@ func _before_first_placed(
 	var set_off: int = _set_off_start(placed)
 	if set_off >= 0 and not gridded.slice(set_off, placed).has(true):
 		SteadyCrossings.before_placed(times, set_off, placed, q)
+
+
+# Where event placed (the first a run's steady lines placed) came in a
+# stalled frame (its window longer than the loose window, known: the frame
+# before handed over its events) other than the one where the motion starts,
+# the fast motion of that frame before it, which no window pins (its reports
+# are where the frame's fill put them, spread over the window at the slow
+# events' pace), ends no earlier than it allows: the frame's events before
+# placed, back to the last one the lines placed or a grid put, go as late as
+# keeps each a report per event before it (SteadyCrossings.before_placed).
+func _before_placed_in_stall(
+	times: PackedFloat64Array,
+	gridded: Array[bool],
+	earliest: PackedFloat64Array,
+	latest: PackedFloat64Array,
+	lined: Array[bool],
+	placed: int,
+	q: float
+) -> void:
+	if _set_off_start(placed) >= 0 or not (latest[placed] - earliest[placed] > _loose_window):
+		return
+	var g: int = placed
+	while (
+		g > 1
+		and _bursts[g - 1] == _bursts[placed]
+		and _motions[g - 1]
+		and not gridded[g - 1]
+		and not lined[g - 1]
+	):
+		g -= 1
+	var fast: bool = false
+	for i: int in range(g, placed):
+		fast = fast or absf(_positions[i].x - _positions[i - 1].x) > 1.0
+	if fast:
+		SteadyCrossings.before_placed(times, g, placed, q)
 
 
 # Where the first event the lines place of the run from first (xs: its
