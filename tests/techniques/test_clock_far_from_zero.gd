@@ -11,6 +11,12 @@ const READINGS: Array[float] = [40.0, 1e4, 1e5, 1e6]
 ## about 1e-10 s of rounding, the stroke's single-precision points their own.
 const SAME_FRAMES: float = 1e-3
 const PROXIMITY_PX: float = 32.0
+const EventTiming := preload("res://addons/dragimation/techniques/event_timing.gd")
+const StallMatrix := preload("res://tests/support/stall_matrix.gd")
+## A clock 12 days on (2^20 s), where a double carries its time to 2^-32 s:
+## arrivals on that step are the same readings there as near zero.
+const FAR_READING: float = 1048576.0
+const READING_STEP: float = 1.0 / 4294967296.0
 
 
 func test_the_drag_times_the_same_with_the_clock_far_from_zero() -> void:
@@ -19,6 +25,37 @@ func test_the_drag_times_the_same_with_the_clock_far_from_zero() -> void:
 
 func test_the_sketch_times_the_same_with_the_clock_far_from_zero() -> void:
 	_check("game_sketch", true)
+
+
+# The scrubs of the stall matrix, each event's arrival on READING_STEP, so
+# the clock far from zero reads the same arrivals the one near it does:
+# timed from the first event, the events are where they are near zero (to
+# the rounding of the times given back), not a report elsewhere where the
+# windows' sums lost their last digits.
+func test_a_scrub_times_its_events_the_same_far_from_zero() -> void:
+	var changed: PackedStringArray = PackedStringArray()
+	for case: Dictionary in StallMatrix.cases():
+		var events: Array[Dictionary] = StallMatrix.scrub_events(case.model, case.pause)
+		var near: PackedFloat64Array = _scrub_times(events, 0.0)
+		var far: PackedFloat64Array = _scrub_times(events, FAR_READING)
+		var worst: float = 0.0
+		for i: int in near.size():
+			worst = maxf(worst, absf((far[i] - far[0]) - (near[i] - near[0])))
+		if not (worst <= 1e-6):
+			changed.append("%s: %.4f s" % [case.name, worst])
+	assert_eq(changed.size(), 0, "times that change far from zero: " + "; ".join(changed))
+
+
+# The times EventTiming gives a scrub's press and motions (the release
+# left out, as the performance is given it), each arrival on READING_STEP
+# plus reading.
+func _scrub_times(events: Array[Dictionary], reading: float) -> PackedFloat64Array:
+	var timing: EventTiming = EventTiming.new()
+	timing.along_bar = true
+	for e: Dictionary in events.slice(0, events.size() - 1):
+		var arrival: float = roundf((e.arrival as float) / READING_STEP) * READING_STEP
+		timing.add(reading + arrival, e.burst, Vector2(e.at.x, 0.0), e.kind == "motion")
+	return timing.times(timing.period())
 
 
 func _check(folder: String, sketched: bool) -> void:

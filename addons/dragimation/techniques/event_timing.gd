@@ -76,6 +76,9 @@ const SAME_REPORT: float = 1e-6
 ## frame: where in it a slow hand's events happened the motion beside them
 ## tells only loosely.
 const LOOSE_FRAMES: float = 2.0
+## The events' times are worked on from a whole number of these seconds at
+## or before the first (see _origin).
+const ORIGIN_STEP: float = 1024.0
 
 ## The pointer moves along a straight bar whose source is linear in x (a
 ## scrub's timeline): each event's time is the time of the source it shows,
@@ -90,6 +93,12 @@ var along_bar: bool = false
 ## across clear().
 var carried: PackedFloat64Array = PackedFloat64Array()
 
+# Each event's arrival less the whole ORIGIN_STEP before the first's: the
+# clock may read far from zero (an editor open for days), where the sums
+# and comparisons of the windows would lose the digits they need and read
+# the same events otherwise. The step is whole so that the difference is
+# exact and a clock near zero is read as it always was.
+var _origin: float = 0.0
 var _arrivals: PackedFloat64Array = PackedFloat64Array()
 var _bursts: PackedInt64Array = PackedInt64Array()
 var _positions: PackedVector2Array = PackedVector2Array()
@@ -122,6 +131,9 @@ func clear() -> void:
 ## pointer then at at; moves: a motion (not a button). Returns its index.
 func add(arrival: float, burst: int = -1, at: Vector2 = Vector2.ZERO, moves: bool = true) -> int:
 	var last: int = _arrivals.size() - 1
+	if last < 0:
+		_origin = floorf(arrival / ORIGIN_STEP) * ORIGIN_STEP if is_finite(arrival) else 0.0
+	arrival -= _origin
 	# A clock that goes back (or is not a number) says nothing new.
 	if not is_finite(arrival) or (last >= 0 and arrival < _arrivals[last]):
 		arrival = _arrivals[last] if last >= 0 else 0.0
@@ -245,6 +257,8 @@ func times(event_period: float) -> PackedFloat64Array:
 		out[i] = maxf(out[i], out[i - 1] + 1e-6)
 	if along_bar:
 		WithinWindows.keep(out, _arrivals, _bursts, _burst_starts(), event_period)
+	for i: int in out.size():
+		out[i] += _origin
 	return out
 
 
@@ -274,7 +288,13 @@ func loose(event_period: float) -> Array[bool]:
 ## Each event's window as its burst places it (see _place_bursts): [after
 ## this, by that (its burst's arrival), how long its burst's window was].
 func windows(event_period: float) -> Array[PackedFloat64Array]:
-	return _placement(event_period).slice(1)
+	var out: Array[PackedFloat64Array] = _placement(event_period).slice(1)
+	for b: int in 2:
+		var bound: PackedFloat64Array = out[b]
+		for i: int in bound.size():
+			bound[i] += _origin
+		out[b] = bound
+	return out
 
 
 # The events' times as _place_bursts places them at period p, then its
