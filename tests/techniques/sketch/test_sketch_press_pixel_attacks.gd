@@ -7,7 +7,8 @@ extends "res://tests/runner/test_case.gd"
 ## within a pixel, and nothing while it rests; the frame that handles the
 ## press stalls. Drawn the other ways (the pen leaves its pixel by the other
 ## edges), at 60 to 1000 Hz, from a mouse that sends only a new pixel and
-## a pen tablet, with the first event exactly 1.5 reports after the
+## a pen tablet, after a creep within the press pixel that the
+## hand rested after, with the first event exactly 1.5 reports after the
 ## press, with the clock far from zero or not a number, as two or three
 ## events, with Shift held over the pause, retried after a failed finish,
 ## with a pointer clock carried from another pointer, and over the stall
@@ -22,11 +23,59 @@ const QUARTER_FRAME: float = 0.25
 ## Keys this close (frames) are the same key: the stroke's points are single
 ## precision, its times doubles.
 const SAME_FRAMES: float = 1e-3
+## How much worse (frames) than the same hand whose mouse sent nothing from
+## inside the press pixel the reports of a creep it rested after may make a
+## key: none beyond rounding.
+const SAME_ERROR: float = 0.02
 ## The ways the line is drawn: as the edge test's (right and down), and
 ## mirrored (the pen leaves its pixel by the left or the top edge).
 const WAYS: Array[Vector2] = [
 	Vector2(40.0, 25.0), Vector2(-40.0, -25.0), Vector2(-40.0, 25.0), Vector2(40.0, -25.0)
 ]
+
+
+func test_a_set_off_after_a_creep_in_the_press_pixel_is_where_the_reports_leave_it() -> void:
+	# The hand creeps within its press pixel just after the press (the mouse
+	# reports each report of it), rests, and sets off pressed near the edge
+	# it leaves by: its first event is already a pixel on, more than a report
+	# after the last from inside the press pixel. The mouse sent nothing in
+	# between, so the hand set off within the report before that event, as
+	# where no creep came before it (sketch_stroke.gd _moving_since); read
+	# back along the pace from the press pixel's middle instead, the set-off
+	# was 0.86 frames early and every key late by up to 0.79 frames. Framed,
+	# the set-off comes after the stalled press frame (which brings the
+	# creep): in it, the creep's reports and the first ones away come in one
+	# burst that shows only that they came in it, a report apart as a slow
+	# start's.
+	for way: Vector2 in WAYS:
+		for near: float in [0.45, 0.3]:
+			var pressed: Vector2 = Vector2(signf(way.x), signf(way.y)) * near
+			for pause: float in [0.1, 0.2, 0.3]:
+				for framed: bool in [true, false]:
+					if framed and pause <= Edge.STALL:
+						continue
+					var case: Dictionary = {
+						"way": way, "pressed": pressed, "pause": pause, "framed": framed
+					}
+					var plain: PackedFloat64Array = _errors(case)
+					case.creep = Vector2(0.01, 0.06)
+					var crept: PackedFloat64Array = _errors(case)
+					var what: String = _name(case)
+					assert_eq(crept.size(), Edge.SOURCE_KEYS.size(), what + ": a map")
+					assert_eq(plain.size(), Edge.SOURCE_KEYS.size(), what + ": a map without it")
+					if crept.size() != plain.size() or crept.is_empty():
+						continue
+					for k: int in crept.size():
+						assert_lt(
+							absf(crept[k]),
+							absf(plain[k]) + SAME_ERROR,
+							"%s: key %d against %s without the creep" % [what, k, plain]
+						)
+					assert_lt(
+						PressReports.mean(crept),
+						QUARTER_FRAME + _half_report(125.0),
+						"%s: mean key error of %s" % [what, crept]
+					)
 
 
 func test_a_quick_reaction_drawn_each_way_is_timed_wherever_in_its_pixel() -> void:

@@ -227,20 +227,21 @@ func _time_ends(values: PackedFloat64Array) -> void:
 # The first report that showed the hand moving off its press pixel (at: the
 # log's times; NAN: none shows it): the reports there a report apart up to
 # the first point away (RestsAndStalls.moving_since); and where the first
-# event after the press is already away from it, more than a report after
-# the press, on a pointer that reports every report of a moving hand, that
-# event: the hand did not move before the report before it, however early
-# the pace of the first pixels reads back (measured from the press pixel's
-# middle, it is off by where in that pixel the pen was).
+# point away came more than a report after the event before it (the press,
+# or a report from inside the press pixel: a tremor, or a creep the hand
+# rested after), on a pointer that reports every report of a moving hand,
+# that point: the hand did not move before the report before it, however
+# early the pace of the first pixels reads back (measured from the press
+# pixel's middle, it is off by where in that pixel the pen was).
 func _moving_since(at: PackedFloat64Array) -> float:
-	var moving: float = RestsAndStalls.moving_since(at, events[1], _period)
+	var first: int = events[1]
+	var moving: float = RestsAndStalls.moving_since(at, first, _period)
 	_left_at_once = (
 		is_nan(moving)
 		and _each_report
-		and events[1] == 1
-		and at[1] - at[0] > RestsAndStalls.REPORT_GAP * _period
+		and at[first] - at[first - 1] > RestsAndStalls.REPORT_GAP * _period
 	)
-	return at[1] if _left_at_once else moving
+	return at[first] if _left_at_once else moving
 
 
 # True when the hand shook as it set off: one of the first points the
