@@ -23,7 +23,7 @@ const TOLERANCE_FRAMES: float = 0.25
 # events come a report apart (SteadyCrossings.before_placed); the frame's
 # fast run ends a report per event before the first event the lines place
 # (SteadyCrossings.before_latest).
-const MOST_MISSES: int = 15
+const MOST_MISSES: int = 14
 const WORST_FRAMES: float = 0.42
 const SLOW_RMS_S: float = 0.0032
 # The fast events of a frame stalled mid-way for 0.15 or 0.4 s (3.57 ms off

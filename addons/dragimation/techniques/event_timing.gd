@@ -445,6 +445,12 @@ func _place_bursts(out: PackedFloat64Array, p: float) -> Array[PackedFloat64Arra
 			latest[first + i] = arrived
 		j += 1
 	_before_overfull(out, starts, overfull, p)
+	# On a bar the press is no report: in the frame that brought it with the
+	# first motions it happened anywhere from that frame's start to the first
+	# motion, so it goes to the middle of that, not a span before the motion
+	# (the set-off is read no earlier than the press).
+	if along_bar and count > 0 and _bursts[0] >= 0 and not _motions[0] and starts[1] > 1:
+		out[0] = minf(out[0], (_arrivals[0] - windows[0] + out[1]) / 2.0)
 	return [earliest, latest, lengths]
 
 
