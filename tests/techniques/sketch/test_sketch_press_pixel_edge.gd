@@ -13,10 +13,10 @@ extends "res://tests/runner/test_case.gd"
 ## within two reports and goes on in its last pixel leaves its last point no
 ## pace, and the reports after it still bound when it arrived.
 
+const PressReports := preload("res://tests/support/press_reports.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
-const SOURCE_KEYS: Array[float] = [0.0, 0.5, 1.0, 1.5, 2.0]
-const TARGET_KEYS: Array[float] = [0.0, 0.75, 1.2, 1.65, 2.3]
-const FPS: float = 30.0
+const SOURCE_KEYS: Array[float] = PressReports.SOURCE_KEYS
+const TARGET_KEYS: Array[float] = PressReports.TARGET_KEYS
 const REPORT: float = 1.0 / 125.0
 const FRAME: float = 1.0 / 60.0
 const STALL: float = 0.15
@@ -96,13 +96,7 @@ func _sketched(
 			sketch.motion(where[i], poll, burst)
 	if not (sketch.end_stroke() and sketch.is_matched()):
 		return PackedFloat64Array()
-	var map: DragimationTimeMap = sketch.finish(0.0, SOURCE_KEYS[-1])
-	var out: PackedFloat64Array = PackedFloat64Array()
-	if map == null:
-		return out
-	for k: int in SOURCE_KEYS.size():
-		out.append((map.playback_at(SOURCE_KEYS[k]) - TARGET_KEYS[k]) * FPS)
-	return out
+	return PressReports.key_errors(sketch.finish(0.0, SOURCE_KEYS[-1]))
 
 
 # The whole pixel the pen shows when the feature it copies is at source time
