@@ -23,9 +23,11 @@ const TOLERANCE_FRAMES: float = 0.25
 # events come a report apart (SteadyCrossings.before_placed); the frame's
 # fast run ends a report per event before the first event the lines place
 # (SteadyCrossings.before_latest).
-const MOST_MISSES: int = 15
+# The first slow event after a fast run goes to the middle of the reports
+# the events leave it (BarCrossings._after_fast_run): 15 misses before.
+const MOST_MISSES: int = 14
 const WORST_FRAMES: float = 0.42
-const SLOW_RMS_S: float = 0.0032
+const SLOW_RMS_S: float = 0.0028
 # The fast events of a frame stalled mid-way for 0.15 or 0.4 s (3.57 ms off
 # before that frame's fast run ended as late as the first event the lines
 # place after it allows; BarCrossings._before_placed_in_stall).
