@@ -23,9 +23,10 @@ const TOLERANCE_FRAMES: float = 0.25
 # events come a report apart (SteadyCrossings.before_placed); the frame's
 # fast run ends a report per event before the first event the lines place
 # (SteadyCrossings.before_latest).
-# The first slow event after a fast run goes to the middle of the reports
-# the events leave it (BarCrossings._after_fast_run): 15 misses before.
-const MOST_MISSES: int = 14
+# The first slow event after a fast run, and the last before a stalled
+# frame's fast run, go to the middle of the reports the events leave them
+# (BarCrossings._after_fast_run): 15 misses before, 14 with the first alone.
+const MOST_MISSES: int = 12
 const WORST_FRAMES: float = 0.42
 const SLOW_RMS_S: float = 0.0028
 # The fast events of a frame stalled mid-way for 0.15 or 0.4 s (3.57 ms off

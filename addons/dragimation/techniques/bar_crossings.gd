@@ -126,7 +126,8 @@ func place(
 # handing over, before the event after it. Rounded to the report nearest
 # where its frame's fill put it (at the slow pace after it), it can be a
 # report late where the hand was still slowing: where the events leave it
-# two reports or more, it goes to their middle.
+# two reports or more, it goes to their middle. So does the last slow event
+# before a fast run in a stalled frame (_before_fast_in_stall).
 func _after_fast_run(
 	times: PackedFloat64Array,
 	gridded: Array[bool],
@@ -137,15 +138,14 @@ func _after_fast_run(
 	q: float
 ) -> void:
 	for i: int in range(3, times.size() - 1):
-		if (
-			_bursts[i] < 0
-			or gridded[i]
-			or pinned[i]
-			or _step(i) != 1.0
-			or _step(i - 1) != 1.0
-			or not (_step(i - 2) > 1.0)
-			or not (absf(times[i - 1] - times[i - 2] - q) < NEXT_REPORT * q)
-		):
+		if _bursts[i] < 0 or gridded[i] or pinned[i] or _step(i) != 1.0:
+			continue
+		var after_fast: bool = (
+			_step(i - 1) == 1.0
+			and _step(i - 2) > 1.0
+			and absf(times[i - 1] - times[i - 2] - q) < NEXT_REPORT * q
+		)
+		if not after_fast and not _before_fast_in_stall(times, earliest, latest, i, q):
 			continue
 		var low: float = maxf(times[i - 1], earliest[i])
 		var high: float = minf(times[i + 1], latest[i] + SteadyCrossings.SAME * q)
@@ -153,6 +153,32 @@ func _after_fast_run(
 		var last: float = ceilf((high - start) / q - SteadyCrossings.SAME) - 1.0
 		if last > first:
 			times[i] = start + q * (first + last) / 2.0
+
+
+# True when slow event i is the last before a fast run in a stalled frame
+# (its window longer than the loose window, known: the frame before handed
+# over its events): the run starts with an event a pixel on, on the report
+# before the run's next. The frame's fill spreads its events over the
+# window at the slow pace, where the hand was speeding up.
+func _before_fast_in_stall(
+	times: PackedFloat64Array,
+	earliest: PackedFloat64Array,
+	latest: PackedFloat64Array,
+	i: int,
+	q: float
+) -> bool:
+	if i + 3 >= times.size() or not (latest[i] - earliest[i] > _loose_window):
+		return false
+	var g: int = i
+	while g > 0 and _bursts[g - 1] == _bursts[i]:
+		g -= 1
+	return (
+		g > 0
+		and _bursts[g - 1] == _bursts[i] - 1
+		and _step(i + 1) == 1.0
+		and _step(i + 2) > 1.0
+		and absf(times[i + 2] - times[i + 1] - q) < NEXT_REPORT * q
+	)
 
 
 # Where event placed (the first a run's steady lines placed) came in the
