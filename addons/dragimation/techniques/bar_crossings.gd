@@ -10,8 +10,6 @@ const SteadyCrossings := preload("res://addons/dragimation/techniques/steady_cro
 
 ## The fast pace a slow run's first events may keep is read from this many events at most.
 const PACE_EVENTS: int = 64
-## Two events this part of a report from a report apart are on consecutive reports.
-const NEXT_REPORT: float = 0.1
 
 var _bursts: PackedInt64Array
 var _motions: Array[bool]
@@ -76,9 +74,6 @@ func place(
 	var lined: Array[bool] = []
 	lined.resize(n)
 	lined.fill(false)
-	var pinned: Array[bool] = []
-	pinned.resize(n)
-	pinned.fill(false)
 	var k: int = 1
 	while k < n:
 		var first: int = k
@@ -100,12 +95,6 @@ func place(
 			if set_off >= 0 and not gridded.slice(set_off, first).has(true):
 				_before_lines(times, xs, earliest, latest, set_off, first, start, q)
 			var was: PackedFloat64Array = times.slice(first, k)
-			var at: PackedFloat64Array = SteadyCrossings.report_times(
-				xs, earliest.slice(first, k), latest.slice(first, k), start, q
-			)
-			for i: int in range(first, k):
-				var t: float = at[i - first]
-				pinned[i] = is_finite(t) and t >= earliest[i] and t <= latest[i]
 			SteadyCrossings.place_run(times, xs, earliest, latest, first, start, q)
 			var placed: int = first
 			while placed < k and times[placed] == was[placed - first]:
@@ -116,69 +105,6 @@ func place(
 			for i: int in range(first, k):
 				lined[i] = lined[i] or times[i] != was[i - first]
 		k = maxi(k, first + 1)
-	_after_fast_run(times, gridded, earliest, latest, pinned, start, q)
-
-
-# The first slow event after a fast run: the run ends with an event a pixel
-# on from the one before but still on the report after it (the fast runs
-# leave it off their grid), and the event after that one, which neither a
-# grid nor the lines placed, came at a report after it and by its frame's
-# handing over, before the event after it. Rounded to the report nearest
-# where its frame's fill put it (at the slow pace after it), it can be a
-# report late where the hand was still slowing: where the events leave it
-# two reports or more, it goes to their middle. So does the last slow event
-# before a fast run in a stalled frame (_before_fast_in_stall).
-func _after_fast_run(
-	times: PackedFloat64Array,
-	gridded: Array[bool],
-	earliest: PackedFloat64Array,
-	latest: PackedFloat64Array,
-	pinned: Array[bool],
-	start: float,
-	q: float
-) -> void:
-	for i: int in range(3, times.size() - 1):
-		if _bursts[i] < 0 or gridded[i] or pinned[i] or _step(i) != 1.0:
-			continue
-		var after_fast: bool = (
-			_step(i - 1) == 1.0
-			and _step(i - 2) > 1.0
-			and absf(times[i - 1] - times[i - 2] - q) < NEXT_REPORT * q
-		)
-		if not after_fast and not _before_fast_in_stall(times, earliest, latest, i, q):
-			continue
-		var low: float = maxf(times[i - 1], earliest[i])
-		var high: float = minf(times[i + 1], latest[i] + SteadyCrossings.SAME * q)
-		var first: float = floorf((low - start) / q + SteadyCrossings.SAME) + 1.0
-		var last: float = ceilf((high - start) / q - SteadyCrossings.SAME) - 1.0
-		if last > first:
-			times[i] = start + q * (first + last) / 2.0
-
-
-# True when slow event i is the last before a fast run in a stalled frame
-# (its window longer than the loose window, known: the frame before handed
-# over its events): the run starts with an event a pixel on, on the report
-# before the run's next. The frame's fill spreads its events over the
-# window at the slow pace, where the hand was speeding up.
-func _before_fast_in_stall(
-	times: PackedFloat64Array,
-	earliest: PackedFloat64Array,
-	latest: PackedFloat64Array,
-	i: int,
-	q: float
-) -> bool:
-	if i + 3 >= times.size() or not (latest[i] - earliest[i] > _loose_window):
-		return false
-	var g: int = i
-	while g > 0 and _bursts[g - 1] == _bursts[i]:
-		g -= 1
-	return (
-		g > 0
-		and _bursts[g - 1] == _bursts[i] - 1
-		and _step(i + 1) == 1.0
-		and _step(i + 2) > 1.0
-		and absf(times[i + 2] - times[i + 1] - q) < NEXT_REPORT * q
-	)
 
 
 # Where event placed (the first a run's steady lines placed) came in the
@@ -272,8 +198,3 @@ func _xs(first: int, end: int) -> PackedFloat64Array:
 	for i: int in range(first, end):
 		out.append(_positions[i].x)
 	return out
-
-
-# How far event i moved along the bar from the one before (0: no motion).
-func _step(i: int) -> float:
-	return _positions[i].x - _positions[i - 1].x if i > 0 and _motions[i] else 0.0
