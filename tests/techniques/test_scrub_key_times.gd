@@ -25,7 +25,7 @@ const TOLERANCE_FRAMES: float = 0.25
 # (SteadyCrossings.before_latest).
 const MOST_MISSES: int = 14
 const WORST_FRAMES: float = 0.42
-const SLOW_RMS_S: float = 0.0032
+const SLOW_RMS_S: float = 0.0028
 # The fast events of a frame stalled mid-way for 0.15 or 0.4 s (3.57 ms off
 # before that frame's fast run ended as late as the first event the lines
 # place after it allows; BarCrossings._before_placed_in_stall).
