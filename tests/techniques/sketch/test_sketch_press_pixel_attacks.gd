@@ -7,12 +7,12 @@ extends "res://tests/runner/test_case.gd"
 ## within a pixel, and nothing while it rests; the frame that handles the
 ## press stalls. Drawn the other ways (the pen leaves its pixel by the other
 ## edges), at 60 to 1000 Hz, from a mouse that sends only a new pixel and
-## a pen tablet, after a creep within the press pixel that the
-## hand rested after, with the first event exactly 1.5 reports after the
-## press, with the clock far from zero or not a number, as two or three
-## events, with Shift held over the pause, retried after a failed finish,
-## with a pointer clock carried from another pointer, and over the stall
-## matrix's frame rates and stalls.
+## a pen tablet, after a creep within the press pixel that the hand rested
+## after, with the first event exactly 1.5 reports after the press, with the
+## clock far from zero or not a number, as two or three events, out of a
+## fast start, with Shift held over the pause, retried after a failed
+## finish, with a pointer clock carried from another pointer, and over the
+## stall matrix's frame rates and stalls.
 
 const Edge := preload("res://tests/techniques/sketch/test_sketch_press_pixel_edge.gd")
 const PointerModel := preload("res://tests/support/pointer_model.gd")
@@ -310,6 +310,47 @@ func test_the_stall_matrix_keeps_every_time_finite_in_order_and_a_map() -> void:
 		_assert_finite_map(sketch, what)
 
 
+func test_a_fast_start_leaves_the_press_at_its_pixels_middle() -> void:
+	# The line eases out of a fast start (6 to 7.5 px a report at 125 Hz)
+	# into a stop, the pen pressed in its pixel's middle: the first event
+	# after the press is already 3 to 7 px on, and the events show nothing
+	# of where in the press pixel the pen was (the hand crossed the rest of
+	# it and more within the report), so the press stays at the middle.
+	# Read back from the far pixel's edge it was put at the press pixel's
+	# edge it leaves by, half a pixel off.
+	for way: Vector2 in [Vector2(800, 500), Vector2(-1000, 625), Vector2(900, 0)]:
+		for pause: float in [0.02, 0.05, 0.2, 0.3]:
+			for framed: bool in [true, false]:
+				var case: Dictionary = {"way": way, "pause": pause, "framed": framed, "eased": true}
+				var sketch: DragimationSketchPerformance = _drawn(case)
+				var what: String = _name(case)
+				assert_not_null(sketch, what + ": the stroke ended")
+				if sketch == null:
+					continue
+				var points: PackedVector2Array = sketch._stroke.points
+				var hand: PackedVector2Array = sketch._stroke.hand
+				assert_gt(absf(points[1].x - points[0].x), 2.0, what + ": a first step of pixels")
+				for axis: int in 2:
+					if absf(points[1][axis] - points[0][axis]) > 1.0:
+						assert_eq(
+							hand[0][axis], points[0][axis], what + ": the press, axis %d" % axis
+						)
+				var errors: PackedFloat64Array = _errors(case)
+				assert_eq(errors.size(), Edge.SOURCE_KEYS.size(), what + ": a map")
+				if errors.is_empty():
+					continue
+				var slack: float = _half_report(125.0)
+				assert_lt(
+					PressReports.mean(errors), QUARTER_FRAME + slack, "%s: %s" % [what, errors]
+				)
+				for k: int in errors.size():
+					assert_lt(
+						absf(errors[k]),
+						QUARTER_FRAME + slack,
+						"%s: key %d of %s" % [what, k, errors]
+					)
+
+
 # Each key's signed error in frames of the sketch case draws (_drawn; empty:
 # no map).
 func _errors(case: Dictionary) -> PackedFloat64Array:
@@ -324,9 +365,10 @@ func _errors(case: Dictionary) -> PackedFloat64Array:
 
 
 # The sketch, its stroke ended (null: it did not end), of the edge test's line
-# drawn along way (case.way; the edge test's WAY unless given) at its target
-# timing, set off pause s (case.pause, 0.05 unless given) after the press, the
-# pen pressed at case.pressed from its pixel's middle. The mouse reports at
+# drawn along way (case.way; the edge test's WAY unless given; case.eased:
+# eased along it, as _along) at its target timing, set off pause s
+# (case.pause, 0.05 unless given) after the press, the pen pressed at
+# case.pressed from its pixel's middle. The mouse reports at
 # case.rate (125 Hz unless given) at case.phase of a report before each
 # whole report, every report while the hand moves (also within a pixel;
 # case.each false: only a new pixel) and nothing while it rests, up to a
@@ -349,6 +391,7 @@ func _drawn(case: Dictionary) -> DragimationSketchPerformance:
 	var origin: Vector2 = (Edge.START + Edge.OFFSET).round() + pressed
 	var end: float = pause + Edge.TARGET_KEYS[-1]
 	var tablet: bool = case.get("tablet", false)
+	var eased: bool = case.get("eased", false)
 	var sent: Array[Dictionary] = [
 		{"kind": "press", "at": origin if tablet else origin.round(), "t": 0.0}
 	]
@@ -364,7 +407,7 @@ func _drawn(case: Dictionary) -> DragimationSketchPerformance:
 				sent.append({"kind": "motion", "at": (origin + crept).round(), "t": t})
 			continue
 		var s: float = TargetTiming.source_at(t - pause, Edge.TARGET_KEYS, Edge.SOURCE_KEYS)
-		var pen: Vector2 = origin + way * s * Edge.SCALE
+		var pen: Vector2 = origin + way * _along(s, eased) * Edge.SCALE
 		if tablet:
 			sent.append({"kind": "motion", "at": pen, "t": t})
 			continue
@@ -379,7 +422,7 @@ func _drawn(case: Dictionary) -> DragimationSketchPerformance:
 	var framed: bool = case.get("framed", true)
 	var given: Array[Dictionary] = model.dispatch(sent) if framed else sent
 	var clock: float = case.get("clock", 0.0)
-	var sketch: DragimationSketchPerformance = _set_up(way)
+	var sketch: DragimationSketchPerformance = _set_up(way, eased)
 	sketch.pointer_clock = case.get("pointer_clock", null)
 	for e: Dictionary in given:
 		var at: float = clock + (e.arrival as float if framed else e.t as float)
@@ -403,16 +446,26 @@ func _drawn(case: Dictionary) -> DragimationSketchPerformance:
 
 # A sketch set up on the edge test's line drawn along way, its times and
 # points at 801 samples.
-func _set_up(way: Vector2) -> DragimationSketchPerformance:
+func _set_up(way: Vector2, eased: bool = false) -> DragimationSketchPerformance:
 	var times: PackedFloat64Array = PackedFloat64Array()
 	var points: PackedVector2Array = PackedVector2Array()
 	for i: int in 801:
 		var s: float = Edge.SOURCE_KEYS[-1] * i / 800.0
 		times.append(s)
-		points.append(Edge.START + way * s)
+		points.append(Edge.START + way * _along(s, eased))
 	var sketch: DragimationSketchPerformance = DragimationSketchPerformance.new()
 	assert_true(sketch.setup(times, points), sketch.failure().message)
 	return sketch
+
+
+# How far along the line (in source seconds of its steady pace) the feature
+# is at source time s: at that steady pace, or eased (at twice it from the
+# start, slowing to a stop at the end).
+func _along(s: float, eased: bool) -> float:
+	if not eased:
+		return s
+	var u: float = s / Edge.SOURCE_KEYS[-1]
+	return Edge.SOURCE_KEYS[-1] * u * (2.0 - u)
 
 
 # Checks that the ended stroke's points have finite times, in order.
@@ -446,7 +499,7 @@ func _assert_finite_map(sketch: DragimationSketchPerformance, what: String) -> v
 # Half a report of a mouse at rate Hz, in frames: how far within the report
 # the reports leave it in the sketch may take an end.
 func _half_report(rate: float) -> float:
-	return 0.5 / rate * Edge.FPS
+	return 0.5 / rate * PressReports.FPS
 
 
 # What case is, for a message.

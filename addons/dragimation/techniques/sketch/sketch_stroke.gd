@@ -293,12 +293,17 @@ func _cross(axis: int, departed: float) -> void:
 # within the report before the event that showed it, at a steady pace
 # between its first two crossings, so it was as far before the first as
 # that pace takes back to departed; with one crossing, at the edge where it
-# crossed at once. Inside the pixel; its middle where nothing shows more.
+# crossed at once. Inside the pixel; its middle where nothing shows more: a
+# first step of more than a pixel shows nothing of it (the hand crossed the
+# rest of the press pixel and more within the report, so the edge it was
+# reported past is not the press pixel's).
 func _pressed_at(axis: int, known: PackedInt32Array, departed: float) -> float:
 	var middle: float = points[0][axis]
 	if known.size() < 3:
 		return middle
 	var first: int = known[1]
+	if absf(points[first][axis] - middle) > 1.0:
+		return middle
 	var edge: float = _edge(first, axis)
 	var at: float = edge if first == 1 and _left_at_once else middle
 	if known.size() > 3:
