@@ -18,6 +18,18 @@ const DRIVER_PERIOD: float = 0.01
 ## to within a report at either end, more where a frame read its events
 ## well before it handled them).
 const PERIOD_PART: float = 0.01
+## How far the period read may be where one frame read its events well
+## before it handled them: the other frames' arrivals still pin the count
+## of reports between them to within a report over the take, so that frame
+## alone does not tilt the period (drag take 5's last frame read its events
+## about 14 ms early and had the period read 0.8 % long).
+const LOADED_PART: float = 0.005
+## How far a take's events may spread about their lag behind the driver's
+## moves (rms, s): a third of a report. Where one frame read its events well
+## before it handled them, the grid that passes its windows at the least
+## delay they all share turns to meet that frame and puts the run's events
+## a few milliseconds astray at its ends (drag take 5 5.1 ms, take 8 4.2).
+const SPREAD_S: float = 0.003
 
 
 func test_the_sketch_takes_are_read_at_the_drivers_period() -> void:
@@ -26,6 +38,55 @@ func test_the_sketch_takes_are_read_at_the_drivers_period() -> void:
 
 func test_the_drag_takes_are_read_at_the_drivers_period() -> void:
 	_check("game_drag")
+
+
+func test_one_loaded_frame_does_not_tilt_the_period() -> void:
+	for folder: String in ["game_drag", "game_sketch"]:
+		var dir: String = DATA.path_join(folder)
+		for file: String in DirAccess.get_files_at(dir):
+			if file.begins_with("trial_") and file.ends_with(".json"):
+				var events: Array = _json(dir.path_join(file)).events
+				var timing: EventTiming = EventTiming.new()
+				for i: int in events.size() - 1:
+					var e: Array = events[i]
+					timing.add(e[1], int(e[2]), Vector2(e[3], e[4]), i > 0)
+				assert_almost_eq(
+					timing.period(),
+					DRIVER_PERIOD,
+					LOADED_PART * DRIVER_PERIOD,
+					"%s %s: the period read" % [folder, file]
+				)
+
+
+func test_one_loaded_frame_does_not_turn_a_runs_grid() -> void:
+	for folder: String in ["game_drag", "game_sketch"]:
+		var dir: String = DATA.path_join(folder)
+		for file: String in DirAccess.get_files_at(dir):
+			if not (file.begins_with("trial_") and file.ends_with(".json")):
+				continue
+			var trial: Dictionary = _json(dir.path_join(file))
+			var events: Array = trial.events
+			var sent: Array = trial.sent
+			var timing: EventTiming = EventTiming.new()
+			for i: int in events.size() - 1:
+				var e: Array = events[i]
+				timing.add(e[1], int(e[2]), Vector2(e[3], e[4]), i > 0)
+			var times: PackedFloat64Array = timing.times(timing.period())
+			var lags: PackedFloat64Array = PackedFloat64Array()
+			for i: int in range(1, mini(times.size(), sent.size() + 1)):
+				lags.append(times[i] - float(sent[i - 1]))
+			assert_gt(lags.size(), 100, "%s %s: the motions were timed" % [folder, file])
+			var mean: float = 0.0
+			for lag: float in lags:
+				mean += lag / lags.size()
+			var sq: float = 0.0
+			for lag: float in lags:
+				sq += (lag - mean) * (lag - mean)
+			assert_lt(
+				sqrt(sq / maxi(1, lags.size())),
+				SPREAD_S,
+				"%s %s: the events' spread about their lag (rms, s)" % [folder, file]
+			)
 
 
 func _check(folder: String) -> void:

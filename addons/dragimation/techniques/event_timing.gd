@@ -241,6 +241,11 @@ func _read_own_period() -> float:
 	)
 	if not (passing[0] <= passing[1] and passing[0] > lowest and passing[1] < highest):
 		return rough
+	# Where some window asks a delay, each loaded frame asks its own: the
+	# grid that asks the least of them altogether.
+	for late: float in lates:
+		if late > 0.0:
+			return ReportGrid.least_delayed(afters, bounds[1], pinning, lowest, highest)
 	return ReportGrid.most_room(afters, bounds[1], pinning, lates, passing[0], passing[1])
 
 
@@ -805,6 +810,17 @@ func _fit_grid(
 		q = (slowest + fastest) / 2.0
 	elif p < slowest or p > fastest:
 		q = slowest if absf(slowest - p) < absf(fastest - p) else fastest
+	# A frame that read its events early asks its own delay of its burst
+	# alone: the grid that asks the least of them altogether, so one such
+	# frame does not turn the grid to meet it at the others' expense.
+	if late > 0.0:
+		var afters: Array[PackedFloat64Array] = [after]
+		var runs: Array[Vector2i] = [run]
+		var least: float = ReportGrid.least_delayed(afters, latest, runs, lowest, highest)
+		var its_late: float = ReportGrid.least_late(after, latest, run, least, least, latency)
+		if not is_nan(its_late):
+			q = least
+			late = its_late
 	var room: PackedFloat64Array = ReportGrid.room(after, latest, run, q, late)
 	if not (room[0] > 0.0):
 		return PackedFloat64Array([NAN, NAN, 0.0])

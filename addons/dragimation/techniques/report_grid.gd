@@ -142,6 +142,46 @@ static func most_room(
 	return _peak(room_at, slowest, fastest)
 
 
+## The period in lowest..highest whose grid asks the least delay of the
+## windows of runs altogether (by run: when its events came after, afters;
+## latest: by when each happened), where no grid passes them all without
+## one: a frame that read its events early delays every event of its
+## burst, and frames are loaded one at a time, so the sum of the delays
+## each window asks is a measure a single loaded frame does not tilt, as
+## the least delay they all share is (the grid then turns to meet that
+## frame's window at the others' expense). The sum is convex in the
+## period.
+static func least_delayed(
+	afters: Array[PackedFloat64Array],
+	latest: PackedFloat64Array,
+	runs: Array[Vector2i],
+	lowest: float,
+	highest: float
+) -> float:
+	var room_at: Callable = func(q: float) -> float: return -delays(afters, latest, runs, q)
+	return _peak(room_at, lowest, highest)
+
+
+## The delays the windows of runs ask of the grids of period q, summed
+## (each run's grid as late as its events' latest allow; a window: the
+## events of a run that came after one time, the first of them the one
+## that asks it).
+static func delays(
+	afters: Array[PackedFloat64Array], latest: PackedFloat64Array, runs: Array[Vector2i], q: float
+) -> float:
+	var total: float = 0.0
+	for r: int in runs.size():
+		var after: PackedFloat64Array = afters[r]
+		var run: Vector2i = runs[r]
+		var before: float = INF
+		for k: int in range(run.x, run.y):
+			before = minf(before, latest[k] - q * (k - run.x))
+		for k: int in range(run.x, run.y):
+			if k == run.x or after[k] != after[k - 1]:
+				total += maxf(0.0, after[k] - before - q * (k - run.x))
+	return total
+
+
 ## The least room a grid of period q leaves any of runs in its windows (by
 ## run: when its events came after and how late they may be; latest: by
 ## when).
