@@ -42,35 +42,22 @@ func test_the_drag_takes_are_read_at_the_drivers_period() -> void:
 
 func test_one_loaded_frame_does_not_tilt_the_period() -> void:
 	for folder: String in ["game_drag", "game_sketch"]:
-		var dir: String = DATA.path_join(folder)
-		for file: String in DirAccess.get_files_at(dir):
-			if file.begins_with("trial_") and file.ends_with(".json"):
-				var events: Array = _json(dir.path_join(file)).events
-				var timing: EventTiming = EventTiming.new()
-				for i: int in events.size() - 1:
-					var e: Array = events[i]
-					timing.add(e[1], int(e[2]), Vector2(e[3], e[4]), i > 0)
-				assert_almost_eq(
-					timing.period(),
-					DRIVER_PERIOD,
-					LOADED_PART * DRIVER_PERIOD,
-					"%s %s: the period read" % [folder, file]
-				)
+		for file: String in _takes(folder):
+			var timing: EventTiming = _timing(_json(DATA.path_join(folder).path_join(file)))
+			assert_almost_eq(
+				timing.period(),
+				DRIVER_PERIOD,
+				LOADED_PART * DRIVER_PERIOD,
+				"%s %s: the period read" % [folder, file]
+			)
 
 
 func test_one_loaded_frame_does_not_turn_a_runs_grid() -> void:
 	for folder: String in ["game_drag", "game_sketch"]:
-		var dir: String = DATA.path_join(folder)
-		for file: String in DirAccess.get_files_at(dir):
-			if not (file.begins_with("trial_") and file.ends_with(".json")):
-				continue
-			var trial: Dictionary = _json(dir.path_join(file))
-			var events: Array = trial.events
+		for file: String in _takes(folder):
+			var trial: Dictionary = _json(DATA.path_join(folder).path_join(file))
 			var sent: Array = trial.sent
-			var timing: EventTiming = EventTiming.new()
-			for i: int in events.size() - 1:
-				var e: Array = events[i]
-				timing.add(e[1], int(e[2]), Vector2(e[3], e[4]), i > 0)
+			var timing: EventTiming = _timing(trial)
 			var times: PackedFloat64Array = timing.times(timing.period())
 			var lags: PackedFloat64Array = PackedFloat64Array()
 			for i: int in range(1, mini(times.size(), sent.size() + 1)):
@@ -90,21 +77,13 @@ func test_one_loaded_frame_does_not_turn_a_runs_grid() -> void:
 
 
 func _check(folder: String) -> void:
-	var dir: String = DATA.path_join(folder)
 	var takes: int = 0
-	for file: String in DirAccess.get_files_at(dir):
-		if not (file.begins_with("trial_") and file.ends_with(".json")):
-			continue
+	for file: String in _takes(folder):
 		takes += 1
-		var trial: Dictionary = _json(dir.path_join(file))
+		var trial: Dictionary = _json(DATA.path_join(folder).path_join(file))
 		var events: Array = trial.events
 		var sent: Array = trial.sent
-		var timing: EventTiming = EventTiming.new()
-		# The press, then every motion as the game handled it (the release
-		# last is left out, as the performances are given it).
-		for i: int in events.size() - 1:
-			var e: Array = events[i]
-			timing.add(e[1], int(e[2]), Vector2(e[3], e[4]), i > 0)
+		var timing: EventTiming = _timing(trial)
 		var period: float = timing.period()
 		assert_almost_eq(
 			period,
@@ -122,6 +101,26 @@ func _check(folder: String) -> void:
 			worst, DRIVER_PERIOD, "%s %s: the farthest event from its move (s)" % [folder, file]
 		)
 	assert_gt(takes, 5, "the recorded takes were read")
+
+
+# The recorded takes' file names in folder (under DATA).
+func _takes(folder: String) -> PackedStringArray:
+	var out: PackedStringArray = PackedStringArray()
+	for file: String in DirAccess.get_files_at(DATA.path_join(folder)):
+		if file.begins_with("trial_") and file.ends_with(".json"):
+			out.append(file)
+	return out
+
+
+# A timing of the take's press, then every motion as the game handled it
+# (the release last is left out, as the performances are given it).
+func _timing(trial: Dictionary) -> EventTiming:
+	var events: Array = trial.events
+	var timing: EventTiming = EventTiming.new()
+	for i: int in events.size() - 1:
+		var e: Array = events[i]
+		timing.add(e[1], int(e[2]), Vector2(e[3], e[4]), i > 0)
+	return timing
 
 
 func _json(file: String) -> Dictionary:

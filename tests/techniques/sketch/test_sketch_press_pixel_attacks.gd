@@ -90,20 +90,7 @@ func test_a_quick_reaction_drawn_each_way_is_timed_wherever_in_its_pixel() -> vo
 				var pressed: Vector2 = Vector2(i - 1, j - 1) * 0.45
 				for pause: float in [0.05, 0.2, 0.3]:
 					var case: Dictionary = {"way": way, "pressed": pressed, "pause": pause}
-					var errors: PackedFloat64Array = _errors(case)
-					var what: String = _name(case)
-					assert_eq(errors.size(), Edge.SOURCE_KEYS.size(), what + ": a map")
-					if errors.is_empty():
-						continue
-					var slack: float = _half_report(125.0)
-					assert_lt(
-						PressReports.mean(errors), QUARTER_FRAME + slack, "%s: %s" % [what, errors]
-					)
-					assert_lt(
-						absf(errors[-1]),
-						QUARTER_FRAME + slack,
-						"%s: the last key of %s" % [what, errors]
-					)
+					_assert_within_reports(case, false)
 
 
 func test_a_quick_reaction_at_60_to_1000_hz_is_timed_within_its_reports() -> void:
@@ -335,20 +322,22 @@ func test_a_fast_start_leaves_the_press_at_its_pixels_middle() -> void:
 						assert_eq(
 							hand[0][axis], points[0][axis], what + ": the press, axis %d" % axis
 						)
-				var errors: PackedFloat64Array = _errors(case)
-				assert_eq(errors.size(), Edge.SOURCE_KEYS.size(), what + ": a map")
-				if errors.is_empty():
-					continue
-				var slack: float = _half_report(125.0)
-				assert_lt(
-					PressReports.mean(errors), QUARTER_FRAME + slack, "%s: %s" % [what, errors]
-				)
-				for k: int in errors.size():
-					assert_lt(
-						absf(errors[k]),
-						QUARTER_FRAME + slack,
-						"%s: key %d of %s" % [what, k, errors]
-					)
+				_assert_within_reports(case, true)
+
+
+# Checks that the sketch case draws (_drawn, on a 125 Hz mouse) gives a map
+# whose mean key and last key (every key: each of them) are within a
+# quarter frame and half a report.
+func _assert_within_reports(case: Dictionary, every_key: bool) -> void:
+	var errors: PackedFloat64Array = _errors(case)
+	var what: String = _name(case)
+	assert_eq(errors.size(), Edge.SOURCE_KEYS.size(), what + ": a map")
+	if errors.is_empty():
+		return
+	var slack: float = _half_report(125.0)
+	assert_lt(PressReports.mean(errors), QUARTER_FRAME + slack, "%s: %s" % [what, errors])
+	for k: int in range(0 if every_key else errors.size() - 1, errors.size()):
+		assert_lt(absf(errors[k]), QUARTER_FRAME + slack, "%s: key %d of %s" % [what, k, errors])
 
 
 # Each key's signed error in frames of the sketch case draws (_drawn; empty:
