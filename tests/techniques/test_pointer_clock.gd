@@ -10,7 +10,7 @@ extends "res://tests/runner/test_case.gd"
 
 const EventTiming := preload("res://addons/dragimation/techniques/event_timing.gd")
 const PointerModel := preload("res://tests/support/pointer_model.gd")
-const RecordedScrubTakes := preload("res://tests/support/recorded_scrub_takes.gd")
+const RecordedScrubTake := preload("res://tools/bench/recorded_scrub_take.gd")
 const StallMatrix := preload("res://tests/support/stall_matrix.gd")
 const DATA: String = "res://tools/bench/data"
 ## The driver's report period, s.
@@ -116,7 +116,7 @@ func test_the_memory_keeps_what_every_performance_allows() -> void:
 # The mean key error, in frames, of a take scrubbed along path as the dock's
 # timeline passed it, through clock (null: none).
 func _scrub_error(path: Dictionary, trial: Dictionary, clock: DragimationPointerClock) -> float:
-	var scrub: DragimationScrubPerformance = RecordedScrubTakes.set_up(path, clock)
+	var scrub: DragimationScrubPerformance = RecordedScrubTake.set_up(path, clock)
 	assert_not_null(scrub, "the take's scrub set up")
 	if scrub == null:
 		return INF

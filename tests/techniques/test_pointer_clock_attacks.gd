@@ -21,7 +21,7 @@ extends "res://tests/runner/test_case.gd"
 enum Act { PLAIN, SLOWER, FASTER, HUGE_CLOCK, CANCELLED, PRESS_ONLY, NAN_PRESS, RETRIED }
 
 const PointerModel := preload("res://tests/support/pointer_model.gd")
-const RecordedScrubTakes := preload("res://tests/support/recorded_scrub_takes.gd")
+const RecordedScrubTake := preload("res://tools/bench/recorded_scrub_take.gd")
 const PressReports := preload("res://tests/support/press_reports.gd")
 const TargetTiming := preload("res://tests/support/target_timing.gd")
 const DATA: String = "res://tools/bench/data"
@@ -213,7 +213,7 @@ func _acted(take: Array, act: int, clock: DragimationPointerClock) -> float:
 func _scrubbed(
 	path: Dictionary, events: Array, clock: DragimationPointerClock, act: int
 ) -> DragimationTimeMap:
-	var scrub: DragimationScrubPerformance = RecordedScrubTakes.set_up(path, clock)
+	var scrub: DragimationScrubPerformance = RecordedScrubTake.set_up(path, clock)
 	assert_not_null(scrub, "the take's scrub set up")
 	if scrub == null:
 		return null

@@ -18,6 +18,7 @@ extends SceneTree
 ## Usage: godot --headless --path . -s res://tools/bench/replay_bench.gd
 ## (writes build/bench/replay.json: one entry per technique).
 
+const RecordedScrubTake := preload("res://tools/bench/recorded_scrub_take.gd")
 const DATA: String = "res://tools/bench/data"
 ## The mean key error the windowed checks aim for, in frames.
 const TARGET_FRAMES: float = 0.25
@@ -215,16 +216,8 @@ func _sketched(
 func _scrubbed(
 	path: Dictionary, trial: Dictionary, clock: DragimationPointerClock
 ) -> DragimationTimeMap:
-	var scrub: DragimationScrubPerformance = DragimationScrubPerformance.new()
-	scrub.pointer_clock = clock
-	scrub.acting_speed = path.acting_speed
-	scrub.loop_length = path.loop_length
-	if not scrub.setup(path.x0, path.x1, path.t0, path.t1):
-		return null
-	var world: PackedVector3Array = PackedVector3Array()
-	for p: Array in path.world_points:
-		world.append(Vector3(p[0], p[1], p[2]))
-	if not scrub.set_still_path(PackedFloat64Array(path.world_times), world):
+	var scrub: DragimationScrubPerformance = RecordedScrubTake.set_up(path, clock)
+	if scrub == null:
 		return null
 	var events: Array = trial.events
 	var press: Array = events[0]

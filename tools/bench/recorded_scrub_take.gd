@@ -2,7 +2,8 @@ extends RefCounted
 ## The editor's scrub takes recorded in its real window
 ## (tools/bench/data/editor_scrub: the dock's timeline bar, the clip shown
 ## on it and the animated node's world path, then each event as the dock
-## handled it): a scrub performance set up as the dock set it up.
+## handled it): a scrub performance set up as the dock set it up, for
+## replay_bench.gd and the tests that replay those takes.
 
 
 ## A scrub performance set up on path (path.json's object) as the dock's
